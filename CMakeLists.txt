@@ -1,0 +1,64 @@
+cmake_minimum_required(VERSION 3.25)
+project(hydroservo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(HYDROSERVO_WERROR "Treat warnings as errors" ON)
+option(HYDROSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HYDROSERVO_BUILD_TESTS "Build the tests" ON)
+option(HYDROSERVO_BUILD_BENCH "Build the benchmarks" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+if(HYDROSERVO_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(HYDROSERVO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Boost 1.74 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(tomlplusplus REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(hydroservo_core STATIC
+  src/model/parameters.cc
+  src/model/derived.cc
+  src/model/servo_plant.cc
+  src/sensors/potentiometer.cc
+  src/control/continuous_pd.cc
+  src/control/microcontroller_pd.cc
+  src/simulation/reference.cc
+  src/simulation/solver_options.cc
+  src/simulation/simulation_error.cc
+  src/simulation/plant_integrator.cc
+  src/simulation/simulator.cc
+  src/simulation/metrics.cc
+  src/io/toml_reader.cc
+  src/io/scenario_file.cc
+  src/io/atomic_file.cc
+  src/io/signals_csv.cc
+  src/io/metrics_json.cc
+)
+target_include_directories(hydroservo_core PUBLIC src)
+target_link_libraries(hydroservo_core PUBLIC fmt::fmt Boost::headers tomlplusplus::tomlplusplus
+                                             nlohmann_json::nlohmann_json)
+
+add_executable(hydroservo
+  src/cli/main.cc
+  src/cli/params_command.cc
+  src/cli/simulate_command.cc
+  src/cli/bench_command.cc
+)
+target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
+
+add_executable(hydroservo_bench_baseline bench/baseline_comparison.cc)
+target_link_libraries(hydroservo_bench_baseline PRIVATE hydroservo_core)

@@ -1,0 +1,13 @@
+#pragma once
+// The subcommands of the hydroservo tool. Each adds itself to the app and sets `exit_code`
+// when it runs.
+
+#include <CLI/CLI.hpp>
+
+namespace hydroservo::cli {
+
+void AddParamsCommand(CLI::App& app, int& exit_code);
+void AddSimulateCommand(CLI::App& app, int& exit_code);
+void AddBenchCommand(CLI::App& app, int& exit_code);
+
+}  // namespace hydroservo::cli

@@ -1,0 +1,27 @@
+// hydroservo: model, simulate and analyse electro-hydraulic servo systems.
+
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "hydroservo: electro-hydraulic servo systems, from the valve to the microcontroller"};
+  app.require_subcommand(1);
+  int exit_code = 0;
+  hydroservo::cli::AddParamsCommand(app, exit_code);
+  hydroservo::cli::AddSimulateCommand(app, exit_code);
+  hydroservo::cli::AddBenchCommand(app, exit_code);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "hydroservo: error: %s\n", e.what());
+    return 1;
+  }
+  return exit_code;
+}

@@ -1,0 +1,105 @@
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "io/scenario_file.h"
+#include "model/derived.h"
+#include "model/parameters.h"
+
+namespace hydroservo::cli {
+namespace {
+
+struct ParamsOptions {
+  std::string set = "paper-5.2";
+  std::string file;
+  bool json = false;
+  double spool_position_m = 0.0;
+  double load_pressure_pa = 0.0;
+};
+
+void PrintText(const std::string& source, const PlantParameters& p, const DerivedQuantities& d,
+               const ValveCoefficients& v, const ParamsOptions& o) {
+  fmt::print("parameters ({})\n", source);
+  for (const ParameterInfo& info : ParameterTable())
+    fmt::print("  {:<32} {:>12.6g} {:<11} {} [{}]\n", info.key, p.*info.member, info.unit,
+               info.description, info.Rule());
+  fmt::print("\nderived quantities\n");
+  const auto row = [](const char* key, double value, const char* unit, const char* note) {
+    fmt::print("  {:<38} {:>12.6g} {:<20} {}\n", key, value, unit, note);
+  };
+  row("c0", d.c0, "m^2/sqrt(kg/m^3)", "C_d w / sqrt(rho); paper 5.2 prints 4.9427e-5");
+  row("gamma", d.gamma, "(Pa/s)/(m sqrt(Pa))", "4 beta_e C_0 / V_t; paper prints 2.917e9");
+  row("alpha", d.alpha, "Pa/m", "4 beta_e A / V_t; paper prints 7.2e9, a misprint");
+  row("beta", d.beta, "1/s", "4 beta_e C_tm / V_t; paper's \"beta = 29.5\" is sqrt(rho), not this");
+  row("max_flow_m3_s", d.max_flow_m3_s, "m^3/s",
+      "C_0 x_v,max sqrt(P_s); paper's valve limit 2.5e-5");
+  row("no_load_speed_m_s", d.no_load_speed_m_s, "m/s", "max_flow / A");
+  row("hydraulic_natural_frequency_rad_s", d.hydraulic_natural_frequency_rad_s, "rad/s",
+      "sqrt(4 beta_e A^2 / (V_t m))");
+  row("stall_force_n", d.stall_force_n, "N", "P_s A");
+  fmt::print("\nvalve coefficients at x_v = {:g} m, P_L = {:g} Pa (eq. 4 linearized)\n",
+             o.spool_position_m, o.load_pressure_pa);
+  row("flow_gain_m2_s", v.flow_gain_m2_s, "m^2/s", "K_q = dQ_L/dx_v");
+  row("flow_pressure_coefficient_m3_per_s_pa", v.flow_pressure_m3_per_s_pa, "m^3/(s Pa)",
+      "K_c = -dQ_L/dP_L");
+}
+
+int Run(const ParamsOptions& o) {
+  PlantParameters p;
+  std::string source;
+  if (!o.file.empty()) {
+    p = LoadScenario(o.file).plant;
+    source = o.file;
+  } else {
+    p = ParameterSet(o.set);
+    source = "set " + o.set;
+  }
+  Validate(p);
+  const DerivedQuantities d = Derive(p);
+  const ValveCoefficients v = LinearizeValve(p, o.spool_position_m, o.load_pressure_pa);
+  if (!o.json) {
+    PrintText(source, p, d, v, o);
+    return 0;
+  }
+  nlohmann::ordered_json j;
+  j["source"] = source;
+  for (const ParameterInfo& info : ParameterTable()) {
+    j["parameters"][std::string(info.key)] = p.*info.member;
+    j["units"][std::string(info.key)] = info.unit;
+  }
+  j["derived"] = {{"c0", d.c0},
+                  {"gamma", d.gamma},
+                  {"alpha", d.alpha},
+                  {"beta", d.beta},
+                  {"max_flow_m3_s", d.max_flow_m3_s},
+                  {"no_load_speed_m_s", d.no_load_speed_m_s},
+                  {"hydraulic_natural_frequency_rad_s", d.hydraulic_natural_frequency_rad_s},
+                  {"stall_force_n", d.stall_force_n},
+                  {"spool_position_m", o.spool_position_m},
+                  {"load_pressure_pa", o.load_pressure_pa},
+                  {"flow_gain_m2_s", v.flow_gain_m2_s},
+                  {"flow_pressure_coefficient_m3_per_s_pa", v.flow_pressure_m3_per_s_pa}};
+  std::puts(j.dump(2).c_str());
+  return 0;
+}
+
+}  // namespace
+
+void AddParamsCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<ParamsOptions>();
+  CLI::App* cmd = app.add_subcommand("params", "print the plant parameters and derived quantities");
+  cmd->add_option("--set", o->set, "built-in parameter set: paper-5.2 (default) or paper-table1");
+  cmd->add_option("--file", o->file, "take the [plant] of this scenario file instead");
+  cmd->add_option("--spool-position-m", o->spool_position_m,
+                  "operating point of the valve coefficients: spool position (m)");
+  cmd->add_option("--load-pressure-pa", o->load_pressure_pa,
+                  "operating point of the valve coefficients: load pressure (Pa)");
+  cmd->add_flag("--json", o->json, "print JSON: {\"parameters\", \"units\", \"derived\"}");
+  cmd->callback([o, &exit_code] { exit_code = Run(*o); });
+}
+
+}  // namespace hydroservo::cli

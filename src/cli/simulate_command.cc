@@ -1,0 +1,106 @@
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/metrics_json.h"
+#include "io/scenario_file.h"
+#include "io/signals_csv.h"
+#include "simulation/metrics.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo::cli {
+namespace {
+
+struct SimulateOptions {
+  std::string scenario;
+  std::string out = "hydroservo-out";
+  bool json = false;
+};
+
+std::string Describe(const Scenario& s) {
+  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&s.controller))
+    return fmt::format(
+        "microcontroller PD: Kp {:g} V/m, Kd {:g} V/(m/s), {:g} Hz, delay {} sample(s), "
+        "{}-bit ADC, {}-bit PWM",
+        m->kp_v_per_m, m->kd_v_s_per_m, 1.0 / m->sample_period_s, m->delay_samples,
+        s.sensor.adc_bits, m->dac_bits);
+  if (const auto* c = std::get_if<ContinuousPdOptions>(&s.controller))
+    return fmt::format("continuous PD: Kp {:g} V/m, Kd {:g} V/(m/s)", c->kp_v_per_m,
+                       c->kd_v_s_per_m);
+  return "open loop";
+}
+
+std::string Seconds(const std::optional<double>& v) {
+  return v ? fmt::format("{:.4f} s", *v) : std::string("-");
+}
+
+void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& m,
+                  const SolverCounters& c, const std::filesystem::path& dir, std::size_t rows) {
+  fmt::print("hydroservo simulate: {}\n", name);
+  fmt::print("  {}, {:g} s\n\n", Describe(s), s.duration_s);
+  if (s.reference.is_step() && s.closed_loop()) {
+    fmt::print("  {:<26} {}\n", "rise time (10-90 %)", Seconds(m.rise_time_s));
+    fmt::print("  {:<26} {}\n", "settling time (2 %)", Seconds(m.settling_time_s));
+    fmt::print("  {:<26} {}\n", "overshoot",
+               m.overshoot_percent ? fmt::format("{:.3f} %", *m.overshoot_percent) : "-");
+    fmt::print(
+        "  {:<26} {}\n", "steady-state error",
+        m.steady_state_error_m ? fmt::format("{:.4f} mm", *m.steady_state_error_m * 1e3) : "-");
+  }
+  if (m.rms_tracking_error_m)
+    fmt::print("  {:<26} {:.4f} mm (max {:.4f} mm)\n", "rms tracking error",
+               *m.rms_tracking_error_m * 1e3, *m.max_tracking_error_m * 1e3);
+  fmt::print("  {:<26} {:.4f} mm\n", "final position", m.final_position_m * 1e3);
+  fmt::print("  {:<26} {:.4f} m/s\n", "peak speed", m.peak_speed_m_s);
+  fmt::print("  {:<26} {:.4f} MPa (P_s = {:g} MPa)\n", "peak |load pressure|",
+             m.max_abs_load_pressure_pa * 1e-6, s.plant.supply_pressure_pa * 1e-6);
+  fmt::print(
+      "  {:<26} {}: {} steps ({} rejected), {} rhs evaluations, {} samples, {} spool-stop "
+      "events\n\n",
+      "solver", ToString(s.solver.method), c.steps, c.rejected_steps, c.rhs_evaluations,
+      c.controller_samples, c.spool_stop_events);
+  fmt::print("  wrote {} ({} rows) and {}\n", (dir / "signals.csv").string(), rows,
+             (dir / "metrics.json").string());
+}
+
+int Run(const SimulateOptions& o) {
+  const Scenario s = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
+  const std::string name =
+      o.scenario.empty() ? "the paper's closed loop (built-in default scenario)" : o.scenario;
+  const SimulationResult r = Simulate(s);
+  const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.closed_loop());
+  const std::string metrics = MetricsToJson(m, r.counters, s.solver.method).dump(2) + "\n";
+  // Nothing is written before the run has succeeded; each file is replaced atomically.
+  const std::filesystem::path dir(o.out);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw std::runtime_error(fmt::format("{}: cannot create the output folder", o.out));
+  WriteFileAtomically(dir / "signals.csv", SignalsToCsv(r.signals));
+  WriteFileAtomically(dir / "metrics.json", metrics);
+  if (o.json) {
+    std::fputs(metrics.c_str(), stdout);
+  } else {
+    PrintSummary(name, s, m, r.counters, dir, r.signals.size());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddSimulateCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate", "run a scenario (default: the paper's closed loop) and write its signals");
+  cmd->add_option("scenario", o->scenario, "scenario file (TOML); none: the built-in default");
+  cmd->add_option("--out", o->out, "output folder for signals.csv and metrics.json")
+      ->capture_default_str();
+  cmd->add_flag("--json", o->json, "print metrics.json to standard output");
+  cmd->callback([o, &exit_code] { exit_code = Run(*o); });
+}
+
+}  // namespace hydroservo::cli

@@ -1,0 +1,72 @@
+#include "control/microcontroller_pd.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "control/continuous_pd.h"
+
+namespace hydroservo {
+
+void MicrocontrollerPdOptions::Validate() const {
+  ContinuousPdOptions{kp_v_per_m, kd_v_s_per_m, output_limit_v}.Validate();
+  if (!(sample_period_s > 0.0) || !std::isfinite(sample_period_s))
+    throw std::invalid_argument(
+        fmt::format("controller sample_period_s = {:g} must be > 0", sample_period_s));
+  if (delay_samples < 0 || delay_samples > 1000)
+    throw std::invalid_argument(
+        fmt::format("controller delay_samples = {} must be in [0, 1000]", delay_samples));
+  if (dac_bits < 0 || dac_bits > 24)
+    throw std::invalid_argument(
+        fmt::format("controller dac_bits = {} must be in [0, 24] (0: no quantization)", dac_bits));
+  if (!(derivative_filter_time_constant_s >= 0.0) ||
+      !std::isfinite(derivative_filter_time_constant_s))
+    throw std::invalid_argument(
+        fmt::format("controller derivative_filter_time_constant_s = {:g} must be >= 0",
+                    derivative_filter_time_constant_s));
+}
+
+MicrocontrollerPdState MakeMicrocontrollerPdState(const MicrocontrollerPdOptions& o) {
+  MicrocontrollerPdState s;
+  s.filter_pole = o.derivative_filter_time_constant_s > 0.0
+                      ? std::exp(-o.sample_period_s / o.derivative_filter_time_constant_s)
+                      : 0.0;
+  s.inverse_period_hz = 1.0 / o.sample_period_s;
+  s.delay_line_v.assign(static_cast<std::size_t>(o.delay_samples), 0.0);
+  return s;
+}
+
+double QuantizeCommand(const MicrocontrollerPdOptions& o, double command_v) {
+  const double u = std::clamp(command_v, -o.output_limit_v, o.output_limit_v);
+  if (o.dac_bits == 0) return u;
+  // A PWM duty of dac_bits bits plus a direction bit (the PIC's CCP module driving the valve
+  // amplifier): levels k * limit / (2^bits - 1) for |k| <= 2^bits - 1, so 0 V and +-limit are
+  // exact.
+  const double levels = static_cast<double>((1L << o.dac_bits) - 1);
+  const double level =
+      static_cast<double>(static_cast<long>(std::abs(u) / o.output_limit_v * levels + 0.5));
+  return std::copysign(level / levels * o.output_limit_v, u);
+}
+
+double MicrocontrollerPdSample(const MicrocontrollerPdOptions& o, MicrocontrollerPdState& s,
+                               double reference_m, double measured_position_m) {
+  if (s.started) {
+    const double raw_m_s = (measured_position_m - s.previous_position_m) * s.inverse_period_hz;
+    s.filtered_velocity_m_s =
+        s.filter_pole * s.filtered_velocity_m_s + (1.0 - s.filter_pole) * raw_m_s;
+  }
+  s.started = true;
+  s.previous_position_m = measured_position_m;
+  const double wanted_v =
+      o.kp_v_per_m * (reference_m - measured_position_m) - o.kd_v_s_per_m * s.filtered_velocity_m_s;
+  const double computed_v = QuantizeCommand(o, wanted_v);
+  if (s.delay_line_v.empty()) return computed_v;
+  const double applied_v = s.delay_line_v[s.delay_head];
+  s.delay_line_v[s.delay_head] = computed_v;
+  if (++s.delay_head == s.delay_line_v.size()) s.delay_head = 0;
+  return applied_v;
+}
+
+}  // namespace hydroservo

@@ -1,0 +1,47 @@
+#pragma once
+// The paper's "discrete microcontroller block" (Fig. 15): a PD sampled by the PIC18F458.
+
+#include <vector>
+
+namespace hydroservo {
+
+/// Sampled PD on the ADC's position reading. At each sample k it computes
+///   v_k = a v_{k-1} + (1 - a) (y_k - y_{k-1}) / T,   a = exp(-T / tau)  (filtered difference)
+///   u_k = q_DAC(sat(Kp (r_k - y_k) - Kd v_k))
+/// and applies u_k `delay_samples` samples later (the paper's digital delay line), holding it
+/// in between (zero-order hold).
+struct MicrocontrollerPdOptions {
+  double kp_v_per_m = 1000.0;
+  double kd_v_s_per_m = 7.4;
+  double output_limit_v = 10.0;
+  double sample_period_s = 1e-3;
+  int delay_samples = 1;
+  int dac_bits = 10;  ///< PWM duty resolution (plus a direction bit); 0: no quantization
+  double derivative_filter_time_constant_s = 0.005;  ///< tau; 0: plain backward difference
+
+  /// @throws std::invalid_argument naming the field, its value and the rule.
+  void Validate() const;
+};
+
+/// The controller's memory, owned by the caller (one per run).
+struct MicrocontrollerPdState {
+  double filter_pole = 0.0;        ///< a = exp(-T / tau), fixed for the run
+  double inverse_period_hz = 0.0;  ///< 1 / T
+  bool started = false;
+  double previous_position_m = 0.0;
+  double filtered_velocity_m_s = 0.0;
+  std::vector<double> delay_line_v;  ///< commands computed but not yet applied, oldest first
+  std::size_t delay_head = 0;
+};
+
+MicrocontrollerPdState MakeMicrocontrollerPdState(const MicrocontrollerPdOptions& o);
+
+/// One sample: takes the reference and the measured position, returns the command that the DAC
+/// outputs from this instant until the next sample.
+double MicrocontrollerPdSample(const MicrocontrollerPdOptions& o, MicrocontrollerPdState& s,
+                               double reference_m, double measured_position_m);
+
+/// The DAC's output for a wanted command: saturated, then rounded to the nearest level.
+double QuantizeCommand(const MicrocontrollerPdOptions& o, double command_v);
+
+}  // namespace hydroservo

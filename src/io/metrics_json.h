@@ -1,0 +1,14 @@
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "simulation/metrics.h"
+#include "simulation/solver_options.h"
+
+namespace hydroservo {
+
+/// metrics.json: the run's metrics (null where one does not apply) and the solver's counters.
+nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& c,
+                                     SolverMethod method);
+
+}  // namespace hydroservo

@@ -1,0 +1,194 @@
+#include "io/scenario_file.h"
+
+#include <fstream>
+#include <sstream>
+
+#include <fmt/format.h>
+
+namespace hydroservo {
+namespace {
+
+// Reads a reference table whose values carry `unit` ("m" for a position, "v" for a command).
+Reference ReadReference(TomlTableReader& t, const std::string& unit) {
+  const std::string kind = t.String("kind", "step");
+  const auto key = [&](const char* name) { return fmt::format("{}_{}", name, unit); };
+  if (kind == "step") {
+    StepShape s{0.0, unit == "m" ? 0.039 : 0.0, 0.0};
+    s.initial = t.Number(key("initial"), s.initial);
+    s.final = t.Number(key("final"), s.final);
+    s.time_s = t.Number("time_s", s.time_s);
+    return Reference::Step(s);
+  }
+  if (kind == "ramp") {
+    RampShape s;
+    s.initial = t.Number(key("initial"), s.initial);
+    s.rate_per_s = t.Number(fmt::format("rate_{}_per_s", unit), s.rate_per_s);
+    s.start_s = t.Number("start_s", s.start_s);
+    s.final = t.Number(key("final"), s.final);
+    return Reference::Ramp(s);
+  }
+  if (kind == "sine") {
+    SineShape s;
+    s.offset = t.Number(key("offset"), s.offset);
+    s.amplitude = t.Number(key("amplitude"), s.amplitude);
+    s.frequency_hz = t.Positive("frequency_hz", s.frequency_hz);
+    s.start_s = t.Number("start_s", s.start_s);
+    return Reference::Sine(s);
+  }
+  if (kind == "press_stroke" && unit == "m") {
+    PressStrokeShape s;
+    s.start = t.Number("start_m", s.start);
+    s.rest_s = t.NonNegative("rest_s", s.rest_s);
+    s.approach_distance = t.NonNegative("approach_distance_m", s.approach_distance);
+    s.approach_speed_per_s = t.Positive("approach_speed_m_s", s.approach_speed_per_s);
+    s.press_distance = t.NonNegative("press_distance_m", s.press_distance);
+    s.press_speed_per_s = t.Positive("press_speed_m_s", s.press_speed_per_s);
+    s.dwell_s = t.NonNegative("dwell_s", s.dwell_s);
+    s.return_speed_per_s = t.Positive("return_speed_m_s", s.return_speed_per_s);
+    s.acceleration_per_s2 = t.Positive("acceleration_m_s2", s.acceleration_per_s2);
+    return Reference::PressStroke(s);
+  }
+  t.Fail("kind", fmt::format("= \"{}\" is not allowed; allowed: {}", kind,
+                             unit == "m" ? "step, ramp, sine, press_stroke" : "step, ramp, sine"));
+}
+
+ControllerOptions ReadController(TomlTableReader& t) {
+  const std::string kind = t.String("kind", "pd_microcontroller");
+  if (kind == "pd_microcontroller") {
+    MicrocontrollerPdOptions o;
+    o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
+    o.kd_v_s_per_m = t.NonNegative("kd_v_s_per_m", o.kd_v_s_per_m);
+    o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
+    o.sample_period_s = t.Positive("sample_period_s", o.sample_period_s);
+    o.delay_samples = static_cast<int>(t.Integer("delay_samples", o.delay_samples, 0, 1000));
+    o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
+    o.derivative_filter_time_constant_s =
+        t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
+    return o;
+  }
+  if (kind == "pd_continuous") {
+    ContinuousPdOptions o;
+    o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
+    o.kd_v_s_per_m = t.NonNegative("kd_v_s_per_m", o.kd_v_s_per_m);
+    o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
+    return o;
+  }
+  if (kind == "open_loop") return OpenLoopOptions{};
+  t.Fail("kind", fmt::format("= \"{}\" is not allowed; allowed: pd_microcontroller, "
+                             "pd_continuous, open_loop",
+                             kind));
+}
+
+void ReadSolver(TomlTableReader& t, SolverOptions& o) {
+  const std::string method = t.String("method", ToString(o.method));
+  if (method == "dopri5") {
+    o.method = SolverMethod::kDopri5;
+  } else if (method == "rk4") {
+    o.method = SolverMethod::kRk4;
+  } else {
+    t.Fail("method", fmt::format("= \"{}\" is not allowed; allowed: dopri5, rk4", method));
+  }
+  const char* atol_keys[] = {"atol_position_m", "atol_velocity_m_s", "atol_load_pressure_pa",
+                             "atol_spool_position_m", "atol_spool_velocity_m_s"};
+  o.relative_tolerance = t.Positive("relative_tolerance", o.relative_tolerance);
+  for (std::size_t i = 0; i < o.absolute_tolerance.size(); ++i)
+    o.absolute_tolerance[i] = t.Positive(atol_keys[i], o.absolute_tolerance[i]);
+  o.fixed_step_s = t.Positive("fixed_step_s", o.fixed_step_s);
+  o.initial_step_s = t.Positive("initial_step_s", o.initial_step_s);
+  o.min_step_s = t.Positive("min_step_s", o.min_step_s);
+  o.max_steps = t.Integer("max_steps", o.max_steps, 1, 1'000'000'000'000);
+}
+
+}  // namespace
+
+PlantParameters ReadPlant(TomlTableReader& t) {
+  const std::string set = t.String("parameter_set", ParameterSetNames().front());
+  PlantParameters p;
+  try {
+    p = ParameterSet(set);
+  } catch (const std::invalid_argument& e) {
+    t.Fail("parameter_set", e.what());
+  }
+  for (const ParameterInfo& info : ParameterTable()) {
+    if (!t.Has(info.key)) {
+      t.Accept(info.key);
+      continue;
+    }
+    p.*info.member = t.Number(info.key, p.*info.member);
+    try {
+      PlantParameters single = ParameterSet(set);
+      single.*info.member = p.*info.member;
+      Validate(single);
+    } catch (const std::invalid_argument& e) {
+      t.Fail(info.key, e.what());
+    }
+  }
+  t.RejectUnknownKeys();
+  return p;
+}
+
+Scenario ParseScenario(std::string_view text, const std::string& file) {
+  const toml::table doc = ParseToml(text, file);
+  TomlTableReader top(doc, file, "");
+  Scenario s = DefaultScenario();
+  if (auto plant = top.Table("plant")) s.plant = ReadPlant(*plant);
+  if (auto initial = top.Table("initial")) {
+    const char* keys[] = {"position_m", "velocity_m_s", "load_pressure_pa", "spool_position_m",
+                          "spool_velocity_m_s"};
+    for (std::size_t i = 0; i < s.initial_state.size(); ++i)
+      s.initial_state[i] = initial->Number(keys[i], s.initial_state[i]);
+    initial->RejectUnknownKeys();
+  }
+  if (auto sensor = top.Table("sensor")) {
+    s.sensor.supply_voltage_v = sensor->Positive("supply_voltage_v", s.sensor.supply_voltage_v);
+    s.sensor.adc_bits = static_cast<int>(sensor->Integer("adc_bits", s.sensor.adc_bits, 0, 24));
+    s.sensor.noise_std_v = sensor->NonNegative("noise_std_v", s.sensor.noise_std_v);
+    s.sensor.seed = static_cast<std::uint64_t>(
+        sensor->Integer("seed", static_cast<std::int64_t>(s.sensor.seed), 0, INT64_MAX));
+    sensor->RejectUnknownKeys();
+  }
+  std::optional<TomlTableReader> controller = top.Table("controller");
+  if (controller) {
+    s.controller = ReadController(*controller);
+    controller->RejectUnknownKeys();
+  }
+  if (auto reference = top.Table("reference")) {
+    s.reference = ReadReference(*reference, "m");
+    reference->RejectUnknownKeys();
+  }
+  if (auto command = top.Table("command")) {
+    if (s.closed_loop())
+      top.Fail("command", "is the open-loop command: it needs [controller] kind = \"open_loop\"");
+    std::get<OpenLoopOptions>(s.controller).command_v = ReadReference(*command, "v");
+    command->RejectUnknownKeys();
+  } else if (!s.closed_loop()) {
+    controller->Fail("kind", "= \"open_loop\" needs a [command] table (the valve command in V)");
+  }
+  if (auto sim = top.Table("simulation")) {
+    s.duration_s = sim->Positive("duration_s", s.duration_s);
+    s.output_step_s = sim->Positive("output_step_s", s.output_step_s);
+    sim->RejectUnknownKeys();
+  }
+  if (auto solver = top.Table("solver")) {
+    ReadSolver(*solver, s.solver);
+    solver->RejectUnknownKeys();
+  }
+  top.RejectUnknownKeys();
+  try {
+    s.Validate();
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(fmt::format("{}: {}", file, e.what()));
+  }
+  return s;
+}
+
+Scenario LoadScenario(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+    throw ScenarioError(fmt::format("{}: cannot open the scenario file (does it exist?)", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseScenario(text.str(), path);
+}
+
+}  // namespace hydroservo

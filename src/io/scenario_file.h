@@ -1,0 +1,24 @@
+#pragma once
+// Scenario files (TOML): plant, sensor, controller, reference, simulation and solver.
+
+#include <string>
+#include <string_view>
+
+#include "io/toml_reader.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo {
+
+/// Reads a scenario from TOML text; `file` names it in messages. Absent keys keep the defaults of
+/// DefaultScenario(); unknown keys, wrong types and values that break a rule are errors.
+/// @throws ScenarioError whose message starts with "FILE:LINE:COLUMN:" and names the key.
+Scenario ParseScenario(std::string_view text, const std::string& file);
+
+/// Reads a scenario file.
+/// @throws ScenarioError when the file cannot be read or is not a valid scenario.
+Scenario LoadScenario(const std::string& path);
+
+/// Builds a parameter set with overrides from a [plant] table (used by `params --file`).
+PlantParameters ReadPlant(TomlTableReader& plant);
+
+}  // namespace hydroservo

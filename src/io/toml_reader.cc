@@ -1,0 +1,109 @@
+#include "io/toml_reader.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+namespace hydroservo {
+
+TomlTableReader::TomlTableReader(const toml::table& table, std::string file, std::string path)
+    : table_(table), file_(std::move(file)), path_(std::move(path)) {}
+
+std::string TomlTableReader::Location(const toml::source_region& region) const {
+  return fmt::format("{}:{}:{}", file_, region.begin.line, region.begin.column);
+}
+
+std::string TomlTableReader::Where(std::string_view key) const {
+  const toml::node* node = table_.get(key);
+  const std::string at = node ? Location(node->source()) : Location(table_.source());
+  if (path_.empty()) return fmt::format("{}: {}", at, key);
+  return fmt::format("{}: [{}] {}", at, path_, key);
+}
+
+void TomlTableReader::Fail(std::string_view key, const std::string& message) const {
+  throw ScenarioError(fmt::format("{}: {}", Where(key), message));
+}
+
+bool TomlTableReader::Has(std::string_view key) const { return table_.contains(key); }
+
+const toml::node* TomlTableReader::Node(std::string_view key) {
+  known_.insert(std::string(key));
+  return table_.get(key);
+}
+
+double TomlTableReader::Number(std::string_view key, double fallback) {
+  const toml::node* node = Node(key);
+  if (node == nullptr) return fallback;
+  double value;
+  if (const auto* i = node->as_integer()) {
+    value = static_cast<double>(i->get());
+  } else if (const auto* f = node->as_floating_point()) {
+    value = f->get();
+  } else {
+    Fail(key, "must be a number");
+  }
+  if (!std::isfinite(value)) Fail(key, fmt::format("= {} must be a finite number", value));
+  return value;
+}
+
+double TomlTableReader::Positive(std::string_view key, double fallback) {
+  const double v = Number(key, fallback);
+  if (!(v > 0.0)) Fail(key, fmt::format("= {:g} must be > 0", v));
+  return v;
+}
+
+double TomlTableReader::NonNegative(std::string_view key, double fallback) {
+  const double v = Number(key, fallback);
+  if (!(v >= 0.0)) Fail(key, fmt::format("= {:g} must be >= 0", v));
+  return v;
+}
+
+std::int64_t TomlTableReader::Integer(std::string_view key, std::int64_t fallback, std::int64_t min,
+                                      std::int64_t max) {
+  const toml::node* node = Node(key);
+  if (node == nullptr) return fallback;
+  const auto* i = node->as_integer();
+  if (i == nullptr) Fail(key, fmt::format("must be a whole number in [{}, {}]", min, max));
+  if (i->get() < min || i->get() > max)
+    Fail(key, fmt::format("= {} must be in [{}, {}]", i->get(), min, max));
+  return i->get();
+}
+
+std::string TomlTableReader::String(std::string_view key, const std::string& fallback) {
+  const toml::node* node = Node(key);
+  if (node == nullptr) return fallback;
+  const auto* s = node->as_string();
+  if (s == nullptr) Fail(key, "must be a string");
+  return s->get();
+}
+
+std::optional<TomlTableReader> TomlTableReader::Table(std::string_view key) {
+  const toml::node* node = Node(key);
+  if (node == nullptr) return std::nullopt;
+  const auto* t = node->as_table();
+  if (t == nullptr) Fail(key, "must be a table");
+  return TomlTableReader(*t, file_,
+                         path_.empty() ? std::string(key) : path_ + "." + std::string(key));
+}
+
+void TomlTableReader::RejectUnknownKeys() const {
+  for (auto&& [key, node] : table_) {
+    if (known_.count(std::string(key.str())) != 0) continue;
+    std::string allowed;
+    for (const auto& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
+    throw ScenarioError(fmt::format("{}: unknown key \"{}\" in [{}]; allowed here: {}",
+                                    Location(key.source()), key.str(),
+                                    path_.empty() ? "top level" : path_, allowed));
+  }
+}
+
+toml::table ParseToml(std::string_view text, const std::string& file) {
+  try {
+    return toml::parse(text, file);
+  } catch (const toml::parse_error& e) {
+    throw ScenarioError(fmt::format("{}:{}:{}: malformed TOML: {}", file, e.source().begin.line,
+                                    e.source().begin.column, e.description()));
+  }
+}
+
+}  // namespace hydroservo

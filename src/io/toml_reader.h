@@ -1,0 +1,63 @@
+#pragma once
+// Strict reading of one TOML table: every key must be known, every value of the right type, and
+// every error names the file, the line and the key.
+
+#include <cstdint>
+#include <optional>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include <toml++/toml.h>
+
+namespace hydroservo {
+
+/// A scenario file that cannot be used; the message starts with "FILE:LINE:COLUMN:".
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class TomlTableReader {
+ public:
+  /// `file` names the file in messages; `path` is the table's name ("plant", "solver").
+  TomlTableReader(const toml::table& table, std::string file, std::string path);
+
+  bool Has(std::string_view key) const;
+  /// A number (integer or float, finite); `fallback` when absent.
+  double Number(std::string_view key, double fallback);
+  /// A number that must be > 0 (`Positive`) or >= 0 (`NonNegative`).
+  double Positive(std::string_view key, double fallback);
+  double NonNegative(std::string_view key, double fallback);
+  /// A whole number within [min, max].
+  std::int64_t Integer(std::string_view key, std::int64_t fallback, std::int64_t min,
+                       std::int64_t max);
+  std::string String(std::string_view key, const std::string& fallback);
+  /// A sub-table, or nullopt when absent.
+  std::optional<TomlTableReader> Table(std::string_view key);
+
+  /// Marks a key as known without reading it (read elsewhere).
+  void Accept(std::string_view key) { known_.insert(std::string(key)); }
+  /// @throws ScenarioError for the first key that was not read, listing the keys allowed here.
+  void RejectUnknownKeys() const;
+
+  /// "FILE:LINE:COLUMN: [path] key" for messages about a value.
+  std::string Where(std::string_view key) const;
+  /// @throws ScenarioError with `message` placed at `key`.
+  [[noreturn]] void Fail(std::string_view key, const std::string& message) const;
+
+ private:
+  const toml::node* Node(std::string_view key);
+  std::string Location(const toml::source_region& region) const;
+
+  const toml::table& table_;
+  std::string file_;
+  std::string path_;
+  std::set<std::string> known_;
+};
+
+/// Parses a TOML document, turning toml++'s parse error into a ScenarioError with file and line.
+toml::table ParseToml(std::string_view text, const std::string& file);
+
+}  // namespace hydroservo

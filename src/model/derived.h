@@ -1,0 +1,32 @@
+#pragma once
+// Constants derived from the plant parameters, as section 5.2 of the paper prints them.
+
+#include "model/parameters.h"
+
+namespace hydroservo {
+
+struct DerivedQuantities {
+  double c0;     ///< C_d w / sqrt(rho), m^2 / sqrt(kg/m^3): flow per spool metre per sqrt(Pa)
+  double gamma;  ///< 4 beta_e C_0 / V_t, the orifice gain of the pressure equation
+  double alpha;  ///< 4 beta_e A / V_t, Pa/m
+  double beta;   ///< 4 beta_e C_tm / V_t, 1/s
+  double max_flow_m3_s;                      ///< C_0 x_v,max sqrt(P_s)
+  double no_load_speed_m_s;                  ///< max_flow / A
+  double hydraulic_natural_frequency_rad_s;  ///< sqrt(4 beta_e A^2 / (V_t m))
+  double stall_force_n;                      ///< P_s A
+};
+
+DerivedQuantities Derive(const PlantParameters& p);
+
+/// Linearized orifice coefficients of Q_L(x_v, P_L) at an operating point (the paper's eq. 4,
+/// without the laminar regularization).
+struct ValveCoefficients {
+  double flow_gain_m2_s;             ///< K_q = dQ_L/dx_v
+  double flow_pressure_m3_per_s_pa;  ///< K_c = -dQ_L/dP_L
+};
+
+/// @throws std::invalid_argument when |P_L| >= P_s (the root has no slope there).
+ValveCoefficients LinearizeValve(const PlantParameters& p, double spool_position_m,
+                                 double load_pressure_pa);
+
+}  // namespace hydroservo

@@ -1,0 +1,34 @@
+#pragma once
+// What drives the valve during one integration interval.
+
+#include "control/continuous_pd.h"
+#include "model/servo_plant.h"
+#include "simulation/reference.h"
+
+namespace hydroservo {
+
+/// The valve command as a function of time and plant state over one interval: held by a
+/// sampled controller, a continuous PD on the true state, or an open-loop waveform.
+struct CommandLaw {
+  enum class Kind { kHeld, kContinuousPd, kOpenLoop };
+  Kind kind = Kind::kHeld;
+  double held_v = 0.0;
+  const ContinuousPdOptions* pd = nullptr;  ///< kContinuousPd
+  const Reference* signal = nullptr;        ///< position reference (PD) or command in V (open loop)
+
+  double Command(double t_s, const PlantState& x) const {
+    switch (kind) {
+      case Kind::kContinuousPd:
+        return ContinuousPdCommand(*pd, signal->Value(t_s), x[kPosition], x[kVelocity]);
+      case Kind::kOpenLoop:
+        return signal->Value(t_s);
+      case Kind::kHeld:
+        break;
+    }
+    return held_v;
+  }
+  /// False when the command is constant over the interval (no need to watch it inside a step).
+  bool varies() const { return kind != Kind::kHeld; }
+};
+
+}  // namespace hydroservo

@@ -1,0 +1,80 @@
+#include "simulation/metrics.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hydroservo {
+namespace {
+
+// Time at which y crosses `level` between rows i-1 and i, by linear interpolation.
+double CrossingTime(const SignalLog& s, std::size_t i, double level) {
+  if (i == 0) return s[0].t_s;
+  const double y0 = s[i - 1].position_m, y1 = s[i].position_m;
+  if (y1 == y0) return s[i].t_s;
+  return s[i - 1].t_s + (level - y0) / (y1 - y0) * (s[i].t_s - s[i - 1].t_s);
+}
+
+void AddStepMetrics(const SignalLog& s, const Reference& reference, const StepInfoOptions& o,
+                    RunMetrics& m) {
+  // The step instant is the first breakpoint; the response is measured from the row there.
+  const double t_step = reference.breakpoints_s().front();
+  const auto first =
+      std::find_if(s.begin(), s.end(), [&](const SignalRow& r) { return r.t_s >= t_step - 1e-12; });
+  if (first == s.end()) return;
+  const std::size_t i0 = static_cast<std::size_t>(first - s.begin());
+  const double y0 = s[i0].position_m;
+  const double yf = s.back().position_m;
+  const double change = yf - y0;
+  m.steady_state_error_m = reference.StepTarget() - yf;
+  if (change == 0.0) return;
+  const double dir = change > 0 ? 1.0 : -1.0;
+  // Rise: first crossings of the low and high levels.
+  std::optional<double> t_low, t_high;
+  double peak = y0;
+  for (std::size_t i = i0; i < s.size(); ++i) {
+    const double progress = (s[i].position_m - y0) / change;
+    if (!t_low && progress >= o.rise_low) t_low = CrossingTime(s, i, y0 + o.rise_low * change);
+    if (!t_high && progress >= o.rise_high) t_high = CrossingTime(s, i, y0 + o.rise_high * change);
+    if (dir * s[i].position_m > dir * peak) peak = s[i].position_m;
+  }
+  if (t_low && t_high) m.rise_time_s = *t_high - *t_low;
+  m.overshoot_percent = std::max(0.0, 100.0 * dir * (peak - yf) / std::abs(change));
+  // Settling: the last row outside the band, then the time the response enters it for good.
+  const double band = o.settling_threshold * std::abs(change);
+  std::size_t last_out = s.size();
+  for (std::size_t i = s.size(); i-- > i0;) {
+    if (std::abs(s[i].position_m - yf) > band) {
+      last_out = i;
+      break;
+    }
+  }
+  if (last_out == s.size()) {
+    m.settling_time_s = 0.0;
+  } else if (last_out + 1 < s.size()) {
+    const double edge = s[last_out].position_m > yf ? yf + band : yf - band;
+    m.settling_time_s = CrossingTime(s, last_out + 1, edge) - t_step;
+  }
+}
+
+}  // namespace
+
+RunMetrics ComputeMetrics(const SignalLog& s, const Reference& reference, bool closed_loop,
+                          const StepInfoOptions& options) {
+  RunMetrics m;
+  double sum_sq = 0.0, worst = 0.0;
+  for (const SignalRow& r : s) {
+    m.peak_speed_m_s = std::max(m.peak_speed_m_s, std::abs(r.velocity_m_s));
+    m.max_abs_load_pressure_pa = std::max(m.max_abs_load_pressure_pa, std::abs(r.load_pressure_pa));
+    const double e = r.reference_m - r.position_m;
+    sum_sq += e * e;
+    worst = std::max(worst, std::abs(e));
+  }
+  m.final_position_m = s.back().position_m;
+  if (!closed_loop) return m;
+  m.rms_tracking_error_m = std::sqrt(sum_sq / static_cast<double>(s.size()));
+  m.max_tracking_error_m = worst;
+  if (reference.is_step()) AddStepMetrics(s, reference, options, m);
+  return m;
+}
+
+}  // namespace hydroservo

@@ -1,0 +1,36 @@
+#pragma once
+// Figures of merit of one run, with the definitions of MATLAB's stepinfo and python-control's
+// step_info: rise time 10-90 % and settling time 2 % of the response's own final change.
+
+#include <optional>
+
+#include "simulation/reference.h"
+#include "simulation/signal_log.h"
+
+namespace hydroservo {
+
+struct StepInfoOptions {
+  double rise_low = 0.1;  ///< RiseTimeLimits
+  double rise_high = 0.9;
+  double settling_threshold = 0.02;  ///< SettlingTimeThreshold
+};
+
+struct RunMetrics {
+  // Step metrics: present for a step reference in closed loop.
+  std::optional<double> rise_time_s;
+  std::optional<double> settling_time_s;  ///< from the step instant
+  std::optional<double> overshoot_percent;
+  std::optional<double> steady_state_error_m;  ///< target minus final position
+  double peak_speed_m_s = 0.0;
+  double max_abs_load_pressure_pa = 0.0;
+  double final_position_m = 0.0;
+  // Tracking metrics: present in closed loop.
+  std::optional<double> rms_tracking_error_m;
+  std::optional<double> max_tracking_error_m;
+};
+
+/// @pre signals is non-empty and on an increasing time grid.
+RunMetrics ComputeMetrics(const SignalLog& signals, const Reference& reference, bool closed_loop,
+                          const StepInfoOptions& options = {});
+
+}  // namespace hydroservo

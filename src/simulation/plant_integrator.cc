@@ -1,0 +1,366 @@
+#include "simulation/plant_integrator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
+#include "simulation/simulation_error.h"
+
+namespace hydroservo {
+namespace {
+
+namespace odeint = boost::numeric::odeint;
+
+/// Odeint error checker with one absolute tolerance per state: the error norm is
+/// max_i |err_i| / (atol_i + rtol |x_i|), accepted when <= 1. Odeint's own checker has one
+/// scalar atol, which cannot serve metres and pascals at once.
+class PerStateErrorChecker {
+ public:
+  PerStateErrorChecker(const PlantState& atol, double rtol) : atol_(atol), rtol_(rtol) {}
+  template <class Algebra>
+  double error(Algebra&, const PlantState& x_old, const PlantState&, PlantState& x_err,
+               double) const {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < x_err.size(); ++i)
+      worst = std::max(worst, std::abs(x_err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i])));
+    return worst;
+  }
+
+ private:
+  PlantState atol_;
+  double rtol_;
+};
+
+/// Odeint step adjuster with proportional-integral control (Gustafsson; Hairer's DOPRI5 uses
+/// beta = 0.04): the new step uses this step's error and the last accepted one's, which damps the
+/// accept/reject cycles that plain error-per-step control falls into when the step is limited by
+/// stability (here the hydraulic mode at w_h = 608 rad/s bounds dopri5 to about 5 ms).
+class PiStepAdjuster {
+ public:
+  double decrease_step(double dt, double error, int /*error_order*/) {
+    rejected_ = true;
+    return dt * std::max(kMinFactor, kSafety * std::exp(-kAlpha * std::log(error)));
+  }
+  double increase_step(double dt, double error, int /*stepper_order*/) {
+    // err^-alpha * err_previous^beta, as one exp of logs (pow costs twice as much).
+    const double log_error = std::log(std::max(error, 1e-10));
+    double factor = kSafety * std::exp(-kAlpha * log_error + kBeta * previous_log_error_);
+    factor = std::clamp(factor, kMinFactor, kMaxFactor);
+    if (rejected_) factor = std::min(factor, 1.0);  // no growth right after a rejection
+    rejected_ = false;
+    previous_log_error_ = log_error;
+    return dt * factor;
+  }
+  bool check_step_size_limit(double) { return true; }
+  double get_max_dt() { return 0.0; }
+
+ private:
+  static constexpr double kBeta = 0.04;
+  static constexpr double kAlpha = 0.2 - 0.75 * kBeta;  // 1/5 for the 4th-order error estimate
+  static constexpr double kSafety = 0.9;
+  static constexpr double kMinFactor = 0.2;
+  static constexpr double kMaxFactor = 5.0;
+  double previous_log_error_ = -9.21;  // log(1e-4)
+  bool rejected_ = false;
+};
+
+using Dopri5 = odeint::runge_kutta_dopri5<PlantState>;
+using ControlledDopri5 =
+    odeint::controlled_runge_kutta<Dopri5, PerStateErrorChecker, PiStepAdjuster>;
+using Rk4 = odeint::runge_kutta4<PlantState>;
+
+/// Illinois (modified regula falsi) root of g on [a, b] with g(a) > 0 >= g(b).
+template <class G>
+double LocateRoot(G g, double a, double ga, double b, double gb, double time_tolerance_s) {
+  int side = 0;
+  for (int i = 0; i < 100 && b - a > time_tolerance_s; ++i) {
+    const double c = (a * gb - b * ga) / (gb - ga);
+    const double gc = g(c);
+    if (gc > 0.0) {
+      a = c, ga = gc;
+      if (side == -1) gb *= 0.5;
+      side = -1;
+    } else {
+      b = c, gb = gc;
+      if (side == 1) ga *= 0.5;
+      side = 1;
+    }
+    if (gc == 0.0) return c;
+  }
+  return b;
+}
+
+}  // namespace
+
+struct PlantIntegrator::Impl {
+  Impl(const ServoPlant& plant_in, const SolverOptions& options_in, const PlantState& x0,
+       double output_step_in, OutputSink sink_in)
+      : plant(plant_in),
+        options(options_in),
+        controlled(
+            PerStateErrorChecker(options_in.absolute_tolerance, options_in.relative_tolerance)),
+        x(x0),
+        output_step_s(output_step_in),
+        time_epsilon_s(1e-9 * output_step_in),
+        suggested_step_s(options_in.initial_step_s),
+        sink(std::move(sink_in)) {}
+
+  const ServoPlant& plant;
+  const SolverOptions& options;
+  ControlledDopri5 controlled;
+  Rk4 rk4;
+  double t = 0.0;
+  PlantState x;
+  PlantState dxdt{};
+  bool dxdt_valid = false;
+  SpoolMode mode = SpoolMode::kFree;
+  double output_step_s;
+  double time_epsilon_s;
+  long next_output = 0;
+  double suggested_step_s;
+  SolverCounters counters;
+  OutputSink sink;
+
+  // The last accepted trial step, from (t0, x0) to (t1, x1), valid for interpolation.
+  double t0 = 0.0, t1 = 0.0;
+  PlantState x0{}, dxdt0{}, x1{}, dxdt1{};
+
+  double NextOutputTime() const { return static_cast<double>(next_output) * output_step_s; }
+
+  void Rhs(const CommandLaw& law, const PlantState& state, PlantState& deriv, double time_s) {
+    ++counters.rhs_evaluations;
+    plant.Derivatives(state, law.Command(time_s, state), mode, deriv);
+  }
+
+  // The trial step's trajectory at s in [t0, t1]: dopri5's dense output, or an rk4 step to s.
+  PlantState Interpolate(const CommandLaw& law, double s) {
+    if (s >= t1) return x1;
+    PlantState xs;
+    if (options.method == SolverMethod::kDopri5) {
+      controlled.stepper().calc_state(s, xs, x0, dxdt0, t0, x1, dxdt1, t1);
+    } else {
+      auto system = [&](const PlantState& q, PlantState& d, double ts) { Rhs(law, q, d, ts); };
+      rk4.do_step(system, x0, t0, xs, s - t0);
+    }
+    return xs;
+  }
+
+  // Emits the grid outputs before `to` (not within rounding of it) along the trial step.
+  void EmitUpTo(double to, const CommandLaw& law) { EmitBelow(to - time_epsilon_s, law, true); }
+  // Emits the outputs at the current time (within rounding) and before it.
+  void EmitNow(const CommandLaw& law) { EmitBelow(t + time_epsilon_s, law, false); }
+  void EmitBelow(double limit, const CommandLaw& law, bool along_step) {
+    if (!sink) return;
+    while (NextOutputTime() < limit) {
+      const double t_out = NextOutputTime();
+      sink(t_out, along_step ? Interpolate(law, t_out) : x, law);
+      ++next_output;
+    }
+  }
+
+  void CheckHealthy(const PlantState& s, double time_s) const {
+    for (double v : s)
+      if (!std::isfinite(v))
+        throw SimulationError("the state is not finite", time_s, s,
+                              "a parameter or command that is NaN or infinite, or a solver that "
+                              "diverged (tighten the tolerances or use dopri5)");
+    const double bound_pa = 2.0 * plant.parameters().supply_pressure_pa;
+    if (std::abs(s[kLoadPressure]) > bound_pa)
+      throw SimulationError(
+          fmt::format("the load pressure left [-2 P_s, 2 P_s] = [-{0:g}, {0:g}] Pa", bound_pa),
+          time_s, s,
+          "the integration diverged: the fixed rk4 step is too long for the "
+          "hydraulic stiffness 4 beta_e / V_t, or the tolerances are too loose");
+  }
+
+  void CountStep(double time_s) {
+    if (++counters.steps > options.max_steps)
+      throw SimulationError(fmt::format("more than max_steps = {} steps", options.max_steps),
+                            time_s, x,
+                            "too much work: a fixed step far below what the dynamics need, an "
+                            "end-stop contact that is too stiff, or an over-long duration");
+  }
+
+  // Releases a held spool when the command pulls it off its stop (acceleration inward).
+  void ReleaseIfPulled(const CommandLaw& law) {
+    if (mode == SpoolMode::kFree) return;
+    if (plant.StopHoldMargin(law.Command(t, x), mode) >= 0.0) return;
+    mode = SpoolMode::kFree;
+    ++counters.spool_stop_events;
+    dxdt_valid = false;
+  }
+
+  // One accepted step from t toward at most t_limit (and, for rk4, the next output time).
+  void TryStep(double t_limit, const CommandLaw& law) {
+    auto system = [&](const PlantState& s, PlantState& d, double ts) { Rhs(law, s, d, ts); };
+    t0 = t;
+    x0 = x;
+    if (options.method == SolverMethod::kRk4) {
+      // rk4 has no interpolant of its own: land on outputs too. Outputs at t are out already.
+      const double target = std::min(t_limit, NextOutputTime());
+      const double span_s = target - t;
+      const double n = std::max(1.0, std::ceil(span_s / options.fixed_step_s - 1e-9));
+      t1 = n == 1.0 ? target : t0 + span_s / n;
+      rk4.do_step(system, x0, t0, x1, t1 - t0);
+      CountStep(t0);
+      return;
+    }
+    if (!dxdt_valid) {
+      Rhs(law, x, dxdt, t);
+      dxdt_valid = true;
+    }
+    dxdt0 = dxdt;
+    for (;;) {
+      const double remaining_s = t_limit - t;
+      // Land exactly on t_limit; keep the controller's suggestion for the next interval.
+      const bool last = suggested_step_s >= remaining_s * (1.0 - 1e-12);
+      double dt = last ? remaining_s : suggested_step_s;
+      double t_try = t;
+      if (controlled.try_step(system, x0, dxdt0, t_try, x1, dxdt1, dt) == odeint::success) {
+        CountStep(t0);
+        t1 = last ? t_limit : t_try;
+        if (!last || dt > suggested_step_s) suggested_step_s = dt;
+        return;
+      }
+      ++counters.rejected_steps;
+      suggested_step_s = dt;
+      if (dt < options.min_step_s)
+        throw SimulationError(
+            fmt::format("the step size collapsed to {:.3g} s (min_step_s = {:g})", dt,
+                        options.min_step_s),
+            t, x,
+            "a discontinuity the model does not smooth, tolerances tighter than double precision "
+            "allows, or a stiff end-stop contact");
+    }
+  }
+
+  // The first spool event of the trial step before `until`, or `until` when there is none.
+  double FindEvent(const CommandLaw& law, double until) {
+    const double tol = std::max(1e-15, 1e-12 * until);
+    const PlantState xu = Interpolate(law, until);
+    if (mode == SpoolMode::kFree) {
+      const double gu = plant.SpoolClearance(xu);
+      if (gu >= 0.0) return until;
+      const auto clearance = [&](double s) { return plant.SpoolClearance(Interpolate(law, s)); };
+      return LocateRoot(clearance, t0, plant.SpoolClearance(x0), until, gu, tol);
+    }
+    if (!law.varies()) return until;
+    const double gu = plant.StopHoldMargin(law.Command(until, xu), mode);
+    if (gu >= 0.0) return until;
+    const auto margin = [&](double s) {
+      const PlantState xs = Interpolate(law, s);
+      return plant.StopHoldMargin(law.Command(s, xs), mode);
+    };
+    const double g0 = std::max(plant.StopHoldMargin(law.Command(t0, x0), mode), 0.0);
+    return LocateRoot(margin, t0, g0, until, gu, tol);
+  }
+
+  // Moves along the trial step to `until` (<= t1), or to a spool event before it.
+  // `cut` says the input jumps at `until`, so the step's end derivative is not reused.
+  void Commit(const CommandLaw& law, double until, bool cut) {
+    const double t_event = FindEvent(law, until);
+    EmitUpTo(t_event, law);
+    const bool event = t_event < until;
+    x = Interpolate(law, t_event);
+    t = t_event;
+    if (event) {
+      mode = mode == SpoolMode::kFree ? plant.Capture(x) : SpoolMode::kFree;
+      ++counters.spool_stop_events;
+    }
+    if (event || cut || t_event < t1 || options.method == SolverMethod::kRk4) {
+      dxdt_valid = false;
+    } else {
+      dxdt = dxdt1;
+    }
+    CheckHealthy(x, t);
+  }
+};
+
+PlantIntegrator::PlantIntegrator(const ServoPlant& plant, const SolverOptions& options,
+                                 const PlantState& x0, double output_step_s, OutputSink sink)
+    : impl_(std::make_unique<Impl>(plant, options, x0, output_step_s, std::move(sink))) {
+  impl_->CheckHealthy(x0, 0.0);
+  if (plant.SpoolClearance(x0) <= 0.0) impl_->mode = plant.Capture(impl_->x);
+}
+
+PlantIntegrator::~PlantIntegrator() = default;
+
+void PlantIntegrator::AdvanceTo(double t_end, const CommandLaw& law, bool law_jumped) {
+  Impl& s = *impl_;
+  if (law_jumped) s.dxdt_valid = false;
+  s.ReleaseIfPulled(law);
+  while (s.t < t_end - s.time_epsilon_s) {
+    s.EmitNow(law);
+    s.TryStep(t_end, law);
+    s.Commit(law, s.t1, false);
+  }
+  s.t = std::max(s.t, t_end);  // absorb the rounding of the last step onto the boundary
+}
+
+void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
+  Impl& s = *impl_;
+  const double period_s = input.period_s;
+  long k = 0;
+  CommandLaw law;
+  bool stable = false;  // the last sample left the command unchanged
+  // Runs sample k at the current state; returns whether the command changed.
+  auto sample_here = [&]() {
+    const double u = input.sample(k, s.x);
+    ++s.counters.controller_samples;
+    const bool changed = k == 0 || u != law.held_v;
+    ++k;
+    stable = !changed;
+    if (changed && s.dxdt_valid) s.plant.ShiftDerivativeForCommand(s.dxdt, law.held_v, u, s.mode);
+    law.held_v = u;
+    s.ReleaseIfPulled(law);
+  };
+  const auto sample_time = [&](long i) { return static_cast<double>(i) * period_s; };
+  while (s.t < t_end - s.time_epsilon_s) {
+    if (sample_time(k) <= s.t + s.time_epsilon_s) sample_here();
+    s.EmitNow(law);
+    // Step past the next sample only while the command is steady and not known to change there:
+    // the samples inside the step then read the interpolant, and the first one that changes the
+    // command cuts the step.
+    const double t_next = sample_time(k);
+    const auto known = input.next_command();
+    const bool speculate =
+        s.options.method == SolverMethod::kDopri5 && stable && !(known && *known != law.held_v);
+    s.TryStep(speculate ? t_end : std::min(t_end, t_next), law);
+    const double t_event = s.FindEvent(law, s.t1);
+    double until = s.t1;
+    bool cut = false;
+    while (sample_time(k) < t_event - s.time_epsilon_s) {
+      const double t_k = sample_time(k);
+      s.EmitUpTo(t_k, law);
+      const double u = input.sample(k, s.Interpolate(law, t_k));
+      ++s.counters.controller_samples;
+      ++k;
+      if (u != law.held_v) {
+        until = t_k;
+        cut = true;
+        s.Commit(law, until, true);
+        law.held_v = u;
+        stable = false;
+        s.ReleaseIfPulled(law);
+        break;
+      }
+    }
+    if (!cut) s.Commit(law, until, false);
+  }
+  s.t = std::max(s.t, t_end);
+  s.EmitNow(law);
+}
+
+void PlantIntegrator::EmitPending(const CommandLaw& law) { impl_->EmitNow(law); }
+
+double PlantIntegrator::time_s() const { return impl_->t; }
+const PlantState& PlantIntegrator::state() const { return impl_->x; }
+SpoolMode PlantIntegrator::spool_mode() const { return impl_->mode; }
+const SolverCounters& PlantIntegrator::counters() const { return impl_->counters; }
+SolverCounters& PlantIntegrator::counters() { return impl_->counters; }
+
+}  // namespace hydroservo

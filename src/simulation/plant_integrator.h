@@ -1,0 +1,67 @@
+#pragma once
+// Integrates the plant between the instants where its input may jump, with exact spool-stop
+// events. The hybrid step order itself lives in simulator.cc.
+
+#include <functional>
+#include <memory>
+#include <optional>
+
+#include "model/servo_plant.h"
+#include "simulation/command_law.h"
+#include "simulation/solver_options.h"
+
+namespace hydroservo {
+
+/// A controller sampled every period_s whose command is held in between (zero-order hold).
+struct SampledInput {
+  double period_s;
+  /// Runs sample k at t_k = k period_s on the plant state there; returns the command the valve
+  /// gets from t_k on.
+  std::function<double(long k, const PlantState& x)> sample;
+  /// The command the next sample will apply, when it is known already (a delay line holds it).
+  std::function<std::optional<double>()> next_command;
+};
+
+class PlantIntegrator {
+ public:
+  /// Called at each output time t = j * output_step_s with the state there and the law in force;
+  /// an empty sink records nothing.
+  using OutputSink = std::function<void(double t_s, const PlantState& x, const CommandLaw& law)>;
+
+  /// @pre plant and options outlive the integrator; options are valid.
+  PlantIntegrator(const ServoPlant& plant, const SolverOptions& options, const PlantState& x0,
+                  double output_step_s, OutputSink sink);
+  ~PlantIntegrator();
+  PlantIntegrator(const PlantIntegrator&) = delete;
+  PlantIntegrator& operator=(const PlantIntegrator&) = delete;
+
+  /// Integrates from time() to t_end under `law`, emitting the outputs that fall in
+  /// [time(), t_end). `law_jumped` says the command may have changed at time() (a new sample, a
+  /// reference breakpoint), so no derivative of the previous interval is reused.
+  /// A held spool is released at time() when the new command pulls it off its stop.
+  /// @throws SimulationError when the state diverges, the step collapses or max_steps is hit.
+  void AdvanceTo(double t_end, const CommandLaw& law, bool law_jumped);
+
+  /// Runs a sampled loop from time() = 0 to t_end. While the command stays unchanged the plant
+  /// is smooth across sample instants, so a step may span several samples: the samples inside
+  /// read the step's interpolant (dopri5's 4th-order dense output), and the first sample that
+  /// changes the command cuts the step there. Samples whose command is known to change, and
+  /// the sample after a change, end a step exactly. rk4 ends a step at every sample.
+  /// @throws SimulationError as AdvanceTo does.
+  void RunSampled(double t_end, SampledInput& input);
+
+  /// Emits the output at time() if one falls there (the last grid point of a run).
+  void EmitPending(const CommandLaw& law);
+
+  double time_s() const;
+  const PlantState& state() const;
+  SpoolMode spool_mode() const;
+  const SolverCounters& counters() const;
+  SolverCounters& counters();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace hydroservo

@@ -1,0 +1,99 @@
+#include "simulation/reference.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace hydroservo {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+Reference Reference::Step(const StepShape& s) {
+  Reference r;
+  r.kind_ = Kind::kStep;
+  r.segments_ = {{-std::numeric_limits<double>::infinity(), s.initial, 0, 0},
+                 {s.time_s, s.final, 0, 0}};
+  r.step_target_ = s.final;
+  r.breakpoints_s_ = {s.time_s};
+  return r;
+}
+
+Reference Reference::Ramp(const RampShape& s) {
+  Reference r;
+  r.step_target_ = kNaN;
+  r.segments_ = {{-std::numeric_limits<double>::infinity(), s.initial, 0, 0},
+                 {s.start_s, s.initial, s.rate_per_s, 0}};
+  r.breakpoints_s_ = {s.start_s};
+  if (s.rate_per_s != 0.0) {
+    const double duration_s = (s.final - s.initial) / s.rate_per_s;
+    if (duration_s > 0.0) {
+      r.segments_.push_back({s.start_s + duration_s, s.final, 0, 0});
+      r.breakpoints_s_.push_back(s.start_s + duration_s);
+    }
+  }
+  return r;
+}
+
+Reference Reference::Sine(const SineShape& s) {
+  Reference r;
+  r.kind_ = Kind::kSine;
+  r.sine_ = s;
+  r.step_target_ = kNaN;
+  r.breakpoints_s_ = {s.start_s};
+  return r;
+}
+
+Reference Reference::PressStroke(const PressStrokeShape& s) {
+  Reference r;
+  r.step_target_ = kNaN;
+  double t = 0.0;
+  double x = s.start;
+  r.segments_.push_back({-std::numeric_limits<double>::infinity(), x, 0, 0});
+  auto hold = [&](double duration_s) { t += duration_s; };
+  // A rest-to-rest move of `distance` (signed) at cruise `speed` with acceleration limit.
+  auto move = [&](double distance, double speed) {
+    const double dir = distance >= 0 ? 1.0 : -1.0;
+    const double d = std::abs(distance);
+    const double a = s.acceleration_per_s2;
+    // Triangular profile when the cruise speed cannot be reached within the distance.
+    const double v = std::min(speed, std::sqrt(d * a));
+    const double t_acc = v / a;
+    const double t_cruise = (d - v * t_acc) / v;
+    r.segments_.push_back({t, x, 0, dir * a});
+    r.segments_.push_back({t + t_acc, x + dir * 0.5 * v * t_acc, dir * v, 0});
+    r.segments_.push_back(
+        {t + t_acc + t_cruise, x + dir * (d - 0.5 * v * t_acc), dir * v, -dir * a});
+    t += 2 * t_acc + t_cruise;
+    x += dir * d;
+    r.segments_.push_back({t, x, 0, 0});
+  };
+  hold(s.rest_s);
+  move(s.approach_distance, s.approach_speed_per_s);
+  move(s.press_distance, s.press_speed_per_s);
+  hold(s.dwell_s);
+  move(-(s.approach_distance + s.press_distance), s.return_speed_per_s);
+  for (std::size_t i = 1; i < r.segments_.size(); ++i)
+    r.breakpoints_s_.push_back(r.segments_[i].t0);
+  return r;
+}
+
+double Reference::Value(double t_s) const {
+  if (kind_ == Kind::kSine) {
+    if (t_s < sine_.start_s) return sine_.offset;
+    return sine_.offset + sine_.amplitude * std::sin(2.0 * std::numbers::pi * sine_.frequency_hz *
+                                                     (t_s - sine_.start_s));
+  }
+  // The last segment that has started; segments are few, so a linear search from the back.
+  auto it = std::find_if(segments_.rbegin(), segments_.rend(),
+                         [t_s](const Segment& s) { return t_s >= s.t0; });
+  const Segment& seg = it == segments_.rend() ? segments_.front() : *it;
+  if (std::isinf(seg.t0)) return seg.x0;
+  const double dt = t_s - seg.t0;
+  return seg.x0 + seg.v0 * dt + 0.5 * seg.a * dt * dt;
+}
+
+}  // namespace hydroservo

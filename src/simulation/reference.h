@@ -1,0 +1,71 @@
+#pragma once
+// Reference trajectories: step, ramp, sine and the press stroke. A reference is a value of time in
+// one unit (metres for a position reference, volts for an open-loop command).
+
+#include <string>
+#include <vector>
+
+namespace hydroservo {
+
+struct StepShape {
+  double initial = 0.0;
+  double final = 0.0;
+  double time_s = 0.0;
+};
+
+struct RampShape {
+  double initial = 0.0;
+  double rate_per_s = 0.0;  ///< slope, unit per second
+  double start_s = 0.0;
+  double final = 0.0;  ///< the ramp stops here
+};
+
+struct SineShape {
+  double offset = 0.0;
+  double amplitude = 0.0;
+  double frequency_hz = 1.0;
+  double start_s = 0.0;  ///< the sine starts from its offset at this time
+};
+
+/// Press stroke: rest at start, approach, press, dwell, return. Each move is a trapezoidal
+/// velocity profile that starts and ends at rest and is limited by acceleration_per_s2.
+struct PressStrokeShape {
+  double start = -0.075;  ///< position at rest, 75 mm before mid-stroke
+  double rest_s = 0.1;
+  double approach_distance = 0.05;  ///< travelled at approach_speed
+  double approach_speed_per_s = 0.1;
+  double press_distance = 0.10;  ///< travelled at press_speed; approach + press = 150 mm
+  double press_speed_per_s = 0.03;
+  double dwell_s = 0.2;
+  double return_speed_per_s = 0.1;
+  double acceleration_per_s2 = 2.0;
+};
+
+/// A reference as constant-acceleration segments, evaluated exactly at any time.
+class Reference {
+ public:
+  static Reference Step(const StepShape& s);
+  static Reference Ramp(const RampShape& s);
+  static Reference Sine(const SineShape& s);
+  static Reference PressStroke(const PressStrokeShape& s);
+
+  double Value(double t_s) const;
+  /// Final value of a step (the target), NaN for other shapes.
+  double StepTarget() const { return step_target_; }
+  bool is_step() const { return kind_ == Kind::kStep; }
+  /// Times where the reference or one of its derivatives jumps: the integrator stops there.
+  const std::vector<double>& breakpoints_s() const { return breakpoints_s_; }
+
+ private:
+  enum class Kind { kPiecewise, kStep, kSine };
+  struct Segment {  // x(t) = x0 + v0 (t - t0) + a (t - t0)^2 / 2 for t >= t0
+    double t0, x0, v0, a;
+  };
+  Kind kind_ = Kind::kPiecewise;
+  std::vector<Segment> segments_;
+  SineShape sine_;
+  double step_target_;
+  std::vector<double> breakpoints_s_;
+};
+
+}  // namespace hydroservo

@@ -1,0 +1,29 @@
+#include "simulation/solver_options.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace hydroservo {
+
+std::string ToString(SolverMethod m) { return m == SolverMethod::kDopri5 ? "dopri5" : "rk4"; }
+
+void SolverOptions::Validate() const {
+  auto positive = [](const char* key, double v) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument(fmt::format("solver {} = {:g} must be > 0", key, v));
+  };
+  positive("relative_tolerance", relative_tolerance);
+  const char* names[] = {"atol_position_m", "atol_velocity_m_s", "atol_load_pressure_pa",
+                         "atol_spool_position_m", "atol_spool_velocity_m_s"};
+  for (std::size_t i = 0; i < absolute_tolerance.size(); ++i)
+    positive(names[i], absolute_tolerance[i]);
+  positive("fixed_step_s", fixed_step_s);
+  positive("initial_step_s", initial_step_s);
+  positive("min_step_s", min_step_s);
+  if (max_steps <= 0)
+    throw std::invalid_argument(fmt::format("solver max_steps = {} must be > 0", max_steps));
+}
+
+}  // namespace hydroservo

@@ -1,0 +1,43 @@
+#pragma once
+// How the plant is integrated between controller samples.
+
+#include <string>
+
+#include "model/servo_plant.h"
+
+namespace hydroservo {
+
+enum class SolverMethod {
+  kDopri5,  ///< adaptive Dormand-Prince 5(4) (Boost.Odeint), per-state tolerances, dense output
+  kRk4,     ///< classical Runge-Kutta 4 with a fixed step (Boost.Odeint)
+};
+
+/// "dopri5" or "rk4".
+std::string ToString(SolverMethod m);
+
+struct SolverOptions {
+  SolverMethod method = SolverMethod::kDopri5;
+  double relative_tolerance = 1e-6;
+  /// One absolute tolerance per state, as CVODE advises: each near that state's noise level.
+  /// Defaults are 1e-6 of the paper plant's scales (half stroke, no-load speed, P_s, x_v,max,
+  /// w_e x_v,max).
+  PlantState absolute_tolerance = {1e-7, 1e-7, 5.0, 2.4e-10, 2.4e-8};
+  double fixed_step_s = 1e-5;    ///< the rk4 step (cut to land on samples and outputs)
+  double initial_step_s = 1e-5;  ///< first trial step of dopri5
+  double min_step_s = 1e-12;     ///< below this the run stops: step size collapse
+  long max_steps = 50'000'000;   ///< above this the run stops: too much work
+
+  /// @throws std::invalid_argument naming the field, its value and the rule.
+  void Validate() const;
+};
+
+/// Counters of one run, as CVodeGetNumSteps and friends report them.
+struct SolverCounters {
+  long steps = 0;            ///< accepted integration steps
+  long rejected_steps = 0;   ///< steps the error control refused
+  long rhs_evaluations = 0;  ///< calls of the plant's right-hand side
+  long controller_samples = 0;
+  long spool_stop_events = 0;  ///< spool captures by and releases from its stops
+};
+
+}  // namespace hydroservo
