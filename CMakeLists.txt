@@ -60,5 +60,22 @@ add_executable(hydroservo
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 
-add_executable(hydroservo_bench_baseline bench/baseline_comparison.cc)
-target_link_libraries(hydroservo_bench_baseline PRIVATE hydroservo_core)
+if(HYDROSERVO_BUILD_BENCH)
+  add_executable(hydroservo_bench_baseline bench/baseline_comparison.cc)
+  target_link_libraries(hydroservo_bench_baseline PRIVATE hydroservo_core)
+endif()
+
+if(HYDROSERVO_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB HYDROSERVO_TEST_SOURCES CONFIGURE_DEPENDS src/*/test/*_test.cc)
+  add_executable(hydroservo_tests ${HYDROSERVO_TEST_SOURCES})
+  target_link_libraries(hydroservo_tests PRIVATE hydroservo_core GTest::gmock GTest::gtest_main)
+  target_compile_definitions(hydroservo_tests PRIVATE
+    HYDROSERVO_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/examples")
+  gtest_discover_tests(hydroservo_tests DISCOVERY_TIMEOUT 60)
+  # The command line as a user runs it: exit codes, messages, output files.
+  add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
+                            $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+endif()

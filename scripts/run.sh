@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# Installs what hydroservo needs, builds it (Release) and runs the paper's closed loop on the
+# built-in default scenario. Extra arguments go to `hydroservo simulate`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup.sh
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build/release --target hydroservo
+./build/release/hydroservo simulate "$@"

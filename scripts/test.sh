@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs what the tests need, then builds and runs every test twice: a Release build with
+# warnings as errors, and a Debug build under AddressSanitizer and UndefinedBehaviorSanitizer.
+# Also checks the formatting against .clang-format.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup.sh
+
+jobs=$(nproc)
+echo "== format (clang-format, .clang-format)"
+git ls-files '*.cc' '*.h' | xargs clang-format --dry-run --Werror
+
+echo "== release build (-Wall -Wextra -Wpedantic -Werror)"
+cmake -S . -B build/release -G Ninja -DCMAKE_BUILD_TYPE=Release -DHYDROSERVO_WERROR=ON >/dev/null
+cmake --build build/release -j "$jobs"
+echo "== release tests"
+ctest --test-dir build/release --output-on-failure -j "$jobs"
+
+echo "== sanitizer build (ASan + UBSan)"
+cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DHYDROSERVO_SANITIZE=ON \
+  -DHYDROSERVO_WERROR=ON -DHYDROSERVO_BUILD_BENCH=OFF >/dev/null
+cmake --build build/sanitize -j "$jobs"
+echo "== sanitizer tests"
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build/sanitize --output-on-failure -j "$jobs"

@@ -1,0 +1,83 @@
+// The paper's closed loop: the default scenario, and the sampled PD's limit.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "model/derived.h"
+#include "simulation/metrics.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo {
+namespace {
+
+TEST(ClosedLoop, DefaultScenarioSettlesAt39mmAtTheValvesSpeed) {
+  const Scenario s = DefaultScenario();
+  const SimulationResult r = Simulate(s);
+  const RunMetrics m = ComputeMetrics(r.signals, s.reference, true);
+  EXPECT_NEAR(m.final_position_m, 0.039, 0.5e-3);
+  // The step saturates the valve: the piston cruises at the no-load speed Q_max / A.
+  const double no_load = Derive(s.plant).no_load_speed_m_s;
+  EXPECT_NEAR(m.peak_speed_m_s / no_load, 1.0, 0.02);
+  EXPECT_LT(m.max_abs_load_pressure_pa, s.plant.supply_pressure_pa);
+  // 10-90 % of 39 mm at about the no-load speed takes at least 0.8 * 39 mm / 0.1096 m/s = 0.285 s.
+  ASSERT_TRUE(m.rise_time_s.has_value());
+  EXPECT_GT(*m.rise_time_s, 0.8 * 0.039 / no_load);
+  EXPECT_LT(*m.rise_time_s, 0.35);
+  EXPECT_LT(*m.overshoot_percent, 5.0);
+  // One ADC count of 0.2 m / 1023 bounds the steady-state error.
+  EXPECT_LT(std::abs(*m.steady_state_error_m), 0.2 / 1023);
+  EXPECT_EQ(r.counters.controller_samples, 1000);
+}
+
+double MaxPositionGap(const SignalLog& a, const SignalLog& b) {
+  double gap = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    gap = std::max(gap, std::abs(a[i].position_m - b[i].position_m));
+  return gap;
+}
+
+TEST(ClosedLoop, MicrocontrollerPdConvergesToTheContinuousPd) {
+  // No delay, no quantization, no filter: the sampled loop differs from the continuous one by the
+  // hold and the backward difference, both O(T).
+  Scenario continuous = DefaultScenario();
+  continuous.duration_s = 0.5;
+  continuous.controller = ContinuousPdOptions{};
+  const SignalLog truth = Simulate(continuous).signals;
+  double previous = 0.0;
+  for (double period : {1e-3, 1e-4, 1e-5}) {
+    Scenario s = continuous;
+    MicrocontrollerPdOptions o;
+    o.sample_period_s = period;
+    o.delay_samples = 0;
+    o.dac_bits = 0;
+    o.derivative_filter_time_constant_s = 0.0;
+    s.controller = o;
+    s.sensor.adc_bits = 0;
+    const double gap = MaxPositionGap(Simulate(s).signals, truth);
+    if (previous > 0.0) {
+      EXPECT_GT(previous / gap, 5.0) << "T = " << period;
+    }
+    previous = gap;
+  }
+  EXPECT_LT(previous, 2e-6);
+}
+
+TEST(ClosedLoop, DelayLineSlowsTheLoopByWholeSamples) {
+  Scenario s = DefaultScenario();
+  auto& o = std::get<MicrocontrollerPdOptions>(s.controller);
+  o.delay_samples = 0;
+  const SignalLog undelayed = Simulate(s).signals;
+  o.delay_samples = 3;
+  const SignalLog delayed = Simulate(s).signals;
+  // The valve is driven 3 ms later: the first non-zero command appears 3 samples later.
+  auto first_command = [](const SignalLog& log) {
+    for (const auto& row : log)
+      if (row.command_v != 0.0) return row.t_s;
+    return -1.0;
+  };
+  EXPECT_NEAR(first_command(delayed) - first_command(undelayed), 3e-3, 1e-12);
+}
+
+}  // namespace
+}  // namespace hydroservo

@@ -1,0 +1,95 @@
+// Integrator accuracy: the adaptive solver against a tight run, rk4's order, determinism.
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "io/signals_csv.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo {
+namespace {
+
+// A smooth run: a 3 +- 2 V, 5 Hz sine command. The spool never crosses zero (where the orifice
+// switches branch and the right-hand side has a kink) nor reaches its stop.
+Scenario SmoothOpenLoop() {
+  Scenario s;
+  s.controller = OpenLoopOptions{Reference::Sine({3.0, 2.0, 5.0, 0.0})};
+  s.duration_s = 0.2;
+  s.output_step_s = 1e-3;
+  return s;
+}
+
+Scenario Tight(Scenario s) {
+  s.solver.method = SolverMethod::kDopri5;
+  s.solver.relative_tolerance = 1e-12;
+  for (double& a : s.solver.absolute_tolerance) a *= 1e-7;
+  return s;
+}
+
+struct Errors {
+  double position_m = 0, pressure_pa = 0;
+};
+
+Errors Compare(const SignalLog& a, const SignalLog& b) {
+  Errors e;
+  EXPECT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    e.position_m = std::max(e.position_m, std::abs(a[i].position_m - b[i].position_m));
+    e.pressure_pa =
+        std::max(e.pressure_pa, std::abs(a[i].load_pressure_pa - b[i].load_pressure_pa));
+  }
+  return e;
+}
+
+TEST(Integrator, AdaptiveRunsMeetTheirTolerancesAgainstATightRun) {
+  for (Scenario s : {DefaultScenario(), SmoothOpenLoop()}) {
+    Scenario c = s;
+    c.controller = ContinuousPdOptions{};
+    for (const Scenario& run : {s, c}) {
+      const Errors e = Compare(Simulate(run).signals, Simulate(Tight(run)).signals);
+      EXPECT_LT(e.position_m, 10 * run.solver.absolute_tolerance[kPosition]);
+      EXPECT_LT(e.pressure_pa, 10 * (run.solver.absolute_tolerance[kLoadPressure] +
+                                     run.solver.relative_tolerance * 5e6));
+    }
+  }
+}
+
+TEST(Integrator, Rk4ConvergesAtOrderFour) {
+  const Scenario base = SmoothOpenLoop();
+  const SignalLog truth = Simulate(Tight(base)).signals;
+  double previous = 0.0;
+  for (double h : {2e-4, 1e-4, 5e-5, 2.5e-5}) {
+    Scenario s = base;
+    s.solver.method = SolverMethod::kRk4;
+    s.solver.fixed_step_s = h;
+    const double error = Compare(Simulate(s).signals, truth).pressure_pa;
+    if (previous > 0.0) {
+      const double order = std::log2(previous / error);
+      EXPECT_GT(order, 3.7) << "h = " << h;
+      EXPECT_LT(order, 4.5) << "h = " << h;
+    }
+    previous = error;
+  }
+}
+
+TEST(Integrator, SameScenarioGivesTheSameBytes) {
+  Scenario s = DefaultScenario();
+  s.sensor.noise_std_v = 2e-3;  // the seeded noise generator is part of the run
+  EXPECT_EQ(SignalsToCsv(Simulate(s).signals), SignalsToCsv(Simulate(s).signals));
+  Scenario other = s;
+  other.sensor.seed = 2;
+  EXPECT_NE(SignalsToCsv(Simulate(s).signals), SignalsToCsv(Simulate(other).signals));
+}
+
+TEST(Integrator, OutputsLandOnTheUniformGrid) {
+  Scenario s = DefaultScenario();
+  s.output_step_s = 2.5e-4;
+  s.duration_s = 0.1;
+  const SignalLog log = Simulate(s).signals;
+  ASSERT_EQ(log.size(), 401u);
+  for (std::size_t i = 0; i < log.size(); ++i) ASSERT_DOUBLE_EQ(log[i].t_s, i * 2.5e-4);
+}
+
+}  // namespace
+}  // namespace hydroservo

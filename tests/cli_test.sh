@@ -1,0 +1,91 @@
+#!/usr/bin/env bash
+# The hydroservo command as a user runs it: good runs write their files, bad input fails with a
+# message that names the file, line and key, and never damages a previous good result.
+#   cli_test.sh HYDROSERVO EXAMPLES_DIR
+set -u
+bin=$1
+examples=$2
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+passed=0
+failed=0
+
+check() {  # check NAME CONDITION...
+  local name=$1
+  shift
+  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAILED: $name"; fi
+}
+
+not() { ! "$@"; }
+
+# Runs the tool; keeps its exit code, stdout and stderr.
+run() {
+  "$bin" "$@" >"$work/out" 2>"$work/err"
+  code=$?
+}
+fails_with() {  # fails_with PATTERN: the last run exited non-zero and said PATTERN on stderr
+  [ "$code" -ne 0 ] && grep -q -- "$1" "$work/err"
+}
+
+run simulate --out "$work/default"
+check "default run succeeds" [ "$code" -eq 0 ]
+check "default run prints the rise time" grep -q "rise time (10-90 %)" "$work/out"
+check "signals.csv has the documented header" grep -q \
+  "^t_s,reference_m,position_m,velocity_m_s,load_pressure_pa,spool_position_m,spool_velocity_m_s,command_v,load_flow_m3_s$" \
+  "$work/default/signals.csv"
+check "signals.csv has 1001 rows" [ "$(wc -l <"$work/default/signals.csv")" -eq 1002 ]
+for key in rise_time_s settling_time_s overshoot_percent steady_state_error_m peak_speed_m_s \
+  max_abs_load_pressure_pa rhs_evaluations; do
+  check "metrics.json has $key" grep -q "\"$key\"" "$work/default/metrics.json"
+done
+
+run simulate "$examples/paper_mcu.toml" --out "$work/mcu" --json
+check "--json prints metrics.json" cmp -s "$work/out" "$work/mcu/metrics.json"
+check "the paper_mcu example is the default run" cmp -s "$work/mcu/signals.csv" "$work/default/signals.csv"
+
+# A user's own scenario with one parameter changed.
+cat >"$work/heavy.toml" <<'TOML'
+[plant]
+mass_kg = 50
+TOML
+run simulate "$work/heavy.toml" --out "$work/heavy" --json
+check "own scenario runs" [ "$code" -eq 0 ]
+check "own scenario changes the result" not cmp -s "$work/heavy/signals.csv" "$work/default/signals.csv"
+
+# Bad input: clear message, non-zero exit, the previous good output untouched.
+cp "$work/default/signals.csv" "$work/good.csv"
+printf '[plant]\nmass_kg = -1\n' >"$work/negative.toml"
+run simulate "$work/negative.toml" --out "$work/default"
+check "negative mass is refused" fails_with "negative.toml:2:11: \[plant\] mass_kg: parameter mass_kg = -1 kg violates the rule > 0"
+check "a failed run leaves the previous output" cmp -s "$work/good.csv" "$work/default/signals.csv"
+printf '[plant]\nmass = 9\n' >"$work/unknown.toml"
+run simulate "$work/unknown.toml"
+check "unknown key is refused" fails_with 'unknown.toml:2:1: unknown key "mass" in \[plant\]'
+printf '[plant\n' >"$work/malformed.toml"
+run simulate "$work/malformed.toml"
+check "malformed TOML is refused" fails_with "malformed.toml:1:.*malformed TOML"
+run simulate "$work/does-not-exist.toml"
+check "missing file is refused" fails_with "does-not-exist.toml: cannot open the scenario file"
+printf '[controller]\nkind = "pd_continuous"\n[solver]\nmethod = "rk4"\nfixed_step_s = 5e-3\n[simulation]\noutput_step_s = 0.01\n' >"$work/diverges.toml"
+run simulate "$work/diverges.toml" --out "$work/diverged"
+check "a diverging run stops with the time and the state" fails_with "simulation stopped at t = .* s: .*(state: position"
+check "a diverging run writes nothing" [ ! -e "$work/diverged/signals.csv" ]
+run params --set nope
+check "unknown parameter set is refused" fails_with "allowed: paper-5.2, paper-table1"
+run simulate --bogus-flag
+check "unknown option is refused" [ "$code" -ne 0 ]
+
+# params
+run params --json
+check "params --json has the derived constants" grep -q '"hydraulic_natural_frequency_rad_s": 608.19' "$work/out"
+run params --set paper-table1
+check "params prints the Table 1 bulk modulus" grep -q "bulk_modulus_pa .* 7.6e+08" "$work/out"
+run params --file "$examples/paper_continuous.toml" --json
+check "params --file reads a scenario's plant" grep -q '"mass_kg": 9.19' "$work/out"
+
+# bench
+run bench --repeat 3 --json
+check "bench --json has its keys" grep -q '"rhs_evals_per_simulated_s"' "$work/out"
+
+echo "cli: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
