@@ -1,7 +1,13 @@
-// Speed and accuracy of hydroservo's simulator against a plain baseline on the same model, in the
-// same process: Boost.Odeint's controlled runge_kutta_dopri5 restarted at every controller sample
-// (integrate_adaptive from t_k to t_k+1 with the same per-state tolerances), the spool stop applied
-// as a clamp after each sample interval. Prints medians and their ratio.
+// Speed and accuracy of hydroservo's simulator against plain baselines on the same model, in the
+// same process, interleaved so that machine noise hits both alike. A baseline is Boost.Odeint's
+// controlled runge_kutta_dopri5 restarted at every controller sample: integrate_adaptive from t_k
+// to t_k+1 with the same per-state tolerances, the spool stop applied as a clamp after each sample
+// interval (the usual shortcut). Two first-step guesses:
+//   restart     the scenario's initial_step_s, as a solver restarted from scratch begins;
+//   restart-T   the sample period itself, a guess that a 1 ms step will do (the strongest plain
+//               baseline here: most samples take one step).
+// Accuracy: the largest position error on the 1 ms grid against the same scenario at tolerances
+// 1e4 times tighter. Prints medians and the medians of the paired ratios.
 //
 //   hydroservo_bench_baseline [repeats]
 
@@ -18,6 +24,7 @@
 #include "control/microcontroller_pd.h"
 #include "model/servo_plant.h"
 #include "sensors/potentiometer.h"
+#include "simulation/per_state_error_checker.h"
 #include "simulation/simulator.h"
 
 namespace {
@@ -25,55 +32,42 @@ namespace {
 using namespace hydroservo;
 namespace odeint = boost::numeric::odeint;
 
-class PerStateChecker {
- public:
-  PerStateChecker(const PlantState& atol, double rtol) : atol_(atol), rtol_(rtol) {}
-  template <class Algebra>
-  double error(Algebra&, const PlantState& x_old, const PlantState&, PlantState& err,
-               double) const {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < err.size(); ++i)
-      worst = std::max(worst, std::abs(err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i])));
-    return worst;
-  }
-
- private:
-  PlantState atol_;
-  double rtol_;
+struct BaselineRun {
+  std::vector<double> positions_m;  // at every sample
+  long rhs_evaluations = 0;
 };
 
-// The baseline: one integrate_adaptive per sample; returns the position at every sample.
-std::vector<double> RunBaseline(const Scenario& s, long* rhs_evaluations) {
+BaselineRun RunBaseline(const Scenario& s, double first_step_s) {
   const auto& o = std::get<MicrocontrollerPdOptions>(s.controller);
   const ServoPlant plant(s.plant);
   const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
   std::mt19937_64 noise(s.sensor.seed);
   MicrocontrollerPdState state = MakeMicrocontrollerPdState(o);
   using Stepper =
-      odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<PlantState>, PerStateChecker>;
+      odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<PlantState>, PerStateErrorChecker>;
+  BaselineRun run;
   PlantState x = s.initial_state;
   const long samples = static_cast<long>(std::ceil(s.duration_s / o.sample_period_s - 1e-9));
-  std::vector<double> positions;
-  positions.reserve(static_cast<std::size_t>(samples) + 1);
+  run.positions_m.reserve(static_cast<std::size_t>(samples) + 1);
   const double x_max = s.plant.max_spool_position_m;
   for (long k = 0; k < samples; ++k) {
     const double t_k = static_cast<double>(k) * o.sample_period_s;
-    positions.push_back(x[kPosition]);
+    run.positions_m.push_back(x[kPosition]);
     const double u = MicrocontrollerPdSample(o, state, s.reference.Value(t_k),
                                              sensor.Measure(x[kPosition], noise));
     auto rhs = [&](const PlantState& xs, PlantState& d, double) {
-      ++*rhs_evaluations;
+      ++run.rhs_evaluations;
       plant.Derivatives(xs, u, SpoolMode::kFree, d);
     };
-    Stepper stepper(PerStateChecker(s.solver.absolute_tolerance, s.solver.relative_tolerance));
-    odeint::integrate_adaptive(stepper, rhs, x, t_k, t_k + o.sample_period_s, o.sample_period_s);
-    if (std::abs(x[kSpool]) > x_max) {  // the stop as a clamp after the step that overshot
+    Stepper stepper(PerStateErrorChecker(s.solver.absolute_tolerance, s.solver.relative_tolerance));
+    odeint::integrate_adaptive(stepper, rhs, x, t_k, t_k + o.sample_period_s, first_step_s);
+    if (std::abs(x[kSpool]) > x_max) {
       x[kSpool] = std::copysign(x_max, x[kSpool]);
       x[kSpoolVelocity] = 0.0;
     }
   }
-  positions.push_back(x[kPosition]);
-  return positions;
+  run.positions_m.push_back(x[kPosition]);
+  return run;
 }
 
 double Median(std::vector<double> v) {
@@ -104,36 +98,51 @@ double Seconds(F f) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 21;
-  Scenario s = DefaultScenario();
-  // The reference: the same run at tolerances 1e4 times tighter.
+  const int repeats = argc > 1 ? std::max(1, std::atoi(argv[1])) : 51;
+  const Scenario s = DefaultScenario();
+  const double period_s = std::get<MicrocontrollerPdOptions>(s.controller).sample_period_s;
   Scenario tight = s;
   tight.solver.relative_tolerance *= 1e-4;
   for (double& a : tight.solver.absolute_tolerance) a *= 1e-4;
   const std::vector<double> truth = Positions(Simulate(tight));
 
-  long baseline_rhs = 0;
-  const double ours_error = MaxError(Positions(Simulate(s)), truth);
-  const double baseline_error = MaxError(RunBaseline(s, &baseline_rhs), truth);
-  const long ours_rhs = Simulate(s, false).counters.rhs_evaluations;
-
-  std::vector<double> ours_s, baseline_s, ratio;
+  const double first_steps[] = {s.solver.initial_step_s, period_s};
+  const char* names[] = {"restart", "restart-T"};
+  std::vector<double> ours_s;
+  std::vector<double> base_s[2], ratio[2];
   for (int i = 0; i < repeats; ++i) {
-    long rhs = 0;
-    const double a = Seconds([&] { Simulate(s, false); });
-    const double b = Seconds([&] { RunBaseline(s, &rhs); });
-    ours_s.push_back(a);
-    baseline_s.push_back(b);
-    ratio.push_back(b / a);
+    const double ours = Seconds([&] { Simulate(s, false); });
+    ours_s.push_back(ours);
+    for (int b = 0; b < 2; ++b) {
+      const double t = Seconds([&] { RunBaseline(s, first_steps[b]); });
+      base_s[b].push_back(t);
+      ratio[b].push_back(t / ours);
+    }
   }
-  std::printf("default scenario (microcontroller PD at 1 kHz, %g s simulated), %d repeats\n",
+
+  const SimulationResult ours = Simulate(s);
+  std::printf("default scenario: microcontroller PD at 1 kHz, %g s simulated, %d repeats\n",
               s.duration_s, repeats);
-  std::printf("%-10s %14s %14s %16s %22s\n", "", "median wall s", "x real time", "rhs evaluations",
-              "max position error m");
-  std::printf("%-10s %14.6g %14.0f %16ld %22.3g\n", "hydroservo", Median(ours_s),
-              s.duration_s / Median(ours_s), ours_rhs, ours_error);
-  std::printf("%-10s %14.6g %14.0f %16ld %22.3g\n", "baseline", Median(baseline_s),
-              s.duration_s / Median(baseline_s), baseline_rhs / (repeats + 1), baseline_error);
-  std::printf("median speed ratio baseline / hydroservo: %.2f\n", Median(ratio));
+  std::printf("%-11s %13s %12s %10s %8s %20s %14s\n", "", "median wall s", "x real time",
+              "rhs evals", "steps", "max position error m", "time / ours");
+  std::printf("%-11s %13.6f %12.0f %10ld %8ld %20.3g %14s\n", "hydroservo", Median(ours_s),
+              s.duration_s / Median(ours_s), ours.counters.rhs_evaluations, ours.counters.steps,
+              MaxError(Positions(ours), truth), "1");
+  for (int b = 0; b < 2; ++b) {
+    const BaselineRun run = RunBaseline(s, first_steps[b]);
+    std::printf("%-11s %13.6f %12.0f %10ld %8s %20.3g %14.2f\n", names[b], Median(base_s[b]),
+                s.duration_s / Median(base_s[b]), run.rhs_evaluations, "-",
+                MaxError(run.positions_m, truth), Median(ratio[b]));
+  }
+
+  Scenario continuous = s;
+  continuous.controller = ContinuousPdOptions{};
+  std::vector<double> cont_s;
+  for (int i = 0; i < repeats; ++i) cont_s.push_back(Seconds([&] { Simulate(continuous, false); }));
+  const SolverCounters c = Simulate(continuous, false).counters;
+  std::printf(
+      "\ncontinuous PD (paper_continuous): %.0f x real time, %ld rhs evaluations and %ld "
+      "steps per simulated second\n",
+      continuous.duration_s / Median(cont_s), c.rhs_evaluations, c.steps);
   return 0;
 }

@@ -9,6 +9,23 @@
 #include "control/continuous_pd.h"
 
 namespace hydroservo {
+namespace {
+
+// A PWM duty of dac_bits bits plus a direction bit (the PIC's CCP module driving the valve
+// amplifier): levels k * limit / (2^bits - 1) for |k| <= 2^bits - 1, so 0 V and +-limit are exact.
+double PwmStep(const MicrocontrollerPdOptions& o) {
+  return o.output_limit_v / static_cast<double>((1L << o.dac_bits) - 1);
+}
+
+// Saturates, then rounds to the nearest level (half away from zero); step 0: no quantization.
+double Quantize(double limit_v, double step_v, double command_v) {
+  const double u = std::clamp(command_v, -limit_v, limit_v);
+  if (step_v == 0.0) return u;
+  const double level = static_cast<double>(static_cast<long>(std::abs(u) / step_v + 0.5));
+  return std::copysign(level * step_v, u);
+}
+
+}  // namespace
 
 void MicrocontrollerPdOptions::Validate() const {
   ContinuousPdOptions{kp_v_per_m, kd_v_s_per_m, output_limit_v}.Validate();
@@ -34,20 +51,13 @@ MicrocontrollerPdState MakeMicrocontrollerPdState(const MicrocontrollerPdOptions
                       ? std::exp(-o.sample_period_s / o.derivative_filter_time_constant_s)
                       : 0.0;
   s.inverse_period_hz = 1.0 / o.sample_period_s;
+  s.pwm_step_v = o.dac_bits == 0 ? 0.0 : PwmStep(o);
   s.delay_line_v.assign(static_cast<std::size_t>(o.delay_samples), 0.0);
   return s;
 }
 
 double QuantizeCommand(const MicrocontrollerPdOptions& o, double command_v) {
-  const double u = std::clamp(command_v, -o.output_limit_v, o.output_limit_v);
-  if (o.dac_bits == 0) return u;
-  // A PWM duty of dac_bits bits plus a direction bit (the PIC's CCP module driving the valve
-  // amplifier): levels k * limit / (2^bits - 1) for |k| <= 2^bits - 1, so 0 V and +-limit are
-  // exact.
-  const double levels = static_cast<double>((1L << o.dac_bits) - 1);
-  const double level =
-      static_cast<double>(static_cast<long>(std::abs(u) / o.output_limit_v * levels + 0.5));
-  return std::copysign(level / levels * o.output_limit_v, u);
+  return Quantize(o.output_limit_v, o.dac_bits == 0 ? 0.0 : PwmStep(o), command_v);
 }
 
 double MicrocontrollerPdSample(const MicrocontrollerPdOptions& o, MicrocontrollerPdState& s,
@@ -61,7 +71,7 @@ double MicrocontrollerPdSample(const MicrocontrollerPdOptions& o, Microcontrolle
   s.previous_position_m = measured_position_m;
   const double wanted_v =
       o.kp_v_per_m * (reference_m - measured_position_m) - o.kd_v_s_per_m * s.filtered_velocity_m_s;
-  const double computed_v = QuantizeCommand(o, wanted_v);
+  const double computed_v = Quantize(o.output_limit_v, s.pwm_step_v, wanted_v);
   if (s.delay_line_v.empty()) return computed_v;
   const double applied_v = s.delay_line_v[s.delay_head];
   s.delay_line_v[s.delay_head] = computed_v;

@@ -27,6 +27,7 @@ struct MicrocontrollerPdOptions {
 struct MicrocontrollerPdState {
   double filter_pole = 0.0;        ///< a = exp(-T / tau), fixed for the run
   double inverse_period_hz = 0.0;  ///< 1 / T
+  double pwm_step_v = 0.0;         ///< one PWM level, 0 without quantization
   bool started = false;
   double previous_position_m = 0.0;
   double filtered_velocity_m_s = 0.0;

@@ -8,32 +8,13 @@
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
+#include "simulation/per_state_error_checker.h"
 #include "simulation/simulation_error.h"
 
 namespace hydroservo {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-
-/// Odeint error checker with one absolute tolerance per state: the error norm is
-/// max_i |err_i| / (atol_i + rtol |x_i|), accepted when <= 1. Odeint's own checker has one
-/// scalar atol, which cannot serve metres and pascals at once.
-class PerStateErrorChecker {
- public:
-  PerStateErrorChecker(const PlantState& atol, double rtol) : atol_(atol), rtol_(rtol) {}
-  template <class Algebra>
-  double error(Algebra&, const PlantState& x_old, const PlantState&, PlantState& x_err,
-               double) const {
-    double worst = 0.0;
-    for (std::size_t i = 0; i < x_err.size(); ++i)
-      worst = std::max(worst, std::abs(x_err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i])));
-    return worst;
-  }
-
- private:
-  PlantState atol_;
-  double rtol_;
-};
 
 /// Odeint step adjuster with proportional-integral control (Gustafsson; Hairer's DOPRI5 uses
 /// beta = 0.04): the new step uses this step's error and the last accepted one's, which damps the
@@ -259,24 +240,29 @@ struct PlantIntegrator::Impl {
     return LocateRoot(margin, t0, g0, until, gu, tol);
   }
 
-  // Moves along the trial step to `until` (<= t1), or to a spool event before it.
-  // `cut` says the input jumps at `until`, so the step's end derivative is not reused.
-  void Commit(const CommandLaw& law, double until, bool cut) {
-    const double t_event = FindEvent(law, until);
-    EmitUpTo(t_event, law);
-    const bool event = t_event < until;
-    x = Interpolate(law, t_event);
-    t = t_event;
+  // Moves along the trial step to `until` (<= t1), emitting the outputs before it. `event`: the
+  // spool is captured or released there; `cut`: the input jumps there, so the step's end
+  // derivative is not reused.
+  void MoveTo(const CommandLaw& law, double until, bool event, bool cut) {
+    EmitUpTo(until, law);
+    x = Interpolate(law, until);
+    t = until;
     if (event) {
       mode = mode == SpoolMode::kFree ? plant.Capture(x) : SpoolMode::kFree;
       ++counters.spool_stop_events;
     }
-    if (event || cut || t_event < t1 || options.method == SolverMethod::kRk4) {
+    if (event || cut || until < t1 || options.method == SolverMethod::kRk4) {
       dxdt_valid = false;
     } else {
       dxdt = dxdt1;
     }
     CheckHealthy(x, t);
+  }
+
+  // Moves to the end of the trial step, or to the first spool event inside it.
+  void MoveToEventOrEnd(const CommandLaw& law) {
+    const double t_event = FindEvent(law, t1);
+    MoveTo(law, t_event, t_event < t1, false);
   }
 };
 
@@ -296,7 +282,7 @@ void PlantIntegrator::AdvanceTo(double t_end, const CommandLaw& law, bool law_ju
   while (s.t < t_end - s.time_epsilon_s) {
     s.EmitNow(law);
     s.TryStep(t_end, law);
-    s.Commit(law, s.t1, false);
+    s.MoveToEventOrEnd(law);
   }
   s.t = std::max(s.t, t_end);  // absorb the rounding of the last step onto the boundary
 }
@@ -331,25 +317,22 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
         s.options.method == SolverMethod::kDopri5 && stable && !(known && *known != law.held_v);
     s.TryStep(speculate ? t_end : std::min(t_end, t_next), law);
     const double t_event = s.FindEvent(law, s.t1);
-    double until = s.t1;
     bool cut = false;
-    while (sample_time(k) < t_event - s.time_epsilon_s) {
+    while (!cut && sample_time(k) < t_event - s.time_epsilon_s) {
       const double t_k = sample_time(k);
       s.EmitUpTo(t_k, law);
       const double u = input.sample(k, s.Interpolate(law, t_k));
       ++s.counters.controller_samples;
       ++k;
       if (u != law.held_v) {
-        until = t_k;
         cut = true;
-        s.Commit(law, until, true);
+        s.MoveTo(law, t_k, false, true);
         law.held_v = u;
         stable = false;
         s.ReleaseIfPulled(law);
-        break;
       }
     }
-    if (!cut) s.Commit(law, until, false);
+    if (!cut) s.MoveTo(law, t_event, t_event < s.t1, false);
   }
   s.t = std::max(s.t, t_end);
   s.EmitNow(law);

@@ -2,9 +2,11 @@
 
 #include <cmath>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "io/signals_csv.h"
+#include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
 
 namespace hydroservo {
@@ -89,6 +91,39 @@ TEST(Integrator, OutputsLandOnTheUniformGrid) {
   const SignalLog log = Simulate(s).signals;
   ASSERT_EQ(log.size(), 401u);
   for (std::size_t i = 0; i < log.size(); ++i) ASSERT_DOUBLE_EQ(log[i].t_s, i * 2.5e-4);
+}
+
+}  // namespace
+}  // namespace hydroservo
+
+namespace hydroservo {
+namespace {
+
+std::string FailureOf(const Scenario& s) {
+  try {
+    Simulate(s);
+  } catch (const SimulationError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Integrator, StopsWithTheTimeTheStateAndTheCauseInsteadOfRunningOn) {
+  Scenario work = DefaultScenario();
+  work.solver.max_steps = 100;
+  EXPECT_THAT(FailureOf(work), ::testing::HasSubstr("more than max_steps = 100 steps"));
+  EXPECT_THAT(FailureOf(work), ::testing::HasSubstr("(state: position"));
+  Scenario collapse = DefaultScenario();
+  collapse.solver.min_step_s = 1e-3;  // every step the error control wants is shorter
+  collapse.solver.initial_step_s = 1e-3;
+  collapse.solver.relative_tolerance = 1e-12;
+  EXPECT_THAT(FailureOf(collapse), ::testing::HasSubstr("the step size collapsed"));
+  Scenario unstable = DefaultScenario();
+  unstable.controller = ContinuousPdOptions{};
+  unstable.solver.method = SolverMethod::kRk4;
+  unstable.solver.fixed_step_s = 5e-3;  // beyond rk4's stability for w_h = 608 rad/s
+  unstable.output_step_s = 1e-2;
+  EXPECT_THAT(FailureOf(unstable), ::testing::HasSubstr("the load pressure left [-2 P_s, 2 P_s]"));
 }
 
 }  // namespace

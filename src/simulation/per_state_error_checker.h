@@ -1,0 +1,32 @@
+#pragma once
+// An error checker for Boost.Odeint's controlled steppers with one absolute tolerance per state.
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/servo_plant.h"
+
+namespace hydroservo {
+
+/// The error norm max_i |err_i| / (atol_i + rtol |x_i|); a step is accepted when it is <= 1.
+/// Odeint's own checker has one scalar atol, which cannot serve metres and pascals at once.
+class PerStateErrorChecker {
+ public:
+  PerStateErrorChecker(const PlantState& atol, double rtol) : atol_(atol), rtol_(rtol) {}
+
+  /// The interface odeint::controlled_runge_kutta calls.
+  template <class Algebra>
+  double error(Algebra&, const PlantState& x_old, const PlantState& /*dxdt_old*/,
+               PlantState& x_err, double /*dt*/) const {
+    double worst = 0.0;
+    for (std::size_t i = 0; i < x_err.size(); ++i)
+      worst = std::max(worst, std::abs(x_err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i])));
+    return worst;
+  }
+
+ private:
+  PlantState atol_;
+  double rtol_;
+};
+
+}  // namespace hydroservo
