@@ -224,10 +224,23 @@ struct PlantIntegrator::Impl {
     const double tol = std::max(1e-15, 1e-12 * until);
     const PlantState xu = Interpolate(law, until);
     if (mode == SpoolMode::kFree) {
-      const double gu = plant.SpoolClearance(xu);
-      if (gu >= 0.0) return until;
       const auto clearance = [&](double s) { return plant.SpoolClearance(Interpolate(law, s)); };
-      return LocateRoot(clearance, t0, plant.SpoolClearance(x0), until, gu, tol);
+      double gu = plant.SpoolClearance(xu);
+      double end = until;
+      // A spool that turns back inside the step can graze the stop between its ends: look at the
+      // turning point, where x5 = 0.
+      const bool outward_at_start = x0[kSpool] * x0[kSpoolVelocity] > 0.0;
+      if (gu >= 0.0 && outward_at_start && x0[kSpoolVelocity] * xu[kSpoolVelocity] < 0.0) {
+        const double sign = x0[kSpoolVelocity] > 0.0 ? 1.0 : -1.0;
+        const auto outward_speed = [&](double s) {
+          return sign * Interpolate(law, s)[kSpoolVelocity];
+        };
+        end = LocateRoot(outward_speed, t0, sign * x0[kSpoolVelocity], until,
+                         sign * xu[kSpoolVelocity], tol);
+        gu = clearance(end);
+      }
+      if (gu >= 0.0) return until;
+      return LocateRoot(clearance, t0, plant.SpoolClearance(x0), end, gu, tol);
     }
     if (!law.varies()) return until;
     const double gu = plant.StopHoldMargin(law.Command(until, xu), mode);

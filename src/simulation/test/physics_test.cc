@@ -106,6 +106,21 @@ TEST(Physics, SpoolStopCapturesAtTheExactCrossingAndReleasesWhenPulledBack) {
   EXPECT_EQ(r.counters.spool_stop_events, 2);
 }
 
+TEST(Physics, SpoolThatGrazesTheStopInsideOneStepIsCaught) {
+  // The free response would peak 1e-4 x_v,max beyond the stop for about 1.4 ms; loose tolerances
+  // make the steps longer than that. The stop catches the spool and, since the command pulls it
+  // back, releases it at once.
+  const PlantParameters p;
+  const double overshoot = std::exp(-M_PI * p.valve_damping_ratio /
+                                    std::sqrt(1 - p.valve_damping_ratio * p.valve_damping_ratio));
+  Scenario s = OpenLoop(10.0 * 1.0001 / (1.0 + overshoot), 0.2, 1e-2);
+  s.solver.relative_tolerance = 1e-2;  // steps of about 5 ms: the end points both miss the stop
+  for (double& a : s.solver.absolute_tolerance) a *= 1e4;
+  const SimulationResult r = Simulate(s);
+  EXPECT_EQ(r.counters.spool_stop_events, 2);
+  for (const SignalRow& row : r.signals) ASSERT_LE(row.spool_position_m, p.max_spool_position_m);
+}
+
 TEST(Physics, LoadPressureStaysWithinSupplyWhenThePistonIsDrivenAgainstTheValve) {
   // The piston moving at speed into a valve that reverses: P_L is bounded by backflow.
   Scenario s;
