@@ -24,6 +24,7 @@ if(HYDROSERVO_SANITIZE)
 endif()
 
 find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -33,6 +34,15 @@ add_library(hydroservo_core STATIC
   src/model/parameters.cc
   src/model/derived.cc
   src/model/servo_plant.cc
+  src/model/linearize.cc
+  src/linear/polynomial.cc
+  src/linear/transfer_function.cc
+  src/linear/state_space.cc
+  src/linear/time_response.cc
+  src/linear/frequency_response.cc
+  src/linear/routh.cc
+  src/linear/discretize.cc
+  src/linear/pole_placement.cc
   src/sensors/potentiometer.cc
   src/control/continuous_pd.cc
   src/control/microcontroller_pd.cc
@@ -49,7 +59,7 @@ add_library(hydroservo_core STATIC
   src/io/metrics_json.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
-target_link_libraries(hydroservo_core PUBLIC fmt::fmt Boost::headers tomlplusplus::tomlplusplus
+target_link_libraries(hydroservo_core PUBLIC fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
                                              nlohmann_json::nlohmann_json)
 
 add_executable(hydroservo

@@ -1,0 +1,116 @@
+#include "linear/pole_placement.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace hydroservo {
+namespace {
+
+struct ThirdOrder {
+  double b0, a2, a1, a0;
+};
+
+ThirdOrder Coefficients(const TransferFunction& plant) {
+  const TransferFunction g = plant.Normalized();
+  if (g.is_discrete() || g.den().degree() != 3 || g.num().degree() != 0)
+    throw std::invalid_argument(
+        "pole placement needs a continuous plant b0 / (s^3 + a2 s^2 + a1 s + a0), as eq. 11");
+  return {g.num().coefficient(0), g.den().coefficient(2), g.den().coefficient(1),
+          g.den().coefficient(0)};
+}
+
+Placement Finish(Placement p, const TransferFunction& plant) {
+  const Controller c{p.kp, p.ki, p.kd, 0.0};
+  p.poles = Feedback(LoopTransfer(c, plant)).Poles();
+  return p;
+}
+
+}  // namespace
+
+Polynomial Controller::Numerator() const {
+  // Kp s (Tf s + 1) + Ki (Tf s + 1) + Kd s^2 over s (Tf s + 1); without Ki the s cancels.
+  const Polynomial filter({tf_s, 1.0});
+  if (ki == 0.0) return Polynomial({kp}) * filter + Polynomial({kd, 0.0});
+  return Polynomial({kp, 0.0}) * filter + Polynomial({ki}) * filter + Polynomial({kd, 0.0, 0.0});
+}
+
+Polynomial Controller::Denominator() const {
+  const Polynomial filter({tf_s, 1.0});
+  return ki == 0.0 ? filter : Polynomial({1.0, 0.0}) * filter;
+}
+
+TransferFunction LoopTransfer(const Controller& c, const TransferFunction& plant) {
+  return TransferFunction(c.Numerator() * plant.num(), c.Denominator() * plant.den(),
+                          plant.sample_time_s());
+}
+
+Placement PlacePd(const TransferFunction& plant, const std::vector<Complex>& poles) {
+  const ThirdOrder g = Coefficients(plant);
+  Placement p;
+  if (poles.size() != 3) {
+    p.reason = fmt::format("a PD on a third-order plant places 3 poles, not {}", poles.size());
+    return p;
+  }
+  const Polynomial want = Polynomial::FromRoots(poles);
+  if (std::abs(want.coefficient(2) - g.a2) > 1e-9 * std::max(1.0, std::abs(g.a2))) {
+    p.reason = fmt::format(
+        "the PD cannot move the s^2 coefficient: the poles must sum to -a2 = {:g}, they sum to "
+        "{:g}",
+        -g.a2, -want.coefficient(2));
+    return p;
+  }
+  p.reachable = true;
+  p.kd = (want.coefficient(1) - g.a1) / g.b0;
+  p.kp = (want.coefficient(0) - g.a0) / g.b0;
+  return Finish(p, plant);
+}
+
+Placement PlacePd(const TransferFunction& plant, double zeta, double wn) {
+  const ThirdOrder g = Coefficients(plant);
+  const double third = -(g.a2 - 2.0 * zeta * wn);
+  if (!(third < 0.0)) {
+    Placement p;
+    p.reason = fmt::format(
+        "with zeta = {:g} and wn = {:g} rad/s the third pole lands at {:g} rad/s (it is "
+        "-(a2 - 2 zeta wn)): not stable; ask for 2 zeta wn < a2 = {:g}",
+        zeta, wn, third, g.a2);
+    return p;
+  }
+  const double wd = wn * std::sqrt(std::max(0.0, 1.0 - zeta * zeta));
+  const double re = -zeta * wn;
+  std::vector<Complex> poles;
+  if (zeta < 1.0) {
+    poles = {{re, wd}, {re, -wd}, {third, 0.0}};
+  } else {
+    const double root = wn * std::sqrt(zeta * zeta - 1.0);
+    poles = {{re + root, 0.0}, {re - root, 0.0}, {third, 0.0}};
+  }
+  return PlacePd(plant, poles);
+}
+
+Placement PlacePid(const TransferFunction& plant, const std::vector<Complex>& poles) {
+  const ThirdOrder g = Coefficients(plant);
+  Placement p;
+  if (poles.size() != 4) {
+    p.reason = fmt::format("a PID on a third-order plant places 4 poles, not {}", poles.size());
+    return p;
+  }
+  // s^4 + a2 s^3 + (a1 + b0 Kd) s^2 + (a0 + b0 Kp) s + b0 Ki
+  const Polynomial want = Polynomial::FromRoots(poles);
+  if (std::abs(want.coefficient(3) - g.a2) > 1e-9 * std::max(1.0, std::abs(g.a2))) {
+    p.reason = fmt::format(
+        "the PID cannot move the s^3 coefficient: the poles must sum to -a2 = {:g}, they sum to "
+        "{:g}",
+        -g.a2, -want.coefficient(3));
+    return p;
+  }
+  p.reachable = true;
+  p.kd = (want.coefficient(2) - g.a1) / g.b0;
+  p.kp = (want.coefficient(1) - g.a0) / g.b0;
+  p.ki = want.coefficient(0) / g.b0;
+  return Finish(p, plant);
+}
+
+}  // namespace hydroservo

@@ -1,0 +1,83 @@
+#include "model/linearize.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "model/derived.h"
+
+namespace hydroservo {
+
+TransferFunction PaperEq11() {
+  return TransferFunction(Polynomial({9272.0}), Polynomial({1.0, 205.5, 10560.0, 0.0}));
+}
+
+Linearization Linearize(const PlantParameters& p, const OperatingPoint& op) {
+  Validate(p);
+  if (!(std::abs(op.load_pressure_pa) < p.supply_pressure_pa))
+    throw std::invalid_argument(fmt::format(
+        "operating load pressure {:g} Pa must lie inside (-P_s, P_s)", op.load_pressure_pa));
+  Linearization lin;
+  const double c0 = Derive(p).c0;
+  const double stiffness = 4.0 * p.bulk_modulus_pa / p.total_volume_m3;
+  const double we = p.valve_natural_frequency_rad_s;
+  const double sigma = op.spool_position_m >= 0.0 ? 1.0 : -1.0;
+  // Regularized orifice Q = c0 x d / (d^2 + p_cr^2)^(1/4), d = P_s - sigma P_L.
+  const double d = p.supply_pressure_pa - sigma * op.load_pressure_pa;
+  const double pcr2 = p.transition_pressure_pa * p.transition_pressure_pa;
+  const double r = d * d + pcr2;
+  lin.flow_gain_m2_s = c0 * d / std::pow(r, 0.25);
+  lin.flow_pressure_m3_per_s_pa =
+      sigma * c0 * op.spool_position_m * (0.5 * d * d + pcr2) / std::pow(r, 1.25);
+  // Friction slope: (F_c + F_s e^{-(v/v_st)^2}) sech^2(v/v_s) / v_s + tanh(v/v_s) dF_s/dv + b.
+  const double v = op.velocity_m_s;
+  const double th = std::tanh(v / p.friction_velocity_scale_m_s);
+  const double stribeck =
+      p.stribeck_excess_friction_n * std::exp(-std::pow(v / p.stribeck_velocity_m_s, 2));
+  lin.friction_slope_n_s_per_m =
+      (p.coulomb_friction_n + stribeck) * (1.0 - th * th) / p.friction_velocity_scale_m_s +
+      th * stribeck * (-2.0 * v / (p.stribeck_velocity_m_s * p.stribeck_velocity_m_s)) +
+      p.viscous_friction_n_s_per_m;
+
+  StateSpace& s = lin.model;
+  s.a = Eigen::MatrixXd::Zero(5, 5);
+  s.b = Eigen::MatrixXd::Zero(5, 1);
+  s.c = Eigen::MatrixXd::Zero(1, 5);
+  s.d = Eigen::MatrixXd::Zero(1, 1);
+  const double m = p.mass_kg, area = p.piston_area_m2;
+  s.a(0, 1) = 1.0;
+  s.a(1, 0) = -p.spring_stiffness_n_per_m / m;
+  s.a(1, 1) = -lin.friction_slope_n_s_per_m / m;
+  s.a(1, 2) = area / m;
+  s.a(2, 1) = -stiffness * area;
+  s.a(2, 2) = -stiffness * (p.leakage_m3_per_s_pa + lin.flow_pressure_m3_per_s_pa);
+  s.a(2, 3) = stiffness * lin.flow_gain_m2_s;
+  s.a(3, 4) = 1.0;
+  s.a(4, 3) = -we * we;
+  s.a(4, 4) = -2.0 * p.valve_damping_ratio * we;
+  s.b(4, 0) = we * we * p.spool_gain_m_per_v();
+  s.c(0, 0) = 1.0;
+  lin.full = ToTransferFunction(s);
+
+  // The hydraulic-mechanical part x_v -> x: c K_q A / m over s^3 + a2 s^2 + a1 s + a0 with
+  const double kc_total = p.leakage_m3_per_s_pa + lin.flow_pressure_m3_per_s_pa;
+  const double f = lin.friction_slope_n_s_per_m, k = p.spring_stiffness_n_per_m;
+  const double a2 = f / m + stiffness * kc_total;
+  const double a1 = stiffness * area * area / m + stiffness * kc_total * f / m + k / m;
+  const double a0 = stiffness * kc_total * k / m;
+  // With no spring the part is s (s^2 + a2 s + a1): an integrator and the hydraulic pair.
+  lin.hydraulic_natural_frequency_rad_s = std::sqrt(a1);
+  lin.hydraulic_damping_ratio = a2 / (2.0 * std::sqrt(a1));
+  lin.velocity_gain_m_s_per_v =
+      p.spool_gain_m_per_v() * stiffness * lin.flow_gain_m2_s * area / m / a1;
+  lin.separation = lin.hydraulic_natural_frequency_rad_s / we;
+  lin.third_order_fair = a0 == 0.0 && lin.separation >= 3.0;
+  const double kv = lin.velocity_gain_m_s_per_v;
+  lin.third_order =
+      TransferFunction(Polynomial({kv * we * we}),
+                       Polynomial({1.0, 2.0 * p.valve_damping_ratio * we, we * we, 0.0}));
+  return lin;
+}
+
+}  // namespace hydroservo

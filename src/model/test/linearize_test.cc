@@ -1,0 +1,84 @@
+#include "model/linearize.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
+
+#include "model/derived.h"
+#include "model/servo_plant.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo {
+namespace {
+
+TEST(Linearize, JacobianMatchesFiniteDifferencesOfTheModel) {
+  const PlantParameters p = ParameterSet("paper-5.2");
+  const ServoPlant plant(p);
+  for (const OperatingPoint op : {OperatingPoint{0.0, 0.0, 0.0}, OperatingPoint{1e-4, 1.5e6, 0.04},
+                                  OperatingPoint{-5e-5, -2e6, -0.002}}) {
+    const Linearization lin = Linearize(p, op);
+    const PlantState x0{0.01, op.velocity_m_s, op.load_pressure_pa, op.spool_position_m, 0.0};
+    const double u0 = op.spool_position_m / p.spool_gain_m_per_v();
+    const PlantState step{1e-7, 1e-7, 1.0, 1e-10, 1e-8};
+    for (int j = 0; j < 5; ++j) {
+      PlantState up = x0, down = x0, fu, fd;
+      up[static_cast<std::size_t>(j)] += step[static_cast<std::size_t>(j)];
+      down[static_cast<std::size_t>(j)] -= step[static_cast<std::size_t>(j)];
+      plant.Derivatives(up, u0, SpoolMode::kFree, fu);
+      plant.Derivatives(down, u0, SpoolMode::kFree, fd);
+      for (int i = 0; i < 5; ++i) {
+        const double fdiff = (fu[static_cast<std::size_t>(i)] - fd[static_cast<std::size_t>(i)]) /
+                             (2 * step[static_cast<std::size_t>(j)]);
+        EXPECT_NEAR(lin.model.a(i, j), fdiff, 1e-6 * std::max(1.0, std::abs(fdiff)))
+            << "A(" << i << "," << j << ") at x_v = " << op.spool_position_m;
+      }
+    }
+    PlantState fu, fd;
+    plant.Derivatives(x0, u0 + 1e-3, SpoolMode::kFree, fu);
+    plant.Derivatives(x0, u0 - 1e-3, SpoolMode::kFree, fd);
+    EXPECT_NEAR(lin.model.b(4, 0), (fu[4] - fd[4]) / 2e-3, 1e-9 * lin.model.b(4, 0));
+  }
+}
+
+TEST(Linearize, ThirdOrderFormKeepsTheValveAndTheLowFrequencyGain) {
+  const PlantParameters p = ParameterSet("paper-5.2");
+  const Linearization lin = Linearize(p, {});
+  // Eq. 10's form with the valve's w_e and zeta; the hydraulic pair is cut. Its frequency is the
+  // eigenvalue pair of the Jacobian's position-velocity-pressure block: sqrt(4 beta_e A^2 / (V_t
+  // m)) = 608 rad/s raised a little by the friction slope at rest, F_c / v_s = 247 N s/m.
+  Eigen::EigenSolver<Eigen::MatrixXd> block(lin.model.a.topLeftCorner(3, 3));
+  double pair = 0.0;
+  for (Eigen::Index i = 0; i < 3; ++i)
+    if (block.eigenvalues()(i).imag() != 0.0) pair = std::abs(block.eigenvalues()(i));
+  EXPECT_NEAR(lin.hydraulic_natural_frequency_rad_s, pair, 1e-9 * pair);
+  EXPECT_NEAR(lin.hydraulic_natural_frequency_rad_s, Derive(p).hydraulic_natural_frequency_rad_s,
+              0.02 * 608);
+  EXPECT_TRUE(lin.third_order_fair);
+  // The full and reduced models agree at low frequency and differ near w_h.
+  const double w_low = 1.0;
+  EXPECT_NEAR(std::abs(lin.full.FrequencyResponse(w_low)) /
+                  std::abs(lin.third_order.FrequencyResponse(w_low)),
+              1.0, 1e-3);
+  // At rest the velocity gain is the no-load speed per volt, less the tanh friction's damping.
+  const double kq_ku_a =
+      Derive(p).c0 * std::sqrt(p.supply_pressure_pa) * p.spool_gain_m_per_v() / p.piston_area_m2;
+  EXPECT_NEAR(lin.velocity_gain_m_s_per_v / kq_ku_a, 1.0, 0.05);
+}
+
+TEST(Linearize, VelocityGainPredictsTheNonlinearModelsSlowMotion) {
+  // Held 0.5 V with the piston moving fast enough for friction to be flat (tanh saturated):
+  // linearize there and compare the steady speed of the nonlinear simulation.
+  PlantParameters p = ParameterSet("paper-5.2");
+  Scenario s;
+  s.plant = p;
+  s.controller = OpenLoopOptions{Reference::Step({0.5, 0.5, 0.0})};
+  s.duration_s = 0.3;
+  const double v = Simulate(s).signals.back().velocity_m_s;
+  const double pl = p.coulomb_friction_n / p.piston_area_m2;
+  const Linearization lin = Linearize(p, {0.5 * p.spool_gain_m_per_v(), pl, v});
+  EXPECT_NEAR(v, lin.velocity_gain_m_s_per_v * 0.5, 0.01 * v);
+}
+
+}  // namespace
+}  // namespace hydroservo
