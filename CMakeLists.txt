@@ -35,6 +35,7 @@ add_library(hydroservo_core STATIC
   src/model/derived.cc
   src/model/servo_plant.cc
   src/model/linearize.cc
+  src/linear/balance.cc
   src/linear/polynomial.cc
   src/linear/transfer_function.cc
   src/linear/state_space.cc
@@ -67,6 +68,9 @@ add_executable(hydroservo
   src/cli/params_command.cc
   src/cli/simulate_command.cc
   src/cli/bench_command.cc
+  src/cli/analyze_command.cc
+  src/cli/c2d_command.cc
+  src/cli/coefficients.cc
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 

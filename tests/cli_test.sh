@@ -87,5 +87,33 @@ check "params --file reads a scenario's plant" grep -q '"mass_kg": 9.19' "$work/
 run bench --repeat 3 --json
 check "bench --json has its keys" grep -q '"rhs_evals_per_simulated_s"' "$work/out"
 
+# analyze and c2d
+run analyze --pd 10,0.074 --json
+check "analyze --json has the documented keys" python3 -c '
+import json, sys
+j = json.load(open(sys.argv[1]))
+for side in ("open_loop", "closed_loop"):
+    for k in ("poles", "zeros", "stable", "dc_gain", "step", "margins"):
+        assert k in j[side], (side, k)
+    for k in ("rise_time_s", "settling_time_s", "overshoot_percent", "peak", "peak_time_s"):
+        assert k in j[side]["step"], k
+    for k in ("gain_margin_db", "phase_crossover_rad_s", "phase_margin_deg", "gain_crossover_rad_s"):
+        assert k in j[side]["margins"], k
+assert j["routh"]["stable"] is True and j["routh"]["rhp_roots"] == 0
+assert abs(j["open_loop"]["margins"]["phase_margin_deg"] - 83.9819386) < 1e-5
+' "$work/out"
+run analyze --pd 300,0.074
+check "an unstable gain is reported with its right-half-plane roots" grep -q "not stable, 2 right-half-plane root(s)" "$work/out"
+run analyze --num "1 2" --den "1 x 3"
+check "a bad coefficient is refused" fails_with '\-\-den: "x" is not a finite number'
+run analyze --linearize "$examples/paper_mcu.toml" --bode 1:1000:50 --bode-file "$work/bode.csv"
+check "analyze --linearize compares with eq. 11" grep -q "paper's eq. 11" "$work/out"
+check "--bode writes the documented columns" grep -q "^frequency_rad_s,magnitude_db,phase_deg" "$work/bode.csv"
+check "--bode writes N rows" [ "$(wc -l <"$work/bode.csv")" -eq 51 ]
+run c2d --num 9272 --den "1 205.5 10560 0" --ts 0.001 --method zoh --json
+check "c2d prints the discrete coefficients" grep -q '"denominator"' "$work/out"
+run c2d --num 1 --den "1 1" --ts 0.1 --method simpson
+check "an unknown c2d method is refused" fails_with "allowed: zoh, foh, tustin, backward_euler, matched"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

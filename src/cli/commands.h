@@ -9,5 +9,7 @@ namespace hydroservo::cli {
 void AddParamsCommand(CLI::App& app, int& exit_code);
 void AddSimulateCommand(CLI::App& app, int& exit_code);
 void AddBenchCommand(CLI::App& app, int& exit_code);
+void AddAnalyzeCommand(CLI::App& app, int& exit_code);
+void AddC2dCommand(CLI::App& app, int& exit_code);
 
 }  // namespace hydroservo::cli

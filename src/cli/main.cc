@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   hydroservo::cli::AddParamsCommand(app, exit_code);
   hydroservo::cli::AddSimulateCommand(app, exit_code);
   hydroservo::cli::AddBenchCommand(app, exit_code);
+  hydroservo::cli::AddAnalyzeCommand(app, exit_code);
+  hydroservo::cli::AddC2dCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

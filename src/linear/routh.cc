@@ -64,7 +64,7 @@ std::optional<GainRange> PdStableKpRange(const TransferFunction& plant, double k
   const double c1 = a1 + b0 * kd;
   if (!(a2 > 0.0) || !(c1 > 0.0) || b0 == 0.0) return std::nullopt;
   // c0 = a0 + b0 Kp must lie in (0, a2 c1).
-  double lo = -a0 / b0, hi = (a2 * c1 - a0) / b0;
+  double lo = -a0 / b0 + 0.0, hi = (a2 * c1 - a0) / b0;  // + 0.0: no -0 for a0 = 0
   if (lo > hi) std::swap(lo, hi);
   return GainRange{lo, hi};
 }

@@ -5,7 +5,9 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+
 #include <Eigen/Eigenvalues>
+#include "linear/balance.h"
 
 namespace hydroservo {
 
@@ -40,7 +42,9 @@ StateSpace ToStateSpace(const TransferFunction& g) {
 
 Polynomial CharacteristicPolynomial(const Eigen::MatrixXd& m) {
   if (m.rows() == 0) return Polynomial({1.0});
-  Eigen::EigenSolver<Eigen::MatrixXd> solver(m, false);
+  Eigen::MatrixXd balanced = m;
+  Balance(balanced);
+  Eigen::EigenSolver<Eigen::MatrixXd> solver(balanced, false);
   std::vector<Complex> roots;
   for (Eigen::Index i = 0; i < m.rows(); ++i) roots.push_back(solver.eigenvalues()(i));
   return Polynomial::FromRoots(roots);

@@ -58,9 +58,8 @@ Linearization Linearize(const PlantParameters& p, const OperatingPoint& op) {
   s.a(4, 4) = -2.0 * p.valve_damping_ratio * we;
   s.b(4, 0) = we * we * p.spool_gain_m_per_v();
   s.c(0, 0) = 1.0;
-  lin.full = ToTransferFunction(s);
 
-  // The hydraulic-mechanical part x_v -> x: c K_q A / m over s^3 + a2 s^2 + a1 s + a0 with
+  // The hydraulic-mechanical part x_v -> x: c K_q A / m over s^3 + a2 s^2 + a1 s + a0.
   const double kc_total = p.leakage_m3_per_s_pa + lin.flow_pressure_m3_per_s_pa;
   const double f = lin.friction_slope_n_s_per_m, k = p.spring_stiffness_n_per_m;
   const double a2 = f / m + stiffness * kc_total;
@@ -73,6 +72,13 @@ Linearization Linearize(const PlantParameters& p, const OperatingPoint& op) {
       p.spool_gain_m_per_v() * stiffness * lin.flow_gain_m2_s * area / m / a1;
   lin.separation = lin.hydraulic_natural_frequency_rad_s / we;
   lin.third_order_fair = a0 == 0.0 && lin.separation >= 3.0;
+  // The full transfer function as the product of its two parts, exact where a conversion from
+  // the state space would lose digits to the matrix's 1e13 spread of scales.
+  const TransferFunction valve(Polynomial({we * we * p.spool_gain_m_per_v()}),
+                               Polynomial({1.0, 2.0 * p.valve_damping_ratio * we, we * we}));
+  const TransferFunction hydraulic(Polynomial({stiffness * lin.flow_gain_m2_s * area / m}),
+                                   Polynomial({1.0, a2, a1, a0}));
+  lin.full = Series(valve, hydraulic);
   const double kv = lin.velocity_gain_m_s_per_v;
   lin.third_order =
       TransferFunction(Polynomial({kv * we * we}),

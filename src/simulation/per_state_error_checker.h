@@ -16,8 +16,8 @@ class PerStateErrorChecker {
 
   /// The interface odeint::controlled_runge_kutta calls.
   template <class Algebra>
-  double error(Algebra&, const PlantState& x_old, const PlantState& /*dxdt_old*/,
-               PlantState& x_err, double /*dt*/) const {
+  double error(Algebra&, const PlantState& x_old, const PlantState& /*dxdt_old*/, PlantState& x_err,
+               double /*dt*/) const {
     double worst = 0.0;
     for (std::size_t i = 0; i < x_err.size(); ++i)
       worst = std::max(worst, std::abs(x_err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i])));

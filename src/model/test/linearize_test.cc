@@ -55,6 +55,11 @@ TEST(Linearize, ThirdOrderFormKeepsTheValveAndTheLowFrequencyGain) {
   EXPECT_NEAR(lin.hydraulic_natural_frequency_rad_s, Derive(p).hydraulic_natural_frequency_rad_s,
               0.02 * 608);
   EXPECT_TRUE(lin.third_order_fair);
+  // The state space and the factored transfer function are the same system.
+  const TransferFunction from_ss = ToTransferFunction(lin.model);
+  for (double w : {0.5, 10.0, 100.0, 600.0, 5000.0})
+    EXPECT_NEAR(std::abs(from_ss.FrequencyResponse(w) / lin.full.FrequencyResponse(w)), 1.0, 1e-6)
+        << w;
   // The full and reduced models agree at low frequency and differ near w_h.
   const double w_low = 1.0;
   EXPECT_NEAR(std::abs(lin.full.FrequencyResponse(w_low)) /

@@ -1,0 +1,337 @@
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/coefficients.h"
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/scenario_file.h"
+#include "linear/frequency_response.h"
+#include "linear/pole_placement.h"
+#include "linear/routh.h"
+#include "linear/time_response.h"
+#include "model/linearize.h"
+
+namespace hydroservo::cli {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+struct AnalyzeOptions {
+  std::string plant;
+  std::string num, den;
+  std::string linearize;
+  OperatingPoint op;
+  std::string pd, pid, place;
+  std::string bode;
+  std::string bode_file = "bode.csv";
+  StepInfoOptions step;
+  bool json = false;
+};
+
+struct System {
+  std::string name;
+  TransferFunction g;
+};
+
+// The plant from exactly one of --plant, --num/--den, --linearize (paper-eq11 when none).
+System ReadPlant(const AnalyzeOptions& o, std::optional<Linearization>& lin) {
+  const int given = !o.plant.empty() + !(o.num.empty() && o.den.empty()) + !o.linearize.empty();
+  if (given > 1) throw std::invalid_argument("give one plant: --plant, --num/--den or --linearize");
+  if (!o.linearize.empty()) {
+    lin = Linearize(LoadScenario(o.linearize).plant, o.op);
+    return {"the linearized 5-state model of " + o.linearize + " (command V to position m)",
+            lin->full};
+  }
+  if (!o.num.empty() || !o.den.empty()) {
+    if (o.num.empty() || o.den.empty()) throw std::invalid_argument("--num needs --den and back");
+    return {"the given plant", TransferFunction(Polynomial(ParseNumbers("--num", o.num)),
+                                                Polynomial(ParseNumbers("--den", o.den)))};
+  }
+  if (!o.plant.empty() && o.plant != "paper-eq11")
+    throw std::invalid_argument(fmt::format("--plant {}: unknown; allowed: paper-eq11", o.plant));
+  return {
+      "paper-eq11: the paper's identified model (eq. 11; units not stated, valve V to cm is "
+      "the reading that fits its speeds)",
+      PaperEq11()};
+}
+
+std::optional<Controller> ReadController(const AnalyzeOptions& o) {
+  if (!o.pd.empty() && !o.pid.empty()) throw std::invalid_argument("give --pd or --pid, not both");
+  if (!o.pd.empty()) {
+    const auto v = ParseNumbers("--pd", o.pd);
+    if (v.size() != 2) throw std::invalid_argument("--pd takes KP,KD");
+    return Controller{v[0], 0.0, v[1], 0.0};
+  }
+  if (!o.pid.empty()) {
+    const auto v = ParseNumbers("--pid", o.pid);
+    if (v.size() != 4) throw std::invalid_argument("--pid takes KP,KI,KD,TF");
+    if (v[3] < 0) throw std::invalid_argument("--pid: the derivative filter TF must be >= 0");
+    return Controller{v[0], v[1], v[2], v[3]};
+  }
+  return std::nullopt;
+}
+
+Json NumberOrNull(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+Json Roots(const std::vector<Complex>& roots) {
+  Json a = Json::array();
+  for (const Complex& r : roots) a.push_back({r.real(), r.imag()});
+  return a;
+}
+
+Json Describe(const TransferFunction& g, const StepInfoOptions& step_options) {
+  Json j;
+  j["transfer_function"] = g.ToString();
+  j["numerator"] = g.num().coefficients();
+  j["denominator"] = g.den().coefficients();
+  j["poles"] = Roots(g.Poles());
+  j["zeros"] = Roots(g.Zeros());
+  j["stable"] = g.IsStable();
+  j["dc_gain"] = NumberOrNull(g.DcGain());
+  const StepInfo s = ComputeStepInfo(g, step_options);
+  j["step"] = {{"bounded", s.bounded},
+               {"rise_time_s", NumberOrNull(s.rise_time_s)},
+               {"settling_time_s", NumberOrNull(s.settling_time_s)},
+               {"overshoot_percent", NumberOrNull(s.overshoot_percent)},
+               {"undershoot_percent", NumberOrNull(s.undershoot_percent)},
+               {"peak", NumberOrNull(s.peak)},
+               {"peak_time_s", NumberOrNull(s.peak_time_s)},
+               {"steady_state", NumberOrNull(s.steady_state)}};
+  const Margins m = ComputeMargins(g);
+  Json all_gm = Json::array(), all_pm = Json::array();
+  for (const Crossing& c : m.gain_margins_db) all_gm.push_back({c.frequency_rad_s, c.margin});
+  for (const Crossing& c : m.phase_margins_deg) all_pm.push_back({c.frequency_rad_s, c.margin});
+  j["margins"] = {{"gain_margin_db", NumberOrNull(m.gain_margin_db())},
+                  {"phase_crossover_rad_s", NumberOrNull(m.phase_crossover_rad_s())},
+                  {"phase_margin_deg", NumberOrNull(m.phase_margin_deg())},
+                  {"gain_crossover_rad_s", NumberOrNull(m.gain_crossover_rad_s())},
+                  {"delay_margin_s", NumberOrNull(m.delay_margin_s())},
+                  {"all_gain_margins", all_gm},
+                  {"all_phase_margins", all_pm}};
+  return j;
+}
+
+std::string RootList(const Json& roots) {
+  if (roots.empty()) return "none";
+  std::string out;
+  for (const auto& r : roots) {
+    const double re = r[0], im = r[1];
+    if (!out.empty()) out += ", ";
+    out += im == 0.0 ? fmt::format("{:.6g}", re)
+                     : fmt::format("{:.6g} {} {:.6g}j", re, im < 0 ? "-" : "+", std::abs(im));
+  }
+  return out;
+}
+
+std::string Value(const Json& v, const char* format_unit) {
+  if (v.is_null()) return "-";
+  return fmt::format(fmt::runtime(format_unit), v.get<double>());
+}
+
+void PrintSystem(const char* title, const Json& j) {
+  fmt::print("\n{}: {}\n", title, j["transfer_function"].get<std::string>());
+  fmt::print("  poles      {}\n", RootList(j["poles"]));
+  fmt::print("  zeros      {}\n", RootList(j["zeros"]));
+  fmt::print("  stable     {}\n", j["stable"].get<bool>() ? "yes" : "no");
+  fmt::print("  dc gain    {}\n",
+             j["dc_gain"].is_null() ? "infinite (a pole at s = 0)" : Value(j["dc_gain"], "{:.6g}"));
+  const Json& s = j["step"];
+  if (s["bounded"].get<bool>()) {
+    fmt::print("  step       rise {} (10-90 %), settling {} (2 %), overshoot {}, peak {} at {}\n",
+               Value(s["rise_time_s"], "{:.6g} s"), Value(s["settling_time_s"], "{:.6g} s"),
+               Value(s["overshoot_percent"], "{:.4g} %"), Value(s["peak"], "{:.6g}"),
+               Value(s["peak_time_s"], "{:.6g} s"));
+  } else {
+    fmt::print("  step       unbounded (unstable, or an integrator): no step metrics\n");
+  }
+  const Json& m = j["margins"];
+  fmt::print(
+      "  margins    gain {} at {}, phase {} at {}, delay {}\n",
+      Value(m["gain_margin_db"], "{:.6g} dB"), Value(m["phase_crossover_rad_s"], "{:.6g} rad/s"),
+      Value(m["phase_margin_deg"], "{:.6g} deg"), Value(m["gain_crossover_rad_s"], "{:.6g} rad/s"),
+      Value(m["delay_margin_s"], "{:.6g} s"));
+  if (m["all_gain_margins"].size() + m["all_phase_margins"].size() > 2) {
+    for (const auto& c : m["all_gain_margins"])
+      fmt::print("             gain margin {:.6g} dB at {:.6g} rad/s\n", c[1].get<double>(),
+                 c[0].get<double>());
+    for (const auto& c : m["all_phase_margins"])
+      fmt::print("             phase margin {:.6g} deg at {:.6g} rad/s\n", c[1].get<double>(),
+                 c[0].get<double>());
+  }
+}
+
+void WriteBode(const AnalyzeOptions& o, const TransferFunction& loop,
+               const TransferFunction& closed) {
+  std::string text = o.bode;
+  for (char& c : text)
+    if (c == ':') c = ' ';
+  const std::vector<double> parts = ParseNumbers("--bode", text);
+  if (parts.size() != 3 || !(parts[0] > 0) || !(parts[1] > parts[0]) || parts[2] < 2 ||
+      parts[2] > 1e6 || parts[2] != std::floor(parts[2]))
+    throw std::invalid_argument(
+        "--bode takes FMIN:FMAX:N in rad/s with 0 < FMIN < FMAX and 2 <= N <= 1e6 points");
+  const std::vector<double> w = LogSpace(parts[0], parts[1], static_cast<int>(parts[2]));
+  const std::vector<BodePoint> l = Bode(loop, w), t = Bode(closed, w);
+  std::string csv =
+      "frequency_rad_s,magnitude_db,phase_deg,closed_loop_magnitude_db,closed_loop_phase_deg\n";
+  for (std::size_t i = 0; i < w.size(); ++i)
+    csv += fmt::format("{},{},{},{},{}\n", w[i], l[i].magnitude_db, l[i].phase_deg,
+                       t[i].magnitude_db, t[i].phase_deg);
+  WriteFileAtomically(o.bode_file, csv);
+}
+
+int Run(const AnalyzeOptions& o) {
+  std::optional<Linearization> lin;
+  const System plant = ReadPlant(o, lin);
+  const std::optional<Controller> controller = ReadController(o);
+  const TransferFunction loop = controller ? LoopTransfer(*controller, plant.g) : plant.g;
+  const TransferFunction closed = Feedback(loop);
+  Json j;
+  j["plant"] = plant.name;
+  if (controller)
+    j["controller"] = {{"kp", controller->kp},
+                       {"ki", controller->ki},
+                       {"kd", controller->kd},
+                       {"tf_s", controller->tf_s}};
+  if (!(o.step.rise_low >= 0.0 && o.step.rise_low < o.step.rise_high && o.step.rise_high <= 1.0))
+    throw std::invalid_argument("--rise-limits takes LOW,HIGH with 0 <= LOW < HIGH <= 1");
+  if (!(o.step.settling_threshold > 0.0 && o.step.settling_threshold < 1.0))
+    throw std::invalid_argument("--settling-threshold must lie in (0, 1)");
+  j["open_loop"] = Describe(loop, o.step);
+  j["closed_loop"] = Describe(closed, o.step);
+  const RouthTable routh = Routh(closed.den());
+  j["routh"] = {{"stable", routh.stable},
+                {"rhp_roots", routh.rhp_roots},
+                {"special_case", routh.special_case},
+                {"rows", routh.rows}};
+  const bool third_order = plant.g.den().degree() == 3 && plant.g.num().degree() == 0;
+  if (controller && controller->ki == 0.0 && controller->tf_s == 0.0 && third_order) {
+    const auto range = PdStableKpRange(plant.g, controller->kd);
+    j["routh"]["kp_stable_range"] = range ? Json{range->min, range->max} : Json(nullptr);
+  }
+  if (!o.place.empty()) {
+    const auto v = ParseNumbers("--place", o.place);
+    if (v.size() != 2) throw std::invalid_argument("--place takes ZETA,WN (damping ratio, rad/s)");
+    const Placement p = PlacePd(plant.g, v[0], v[1]);
+    j["placement"] = {{"reachable", p.reachable}, {"reason", p.reason}};
+    if (p.reachable) {
+      j["placement"]["kp"] = p.kp;
+      j["placement"]["kd"] = p.kd;
+      j["placement"]["poles"] = Roots(p.poles);
+    }
+  }
+  if (lin) {
+    const PlantParameters& p = LoadScenario(o.linearize).plant;
+    j["third_order"] = {
+        {"transfer_function", lin->third_order.ToString()},
+        {"velocity_gain_m_s_per_v", lin->velocity_gain_m_s_per_v},
+        {"valve_natural_frequency_rad_s", p.valve_natural_frequency_rad_s},
+        {"valve_damping_ratio", p.valve_damping_ratio},
+        {"neglected_hydraulic_natural_frequency_rad_s", lin->hydraulic_natural_frequency_rad_s},
+        {"neglected_hydraulic_damping_ratio", lin->hydraulic_damping_ratio},
+        {"fair", lin->third_order_fair},
+        {"paper_eq11_velocity_gain_cm_s_per_v", 9272.0 / 10560.0},
+        {"paper_eq11_natural_frequency_rad_s", std::sqrt(10560.0)},
+        {"paper_eq11_damping_ratio", 205.5 / (2.0 * std::sqrt(10560.0))}};
+  }
+  if (!o.bode.empty()) WriteBode(o, loop, closed);
+  if (o.json) {
+    std::puts(j.dump(2).c_str());
+    return 0;
+  }
+  fmt::print("hydroservo analyze: {}\n", plant.name);
+  if (controller)
+    fmt::print(
+        "controller C(s) = Kp + Ki/s + Kd s/(Tf s + 1): Kp {:g}, Ki {:g}, Kd {:g}, Tf {:g} s; "
+        "unity negative feedback (eq. 13)\n",
+        controller->kp, controller->ki, controller->kd, controller->tf_s);
+  PrintSystem(controller ? "open loop L = C G" : "open loop (plant)", j["open_loop"]);
+  PrintSystem("closed loop T = L / (1 + L)", j["closed_loop"]);
+  fmt::print("\nRouth table of {}: {}, {} right-half-plane root(s){}\n",
+             PolynomialToString(closed.den(), 's'), routh.stable ? "stable" : "not stable",
+             routh.rhp_roots,
+             routh.special_case.empty() ? "" : " (" + routh.special_case + " case)");
+  if (j["routh"].contains("kp_stable_range")) {
+    const Json& r = j["routh"]["kp_stable_range"];
+    if (r.is_null()) {
+      fmt::print("  no Kp makes the loop stable with Kd = {:g}\n", controller->kd);
+    } else {
+      fmt::print("  stable for {:.6g} < Kp < {:.6g} with Kd = {:g}\n", r[0].get<double>(),
+                 r[1].get<double>(), controller->kd);
+    }
+  }
+  if (j.contains("placement")) {
+    const Json& p = j["placement"];
+    if (p["reachable"].get<bool>()) {
+      fmt::print("\nPD for the wanted poles: Kp = {:.6g}, Kd = {:.6g}; closed-loop poles {}\n",
+                 p["kp"].get<double>(), p["kd"].get<double>(), RootList(p["poles"]));
+    } else {
+      fmt::print("\nPD cannot place those poles: {}\n", p["reason"].get<std::string>());
+    }
+  }
+  if (lin) {
+    const Json& t = j["third_order"];
+    fmt::print("\nthird-order form (eq. 10) of the linearization: {}\n",
+               t["transfer_function"].get<std::string>());
+    fmt::print("  velocity gain K {:.6g} m/s per V = {:.6g} cm/s per V (paper's eq. 11: {:.6g})\n",
+               t["velocity_gain_m_s_per_v"].get<double>(),
+               100 * t["velocity_gain_m_s_per_v"].get<double>(),
+               t["paper_eq11_velocity_gain_cm_s_per_v"].get<double>());
+    fmt::print("  valve w {:.6g} rad/s, damping {:.4g} (paper's eq. 11: {:.6g} rad/s, {:.4g})\n",
+               t["valve_natural_frequency_rad_s"].get<double>(),
+               t["valve_damping_ratio"].get<double>(),
+               t["paper_eq11_natural_frequency_rad_s"].get<double>(),
+               t["paper_eq11_damping_ratio"].get<double>());
+    fmt::print(
+        "  neglected: the hydraulic resonance at {:.6g} rad/s, damping {:.4g} ({})\n",
+        t["neglected_hydraulic_natural_frequency_rad_s"].get<double>(),
+        t["neglected_hydraulic_damping_ratio"].get<double>(),
+        t["fair"].get<bool>() ? "a fair cut: it lies well above the valve" : "NOT a fair cut here");
+  }
+  if (!o.bode.empty()) fmt::print("\nwrote {}\n", o.bode_file);
+  return 0;
+}
+
+}  // namespace
+
+void AddAnalyzeCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<AnalyzeOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "analyze", "poles, zeros, step metrics, margins and Routh for a plant and its closed loop");
+  cmd->add_option("--plant", o->plant, "built-in plant: paper-eq11 (the default)");
+  cmd->add_option("--num", o->num, "plant numerator coefficients, highest power first");
+  cmd->add_option("--den", o->den, "plant denominator coefficients, highest power first");
+  cmd->add_option("--linearize", o->linearize, "linearize the 5-state model of this scenario");
+  cmd->add_option("--spool-position-m", o->op.spool_position_m, "operating point for --linearize");
+  cmd->add_option("--load-pressure-pa", o->op.load_pressure_pa, "operating point for --linearize");
+  cmd->add_option("--velocity-m-s", o->op.velocity_m_s, "operating point for --linearize");
+  cmd->add_option("--pd", o->pd, "KP,KD: C(s) = Kp + Kd s in series, unity feedback (eq. 13-15)");
+  cmd->add_option("--pid", o->pid, "KP,KI,KD,TF: C(s) = Kp + Ki/s + Kd s/(Tf s + 1)");
+  cmd->add_option("--place", o->place,
+                  "ZETA,WN: the PD gains for a dominant pair (third-order plant)");
+  cmd->add_option("--bode", o->bode, "FMIN:FMAX:N (rad/s): write the Bode data as CSV");
+  cmd->add_option("--bode-file", o->bode_file, "where --bode writes")->capture_default_str();
+  cmd->add_option(
+         "--settling-threshold", o->step.settling_threshold,
+         "settling band as a fraction of the peak error (stepinfo's SettlingTimeThreshold)")
+      ->capture_default_str();
+  cmd->add_option_function<std::string>(
+      "--rise-limits",
+      [o](const std::string& text) {
+        const auto v = ParseNumbers("--rise-limits", text);
+        if (v.size() != 2) throw std::invalid_argument("--rise-limits takes LOW,HIGH");
+        o->step.rise_low = v[0];
+        o->step.rise_high = v[1];
+      },
+      "LOW,HIGH fractions of the step for the rise time (default 0.1,0.9)");
+  cmd->add_flag("--json", o->json, "print JSON");
+  cmd->callback([o, &exit_code] { exit_code = Run(*o); });
+}
+
+}  // namespace hydroservo::cli
