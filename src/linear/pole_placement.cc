@@ -46,25 +46,41 @@ TransferFunction LoopTransfer(const Controller& c, const TransferFunction& plant
                           plant.sample_time_s());
 }
 
-Placement PlacePd(const TransferFunction& plant, const std::vector<Complex>& poles) {
+namespace {
+
+// The closed-loop characteristic polynomial is s^(3+i) + a2 s^(2+i) + (a1 + b0 Kd) s^(1+i)
+// + (a0 + b0 Kp) s^i + b0 Ki with i = 1 for a PID and 0 for a PD: the gains fix every
+// coefficient but the second, which stays a2.
+Placement Place(const TransferFunction& plant, const std::vector<Complex>& poles, bool integral) {
   const ThirdOrder g = Coefficients(plant);
+  const char* name = integral ? "PID" : "PD";
+  const int shift = integral ? 1 : 0;
   Placement p;
-  if (poles.size() != 3) {
-    p.reason = fmt::format("a PD on a third-order plant places 3 poles, not {}", poles.size());
+  if (poles.size() != static_cast<std::size_t>(3 + shift)) {
+    p.reason = fmt::format("a {} on a third-order plant places {} poles, not {}", name, 3 + shift,
+                           poles.size());
     return p;
   }
   const Polynomial want = Polynomial::FromRoots(poles);
-  if (std::abs(want.coefficient(2) - g.a2) > 1e-9 * std::max(1.0, std::abs(g.a2))) {
+  const double second = want.coefficient(2 + shift);
+  if (std::abs(second - g.a2) > 1e-9 * std::max(1.0, std::abs(g.a2))) {
     p.reason = fmt::format(
-        "the PD cannot move the s^2 coefficient: the poles must sum to -a2 = {:g}, they sum to "
+        "the {} cannot move the s^{} coefficient: the poles must sum to -a2 = {:g}, they sum to "
         "{:g}",
-        -g.a2, -want.coefficient(2));
+        name, 2 + shift, -g.a2, -second);
     return p;
   }
   p.reachable = true;
-  p.kd = (want.coefficient(1) - g.a1) / g.b0;
-  p.kp = (want.coefficient(0) - g.a0) / g.b0;
+  p.kd = (want.coefficient(1 + shift) - g.a1) / g.b0;
+  p.kp = (want.coefficient(shift) - g.a0) / g.b0;
+  p.ki = integral ? want.coefficient(0) / g.b0 : 0.0;
   return Finish(p, plant);
+}
+
+}  // namespace
+
+Placement PlacePd(const TransferFunction& plant, const std::vector<Complex>& poles) {
+  return Place(plant, poles, false);
 }
 
 Placement PlacePd(const TransferFunction& plant, double zeta, double wn) {
@@ -91,26 +107,7 @@ Placement PlacePd(const TransferFunction& plant, double zeta, double wn) {
 }
 
 Placement PlacePid(const TransferFunction& plant, const std::vector<Complex>& poles) {
-  const ThirdOrder g = Coefficients(plant);
-  Placement p;
-  if (poles.size() != 4) {
-    p.reason = fmt::format("a PID on a third-order plant places 4 poles, not {}", poles.size());
-    return p;
-  }
-  // s^4 + a2 s^3 + (a1 + b0 Kd) s^2 + (a0 + b0 Kp) s + b0 Ki
-  const Polynomial want = Polynomial::FromRoots(poles);
-  if (std::abs(want.coefficient(3) - g.a2) > 1e-9 * std::max(1.0, std::abs(g.a2))) {
-    p.reason = fmt::format(
-        "the PID cannot move the s^3 coefficient: the poles must sum to -a2 = {:g}, they sum to "
-        "{:g}",
-        -g.a2, -want.coefficient(3));
-    return p;
-  }
-  p.reachable = true;
-  p.kd = (want.coefficient(2) - g.a1) / g.b0;
-  p.kp = (want.coefficient(1) - g.a0) / g.b0;
-  p.ki = want.coefficient(0) / g.b0;
-  return Finish(p, plant);
+  return Place(plant, poles, true);
 }
 
 }  // namespace hydroservo
