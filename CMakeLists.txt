@@ -58,6 +58,12 @@ add_library(hydroservo_core STATIC
   src/io/atomic_file.cc
   src/io/signals_csv.cc
   src/io/metrics_json.cc
+  src/io/csv_table.cc
+  src/identification/record.cc
+  src/identification/frf_estimate.cc
+  src/identification/tf_fit.cc
+  src/identification/identify.cc
+  src/identification/excitation.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
 target_link_libraries(hydroservo_core PUBLIC fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus

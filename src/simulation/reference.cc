@@ -39,11 +39,25 @@ Reference Reference::Ramp(const RampShape& s) {
 }
 
 Reference Reference::Sine(const SineShape& s) {
+  // sin(x) = cos(x - pi/2): the sine starts from its offset.
+  return Multisine({s.offset, {{s.amplitude, s.frequency_hz, -0.5 * std::numbers::pi}}, s.start_s});
+}
+
+Reference Reference::Multisine(const MultisineShape& s) {
   Reference r;
-  r.kind_ = Kind::kSine;
-  r.sine_ = s;
+  r.kind_ = Kind::kMultisine;
+  r.multisine_ = s;
   r.step_target_ = kNaN;
   r.breakpoints_s_ = {s.start_s};
+  return r;
+}
+
+Reference Reference::Chirp(const ChirpShape& s) {
+  Reference r;
+  r.kind_ = Kind::kChirp;
+  r.chirp_ = s;
+  r.step_target_ = kNaN;
+  r.breakpoints_s_ = {s.start_s, s.start_s + s.duration_s};
   return r;
 }
 
@@ -82,10 +96,20 @@ Reference Reference::PressStroke(const PressStrokeShape& s) {
 }
 
 double Reference::Value(double t_s) const {
-  if (kind_ == Kind::kSine) {
-    if (t_s < sine_.start_s) return sine_.offset;
-    return sine_.offset + sine_.amplitude * std::sin(2.0 * std::numbers::pi * sine_.frequency_hz *
-                                                     (t_s - sine_.start_s));
+  if (kind_ == Kind::kMultisine) {
+    const double tau = std::max(0.0, t_s - multisine_.start_s);
+    double v = multisine_.offset;
+    for (const Tone& tone : multisine_.tones)
+      v += tone.amplitude *
+           std::cos(2.0 * std::numbers::pi * tone.frequency_hz * tau + tone.phase_rad);
+    return v;
+  }
+  if (kind_ == Kind::kChirp) {
+    const ChirpShape& c = chirp_;
+    const double tau = std::clamp(t_s - c.start_s, 0.0, c.duration_s);
+    const double cycles =
+        c.start_hz * tau + 0.5 * (c.end_hz - c.start_hz) * tau * tau / c.duration_s;
+    return c.offset + c.amplitude * std::cos(2.0 * std::numbers::pi * cycles);
   }
   // The last segment that has started; segments are few, so a linear search from the back.
   auto it = std::find_if(segments_.rbegin(), segments_.rend(),

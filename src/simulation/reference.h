@@ -27,6 +27,30 @@ struct SineShape {
   double start_s = 0.0;  ///< the sine starts from its offset at this time
 };
 
+/// A sum of cosines, offset + sum_i a_i cos(2 pi f_i (t - start) + phi_i), from start_s on
+/// (offset + sum_i a_i cos(phi_i) before).
+struct Tone {
+  double amplitude = 0.0;
+  double frequency_hz = 1.0;
+  double phase_rad = 0.0;
+};
+struct MultisineShape {
+  double offset = 0.0;
+  std::vector<Tone> tones;
+  double start_s = 0.0;
+};
+
+/// Linear frequency sweep: offset + amplitude cos(2 pi (f0 tau + (f1 - f0) tau^2 / (2 D))),
+/// tau = t - start_s clamped to [0, D]: held at its start value before and its end value after.
+struct ChirpShape {
+  double offset = 0.0;
+  double amplitude = 0.0;
+  double start_hz = 1.0;
+  double end_hz = 6.0;
+  double duration_s = 20.0;
+  double start_s = 0.0;
+};
+
 /// Press stroke: rest at start, approach, press, dwell, return. Each move is a trapezoidal
 /// velocity profile that starts and ends at rest and is limited by acceleration_per_s2.
 struct PressStrokeShape {
@@ -47,6 +71,8 @@ class Reference {
   static Reference Step(const StepShape& s);
   static Reference Ramp(const RampShape& s);
   static Reference Sine(const SineShape& s);
+  static Reference Multisine(const MultisineShape& s);
+  static Reference Chirp(const ChirpShape& s);
   static Reference PressStroke(const PressStrokeShape& s);
 
   double Value(double t_s) const;
@@ -57,13 +83,14 @@ class Reference {
   const std::vector<double>& breakpoints_s() const { return breakpoints_s_; }
 
  private:
-  enum class Kind { kPiecewise, kStep, kSine };
+  enum class Kind { kPiecewise, kStep, kMultisine, kChirp };
   struct Segment {  // x(t) = x0 + v0 (t - t0) + a (t - t0)^2 / 2 for t >= t0
     double t0, x0, v0, a;
   };
   Kind kind_ = Kind::kPiecewise;
   std::vector<Segment> segments_;
-  SineShape sine_;
+  MultisineShape multisine_;
+  ChirpShape chirp_;
   double step_target_;
   std::vector<double> breakpoints_s_;
 };

@@ -1,0 +1,207 @@
+#include "identification/tf_fit.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <Eigen/Dense>
+#include <unsupported/Eigen/NonLinearOptimization>
+#include <unsupported/Eigen/NumericalDiff>
+
+#include "linear/state_space.h"
+#include "linear/time_response.h"
+
+namespace hydroservo {
+namespace {
+
+using Complex = std::complex<double>;
+
+// The model from its free coefficients: numerator b_m..b_0, then the non-integrating
+// denominator's a_{n'-1}..a_0 (monic, n' = den_order - integrator).
+TransferFunction Assemble(const Eigen::VectorXd& c, const ModelStructure& m) {
+  std::vector<double> num(static_cast<std::size_t>(m.num_order) + 1);
+  for (int i = 0; i <= m.num_order; ++i) num[static_cast<std::size_t>(i)] = c(i);
+  const int n = m.den_order - (m.integrator ? 1 : 0);
+  std::vector<double> den{1.0};
+  for (int i = 0; i < n; ++i) den.push_back(c(m.num_order + 1 + i));
+  if (m.integrator) den.push_back(0.0);
+  return TransferFunction(Polynomial(num), Polynomial(den));
+}
+
+Eigen::VectorXd Disassemble(const TransferFunction& g, const ModelStructure& m) {
+  const TransferFunction n = g.Normalized();
+  Eigen::VectorXd c(m.parameters());
+  for (int i = 0; i <= m.num_order; ++i) c(i) = n.num().coefficient(m.num_order - i);
+  const int shift = m.integrator ? 1 : 0;
+  const int nd = m.den_order - shift;
+  for (int i = 0; i < nd; ++i) c(m.num_order + 1 + i) = n.den().coefficient(m.den_order - 1 - i);
+  return c;
+}
+
+}  // namespace
+
+void ModelStructure::Validate() const {
+  if (den_order < 1 || den_order > 10)
+    throw std::invalid_argument(fmt::format("--order {} must be in [1, 10]", den_order));
+  if (num_order < 0 || num_order > den_order - 1)
+    throw std::invalid_argument(
+        fmt::format("--zeros {} must be in [0, {}] (strictly proper for --order {})", num_order,
+                    den_order - 1, den_order));
+  if (integrator && den_order < 1) throw std::invalid_argument("--integrator needs --order >= 1");
+}
+
+TransferFunction FitFrequencyResponse(const std::vector<FrfPoint>& points, const ModelStructure& m,
+                                      int iterations) {
+  m.Validate();
+  const int n = m.den_order - (m.integrator ? 1 : 0);  // free denominator degree
+  const int unknowns = m.num_order + 1 + n;
+  if (2 * static_cast<int>(points.size()) < unknowns)
+    throw std::invalid_argument(
+        fmt::format("{} frequency points cannot fix {} coefficients: give at least {} frequencies",
+                    points.size(), unknowns, (unknowns + 1) / 2));
+  double log_sum = 0.0;
+  for (const FrfPoint& p : points) log_sum += std::log(p.frequency_rad_s);
+  const double ws = std::exp(log_sum / static_cast<double>(points.size()));
+  // H = G (j w) when the integrator is known: the rest of the model is B / A.
+  std::vector<Complex> h, s;
+  for (const FrfPoint& p : points) {
+    const Complex jw(0.0, p.frequency_rad_s / ws);
+    s.push_back(jw);
+    h.push_back(m.integrator ? p.response * Complex(0.0, p.frequency_rad_s) : p.response);
+  }
+  Eigen::VectorXd weight = Eigen::VectorXd::Ones(static_cast<Eigen::Index>(points.size()));
+  for (std::size_t i = 0; i < h.size(); ++i)
+    weight(static_cast<Eigen::Index>(i)) = 1.0 / std::abs(h[i]);
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(unknowns);
+  for (int it = 0; it < std::max(1, iterations); ++it) {
+    // Rows: w (sum_k a_k s^k H - sum_k b_k s^k) = -w s^n H, real and imaginary parts.
+    Eigen::MatrixXd a(2 * h.size(), unknowns);
+    Eigen::VectorXd rhs(2 * h.size());
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      const double w = weight(static_cast<Eigen::Index>(i));
+      const auto r = static_cast<Eigen::Index>(2 * i);
+      for (int k = 0; k <= m.num_order; ++k) {
+        const Complex v = -std::pow(s[i], m.num_order - k) * w;
+        a(r, k) = v.real();
+        a(r + 1, k) = v.imag();
+      }
+      for (int k = 0; k < n; ++k) {
+        const Complex v = std::pow(s[i], n - 1 - k) * h[i] * w;
+        a(r, m.num_order + 1 + k) = v.real();
+        a(r + 1, m.num_order + 1 + k) = v.imag();
+      }
+      const Complex b = -std::pow(s[i], n) * h[i] * w;
+      rhs(r) = b.real();
+      rhs(r + 1) = b.imag();
+    }
+    const Eigen::VectorXd next = a.colPivHouseholderQr().solve(rhs);
+    const bool settled = it > 0 && (next - x).norm() <= 1e-13 * next.norm();
+    x = next;
+    // Sanathanan-Koerner: divide by the last denominator so the linear problem approaches the
+    // relative output error.
+    for (std::size_t i = 0; i < h.size(); ++i) {
+      Complex den = std::pow(s[i], n);
+      for (int k = 0; k < n; ++k) den += x(m.num_order + 1 + k) * std::pow(s[i], n - 1 - k);
+      weight(static_cast<Eigen::Index>(i)) = 1.0 / (std::abs(h[i]) * std::abs(den));
+    }
+    if (settled) break;
+  }
+  // Undo the frequency scaling: s = ws s~, so a coefficient of s~^k carries ws^(n - k).
+  Eigen::VectorXd c(unknowns);
+  for (int k = 0; k <= m.num_order; ++k) c(k) = x(k) * std::pow(ws, n - (m.num_order - k));
+  for (int k = 0; k < n; ++k) c(m.num_order + 1 + k) = x(m.num_order + 1 + k) * std::pow(ws, k + 1);
+  return Assemble(c, m);
+}
+
+std::vector<double> SimulateRecord(const TransferFunction& g, const IoRecord& r) {
+  const StateSpace s = ToStateSpace(g);
+  std::vector<double> y(r.t_s.size());
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(s.order());
+  double dt_cached = -1.0;
+  ZeroOrderHold hold;
+  for (std::size_t k = 0; k < r.t_s.size(); ++k) {
+    y[k] = (s.order() > 0 ? (s.c * x)(0, 0) : 0.0) + s.d(0, 0) * r.u[k];
+    if (k + 1 == r.t_s.size() || s.order() == 0) continue;
+    const double dt = r.t_s[k + 1] - r.t_s[k];
+    if (std::abs(dt - dt_cached) > 1e-9 * dt) {  // uniform records discretize once
+      hold = Discretize(s, dt);
+      dt_cached = dt;
+    }
+    x = hold.phi * x + hold.gamma * r.u[k];
+  }
+  return y;
+}
+
+double FitPercent(const std::vector<double>& y, const std::vector<double>& y_model) {
+  double mean = 0.0;
+  for (double v : y) mean += v;
+  mean /= static_cast<double>(y.size());
+  double err = 0.0, spread = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) {
+    err += (y[i] - y_model[i]) * (y[i] - y_model[i]);
+    spread += (y[i] - mean) * (y[i] - mean);
+  }
+  return 100.0 * (1.0 - std::sqrt(err / spread));
+}
+
+namespace {
+
+// Residuals of the coefficients c = c0 (1 + theta): each record's error over its output spread.
+struct OutputErrorFunctor {
+  using Scalar = double;
+  using InputType = Eigen::VectorXd;
+  using ValueType = Eigen::VectorXd;
+  using JacobianType = Eigen::MatrixXd;
+  enum { InputsAtCompileTime = Eigen::Dynamic, ValuesAtCompileTime = Eigen::Dynamic };
+
+  const std::vector<IoRecord>* records;
+  const ModelStructure* m;
+  Eigen::VectorXd c0;
+  int values_count;
+
+  int inputs() const { return static_cast<int>(c0.size()); }
+  int values() const { return values_count; }
+
+  int operator()(const Eigen::VectorXd& theta, Eigen::VectorXd& f) const {
+    const TransferFunction g = Assemble(c0.array() * (1.0 + theta.array()), *m);
+    Eigen::Index row = 0;
+    for (const IoRecord& r : *records) {
+      const std::vector<double> y = SimulateRecord(g, r);
+      double mean = 0.0, spread = 0.0;
+      for (double v : r.y) mean += v;
+      mean /= static_cast<double>(r.y.size());
+      for (double v : r.y) spread += (v - mean) * (v - mean);
+      const double scale = 1.0 / std::sqrt(spread);
+      for (std::size_t i = 0; i < y.size(); ++i) f(row++) = (r.y[i] - y[i]) * scale;
+    }
+    return 0;
+  }
+};
+
+}  // namespace
+
+OutputErrorResult FitOutputError(const std::vector<IoRecord>& records,
+                                 const TransferFunction& initial, const ModelStructure& m) {
+  m.Validate();
+  OutputErrorFunctor functor;
+  functor.records = &records;
+  functor.m = &m;
+  functor.c0 = Disassemble(initial, m);
+  for (Eigen::Index i = 0; i < functor.c0.size(); ++i)
+    if (functor.c0(i) == 0.0) functor.c0(i) = 1e-6;  // a relative step needs a scale
+  functor.values_count = 0;
+  for (const IoRecord& r : records) functor.values_count += static_cast<int>(r.y.size());
+  using Jacobian = Eigen::NumericalDiff<OutputErrorFunctor, Eigen::Central>;
+  Jacobian numeric(functor, 1e-10);  // steps of 1e-5 of each coefficient
+  Eigen::LevenbergMarquardt<Jacobian> lm(numeric);
+  lm.parameters.maxfev = 400 * (functor.inputs() + 1);
+  lm.parameters.xtol = 1e-14;
+  lm.parameters.ftol = 1e-16;
+  Eigen::VectorXd theta = Eigen::VectorXd::Zero(functor.inputs());
+  lm.minimize(theta);
+  OutputErrorResult result{Assemble(functor.c0.array() * (1.0 + theta.array()), m),
+                           static_cast<int>(lm.iter), lm.fvec.squaredNorm()};
+  return result;
+}
+
+}  // namespace hydroservo

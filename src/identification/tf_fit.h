@@ -1,0 +1,46 @@
+#pragma once
+// Continuous transfer functions fitted to data: to frequency-response points (Levy's linear least
+// squares refined by Sanathanan-Koerner iterations) and to time records (output error,
+// Levenberg-Marquardt), with MATLAB compare's fit %.
+
+#include <vector>
+
+#include "identification/frf_estimate.h"
+#include "identification/record.h"
+#include "linear/transfer_function.h"
+
+namespace hydroservo {
+
+struct ModelStructure {
+  int den_order = 3;        ///< denominator degree, the integrator included
+  int num_order = 0;        ///< numerator degree (zeros)
+  bool integrator = false;  ///< a known pole at s = 0 (the cylinder)
+  /// @throws std::invalid_argument when the orders do not make a proper model.
+  void Validate() const;
+  int parameters() const { return num_order + 1 + den_order - (integrator ? 1 : 0); }
+};
+
+/// Minimizes sum |A(jw) G(jw) - B(jw)|^2 / |A_prev(jw) G(jw)|^2 (relative error, A monic),
+/// starting from Levy's A_prev = 1. Frequencies are scaled by their geometric mean for
+/// conditioning.
+TransferFunction FitFrequencyResponse(const std::vector<FrfPoint>& points, const ModelStructure& m,
+                                      int iterations = 30);
+
+/// The model's output from rest for a record's input, held between samples (zero-order hold).
+std::vector<double> SimulateRecord(const TransferFunction& g, const IoRecord& r);
+
+/// 100 (1 - |y - y_model| / |y - mean(y)|), as MATLAB's compare.
+double FitPercent(const std::vector<double>& y, const std::vector<double>& y_model);
+
+struct OutputErrorResult {
+  TransferFunction model;
+  int iterations = 0;
+  double cost = 0.0;  ///< sum of squared residuals, each record scaled by its output's spread
+};
+
+/// Refines `initial` to minimize the simulation error over the records (Eigen's
+/// Levenberg-Marquardt on coefficients relative to the initial ones).
+OutputErrorResult FitOutputError(const std::vector<IoRecord>& records,
+                                 const TransferFunction& initial, const ModelStructure& m);
+
+}  // namespace hydroservo
