@@ -53,6 +53,8 @@ add_library(hydroservo_core STATIC
   src/simulation/plant_integrator.cc
   src/simulation/simulator.cc
   src/simulation/metrics.cc
+  src/simulation/excitation.cc
+  src/simulation/experiment.cc
   src/io/toml_reader.cc
   src/io/scenario_file.cc
   src/io/atomic_file.cc
@@ -63,7 +65,6 @@ add_library(hydroservo_core STATIC
   src/identification/frf_estimate.cc
   src/identification/tf_fit.cc
   src/identification/identify.cc
-  src/identification/excitation.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
 target_link_libraries(hydroservo_core PUBLIC fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
@@ -77,6 +78,8 @@ add_executable(hydroservo
   src/cli/analyze_command.cc
   src/cli/c2d_command.cc
   src/cli/coefficients.cc
+  src/cli/experiment_command.cc
+  src/cli/identify_command.cc
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 

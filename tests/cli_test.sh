@@ -115,5 +115,28 @@ check "c2d prints the discrete coefficients" grep -q '"denominator"' "$work/out"
 run c2d --num 1 --den "1 1" --ts 0.1 --method simpson
 check "an unknown c2d method is refused" fails_with "allowed: zoh, foh, tustin, backward_euler, matched"
 
+# experiment and identify
+run experiment --freqs 1:1:6 --periods 4 --settle-s 0.5 --out "$work/exp"
+check "experiment writes one CSV per frequency" [ "$(ls "$work/exp" | wc -l)" -eq 6 ]
+check "experiment prints the measured response" grep -q "distortion" "$work/out"
+run experiment --signal multisine --freqs 1:1:6 --periods 3 --settle-s 0.5 --out "$work/ms"
+check "a multisine record" [ -s "$work/ms/multisine.csv" ]
+run identify "$work"/exp/*.csv --order 3 --integrator --validate "$work/ms/multisine.csv" \
+  --bode-file "$work/id_bode.csv" --json
+check "identify --json has its keys" python3 -c '
+import json, sys
+j = json.load(open(sys.argv[1]))
+for k in ("numerator", "denominator", "poles", "fit_percent", "validation_fit_percent"):
+    assert k in j, k
+assert j["denominator"][0] == 1.0 and j["denominator"][-1] == 0.0
+assert j["validation_fit_percent"] > 90, j["validation_fit_percent"]
+' "$work/out"
+check "identify writes the Bode comparison" grep -q "^frequency_rad_s,measured_magnitude_db" "$work/id_bode.csv"
+printf 't_s,command_v,position_m\n0,1,0\n0.001,nan,0\n' >"$work/bad.csv"
+run identify "$work/bad.csv" --order 1
+check "a NaN in the data is refused with its line and column" fails_with "bad.csv:3: column command_v"
+run identify "$work"/exp/sine_1hz.csv --order 3 --integrator --input u
+check "a missing column is refused" fails_with 'no column "u"'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -39,4 +39,19 @@ std::vector<double> ParseNumbers(const std::string& option, const std::string& t
   return values;
 }
 
+std::vector<double> ParseRange(const std::string& option, const std::string& text) {
+  if (text.find(':') == std::string::npos) return ParseNumbers(option, text);
+  std::string spaced = text;
+  for (char& c : spaced)
+    if (c == ':') c = ' ';
+  const std::vector<double> v = ParseNumbers(option, spaced);
+  if (v.size() != 3 || !(v[1] > 0.0) || !(v[2] >= v[0]) || (v[2] - v[0]) / v[1] > 1e5)
+    throw std::invalid_argument(fmt::format(
+        "{}: \"{}\" must be START:STEP:STOP with STEP > 0 and STOP >= START", option, text));
+  std::vector<double> out;
+  const long n = static_cast<long>(std::floor((v[2] - v[0]) / v[1] + 1e-9));
+  for (long i = 0; i <= n; ++i) out.push_back(v[0] + static_cast<double>(i) * v[1]);
+  return out;
+}
+
 }  // namespace hydroservo::cli

@@ -10,4 +10,8 @@ namespace hydroservo::cli {
 /// @throws std::invalid_argument naming the option and the bad entry.
 std::vector<double> ParseNumbers(const std::string& option, const std::string& text);
 
+/// "1:0.5:6" (start:step:stop, stop included) or a list "1,2,4".
+/// @throws std::invalid_argument naming the option and what is allowed.
+std::vector<double> ParseRange(const std::string& option, const std::string& text);
+
 }  // namespace hydroservo::cli

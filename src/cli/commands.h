@@ -11,5 +11,7 @@ void AddSimulateCommand(CLI::App& app, int& exit_code);
 void AddBenchCommand(CLI::App& app, int& exit_code);
 void AddAnalyzeCommand(CLI::App& app, int& exit_code);
 void AddC2dCommand(CLI::App& app, int& exit_code);
+void AddExperimentCommand(CLI::App& app, int& exit_code);
+void AddIdentifyCommand(CLI::App& app, int& exit_code);
 
 }  // namespace hydroservo::cli

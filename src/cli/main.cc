@@ -17,6 +17,8 @@ int main(int argc, char** argv) {
   hydroservo::cli::AddBenchCommand(app, exit_code);
   hydroservo::cli::AddAnalyzeCommand(app, exit_code);
   hydroservo::cli::AddC2dCommand(app, exit_code);
+  hydroservo::cli::AddExperimentCommand(app, exit_code);
+  hydroservo::cli::AddIdentifyCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

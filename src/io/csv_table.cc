@@ -24,9 +24,27 @@ std::vector<std::string> Split(const std::string& line) {
 
 }  // namespace
 
-const std::vector<double>& CsvTable::Column(const std::string& name) const {
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i] == name) return columns[i];
+std::vector<double> CsvTable::Column(const std::string& name) const {
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (names[c] != name) continue;
+    std::vector<double> values;
+    values.reserve(fields[c].size());
+    for (std::size_t row = 0; row < fields[c].size(); ++row) {
+      const std::string& text = fields[c][row];
+      std::size_t used = 0;
+      double v = std::nan("");
+      try {
+        v = std::stod(text, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != text.size() || text.empty() || !std::isfinite(v))
+        throw CsvError(fmt::format("{}:{}: column {}: \"{}\" is not a finite number", file,
+                                   row_lines[row], name, text));
+      values.push_back(v);
+    }
+    return values;
+  }
   std::string have;
   for (const auto& n : names) have += (have.empty() ? "" : ", ") + n;
   throw CsvError(fmt::format("{}:1: no column \"{}\"; the columns are: {}", file, name, have));
@@ -41,7 +59,7 @@ CsvTable ReadCsv(const std::string& path) {
   if (!std::getline(in, line) || Split(line).empty())
     throw CsvError(fmt::format("{}:1: empty file; expected a header row of column names", path));
   t.names = Split(line);
-  t.columns.resize(t.names.size());
+  t.fields.resize(t.names.size());
   int line_number = 1;
   while (std::getline(in, line)) {
     ++line_number;
@@ -50,19 +68,7 @@ CsvTable ReadCsv(const std::string& path) {
     if (fields.size() != t.names.size())
       throw CsvError(fmt::format("{}:{}: {} fields, the header has {}", path, line_number,
                                  fields.size(), t.names.size()));
-    for (std::size_t c = 0; c < fields.size(); ++c) {
-      std::size_t used = 0;
-      double v = std::nan("");
-      try {
-        v = std::stod(fields[c], &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != fields[c].size() || fields[c].empty() || !std::isfinite(v))
-        throw CsvError(fmt::format("{}:{}: column {}: \"{}\" is not a finite number", path,
-                                   line_number, t.names[c], fields[c]));
-      t.columns[c].push_back(v);
-    }
+    for (std::size_t c = 0; c < fields.size(); ++c) t.fields[c].push_back(fields[c]);
     t.row_lines.push_back(line_number);
   }
   return t;

@@ -95,7 +95,13 @@ Reference Reference::PressStroke(const PressStrokeShape& s) {
   return r;
 }
 
-double Reference::Value(double t_s) const {
+Reference Reference::Scaled(double k) const {
+  Reference r = *this;
+  r.scale_ *= k;
+  return r;
+}
+
+double Reference::RawValue(double t_s) const {
   if (kind_ == Kind::kMultisine) {
     const double tau = std::max(0.0, t_s - multisine_.start_s);
     double v = multisine_.offset;

@@ -75,9 +75,11 @@ class Reference {
   static Reference Chirp(const ChirpShape& s);
   static Reference PressStroke(const PressStrokeShape& s);
 
-  double Value(double t_s) const;
+  double Value(double t_s) const { return scale_ * RawValue(t_s); }
+  /// The same shape times k (a position reference made from a command in volts, say).
+  Reference Scaled(double k) const;
   /// Final value of a step (the target), NaN for other shapes.
-  double StepTarget() const { return step_target_; }
+  double StepTarget() const { return scale_ * step_target_; }
   bool is_step() const { return kind_ == Kind::kStep; }
   /// Times where the reference or one of its derivatives jumps: the integrator stops there.
   const std::vector<double>& breakpoints_s() const { return breakpoints_s_; }
@@ -87,7 +89,10 @@ class Reference {
   struct Segment {  // x(t) = x0 + v0 (t - t0) + a (t - t0)^2 / 2 for t >= t0
     double t0, x0, v0, a;
   };
+  double RawValue(double t_s) const;
+
   Kind kind_ = Kind::kPiecewise;
+  double scale_ = 1.0;
   std::vector<Segment> segments_;
   MultisineShape multisine_;
   ChirpShape chirp_;

@@ -7,11 +7,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "identification/excitation.h"
 #include "identification/identify.h"
 #include "io/csv_table.h"
 #include "linear/time_response.h"
 #include "model/linearize.h"
+#include "simulation/excitation.h"
 
 namespace hydroservo {
 namespace {

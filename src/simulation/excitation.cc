@@ -1,4 +1,4 @@
-#include "identification/excitation.h"
+#include "simulation/excitation.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,0 +1,102 @@
+#include <cmath>
+#include <complex>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cli/coefficients.h"
+#include "cli/commands.h"
+#include "identification/frf_estimate.h"
+#include "io/atomic_file.h"
+#include "io/scenario_file.h"
+#include "io/signals_csv.h"
+#include "simulation/experiment.h"
+
+namespace hydroservo::cli {
+namespace {
+
+struct ExperimentCliOptions {
+  std::string scenario;
+  std::string freqs = "1:0.5:6";
+  std::string signal = "sine";
+  std::string out = "hydroservo-experiment";
+  ExperimentOptions experiment;
+};
+
+int Run(ExperimentCliOptions o) {
+  const Scenario base = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
+  o.experiment.frequencies_hz = ParseRange("--freqs", o.freqs);
+  if (o.signal == "sine") {
+    o.experiment.kind = ExcitationKind::kSine;
+  } else if (o.signal == "multisine") {
+    o.experiment.kind = ExcitationKind::kMultisine;
+  } else if (o.signal == "chirp") {
+    o.experiment.kind = ExcitationKind::kChirp;
+  } else {
+    throw std::invalid_argument(
+        fmt::format("--signal {}: unknown; allowed: sine, multisine, chirp", o.signal));
+  }
+  const std::vector<ExperimentRun> runs = PlanExperiment(base, o.experiment);
+  // Every run first, then the files: a run that fails leaves the folder as it was.
+  std::vector<SimulationResult> results;
+  for (const ExperimentRun& run : runs) results.push_back(Simulate(run.scenario));
+  std::filesystem::create_directories(o.out);
+  fmt::print("hydroservo experiment: {} on {} ({} V, {}), files in {}\n", o.signal,
+             o.scenario.empty() ? "the built-in default plant" : o.scenario,
+             o.experiment.amplitude_v,
+             o.experiment.hold_kp_v_per_m > 0
+                 ? fmt::format("position held by Kp = {:g} V/m", o.experiment.hold_kp_v_per_m)
+                 : std::string("open loop"),
+             o.out);
+  if (o.experiment.kind == ExcitationKind::kSine)
+    fmt::print("  {:>8} {:>14} {:>12} {:>14}  {}\n", "f (Hz)", "|G| (m/V, dB)", "phase (deg)",
+               "distortion %", "file");
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string file = (std::filesystem::path(o.out) / (runs[i].name + ".csv")).string();
+    WriteFileAtomically(file, SignalsToCsv(results[i].signals));
+    if (o.experiment.kind != ExcitationKind::kSine) {
+      fmt::print("  wrote {} ({} rows)\n", file, results[i].signals.size());
+      continue;
+    }
+    IoRecord r{file, {}, {}, {}};
+    for (const SignalRow& row : results[i].signals) {
+      r.t_s.push_back(row.t_s);
+      r.u.push_back(row.command_v);
+      r.y.push_back(row.position_m);
+    }
+    const FrfPoint p = EstimateAt(r, runs[i].frequency_hz, o.experiment.settle_s);
+    fmt::print("  {:>8.4g} {:>14.5g} {:>12.5g} {:>14.3g}  {}\n", runs[i].frequency_hz,
+               20 * std::log10(std::abs(p.response)), std::arg(p.response) * 180 / M_PI,
+               p.distortion_percent, file);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void AddExperimentCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<ExperimentCliOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "experiment", "run identification experiments (sine tests, multisine, chirp) on the model");
+  cmd->add_option("scenario", o->scenario,
+                  "scenario file whose plant is tested (default built-in)");
+  cmd->add_option("--freqs", o->freqs, "START:STEP:STOP or a list, in Hz")->capture_default_str();
+  cmd->add_option("--signal", o->signal, "sine (one run per frequency), multisine or chirp")
+      ->capture_default_str();
+  cmd->add_option("--amplitude", o->experiment.amplitude_v, "command amplitude (V)")
+      ->capture_default_str();
+  cmd->add_option("--periods", o->experiment.periods, "measured periods after the transient")
+      ->capture_default_str();
+  cmd->add_option("--settle-s", o->experiment.settle_s, "transient before the measured periods (s)")
+      ->capture_default_str();
+  cmd->add_option("--duration-s", o->experiment.chirp_duration_s, "chirp duration (s)")
+      ->capture_default_str();
+  cmd->add_option("--hold-kp", o->experiment.hold_kp_v_per_m,
+                  "close a low-gain position loop u = excitation - Kp x (V/m); 0: open loop");
+  cmd->add_option("--out", o->out, "output folder")->capture_default_str();
+  cmd->callback([o, &exit_code] { exit_code = Run(*o); });
+}
+
+}  // namespace hydroservo::cli
