@@ -78,6 +78,7 @@ add_executable(hydroservo
   src/cli/analyze_command.cc
   src/cli/c2d_command.cc
   src/cli/coefficients.cc
+  src/cli/format.cc
   src/cli/experiment_command.cc
   src/cli/identify_command.cc
 )

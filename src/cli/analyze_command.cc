@@ -9,6 +9,7 @@
 
 #include "cli/coefficients.h"
 #include "cli/commands.h"
+#include "cli/format.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "linear/frequency_response.h"
@@ -118,15 +119,9 @@ Json Describe(const TransferFunction& g, const StepInfoOptions& step_options) {
 }
 
 std::string RootList(const Json& roots) {
-  if (roots.empty()) return "none";
-  std::string out;
-  for (const auto& r : roots) {
-    const double re = r[0], im = r[1];
-    if (!out.empty()) out += ", ";
-    out += im == 0.0 ? fmt::format("{:.6g}", re)
-                     : fmt::format("{:.6g} {} {:.6g}j", re, im < 0 ? "-" : "+", std::abs(im));
-  }
-  return out;
+  std::vector<Complex> r;
+  for (const auto& pair : roots) r.emplace_back(pair[0].get<double>(), pair[1].get<double>());
+  return FormatRoots(r);
 }
 
 std::string Value(const Json& v, const char* format_unit) {

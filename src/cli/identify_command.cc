@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/format.h"
 #include "identification/identify.h"
 #include "io/atomic_file.h"
 #include "linear/frequency_response.h"
@@ -27,17 +28,6 @@ struct IdentifyCliOptions {
   IdentifyOptions identify;
   bool json = false;
 };
-
-std::string RootList(const std::vector<Complex>& roots) {
-  std::string out;
-  for (const Complex& r : roots) {
-    if (!out.empty()) out += ", ";
-    out += r.imag() == 0.0 ? fmt::format("{:.6g}", r.real())
-                           : fmt::format("{:.6g} {} {:.6g}j", r.real(), r.imag() < 0 ? "-" : "+",
-                                         std::abs(r.imag()));
-  }
-  return out;
-}
 
 // The measured phase on the branch nearest the model's, so the two columns read alike.
 double NearestBranchDeg(double measured_deg, double model_deg) {
@@ -97,7 +87,7 @@ int Run(const IdentifyCliOptions& o) {
   fmt::print("  model      {}\n", model.ToString());
   fmt::print("  num        {}\n", fmt::join(model.num().coefficients(), " "));
   fmt::print("  den        {}\n", fmt::join(model.den().coefficients(), " "));
-  fmt::print("  poles      {}\n", RootList(model.Poles()));
+  fmt::print("  poles      {}\n", FormatRoots(model.Poles()));
   fmt::print("  fit        {:.2f} % on the estimation data (mean of {} record(s))\n", fit,
              result.fit_percent.size());
   if (validation_fit) fmt::print("  validation {:.2f} % on {}\n", *validation_fit, o.validate);
