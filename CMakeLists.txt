@@ -65,6 +65,10 @@ add_library(hydroservo_core STATIC
   src/identification/frf_estimate.cc
   src/identification/tf_fit.cc
   src/identification/identify.cc
+  src/report/plot.cc
+  src/report/html_report.cc
+  src/report/render.cc
+  src/report/reproduction.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
 target_link_libraries(hydroservo_core PUBLIC fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
@@ -81,6 +85,7 @@ add_executable(hydroservo
   src/cli/format.cc
   src/cli/experiment_command.cc
   src/cli/identify_command.cc
+  src/cli/reproduce_command.cc
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 
@@ -102,4 +107,8 @@ if(HYDROSERVO_BUILD_TESTS)
   # The command line as a user runs it: exit codes, messages, output files.
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
                             $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+  # The reproduction report as a person sees it: rendered by headless Chromium.
+  add_test(NAME report_in_browser
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report_browser_test.sh
+                   $<TARGET_FILE:hydroservo>)
 endif()

@@ -13,5 +13,6 @@ void AddAnalyzeCommand(CLI::App& app, int& exit_code);
 void AddC2dCommand(CLI::App& app, int& exit_code);
 void AddExperimentCommand(CLI::App& app, int& exit_code);
 void AddIdentifyCommand(CLI::App& app, int& exit_code);
+void AddReproduceCommand(CLI::App& app, int& exit_code);
 
 }  // namespace hydroservo::cli

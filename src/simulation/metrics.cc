@@ -14,7 +14,7 @@ double CrossingTime(const SignalLog& s, std::size_t i, double level) {
   return s[i - 1].t_s + (level - y0) / (y1 - y0) * (s[i].t_s - s[i - 1].t_s);
 }
 
-void AddStepMetrics(const SignalLog& s, const Reference& reference, const StepInfoOptions& o,
+void AddStepMetrics(const SignalLog& s, const Reference& reference, const StepMetricOptions& o,
                     RunMetrics& m) {
   // The step instant is the first breakpoint; the response is measured from the row there.
   const double t_step = reference.breakpoints_s().front();
@@ -59,7 +59,7 @@ void AddStepMetrics(const SignalLog& s, const Reference& reference, const StepIn
 }  // namespace
 
 RunMetrics ComputeMetrics(const SignalLog& s, const Reference& reference, bool closed_loop,
-                          const StepInfoOptions& options) {
+                          const StepMetricOptions& options) {
   RunMetrics m;
   double sum_sq = 0.0, worst = 0.0;
   for (const SignalRow& r : s) {

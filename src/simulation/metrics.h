@@ -9,7 +9,7 @@
 
 namespace hydroservo {
 
-struct StepInfoOptions {
+struct StepMetricOptions {
   double rise_low = 0.1;  ///< RiseTimeLimits
   double rise_high = 0.9;
   double settling_threshold = 0.02;  ///< SettlingTimeThreshold
@@ -31,6 +31,6 @@ struct RunMetrics {
 
 /// @pre signals is non-empty and on an increasing time grid.
 RunMetrics ComputeMetrics(const SignalLog& signals, const Reference& reference, bool closed_loop,
-                          const StepInfoOptions& options = {});
+                          const StepMetricOptions& options = {});
 
 }  // namespace hydroservo

@@ -1,0 +1,55 @@
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "report/html_report.h"
+#include "report/render.h"
+#include "report/reproduction.h"
+
+namespace hydroservo::cli {
+namespace {
+
+int Run(const std::string& out) {
+  Reproduction r = Reproduce();
+  std::filesystem::create_directories(out);
+  const std::vector<std::string> svgs = RenderFigures(r.figures, out);
+  for (std::size_t i = 0; i < svgs.size(); ++i)
+    r.sections[static_cast<std::size_t>(r.figure_section[i])].svg.push_back(svgs[i]);
+  const std::string report = (std::filesystem::path(out) / "report.html").string();
+  WriteFileAtomically(report, HtmlReport("hydroservo: the paper reproduced", r.sections));
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  for (const ReproductionRow& row : r.table)
+    j.push_back({{"quantity", row.quantity},
+                 {"paper", row.paper},
+                 {"hydroservo", row.hydroservo},
+                 {"agreement", row.agreement},
+                 {"note", row.note}});
+  WriteFileAtomically((std::filesystem::path(out) / "reproduction.json").string(),
+                      j.dump(2) + "\n");
+  fmt::print("hydroservo reproduce: the paper's results on the model\n\n");
+  for (const ReproductionRow& row : r.table) {
+    fmt::print("  {}\n    paper:      {}\n    hydroservo: {}\n    [{}]{}{}\n", row.quantity,
+               row.paper, row.hydroservo, row.agreement, row.note.empty() ? "" : " ", row.note);
+  }
+  fmt::print("\nwrote {} ({} figures as SVG and PNG beside it) and reproduction.json\n", report,
+             r.figures.size());
+  return 0;
+}
+
+}  // namespace
+
+void AddReproduceCommand(CLI::App& app, int& exit_code) {
+  auto out = std::make_shared<std::string>("hydroservo-reproduce");
+  CLI::App* cmd = app.add_subcommand(
+      "reproduce", "run the paper's experiments on the model and compare with its numbers");
+  cmd->add_option("--out", *out, "folder for the report, the figures and the table")
+      ->capture_default_str();
+  cmd->callback([out, &exit_code] { exit_code = Run(*out); });
+}
+
+}  // namespace hydroservo::cli

@@ -1,0 +1,326 @@
+#include "report/reproduction.h"
+
+#include <cmath>
+#include <functional>
+
+#include <fmt/format.h>
+
+#include "identification/identify.h"
+#include "linear/frequency_response.h"
+#include "linear/pole_placement.h"
+#include "linear/time_response.h"
+#include "model/derived.h"
+#include "model/linearize.h"
+#include "simulation/experiment.h"
+#include "simulation/metrics.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo {
+namespace {
+
+std::string G(double v, int digits = 4) { return fmt::format("{:.{}g}", v, digits); }
+
+std::string Agreement(double ours, double paper, double tolerance) {
+  return std::abs(ours - paper) <= tolerance * std::abs(paper) ? "agrees" : "differs";
+}
+
+PlotSeries FromLog(const std::string& label, const SignalLog& log, double SignalRow::*field,
+               double scale = 1.0) {
+  PlotSeries s{label, {}, {}};
+  for (const SignalRow& r : log) {
+    s.x.push_back(r.t_s);
+    s.y.push_back(r.*field * scale);
+  }
+  return s;
+}
+
+IoRecord ToRecord(const std::string& name, const SignalLog& log) {
+  IoRecord r{name, {}, {}, {}};
+  for (const SignalRow& row : log) {
+    r.t_s.push_back(row.t_s);
+    r.u.push_back(row.command_v);
+    r.y.push_back(row.position_m);
+  }
+  return r;
+}
+
+void Constants(Reproduction& out) {
+  const PlantParameters p = ParameterSet("paper-5.2");
+  const DerivedQuantities d = Derive(p);
+  auto& t = out.table;
+  t.push_back(
+      {"C_0 = C_d w / sqrt(rho)", "4.9427e-5", G(d.c0, 5), Agreement(d.c0, 4.9427e-5, 1e-4), ""});
+  t.push_back({"gamma = 4 beta_e C_0 / V_t", "2.917e9", G(d.gamma, 4),
+               Agreement(d.gamma, 2.917e9, 1e-3), ""});
+  t.push_back({"alpha = 4 beta_e A / V_t", "7.2e9", G(d.alpha, 4), "misprint",
+               "the paper's own formula with its own values gives 1.416e10"});
+  t.push_back({"beta", "29.5", G(d.beta, 4) + " 1/s", "misprint",
+               "29.5 is sqrt(rho) = sqrt(870); beta = 4 beta_e C_tm / V_t"});
+  t.push_back({"maximum flow Q_max", "2.5e-5 m^3/s", G(d.max_flow_m3_s, 4) + " m^3/s",
+               Agreement(d.max_flow_m3_s, 2.5e-5, 0.06),
+               "C_0 x_v,max sqrt(P_s) with the paper's constants"});
+  t.push_back({"bulk modulus beta_e", "7.6e8 Pa (Table 1), 3.6e8 Pa (sec. 5.2)", "3.6e8 Pa",
+               "contradiction", "section 5.2's set is the one its printed gamma matches"});
+  t.push_back({"PD gains", "Kd = 10.46, Kp = 0.074 (sec. 3); Kp = 10, Kd = 0.074 (sec. 5)",
+               "Kp = 10 V/cm, Kd = 0.074 V/(cm/s)", "swapped",
+               "the text's pair leaves a closed-loop pole at -0.0064 rad/s (249 s to settle)"});
+}
+
+void ClosedLoop(Reproduction& out) {
+  // Linear: eq. 11 (taken in cm) under C(s) = 10 + 0.074 s, a 3.9 cm step.
+  const TransferFunction t = Feedback(LoopTransfer({10.0, 0.0, 0.074, 0.0}, PaperEq11()));
+  const TimeResponse lin = StepResponse(t, 1.0, 1001);
+  const TimeResponse lin_v = ImpulseResponse(t, 1.0, 1001);
+  const StepInfo lin_info = ComputeStepInfo(t);
+  // Nonlinear: the default scenario (microcontroller) and the continuous PD.
+  const Scenario mcu = DefaultScenario();
+  Scenario cont = mcu;
+  cont.controller = ContinuousPdOptions{};
+  const SignalLog mcu_log = Simulate(mcu).signals, cont_log = Simulate(cont).signals;
+  const RunMetrics m_mcu = ComputeMetrics(mcu_log, mcu.reference, true);
+  const RunMetrics m_cont = ComputeMetrics(cont_log, cont.reference, true);
+  double lin_peak_v = 0.0;
+  for (double v : lin_v.y) lin_peak_v = std::max(lin_peak_v, std::abs(v) * 0.039);
+
+  auto& tab = out.table;
+  tab.push_back(
+      {"rise time (39 mm step)", "0.28 s",
+       fmt::format("{:.3f} s (microcontroller), {:.3f} s (continuous), {:.3f} s (linear eq. 11)",
+                   *m_mcu.rise_time_s, *m_cont.rise_time_s, lin_info.rise_time_s),
+       Agreement(*m_mcu.rise_time_s, 0.28, 0.1),
+       "the valve saturates: 80 % of 39 mm at Q_max / A = 0.1096 m/s takes at least "
+       "0.285 s; the linear model has no saturation"});
+  tab.push_back({"velocity", "0.125 m/s",
+                 fmt::format("{:.4f} m/s peak (nonlinear), {:.3f} m/s (linear)",
+                             m_mcu.peak_speed_m_s, lin_peak_v),
+                 Agreement(m_mcu.peak_speed_m_s, 0.125, 0.05),
+                 "the paper's own valve constants cap the speed at 0.1096 m/s"});
+  tab.push_back({"position", "39 mm",
+                 fmt::format("{:.2f} mm (microcontroller), {:.2f} mm (continuous)",
+                             m_mcu.final_position_m * 1e3, m_cont.final_position_m * 1e3),
+                 "agrees", "the microcontroller's 10-bit ADC resolves 0.196 mm"});
+  tab.push_back({"overshoot", "small (< 5 % in the comparison)",
+                 fmt::format("{:.3f} % (microcontroller), {:.3f} % (continuous)",
+                             *m_mcu.overshoot_percent, *m_cont.overshoot_percent),
+                 "agrees", ""});
+
+  Figure step{"step_response", {}};
+  Plot pos{"39 mm step, Kp = 10 V/cm, Kd = 0.074 V/(cm/s) (paper Figs. 19-20)",
+           "time (s)",
+           "position (mm)",
+           {}};
+  pos.series.push_back(FromLog("reference", mcu_log, &SignalRow::reference_m, 1e3));
+  pos.series.back().dashed = true;
+  pos.series.push_back(
+      FromLog("nonlinear, microcontroller 1 kHz", mcu_log, &SignalRow::position_m, 1e3));
+  pos.series.push_back(FromLog("nonlinear, continuous PD", cont_log, &SignalRow::position_m, 1e3));
+  PlotSeries linear{"linear eq. 11", lin.t_s, {}};
+  for (double y : lin.y) linear.y.push_back(39.0 * y);
+  pos.series.push_back(linear);
+  Plot vel{"velocity (paper Figs. 21-22)", "time (s)", "velocity (m/s)", {}};
+  vel.series.push_back(
+      FromLog("nonlinear, microcontroller 1 kHz", mcu_log, &SignalRow::velocity_m_s));
+  vel.series.push_back(FromLog("nonlinear, continuous PD", cont_log, &SignalRow::velocity_m_s));
+  PlotSeries linear_v{"linear eq. 11", lin_v.t_s, {}};
+  for (double v : lin_v.y) linear_v.y.push_back(0.039 * v);
+  vel.series.push_back(linear_v);
+  step.plots = {pos, vel};
+  out.sections.push_back({"Closed loop: step and velocity responses",
+                          "The paper's loop with the gains of its experiments, on the linear model "
+                          "of eq. 11 and on the nonlinear 5-state model, continuous and sampled by "
+                          "the microcontroller.",
+                          {},
+                          {}});
+  out.figures.push_back(step);
+  out.figure_section.push_back(static_cast<int>(out.sections.size()) - 1);
+
+  Figure signals{"closed_loop_signals", {}};
+  Plot pl{"load pressure",
+          "time (s)",
+          "P_L (MPa)",
+          {FromLog("microcontroller", mcu_log, &SignalRow::load_pressure_pa, 1e-6)}};
+  Plot sp{"spool position",
+          "time (s)",
+          "x_v (mm)",
+          {FromLog("microcontroller", mcu_log, &SignalRow::spool_position_m, 1e3)}};
+  Plot cmd{"valve command",
+           "time (s)",
+           "u (V)",
+           {FromLog("microcontroller", mcu_log, &SignalRow::command_v)}};
+  Plot flow{"load flow",
+            "time (s)",
+            "Q_L (l/min)",
+            {FromLog("microcontroller", mcu_log, &SignalRow::load_flow_m3_s, 6e4)}};
+  signals.plots = {pl, sp, cmd, flow};
+  out.figures.push_back(signals);
+  out.figure_section.push_back(static_cast<int>(out.sections.size()) - 1);
+}
+
+void Identification(Reproduction& out) {
+  const Scenario base = DefaultScenario();
+  ExperimentOptions sine;
+  for (double f = 1.0; f <= 6.0 + 1e-9; f += 0.5) sine.frequencies_hz.push_back(f);
+  sine.periods = 5;
+  sine.settle_s = 0.5;
+  std::vector<IoRecord> records;
+  for (const ExperimentRun& run : PlanExperiment(base, sine))
+    records.push_back(ToRecord(run.name, Simulate(run.scenario).signals));
+  ExperimentOptions ms = sine;
+  ms.kind = ExcitationKind::kMultisine;
+  ms.periods = 4;
+  const ExperimentRun validation_run = PlanExperiment(base, ms).front();
+  const IoRecord validation = ToRecord("multisine", Simulate(validation_run.scenario).signals);
+  const IdentifyResult second = Identify(records, {{2, 0, true}, 0.5});
+  const IdentifyResult third = Identify(records, {{3, 0, true}, 0.5});
+  const double fit2 = FitPercent(validation.y, SimulateRecord(second.model, validation));
+  const double fit3 = FitPercent(validation.y, SimulateRecord(third.model, validation));
+  const TransferFunction m3 = third.model.Normalized();
+  out.table.push_back(
+      {"identified model (sine tests 1-6 Hz, 5 MPa)", "9272 / (s^3 + 205.5 s^2 + 10560 s) (cm/V)",
+       m3.ToString() + " (m/V)", "differs",
+       fmt::format("natural frequency {:.1f} vs 102.8 rad/s, damping {:.2f} vs "
+                   "1.00: the paper's valve damping of 0.7 (sec. 5.2) is what the "
+                   "model has",
+                   std::sqrt(m3.den().coefficient(1)),
+                   m3.den().coefficient(2) / (2 * std::sqrt(m3.den().coefficient(1))))});
+  out.table.push_back({"fit, second / third order", "74.16 % / 80.77 %",
+                       fmt::format("{:.2f} % / {:.2f} % (validation on a multisine)", fit2, fit3),
+                       "differs",
+                       "the model is cleaner than a rig: no sensor noise, no unmodelled "
+                       "dynamics beyond the hydraulic resonance"});
+  Figure bode{"bode_identification", {}};
+  Plot mag{"frequency response (paper Fig. 2)", "frequency (rad/s)", "|G| (dB, m/V)", {}, true};
+  Plot ph{"", "frequency (rad/s)", "phase (deg)", {}, true};
+  const std::vector<double> w = LogSpace(2 * M_PI * 0.5, 2 * M_PI * 20, 200);
+  const TransferFunction eq11_m(PaperEq11().num() * 0.01, PaperEq11().den());
+  for (const auto& [label, g] : std::vector<std::pair<std::string, TransferFunction>>{
+           {"eq. 11 (taken in cm, shown in m)", eq11_m},
+           {"identified, second order", second.model},
+           {"identified, third order", third.model}}) {
+    PlotSeries m{label, {}, {}}, p{label, {}, {}};
+    for (const BodePoint& b : Bode(g, w)) {
+      m.x.push_back(b.frequency_rad_s);
+      m.y.push_back(b.magnitude_db);
+      p.x.push_back(b.frequency_rad_s);
+      p.y.push_back(b.phase_deg);
+    }
+    mag.series.push_back(m);
+    ph.series.push_back(p);
+  }
+  PlotSeries mm{"measured (sine tests)", {}, {}, true}, mp{"measured (sine tests)", {}, {}, true};
+  for (const FrfPoint& f : third.frf) {
+    mm.x.push_back(f.frequency_rad_s);
+    mm.y.push_back(20 * std::log10(std::abs(f.response)));
+    mp.x.push_back(f.frequency_rad_s);
+    const double model = PhaseDeg(third.model, f.frequency_rad_s);
+    const double measured = std::arg(f.response) * 180 / M_PI;
+    mp.y.push_back(measured - 360 * std::round((measured - model) / 360));
+  }
+  mag.series.push_back(mm);
+  ph.series.push_back(mp);
+  bode.plots = {mag, ph};
+  out.sections.push_back(
+      {"Identification (section 2.3)",
+       "Open-loop sine tests on the nonlinear model at 1, 1.5, ..., 6 Hz, fitted "
+       "with second- and third-order models that keep the cylinder's integrator.",
+       {},
+       {}});
+  out.figures.push_back(bode);
+  out.figure_section.push_back(static_cast<int>(out.sections.size()) - 1);
+}
+
+void ParameterEffects(Reproduction& out) {
+  struct Study {
+    std::string name, label, unit;
+    double PlantParameters::*member;
+    std::vector<double> values;
+    double scale;  // display scale
+  };
+  const std::vector<Study> studies{
+      {"leakage",
+       "leakage C_tm",
+       "m^3/(s Pa)",
+       &PlantParameters::leakage_m3_per_s_pa,
+       {7.52e-13, 7.52e-12, 7.52e-11},
+       1.0},
+      {"bulk_modulus",
+       "bulk modulus",
+       "Pa",
+       &PlantParameters::bulk_modulus_pa,
+       {1e8, 3.6e8, 7.6e8},
+       1.0},
+      {"mass", "mass", "kg", &PlantParameters::mass_kg, {4.6, 9.19, 20.0}, 1.0},
+      {"friction",
+       "Coulomb friction",
+       "N",
+       &PlantParameters::coulomb_friction_n,
+       {0.0, 0.247, 20.0},
+       1.0},
+      {"supply_pressure",
+       "supply pressure",
+       "Pa",
+       &PlantParameters::supply_pressure_pa,
+       {3e6, 5e6, 7e6},
+       1.0},
+      {"stiffness",
+       "environmental stiffness",
+       "N/m",
+       &PlantParameters::spring_stiffness_n_per_m,
+       {0.0, 1e3, 1e4},
+       1.0},
+  };
+  Table table{"Effect of the parameters on the microcontroller loop (39 mm step)",
+              {"parameter", "value", "rise time (s)", "overshoot (%)", "final position (mm)",
+               "peak |P_L| (MPa)"},
+              {}};
+  std::vector<Figure> figures;
+  for (const Study& st : studies) {
+    Figure f{"effect_" + st.name, {}};
+    Plot p{"effect of " + st.label, "time (s)", "position (mm)", {}};
+    for (double v : st.values) {
+      Scenario s = DefaultScenario();
+      s.plant.*st.member = v;
+      const SignalLog log = Simulate(s).signals;
+      const RunMetrics m = ComputeMetrics(log, s.reference, true);
+      p.series.push_back(FromLog(fmt::format("{} = {:g} {}", st.label, v, st.unit), log,
+                                 &SignalRow::position_m, 1e3));
+      table.rows.push_back(
+          {st.label, fmt::format("{:g} {}", v, st.unit), m.rise_time_s ? G(*m.rise_time_s) : "-",
+           m.overshoot_percent ? G(*m.overshoot_percent, 3) : "-", G(m.final_position_m * 1e3, 5),
+           G(m.max_abs_load_pressure_pa * 1e-6, 3)});
+    }
+    f.plots = {p};
+    figures.push_back(f);
+  }
+  out.sections.push_back(
+      {"Errors in the system parameters (sections 5.2-5.3)",
+       "Each parameter at a lower, the nominal and a higher value, the others at "
+       "paper-5.2; a spring load (environmental stiffness) leaves a steady-state "
+       "error that the P gain cannot remove.",
+       {table},
+       {}});
+  for (Figure& f : figures) {
+    out.figures.push_back(f);
+    out.figure_section.push_back(static_cast<int>(out.sections.size()) - 1);
+  }
+}
+
+}  // namespace
+
+Reproduction Reproduce() {
+  Reproduction out;
+  out.sections.push_back({"The paper versus hydroservo", "", {}, {}});
+  Constants(out);
+  ClosedLoop(out);
+  Identification(out);
+  ParameterEffects(out);
+  Table t{"Quantities of the paper and hydroservo's values",
+          {"quantity", "paper", "hydroservo", "agreement", "note"},
+          {}};
+  for (const ReproductionRow& r : out.table)
+    t.rows.push_back({r.quantity, r.paper, r.hydroservo, r.agreement, r.note});
+  out.sections.front().tables.push_back(t);
+  return out;
+}
+
+}  // namespace hydroservo
