@@ -69,6 +69,7 @@ add_library(hydroservo_core STATIC
   src/report/html_report.cc
   src/report/render.cc
   src/report/reproduction.cc
+  src/report/csv_figures.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
 target_link_libraries(hydroservo_core PUBLIC fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
@@ -86,6 +87,7 @@ add_executable(hydroservo
   src/cli/experiment_command.cc
   src/cli/identify_command.cc
   src/cli/reproduce_command.cc
+  src/cli/plot_command.cc
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 

@@ -138,5 +138,13 @@ check "a NaN in the data is refused with its line and column" fails_with "bad.cs
 run identify "$work"/exp/sine_1hz.csv --order 3 --integrator --input u
 check "a missing column is refused" fails_with 'no column "u"'
 
+# plot
+cp "$work/id_bode.csv" "$work/default/"
+run plot "$work/default"
+check "plot draws the signals and the Bode data" [ -s "$work/default/signals.svg" ] && [ -s "$work/default/id_bode.png" ]
+check "plot writes a report" grep -q '<figure class="plot"' "$work/default/report.html"
+run plot "$work/nowhere"
+check "plot refuses a missing folder" fails_with "not a folder"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

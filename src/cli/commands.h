@@ -14,5 +14,6 @@ void AddC2dCommand(CLI::App& app, int& exit_code);
 void AddExperimentCommand(CLI::App& app, int& exit_code);
 void AddIdentifyCommand(CLI::App& app, int& exit_code);
 void AddReproduceCommand(CLI::App& app, int& exit_code);
+void AddPlotCommand(CLI::App& app, int& exit_code);
 
 }  // namespace hydroservo::cli

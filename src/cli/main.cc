@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   hydroservo::cli::AddExperimentCommand(app, exit_code);
   hydroservo::cli::AddIdentifyCommand(app, exit_code);
   hydroservo::cli::AddReproduceCommand(app, exit_code);
+  hydroservo::cli::AddPlotCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

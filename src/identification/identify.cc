@@ -14,6 +14,9 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   IdentifyResult result;
   for (const IoRecord& r : records)
     for (const FrfPoint& p : EstimateFrf(r, SkipFor(r, o.skip_s))) result.frf.push_back(p);
+  std::sort(result.frf.begin(), result.frf.end(), [](const FrfPoint& a, const FrfPoint& b) {
+    return a.frequency_rad_s < b.frequency_rad_s;
+  });
   result.frequency_fit = FitFrequencyResponse(result.frf, o.structure);
   const OutputErrorResult oe = FitOutputError(records, result.frequency_fit, o.structure);
   result.model = oe.model;

@@ -25,7 +25,7 @@ std::string Agreement(double ours, double paper, double tolerance) {
 }
 
 PlotSeries FromLog(const std::string& label, const SignalLog& log, double SignalRow::*field,
-               double scale = 1.0) {
+                   double scale = 1.0) {
   PlotSeries s{label, {}, {}};
   for (const SignalRow& r : log) {
     s.x.push_back(r.t_s);

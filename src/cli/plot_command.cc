@@ -1,0 +1,56 @@
+#include <algorithm>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "cli/commands.h"
+#include "io/atomic_file.h"
+#include "io/csv_table.h"
+#include "report/csv_figures.h"
+#include "report/html_report.h"
+#include "report/render.h"
+
+namespace hydroservo::cli {
+namespace {
+
+int Run(const std::string& dir) {
+  if (!std::filesystem::is_directory(dir))
+    throw std::invalid_argument(fmt::format("{}: not a folder of hydroservo output", dir));
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::directory_iterator(dir))
+    if (e.path().extension() == ".csv") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  std::vector<Figure> figures;
+  for (const auto& path : files)
+    if (auto f = FigureForTable(ReadCsv(path.string()), path.stem().string()))
+      figures.push_back(*f);
+  if (figures.empty())
+    throw std::invalid_argument(fmt::format(
+        "{}: no signals or Bode CSV files to plot (from simulate, experiment, analyze --bode or "
+        "identify)",
+        dir));
+  const std::vector<std::string> svgs = RenderFigures(figures, dir);
+  std::vector<ReportSection> sections;
+  for (std::size_t i = 0; i < figures.size(); ++i)
+    sections.push_back({figures[i].name, "", {}, {svgs[i]}});
+  const std::string report = (std::filesystem::path(dir) / "report.html").string();
+  WriteFileAtomically(report, HtmlReport("hydroservo: " + dir, sections));
+  fmt::print("hydroservo plot: {} figure(s) as SVG and PNG in {}, all in {}\n", figures.size(), dir,
+             report);
+  return 0;
+}
+
+}  // namespace
+
+void AddPlotCommand(CLI::App& app, int& exit_code) {
+  auto dir = std::make_shared<std::string>();
+  CLI::App* cmd = app.add_subcommand(
+      "plot", "plot the signals and Bode CSV files of a folder (SVG, PNG and an HTML report)");
+  cmd->add_option("dir", *dir, "folder written by simulate, experiment, analyze or identify")
+      ->required();
+  cmd->callback([dir, &exit_code] { exit_code = Run(*dir); });
+}
+
+}  // namespace hydroservo::cli

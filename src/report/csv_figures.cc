@@ -1,0 +1,91 @@
+#include "report/csv_figures.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace hydroservo {
+namespace {
+
+bool Has(const CsvTable& t, const std::string& name) {
+  return std::find(t.names.begin(), t.names.end(), name) != t.names.end();
+}
+
+// A column with its not-applicable fields (NaN) kept as gaps.
+std::vector<double> Values(const CsvTable& t, const std::string& name) {
+  const auto at = std::find(t.names.begin(), t.names.end(), name) - t.names.begin();
+  std::vector<double> v;
+  for (const std::string& field : t.fields[static_cast<std::size_t>(at)]) {
+    try {
+      v.push_back(std::stod(field));
+    } catch (const std::exception&) {
+      v.push_back(std::nan(""));
+    }
+  }
+  return v;
+}
+
+std::vector<double> Scaled(std::vector<double> v, double k) {
+  for (double& x : v) x *= k;
+  return v;
+}
+
+Figure TimeResponses(const CsvTable& t, const std::string& name) {
+  const std::vector<double> time = Values(t, "t_s");
+  const auto plot = [&](const std::string& title, const std::string& y_label,
+                        std::vector<PlotSeries> series) {
+    return Plot{title, "time (s)", y_label, std::move(series), false};
+  };
+  std::vector<PlotSeries> position{{"position", time, Scaled(Values(t, "position_m"), 1e3)}};
+  if (Has(t, "reference_m")) {
+    const std::vector<double> r = Scaled(Values(t, "reference_m"), 1e3);
+    if (std::any_of(r.begin(), r.end(), [](double v) { return std::isfinite(v); }))
+      position.insert(position.begin(), {"reference", time, r, false, true});
+  }
+  Figure f{name, {plot("position", "position (mm)", position)}};
+  const struct {
+    const char* column;
+    const char* title;
+    const char* label;
+    double scale;
+  } others[] = {{"velocity_m_s", "velocity", "velocity (m/s)", 1.0},
+                {"load_pressure_pa", "load pressure", "P_L (MPa)", 1e-6},
+                {"spool_position_m", "spool position", "x_v (mm)", 1e3},
+                {"command_v", "valve command", "u (V)", 1.0},
+                {"load_flow_m3_s", "load flow", "Q_L (l/min)", 6e4}};
+  for (const auto& o : others)
+    if (Has(t, o.column))
+      f.plots.push_back(
+          plot(o.title, o.label, {{o.title, time, Scaled(Values(t, o.column), o.scale)}}));
+  return f;
+}
+
+Figure BodeFromTable(const CsvTable& t, const std::string& name) {
+  const std::vector<double> w = Values(t, "frequency_rad_s");
+  Plot mag{"magnitude", "frequency (rad/s)", "magnitude (dB)", {}, true};
+  Plot phase{"phase", "frequency (rad/s)", "phase (deg)", {}, true};
+  const struct {
+    const char* mag;
+    const char* phase;
+    const char* label;
+    bool points;
+  } pairs[] = {{"magnitude_db", "phase_deg", "open loop", false},
+               {"closed_loop_magnitude_db", "closed_loop_phase_deg", "closed loop", false},
+               {"measured_magnitude_db", "measured_phase_deg", "measured", true},
+               {"model_magnitude_db", "model_phase_deg", "model", false}};
+  for (const auto& p : pairs) {
+    if (!Has(t, p.mag)) continue;
+    mag.series.push_back({p.label, w, Values(t, p.mag), p.points});
+    phase.series.push_back({p.label, w, Values(t, p.phase), p.points});
+  }
+  return Figure{name, {mag, phase}};
+}
+
+}  // namespace
+
+std::optional<Figure> FigureForTable(const CsvTable& table, const std::string& name) {
+  if (Has(table, "t_s") && Has(table, "position_m")) return TimeResponses(table, name);
+  if (Has(table, "frequency_rad_s")) return BodeFromTable(table, name);
+  return std::nullopt;
+}
+
+}  // namespace hydroservo
