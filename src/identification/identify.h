@@ -19,7 +19,7 @@ struct IdentifyOptions {
 struct IdentifyResult {
   TransferFunction frequency_fit{Polynomial({0.0}), Polynomial({1.0})};  ///< Levy + SK
   TransferFunction model{Polynomial({0.0}), Polynomial({1.0})};          ///< output error
-  std::vector<FrfPoint> frf;        ///< every record's lines, in record order
+  std::vector<FrfPoint> frf;        ///< every record's lines, by frequency
   std::vector<double> fit_percent;  ///< per estimation record, of `model`
   int output_error_iterations = 0;
 };
