@@ -29,6 +29,7 @@ find_package(fmt REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
 
 add_library(hydroservo_core STATIC
   src/model/parameters.cc
@@ -70,10 +71,12 @@ add_library(hydroservo_core STATIC
   src/report/render.cc
   src/report/reproduction.cc
   src/report/csv_figures.cc
+  src/io/scenario_override.cc
+  src/study/sweep.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
 target_link_libraries(hydroservo_core PUBLIC fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
-                                             nlohmann_json::nlohmann_json)
+                                             nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(hydroservo
   src/cli/main.cc
@@ -88,6 +91,7 @@ add_executable(hydroservo
   src/cli/identify_command.cc
   src/cli/reproduce_command.cc
   src/cli/plot_command.cc
+  src/cli/sweep_command.cc
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 

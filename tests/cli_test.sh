@@ -146,5 +146,17 @@ check "plot writes a report" grep -q '<figure class="plot"' "$work/default/repor
 run plot "$work/nowhere"
 check "plot refuses a missing folder" fails_with "not a folder"
 
+# sweep
+run sweep --vary plant.mass_kg=5,20 --vary controller.kp_v_per_m=500:1500:3 --out "$work/sweep"
+check "sweep writes one row per run" [ "$(wc -l <"$work/sweep/sweep.csv")" -eq 7 ]
+check "sweep plots the family" [ -s "$work/sweep/sweep_responses.png" ]
+for k in 1 2; do
+  run sweep --vary plant.mass_kg=5,20 --vary controller.kp_v_per_m=500:1500:3 --shard $k/2 --jobs 1 --out "$work/shard$k"
+done
+run sweep --merge "$work/shard1" "$work/shard2" --out "$work/merged"
+check "merged shards equal the single run byte for byte" cmp -s "$work/merged/sweep.csv" "$work/sweep/sweep.csv"
+run sweep --vary plant.mass_kg=abc
+check "a bad sweep value is refused" fails_with '"abc" is not a finite number'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -15,5 +15,6 @@ void AddExperimentCommand(CLI::App& app, int& exit_code);
 void AddIdentifyCommand(CLI::App& app, int& exit_code);
 void AddReproduceCommand(CLI::App& app, int& exit_code);
 void AddPlotCommand(CLI::App& app, int& exit_code);
+void AddSweepCommand(CLI::App& app, int& exit_code);
 
 }  // namespace hydroservo::cli

@@ -37,6 +37,7 @@ std::string GnuplotScript(const Figure& f, ImageFormat format, const std::string
   for (const Plot& p : f.plots) {
     s += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", Quoted(p.title),
                      Quoted(p.x_label), Quoted(p.y_label));
+    s += p.legend ? "set key\n" : "unset key\n";
     s += p.log_x ? "set logscale x\nset format x '10^{%L}'\n"
                  : "unset logscale x\nset format x '% h'\n";
     std::string plot = "plot ";

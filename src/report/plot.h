@@ -20,6 +20,7 @@ struct Plot {
   std::string y_label;
   std::vector<PlotSeries> series;
   bool log_x = false;
+  bool legend = true;  ///< off for a family of many lines
 };
 
 /// A figure of several plots stacked vertically (a Bode diagram: magnitude above phase).

@@ -1,0 +1,59 @@
+#include "io/scenario_override.h"
+
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "io/scenario_file.h"
+#include "model/parameters.h"
+
+namespace hydroservo {
+namespace {
+
+std::pair<std::string, std::string> Split(const std::string& key) {
+  const auto dot = key.rfind('.');
+  if (dot == std::string::npos || dot == 0 || dot + 1 == key.size())
+    throw ScenarioError(fmt::format(
+        "--vary {}: give the table and the key, as plant.mass_kg or controller.kp_v_per_m", key));
+  return {key.substr(0, dot), key.substr(dot + 1)};
+}
+
+}  // namespace
+
+Scenario OverrideScenario(const toml::table& base, const std::string& file,
+                          const std::vector<std::pair<std::string, double>>& values) {
+  toml::table doc = base;
+  for (const auto& [key, value] : values) {
+    const auto [table, name] = Split(key);
+    toml::table* t = doc[table].as_table();
+    if (t == nullptr) {
+      doc.insert(table, toml::table{});
+      t = doc[table].as_table();
+    }
+    // Integers stay integers (delay_samples, adc_bits): the value must then be whole.
+    if (const toml::node* old = t->get(name); old && old->is_integer()) {
+      t->insert_or_assign(name, static_cast<std::int64_t>(std::llround(value)));
+    } else {
+      t->insert_or_assign(name, value);
+    }
+  }
+  std::ostringstream text;
+  text << doc;
+  return ParseScenario(text.str(), file);
+}
+
+double NominalValue(const toml::table& base, const std::string& file, const std::string& key) {
+  const auto [table, name] = Split(key);
+  if (const toml::table* t = base[table].as_table()) {
+    if (const auto v = (*t)[name].value<double>()) return *v;
+  }
+  if (table == "plant")
+    if (const ParameterInfo* info = FindParameter(name)) {
+      const Scenario s = OverrideScenario(base, file, {});
+      return s.plant.*info->member;
+    }
+  throw ScenarioError(
+      fmt::format("{}: {} has no value to spread around: set it in the scenario file", file, key));
+}
+
+}  // namespace hydroservo
