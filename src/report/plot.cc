@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <iterator>
+#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -33,6 +35,10 @@ std::string GnuplotScript(const Figure& f, ImageFormat format, const std::string
   s += fmt::format("set output {}\n", Quoted(output_path));
   s += "set grid lc rgb '#dddddd'\nset key outside right top box opaque\nset tics nomirror\n";
   s += fmt::format("set multiplot layout {},1\n", f.plots.size());
+  // One colour per label across the figure, so a line keeps its colour from plot to plot.
+  static constexpr const char* kPalette[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
+                                             "#e69f00", "#56b4e9", "#000000", "#f0e442"};
+  std::map<std::string, std::size_t> colour;
   int block = 0;
   for (const Plot& p : f.plots) {
     s += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", Quoted(p.title),
@@ -49,9 +55,11 @@ std::string GnuplotScript(const Figure& f, ImageFormat format, const std::string
         if (std::isfinite(series.x[k]) && std::isfinite(series.y[k]))
           s += fmt::format("{} {}\n", series.x[k], series.y[k]);
       s += "EOD\n";
-      plot += fmt::format("{}{} using 1:2 with {} lw 2 {} title {}", i ? ", " : "", name,
-                          series.points ? "points pt 7 ps 0.8" : "lines",
-                          series.dashed ? "dt 2" : "dt 1", Quoted(series.label));
+      const std::size_t c = colour.emplace(series.label, colour.size()).first->second;
+      plot += fmt::format("{}{} using 1:2 with {} lw 2 {} lc rgb '{}' title {}", i ? ", " : "",
+                          name, series.points ? "points pt 7 ps 0.8" : "lines",
+                          series.dashed ? "dt 2" : "dt 1", kPalette[c % std::size(kPalette)],
+                          Quoted(series.label));
     }
     s += plot + "\n";
   }

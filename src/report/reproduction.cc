@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "identification/identify.h"
+#include "linear/discretize.h"
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
 #include "linear/time_response.h"
@@ -72,6 +73,13 @@ void ClosedLoop(Reproduction& out) {
   const TimeResponse lin = StepResponse(t, 1.0, 1001);
   const TimeResponse lin_v = ImpulseResponse(t, 1.0, 1001);
   const StepInfo lin_info = ComputeStepInfo(t);
+  // The same linear loop sampled as the microcontroller runs it: eq. 11 behind a zero-order hold
+  // at 1 kHz, the PD on a backward difference, one sample of delay.
+  const double ts = 1e-3;
+  const TransferFunction gd = C2d(PaperEq11(), ts, DiscretizationMethod::kZoh);
+  const TransferFunction pd_delay(Polynomial({10.0 * ts + 0.074, -0.074}),
+                                  Polynomial({ts, 0.0, 0.0}), ts);
+  const TimeResponse lin_d = StepResponse(Feedback(Series(pd_delay, gd)), 1.0);
   // Nonlinear: the default scenario (microcontroller) and the continuous PD.
   const Scenario mcu = DefaultScenario();
   Scenario cont = mcu;
@@ -117,6 +125,10 @@ void ClosedLoop(Reproduction& out) {
   PlotSeries linear{"linear eq. 11", lin.t_s, {}};
   for (double y : lin.y) linear.y.push_back(39.0 * y);
   pos.series.push_back(linear);
+  PlotSeries linear_d{"linear eq. 11, sampled 1 kHz", lin_d.t_s, {}};
+  for (double y : lin_d.y) linear_d.y.push_back(39.0 * y);
+  linear_d.dashed = true;
+  pos.series.push_back(linear_d);
   Plot vel{"velocity (paper Figs. 21-22)", "time (s)", "velocity (m/s)", {}};
   vel.series.push_back(
       FromLog("nonlinear, microcontroller 1 kHz", mcu_log, &SignalRow::velocity_m_s));
