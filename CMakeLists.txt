@@ -1,5 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
-project(hydroservo VERSION 0.1.0 LANGUAGES CXX)
+project(hydroservo VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -31,6 +35,10 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 
+# The microcontroller firmware: plain C99, built as C, linked into the simulator as it is.
+add_library(hydroservo_firmware STATIC firmware/hs_pid.c)
+target_include_directories(hydroservo_firmware PUBLIC firmware)
+
 add_library(hydroservo_core STATIC
   src/model/parameters.cc
   src/model/derived.cc
@@ -48,6 +56,8 @@ add_library(hydroservo_core STATIC
   src/sensors/potentiometer.cc
   src/control/continuous_pd.cc
   src/control/microcontroller_pd.cc
+  src/control/firmware_gains.cc
+  src/control/firmware_pd.cc
   src/simulation/reference.cc
   src/simulation/solver_options.cc
   src/simulation/simulation_error.cc
@@ -75,7 +85,7 @@ add_library(hydroservo_core STATIC
   src/study/sweep.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
-target_link_libraries(hydroservo_core PUBLIC fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
+target_link_libraries(hydroservo_core PUBLIC hydroservo_firmware fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
                                              nlohmann_json::nlohmann_json Threads::Threads)
 
 add_executable(hydroservo
@@ -113,6 +123,14 @@ if(HYDROSERVO_BUILD_TESTS)
   # The command line as a user runs it: exit codes, messages, output files.
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
                             $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+  # Processor in the loop: the firmware on an ATmega328P in simavr, bit-exact with the host.
+  add_executable(make_pil_inputs tests/pil/make_pil_inputs.cc)
+  target_link_libraries(make_pil_inputs PRIVATE hydroservo_core)
+  find_program(AVR_GCC avr-gcc REQUIRED)
+  find_program(SIMAVR simavr REQUIRED)
+  add_test(NAME firmware_on_atmega328p
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pil_test.sh $<TARGET_FILE:make_pil_inputs>
+                   ${CMAKE_CURRENT_SOURCE_DIR})
   # The reproduction report as a person sees it: rendered by headless Chromium.
   add_test(NAME report_in_browser
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report_browser_test.sh

@@ -52,7 +52,7 @@ MicrocontrollerPdState MakeMicrocontrollerPdState(const MicrocontrollerPdOptions
                       : 0.0;
   s.inverse_period_hz = 1.0 / o.sample_period_s;
   s.pwm_step_v = o.dac_bits == 0 ? 0.0 : PwmStep(o);
-  s.delay_line_v.assign(static_cast<std::size_t>(o.delay_samples), 0.0);
+  s.delay = DelayLine(o.delay_samples);
   return s;
 }
 
@@ -71,12 +71,7 @@ double MicrocontrollerPdSample(const MicrocontrollerPdOptions& o, Microcontrolle
   s.previous_position_m = measured_position_m;
   const double wanted_v =
       o.kp_v_per_m * (reference_m - measured_position_m) - o.kd_v_s_per_m * s.filtered_velocity_m_s;
-  const double computed_v = Quantize(o.output_limit_v, s.pwm_step_v, wanted_v);
-  if (s.delay_line_v.empty()) return computed_v;
-  const double applied_v = s.delay_line_v[s.delay_head];
-  s.delay_line_v[s.delay_head] = computed_v;
-  if (++s.delay_head == s.delay_line_v.size()) s.delay_head = 0;
-  return applied_v;
+  return s.delay.Push(Quantize(o.output_limit_v, s.pwm_step_v, wanted_v));
 }
 
 }  // namespace hydroservo

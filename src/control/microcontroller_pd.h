@@ -1,7 +1,7 @@
 #pragma once
 // The paper's "discrete microcontroller block" (Fig. 15): a PD sampled by the PIC18F458.
 
-#include <vector>
+#include "control/delay_line.h"
 
 namespace hydroservo {
 
@@ -17,6 +17,9 @@ struct MicrocontrollerPdOptions {
   double sample_period_s = 1e-3;
   int delay_samples = 1;
   int dac_bits = 10;  ///< PWM duty resolution (plus a direction bit); 0: no quantization
+  /// Run the fixed-point C firmware (firmware/hs_pid.c) instead of this floating-point model of
+  /// it: software in the loop. Needs ADC and PWM quantization (the firmware works in counts).
+  bool firmware = false;
   double derivative_filter_time_constant_s = 0.005;  ///< tau; 0: plain backward difference
 
   /// @throws std::invalid_argument naming the field, its value and the rule.
@@ -31,8 +34,7 @@ struct MicrocontrollerPdState {
   bool started = false;
   double previous_position_m = 0.0;
   double filtered_velocity_m_s = 0.0;
-  std::vector<double> delay_line_v;  ///< commands computed but not yet applied, oldest first
-  std::size_t delay_head = 0;
+  DelayLine delay{0};  ///< commands computed but not yet applied
 };
 
 MicrocontrollerPdState MakeMicrocontrollerPdState(const MicrocontrollerPdOptions& o);

@@ -64,6 +64,7 @@ ControllerOptions ReadController(TomlTableReader& t) {
     o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
     o.derivative_filter_time_constant_s =
         t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
+    o.firmware = t.Boolean("firmware", o.firmware);
     return o;
   }
   if (kind == "pd_continuous") {

@@ -77,6 +77,14 @@ std::string TomlTableReader::String(std::string_view key, const std::string& fal
   return s->get();
 }
 
+bool TomlTableReader::Boolean(std::string_view key, bool fallback) {
+  const toml::node* node = Node(key);
+  if (node == nullptr) return fallback;
+  const auto* b = node->as_boolean();
+  if (b == nullptr) Fail(key, "must be true or false");
+  return b->get();
+}
+
 std::optional<TomlTableReader> TomlTableReader::Table(std::string_view key) {
   const toml::node* node = Node(key);
   if (node == nullptr) return std::nullopt;

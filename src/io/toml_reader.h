@@ -34,6 +34,7 @@ class TomlTableReader {
   std::int64_t Integer(std::string_view key, std::int64_t fallback, std::int64_t min,
                        std::int64_t max);
   std::string String(std::string_view key, const std::string& fallback);
+  bool Boolean(std::string_view key, bool fallback);
   /// A sub-table, or nullopt when absent.
   std::optional<TomlTableReader> Table(std::string_view key);
 

@@ -43,15 +43,23 @@ double Potentiometer::PositionFromCounts(std::int32_t counts) const {
 double Potentiometer::resolution_m() const { return options_.adc_bits == 0 ? 0.0 : m_per_count_; }
 
 double Potentiometer::Measure(double position_m, std::mt19937_64& rng) const {
-  // Wiper noise in volts is position noise of noise / volts_per_m; the ADC then rounds
-  // (x + half_stroke) * counts_per_m, which is V / V_supply * max_counts.
+  if (options_.adc_bits == 0) return NoisyPosition(position_m, rng);
+  return PositionFromCounts(MeasureCounts(position_m, rng));
+}
+
+std::int32_t Potentiometer::MeasureCounts(double position_m, std::mt19937_64& rng) const {
+  // The ADC rounds (x + half_stroke) * counts_per_m, which is V / V_supply * max_counts.
+  const double counts = std::clamp(
+      (NoisyPosition(position_m, rng) + half_stroke_m_) * counts_per_m_, 0.0, max_counts_);
+  return static_cast<std::int32_t>(counts + 0.5);
+}
+
+double Potentiometer::NoisyPosition(double position_m, std::mt19937_64& rng) const {
+  // Wiper noise in volts is position noise of noise / volts_per_m.
   double x_m = position_m;
   if (options_.noise_std_v > 0.0)
     x_m += std::normal_distribution<double>(0.0, options_.noise_std_v)(rng) / volts_per_m_;
-  x_m = std::clamp(x_m, -half_stroke_m_, half_stroke_m_);
-  if (options_.adc_bits == 0) return x_m;
-  const double counts = std::clamp((x_m + half_stroke_m_) * counts_per_m_, 0.0, max_counts_);
-  return PositionFromCounts(static_cast<std::int32_t>(counts + 0.5));
+  return std::clamp(x_m, -half_stroke_m_, half_stroke_m_);
 }
 
 }  // namespace hydroservo

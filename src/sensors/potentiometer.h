@@ -28,12 +28,17 @@ class Potentiometer {
   /// One measurement: what the controller reads for the true position. `rng` is the run's noise
   /// generator (caller-owned, seeded with options().seed).
   double Measure(double position_m, std::mt19937_64& rng) const;
+  /// The ADC reading itself for a measurement, noise included.
+  /// @pre adc_bits > 0.
+  std::int32_t MeasureCounts(double position_m, std::mt19937_64& rng) const;
 
   const PotentiometerOptions& options() const { return options_; }
   /// Position step of one ADC count (m), 0 without quantization.
   double resolution_m() const;
 
  private:
+  double NoisyPosition(double position_m, std::mt19937_64& rng) const;
+
   PotentiometerOptions options_;
   double half_stroke_m_;
   double volts_per_m_;

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "control/firmware_pd.h"
 #include "simulation/command_law.h"
 #include "simulation/plant_integrator.h"
 
@@ -31,17 +32,25 @@ struct Recorder {
 void RunSampled(const Scenario& s, const MicrocontrollerPdOptions& o, PlantIntegrator& integrator) {
   const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
   std::mt19937_64 noise(s.sensor.seed);
+  const auto t_of = [&](long k) { return static_cast<double>(k) * o.sample_period_s; };
+  if (o.firmware) {
+    FirmwarePd firmware(o, sensor);
+    SampledInput input{o.sample_period_s,
+                       [&](long k, const PlantState& x) {
+                         return firmware.Sample(s.reference.Value(t_of(k)),
+                                                sensor.MeasureCounts(x[kPosition], noise));
+                       },
+                       [&]() { return firmware.NextCommand(); }};
+    integrator.RunSampled(s.duration_s, input);
+    return;
+  }
   MicrocontrollerPdState state = MakeMicrocontrollerPdState(o);
   SampledInput input{o.sample_period_s,
                      [&](long k, const PlantState& x) {
-                       const double t_k = static_cast<double>(k) * o.sample_period_s;
-                       return MicrocontrollerPdSample(o, state, s.reference.Value(t_k),
+                       return MicrocontrollerPdSample(o, state, s.reference.Value(t_of(k)),
                                                       sensor.Measure(x[kPosition], noise));
                      },
-                     [&]() -> std::optional<double> {
-                       if (state.delay_line_v.empty()) return std::nullopt;
-                       return state.delay_line_v[state.delay_head];
-                     }};
+                     [&]() { return state.delay.Next(); }};
   integrator.RunSampled(s.duration_s, input);
 }
 

@@ -1,0 +1,61 @@
+/* hydroservo firmware: a fixed-point PID (PD with ki = 0) for 8-bit microcontrollers such as the
+ * PIC18F458 of the paper, in plain C99 (no float, no heap, no globals, no division in the step).
+ *
+ * Units are the microcontroller's own: the measured position y and the reference r in ADC counts
+ * (0 .. 2^bits - 1), the output in signed PWM counts (-out_max .. out_max: a duty plus a direction
+ * bit). The host converts gains from engineering units (HostGains in control/firmware_gains.h).
+ *
+ * Formats (Qn: the integer is the value times 2^n):
+ *   kp_q8   output counts per count of error                       int16, Q8   (|Kp| < 128)
+ *   ki_q20  output counts per (count of error x sample)            int16, Q20  (|Ki| < 2^-5)
+ *   kd_q4   output counts per (count per sample) of velocity       int16, Q4   (|Kd| < 2048)
+ *   a_q12   derivative filter pole exp(-T / tau)                    int16, Q12  (0 .. 4096)
+ *   v_q8    filtered velocity, counts per sample                    int32, Q8, saturated at
+ *                                                                   +-HS_V_MAX_Q8 (256 counts)
+ *   i_q20   integral, output counts                                 int32, Q20, clamped to
+ *                                                                   +-out_max (anti-windup)
+ *
+ * Scaling and overflow (inputs clamped to 0 .. 2047, so |e|, |dy| <= 2047; out_max <= 2047):
+ *   a_q12 v_q8 + (4096 - a_q12) dy 2^8   a convex combination scaled by 2^12 of |v_q8| <= 2^16
+ *                                        and |dy 2^8| <= 524032: at most 4096 * 524032
+ *                                        = 2146435072, + 2048 to round, < 2^31 - 1
+ *   kp_q8 e                              <= 32768 * 2047 < 2^26
+ *   kd_q4 v_q8                           within [-32768 * 65535, 32767 * 65535]
+ *                                        = [-2147450880, 2147385345], inside int32
+ *   ki_q20 e                             <= 2^26 per sample; i_q20 <= 2047 * 2^20 < 2^31, and
+ *                                        i + step is saturated before it is formed
+ * so no intermediate leaves int32 (the tests run every (e, dy) pair at the extreme states against
+ * a 64-bit reference). Shifts of negative values round toward minus infinity (hs_asr), the same
+ * on every compiler, whatever it does with >> on a negative int.
+ */
+#ifndef HS_PID_H
+#define HS_PID_H
+
+#include <stdint.h>
+
+#define HS_V_MAX_Q8 ((int32_t)65535)
+#define HS_INPUT_MAX 2047
+
+typedef struct {
+  int16_t kp_q8;
+  int16_t ki_q20;
+  int16_t kd_q4;
+  int16_t a_q12;
+  int16_t out_max; /* output saturation, PWM counts (1023 for a 10-bit duty), <= 2047 */
+} hs_pid_config;
+
+typedef struct {
+  uint8_t started;
+  int16_t y_prev;
+  int32_t v_q8;
+  int32_t i_q20;
+} hs_pid_state;
+
+/* Clears the state: the first step takes no derivative. */
+void hs_pid_reset(hs_pid_state* s);
+/* Same as reset; kept as the CMSIS-style entry point. */
+void hs_pid_init(hs_pid_state* s);
+/* One sample: returns the output in PWM counts, saturated to +-out_max. */
+int16_t hs_pid_step(const hs_pid_config* c, hs_pid_state* s, int16_t reference, int16_t measured);
+
+#endif

@@ -1,0 +1,31 @@
+#include "control/firmware_pd.h"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace hydroservo {
+
+FirmwarePd::FirmwarePd(const MicrocontrollerPdOptions& o, const Potentiometer& sensor)
+    : sensor_(sensor), delay_(o.delay_samples) {
+  if (sensor.options().adc_bits == 0 || o.dac_bits == 0)
+    throw std::invalid_argument(
+        "controller firmware = true needs adc_bits > 0 and dac_bits > 0: the firmware works in "
+        "counts");
+  const int out_max = (1 << o.dac_bits) - 1;
+  volts_per_count_ = o.output_limit_v / out_max;
+  gains_ = ConvertGains(o.kp_v_per_m, 0.0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s,
+                        {sensor.resolution_m(), volts_per_count_, o.sample_period_s, out_max});
+  hs_pid_init(&state_);
+}
+
+std::int16_t FirmwarePd::ReferenceCounts(double reference_m) const {
+  return static_cast<std::int16_t>(sensor_.Counts(sensor_.Voltage(reference_m)));
+}
+
+double FirmwarePd::Sample(double reference_m, std::int32_t measured_counts) {
+  const int16_t u = hs_pid_step(&gains_.config, &state_, ReferenceCounts(reference_m),
+                                static_cast<int16_t>(measured_counts));
+  return delay_.Push(u * volts_per_count_);
+}
+
+}  // namespace hydroservo

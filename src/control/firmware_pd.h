@@ -1,0 +1,36 @@
+#pragma once
+// Software in the loop: the simulator's microcontroller running the firmware's C code as it is.
+
+#include <cstdint>
+#include <optional>
+
+#include "control/delay_line.h"
+#include "control/firmware_gains.h"
+#include "control/microcontroller_pd.h"
+#include "sensors/potentiometer.h"
+
+namespace hydroservo {
+
+class FirmwarePd {
+ public:
+  /// @throws std::invalid_argument when the options have no ADC or PWM quantization or a gain
+  ///         does not fit the firmware's formats.
+  FirmwarePd(const MicrocontrollerPdOptions& o, const Potentiometer& sensor);
+
+  /// One sample: the reference (m) as the firmware's counts, the ADC reading, the firmware's
+  /// step, the PWM counts as volts through the delay line. Returns the command applied now.
+  double Sample(double reference_m, std::int32_t measured_counts);
+  std::optional<double> NextCommand() const { return delay_.Next(); }
+  const FirmwareGains& gains() const { return gains_; }
+  /// The reference in ADC counts, as the host would send it.
+  std::int16_t ReferenceCounts(double reference_m) const;
+
+ private:
+  const Potentiometer& sensor_;
+  FirmwareGains gains_;
+  double volts_per_count_;
+  hs_pid_state state_;
+  DelayLine delay_;
+};
+
+}  // namespace hydroservo

@@ -1,0 +1,164 @@
+// The fixed-point firmware (firmware/hs_pid.c) against an independent 64-bit reference of the same
+// arithmetic, against the floating-point controller, and in the closed loop.
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "control/firmware_gains.h"
+#include "control/microcontroller_pd.h"
+#include "simulation/metrics.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo {
+namespace {
+
+// The firmware's arithmetic in 64 bits, written from its documented formats: floor division for
+// the shifts, saturation where the firmware stores.
+struct Reference {
+  bool started = false;
+  int64_t y_prev = 0, v_q8 = 0, i_q20 = 0;
+  static int64_t FloorDiv(int64_t x, int64_t d) { return x >= 0 ? x / d : -((-x + d - 1) / d); }
+  static int64_t Clamp(int64_t x, int64_t lo, int64_t hi) { return std::min(std::max(x, lo), hi); }
+  int16_t Step(const hs_pid_config& c, int64_t r, int64_t y) {
+    r = Clamp(r, 0, 2047);
+    y = Clamp(y, 0, 2047);
+    const int64_t e = r - y, out_max_q8 = c.out_max * 256;
+    if (started)
+      v_q8 = Clamp(FloorDiv(c.a_q12 * v_q8 + (4096 - c.a_q12) * (y - y_prev) * 256 + 2048, 4096),
+                   -65535, 65535);
+    started = true;
+    y_prev = y;
+    int64_t u = Clamp(c.kp_q8 * e - FloorDiv(c.kd_q4 * v_q8, 16), -4 * out_max_q8, 4 * out_max_q8);
+    if (c.ki_q20 != 0) {
+      const int64_t now = u + FloorDiv(i_q20, 4096), step = c.ki_q20 * e;
+      if (!((now >= out_max_q8 && step > 0) || (now <= -out_max_q8 && step < 0)))
+        i_q20 =
+            Clamp(i_q20 + step, -c.out_max * (int64_t{1} << 20), c.out_max * (int64_t{1} << 20));
+      u += FloorDiv(i_q20, 4096);
+    }
+    return static_cast<int16_t>(Clamp(FloorDiv(u + 128, 256), -c.out_max, c.out_max));
+  }
+};
+
+const FirmwareScaling kPaper{0.2 / 1023, 10.0 / 1023, 1e-3, 1023};
+
+TEST(Firmware, BitExactWithTheReferenceOverLongRandomSequences) {
+  std::mt19937_64 rng(2024);
+  for (const auto& gains :
+       {ConvertGains(1000, 0, 7.4, 5e-3, kPaper), ConvertGains(3000, 1500, 2, 0, kPaper),
+        ConvertGains(500, 500, 20, 0.05, kPaper)}) {
+    hs_pid_state s;
+    hs_pid_init(&s);
+    Reference ref;
+    std::uniform_int_distribution<int> any(-100, 2200), jump(0, 9);
+    int r = 500, y = 500;
+    for (int k = 0; k < 200000; ++k) {
+      if (jump(rng) == 0) r = any(rng);
+      y = jump(rng) < 2 ? any(rng) : std::clamp(y + jump(rng) - 4, 0, 1023);
+      ASSERT_EQ(hs_pid_step(&gains.config, &s, static_cast<int16_t>(r), static_cast<int16_t>(y)),
+                ref.Step(gains.config, r, y))
+          << "step " << k;
+      ASSERT_EQ(s.v_q8, ref.v_q8);
+      ASSERT_EQ(s.i_q20, ref.i_q20);
+    }
+  }
+}
+
+TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
+  // Every (e, dy) with |e|, |dy| <= 2047 from the extreme filter states, at the largest gains of
+  // either sign; int32 overflow would differ from the 64-bit reference (and trip UBSan).
+  for (const hs_pid_config c : {hs_pid_config{32767, 32767, 32767, 0, 2047},
+                                hs_pid_config{-32768, -32768, -32768, 4096, 2047},
+                                hs_pid_config{32767, -32768, 32767, 2048, 1023}}) {
+    // The integral at either end of its range (it never leaves it after a reset).
+    const int64_t i_max = int64_t{c.out_max} << 20;
+    for (int64_t v0 : {-65535, 0, 65535}) {
+      for (int dy = -2047; dy <= 2047; ++dy) {
+        const int y_prev = dy >= 0 ? 0 : 2047, y = y_prev + dy;
+        for (int r = 0; r <= 2047; ++r) {
+          const int64_t i0 = (r % 2 == 0) ? i_max : -i_max;
+          hs_pid_state s{1, static_cast<int16_t>(y_prev), static_cast<int32_t>(v0),
+                         static_cast<int32_t>(i0)};
+          Reference ref{true, y_prev, v0, i0};
+          ASSERT_EQ(hs_pid_step(&c, &s, static_cast<int16_t>(r), static_cast<int16_t>(y)),
+                    ref.Step(c, r, y));
+          ASSERT_EQ(s.v_q8, ref.v_q8);
+          ASSERT_EQ(s.i_q20, ref.i_q20);
+        }
+      }
+    }
+  }
+}
+
+TEST(Firmware, StaysWithinItsQuantizationOfTheFloatingPointController) {
+  // The float PD on the same counts, without PWM rounding or delay. The difference is the output's
+  // rounding (half a count) and the filter's rounding carried through it: half of 1/256 count per
+  // sample, over (1 - a), times Kd in counts.
+  MicrocontrollerPdOptions o;
+  o.delay_samples = 0;
+  o.dac_bits = 0;
+  const FirmwareGains g =
+      ConvertGains(o.kp_v_per_m, 0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s, kPaper);
+  const double a = g.config.a_q12 / 4096.0;
+  const double kd_counts = g.config.kd_q4 / 16.0;
+  const double bound_counts = 0.5 + kd_counts * (0.5 / 256.0) / (1.0 - a) + 1e-3;
+  MicrocontrollerPdState fs = MakeMicrocontrollerPdState(o);
+  hs_pid_state s;
+  hs_pid_init(&s);
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<int> step(-3, 3), jump(0, 200), any(0, 1023);
+  int r = 600, y = 400;
+  double worst = 0.0;
+  for (int k = 0; k < 100000; ++k) {
+    if (jump(rng) == 0) r = any(rng);
+    y = std::clamp(y + step(rng), 0, 1023);
+    const double counts =
+        hs_pid_step(&g.config, &s, static_cast<int16_t>(r), static_cast<int16_t>(y));
+    const double wanted_v =
+        MicrocontrollerPdSample(o, fs, r * kPaper.metres_per_count, y * kPaper.metres_per_count);
+    if (std::abs(wanted_v) < o.output_limit_v - 0.1)
+      worst = std::max(worst, std::abs(counts - wanted_v / kPaper.volts_per_count));
+  }
+  std::printf("largest firmware - float difference: %.3f PWM counts (bound %.3f)\n", worst,
+              bound_counts);
+  EXPECT_LE(worst, bound_counts);
+  EXPECT_GT(worst, 0.0);
+}
+
+TEST(Firmware, GainsReportTheirQuantizationAndRefuseWhatDoesNotFit) {
+  const FirmwareGains g = ConvertGains(1000, 0, 7.4, 5e-3, kPaper);
+  EXPECT_EQ(g.config.kp_q8, 20 * 256);  // 1000 V/m x (0.2/1023 m) / (10/1023 V) = 20 exactly
+  EXPECT_EQ(g.config.kd_q4, 148 * 16);
+  EXPECT_EQ(g.config.a_q12, static_cast<int16_t>(std::lround(std::exp(-0.2) * 4096)));
+  for (const GainQuantization& q : g.report) EXPECT_LE(std::abs(q.relative_error), 1e-3) << q.name;
+  try {
+    ConvertGains(1e6, 0, 0, 0, kPaper);
+    FAIL();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("firmware gain kp_q8 = 20000"));
+  }
+}
+
+TEST(Firmware, ClosedLoopMatchesTheFloatingPointMicrocontrollerWithinAnAdcCount) {
+  Scenario fl = DefaultScenario();
+  Scenario fw = fl;
+  std::get<MicrocontrollerPdOptions>(fw.controller).firmware = true;
+  const SignalLog a = Simulate(fl).signals, b = Simulate(fw).signals;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::abs(a[i].position_m - b[i].position_m));
+  const double count = 0.2 / 1023;
+  EXPECT_LT(worst, count);
+  const RunMetrics ma = ComputeMetrics(a, fl.reference, true),
+                   mb = ComputeMetrics(b, fw.reference, true);
+  EXPECT_NEAR(*mb.rise_time_s, *ma.rise_time_s, 0.01 * *ma.rise_time_s);
+  EXPECT_NEAR(mb.final_position_m, ma.final_position_m, count);
+}
+
+}  // namespace
+}  // namespace hydroservo
