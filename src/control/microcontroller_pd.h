@@ -2,6 +2,7 @@
 // The paper's "discrete microcontroller block" (Fig. 15): a PD sampled by the PIC18F458.
 
 #include "control/delay_line.h"
+#include "control/filtered_difference.h"
 
 namespace hydroservo {
 
@@ -28,13 +29,9 @@ struct MicrocontrollerPdOptions {
 
 /// The controller's memory, owned by the caller (one per run).
 struct MicrocontrollerPdState {
-  double filter_pole = 0.0;        ///< a = exp(-T / tau), fixed for the run
-  double inverse_period_hz = 0.0;  ///< 1 / T
-  double pwm_step_v = 0.0;         ///< one PWM level, 0 without quantization
-  bool started = false;
-  double previous_position_m = 0.0;
-  double filtered_velocity_m_s = 0.0;
-  DelayLine delay{0};  ///< commands computed but not yet applied
+  FilteredDifference velocity{1.0, 0.0};
+  double pwm_step_v = 0.0;  ///< one PWM level, 0 without quantization
+  DelayLine delay{0};       ///< commands computed but not yet applied
 };
 
 MicrocontrollerPdState MakeMicrocontrollerPdState(const MicrocontrollerPdOptions& o);
@@ -43,6 +40,13 @@ MicrocontrollerPdState MakeMicrocontrollerPdState(const MicrocontrollerPdOptions
 /// outputs from this instant until the next sample.
 double MicrocontrollerPdSample(const MicrocontrollerPdOptions& o, MicrocontrollerPdState& s,
                                double reference_m, double measured_position_m);
+
+/// A PWM duty of dac_bits bits plus a direction bit (the PIC's CCP module driving the valve
+/// amplifier): levels k * limit / (2^bits - 1) for |k| <= 2^bits - 1, so 0 V and +-limit are
+/// exact. 0 for dac_bits = 0 (no quantization).
+double PwmStepVolts(int dac_bits, double limit_v);
+/// Saturated at +-limit, then rounded to the nearest multiple of step (half away from zero).
+double QuantizeVolts(double limit_v, double step_v, double command_v);
 
 /// The DAC's output for a wanted command: saturated, then rounded to the nearest level.
 double QuantizeCommand(const MicrocontrollerPdOptions& o, double command_v);

@@ -95,6 +95,30 @@ Reference Reference::PressStroke(const PressStrokeShape& s) {
   return r;
 }
 
+double Reference::RawDerivative(double t_s, int order) const {
+  if (kind_ == Kind::kMultisine) {
+    if (t_s < multisine_.start_s) return 0.0;
+    const double tau = t_s - multisine_.start_s;
+    double v = 0.0;
+    for (const Tone& tone : multisine_.tones) {
+      const double w = 2.0 * std::numbers::pi * tone.frequency_hz;
+      v += order == 1 ? -tone.amplitude * w * std::sin(w * tau + tone.phase_rad)
+                      : -tone.amplitude * w * w * std::cos(w * tau + tone.phase_rad);
+    }
+    return v;
+  }
+  if (kind_ == Kind::kChirp) {  // central differences of the exact value
+    const double h = 1e-5;
+    if (order == 1) return (RawValue(t_s + h) - RawValue(t_s - h)) / (2 * h);
+    return (RawValue(t_s + h) - 2 * RawValue(t_s) + RawValue(t_s - h)) / (h * h);
+  }
+  auto it = std::find_if(segments_.rbegin(), segments_.rend(),
+                         [t_s](const Segment& s) { return t_s >= s.t0; });
+  const Segment& seg = it == segments_.rend() ? segments_.front() : *it;
+  if (std::isinf(seg.t0)) return 0.0;
+  return order == 1 ? seg.v0 + seg.a * (t_s - seg.t0) : seg.a;
+}
+
 Reference Reference::Scaled(double k) const {
   Reference r = *this;
   r.scale_ *= k;

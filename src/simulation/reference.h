@@ -76,6 +76,9 @@ class Reference {
   static Reference PressStroke(const PressStrokeShape& s);
 
   double Value(double t_s) const { return scale_ * RawValue(t_s); }
+  /// dr/dt and d2r/dt2 (zero across a step's jump), for feedforward.
+  double Rate(double t_s) const { return scale_ * RawDerivative(t_s, 1); }
+  double Acceleration(double t_s) const { return scale_ * RawDerivative(t_s, 2); }
   /// The same shape times k (a position reference made from a command in volts, say).
   Reference Scaled(double k) const;
   /// Final value of a step (the target), NaN for other shapes.
@@ -90,6 +93,7 @@ class Reference {
     double t0, x0, v0, a;
   };
   double RawValue(double t_s) const;
+  double RawDerivative(double t_s, int order) const;
 
   Kind kind_ = Kind::kPiecewise;
   double scale_ = 1.0;
