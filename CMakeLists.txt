@@ -58,6 +58,8 @@ add_library(hydroservo_core STATIC
   src/control/microcontroller_pd.cc
   src/control/firmware_gains.cc
   src/control/firmware_pd.cc
+  src/control/control_law.cc
+  src/control/sampled_law.cc
   src/simulation/reference.cc
   src/simulation/solver_options.cc
   src/simulation/simulation_error.cc
@@ -83,6 +85,7 @@ add_library(hydroservo_core STATIC
   src/report/csv_figures.cc
   src/io/scenario_override.cc
   src/study/sweep.cc
+  src/study/compare.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
 target_link_libraries(hydroservo_core PUBLIC hydroservo_firmware fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
@@ -102,6 +105,7 @@ add_executable(hydroservo
   src/cli/reproduce_command.cc
   src/cli/plot_command.cc
   src/cli/sweep_command.cc
+  src/cli/compare_command.cc
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 

@@ -158,5 +158,26 @@ check "merged shards equal the single run byte for byte" cmp -s "$work/merged/sw
 run sweep --vary plant.mass_kg=abc
 check "a bad sweep value is refused" fails_with '"abc" is not a finite number'
 
+# compare and the controller kinds
+run compare --controllers pd,pid,smc --json
+check "compare --json has its keys" python3 -c '
+import json, sys
+rows = json.load(open(sys.argv[1]))
+assert [r["controller"] for r in rows] == ["pd", "pid", "smc"]
+for r in rows:
+    for k in ("rise_time_s", "settling_time_s", "overshoot_percent", "steady_state_error_m",
+              "rms_tracking_error_m", "max_tracking_error_m", "max_abs_load_pressure_pa"):
+        assert k in r, k
+assert rows[2]["rms_tracking_error_m"] < rows[0]["rms_tracking_error_m"] / 5
+' "$work/out"
+run compare --controllers pd,lqr
+check "an unknown controller is refused" fails_with 'allowed: pd, pid, statefb, smc, fl'
+printf '[controller]\nkind = "pid_microcontroller"\nanti_windup = "sometimes"\n' >"$work/aw.toml"
+run simulate "$work/aw.toml"
+check "a bad anti-windup is refused" fails_with 'aw.toml:3:15: \[controller\] anti_windup'
+printf '[controller]\nfirmware = true\n' >"$work/fw.toml"
+run simulate "$work/fw.toml" --out "$work/fw"
+check "the firmware runs in the loop" grep -q "rise time" "$work/out"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -16,5 +16,6 @@ void AddIdentifyCommand(CLI::App& app, int& exit_code);
 void AddReproduceCommand(CLI::App& app, int& exit_code);
 void AddPlotCommand(CLI::App& app, int& exit_code);
 void AddSweepCommand(CLI::App& app, int& exit_code);
+void AddCompareCommand(CLI::App& app, int& exit_code);
 
 }  // namespace hydroservo::cli

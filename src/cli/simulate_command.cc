@@ -32,6 +32,12 @@ std::string Describe(const Scenario& s) {
   if (const auto* c = std::get_if<ContinuousPdOptions>(&s.controller))
     return fmt::format("continuous PD: Kp {:g} V/m, Kd {:g} V/(m/s)", c->kp_v_per_m,
                        c->kd_v_s_per_m);
+  if (const auto* m = std::get_if<MicrocontrollerLawOptions>(&s.controller))
+    return fmt::format("microcontroller {}: {:g} Hz, delay {} sample(s), {}-bit ADC, {}-bit PWM",
+                       ToString(m->law.kind), 1.0 / m->sample_period_s, m->delay_samples,
+                       s.sensor.adc_bits, m->dac_bits);
+  if (const auto* c = std::get_if<ContinuousLawOptions>(&s.controller))
+    return fmt::format("continuous {}", ToString(c->law.kind));
   return "open loop";
 }
 

@@ -5,8 +5,8 @@
 #include <complex>
 #include <stdexcept>
 
-#include <Eigen/Dense>
 #include <fmt/format.h>
+#include <Eigen/Dense>
 
 #include "linear/polynomial.h"
 #include "model/derived.h"
@@ -39,10 +39,14 @@ void RequirePositive(const char* key, double v) {
 
 std::string ToString(LawKind k) {
   switch (k) {
-    case LawKind::kPid: return "pid";
-    case LawKind::kStateFeedback: return "state_feedback";
-    case LawKind::kSlidingMode: return "sliding_mode";
-    case LawKind::kFeedbackLinearization: return "feedback_linearization";
+    case LawKind::kPid:
+      return "pid";
+    case LawKind::kStateFeedback:
+      return "state_feedback";
+    case LawKind::kSlidingMode:
+      return "sliding_mode";
+    case LawKind::kFeedbackLinearization:
+      return "feedback_linearization";
   }
   return "?";
 }
@@ -75,8 +79,8 @@ double LawCommand(const LawOptions& o, const PlantParameters& p, LawState& s, co
   const double limit = o.output_limit_v;
   switch (o.kind) {
     case LawKind::kPid: {
-      const double u = o.kp_v_per_m * e + s.integral_v - o.kd_v_s_per_m * in.velocity_m_s +
-                       Feedforward(o, in);
+      const double u =
+          o.kp_v_per_m * e + s.integral_v - o.kd_v_s_per_m * in.velocity_m_s + Feedforward(o, in);
       const double u_sat = std::clamp(u, -limit, limit);
       if (dt_s > 0.0 && o.ki_v_per_m_s > 0.0) {
         double rate = o.ki_v_per_m_s * e;
@@ -92,8 +96,10 @@ double LawCommand(const LawOptions& o, const PlantParameters& p, LawState& s, co
                         -limit, limit);
     case LawKind::kSlidingMode: {
       const double surface = (in.reference_rate_m_s - in.velocity_m_s) + o.lambda_per_s * e;
-      const double equivalent = (in.reference_rate_m_s + o.lambda_per_s * e) / o.velocity_gain_m_s_per_v;
-      const double switching = o.switching_gain_v * std::clamp(surface / o.boundary_layer_m_s, -1.0, 1.0);
+      const double equivalent =
+          (in.reference_rate_m_s + o.lambda_per_s * e) / o.velocity_gain_m_s_per_v;
+      const double switching =
+          o.switching_gain_v * std::clamp(surface / o.boundary_layer_m_s, -1.0, 1.0);
       return std::clamp(equivalent + switching, -limit, limit);
     }
     case LawKind::kFeedbackLinearization: {
@@ -101,8 +107,8 @@ double LawCommand(const LawOptions& o, const PlantParameters& p, LawState& s, co
       const double flow = p.piston_area_m2 * v_star + p.leakage_m3_per_s_pa * in.load_pressure_pa;
       // Eq. 4 solved for the spool: the drop across the metering edge that flow would use.
       const double sign = flow >= 0.0 ? 1.0 : -1.0;
-      const double drop = std::max(p.supply_pressure_pa - sign * in.load_pressure_pa,
-                                   p.transition_pressure_pa);
+      const double drop =
+          std::max(p.supply_pressure_pa - sign * in.load_pressure_pa, p.transition_pressure_pa);
       const double spool = flow / (Derive(p).c0 * std::sqrt(drop));
       return std::clamp(spool / p.spool_gain_m_per_v(), -limit, limit);
     }

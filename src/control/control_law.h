@@ -22,10 +22,10 @@ struct LawOptions {
   double kp_v_per_m = 1000.0;
   double ki_v_per_m_s = 2000.0;
   double kd_v_s_per_m = 7.4;
-  AntiWindup anti_windup = AntiWindup::kBackCalculation;
+  AntiWindup anti_windup = AntiWindup::kClamping;
   double tracking_time_s = 0.02;  ///< back-calculation: the integral tracks u_sat - u in Tt
   // Feedforward from the reference trajectory (PID and state feedback).
-  double velocity_feedforward_v_s_per_m = 0.0;      ///< 1 / K_v cancels the cylinder's lag
+  double velocity_feedforward_v_s_per_m = 0.0;  ///< 1 / K_v cancels the cylinder's lag
   double acceleration_feedforward_v_s2_per_m = 0.0;
   // State feedback: u = Kx (r - x) - Kv v - Kp P_L (+ feedforward).
   double kx_v_per_m = 0.0, kv_v_s_per_m = 0.0, kpl_v_per_pa = 0.0;

@@ -52,8 +52,79 @@ Reference ReadReference(TomlTableReader& t, const std::string& unit) {
                              unit == "m" ? "step, ramp, sine, press_stroke" : "step, ramp, sine"));
 }
 
-ControllerOptions ReadController(TomlTableReader& t) {
+// The law's own keys; the defaults are DesignLaw's for the scenario's plant.
+LawOptions ReadLaw(TomlTableReader& t, LawKind kind, const PlantParameters& plant) {
+  LawOptions o = DesignLaw(kind, plant);
+  o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
+  o.velocity_feedforward_v_s_per_m =
+      t.Number("velocity_feedforward_v_s_per_m", o.velocity_feedforward_v_s_per_m);
+  o.acceleration_feedforward_v_s2_per_m =
+      t.Number("acceleration_feedforward_v_s2_per_m", o.acceleration_feedforward_v_s2_per_m);
+  switch (kind) {
+    case LawKind::kPid: {
+      o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
+      o.ki_v_per_m_s = t.NonNegative("ki_v_per_m_s", o.ki_v_per_m_s);
+      o.kd_v_s_per_m = t.NonNegative("kd_v_s_per_m", o.kd_v_s_per_m);
+      o.tracking_time_s = t.Positive("tracking_time_s", o.tracking_time_s);
+      const std::string aw = t.String("anti_windup", "clamping");
+      if (aw == "none") {
+        o.anti_windup = AntiWindup::kNone;
+      } else if (aw == "clamping") {
+        o.anti_windup = AntiWindup::kClamping;
+      } else if (aw == "back_calculation") {
+        o.anti_windup = AntiWindup::kBackCalculation;
+      } else {
+        t.Fail("anti_windup", fmt::format("= \"{}\" is not allowed; allowed: none, clamping, "
+                                          "back_calculation",
+                                          aw));
+      }
+      break;
+    }
+    case LawKind::kStateFeedback:
+      o.kx_v_per_m = t.Number("kx_v_per_m", o.kx_v_per_m);
+      o.kv_v_s_per_m = t.Number("kv_v_s_per_m", o.kv_v_s_per_m);
+      o.kpl_v_per_pa = t.Number("kpl_v_per_pa", o.kpl_v_per_pa);
+      break;
+    case LawKind::kSlidingMode:
+      o.lambda_per_s = t.Positive("lambda_per_s", o.lambda_per_s);
+      o.switching_gain_v = t.NonNegative("switching_gain_v", o.switching_gain_v);
+      o.boundary_layer_m_s = t.Positive("boundary_layer_m_s", o.boundary_layer_m_s);
+      o.velocity_gain_m_s_per_v = t.Positive("velocity_gain_m_s_per_v", o.velocity_gain_m_s_per_v);
+      break;
+    case LawKind::kFeedbackLinearization:
+      o.linearization_gain_per_s =
+          t.Positive("linearization_gain_per_s", o.linearization_gain_per_s);
+      break;
+  }
+  return o;
+}
+
+ControllerOptions ReadController(TomlTableReader& t, const PlantParameters& plant) {
   const std::string kind = t.String("kind", "pd_microcontroller");
+  for (LawKind law : {LawKind::kPid, LawKind::kStateFeedback, LawKind::kSlidingMode,
+                      LawKind::kFeedbackLinearization}) {
+    if (kind == ToString(law) + "_microcontroller") {
+      MicrocontrollerLawOptions o;
+      o.law = ReadLaw(t, law, plant);
+      o.sample_period_s = t.Positive("sample_period_s", o.sample_period_s);
+      o.delay_samples = static_cast<int>(t.Integer("delay_samples", o.delay_samples, 0, 1000));
+      o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
+      o.pressure_adc_bits =
+          static_cast<int>(t.Integer("pressure_adc_bits", o.pressure_adc_bits, 0, 24));
+      o.derivative_filter_time_constant_s =
+          t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
+      return o;
+    }
+    if (kind == ToString(law) + "_continuous") {
+      ContinuousLawOptions o{ReadLaw(t, law, plant)};
+      try {
+        o.Validate();
+      } catch (const std::invalid_argument& e) {
+        t.Fail("kind", e.what());
+      }
+      return o;
+    }
+  }
   if (kind == "pd_microcontroller") {
     MicrocontrollerPdOptions o;
     o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
@@ -76,7 +147,8 @@ ControllerOptions ReadController(TomlTableReader& t) {
   }
   if (kind == "open_loop") return OpenLoopOptions{};
   t.Fail("kind", fmt::format("= \"{}\" is not allowed; allowed: pd_microcontroller, "
-                             "pd_continuous, open_loop",
+                             "pd_continuous, open_loop, and pid, state_feedback, sliding_mode or "
+                             "feedback_linearization with _microcontroller or _continuous",
                              kind));
 }
 
@@ -150,7 +222,7 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
   }
   std::optional<TomlTableReader> controller = top.Table("controller");
   if (controller) {
-    s.controller = ReadController(*controller);
+    s.controller = ReadController(*controller, s.plant);
     controller->RejectUnknownKeys();
   }
   if (auto reference = top.Table("reference")) {

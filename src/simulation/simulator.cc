@@ -54,6 +54,20 @@ void RunSampled(const Scenario& s, const MicrocontrollerPdOptions& o, PlantInteg
   integrator.RunSampled(s.duration_s, input);
 }
 
+void RunSampledLaw(const Scenario& s, const MicrocontrollerLawOptions& o,
+                   PlantIntegrator& integrator) {
+  const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
+  std::mt19937_64 noise(s.sensor.seed);
+  SampledLaw law(o, s.plant);
+  SampledInput input{o.sample_period_s,
+                     [&](long k, const PlantState& x) {
+                       return law.Sample(s.reference, static_cast<double>(k) * o.sample_period_s,
+                                         sensor.Measure(x[kPosition], noise), x[kLoadPressure]);
+                     },
+                     [&]() { return law.NextCommand(); }};
+  integrator.RunSampled(s.duration_s, input);
+}
+
 void RunContinuous(const Scenario& s, const CommandLaw& law, const Reference& breaks,
                    PlantIntegrator& integrator) {
   for (double b : breaks.breakpoints_s()) {
@@ -112,6 +126,12 @@ SimulationResult Simulate(const Scenario& s, bool record_signals) {
   PlantIntegrator integrator(plant, s.solver, s.initial_state, s.output_step_s, sink);
   if (const auto* mcu = std::get_if<MicrocontrollerPdOptions>(&s.controller)) {
     RunSampled(s, *mcu, integrator);
+  } else if (const auto* mcu_law = std::get_if<MicrocontrollerLawOptions>(&s.controller)) {
+    RunSampledLaw(s, *mcu_law, integrator);
+  } else if (const auto* law = std::get_if<ContinuousLawOptions>(&s.controller)) {
+    CommandLaw command{
+        CommandLaw::Kind::kContinuousLaw, 0.0, nullptr, &s.reference, &law->law, &s.plant};
+    RunContinuous(s, command, s.reference, integrator);
   } else if (const auto* pd = std::get_if<ContinuousPdOptions>(&s.controller)) {
     CommandLaw law{CommandLaw::Kind::kContinuousPd, 0.0, pd, &s.reference};
     RunContinuous(s, law, s.reference, integrator);

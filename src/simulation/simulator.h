@@ -5,6 +5,7 @@
 
 #include "control/continuous_pd.h"
 #include "control/microcontroller_pd.h"
+#include "control/sampled_law.h"
 #include "model/parameters.h"
 #include "model/servo_plant.h"
 #include "sensors/potentiometer.h"
@@ -20,7 +21,8 @@ struct OpenLoopOptions {
 };
 
 using ControllerOptions =
-    std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions>;
+    std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions,
+                 MicrocontrollerLawOptions, ContinuousLawOptions>;
 
 /// Everything one run needs. A value: sweeps copy and change it.
 struct Scenario {

@@ -1,0 +1,101 @@
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "io/scenario_file.h"
+#include "report/render.h"
+#include "study/compare.h"
+
+namespace hydroservo::cli {
+namespace {
+
+struct CompareOptions {
+  std::string scenario;
+  std::vector<std::string> controllers{"pd", "pid", "statefb", "smc", "fl"};
+  std::string out;
+  bool json = false;
+};
+
+nlohmann::ordered_json OrNull(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+std::string Cell(const std::optional<double>& v, double scale, int digits) {
+  return v ? fmt::format("{:.{}f}", *v * scale, digits) : std::string("-");
+}
+
+int Run(const CompareOptions& o) {
+  const Scenario base = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
+  const std::vector<ComparisonRow> rows = CompareControllers(base, o.controllers);
+  if (!o.out.empty()) {
+    std::filesystem::create_directories(o.out);
+    Figure step{"compare_step", {{"39 mm step", "time (s)", "position (mm)", {}}}};
+    Figure press{"compare_press", {{"press stroke: tracking error", "time (s)", "error (mm)", {}}}};
+    for (const ComparisonRow& r : rows) {
+      PlotSeries a{r.controller, {}, {}}, b{r.controller, {}, {}};
+      for (const SignalRow& s : r.step_signals)
+        a.x.push_back(s.t_s), a.y.push_back(s.position_m * 1e3);
+      for (const SignalRow& s : r.press_signals)
+        b.x.push_back(s.t_s), b.y.push_back((s.reference_m - s.position_m) * 1e3);
+      step.plots[0].series.push_back(a);
+      press.plots[0].series.push_back(b);
+    }
+    RenderFigures({step, press}, o.out);
+  }
+  if (o.json) {
+    nlohmann::ordered_json j = nlohmann::ordered_json::array();
+    for (const ComparisonRow& r : rows)
+      j.push_back({{"controller", r.controller},
+                   {"rise_time_s", OrNull(r.step.rise_time_s)},
+                   {"settling_time_s", OrNull(r.step.settling_time_s)},
+                   {"overshoot_percent", OrNull(r.step.overshoot_percent)},
+                   {"steady_state_error_m", OrNull(r.step.steady_state_error_m)},
+                   {"rms_tracking_error_m", OrNull(r.press.rms_tracking_error_m)},
+                   {"max_tracking_error_m", OrNull(r.press.max_tracking_error_m)},
+                   {"max_abs_load_pressure_pa",
+                    std::max(r.step.max_abs_load_pressure_pa, r.press.max_abs_load_pressure_pa)},
+                   {"control_effort_v", r.control_effort_v}});
+    std::puts(j.dump(2).c_str());
+    return 0;
+  }
+  fmt::print("hydroservo compare: {} on the same plant and microcontroller\n",
+             o.scenario.empty() ? "built-in default scenario" : o.scenario);
+  fmt::print("  {:<9} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "", "rise (s)",
+             "settle (s)", "overshoot", "sse (mm)", "press rms", "press max", "peak P_L", "effort");
+  fmt::print("  {:<9} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "", "", "", "(%)",
+             "", "(mm)", "(mm)", "(MPa)", "(V rms)");
+  for (const ComparisonRow& r : rows)
+    fmt::print("  {:<9} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10.3f} {:>10.3f}\n",
+               r.controller, Cell(r.step.rise_time_s, 1, 4), Cell(r.step.settling_time_s, 1, 4),
+               Cell(r.step.overshoot_percent, 1, 3), Cell(r.step.steady_state_error_m, 1e3, 3),
+               Cell(r.press.rms_tracking_error_m, 1e3, 3),
+               Cell(r.press.max_tracking_error_m, 1e3, 3),
+               std::max(r.step.max_abs_load_pressure_pa, r.press.max_abs_load_pressure_pa) * 1e-6,
+               r.control_effort_v);
+  if (!o.out.empty())
+    fmt::print("  wrote compare_step and compare_press (SVG, PNG) in {}\n", o.out);
+  return 0;
+}
+
+}  // namespace
+
+void AddCompareCommand(CLI::App& app, int& exit_code) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "compare", "controllers on the same plant: the step and the press stroke, side by side");
+  cmd->add_option("scenario", o->scenario, "scenario file (TOML); none: the built-in default");
+  cmd->add_option("--controllers", o->controllers, "pd, pid, statefb, smc, fl")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--out", o->out, "also plot the responses into this folder");
+  cmd->add_flag("--json", o->json, "print JSON");
+  cmd->callback([o, &exit_code] { exit_code = Run(*o); });
+}
+
+}  // namespace hydroservo::cli

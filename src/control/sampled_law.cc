@@ -1,0 +1,52 @@
+#include "control/sampled_law.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "control/microcontroller_pd.h"
+
+namespace hydroservo {
+
+void MicrocontrollerLawOptions::Validate() const {
+  law.Validate(false);
+  MicrocontrollerPdOptions timing;
+  timing.sample_period_s = sample_period_s;
+  timing.delay_samples = delay_samples;
+  timing.dac_bits = dac_bits;
+  timing.derivative_filter_time_constant_s = derivative_filter_time_constant_s;
+  timing.Validate();
+  if (pressure_adc_bits < 0 || pressure_adc_bits > 24)
+    throw std::invalid_argument(
+        fmt::format("controller pressure_adc_bits = {} must be in [0, 24] (0: no quantization)",
+                    pressure_adc_bits));
+}
+
+SampledLaw::SampledLaw(const MicrocontrollerLawOptions& o, const PlantParameters& p)
+    : o_(o),
+      p_(p),
+      velocity_(o.sample_period_s, o.derivative_filter_time_constant_s),
+      delay_(o.delay_samples),
+      pwm_step_v_(PwmStepVolts(o.dac_bits, o.law.output_limit_v)),
+      pressure_step_pa_(o.pressure_adc_bits == 0
+                            ? 0.0
+                            : 2.0 * p.supply_pressure_pa / std::ldexp(1.0, o.pressure_adc_bits)) {}
+
+double SampledLaw::Sample(const Reference& r, double t_s, double measured_position_m,
+                          double load_pressure_pa) {
+  const double pressure =
+      pressure_step_pa_ == 0.0
+          ? load_pressure_pa
+          : std::round(load_pressure_pa / pressure_step_pa_) * pressure_step_pa_;
+  const LawInput in{r.Value(t_s),
+                    r.Rate(t_s),
+                    r.Acceleration(t_s),
+                    measured_position_m,
+                    velocity_.Update(measured_position_m),
+                    pressure};
+  const double u = LawCommand(o_.law, p_, state_, in, o_.sample_period_s);
+  return delay_.Push(QuantizeVolts(o_.law.output_limit_v, pwm_step_v_, u));
+}
+
+}  // namespace hydroservo

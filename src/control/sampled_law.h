@@ -1,0 +1,51 @@
+#pragma once
+// A control law in the microcontroller: sampled every T, the position read by the ADC, the load
+// pressure by the pressure transducers' ADC, the velocity by the filtered difference, the output
+// through the PWM and the delay line.
+
+#include <optional>
+
+#include "control/control_law.h"
+#include "control/delay_line.h"
+#include "control/filtered_difference.h"
+#include "model/parameters.h"
+#include "simulation/reference.h"
+
+namespace hydroservo {
+
+struct MicrocontrollerLawOptions {
+  LawOptions law;
+  double sample_period_s = 1e-3;
+  int delay_samples = 1;
+  int dac_bits = 10;
+  double derivative_filter_time_constant_s = 0.005;
+  int pressure_adc_bits = 12;  ///< P_L from two transducers, quantized over [-P_s, P_s]
+
+  /// @throws std::invalid_argument naming the field, its value and the rule.
+  void Validate() const;
+};
+
+/// The law on the true position, velocity and load pressure, evaluated continuously.
+struct ContinuousLawOptions {
+  LawOptions law;
+  void Validate() const { law.Validate(true); }
+};
+
+class SampledLaw {
+ public:
+  SampledLaw(const MicrocontrollerLawOptions& o, const PlantParameters& p);
+  /// Sample k at time t: returns the command applied from now on.
+  double Sample(const Reference& r, double t_s, double measured_position_m,
+                double load_pressure_pa);
+  std::optional<double> NextCommand() const { return delay_.Next(); }
+
+ private:
+  const MicrocontrollerLawOptions& o_;
+  const PlantParameters& p_;
+  LawState state_;
+  FilteredDifference velocity_;
+  DelayLine delay_;
+  double pwm_step_v_, pressure_step_pa_;
+};
+
+}  // namespace hydroservo

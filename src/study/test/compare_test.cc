@@ -1,0 +1,110 @@
+// The controllers beyond the paper's PD, each checked for what it is for.
+
+#include "study/compare.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+#include <Eigen/Eigenvalues>
+
+#include "control/control_law.h"
+#include "model/linearize.h"
+
+namespace hydroservo {
+namespace {
+
+TEST(Controllers, EverySettlesOnTheStepWithinTheSupplyPressure) {
+  const Scenario base = DefaultScenario();
+  for (const ComparisonRow& r : CompareControllers(base, {"pd", "pid", "statefb", "smc", "fl"})) {
+    EXPECT_NEAR(r.step.final_position_m, 0.039, 1e-3) << r.controller;
+    EXPECT_LT(r.step.max_abs_load_pressure_pa, base.plant.supply_pressure_pa) << r.controller;
+    EXPECT_LT(*r.press.max_tracking_error_m, 0.011) << r.controller;
+  }
+}
+
+TEST(Controllers, IntegralActionRemovesTheSpringLoadsSteadyStateError) {
+  // A spring of 1e4 N/m holds 390 N at 39 mm: the load pressure leaks C_tm P_L through the piston,
+  // which the PD can only feed with a standing error; the PID's integral supplies the command.
+  Scenario s = DefaultScenario();
+  s.plant.spring_stiffness_n_per_m = 1e4;
+  s.duration_s = 4.0;
+  s.controller = ControllerFor("pd", s);
+  const RunMetrics pd = ComputeMetrics(Simulate(s).signals, s.reference, true);
+  s.controller = ControllerFor("pid", s);
+  const RunMetrics pid = ComputeMetrics(Simulate(s).signals, s.reference, true);
+  EXPECT_GT(*pd.steady_state_error_m, 2e-3);
+  EXPECT_LT(std::abs(*pid.steady_state_error_m), 0.2 / 1023 * 2);  // two ADC counts
+}
+
+TEST(Controllers, StateFeedbackPlacesThePolesOfTheReducedModel) {
+  const PlantParameters p;
+  const LawOptions o = DesignLaw(LawKind::kStateFeedback, p);
+  const Linearization lin = Linearize(p, {});
+  const Eigen::Matrix3d a = lin.model.a.topLeftCorner(3, 3);
+  Eigen::Vector3d b = Eigen::Vector3d::Zero();
+  b(2) = lin.model.a(2, 3) * p.spool_gain_m_per_v();
+  const Eigen::Matrix3d closed =
+      a - b * Eigen::RowVector3d(o.kx_v_per_m, o.kv_v_s_per_m, o.kpl_v_per_pa);
+  Eigen::EigenSolver<Eigen::Matrix3d> e(closed);
+  std::vector<std::complex<double>> poles(e.eigenvalues().data(), e.eigenvalues().data() + 3);
+  std::sort(poles.begin(), poles.end(), [](auto x, auto y) { return x.imag() < y.imag(); });
+  EXPECT_LT(std::abs(poles[0] - std::complex<double>(-300, -300)), 1e-6 * 424);
+  EXPECT_LT(std::abs(poles[1] - std::complex<double>(-20, 0)), 1e-6 * 20);
+  EXPECT_LT(std::abs(poles[2] - std::complex<double>(-300, 300)), 1e-6 * 424);
+}
+
+TEST(Controllers, VelocityFeedforwardCutsTheFollowingError) {
+  // On the press stroke a P-type loop lags by v / (Kp K_v); the feedforward 1 / K_v removes most.
+  const Scenario base = DefaultScenario();
+  Scenario s = base;
+  const PressStrokeShape shape;
+  s.reference = Reference::PressStroke(shape);
+  s.initial_state[kPosition] = shape.start;
+  s.duration_s = 6.0;
+  MicrocontrollerLawOptions o = std::get<MicrocontrollerLawOptions>(ControllerFor("pid", base));
+  o.law.ki_v_per_m_s = 0.0;
+  const double with = [&] {
+    s.controller = o;
+    return *ComputeMetrics(Simulate(s).signals, s.reference, true).rms_tracking_error_m;
+  }();
+  o.law.velocity_feedforward_v_s_per_m = 0.0;
+  s.controller = o;
+  const double without =
+      *ComputeMetrics(Simulate(s).signals, s.reference, true).rms_tracking_error_m;
+  EXPECT_LT(with, without / 5.0);
+}
+
+TEST(Controllers, AntiWindupKeepsTheSaturatedStepFromOvershooting) {
+  Scenario s = DefaultScenario();
+  s.duration_s = 2.0;
+  MicrocontrollerLawOptions o = std::get<MicrocontrollerLawOptions>(ControllerFor("pid", s));
+  o.law.velocity_feedforward_v_s_per_m = 0.0;
+  const auto overshoot = [&](AntiWindup aw) {
+    o.law.anti_windup = aw;
+    s.controller = o;
+    return *ComputeMetrics(Simulate(s).signals, s.reference, true).overshoot_percent;
+  };
+  const double none = overshoot(AntiWindup::kNone);
+  EXPECT_GT(none, 10.0);  // the integral charged through 0.28 s of saturation
+  EXPECT_LT(overshoot(AntiWindup::kClamping), none / 4);
+  EXPECT_LT(overshoot(AntiWindup::kBackCalculation), none / 4);
+}
+
+TEST(Controllers, FeedbackLinearizationTracksARampAtTheWantedSpeed) {
+  // Continuous, on the true states: the orifice inversion makes the speed the wanted one, so a
+  // 50 mm/s ramp is followed with the error of the outer loop only.
+  Scenario s = DefaultScenario();
+  s.controller = ContinuousLawOptions{DesignLaw(LawKind::kFeedbackLinearization, s.plant)};
+  s.reference = Reference::Ramp({0.0, 0.05, 0.1, 0.06});
+  s.duration_s = 1.5;
+  const SignalLog log = Simulate(s).signals;
+  for (const SignalRow& r : log) {
+    if (r.t_s > 0.4 && r.t_s < 1.2) {
+      ASSERT_NEAR(r.velocity_m_s, 0.05, 0.002) << r.t_s;
+    }
+  }
+  EXPECT_NEAR(log.back().position_m, 0.06, 2e-4);
+}
+
+}  // namespace
+}  // namespace hydroservo
