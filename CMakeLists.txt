@@ -34,6 +34,7 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(NLopt REQUIRED)
 
 # The microcontroller firmware: plain C99, built as C, linked into the simulator as it is.
 add_library(hydroservo_firmware STATIC firmware/hs_pid.c)
@@ -86,10 +87,11 @@ add_library(hydroservo_core STATIC
   src/io/scenario_override.cc
   src/study/sweep.cc
   src/study/compare.cc
+  src/study/tuning.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
 target_link_libraries(hydroservo_core PUBLIC hydroservo_firmware fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
-                                             nlohmann_json::nlohmann_json Threads::Threads)
+                                             nlohmann_json::nlohmann_json Threads::Threads NLopt::nlopt)
 
 add_executable(hydroservo
   src/cli/main.cc
@@ -106,6 +108,7 @@ add_executable(hydroservo
   src/cli/plot_command.cc
   src/cli/sweep_command.cc
   src/cli/compare_command.cc
+  src/cli/tune_command.cc
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 

@@ -179,5 +179,8 @@ printf '[controller]\nfirmware = true\n' >"$work/fw.toml"
 run simulate "$work/fw.toml" --out "$work/fw"
 check "the firmware runs in the loop" grep -q "rise time" "$work/out"
 
+run tune --controller pd --max-evaluations 30 --json
+check "tune --json has the gains and margins" grep -q '"phase_margin_deg"' "$work/out"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

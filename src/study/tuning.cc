@@ -1,0 +1,162 @@
+#include "study/tuning.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <nlopt.hpp>
+
+#include "linear/frequency_response.h"
+#include "linear/pole_placement.h"
+#include "model/linearize.h"
+#include "simulation/metrics.h"
+#include "study/compare.h"
+
+namespace hydroservo {
+namespace {
+
+double Itae(const SignalLog& log) {
+  double sum = 0.0;
+  for (std::size_t i = 1; i < log.size(); ++i)
+    sum += log[i].t_s * std::abs(log[i].reference_m - log[i].position_m) *
+           (log[i].t_s - log[i - 1].t_s);
+  return sum;
+}
+
+struct Problem {
+  const Scenario* base;
+  const TuningOptions* options;
+  MicrocontrollerLawOptions law;  // the design the gains scale
+  double initial_step_itae = 0.0, initial_press_itae = 0.0;
+  int evaluations = 0;
+  bool integral;
+
+  // Gains from the search variables: log factors of the initial ones.
+  void Gains(const std::vector<double>& x, double* kp, double* ki, double* kd) const {
+    *kp = law.law.kp_v_per_m * std::exp(x[0]);
+    *kd = law.law.kd_v_s_per_m * std::exp(x[1]);
+    *ki = integral ? law.law.ki_v_per_m_s * std::exp(x[2]) : 0.0;
+  }
+
+  std::pair<double, double> Itaes(double kp, double ki, double kd) {
+    ++evaluations;
+    MicrocontrollerLawOptions o = law;
+    o.law.kp_v_per_m = kp;
+    o.law.ki_v_per_m_s = ki;
+    o.law.kd_v_s_per_m = kd;
+    Scenario step = *base, press = *base;
+    step.controller = press.controller = o;
+    const PressStrokeShape shape;
+    press.reference = Reference::PressStroke(shape);
+    press.initial_state = PlantState{};
+    press.initial_state[kPosition] = shape.start;
+    press.duration_s = press.reference.breakpoints_s().back() + 0.5;
+    try {
+      return {Itae(Simulate(step).signals), Itae(Simulate(press).signals)};
+    } catch (const std::exception&) {
+      return {1e9, 1e9};  // a diverging run is as bad as can be
+    }
+  }
+};
+
+double Objective(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto* p = static_cast<Problem*>(data);
+  double kp, ki, kd;
+  p->Gains(x, &kp, &ki, &kd);
+  const auto [step, press] = p->Itaes(kp, ki, kd);
+  return step / p->initial_step_itae + press / p->initial_press_itae;
+}
+
+double GainMarginConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto* p = static_cast<Problem*>(data);
+  double kp, ki, kd, gm, pm;
+  p->Gains(x, &kp, &ki, &kd);
+  LoopMargins(*p->base, kp, ki, kd, &gm, &pm);
+  return p->options->min_gain_margin_db - std::min(gm, 100.0);
+}
+
+double PhaseMarginConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto* p = static_cast<Problem*>(data);
+  double kp, ki, kd, gm, pm;
+  p->Gains(x, &kp, &ki, &kd);
+  LoopMargins(*p->base, kp, ki, kd, &gm, &pm);
+  return p->options->min_phase_margin_deg - std::min(pm, 180.0);
+}
+
+}  // namespace
+
+void TuningOptions::Validate() const {
+  if (controller != "pd" && controller != "pid")
+    throw std::invalid_argument(fmt::format("--controller {}: tuning takes pd or pid", controller));
+  if (!(min_gain_margin_db >= 0.0))
+    throw std::invalid_argument("--min-gain-margin-db must be >= 0");
+  if (!(min_phase_margin_deg >= 0.0 && min_phase_margin_deg < 90.0))
+    throw std::invalid_argument("--min-phase-margin-deg must be in [0, 90)");
+  if (max_evaluations < 10) throw std::invalid_argument("--max-evaluations must be >= 10");
+}
+
+void LoopMargins(const Scenario& base, double kp, double ki, double kd, double* gain_margin_db,
+                 double* phase_margin_deg) {
+  const Linearization lin = Linearize(base.plant, {});
+  double period = 0.0;
+  int delay = 0;
+  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&base.controller))
+    period = m->sample_period_s, delay = m->delay_samples;
+  if (const auto* m = std::get_if<MicrocontrollerLawOptions>(&base.controller))
+    period = m->sample_period_s, delay = m->delay_samples;
+  const double tau = (delay + 0.5) * period;
+  TransferFunction loop = LoopTransfer({kp, ki, kd, 0.0}, lin.full);
+  if (tau > 0.0)
+    loop = Series(loop, TransferFunction(Polynomial({-tau / 2, 1.0}), Polynomial({tau / 2, 1.0})));
+  const Margins m = ComputeMargins(loop);
+  *gain_margin_db = m.gain_margin_db();
+  *phase_margin_deg = m.phase_margin_deg();
+  if (!Feedback(loop).IsStable()) *gain_margin_db = *phase_margin_deg = -1.0;
+}
+
+TuningResult Tune(const Scenario& base, const TuningOptions& o) {
+  o.Validate();
+  Problem p;
+  p.base = &base;
+  p.options = &o;
+  p.integral = o.controller == "pid";
+  p.law = std::get<MicrocontrollerLawOptions>(ControllerFor("pid", base));
+  if (!p.integral) p.law.law.ki_v_per_m_s = 0.0;
+  const auto [step0, press0] =
+      p.Itaes(p.law.law.kp_v_per_m, p.law.law.ki_v_per_m_s, p.law.law.kd_v_s_per_m);
+  p.initial_step_itae = step0;
+  p.initial_press_itae = press0;
+  const unsigned n = p.integral ? 3 : 2;
+  nlopt::opt opt(nlopt::LN_COBYLA, n);
+  opt.set_lower_bounds(std::vector<double>(n, -3.0));  // gains within a factor e^3 = 20
+  opt.set_upper_bounds(std::vector<double>(n, 3.0));
+  opt.set_min_objective(Objective, &p);
+  opt.add_inequality_constraint(GainMarginConstraint, &p, 1e-3);
+  opt.add_inequality_constraint(PhaseMarginConstraint, &p, 1e-3);
+  opt.set_maxeval(o.max_evaluations);
+  opt.set_xtol_rel(1e-3);
+  opt.set_initial_step(0.5);
+  std::vector<double> x(n, 0.0);
+  double best = 2.0;
+  TuningResult r{};
+  try {
+    const nlopt::result status = opt.optimize(x, best);
+    r.message = status == nlopt::MAXEVAL_REACHED ? "the evaluation limit was reached"
+                                                 : "the search converged";
+  } catch (const std::exception& e) {
+    r.message = fmt::format("the search stopped: {}", e.what());
+  }
+  p.Gains(x, &r.kp_v_per_m, &r.ki_v_per_m_s, &r.kd_v_s_per_m);
+  r.initial_kp = p.law.law.kp_v_per_m;
+  r.initial_ki = p.law.law.ki_v_per_m_s;
+  r.initial_kd = p.law.law.kd_v_s_per_m;
+  r.objective = best;
+  r.initial_objective = 2.0;
+  LoopMargins(base, r.kp_v_per_m, r.ki_v_per_m_s, r.kd_v_s_per_m, &r.gain_margin_db,
+              &r.phase_margin_deg);
+  r.evaluations = p.evaluations;
+  return r;
+}
+
+}  // namespace hydroservo
