@@ -14,7 +14,7 @@ void hs_pid_reset(hs_pid_state* s) {
   s->started = 0;
   s->y_prev = 0;
   s->v_q8 = 0;
-  s->i_q20 = 0;
+  s->i_q18 = 0;
 }
 
 void hs_pid_init(hs_pid_state* s) { hs_pid_reset(s); }
@@ -35,22 +35,22 @@ int16_t hs_pid_step(const hs_pid_config* c, hs_pid_state* s, int16_t reference, 
   /* P and D in Q8 output counts; the derivative acts on the measurement, not on the error. */
   u_q8 = (int32_t)c->kp_q8 * e - hs_asr((int32_t)c->kd_q4 * s->v_q8, 4);
   u_q8 = hs_clamp(u_q8, -out_max_q8 * 4, out_max_q8 * 4);
-  if (c->ki_q20 != 0) {
+  if (c->ki_q18 != 0) {
     /* Integrate unless the output is saturated and the error would push it further (clamping
      * anti-windup); the integral itself stays within the output range. */
-    const int32_t u_now = u_q8 + hs_asr(s->i_q20, 12);
-    const int32_t step = (int32_t)c->ki_q20 * e;
+    const int32_t u_now = u_q8 + hs_asr(s->i_q18, 10);
+    const int32_t step = (int32_t)c->ki_q18 * e;
     const int pushes_out = (u_now >= out_max_q8 && step > 0) || (u_now <= -out_max_q8 && step < 0);
     if (!pushes_out) {
-      /* i + step saturated at +-out_max (Q20) without forming a sum beyond it. */
-      const int32_t limit = (int32_t)c->out_max * 1048576L;
+      /* i + step saturated at +-out_max (Q18) without forming a sum beyond it. */
+      const int32_t limit = (int32_t)c->out_max * 262144L;
       if (step > 0) {
-        s->i_q20 = s->i_q20 > limit - step ? limit : s->i_q20 + step;
+        s->i_q18 = s->i_q18 > limit - step ? limit : s->i_q18 + step;
       } else {
-        s->i_q20 = s->i_q20 < -limit - step ? -limit : s->i_q20 + step;
+        s->i_q18 = s->i_q18 < -limit - step ? -limit : s->i_q18 + step;
       }
     }
-    u_q8 += hs_asr(s->i_q20, 12);
+    u_q8 += hs_asr(s->i_q18, 10);
   }
   /* Round to the nearest count (halves up), then saturate. */
   return (int16_t)hs_clamp(hs_asr(u_q8 + 128, 8), -c->out_max, c->out_max);

@@ -7,12 +7,12 @@
  *
  * Formats (Qn: the integer is the value times 2^n):
  *   kp_q8   output counts per count of error                       int16, Q8   (|Kp| < 128)
- *   ki_q20  output counts per (count of error x sample)            int16, Q20  (|Ki| < 2^-5)
+ *   ki_q18  output counts per (count of error x sample)            int16, Q18  (|Ki| < 2^-3)
  *   kd_q4   output counts per (count per sample) of velocity       int16, Q4   (|Kd| < 2048)
  *   a_q12   derivative filter pole exp(-T / tau)                    int16, Q12  (0 .. 4096)
  *   v_q8    filtered velocity, counts per sample                    int32, Q8, saturated at
  *                                                                   +-HS_V_MAX_Q8 (256 counts)
- *   i_q20   integral, output counts                                 int32, Q20, clamped to
+ *   i_q18   integral, output counts                                 int32, Q18, clamped to
  *                                                                   +-out_max (anti-windup)
  *
  * Scaling and overflow (inputs clamped to 0 .. 2047, so |e|, |dy| <= 2047; out_max <= 2047):
@@ -22,7 +22,7 @@
  *   kp_q8 e                              <= 32768 * 2047 < 2^26
  *   kd_q4 v_q8                           within [-32768 * 65535, 32767 * 65535]
  *                                        = [-2147450880, 2147385345], inside int32
- *   ki_q20 e                             <= 2^26 per sample; i_q20 <= 2047 * 2^20 < 2^31, and
+ *   ki_q18 e                             <= 2^26 per sample; i_q18 <= 2047 * 2^18 < 2^29, and
  *                                        i + step is saturated before it is formed
  * so no intermediate leaves int32 (the tests run every (e, dy) pair at the extreme states against
  * a 64-bit reference). Shifts of negative values round toward minus infinity (hs_asr), the same
@@ -38,7 +38,7 @@
 
 typedef struct {
   int16_t kp_q8;
-  int16_t ki_q20;
+  int16_t ki_q18;
   int16_t kd_q4;
   int16_t a_q12;
   int16_t out_max; /* output saturation, PWM counts (1023 for a 10-bit duty), <= 2047 */
@@ -48,7 +48,7 @@ typedef struct {
   uint8_t started;
   int16_t y_prev;
   int32_t v_q8;
-  int32_t i_q20;
+  int32_t i_q18;
 } hs_pid_state;
 
 /* Clears the state: the first step takes no derivative. */

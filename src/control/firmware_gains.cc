@@ -31,7 +31,7 @@ FirmwareGains ConvertGains(double kp, double ki, double kd, double tau_s,
   FirmwareGains g;
   const double per_count = s.metres_per_count / s.volts_per_count;  // V/m -> counts per count
   g.config.kp_q8 = Store("kp_q8", kp * per_count, 256.0, g.report);
-  g.config.ki_q20 = Store("ki_q20", ki * per_count * s.sample_period_s, 1048576.0, g.report);
+  g.config.ki_q18 = Store("ki_q18", ki * per_count * s.sample_period_s, 262144.0, g.report);
   g.config.kd_q4 = Store("kd_q4", kd * per_count / s.sample_period_s, 16.0, g.report);
   const double pole = tau_s > 0.0 ? std::exp(-s.sample_period_s / tau_s) : 0.0;
   g.config.a_q12 = Store("a_q12", pole, 4096.0, g.report);

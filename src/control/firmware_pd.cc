@@ -5,18 +5,24 @@
 
 namespace hydroservo {
 
-FirmwarePd::FirmwarePd(const MicrocontrollerPdOptions& o, const Potentiometer& sensor)
-    : sensor_(sensor), delay_(o.delay_samples) {
-  if (sensor.options().adc_bits == 0 || o.dac_bits == 0)
+FirmwarePd::FirmwarePd(const Gains& g, const Potentiometer& sensor)
+    : sensor_(sensor), delay_(g.delay_samples) {
+  if (sensor.options().adc_bits == 0 || g.dac_bits == 0)
     throw std::invalid_argument(
         "controller firmware = true needs adc_bits > 0 and dac_bits > 0: the firmware works in "
         "counts");
-  const int out_max = (1 << o.dac_bits) - 1;
-  volts_per_count_ = o.output_limit_v / out_max;
-  gains_ = ConvertGains(o.kp_v_per_m, 0.0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s,
-                        {sensor.resolution_m(), volts_per_count_, o.sample_period_s, out_max});
+  const int out_max = (1 << g.dac_bits) - 1;
+  volts_per_count_ = g.output_limit_v / out_max;
+  gains_ = ConvertGains(g.kp_v_per_m, g.ki_v_per_m_s, g.kd_v_s_per_m,
+                        g.derivative_filter_time_constant_s,
+                        {sensor.resolution_m(), volts_per_count_, g.sample_period_s, out_max});
   hs_pid_init(&state_);
 }
+
+FirmwarePd::FirmwarePd(const MicrocontrollerPdOptions& o, const Potentiometer& sensor)
+    : FirmwarePd(Gains{o.kp_v_per_m, 0.0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s,
+                       o.sample_period_s, o.output_limit_v, o.delay_samples, o.dac_bits},
+                 sensor) {}
 
 std::int16_t FirmwarePd::ReferenceCounts(double reference_m) const {
   return static_cast<std::int16_t>(sensor_.Counts(sensor_.Voltage(reference_m)));

@@ -13,8 +13,15 @@ namespace hydroservo {
 
 class FirmwarePd {
  public:
-  /// @throws std::invalid_argument when the options have no ADC or PWM quantization or a gain
-  ///         does not fit the firmware's formats.
+  /// The firmware's PID in engineering units, as the sampled law's options give them.
+  struct Gains {
+    double kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m, derivative_filter_time_constant_s;
+    double sample_period_s, output_limit_v;
+    int delay_samples, dac_bits;
+  };
+  /// @throws std::invalid_argument when there is no ADC or PWM quantization or a gain does not
+  ///         fit the firmware's formats.
+  FirmwarePd(const Gains& g, const Potentiometer& sensor);
   FirmwarePd(const MicrocontrollerPdOptions& o, const Potentiometer& sensor);
 
   /// One sample: the reference (m) as the firmware's counts, the ADC reading, the firmware's

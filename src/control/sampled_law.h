@@ -20,6 +20,9 @@ struct MicrocontrollerLawOptions {
   int dac_bits = 10;
   double derivative_filter_time_constant_s = 0.005;
   int pressure_adc_bits = 12;  ///< P_L from two transducers, quantized over [-P_s, P_s]
+  /// A PID run by the fixed-point C firmware (software in the loop); its clamping anti-windup,
+  /// no feedforward.
+  bool firmware = false;
 
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;

@@ -111,6 +111,12 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters& plan
       o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
       o.pressure_adc_bits =
           static_cast<int>(t.Integer("pressure_adc_bits", o.pressure_adc_bits, 0, 24));
+      o.firmware = t.Boolean("firmware", o.firmware);
+      try {
+        o.Validate();
+      } catch (const std::invalid_argument& e) {
+        t.Fail("kind", e.what());
+      }
       o.derivative_filter_time_constant_s =
           t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
       return o;

@@ -58,6 +58,21 @@ void RunSampledLaw(const Scenario& s, const MicrocontrollerLawOptions& o,
                    PlantIntegrator& integrator) {
   const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
   std::mt19937_64 noise(s.sensor.seed);
+  if (o.firmware) {
+    FirmwarePd firmware(FirmwarePd::Gains{o.law.kp_v_per_m, o.law.ki_v_per_m_s, o.law.kd_v_s_per_m,
+                                          o.derivative_filter_time_constant_s, o.sample_period_s,
+                                          o.law.output_limit_v, o.delay_samples, o.dac_bits},
+                        sensor);
+    SampledInput input{o.sample_period_s,
+                       [&](long k, const PlantState& x) {
+                         return firmware.Sample(
+                             s.reference.Value(static_cast<double>(k) * o.sample_period_s),
+                             sensor.MeasureCounts(x[kPosition], noise));
+                       },
+                       [&]() { return firmware.NextCommand(); }};
+    integrator.RunSampled(s.duration_s, input);
+    return;
+  }
   SampledLaw law(o, s.plant);
   SampledInput input{o.sample_period_s,
                      [&](long k, const PlantState& x) {

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   h << "#define PIL_STEPS " << r.size() << "\n#define PIL_CONFIGS " << configs.size() << "\n";
   h << "static const hs_pid_config kPilConfigs[] = {\n";
   for (const auto& c : configs)
-    h << "  {" << c.kp_q8 << ", " << c.ki_q20 << ", " << c.kd_q4 << ", " << c.a_q12 << ", "
+    h << "  {" << c.kp_q8 << ", " << c.ki_q18 << ", " << c.kd_q4 << ", " << c.a_q12 << ", "
       << c.out_max << "},\n";
   h << "};\nstatic const int16_t kPilReference[] PROGMEM = {";
   for (std::size_t k = 0; k < r.size(); ++k) h << (k % 16 ? " " : "\n  ") << r[k] << ",";

@@ -21,7 +21,7 @@ namespace {
 // the shifts, saturation where the firmware stores.
 struct Reference {
   bool started = false;
-  int64_t y_prev = 0, v_q8 = 0, i_q20 = 0;
+  int64_t y_prev = 0, v_q8 = 0, i_q18 = 0;
   static int64_t FloorDiv(int64_t x, int64_t d) { return x >= 0 ? x / d : -((-x + d - 1) / d); }
   static int64_t Clamp(int64_t x, int64_t lo, int64_t hi) { return std::min(std::max(x, lo), hi); }
   int16_t Step(const hs_pid_config& c, int64_t r, int64_t y) {
@@ -34,12 +34,12 @@ struct Reference {
     started = true;
     y_prev = y;
     int64_t u = Clamp(c.kp_q8 * e - FloorDiv(c.kd_q4 * v_q8, 16), -4 * out_max_q8, 4 * out_max_q8);
-    if (c.ki_q20 != 0) {
-      const int64_t now = u + FloorDiv(i_q20, 4096), step = c.ki_q20 * e;
+    if (c.ki_q18 != 0) {
+      const int64_t now = u + FloorDiv(i_q18, 1024), step = c.ki_q18 * e;
       if (!((now >= out_max_q8 && step > 0) || (now <= -out_max_q8 && step < 0)))
-        i_q20 =
-            Clamp(i_q20 + step, -c.out_max * (int64_t{1} << 20), c.out_max * (int64_t{1} << 20));
-      u += FloorDiv(i_q20, 4096);
+        i_q18 =
+            Clamp(i_q18 + step, -c.out_max * (int64_t{1} << 18), c.out_max * (int64_t{1} << 18));
+      u += FloorDiv(i_q18, 1024);
     }
     return static_cast<int16_t>(Clamp(FloorDiv(u + 128, 256), -c.out_max, c.out_max));
   }
@@ -64,7 +64,7 @@ TEST(Firmware, BitExactWithTheReferenceOverLongRandomSequences) {
                 ref.Step(gains.config, r, y))
           << "step " << k;
       ASSERT_EQ(s.v_q8, ref.v_q8);
-      ASSERT_EQ(s.i_q20, ref.i_q20);
+      ASSERT_EQ(s.i_q18, ref.i_q18);
     }
   }
 }
@@ -76,7 +76,7 @@ TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
                                 hs_pid_config{-32768, -32768, -32768, 4096, 2047},
                                 hs_pid_config{32767, -32768, 32767, 2048, 1023}}) {
     // The integral at either end of its range (it never leaves it after a reset).
-    const int64_t i_max = int64_t{c.out_max} << 20;
+    const int64_t i_max = int64_t{c.out_max} << 18;
     for (int64_t v0 : {-65535, 0, 65535}) {
       for (int dy = -2047; dy <= 2047; ++dy) {
         const int y_prev = dy >= 0 ? 0 : 2047, y = y_prev + dy;
@@ -88,7 +88,7 @@ TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
           ASSERT_EQ(hs_pid_step(&c, &s, static_cast<int16_t>(r), static_cast<int16_t>(y)),
                     ref.Step(c, r, y));
           ASSERT_EQ(s.v_q8, ref.v_q8);
-          ASSERT_EQ(s.i_q20, ref.i_q20);
+          ASSERT_EQ(s.i_q18, ref.i_q18);
         }
       }
     }
@@ -158,6 +158,24 @@ TEST(Firmware, ClosedLoopMatchesTheFloatingPointMicrocontrollerWithinAnAdcCount)
                    mb = ComputeMetrics(b, fw.reference, true);
   EXPECT_NEAR(*mb.rise_time_s, *ma.rise_time_s, 0.01 * *ma.rise_time_s);
   EXPECT_NEAR(mb.final_position_m, ma.final_position_m, count);
+}
+
+TEST(Firmware, PidInTheLoopMatchesTheFloatingPointPid) {
+  Scenario fl = DefaultScenario();
+  fl.plant.spring_stiffness_n_per_m = 1e4;  // a load the integral must hold
+  fl.duration_s = 3.0;
+  MicrocontrollerLawOptions o;
+  o.law.velocity_feedforward_v_s_per_m = 0.0;
+  fl.controller = o;
+  Scenario fw = fl;
+  o.firmware = true;
+  fw.controller = o;
+  const SignalLog a = Simulate(fl).signals, b = Simulate(fw).signals;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    worst = std::max(worst, std::abs(a[i].position_m - b[i].position_m));
+  EXPECT_LT(worst, 2 * 0.2 / 1023);  // two ADC counts
+  EXPECT_NEAR(b.back().position_m, 0.039, 0.2 / 1023);
 }
 
 }  // namespace
