@@ -60,12 +60,7 @@ int Run(ExperimentCliOptions o) {
       fmt::print("  wrote {} ({} rows)\n", file, results[i].signals.size());
       continue;
     }
-    IoRecord r{file, {}, {}, {}};
-    for (const SignalRow& row : results[i].signals) {
-      r.t_s.push_back(row.t_s);
-      r.u.push_back(row.command_v);
-      r.y.push_back(row.position_m);
-    }
+    const IoRecord r = RecordFromSignals(file, results[i].signals);
     const FrfPoint p = EstimateAt(r, runs[i].frequency_hz, o.experiment.settle_s);
     fmt::print("  {:>8.4g} {:>14.5g} {:>12.5g} {:>14.3g}  {}\n", runs[i].frequency_hz,
                20 * std::log10(std::abs(p.response)), std::arg(p.response) * 180 / M_PI,

@@ -22,6 +22,16 @@ IoRecord ReadRecord(const std::string& path, const std::string& input, const std
   return r;
 }
 
+IoRecord RecordFromSignals(const std::string& name, const SignalLog& signals) {
+  IoRecord r{name, {}, {}, {}};
+  for (const SignalRow& row : signals) {
+    r.t_s.push_back(row.t_s);
+    r.u.push_back(row.command_v);
+    r.y.push_back(row.position_m);
+  }
+  return r;
+}
+
 bool IsUniform(const IoRecord& r) {
   if (r.t_s.size() < 3) return true;
   const double dt = (r.t_s.back() - r.t_s.front()) / static_cast<double>(r.t_s.size() - 1);

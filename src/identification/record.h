@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "simulation/signal_log.h"
+
 namespace hydroservo {
 
 struct IoRecord {
@@ -17,6 +19,9 @@ struct IoRecord {
 ///         finite number, a time that does not increase, or fewer than min_samples rows.
 IoRecord ReadRecord(const std::string& path, const std::string& input, const std::string& output,
                     std::size_t min_samples);
+
+/// A record of the command (input) and position (output) of a simulation's signals.
+IoRecord RecordFromSignals(const std::string& name, const SignalLog& signals);
 
 /// True when the samples are evenly spaced (to 1e-6 of the step).
 bool IsUniform(const IoRecord& r);

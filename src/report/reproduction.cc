@@ -35,16 +35,6 @@ PlotSeries FromLog(const std::string& label, const SignalLog& log, double Signal
   return s;
 }
 
-IoRecord ToRecord(const std::string& name, const SignalLog& log) {
-  IoRecord r{name, {}, {}, {}};
-  for (const SignalRow& row : log) {
-    r.t_s.push_back(row.t_s);
-    r.u.push_back(row.command_v);
-    r.y.push_back(row.position_m);
-  }
-  return r;
-}
-
 void Constants(Reproduction& out) {
   const PlantParameters p = ParameterSet("paper-5.2");
   const DerivedQuantities d = Derive(p);
@@ -176,12 +166,13 @@ void Identification(Reproduction& out) {
   sine.settle_s = 0.5;
   std::vector<IoRecord> records;
   for (const ExperimentRun& run : PlanExperiment(base, sine))
-    records.push_back(ToRecord(run.name, Simulate(run.scenario).signals));
+    records.push_back(RecordFromSignals(run.name, Simulate(run.scenario).signals));
   ExperimentOptions ms = sine;
   ms.kind = ExcitationKind::kMultisine;
   ms.periods = 4;
   const ExperimentRun validation_run = PlanExperiment(base, ms).front();
-  const IoRecord validation = ToRecord("multisine", Simulate(validation_run.scenario).signals);
+  const IoRecord validation =
+      RecordFromSignals("multisine", Simulate(validation_run.scenario).signals);
   const IdentifyResult second = Identify(records, {{2, 0, true}, 0.5});
   const IdentifyResult third = Identify(records, {{3, 0, true}, 0.5});
   const double fit2 = FitPercent(validation.y, SimulateRecord(second.model, validation));

@@ -68,20 +68,15 @@ double Objective(const std::vector<double>& x, std::vector<double>&, void* data)
   return step / p->initial_step_itae + press / p->initial_press_itae;
 }
 
-double GainMarginConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
+// Margin floor minus margin (<= 0 when met); data is the problem, the margin picked by `phase`.
+template <bool phase>
+double MarginConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
   auto* p = static_cast<Problem*>(data);
   double kp, ki, kd, gm, pm;
   p->Gains(x, &kp, &ki, &kd);
   LoopMargins(*p->base, kp, ki, kd, &gm, &pm);
-  return p->options->min_gain_margin_db - std::min(gm, 100.0);
-}
-
-double PhaseMarginConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
-  auto* p = static_cast<Problem*>(data);
-  double kp, ki, kd, gm, pm;
-  p->Gains(x, &kp, &ki, &kd);
-  LoopMargins(*p->base, kp, ki, kd, &gm, &pm);
-  return p->options->min_phase_margin_deg - std::min(pm, 180.0);
+  return phase ? p->options->min_phase_margin_deg - std::min(pm, 180.0)
+               : p->options->min_gain_margin_db - std::min(gm, 100.0);
 }
 
 }  // namespace
@@ -132,8 +127,8 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   opt.set_lower_bounds(std::vector<double>(n, -3.0));  // gains within a factor e^3 = 20
   opt.set_upper_bounds(std::vector<double>(n, 3.0));
   opt.set_min_objective(Objective, &p);
-  opt.add_inequality_constraint(GainMarginConstraint, &p, 1e-3);
-  opt.add_inequality_constraint(PhaseMarginConstraint, &p, 1e-3);
+  opt.add_inequality_constraint(MarginConstraint<false>, &p, 1e-3);
+  opt.add_inequality_constraint(MarginConstraint<true>, &p, 1e-3);
   opt.set_maxeval(o.max_evaluations);
   opt.set_xtol_rel(1e-3);
   opt.set_initial_step(0.5);

@@ -12,20 +12,10 @@
 namespace hydroservo {
 namespace {
 
-IoRecord ToRecord(const std::string& name, const SignalLog& log) {
-  IoRecord r{name, {}, {}, {}};
-  for (const SignalRow& row : log) {
-    r.t_s.push_back(row.t_s);
-    r.u.push_back(row.command_v);
-    r.y.push_back(row.position_m);
-  }
-  return r;
-}
-
 std::vector<IoRecord> RunExperiment(const Scenario& base, const ExperimentOptions& o) {
   std::vector<IoRecord> records;
   for (const ExperimentRun& run : PlanExperiment(base, o))
-    records.push_back(ToRecord(run.name, Simulate(run.scenario).signals));
+    records.push_back(RecordFromSignals(run.name, Simulate(run.scenario).signals));
   return records;
 }
 
