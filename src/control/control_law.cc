@@ -51,7 +51,7 @@ std::string ToString(LawKind k) {
   return "?";
 }
 
-void LawOptions::Validate(bool continuous) const {
+void LawOptions::Validate() const {
   RequirePositive("output_limit_v", output_limit_v);
   RequireNonNegative("kp_v_per_m", kp_v_per_m);
   RequireNonNegative("ki_v_per_m_s", ki_v_per_m_s);
@@ -67,10 +67,18 @@ void LawOptions::Validate(bool continuous) const {
   RequirePositive("boundary_layer_m_s", boundary_layer_m_s);
   RequirePositive("velocity_gain_m_s_per_v", velocity_gain_m_s_per_v);
   RequirePositive("linearization_gain_per_s", linearization_gain_per_s);
-  if (continuous && kind == LawKind::kPid && ki_v_per_m_s > 0.0)
-    throw std::invalid_argument(
-        "controller pid_continuous: the integral needs the microcontroller form "
-        "(pid_microcontroller), or ki_v_per_m_s = 0");
+}
+
+double PidIntegralRate(const LawOptions& o, const LawInput& in, double integral_v) {
+  const double e = in.reference_m - in.position_m;
+  const double u =
+      o.kp_v_per_m * e + integral_v - o.kd_v_s_per_m * in.velocity_m_s + Feedforward(o, in);
+  const double u_sat = std::clamp(u, -o.output_limit_v, o.output_limit_v);
+  double rate = o.ki_v_per_m_s * e;
+  if (o.anti_windup == AntiWindup::kBackCalculation) rate += (u_sat - u) / o.tracking_time_s;
+  const bool pushes_out = (u >= o.output_limit_v && e > 0) || (u <= -o.output_limit_v && e < 0);
+  if (o.anti_windup == AntiWindup::kClamping && pushes_out) rate = 0.0;
+  return rate;
 }
 
 double LawCommand(const LawOptions& o, const PlantParameters& p, LawState& s, const LawInput& in,

@@ -1,7 +1,7 @@
 #pragma once
 // Controllers beyond the paper's PD, as laws of the reference and the measured signals. Each is
-// usable in the microcontroller form (sampled, delayed, quantized: control/sampled_law.h) and,
-// except the PID whose integral is a state of its own, in continuous form on the true signals.
+// usable in the microcontroller form (sampled, delayed, quantized: control/sampled_law.h) and in
+// continuous form on the true signals (a PID's integral is then a state integrated with the plant).
 
 #include <string>
 
@@ -39,7 +39,7 @@ struct LawOptions {
   double linearization_gain_per_s = 11.0;
 
   /// @throws std::invalid_argument naming the field, its value and the rule.
-  void Validate(bool continuous) const;
+  void Validate() const;
 };
 
 struct LawInput {
@@ -52,7 +52,12 @@ struct LawState {
   double integral_v = 0.0;
 };
 
-/// The command (V, saturated) for one sample of length dt_s (0: continuous, no integral update).
+/// The rate of the PID's integral term (V/s) in continuous form, with its anti-windup: ki e, plus
+/// (u_sat - u) / Tt for back-calculation, or 0 while clamping holds it.
+double PidIntegralRate(const LawOptions& o, const LawInput& in, double integral_v);
+
+/// The command (V, saturated) for one sample of length dt_s (0: continuous, no integral update:
+/// the caller integrates PidIntegralRate).
 double LawCommand(const LawOptions& o, const PlantParameters& p, LawState& s, const LawInput& in,
                   double dt_s);
 

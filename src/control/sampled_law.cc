@@ -10,7 +10,7 @@
 namespace hydroservo {
 
 void MicrocontrollerLawOptions::Validate() const {
-  law.Validate(false);
+  law.Validate();
   MicrocontrollerPdOptions timing;
   timing.sample_period_s = sample_period_s;
   timing.delay_samples = delay_samples;

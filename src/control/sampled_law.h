@@ -31,7 +31,7 @@ struct MicrocontrollerLawOptions {
 /// The law on the true position, velocity and load pressure, evaluated continuously.
 struct ContinuousLawOptions {
   LawOptions law;
-  void Validate() const { law.Validate(true); }
+  void Validate() const { law.Validate(); }
 };
 
 class SampledLaw {

@@ -167,8 +167,9 @@ void ReadSolver(TomlTableReader& t, SolverOptions& o) {
   } else {
     t.Fail("method", fmt::format("= \"{}\" is not allowed; allowed: dopri5, rk4", method));
   }
-  const char* atol_keys[] = {"atol_position_m", "atol_velocity_m_s", "atol_load_pressure_pa",
-                             "atol_spool_position_m", "atol_spool_velocity_m_s"};
+  const char* atol_keys[] = {"atol_position_m",         "atol_velocity_m_s",
+                             "atol_load_pressure_pa",   "atol_spool_position_m",
+                             "atol_spool_velocity_m_s", "atol_controller_integral_v"};
   o.relative_tolerance = t.Positive("relative_tolerance", o.relative_tolerance);
   for (std::size_t i = 0; i < o.absolute_tolerance.size(); ++i)
     o.absolute_tolerance[i] = t.Positive(atol_keys[i], o.absolute_tolerance[i]);
@@ -212,8 +213,8 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
   Scenario s = DefaultScenario();
   if (auto plant = top.Table("plant")) s.plant = ReadPlant(*plant);
   if (auto initial = top.Table("initial")) {
-    const char* keys[] = {"position_m", "velocity_m_s", "load_pressure_pa", "spool_position_m",
-                          "spool_velocity_m_s"};
+    const char* keys[] = {"position_m",       "velocity_m_s",       "load_pressure_pa",
+                          "spool_position_m", "spool_velocity_m_s", "controller_integral_v"};
     for (std::size_t i = 0; i < s.initial_state.size(); ++i)
       s.initial_state[i] = initial->Number(keys[i], s.initial_state[i]);
     initial->RejectUnknownKeys();

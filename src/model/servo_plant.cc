@@ -78,6 +78,7 @@ void ServoPlant::Derivatives(const PlantState& x, double command_v, SpoolMode mo
     dxdt[kSpool] = 0.0;
     dxdt[kSpoolVelocity] = 0.0;
   }
+  dxdt[kControllerIntegral] = 0.0;
 }
 
 void ServoPlant::ShiftDerivativeForCommand(PlantState& dxdt, double old_v, double new_v,

@@ -8,9 +8,17 @@
 namespace hydroservo {
 
 /// x1 position (m, 0 at mid-stroke), x2 velocity (m/s), x3 load pressure P_L (Pa),
-/// x4 spool position (m), x5 spool velocity (m/s).
-using PlantState = std::array<double, 5>;
-enum StateIndex { kPosition = 0, kVelocity = 1, kLoadPressure = 2, kSpool = 3, kSpoolVelocity = 4 };
+/// x4 spool position (m), x5 spool velocity (m/s); and x6, the integral term (V) of a continuous
+/// PID, integrated with the plant (the plant leaves its derivative to the controller).
+using PlantState = std::array<double, 6>;
+enum StateIndex {
+  kPosition = 0,
+  kVelocity = 1,
+  kLoadPressure = 2,
+  kSpool = 3,
+  kSpoolVelocity = 4,
+  kControllerIntegral = 5
+};
 
 /// Whether the spool moves freely or is held at one of its stops (an inelastic stop).
 enum class SpoolMode { kFree, kAtPositiveStop, kAtNegativeStop };

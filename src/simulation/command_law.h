@@ -26,15 +26,23 @@ struct CommandLaw {
       case Kind::kOpenLoop:
         return signal->Value(t_s);
       case Kind::kContinuousLaw: {
-        LawState unused;  // continuous laws keep no state (a PID's integral needs sampling)
-        const LawInput in{signal->Value(t_s), signal->Rate(t_s), signal->Acceleration(t_s),
-                          x[kPosition],       x[kVelocity],      x[kLoadPressure]};
-        return LawCommand(*law, *plant, unused, in, 0.0);
+        LawState state{x[kControllerIntegral]};  // a PID's integral is a state of the ODE
+        return LawCommand(*law, *plant, state, Input(t_s, x), 0.0);
       }
       case Kind::kHeld:
         break;
     }
     return held_v;
+  }
+  /// d/dt of the controller's own state x6: a continuous PID's integral term, else 0.
+  double IntegralRate(double t_s, const PlantState& x) const {
+    if (kind != Kind::kContinuousLaw || law->kind != LawKind::kPid || law->ki_v_per_m_s == 0.0)
+      return 0.0;
+    return PidIntegralRate(*law, Input(t_s, x), x[kControllerIntegral]);
+  }
+  LawInput Input(double t_s, const PlantState& x) const {
+    return {signal->Value(t_s), signal->Rate(t_s), signal->Acceleration(t_s),
+            x[kPosition],       x[kVelocity],      x[kLoadPressure]};
   }
   /// False when the command is constant over the interval (no need to watch it inside a step).
   bool varies() const { return kind != Kind::kHeld; }

@@ -115,6 +115,7 @@ struct PlantIntegrator::Impl {
   void Rhs(const CommandLaw& law, const PlantState& state, PlantState& deriv, double time_s) {
     ++counters.rhs_evaluations;
     plant.Derivatives(state, law.Command(time_s, state), mode, deriv);
+    deriv[kControllerIntegral] = law.IntegralRate(time_s, state);
   }
 
   // The trial step's trajectory at s in [t0, t1]: dopri5's dense output, or an rk4 step to s.

@@ -15,8 +15,9 @@ void SolverOptions::Validate() const {
       throw std::invalid_argument(fmt::format("solver {} = {:g} must be > 0", key, v));
   };
   positive("relative_tolerance", relative_tolerance);
-  const char* names[] = {"atol_position_m", "atol_velocity_m_s", "atol_load_pressure_pa",
-                         "atol_spool_position_m", "atol_spool_velocity_m_s"};
+  const char* names[] = {"atol_position_m",         "atol_velocity_m_s",
+                         "atol_load_pressure_pa",   "atol_spool_position_m",
+                         "atol_spool_velocity_m_s", "atol_controller_integral_v"};
   for (std::size_t i = 0; i < absolute_tolerance.size(); ++i)
     positive(names[i], absolute_tolerance[i]);
   positive("fixed_step_s", fixed_step_s);

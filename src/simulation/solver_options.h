@@ -20,8 +20,8 @@ struct SolverOptions {
   double relative_tolerance = 1e-6;
   /// One absolute tolerance per state, as CVODE advises: each near that state's noise level.
   /// Defaults are 1e-6 of the paper plant's scales (half stroke, no-load speed, P_s, x_v,max,
-  /// w_e x_v,max).
-  PlantState absolute_tolerance = {1e-7, 1e-7, 5.0, 2.4e-10, 2.4e-8};
+  /// w_e x_v,max, and 1 V for a continuous PID's integral term).
+  PlantState absolute_tolerance = {1e-7, 1e-7, 5.0, 2.4e-10, 2.4e-8, 1e-6};
   double fixed_step_s = 1e-5;    ///< the rk4 step (cut to land on samples and outputs)
   double initial_step_s = 1e-5;  ///< first trial step of dopri5
   double min_step_s = 1e-12;     ///< below this the run stops: step size collapse

@@ -36,6 +36,27 @@ TEST(Controllers, IntegralActionRemovesTheSpringLoadsSteadyStateError) {
   EXPECT_LT(std::abs(*pid.steady_state_error_m), 0.2 / 1023 * 2);  // two ADC counts
 }
 
+TEST(Controllers, ContinuousPidIntegratesItsTermWithThePlantAndMatchesAFastMicrocontroller) {
+  // The continuous PID's integral is a state of the ODE; a microcontroller PID sampled at 10 kHz
+  // without delay or quantization should follow it closely, spring load and all.
+  Scenario s = DefaultScenario();
+  s.plant.spring_stiffness_n_per_m = 1e4;
+  s.duration_s = 3.0;
+  s.sensor.adc_bits = 0;
+  LawOptions law = DesignLaw(LawKind::kPid, s.plant);
+  law.velocity_feedforward_v_s_per_m = 0.0;
+  s.controller = ContinuousLawOptions{law};
+  const SignalLog continuous = Simulate(s).signals;
+  MicrocontrollerLawOptions fast{law, 1e-4, 0, 0, 0.0, 0, false};
+  s.controller = fast;
+  const SignalLog sampled = Simulate(s).signals;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < continuous.size(); ++i)
+    worst = std::max(worst, std::abs(continuous[i].position_m - sampled[i].position_m));
+  EXPECT_LT(worst, 2e-4);
+  EXPECT_NEAR(continuous.back().position_m, 0.039, 1e-4);  // the integral holds the spring
+}
+
 TEST(Controllers, StateFeedbackPlacesThePolesOfTheReducedModel) {
   const PlantParameters p;
   const LawOptions o = DesignLaw(LawKind::kStateFeedback, p);
