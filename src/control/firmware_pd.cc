@@ -19,11 +19,6 @@ FirmwarePd::FirmwarePd(const Gains& g, const Potentiometer& sensor)
   hs_pid_init(&state_);
 }
 
-FirmwarePd::FirmwarePd(const MicrocontrollerPdOptions& o, const Potentiometer& sensor)
-    : FirmwarePd(Gains{o.kp_v_per_m, 0.0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s,
-                       o.sample_period_s, o.output_limit_v, o.delay_samples, o.dac_bits},
-                 sensor) {}
-
 std::int16_t FirmwarePd::ReferenceCounts(double reference_m) const {
   return static_cast<std::int16_t>(sensor_.Counts(sensor_.Voltage(reference_m)));
 }

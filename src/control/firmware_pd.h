@@ -6,7 +6,6 @@
 
 #include "control/delay_line.h"
 #include "control/firmware_gains.h"
-#include "control/microcontroller_pd.h"
 #include "sensors/potentiometer.h"
 
 namespace hydroservo {
@@ -22,7 +21,6 @@ class FirmwarePd {
   /// @throws std::invalid_argument when there is no ADC or PWM quantization or a gain does not
   ///         fit the firmware's formats.
   FirmwarePd(const Gains& g, const Potentiometer& sensor);
-  FirmwarePd(const MicrocontrollerPdOptions& o, const Potentiometer& sensor);
 
   /// One sample: the reference (m) as the firmware's counts, the ADC reading, the firmware's
   /// step, the PWM counts as volts through the delay line. Returns the command applied now.

@@ -29,26 +29,36 @@ struct Recorder {
   }
 };
 
+// Software in the loop: the firmware's C code on the ADC's counts.
+void RunFirmware(const Scenario& s, const FirmwarePd::Gains& gains, const Potentiometer& sensor,
+                 std::mt19937_64& noise, PlantIntegrator& integrator) {
+  FirmwarePd firmware(gains, sensor);
+  SampledInput input{gains.sample_period_s,
+                     [&](long k, const PlantState& x) {
+                       return firmware.Sample(
+                           s.reference.Value(static_cast<double>(k) * gains.sample_period_s),
+                           sensor.MeasureCounts(x[kPosition], noise));
+                     },
+                     [&]() { return firmware.NextCommand(); }};
+  integrator.RunSampled(s.duration_s, input);
+}
+
 void RunSampled(const Scenario& s, const MicrocontrollerPdOptions& o, PlantIntegrator& integrator) {
   const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
   std::mt19937_64 noise(s.sensor.seed);
-  const auto t_of = [&](long k) { return static_cast<double>(k) * o.sample_period_s; };
   if (o.firmware) {
-    FirmwarePd firmware(o, sensor);
-    SampledInput input{o.sample_period_s,
-                       [&](long k, const PlantState& x) {
-                         return firmware.Sample(s.reference.Value(t_of(k)),
-                                                sensor.MeasureCounts(x[kPosition], noise));
-                       },
-                       [&]() { return firmware.NextCommand(); }};
-    integrator.RunSampled(s.duration_s, input);
+    RunFirmware(s,
+                {o.kp_v_per_m, 0.0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s,
+                 o.sample_period_s, o.output_limit_v, o.delay_samples, o.dac_bits},
+                sensor, noise, integrator);
     return;
   }
   MicrocontrollerPdState state = MakeMicrocontrollerPdState(o);
   SampledInput input{o.sample_period_s,
                      [&](long k, const PlantState& x) {
-                       return MicrocontrollerPdSample(o, state, s.reference.Value(t_of(k)),
-                                                      sensor.Measure(x[kPosition], noise));
+                       return MicrocontrollerPdSample(
+                           o, state, s.reference.Value(static_cast<double>(k) * o.sample_period_s),
+                           sensor.Measure(x[kPosition], noise));
                      },
                      [&]() { return state.delay.Next(); }};
   integrator.RunSampled(s.duration_s, input);
@@ -59,18 +69,11 @@ void RunSampledLaw(const Scenario& s, const MicrocontrollerLawOptions& o,
   const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
   std::mt19937_64 noise(s.sensor.seed);
   if (o.firmware) {
-    FirmwarePd firmware(FirmwarePd::Gains{o.law.kp_v_per_m, o.law.ki_v_per_m_s, o.law.kd_v_s_per_m,
-                                          o.derivative_filter_time_constant_s, o.sample_period_s,
-                                          o.law.output_limit_v, o.delay_samples, o.dac_bits},
-                        sensor);
-    SampledInput input{o.sample_period_s,
-                       [&](long k, const PlantState& x) {
-                         return firmware.Sample(
-                             s.reference.Value(static_cast<double>(k) * o.sample_period_s),
-                             sensor.MeasureCounts(x[kPosition], noise));
-                       },
-                       [&]() { return firmware.NextCommand(); }};
-    integrator.RunSampled(s.duration_s, input);
+    RunFirmware(s,
+                {o.law.kp_v_per_m, o.law.ki_v_per_m_s, o.law.kd_v_s_per_m,
+                 o.derivative_filter_time_constant_s, o.sample_period_s, o.law.output_limit_v,
+                 o.delay_samples, o.dac_bits},
+                sensor, noise, integrator);
     return;
   }
   SampledLaw law(o, s.plant);
