@@ -57,6 +57,8 @@ target_include_directories(hydroservo_firmware PUBLIC firmware)
 add_library(hydroservo_core STATIC
   src/model/parameters.cc
   src/model/derived.cc
+  src/model/plant.cc
+  src/model/spool_valve.cc
   src/model/servo_plant.cc
   src/model/linearize.cc
   src/linear/balance.cc

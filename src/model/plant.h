@@ -1,0 +1,109 @@
+#pragma once
+// The plant as a component (Drake's LeafSystem, reduced to what a servo plant needs): it declares
+// its states, outputs and witness functions, and computes derivatives, outputs and its
+// linearization. The integrator, the signal log, the CSV writer and the metrics know only this.
+
+#include <array>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <Eigen/Dense>
+
+namespace hydroservo {
+
+/// The integrated state: the plant's states first, then the controller's continuous states. A
+/// fixed capacity keeps every step free of heap allocation; unused entries stay 0 with derivative 0
+/// and so add nothing to the error norm.
+inline constexpr std::size_t kMaxStates = 8;
+using StateVector = std::array<double, kMaxStates>;
+
+/// A declared state: its name as scenario keys and CSV columns spell it, its unit, and the
+/// absolute tolerance the adaptive solver uses unless the scenario sets one (near the state's
+/// noise level, as CVODE advises).
+struct StateInfo {
+  std::string_view name;
+  std::string_view unit;
+  double default_absolute_tolerance;
+};
+
+/// A named output beyond the states (a flow, a force), computed from the state.
+struct OutputInfo {
+  std::string_view name;
+  std::string_view unit;
+};
+
+/// The discrete mode of a plant (which of its contacts hold): 0 is the plant's free mode.
+using PlantMode = int;
+
+/// A witness function of the current mode. The integrator locates the instant where it goes from
+/// positive to non-positive inside a step (never from exactly zero at the step's start) and then
+/// applies the plant's reset map for it.
+struct WitnessInfo {
+  std::string_view description;
+  /// The value depends on the command (a held spool's release): it is watched inside a step only
+  /// while the command varies there, and checked at once whenever the command jumps.
+  bool depends_on_command;
+  /// The plant can give the value's rate: a witness positive at both ends of a step whose rate
+  /// turns from negative to positive inside it is checked at the turning point too (a spool that
+  /// grazes its stop between two steps' ends).
+  bool has_rate;
+};
+
+/// The Jacobians of the derivatives at an operating point: dx/dt = A dx + B du.
+struct PlantJacobian {
+  Eigen::MatrixXd a;  ///< d(dx/dt)/dx, states x states
+  Eigen::VectorXd b;  ///< d(dx/dt)/du, the valve command (V)
+};
+
+/// A state the model cannot be in (a pressure far outside its bounds): what and a likely cause.
+struct StateProblem {
+  std::string what;
+  std::string hint;
+};
+
+class Plant {
+ public:
+  virtual ~Plant() = default;
+
+  /// The `[plant] kind` name: "load_pressure", "two_chamber".
+  virtual std::string_view kind() const = 0;
+  virtual std::span<const StateInfo> states() const = 0;
+  virtual std::span<const OutputInfo> outputs() const = 0;
+
+  /// dx/dt (the plant's states only) for a command held at command_v, in `mode`.
+  virtual void Derivatives(double t_s, const StateVector& x, double command_v, PlantMode mode,
+                           StateVector& dxdt) const = 0;
+  /// The outputs() at a state, into y[0 .. outputs().size()).
+  virtual void Outputs(double t_s, const StateVector& x, PlantMode mode,
+                       std::span<double> y) const = 0;
+
+  /// Turns dx/dt under command old_v into dx/dt under new_v at the same state, when the command
+  /// enters affinely (a sampled controller's new command then needs no fresh evaluation).
+  virtual void ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,
+                                         PlantMode mode) const = 0;
+
+  virtual std::span<const WitnessInfo> witnesses(PlantMode mode) const = 0;
+  virtual double WitnessValue(int witness, const StateVector& x, double command_v,
+                              PlantMode mode) const = 0;
+  /// d/dt of WitnessValue along the state, for the witnesses with has_rate.
+  virtual double WitnessRate(int witness, const StateVector& x, PlantMode mode) const = 0;
+  /// The reset map of a triggered witness: changes the state in place, returns the new mode.
+  virtual PlantMode Reset(int witness, StateVector& x, PlantMode mode) const = 0;
+  /// The mode of an initial state (a spool that starts on its stop is held), the state set onto
+  /// the contact.
+  virtual PlantMode InitialMode(StateVector& x) const = 0;
+
+  /// d(dx/dt)/dx and d(dx/dt)/du in the free mode at (x, command_v), by automatic
+  /// differentiation of the same right-hand side Derivatives runs.
+  virtual PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const = 0;
+
+  /// A problem with a finite state, checked after every step; nullopt when there is none.
+  virtual std::optional<StateProblem> CheckState(const StateVector& x) const = 0;
+
+  /// Index of a state by name, -1 when the plant has none of that name.
+  int StateIndex(std::string_view name) const;
+};
+
+}  // namespace hydroservo
