@@ -59,7 +59,7 @@ add_library(hydroservo_core STATIC
   src/model/derived.cc
   src/model/plant.cc
   src/model/spool_valve.cc
-  src/model/servo_plant.cc
+  src/model/load_pressure_plant.cc
   src/model/linearize.cc
   src/linear/balance.cc
   src/linear/polynomial.cc
@@ -77,11 +77,17 @@ add_library(hydroservo_core STATIC
   src/control/firmware_pd.cc
   src/control/control_law.cc
   src/control/sampled_law.cc
+  src/control/controller.cc
+  src/control/sampled_law_controller.cc
+  src/control/continuous_law_controller.cc
+  src/control/firmware_controller.cc
   src/simulation/reference.cc
   src/simulation/solver_options.cc
   src/simulation/simulation_error.cc
   src/simulation/plant_integrator.cc
   src/simulation/simulator.cc
+  src/simulation/components.cc
+  src/simulation/signal_log.cc
   src/simulation/metrics.cc
   src/simulation/excitation.cc
   src/simulation/experiment.cc

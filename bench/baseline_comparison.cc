@@ -21,8 +21,8 @@
 
 #include <boost/numeric/odeint.hpp>
 
-#include "control/microcontroller_pd.h"
-#include "model/servo_plant.h"
+#include "control/sampled_law.h"
+#include "model/load_pressure_plant.h"
 #include "sensors/potentiometer.h"
 #include "simulation/per_state_error_checker.h"
 #include "simulation/simulator.h"
@@ -39,27 +39,33 @@ struct BaselineRun {
 
 BaselineRun RunBaseline(const Scenario& s, double first_step_s) {
   const auto& o = std::get<MicrocontrollerPdOptions>(s.controller);
-  const ServoPlant plant(s.plant);
+  const LoadPressurePlant plant(s.plant);
   const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
   std::mt19937_64 noise(s.sensor.seed);
-  MicrocontrollerPdState state = MakeMicrocontrollerPdState(o);
+  SampledLaw law(AsLaw(o), &s.plant, s.plant.supply_pressure_pa);
   using Stepper =
-      odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<PlantState>, PerStateErrorChecker>;
+      odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<StateVector>, PerStateErrorChecker>;
   BaselineRun run;
-  PlantState x = s.initial_state;
+  StateVector x{};
+  StateVector atol;
+  atol.fill(1.0);
+  for (std::size_t i = 0; i < plant.states().size(); ++i)
+    atol[i] = plant.states()[i].default_absolute_tolerance;
   const long samples = static_cast<long>(std::ceil(s.duration_s / o.sample_period_s - 1e-9));
   run.positions_m.reserve(static_cast<std::size_t>(samples) + 1);
   const double x_max = s.plant.max_spool_position_m;
   for (long k = 0; k < samples; ++k) {
     const double t_k = static_cast<double>(k) * o.sample_period_s;
     run.positions_m.push_back(x[kPosition]);
-    const double u = MicrocontrollerPdSample(o, state, s.reference.Value(t_k),
-                                             sensor.Measure(x[kPosition], noise));
-    auto rhs = [&](const PlantState& xs, PlantState& d, double) {
+    const double u =
+        law.Sample({s.reference.Value(t_k), s.reference.Rate(t_k), s.reference.Acceleration(t_k)},
+                   sensor.Measure(x[kPosition], noise), x[kLoadPressure]);
+    auto rhs = [&](const StateVector& xs, StateVector& d, double t) {
       ++run.rhs_evaluations;
-      plant.Derivatives(xs, u, SpoolMode::kFree, d);
+      d.fill(0.0);
+      plant.Derivatives(t, xs, u, kSpoolFree, d);
     };
-    Stepper stepper(PerStateErrorChecker(s.solver.absolute_tolerance, s.solver.relative_tolerance));
+    Stepper stepper(PerStateErrorChecker(atol, s.solver.relative_tolerance));
     odeint::integrate_adaptive(stepper, rhs, x, t_k, t_k + o.sample_period_s, first_step_s);
     if (std::abs(x[kSpool]) > x_max) {
       x[kSpool] = std::copysign(x_max, x[kSpool]);
@@ -83,9 +89,8 @@ double MaxError(const std::vector<double>& a, const std::vector<double>& b) {
 }
 
 std::vector<double> Positions(const SimulationResult& r) {
-  std::vector<double> p;
-  for (const auto& row : r.signals) p.push_back(row.position_m);
-  return p;
+  const auto p = r.signals.Column("position_m");
+  return {p.begin(), p.end()};
 }
 
 template <class F>
@@ -103,7 +108,8 @@ int main(int argc, char** argv) {
   const double period_s = std::get<MicrocontrollerPdOptions>(s.controller).sample_period_s;
   Scenario tight = s;
   tight.solver.relative_tolerance *= 1e-4;
-  for (double& a : tight.solver.absolute_tolerance) a *= 1e-4;
+  for (const StateInfo& state : LoadPressurePlant(s.plant).states())
+    tight.solver.absolute_tolerance.Set(state.name, 1e-4 * state.default_absolute_tolerance);
   const std::vector<double> truth = Positions(Simulate(tight));
 
   const double first_steps[] = {s.solver.initial_step_s, period_s};

@@ -68,7 +68,7 @@ run simulate "$work/does-not-exist.toml"
 check "missing file is refused" fails_with "does-not-exist.toml: cannot open the scenario file"
 printf '[controller]\nkind = "pd_continuous"\n[solver]\nmethod = "rk4"\nfixed_step_s = 5e-3\n[simulation]\noutput_step_s = 0.01\n' >"$work/diverges.toml"
 run simulate "$work/diverges.toml" --out "$work/diverged"
-check "a diverging run stops with the time and the state" fails_with "simulation stopped at t = .* s: .*(state: position"
+check "a diverging run stops with the time and the state" fails_with "simulation stopped at t = .* s: .*(state: position_m"
 check "a diverging run writes nothing" [ ! -e "$work/diverged/signals.csv" ]
 run params --set nope
 check "unknown parameter set is refused" fails_with "allowed: paper-5.2, paper-table1"

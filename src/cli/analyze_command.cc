@@ -62,18 +62,18 @@ System ReadPlant(const AnalyzeOptions& o, std::optional<Linearization>& lin) {
       PaperEq11()};
 }
 
-std::optional<Controller> ReadController(const AnalyzeOptions& o) {
+std::optional<PidTransfer> ReadController(const AnalyzeOptions& o) {
   if (!o.pd.empty() && !o.pid.empty()) throw std::invalid_argument("give --pd or --pid, not both");
   if (!o.pd.empty()) {
     const auto v = ParseNumbers("--pd", o.pd);
     if (v.size() != 2) throw std::invalid_argument("--pd takes KP,KD");
-    return Controller{v[0], 0.0, v[1], 0.0};
+    return PidTransfer{v[0], 0.0, v[1], 0.0};
   }
   if (!o.pid.empty()) {
     const auto v = ParseNumbers("--pid", o.pid);
     if (v.size() != 4) throw std::invalid_argument("--pid takes KP,KI,KD,TF");
     if (v[3] < 0) throw std::invalid_argument("--pid: the derivative filter TF must be >= 0");
-    return Controller{v[0], v[1], v[2], v[3]};
+    return PidTransfer{v[0], v[1], v[2], v[3]};
   }
   return std::nullopt;
 }
@@ -191,7 +191,7 @@ void WriteBode(const AnalyzeOptions& o, const TransferFunction& loop,
 int Run(const AnalyzeOptions& o) {
   std::optional<Linearization> lin;
   const System plant = ReadPlant(o, lin);
-  const std::optional<Controller> controller = ReadController(o);
+  const std::optional<PidTransfer> controller = ReadController(o);
   const TransferFunction loop = controller ? LoopTransfer(*controller, plant.g) : plant.g;
   const TransferFunction closed = Feedback(loop);
   Json j;

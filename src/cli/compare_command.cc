@@ -40,10 +40,15 @@ int Run(const CompareOptions& o) {
     Figure press{"compare_press", {{"press stroke: tracking error", "time (s)", "error (mm)", {}}}};
     for (const ComparisonRow& r : rows) {
       PlotSeries a{r.controller, {}, {}}, b{r.controller, {}, {}};
-      for (const SignalRow& s : r.step_signals)
-        a.x.push_back(s.t_s), a.y.push_back(s.position_m * 1e3);
-      for (const SignalRow& s : r.press_signals)
-        b.x.push_back(s.t_s), b.y.push_back((s.reference_m - s.position_m) * 1e3);
+      const auto t_step = r.step_signals.Column("t_s"),
+                 y_step = r.step_signals.Column("position_m");
+      for (std::size_t i = 0; i < t_step.size(); ++i)
+        a.x.push_back(t_step[i]), a.y.push_back(y_step[i] * 1e3);
+      const auto t_press = r.press_signals.Column("t_s"),
+                 ref = r.press_signals.Column("reference_m"),
+                 y_press = r.press_signals.Column("position_m");
+      for (std::size_t i = 0; i < t_press.size(); ++i)
+        b.x.push_back(t_press[i]), b.y.push_back((ref[i] - y_press[i]) * 1e3);
       step.plots[0].series.push_back(a);
       press.plots[0].series.push_back(b);
     }

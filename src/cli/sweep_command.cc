@@ -125,10 +125,9 @@ Figure ResponsesFigure(const std::vector<std::string>& keys, const std::vector<S
     PlotSeries s{fmt::format("run {}", row.index), {}, {}};
     for (std::size_t k = 0; k < keys.size(); ++k)
       s.label += fmt::format(" {}={:.4g}", keys[k], row.values[k]);
-    for (const SignalRow& r : row.signals) {
-      s.x.push_back(r.t_s);
-      s.y.push_back(r.position_m * 1e3);
-    }
+    const auto t = row.signals.Column("t_s"), y = row.signals.Column("position_m");
+    s.x.assign(t.begin(), t.end());
+    for (double v : y) s.y.push_back(v * 1e3);
     family.plots[0].series.push_back(s);
   }
   family.plots[0].legend = family.plots[0].series.size() <= 8;

@@ -1,6 +1,5 @@
 #include "control/continuous_pd.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -18,12 +17,6 @@ void ContinuousPdOptions::Validate() const {
   if (!(output_limit_v > 0.0) || !std::isfinite(output_limit_v))
     throw std::invalid_argument(
         fmt::format("controller output_limit_v = {:g} must be > 0", output_limit_v));
-}
-
-double ContinuousPdCommand(const ContinuousPdOptions& o, double reference_m, double position_m,
-                           double velocity_m_s) {
-  const double u = o.kp_v_per_m * (reference_m - position_m) - o.kd_v_s_per_m * velocity_m_s;
-  return std::clamp(u, -o.output_limit_v, o.output_limit_v);
 }
 
 }  // namespace hydroservo

@@ -3,8 +3,8 @@
 
 namespace hydroservo {
 
-/// u = sat(Kp (r - x) - Kd v): the derivative acts on the measured motion, not on the
-/// reference, so a reference step gives no derivative kick.
+/// u = sat(Kp (r - x) - Kd v), run as the continuous PID with Ki = 0: the derivative acts on the
+/// measured motion, not on the reference, so a reference step gives no derivative kick.
 struct ContinuousPdOptions {
   double kp_v_per_m = 1000.0;    ///< 10 V/cm, the gain of the paper's experiments
   double kd_v_s_per_m = 7.4;     ///< 0.074 V/(cm/s)
@@ -13,8 +13,5 @@ struct ContinuousPdOptions {
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;
 };
-
-double ContinuousPdCommand(const ContinuousPdOptions& o, double reference_m, double position_m,
-                           double velocity_m_s);
 
 }  // namespace hydroservo

@@ -81,8 +81,8 @@ double PidIntegralRate(const LawOptions& o, const LawInput& in, double integral_
   return rate;
 }
 
-double LawCommand(const LawOptions& o, const PlantParameters& p, LawState& s, const LawInput& in,
-                  double dt_s) {
+double LawCommand(const LawOptions& o, const PlantParameters* plant, LawState& s,
+                  const LawInput& in, double dt_s) {
   const double e = in.reference_m - in.position_m;
   const double limit = o.output_limit_v;
   switch (o.kind) {
@@ -111,6 +111,7 @@ double LawCommand(const LawOptions& o, const PlantParameters& p, LawState& s, co
       return std::clamp(equivalent + switching, -limit, limit);
     }
     case LawKind::kFeedbackLinearization: {
+      const PlantParameters& p = *plant;
       const double v_star = in.reference_rate_m_s + o.linearization_gain_per_s * e;
       const double flow = p.piston_area_m2 * v_star + p.leakage_m3_per_s_pa * in.load_pressure_pa;
       // Eq. 4 solved for the spool: the drop across the metering edge that flow would use.

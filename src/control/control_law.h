@@ -57,8 +57,9 @@ struct LawState {
 double PidIntegralRate(const LawOptions& o, const LawInput& in, double integral_v);
 
 /// The command (V, saturated) for one sample of length dt_s (0: continuous, no integral update:
-/// the caller integrates PidIntegralRate).
-double LawCommand(const LawOptions& o, const PlantParameters& p, LawState& s, const LawInput& in,
+/// the caller integrates PidIntegralRate). `p`: the paper plant's parameters, which feedback
+/// linearization inverts (null for another plant: that law is then refused at construction).
+double LawCommand(const LawOptions& o, const PlantParameters* p, LawState& s, const LawInput& in,
                   double dt_s);
 
 /// Sensible gains for a plant: the state-feedback gains by pole placement on the linearized

@@ -39,24 +39,4 @@ void MicrocontrollerPdOptions::Validate() const {
                     derivative_filter_time_constant_s));
 }
 
-MicrocontrollerPdState MakeMicrocontrollerPdState(const MicrocontrollerPdOptions& o) {
-  MicrocontrollerPdState s;
-  s.velocity = FilteredDifference(o.sample_period_s, o.derivative_filter_time_constant_s);
-  s.pwm_step_v = PwmStepVolts(o.dac_bits, o.output_limit_v);
-  s.delay = DelayLine(o.delay_samples);
-  return s;
-}
-
-double QuantizeCommand(const MicrocontrollerPdOptions& o, double command_v) {
-  return QuantizeVolts(o.output_limit_v, PwmStepVolts(o.dac_bits, o.output_limit_v), command_v);
-}
-
-double MicrocontrollerPdSample(const MicrocontrollerPdOptions& o, MicrocontrollerPdState& s,
-                               double reference_m, double measured_position_m) {
-  const double velocity_m_s = s.velocity.Update(measured_position_m);
-  const double wanted_v =
-      o.kp_v_per_m * (reference_m - measured_position_m) - o.kd_v_s_per_m * velocity_m_s;
-  return s.delay.Push(QuantizeVolts(o.output_limit_v, s.pwm_step_v, wanted_v));
-}
-
 }  // namespace hydroservo

@@ -1,12 +1,10 @@
 #pragma once
 // The paper's "discrete microcontroller block" (Fig. 15): a PD sampled by the PIC18F458.
 
-#include "control/delay_line.h"
-#include "control/filtered_difference.h"
-
 namespace hydroservo {
 
-/// Sampled PD on the ADC's position reading. At each sample k it computes
+/// Sampled PD on the ADC's position reading: the sampled PID with Ki = 0 (AsLaw in
+/// control/sampled_law.h). At each sample k it computes
 ///   v_k = a v_{k-1} + (1 - a) (y_k - y_{k-1}) / T,   a = exp(-T / tau)  (filtered difference)
 ///   u_k = q_DAC(sat(Kp (r_k - y_k) - Kd v_k))
 /// and applies u_k `delay_samples` samples later (the paper's digital delay line), holding it
@@ -27,28 +25,11 @@ struct MicrocontrollerPdOptions {
   void Validate() const;
 };
 
-/// The controller's memory, owned by the caller (one per run).
-struct MicrocontrollerPdState {
-  FilteredDifference velocity{1.0, 0.0};
-  double pwm_step_v = 0.0;  ///< one PWM level, 0 without quantization
-  DelayLine delay{0};       ///< commands computed but not yet applied
-};
-
-MicrocontrollerPdState MakeMicrocontrollerPdState(const MicrocontrollerPdOptions& o);
-
-/// One sample: takes the reference and the measured position, returns the command that the DAC
-/// outputs from this instant until the next sample.
-double MicrocontrollerPdSample(const MicrocontrollerPdOptions& o, MicrocontrollerPdState& s,
-                               double reference_m, double measured_position_m);
-
 /// A PWM duty of dac_bits bits plus a direction bit (the PIC's CCP module driving the valve
 /// amplifier): levels k * limit / (2^bits - 1) for |k| <= 2^bits - 1, so 0 V and +-limit are
 /// exact. 0 for dac_bits = 0 (no quantization).
 double PwmStepVolts(int dac_bits, double limit_v);
 /// Saturated at +-limit, then rounded to the nearest multiple of step (half away from zero).
 double QuantizeVolts(double limit_v, double step_v, double command_v);
-
-/// The DAC's output for a wanted command: saturated, then rounded to the nearest level.
-double QuantizeCommand(const MicrocontrollerPdOptions& o, double command_v);
 
 }  // namespace hydroservo

@@ -30,7 +30,23 @@ void MicrocontrollerLawOptions::Validate() const {
                     pressure_adc_bits));
 }
 
-SampledLaw::SampledLaw(const MicrocontrollerLawOptions& o, const PlantParameters& p)
+MicrocontrollerLawOptions AsLaw(const MicrocontrollerPdOptions& pd) {
+  MicrocontrollerLawOptions o;
+  o.law.kind = LawKind::kPid;
+  o.law.kp_v_per_m = pd.kp_v_per_m;
+  o.law.ki_v_per_m_s = 0.0;
+  o.law.kd_v_s_per_m = pd.kd_v_s_per_m;
+  o.law.output_limit_v = pd.output_limit_v;
+  o.sample_period_s = pd.sample_period_s;
+  o.delay_samples = pd.delay_samples;
+  o.dac_bits = pd.dac_bits;
+  o.derivative_filter_time_constant_s = pd.derivative_filter_time_constant_s;
+  o.firmware = pd.firmware;
+  return o;
+}
+
+SampledLaw::SampledLaw(const MicrocontrollerLawOptions& o, const PlantParameters* p,
+                       double pressure_full_scale_pa)
     : o_(o),
       p_(p),
       velocity_(o.sample_period_s, o.derivative_filter_time_constant_s),
@@ -38,20 +54,18 @@ SampledLaw::SampledLaw(const MicrocontrollerLawOptions& o, const PlantParameters
       pwm_step_v_(PwmStepVolts(o.dac_bits, o.law.output_limit_v)),
       pressure_step_pa_(o.pressure_adc_bits == 0
                             ? 0.0
-                            : 2.0 * p.supply_pressure_pa / std::ldexp(1.0, o.pressure_adc_bits)) {}
+                            : 2.0 * pressure_full_scale_pa / std::ldexp(1.0, o.pressure_adc_bits)) {
+}
 
-double SampledLaw::Sample(const Reference& r, double t_s, double measured_position_m,
+double SampledLaw::Sample(const ReferenceSample& r, double measured_position_m,
                           double load_pressure_pa) {
   const double pressure =
       pressure_step_pa_ == 0.0
           ? load_pressure_pa
           : std::round(load_pressure_pa / pressure_step_pa_) * pressure_step_pa_;
-  const LawInput in{r.Value(t_s),
-                    r.Rate(t_s),
-                    r.Acceleration(t_s),
-                    measured_position_m,
-                    velocity_.Update(measured_position_m),
-                    pressure};
+  const LawInput in{
+      r.value, r.rate, r.acceleration, measured_position_m, velocity_.Update(measured_position_m),
+      pressure};
   const double u = LawCommand(o_.law, p_, state_, in, o_.sample_period_s);
   return delay_.Push(QuantizeVolts(o_.law.output_limit_v, pwm_step_v_, u));
 }

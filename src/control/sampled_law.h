@@ -6,10 +6,11 @@
 #include <optional>
 
 #include "control/control_law.h"
+#include "control/controller.h"
 #include "control/delay_line.h"
 #include "control/filtered_difference.h"
+#include "control/microcontroller_pd.h"
 #include "model/parameters.h"
-#include "simulation/reference.h"
 
 namespace hydroservo {
 
@@ -28,23 +29,29 @@ struct MicrocontrollerLawOptions {
   void Validate() const;
 };
 
+/// The paper's PD is the PID with Ki = 0: one implementation for both.
+MicrocontrollerLawOptions AsLaw(const MicrocontrollerPdOptions& pd);
+
 /// The law on the true position, velocity and load pressure, evaluated continuously.
 struct ContinuousLawOptions {
   LawOptions law;
   void Validate() const { law.Validate(); }
 };
 
+/// The sampled pipeline on measured signals: filtered difference, law, PWM, delay line.
 class SampledLaw {
  public:
-  SampledLaw(const MicrocontrollerLawOptions& o, const PlantParameters& p);
-  /// Sample k at time t: returns the command applied from now on.
-  double Sample(const Reference& r, double t_s, double measured_position_m,
-                double load_pressure_pa);
+  /// `p`: the paper plant's parameters (null for another plant; pressure_full_scale_pa then sets
+  /// the pressure ADC's range).
+  SampledLaw(const MicrocontrollerLawOptions& o, const PlantParameters* p,
+             double pressure_full_scale_pa);
+  /// Sample k: returns the command applied from now on.
+  double Sample(const ReferenceSample& r, double measured_position_m, double load_pressure_pa);
   std::optional<double> NextCommand() const { return delay_.Next(); }
 
  private:
-  const MicrocontrollerLawOptions& o_;
-  const PlantParameters& p_;
+  MicrocontrollerLawOptions o_;
+  const PlantParameters* p_;
   LawState state_;
   FilteredDifference velocity_;
   DelayLine delay_;

@@ -6,11 +6,11 @@ namespace hydroservo {
 
 IoRecord RecordFromSignals(const std::string& name, const SignalLog& signals) {
   IoRecord r{name, {}, {}, {}};
-  for (const SignalRow& row : signals) {
-    r.t_s.push_back(row.t_s);
-    r.u.push_back(row.command_v);
-    r.y.push_back(row.position_m);
-  }
+  const auto t = signals.Column("t_s"), u = signals.Column("command_v"),
+             y = signals.Column("position_m");
+  r.t_s.assign(t.begin(), t.end());
+  r.u.assign(u.begin(), u.end());
+  r.y.assign(y.begin(), y.end());
   return r;
 }
 

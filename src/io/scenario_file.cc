@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "simulation/components.h"
+
 namespace hydroservo {
 namespace {
 
@@ -159,7 +161,7 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters& plan
                              kind));
 }
 
-void ReadSolver(TomlTableReader& t, SolverOptions& o) {
+void ReadSolver(TomlTableReader& t, const std::vector<StateInfo>& states, SolverOptions& o) {
   const std::string method = t.String("method", ToString(o.method));
   if (method == "dopri5") {
     o.method = SolverMethod::kDopri5;
@@ -168,12 +170,16 @@ void ReadSolver(TomlTableReader& t, SolverOptions& o) {
   } else {
     t.Fail("method", fmt::format("= \"{}\" is not allowed; allowed: dopri5, rk4", method));
   }
-  const char* atol_keys[] = {"atol_position_m",         "atol_velocity_m_s",
-                             "atol_load_pressure_pa",   "atol_spool_position_m",
-                             "atol_spool_velocity_m_s", "atol_controller_integral_v"};
   o.relative_tolerance = t.Positive("relative_tolerance", o.relative_tolerance);
-  for (std::size_t i = 0; i < o.absolute_tolerance.size(); ++i)
-    o.absolute_tolerance[i] = t.Positive(atol_keys[i], o.absolute_tolerance[i]);
+  // One absolute tolerance per state of this run's plant and controller, by name.
+  for (const StateInfo& state : states) {
+    const std::string key = "atol_" + std::string(state.name);
+    if (t.Has(key)) {
+      o.absolute_tolerance.Set(state.name, t.Positive(key, state.default_absolute_tolerance));
+    } else {
+      t.Accept(key);
+    }
+  }
   o.fixed_step_s = t.Positive("fixed_step_s", o.fixed_step_s);
   o.initial_step_s = t.Positive("initial_step_s", o.initial_step_s);
   o.min_step_s = t.Positive("min_step_s", o.min_step_s);
@@ -213,13 +219,6 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
   TomlTableReader top(doc, file, "");
   Scenario s = DefaultScenario();
   if (auto plant = top.Table("plant")) s.plant = ReadPlant(*plant);
-  if (auto initial = top.Table("initial")) {
-    const char* keys[] = {"position_m",       "velocity_m_s",       "load_pressure_pa",
-                          "spool_position_m", "spool_velocity_m_s", "controller_integral_v"};
-    for (std::size_t i = 0; i < s.initial_state.size(); ++i)
-      s.initial_state[i] = initial->Number(keys[i], s.initial_state[i]);
-    initial->RejectUnknownKeys();
-  }
   if (auto sensor = top.Table("sensor")) {
     s.sensor.supply_voltage_v = sensor->Positive("supply_voltage_v", s.sensor.supply_voltage_v);
     s.sensor.adc_bits = static_cast<int>(sensor->Integer("adc_bits", s.sensor.adc_bits, 0, 24));
@@ -245,13 +244,31 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
   } else if (!s.closed_loop()) {
     controller->Fail("kind", "= \"open_loop\" needs a [command] table (the valve command in V)");
   }
+  // The states are the components': the plant's, then the controller's.
+  std::vector<StateInfo> states;
+  try {
+    const std::unique_ptr<Plant> plant = MakePlant(s);
+    states = IntegratedStates(*plant, *MakeController(s, *plant).controller);
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(fmt::format("{}: {}", file, e.what()));
+  }
+  if (auto initial = top.Table("initial")) {
+    for (const StateInfo& state : states) {
+      if (initial->Has(state.name)) {
+        s.initial_state.Set(state.name, initial->Number(state.name, 0.0));
+      } else {
+        initial->Accept(state.name);
+      }
+    }
+    initial->RejectUnknownKeys();
+  }
   if (auto sim = top.Table("simulation")) {
     s.duration_s = sim->Positive("duration_s", s.duration_s);
     s.output_step_s = sim->Positive("output_step_s", s.output_step_s);
     sim->RejectUnknownKeys();
   }
   if (auto solver = top.Table("solver")) {
-    ReadSolver(*solver, s.solver);
+    ReadSolver(*solver, states, s.solver);
     solver->RejectUnknownKeys();
   }
   top.RejectUnknownKeys();

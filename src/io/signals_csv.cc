@@ -20,21 +20,16 @@ void Put(std::string& out, double v, char end) {
 }  // namespace
 
 std::string SignalsToCsv(const SignalLog& signals) {
-  std::string out =
-      "t_s,reference_m,position_m,velocity_m_s,load_pressure_pa,spool_position_m,"
-      "spool_velocity_m_s,command_v,load_flow_m3_s\n";
-  out.reserve(out.size() + signals.size() * 180);
-  for (const SignalRow& r : signals) {
-    Put(out, r.t_s, ',');
-    Put(out, r.reference_m, ',');
-    Put(out, r.position_m, ',');
-    Put(out, r.velocity_m_s, ',');
-    Put(out, r.load_pressure_pa, ',');
-    Put(out, r.spool_position_m, ',');
-    Put(out, r.spool_velocity_m_s, ',');
-    Put(out, r.command_v, ',');
-    Put(out, r.load_flow_m3_s, '\n');
+  std::string out;
+  const std::size_t columns = signals.names().size();
+  for (std::size_t j = 0; j < columns; ++j) {
+    out += signals.names()[j];
+    out += j + 1 == columns ? '\n' : ',';
   }
+  out.reserve(out.size() + signals.size() * 20 * columns);
+  for (std::size_t i = 0; i < signals.size(); ++i)
+    for (std::size_t j = 0; j < columns; ++j)
+      Put(out, signals.Column(static_cast<int>(j))[i], j + 1 == columns ? '\n' : ',');
   return out;
 }
 

@@ -22,26 +22,26 @@ ThirdOrder Coefficients(const TransferFunction& plant) {
 }
 
 Placement Finish(Placement p, const TransferFunction& plant) {
-  const Controller c{p.kp, p.ki, p.kd, 0.0};
+  const PidTransfer c{p.kp, p.ki, p.kd, 0.0};
   p.poles = Feedback(LoopTransfer(c, plant)).Poles();
   return p;
 }
 
 }  // namespace
 
-Polynomial Controller::Numerator() const {
+Polynomial PidTransfer::Numerator() const {
   // Kp s (Tf s + 1) + Ki (Tf s + 1) + Kd s^2 over s (Tf s + 1); without Ki the s cancels.
   const Polynomial filter({tf_s, 1.0});
   if (ki == 0.0) return Polynomial({kp}) * filter + Polynomial({kd, 0.0});
   return Polynomial({kp, 0.0}) * filter + Polynomial({ki}) * filter + Polynomial({kd, 0.0, 0.0});
 }
 
-Polynomial Controller::Denominator() const {
+Polynomial PidTransfer::Denominator() const {
   const Polynomial filter({tf_s, 1.0});
   return ki == 0.0 ? filter : Polynomial({1.0, 0.0}) * filter;
 }
 
-TransferFunction LoopTransfer(const Controller& c, const TransferFunction& plant) {
+TransferFunction LoopTransfer(const PidTransfer& c, const TransferFunction& plant) {
   return TransferFunction(c.Numerator() * plant.num(), c.Denominator() * plant.den(),
                           plant.sample_time_s());
 }

@@ -11,14 +11,14 @@ namespace hydroservo {
 
 /// C(s) = Kp + Ki / s + Kd s / (Tf s + 1) as numerator and denominator (Ki = 0 and Tf = 0 give the
 /// paper's PD, Kp + Kd s). C alone may be improper; the loop C G must not be.
-struct Controller {
+struct PidTransfer {
   double kp = 0.0, ki = 0.0, kd = 0.0, tf_s = 0.0;
   Polynomial Numerator() const;
   Polynomial Denominator() const;
 };
 
 /// L(s) = C(s) G(s).  @throws std::invalid_argument when L is improper.
-TransferFunction LoopTransfer(const Controller& c, const TransferFunction& plant);
+TransferFunction LoopTransfer(const PidTransfer& c, const TransferFunction& plant);
 
 struct Placement {
   bool reachable = false;

@@ -2,30 +2,31 @@
 // Jacobians of a scalar-templated right-hand side by forward-mode automatic differentiation
 // (Eigen's AutoDiffScalar): exact to rounding, with no step size to choose.
 
-#include <vector>
-
 #include <unsupported/Eigen/AutoDiff>
 
 #include "model/plant.h"
 
 namespace hydroservo {
 
-using AutoDiff = Eigen::AutoDiffScalar<Eigen::VectorXd>;
+/// A scalar carrying its gradient with respect to N states and the command. Fixed-size, so that a
+/// constant's gradient is a vector of zeros: a dynamic-size constant has an empty gradient, which
+/// AutoDiffScalar's compound operators do not resize.
+template <int N>
+using AutoDiff = Eigen::AutoDiffScalar<Eigen::Matrix<double, N + 1, 1>>;
 
-/// A and B of dx/dt = f(x, u) at (x, u) for the first n states; rhs(const AutoDiff* x,
-/// const AutoDiff& u, AutoDiff* dxdt) is the plant's right-hand side on n states.
-template <class Rhs>
-PlantJacobian JacobianByAutoDiff(int n, const StateVector& x, double command_v, Rhs rhs) {
-  std::vector<AutoDiff> xa(n), dx(n);
-  for (int i = 0; i < n; ++i) xa[i] = AutoDiff(x[i], n + 1, i);
-  const AutoDiff u(command_v, n + 1, n);
+/// A and B of dx/dt = f(x, u) at (x, u) for the first N states; rhs(const AutoDiff<N>* x,
+/// const AutoDiff<N>& u, AutoDiff<N>* dxdt) is the plant's right-hand side on N states.
+template <int N, class Rhs>
+PlantJacobian JacobianByAutoDiff(const StateVector& x, double command_v, Rhs rhs) {
+  static_assert(N <= static_cast<int>(kMaxStates));
+  std::array<AutoDiff<N>, N> xa, dx;
+  for (int i = 0; i < N; ++i) xa[i] = AutoDiff<N>(x[i], N + 1, i);
+  const AutoDiff<N> u(command_v, N + 1, N);
   rhs(xa.data(), u, dx.data());
-  PlantJacobian j{Eigen::MatrixXd::Zero(n, n), Eigen::VectorXd::Zero(n)};
-  for (int r = 0; r < n; ++r) {
-    // A derivative that does not depend on any input has an empty gradient.
-    if (dx[r].derivatives().size() == 0) continue;
-    j.a.row(r) = dx[r].derivatives().head(n).transpose();
-    j.b(r) = dx[r].derivatives()(n);
+  PlantJacobian j{Eigen::MatrixXd::Zero(N, N), Eigen::VectorXd::Zero(N)};
+  for (int r = 0; r < N; ++r) {
+    j.a.row(r) = dx[r].derivatives().template head<N>().transpose();
+    j.b(r) = dx[r].derivatives()(N);
   }
   return j;
 }

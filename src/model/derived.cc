@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <boost/math/tools/toms748_solve.hpp>
 
-#include "model/servo_plant.h"
+#include "model/load_pressure_plant.h"
 
 namespace hydroservo {
 
@@ -27,7 +27,7 @@ DerivedQuantities Derive(const PlantParameters& p) {
 }
 
 BlockedPiston SolveBlockedPiston(const PlantParameters& p) {
-  const ServoPlant plant(p);
+  const LoadPressurePlant plant(p);
   const double open_m = p.max_spool_position_m;
   const double supply_pa = p.supply_pressure_pa;
   // Net flow into the chambers: positive at P_L = 0, -C_tm P_s <= 0 at P_L = P_s.

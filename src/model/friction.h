@@ -23,15 +23,16 @@ T FrictionForce(const FrictionLaw& f, const T& velocity_m_s) {
   // expm1, and exact to rounding for the velocities that matter to friction.
   // Beyond |r| = 19, tanh(r) rounds to +-1.
   const T r = velocity_m_s / f.velocity_scale_m_s;
-  T direction = T(r < 0.0 ? -1.0 : 1.0);
+  const double sign = r < 0.0 ? -1.0 : 1.0;
+  T direction = T(sign);
   if (abs(r) < 19.0) {
     const T e = exp(-2.0 * abs(r));
-    direction *= (1.0 - e) / (1.0 + e);
+    direction = sign * ((1.0 - e) / (1.0 + e));
   }
   T level = T(f.coulomb_n);
   if (f.stribeck_excess_n > 0.0) {
     const T rs = velocity_m_s / f.stribeck_velocity_m_s;
-    level += f.stribeck_excess_n * exp(-rs * rs);
+    level = level + f.stribeck_excess_n * exp(-rs * rs);
   }
   return level * direction + f.viscous_n_s_per_m * velocity_m_s;
 }

@@ -16,7 +16,7 @@ struct OperatingPoint {
 
 struct Linearization {
   /// States as the plant's (x1..x5, deviations), input the valve command (V), output the position
-  /// (m). The analytic Jacobian of ServoPlant::Derivatives, regularized orifice included.
+  /// (m). The analytic Jacobian of LoadPressurePlant::Derivatives, regularized orifice included.
   StateSpace model;
   TransferFunction full{Polynomial({0.0}), Polynomial({1.0})};  ///< position / command, m/V
   /// k_u K_v w_e^2 / (s (s^2 + 2 zeta w_e s + w_e^2)): the valve kept, the hydraulic-mechanical

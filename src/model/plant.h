@@ -28,7 +28,8 @@ struct StateInfo {
   double default_absolute_tolerance;
 };
 
-/// A named output beyond the states (a flow, a force), computed from the state.
+/// A named output beyond the states (a flow, a force), computed from the state. The plant's
+/// signals are its states followed by these.
 struct OutputInfo {
   std::string_view name;
   std::string_view unit;
@@ -75,9 +76,8 @@ class Plant {
   /// dx/dt (the plant's states only) for a command held at command_v, in `mode`.
   virtual void Derivatives(double t_s, const StateVector& x, double command_v, PlantMode mode,
                            StateVector& dxdt) const = 0;
-  /// The outputs() at a state, into y[0 .. outputs().size()).
-  virtual void Outputs(double t_s, const StateVector& x, PlantMode mode,
-                       std::span<double> y) const = 0;
+  /// Output `output` of outputs() at a state.
+  virtual double Output(int output, double t_s, const StateVector& x, PlantMode mode) const = 0;
 
   /// Turns dx/dt under command old_v into dx/dt under new_v at the same state, when the command
   /// enters affinely (a sampled controller's new command then needs no fresh evaluation).
@@ -99,11 +99,27 @@ class Plant {
   /// differentiation of the same right-hand side Derivatives runs.
   virtual PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const = 0;
 
+  /// @throws std::invalid_argument naming the state, its value and its bounds when an initial
+  /// state lies outside what the plant allows (beyond the stroke or the spool's stops).
+  virtual void ValidateInitialState(const StateVector& x) const = 0;
   /// A problem with a finite state, checked after every step; nullopt when there is none.
   virtual std::optional<StateProblem> CheckState(const StateVector& x) const = 0;
 
   /// Index of a state by name, -1 when the plant has none of that name.
   int StateIndex(std::string_view name) const;
+  /// Index of a signal (the states, then the outputs) by name, -1 when there is none.
+  int SignalIndex(std::string_view name) const;
+  /// Signal `signal`: a state's value or an output.
+  double Signal(int signal, double t_s, const StateVector& x, PlantMode mode) const;
+};
+
+/// The plant's signals at one instant, as a controller or a sensor reads them.
+struct PlantSignals {
+  const Plant* plant;
+  double t_s;
+  const StateVector* x;
+  PlantMode mode;
+  double operator()(int signal) const { return plant->Signal(signal, t_s, *x, mode); }
 };
 
 }  // namespace hydroservo

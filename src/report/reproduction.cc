@@ -34,13 +34,12 @@ RunMetrics SettledMetrics(const SignalLog& log, const Reference& reference, cons
 
 std::string G(double v, int digits = 4) { return fmt::format("{:.{}g}", v, digits); }
 
-PlotSeries FromLog(const std::string& label, const SignalLog& log, double SignalRow::*field,
+PlotSeries FromLog(const std::string& label, const SignalLog& log, std::string_view signal,
                    double scale = 1.0) {
   PlotSeries s{label, {}, {}};
-  for (const SignalRow& r : log) {
-    s.x.push_back(r.t_s);
-    s.y.push_back(r.*field * scale);
-  }
+  const auto t = log.Column("t_s"), y = log.Column(signal);
+  s.x.assign(t.begin(), t.end());
+  for (double v : y) s.y.push_back(v * scale);
   return s;
 }
 
@@ -192,11 +191,10 @@ void ClosedLoop(Reproduction& out) {
            "time (s)",
            "position (mm)",
            {}};
-  pos.series.push_back(FromLog("reference", mcu_log, &SignalRow::reference_m, 1e3));
+  pos.series.push_back(FromLog("reference", mcu_log, "reference_m", 1e3));
   pos.series.back().dashed = true;
-  pos.series.push_back(
-      FromLog("nonlinear, microcontroller 1 kHz", mcu_log, &SignalRow::position_m, 1e3));
-  pos.series.push_back(FromLog("nonlinear, continuous PD", cont_log, &SignalRow::position_m, 1e3));
+  pos.series.push_back(FromLog("nonlinear, microcontroller 1 kHz", mcu_log, "position_m", 1e3));
+  pos.series.push_back(FromLog("nonlinear, continuous PD", cont_log, "position_m", 1e3));
   PlotSeries linear{"linear eq. 11", lin.t_s, {}};
   for (double y : lin.y) linear.y.push_back(39.0 * y);
   pos.series.push_back(linear);
@@ -205,9 +203,8 @@ void ClosedLoop(Reproduction& out) {
   linear_d.dashed = true;
   pos.series.push_back(linear_d);
   Plot vel{"velocity (paper Figs. 21-22)", "time (s)", "velocity (m/s)", {}};
-  vel.series.push_back(
-      FromLog("nonlinear, microcontroller 1 kHz", mcu_log, &SignalRow::velocity_m_s));
-  vel.series.push_back(FromLog("nonlinear, continuous PD", cont_log, &SignalRow::velocity_m_s));
+  vel.series.push_back(FromLog("nonlinear, microcontroller 1 kHz", mcu_log, "velocity_m_s"));
+  vel.series.push_back(FromLog("nonlinear, continuous PD", cont_log, "velocity_m_s"));
   PlotSeries linear_v{"linear eq. 11", lin_v.t_s, {}};
   for (double v : lin_v.y) linear_v.y.push_back(0.039 * v);
   vel.series.push_back(linear_v);
@@ -225,19 +222,17 @@ void ClosedLoop(Reproduction& out) {
   Plot pl{"load pressure",
           "time (s)",
           "P_L (MPa)",
-          {FromLog("microcontroller", mcu_log, &SignalRow::load_pressure_pa, 1e-6)}};
+          {FromLog("microcontroller", mcu_log, "load_pressure_pa", 1e-6)}};
   Plot sp{"spool position",
           "time (s)",
           "x_v (mm)",
-          {FromLog("microcontroller", mcu_log, &SignalRow::spool_position_m, 1e3)}};
-  Plot cmd{"valve command",
-           "time (s)",
-           "u (V)",
-           {FromLog("microcontroller", mcu_log, &SignalRow::command_v)}};
+          {FromLog("microcontroller", mcu_log, "spool_position_m", 1e3)}};
+  Plot cmd{
+      "valve command", "time (s)", "u (V)", {FromLog("microcontroller", mcu_log, "command_v")}};
   Plot flow{"load flow",
             "time (s)",
             "Q_L (l/min)",
-            {FromLog("microcontroller", mcu_log, &SignalRow::load_flow_m3_s, 6e4)}};
+            {FromLog("microcontroller", mcu_log, "load_flow_m3_s", 6e4)}};
   signals.plots = {pl, sp, cmd, flow};
   out.figures.push_back(signals);
   out.figure_section.push_back(static_cast<int>(out.sections.size()) - 1);
@@ -383,8 +378,8 @@ void ParameterEffects(Reproduction& out) {
       s.plant.*st.member = v;
       const SignalLog log = Simulate(s).signals;
       const RunMetrics m = ComputeMetrics(log, s.reference, true);
-      p.series.push_back(FromLog(fmt::format("{} = {:g} {}", st.label, v, st.unit), log,
-                                 &SignalRow::position_m, 1e3));
+      p.series.push_back(
+          FromLog(fmt::format("{} = {:g} {}", st.label, v, st.unit), log, "position_m", 1e3));
       table.rows.push_back(
           {st.label, fmt::format("{:g} {}", v, st.unit), m.rise_time_s ? G(*m.rise_time_s) : "-",
            m.overshoot_percent ? G(*m.overshoot_percent, 3) : "-", G(m.final_position_m * 1e3, 5),

@@ -1,51 +1,34 @@
 #pragma once
 // What drives the valve during one integration interval.
 
-#include "control/continuous_pd.h"
-#include "control/control_law.h"
-#include "model/servo_plant.h"
-#include "simulation/reference.h"
+#include "model/plant.h"
 
 namespace hydroservo {
 
-/// The valve command as a function of time and plant state over one interval: held by a
-/// sampled controller, a continuous PD on the true state, or an open-loop waveform.
-struct CommandLaw {
-  enum class Kind { kHeld, kContinuousPd, kOpenLoop, kContinuousLaw };
-  Kind kind = Kind::kHeld;
-  double held_v = 0.0;
-  const ContinuousPdOptions* pd = nullptr;  ///< kContinuousPd
-  const Reference* signal = nullptr;        ///< position reference (PD) or command in V (open loop)
-  const LawOptions* law = nullptr;          ///< kContinuousLaw, with the plant it needs
-  const PlantParameters* plant = nullptr;
+/// A controller evaluated continuously, on the integrated state: its command, and the
+/// derivatives of its own states (stored after the plant's).
+class ContinuousCommand {
+ public:
+  virtual ~ContinuousCommand() = default;
+  virtual double Command(double t_s, const StateVector& x, PlantMode mode) const = 0;
+  virtual void Derivatives(double t_s, const StateVector& x, PlantMode mode,
+                           StateVector& dxdt) const = 0;
+};
 
-  double Command(double t_s, const PlantState& x) const {
-    switch (kind) {
-      case Kind::kContinuousPd:
-        return ContinuousPdCommand(*pd, signal->Value(t_s), x[kPosition], x[kVelocity]);
-      case Kind::kOpenLoop:
-        return signal->Value(t_s);
-      case Kind::kContinuousLaw: {
-        LawState state{x[kControllerIntegral]};  // a PID's integral is a state of the ODE
-        return LawCommand(*law, *plant, state, Input(t_s, x), 0.0);
-      }
-      case Kind::kHeld:
-        break;
-    }
-    return held_v;
+/// The valve command over one interval: held by a sampled controller, or a continuous one.
+struct CommandLaw {
+  double held_v = 0.0;
+  const ContinuousCommand* continuous = nullptr;
+
+  double Command(double t_s, const StateVector& x, PlantMode mode) const {
+    return continuous ? continuous->Command(t_s, x, mode) : held_v;
   }
-  /// d/dt of the controller's own state x6: a continuous PID's integral term, else 0.
-  double IntegralRate(double t_s, const PlantState& x) const {
-    if (kind != Kind::kContinuousLaw || law->kind != LawKind::kPid || law->ki_v_per_m_s == 0.0)
-      return 0.0;
-    return PidIntegralRate(*law, Input(t_s, x), x[kControllerIntegral]);
-  }
-  LawInput Input(double t_s, const PlantState& x) const {
-    return {signal->Value(t_s), signal->Rate(t_s), signal->Acceleration(t_s),
-            x[kPosition],       x[kVelocity],      x[kLoadPressure]};
+  void ControllerDerivatives(double t_s, const StateVector& x, PlantMode mode,
+                             StateVector& dxdt) const {
+    if (continuous) continuous->Derivatives(t_s, x, mode, dxdt);
   }
   /// False when the command is constant over the interval (no need to watch it inside a step).
-  bool varies() const { return kind != Kind::kHeld; }
+  bool varies() const { return continuous != nullptr; }
 };
 
 }  // namespace hydroservo

@@ -3,17 +3,24 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <vector>
 
 namespace hydroservo {
 namespace {
 
+// The position against time, the part of a run the step metrics read.
+struct Trace {
+  std::span<const double> t, y;
+  std::size_t size() const { return t.size(); }
+};
+
 // Time at which y crosses `level` between rows i-1 and i, by linear interpolation.
-double CrossingTime(const SignalLog& s, std::size_t i, double level) {
-  if (i == 0) return s[0].t_s;
-  const double y0 = s[i - 1].position_m, y1 = s[i].position_m;
-  if (y1 == y0) return s[i].t_s;
-  return s[i - 1].t_s + (level - y0) / (y1 - y0) * (s[i].t_s - s[i - 1].t_s);
+double CrossingTime(const Trace& s, std::size_t i, double level) {
+  if (i == 0) return s.t[0];
+  const double y0 = s.y[i - 1], y1 = s.y[i];
+  if (y1 == y0) return s.t[i];
+  return s.t[i - 1] + (level - y0) / (y1 - y0) * (s.t[i] - s.t[i - 1]);
 }
 
 // A swing about the mean of rows [begin, end) that does not decay and is wider than floor_m: at
@@ -21,24 +28,24 @@ double CrossingTime(const SignalLog& s, std::size_t i, double level) {
 // amplitude so that rounding and ADC dither do not count), and the later half's amplitude at
 // least half the earlier half's. Mean, amplitude and frequency are then taken over the whole
 // periods between the first and the last upward crossing, so a part period does not bias them.
-std::optional<SustainedOscillation> FindOscillation(const SignalLog& s, std::size_t begin,
+std::optional<SustainedOscillation> FindOscillation(const Trace& s, std::size_t begin,
                                                     std::size_t end, double floor_m) {
   if (end - begin < 8) return std::nullopt;
   double sum = 0.0;
-  for (std::size_t i = begin; i < end; ++i) sum += s[i].position_m;
+  for (std::size_t i = begin; i < end; ++i) sum += s.y[i];
   const double rough_mean = sum / static_cast<double>(end - begin);
   const std::size_t middle = begin + (end - begin) / 2;
   double early = 0.0, late = 0.0;
   for (std::size_t i = begin; i < end; ++i) {
     double& a = i < middle ? early : late;
-    a = std::max(a, std::abs(s[i].position_m - rough_mean));
+    a = std::max(a, std::abs(s.y[i] - rough_mean));
   }
   const double amplitude = std::max(early, late);
   if (!(amplitude > floor_m) || late < 0.5 * early) return std::nullopt;
   std::vector<std::size_t> upward;  // rows where the swing crosses the mean going up
   int side = 0;
   for (std::size_t i = begin; i < end; ++i) {
-    const double d = s[i].position_m - rough_mean;
+    const double d = s.y[i] - rough_mean;
     const int now = d > 0.5 * amplitude ? 1 : d < -0.5 * amplitude ? -1 : 0;
     if (now == 0 || now == side) continue;
     if (side == -1) upward.push_back(i);
@@ -46,33 +53,33 @@ std::optional<SustainedOscillation> FindOscillation(const SignalLog& s, std::siz
   }
   if (upward.size() < 3) return std::nullopt;
   const std::size_t from = upward.front(), to = upward.back();
-  double whole_sum = 0.0, high = s[from].position_m, low = s[from].position_m;
+  double whole_sum = 0.0, high = s.y[from], low = s.y[from];
   for (std::size_t i = from; i < to; ++i) {
-    whole_sum += s[i].position_m;
-    high = std::max(high, s[i].position_m);
-    low = std::min(low, s[i].position_m);
+    whole_sum += s.y[i];
+    high = std::max(high, s.y[i]);
+    low = std::min(low, s.y[i]);
   }
   const double periods = static_cast<double>(upward.size() - 1);
-  return SustainedOscillation{0.5 * (high - low), periods / (s[to].t_s - s[from].t_s),
+  return SustainedOscillation{0.5 * (high - low), periods / (s.t[to] - s.t[from]),
                               whole_sum / static_cast<double>(to - from)};
 }
 
-void AddStepMetrics(const SignalLog& s, const Reference& reference, const StepMetricOptions& o,
+void AddStepMetrics(const Trace& s, const Reference& reference, const StepMetricOptions& o,
                     RunMetrics& m) {
   // The step instant is the first breakpoint; the response is measured from the row there.
   const double t_step = reference.breakpoints_s().front();
   const auto first =
-      std::find_if(s.begin(), s.end(), [&](const SignalRow& r) { return r.t_s >= t_step - 1e-12; });
-  if (first == s.end()) return;
-  const std::size_t i0 = static_cast<std::size_t>(first - s.begin());
-  const double y0 = s[i0].position_m;
+      std::find_if(s.t.begin(), s.t.end(), [&](double t_s) { return t_s >= t_step - 1e-12; });
+  if (first == s.t.end()) return;
+  const std::size_t i0 = static_cast<std::size_t>(first - s.t.begin());
+  const double y0 = s.y[i0];
   // A step of zero height has no rise, overshoot or settling to measure.
   const double step_m = reference.StepTarget() - reference.Value(std::nextafter(t_step, -HUGE_VAL));
   if (step_m == 0.0) return;
   // Swings below a thousandth of the step are rounding, not a limit cycle worth a report.
   m.oscillation =
       FindOscillation(s, s.size() - (s.size() - i0) / 4, s.size(), 1e-3 * std::abs(step_m));
-  double yf = s.back().position_m;
+  double yf = s.y.back();
   if (m.oscillation) yf = m.oscillation->mean_m;
   const double change = yf - y0;
   m.steady_state_error_m = reference.StepTarget() - yf;
@@ -82,10 +89,10 @@ void AddStepMetrics(const SignalLog& s, const Reference& reference, const StepMe
   std::optional<double> t_low, t_high;
   double peak = y0;
   for (std::size_t i = i0; i < s.size(); ++i) {
-    const double progress = (s[i].position_m - y0) / change;
+    const double progress = (s.y[i] - y0) / change;
     if (!t_low && progress >= o.rise_low) t_low = CrossingTime(s, i, y0 + o.rise_low * change);
     if (!t_high && progress >= o.rise_high) t_high = CrossingTime(s, i, y0 + o.rise_high * change);
-    if (dir * s[i].position_m > dir * peak) peak = s[i].position_m;
+    if (dir * s.y[i] > dir * peak) peak = s.y[i];
   }
   if (t_low && t_high) m.rise_time_s = *t_high - *t_low;
   m.overshoot_percent = std::max(0.0, 100.0 * dir * (peak - yf) / std::abs(change));
@@ -94,7 +101,7 @@ void AddStepMetrics(const SignalLog& s, const Reference& reference, const StepMe
   if (m.oscillation && m.oscillation->amplitude_m > band) return;  // it never settles
   std::size_t last_out = s.size();
   for (std::size_t i = s.size(); i-- > i0;) {
-    if (std::abs(s[i].position_m - yf) > band) {
+    if (std::abs(s.y[i] - yf) > band) {
       last_out = i;
       break;
     }
@@ -102,20 +109,20 @@ void AddStepMetrics(const SignalLog& s, const Reference& reference, const StepMe
   if (last_out == s.size()) {
     m.settling_time_s = 0.0;
   } else if (last_out + 1 < s.size()) {
-    const double edge = s[last_out].position_m > yf ? yf + band : yf - band;
+    const double edge = s.y[last_out] > yf ? yf + band : yf - band;
     m.settling_time_s = CrossingTime(s, last_out + 1, edge) - t_step;
   }
   // A response that enters its band only in the last tenth of the run, or still drifts there (the
   // means of the last two tenths differ by more than a quarter of the band), has not shown that
   // it stays: its last sample is no final value, and the metrics would measure the run's length.
-  const double t_end_s = s.back().t_s;
+  const double t_end_s = s.t.back();
   const double tenth_s = 0.1 * (t_end_s - t_step);
   const auto mean_over = [&](double from_s, double to_s) {
     double sum = 0.0;
     int n = 0;
     for (std::size_t i = i0; i < s.size(); ++i)
-      if (s[i].t_s >= from_s && s[i].t_s <= to_s) sum += s[i].position_m, ++n;
-    return n > 0 ? sum / n : s.back().position_m;
+      if (s.t[i] >= from_s && s.t[i] <= to_s) sum += s.y[i], ++n;
+    return n > 0 ? sum / n : s.y.back();
   };
   const double drift_m =
       mean_over(t_end_s - tenth_s, t_end_s) - mean_over(t_end_s - 2 * tenth_s, t_end_s - tenth_s);
@@ -132,20 +139,27 @@ void AddStepMetrics(const SignalLog& s, const Reference& reference, const StepMe
 
 }  // namespace
 
-RunMetrics ComputeMetrics(const SignalLog& s, const Reference& reference, bool closed_loop,
+RunMetrics ComputeMetrics(const SignalLog& log, const Reference& reference, bool closed_loop,
                           const StepMetricOptions& options) {
   RunMetrics m;
+  const Trace s{log.Column("t_s"), log.Column("position_m")};
+  const auto velocity = log.Column("velocity_m_s");
+  const auto r = log.Column("reference_m");
+  // A plant without a load pressure (none yet) has no peak of it.
+  const bool has_pressure = log.Has("load_pressure_pa");
   double sum_sq = 0.0, worst = 0.0;
-  for (const SignalRow& r : s) {
-    m.peak_speed_m_s = std::max(m.peak_speed_m_s, std::abs(r.velocity_m_s));
-    m.max_abs_load_pressure_pa = std::max(m.max_abs_load_pressure_pa, std::abs(r.load_pressure_pa));
-    const double e = r.reference_m - r.position_m;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    m.peak_speed_m_s = std::max(m.peak_speed_m_s, std::abs(velocity[i]));
+    const double e = r[i] - s.y[i];
     sum_sq += e * e;
     worst = std::max(worst, std::abs(e));
   }
-  m.final_position_m = s.back().position_m;
+  if (has_pressure)
+    for (double p : log.Column("load_pressure_pa"))
+      m.max_abs_load_pressure_pa = std::max(m.max_abs_load_pressure_pa, std::abs(p));
+  m.final_position_m = s.y.back();
   // Peaks and crossings read off a grid coarser than the motion are the grid's, not the run's.
-  if (s.size() >= 2 && s[1].t_s - s[0].t_s > kCoarsestMetricsGridS * (1.0 + 1e-9)) {
+  if (s.size() >= 2 && s.t[1] - s.t[0] > kCoarsestMetricsGridS * (1.0 + 1e-9)) {
     m.coarse_grid = true;
     m.peak_speed_m_s = m.max_abs_load_pressure_pa = std::numeric_limits<double>::quiet_NaN();
     return m;

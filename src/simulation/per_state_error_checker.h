@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/servo_plant.h"
+#include "model/plant.h"
 
 namespace hydroservo {
 
@@ -12,12 +12,12 @@ namespace hydroservo {
 /// Odeint's own checker has one scalar atol, which cannot serve metres and pascals at once.
 class PerStateErrorChecker {
  public:
-  PerStateErrorChecker(const PlantState& atol, double rtol) : atol_(atol), rtol_(rtol) {}
+  PerStateErrorChecker(const StateVector& atol, double rtol) : atol_(atol), rtol_(rtol) {}
 
   /// The interface odeint::controlled_runge_kutta calls.
   template <class Algebra>
-  double error(Algebra&, const PlantState& x_old, const PlantState& /*dxdt_old*/, PlantState& x_err,
-               double /*dt*/) const {
+  double error(Algebra&, const StateVector& x_old, const StateVector& /*dxdt_old*/,
+               StateVector& x_err, double /*dt*/) const {
     double worst = 0.0;
     for (std::size_t i = 0; i < x_err.size(); ++i)
       worst = std::max(worst, std::abs(x_err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i])));
@@ -25,7 +25,7 @@ class PerStateErrorChecker {
   }
 
  private:
-  PlantState atol_;
+  StateVector atol_;
   double rtol_;
 };
 

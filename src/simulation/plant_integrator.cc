@@ -49,10 +49,10 @@ class PiStepAdjuster {
   bool rejected_ = false;
 };
 
-using Dopri5 = odeint::runge_kutta_dopri5<PlantState>;
+using Dopri5 = odeint::runge_kutta_dopri5<StateVector>;
 using ControlledDopri5 =
     odeint::controlled_runge_kutta<Dopri5, PerStateErrorChecker, PiStepAdjuster>;
-using Rk4 = odeint::runge_kutta4<PlantState>;
+using Rk4 = odeint::runge_kutta4<StateVector>;
 
 /// Illinois (modified regula falsi) root of g on [a, b] with g(a) > 0 >= g(b).
 template <class G>
@@ -78,27 +78,28 @@ double LocateRoot(G g, double a, double ga, double b, double gb, double time_tol
 }  // namespace
 
 struct PlantIntegrator::Impl {
-  Impl(const ServoPlant& plant_in, const SolverOptions& options_in, const PlantState& x0,
-       double output_step_in, OutputSink sink_in)
+  Impl(const Plant& plant_in, const SolverOptions& options_in, const StateVector& atol,
+       const StateVector& x0, double output_step_in, OutputSink sink_in)
       : plant(plant_in),
         options(options_in),
-        controlled(
-            PerStateErrorChecker(options_in.absolute_tolerance, options_in.relative_tolerance)),
+        plant_states(plant_in.states().size()),
+        controlled(PerStateErrorChecker(atol, options_in.relative_tolerance)),
         x(x0),
         output_step_s(output_step_in),
         time_epsilon_s(1e-9 * output_step_in),
         suggested_step_s(options_in.initial_step_s),
         sink(std::move(sink_in)) {}
 
-  const ServoPlant& plant;
+  const Plant& plant;
   const SolverOptions& options;
+  std::size_t plant_states;
   ControlledDopri5 controlled;
   Rk4 rk4;
   double t = 0.0;
-  PlantState x;
-  PlantState dxdt{};
+  StateVector x;
+  StateVector dxdt{};
   bool dxdt_valid = false;
-  SpoolMode mode = SpoolMode::kFree;
+  PlantMode mode = 0;
   double output_step_s;
   double time_epsilon_s;
   long next_output = 0;
@@ -108,24 +109,26 @@ struct PlantIntegrator::Impl {
 
   // The last accepted trial step, from (t0, x0) to (t1, x1), valid for interpolation.
   double t0 = 0.0, t1 = 0.0;
-  PlantState x0{}, dxdt0{}, x1{}, dxdt1{};
+  StateVector x0{}, dxdt0{}, x1{}, dxdt1{};
 
   double NextOutputTime() const { return static_cast<double>(next_output) * output_step_s; }
 
-  void Rhs(const CommandLaw& law, const PlantState& state, PlantState& deriv, double time_s) {
+  void Rhs(const CommandLaw& law, const StateVector& state, StateVector& deriv, double time_s) {
     ++counters.rhs_evaluations;
-    plant.Derivatives(state, law.Command(time_s, state), mode, deriv);
-    deriv[kControllerIntegral] = law.IntegralRate(time_s, state);
+    plant.Derivatives(time_s, state, law.Command(time_s, state, mode), mode, deriv);
+    // Every entry past the plant's: odeint's stage buffers are not zeroed.
+    std::fill(deriv.begin() + static_cast<std::ptrdiff_t>(plant_states), deriv.end(), 0.0);
+    law.ControllerDerivatives(time_s, state, mode, deriv);
   }
 
   // The trial step's trajectory at s in [t0, t1]: dopri5's dense output, or an rk4 step to s.
-  PlantState Interpolate(const CommandLaw& law, double s) {
+  StateVector Interpolate(const CommandLaw& law, double s) {
     if (s >= t1) return x1;
-    PlantState xs;
+    StateVector xs;
     if (options.method == SolverMethod::kDopri5) {
       controlled.stepper().calc_state(s, xs, x0, dxdt0, t0, x1, dxdt1, t1);
     } else {
-      auto system = [&](const PlantState& q, PlantState& d, double ts) { Rhs(law, q, d, ts); };
+      auto system = [&](const StateVector& q, StateVector& d, double ts) { Rhs(law, q, d, ts); };
       rk4.do_step(system, x0, t0, xs, s - t0);
     }
     return xs;
@@ -139,46 +142,47 @@ struct PlantIntegrator::Impl {
     if (!sink) return;
     while (NextOutputTime() < limit) {
       const double t_out = NextOutputTime();
-      sink(t_out, along_step ? Interpolate(law, t_out) : x, law);
+      sink(t_out, along_step ? Interpolate(law, t_out) : x, mode, law);
       ++next_output;
     }
   }
 
-  void CheckHealthy(const PlantState& s, double time_s) const {
+  void CheckHealthy(const StateVector& s, double time_s) const {
     for (double v : s)
       if (!std::isfinite(v))
-        throw SimulationError("the state is not finite", time_s, s,
+        throw SimulationError("the state is not finite", time_s, plant, s,
                               "a parameter or command that is NaN or infinite, or a solver that "
                               "diverged (tighten the tolerances or use dopri5)");
-    const double bound_pa = 2.0 * plant.parameters().supply_pressure_pa;
-    if (std::abs(s[kLoadPressure]) > bound_pa)
-      throw SimulationError(
-          fmt::format("the load pressure left [-2 P_s, 2 P_s] = [-{0:g}, {0:g}] Pa", bound_pa),
-          time_s, s,
-          "the integration diverged: the fixed rk4 step is too long for the "
-          "hydraulic stiffness 4 beta_e / V_t, or the tolerances are too loose");
+    if (const auto problem = plant.CheckState(s))
+      throw SimulationError(problem->what, time_s, plant, s, problem->hint);
   }
 
   void CountStep(double time_s) {
     if (++counters.steps > options.max_steps)
       throw SimulationError(fmt::format("more than max_steps = {} steps", options.max_steps),
-                            time_s, x,
+                            time_s, plant, x,
                             "too much work: a fixed step far below what the dynamics need, an "
                             "end-stop contact that is too stiff, or an over-long duration");
   }
 
-  // Releases a held spool when the command pulls it off its stop (acceleration inward).
-  void ReleaseIfPulled(const CommandLaw& law) {
-    if (mode == SpoolMode::kFree) return;
-    if (plant.StopHoldMargin(law.Command(t, x), mode) >= 0.0) return;
-    mode = SpoolMode::kFree;
-    ++counters.spool_stop_events;
-    dxdt_valid = false;
+  // Applies at once the reset of a command-dependent witness the command has made negative (a
+  // held spool the command pulls off its stop).
+  void ResetIfCommanded(const CommandLaw& law) {
+    const auto ws = plant.witnesses(mode);
+    for (std::size_t i = 0; i < ws.size(); ++i) {
+      if (!ws[i].depends_on_command) continue;
+      const int w = static_cast<int>(i);
+      if (plant.WitnessValue(w, x, law.Command(t, x, mode), mode) >= 0.0) continue;
+      mode = plant.Reset(w, x, mode);
+      ++counters.spool_stop_events;
+      dxdt_valid = false;
+      return;
+    }
   }
 
   // One accepted step from t toward at most t_limit (and, for rk4, the next output time).
   void TryStep(double t_limit, const CommandLaw& law) {
-    auto system = [&](const PlantState& s, PlantState& d, double ts) { Rhs(law, s, d, ts); };
+    auto system = [&](const StateVector& s, StateVector& d, double ts) { Rhs(law, s, d, ts); };
     t0 = t;
     x0 = x;
     if (options.method == SolverMethod::kRk4) {
@@ -214,59 +218,75 @@ struct PlantIntegrator::Impl {
         throw SimulationError(
             fmt::format("the step size collapsed to {:.3g} s (min_step_s = {:g})", dt,
                         options.min_step_s),
-            t, x,
+            t, plant, x,
             "a discontinuity the model does not smooth, tolerances tighter than double precision "
             "allows, or a stiff end-stop contact");
     }
   }
 
-  // The first spool event of the trial step before `until`, or `until` when there is none.
-  double FindEvent(const CommandLaw& law, double until) {
-    const double tol = std::max(1e-15, 1e-12 * until);
-    const PlantState xu = Interpolate(law, until);
-    if (mode == SpoolMode::kFree) {
-      const auto clearance = [&](double s) { return plant.SpoolClearance(Interpolate(law, s)); };
-      double gu = plant.SpoolClearance(xu);
-      double end = until;
-      // A spool that turns back inside the step can graze the stop between its ends: look at the
-      // turning point, where x5 = 0.
-      const bool outward_at_start = x0[kSpool] * x0[kSpoolVelocity] > 0.0;
-      if (gu >= 0.0 && outward_at_start && x0[kSpoolVelocity] * xu[kSpoolVelocity] < 0.0) {
-        const double sign = x0[kSpoolVelocity] > 0.0 ? 1.0 : -1.0;
-        const auto outward_speed = [&](double s) {
-          return sign * Interpolate(law, s)[kSpoolVelocity];
-        };
-        end = LocateRoot(outward_speed, t0, sign * x0[kSpoolVelocity], until,
-                         sign * xu[kSpoolVelocity], tol);
-        gu = clearance(end);
-      }
-      if (gu >= 0.0) return until;
-      return LocateRoot(clearance, t0, plant.SpoolClearance(x0), end, gu, tol);
+  // The first witness event of the trial step before `until`, or {until, -1} when none.
+  struct Event {
+    double t_s;
+    int witness;
+  };
+  Event FindEvent(const CommandLaw& law, double until) {
+    Event first{until, -1};
+    const auto ws = plant.witnesses(mode);
+    for (std::size_t i = 0; i < ws.size(); ++i) {
+      const double t_i = FindCrossing(law, static_cast<int>(i), ws[i], first.t_s);
+      if (t_i < first.t_s) first = {t_i, static_cast<int>(i)};
     }
-    if (!law.varies()) return until;
-    const double gu = plant.StopHoldMargin(law.Command(until, xu), mode);
-    if (gu >= 0.0) return until;
-    const auto margin = [&](double s) {
-      const PlantState xs = Interpolate(law, s);
-      return plant.StopHoldMargin(law.Command(s, xs), mode);
-    };
-    const double g0 = std::max(plant.StopHoldMargin(law.Command(t0, x0), mode), 0.0);
-    return LocateRoot(margin, t0, g0, until, gu, tol);
+    return first;
   }
 
-  // Moves along the trial step to `until` (<= t1), emitting the outputs before it. `event`: the
-  // spool is captured or released there; `cut`: the input jumps there, so the step's end
-  // derivative is not reused.
-  void MoveTo(const CommandLaw& law, double until, bool event, bool cut) {
+  // Where witness w goes from positive to non-positive before `until`, or `until`.
+  double FindCrossing(const CommandLaw& law, int w, const WitnessInfo& info, double until) {
+    const double tol = std::max(1e-15, 1e-12 * until);
+    const StateVector xu = Interpolate(law, until);
+    const auto value = [&](double s) {
+      const StateVector xs = Interpolate(law, s);
+      return plant.WitnessValue(w, xs, law.Command(s, xs, mode), mode);
+    };
+    if (info.depends_on_command) {
+      if (!law.varies()) return until;
+      const double gu = plant.WitnessValue(w, xu, law.Command(until, xu, mode), mode);
+      if (gu >= 0.0) return until;
+      const double g0 = std::max(plant.WitnessValue(w, x0, law.Command(t0, x0, mode), mode), 0.0);
+      return LocateRoot(value, t0, g0, until, gu, tol);
+    }
+    double gu = plant.WitnessValue(w, xu, 0.0, mode);
+    double end = until;
+    // A witness that turns back inside the step can graze zero between its ends: look at the
+    // turning point, where its rate is zero.
+    if (info.has_rate && gu >= 0.0) {
+      const double rate0 = plant.WitnessRate(w, x0, mode);
+      const double rate_u = plant.WitnessRate(w, xu, mode);
+      if (rate0 < 0.0 && rate_u > 0.0) {
+        const auto falling = [&](double s) {
+          return -plant.WitnessRate(w, Interpolate(law, s), mode);
+        };
+        end = LocateRoot(falling, t0, -rate0, until, -rate_u, tol);
+        gu = plant.WitnessValue(w, Interpolate(law, end), 0.0, mode);
+      }
+    }
+    if (gu >= 0.0) return until;
+    return LocateRoot(value, t0, plant.WitnessValue(w, x0, 0.0, mode), end, gu, tol);
+  }
+
+  // Moves along the trial step to `until` (<= t1), emitting the outputs before it. `witness` >= 0:
+  // that witness triggered there; `cut`: the input jumps there, so the step's end derivative is
+  // not reused.
+  void MoveTo(const CommandLaw& law, double until, int witness, bool cut) {
+    const bool event = witness >= 0;
     EmitUpTo(until, law);
     x = Interpolate(law, until);
     t = until;
     if (event) {
-      mode = mode == SpoolMode::kFree ? plant.Capture(x) : SpoolMode::kFree;
+      mode = plant.Reset(witness, x, mode);
       ++counters.spool_stop_events;
       // An inelastic impact stops the spool; it stays only if the command holds it there. A
       // command inside the stroke (the spool overshot its target) releases it at once.
-      ReleaseIfPulled(law);
+      ResetIfCommanded(law);
     }
     if (event || cut || until < t1 || options.method == SolverMethod::kRk4) {
       dxdt_valid = false;
@@ -276,18 +296,20 @@ struct PlantIntegrator::Impl {
     CheckHealthy(x, t);
   }
 
-  // Moves to the end of the trial step, or to the first spool event inside it.
+  // Moves to the end of the trial step, or to the first witness event inside it.
   void MoveToEventOrEnd(const CommandLaw& law) {
-    const double t_event = FindEvent(law, t1);
-    MoveTo(law, t_event, t_event < t1, false);
+    const Event e = FindEvent(law, t1);
+    MoveTo(law, e.t_s, e.witness, false);
   }
 };
 
-PlantIntegrator::PlantIntegrator(const ServoPlant& plant, const SolverOptions& options,
-                                 const PlantState& x0, double output_step_s, OutputSink sink)
-    : impl_(std::make_unique<Impl>(plant, options, x0, output_step_s, std::move(sink))) {
+PlantIntegrator::PlantIntegrator(const Plant& plant, const SolverOptions& options,
+                                 const StateVector& absolute_tolerance, const StateVector& x0,
+                                 double output_step_s, OutputSink sink)
+    : impl_(std::make_unique<Impl>(plant, options, absolute_tolerance, x0, output_step_s,
+                                   std::move(sink))) {
   impl_->CheckHealthy(x0, 0.0);
-  if (plant.SpoolClearance(x0) <= 0.0) impl_->mode = plant.Capture(impl_->x);
+  impl_->mode = plant.InitialMode(impl_->x);
 }
 
 PlantIntegrator::~PlantIntegrator() = default;
@@ -295,7 +317,7 @@ PlantIntegrator::~PlantIntegrator() = default;
 void PlantIntegrator::AdvanceTo(double t_end, const CommandLaw& law, bool law_jumped) {
   Impl& s = *impl_;
   if (law_jumped) s.dxdt_valid = false;
-  s.ReleaseIfPulled(law);
+  s.ResetIfCommanded(law);
   while (s.t < t_end - s.time_epsilon_s) {
     s.EmitNow(law);
     s.TryStep(t_end, law);
@@ -319,7 +341,7 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
     stable = !changed;
     if (changed && s.dxdt_valid) s.plant.ShiftDerivativeForCommand(s.dxdt, law.held_v, u, s.mode);
     law.held_v = u;
-    s.ReleaseIfPulled(law);
+    s.ResetIfCommanded(law);
   };
   const auto sample_time = [&](long i) { return static_cast<double>(i) * period_s; };
   while (s.t < t_end - s.time_epsilon_s) {
@@ -333,7 +355,8 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
     const bool speculate =
         s.options.method == SolverMethod::kDopri5 && stable && !(known && *known != law.held_v);
     s.TryStep(speculate ? t_end : std::min(t_end, t_next), law);
-    const double t_event = s.FindEvent(law, s.t1);
+    const Impl::Event event = s.FindEvent(law, s.t1);
+    const double t_event = event.t_s;
     bool cut = false;
     while (!cut && sample_time(k) < t_event - s.time_epsilon_s) {
       const double t_k = sample_time(k);
@@ -343,13 +366,13 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
       ++k;
       if (u != law.held_v) {
         cut = true;
-        s.MoveTo(law, t_k, false, true);
+        s.MoveTo(law, t_k, -1, true);
         law.held_v = u;
         stable = false;
-        s.ReleaseIfPulled(law);
+        s.ResetIfCommanded(law);
       }
     }
-    if (!cut) s.MoveTo(law, t_event, t_event < s.t1, false);
+    if (!cut) s.MoveTo(law, t_event, event.witness, false);
   }
   s.t = std::max(s.t, t_end);
   s.EmitNow(law);
@@ -358,8 +381,8 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
 void PlantIntegrator::EmitPending(const CommandLaw& law) { impl_->EmitNow(law); }
 
 double PlantIntegrator::time_s() const { return impl_->t; }
-const PlantState& PlantIntegrator::state() const { return impl_->x; }
-SpoolMode PlantIntegrator::spool_mode() const { return impl_->mode; }
+const StateVector& PlantIntegrator::state() const { return impl_->x; }
+PlantMode PlantIntegrator::mode() const { return impl_->mode; }
 const SolverCounters& PlantIntegrator::counters() const { return impl_->counters; }
 SolverCounters& PlantIntegrator::counters() { return impl_->counters; }
 

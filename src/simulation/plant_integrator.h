@@ -6,7 +6,7 @@
 #include <memory>
 #include <optional>
 
-#include "model/servo_plant.h"
+#include "model/plant.h"
 #include "simulation/command_law.h"
 #include "simulation/solver_options.h"
 
@@ -17,7 +17,7 @@ struct SampledInput {
   double period_s;
   /// Runs sample k at t_k = k period_s on the plant state there; returns the command the valve
   /// gets from t_k on.
-  std::function<double(long k, const PlantState& x)> sample;
+  std::function<double(long k, const StateVector& x)> sample;
   /// The command the next sample will apply, when it is known already (a delay line holds it).
   std::function<std::optional<double>()> next_command;
 };
@@ -26,10 +26,15 @@ class PlantIntegrator {
  public:
   /// Called at each output time t = j * output_step_s with the state there and the law in force;
   /// an empty sink records nothing.
-  using OutputSink = std::function<void(double t_s, const PlantState& x, const CommandLaw& law)>;
+  using OutputSink =
+      std::function<void(double t_s, const StateVector& x, PlantMode mode, const CommandLaw& law)>;
 
+  /// Integrates the plant's states and, after them, `controller_states` continuous states of the
+  /// controller (their derivatives come from the CommandLaw), with one absolute tolerance per
+  /// state in `absolute_tolerance`.
   /// @pre plant and options outlive the integrator; options are valid.
-  PlantIntegrator(const ServoPlant& plant, const SolverOptions& options, const PlantState& x0,
+  PlantIntegrator(const Plant& plant, const SolverOptions& options,
+                  const StateVector& absolute_tolerance, const StateVector& x0,
                   double output_step_s, OutputSink sink);
   ~PlantIntegrator();
   PlantIntegrator(const PlantIntegrator&) = delete;
@@ -54,8 +59,8 @@ class PlantIntegrator {
   void EmitPending(const CommandLaw& law);
 
   double time_s() const;
-  const PlantState& state() const;
-  SpoolMode spool_mode() const;
+  const StateVector& state() const;
+  PlantMode mode() const;
   const SolverCounters& counters() const;
   SolverCounters& counters();
 

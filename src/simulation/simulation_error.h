@@ -3,7 +3,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "model/servo_plant.h"
+#include "model/plant.h"
 
 namespace hydroservo {
 
@@ -11,7 +11,7 @@ namespace hydroservo {
 /// The message names the time, the state and the likely cause.
 class SimulationError : public std::runtime_error {
  public:
-  SimulationError(const std::string& what, double t_s, const PlantState& x,
+  SimulationError(const std::string& what, double t_s, const Plant& plant, const StateVector& x,
                   const std::string& likely_cause);
   double time_s() const { return time_s_; }
 

@@ -2,13 +2,13 @@
 
 #include <cmath>
 #include <limits>
-#include <random>
 #include <stdexcept>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
-#include "control/firmware_pd.h"
 #include "simulation/command_law.h"
+#include "simulation/components.h"
 #include "simulation/plant_integrator.h"
 
 namespace hydroservo {
@@ -16,73 +16,112 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+ReferenceSample SampleOf(const Reference& r, double t_s) {
+  return {r.Value(t_s), r.Rate(t_s), r.Acceleration(t_s)};
+}
+
+// Resolves a value per integrated state by name; a name no state has is refused.
+StateVector ByName(const NamedValues& values, const std::vector<StateInfo>& states,
+                   const char* what, double (*fallback)(const StateInfo&)) {
+  StateVector v;
+  v.fill(0.0);
+  for (std::size_t i = 0; i < states.size(); ++i)
+    v[i] = values.Find(states[i].name).value_or(fallback(states[i]));
+  for (const auto& [name, value] : values.entries) {
+    bool known = false;
+    for (const StateInfo& s : states) known = known || s.name == name;
+    if (!known) {
+      std::vector<std::string_view> names;
+      for (const StateInfo& s : states) names.push_back(s.name);
+      throw std::invalid_argument(fmt::format("{} {}: the run has no such state; its states: {}",
+                                              what, name, fmt::join(names, ", ")));
+    }
+  }
+  return v;
+}
+
+StateVector InitialState(const Scenario& s, const std::vector<StateInfo>& states) {
+  StateVector x = ByName(s.initial_state, states, "initial", [](const StateInfo&) { return 0.0; });
+  for (double v : x)
+    if (!std::isfinite(v)) throw std::invalid_argument("initial state must be finite");
+  return x;
+}
+
+StateVector AbsoluteTolerances(const Scenario& s, const std::vector<StateInfo>& states) {
+  // Unused entries stay 0 with zero error: any positive tolerance leaves them out of the norm.
+  StateVector atol = ByName(s.solver.absolute_tolerance, states, "solver atol_",
+                            [](const StateInfo& i) { return i.default_absolute_tolerance; });
+  for (std::size_t i = 0; i < states.size(); ++i) atol[i] *= s.solver.absolute_tolerance_scale;
+  for (std::size_t i = states.size(); i < atol.size(); ++i) atol[i] = 1.0;
+  return atol;
+}
+
+// A continuous controller as the integrator's command law: its states follow the plant's.
+class ContinuousAdapter final : public ContinuousCommand {
+ public:
+  ContinuousAdapter(const Plant& plant, const Controller& controller, const Reference& setpoint)
+      : plant_(plant),
+        controller_(controller),
+        setpoint_(setpoint),
+        offset_(plant.states().size()),
+        count_(controller.continuous_states().size()) {}
+
+  double Command(double t_s, const StateVector& x, PlantMode mode) const override {
+    return controller_.Command(SampleOf(setpoint_, t_s), PlantSignals{&plant_, t_s, &x, mode},
+                               {x.data() + offset_, count_});
+  }
+  void Derivatives(double t_s, const StateVector& x, PlantMode mode,
+                   StateVector& dxdt) const override {
+    if (count_ == 0) return;
+    controller_.ContinuousDerivatives(
+        SampleOf(setpoint_, t_s), PlantSignals{&plant_, t_s, &x, mode},
+        {x.data() + offset_, count_}, {dxdt.data() + offset_, count_});
+  }
+
+ private:
+  const Plant& plant_;
+  const Controller& controller_;
+  const Reference& setpoint_;
+  std::size_t offset_, count_;
+};
+
+std::vector<std::string> ColumnNames(const Plant& plant) {
+  std::vector<std::string> names{"t_s", "reference_m"};
+  for (const StateInfo& s : plant.states()) names.emplace_back(s.name);
+  names.emplace_back("command_v");
+  for (const OutputInfo& o : plant.outputs()) names.emplace_back(o.name);
+  return names;
+}
+
 struct Recorder {
-  const ServoPlant& plant;
+  const Plant& plant;
   const Reference* reference;  // null in open loop
   SignalLog* log;
+  std::vector<double>* row;
 
-  void operator()(double t, const PlantState& x, const CommandLaw& law) const {
-    const double u = law.Command(t, x);
-    log->push_back({t, reference ? reference->Value(t) : kNaN, x[kPosition], x[kVelocity],
-                    x[kLoadPressure], x[kSpool], x[kSpoolVelocity], u,
-                    plant.LoadFlow(x[kSpool], x[kLoadPressure])});
+  void operator()(double t, const StateVector& x, PlantMode mode, const CommandLaw& law) const {
+    std::vector<double>& r = *row;
+    const std::size_t n = plant.states().size();
+    r[0] = t;
+    r[1] = reference ? reference->Value(t) : kNaN;
+    for (std::size_t i = 0; i < n; ++i) r[2 + i] = x[i];
+    r[2 + n] = law.Command(t, x, mode);
+    for (std::size_t j = 0; j < plant.outputs().size(); ++j)
+      r[3 + n + j] = plant.Output(static_cast<int>(j), t, x, mode);
+    log->Append(r);
   }
 };
 
-// Software in the loop: the firmware's C code on the ADC's counts.
-void RunFirmware(const Scenario& s, const FirmwarePd::Gains& gains, const Potentiometer& sensor,
-                 std::mt19937_64& noise, PlantIntegrator& integrator) {
-  FirmwarePd firmware(gains, sensor);
-  SampledInput input{gains.sample_period_s,
-                     [&](long k, const PlantState& x) {
-                       return firmware.Sample(
-                           s.reference.Value(static_cast<double>(k) * gains.sample_period_s),
-                           sensor.MeasureCounts(x[kPosition], noise));
+void RunSampled(const Scenario& s, const Plant& plant, Controller& controller,
+                const Reference& setpoint, PlantIntegrator& integrator) {
+  const double period_s = controller.sample_period_s();
+  SampledInput input{period_s,
+                     [&](long k, const StateVector& x) {
+                       const double t_k = static_cast<double>(k) * period_s;
+                       return controller.Sample(k, SampleOf(setpoint, t_k),
+                                                PlantSignals{&plant, t_k, &x, integrator.mode()});
                      },
-                     [&]() { return firmware.NextCommand(); }};
-  integrator.RunSampled(s.duration_s, input);
-}
-
-void RunSampled(const Scenario& s, const MicrocontrollerPdOptions& o, PlantIntegrator& integrator) {
-  const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
-  std::mt19937_64 noise(s.sensor.seed);
-  if (o.firmware) {
-    RunFirmware(s,
-                {o.kp_v_per_m, 0.0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s,
-                 o.sample_period_s, o.output_limit_v, o.delay_samples, o.dac_bits},
-                sensor, noise, integrator);
-    return;
-  }
-  MicrocontrollerPdState state = MakeMicrocontrollerPdState(o);
-  SampledInput input{o.sample_period_s,
-                     [&](long k, const PlantState& x) {
-                       return MicrocontrollerPdSample(
-                           o, state, s.reference.Value(static_cast<double>(k) * o.sample_period_s),
-                           sensor.Measure(x[kPosition], noise));
-                     },
-                     [&]() { return state.delay.Next(); }};
-  integrator.RunSampled(s.duration_s, input);
-}
-
-void RunSampledLaw(const Scenario& s, const MicrocontrollerLawOptions& o,
-                   PlantIntegrator& integrator) {
-  const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
-  std::mt19937_64 noise(s.sensor.seed);
-  if (o.firmware) {
-    RunFirmware(s,
-                {o.law.kp_v_per_m, o.law.ki_v_per_m_s, o.law.kd_v_s_per_m,
-                 o.derivative_filter_time_constant_s, o.sample_period_s, o.law.output_limit_v,
-                 o.delay_samples, o.dac_bits},
-                sensor, noise, integrator);
-    return;
-  }
-  SampledLaw law(o, s.plant);
-  SampledInput input{o.sample_period_s,
-                     [&](long k, const PlantState& x) {
-                       return law.Sample(s.reference, static_cast<double>(k) * o.sample_period_s,
-                                         sensor.Measure(x[kPosition], noise), x[kLoadPressure]);
-                     },
-                     [&]() { return law.NextCommand(); }};
+                     [&]() { return controller.NextCommand(); }};
   integrator.RunSampled(s.duration_s, input);
 }
 
@@ -116,21 +155,6 @@ void Scenario::Validate() const {
     throw std::invalid_argument(fmt::format(
         "simulation writes {:g} rows (duration_s / output_step_s); at most 1e8 are allowed",
         duration_s / output_step_s));
-  for (double v : initial_state)
-    if (!std::isfinite(v)) throw std::invalid_argument("initial state must be finite");
-  if (std::abs(initial_state[kPosition]) > plant.half_stroke_m)
-    throw std::invalid_argument(
-        fmt::format("initial position_m = {0:g} lies outside the stroke [-{1:g}, {1:g}] m",
-                    initial_state[kPosition], plant.half_stroke_m));
-  if (std::abs(initial_state[kSpool]) > plant.max_spool_position_m)
-    throw std::invalid_argument(fmt::format(
-        "initial spool_position_m = {0:g} lies outside the spool's stops [-{1:g}, {1:g}] "
-        "m (plant max_spool_position_m)",
-        initial_state[kSpool], plant.max_spool_position_m));
-  if (std::abs(initial_state[kLoadPressure]) > plant.supply_pressure_pa)
-    throw std::invalid_argument(fmt::format(
-        "initial load_pressure_pa = {0:g} lies outside [-P_s, P_s] = [-{1:g}, {1:g}] Pa",
-        initial_state[kLoadPressure], plant.supply_pressure_pa));
   if (closed_loop()) {
     // A position the piston cannot reach would leave it on its end stop, and the metrics of such
     // a run would measure the stop, not the loop.
@@ -149,37 +173,40 @@ void Scenario::Validate() const {
         if constexpr (!std::is_same_v<std::decay_t<decltype(c)>, OpenLoopOptions>) c.Validate();
       },
       controller);
-  if (std::holds_alternative<MicrocontrollerPdOptions>(controller))
-    Potentiometer(sensor, plant.half_stroke_m);  // validates the sensor options
+  // The components themselves: a controller that reads a signal the plant lacks, a state name the
+  // run does not have, an initial state outside the plant's bounds.
+  const std::unique_ptr<Plant> p = MakePlant(*this);
+  const ControllerSetup c = MakeController(*this, *p);
+  const std::vector<StateInfo> states = IntegratedStates(*p, *c.controller);
+  const StateVector x0 = InitialState(*this, states);
+  p->ValidateInitialState(x0);
+  AbsoluteTolerances(*this, states);
 }
 
 Scenario DefaultScenario() { return Scenario{}; }
 
 SimulationResult Simulate(const Scenario& s, bool record_signals) {
   s.Validate();
-  const ServoPlant plant(s.plant);
+  const std::unique_ptr<Plant> plant = MakePlant(s);
+  ControllerSetup setup = MakeController(s, *plant);
+  const std::vector<StateInfo> states = IntegratedStates(*plant, *setup.controller);
   SimulationResult result;
-  if (record_signals)
-    result.signals.reserve(static_cast<std::size_t>(s.duration_s / s.output_step_s) + 2);
-  const Reference* reference = s.closed_loop() ? &s.reference : nullptr;
+  std::vector<double> row;
   PlantIntegrator::OutputSink sink;
-  if (record_signals) sink = Recorder{plant, reference, &result.signals};
-  PlantIntegrator integrator(plant, s.solver, s.initial_state, s.output_step_s, sink);
-  if (const auto* mcu = std::get_if<MicrocontrollerPdOptions>(&s.controller)) {
-    RunSampled(s, *mcu, integrator);
-  } else if (const auto* mcu_law = std::get_if<MicrocontrollerLawOptions>(&s.controller)) {
-    RunSampledLaw(s, *mcu_law, integrator);
-  } else if (const auto* law = std::get_if<ContinuousLawOptions>(&s.controller)) {
-    CommandLaw command{
-        CommandLaw::Kind::kContinuousLaw, 0.0, nullptr, &s.reference, &law->law, &s.plant};
-    RunContinuous(s, command, s.reference, integrator);
-  } else if (const auto* pd = std::get_if<ContinuousPdOptions>(&s.controller)) {
-    CommandLaw law{CommandLaw::Kind::kContinuousPd, 0.0, pd, &s.reference};
-    RunContinuous(s, law, s.reference, integrator);
+  if (record_signals) {
+    result.signals = SignalLog(ColumnNames(*plant));
+    result.signals.reserve(static_cast<std::size_t>(s.duration_s / s.output_step_s) + 2);
+    row.resize(result.signals.names().size());
+    sink = Recorder{*plant, s.closed_loop() ? &s.reference : nullptr, &result.signals, &row};
+  }
+  const StateVector atol = AbsoluteTolerances(s, states);
+  PlantIntegrator integrator(*plant, s.solver, atol, InitialState(s, states), s.output_step_s,
+                             sink);
+  if (setup.controller->sample_period_s() > 0.0) {
+    RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator);
   } else {
-    const auto& open = std::get<OpenLoopOptions>(s.controller);
-    CommandLaw law{CommandLaw::Kind::kOpenLoop, 0.0, nullptr, &open.command_v};
-    RunContinuous(s, law, open.command_v, integrator);
+    const ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
+    RunContinuous(s, CommandLaw{0.0, &adapter}, *setup.setpoint, integrator);
   }
   result.counters = integrator.counters();
   return result;

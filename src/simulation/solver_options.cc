@@ -23,11 +23,9 @@ void SolverOptions::Validate() const {
     throw std::invalid_argument(fmt::format(
         "solver relative_tolerance = {:g} must lie in [{:.3g}, 0.1] (100 machine epsilons to 10 %)",
         relative_tolerance, kMinRelativeTolerance));
-  const char* names[] = {"atol_position_m",         "atol_velocity_m_s",
-                         "atol_load_pressure_pa",   "atol_spool_position_m",
-                         "atol_spool_velocity_m_s", "atol_controller_integral_v"};
-  for (std::size_t i = 0; i < absolute_tolerance.size(); ++i)
-    positive(names[i], absolute_tolerance[i]);
+  for (const auto& [name, value] : absolute_tolerance.entries)
+    positive(("atol_" + name).c_str(), value);
+  positive("absolute_tolerance_scale", absolute_tolerance_scale);
   positive("fixed_step_s", fixed_step_s);
   positive("initial_step_s", initial_step_s);
   positive("min_step_s", min_step_s);

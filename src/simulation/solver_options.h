@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "model/servo_plant.h"
+#include "simulation/named_values.h"
 
 namespace hydroservo {
 
@@ -19,9 +19,11 @@ struct SolverOptions {
   SolverMethod method = SolverMethod::kDopri5;
   double relative_tolerance = 1e-6;
   /// One absolute tolerance per state, as CVODE advises: each near that state's noise level.
-  /// Defaults are 1e-6 of the paper plant's scales (half stroke, no-load speed, P_s, x_v,max,
-  /// w_e x_v,max, and 1 V for a continuous PID's integral term).
-  PlantState absolute_tolerance = {1e-7, 1e-7, 5.0, 2.4e-10, 2.4e-8, 1e-6};
+  /// Each state's default is the plant's or controller's StateInfo; these replace it by name.
+  NamedValues absolute_tolerance;
+  /// Multiplies every absolute tolerance, defaults and named ones alike (a study of the solver's
+  /// error, or a reference run at tolerances 1e4 times tighter).
+  double absolute_tolerance_scale = 1.0;
   double fixed_step_s = 1e-5;    ///< the rk4 step (cut to land on samples and outputs)
   double initial_step_s = 1e-5;  ///< first trial step of dopri5
   double min_step_s = 1e-12;     ///< below this the run stops: step size collapse

@@ -59,15 +59,15 @@ std::vector<ComparisonRow> CompareControllers(const Scenario& base,
                                               const std::vector<std::string>& names) {
   Scenario step = base;
   if (!base.reference.is_step()) {
-    step.reference = Reference::Step(
-        {base.initial_state[kPosition], base.initial_state[kPosition] + 0.039, 0.0});
+    const double start_m = base.initial_state.Find("position_m").value_or(0.0);
+    step.reference = Reference::Step({start_m, start_m + 0.039, 0.0});
     step.duration_s = 1.0;
   }
   Scenario press = base;
   const PressStrokeShape shape;
   press.reference = Reference::PressStroke(shape);
-  press.initial_state = PlantState{};
-  press.initial_state[kPosition] = shape.start;
+  press.initial_state = {};
+  press.initial_state.Set("position_m", shape.start);
   press.duration_s = press.reference.breakpoints_s().back() + 0.5;
   std::vector<ComparisonRow> rows;
   for (const std::string& name : names) {
@@ -79,7 +79,7 @@ std::vector<ComparisonRow> CompareControllers(const Scenario& base,
     row.step = ComputeMetrics(row.step_signals, step.reference, true);
     row.press = ComputeMetrics(row.press_signals, press.reference, true);
     double sum_sq = 0.0;
-    for (const SignalRow& r : row.press_signals) sum_sq += r.command_v * r.command_v;
+    for (double u : row.press_signals.Column("command_v")) sum_sq += u * u;
     row.control_effort_v = std::sqrt(sum_sq / static_cast<double>(row.press_signals.size()));
     rows.push_back(std::move(row));
   }

@@ -17,10 +17,10 @@ namespace hydroservo {
 namespace {
 
 double Itae(const SignalLog& log) {
+  const auto t = log.Column("t_s"), r = log.Column("reference_m"), y = log.Column("position_m");
   double sum = 0.0;
-  for (std::size_t i = 1; i < log.size(); ++i)
-    sum += log[i].t_s * std::abs(log[i].reference_m - log[i].position_m) *
-           (log[i].t_s - log[i - 1].t_s);
+  for (std::size_t i = 1; i < t.size(); ++i)
+    sum += t[i] * std::abs(r[i] - y[i]) * (t[i] - t[i - 1]);
   return sum;
 }
 
@@ -49,8 +49,8 @@ struct Problem {
     step.controller = press.controller = o;
     const PressStrokeShape shape;
     press.reference = Reference::PressStroke(shape);
-    press.initial_state = PlantState{};
-    press.initial_state[kPosition] = shape.start;
+    press.initial_state = {};
+    press.initial_state.Set("position_m", shape.start);
     press.duration_s = press.reference.breakpoints_s().back() + 0.5;
     try {
       return {Itae(Simulate(step).signals), Itae(Simulate(press).signals)};

@@ -27,10 +27,10 @@ int main(int argc, char** argv) {
   const SimulationResult run = Simulate(s);
   const Potentiometer pot(s.sensor, s.plant.half_stroke_m);
   std::vector<int> r, y;
-  for (const SignalRow& row : run.signals) {
-    r.push_back(pot.Counts(pot.Voltage(row.reference_m)));
-    y.push_back(pot.Counts(pot.Voltage(row.position_m)));
-  }
+  for (double reference_m : run.signals.Column("reference_m"))
+    r.push_back(pot.Counts(pot.Voltage(reference_m)));
+  for (double position_m : run.signals.Column("position_m"))
+    y.push_back(pot.Counts(pot.Voltage(position_m)));
   std::mt19937_64 rng(5);
   std::uniform_int_distribution<int> any(0, 1023);
   for (int k = 0; k < 500; ++k) {

@@ -11,6 +11,7 @@
 
 #include "control/firmware_gains.h"
 #include "control/microcontroller_pd.h"
+#include "control/sampled_law.h"
 #include "simulation/metrics.h"
 #include "simulation/simulator.h"
 
@@ -107,7 +108,7 @@ TEST(Firmware, StaysWithinItsQuantizationOfTheFloatingPointController) {
   const double a = g.config.a_q12 / 4096.0;
   const double kd_counts = g.config.kd_q4 / 16.0;
   const double bound_counts = 0.5 + kd_counts * (0.5 / 256.0) / (1.0 - a) + 1e-3;
-  MicrocontrollerPdState fs = MakeMicrocontrollerPdState(o);
+  SampledLaw fs(AsLaw(o), nullptr, 5e6);
   hs_pid_state s;
   hs_pid_init(&s);
   std::mt19937_64 rng(7);
@@ -120,7 +121,7 @@ TEST(Firmware, StaysWithinItsQuantizationOfTheFloatingPointController) {
     const double counts =
         hs_pid_step(&g.config, &s, static_cast<int16_t>(r), static_cast<int16_t>(y));
     const double wanted_v =
-        MicrocontrollerPdSample(o, fs, r * kPaper.metres_per_count, y * kPaper.metres_per_count);
+        fs.Sample({r * kPaper.metres_per_count, 0.0, 0.0}, y * kPaper.metres_per_count, 0.0);
     if (std::abs(wanted_v) < o.output_limit_v - 0.1)
       worst = std::max(worst, std::abs(counts - wanted_v / kPaper.volts_per_count));
   }
@@ -151,7 +152,7 @@ TEST(Firmware, ClosedLoopMatchesTheFloatingPointMicrocontrollerWithinAnAdcCount)
   const SignalLog a = Simulate(fl).signals, b = Simulate(fw).signals;
   double worst = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    worst = std::max(worst, std::abs(a[i].position_m - b[i].position_m));
+    worst = std::max(worst, std::abs(a.Column("position_m")[i] - b.Column("position_m")[i]));
   const double count = 0.2 / 1023;
   EXPECT_LT(worst, count);
   const RunMetrics ma = ComputeMetrics(a, fl.reference, true),
@@ -173,9 +174,9 @@ TEST(Firmware, PidInTheLoopMatchesTheFloatingPointPid) {
   const SignalLog a = Simulate(fl).signals, b = Simulate(fw).signals;
   double worst = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i)
-    worst = std::max(worst, std::abs(a[i].position_m - b[i].position_m));
+    worst = std::max(worst, std::abs(a.Column("position_m")[i] - b.Column("position_m")[i]));
   EXPECT_LT(worst, 2 * 0.2 / 1023);  // two ADC counts
-  EXPECT_NEAR(b.back().position_m, 0.039, 0.2 / 1023);
+  EXPECT_NEAR(b.Column("position_m").back(), 0.039, 0.2 / 1023);
 }
 
 }  // namespace

@@ -52,14 +52,14 @@ atol_load_pressure_pa = 1
                                    "all.toml");
   EXPECT_EQ(s.plant.bulk_modulus_pa, 7.6e8);
   EXPECT_EQ(s.plant.mass_kg, 20.0);
-  EXPECT_EQ(s.initial_state[kPosition], -0.05);
+  EXPECT_EQ(s.initial_state.Find("position_m"), -0.05);
   EXPECT_EQ(s.sensor.adc_bits, 12);
   EXPECT_EQ(s.sensor.seed, 9u);
   EXPECT_EQ(std::get<ContinuousPdOptions>(s.controller).kp_v_per_m, 500.0);
   EXPECT_FALSE(s.reference.is_step());
   EXPECT_EQ(s.duration_s, 2.5);
   EXPECT_EQ(s.solver.method, SolverMethod::kRk4);
-  EXPECT_EQ(s.solver.absolute_tolerance[kLoadPressure], 1.0);
+  EXPECT_EQ(s.solver.absolute_tolerance.Find("load_pressure_pa"), 1.0);
 }
 
 TEST(ScenarioFile, OpenLoopTakesItsCommandInVolts) {
@@ -138,7 +138,7 @@ TEST(ScenarioFile, PaperMcuExampleIsTheDefaultScenario) {
   const SimulationResult a = Simulate(file), b = Simulate(builtin);
   ASSERT_EQ(a.signals.size(), b.signals.size());
   for (std::size_t i = 0; i < a.signals.size(); ++i)
-    ASSERT_EQ(a.signals[i].position_m, b.signals[i].position_m);
+    ASSERT_EQ(a.signals.Column("position_m")[i], b.signals.Column("position_m")[i]);
 }
 
 }  // namespace

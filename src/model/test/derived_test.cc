@@ -65,14 +65,16 @@ TEST(BlockedPiston, IsWhereTheSimulatedHeldPistonsPressureSettles) {
   // Tolerances 1e4 times tighter than the default's (5 Pa, 1e-6) so that the comparison is of
   // the steady state, not of the integrator's error.
   s.solver.relative_tolerance = 1e-10;
-  for (double& tolerance : s.solver.absolute_tolerance) tolerance *= 1e-4;
+  s.solver.absolute_tolerance_scale = 1e-4;
   const SimulationResult r = Simulate(s);
   const BlockedPiston b = SolveBlockedPiston(s.plant);
-  const SignalRow& last = r.signals.back();
-  EXPECT_EQ(last.spool_position_m, s.plant.max_spool_position_m);
-  EXPECT_LT(std::abs(last.velocity_m_s), 1e-9);
-  EXPECT_NEAR(last.load_pressure_pa, b.load_pressure_pa, 1e-9 * b.load_pressure_pa)
-      << "difference " << last.load_pressure_pa - b.load_pressure_pa << " Pa";
+  const double spool_m = r.signals.Column("spool_position_m").back();
+  const double velocity_m_s = r.signals.Column("velocity_m_s").back();
+  const double pressure_pa = r.signals.Column("load_pressure_pa").back();
+  EXPECT_EQ(spool_m, s.plant.max_spool_position_m);
+  EXPECT_LT(std::abs(velocity_m_s), 1e-9);
+  EXPECT_NEAR(pressure_pa, b.load_pressure_pa, 1e-9 * b.load_pressure_pa)
+      << "difference " << pressure_pa - b.load_pressure_pa << " Pa";
 }
 
 }  // namespace

@@ -6,7 +6,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "model/derived.h"
-#include "model/servo_plant.h"
+#include "model/load_pressure_plant.h"
 #include "simulation/simulator.h"
 
 namespace hydroservo {
@@ -14,19 +14,19 @@ namespace {
 
 TEST(Linearize, JacobianMatchesFiniteDifferencesOfTheModel) {
   const PlantParameters p = ParameterSet("paper-5.2");
-  const ServoPlant plant(p);
+  const LoadPressurePlant plant(p);
   for (const OperatingPoint op : {OperatingPoint{0.0, 0.0, 0.0}, OperatingPoint{1e-4, 1.5e6, 0.04},
                                   OperatingPoint{-5e-5, -2e6, -0.002}}) {
     const Linearization lin = Linearize(p, op);
-    const PlantState x0{0.01, op.velocity_m_s, op.load_pressure_pa, op.spool_position_m, 0.0};
+    const StateVector x0{0.01, op.velocity_m_s, op.load_pressure_pa, op.spool_position_m, 0.0};
     const double u0 = op.spool_position_m / p.spool_gain_m_per_v();
-    const PlantState step{1e-7, 1e-7, 1.0, 1e-10, 1e-8};
+    const StateVector step{1e-7, 1e-7, 1.0, 1e-10, 1e-8};
     for (int j = 0; j < 5; ++j) {
-      PlantState up = x0, down = x0, fu, fd;
+      StateVector up = x0, down = x0, fu{}, fd{};
       up[static_cast<std::size_t>(j)] += step[static_cast<std::size_t>(j)];
       down[static_cast<std::size_t>(j)] -= step[static_cast<std::size_t>(j)];
-      plant.Derivatives(up, u0, SpoolMode::kFree, fu);
-      plant.Derivatives(down, u0, SpoolMode::kFree, fd);
+      plant.Derivatives(0.0, up, u0, kSpoolFree, fu);
+      plant.Derivatives(0.0, down, u0, kSpoolFree, fd);
       for (int i = 0; i < 5; ++i) {
         const double fdiff = (fu[static_cast<std::size_t>(i)] - fd[static_cast<std::size_t>(i)]) /
                              (2 * step[static_cast<std::size_t>(j)]);
@@ -34,9 +34,17 @@ TEST(Linearize, JacobianMatchesFiniteDifferencesOfTheModel) {
             << "A(" << i << "," << j << ") at x_v = " << op.spool_position_m;
       }
     }
-    PlantState fu, fd;
-    plant.Derivatives(x0, u0 + 1e-3, SpoolMode::kFree, fu);
-    plant.Derivatives(x0, u0 - 1e-3, SpoolMode::kFree, fd);
+    // The analytic Jacobian against the plant's own, by automatic differentiation.
+    const PlantJacobian ad = plant.Linearize(0.0, x0, u0);
+    for (int i = 0; i < 5; ++i) {
+      for (int j = 0; j < 5; ++j)
+        EXPECT_NEAR(lin.model.a(i, j), ad.a(i, j), 1e-9 * std::max(1.0, std::abs(ad.a(i, j))))
+            << "A(" << i << "," << j << ")";
+      EXPECT_NEAR(lin.model.b(i, 0), ad.b(i), 1e-9 * std::max(1.0, std::abs(ad.b(i))));
+    }
+    StateVector fu{}, fd{};
+    plant.Derivatives(0.0, x0, u0 + 1e-3, kSpoolFree, fu);
+    plant.Derivatives(0.0, x0, u0 - 1e-3, kSpoolFree, fd);
     EXPECT_NEAR(lin.model.b(4, 0), (fu[4] - fd[4]) / 2e-3, 1e-9 * lin.model.b(4, 0));
   }
 }
@@ -79,7 +87,7 @@ TEST(Linearize, VelocityGainPredictsTheNonlinearModelsSlowMotion) {
   s.plant = p;
   s.controller = OpenLoopOptions{Reference::Step({0.5, 0.5, 0.0})};
   s.duration_s = 0.3;
-  const double v = Simulate(s).signals.back().velocity_m_s;
+  const double v = Simulate(s).signals.Column("velocity_m_s").back();
   const double pl = p.coulomb_friction_n / p.piston_area_m2;
   const Linearization lin = Linearize(p, {0.5 * p.spool_gain_m_per_v(), pl, v});
   EXPECT_NEAR(v, lin.velocity_gain_m_s_per_v * 0.5, 0.01 * v);

@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "model/derived.h"
-#include "model/servo_plant.h"
+#include "model/load_pressure_plant.h"
 
 namespace hydroservo {
 namespace {
@@ -39,7 +39,7 @@ TEST(ValveCoefficients, MatchFiniteDifferencesOfTheModelsOrifice) {
   // The plant's own load flow, regularized below p_cr: K_q and K_c must be its slopes, also near
   // P_s, where the plain root's slopes are 20 % off (a drop of 1e5 Pa = p_cr).
   const PlantParameters p = ParameterSet("paper-5.2");
-  const ServoPlant plant(p);
+  const LoadPressurePlant plant(p);
   for (const auto& [xv, pl] : {std::pair{1e-4, 1.5e6}, std::pair{1e-4, 4.9e6},
                                std::pair{-2e-4, 3e6}, std::pair{-5e-5, -4.95e6}}) {
     SCOPED_TRACE(::testing::Message() << "x_v = " << xv << ", P_L = " << pl);

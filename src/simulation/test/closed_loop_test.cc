@@ -42,7 +42,7 @@ TEST(ClosedLoop, AnOverlyHighGainEndsInALimitCycleReportedAsSuch) {
   // Independent of the detector: the command still switches sign in the last 0.2 s.
   int switches = 0;
   for (std::size_t i = log.size() - 200; i < log.size(); ++i)
-    if (log[i].command_v * log[i - 1].command_v < 0.0) ++switches;
+    if (log.Column("command_v")[i] * log.Column("command_v")[i - 1] < 0.0) ++switches;
   EXPECT_NEAR(m.oscillation->frequency_hz, switches / 2.0 / 0.2, 2.5);
   EXPECT_GT(m.oscillation->amplitude_m, 0.02 * 0.039);
   // The cycle is the same three seconds on: its mean and amplitude do not depend on the run.
@@ -65,7 +65,7 @@ TEST(ClosedLoop, TheDefaultLoopCutShortIsUnsettled) {
 double MaxPositionGap(const SignalLog& a, const SignalLog& b) {
   double gap = 0.0;
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
-    gap = std::max(gap, std::abs(a[i].position_m - b[i].position_m));
+    gap = std::max(gap, std::abs(a.Column("position_m")[i] - b.Column("position_m")[i]));
   return gap;
 }
 
@@ -104,8 +104,9 @@ TEST(ClosedLoop, DelayLineSlowsTheLoopByWholeSamples) {
   const SignalLog delayed = Simulate(s).signals;
   // The valve is driven 3 ms later: the first non-zero command appears 3 samples later.
   auto first_command = [](const SignalLog& log) {
-    for (const auto& row : log)
-      if (row.command_v != 0.0) return row.t_s;
+    const auto t = log.Column("t_s"), u = log.Column("command_v");
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (u[i] != 0.0) return t[i];
     return -1.0;
   };
   EXPECT_NEAR(first_command(delayed) - first_command(undelayed), 3e-3, 1e-12);

@@ -25,7 +25,7 @@ Scenario SmoothOpenLoop() {
 Scenario Tight(Scenario s) {
   s.solver.method = SolverMethod::kDopri5;
   s.solver.relative_tolerance = 1e-12;
-  for (double& a : s.solver.absolute_tolerance) a *= 1e-7;
+  s.solver.absolute_tolerance_scale = 1e-7;
   return s;
 }
 
@@ -37,9 +37,10 @@ Errors Compare(const SignalLog& a, const SignalLog& b) {
   Errors e;
   EXPECT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-    e.position_m = std::max(e.position_m, std::abs(a[i].position_m - b[i].position_m));
-    e.pressure_pa =
-        std::max(e.pressure_pa, std::abs(a[i].load_pressure_pa - b[i].load_pressure_pa));
+    e.position_m =
+        std::max(e.position_m, std::abs(a.Column("position_m")[i] - b.Column("position_m")[i]));
+    e.pressure_pa = std::max(
+        e.pressure_pa, std::abs(a.Column("load_pressure_pa")[i] - b.Column("load_pressure_pa")[i]));
   }
   return e;
 }
@@ -50,9 +51,9 @@ TEST(Integrator, AdaptiveRunsMeetTheirTolerancesAgainstATightRun) {
     c.controller = ContinuousPdOptions{};
     for (const Scenario& run : {s, c}) {
       const Errors e = Compare(Simulate(run).signals, Simulate(Tight(run)).signals);
-      EXPECT_LT(e.position_m, 10 * run.solver.absolute_tolerance[kPosition]);
-      EXPECT_LT(e.pressure_pa, 10 * (run.solver.absolute_tolerance[kLoadPressure] +
-                                     run.solver.relative_tolerance * 5e6));
+      // The plant's default tolerances: 1e-7 m and 5 Pa.
+      EXPECT_LT(e.position_m, 10 * 1e-7);
+      EXPECT_LT(e.pressure_pa, 10 * (5.0 + run.solver.relative_tolerance * 5e6));
     }
   }
 }
@@ -90,7 +91,7 @@ TEST(Integrator, OutputsLandOnTheUniformGrid) {
   s.duration_s = 0.1;
   const SignalLog log = Simulate(s).signals;
   ASSERT_EQ(log.size(), 401u);
-  for (std::size_t i = 0; i < log.size(); ++i) ASSERT_DOUBLE_EQ(log[i].t_s, i * 2.5e-4);
+  for (std::size_t i = 0; i < log.size(); ++i) ASSERT_DOUBLE_EQ(log.Column("t_s")[i], i * 2.5e-4);
 }
 
 }  // namespace
@@ -112,7 +113,7 @@ TEST(Integrator, StopsWithTheTimeTheStateAndTheCauseInsteadOfRunningOn) {
   Scenario work = DefaultScenario();
   work.solver.max_steps = 100;
   EXPECT_THAT(FailureOf(work), ::testing::HasSubstr("more than max_steps = 100 steps"));
-  EXPECT_THAT(FailureOf(work), ::testing::HasSubstr("(state: position"));
+  EXPECT_THAT(FailureOf(work), ::testing::HasSubstr("(state: position_m"));
   Scenario collapse = DefaultScenario();
   collapse.solver.min_step_s = 1e-3;  // every step the error control wants is shorter
   collapse.solver.initial_step_s = 1e-3;

@@ -8,10 +8,11 @@ namespace hydroservo {
 namespace {
 
 SignalLog Response(double (*y)(double), double duration_s, double dt) {
-  SignalLog log;
+  SignalLog log({"t_s", "reference_m", "position_m", "velocity_m_s", "load_pressure_pa"});
   for (int i = 0; i * dt <= duration_s + 1e-12; ++i) {
     const double t = i * dt;
-    log.push_back({t, 1.0, y(t), 0, 0, 0, 0, 0, 0});
+    const double row[] = {t, 1.0, y(t), 0, 0};
+    log.Append(row);
   }
   return log;
 }

@@ -6,6 +6,7 @@
 
 #include "model/derived.h"
 #include "simulation/simulator.h"
+#include "simulation/test/signal_rows.h"
 
 namespace hydroservo {
 namespace {
@@ -35,7 +36,7 @@ TEST(Physics, ValveFullyOpenNoLoadMovesAtTheOrificeSpeed) {
   const double pl = p.coulomb_friction_n / p.piston_area_m2;
   const double flow = Derive(p).c0 * p.max_spool_position_m * std::sqrt(p.supply_pressure_pa - pl);
   const double v_expected = (flow - p.leakage_m3_per_s_pa * pl) / p.piston_area_m2;
-  const SignalRow& last = r.signals.back();
+  const SignalRow last = Rows(r.signals).back();
   // Regularization error ~ (p_cr / P_s)^2 / 4 = 1e-4.
   EXPECT_NEAR(last.velocity_m_s / v_expected, 1.0, 2e-4);
   EXPECT_NEAR(last.load_pressure_pa, pl, 0.5);
@@ -49,19 +50,19 @@ TEST(Physics, BlockedPistonPressureRisesAsTheIntegratedPressureEquation) {
   s.plant.mass_kg = 1e12;
   s.plant.leakage_m3_per_s_pa = 0.0;
   s.plant.transition_pressure_pa = 1e3;  // regularization negligible above 1e5 Pa of drop
-  s.initial_state[kSpool] = s.plant.max_spool_position_m;
+  s.initial_state.Set("spool_position_m", s.plant.max_spool_position_m);
   const SimulationResult r = Simulate(s);
   const double k = Derive(s.plant).gamma * s.plant.max_spool_position_m;
   const double ps = s.plant.supply_pressure_pa;
   int compared = 0;
-  for (const SignalRow& row : r.signals) {
+  for (const SignalRow& row : Rows(r.signals)) {
     const double root = std::sqrt(ps) - 0.5 * k * row.t_s;
     if (root * root < 1e5) break;
     EXPECT_NEAR(row.load_pressure_pa, ps - root * root, 1e-5 * ps) << "t = " << row.t_s;
     ++compared;
   }
   EXPECT_GT(compared, 40);
-  EXPECT_LT(std::abs(r.signals.back().position_m), 1e-9);
+  EXPECT_LT(std::abs(r.signals.Column("position_m").back()), 1e-9);
 }
 
 TEST(Physics, SpoolStepFollowsTheSecondOrderResponse) {
@@ -69,7 +70,7 @@ TEST(Physics, SpoolStepFollowsTheSecondOrderResponse) {
   const SimulationResult r = Simulate(s);
   const PlantParameters& p = s.plant;
   const double target = 5.0 * p.spool_gain_m_per_v();
-  for (const SignalRow& row : r.signals) {
+  for (const SignalRow& row : Rows(r.signals)) {
     const double expected = SpoolResponse(p.valve_natural_frequency_rad_s, p.valve_damping_ratio,
                                           target, 0.0, 0.0, row.t_s);
     ASSERT_NEAR(row.spool_position_m, expected, 1e-9) << "t = " << row.t_s;
@@ -91,7 +92,7 @@ TEST(Physics, SpoolStopCapturesAtTheExactCrossingAndReleasesWhenPulledBack) {
   const double wd = w * std::sqrt(1 - z * z);
   const double t_capture = (M_PI - std::atan(std::sqrt(1 - z * z) / z)) / wd;
   const double x_max = p.max_spool_position_m;
-  for (const SignalRow& row : r.signals) {
+  for (const SignalRow& row : Rows(r.signals)) {
     ASSERT_LE(row.spool_position_m, x_max);
     if (row.t_s < t_capture - 1e-9) {
       ASSERT_NEAR(row.spool_position_m, SpoolResponse(w, z, x_max, 0, 0, row.t_s), 1e-10);
@@ -115,10 +116,11 @@ TEST(Physics, SpoolThatGrazesTheStopInsideOneStepIsCaught) {
                                     std::sqrt(1 - p.valve_damping_ratio * p.valve_damping_ratio));
   Scenario s = OpenLoop(10.0 * 1.0001 / (1.0 + overshoot), 0.2, 1e-2);
   s.solver.relative_tolerance = 1e-2;  // steps of about 5 ms: the end points both miss the stop
-  for (double& a : s.solver.absolute_tolerance) a *= 1e4;
+  s.solver.absolute_tolerance_scale = 1e4;
   const SimulationResult r = Simulate(s);
   EXPECT_EQ(r.counters.spool_stop_events, 2);
-  for (const SignalRow& row : r.signals) ASSERT_LE(row.spool_position_m, p.max_spool_position_m);
+  for (const SignalRow& row : Rows(r.signals))
+    ASSERT_LE(row.spool_position_m, p.max_spool_position_m);
 }
 
 TEST(Physics, LoadPressureStaysWithinSupplyWhenThePistonIsDrivenAgainstTheValve) {
@@ -127,7 +129,7 @@ TEST(Physics, LoadPressureStaysWithinSupplyWhenThePistonIsDrivenAgainstTheValve)
   s.controller = OpenLoopOptions{Reference::Step({10.0, -10.0, 0.05})};
   s.duration_s = 0.15;
   const SimulationResult r = Simulate(s);
-  for (const SignalRow& row : r.signals)
+  for (const SignalRow& row : Rows(r.signals))
     ASSERT_LT(std::abs(row.load_pressure_pa), 1.05 * s.plant.supply_pressure_pa);
 }
 

@@ -88,8 +88,8 @@ double MaxPositionGap(const SignalLog& a, const SignalLog& b, double* at_s) {
   EXPECT_EQ(a.size(), b.size());
   double gap = 0.0;
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
-    const double d = std::abs(a[i].position_m - b[i].position_m);
-    if (d > gap) gap = d, *at_s = a[i].t_s;
+    const double d = std::abs(a.Column("position_m")[i] - b.Column("position_m")[i]);
+    if (d > gap) gap = d, *at_s = a.Column("t_s")[i];
   }
   return gap;
 }
@@ -123,9 +123,9 @@ TEST(SolverAgreement, FeedforwardAloneReleasesTheSpoolItOvershotOntoTheStop) {
   // so it settles at k_u u, not on the stop.
   const Scenario s = Build(kControllers[12], kMotions[2], "method = \"dopri5\"");
   const SignalLog log = Simulate(s).signals;
-  const double steady_command_v = log.back().command_v;
+  const double steady_command_v = log.Column("command_v").back();
   ASSERT_LT(steady_command_v, 0.99 * s.plant.max_command_v);
-  EXPECT_NEAR(log.back().spool_position_m,
+  EXPECT_NEAR(log.Column("spool_position_m").back(),
               s.plant.max_spool_position_m * steady_command_v / s.plant.max_command_v, 1e-9);
 }
 

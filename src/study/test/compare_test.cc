@@ -9,6 +9,7 @@
 
 #include "control/control_law.h"
 #include "model/linearize.h"
+#include "simulation/test/signal_rows.h"
 
 namespace hydroservo {
 namespace {
@@ -52,9 +53,11 @@ TEST(Controllers, ContinuousPidIntegratesItsTermWithThePlantAndMatchesAFastMicro
   const SignalLog sampled = Simulate(s).signals;
   double worst = 0.0;
   for (std::size_t i = 0; i < continuous.size(); ++i)
-    worst = std::max(worst, std::abs(continuous[i].position_m - sampled[i].position_m));
+    worst = std::max(
+        worst, std::abs(continuous.Column("position_m")[i] - sampled.Column("position_m")[i]));
   EXPECT_LT(worst, 2e-4);
-  EXPECT_NEAR(continuous.back().position_m, 0.039, 1e-4);  // the integral holds the spring
+  EXPECT_NEAR(continuous.Column("position_m").back(), 0.039,
+              1e-4);  // the integral holds the spring
 }
 
 TEST(Controllers, StateFeedbackPlacesThePolesOfTheReducedModel) {
@@ -80,7 +83,7 @@ TEST(Controllers, VelocityFeedforwardCutsTheFollowingError) {
   Scenario s = base;
   const PressStrokeShape shape;
   s.reference = Reference::PressStroke(shape);
-  s.initial_state[kPosition] = shape.start;
+  s.initial_state.Set("position_m", shape.start);
   s.duration_s = 6.0;
   MicrocontrollerLawOptions o = std::get<MicrocontrollerLawOptions>(ControllerFor("pid", base));
   o.law.ki_v_per_m_s = 0.0;
@@ -119,12 +122,12 @@ TEST(Controllers, FeedbackLinearizationTracksARampAtTheWantedSpeed) {
   s.reference = Reference::Ramp({0.0, 0.05, 0.1, 0.06});
   s.duration_s = 1.5;
   const SignalLog log = Simulate(s).signals;
-  for (const SignalRow& r : log) {
+  for (const SignalRow& r : Rows(log)) {
     if (r.t_s > 0.4 && r.t_s < 1.2) {
       ASSERT_NEAR(r.velocity_m_s, 0.05, 0.002) << r.t_s;
     }
   }
-  EXPECT_NEAR(log.back().position_m, 0.06, 2e-4);
+  EXPECT_NEAR(log.Column("position_m").back(), 0.06, 2e-4);
 }
 
 }  // namespace

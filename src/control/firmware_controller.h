@@ -1,0 +1,32 @@
+#pragma once
+// Software in the loop: the microcontroller running the firmware's fixed-point C code on the
+// ADC's counts of the potentiometer.
+
+#include <random>
+
+#include "control/controller.h"
+#include "control/firmware_pd.h"
+#include "control/sampled_law.h"
+#include "sensors/potentiometer.h"
+
+namespace hydroservo {
+
+class FirmwareController final : public Controller {
+ public:
+  /// @throws std::invalid_argument as FirmwarePd does, or when the plant has no position_m.
+  FirmwareController(const MicrocontrollerLawOptions& o, const PotentiometerOptions& sensor,
+                     double half_stroke_m, const Plant& plant);
+
+  double sample_period_s() const override { return period_s_; }
+  double Sample(long k, const ReferenceSample& r, const PlantSignals& y) override;
+  std::optional<double> NextCommand() const override { return firmware_.NextCommand(); }
+
+ private:
+  double period_s_;
+  Potentiometer sensor_;  // before firmware_, which refers to it
+  std::mt19937_64 noise_;
+  FirmwarePd firmware_;
+  int position_;
+};
+
+}  // namespace hydroservo

@@ -1,0 +1,18 @@
+#pragma once
+// Open loop: the valve command follows the scenario's waveform, with no feedback.
+
+#include "control/controller.h"
+
+namespace hydroservo {
+
+/// The setpoint it is given is the command itself (V).
+class OpenLoopController final : public Controller {
+ public:
+  double sample_period_s() const override { return 0.0; }
+  double Command(const ReferenceSample& r, const PlantSignals& /*y*/,
+                 std::span<const double> /*xc*/) const override {
+    return r.value;
+  }
+};
+
+}  // namespace hydroservo

@@ -1,0 +1,108 @@
+#include "model/load_pressure_plant.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "model/autodiff_jacobian.h"
+
+namespace hydroservo {
+namespace {
+
+// Tolerances are 1e-6 of the paper plant's scales: half stroke, no-load speed, P_s, x_v,max and
+// w_e x_v,max.
+constexpr StateInfo kStates[] = {
+    {"position_m", "m", 1e-7},
+    {"velocity_m_s", "m/s", 1e-7},
+    {"load_pressure_pa", "Pa", 5.0},
+    {"spool_position_m", "m", 2.4e-10},
+    {"spool_velocity_m_s", "m/s", 2.4e-8},
+};
+constexpr OutputInfo kOutputs[] = {{"load_flow_m3_s", "m^3/s"}};
+
+SpoolDynamics Spool(const PlantParameters& p) {
+  return {p.max_spool_position_m, p.valve_natural_frequency_rad_s, p.valve_damping_ratio,
+          p.max_command_v};
+}
+
+}  // namespace
+
+LoadPressurePlant::LoadPressurePlant(const PlantParameters& parameters)
+    : p_((Validate(parameters), parameters)),
+      spool_(Spool(p_), kSpool),
+      friction_{p_.coulomb_friction_n, p_.viscous_friction_n_s_per_m, p_.stribeck_excess_friction_n,
+                p_.stribeck_velocity_m_s, p_.friction_velocity_scale_m_s},
+      stops_{p_.half_stroke_m, p_.end_stop_stiffness_n_per_m, p_.end_stop_damping_n_s_per_m2},
+      c0_(p_.discharge_coefficient * p_.area_gradient_m / std::sqrt(p_.density_kg_m3)),
+      pressure_gain_(4.0 * p_.bulk_modulus_pa / p_.total_volume_m3),
+      inv_mass_(1.0 / p_.mass_kg),
+      p_cr2_(p_.transition_pressure_pa * p_.transition_pressure_pa) {}
+
+std::span<const StateInfo> LoadPressurePlant::states() const { return kStates; }
+std::span<const OutputInfo> LoadPressurePlant::outputs() const { return kOutputs; }
+
+void LoadPressurePlant::Derivatives(double /*t_s*/, const StateVector& x, double command_v,
+                                    PlantMode mode, StateVector& dxdt) const {
+  Rhs(x.data(), command_v, mode, dxdt.data());
+}
+
+double LoadPressurePlant::Output(int /*output*/, double /*t_s*/, const StateVector& x,
+                                 PlantMode mode) const {
+  return LoadFlow(spool_.Opening(x[kSpool], mode), x[kLoadPressure]);
+}
+
+void LoadPressurePlant::ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,
+                                                  PlantMode mode) const {
+  spool_.ShiftDerivativeForCommand(dxdt, old_v, new_v, mode);
+}
+
+std::span<const WitnessInfo> LoadPressurePlant::witnesses(PlantMode mode) const {
+  return spool_.witnesses(mode);
+}
+double LoadPressurePlant::WitnessValue(int /*witness*/, const StateVector& x, double command_v,
+                                       PlantMode mode) const {
+  return spool_.WitnessValue(x, command_v, mode);
+}
+double LoadPressurePlant::WitnessRate(int /*witness*/, const StateVector& x, PlantMode mode) const {
+  return spool_.WitnessRate(x, mode);
+}
+PlantMode LoadPressurePlant::Reset(int /*witness*/, StateVector& x, PlantMode mode) const {
+  return spool_.Reset(x, mode);
+}
+PlantMode LoadPressurePlant::InitialMode(StateVector& x) const { return spool_.InitialMode(x); }
+
+PlantJacobian LoadPressurePlant::Linearize(double /*t_s*/, const StateVector& x,
+                                           double command_v) const {
+  using Scalar = AutoDiff<5>;
+  return JacobianByAutoDiff<5>(x, command_v, [&](const Scalar* xa, const Scalar& u, Scalar* dx) {
+    Rhs(xa, u, kSpoolFree, dx);
+  });
+}
+
+void LoadPressurePlant::ValidateInitialState(const StateVector& x) const {
+  if (std::abs(x[kPosition]) > p_.half_stroke_m)
+    throw std::invalid_argument(
+        fmt::format("initial position_m = {0:g} lies outside the stroke [-{1:g}, {1:g}] m",
+                    x[kPosition], p_.half_stroke_m));
+  if (std::abs(x[kSpool]) > p_.max_spool_position_m)
+    throw std::invalid_argument(fmt::format(
+        "initial spool_position_m = {0:g} lies outside the spool's stops [-{1:g}, {1:g}] "
+        "m (plant max_spool_position_m)",
+        x[kSpool], p_.max_spool_position_m));
+  if (std::abs(x[kLoadPressure]) > p_.supply_pressure_pa)
+    throw std::invalid_argument(fmt::format(
+        "initial load_pressure_pa = {0:g} lies outside [-P_s, P_s] = [-{1:g}, {1:g}] Pa",
+        x[kLoadPressure], p_.supply_pressure_pa));
+}
+
+std::optional<StateProblem> LoadPressurePlant::CheckState(const StateVector& x) const {
+  const double bound_pa = 2.0 * p_.supply_pressure_pa;
+  if (std::abs(x[kLoadPressure]) <= bound_pa) return std::nullopt;
+  return StateProblem{
+      fmt::format("the load pressure left [-2 P_s, 2 P_s] = [-{0:g}, {0:g}] Pa", bound_pa),
+      "the integration diverged: the fixed rk4 step is too long for the hydraulic stiffness "
+      "4 beta_e / V_t, or the tolerances are too loose"};
+}
+
+}  // namespace hydroservo

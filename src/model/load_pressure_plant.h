@@ -1,0 +1,96 @@
+#pragma once
+// The paper's 5-state valve-cylinder-load model (DESIGN.md section 2) as a Plant.
+
+#include "model/end_stop.h"
+#include "model/friction.h"
+#include "model/parameters.h"
+#include "model/plant.h"
+#include "model/spool_valve.h"
+
+namespace hydroservo {
+
+/// x1 position (m, 0 at mid-stroke), x2 velocity (m/s), x3 load pressure P_L (Pa), x4 spool
+/// position (m), x5 spool velocity (m/s).
+enum LoadPressureState {
+  kPosition = 0,
+  kVelocity = 1,
+  kLoadPressure = 2,
+  kSpool = 3,
+  kSpoolVelocity = 4,
+};
+
+/// The plant as a const block: parameters in, derivatives and flows out. Holds no run state.
+class LoadPressurePlant final : public Plant {
+ public:
+  /// @throws std::invalid_argument when a parameter violates its rule.
+  explicit LoadPressurePlant(const PlantParameters& parameters);
+
+  const PlantParameters& parameters() const { return p_; }
+
+  /// Load flow Q_L (m^3/s) of eq. 4 with the pressure drop's root regularized below
+  /// transition_pressure_pa: sqrt(dp) becomes dp / (dp^2 + p_cr^2)^(1/4), which is continuous
+  /// with a finite slope at dp = 0 and flows backwards when dp < 0 (as the real valve does when
+  /// P_L would exceed P_s), so P_L stays within [-P_s, P_s].
+  template <class T>
+  T LoadFlow(const T& spool_position_m, const T& load_pressure_pa) const {
+    using std::sqrt;
+    const T drop_pa =
+        p_.supply_pressure_pa - (spool_position_m >= 0.0 ? load_pressure_pa : -load_pressure_pa);
+    // sqrt(sqrt(dp^2 + p_cr^2)) = (dp^2 + p_cr^2)^(1/4), two square roots are cheaper than pow.
+    const T root = sqrt(sqrt(drop_pa * drop_pa + p_cr2_));
+    return c0_ * spool_position_m * drop_pa / root;
+  }
+  double FrictionForce(double velocity_m_s) const {
+    return hydroservo::FrictionForce(friction_, velocity_m_s);
+  }
+  double EndStopForce(double position_m, double velocity_m_s) const {
+    return hydroservo::EndStopForce(stops_, position_m, velocity_m_s);
+  }
+  const SpoolValve& spool() const { return spool_; }
+
+  /// The right-hand side on any scalar (double, or AutoDiff for the linearization).
+  template <class T>
+  void Rhs(const T* x, const T& command_v, PlantMode mode, T* dxdt) const {
+    const T spool_m = spool_.Opening(x[kSpool], mode);
+    const T force_n = p_.piston_area_m2 * x[kLoadPressure] -
+                      p_.spring_stiffness_n_per_m * x[kPosition] -
+                      hydroservo::FrictionForce(friction_, x[kVelocity]) +
+                      hydroservo::EndStopForce(stops_, x[kPosition], x[kVelocity]);
+    dxdt[kPosition] = x[kVelocity];
+    dxdt[kVelocity] = force_n * inv_mass_;
+    dxdt[kLoadPressure] = pressure_gain_ * (-p_.piston_area_m2 * x[kVelocity] -
+                                            p_.leakage_m3_per_s_pa * x[kLoadPressure] +
+                                            LoadFlow(spool_m, x[kLoadPressure]));
+    spool_.Derivatives(x, command_v, mode, dxdt);
+  }
+
+  std::string_view kind() const override { return "load_pressure"; }
+  std::span<const StateInfo> states() const override;
+  std::span<const OutputInfo> outputs() const override;
+  void Derivatives(double t_s, const StateVector& x, double command_v, PlantMode mode,
+                   StateVector& dxdt) const override;
+  double Output(int output, double t_s, const StateVector& x, PlantMode mode) const override;
+  void ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,
+                                 PlantMode mode) const override;
+  std::span<const WitnessInfo> witnesses(PlantMode mode) const override;
+  double WitnessValue(int witness, const StateVector& x, double command_v,
+                      PlantMode mode) const override;
+  double WitnessRate(int witness, const StateVector& x, PlantMode mode) const override;
+  PlantMode Reset(int witness, StateVector& x, PlantMode mode) const override;
+  PlantMode InitialMode(StateVector& x) const override;
+  PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override;
+  void ValidateInitialState(const StateVector& x) const override;
+  std::optional<StateProblem> CheckState(const StateVector& x) const override;
+
+ private:
+  PlantParameters p_;
+  SpoolValve spool_;
+  FrictionLaw friction_;
+  EndStopLaw stops_;
+  double c0_;             // Cd w / sqrt(rho)
+  double pressure_gain_;  // 4 beta_e / V_t
+  double inv_mass_;
+  double p_cr2_;  // p_cr^2
+};
+
+}  // namespace hydroservo

@@ -1,0 +1,29 @@
+#pragma once
+// The registry of plants and controllers: a scenario's `[plant]` and `[controller]` become the
+// components the simulator runs. Adding a kind is a new file and an entry here, never an edit of
+// the simulator.
+
+#include <memory>
+#include <vector>
+
+#include "control/controller.h"
+#include "model/plant.h"
+#include "simulation/scenario.h"
+
+namespace hydroservo {
+
+/// @throws std::invalid_argument when a parameter violates its rule.
+std::unique_ptr<Plant> MakePlant(const Scenario& s);
+
+struct ControllerSetup {
+  std::unique_ptr<Controller> controller;
+  const Reference* setpoint;  ///< what it follows: the position reference, or the command (V)
+};
+
+/// @throws std::invalid_argument when the controller cannot run on this plant.
+ControllerSetup MakeController(const Scenario& s, const Plant& plant);
+
+/// The states integrated: the plant's, then the controller's continuous ones.
+std::vector<StateInfo> IntegratedStates(const Plant& plant, const Controller& controller);
+
+}  // namespace hydroservo

@@ -1,0 +1,50 @@
+#pragma once
+// One run's description: plant, sensor, controller, reference, solver. A value: sweeps copy and
+// change it.
+
+#include <variant>
+
+#include "control/continuous_pd.h"
+#include "control/microcontroller_pd.h"
+#include "control/sampled_law.h"
+#include "model/parameters.h"
+#include "sensors/potentiometer.h"
+#include "simulation/named_values.h"
+#include "simulation/reference.h"
+#include "simulation/solver_options.h"
+
+namespace hydroservo {
+
+/// Open loop: the valve command (V) follows a waveform; no feedback.
+struct OpenLoopOptions {
+  Reference command_v = Reference::Step({});
+};
+
+/// One alternative per `[controller] kind` family; simulation/controller_registry.cc makes the
+/// Controller of each.
+using ControllerOptions =
+    std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions,
+                 MicrocontrollerLawOptions, ContinuousLawOptions>;
+
+struct Scenario {
+  PlantParameters plant;
+  PotentiometerOptions sensor;  ///< used by the microcontroller controllers
+  ControllerOptions controller;
+  Reference reference = Reference::Step({0.0, 0.039, 0.0});  ///< position (m)
+  /// By state name (the plant's, then the controller's); unnamed states start at 0: at rest at
+  /// mid-stroke, no load pressure, spool centred.
+  NamedValues initial_state;
+  double duration_s = 1.0;
+  double output_step_s = 1e-3;
+  SolverOptions solver;
+
+  /// @throws std::invalid_argument naming the field, its value and the rule.
+  void Validate() const;
+  bool closed_loop() const { return !std::holds_alternative<OpenLoopOptions>(controller); }
+};
+
+/// The paper's closed loop: "paper-5.2", microcontroller PD with Kp = 10 V/cm, Kd = 0.074
+/// V/(cm/s) at 1 kHz with one sample of delay and 10-bit ADC and PWM, 39 mm step, 1 s.
+Scenario DefaultScenario();
+
+}  // namespace hydroservo
