@@ -85,6 +85,7 @@ add_library(hydroservo_core STATIC
   src/simulation/solver_options.cc
   src/simulation/simulation_error.cc
   src/simulation/plant_integrator.cc
+  src/simulation/scenario.cc
   src/simulation/simulator.cc
   src/simulation/components.cc
   src/simulation/signal_log.cc

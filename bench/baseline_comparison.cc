@@ -39,10 +39,11 @@ struct BaselineRun {
 
 BaselineRun RunBaseline(const Scenario& s, double first_step_s) {
   const auto& o = std::get<MicrocontrollerPdOptions>(s.controller);
-  const LoadPressurePlant plant(s.plant);
-  const Potentiometer sensor(s.sensor, s.plant.half_stroke_m);
+  const LoadPressurePlant plant(std::get<PlantParameters>(s.plant));
+  const Potentiometer sensor(s.sensor, std::get<PlantParameters>(s.plant).half_stroke_m);
   std::mt19937_64 noise(s.sensor.seed);
-  SampledLaw law(AsLaw(o), &s.plant, s.plant.supply_pressure_pa);
+  SampledLaw law(AsLaw(o), &std::get<PlantParameters>(s.plant),
+                 std::get<PlantParameters>(s.plant).supply_pressure_pa);
   using Stepper =
       odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<StateVector>, PerStateErrorChecker>;
   BaselineRun run;
@@ -53,7 +54,7 @@ BaselineRun RunBaseline(const Scenario& s, double first_step_s) {
     atol[i] = plant.states()[i].default_absolute_tolerance;
   const long samples = static_cast<long>(std::ceil(s.duration_s / o.sample_period_s - 1e-9));
   run.positions_m.reserve(static_cast<std::size_t>(samples) + 1);
-  const double x_max = s.plant.max_spool_position_m;
+  const double x_max = std::get<PlantParameters>(s.plant).max_spool_position_m;
   for (long k = 0; k < samples; ++k) {
     const double t_k = static_cast<double>(k) * o.sample_period_s;
     run.positions_m.push_back(x[kPosition]);
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
   const double period_s = std::get<MicrocontrollerPdOptions>(s.controller).sample_period_s;
   Scenario tight = s;
   tight.solver.relative_tolerance *= 1e-4;
-  for (const StateInfo& state : LoadPressurePlant(s.plant).states())
+  for (const StateInfo& state : LoadPressurePlant(std::get<PlantParameters>(s.plant)).states())
     tight.solver.absolute_tolerance.Set(state.name, 1e-4 * state.default_absolute_tolerance);
   const std::vector<double> truth = Positions(Simulate(tight));
 

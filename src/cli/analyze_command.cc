@@ -45,7 +45,7 @@ System ReadPlant(const AnalyzeOptions& o, std::optional<Linearization>& lin) {
   const int given = !o.plant.empty() + !(o.num.empty() && o.den.empty()) + !o.linearize.empty();
   if (given > 1) throw std::invalid_argument("give one plant: --plant, --num/--den or --linearize");
   if (!o.linearize.empty()) {
-    lin = Linearize(LoadScenario(o.linearize).plant, o.op);
+    lin = Linearize(LoadScenario(o.linearize).RequirePaperPlant("analyze --linearize"), o.op);
     return {"the linearized 5-state model of " + o.linearize + " (command V to position m)",
             lin->full};
   }
@@ -236,7 +236,7 @@ int Run(const AnalyzeOptions& o) {
     }
   }
   if (lin) {
-    const PlantParameters& p = LoadScenario(o.linearize).plant;
+    const PlantParameters p = LoadScenario(o.linearize).RequirePaperPlant("analyze --linearize");
     j["third_order"] = {
         {"transfer_function", lin->third_order.ToString()},
         {"velocity_gain_m_s_per_v", lin->velocity_gain_m_s_per_v},

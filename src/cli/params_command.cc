@@ -55,7 +55,7 @@ int Run(const ParamsOptions& o) {
   PlantParameters p;
   std::string source;
   if (!o.file.empty()) {
-    p = LoadScenario(o.file).plant;
+    p = LoadScenario(o.file).RequirePaperPlant("params");
     source = o.file;
   } else {
     p = ParameterSet(o.set);

@@ -10,6 +10,7 @@
 #include "io/metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
+#include "simulation/components.h"
 #include "simulation/metrics.h"
 #include "simulation/simulator.h"
 
@@ -86,7 +87,7 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
   if (!m.coarse_grid) {
     fmt::print("  {:<26} {:.4f} m/s\n", "peak speed", m.peak_speed_m_s);
     fmt::print("  {:<26} {:.4f} MPa (P_s = {:g} MPa)\n", "peak |load pressure|",
-               m.max_abs_load_pressure_pa * 1e-6, s.plant.supply_pressure_pa * 1e-6);
+               m.max_abs_load_pressure_pa * 1e-6, MakePlant(s)->ranges().supply_pressure_pa * 1e-6);
   }
   fmt::print(
       "  {:<26} {}: {} steps ({} rejected), {} rhs evaluations, {} samples, {} spool-stop "

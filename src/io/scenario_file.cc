@@ -55,9 +55,11 @@ Reference ReadReference(TomlTableReader& t, const std::string& unit) {
                              unit == "m" ? "step, ramp, sine, press_stroke" : "step, ramp, sine"));
 }
 
-// The law's own keys; the defaults are DesignLaw's for the scenario's plant.
-LawOptions ReadLaw(TomlTableReader& t, LawKind kind, const PlantParameters& plant) {
-  LawOptions o = DesignLaw(kind, plant);
+// The law's own keys; the defaults are DesignLaw's for the paper's plant, LawOptions' own for
+// another (whose design would need its own linearization: give the gains).
+LawOptions ReadLaw(TomlTableReader& t, LawKind kind, const PlantParameters* paper) {
+  LawOptions o = paper ? DesignLaw(kind, *paper) : LawOptions{};
+  o.kind = kind;
   o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
   o.velocity_feedforward_v_s_per_m =
       t.Number("velocity_feedforward_v_s_per_m", o.velocity_feedforward_v_s_per_m);
@@ -102,13 +104,13 @@ LawOptions ReadLaw(TomlTableReader& t, LawKind kind, const PlantParameters& plan
   return o;
 }
 
-ControllerOptions ReadController(TomlTableReader& t, const PlantParameters& plant) {
+ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* paper) {
   const std::string kind = t.String("kind", "pd_microcontroller");
   for (LawKind law : {LawKind::kPid, LawKind::kStateFeedback, LawKind::kSlidingMode,
                       LawKind::kFeedbackLinearization}) {
     if (kind == ToString(law) + "_microcontroller") {
       MicrocontrollerLawOptions o;
-      o.law = ReadLaw(t, law, plant);
+      o.law = ReadLaw(t, law, paper);
       o.sample_period_s = t.Positive("sample_period_s", o.sample_period_s);
       o.delay_samples = static_cast<int>(t.Integer("delay_samples", o.delay_samples, 0, 1000));
       o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
@@ -125,7 +127,7 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters& plan
       return o;
     }
     if (kind == ToString(law) + "_continuous") {
-      ContinuousLawOptions o{ReadLaw(t, law, plant)};
+      ContinuousLawOptions o{ReadLaw(t, law, paper)};
       try {
         o.Validate();
       } catch (const std::invalid_argument& e) {
@@ -229,7 +231,7 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
   }
   std::optional<TomlTableReader> controller = top.Table("controller");
   if (controller) {
-    s.controller = ReadController(*controller, s.plant);
+    s.controller = ReadController(*controller, s.paper_plant());
     controller->RejectUnknownKeys();
   }
   if (auto reference = top.Table("reference")) {

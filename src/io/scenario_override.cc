@@ -53,7 +53,7 @@ double NominalValue(const toml::table& base, const std::string& file, const std:
   if (table == "plant")
     if (const ParameterInfo* info = FindParameter(name)) {
       const Scenario s = OverrideScenario(base, file, {});
-      return s.plant.*info->member;
+      return s.RequirePaperPlant("--spread").*info->member;
     }
   throw ScenarioError(
       fmt::format("{}: {} has no value to spread around: set it in the scenario file", file, key));

@@ -67,6 +67,9 @@ class LoadPressurePlant final : public Plant {
   std::string_view kind() const override { return "load_pressure"; }
   std::span<const StateInfo> states() const override;
   std::span<const OutputInfo> outputs() const override;
+  PlantRanges ranges() const override {
+    return {p_.half_stroke_m, p_.supply_pressure_pa, p_.max_command_v};
+  }
   void Derivatives(double t_s, const StateVector& x, double command_v, PlantMode mode,
                    StateVector& dxdt) const override;
   double Output(int output, double t_s, const StateVector& x, PlantMode mode) const override;

@@ -64,6 +64,14 @@ struct StateProblem {
   std::string hint;
 };
 
+/// What the components around a plant need of it: the stroke a position sensor spans, the
+/// supply pressure a pressure transducer spans.
+struct PlantRanges {
+  double half_stroke_m;
+  double supply_pressure_pa;
+  double max_command_v;  ///< the command that opens the valve fully
+};
+
 class Plant {
  public:
   virtual ~Plant() = default;
@@ -72,6 +80,7 @@ class Plant {
   virtual std::string_view kind() const = 0;
   virtual std::span<const StateInfo> states() const = 0;
   virtual std::span<const OutputInfo> outputs() const = 0;
+  virtual PlantRanges ranges() const = 0;
 
   /// dx/dt (the plant's states only) for a command held at command_v, in `mode`.
   virtual void Derivatives(double t_s, const StateVector& x, double command_v, PlantMode mode,

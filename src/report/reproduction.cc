@@ -135,10 +135,10 @@ void ClosedLoop(Reproduction& out) {
 
   // The valve's cruise limit: the piston cannot cross 10 % to 90 % of the step faster than at the
   // no-load speed Q_max / A (it exceeds it only briefly, as its inertia drives P_L below zero).
-  const DerivedQuantities d = Derive(mcu.plant);
+  const DerivedQuantities d = Derive(std::get<PlantParameters>(mcu.plant));
   const double step_m = 0.039;
   const double min_rise_s = 0.8 * step_m / d.no_load_speed_m_s;
-  const Potentiometer pot(mcu.sensor, mcu.plant.half_stroke_m);
+  const Potentiometer pot(mcu.sensor, std::get<PlantParameters>(mcu.plant).half_stroke_m);
   const double overshoot_percent = std::max(*m_mcu.overshoot_percent, *m_cont.overshoot_percent);
 
   auto& tab = out.table;
@@ -271,7 +271,8 @@ void Identification(Reproduction& out) {
            {CompareResult(num_cm, "9272"), CompareResult(a2, "205.5"), CompareResult(a1, "10560")}),
        fmt::format("natural frequency {:.1f} vs {:.1f} rad/s, damping {:.2f} vs {:.2f}: the "
                    "model's is that of its valve, the paper's {:g} (sec. 5.2)",
-                   wn, paper_wn, zeta, paper_zeta, base.plant.valve_damping_ratio),
+                   wn, paper_wn, zeta, paper_zeta,
+                   std::get<PlantParameters>(base.plant).valve_damping_ratio),
        {{"numerator_cm_per_v", num_cm},
         {"denominator_s2", a2},
         {"denominator_s1", a1},
@@ -375,7 +376,7 @@ void ParameterEffects(Reproduction& out) {
     Plot p{"effect of " + st.label, "time (s)", "position (mm)", {}};
     for (double v : st.values) {
       Scenario s = DefaultScenario();
-      s.plant.*st.member = v;
+      std::get<PlantParameters>(s.plant).*st.member = v;
       const SignalLog log = Simulate(s).signals;
       const RunMetrics m = ComputeMetrics(log, s.reference, true);
       p.series.push_back(

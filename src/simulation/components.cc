@@ -1,5 +1,11 @@
 #include "simulation/components.h"
 
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "control/continuous_law_controller.h"
 #include "control/firmware_controller.h"
 #include "control/open_loop_controller.h"
@@ -12,14 +18,15 @@ namespace {
 struct Maker {
   const Scenario& s;
   const Plant& plant;
-  const PlantParameters* paper = &s.plant;
+  const PlantParameters* paper = s.paper_plant();
+  PlantRanges ranges = plant.ranges();
 
   ControllerSetup Sampled(const MicrocontrollerLawOptions& o) const {
     if (o.firmware)
-      return {std::make_unique<FirmwareController>(o, s.sensor, s.plant.half_stroke_m, plant),
+      return {std::make_unique<FirmwareController>(o, s.sensor, ranges.half_stroke_m, plant),
               &s.reference};
-    return {std::make_unique<SampledLawController>(o, s.sensor, s.plant.half_stroke_m,
-                                                   s.plant.supply_pressure_pa, plant, paper),
+    return {std::make_unique<SampledLawController>(o, s.sensor, ranges.half_stroke_m,
+                                                   ranges.supply_pressure_pa, plant, paper),
             &s.reference};
   }
   ControllerSetup operator()(const MicrocontrollerPdOptions& o) const { return Sampled(AsLaw(o)); }
@@ -40,10 +47,50 @@ struct Maker {
   }
 };
 
+std::unique_ptr<Plant> MakePlant(const PlantParameters& p) {
+  return std::make_unique<LoadPressurePlant>(p);
+}
+
+// Resolves a value per integrated state by name; a name no state has is refused.
+StateVector ByName(const NamedValues& values, const std::vector<StateInfo>& states,
+                   const char* what, double (*fallback)(const StateInfo&)) {
+  StateVector v;
+  v.fill(0.0);
+  for (std::size_t i = 0; i < states.size(); ++i)
+    v[i] = values.Find(states[i].name).value_or(fallback(states[i]));
+  for (const auto& [name, value] : values.entries) {
+    bool known = false;
+    for (const StateInfo& s : states) known = known || s.name == name;
+    if (!known) {
+      std::vector<std::string_view> names;
+      for (const StateInfo& s : states) names.push_back(s.name);
+      throw std::invalid_argument(fmt::format("{} {}: the run has no such state; its states: {}",
+                                              what, name, fmt::join(names, ", ")));
+    }
+  }
+  return v;
+}
+
 }  // namespace
 
+StateVector InitialState(const Scenario& s, const std::vector<StateInfo>& states) {
+  StateVector x = ByName(s.initial_state, states, "initial", [](const StateInfo&) { return 0.0; });
+  for (double v : x)
+    if (!std::isfinite(v)) throw std::invalid_argument("initial state must be finite");
+  return x;
+}
+
+StateVector AbsoluteTolerances(const Scenario& s, const std::vector<StateInfo>& states) {
+  // Unused entries stay 0 with zero error: any positive tolerance leaves them out of the norm.
+  StateVector atol = ByName(s.solver.absolute_tolerance, states, "solver atol_",
+                            [](const StateInfo& i) { return i.default_absolute_tolerance; });
+  for (std::size_t i = 0; i < states.size(); ++i) atol[i] *= s.solver.absolute_tolerance_scale;
+  for (std::size_t i = states.size(); i < atol.size(); ++i) atol[i] = 1.0;
+  return atol;
+}
+
 std::unique_ptr<Plant> MakePlant(const Scenario& s) {
-  return std::make_unique<LoadPressurePlant>(s.plant);
+  return std::visit([](const auto& o) { return MakePlant(o); }, s.plant);
 }
 
 ControllerSetup MakeController(const Scenario& s, const Plant& plant) {

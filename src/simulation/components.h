@@ -26,4 +26,13 @@ ControllerSetup MakeController(const Scenario& s, const Plant& plant);
 /// The states integrated: the plant's, then the controller's continuous ones.
 std::vector<StateInfo> IntegratedStates(const Plant& plant, const Controller& controller);
 
+/// The scenario's initial values on those states, 0 where it names none.
+/// @throws std::invalid_argument for a name no state has (listing the states) or a value that is
+///         not finite.
+StateVector InitialState(const Scenario& s, const std::vector<StateInfo>& states);
+/// One absolute tolerance per state: the scenario's by name, else the state's default; times the
+/// solver's absolute_tolerance_scale. Entries past the states are 1 (they stay 0 with no error).
+/// @throws std::invalid_argument for a name no state has.
+StateVector AbsoluteTolerances(const Scenario& s, const std::vector<StateInfo>& states);
+
 }  // namespace hydroservo

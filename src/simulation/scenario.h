@@ -26,8 +26,11 @@ using ControllerOptions =
     std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions,
                  MicrocontrollerLawOptions, ContinuousLawOptions>;
 
+/// One alternative per `[plant] kind`; simulation/components.cc makes the Plant of each.
+using PlantOptions = std::variant<PlantParameters>;
+
 struct Scenario {
-  PlantParameters plant;
+  PlantOptions plant;  ///< the paper's load-pressure plant unless the scenario says otherwise
   PotentiometerOptions sensor;  ///< used by the microcontroller controllers
   ControllerOptions controller;
   Reference reference = Reference::Step({0.0, 0.039, 0.0});  ///< position (m)
@@ -37,6 +40,14 @@ struct Scenario {
   double duration_s = 1.0;
   double output_step_s = 1e-3;
   SolverOptions solver;
+
+  /// The load-pressure plant's parameters, null for another plant kind.
+  const PlantParameters* paper_plant() const { return std::get_if<PlantParameters>(&plant); }
+  /// The load-pressure plant's parameters, for a job only that plant has (the paper's
+  /// third-order reduction, its reproduction).
+  /// @throws std::invalid_argument naming `job` and the plant kind otherwise.
+  const PlantParameters& RequirePaperPlant(std::string_view job) const;
+  PlantParameters& RequirePaperPlant(std::string_view job);
 
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;

@@ -47,7 +47,7 @@ ControllerOptions ControllerFor(const std::string& name, const Scenario& base) {
         fmt::format("--controllers: \"{}\" is unknown; allowed: pd, pid, statefb, smc, fl", name));
   }
   MicrocontrollerLawOptions o;
-  o.law = DesignLaw(kind, base.plant);
+  o.law = DesignLaw(kind, base.RequirePaperPlant("compare"));
   o.sample_period_s = timing.sample_period_s;
   o.delay_samples = timing.delay_samples;
   o.dac_bits = timing.dac_bits;

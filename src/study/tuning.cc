@@ -95,7 +95,7 @@ void TuningOptions::Validate() const {
 }
 
 LoopCheck CheckLoop(const Scenario& base, double kp, double ki, double kd) {
-  const Linearization lin = Linearize(base.plant, {});
+  const Linearization lin = Linearize(base.RequirePaperPlant("tune"), {});
   double period = 0.0, filter_s = 0.0;
   int delay = 0;
   if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&base.controller))

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   Scenario s = DefaultScenario();
   std::get<MicrocontrollerPdOptions>(s.controller).firmware = true;
   const SimulationResult run = Simulate(s);
-  const Potentiometer pot(s.sensor, s.plant.half_stroke_m);
+  const Potentiometer pot(s.sensor, std::get<PlantParameters>(s.plant).half_stroke_m);
   std::vector<int> r, y;
   for (double reference_m : run.signals.Column("reference_m"))
     r.push_back(pot.Counts(pot.Voltage(reference_m)));

@@ -163,7 +163,8 @@ TEST(Firmware, ClosedLoopMatchesTheFloatingPointMicrocontrollerWithinAnAdcCount)
 
 TEST(Firmware, PidInTheLoopMatchesTheFloatingPointPid) {
   Scenario fl = DefaultScenario();
-  fl.plant.spring_stiffness_n_per_m = 1e4;  // a load the integral must hold
+  std::get<PlantParameters>(fl.plant).spring_stiffness_n_per_m =
+      1e4;  // a load the integral must hold
   fl.duration_s = 3.0;
   MicrocontrollerLawOptions o;
   o.law.velocity_feedforward_v_s_per_m = 0.0;

@@ -41,11 +41,12 @@ TEST(VirtualExperiment, SineTestsOnTheNonlinearModelGiveAThirdOrderModelNearItsL
 
   // Against the linearization at rest: the same low-frequency gain to a few %, the valve's pole
   // pair moved by the hydraulic resonance the third-order form leaves out.
-  const Linearization lin = Linearize(base.plant, {});
+  const Linearization lin = Linearize(std::get<PlantParameters>(base.plant), {});
   const double k_model = model.num().coefficient(0) / model.den().coefficient(1);
   EXPECT_NEAR(k_model / lin.velocity_gain_m_s_per_v, 1.0, 0.05);
   const double w_model = std::sqrt(model.den().coefficient(1));
-  EXPECT_NEAR(w_model / base.plant.valve_natural_frequency_rad_s, 1.0, 0.1);
+  EXPECT_NEAR(w_model / std::get<PlantParameters>(base.plant).valve_natural_frequency_rad_s, 1.0,
+              0.1);
 }
 
 }  // namespace

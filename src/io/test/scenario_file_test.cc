@@ -21,7 +21,7 @@ TEST(ScenarioFile, EmptyFileIsTheDefaultScenario) {
   const Scenario s = ParseScenario("", "empty.toml");
   EXPECT_TRUE(std::holds_alternative<MicrocontrollerPdOptions>(s.controller));
   EXPECT_EQ(s.reference.StepTarget(), 0.039);
-  EXPECT_EQ(s.plant.bulk_modulus_pa, 3.6e8);
+  EXPECT_EQ(std::get<PlantParameters>(s.plant).bulk_modulus_pa, 3.6e8);
 }
 
 TEST(ScenarioFile, ReadsEveryTable) {
@@ -50,8 +50,8 @@ fixed_step_s = 2e-5
 atol_load_pressure_pa = 1
 )",
                                    "all.toml");
-  EXPECT_EQ(s.plant.bulk_modulus_pa, 7.6e8);
-  EXPECT_EQ(s.plant.mass_kg, 20.0);
+  EXPECT_EQ(std::get<PlantParameters>(s.plant).bulk_modulus_pa, 7.6e8);
+  EXPECT_EQ(std::get<PlantParameters>(s.plant).mass_kg, 20.0);
   EXPECT_EQ(s.initial_state.Find("position_m"), -0.05);
   EXPECT_EQ(s.sensor.adc_bits, 12);
   EXPECT_EQ(s.sensor.seed, 9u);

@@ -60,18 +60,18 @@ TEST(BlockedPiston, IsWhereTheSimulatedHeldPistonsPressureSettles) {
   // pressure settles with a time constant of about 1.5 ms (4 beta_e / V_t times C_tm + K_c).
   Scenario s;
   s.controller = OpenLoopOptions{Reference::Step({10.0, 10.0, 0.0})};
-  s.plant.mass_kg = 1e12;
+  std::get<PlantParameters>(s.plant).mass_kg = 1e12;
   s.duration_s = 0.1;
   // Tolerances 1e4 times tighter than the default's (5 Pa, 1e-6) so that the comparison is of
   // the steady state, not of the integrator's error.
   s.solver.relative_tolerance = 1e-10;
   s.solver.absolute_tolerance_scale = 1e-4;
   const SimulationResult r = Simulate(s);
-  const BlockedPiston b = SolveBlockedPiston(s.plant);
+  const BlockedPiston b = SolveBlockedPiston(std::get<PlantParameters>(s.plant));
   const double spool_m = r.signals.Column("spool_position_m").back();
   const double velocity_m_s = r.signals.Column("velocity_m_s").back();
   const double pressure_pa = r.signals.Column("load_pressure_pa").back();
-  EXPECT_EQ(spool_m, s.plant.max_spool_position_m);
+  EXPECT_EQ(spool_m, std::get<PlantParameters>(s.plant).max_spool_position_m);
   EXPECT_LT(std::abs(velocity_m_s), 1e-9);
   EXPECT_NEAR(pressure_pa, b.load_pressure_pa, 1e-9 * b.load_pressure_pa)
       << "difference " << pressure_pa - b.load_pressure_pa << " Pa";

@@ -84,7 +84,7 @@ TEST(Linearize, VelocityGainPredictsTheNonlinearModelsSlowMotion) {
   // linearize there and compare the steady speed of the nonlinear simulation.
   PlantParameters p = ParameterSet("paper-5.2");
   Scenario s;
-  s.plant = p;
+  std::get<PlantParameters>(s.plant) = p;
   s.controller = OpenLoopOptions{Reference::Step({0.5, 0.5, 0.0})};
   s.duration_s = 0.3;
   const double v = Simulate(s).signals.Column("velocity_m_s").back();

@@ -17,9 +17,9 @@ TEST(ClosedLoop, DefaultScenarioSettlesAt39mmAtTheValvesSpeed) {
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, true);
   EXPECT_NEAR(m.final_position_m, 0.039, 0.5e-3);
   // The step saturates the valve: the piston cruises at the no-load speed Q_max / A.
-  const double no_load = Derive(s.plant).no_load_speed_m_s;
+  const double no_load = Derive(std::get<PlantParameters>(s.plant)).no_load_speed_m_s;
   EXPECT_NEAR(m.peak_speed_m_s / no_load, 1.0, 0.02);
-  EXPECT_LT(m.max_abs_load_pressure_pa, s.plant.supply_pressure_pa);
+  EXPECT_LT(m.max_abs_load_pressure_pa, std::get<PlantParameters>(s.plant).supply_pressure_pa);
   // 10-90 % of 39 mm at about the no-load speed takes at least 0.8 * 39 mm / 0.1096 m/s = 0.285 s.
   ASSERT_TRUE(m.rise_time_s.has_value());
   EXPECT_GT(*m.rise_time_s, 0.8 * 0.039 / no_load);

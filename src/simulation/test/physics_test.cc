@@ -32,7 +32,7 @@ TEST(Physics, ValveFullyOpenNoLoadMovesAtTheOrificeSpeed) {
   // only overcomes Coulomb friction: P_L = F_c / A.
   Scenario s = OpenLoop(10.0, 0.3, 1e-3);
   const SimulationResult r = Simulate(s);
-  const PlantParameters& p = s.plant;
+  const PlantParameters& p = std::get<PlantParameters>(s.plant);
   const double pl = p.coulomb_friction_n / p.piston_area_m2;
   const double flow = Derive(p).c0 * p.max_spool_position_m * std::sqrt(p.supply_pressure_pa - pl);
   const double v_expected = (flow - p.leakage_m3_per_s_pa * pl) / p.piston_area_m2;
@@ -47,13 +47,15 @@ TEST(Physics, BlockedPistonPressureRisesAsTheIntegratedPressureEquation) {
   // v = 0 (a mass so large it cannot move), no leakage, spool held open:
   // dP/dt = gamma x_v sqrt(P_s - P), so sqrt(P_s - P) = sqrt(P_s) - gamma x_v t / 2.
   Scenario s = OpenLoop(10.0, 0.006, 1e-4);
-  s.plant.mass_kg = 1e12;
-  s.plant.leakage_m3_per_s_pa = 0.0;
-  s.plant.transition_pressure_pa = 1e3;  // regularization negligible above 1e5 Pa of drop
-  s.initial_state.Set("spool_position_m", s.plant.max_spool_position_m);
+  std::get<PlantParameters>(s.plant).mass_kg = 1e12;
+  std::get<PlantParameters>(s.plant).leakage_m3_per_s_pa = 0.0;
+  std::get<PlantParameters>(s.plant).transition_pressure_pa =
+      1e3;  // regularization negligible above 1e5 Pa of drop
+  s.initial_state.Set("spool_position_m", std::get<PlantParameters>(s.plant).max_spool_position_m);
   const SimulationResult r = Simulate(s);
-  const double k = Derive(s.plant).gamma * s.plant.max_spool_position_m;
-  const double ps = s.plant.supply_pressure_pa;
+  const double k = Derive(std::get<PlantParameters>(s.plant)).gamma *
+                   std::get<PlantParameters>(s.plant).max_spool_position_m;
+  const double ps = std::get<PlantParameters>(s.plant).supply_pressure_pa;
   int compared = 0;
   for (const SignalRow& row : Rows(r.signals)) {
     const double root = std::sqrt(ps) - 0.5 * k * row.t_s;
@@ -68,7 +70,7 @@ TEST(Physics, BlockedPistonPressureRisesAsTheIntegratedPressureEquation) {
 TEST(Physics, SpoolStepFollowsTheSecondOrderResponse) {
   Scenario s = OpenLoop(5.0, 0.1, 1e-4);  // 4.6 % overshoot stays clear of the stop
   const SimulationResult r = Simulate(s);
-  const PlantParameters& p = s.plant;
+  const PlantParameters& p = std::get<PlantParameters>(s.plant);
   const double target = 5.0 * p.spool_gain_m_per_v();
   for (const SignalRow& row : Rows(r.signals)) {
     const double expected = SpoolResponse(p.valve_natural_frequency_rad_s, p.valve_damping_ratio,
@@ -87,7 +89,7 @@ TEST(Physics, SpoolStopCapturesAtTheExactCrossingAndReleasesWhenPulledBack) {
   s.duration_s = 0.2;
   s.output_step_s = 1e-5;
   const SimulationResult r = Simulate(s);
-  const PlantParameters& p = s.plant;
+  const PlantParameters& p = std::get<PlantParameters>(s.plant);
   const double w = p.valve_natural_frequency_rad_s, z = p.valve_damping_ratio;
   const double wd = w * std::sqrt(1 - z * z);
   const double t_capture = (M_PI - std::atan(std::sqrt(1 - z * z) / z)) / wd;
@@ -130,7 +132,8 @@ TEST(Physics, LoadPressureStaysWithinSupplyWhenThePistonIsDrivenAgainstTheValve)
   s.duration_s = 0.15;
   const SimulationResult r = Simulate(s);
   for (const SignalRow& row : Rows(r.signals))
-    ASSERT_LT(std::abs(row.load_pressure_pa), 1.05 * s.plant.supply_pressure_pa);
+    ASSERT_LT(std::abs(row.load_pressure_pa),
+              1.05 * std::get<PlantParameters>(s.plant).supply_pressure_pa);
 }
 
 }  // namespace

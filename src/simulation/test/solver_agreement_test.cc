@@ -124,9 +124,11 @@ TEST(SolverAgreement, FeedforwardAloneReleasesTheSpoolItOvershotOntoTheStop) {
   const Scenario s = Build(kControllers[12], kMotions[2], "method = \"dopri5\"");
   const SignalLog log = Simulate(s).signals;
   const double steady_command_v = log.Column("command_v").back();
-  ASSERT_LT(steady_command_v, 0.99 * s.plant.max_command_v);
+  ASSERT_LT(steady_command_v, 0.99 * std::get<PlantParameters>(s.plant).max_command_v);
   EXPECT_NEAR(log.Column("spool_position_m").back(),
-              s.plant.max_spool_position_m * steady_command_v / s.plant.max_command_v, 1e-9);
+              std::get<PlantParameters>(s.plant).max_spool_position_m * steady_command_v /
+                  std::get<PlantParameters>(s.plant).max_command_v,
+              1e-9);
 }
 
 }  // namespace

@@ -18,7 +18,9 @@ TEST(Controllers, EverySettlesOnTheStepWithinTheSupplyPressure) {
   const Scenario base = DefaultScenario();
   for (const ComparisonRow& r : CompareControllers(base, {"pd", "pid", "statefb", "smc", "fl"})) {
     EXPECT_NEAR(r.step.final_position_m, 0.039, 1e-3) << r.controller;
-    EXPECT_LT(r.step.max_abs_load_pressure_pa, base.plant.supply_pressure_pa) << r.controller;
+    EXPECT_LT(r.step.max_abs_load_pressure_pa,
+              std::get<PlantParameters>(base.plant).supply_pressure_pa)
+        << r.controller;
     EXPECT_LT(*r.press.max_tracking_error_m, 0.011) << r.controller;
   }
 }
@@ -27,7 +29,7 @@ TEST(Controllers, IntegralActionRemovesTheSpringLoadsSteadyStateError) {
   // A spring of 1e4 N/m holds 390 N at 39 mm: the load pressure leaks C_tm P_L through the piston,
   // which the PD can only feed with a standing error; the PID's integral supplies the command.
   Scenario s = DefaultScenario();
-  s.plant.spring_stiffness_n_per_m = 1e4;
+  std::get<PlantParameters>(s.plant).spring_stiffness_n_per_m = 1e4;
   s.duration_s = 4.0;
   s.controller = ControllerFor("pd", s);
   const RunMetrics pd = ComputeMetrics(Simulate(s).signals, s.reference, true);
@@ -41,10 +43,10 @@ TEST(Controllers, ContinuousPidIntegratesItsTermWithThePlantAndMatchesAFastMicro
   // The continuous PID's integral is a state of the ODE; a microcontroller PID sampled at 10 kHz
   // without delay or quantization should follow it closely, spring load and all.
   Scenario s = DefaultScenario();
-  s.plant.spring_stiffness_n_per_m = 1e4;
+  std::get<PlantParameters>(s.plant).spring_stiffness_n_per_m = 1e4;
   s.duration_s = 3.0;
   s.sensor.adc_bits = 0;
-  LawOptions law = DesignLaw(LawKind::kPid, s.plant);
+  LawOptions law = DesignLaw(LawKind::kPid, std::get<PlantParameters>(s.plant));
   law.velocity_feedforward_v_s_per_m = 0.0;
   s.controller = ContinuousLawOptions{law};
   const SignalLog continuous = Simulate(s).signals;
@@ -118,7 +120,8 @@ TEST(Controllers, FeedbackLinearizationTracksARampAtTheWantedSpeed) {
   // Continuous, on the true states: the orifice inversion makes the speed the wanted one, so a
   // 50 mm/s ramp is followed with the error of the outer loop only.
   Scenario s = DefaultScenario();
-  s.controller = ContinuousLawOptions{DesignLaw(LawKind::kFeedbackLinearization, s.plant)};
+  s.controller = ContinuousLawOptions{
+      DesignLaw(LawKind::kFeedbackLinearization, std::get<PlantParameters>(s.plant))};
   s.reference = Reference::Ramp({0.0, 0.05, 0.1, 0.06});
   s.duration_s = 1.5;
   const SignalLog log = Simulate(s).signals;

@@ -1,0 +1,70 @@
+#include "simulation/scenario.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "simulation/components.h"
+
+namespace hydroservo {
+
+const PlantParameters& Scenario::RequirePaperPlant(std::string_view job) const {
+  if (const PlantParameters* p = paper_plant()) return *p;
+  throw std::invalid_argument(fmt::format(
+      "{} needs the paper's plant, [plant] kind = \"load_pressure\"; this scenario's is \"{}\"",
+      job, MakePlant(*this)->kind()));
+}
+
+PlantParameters& Scenario::RequirePaperPlant(std::string_view job) {
+  return const_cast<PlantParameters&>(std::as_const(*this).RequirePaperPlant(job));
+}
+
+void Scenario::Validate() const {
+  const std::unique_ptr<Plant> p = MakePlant(*this);  // validates the parameters
+  solver.Validate();
+  if (!(duration_s > 0.0) || !std::isfinite(duration_s))
+    throw std::invalid_argument(
+        fmt::format("simulation duration_s = {:g} must be > 0", duration_s));
+  if (!(output_step_s > 0.0) || !std::isfinite(output_step_s))
+    throw std::invalid_argument(
+        fmt::format("simulation output_step_s = {:g} must be > 0", output_step_s));
+  if (output_step_s > duration_s)
+    throw std::invalid_argument(fmt::format(
+        "simulation output_step_s = {:g} must not exceed duration_s = {:g}: the grid would hold "
+        "the start alone",
+        output_step_s, duration_s));
+  if (duration_s / output_step_s > 1e8)
+    throw std::invalid_argument(fmt::format(
+        "simulation writes {:g} rows (duration_s / output_step_s); at most 1e8 are allowed",
+        duration_s / output_step_s));
+  if (closed_loop()) {
+    // A position the piston cannot reach would leave it on its end stop, and the metrics of such
+    // a run would measure the stop, not the loop.
+    const ValueRange r = reference.Range(duration_s);
+    const double half_m = p->ranges().half_stroke_m;
+    if (r.low < -half_m || r.high > half_m) {
+      const bool low = r.low < -half_m;
+      throw std::invalid_argument(fmt::format(
+          "[reference]: the position reference reaches {0:g} m at t = {1:g} s, outside the stroke "
+          "[-{2:g}, {2:g}] m (plant half_stroke_m = {2:g}): the piston would rest on its end stop",
+          low ? r.low : r.high, low ? r.low_at_s : r.high_at_s, half_m));
+    }
+  }
+  std::visit(
+      [](const auto& c) {
+        if constexpr (!std::is_same_v<std::decay_t<decltype(c)>, OpenLoopOptions>) c.Validate();
+      },
+      controller);
+  // The components themselves: a controller that reads a signal the plant lacks, a state name the
+  // run does not have, an initial state outside the plant's bounds.
+  const ControllerSetup c = MakeController(*this, *p);
+  const std::vector<StateInfo> states = IntegratedStates(*p, *c.controller);
+  const StateVector x0 = InitialState(*this, states);
+  p->ValidateInitialState(x0);
+  AbsoluteTolerances(*this, states);
+}
+
+Scenario DefaultScenario() { return Scenario{}; }
+
+}  // namespace hydroservo
