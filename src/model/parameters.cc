@@ -56,10 +56,24 @@ const std::array<ParameterInfo, 23> kTable{{
 
 }  // namespace
 
-std::string ParameterInfo::Rule() const {
+std::string ParameterRule(double min_value, bool min_exclusive, double max_value) {
   const char* open = min_exclusive ? ">" : ">=";
+  if (std::isinf(min_value) && std::isinf(max_value)) return "finite";
+  if (std::isinf(min_value)) return fmt::format("<= {:g}", max_value);
   if (std::isinf(max_value)) return fmt::format("{} {:g}", open, min_value);
   return fmt::format("in {}{:g}, {:g}]", min_exclusive ? "(" : "[", min_value, max_value);
+}
+
+bool ParameterAdmits(double value, double min_value, bool min_exclusive, double max_value) {
+  const bool below = min_exclusive ? !(value > min_value) : !(value >= min_value);
+  return std::isfinite(value) && !below && !(value > max_value);
+}
+
+void ThrowParameterViolation(const std::string& prefix, std::string_view key, double value,
+                             std::string_view unit, const std::string& rule,
+                             std::string_view description) {
+  throw std::invalid_argument(fmt::format("{}parameter {} = {:g} {} violates the rule {} ({})",
+                                          prefix, key, value, unit, rule, description));
 }
 
 std::span<const ParameterInfo> ParameterTable() { return kTable; }
@@ -88,16 +102,7 @@ PlantParameters ParameterSet(std::string_view name) {
 }
 
 void Validate(const PlantParameters& p, const std::string& where) {
-  const std::string prefix = where.empty() ? "" : where + ": ";
-  for (const auto& info : kTable) {
-    const double v = p.*info.member;
-    const bool below = info.min_exclusive ? !(v > info.min_value) : !(v >= info.min_value);
-    if (!std::isfinite(v) || below || v > info.max_value) {
-      throw std::invalid_argument(fmt::format("{}parameter {} = {:g} {} violates the rule {} ({})",
-                                              prefix, info.key, v, info.unit, info.Rule(),
-                                              info.description));
-    }
-  }
+  CheckParameterRules(ParameterTable(), p, where.empty() ? "" : where + ": ");
 }
 
 }  // namespace hydroservo

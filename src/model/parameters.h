@@ -39,17 +39,49 @@ struct PlantParameters {
   double spool_gain_m_per_v() const { return max_spool_position_m / max_command_v; }
 };
 
-/// How a parameter may be set: name, unit, description and the rule its value must obey.
-struct ParameterInfo {
+/// The text of a bound: "> 0", ">= 0", "<= 1", "in (0, 1]", or "finite" when there is none.
+std::string ParameterRule(double min_value, bool min_exclusive, double max_value);
+
+/// Whether a value is finite and within its bounds.
+bool ParameterAdmits(double value, double min_value, bool min_exclusive, double max_value);
+
+/// How a parameter of the struct P may be set: name, unit, description and the rule its value
+/// must obey. One template for every plant's parameter table.
+template <class P>
+struct BasicParameterInfo {
   std::string_view key;
   std::string_view unit;
   std::string_view description;
-  double PlantParameters::*member;
-  double min_value;          ///< lower bound
-  bool min_exclusive;        ///< true: value must be strictly above min_value
-  double max_value;          ///< upper bound (inclusive), infinity when none
-  std::string Rule() const;  ///< e.g. "> 0" or "in [0, 1]"
+  double P::*member;
+  double min_value;    ///< lower bound, -infinity when none
+  bool min_exclusive;  ///< true: value must be strictly above min_value
+  double max_value;    ///< upper bound (inclusive), infinity when none
+
+  std::string Rule() const { return ParameterRule(min_value, min_exclusive, max_value); }
+  bool Admits(double value) const {
+    return ParameterAdmits(value, min_value, min_exclusive, max_value);
+  }
 };
+
+using ParameterInfo = BasicParameterInfo<PlantParameters>;
+
+/// @throws std::invalid_argument "PREFIXparameter KEY = VALUE UNIT violates the rule RULE
+///         (DESCRIPTION)".
+[[noreturn]] void ThrowParameterViolation(const std::string& prefix, std::string_view key,
+                                          double value, std::string_view unit,
+                                          const std::string& rule, std::string_view description);
+
+/// Checks each parameter of `table` in `p` against its rule, in the table's order.
+/// @throws std::invalid_argument (ThrowParameterViolation's message) on the first violation.
+template <class P>
+void CheckParameterRules(std::span<const BasicParameterInfo<P>> table, const P& p,
+                         const std::string& prefix) {
+  for (const auto& info : table) {
+    const double v = p.*info.member;
+    if (!info.Admits(v))
+      ThrowParameterViolation(prefix, info.key, v, info.unit, info.Rule(), info.description);
+  }
+}
 
 /// The table of every parameter, in a fixed order.
 std::span<const ParameterInfo> ParameterTable();
