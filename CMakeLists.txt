@@ -59,6 +59,10 @@ add_library(hydroservo_core STATIC
   src/model/derived.cc
   src/model/plant.cc
   src/model/spool_valve.cc
+  src/model/two_chamber_parameters.cc
+  src/model/external_force.cc
+  src/model/two_chamber_plant.cc
+  src/model/two_chamber_derived.cc
   src/model/servo_plant.cc
   src/model/linearize.cc
   src/linear/balance.cc

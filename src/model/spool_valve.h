@@ -42,9 +42,11 @@ class SpoolValve {
   void Derivatives(const T* x, const T& command_v, PlantMode mode, T* dxdt) const {
     const int i = index_;
     if (mode == kSpoolFree) {
+      // A saturated command keeps a (zero) gradient of the command's size: an AutoDiff
+      // constant's empty gradient inside one expression with x_v's would not be reconciled.
       T u = command_v;
-      if (u > d_.max_command_v) u = T(d_.max_command_v);
-      if (u < -d_.max_command_v) u = T(-d_.max_command_v);
+      if (u > d_.max_command_v) u = command_v * 0.0 + d_.max_command_v;
+      if (u < -d_.max_command_v) u = command_v * 0.0 - d_.max_command_v;
       dxdt[i] = x[i + 1];
       dxdt[i + 1] = we2_ * (gain_m_per_v_ * u - x[i]) - two_zeta_we_ * x[i + 1];
     } else {

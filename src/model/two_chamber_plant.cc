@@ -1,0 +1,197 @@
+#include "model/two_chamber_plant.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "model/autodiff_jacobian.h"
+
+namespace hydroservo {
+namespace {
+
+constexpr std::array<OutputInfo, 7> kOutputs{{
+    {"piston_force_n", "N"},
+    {"external_force_n", "N"},
+    {"load_pressure_pa", "Pa"},
+    {"q_pa_m3_s", "m^3/s"},
+    {"q_at_m3_s", "m^3/s"},
+    {"q_pb_m3_s", "m^3/s"},
+    {"q_bt_m3_s", "m^3/s"},
+}};
+
+// The relative noise level of each state's default absolute tolerance (CVODE's advice, as
+// solver_options.h chose the paper plant's).
+constexpr double kToleranceShare = 1e-6;
+
+SpoolDynamics SpoolOf(const TwoChamberParameters& p) {
+  return {p.max_spool_position_m, p.valve_natural_frequency_rad_s, p.valve_damping_ratio,
+          p.max_command_v};
+}
+
+const TwoChamberParameters& Validated(const TwoChamberParameters& p, const ExternalForce& f) {
+  Validate(p);
+  Validate(f, p.half_stroke_m);
+  return p;
+}
+
+}  // namespace
+
+TwoChamberPlant::TwoChamberPlant(const TwoChamberParameters& parameters,
+                                 ExternalForce external_force)
+    : p_(Validated(parameters, external_force)),
+      force_(std::move(external_force)),
+      spool_(SpoolOf(p_), kSpoolPosition),
+      friction_{p_.coulomb_friction_n, p_.viscous_friction_n_s_per_m, p_.stribeck_excess_friction_n,
+                p_.stribeck_velocity_m_s, p_.friction_velocity_scale_m_s},
+      end_stop_{p_.half_stroke_m, p_.end_stop_stiffness_n_per_m, p_.end_stop_damping_n_s_per_m2},
+      orifice_gain_(p_.discharge_coefficient * p_.area_gradient_m *
+                    std::sqrt(2.0 / p_.density_kg_m3)),
+      p_cr2_(p_.transition_pressure_pa * p_.transition_pressure_pa),
+      inv_mass_(1.0 / p_.mass_kg),
+      cap_volume_mid_m3_(p_.cap_dead_volume_m3 + p_.cap_area_m2 * p_.half_stroke_m),
+      rod_volume_mid_m3_(p_.rod_dead_volume_m3 + p_.rod_side_area_m2 * p_.half_stroke_m),
+      fade_top_pa_(p_.cavitation_pressure_pa + kCavitationBandPa) {
+  // Scales: half stroke; the speed the fully open edge P-A gives the cap side, Q_max / A1 (the
+  // paper plant's no-load speed); P_s; x_v,max; w_e x_v,max.
+  const double speed_m_s =
+      orifice_gain_ * p_.max_spool_position_m * std::sqrt(p_.supply_pressure_pa) / p_.cap_area_m2;
+  states_ = {{
+      {"position_m", "m", kToleranceShare * p_.half_stroke_m},
+      {"velocity_m_s", "m/s", kToleranceShare * speed_m_s},
+      {"cap_pressure_pa", "Pa", kToleranceShare * p_.supply_pressure_pa},
+      {"rod_pressure_pa", "Pa", kToleranceShare * p_.supply_pressure_pa},
+      {"spool_position_m", "m", kToleranceShare * p_.max_spool_position_m},
+      {"spool_velocity_m_s", "m/s",
+       kToleranceShare * p_.valve_natural_frequency_rad_s * p_.max_spool_position_m},
+  }};
+}
+
+std::span<const OutputInfo> TwoChamberPlant::outputs() const { return kOutputs; }
+
+template <class T>
+void TwoChamberPlant::Rhs(double t_s, const T* x, const T& command_v, PlantMode mode,
+                          T* dxdt) const {
+  const T& position_m = x[kPosition];
+  const T& velocity_m_s = x[kVelocity];
+  const T& cap_pa = x[kCapPressure];
+  const T& rod_pa = x[kRodPressure];
+
+  const EdgeFlows<T> q = Flows(spool_.Opening(x[kSpoolPosition], mode), cap_pa, rod_pa);
+  const T internal_m3_s = p_.internal_leakage_m3_per_s_pa * (cap_pa - rod_pa);
+  const T cap_in_m3_s = q.pa - q.at - p_.cap_area_m2 * velocity_m_s - internal_m3_s -
+                        p_.external_leakage_m3_per_s_pa * cap_pa;
+  const T rod_in_m3_s = q.pb - q.bt + p_.rod_side_area_m2 * velocity_m_s + internal_m3_s -
+                        p_.external_leakage_m3_per_s_pa * rod_pa;
+  const T cap_volume_m3 = cap_volume_mid_m3_ + p_.cap_area_m2 * position_m;
+  const T rod_volume_m3 = rod_volume_mid_m3_ - p_.rod_side_area_m2 * position_m;
+
+  T friction_n = FrictionForce(friction_, velocity_m_s);
+  if (p_.seal_friction_n_per_pa > 0.0) {
+    T loaded_pa = cap_pa * 0.0;
+    if (cap_pa > 0.0) loaded_pa += cap_pa;
+    if (rod_pa > 0.0) loaded_pa += rod_pa;
+    // tanh(v / v_s) from the same smoothing: the law with a unit Coulomb level and nothing else.
+    const FrictionLaw unit{1.0, 0.0, 0.0, 1.0, p_.friction_velocity_scale_m_s};
+    friction_n += p_.seal_friction_n_per_pa * loaded_pa * FrictionForce(unit, velocity_m_s);
+  }
+  const T force_n = p_.cap_area_m2 * cap_pa - p_.rod_side_area_m2 * rod_pa - friction_n -
+                    p_.spring_stiffness_n_per_m * position_m -
+                    force_.Force(t_s, position_m, velocity_m_s) +
+                    EndStopForce(end_stop_, position_m, velocity_m_s);
+
+  dxdt[kPosition] = velocity_m_s;
+  dxdt[kVelocity] = force_n * inv_mass_;
+  dxdt[kCapPressure] = p_.bulk_modulus_pa * cap_in_m3_s / cap_volume_m3;
+  FadeForCavitation(cap_pa, cap_in_m3_s, dxdt[kCapPressure]);
+  dxdt[kRodPressure] = p_.bulk_modulus_pa * rod_in_m3_s / rod_volume_m3;
+  FadeForCavitation(rod_pa, rod_in_m3_s, dxdt[kRodPressure]);
+  spool_.Derivatives(x, command_v, mode, dxdt);
+}
+
+void TwoChamberPlant::Derivatives(double t_s, const StateVector& x, double command_v,
+                                  PlantMode mode, StateVector& dxdt) const {
+  Rhs<double>(t_s, x.data(), command_v, mode, dxdt.data());
+}
+
+void TwoChamberPlant::Outputs(double t_s, const StateVector& x, PlantMode mode,
+                              std::span<double> y) const {
+  const double cap_pa = x[kCapPressure];
+  const double rod_pa = x[kRodPressure];
+  const EdgeFlows<double> q = Flows(spool_.Opening(x[kSpoolPosition], mode), cap_pa, rod_pa);
+  y[kPistonForce] = p_.cap_area_m2 * cap_pa - p_.rod_side_area_m2 * rod_pa;
+  y[kExternalForceOutput] = force_.Force(t_s, x[kPosition], x[kVelocity]);
+  y[kLoadPressure] = cap_pa - rod_pa;
+  y[kFlowPA] = q.pa;
+  y[kFlowAT] = q.at;
+  y[kFlowPB] = q.pb;
+  y[kFlowBT] = q.bt;
+}
+
+void TwoChamberPlant::ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,
+                                                PlantMode mode) const {
+  // The command enters the spool's acceleration alone, affinely.
+  spool_.ShiftDerivativeForCommand(dxdt, old_v, new_v, mode);
+}
+
+std::span<const WitnessInfo> TwoChamberPlant::witnesses(PlantMode mode) const {
+  return spool_.witnesses(mode);
+}
+
+double TwoChamberPlant::WitnessValue(int, const StateVector& x, double command_v,
+                                     PlantMode mode) const {
+  return spool_.WitnessValue(x, command_v, mode);
+}
+
+double TwoChamberPlant::WitnessRate(int, const StateVector& x, PlantMode mode) const {
+  return spool_.WitnessRate(x, mode);
+}
+
+PlantMode TwoChamberPlant::Reset(int, StateVector& x, PlantMode mode) const {
+  return spool_.Reset(x, mode);
+}
+
+PlantMode TwoChamberPlant::InitialMode(StateVector& x) const { return spool_.InitialMode(x); }
+
+PlantJacobian TwoChamberPlant::Linearize(double t_s, const StateVector& x, double command_v) const {
+  return JacobianByAutoDiff(kStateCount, x, command_v,
+                            [&](const AutoDiff* xa, const AutoDiff& u, AutoDiff* dxdt) {
+                              Rhs<AutoDiff>(t_s, xa, u, kSpoolFree, dxdt);
+                            });
+}
+
+std::optional<StateProblem> TwoChamberPlant::CheckState(const StateVector& x) const {
+  const double low_pa = p_.cavitation_pressure_pa - 0.05 * p_.supply_pressure_pa;
+  const double high_pa = 2.0 * p_.supply_pressure_pa;
+  const std::array<std::pair<int, std::string_view>, 2> chambers{
+      {{kCapPressure, "cap_pressure_pa"}, {kRodPressure, "rod_pressure_pa"}}};
+  for (const auto& [slot, name] : chambers) {
+    const double pa = x[slot];
+    if (pa < low_pa) {
+      return StateProblem{
+          fmt::format("{} = {:g} Pa is below the cavitation floor {:g} Pa by more than 5 % of P_s",
+                      name, pa, p_.cavitation_pressure_pa),
+          "the floor holds in the model, so the solver overshot it: tighten the pressure "
+          "tolerance, or check a dead volume that is tiny for the piston's speed"};
+    }
+    if (pa > high_pa) {
+      return StateProblem{
+          fmt::format("{} = {:g} Pa exceeds twice the supply pressure {:g} Pa", name, pa,
+                      p_.supply_pressure_pa),
+          "the piston is driven into a closed chamber: an external force or workpiece beyond "
+          "the stall force, a dead volume too small, or a load moving too fast for the valve"};
+    }
+  }
+  const double cap_m3 = cap_volume_mid_m3_ + p_.cap_area_m2 * x[kPosition];
+  const double rod_m3 = rod_volume_mid_m3_ - p_.rod_side_area_m2 * x[kPosition];
+  if (cap_m3 < 0.5 * p_.cap_dead_volume_m3 || rod_m3 < 0.5 * p_.rod_dead_volume_m3) {
+    return StateProblem{
+        fmt::format("position_m = {:g} m leaves a chamber below half its dead volume (stroke "
+                    "+-{:g} m)",
+                    x[kPosition], p_.half_stroke_m),
+        "the piston went far through its end stop: raise end_stop_stiffness_n_per_m or lower "
+        "the force that drives it there"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace hydroservo
