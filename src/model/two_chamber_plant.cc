@@ -43,6 +43,7 @@ TwoChamberPlant::TwoChamberPlant(const TwoChamberParameters& parameters,
       spool_(SpoolOf(p_), kSpoolPosition),
       friction_{p_.coulomb_friction_n, p_.viscous_friction_n_s_per_m, p_.stribeck_excess_friction_n,
                 p_.stribeck_velocity_m_s, p_.friction_velocity_scale_m_s},
+      seal_direction_{1.0, 0.0, 0.0, 1.0, p_.friction_velocity_scale_m_s},
       end_stop_{p_.half_stroke_m, p_.end_stop_stiffness_n_per_m, p_.end_stop_damping_n_s_per_m2},
       orifice_gain_(p_.discharge_coefficient * p_.area_gradient_m *
                     std::sqrt(2.0 / p_.density_kg_m3)),
@@ -90,9 +91,8 @@ void TwoChamberPlant::Rhs(double t_s, const T* x, const T& command_v, PlantMode 
     T loaded_pa = cap_pa * 0.0;
     if (cap_pa > 0.0) loaded_pa += cap_pa;
     if (rod_pa > 0.0) loaded_pa += rod_pa;
-    // tanh(v / v_s) from the same smoothing: the law with a unit Coulomb level and nothing else.
-    const FrictionLaw unit{1.0, 0.0, 0.0, 1.0, p_.friction_velocity_scale_m_s};
-    friction_n += p_.seal_friction_n_per_pa * loaded_pa * FrictionForce(unit, velocity_m_s);
+    friction_n +=
+        p_.seal_friction_n_per_pa * loaded_pa * FrictionForce(seal_direction_, velocity_m_s);
   }
   const T force_n = p_.cap_area_m2 * cap_pa - p_.rod_side_area_m2 * rod_pa - friction_n -
                     p_.spring_stiffness_n_per_m * position_m -
@@ -101,9 +101,11 @@ void TwoChamberPlant::Rhs(double t_s, const T* x, const T& command_v, PlantMode 
 
   dxdt[kPosition] = velocity_m_s;
   dxdt[kVelocity] = force_n * inv_mass_;
-  dxdt[kCapPressure] = p_.bulk_modulus_pa * cap_in_m3_s / cap_volume_m3;
+  // beta_e / V1 = beta_e V2 / (V1 V2): one division for both chambers.
+  const T stiffness_pa_per_m6 = p_.bulk_modulus_pa / (cap_volume_m3 * rod_volume_m3);
+  dxdt[kCapPressure] = stiffness_pa_per_m6 * rod_volume_m3 * cap_in_m3_s;
   FadeForCavitation(cap_pa, cap_in_m3_s, dxdt[kCapPressure]);
-  dxdt[kRodPressure] = p_.bulk_modulus_pa * rod_in_m3_s / rod_volume_m3;
+  dxdt[kRodPressure] = stiffness_pa_per_m6 * cap_volume_m3 * rod_in_m3_s;
   FadeForCavitation(rod_pa, rod_in_m3_s, dxdt[kRodPressure]);
   spool_.Derivatives(x, command_v, mode, dxdt);
 }

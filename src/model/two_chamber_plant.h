@@ -134,6 +134,7 @@ class TwoChamberPlant : public Plant {
   ExternalForce force_;
   SpoolValve spool_;
   FrictionLaw friction_;
+  FrictionLaw seal_direction_;  // a unit Coulomb level alone: tanh(v / v_s), the seals' direction
   EndStopLaw end_stop_;
   std::array<StateInfo, kStateCount> states_;
   double orifice_gain_;  // C_d w sqrt(2/rho)
