@@ -2,6 +2,7 @@
 // Piston friction shared by the plants: Coulomb and Stribeck terms smoothed by tanh, plus viscous.
 
 #include <cmath>
+#include <type_traits>
 
 namespace hydroservo {
 
@@ -23,9 +24,10 @@ T FrictionForce(const FrictionLaw& f, const T& velocity_m_s) {
   // expm1, and exact to rounding for the velocities that matter to friction.
   // Beyond |r| = 19, tanh(r) rounds to +-1.
   const T r = velocity_m_s / f.velocity_scale_m_s;
-  // r * 0.0 gives the sign a (zero) gradient of r's size: an AutoDiff constant's empty gradient
-  // would meet the viscous term's inside one expression, which Eigen cannot reconcile.
-  T direction = r * 0.0 + (r < 0.0 ? -1.0 : 1.0);
+  T direction = T(r < 0.0 ? -1.0 : 1.0);
+  // An AutoDiff constant has an empty gradient, which Eigen cannot reconcile with the viscous
+  // term's inside one expression: give the sign a zero gradient of r's size.
+  if constexpr (!std::is_same_v<T, double>) direction += r * 0.0;
   if (abs(r) < 19.0) {
     const T e = exp(-2.0 * abs(r));
     direction *= (1.0 - e) / (1.0 + e);

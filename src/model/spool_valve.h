@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <span>
+#include <type_traits>
 
 #include "model/plant.h"
 
@@ -42,11 +43,12 @@ class SpoolValve {
   void Derivatives(const T* x, const T& command_v, PlantMode mode, T* dxdt) const {
     const int i = index_;
     if (mode == kSpoolFree) {
-      // A saturated command keeps a (zero) gradient of the command's size: an AutoDiff
-      // constant's empty gradient inside one expression with x_v's would not be reconciled.
       T u = command_v;
-      if (u > d_.max_command_v) u = command_v * 0.0 + d_.max_command_v;
-      if (u < -d_.max_command_v) u = command_v * 0.0 - d_.max_command_v;
+      if (u > d_.max_command_v) u = T(d_.max_command_v);
+      if (u < -d_.max_command_v) u = T(-d_.max_command_v);
+      // A saturated AutoDiff command is a constant with an empty gradient, which Eigen cannot
+      // reconcile with x_v's inside one expression: give it a zero gradient of the right size.
+      if constexpr (!std::is_same_v<T, double>) u += command_v * 0.0;
       dxdt[i] = x[i + 1];
       dxdt[i + 1] = we2_ * (gain_m_per_v_ * u - x[i]) - two_zeta_we_ * x[i + 1];
     } else {
