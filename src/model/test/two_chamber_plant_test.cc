@@ -388,6 +388,80 @@ TEST(TwoChamberPlant, AutoDiffJacobianMatchesCentralDifferences) {
   }
 }
 
+// DESIGN.md 2b's equations written out again, term by term, off mid-stroke (where the paper test
+// cannot look): volumes, all four edges open, both leakages, tank pressure, seal friction, spring,
+// workpiece, in a state away from the end stops and the cavitation band.
+TEST(TwoChamberPlant, RightHandSideIsDesignSection2bOffMidStroke) {
+  TwoChamberParameters p;
+  p.lap_pa_m = 1e-4;
+  p.lap_at_m = 2e-4;
+  p.lap_pb_m = 1.5e-4;
+  p.lap_bt_m = 1.2e-4;
+  p.internal_leakage_m3_per_s_pa = 3e-12;
+  p.external_leakage_m3_per_s_pa = 1e-12;
+  p.tank_pressure_pa = 2e5;
+  p.seal_friction_n_per_pa = 2e-5;
+  p.stribeck_excess_friction_n = 20.0;
+  p.spring_stiffness_n_per_m = 3e4;
+  ExternalForce workpiece;
+  workpiece.kind = ExternalForceKind::kWorkpiece;
+  workpiece.workpiece_position_m = 0.05;
+  workpiece.workpiece_stiffness_n_per_m = 5e6;
+  workpiece.workpiece_damping_n_s_per_m2 = 2e7;
+  const TwoChamberPlant plant(p, workpiece);
+  const double x = 0.0512, v = 0.004, p1 = 7.5e6, p2 = 1.3e6, xv = 6e-5, xv_dot = 1e-3;
+  const double u = 4.0;
+  StateVector dxdt{};
+  plant.Derivatives(0.0, State(x, v, p1, p2, xv, xv_dot), u, kSpoolFree, dxdt);
+
+  const auto root = [&](double dp) {
+    return dp / std::pow(dp * dp + std::pow(p.transition_pressure_pa, 2), 0.25);
+  };
+  const double k = p.discharge_coefficient * p.area_gradient_m * std::sqrt(2 / p.density_kg_m3);
+  const double q_pa = k * std::max(0.0, xv + p.lap_pa_m) * root(p.supply_pressure_pa - p1);
+  const double q_at = k * std::max(0.0, -xv + p.lap_at_m) * root(p1 - p.tank_pressure_pa);
+  const double q_pb = k * std::max(0.0, -xv + p.lap_pb_m) * root(p.supply_pressure_pa - p2);
+  const double q_bt = k * std::max(0.0, xv + p.lap_bt_m) * root(p2 - p.tank_pressure_pa);
+  ASSERT_GT(q_at, 0.0);  // all four edges pass oil here
+  ASSERT_GT(q_pb, 0.0);
+  const double v1 = p.cap_dead_volume_m3 + p.cap_area_m2 * (p.half_stroke_m + x);
+  const double v2 = p.rod_dead_volume_m3 + p.rod_side_area_m2 * (p.half_stroke_m - x);
+  const double ci = p.internal_leakage_m3_per_s_pa * (p1 - p2);
+  const double p1_dot =
+      p.bulk_modulus_pa / v1 *
+      (q_pa - q_at - p.cap_area_m2 * v - ci - p.external_leakage_m3_per_s_pa * p1);
+  const double p2_dot =
+      p.bulk_modulus_pa / v2 *
+      (q_pb - q_bt + p.rod_side_area_m2 * v + ci - p.external_leakage_m3_per_s_pa * p2);
+  const double coulomb = p.coulomb_friction_n +
+                         p.stribeck_excess_friction_n * std::exp(-std::pow(v / 0.01, 2)) +
+                         p.seal_friction_n_per_pa * (p1 + p2);
+  const double friction =
+      coulomb * std::tanh(v / p.friction_velocity_scale_m_s) + p.viscous_friction_n_s_per_m * v;
+  const double depth = x - 0.05;
+  const double f_ext = depth * (5e6 + 2e7 * v);
+  const double v_dot = (p.cap_area_m2 * p1 - p.rod_side_area_m2 * p2 - friction -
+                        p.spring_stiffness_n_per_m * x - f_ext) /
+                       p.mass_kg;
+  const double we = p.valve_natural_frequency_rad_s;
+  const double xv_ddot =
+      we * we * (p.spool_gain_m_per_v() * u - xv) - 2 * p.valve_damping_ratio * we * xv_dot;
+  EXPECT_EQ(dxdt[TC::kPosition], v);
+  EXPECT_NEAR(dxdt[TC::kVelocity], v_dot, 1e-12 * std::abs(v_dot));
+  EXPECT_NEAR(dxdt[TC::kCapPressure], p1_dot, 1e-11 * std::abs(p1_dot));
+  EXPECT_NEAR(dxdt[TC::kRodPressure], p2_dot, 1e-11 * std::abs(p2_dot));
+  EXPECT_EQ(dxdt[TC::kSpoolPosition], xv_dot);
+  EXPECT_NEAR(dxdt[TC::kSpoolVelocity], xv_ddot, 1e-12 * std::abs(xv_ddot));
+  // The outputs' flows are the same edges.
+  std::array<double, 7> y{};
+  plant.Outputs(0.0, State(x, v, p1, p2, xv, xv_dot), kSpoolFree, y);
+  EXPECT_NEAR(y[TC::kFlowPA], q_pa, 1e-12 * q_pa);
+  EXPECT_NEAR(y[TC::kFlowAT], q_at, 1e-12 * q_at);
+  EXPECT_NEAR(y[TC::kFlowPB], q_pb, 1e-12 * q_pb);
+  EXPECT_NEAR(y[TC::kFlowBT], q_bt, 1e-12 * q_bt);
+  EXPECT_NEAR(y[TC::kExternalForceOutput], f_ext, 1e-12 * f_ext);
+}
+
 TEST(TwoChamberPlant, SpoolStopCapturesAndReleasesAsThePaperPlant) {
   const TwoChamberParameters p;
   const TwoChamberPlant plant(p);
