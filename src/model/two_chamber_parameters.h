@@ -21,10 +21,11 @@ struct TwoChamberParameters {
   double half_stroke_m = 0.1;                     ///< L/2; x in [-L/2, L/2] about mid-stroke
   double cap_dead_volume_m3 = 5e-5;               ///< V01: port, manifold and ~0.5 m of 10 mm hose
   double rod_dead_volume_m3 = 5e-5;               ///< V02
-  double internal_leakage_m3_per_s_pa = 1e-12;    ///< C_i, across the piston seal
-  double external_leakage_m3_per_s_pa = 0.0;      ///< C_e, from each chamber to the outside
-  double supply_pressure_pa = 10e6;               ///< P_s
-  double tank_pressure_pa = 0.0;                  ///< P_t
+  /// C_i, across the piston seal: 60 mL/min at 10 MPa, a worn-in seal of this size.
+  double internal_leakage_m3_per_s_pa = 1e-13;
+  double external_leakage_m3_per_s_pa = 0.0;  ///< C_e, from each chamber to the outside
+  double supply_pressure_pa = 10e6;           ///< P_s
+  double tank_pressure_pa = 0.0;              ///< P_t
   double cavitation_pressure_pa = -1e5;  ///< the floor no chamber pressure falls below (~vacuum)
   double bulk_modulus_pa = 1.4e9;        ///< beta_e, mineral oil without entrained air
   double discharge_coefficient = 0.61;   ///< C_d of each metering edge
@@ -40,11 +41,13 @@ struct TwoChamberParameters {
   double valve_damping_ratio = 0.7;               ///< zeta
   double max_command_v = 10.0;                    ///< command that opens the spool to x_v,max
   double transition_pressure_pa = 1e5;            ///< p_cr of each edge's regularized root
-  double coulomb_friction_n = 50.0;               ///< F_c, seal preload
-  double viscous_friction_n_s_per_m = 100.0;      ///< b
-  double stribeck_excess_friction_n = 0.0;        ///< F_s - F_c, breakaway above Coulomb
-  double stribeck_velocity_m_s = 0.01;            ///< v_st
-  double friction_velocity_scale_m_s = 1e-3;      ///< v_s in tanh(v / v_s), smooths Coulomb
+  /// F_c, seal preload: 0.4 % of the stall force. With v_s = 1 mm/s its slope at rest,
+  /// F_c / (v_s m) = 2500 1/s, limits an explicit solver's steps while the piston is near rest.
+  double coulomb_friction_n = 50.0;
+  double viscous_friction_n_s_per_m = 100.0;  ///< b
+  double stribeck_excess_friction_n = 0.0;    ///< F_s - F_c, breakaway above Coulomb
+  double stribeck_velocity_m_s = 0.01;        ///< v_st
+  double friction_velocity_scale_m_s = 1e-3;  ///< v_s in tanh(v / v_s), smooths Coulomb
   /// f_p: the seals' Coulomb level grows by f_p (max(P1, 0) + max(P2, 0)), as Simscape's
   /// Cylinder Friction F_C = F_pr + f_cfr (p_A + p_B); 0 switches it off.
   double seal_friction_n_per_pa = 0.0;
