@@ -60,6 +60,10 @@ add_library(hydroservo_core STATIC
   src/model/plant.cc
   src/model/spool_valve.cc
   src/model/load_pressure_plant.cc
+  src/model/two_chamber_parameters.cc
+  src/model/external_force.cc
+  src/model/two_chamber_plant.cc
+  src/model/two_chamber_derived.cc
   src/model/linearize.cc
   src/linear/balance.cc
   src/linear/polynomial.cc
@@ -94,6 +98,7 @@ add_library(hydroservo_core STATIC
   src/simulation/experiment.cc
   src/io/toml_reader.cc
   src/io/scenario_file.cc
+  src/io/plant_file.cc
   src/io/atomic_file.cc
   src/io/signals_csv.cc
   src/io/metrics_json.cc

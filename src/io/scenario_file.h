@@ -22,7 +22,4 @@ std::string ReadScenarioText(const std::string& path);
 /// @throws ScenarioError when the file cannot be read or is not a valid scenario.
 Scenario LoadScenario(const std::string& path);
 
-/// Builds a parameter set with overrides from a [plant] table (used by `params --file`).
-PlantParameters ReadPlant(TomlTableReader& plant);
-
 }  // namespace hydroservo

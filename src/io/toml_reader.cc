@@ -76,6 +76,24 @@ std::int64_t TomlTableReader::Integer(std::string_view key, std::int64_t fallbac
   return *value;
 }
 
+std::vector<double> TomlTableReader::Numbers(std::string_view key,
+                                             const std::vector<double>& fallback) {
+  const toml::node* node = Node(key);
+  if (node == nullptr) return fallback;
+  const auto* array = node->as_array();
+  if (array == nullptr) Fail(key, "must be an array of numbers, as [0.0, 0.5, 1.0]");
+  std::vector<double> values;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const toml::node& item = *array->get(i);
+    std::optional<double> v;
+    if (const auto* n = item.as_integer()) v = static_cast<double>(n->get());
+    if (const auto* f = item.as_floating_point()) v = f->get();
+    if (!v || !std::isfinite(*v)) Fail(key, fmt::format("entry {} must be a finite number", i + 1));
+    values.push_back(*v);
+  }
+  return values;
+}
+
 std::string TomlTableReader::String(std::string_view key, const std::string& fallback) {
   const toml::node* node = Node(key);
   if (node == nullptr) return fallback;

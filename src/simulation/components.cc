@@ -11,6 +11,7 @@
 #include "control/open_loop_controller.h"
 #include "control/sampled_law_controller.h"
 #include "model/load_pressure_plant.h"
+#include "model/two_chamber_plant.h"
 
 namespace hydroservo {
 namespace {
@@ -49,6 +50,10 @@ struct Maker {
 
 std::unique_ptr<Plant> MakePlant(const PlantParameters& p) {
   return std::make_unique<LoadPressurePlant>(p);
+}
+
+std::unique_ptr<Plant> MakePlant(const TwoChamberOptions& o) {
+  return std::make_unique<TwoChamberPlant>(o.parameters, o.external_force);
 }
 
 // Resolves a value per integrated state by name; a name no state has is refused.

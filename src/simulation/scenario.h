@@ -7,7 +7,9 @@
 #include "control/continuous_pd.h"
 #include "control/microcontroller_pd.h"
 #include "control/sampled_law.h"
+#include "model/external_force.h"
 #include "model/parameters.h"
+#include "model/two_chamber_parameters.h"
 #include "sensors/potentiometer.h"
 #include "simulation/named_values.h"
 #include "simulation/reference.h"
@@ -26,8 +28,14 @@ using ControllerOptions =
     std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions,
                  MicrocontrollerLawOptions, ContinuousLawOptions>;
 
+/// `[plant] kind = "two_chamber"` with the force on its piston, `[external_force]`.
+struct TwoChamberOptions {
+  TwoChamberParameters parameters;
+  ExternalForce external_force;
+};
+
 /// One alternative per `[plant] kind`; simulation/components.cc makes the Plant of each.
-using PlantOptions = std::variant<PlantParameters>;
+using PlantOptions = std::variant<PlantParameters, TwoChamberOptions>;
 
 struct Scenario {
   PlantOptions plant;  ///< the paper's load-pressure plant unless the scenario says otherwise
