@@ -75,4 +75,11 @@ const TwoChamberParameterInfo* FindTwoChamberParameter(std::string_view key);
 ///         `where` is prefixed to the message (a file and line, or empty).
 void Validate(const TwoChamberParameters& p, const std::string& where = "");
 
+/// The paper's symmetric plant as a two-chamber plant (DESIGN.md 2b): A1 = A2 = A, V01 = V02 =
+/// V_t/2 - A L/2 (both chambers V_t/2 at mid-stroke), critical centre, P_t = 0, C_e = 0, C_i =
+/// C_tm. Per edge C_d w sqrt(2/rho) r(dp/2; p_cr/2) equals the paper's C_0 r(dp; p_cr) with
+/// P1 = (P_s + P_L)/2, so C_d and w carry over and each edge's p_cr is half the paper's.
+/// @throws std::invalid_argument when the stroke does not fit the volume (L >= V_t / A).
+TwoChamberParameters SymmetricTwoChamber(const PlantParameters& paper);
+
 }  // namespace hydroservo

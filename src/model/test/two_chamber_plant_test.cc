@@ -38,34 +38,7 @@ PaperPair SymmetricPair() {
   pp.viscous_friction_n_s_per_m = 30.0;
   pp.stribeck_excess_friction_n = 0.1;
   pp.spring_stiffness_n_per_m = 1e3;
-  TwoChamberParameters& t = pair.tc;
-  t.cap_area_m2 = pp.piston_area_m2;
-  t.rod_side_area_m2 = pp.piston_area_m2;
-  t.half_stroke_m = pp.half_stroke_m;
-  t.cap_dead_volume_m3 = pp.total_volume_m3 / 2 - pp.piston_area_m2 * pp.half_stroke_m;
-  t.rod_dead_volume_m3 = t.cap_dead_volume_m3;
-  t.internal_leakage_m3_per_s_pa = pp.leakage_m3_per_s_pa;
-  t.external_leakage_m3_per_s_pa = 0.0;
-  t.supply_pressure_pa = pp.supply_pressure_pa;
-  t.tank_pressure_pa = 0.0;
-  t.bulk_modulus_pa = pp.bulk_modulus_pa;
-  t.discharge_coefficient = pp.discharge_coefficient;
-  t.area_gradient_m = pp.area_gradient_m;
-  t.density_kg_m3 = pp.density_kg_m3;
-  t.mass_kg = pp.mass_kg;
-  t.max_spool_position_m = pp.max_spool_position_m;
-  t.valve_natural_frequency_rad_s = pp.valve_natural_frequency_rad_s;
-  t.valve_damping_ratio = pp.valve_damping_ratio;
-  t.max_command_v = pp.max_command_v;
-  t.transition_pressure_pa = pp.transition_pressure_pa / 2;
-  t.coulomb_friction_n = pp.coulomb_friction_n;
-  t.viscous_friction_n_s_per_m = pp.viscous_friction_n_s_per_m;
-  t.stribeck_excess_friction_n = pp.stribeck_excess_friction_n;
-  t.stribeck_velocity_m_s = pp.stribeck_velocity_m_s;
-  t.friction_velocity_scale_m_s = pp.friction_velocity_scale_m_s;
-  t.spring_stiffness_n_per_m = pp.spring_stiffness_n_per_m;
-  t.end_stop_stiffness_n_per_m = pp.end_stop_stiffness_n_per_m;
-  t.end_stop_damping_n_s_per_m2 = pp.end_stop_damping_n_s_per_m2;
+  pair.tc = SymmetricTwoChamber(pp);
   return pair;
 }
 
