@@ -392,5 +392,36 @@ check "a frequency above the output's Nyquist is refused" fails_with "600 Hz is 
 run identify "$work/ms/multisine.csv" --order 3 --integrator --skip-s -1
 check "a negative --skip-s is refused" fails_with "skip-s -1: must be >= 0 s"
 
+# The two-chamber plant: keys of one kind are refused on the other, with the file, line and rule.
+tc() { printf '[plant]\nkind = "two_chamber"\n%b' "$1" >"$work/tc.toml"; run simulate "$work/tc.toml" --out "$work/tc"; }
+printf '[plant]\ncap_area_m2 = 1e-3\n' >"$work/tc.toml"
+run simulate "$work/tc.toml" --out "$work/tc"
+check "a single-rod key on the paper's plant names the kind it belongs to" \
+  fails_with 'tc.toml:2:15: \[plant\] cap_area_m2: is a key of the two_chamber plant'
+tc 'piston_area_m2 = 1e-3\n'
+check "and the paper's key on the two-chamber plant" \
+  fails_with 'tc.toml:3:18: \[plant\] piston_area_m2: is a key of the load_pressure plant'
+tc 'cap_dead_volume_m3 = 0\n'
+check "a dead volume of 0 is refused" fails_with 'cap_dead_volume_m3 = 0 m\^3 violates the rule > 0'
+tc 'rod_side_area_m2 = 2e-3\n'
+check "a rod side larger than the cap is refused" \
+  fails_with 'rod_side_area_m2 = 0.002 m\^2 violates the rule rod_side_area_m2 <= cap_area_m2'
+tc 'lap_pa_m = 6e-4\n'
+check "a lap beyond the spool stroke is refused" fails_with 'tc.toml:3:12: .*lap_pa_m. < max_spool_position_m = 0.0005 m'
+tc '[external_force]\nkind = "workpiece"\nworkpiece_position_m = 0.2\n'
+check "a workpiece outside the stroke is refused at its line" \
+  fails_with 'tc.toml:5:24: \[external_force\] workpiece_position_m: .*inside the stroke'
+check "and nothing is written" not [ -e "$work/tc" ]
+tc '[controller]\nkind = "feedback_linearization_microcontroller"\n'
+check "a controller the plant cannot run is refused at its kind" \
+  fails_with 'tc.toml:4:8: \[controller\] kind: .*needs \[plant\] kind = "load_pressure"'
+tc '[initial]\ncap_pressure_pa = 2e6\nrod_pressure_pa = 3e6\n'
+check "a two-chamber run exits 0" [ "$code" -eq 0 ]
+check "its signals carry both chamber pressures and the forces" \
+  grep -q '^t_s,reference_m,position_m,velocity_m_s,cap_pressure_pa,rod_pressure_pa,spool_position_m,spool_velocity_m_s,command_v,piston_force_n,external_force_n,' "$work/tc/signals.csv"
+run params --kind two_chamber
+check "params prints the two-chamber plant's derived quantities" \
+  grep -q 'hydraulic_natural_frequency_min_rad_s' "$work/out"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

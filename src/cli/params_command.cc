@@ -9,12 +9,14 @@
 #include "io/scenario_file.h"
 #include "model/derived.h"
 #include "model/parameters.h"
+#include "model/two_chamber_derived.h"
 
 namespace hydroservo::cli {
 namespace {
 
 struct ParamsOptions {
   std::string set = "paper-5.2";
+  std::string kind = "load_pressure";
   std::string file;
   bool json = false;
   double spool_position_m = 0.0;
@@ -51,12 +53,72 @@ void PrintText(const std::string& source, const PlantParameters& p, const Derive
       "K_c = -dQ_L/dP_L");
 }
 
+// The two-chamber plant's parameters and what follows from them (DESIGN.md 2b).
+int RunTwoChamber(const std::string& source, const TwoChamberParameters& p, bool json) {
+  Validate(p);
+  const TwoChamberDerived d = DeriveTwoChamber(p);
+  const BlockedChambers extend = SolveBlockedChambers(p, p.max_spool_position_m);
+  const BlockedChambers retract = SolveBlockedChambers(p, -p.max_spool_position_m);
+  const double null_flow = NullLeakageFlow(p);
+  struct Row {
+    const char* key;
+    double value;
+    const char* unit;
+    const char* note;
+  };
+  const Row rows[] = {
+      {"hydraulic_natural_frequency_mid_stroke_rad_s", d.mid_stroke_frequency_rad_s, "rad/s",
+       "sqrt((beta_e/m)(A1^2/V1 + A2^2/V2)) at x = 0"},
+      {"hydraulic_natural_frequency_min_rad_s", d.min_frequency_rad_s, "rad/s",
+       "its minimum over the stroke"},
+      {"hydraulic_natural_frequency_min_at_m", d.min_frequency_position_m, "m", "where it is"},
+      {"extend_speed_m_s", d.extend_speed_m_s, "m/s",
+       "no load, spool at its stop (regularization, leakage, friction neglected)"},
+      {"retract_speed_m_s", d.retract_speed_m_s, "m/s", "the same, retracting"},
+      {"extend_stall_force_n", d.extend_stall_force_n, "N", "A1 P_s - A2 P_t, without leakage"},
+      {"retract_stall_force_n", d.retract_stall_force_n, "N", "A2 P_s - A1 P_t, without leakage"},
+      {"blocked_extend_cap_pressure_pa", extend.cap_pressure_pa, "Pa",
+       "piston blocked, spool at +x_v,max: what the leakage lets the cap chamber reach"},
+      {"blocked_extend_rod_pressure_pa", extend.rod_pressure_pa, "Pa", "and the rod chamber"},
+      {"blocked_extend_force_n", extend.piston_force_n, "N", "A1 P1 - A2 P2 there"},
+      {"blocked_retract_force_n", retract.piston_force_n, "N",
+       "the same with the spool at -x_v,max (negative: pulling)"},
+      {"null_leakage_m3_s", null_flow, "m^3/s",
+       "supply flow of the centred spool against a blocked piston"},
+  };
+  if (json) {
+    nlohmann::ordered_json j;
+    j["source"] = source;
+    j["kind"] = "two_chamber";
+    for (const TwoChamberParameterInfo& info : TwoChamberParameterTable()) {
+      j["parameters"][std::string(info.key)] = p.*info.member;
+      j["units"][std::string(info.key)] = info.unit;
+    }
+    for (const Row& r : rows) j["derived"][r.key] = r.value;
+    std::puts(j.dump(2).c_str());
+    return 0;
+  }
+  fmt::print("parameters ({}, two_chamber plant)\n", source);
+  for (const TwoChamberParameterInfo& info : TwoChamberParameterTable())
+    fmt::print("  {:<32} {:>12.6g} {:<11} {} [{}]\n", info.key, p.*info.member, info.unit,
+               info.description, info.Rule());
+  fmt::print("\nderived quantities\n");
+  for (const Row& r : rows)
+    fmt::print("  {:<46} {:>12.6g} {:<6} {}\n", r.key, r.value, r.unit, r.note);
+  return 0;
+}
+
 int Run(const ParamsOptions& o) {
   PlantParameters p;
   std::string source;
   if (!o.file.empty()) {
-    p = LoadScenario(o.file).RequirePaperPlant("params");
+    const Scenario s = LoadScenario(o.file);
+    if (const auto* two_chamber = std::get_if<TwoChamberOptions>(&s.plant))
+      return RunTwoChamber(o.file, two_chamber->parameters, o.json);
+    p = s.RequirePaperPlant("params");
     source = o.file;
+  } else if (o.kind == "two_chamber") {
+    return RunTwoChamber("defaults", TwoChamberParameters{}, o.json);
   } else {
     p = ParameterSet(o.set);
     source = "set " + o.set;
@@ -99,7 +161,11 @@ void AddParamsCommand(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<ParamsOptions>();
   CLI::App* cmd = app.add_subcommand("params", "print the plant parameters and derived quantities");
   cmd->add_option("--set", o->set, "built-in parameter set: paper-5.2 (default) or paper-table1");
-  cmd->add_option("--file", o->file, "take the [plant] of this scenario file instead");
+  cmd->add_option("--file", o->file,
+                  "take the [plant] of this scenario file instead (either kind)");
+  cmd->add_option("--kind", o->kind,
+                  "the defaults of this plant kind: load_pressure (with --set) or two_chamber")
+      ->check(CLI::IsMember({"load_pressure", "two_chamber"}));
   cmd->add_option("--spool-position-m", o->spool_position_m,
                   "operating point of the valve coefficients: spool position (m)");
   cmd->add_option("--load-pressure-pa", o->load_pressure_pa,

@@ -124,7 +124,12 @@ ExternalForce ReadExternalForce(TomlTableReader& t, double half_stroke_m) {
   try {
     Validate(f, half_stroke_m);
   } catch (const std::invalid_argument& e) {
-    t.Fail("kind", e.what());
+    // Point at the key the message is about, when the file has it.
+    const std::string message = e.what();
+    for (const char* key : {kExternalForceKey, kExternalTimesKey, kExternalForcesKey,
+                            kWorkpiecePositionKey, kWorkpieceStiffnessKey, kWorkpieceDampingKey})
+      if (t.Has(key) && message.find(key) != std::string::npos) t.Fail(key, message);
+    t.Fail("kind", message);
   }
   return f;
 }

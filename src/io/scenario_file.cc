@@ -236,6 +236,7 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
     const std::unique_ptr<Plant> plant = MakePlant(s);
     states = IntegratedStates(*plant, *MakeController(s, *plant).controller);
   } catch (const std::invalid_argument& e) {
+    if (controller) controller->Fail("kind", e.what());  // a controller this plant cannot run
     throw ScenarioError(fmt::format("{}: {}", file, e.what()));
   }
   if (auto initial = top.Table("initial")) {
