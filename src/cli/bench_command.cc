@@ -21,18 +21,32 @@ struct BenchOptions {
   bool json = false;
 };
 
+double Median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+double TimeRun(const Scenario& s, SolverCounters& counters) {
+  const auto start = std::chrono::steady_clock::now();
+  counters = Simulate(s, /*record_signals=*/false).counters;
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
 int Run(const BenchOptions& o) {
   const Scenario s = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
-  std::vector<double> wall_s;
-  SolverCounters counters;
+  const Scenario baseline = DefaultScenario();
+  // A scenario's runs alternate with the default's, so that the machine's noise hits both alike;
+  // the ratio is of the cost per simulated second, pair by pair.
+  std::vector<double> wall_s, ratio;
+  SolverCounters counters, baseline_counters;
   for (int i = 0; i < o.repeat; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    counters = Simulate(s, /*record_signals=*/false).counters;
-    wall_s.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    wall_s.push_back(TimeRun(s, counters));
+    if (o.scenario.empty()) continue;
+    const double base_s = TimeRun(baseline, baseline_counters);
+    ratio.push_back((wall_s.back() / s.duration_s) / (base_s / baseline.duration_s));
   }
+  const double median_s = Median(wall_s);
   std::sort(wall_s.begin(), wall_s.end());
-  const double median_s = wall_s[wall_s.size() / 2];
   nlohmann::ordered_json j{
       {"scenario", o.scenario.empty() ? "default" : o.scenario},
       {"repeat", o.repeat},
@@ -42,6 +56,7 @@ int Run(const BenchOptions& o) {
       {"steps_per_simulated_s", static_cast<double>(counters.steps) / s.duration_s},
       {"min_wall_s", wall_s.front()},
       {"max_wall_s", wall_s.back()}};
+  if (!ratio.empty()) j["cost_per_simulated_s_vs_default"] = Median(ratio);
   if (o.json) {
     std::puts(j.dump(2).c_str());
     return 0;
@@ -55,6 +70,10 @@ int Run(const BenchOptions& o) {
              static_cast<double>(counters.rhs_evaluations) / s.duration_s);
   fmt::print("  steps per simulated s         {:.0f}\n",
              static_cast<double>(counters.steps) / s.duration_s);
+  if (!ratio.empty())
+    fmt::print("  cost per simulated s          {:.2f} x the default scenario's (median of {} "
+               "interleaved pairs)\n",
+               Median(ratio), ratio.size());
   return 0;
 }
 
