@@ -423,5 +423,9 @@ run params --kind two_chamber
 check "params prints the two-chamber plant's derived quantities" \
   grep -q 'hydraulic_natural_frequency_min_rad_s' "$work/out"
 
+run sweep "$work/tc.toml" --monte-carlo 3 --spread plant.cap_dead_volume_m3=0.1 --out "$work/tc_sweep"
+check "a sweep spreads a two-chamber key around its value" \
+  eval '[ "$code" -eq 0 ] && [ "$(wc -l <"$work/tc_sweep/sweep.csv")" -eq 4 ]'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -7,6 +7,7 @@
 
 #include "io/scenario_file.h"
 #include "model/parameters.h"
+#include "model/two_chamber_parameters.h"
 
 namespace hydroservo {
 namespace {
@@ -50,11 +51,16 @@ double NominalValue(const toml::table& base, const std::string& file, const std:
   if (const toml::table* t = base[table].as_table()) {
     if (const auto v = (*t)[name].value<double>()) return *v;
   }
-  if (table == "plant")
-    if (const ParameterInfo* info = FindParameter(name)) {
-      const Scenario s = OverrideScenario(base, file, {});
-      return s.RequirePaperPlant("--spread").*info->member;
+  // A plant key's default is its kind's: the parameter set's, or the two-chamber plant's.
+  if (table == "plant") {
+    const Scenario s = OverrideScenario(base, file, {});
+    if (const PlantParameters* paper = s.paper_plant()) {
+      if (const ParameterInfo* info = FindParameter(name)) return paper->*info->member;
+    } else if (const auto* two_chamber = std::get_if<TwoChamberOptions>(&s.plant)) {
+      if (const TwoChamberParameterInfo* info = FindTwoChamberParameter(name))
+        return two_chamber->parameters.*info->member;
     }
+  }
   throw ScenarioError(
       fmt::format("{}: {} has no value to spread around: set it in the scenario file", file, key));
 }
