@@ -71,9 +71,10 @@ int Run(const BenchOptions& o) {
   fmt::print("  steps per simulated s         {:.0f}\n",
              static_cast<double>(counters.steps) / s.duration_s);
   if (!ratio.empty())
-    fmt::print("  cost per simulated s          {:.2f} x the default scenario's (median of {} "
-               "interleaved pairs)\n",
-               Median(ratio), ratio.size());
+    fmt::print(
+        "  cost per simulated s          {:.2f} x the default scenario's (median of {} "
+        "interleaved pairs)\n",
+        Median(ratio), ratio.size());
   return 0;
 }
 
