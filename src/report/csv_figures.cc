@@ -56,6 +56,22 @@ Figure TimeResponses(const CsvTable& t, const std::string& name) {
     if (Has(t, o.column))
       f.plots.push_back(
           plot(o.title, o.label, {{o.title, time, Scaled(Values(t, o.column), o.scale)}}));
+  // The two-chamber plant's: both chambers in one plot, the piston's and the load's force in one.
+  const struct {
+    const char *first, *first_label, *second, *second_label;
+    const char* title;
+    const char* label;
+    double scale;
+  } pairs[] = {{"piston_force_n", "piston, A1 P1 - A2 P2", "external_force_n", "external", "forces",
+                "F (kN)", 1e-3},
+               {"cap_pressure_pa", "cap chamber", "rod_pressure_pa", "rod chamber",
+                "chamber pressures", "P (MPa)", 1e-6}};
+  for (const auto& o : pairs)  // each right below the position: pressures, then forces
+    if (Has(t, o.first) && Has(t, o.second))
+      f.plots.insert(f.plots.begin() + 1,
+                     plot(o.title, o.label,
+                          {{o.first_label, time, Scaled(Values(t, o.first), o.scale)},
+                           {o.second_label, time, Scaled(Values(t, o.second), o.scale)}}));
   return f;
 }
 
