@@ -71,6 +71,7 @@ add_library(hydroservo_core STATIC
   src/linear/discretize.cc
   src/linear/pole_placement.cc
   src/sensors/potentiometer.cc
+  src/sensors/pressure_transducer.cc
   src/control/continuous_pd.cc
   src/control/microcontroller_pd.cc
   src/control/firmware_gains.cc
