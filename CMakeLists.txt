@@ -82,6 +82,7 @@ add_library(hydroservo_core STATIC
   src/control/sampled_law_controller.cc
   src/control/continuous_law_controller.cc
   src/control/firmware_controller.cc
+  src/control/press_cycle_controller.cc
   src/simulation/reference.cc
   src/simulation/solver_options.cc
   src/simulation/simulation_error.cc

@@ -1,0 +1,176 @@
+#include "control/press_cycle_controller.h"
+
+#include <cmath>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "control/microcontroller_pd.h"
+
+namespace hydroservo {
+namespace {
+
+void RequireFinite(const char* key, double v) {
+  if (!std::isfinite(v))
+    throw std::invalid_argument(fmt::format("controller {} = {:g} must be finite", key, v));
+}
+
+void RequireNonNegative(const char* key, double v) {
+  if (!(v >= 0.0) || !std::isfinite(v))
+    throw std::invalid_argument(fmt::format("controller {} = {:g} must be >= 0", key, v));
+}
+
+void RequirePositive(const char* key, double v) {
+  if (!(v > 0.0) || !std::isfinite(v))
+    throw std::invalid_argument(fmt::format("controller {} = {:g} must be > 0", key, v));
+}
+
+void RequireInStroke(const char* key, double v, double half_stroke_m) {
+  if (!(std::abs(v) < half_stroke_m))
+    throw std::invalid_argument(
+        fmt::format("controller {0} = {1:g} must lie inside the stroke (-{2:g}, {2:g}) m", key, v,
+                    half_stroke_m));
+}
+
+// The PID of control_law.h with the given gains and the clamping anti-windup.
+LawOptions Pid(double kp, double ki, double kd, double limit_v) {
+  LawOptions o;
+  o.kind = LawKind::kPid;
+  o.kp_v_per_m = kp;
+  o.ki_v_per_m_s = ki;
+  o.kd_v_s_per_m = kd;
+  o.output_limit_v = limit_v;
+  o.anti_windup = AntiWindup::kClamping;
+  return o;
+}
+
+// The command LawCommand gives for `in` with no integral (the proportional and derivative terms).
+double WithoutIntegral(const LawOptions& o, const LawInput& in) {
+  return o.kp_v_per_m * (in.reference_m - in.position_m) - o.kd_v_s_per_m * in.velocity_m_s;
+}
+
+}  // namespace
+
+void PressCycleOptions::Validate() const {
+  MicrocontrollerPdOptions timing;
+  timing.sample_period_s = sample_period_s;
+  timing.delay_samples = delay_samples;
+  timing.dac_bits = dac_bits;
+  timing.derivative_filter_time_constant_s = derivative_filter_time_constant_s;
+  timing.output_limit_v = output_limit_v;
+  timing.kp_v_per_m = kp_v_per_m;
+  timing.kd_v_s_per_m = kd_v_s_per_m;
+  timing.Validate();
+  RequireNonNegative("ki_v_per_m_s", ki_v_per_m_s);
+  RequirePositive("force_kp_v_per_n", force_kp_v_per_n);
+  RequireNonNegative("force_ki_v_per_n_s", force_ki_v_per_n_s);
+  RequirePositive("press_force_n", press_force_n);
+  RequirePositive("contact_force_n", contact_force_n);
+  if (!(contact_force_n < press_force_n))
+    throw std::invalid_argument(fmt::format(
+        "controller contact_force_n = {:g} must be below press_force_n = {:g}: the press starts "
+        "on the way up to the setpoint",
+        contact_force_n, press_force_n));
+  RequireNonNegative("dwell_s", dwell_s);
+  RequirePositive("dwell_band_n", dwell_band_n);
+  RequireFinite("press_position_m", press_position_m);
+  RequireFinite("return_position_m", return_position_m);
+  RequirePositive("return_speed_m_s", return_speed_m_s);
+}
+
+PressCycleController::PressCycleController(const PressCycleOptions& o,
+                                           const PotentiometerOptions& position_sensor,
+                                           const PressureTransducerOptions& pressure_sensors,
+                                           const PlantRanges& ranges, const PistonAreas& areas,
+                                           const Plant& plant)
+    : o_(o),
+      areas_(areas),
+      position_sensor_(position_sensor, ranges.half_stroke_m),
+      pressure_sensor_(pressure_sensors, ranges.supply_pressure_pa),
+      position_noise_(position_sensor.seed),
+      cap_noise_(TransducerNoise(pressure_sensors.seed, 0)),
+      rod_noise_(TransducerNoise(pressure_sensors.seed, 1)),
+      position_law_(Pid(o.kp_v_per_m, o.ki_v_per_m_s, o.kd_v_s_per_m, o.output_limit_v)),
+      force_law_(Pid(o.force_kp_v_per_n, o.force_ki_v_per_n_s, 0.0, o.output_limit_v)),
+      velocity_(o.sample_period_s, o.derivative_filter_time_constant_s),
+      delay_(o.delay_samples),
+      pwm_step_v_(PwmStepVolts(o.dac_bits, o.output_limit_v)),
+      position_(RequireSignal(plant, "position_m", "controller kind press_cycle")),
+      cap_pressure_(plant.SignalIndex("cap_pressure_pa")),
+      rod_pressure_(plant.SignalIndex("rod_pressure_pa")) {
+  if (cap_pressure_ < 0 || rod_pressure_ < 0)
+    throw std::invalid_argument(fmt::format(
+        "controller kind press_cycle estimates the piston force from the chamber pressures "
+        "cap_pressure_pa and rod_pressure_pa, which the {} plant lacks: it needs [plant] kind = "
+        "\"two_chamber\"",
+        plant.kind()));
+  o.Validate();
+  RequireInStroke("press_position_m", o.press_position_m, ranges.half_stroke_m);
+  RequireInStroke("return_position_m", o.return_position_m, ranges.half_stroke_m);
+  if (!(areas.cap_m2 > 0.0) || !(areas.rod_side_m2 >= 0.0))
+    throw std::invalid_argument(fmt::format(
+        "press_cycle needs piston areas A1 > 0 and A2 >= 0; the plant gives {:g} and {:g} m^2",
+        areas.cap_m2, areas.rod_side_m2));
+}
+
+LawInput PressCycleController::PositionInput(double t_s, const ReferenceSample& r, double x_m,
+                                             double v_m_s) const {
+  if (mode_ != PressMode::kReturn) return {r.value, r.rate, r.acceleration, x_m, v_m_s, 0.0};
+  // The return ramp, from where the press ended to return_position_m.
+  const double distance_m = o_.return_position_m - return_start_m_;
+  const double travelled_m = o_.return_speed_m_s * (t_s - return_start_s_);
+  if (travelled_m >= std::abs(distance_m)) return {o_.return_position_m, 0.0, 0.0, x_m, v_m_s, 0.0};
+  const double direction = distance_m >= 0.0 ? 1.0 : -1.0;
+  return {return_start_m_ + direction * travelled_m,
+          direction * o_.return_speed_m_s,
+          0.0,
+          x_m,
+          v_m_s,
+          0.0};
+}
+
+LawInput PressCycleController::ForceInput() const {
+  // The PID law on (setpoint, measured force) in place of (reference, position).
+  return {o_.press_force_n, 0.0, 0.0, force_n_, 0.0, 0.0};
+}
+
+void PressCycleController::Advance(double t_s, double x_m, double v_m_s, const ReferenceSample& r) {
+  // Each switch sets the new mode's integral so that its command now equals the last one.
+  if (mode_ == PressMode::kApproach &&
+      (force_n_ >= o_.contact_force_n || x_m >= o_.press_position_m)) {
+    mode_ = PressMode::kPress;
+    integral_.integral_v = previous_command_v_ - WithoutIntegral(force_law_, ForceInput());
+  }
+  if (mode_ == PressMode::kPress && std::abs(force_n_ - o_.press_force_n) <= o_.dwell_band_n) {
+    mode_ = PressMode::kDwell;  // the same force loop, timed from here
+    dwell_start_s_ = t_s;
+  }
+  // Half a sample of margin: t_s is k T, so a dwell of n T ends at exactly n samples.
+  if (mode_ == PressMode::kDwell &&
+      t_s - *dwell_start_s_ >= o_.dwell_s - 0.5 * o_.sample_period_s) {
+    mode_ = PressMode::kReturn;
+    return_start_s_ = t_s;
+    return_start_m_ = x_m;
+    integral_.integral_v =
+        previous_command_v_ - WithoutIntegral(position_law_, PositionInput(t_s, r, x_m, v_m_s));
+  }
+}
+
+double PressCycleController::Sample(long k, const ReferenceSample& r, const PlantSignals& y) {
+  const double t_s = static_cast<double>(k) * o_.sample_period_s;
+  const double x_m = position_sensor_.Measure(y(position_), position_noise_);
+  const double cap_pa = pressure_sensor_.Measure(y(cap_pressure_), cap_noise_);
+  const double rod_pa = pressure_sensor_.Measure(y(rod_pressure_), rod_noise_);
+  force_n_ = areas_.cap_m2 * cap_pa - areas_.rod_side_m2 * rod_pa;
+  const double v_m_s = velocity_.Update(x_m);
+  Advance(t_s, x_m, v_m_s, r);
+  const bool positioning = mode_ == PressMode::kApproach || mode_ == PressMode::kReturn;
+  const double u_v =
+      positioning ? LawCommand(position_law_, nullptr, integral_, PositionInput(t_s, r, x_m, v_m_s),
+                               o_.sample_period_s)
+                  : LawCommand(force_law_, nullptr, integral_, ForceInput(), o_.sample_period_s);
+  previous_command_v_ = u_v;
+  return delay_.Push(QuantizeVolts(o_.output_limit_v, pwm_step_v_, u_v));
+}
+
+}  // namespace hydroservo

@@ -1,0 +1,121 @@
+#pragma once
+// The press cycle in the microcontroller: approach in position control, press at a force from the
+// chamber pressure transducers, dwell, return in position control, with bumpless transfer.
+
+#include <optional>
+#include <random>
+
+#include "control/control_law.h"
+#include "control/controller.h"
+#include "control/delay_line.h"
+#include "control/filtered_difference.h"
+#include "sensors/potentiometer.h"
+#include "sensors/pressure_transducer.h"
+
+namespace hydroservo {
+
+/// `[controller] kind = "press_cycle"`. Every sample T the microcontroller reads the position
+/// (potentiometer) and the cap and rod pressures (transducers), estimates the piston force
+/// F = A1 P1 - A2 P2, and runs one mode:
+///   approach  position PID on the scenario's position reference (the PID of control_law.h:
+///             u = Kp e + I - Kd v, clamping anti-windup, v the filtered difference);
+///   press     force PI on press_force_n, entered at the first sample where F >= contact_force_n
+///             or x >= press_position_m; the same law on (setpoint, F) with Kd = 0;
+///   dwell     the press continued; the dwell starts at the first sample where |F - press_force_n|
+///             <= dwell_band_n (and is not restarted if F leaves the band), and lasts dwell_s;
+///   return    position PID on a ramp from the position at the switch to return_position_m at
+///             return_speed_m_s, held there.
+/// Bumpless transfer: at a switch the new mode's integral is set to u_prev - (its proportional and
+/// derivative terms now), so the command at the switch equals the previous sample's command.
+/// The command then goes through the PWM (dac_bits) and the delay line, as pid_microcontroller's.
+///
+/// Default force loop: at contact the piston is nearly stopped against the workpiece, so the force
+/// integrates the valve flow, F' ~ k A1 K_v u (k the workpiece in series with the oil columns,
+/// K_v the extension speed per volt), an integrator of gain ~6.5e4 N/(V s) for the example press
+/// (k = 3.9e6 N/m: 5e6 N/m with the chambers' 1.9e7 N/m in series; K_v ~0.016 m/s/V).
+/// Kp = 4e-4 V/N puts the crossover near 26 rad/s, a quarter of the valve's w_e = 103 rad/s;
+/// Ki / Kp = 6 1/s keeps the PI's phase lag there below 13 deg: ~55 deg of margin with the valve
+/// and the sample delay.
+struct PressCycleOptions {
+  // The microcontroller, as pid_microcontroller's.
+  double sample_period_s = 1e-3;
+  int delay_samples = 1;
+  int dac_bits = 10;
+  double derivative_filter_time_constant_s = 0.005;
+  double output_limit_v = 10.0;
+  // Position PID (approach and return).
+  double kp_v_per_m = 1000.0;
+  double ki_v_per_m_s = 500.0;
+  double kd_v_s_per_m = 7.4;
+  // Force PI (press and dwell).
+  double force_kp_v_per_n = 4e-4;
+  double force_ki_v_per_n_s = 2.4e-3;
+  // The cycle.
+  double press_force_n = 5000.0;
+  double contact_force_n = 1500.0;  ///< F >= this switches to press (contact detected)
+  double press_position_m = 0.06;   ///< x >= this switches to press (a soft workpiece)
+  double dwell_s = 0.5;
+  double dwell_band_n = 100.0;  ///< |F - press_force_n| <= this starts the dwell
+  double return_position_m = 0.0;
+  double return_speed_m_s = 0.1;
+
+  /// @throws std::invalid_argument naming the key, its value and the rule: period > 0, delay in
+  ///         [0, 1000], dac_bits in [0, 24], gains >= 0, output limit > 0, force_kp > 0,
+  ///         0 < contact_force_n < press_force_n, dwell_s >= 0, dwell_band_n > 0,
+  ///         return_speed_m_s > 0, press_position_m and return_position_m finite.
+  void Validate() const;
+};
+
+/// The cycle's modes, in the order they run.
+enum class PressMode { kApproach, kPress, kDwell, kReturn };
+
+/// A1 and A2, which turn the chamber pressures into the piston force.
+struct PistonAreas {
+  double cap_m2;
+  double rod_side_m2;
+};
+
+class PressCycleController final : public Controller {
+ public:
+  /// @throws std::invalid_argument when the plant lacks position_m, cap_pressure_pa or
+  ///         rod_pressure_pa (naming its kind), when a position lies outside the stroke, or as
+  ///         the options' and sensors' Validate.
+  PressCycleController(const PressCycleOptions& o, const PotentiometerOptions& position_sensor,
+                       const PressureTransducerOptions& pressure_sensors, const PlantRanges& ranges,
+                       const PistonAreas& areas, const Plant& plant);
+
+  double sample_period_s() const override { return o_.sample_period_s; }
+  double Sample(long k, const ReferenceSample& r, const PlantSignals& y) override;
+  std::optional<double> NextCommand() const override { return delay_.Next(); }
+
+  PressMode mode() const { return mode_; }
+  /// The force the controller estimated at the last sample (N).
+  double measured_force_n() const { return force_n_; }
+  /// The instant the dwell started, nullopt before.
+  std::optional<double> dwell_start_s() const { return dwell_start_s_; }
+
+ private:
+  // The mode at sample time t_s on the measurements; sets up the new mode's integral on a switch.
+  void Advance(double t_s, double x_m, double v_m_s, const ReferenceSample& r);
+  LawInput PositionInput(double t_s, const ReferenceSample& r, double x_m, double v_m_s) const;
+  LawInput ForceInput() const;
+
+  PressCycleOptions o_;
+  PistonAreas areas_;
+  Potentiometer position_sensor_;
+  PressureTransducer pressure_sensor_;
+  std::mt19937_64 position_noise_, cap_noise_, rod_noise_;
+  LawOptions position_law_, force_law_;
+  LawState integral_;  // the running mode's integral (V)
+  FilteredDifference velocity_;
+  DelayLine delay_;
+  double pwm_step_v_;
+  int position_, cap_pressure_, rod_pressure_;
+  PressMode mode_ = PressMode::kApproach;
+  double force_n_ = 0.0;
+  double previous_command_v_ = 0.0;  // saturated, before the PWM
+  std::optional<double> dwell_start_s_;
+  double return_start_s_ = 0.0, return_start_m_ = 0.0;
+};
+
+}  // namespace hydroservo
