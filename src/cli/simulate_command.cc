@@ -39,6 +39,12 @@ std::string Describe(const Scenario& s) {
                        s.sensor.adc_bits, m->dac_bits);
   if (const auto* c = std::get_if<ContinuousLawOptions>(&s.controller))
     return fmt::format("continuous {}", ToString(c->law.kind));
+  if (const auto* p = std::get_if<PressCycleOptions>(&s.controller))
+    return fmt::format(
+        "microcontroller press cycle: {:g} N for {:g} s, {:g} Hz, delay {} sample(s), {}-bit "
+        "position ADC, {}-bit pressure ADCs, {}-bit PWM",
+        p->press_force_n, p->dwell_s, 1.0 / p->sample_period_s, p->delay_samples, s.sensor.adc_bits,
+        s.pressure_sensors.adc_bits, p->dac_bits);
   return "open loop";
 }
 

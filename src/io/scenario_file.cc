@@ -1,5 +1,6 @@
 #include "io/scenario_file.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -104,8 +105,75 @@ LawOptions ReadLaw(TomlTableReader& t, LawKind kind, const PlantParameters* pape
   return o;
 }
 
-ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* paper) {
+// `kind = "press_cycle"`: the positions must lie inside the plant's stroke.
+PressCycleOptions ReadPressCycle(TomlTableReader& t, double half_stroke_m) {
+  PressCycleOptions o;
+  o.sample_period_s = t.Positive("sample_period_s", o.sample_period_s);
+  o.delay_samples = static_cast<int>(t.Integer("delay_samples", o.delay_samples, 0, 1000));
+  o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
+  o.derivative_filter_time_constant_s =
+      t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
+  o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
+  o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
+  o.ki_v_per_m_s = t.NonNegative("ki_v_per_m_s", o.ki_v_per_m_s);
+  o.kd_v_s_per_m = t.NonNegative("kd_v_s_per_m", o.kd_v_s_per_m);
+  o.force_kp_v_per_n = t.Positive("force_kp_v_per_n", o.force_kp_v_per_n);
+  o.force_ki_v_per_n_s = t.NonNegative("force_ki_v_per_n_s", o.force_ki_v_per_n_s);
+  o.press_force_n = t.Positive("press_force_n", o.press_force_n);
+  o.contact_force_n = t.Positive("contact_force_n", o.contact_force_n);
+  if (!(o.contact_force_n < o.press_force_n))
+    t.Fail("contact_force_n",
+           fmt::format("= {:g} must be below press_force_n = {:g}: the press starts on the way up "
+                       "to the setpoint",
+                       o.contact_force_n, o.press_force_n));
+  const auto in_stroke = [&](const char* key, double fallback) {
+    const double v = t.Number(key, fallback);
+    if (!(std::abs(v) < half_stroke_m))
+      t.Fail(key, fmt::format("= {0:g} must lie inside the stroke (-{1:g}, {1:g}) m (plant "
+                              "half_stroke_m = {1:g})",
+                              v, half_stroke_m));
+    return v;
+  };
+  o.press_position_m = in_stroke("press_position_m", o.press_position_m);
+  o.dwell_s = t.NonNegative("dwell_s", o.dwell_s);
+  o.dwell_band_n = t.Positive("dwell_band_n", o.dwell_band_n);
+  o.return_position_m = in_stroke("return_position_m", o.return_position_m);
+  o.return_speed_m_s = t.Positive("return_speed_m_s", o.return_speed_m_s);
+  try {
+    o.Validate();
+  } catch (const std::invalid_argument& e) {
+    t.Fail("kind", e.what());
+  }
+  return o;
+}
+
+// `[pressure_sensors]`: one transducer model for the cap and rod chambers; its full scale is the
+// supply pressure unless max_pressure_pa sets it.
+PressureTransducerOptions ReadPressureSensors(TomlTableReader& t, double supply_pressure_pa) {
+  PressureTransducerOptions o;
+  o.min_pressure_pa = t.Number("min_pressure_pa", o.min_pressure_pa);
+  if (t.Has("max_pressure_pa")) o.max_pressure_pa = t.Number("max_pressure_pa", 0.0);
+  const double max_pa = o.max_pressure_pa.value_or(supply_pressure_pa);
+  if (!(max_pa > o.min_pressure_pa)) {
+    if (o.max_pressure_pa)
+      t.Fail("max_pressure_pa",
+             fmt::format("= {:g} must be above min_pressure_pa = {:g}", max_pa, o.min_pressure_pa));
+    t.Fail("min_pressure_pa",
+           fmt::format("= {:g} must be below the full scale, the plant's supply_pressure_pa = {:g} "
+                       "as max_pressure_pa is unset",
+                       o.min_pressure_pa, max_pa));
+  }
+  o.adc_bits = static_cast<int>(t.Integer("adc_bits", o.adc_bits, 0, 24));
+  o.noise_std_pa = t.NonNegative("noise_std_pa", o.noise_std_pa);
+  o.seed = static_cast<std::uint64_t>(
+      t.Integer("seed", static_cast<std::int64_t>(o.seed), 0, INT64_MAX));
+  return o;
+}
+
+ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* paper,
+                                 const PlantRanges& ranges) {
   const std::string kind = t.String("kind", "pd_microcontroller");
+  if (kind == "press_cycle") return ReadPressCycle(t, ranges.half_stroke_m);
   for (LawKind law : {LawKind::kPid, LawKind::kStateFeedback, LawKind::kSlidingMode,
                       LawKind::kFeedbackLinearization}) {
     if (kind == ToString(law) + "_microcontroller") {
@@ -157,10 +225,12 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
     return o;
   }
   if (kind == "open_loop") return OpenLoopOptions{};
-  t.Fail("kind", fmt::format("= \"{}\" is not allowed; allowed: pd_microcontroller, "
-                             "pd_continuous, open_loop, and pid, state_feedback, sliding_mode or "
-                             "feedback_linearization with _microcontroller or _continuous",
-                             kind));
+  t.Fail(
+      "kind",
+      fmt::format("= \"{}\" is not allowed; allowed: pd_microcontroller, "
+                  "pd_continuous, open_loop, press_cycle, and pid, state_feedback, sliding_mode or "
+                  "feedback_linearization with _microcontroller or _continuous",
+                  kind));
 }
 
 void ReadSolver(TomlTableReader& t, const std::vector<StateInfo>& states, SolverOptions& o) {
@@ -229,9 +299,20 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
         sensor->Integer("seed", static_cast<std::int64_t>(s.sensor.seed), 0, INT64_MAX));
     sensor->RejectUnknownKeys();
   }
+  // The plant's stroke and supply bound the sensors' and the controller's positions and pressures.
+  PlantRanges ranges{};
+  try {
+    ranges = MakePlant(s)->ranges();
+  } catch (const std::invalid_argument& e) {
+    throw ScenarioError(fmt::format("{}: {}", file, e.what()));
+  }
+  if (auto pressure = top.Table("pressure_sensors")) {
+    s.pressure_sensors = ReadPressureSensors(*pressure, ranges.supply_pressure_pa);
+    pressure->RejectUnknownKeys();
+  }
   std::optional<TomlTableReader> controller = top.Table("controller");
   if (controller) {
-    s.controller = ReadController(*controller, s.paper_plant());
+    s.controller = ReadController(*controller, s.paper_plant(), ranges);
     controller->RejectUnknownKeys();
   }
   if (auto reference = top.Table("reference")) {

@@ -9,11 +9,15 @@
 #include "control/continuous_law_controller.h"
 #include "control/firmware_controller.h"
 #include "control/open_loop_controller.h"
+#include "control/press_cycle_controller.h"
 #include "control/sampled_law_controller.h"
 #include "model/load_pressure_plant.h"
 
 namespace hydroservo {
 namespace {
+
+// A1 and A2 of a plant's piston: the paper's double-rod cylinder has one area on both sides.
+PistonAreas AreasOf(const PlantParameters& p) { return {p.piston_area_m2, p.piston_area_m2}; }
 
 struct Maker {
   const Scenario& s;
@@ -41,6 +45,12 @@ struct Maker {
   }
   ControllerSetup operator()(const ContinuousLawOptions& o) const {
     return {std::make_unique<ContinuousLawController>(o.law, plant, paper), &s.reference};
+  }
+  ControllerSetup operator()(const PressCycleOptions& o) const {
+    const PistonAreas areas = std::visit([](const auto& p) { return AreasOf(p); }, s.plant);
+    return {std::make_unique<PressCycleController>(o, s.sensor, s.pressure_sensors, ranges, areas,
+                                                   plant),
+            &s.reference};
   }
   ControllerSetup operator()(const OpenLoopOptions& o) const {
     return {std::make_unique<OpenLoopController>(), &o.command_v};

@@ -6,9 +6,11 @@
 
 #include "control/continuous_pd.h"
 #include "control/microcontroller_pd.h"
+#include "control/press_cycle_controller.h"
 #include "control/sampled_law.h"
 #include "model/parameters.h"
 #include "sensors/potentiometer.h"
+#include "sensors/pressure_transducer.h"
 #include "simulation/named_values.h"
 #include "simulation/reference.h"
 #include "simulation/solver_options.h"
@@ -24,7 +26,7 @@ struct OpenLoopOptions {
 /// Controller of each.
 using ControllerOptions =
     std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions,
-                 MicrocontrollerLawOptions, ContinuousLawOptions>;
+                 MicrocontrollerLawOptions, ContinuousLawOptions, PressCycleOptions>;
 
 /// One alternative per `[plant] kind`; simulation/components.cc makes the Plant of each.
 using PlantOptions = std::variant<PlantParameters>;
@@ -32,6 +34,8 @@ using PlantOptions = std::variant<PlantParameters>;
 struct Scenario {
   PlantOptions plant;  ///< the paper's load-pressure plant unless the scenario says otherwise
   PotentiometerOptions sensor;  ///< used by the microcontroller controllers
+  /// `[pressure_sensors]`: the cap and rod chambers' transducers, read by press_cycle.
+  PressureTransducerOptions pressure_sensors;
   ControllerOptions controller;
   Reference reference = Reference::Step({0.0, 0.039, 0.0});  ///< position (m)
   /// By state name (the plant's, then the controller's); unnamed states start at 0: at rest at
