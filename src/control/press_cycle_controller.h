@@ -29,13 +29,15 @@ namespace hydroservo {
 /// derivative terms now), so the command at the switch equals the previous sample's command.
 /// The command then goes through the PWM (dac_bits) and the delay line, as pid_microcontroller's.
 ///
-/// Default force loop: at contact the piston is nearly stopped against the workpiece, so the force
-/// integrates the valve flow, F' ~ k A1 K_v u (k the workpiece in series with the oil columns,
-/// K_v the extension speed per volt), an integrator of gain ~6.5e4 N/(V s) for the example press
-/// (k = 3.9e6 N/m: 5e6 N/m with the chambers' 1.9e7 N/m in series; K_v ~0.016 m/s/V).
-/// Kp = 4e-4 V/N puts the crossover near 26 rad/s, a quarter of the valve's w_e = 103 rad/s;
-/// Ki / Kp = 6 1/s keeps the PI's phase lag there below 13 deg: ~55 deg of margin with the valve
-/// and the sample delay.
+/// Default force loop, for the example press (examples/press_single_rod.toml): at contact the
+/// piston is nearly stopped against the workpiece, so the force integrates the valve's flows,
+///   F' (1 + k_h / k_w) = (A1 beta / V1) Q_PA + (A2 beta / V2) Q_BT,
+/// k_h = beta (A1^2 / V1 + A2^2 / V2) = 1.9e7 N/m the oil columns, k_w = 5e6 N/m the workpiece:
+/// an integrator F / u = K_F / s with K_F ~ 6.1e4 N/(V s) near 5 kN. A PI on it with the valve
+/// (w_e = 103 rad/s, zeta 0.7) and 1.5 samples of delay: Kp = 5e-4 V/N, Ki = 5e-3 V/(N s) cross
+/// over at 32 rad/s with 44 deg of phase and 10.7 dB of gain margin. K_F grows with the
+/// workpiece's stiffness toward 2.9e5 N/(V s) (a rigid one): these gains hold up to k_w ~ 5e7
+/// N/m; scale force_kp_v_per_n and force_ki_v_per_n_s down by K_F's growth for a stiffer one.
 struct PressCycleOptions {
   // The microcontroller, as pid_microcontroller's.
   double sample_period_s = 1e-3;
@@ -48,14 +50,14 @@ struct PressCycleOptions {
   double ki_v_per_m_s = 500.0;
   double kd_v_s_per_m = 7.4;
   // Force PI (press and dwell).
-  double force_kp_v_per_n = 4e-4;
-  double force_ki_v_per_n_s = 2.4e-3;
+  double force_kp_v_per_n = 5e-4;
+  double force_ki_v_per_n_s = 5e-3;
   // The cycle.
   double press_force_n = 5000.0;
   double contact_force_n = 1500.0;  ///< F >= this switches to press (contact detected)
   double press_position_m = 0.06;   ///< x >= this switches to press (a soft workpiece)
   double dwell_s = 0.5;
-  double dwell_band_n = 100.0;  ///< |F - press_force_n| <= this starts the dwell
+  double dwell_band_n = 50.0;  ///< |F - press_force_n| <= this starts the dwell
   double return_position_m = 0.0;
   double return_speed_m_s = 0.1;
 

@@ -183,20 +183,20 @@ TEST(PressCycle, BumplessTransferAtEachSwitch) {
   o.dwell_s = 0.01;
   Rig rig(o);
   const double pwm_step_v = PwmStepVolts(o.dac_bits, o.output_limit_v);
-  // Approach: the piston at 20 mm/s, 2 mm behind its reference; the command near 1.9 V.
+  // Approach: the piston at 20 mm/s, 3 mm behind its reference; the command near 2.9 V.
   double x_m = 0.03;
   for (int n = 0; n < 50; ++n) {
     x_m += 2e-5;
-    rig.Step(x_m, 0.0, x_m + 0.002);
+    rig.Step(x_m, 0.0, x_m + 0.003);
   }
   // With one sample of delay the command applied at sample k + 1 is the one computed at k.
-  const double before_contact = rig.Step(x_m, 1600.0, x_m + 0.002);  // contact detected here
+  const double before_contact = rig.Step(x_m, 1600.0, x_m + 0.003);  // contact detected here
   ASSERT_EQ(rig.controller.mode(), PressMode::kPress);
   const double at_contact = rig.Step(x_m, 1700.0);
   EXPECT_LE(std::abs(at_contact - before_contact), pwm_step_v);
-  // The force PI's terms alone would have jumped to Kp_F (5000 - 1600) = 1.36 V: >20 PWM steps.
+  // The force PI's terms alone would have jumped to Kp_F (5000 - 1600) = 1.7 V: >100 PWM steps.
   EXPECT_GT(std::abs(o.force_kp_v_per_n * (o.press_force_n - 1600.0) - before_contact),
-            20 * pwm_step_v);
+            100 * pwm_step_v);
   // The force rises into the band, the dwell runs out, the return starts with the piston at rest.
   double before_return = 0.0;
   for (double f = 1800.0; rig.controller.mode() != PressMode::kReturn;
