@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "io/plant_file.h"
 #include "simulation/components.h"
 
 namespace hydroservo {
@@ -260,37 +261,20 @@ void ReadSolver(TomlTableReader& t, const std::vector<StateInfo>& states, Solver
 
 }  // namespace
 
-PlantParameters ReadPlant(TomlTableReader& t) {
-  const std::string set = t.String("parameter_set", ParameterSetNames().front());
-  PlantParameters p;
-  try {
-    p = ParameterSet(set);
-  } catch (const std::invalid_argument& e) {
-    t.Fail("parameter_set", e.what());
-  }
-  for (const ParameterInfo& info : ParameterTable()) {
-    if (!t.Has(info.key)) {
-      t.Accept(info.key);
-      continue;
-    }
-    p.*info.member = t.Number(info.key, p.*info.member);
-    try {
-      PlantParameters single = ParameterSet(set);
-      single.*info.member = p.*info.member;
-      Validate(single);
-    } catch (const std::invalid_argument& e) {
-      t.Fail(info.key, e.what());
-    }
-  }
-  t.RejectUnknownKeys();
-  return p;
-}
-
 Scenario ParseScenario(std::string_view text, const std::string& file) {
   const toml::table doc = ParseToml(text, file);
   TomlTableReader top(doc, file, "");
   Scenario s = DefaultScenario();
   if (auto plant = top.Table("plant")) s.plant = ReadPlant(*plant);
+  if (auto force = top.Table("external_force")) {
+    auto* two_chamber = std::get_if<TwoChamberOptions>(&s.plant);
+    if (two_chamber == nullptr)
+      top.Fail(
+          "external_force",
+          "acts on the two-chamber plant: it needs [plant] kind = \"two_chamber\" (the paper's "
+          "plant has its load in [plant] spring_stiffness_n_per_m)");
+    two_chamber->external_force = ReadExternalForce(*force, two_chamber->parameters.half_stroke_m);
+  }
   if (auto sensor = top.Table("sensor")) {
     s.sensor.supply_voltage_v = sensor->Positive("supply_voltage_v", s.sensor.supply_voltage_v);
     s.sensor.adc_bits = static_cast<int>(sensor->Integer("adc_bits", s.sensor.adc_bits, 0, 24));

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <toml++/toml.h>
 
@@ -33,6 +34,8 @@ class TomlTableReader {
   /// A whole number within [min, max].
   std::int64_t Integer(std::string_view key, std::int64_t fallback, std::int64_t min,
                        std::int64_t max);
+  /// An array of finite numbers; `fallback` when absent.
+  std::vector<double> Numbers(std::string_view key, const std::vector<double>& fallback);
   std::string String(std::string_view key, const std::string& fallback);
   bool Boolean(std::string_view key, bool fallback);
   /// A sub-table, or nullopt when absent.

@@ -8,7 +8,9 @@
 #include "control/microcontroller_pd.h"
 #include "control/press_cycle_controller.h"
 #include "control/sampled_law.h"
+#include "model/external_force.h"
 #include "model/parameters.h"
+#include "model/two_chamber_parameters.h"
 #include "sensors/potentiometer.h"
 #include "sensors/pressure_transducer.h"
 #include "simulation/named_values.h"
@@ -28,8 +30,14 @@ using ControllerOptions =
     std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions,
                  MicrocontrollerLawOptions, ContinuousLawOptions, PressCycleOptions>;
 
+/// `[plant] kind = "two_chamber"` with the force on its piston, `[external_force]`.
+struct TwoChamberOptions {
+  TwoChamberParameters parameters;
+  ExternalForce external_force;
+};
+
 /// One alternative per `[plant] kind`; simulation/components.cc makes the Plant of each.
-using PlantOptions = std::variant<PlantParameters>;
+using PlantOptions = std::variant<PlantParameters, TwoChamberOptions>;
 
 struct Scenario {
   PlantOptions plant;  ///< the paper's load-pressure plant unless the scenario says otherwise
