@@ -19,6 +19,9 @@ namespace {
 
 // A1 and A2 of a plant's piston: the paper's double-rod cylinder has one area on both sides.
 PistonAreas AreasOf(const PlantParameters& p) { return {p.piston_area_m2, p.piston_area_m2}; }
+PistonAreas AreasOf(const TwoChamberOptions& o) {
+  return {o.parameters.cap_area_m2, o.parameters.rod_side_area_m2};
+}
 
 struct Maker {
   const Scenario& s;
