@@ -47,7 +47,11 @@ struct PressCycleOptions {
   double output_limit_v = 10.0;
   // Position PID (approach and return).
   double kp_v_per_m = 1000.0;
-  double ki_v_per_m_s = 500.0;
+  /// 0 by default: the loop's integrator is the cylinder's. An integral would wind up to carry a
+  /// ramp's command (6.6 V for the example's 0.1 m/s return) and overshoot the ramp's end by
+  /// millimetres; without it the return lags its ramp by r' / (Kp K_v) = 6.6 mm and stops on
+  /// the target less the command held from the press over Kp (~0.03 mm).
+  double ki_v_per_m_s = 0.0;
   double kd_v_s_per_m = 7.4;
   // Force PI (press and dwell).
   double force_kp_v_per_n = 5e-4;

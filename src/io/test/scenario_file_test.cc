@@ -128,7 +128,7 @@ TEST(ScenarioFile, MissingFileIsAClearError) {
 
 TEST(ScenarioFile, ShippedExamplesLoad) {
   for (const char* name : {"paper_mcu.toml", "paper_continuous.toml", "paper_open_loop_sine.toml",
-                           "press_stroke.toml"})
+                           "press_stroke.toml", "press_single_rod.toml"})
     EXPECT_NO_THROW(LoadScenario(std::string(HYDROSERVO_EXAMPLES_DIR) + "/" + name)) << name;
 }
 
