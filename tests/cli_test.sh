@@ -392,5 +392,18 @@ check "a frequency above the output's Nyquist is refused" fails_with "600 Hz is 
 run identify "$work/ms/multisine.csv" --order 3 --integrator --skip-s -1
 check "a negative --skip-s is refused" fails_with "skip-s -1: must be >= 0 s"
 
+# The single-rod press under the press cycle: it runs, writes the chamber signals, and prints no
+# tracking error against a reference it follows on the approach alone.
+run simulate "$examples/press_single_rod.toml" --out "$work/press"
+check "the press example runs" [ "$code" -eq 0 ]
+check "its signals hold the chamber pressures and the forces" \
+  eval 'head -1 "$work/press/signals.csv" | grep -q "cap_pressure_pa,rod_pressure_pa,.*piston_force_n,external_force_n"'
+check "it names the press cycle" grep -q "microcontroller press cycle: 5000 N for 0.5 s" "$work/out"
+check "it prints no tracking error" not grep -q "rms tracking error" "$work/out"
+printf '[controller]\nkind = "press_cycle"\n' >"$work/press_paper.toml"
+run simulate "$work/press_paper.toml" --out "$work/press_paper"
+check "press_cycle on the paper plant is refused naming the plant" \
+  fails_with "press_paper.toml: controller kind press_cycle estimates the piston force from the chamber pressures cap_pressure_pa and rod_pressure_pa, which the load_pressure plant lacks"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

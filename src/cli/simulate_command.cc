@@ -61,12 +61,12 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
         "  {:<26} none: the output grid (output_step_s = {:g} s) is coarser than the {:g} s "
         "that peaks and crossings need\n",
         "metrics", s.output_step_s, kCoarsestMetricsGridS);
-  } else if (s.reference.is_step() && s.closed_loop() && m.unsettled) {
+  } else if (s.reference.is_step() && s.tracks_reference() && m.unsettled) {
     fmt::print(
         "  {:<26} none: the run ends before the response settles (it must stay within "
         "2 % and stop drifting over the last tenth of the run); make duration_s longer\n",
         "step metrics");
-  } else if (s.reference.is_step() && s.closed_loop()) {
+  } else if (s.reference.is_step() && s.tracks_reference()) {
     fmt::print("  {:<26} {}\n", "rise time (10-90 %)", Seconds(m.rise_time_s));
     if (m.oscillation && !m.settling_time_s)
       fmt::print("  {:<26} none: it ends in a sustained oscillation of +-{:.4f} mm at {:.3g} Hz\n",
@@ -109,7 +109,7 @@ int Run(const SimulateOptions& o) {
   const std::string name =
       o.scenario.empty() ? "the paper's closed loop (built-in default scenario)" : o.scenario;
   const SimulationResult r = Simulate(s);
-  const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.closed_loop());
+  const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
   const std::string metrics = MetricsToJson(m, r.counters, s.solver.method).dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
   const std::filesystem::path dir(o.out);

@@ -64,6 +64,11 @@ struct Scenario {
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;
   bool closed_loop() const { return !std::holds_alternative<OpenLoopOptions>(controller); }
+  /// The controller follows `reference` for the whole run, so tracking and step metrics measure
+  /// it; press_cycle follows it on the approach alone (then its force and return ramp).
+  bool tracks_reference() const {
+    return closed_loop() && !std::holds_alternative<PressCycleOptions>(controller);
+  }
 };
 
 /// The paper's closed loop: "paper-5.2", microcontroller PD with Kp = 10 V/cm, Kd = 0.074

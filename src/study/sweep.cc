@@ -109,7 +109,7 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     for (const auto& [key, value] : run.values) where += fmt::format(" {} = {:g}", key, value);
     const Scenario s = OverrideScenario(base, where + ")", run.values);
     SimulationResult r = Simulate(s, true);
-    row.metrics = ComputeMetrics(r.signals, s.reference, s.closed_loop());
+    row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
     row.steps = r.counters.steps;
     row.rhs_evaluations = r.counters.rhs_evaluations;
     if (keep_signals) row.signals = std::move(r.signals);
