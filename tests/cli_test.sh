@@ -438,7 +438,7 @@ check "it prints no tracking error" not grep -q "rms tracking error" "$work/out"
 printf '[controller]\nkind = "press_cycle"\n' >"$work/press_paper.toml"
 run simulate "$work/press_paper.toml" --out "$work/press_paper"
 check "press_cycle on the paper plant is refused naming the plant" \
-  fails_with "press_paper.toml: controller kind press_cycle estimates the piston force from the chamber pressures cap_pressure_pa and rod_pressure_pa, which the load_pressure plant lacks"
+  fails_with "press_paper.toml:2:8: \\[controller\\] kind: controller kind press_cycle estimates the piston force from the chamber pressures cap_pressure_pa and rod_pressure_pa, which the load_pressure plant lacks"
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -75,7 +75,8 @@ TEST(PressScenario, BadPressCycleKeysNameTheLineAndKey) {
 
 TEST(PressScenario, ThePaperPlantIsRefusedNamingItsKind) {
   EXPECT_THAT(ErrorOf("[controller]\nkind = \"press_cycle\"\n"),
-              HasSubstr("s.toml: controller kind press_cycle estimates the piston force from the "
+              HasSubstr("s.toml:2:8: [controller] kind: controller kind press_cycle estimates the "
+                        "piston force from the "
                         "chamber pressures cap_pressure_pa and rod_pressure_pa, which the "
                         "load_pressure plant lacks: it needs [plant] kind = \"two_chamber\""));
 }
