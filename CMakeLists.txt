@@ -75,6 +75,7 @@ add_library(hydroservo_core STATIC
   src/linear/discretize.cc
   src/linear/pole_placement.cc
   src/sensors/potentiometer.cc
+  src/sensors/pressure_transducer.cc
   src/control/continuous_pd.cc
   src/control/microcontroller_pd.cc
   src/control/firmware_gains.cc
@@ -85,6 +86,7 @@ add_library(hydroservo_core STATIC
   src/control/sampled_law_controller.cc
   src/control/continuous_law_controller.cc
   src/control/firmware_controller.cc
+  src/control/press_cycle_controller.cc
   src/simulation/reference.cc
   src/simulation/solver_options.cc
   src/simulation/simulation_error.cc

@@ -427,5 +427,18 @@ run sweep "$work/tc.toml" --monte-carlo 3 --spread plant.cap_dead_volume_m3=0.1 
 check "a sweep spreads a two-chamber key around its value" \
   eval '[ "$code" -eq 0 ] && [ "$(wc -l <"$work/tc_sweep/sweep.csv")" -eq 4 ]'
 
+# The single-rod press under the press cycle: it runs, writes the chamber signals, and prints no
+# tracking error against a reference it follows on the approach alone.
+run simulate "$examples/press_single_rod.toml" --out "$work/press"
+check "the press example runs" [ "$code" -eq 0 ]
+check "its signals hold the chamber pressures and the forces" \
+  eval 'head -1 "$work/press/signals.csv" | grep -q "cap_pressure_pa,rod_pressure_pa,.*piston_force_n,external_force_n"'
+check "it names the press cycle" grep -q "microcontroller press cycle: 5000 N for 0.5 s" "$work/out"
+check "it prints no tracking error" not grep -q "rms tracking error" "$work/out"
+printf '[controller]\nkind = "press_cycle"\n' >"$work/press_paper.toml"
+run simulate "$work/press_paper.toml" --out "$work/press_paper"
+check "press_cycle on the paper plant is refused naming the plant" \
+  fails_with "press_paper.toml:2:8: \\[controller\\] kind: controller kind press_cycle estimates the piston force from the chamber pressures cap_pressure_pa and rod_pressure_pa, which the load_pressure plant lacks"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -6,11 +6,13 @@
 
 #include "control/continuous_pd.h"
 #include "control/microcontroller_pd.h"
+#include "control/press_cycle_controller.h"
 #include "control/sampled_law.h"
 #include "model/external_force.h"
 #include "model/parameters.h"
 #include "model/two_chamber_parameters.h"
 #include "sensors/potentiometer.h"
+#include "sensors/pressure_transducer.h"
 #include "simulation/named_values.h"
 #include "simulation/reference.h"
 #include "simulation/solver_options.h"
@@ -26,7 +28,7 @@ struct OpenLoopOptions {
 /// Controller of each.
 using ControllerOptions =
     std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions,
-                 MicrocontrollerLawOptions, ContinuousLawOptions>;
+                 MicrocontrollerLawOptions, ContinuousLawOptions, PressCycleOptions>;
 
 /// `[plant] kind = "two_chamber"` with the force on its piston, `[external_force]`.
 struct TwoChamberOptions {
@@ -40,6 +42,8 @@ using PlantOptions = std::variant<PlantParameters, TwoChamberOptions>;
 struct Scenario {
   PlantOptions plant;  ///< the paper's load-pressure plant unless the scenario says otherwise
   PotentiometerOptions sensor;  ///< used by the microcontroller controllers
+  /// `[pressure_sensors]`: the cap and rod chambers' transducers, read by press_cycle.
+  PressureTransducerOptions pressure_sensors;
   ControllerOptions controller;
   Reference reference = Reference::Step({0.0, 0.039, 0.0});  ///< position (m)
   /// By state name (the plant's, then the controller's); unnamed states start at 0: at rest at
@@ -60,6 +64,11 @@ struct Scenario {
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;
   bool closed_loop() const { return !std::holds_alternative<OpenLoopOptions>(controller); }
+  /// The controller follows `reference` for the whole run, so tracking and step metrics measure
+  /// it; press_cycle follows it on the approach alone (then its force and return ramp).
+  bool tracks_reference() const {
+    return closed_loop() && !std::holds_alternative<PressCycleOptions>(controller);
+  }
 };
 
 /// The paper's closed loop: "paper-5.2", microcontroller PD with Kp = 10 V/cm, Kd = 0.074
