@@ -440,5 +440,20 @@ run simulate "$work/press_paper.toml" --out "$work/press_paper"
 check "press_cycle on the paper plant is refused naming the plant" \
   fails_with "press_paper.toml:2:8: \\[controller\\] kind: controller kind press_cycle estimates the piston force from the chamber pressures cap_pressure_pa and rod_pressure_pa, which the load_pressure plant lacks"
 
+# Rules between keys use the file's values: an 80/40 mm cylinder is a valid press.
+tc 'cap_area_m2 = 5.03e-3\nrod_side_area_m2 = 3.77e-3\nmax_spool_position_m = 1e-3\nlap_pa_m = 8e-4\n'
+check "keys checked against each other with the file's values" [ "$code" -eq 0 ]
+tc '[controller]\nkind = "state_feedback_microcontroller"\n'
+check "a state feedback without gains on the two-chamber plant is refused" \
+  fails_with 'state_feedback: give kx_v_per_m; its default is designed for the paper'
+sed 's/^press_force_n = 5000.0/press_force_n = 15000.0/' "$examples/press_single_rod.toml" >"$work/press_high.toml"
+run simulate "$work/press_high.toml" --out "$work/press_high"
+check "a press force above the stall force A1 P_s is refused" \
+  fails_with 'press_force_n = 15000 N must be below the cylinder.s stall force A1 P_s = 12566.4 N'
+run tune "$examples/press_single_rod.toml"
+check "tune on the two-chamber plant refuses by its own name" fails_with '^hydroservo: error: tune needs the paper'
+run params --kind two_chamber --set paper-table1
+check "params refuses a parameter set for the two-chamber plant" fails_with 'the two_chamber plant has none'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

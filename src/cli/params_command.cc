@@ -108,7 +108,14 @@ int RunTwoChamber(const std::string& source, const TwoChamberParameters& p, bool
   return 0;
 }
 
-int Run(const ParamsOptions& o) {
+int Run(const ParamsOptions& o, bool set_given, bool kind_given) {
+  // A file names its own plant; the two-chamber plant has no parameter sets.
+  if (!o.file.empty() && (set_given || kind_given))
+    throw std::invalid_argument(
+        "--file takes the plant of the scenario file: give no --set or --kind");
+  if (o.kind == "two_chamber" && set_given)
+    throw std::invalid_argument(
+        "--set names a parameter set of the paper's plant; the two_chamber plant has none");
   PlantParameters p;
   std::string source;
   if (!o.file.empty()) {
@@ -171,7 +178,9 @@ void AddParamsCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--load-pressure-pa", o->load_pressure_pa,
                   "operating point of the valve coefficients: load pressure (Pa)");
   cmd->add_flag("--json", o->json, "print JSON: {\"parameters\", \"units\", \"derived\"}");
-  cmd->callback([o, &exit_code] { exit_code = Run(*o); });
+  cmd->callback([o, cmd, &exit_code] {
+    exit_code = Run(*o, cmd->count("--set") > 0, cmd->count("--kind") > 0);
+  });
 }
 
 }  // namespace hydroservo::cli

@@ -5,7 +5,7 @@
 namespace hydroservo {
 namespace {
 
-// 1e-6 of the command's full scale.
+// 1 uV: the integral's noise level, far below a PWM step (10 mV).
 constexpr StateInfo kIntegral[] = {{"controller_integral_v", "V", 1e-6}};
 
 }  // namespace

@@ -10,6 +10,10 @@
 namespace hydroservo {
 namespace {
 
+// The time constant (s) a bumpless transfer term fades with when the new loop has no integral of
+// its own to carry it: long against a sample, short against the return stroke.
+constexpr double kTransferFadeS = 0.05;
+
 void RequireFinite(const char* key, double v) {
   if (!std::isfinite(v))
     throw std::invalid_argument(fmt::format("controller {} = {:g} must be finite", key, v));
@@ -83,7 +87,7 @@ PressCycleController::PressCycleController(const PressCycleOptions& o,
                                            const PressureTransducerOptions& pressure_sensors,
                                            const PlantRanges& ranges, const PistonAreas& areas,
                                            const Plant& plant)
-    : o_(o),
+    : o_((o.Validate(), o)),  // before the members built from it (a negative delay line)
       areas_(areas),
       position_sensor_(position_sensor, ranges.half_stroke_m),
       pressure_sensor_(pressure_sensors, ranges.supply_pressure_pa),
@@ -97,16 +101,24 @@ PressCycleController::PressCycleController(const PressCycleOptions& o,
       pwm_step_v_(PwmStepVolts(o.dac_bits, o.output_limit_v)),
       position_(RequireSignal(plant, "position_m", "controller kind press_cycle")),
       cap_pressure_(plant.SignalIndex("cap_pressure_pa")),
-      rod_pressure_(plant.SignalIndex("rod_pressure_pa")) {
+      rod_pressure_(plant.SignalIndex("rod_pressure_pa")),
+      transfer_fade_(o.ki_v_per_m_s > 0.0 ? 1.0 : std::exp(-o.sample_period_s / kTransferFadeS)) {
   if (cap_pressure_ < 0 || rod_pressure_ < 0)
     throw std::invalid_argument(fmt::format(
         "controller kind press_cycle estimates the piston force from the chamber pressures "
         "cap_pressure_pa and rod_pressure_pa, which the {} plant lacks: it needs [plant] kind = "
         "\"two_chamber\"",
         plant.kind()));
-  o.Validate();
   RequireInStroke("press_position_m", o.press_position_m, ranges.half_stroke_m);
   RequireInStroke("return_position_m", o.return_position_m, ranges.half_stroke_m);
+  // A1 P_s is the most the cylinder pushes with the rod chamber at tank and no leakage: a setpoint
+  // at or above it would stall on the workpiece and never start its dwell.
+  const double stall_n = areas.cap_m2 * ranges.supply_pressure_pa;
+  if (!(o.press_force_n < stall_n))
+    throw std::invalid_argument(fmt::format(
+        "controller press_force_n = {:g} N must be below the cylinder's stall force A1 P_s = "
+        "{:g} N (hydroservo params shows what the leakage lets it reach)",
+        o.press_force_n, stall_n));
   if (!(areas.cap_m2 > 0.0) || !(areas.rod_side_m2 >= 0.0))
     throw std::invalid_argument(fmt::format(
         "press_cycle needs piston areas A1 > 0 and A2 >= 0; the plant gives {:g} and {:g} m^2",
@@ -170,6 +182,7 @@ double PressCycleController::Sample(long k, const ReferenceSample& r, const Plan
                                o_.sample_period_s)
                   : LawCommand(force_law_, nullptr, integral_, ForceInput(), o_.sample_period_s);
   previous_command_v_ = u_v;
+  if (positioning) integral_.integral_v *= transfer_fade_;
   return delay_.Push(QuantizeVolts(o_.output_limit_v, pwm_step_v_, u_v));
 }
 

@@ -120,6 +120,9 @@ class PressCycleController final : public Controller {
   PressMode mode_ = PressMode::kApproach;
   double force_n_ = 0.0;
   double previous_command_v_ = 0.0;  // saturated, before the PWM
+  // Without a position integral (Ki = 0) the transfer term would stay as an offset of u / Kp
+  // after the return: it fades with kTransferFadeS instead, the command still continuous.
+  double transfer_fade_;
   std::optional<double> dwell_start_s_;
   double return_start_s_ = 0.0, return_start_m_ = 0.0;
 };

@@ -10,11 +10,11 @@
 namespace hydroservo {
 namespace {
 
-// Reads every key of `table` present in the reader onto p. Each value is checked on its own at
-// once, against `base` with only that key changed, so that the message points at its line.
-template <class P, class Check>
-void ReadKeys(TomlTableReader& t, std::span<const BasicParameterInfo<P>> table, const P& base,
-              Check check, P& p) {
+// Reads every key of `table` present in the reader onto p, each checked against its own rule at
+// once so that the message points at its line; then the rules between keys on the whole table,
+// placed at the first key of the file the message names.
+template <class P>
+void ReadKeys(TomlTableReader& t, std::span<const BasicParameterInfo<P>> table, P& p) {
   for (const auto& info : table) {
     if (!t.Has(info.key)) {
       t.Accept(info.key);
@@ -22,12 +22,18 @@ void ReadKeys(TomlTableReader& t, std::span<const BasicParameterInfo<P>> table, 
     }
     p.*info.member = t.Number(info.key, p.*info.member);
     try {
-      P single = base;
-      single.*info.member = p.*info.member;
-      check(single);
+      CheckParameterRules(std::span(&info, 1), p, "");
     } catch (const std::invalid_argument& e) {
       t.Fail(info.key, e.what());
     }
+  }
+  try {
+    Validate(p);
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    for (const auto& info : table)
+      if (t.Has(info.key) && message.find(info.key) != std::string::npos) t.Fail(info.key, message);
+    t.Fail("kind", message);
   }
 }
 
@@ -56,9 +62,7 @@ PlantParameters ReadLoadPressure(TomlTableReader& t) {
   }
   RejectOtherKindsKeys(t, ParameterTable(), TwoChamberParameterTable(), "load_pressure",
                        "two_chamber");
-  const PlantParameters base = p;
-  ReadKeys(
-      t, ParameterTable(), base, [](const PlantParameters& q) { Validate(q); }, p);
+  ReadKeys(t, ParameterTable(), p);
   return p;
 }
 
@@ -68,16 +72,7 @@ TwoChamberOptions ReadTwoChamber(TomlTableReader& t) {
   RejectOtherKindsKeys(t, TwoChamberParameterTable(), ParameterTable(), "two_chamber",
                        "load_pressure");
   TwoChamberOptions o;
-  const TwoChamberParameters base = o.parameters;
-  ReadKeys(
-      t, TwoChamberParameterTable(), base, [](const TwoChamberParameters& q) { Validate(q); },
-      o.parameters);
-  // The rules between keys (the rod side's area below the cap's, ...) on the whole table.
-  try {
-    Validate(o.parameters);
-  } catch (const std::invalid_argument& e) {
-    t.Fail("kind", e.what());
-  }
+  ReadKeys(t, TwoChamberParameterTable(), o.parameters);
   return o;
 }
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -62,6 +63,18 @@ Reference ReadReference(TomlTableReader& t, const std::string& unit) {
 LawOptions ReadLaw(TomlTableReader& t, LawKind kind, const PlantParameters* paper) {
   LawOptions o = paper ? DesignLaw(kind, *paper) : LawOptions{};
   o.kind = kind;
+  // Gains whose default is a design on the paper's linearized plant: another plant must give them,
+  // or the law would run on zeros (a state feedback that never moves the piston).
+  if (!paper) {
+    std::vector<const char*> designed;
+    if (kind == LawKind::kStateFeedback) designed = {"kx_v_per_m", "kv_v_s_per_m", "kpl_v_per_pa"};
+    if (kind == LawKind::kSlidingMode) designed = {"velocity_gain_m_s_per_v"};
+    for (const char* key : designed)
+      if (!t.Has(key))
+        t.Fail("kind", fmt::format("{}: give {}; its default is designed for the paper's plant "
+                                   "([plant] kind = \"load_pressure\") alone",
+                                   ToString(kind), key));
+  }
   o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
   o.velocity_feedforward_v_s_per_m =
       t.Number("velocity_feedforward_v_s_per_m", o.velocity_feedforward_v_s_per_m);

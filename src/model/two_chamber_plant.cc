@@ -88,7 +88,7 @@ void TwoChamberPlant::Rhs(double t_s, const T* x, const T& command_v, PlantMode 
 
   T friction_n = FrictionForce(friction_, velocity_m_s);
   if (p_.seal_friction_n_per_pa > 0.0) {
-    T loaded_pa = cap_pa * 0.0;
+    T loaded_pa = T(0.0);
     if (cap_pa > 0.0) loaded_pa += cap_pa;
     if (rod_pa > 0.0) loaded_pa += rod_pa;
     friction_n +=

@@ -64,7 +64,6 @@ class TwoChamberPlant : public Plant {
                            ExternalForce external_force = {});
 
   const TwoChamberParameters& parameters() const { return p_; }
-  const ExternalForce& external_force() const { return force_; }
 
   std::string_view kind() const override { return "two_chamber"; }
   std::span<const StateInfo> states() const override { return states_; }
@@ -108,12 +107,10 @@ class TwoChamberPlant : public Plant {
   }
 
  private:
-  /// One edge: C_d w sqrt(2/rho) max(0, opening) r(dp); a closed edge costs no root. (Zeros are
-  /// `x * 0.0`, never `T(0.0)`: an AutoDiff constant's empty gradient cannot meet a full one
-  /// inside an Eigen expression.)
+  /// One edge: C_d w sqrt(2/rho) max(0, opening) r(dp); a closed edge costs no root.
   template <class T>
   T EdgeFlow(const T& opening_m, const T& drop_pa) const {
-    if (opening_m <= 0.0) return opening_m * 0.0;
+    if (opening_m <= 0.0) return T(0.0);
     return orifice_gain_ * opening_m * RegularizedRoot(drop_pa, p_cr2_);
   }
 
@@ -122,7 +119,7 @@ class TwoChamberPlant : public Plant {
   void FadeForCavitation(const T& pressure_pa, const T& net_inflow_m3_s, T& rate_pa_s) const {
     if (net_inflow_m3_s >= 0.0 || pressure_pa >= fade_top_pa_) return;
     if (pressure_pa <= p_.cavitation_pressure_pa) {
-      rate_pa_s = rate_pa_s * 0.0;
+      rate_pa_s = T(0.0);
       return;
     }
     const T s = (pressure_pa - p_.cavitation_pressure_pa) * (1.0 / kCavitationBandPa);

@@ -37,11 +37,8 @@ class PressureTransducer {
   /// @pre adc_bits > 0.
   std::int32_t Counts(double pressure_pa) const;
 
-  double min_pressure_pa() const { return min_pa_; }
-  double max_pressure_pa() const { return max_pa_; }
   /// The pressure of one ADC count (Pa), 0 without quantization.
   double resolution_pa() const { return step_pa_; }
-  const PressureTransducerOptions& options() const { return options_; }
 
  private:
   PressureTransducerOptions options_;

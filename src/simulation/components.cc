@@ -93,8 +93,10 @@ StateVector ByName(const NamedValues& values, const std::vector<StateInfo>& stat
 
 StateVector InitialState(const Scenario& s, const std::vector<StateInfo>& states) {
   StateVector x = ByName(s.initial_state, states, "initial", [](const StateInfo&) { return 0.0; });
-  for (double v : x)
-    if (!std::isfinite(v)) throw std::invalid_argument("initial state must be finite");
+  for (std::size_t i = 0; i < states.size(); ++i)
+    if (!std::isfinite(x[i]))
+      throw std::invalid_argument(
+          fmt::format("initial {} = {} must be a finite number", states[i].name, x[i]));
   return x;
 }
 
@@ -118,6 +120,10 @@ ControllerSetup MakeController(const Scenario& s, const Plant& plant) {
 std::vector<StateInfo> IntegratedStates(const Plant& plant, const Controller& controller) {
   std::vector<StateInfo> states(plant.states().begin(), plant.states().end());
   for (const StateInfo& c : controller.continuous_states()) states.push_back(c);
+  if (states.size() > kMaxStates)
+    throw std::invalid_argument(fmt::format(
+        "the {} plant's {} states and the controller's {} exceed the integrator's {} (kMaxStates)",
+        plant.kind(), plant.states().size(), controller.continuous_states().size(), kMaxStates));
   return states;
 }
 

@@ -13,7 +13,7 @@ const PlantParameters& Scenario::RequirePaperPlant(std::string_view job) const {
   if (const PlantParameters* p = paper_plant()) return *p;
   throw std::invalid_argument(fmt::format(
       "{} needs the paper's plant, [plant] kind = \"load_pressure\"; this scenario's is \"{}\"",
-      job, MakePlant(*this)->kind()));
+      job, std::holds_alternative<TwoChamberOptions>(plant) ? "two_chamber" : "another kind"));
 }
 
 PlantParameters& Scenario::RequirePaperPlant(std::string_view job) {

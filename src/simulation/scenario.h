@@ -24,7 +24,7 @@ struct OpenLoopOptions {
   Reference command_v = Reference::Step({});
 };
 
-/// One alternative per `[controller] kind` family; simulation/controller_registry.cc makes the
+/// One alternative per `[controller] kind` family; simulation/components.cc makes the
 /// Controller of each.
 using ControllerOptions =
     std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions,

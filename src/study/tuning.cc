@@ -135,6 +135,7 @@ std::string Infeasibility(const TuningResult& r, const TuningOptions& o) {
 
 TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   o.Validate();
+  base.RequirePaperPlant("tune");  // its starting design and margins are the paper plant's
   Problem p;
   p.base = &base;
   p.options = &o;

@@ -84,9 +84,24 @@ TEST(PressCycleRun, PressesAtTheSetpointWithinTheTransducersAccuracyAndReturns) 
   EXPECT_EQ(external[to + 150], 0.0);
   // Back at return_position_m: within two counts of the 12-bit potentiometer (0.049 mm each;
   // the held press command over Kp adds ~0.03 mm), and at rest.
-  const double count_m = 2.0 * 0.1 / 4095.0;
+  const double count_m =
+      2.0 * plant.half_stroke_m / (std::ldexp(1.0, run.scenario.sensor.adc_bits) - 1.0);
   EXPECT_NEAR(x[log.size() - 1], cycle.return_position_m, 2.0 * count_m);
   EXPECT_LT(std::abs(log.Column("velocity_m_s")[log.size() - 1]), 1e-3);
+}
+
+// The return's bumpless transfer without a position integral: a command held high at the switch (a
+// wide band starts the dwell early, no dwell) must not leave an offset of u / Kp behind.
+TEST(PressCycleRun, ReturnEndsAtItsPositionWhateverTheCommandAtTheSwitch) {
+  PressRun run = RunExample();
+  auto& cycle = std::get<PressCycleOptions>(run.scenario.controller);
+  cycle.dwell_band_n = 3000.0;
+  cycle.dwell_s = 0.0;
+  const SignalLog log = Simulate(run.scenario).signals;
+  const auto x = log.Column("position_m");
+  const double half_m = std::get<TwoChamberOptions>(run.scenario.plant).parameters.half_stroke_m;
+  const double count_m = 2.0 * half_m / (std::ldexp(1.0, run.scenario.sensor.adc_bits) - 1.0);
+  EXPECT_NEAR(x[log.size() - 1], cycle.return_position_m, 2.0 * count_m);
 }
 
 }  // namespace
