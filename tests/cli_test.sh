@@ -435,6 +435,8 @@ check "its signals hold the chamber pressures and the forces" \
   eval 'head -1 "$work/press/signals.csv" | grep -q "cap_pressure_pa,rod_pressure_pa,.*piston_force_n,external_force_n"'
 check "it names the press cycle" grep -q "microcontroller press cycle: 5000 N for 0.5 s" "$work/out"
 check "it prints no tracking error" not grep -q "rms tracking error" "$work/out"
+check "its reference column is NaN: the cycle leaves the reference at contact" \
+  eval '[ "$(cut -d, -f2 "$work/press/signals.csv" | sort -u | tr "\n" " ")" = "NaN reference_m " ]'
 printf '[controller]\nkind = "press_cycle"\n' >"$work/press_paper.toml"
 run simulate "$work/press_paper.toml" --out "$work/press_paper"
 check "press_cycle on the paper plant is refused naming the plant" \

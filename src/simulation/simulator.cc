@@ -55,7 +55,7 @@ std::vector<std::string> ColumnNames(const Plant& plant) {
 
 struct Recorder {
   const Plant& plant;
-  const Reference* reference;  // null in open loop
+  const Reference* reference;  // null when the controller does not follow one
   SignalLog* log;
   std::vector<double>* row;
 
@@ -109,7 +109,9 @@ SimulationResult Simulate(const Scenario& s, bool record_signals) {
     result.signals = SignalLog(ColumnNames(*plant));
     result.signals.reserve(static_cast<std::size_t>(s.duration_s / s.output_step_s) + 2);
     row.resize(result.signals.names().size());
-    sink = Recorder{*plant, s.closed_loop() ? &s.reference : nullptr, &result.signals, &row};
+    // NaN where the controller does not follow the reference: open loop, and the press cycle,
+    // which leaves it at contact for its own force and return setpoints.
+    sink = Recorder{*plant, s.tracks_reference() ? &s.reference : nullptr, &result.signals, &row};
   }
   const StateVector atol = AbsoluteTolerances(s, states);
   PlantIntegrator integrator(*plant, s.solver, atol, InitialState(s, states), s.output_step_s,
