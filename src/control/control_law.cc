@@ -6,7 +6,10 @@
 #include <stdexcept>
 
 #include <fmt/format.h>
+
 #include <Eigen/Dense>
+
+#include "control/option_checks.h"
 
 #include "linear/polynomial.h"
 #include "model/derived.h"
@@ -18,21 +21,6 @@ namespace {
 double Feedforward(const LawOptions& o, const LawInput& in) {
   return o.velocity_feedforward_v_s_per_m * in.reference_rate_m_s +
          o.acceleration_feedforward_v_s2_per_m * in.reference_acceleration_m_s2;
-}
-
-void RequireFinite(const char* key, double v) {
-  if (!std::isfinite(v))
-    throw std::invalid_argument(fmt::format("controller {} = {:g} must be finite", key, v));
-}
-
-void RequireNonNegative(const char* key, double v) {
-  if (!(v >= 0.0) || !std::isfinite(v))
-    throw std::invalid_argument(fmt::format("controller {} = {:g} must be >= 0", key, v));
-}
-
-void RequirePositive(const char* key, double v) {
-  if (!(v > 0.0) || !std::isfinite(v))
-    throw std::invalid_argument(fmt::format("controller {} = {:g} must be > 0", key, v));
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "control/microcontroller_pd.h"
+#include "control/option_checks.h"
 
 namespace hydroservo {
 namespace {
@@ -13,21 +14,6 @@ namespace {
 // The time constant (s) a bumpless transfer term fades with when the new loop has no integral of
 // its own to carry it: long against a sample, short against the return stroke.
 constexpr double kTransferFadeS = 0.05;
-
-void RequireFinite(const char* key, double v) {
-  if (!std::isfinite(v))
-    throw std::invalid_argument(fmt::format("controller {} = {:g} must be finite", key, v));
-}
-
-void RequireNonNegative(const char* key, double v) {
-  if (!(v >= 0.0) || !std::isfinite(v))
-    throw std::invalid_argument(fmt::format("controller {} = {:g} must be >= 0", key, v));
-}
-
-void RequirePositive(const char* key, double v) {
-  if (!(v > 0.0) || !std::isfinite(v))
-    throw std::invalid_argument(fmt::format("controller {} = {:g} must be > 0", key, v));
-}
 
 void RequireInStroke(const char* key, double v, double half_stroke_m) {
   if (!(std::abs(v) < half_stroke_m))
