@@ -65,6 +65,8 @@ add_library(hydroservo_core STATIC
   src/model/two_chamber_plant.cc
   src/model/two_chamber_derived.cc
   src/model/linearize.cc
+  src/model/plant_linearization.cc
+  src/model/steady_motion.cc
   src/linear/balance.cc
   src/linear/polynomial.cc
   src/linear/transfer_function.cc

@@ -457,5 +457,24 @@ check "tune on the two-chamber plant refuses by its own name" fails_with '^hydro
 run params --kind two_chamber --set paper-table1
 check "params refuses a parameter set for the two-chamber plant" fails_with 'the two_chamber plant has none'
 
+# The two-chamber plant linearized at a steady motion: at rest behind a critical centre the
+# single-rod cylinder's model is one-sided, which is said; moving, it is not; the paper plant's
+# operating-point options and a motion faster than the valve are refused.
+run analyze --linearize "$examples/press_single_rod.toml" --json
+check "analyze --linearize runs on the two-chamber plant" [ "$code" -eq 0 ]
+check "it solves the rest: A1 P1 = A2 P2 and P1 + P2 = P_s" \
+  eval '/usr/bin/python3 -c "import json,sys; p=json.load(open(sys.argv[1]))[\"operating_point\"]; \
+a=7.65763209312512e-4/1.2566370614359172e-3; \
+sys.exit(abs(p[\"cap_pressure_pa\"]-a*10e6/(1+a))>1 or abs(p[\"rod_pressure_pa\"]-10e6/(1+a))>1)" "$work/out"'
+check "at rest it warns that the model is one-sided" grep -q "warning: the operating point sits on a valve edge" "$work/err"
+run analyze --linearize "$examples/press_single_rod.toml" --velocity-m-s 0.05 --pd 400,0
+check "moving, it has no warning and prints the loop" \
+  eval '[ "$code" -eq 0 ] && ! grep -q warning "$work/err" && grep -q "closed loop T" "$work/out"'
+run analyze --linearize "$examples/press_single_rod.toml" --spool-position-m 1e-5
+check "the paper plant's operating point options are refused on the two-chamber plant" \
+  fails_with 'the two_chamber plant of .* is linearized at the steady motion --position-m, --velocity-m-s'
+run analyze --linearize "$examples/press_single_rod.toml" --velocity-m-s 1.5
+check "a steady motion faster than the valve is refused" fails_with "beyond the valve's 10 V"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -17,6 +17,8 @@
 #include "linear/routh.h"
 #include "linear/time_response.h"
 #include "model/linearize.h"
+#include "model/plant_linearization.h"
+#include "simulation/components.h"
 
 namespace hydroservo::cli {
 namespace {
@@ -27,7 +29,9 @@ struct AnalyzeOptions {
   std::string plant;
   std::string num, den;
   std::string linearize;
-  OperatingPoint op;
+  std::optional<double> spool_position_m, load_pressure_pa;
+  double position_m = 0.0;
+  double velocity_m_s = 0.0;
   std::string pd, pid, place;
   std::string bode;
   std::string bode_file = "bode.csv";
@@ -38,17 +42,48 @@ struct AnalyzeOptions {
 struct System {
   std::string name;
   TransferFunction g;
+  Json operating_point = nullptr;  ///< of a general linearization: its states and command
 };
 
-// The plant from exactly one of --plant, --num/--den, --linearize (paper-eq11 when none).
-System ReadPlant(const AnalyzeOptions& o, std::optional<Linearization>& lin) {
-  const int given = !o.plant.empty() + !(o.num.empty() && o.den.empty()) + !o.linearize.empty();
-  if (given > 1) throw std::invalid_argument("give one plant: --plant, --num/--den or --linearize");
-  if (!o.linearize.empty()) {
-    lin = Linearize(LoadScenario(o.linearize).RequirePaperPlant("analyze --linearize"), o.op);
+// The paper's plant linearizes analytically at the operating point given (eq. 10's form too);
+// any other plant at the steady motion through --position-m at --velocity-m-s, from its
+// automatic-differentiation Jacobian.
+System LinearizeScenario(const AnalyzeOptions& o, std::optional<Linearization>& lin,
+                         std::optional<PlantLinearization>& general) {
+  const Scenario s = LoadScenario(o.linearize);
+  if (const PlantParameters* paper = s.paper_plant()) {
+    lin = Linearize(*paper, {o.spool_position_m.value_or(0.0), o.load_pressure_pa.value_or(0.0),
+                             o.velocity_m_s});
     return {"the linearized 5-state model of " + o.linearize + " (command V to position m)",
             lin->full};
   }
+  const std::unique_ptr<Plant> plant = MakePlant(s);
+  if (o.spool_position_m || o.load_pressure_pa)
+    throw std::invalid_argument(fmt::format(
+        "--spool-position-m and --load-pressure-pa set the paper's plant's operating point; the "
+        "{} plant of {} is linearized at the steady motion --position-m, --velocity-m-s, whose "
+        "spool position and pressures follow",
+        plant->kind(), o.linearize));
+  const std::vector<StateInfo> states(plant->states().begin(), plant->states().end());
+  general = LinearizePlant(
+      *plant, FindSteadyMotion(*plant, InitialState(s, states), o.position_m, o.velocity_m_s));
+  Json point;
+  for (std::size_t i = 0; i < states.size(); ++i)
+    point[std::string(states[i].name)] = general->point.x[i];
+  point["command_v"] = general->point.command_v;
+  point["newton_iterations"] = general->point.newton_iterations;
+  return {fmt::format("the linearized {} model of {} at position {:g} m, velocity {:g} m/s "
+                      "(command V to position m)",
+                      plant->kind(), o.linearize, o.position_m, o.velocity_m_s),
+          general->full, point};
+}
+
+// The plant from exactly one of --plant, --num/--den, --linearize (paper-eq11 when none).
+System ReadPlant(const AnalyzeOptions& o, std::optional<Linearization>& lin,
+                 std::optional<PlantLinearization>& general) {
+  const int given = !o.plant.empty() + !(o.num.empty() && o.den.empty()) + !o.linearize.empty();
+  if (given > 1) throw std::invalid_argument("give one plant: --plant, --num/--den or --linearize");
+  if (!o.linearize.empty()) return LinearizeScenario(o, lin, general);
   if (!o.num.empty() || !o.den.empty()) {
     if (o.num.empty() || o.den.empty()) throw std::invalid_argument("--num needs --den and back");
     return {"the given plant", TransferFunction(Polynomial(ParseNumbers("--num", o.num)),
@@ -190,7 +225,8 @@ void WriteBode(const AnalyzeOptions& o, const TransferFunction& loop,
 
 int Run(const AnalyzeOptions& o) {
   std::optional<Linearization> lin;
-  const System plant = ReadPlant(o, lin);
+  std::optional<PlantLinearization> general;
+  const System plant = ReadPlant(o, lin, general);
   const std::optional<PidTransfer> controller = ReadController(o);
   const TransferFunction loop = controller ? LoopTransfer(*controller, plant.g) : plant.g;
   const TransferFunction closed = Feedback(loop);
@@ -249,12 +285,24 @@ int Run(const AnalyzeOptions& o) {
         {"paper_eq11_natural_frequency_rad_s", std::sqrt(10560.0)},
         {"paper_eq11_damping_ratio", 205.5 / (2.0 * std::sqrt(10560.0))}};
   }
+  if (general) {
+    j["operating_point"] = plant.operating_point;
+    j["warnings"] = general->one_sided ? Json::array({*general->one_sided}) : Json::array();
+    if (general->one_sided) fmt::print(stderr, "hydroservo: warning: {}\n", *general->one_sided);
+  }
   if (!o.bode.empty()) WriteBode(o, loop, closed);
   if (o.json) {
     std::puts(j.dump(2).c_str());
     return 0;
   }
   fmt::print("hydroservo analyze: {}\n", plant.name);
+  if (general) {
+    fmt::print("operating point (the steady motion, {} Newton steps):",
+               plant.operating_point["newton_iterations"].get<int>());
+    for (const auto& [name, value] : plant.operating_point.items())
+      if (name != "newton_iterations") fmt::print(" {} {:.6g}", name, value.get<double>());
+    fmt::print("\n");
+  }
   if (controller)
     fmt::print(
         "controller C(s) = Kp + Ki/s + Kd s/(Tf s + 1): Kp {:g}, Ki {:g}, Kd {:g}, Tf {:g} s; "
@@ -316,10 +364,19 @@ void AddAnalyzeCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--plant", o->plant, "built-in plant: paper-eq11 (the default)");
   cmd->add_option("--num", o->num, "plant numerator coefficients, highest power first");
   cmd->add_option("--den", o->den, "plant denominator coefficients, highest power first");
-  cmd->add_option("--linearize", o->linearize, "linearize the 5-state model of this scenario");
-  cmd->add_option("--spool-position-m", o->op.spool_position_m, "operating point for --linearize");
-  cmd->add_option("--load-pressure-pa", o->op.load_pressure_pa, "operating point for --linearize");
-  cmd->add_option("--velocity-m-s", o->op.velocity_m_s, "operating point for --linearize");
+  cmd->add_option("--linearize", o->linearize,
+                  "linearize the plant of this scenario (command V to position m)");
+  cmd->add_option("--spool-position-m", o->spool_position_m,
+                  "operating point for --linearize of the paper's plant (m, default 0)");
+  cmd->add_option("--load-pressure-pa", o->load_pressure_pa,
+                  "operating point for --linearize of the paper's plant (Pa, default 0)");
+  cmd->add_option("--position-m", o->position_m,
+                  "operating point for --linearize of the two-chamber plant: the piston's "
+                  "position from mid-stroke (m); the spool and pressures are solved for")
+      ->capture_default_str();
+  cmd->add_option("--velocity-m-s", o->velocity_m_s,
+                  "operating point for --linearize: the piston's velocity (m/s; positive extends)")
+      ->capture_default_str();
   cmd->add_option("--pd", o->pd, "KP,KD: C(s) = Kp + Kd s in series, unity feedback (eq. 13-15)");
   cmd->add_option("--pid", o->pid, "KP,KI,KD,TF: C(s) = Kp + Ki/s + Kd s/(Tf s + 1)");
   cmd->add_option("--place", o->place,

@@ -68,7 +68,7 @@ class LoadPressurePlant final : public Plant {
   std::span<const StateInfo> states() const override;
   std::span<const OutputInfo> outputs() const override;
   PlantRanges ranges() const override {
-    return {p_.half_stroke_m, p_.supply_pressure_pa, p_.max_command_v};
+    return {p_.half_stroke_m, p_.supply_pressure_pa, p_.max_command_v, p_.max_spool_position_m};
   }
   void Derivatives(double t_s, const StateVector& x, double command_v, PlantMode mode,
                    StateVector& dxdt) const override;

@@ -69,7 +69,8 @@ struct StateProblem {
 struct PlantRanges {
   double half_stroke_m;
   double supply_pressure_pa;
-  double max_command_v;  ///< the command that opens the valve fully
+  double max_command_v;         ///< the command that opens the valve fully
+  double max_spool_position_m;  ///< the spool's stop
 };
 
 class Plant {

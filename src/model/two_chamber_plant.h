@@ -73,7 +73,7 @@ class TwoChamberPlant : public Plant {
                    StateVector& dxdt) const override;
   double Output(int output, double t_s, const StateVector& x, PlantMode mode) const override;
   PlantRanges ranges() const override {
-    return {p_.half_stroke_m, p_.supply_pressure_pa, p_.max_command_v};
+    return {p_.half_stroke_m, p_.supply_pressure_pa, p_.max_command_v, p_.max_spool_position_m};
   }
   void ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,
                                  PlantMode mode) const override;

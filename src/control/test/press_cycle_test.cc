@@ -31,7 +31,7 @@ class FakePlant final : public Plant {
     return kWithout;
   }
   std::span<const OutputInfo> outputs() const override { return {}; }
-  PlantRanges ranges() const override { return {0.1, 10e6, 10.0}; }
+  PlantRanges ranges() const override { return {0.1, 10e6, 10.0, 5e-4}; }
   void Derivatives(double, const StateVector&, double, PlantMode,
                    StateVector& dxdt) const override {
     dxdt.fill(0.0);
