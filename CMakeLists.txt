@@ -98,6 +98,7 @@ add_library(hydroservo_core STATIC
   src/simulation/components.cc
   src/simulation/signal_log.cc
   src/simulation/metrics.cc
+  src/simulation/force_metrics.cc
   src/simulation/excitation.cc
   src/simulation/experiment.cc
   src/io/toml_reader.cc

@@ -476,5 +476,14 @@ check "the paper plant's operating point options are refused on the two-chamber 
 run analyze --linearize "$examples/press_single_rod.toml" --velocity-m-s 1.5
 check "a steady motion faster than the valve is refused" fails_with "beyond the valve's 10 V"
 
+# The press's summary and metrics.json carry the chamber pressures, the piston force and the dwell.
+run simulate "$examples/press_single_rod.toml" --out "$work/press_metrics"
+check "the press summary prints the dwell's workpiece force" grep -q "press dwell .*workpiece force 499[0-9].[0-9] N mean" "$work/out"
+check "metrics.json holds the chambers and the dwell" \
+  eval '/usr/bin/python3 -c "import json,sys; c=json.load(open(sys.argv[1]))[\"chambers\"]; \
+sys.exit(not (abs(c[\"dwell\"][\"mean_external_force_n\"]-5000)<20 and c[\"max_cap_pressure_pa\"]<10e6))" "$work/press_metrics/metrics.json"'
+run simulate --json
+check "the paper plant's metrics have no chambers" not grep -q chambers "$work/out"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

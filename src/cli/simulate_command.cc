@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
@@ -11,6 +12,7 @@
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
 #include "simulation/components.h"
+#include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
 #include "simulation/simulator.h"
 
@@ -52,8 +54,22 @@ std::string Seconds(const std::optional<double>& v) {
   return v ? fmt::format("{:.4f} s", *v) : std::string("-");
 }
 
+void PrintForceMetrics(const ForceMetrics& f) {
+  fmt::print("  {:<26} cap {:.4f} MPa, rod {:.4f} MPa (lowest of either {:.4f} MPa)\n",
+             "peak chamber pressure", f.max_cap_pressure_pa * 1e-6, f.max_rod_pressure_pa * 1e-6,
+             f.min_chamber_pressure_pa * 1e-6);
+  fmt::print("  {:<26} {:.1f} N\n", "peak |piston force|", f.max_abs_piston_force_n);
+  if (!f.dwell) return;
+  fmt::print(
+      "  {:<26} from {:.3f} s for {:.3f} s: workpiece force {:.1f} N mean, max error {:.1f} N "
+      "(piston force {:.1f} N mean)\n",
+      "press dwell", f.dwell->start_s, f.dwell->covered_s, f.dwell->mean_external_force_n,
+      f.dwell->max_external_force_error_n, f.dwell->mean_piston_force_n);
+}
+
 void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& m,
-                  const SolverCounters& c, const std::filesystem::path& dir, std::size_t rows) {
+                  const std::optional<ForceMetrics>& force, const SolverCounters& c,
+                  const std::filesystem::path& dir, std::size_t rows) {
   fmt::print("hydroservo simulate: {}\n", name);
   fmt::print("  {}, {:g} s\n\n", Describe(s), s.duration_s);
   if (m.coarse_grid) {
@@ -92,9 +108,11 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
   fmt::print("  {:<26} {:.4f} mm\n", "final position", m.final_position_m * 1e3);
   if (!m.coarse_grid) {
     fmt::print("  {:<26} {:.4f} m/s\n", "peak speed", m.peak_speed_m_s);
-    fmt::print("  {:<26} {:.4f} MPa (P_s = {:g} MPa)\n", "peak |load pressure|",
-               m.max_abs_load_pressure_pa * 1e-6, MakePlant(s)->ranges().supply_pressure_pa * 1e-6);
+    fmt::print("  {:<26} {:.4f} MPa (P_s = {:g} MPa)\n",
+               force ? "peak |P1 - P2|" : "peak |load pressure|", m.max_abs_load_pressure_pa * 1e-6,
+               MakePlant(s)->ranges().supply_pressure_pa * 1e-6);
   }
+  if (force) PrintForceMetrics(*force);
   fmt::print(
       "  {:<26} {}: {} steps ({} rejected), {} rhs evaluations, {} samples, {} spool-stop "
       "events\n\n",
@@ -110,7 +128,10 @@ int Run(const SimulateOptions& o) {
       o.scenario.empty() ? "the paper's closed loop (built-in default scenario)" : o.scenario;
   const SimulationResult r = Simulate(s);
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
-  const std::string metrics = MetricsToJson(m, r.counters, s.solver.method).dump(2) + "\n";
+  const std::optional<ForceMetrics> force = ComputeForceMetrics(r.signals, PressDwell(s));
+  nlohmann::ordered_json metrics_json = MetricsToJson(m, r.counters, s.solver.method);
+  if (force) metrics_json["chambers"] = ForceMetricsToJson(*force);
+  const std::string metrics = metrics_json.dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
   const std::filesystem::path dir(o.out);
   CreateOutputFolder(dir);
@@ -119,7 +140,7 @@ int Run(const SimulateOptions& o) {
   if (o.json) {
     std::fputs(metrics.c_str(), stdout);
   } else {
-    PrintSummary(name, s, m, r.counters, dir, r.signals.size());
+    PrintSummary(name, s, m, force, r.counters, dir, r.signals.size());
   }
   return 0;
 }

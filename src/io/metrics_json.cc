@@ -37,4 +37,20 @@ nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& 
   return j;
 }
 
+nlohmann::ordered_json ForceMetricsToJson(const ForceMetrics& m) {
+  nlohmann::ordered_json j;
+  j["max_cap_pressure_pa"] = m.max_cap_pressure_pa;
+  j["max_rod_pressure_pa"] = m.max_rod_pressure_pa;
+  j["min_chamber_pressure_pa"] = m.min_chamber_pressure_pa;
+  j["max_abs_piston_force_n"] = m.max_abs_piston_force_n;
+  j["dwell"] = nullptr;
+  if (m.dwell)
+    j["dwell"] = {{"start_s", m.dwell->start_s},
+                  {"covered_s", m.dwell->covered_s},
+                  {"mean_external_force_n", m.dwell->mean_external_force_n},
+                  {"max_external_force_error_n", m.dwell->max_external_force_error_n},
+                  {"mean_piston_force_n", m.dwell->mean_piston_force_n}};
+  return j;
+}
+
 }  // namespace hydroservo
