@@ -485,5 +485,15 @@ sys.exit(not (abs(c[\"dwell\"][\"mean_external_force_n\"]-5000)<20 and c[\"max_c
 run simulate --json
 check "the paper plant's metrics have no chambers" not grep -q chambers "$work/out"
 
+# An initial state beyond the stroke or the spool's stops is refused at its key, before any run.
+printf '[initial]\nposition_m = 0.5\n' >"$work/initial_out.toml"
+run simulate "$work/initial_out.toml" --out "$work/initial_out"
+check "an initial position beyond the stroke names its line and key" \
+  fails_with 'initial_out.toml:2:14: \[initial\] position_m: initial position_m = 0.5 lies outside the stroke \[-0.1, 0.1\] m'
+printf '[pressure_sensors]\nadc_bits = 12\n' >"$work/unused_sensors.toml"
+run simulate "$work/unused_sensors.toml" --out "$work/unused_sensors"
+check "pressure transducers no controller reads are refused" \
+  fails_with 'unused_sensors.toml:1:1: pressure_sensors: is read by the press_cycle controller only'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

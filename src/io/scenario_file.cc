@@ -247,6 +247,24 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
                   kind));
 }
 
+// An initial state the plant cannot start from (beyond the stroke or the spool's stops), refused
+// at the key it names rather than when the run starts.
+void RequireValidInitialState(const Scenario& s, const TomlTableReader& initial,
+                              const std::string& file) {
+  const std::unique_ptr<Plant> plant = MakePlant(s);
+  const std::vector<StateInfo> states(plant->states().begin(), plant->states().end());
+  try {
+    plant->ValidateInitialState(InitialState(s, states));
+  } catch (const std::invalid_argument& e) {
+    const std::string message = e.what();
+    for (const StateInfo& state : states)
+      if (initial.Has(state.name) &&
+          message.find(std::string(state.name) + " =") != std::string::npos)
+        initial.Fail(state.name, message);
+    throw ScenarioError(fmt::format("{}: {}", file, message));
+  }
+}
+
 void ReadSolver(TomlTableReader& t, const std::vector<StateInfo>& states, SolverOptions& o) {
   const std::string method = t.String("method", ToString(o.method));
   if (method == "dopri5") {
@@ -303,7 +321,8 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(fmt::format("{}: {}", file, e.what()));
   }
-  if (auto pressure = top.Table("pressure_sensors")) {
+  std::optional<TomlTableReader> pressure = top.Table("pressure_sensors");
+  if (pressure) {
     s.pressure_sensors = ReadPressureSensors(*pressure, ranges.supply_pressure_pa);
     pressure->RejectUnknownKeys();
   }
@@ -312,6 +331,12 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
     s.controller = ReadController(*controller, s.paper_plant(), ranges);
     controller->RejectUnknownKeys();
   }
+  // A transducer model no controller reads would look modelled and change nothing.
+  if (pressure && !std::holds_alternative<PressCycleOptions>(s.controller))
+    top.Fail("pressure_sensors",
+             "is read by the press_cycle controller only; this scenario's controller reads no "
+             "chamber pressure transducer (state feedback's load pressure has its own "
+             "pressure_adc_bits in [controller]): remove the table or use kind = \"press_cycle\"");
   if (auto reference = top.Table("reference")) {
     s.reference = ReadReference(*reference, "m");
     reference->RejectUnknownKeys();
@@ -342,6 +367,7 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
       }
     }
     initial->RejectUnknownKeys();
+    RequireValidInitialState(s, *initial, file);
   }
   if (auto sim = top.Table("simulation")) {
     s.duration_s = sim->Positive("duration_s", s.duration_s);

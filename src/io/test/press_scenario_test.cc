@@ -20,8 +20,12 @@ std::string ErrorOf(const std::string& text) {
   return "no error";
 }
 
+// The press cycle on the two-chamber plant: the controller that reads the transducers.
+constexpr const char* kPress =
+    "[plant]\nkind = \"two_chamber\"\n[controller]\nkind = \"press_cycle\"\n";
+
 TEST(PressScenario, ReadsThePressureSensors) {
-  const Scenario s = ParseScenario(R"(
+  const Scenario s = ParseScenario(std::string(kPress) + R"(
 [pressure_sensors]
 min_pressure_pa = -1e5
 max_pressure_pa = 25e6
@@ -36,8 +40,14 @@ seed = 77
   EXPECT_EQ(s.pressure_sensors.noise_std_pa, 2000.0);
   EXPECT_EQ(s.pressure_sensors.seed, 77u);
   // Unset, the full scale is the plant's supply pressure.
-  EXPECT_FALSE(ParseScenario("[pressure_sensors]\nadc_bits = 10\n", "q.toml")
+  EXPECT_FALSE(ParseScenario(std::string(kPress) + "[pressure_sensors]\nadc_bits = 10\n", "q.toml")
                    .pressure_sensors.max_pressure_pa.has_value());
+}
+
+TEST(PressScenario, PressureSensorsNoControllerReadsAreRefused) {
+  EXPECT_THAT(
+      ErrorOf("[pressure_sensors]\nadc_bits = 10\n"),
+      HasSubstr("s.toml:1:1: pressure_sensors: is read by the press_cycle controller only"));
 }
 
 TEST(PressScenario, BadPressureSensorsNameTheLineAndKey) {
