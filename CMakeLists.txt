@@ -114,6 +114,8 @@ add_library(hydroservo_core STATIC
   src/identification/frf_estimate.cc
   src/identification/tf_fit.cc
   src/identification/identify.cc
+  src/identification/srivc.cc
+  src/identification/state_variable_filter.cc
   src/identification/model_checks.cc
   src/report/plot.cc
   src/report/html_report.cc

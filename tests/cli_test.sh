@@ -495,5 +495,14 @@ run simulate "$work/unused_sensors.toml" --out "$work/unused_sensors"
 check "pressure transducers no controller reads are refused" \
   fails_with 'unused_sensors.toml:1:1: pressure_sensors: is read by the press_cycle controller only'
 
+# A step record is fitted in the time domain, which the summary says; --method is checked.
+printf '[plant]\ncoulomb_friction_n = 0.0\n[controller]\nkind = "pd_continuous"\n[reference]\nkind = "step"\nfinal_m = 0.001\ntime_s = 0.1\n[simulation]\nduration_s = 1.1\n' >"$work/cl_step.toml"
+run simulate "$work/cl_step.toml" --out "$work/cl_step"
+run identify "$work/cl_step/signals.csv" --order 3 --input reference_m --output position_m --bode-file "$work/cl_bode.csv"
+check "identify fits a closed-loop step record in the time domain" \
+  eval '[ "$code" -eq 0 ] && grep -q "start      time domain (SRIVC" "$work/out"'
+run identify "$work/cl_step/signals.csv" --order 3 --method spectral --bode-file "$work/cl_bode.csv"
+check "an unknown --method is refused with the allowed names" fails_with 'allowed: auto, frequency, time'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

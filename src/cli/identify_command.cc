@@ -30,6 +30,7 @@ struct IdentifyCliOptions {
   RecordColumns columns;
   std::string time_unit;  // empty: from the header
   std::string detrend = "initial";
+  std::string method = "auto";
   std::optional<double> skip_s;
   std::string validate;
   std::string bode_file = "identify_bode.csv";
@@ -110,7 +111,8 @@ void PrintRecord(const std::string& file, const RecordReport& r, const RecordCol
 
 int Run(const IdentifyCliOptions& o) {
   // Everything a user can get wrong is checked before the fit.
-  IdentifyOptions options{o.structure, o.skip_s, ParseDetrendMode(o.detrend)};
+  IdentifyOptions options{o.structure, o.skip_s, ParseDetrendMode(o.detrend),
+                          ParseIdentifyMethod(o.method)};
   options.Validate();
   RecordColumns columns = o.columns;
   if (!o.time_unit.empty()) columns.time_unit = ParseTimeUnit(o.time_unit);
@@ -159,6 +161,10 @@ int Run(const IdentifyCliOptions& o) {
     j["records"] = recs;
     j["validation"] =
         validation_report ? RecordJson(o.validate, *validation_report) : Json(nullptr);
+    j["start"] = {
+        {"method", result.time_domain ? "time" : "frequency"},
+        {"why_time_domain",
+         result.time_domain_reason.empty() ? Json(nullptr) : Json(result.time_domain_reason)}};
     j["frequency_domain_fit"] = {
         {"numerator", result.frequency_fit.Normalized().num().coefficients()},
         {"denominator", result.frequency_fit.Normalized().den().coefficients()},
@@ -176,6 +182,16 @@ int Run(const IdentifyCliOptions& o) {
     fmt::print("  num        {}\n", fmt::join(model.num().coefficients(), " "));
     fmt::print("  den        {}\n", fmt::join(model.den().coefficients(), " "));
     fmt::print("  poles      {}\n", FormatRoots(model.Poles()));
+    if (result.time_domain)
+      fmt::print("  start      time domain (SRIVC, any input){}\n",
+                 result.time_domain_reason.empty() ? std::string(" (--method time)")
+                                                   : ": " + result.time_domain_reason);
+    else
+      fmt::print(
+          "  start      frequency response at the excited lines{}\n",
+          result.time_domain_reason.empty()
+              ? std::string()
+              : " (fitted better than the time-domain start; " + result.time_domain_reason + ")");
     if (result.reflected_start_poles > 0)
       fmt::print(
           "  start      {} unstable pole(s) of the frequency-domain fit reflected into the "
@@ -226,6 +242,11 @@ void AddIdentifyCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--detrend", o->detrend,
                   "none, initial (the output less its first sample: a record from rest), mean or "
                   "linear (both columns)")
+      ->capture_default_str();
+  cmd->add_option("--method", o->method,
+                  "how the fit starts: frequency (periodic excitation: sine tests, multisines, "
+                  "chirps), time (SRIVC: any input, steps, logs, closed-loop records), or auto "
+                  "(frequency for periodic inputs, else both and the better fit)")
       ->capture_default_str();
   cmd->add_option("--validate", o->validate,
                   "validation record: fit % of the model from its estimated start");

@@ -243,7 +243,7 @@ Linearity AnalyzeLinearity(const IoRecord& r, const std::vector<double>& excited
     break;
   }
   if (period == 0.0) {
-    out.why_undefined = "the input is not periodic over the record (a chirp?)";
+    out.why_undefined = "the input is not periodic over the record (a step, a log or a chirp)";
     return out;
   }
   const double f0 = 1.0 / period;

@@ -42,7 +42,8 @@ FrfPoint EstimateAt(const IoRecord& r, double f_hz, double skip_s);
 /// the scatter of the excited lines from period to period is noise.
 struct Linearity {
   bool defined = false;
-  std::string why_undefined;  ///< e.g. "the input is not periodic over the record (a chirp?)"
+  std::string why_undefined;  ///< e.g. "the input is not periodic over the record (a step, a log or
+                              ///< a chirp)"
   double period_s = 0.0;
   int periods = 0;
   /// sqrt(output power at the non-excited lines / at the excited lines), in %.

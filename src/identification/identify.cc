@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "identification/srivc.h"
+
 namespace hydroservo {
 namespace {
 
@@ -75,14 +77,29 @@ double SkipFor(const IoRecord& r, std::optional<double> skip_s) {
   return r.t_s.front() + std::min(2.0, 0.2 * (r.t_s.back() - r.t_s.front()));
 }
 
-IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOptions& o) {
-  o.Validate();
-  IdentifyResult result;
-  std::vector<IoRecord> detrended = records;
-  std::vector<Removed> removed;
-  std::vector<Linearity> linearity;
-  for (IoRecord& r : detrended) {
-    removed.push_back(Detrend(r, o.detrend));
+IdentifyMethod ParseIdentifyMethod(const std::string& name) {
+  if (name == "auto") return IdentifyMethod::kAuto;
+  if (name == "frequency") return IdentifyMethod::kFrequency;
+  if (name == "time") return IdentifyMethod::kTime;
+  throw std::invalid_argument(
+      fmt::format("--method {}: unknown; allowed: auto, frequency, time", name));
+}
+
+namespace {
+
+constexpr double kFrequencyStartMargin = 0.99;
+
+Linearity NotPeriodic() {
+  Linearity l;
+  l.why_undefined = "no periodic excitation to measure it on (fitted in the time domain)";
+  return l;
+}
+
+// The frequency path's start: each record's lines, Levy + SK, a second start when that is
+// unstable. @throws std::invalid_argument when a record is not periodic or too few lines.
+void StartFromFrequencyResponse(const std::vector<IoRecord>& detrended, const IdentifyOptions& o,
+                                IdentifyResult& result, std::vector<Linearity>& linearity) {
+  for (const IoRecord& r : detrended) {
     const double skip = SkipFor(r, o.skip_s);
     const std::vector<double> lines = ExcitedFrequencies(r, skip);
     linearity.push_back(AnalyzeLinearity(r, lines, skip));
@@ -97,19 +114,61 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   });
   std::tie(result.frequency_fit, result.reflected_start_poles) =
       ReflectUnstablePoles(FitFrequencyResponse(result.frf, o.structure), o.structure);
-  OutputErrorResult oe = FitOutputError(detrended, result.frequency_fit, o.structure);
-  // Unstable poles in the frequency-domain fit are the mark of more parameters than the lines
-  // pin down, and the reflected start is often far from the optimum. A second start: the best
-  // lower structure whose frequency-domain fit is stable, padded with fast poles and zeros; the
-  // output-error fit with the lower cost is kept.
-  if (result.reflected_start_poles > 0) {
-    if (const auto start = BestLowerStart(detrended, result.frf, o.structure)) {
-      const OutputErrorResult second = FitOutputError(detrended, *start, o.structure);
-      if (second.cost < oe.cost) oe = second;
+}
+
+}  // namespace
+
+IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOptions& o) {
+  o.Validate();
+  IdentifyResult result;
+  std::vector<IoRecord> detrended = records;
+  std::vector<Removed> removed;
+  std::vector<Linearity> linearity;
+  for (IoRecord& r : detrended) removed.push_back(Detrend(r, o.detrend));
+  if (o.method != IdentifyMethod::kTime) {
+    try {
+      StartFromFrequencyResponse(detrended, o, result, linearity);
+    } catch (const std::invalid_argument& e) {
+      if (o.method == IdentifyMethod::kFrequency) throw;
+      result.time_domain_reason = e.what();
     }
   }
-  result.model = oe.model;
-  result.output_error_iterations = oe.iterations;
+  std::optional<OutputErrorResult> oe;
+  if (result.time_domain_reason.empty() && o.method != IdentifyMethod::kTime) {
+    oe = FitOutputError(detrended, result.frequency_fit, o.structure);
+    // Unstable poles in the frequency-domain fit are the mark of more parameters than the lines
+    // pin down, and the reflected start is often far from the optimum. A second start: the best
+    // lower structure whose frequency-domain fit is stable, padded with fast poles and zeros;
+    // the output-error fit with the lower cost is kept.
+    if (result.reflected_start_poles > 0) {
+      if (const auto start = BestLowerStart(detrended, result.frf, o.structure)) {
+        const OutputErrorResult second = FitOutputError(detrended, *start, o.structure);
+        if (second.cost < oe->cost) oe = second;
+      }
+    }
+    if (o.method == IdentifyMethod::kAuto)
+      for (std::size_t i = 0; i < detrended.size(); ++i)
+        if (!linearity[i].defined && result.time_domain_reason.empty())
+          result.time_domain_reason =
+              fmt::format("{}: {}", detrended[i].name, linearity[i].why_undefined);
+  }
+  // An input that is not periodic (a step, a log, a chirp) has no exact frequency response at
+  // its lines: the time-domain start is fitted too, and kept unless the frequency start ends
+  // clearly (1 %) better.
+  if (!result.time_domain_reason.empty() || o.method == IdentifyMethod::kTime) {
+    const TransferFunction start = FitTimeDomain(detrended, o.structure);
+    const OutputErrorResult time = FitOutputError(detrended, start, o.structure);
+    if (!oe || !(oe->cost < kFrequencyStartMargin * time.cost)) {
+      oe = time;
+      result.time_domain = true;
+      result.frequency_fit = start;
+      result.frf.clear();
+      result.reflected_start_poles = 0;
+      if (linearity.size() != detrended.size()) linearity.assign(detrended.size(), NotPeriodic());
+    }
+  }
+  result.model = oe->model;
+  result.output_error_iterations = oe->iterations;
   for (std::size_t i = 0; i < detrended.size(); ++i)
     result.records.push_back(Report(result.model, detrended[i], removed[i], linearity[i]));
   return result;
@@ -118,7 +177,13 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
 RecordReport ValidateOn(const TransferFunction& model, IoRecord r, const IdentifyOptions& o) {
   const Removed removed = Detrend(r, o.detrend);
   const double skip = SkipFor(r, o.skip_s);
-  return Report(model, r, removed, AnalyzeLinearity(r, ExcitedFrequencies(r, skip), skip));
+  Linearity linearity = NotPeriodic();
+  try {
+    linearity = AnalyzeLinearity(r, ExcitedFrequencies(r, skip), skip);
+  } catch (const std::invalid_argument&) {
+    // A validation record need not be periodic: its fit is measured all the same.
+  }
+  return Report(model, r, removed, linearity);
 }
 
 }  // namespace hydroservo

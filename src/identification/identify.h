@@ -4,6 +4,7 @@
 // on the time data from each record's estimated start.
 
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "identification/detrend.h"
@@ -13,12 +14,21 @@
 
 namespace hydroservo {
 
+/// How the fit starts: from the frequency response at the excited lines (periodic excitation:
+/// sine tests, multisines, chirps), from the records in the time domain (SRIVC: any input), or
+/// the first when every record allows it and the second otherwise.
+enum class IdentifyMethod { kAuto, kFrequency, kTime };
+
+/// @throws std::invalid_argument naming the allowed names.
+IdentifyMethod ParseIdentifyMethod(const std::string& name);
+
 struct IdentifyOptions {
   ModelStructure structure;
   /// Transient left out of the frequency estimates (s, >= 0); unset: a fifth of each record, at
   /// most 2 s.
   std::optional<double> skip_s = std::nullopt;
   DetrendMode detrend = DetrendMode::kInitial;
+  IdentifyMethod method = IdentifyMethod::kAuto;
   /// @throws std::invalid_argument naming --skip-s when it is negative, and the structure's rules.
   void Validate() const;
 };
@@ -32,7 +42,13 @@ struct RecordReport {
 };
 
 struct IdentifyResult {
-  TransferFunction frequency_fit{Polynomial({0.0}), Polynomial({1.0})};  ///< Levy + SK, stabilized
+  /// The start the output-error fit refined: Levy + SK on the frequency response (stabilized),
+  /// or the time-domain SRIVC estimate.
+  TransferFunction frequency_fit{Polynomial({0.0}), Polynomial({1.0})};
+  bool time_domain = false;  ///< which of the two it was
+  /// Why the time-domain start was tried, when chosen automatically: the frequency path's
+  /// refusal, or a record whose input is not periodic.
+  std::string time_domain_reason;
   /// Unstable poles of the Levy + SK fit reflected before OE; when there were any, the OE fit
   /// also starts from the best lower structure with a stable frequency-domain fit, padded with
   /// fast poles and zeros, and keeps the better of the two.

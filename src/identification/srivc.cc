@@ -1,0 +1,184 @@
+#include "identification/srivc.h"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include <Eigen/QR>
+
+#include "identification/state_variable_filter.h"
+
+namespace hydroservo {
+namespace {
+
+constexpr int kMaxIterations = 30;
+constexpr double kConverged = 1e-9;  ///< relative change of the scaled parameters
+constexpr int kStarts = 9;           ///< filter corners, log-spaced across the band
+
+// The parameters in time scaled by w_c (s = w_c s~), where the filtered derivatives are of one
+// size: A~(s~) = s~^n + a_{n-1} s~^{n-1} + ..., B~ likewise, a_k = a~_k w_c^(n-k).
+struct Scaled {
+  Eigen::VectorXd a;  ///< a~_0 .. a~_{n-1}
+  Eigen::VectorXd b;  ///< b~_0 .. b~_m
+};
+
+TransferFunction Unscaled(const Scaled& p, double wc) {
+  const auto n = p.a.size();
+  std::vector<double> den(static_cast<std::size_t>(n) + 1),
+      num(static_cast<std::size_t>(p.b.size()));
+  den[0] = 1.0;
+  for (Eigen::Index k = 0; k < n; ++k)
+    den[static_cast<std::size_t>(n - k)] = p.a(k) * std::pow(wc, static_cast<double>(n - k));
+  for (Eigen::Index k = 0; k < p.b.size(); ++k)
+    num[static_cast<std::size_t>(p.b.size() - 1 - k)] =
+        p.b(k) * std::pow(wc, static_cast<double>(n - k));
+  return TransferFunction(Polynomial(num), Polynomial(den));
+}
+
+// The filter 1/F(s~): the model's denominator with its right-half-plane roots reflected and its
+// integrator (and any root too slow for the record) moved to s~ = -1, so that it is stable.
+Polynomial Filter(const Scaled& p, double slowest_scaled) {
+  std::vector<double> c(static_cast<std::size_t>(p.a.size()) + 1);
+  c[0] = 1.0;
+  for (Eigen::Index k = 0; k < p.a.size(); ++k)
+    c[static_cast<std::size_t>(p.a.size() - k)] = p.a(k);
+  std::vector<Complex> roots = Polynomial(c).Roots();
+  for (Complex& r : roots) {
+    if (r.real() > 0) r = Complex(-r.real(), r.imag());
+    if (std::abs(r) < slowest_scaled) r = -1.0;
+  }
+  return Polynomial::FromRoots(roots);
+}
+
+struct Regression {
+  Eigen::MatrixXd phi, zeta;
+  Eigen::VectorXd target;
+};
+
+// Rows of every record: target y_f^(n), regressors -y_f^(k) (k = n-1 .. the integrator's 1 or 0)
+// and u_f^(k) (k = 0..m), instruments the same with the model's simulated output for y.
+Regression Build(const std::vector<IoRecord>& records, const ModelStructure& m,
+                 const Polynomial& filter, double dt_scaled,
+                 const std::optional<TransferFunction>& auxiliary) {
+  const int n = m.den_order, first = m.integrator ? 1 : 0;
+  const int cols = (n - first) + (m.num_order + 1);
+  Eigen::Index total = 0;
+  for (const IoRecord& r : records) total += static_cast<Eigen::Index>(r.y.size());
+  Regression g{Eigen::MatrixXd(total, cols), Eigen::MatrixXd(total, cols), Eigen::VectorXd(total)};
+  Eigen::Index row = 0;
+  for (const IoRecord& r : records) {
+    // The input held between samples, as the output-error fit and a DAC hold it; the outputs,
+    // measured and simulated, linear between them.
+    const Eigen::MatrixXd y = FilteredDerivatives(r.y, dt_scaled, filter, Hold::kFirst);
+    const Eigen::MatrixXd u = FilteredDerivatives(r.u, dt_scaled, filter, Hold::kZero);
+    const Eigen::MatrixXd x = auxiliary ? FilteredDerivatives(SimulateRecord(*auxiliary, r),
+                                                              dt_scaled, filter, Hold::kFirst)
+                                        : y;
+    const auto rows = y.rows();
+    for (int k = first; k < n; ++k) {
+      g.phi.block(row, k - first, rows, 1) = -y.col(k);
+      g.zeta.block(row, k - first, rows, 1) = -x.col(k);
+    }
+    for (int k = 0; k <= m.num_order; ++k) {
+      g.phi.block(row, n - first + k, rows, 1) = u.col(k);
+      g.zeta.block(row, n - first + k, rows, 1) = u.col(k);
+    }
+    g.target.segment(row, rows) = y.col(n);
+    row += rows;
+  }
+  return g;
+}
+
+std::optional<TransferFunction> Srivc(const std::vector<IoRecord>& records, const ModelStructure& m,
+                                      double dt_s, double wc, double slowest_rad_s) {
+  const int n = m.den_order, first = m.integrator ? 1 : 0;
+  Scaled p{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(m.num_order + 1)};
+  Polynomial filter =
+      Polynomial::FromRoots(std::vector<Complex>(static_cast<std::size_t>(n), -1.0));
+  std::optional<TransferFunction> auxiliary;
+  Eigen::VectorXd theta_old;
+  for (int it = 0; it < kMaxIterations; ++it) {
+    const Regression g = Build(records, m, filter, wc * dt_s, auxiliary);
+    // Columns scaled to unit norm: the normal equations of the instruments are then balanced.
+    const Eigen::VectorXd scale = g.phi.colwise().norm().cwiseMax(1e-300).cwiseInverse();
+    const Eigen::MatrixXd lhs =
+        (g.zeta * scale.asDiagonal()).transpose() * (g.phi * scale.asDiagonal());
+    const Eigen::VectorXd rhs = (g.zeta * scale.asDiagonal()).transpose() * g.target;
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(lhs);
+    if (qr.rank() < lhs.cols()) return std::nullopt;
+    const Eigen::VectorXd theta = scale.cwiseProduct(qr.solve(rhs));
+    if (!theta.allFinite()) return std::nullopt;
+    for (int k = first; k < n; ++k) p.a(k) = theta(k - first);
+    for (int k = 0; k <= m.num_order; ++k) p.b(k) = theta(n - first + k);
+    const TransferFunction model = Unscaled(p, wc);
+    auxiliary = ReflectUnstablePoles(model, m).first;
+    filter = Filter(p, slowest_rad_s / wc);
+    if (it > 0 && (theta - theta_old).norm() <= kConverged * theta.norm()) break;
+    theta_old = theta;
+  }
+  return auxiliary;
+}
+
+// The simulation error from rest, as the filters assume: an estimated start (an input offset and
+// initial states) could make up for a wrong model on a short record before the step.
+double FromRestCost(const std::vector<IoRecord>& records, const TransferFunction& g) {
+  double cost = 0.0;
+  for (const IoRecord& r : records) {
+    const std::vector<double> y = SimulateRecord(g, r);
+    double mean = 0.0;
+    for (double v : r.y) mean += v / static_cast<double>(r.y.size());
+    double error = 0.0, spread = 0.0;
+    for (std::size_t i = 0; i < y.size(); ++i) {
+      error += (r.y[i] - y[i]) * (r.y[i] - y[i]);
+      spread += (r.y[i] - mean) * (r.y[i] - mean);
+    }
+    cost += error / spread;
+  }
+  return cost;
+}
+
+}  // namespace
+
+TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m) {
+  m.Validate();
+  if (records.empty()) throw std::invalid_argument("no records to fit");
+  const double dt_s = records.front().t_s[1] - records.front().t_s[0];
+  double longest_s = 0.0;
+  std::size_t samples = 0;
+  for (const IoRecord& r : records) {
+    if (r.t_s.size() < 2 || !IsUniform(r) || std::abs((r.t_s[1] - r.t_s[0]) - dt_s) > 1e-6 * dt_s)
+      throw std::invalid_argument(fmt::format(
+          "{}: the time-domain fit needs every record sampled uniformly with one step ({:g} s "
+          "in {})",
+          r.name, dt_s, records.front().name));
+    longest_s = std::max(longest_s, r.t_s.back() - r.t_s.front());
+    samples += r.t_s.size();
+  }
+  if (samples < 10 * static_cast<std::size_t>(m.parameters()))
+    throw std::invalid_argument(
+        fmt::format("{} samples are too few for {} parameters (at least 10 per parameter)", samples,
+                    m.parameters()));
+  // The band the records can show: from one cycle over the longest record to a tenth of the
+  // sample rate.
+  const double w_low = 2.0 * M_PI / longest_s, w_high = 0.2 * M_PI / dt_s;
+  std::optional<TransferFunction> best;
+  double best_cost = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < kStarts; ++i) {
+    const double wc = w_low * std::pow(w_high / w_low, (i + 0.5) / kStarts);
+    const std::optional<TransferFunction> g = Srivc(records, m, dt_s, wc, 0.1 * w_low);
+    if (!g) continue;
+    const double cost = FromRestCost(records, *g);
+    if (std::isfinite(cost) && cost < best_cost) best = g, best_cost = cost;
+  }
+  if (!best)
+    throw std::invalid_argument(fmt::format(
+        "no time-domain estimate of {} poles and {} zeros: the records do not excite the "
+        "model enough (too short, or too little input change)",
+        m.den_order, m.num_order));
+  return *best;
+}
+
+}  // namespace hydroservo

@@ -1,0 +1,24 @@
+#pragma once
+// Continuous-time transfer functions from records with any input (steps, ramps, operational data,
+// a closed loop's reference to its output): the simplified refined instrumental variable method,
+// SRIVC (Young and Jakeman 1980; Garnier, Wang and Young 2008, the core of MATLAB's tfest on time
+// data and of the CONTSID toolbox).
+
+#include <vector>
+
+#include "identification/record.h"
+#include "identification/tf_fit.h"
+
+namespace hydroservo {
+
+/// The SRIVC estimate of structure m, jointly over the records, each from rest (detrended so).
+/// Each iteration filters u and y by 1/A(s) of the current model (state-variable filter), fits
+/// B and A by instrumental variables whose instruments come from the current model's simulated
+/// output, and repeats to convergence. A known integrator stays at s = 0 (the filter uses a
+/// stable pole in its place). Started from the filter (s + w_c)^n for w_c across the records'
+/// band; the estimate that simulates the records best is kept.
+/// @throws std::invalid_argument when the records are not uniformly sampled with one step, are
+///         shorter than the parameters need, or no start gives a model.
+TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m);
+
+}  // namespace hydroservo
