@@ -503,6 +503,11 @@ check "identify fits a closed-loop step record in the time domain" \
   eval '[ "$code" -eq 0 ] && grep -q "start      time domain (SRIVC" "$work/out"'
 run identify "$work/cl_step/signals.csv" --order 3 --method spectral --bode-file "$work/cl_bode.csv"
 check "an unknown --method is refused with the allowed names" fails_with 'allowed: auto, frequency, time'
+run identify "$work/cl_step/signals.csv" --order 1:6 --input reference_m --output position_m --bode-file "$work/cl_bode.csv"
+check "--order 1:6 recommends the closed loop's own five poles by AIC" \
+  grep -q "^ *5 *0 .*<- recommended (lowest AIC)" "$work/out"
+run identify "$work/cl_step/signals.csv" --order 4:2 --bode-file "$work/cl_bode.csv"
+check "an order range LOW > HIGH is refused" fails_with '\-\-order 4:2: LOW must not exceed HIGH'
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -7,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -34,7 +36,8 @@ struct IdentifyCliOptions {
   std::optional<double> skip_s;
   std::string validate;
   std::string bode_file = "identify_bode.csv";
-  ModelStructure structure;
+  std::string order;         // N, or LOW:HIGH for a choice by AIC
+  ModelStructure structure;  // its den_order set from `order`
   bool json = false;
   bool strict = false;
 };
@@ -109,15 +112,63 @@ void PrintRecord(const std::string& file, const RecordReport& r, const RecordCol
       lin.distortion_percent < 1.0 ? "close to linear" : "visibly nonlinear");
 }
 
+// --order N or LOW:HIGH, each a whole number from 1 to 20.
+std::pair<int, int> ParseOrders(const std::string& text) {
+  const auto colon = text.find(':');
+  const auto whole = [&](const std::string& part) {
+    std::size_t used = 0;
+    int v = 0;
+    try {
+      v = std::stoi(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || v < 1 || v > 20)
+      throw std::invalid_argument(fmt::format(
+          "--order {}: give a denominator order N or a range LOW:HIGH, whole numbers from 1 to 20",
+          text));
+    return v;
+  };
+  if (colon == std::string::npos) return {whole(text), whole(text)};
+  const int low = whole(text.substr(0, colon)), high = whole(text.substr(colon + 1));
+  if (low > high)
+    throw std::invalid_argument(fmt::format("--order {}: LOW must not exceed HIGH", text));
+  return {low, high};
+}
+
+struct OrderChoice {
+  ModelStructure structure;
+  double fit_percent;
+  std::optional<double> validation_fit;
+  double aic;
+};
+
+const OrderChoice& BestAic(const std::vector<OrderChoice>& choices) {
+  return *std::min_element(
+      choices.begin(), choices.end(),
+      [](const OrderChoice& a, const OrderChoice& b) { return a.aic < b.aic; });
+}
+
+void PrintOrderChoices(const std::vector<OrderChoice>& choices) {
+  const OrderChoice& best = BestAic(choices);
+  fmt::print("  orders     poles zeros   fit (%)  validation (%)          AIC\n");
+  for (const OrderChoice& c : choices)
+    fmt::print("             {:>5} {:>5} {:>9.2f} {:>15} {:>12.1f}{}\n", c.structure.den_order,
+               c.structure.num_order, c.fit_percent,
+               c.validation_fit ? fmt::format("{:.2f}", *c.validation_fit) : std::string("-"),
+               c.aic, &c == &best ? "  <- recommended (lowest AIC)" : "");
+}
+
 int Run(const IdentifyCliOptions& o) {
   // Everything a user can get wrong is checked before the fit.
   IdentifyOptions options{o.structure, o.skip_s, ParseDetrendMode(o.detrend),
                           ParseIdentifyMethod(o.method)};
+  options.structure.den_order = ParseOrders(o.order).second;
   options.Validate();
   RecordColumns columns = o.columns;
   if (!o.time_unit.empty()) columns.time_unit = ParseTimeUnit(o.time_unit);
   CheckWritable("--bode-file", o.bode_file);
-  const std::size_t min_samples = 10 * static_cast<std::size_t>(o.structure.parameters());
+  const std::size_t min_samples = 10 * static_cast<std::size_t>(options.structure.parameters());
   std::vector<IoRecord> records;
   std::vector<std::string> notes;
   for (const std::string& f : o.files) {
@@ -132,14 +183,34 @@ int Run(const IdentifyCliOptions& o) {
     validation = std::move(read.record);
   }
 
-  const IdentifyResult result = Identify(records, options);
+  // One fit per order of the range, each with the zeros asked for (at most order - 1); the
+  // lowest AIC is recommended and reported in full.
+  const auto [low_order, high_order] = ParseOrders(o.order);
+  std::vector<OrderChoice> choices;
+  std::optional<IdentifyResult> chosen;
+  for (int n = low_order; n <= high_order; ++n) {
+    IdentifyOptions trial = options;
+    trial.structure.den_order = n;
+    trial.structure.num_order = std::min(o.structure.num_order, n - 1);
+    trial.structure.Validate();
+    IdentifyResult r = Identify(records, trial);
+    OrderChoice c{trial.structure, r.mean_fit_percent(), std::nullopt, r.aic(trial.structure)};
+    if (validation) c.validation_fit = ValidateOn(r.model, *validation, trial).fit_percent;
+    if (choices.empty() || c.aic < BestAic(choices).aic) {
+      chosen = std::move(r);
+      options.structure = trial.structure;
+    }
+    choices.push_back(c);
+  }
+  const IdentifyResult& result = *chosen;
   const TransferFunction model = result.model.Normalized();
   const double fit = result.mean_fit_percent();
   std::optional<RecordReport> validation_report;
   if (validation) validation_report = ValidateOn(model, *validation, options);
   const std::optional<double> validation_fit =
       validation_report ? std::optional<double>(validation_report->fit_percent) : std::nullopt;
-  const std::vector<std::string> warnings = CheckModel(model, o.structure, fit, validation_fit);
+  const std::vector<std::string> warnings =
+      CheckModel(model, options.structure, fit, validation_fit);
 
   // The model first: a file that cannot be written must not take it with it.
   if (o.json) {
@@ -170,13 +241,26 @@ int Run(const IdentifyCliOptions& o) {
         {"denominator", result.frequency_fit.Normalized().den().coefficients()},
         {"reflected_unstable_poles", result.reflected_start_poles}};
     j["output_error_iterations"] = result.output_error_iterations;
+    if (choices.size() > 1) {
+      Json table = Json::array();
+      for (const OrderChoice& c : choices)
+        table.push_back(
+            {{"poles", c.structure.den_order},
+             {"zeros", c.structure.num_order},
+             {"fit_percent", c.fit_percent},
+             {"validation_fit_percent", c.validation_fit ? Json(*c.validation_fit) : Json(nullptr)},
+             {"aic", c.aic},
+             {"recommended", &c == &BestAic(choices)}});
+      j["order_selection"] = table;
+    }
     j["notes"] = notes;
     j["warnings"] = warnings;
     std::puts(j.dump(2).c_str());
   } else {
     fmt::print("hydroservo identify: {} record(s), {} frequency point(s), {} zeros / {} poles{}\n",
-               records.size(), result.frf.size(), o.structure.num_order, o.structure.den_order,
-               o.structure.integrator ? " (one at s = 0)" : "");
+               records.size(), result.frf.size(), options.structure.num_order,
+               options.structure.den_order, options.structure.integrator ? " (one at s = 0)" : "");
+    if (choices.size() > 1) PrintOrderChoices(choices);
     for (const std::string& n : notes) fmt::print("  note       {}\n", n);
     fmt::print("  model      {}\n", model.ToString());
     fmt::print("  num        {}\n", fmt::join(model.num().coefficients(), " "));
@@ -227,8 +311,9 @@ void AddIdentifyCommand(CLI::App& app, int& exit_code) {
       "identify", "fit a continuous transfer function to recorded input-output data");
   cmd->add_option("data", o->files, "CSV files with a time, an input and an output column")
       ->required();
-  cmd->add_option("--order", o->structure.den_order,
-                  "denominator order, the integrator included (eq. 11: 3 with --integrator)")
+  cmd->add_option("--order", o->order,
+                  "denominator order, the integrator included (eq. 11: 3 with --integrator), or "
+                  "a range LOW:HIGH: each fitted, the lowest AIC recommended and reported")
       ->required();
   cmd->add_option("--zeros", o->structure.num_order, "numerator order")->capture_default_str();
   cmd->add_flag("--integrator", o->structure.integrator, "a known pole at s = 0");

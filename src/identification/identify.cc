@@ -15,6 +15,9 @@ RecordReport Report(const TransferFunction& model, const IoRecord& r, const Remo
                     const Linearity& linearity) {
   RecordReport report{removed, SimulateFromEstimatedStart(model, r), linearity, 0.0};
   report.fit_percent = FitPercent(r.y, report.start.y);
+  for (std::size_t i = 0; i < r.y.size(); ++i)
+    report.sum_squared_error += (r.y[i] - report.start.y[i]) * (r.y[i] - report.start.y[i]);
+  report.samples = r.y.size();
   report.start.y.clear();
   return report;
 }
@@ -70,6 +73,15 @@ double IdentifyResult::mean_fit_percent() const {
   double sum = 0.0;
   for (const RecordReport& r : records) sum += r.fit_percent;
   return sum / static_cast<double>(records.size());
+}
+
+double IdentifyResult::aic(const ModelStructure& m) const {
+  double sse = 0.0;
+  std::size_t n = 0;
+  for (const RecordReport& r : records) sse += r.sum_squared_error, n += r.samples;
+  const double samples = static_cast<double>(n);
+  // A noise-free record can be fitted to rounding: its V is floored rather than ln 0.
+  return samples * std::log(std::max(sse / samples, 1e-300)) + 2.0 * m.parameters();
 }
 
 double SkipFor(const IoRecord& r, std::optional<double> skip_s) {

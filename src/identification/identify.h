@@ -38,7 +38,9 @@ struct RecordReport {
   Removed removed;       ///< by the detrending
   EstimatedStart start;  ///< the model's estimated start on it (its y left empty)
   Linearity linearity;
-  double fit_percent = 0.0;  ///< of `model`, from the estimated start
+  double fit_percent = 0.0;        ///< of `model`, from the estimated start
+  double sum_squared_error = 0.0;  ///< sum of (y - y_model)^2 over the record, from that start
+  std::size_t samples = 0;
 };
 
 struct IdentifyResult {
@@ -58,6 +60,10 @@ struct IdentifyResult {
   std::vector<RecordReport> records;  ///< per estimation record, in order
   int output_error_iterations = 0;
   double mean_fit_percent() const;
+  /// Akaike's criterion over the estimation records as MATLAB's aic: N ln(V) + 2 d, V the mean
+  /// squared error over all N samples and d the structure's parameters (the constant N (ln 2 pi
+  /// + 1) left out: it does not change the ranking).
+  double aic(const ModelStructure& m) const;
 };
 
 /// @throws std::invalid_argument when the records excite too few frequencies for the structure,
