@@ -508,6 +508,10 @@ check "--order 1:6 recommends the closed loop's own five poles by AIC" \
   grep -q "^ *5 *0 .*<- recommended (lowest AIC)" "$work/out"
 run identify "$work/cl_step/signals.csv" --order 4:2 --bode-file "$work/cl_bode.csv"
 check "an order range LOW > HIGH is refused" fails_with '\-\-order 4:2: LOW must not exceed HIGH'
+run identify "$work/cl_step/signals.csv" --order 3 --delay-s auto --input reference_m --output position_m --bode-file "$work/cl_bode.csv"
+check "--delay-s auto says the range it searched" grep -q "estimated in \[0, 0.05\] s" "$work/out"
+run identify "$work/cl_step/signals.csv" --order 3 --delay-s -1 --bode-file "$work/cl_bode.csv"
+check "a negative --delay-s is refused" fails_with 'delay-s -1: give a dead time >= 0 in seconds, or auto'
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

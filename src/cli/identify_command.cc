@@ -33,6 +33,8 @@ struct IdentifyCliOptions {
   std::string time_unit;  // empty: from the header
   std::string detrend = "initial";
   std::string method = "auto";
+  std::string delay = "0";  // seconds, or auto
+  double max_delay_s = 0.05;
   std::optional<double> skip_s;
   std::string validate;
   std::string bode_file = "identify_bode.csv";
@@ -60,16 +62,20 @@ void CheckWritable(const std::string& flag, const std::string& path) {
 }
 
 std::string BodeCsv(const IdentifyResult& result, const TransferFunction& model) {
+  // The model's response with its dead time e^{-jwT}.
+  const auto response = [&](double w) {
+    return model.FrequencyResponse(w) * std::polar(1.0, -w * result.delay_s);
+  };
   std::string csv =
       "frequency_rad_s,measured_magnitude_db,measured_phase_deg,model_magnitude_db,"
       "model_phase_deg,distortion_percent\n";
   for (const FrfPoint& p : result.frf) {
-    const double model_phase = PhaseDeg(model, p.frequency_rad_s);
-    csv +=
-        fmt::format("{},{},{},{},{},{}\n", p.frequency_rad_s, 20 * std::log10(std::abs(p.response)),
-                    NearestBranchDeg(std::arg(p.response) * 180 / M_PI, model_phase),
-                    20 * std::log10(std::abs(model.FrequencyResponse(p.frequency_rad_s))),
-                    model_phase, p.distortion_percent);
+    const double model_phase =
+        PhaseDeg(model, p.frequency_rad_s) - p.frequency_rad_s * result.delay_s * 180.0 / M_PI;
+    csv += fmt::format(
+        "{},{},{},{},{},{}\n", p.frequency_rad_s, 20 * std::log10(std::abs(p.response)),
+        NearestBranchDeg(std::arg(p.response) * 180 / M_PI, model_phase),
+        20 * std::log10(std::abs(response(p.frequency_rad_s))), model_phase, p.distortion_percent);
   }
   return csv;
 }
@@ -136,6 +142,21 @@ std::pair<int, int> ParseOrders(const std::string& text) {
   return {low, high};
 }
 
+// --delay-s T: a time in seconds (auto is taken before).
+double ParseDelay(const std::string& text) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !(v >= 0.0) || !std::isfinite(v))
+    throw std::invalid_argument(
+        fmt::format("--delay-s {}: give a dead time >= 0 in seconds, or auto", text));
+  return v;
+}
+
 struct OrderChoice {
   ModelStructure structure;
   double fit_percent;
@@ -164,6 +185,12 @@ int Run(const IdentifyCliOptions& o) {
   IdentifyOptions options{o.structure, o.skip_s, ParseDetrendMode(o.detrend),
                           ParseIdentifyMethod(o.method)};
   options.structure.den_order = ParseOrders(o.order).second;
+  if (o.delay == "auto") {
+    options.estimate_delay = true;
+  } else {
+    options.delay_s = ParseDelay(o.delay);
+  }
+  options.max_delay_s = o.max_delay_s;
   options.Validate();
   RecordColumns columns = o.columns;
   if (!o.time_unit.empty()) columns.time_unit = ParseTimeUnit(o.time_unit);
@@ -194,6 +221,7 @@ int Run(const IdentifyCliOptions& o) {
     trial.structure.num_order = std::min(o.structure.num_order, n - 1);
     trial.structure.Validate();
     IdentifyResult r = Identify(records, trial);
+    trial.delay_s = r.delay_s;
     OrderChoice c{trial.structure, r.mean_fit_percent(), std::nullopt, r.aic(trial.structure)};
     if (validation) c.validation_fit = ValidateOn(r.model, *validation, trial).fit_percent;
     if (choices.empty() || c.aic < BestAic(choices).aic) {
@@ -203,6 +231,7 @@ int Run(const IdentifyCliOptions& o) {
     choices.push_back(c);
   }
   const IdentifyResult& result = *chosen;
+  options.delay_s = result.delay_s;
   const TransferFunction model = result.model.Normalized();
   const double fit = result.mean_fit_percent();
   std::optional<RecordReport> validation_report;
@@ -241,6 +270,8 @@ int Run(const IdentifyCliOptions& o) {
         {"denominator", result.frequency_fit.Normalized().den().coefficients()},
         {"reflected_unstable_poles", result.reflected_start_poles}};
     j["output_error_iterations"] = result.output_error_iterations;
+    j["delay_s"] = result.delay_s;
+    j["delay_samples"] = result.delay_samples;
     if (choices.size() > 1) {
       Json table = Json::array();
       for (const OrderChoice& c : choices)
@@ -266,6 +297,13 @@ int Run(const IdentifyCliOptions& o) {
     fmt::print("  num        {}\n", fmt::join(model.num().coefficients(), " "));
     fmt::print("  den        {}\n", fmt::join(model.den().coefficients(), " "));
     fmt::print("  poles      {}\n", FormatRoots(model.Poles()));
+    if (options.estimate_delay || result.delay_samples > 0)
+      fmt::print("  delay      {:g} s ({} sample(s){}): the model is G(s) e^(-s {:g})\n",
+                 result.delay_s, result.delay_samples,
+                 options.estimate_delay
+                     ? fmt::format(", estimated in [0, {:g}] s", options.max_delay_s)
+                     : std::string(", the given delay to whole samples"),
+                 result.delay_s);
     if (result.time_domain)
       fmt::print("  start      time domain (SRIVC, any input){}\n",
                  result.time_domain_reason.empty() ? std::string(" (--method time)")
@@ -332,6 +370,12 @@ void AddIdentifyCommand(CLI::App& app, int& exit_code) {
                   "how the fit starts: frequency (periodic excitation: sine tests, multisines, "
                   "chirps), time (SRIVC: any input, steps, logs, closed-loop records), or auto "
                   "(frequency for periodic inputs, else both and the better fit)")
+      ->capture_default_str();
+  cmd->add_option("--delay-s", o->delay,
+                  "the input's dead time (s, rounded to whole samples), or auto: estimated in "
+                  "[0, --max-delay-s]")
+      ->capture_default_str();
+  cmd->add_option("--max-delay-s", o->max_delay_s, "the range --delay-s auto searches (s)")
       ->capture_default_str();
   cmd->add_option("--validate", o->validate,
                   "validation record: fit % of the model from its estimated start");

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "identification/delay.h"
 #include "identification/srivc.h"
 
 namespace hydroservo {
@@ -67,6 +68,11 @@ void IdentifyOptions::Validate() const {
   if (skip_s && !(*skip_s >= 0.0))
     throw std::invalid_argument(fmt::format(
         "--skip-s {:g}: must be >= 0 s (leave it out for a fifth of each record)", *skip_s));
+  if (!(delay_s >= 0.0 && std::isfinite(delay_s)))
+    throw std::invalid_argument(
+        fmt::format("--delay-s {:g}: must be a time >= 0 s, or auto", delay_s));
+  if (!(max_delay_s >= 0.0 && std::isfinite(max_delay_s)))
+    throw std::invalid_argument(fmt::format("--max-delay-s {:g}: must be >= 0 s", max_delay_s));
 }
 
 double IdentifyResult::mean_fit_percent() const {
@@ -137,6 +143,16 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   std::vector<Removed> removed;
   std::vector<Linearity> linearity;
   for (IoRecord& r : detrended) removed.push_back(Detrend(r, o.detrend));
+  const double dt_s =
+      detrended.front().t_s.size() > 1 ? detrended.front().t_s[1] - detrended.front().t_s[0] : 0.0;
+  if (o.estimate_delay) {
+    result.delay_samples = EstimateDelaySamples(
+        detrended, o.structure, static_cast<int>(std::floor(o.max_delay_s / dt_s + 1e-9)));
+  } else if (o.delay_s > 0.0) {
+    result.delay_samples = static_cast<int>(std::lround(o.delay_s / dt_s));
+  }
+  result.delay_s = result.delay_samples * dt_s;
+  for (IoRecord& r : detrended) r = DelayInput(std::move(r), result.delay_samples);
   if (o.method != IdentifyMethod::kTime) {
     try {
       StartFromFrequencyResponse(detrended, o, result, linearity);
@@ -188,6 +204,8 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
 
 RecordReport ValidateOn(const TransferFunction& model, IoRecord r, const IdentifyOptions& o) {
   const Removed removed = Detrend(r, o.detrend);
+  if (o.delay_s > 0.0 && r.t_s.size() > 1)
+    r = DelayInput(std::move(r), static_cast<int>(std::lround(o.delay_s / (r.t_s[1] - r.t_s[0]))));
   const double skip = SkipFor(r, o.skip_s);
   Linearity linearity = NotPeriodic();
   try {

@@ -29,7 +29,13 @@ struct IdentifyOptions {
   std::optional<double> skip_s = std::nullopt;
   DetrendMode detrend = DetrendMode::kInitial;
   IdentifyMethod method = IdentifyMethod::kAuto;
-  /// @throws std::invalid_argument naming --skip-s when it is negative, and the structure's rules.
+  /// The input's dead time (s): rounded to whole samples. Ignored when estimate_delay is set.
+  double delay_s = 0.0;
+  /// Estimate the dead time in [0, max_delay_s] (time-domain fits of each whole-sample delay).
+  bool estimate_delay = false;
+  double max_delay_s = 0.05;
+  /// @throws std::invalid_argument naming --skip-s when it is negative, --delay-s or
+  ///         --max-delay-s when negative or not finite, and the structure's rules.
   void Validate() const;
 };
 
@@ -59,6 +65,8 @@ struct IdentifyResult {
   std::vector<FrfPoint> frf;          ///< every record's lines, by frequency
   std::vector<RecordReport> records;  ///< per estimation record, in order
   int output_error_iterations = 0;
+  int delay_samples = 0;  ///< the input's dead time the model is fitted with
+  double delay_s = 0.0;   ///< the same in seconds: the model is model(s) e^{-s delay_s}
   double mean_fit_percent() const;
   /// Akaike's criterion over the estimation records as MATLAB's aic: N ln(V) + 2 d, V the mean
   /// squared error over all N samples and d the structure's parameters (the constant N (ln 2 pi
@@ -70,8 +78,8 @@ struct IdentifyResult {
 ///         or a line lies above a record's Nyquist frequency.
 IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOptions& o);
 
-/// The model on a record it was not fitted to: detrended as the estimation records, simulated
-/// from its estimated start.
+/// The model on a record it was not fitted to: detrended as the estimation records, its input
+/// delayed by o.delay_s (set it to the fit's delay_s), simulated from its estimated start.
 RecordReport ValidateOn(const TransferFunction& model, IoRecord r, const IdentifyOptions& o);
 
 /// The absolute time the frequency estimates of r start at.

@@ -142,9 +142,19 @@ double FromRestCost(const std::vector<IoRecord>& records, const TransferFunction
 
 }  // namespace
 
-TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m) {
+namespace {
+
+// The records' common sample step and the band they can show: from one cycle over the longest
+// record to a tenth of the sample rate. @throws when they do not share one uniform step.
+struct Band {
+  double dt_s, low_rad_s, high_rad_s;
+};
+
+Band RecordsBand(const std::vector<IoRecord>& records, const ModelStructure& m) {
   m.Validate();
   if (records.empty()) throw std::invalid_argument("no records to fit");
+  if (records.front().t_s.size() < 2)
+    throw std::invalid_argument(fmt::format("{}: fewer than two samples", records.front().name));
   const double dt_s = records.front().t_s[1] - records.front().t_s[0];
   double longest_s = 0.0;
   std::size_t samples = 0;
@@ -161,17 +171,30 @@ TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const Model
     throw std::invalid_argument(
         fmt::format("{} samples are too few for {} parameters (at least 10 per parameter)", samples,
                     m.parameters()));
-  // The band the records can show: from one cycle over the longest record to a tenth of the
-  // sample rate.
-  const double w_low = 2.0 * M_PI / longest_s, w_high = 0.2 * M_PI / dt_s;
-  std::optional<TransferFunction> best;
-  double best_cost = std::numeric_limits<double>::infinity();
+  return {dt_s, 2.0 * M_PI / longest_s, 0.2 * M_PI / dt_s};
+}
+
+}  // namespace
+
+std::optional<TimeDomainFit> FitTimeDomainFrom(const std::vector<IoRecord>& records,
+                                               const ModelStructure& m, double corner_rad_s) {
+  const Band band = RecordsBand(records, m);
+  const std::optional<TransferFunction> g =
+      Srivc(records, m, band.dt_s, corner_rad_s, 0.1 * band.low_rad_s);
+  if (!g) return std::nullopt;
+  const double cost = FromRestCost(records, *g);
+  if (!std::isfinite(cost)) return std::nullopt;
+  return TimeDomainFit{*g, corner_rad_s, cost};
+}
+
+TimeDomainFit BestTimeDomainFit(const std::vector<IoRecord>& records, const ModelStructure& m) {
+  const Band band = RecordsBand(records, m);
+  std::optional<TimeDomainFit> best;
   for (int i = 0; i < kStarts; ++i) {
-    const double wc = w_low * std::pow(w_high / w_low, (i + 0.5) / kStarts);
-    const std::optional<TransferFunction> g = Srivc(records, m, dt_s, wc, 0.1 * w_low);
-    if (!g) continue;
-    const double cost = FromRestCost(records, *g);
-    if (std::isfinite(cost) && cost < best_cost) best = g, best_cost = cost;
+    const double wc =
+        band.low_rad_s * std::pow(band.high_rad_s / band.low_rad_s, (i + 0.5) / kStarts);
+    const std::optional<TimeDomainFit> f = FitTimeDomainFrom(records, m, wc);
+    if (f && (!best || f->cost < best->cost)) best = f;
   }
   if (!best)
     throw std::invalid_argument(fmt::format(
@@ -179,6 +202,10 @@ TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const Model
         "model enough (too short, or too little input change)",
         m.den_order, m.num_order));
   return *best;
+}
+
+TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m) {
+  return BestTimeDomainFit(records, m).model;
 }
 
 }  // namespace hydroservo

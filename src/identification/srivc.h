@@ -4,6 +4,7 @@
 // SRIVC (Young and Jakeman 1980; Garnier, Wang and Young 2008, the core of MATLAB's tfest on time
 // data and of the CONTSID toolbox).
 
+#include <optional>
 #include <vector>
 
 #include "identification/record.h"
@@ -20,5 +21,19 @@ namespace hydroservo {
 /// @throws std::invalid_argument when the records are not uniformly sampled with one step, are
 ///         shorter than the parameters need, or no start gives a model.
 TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m);
+
+/// The SRIVC estimate from one filter corner w_c (rad/s), and its simulation error from rest
+/// (sum over the records of |y - y_model|^2 / |y - mean y|^2); nullopt when it gives no model.
+struct TimeDomainFit {
+  TransferFunction model;
+  double corner_rad_s;
+  double cost;
+};
+std::optional<TimeDomainFit> FitTimeDomainFrom(const std::vector<IoRecord>& records,
+                                               const ModelStructure& m, double corner_rad_s);
+
+/// The best corner's fit, as FitTimeDomain chooses it.
+/// @throws as FitTimeDomain.
+TimeDomainFit BestTimeDomainFit(const std::vector<IoRecord>& records, const ModelStructure& m);
 
 }  // namespace hydroservo

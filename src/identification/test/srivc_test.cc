@@ -11,6 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "identification/delay.h"
 #include "identification/identify.h"
 #include "identification/state_variable_filter.h"
 #include "linear/time_response.h"
@@ -143,6 +144,32 @@ TEST(Srivc, ForcingTheFrequencyPathOnAStepRecordUsesIt) {
   IdentifyOptions o{{2, 1, false}};
   o.method = IdentifyMethod::kFrequency;
   EXPECT_FALSE(Identify({StepRecord(SecondOrder(), 2.0, 0.0)}, o).time_domain);
+}
+
+TEST(Srivc, ADeadTimeIsEstimatedToTheSample) {
+  const TransferFunction g = SecondOrder();
+  IoRecord r = StepRecord(g, 2.0, 0.0);
+  r.y = SimulateRecord(g, DelayInput(r, 7));  // 7 ms between the command and its effect
+  IdentifyOptions o{{2, 1, false}};
+  o.estimate_delay = true;
+  o.max_delay_s = 0.02;
+  const IdentifyResult found = Identify({r}, o);
+  EXPECT_EQ(found.delay_samples, 7);
+  EXPECT_NEAR(found.delay_s, 0.007, 1e-12);
+  ExpectCoefficientsNear(found.model, g, 1e-6);
+  // Given instead of estimated, the same model.
+  IdentifyOptions given{{2, 1, false}};
+  given.delay_s = 0.007;
+  const IdentifyResult fixed = Identify({r}, given);
+  EXPECT_EQ(fixed.delay_samples, 7);
+  ExpectCoefficientsNear(fixed.model, g, 1e-6);
+}
+
+TEST(Srivc, DelayedInputHoldsItsFirstValue) {
+  IoRecord r;
+  r.u = {1, 2, 3, 4, 5};
+  EXPECT_EQ(DelayInput(r, 2).u, (std::vector<double>{1, 1, 1, 2, 3}));
+  EXPECT_EQ(DelayInput(r, 0).u, r.u);
 }
 
 }  // namespace
