@@ -116,6 +116,7 @@ add_library(hydroservo_core STATIC
   src/identification/identify.cc
   src/identification/srivc.cc
   src/identification/delay.cc
+  src/identification/discrete_fit.cc
   src/identification/state_variable_filter.cc
   src/identification/model_checks.cc
   src/report/plot.cc

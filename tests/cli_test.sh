@@ -512,6 +512,14 @@ run identify "$work/cl_step/signals.csv" --order 3 --delay-s auto --input refere
 check "--delay-s auto says the range it searched" grep -q "estimated in \[0, 0.05\] s" "$work/out"
 run identify "$work/cl_step/signals.csv" --order 3 --delay-s -1 --bode-file "$work/cl_bode.csv"
 check "a negative --delay-s is refused" fails_with 'delay-s -1: give a dead time >= 0 in seconds, or auto'
+# Discrete-time models: ARX and OE with their continuous equivalent; --order is not theirs.
+run identify "$work/cl_step/signals.csv" --discrete oe --na 3 --nb 2 --nk 1 --input reference_m --output position_m
+check "--discrete oe fits and prints its continuous equivalent" \
+  eval '[ "$code" -eq 0 ] && grep -q "^  continuous .*(the zero-order hold.s inverse)" "$work/out"'
+run identify "$work/cl_step/signals.csv" --discrete arx --order 3
+check "--discrete with --order is refused" fails_with 'discrete fits its own orders and delay'
+run identify "$work/cl_step/signals.csv" --discrete armax
+check "an unknown --discrete is refused" fails_with 'allowed: arx, oe'
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

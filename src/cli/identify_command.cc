@@ -16,6 +16,7 @@
 
 #include "cli/commands.h"
 #include "cli/format.h"
+#include "identification/discrete_fit.h"
 #include "identification/identify.h"
 #include "identification/model_checks.h"
 #include "io/atomic_file.h"
@@ -34,6 +35,8 @@ struct IdentifyCliOptions {
   std::string detrend = "initial";
   std::string method = "auto";
   std::string delay = "0";  // seconds, or auto
+  std::string discrete;     // arx or oe: a discrete-time model instead
+  DiscreteOrders discrete_orders;
   double max_delay_s = 0.05;
   std::optional<double> skip_s;
   std::string validate;
@@ -180,11 +183,65 @@ void PrintOrderChoices(const std::vector<OrderChoice>& choices) {
                c.aic, &c == &best ? "  <- recommended (lowest AIC)" : "");
 }
 
+// --discrete: the records (detrended as asked) fitted by ARX or OE in discrete time.
+int RunDiscrete(const IdentifyCliOptions& o, const std::vector<IoRecord>& records) {
+  if (!o.order.empty() || !o.validate.empty() || o.delay != "0")
+    throw std::invalid_argument(
+        "--discrete fits its own orders and delay (--na, --nb, --nk): leave out --order, "
+        "--delay-s and --validate");
+  const DiscreteModel kind = ParseDiscreteModel(o.discrete);
+  const DetrendMode detrend = ParseDetrendMode(o.detrend);
+  std::vector<IoRecord> detrended = records;
+  for (IoRecord& r : detrended) Detrend(r, detrend);
+  const DiscreteFit fit = FitDiscrete(detrended, kind, o.discrete_orders);
+  const DiscreteOrders& d = o.discrete_orders;
+  if (o.json) {
+    Json j;
+    j["discrete"] = o.discrete;
+    j["na"] = d.na, j["nb"] = d.nb, j["nk"] = d.nk;
+    j["sample_time_s"] = fit.model.sample_time_s();
+    j["numerator"] = fit.model.num().coefficients();
+    j["denominator"] = fit.model.den().coefficients();
+    j["fit_percent_per_record"] = fit.fit_percent;
+    j["continuous"] = nullptr;
+    if (fit.continuous)
+      j["continuous"] = {{"numerator", fit.continuous->Normalized().num().coefficients()},
+                         {"denominator", fit.continuous->Normalized().den().coefficients()}};
+    j["no_continuous_because"] = fit.continuous ? Json(nullptr) : Json(fit.no_continuous_because);
+    std::puts(j.dump(2).c_str());
+    return 0;
+  }
+  fmt::print("hydroservo identify: {} record(s), discrete {} with na = {}, nb = {}, nk = {}\n",
+             records.size(), o.discrete == "arx" ? "ARX" : "output error", d.na, d.nb, d.nk);
+  fmt::print("  model      {}\n", fit.model.ToString());
+  fmt::print("  poles      {} (z)\n", FormatRoots(fit.model.Poles()));
+  if (fit.continuous) {
+    fmt::print("  continuous {} (the zero-order hold's inverse)\n",
+               fit.continuous->Normalized().ToString());
+    fmt::print("  poles      {} (s)\n", FormatRoots(fit.continuous->Poles()));
+  } else {
+    fmt::print("  continuous none: {}\n", fit.no_continuous_because);
+  }
+  for (std::size_t i = 0; i < records.size(); ++i)
+    fmt::print("    {}: fit {:.2f} % (simulated from rest, detrend {})\n", o.files[i],
+               fit.fit_percent[i], o.detrend);
+  for (std::size_t i = 0; i < records.size(); ++i)
+    if (!(fit.fit_percent[i] > 0.0))
+      fmt::print(stderr,
+                 "hydroservo: warning: {}: the model does not simulate the record (fit {:.4g} %): "
+                 "ARX's equation error weighs the fast end at a high sample rate; try --discrete "
+                 "oe, other orders, or a continuous fit (--order)\n",
+                 o.files[i], fit.fit_percent[i]);
+  return 0;
+}
+
 int Run(const IdentifyCliOptions& o) {
   // Everything a user can get wrong is checked before the fit.
   IdentifyOptions options{o.structure, o.skip_s, ParseDetrendMode(o.detrend),
                           ParseIdentifyMethod(o.method)};
-  options.structure.den_order = ParseOrders(o.order).second;
+  if (o.discrete.empty() && o.order.empty())
+    throw std::invalid_argument("--order is required (or --discrete arx|oe with --na, --nb, --nk)");
+  if (o.discrete.empty()) options.structure.den_order = ParseOrders(o.order).second;
   if (o.delay == "auto") {
     options.estimate_delay = true;
   } else {
@@ -202,6 +259,10 @@ int Run(const IdentifyCliOptions& o) {
     RecordFile read = ReadRecord(f, columns, min_samples);
     if (!read.notes.empty()) notes.push_back(f + ": " + read.notes);
     records.push_back(std::move(read.record));
+  }
+  if (!o.discrete.empty()) {
+    for (const std::string& n : notes) fmt::print(stderr, "hydroservo: note: {}\n", n);
+    return RunDiscrete(o, records);
   }
   std::optional<IoRecord> validation;
   if (!o.validate.empty()) {
@@ -351,8 +412,7 @@ void AddIdentifyCommand(CLI::App& app, int& exit_code) {
       ->required();
   cmd->add_option("--order", o->order,
                   "denominator order, the integrator included (eq. 11: 3 with --integrator), or "
-                  "a range LOW:HIGH: each fitted, the lowest AIC recommended and reported")
-      ->required();
+                  "a range LOW:HIGH: each fitted, the lowest AIC recommended and reported");
   cmd->add_option("--zeros", o->structure.num_order, "numerator order")->capture_default_str();
   cmd->add_flag("--integrator", o->structure.integrator, "a known pole at s = 0");
   cmd->add_option("--time", o->columns.time,
@@ -376,6 +436,15 @@ void AddIdentifyCommand(CLI::App& app, int& exit_code) {
                   "[0, --max-delay-s]")
       ->capture_default_str();
   cmd->add_option("--max-delay-s", o->max_delay_s, "the range --delay-s auto searches (s)")
+      ->capture_default_str();
+  cmd->add_option("--discrete", o->discrete,
+                  "arx or oe: a discrete-time model A(q) y = B(q) u(t - nk) (arx) or y = B(q) / "
+                  "F(q) u(t - nk) (oe), with its continuous equivalent when one exists");
+  cmd->add_option("--na", o->discrete_orders.na, "--discrete: poles (A or F)")
+      ->capture_default_str();
+  cmd->add_option("--nb", o->discrete_orders.nb, "--discrete: coefficients of B")
+      ->capture_default_str();
+  cmd->add_option("--nk", o->discrete_orders.nk, "--discrete: delay in samples")
       ->capture_default_str();
   cmd->add_option("--validate", o->validate,
                   "validation record: fit % of the model from its estimated start");
