@@ -106,6 +106,9 @@ IdentifyMethod ParseIdentifyMethod(const std::string& name) {
 namespace {
 
 constexpr double kFrequencyStartMargin = 0.99;
+// A cost difference below this (the squared error relative to the output's spread) is rounding:
+// two fits of noise-free data both at 1e-20 are equally good.
+constexpr double kNegligibleCost = 1e-12;
 
 Linearity NotPeriodic() {
   Linearity l;
@@ -186,7 +189,7 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   if (!result.time_domain_reason.empty() || o.method == IdentifyMethod::kTime) {
     const TransferFunction start = FitTimeDomain(detrended, o.structure);
     const OutputErrorResult time = FitOutputError(detrended, start, o.structure);
-    if (!oe || !(oe->cost < kFrequencyStartMargin * time.cost)) {
+    if (!oe || !(oe->cost < kFrequencyStartMargin * time.cost - kNegligibleCost)) {
       oe = time;
       result.time_domain = true;
       result.frequency_fit = start;

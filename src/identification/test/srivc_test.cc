@@ -172,5 +172,35 @@ TEST(Srivc, DelayedInputHoldsItsFirstValue) {
   EXPECT_EQ(DelayInput(r, 0).u, r.u);
 }
 
+// A ramp up and back down (a press stroke's shape) and a step record of the same plant, fitted
+// jointly, each record with its own start.
+TEST(Srivc, RampAndStepRecordsFittedJointly) {
+  const TransferFunction g = SecondOrder();
+  IoRecord ramp;
+  ramp.name = "ramp.csv";
+  for (int k = 0; k <= 2000; ++k) {
+    const double t = k * 1e-3;
+    ramp.t_s.push_back(t);
+    ramp.u.push_back(t < 0.2 ? 0.0 : t < 1.0 ? (t - 0.2) : std::max(0.0, 0.8 - 2 * (t - 1.0)));
+  }
+  ramp.y = SimulateRecord(g, ramp);
+  IdentifyOptions o{{2, 1, false}};
+  const IdentifyResult r = Identify({ramp, StepRecord(g, 2.0, 0.0)}, o);
+  EXPECT_TRUE(r.time_domain);
+  ASSERT_EQ(r.records.size(), 2u);
+  ExpectCoefficientsNear(r.model, g, 1e-6);
+}
+
+TEST(Srivc, AnInputThatDoesNotMoveIsRefused) {
+  IoRecord r;
+  r.name = "still.csv";
+  for (int k = 0; k < 2000; ++k) r.t_s.push_back(k * 1e-3), r.u.push_back(0.0), r.y.push_back(0.0);
+  EXPECT_THAT(
+      [&] {
+        FitTimeDomain({r}, {2, 1, false});
+      },
+      ::testing::ThrowsMessage<std::invalid_argument>(HasSubstr("do not excite")));
+}
+
 }  // namespace
 }  // namespace hydroservo
