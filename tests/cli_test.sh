@@ -457,5 +457,33 @@ check "tune on the two-chamber plant refuses by its own name" fails_with '^hydro
 run params --kind two_chamber --set paper-table1
 check "params refuses a parameter set for the two-chamber plant" fails_with 'the two_chamber plant has none'
 
+# Issue 11.1: tune prints and writes every gain it used, and --out reproduces the tuned loop.
+json_number() {  # json_number FILE KEY: the first number of "KEY" in FILE
+  sed -n "s/.*\"$2\": \([-0-9.eE+]*\).*/\1/p" "$1" | head -1
+}
+same_numbers() {  # same_numbers FILE_A FILE_B KEY...: each KEY's number equal in both
+  local a=$1 b=$2
+  shift 2
+  for key in "$@"; do
+    awk -v x="$(json_number "$a" "$key")" -v y="$(json_number "$b" "$key")" \
+      'BEGIN { exit !(x != "" && x + 0 == y + 0) }' || return 1
+  done
+}
+run tune --controller pid --max-evaluations 20 --json --out "$work/tuned_pid.toml"
+cp "$work/out" "$work/tune_pid.json"
+check "tune --json has the velocity feedforward it used" grep -q '"velocity_feedforward_v_s_per_m": [1-9]' "$work/tune_pid.json"
+run simulate "$work/tuned_pid.toml" --json --out "$work/tuned_pid"
+check "the tuned scenario runs" [ "$code" -eq 0 ]
+check "simulate on tune --out gives the tuned metrics" same_numbers "$work/tune_pid.json" "$work/out" \
+  rise_time_s settling_time_s overshoot_percent final_position_m rms_tracking_error_m rhs_evaluations
+check "the tuned file holds the tuned gains" eval "grep -q \"^kp_v_per_m = \$(json_number $work/tune_pid.json kp_v_per_m)\$\" $work/tuned_pid.toml"
+run tune --controller pd --max-evaluations 20 --out "$work/tuned_pd.toml"
+check "tune pd prints the pd kind" grep -q 'kind = "pd_microcontroller"' "$work/out"
+check "tune pd prints no feedforward gain (the pd kinds have none)" not grep -q velocity_feedforward "$work/out"
+run simulate "$work/tuned_pd.toml" --out "$work/tuned_pd"
+check "the tuned pd scenario runs as pd_microcontroller" grep -q "microcontroller PD: Kp" "$work/out"
+run tune --controller pd --min-gain-margin-db 60 --out "$work/infeasible.toml"
+check "an infeasible tune writes no scenario" eval '[ "$code" -ne 0 ] && [ ! -e "$work/infeasible.toml" ]'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -15,6 +15,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 Reference Reference::Step(const StepShape& s) {
   Reference r;
   r.kind_ = Kind::kStep;
+  r.shape_ = s;
   r.segments_ = {{-std::numeric_limits<double>::infinity(), s.initial, 0, 0},
                  {s.time_s, s.final, 0, 0}};
   r.step_target_ = s.final;
@@ -24,6 +25,7 @@ Reference Reference::Step(const StepShape& s) {
 
 Reference Reference::Ramp(const RampShape& s) {
   Reference r;
+  r.shape_ = s;
   r.step_target_ = kNaN;
   r.segments_ = {{-std::numeric_limits<double>::infinity(), s.initial, 0, 0},
                  {s.start_s, s.initial, s.rate_per_s, 0}};
@@ -40,12 +42,16 @@ Reference Reference::Ramp(const RampShape& s) {
 
 Reference Reference::Sine(const SineShape& s) {
   // sin(x) = cos(x - pi/2): the sine starts from its offset.
-  return Multisine({s.offset, {{s.amplitude, s.frequency_hz, -0.5 * std::numbers::pi}}, s.start_s});
+  Reference r =
+      Multisine({s.offset, {{s.amplitude, s.frequency_hz, -0.5 * std::numbers::pi}}, s.start_s});
+  r.shape_ = s;
+  return r;
 }
 
 Reference Reference::Multisine(const MultisineShape& s) {
   Reference r;
   r.kind_ = Kind::kMultisine;
+  r.shape_ = s;
   r.multisine_ = s;
   r.step_target_ = kNaN;
   r.breakpoints_s_ = {s.start_s};
@@ -55,6 +61,7 @@ Reference Reference::Multisine(const MultisineShape& s) {
 Reference Reference::Chirp(const ChirpShape& s) {
   Reference r;
   r.kind_ = Kind::kChirp;
+  r.shape_ = s;
   r.chirp_ = s;
   r.step_target_ = kNaN;
   r.breakpoints_s_ = {s.start_s, s.start_s + s.duration_s};
@@ -63,6 +70,7 @@ Reference Reference::Chirp(const ChirpShape& s) {
 
 Reference Reference::PressStroke(const PressStrokeShape& s) {
   Reference r;
+  r.shape_ = s;
   r.step_target_ = kNaN;
   double t = 0.0;
   double x = s.start;

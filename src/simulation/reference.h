@@ -3,6 +3,7 @@
 // one unit (metres for a position reference, volts for an open-loop command).
 
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace hydroservo {
@@ -74,6 +75,10 @@ struct ValueRange {
 /// A reference as constant-acceleration segments, evaluated exactly at any time.
 class Reference {
  public:
+  /// The shape it was made from (a sine as its SineShape), for writing it back to a file.
+  using Shape =
+      std::variant<StepShape, RampShape, SineShape, MultisineShape, ChirpShape, PressStrokeShape>;
+
   static Reference Step(const StepShape& s);
   static Reference Ramp(const RampShape& s);
   static Reference Sine(const SineShape& s);
@@ -94,6 +99,9 @@ class Reference {
   /// Final value of a step (the target), NaN for other shapes.
   double StepTarget() const { return scale_ * step_target_; }
   bool is_step() const { return kind_ == Kind::kStep; }
+  const Shape& shape() const { return shape_; }
+  /// The factor Scaled() applied to the shape (1 unless scaled).
+  double scale() const { return scale_; }
   /// Times where the reference or one of its derivatives jumps: the integrator stops there.
   const std::vector<double>& breakpoints_s() const { return breakpoints_s_; }
 
@@ -106,6 +114,7 @@ class Reference {
   double RawDerivative(double t_s, int order) const;
 
   Kind kind_ = Kind::kPiecewise;
+  Shape shape_;
   double scale_ = 1.0;
   std::vector<Segment> segments_;
   MultisineShape multisine_;

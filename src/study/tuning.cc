@@ -27,26 +27,38 @@ double Itae(const SignalLog& log) {
 struct Problem {
   const Scenario* base;
   const TuningOptions* options;
-  MicrocontrollerLawOptions law;  // the design the gains scale
+  ControllerOptions start;  // the design the gains scale: pd_ or pid_microcontroller
+  double kp0, ki0, kd0;
   double initial_step_itae = 0.0, initial_press_itae = 0.0;
   int evaluations = 0;
   bool integral;
 
   // Gains from the search variables: log factors of the initial ones.
   void Gains(const std::vector<double>& x, double* kp, double* ki, double* kd) const {
-    *kp = law.law.kp_v_per_m * std::exp(x[0]);
-    *kd = law.law.kd_v_s_per_m * std::exp(x[1]);
-    *ki = integral ? law.law.ki_v_per_m_s * std::exp(x[2]) : 0.0;
+    *kp = kp0 * std::exp(x[0]);
+    *kd = kd0 * std::exp(x[1]);
+    *ki = integral ? ki0 * std::exp(x[2]) : 0.0;
+  }
+
+  // The start's controller with these gains: what the run and the written scenario hold.
+  ControllerOptions Controller(double kp, double ki, double kd) const {
+    ControllerOptions c = start;
+    if (auto* pd = std::get_if<MicrocontrollerPdOptions>(&c)) {
+      pd->kp_v_per_m = kp;
+      pd->kd_v_s_per_m = kd;
+    } else {
+      auto& law = std::get<MicrocontrollerLawOptions>(c).law;
+      law.kp_v_per_m = kp;
+      law.ki_v_per_m_s = ki;
+      law.kd_v_s_per_m = kd;
+    }
+    return c;
   }
 
   std::pair<double, double> Itaes(double kp, double ki, double kd) {
     ++evaluations;
-    MicrocontrollerLawOptions o = law;
-    o.law.kp_v_per_m = kp;
-    o.law.ki_v_per_m_s = ki;
-    o.law.kd_v_s_per_m = kd;
     Scenario step = *base, press = *base;
-    step.controller = press.controller = o;
+    step.controller = press.controller = Controller(kp, ki, kd);
     const PressStrokeShape shape;
     press.reference = Reference::PressStroke(shape);
     press.initial_state = {};
@@ -140,10 +152,18 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   p.base = &base;
   p.options = &o;
   p.integral = o.controller == "pid";
-  p.law = std::get<MicrocontrollerLawOptions>(ControllerFor("pid", base));
-  if (!p.integral) p.law.law.ki_v_per_m_s = 0.0;
-  const auto [step0, press0] =
-      p.Itaes(p.law.law.kp_v_per_m, p.law.law.ki_v_per_m_s, p.law.law.kd_v_s_per_m);
+  // pd: the paper's PD in the base's microcontroller, as pd_microcontroller runs it (no
+  // feedforward, which that kind has no key for); pid: the designed PID with its feedforward.
+  p.start = ControllerFor(o.controller, base);
+  double feedforward = 0.0;
+  if (const auto* pd = std::get_if<MicrocontrollerPdOptions>(&p.start)) {
+    p.kp0 = pd->kp_v_per_m, p.ki0 = 0.0, p.kd0 = pd->kd_v_s_per_m;
+  } else {
+    const LawOptions& law = std::get<MicrocontrollerLawOptions>(p.start).law;
+    p.kp0 = law.kp_v_per_m, p.ki0 = law.ki_v_per_m_s, p.kd0 = law.kd_v_s_per_m;
+    feedforward = law.velocity_feedforward_v_s_per_m;
+  }
+  const auto [step0, press0] = p.Itaes(p.kp0, p.ki0, p.kd0);
   p.initial_step_itae = step0;
   p.initial_press_itae = press0;
   const unsigned n = p.integral ? 3 : 2;
@@ -167,9 +187,12 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
     r.message = fmt::format("the search stopped: {}", e.what());
   }
   p.Gains(x, &r.kp_v_per_m, &r.ki_v_per_m_s, &r.kd_v_s_per_m);
-  r.initial_kp = p.law.law.kp_v_per_m;
-  r.initial_ki = p.law.law.ki_v_per_m_s;
-  r.initial_kd = p.law.law.kd_v_s_per_m;
+  r.initial_kp = p.kp0;
+  r.initial_ki = p.ki0;
+  r.initial_kd = p.kd0;
+  r.velocity_feedforward_v_s_per_m = feedforward;
+  r.tuned = base;
+  r.tuned.controller = p.Controller(r.kp_v_per_m, r.ki_v_per_m_s, r.kd_v_s_per_m);
   r.objective = best;
   r.initial_objective = 2.0;
   const LoopCheck c = CheckLoop(base, r.kp_v_per_m, r.ki_v_per_m_s, r.kd_v_s_per_m);

@@ -25,9 +25,14 @@ struct TuningOptions {
 inline constexpr double kMarginToleranceDbOrDeg = 1e-3;
 
 struct TuningResult {
-  double kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m;  ///< tuned
+  double kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m;  ///< tuned (Ki = 0 for pd)
   double initial_kp, initial_ki, initial_kd;      ///< the starting design
-  double objective, initial_objective;            ///< sum of the ITAEs, each over its start's
+  /// The PID's velocity feedforward 1 / K_v, kept from the design (0 for pd, which has none).
+  double velocity_feedforward_v_s_per_m;
+  /// The base with the tuned controller (pd_microcontroller or pid_microcontroller in the base's
+  /// microcontroller): the run the step term of the objective measured.
+  Scenario tuned;
+  double objective, initial_objective;  ///< sum of the ITAEs, each over its start's
   /// The tuned linearized loop's smallest margins and where they are read; a margin is infinite
   /// (its frequency NaN) when the loop has no crossover of that kind.
   double gain_margin_db, phase_crossover_rad_s, phase_margin_deg, gain_crossover_rad_s;
@@ -41,9 +46,11 @@ struct TuningResult {
 };
 
 /// The objective runs the scenario's microcontroller (its sample period, delay and PWM) on the
-/// 39 mm step and the press stroke; the valve's saturation and stops are in the model itself.
-/// The margins are those of C(s) G(s) e^{-s (d + 1/2) T} with G the 5-state linearization at rest
-/// and the delay of d samples and the hold as a first-order Pade approximation.
+/// scenario's own reference and the press stroke: pd as pd_microcontroller (Kp, Kd), pid as
+/// pid_microcontroller (Kp, Ki, Kd and the designed velocity feedforward); the valve's saturation
+/// and stops are in the model itself. The margins are those of C(s) G(s) e^{-s (d + 1/2) T} with G
+/// the 5-state linearization at rest and the delay of d samples and the hold as a first-order Pade
+/// approximation.
 TuningResult Tune(const Scenario& base, const TuningOptions& o);
 
 struct LoopCheck {

@@ -3,7 +3,12 @@
 #include <cmath>
 #include <string>
 
+#include <fmt/format.h>
+
 #include <gtest/gtest.h>
+
+#include "io/scenario_file.h"
+#include "io/scenario_toml.h"
 
 namespace hydroservo {
 namespace {
@@ -52,6 +57,57 @@ TEST(Tuning, AFloorNoGainsCanMeetIsReportedAsInfeasible) {
   const Complex at = l.FrequencyResponse(r.gain_crossover_rad_s);
   EXPECT_NEAR(std::abs(at), 1.0, 1e-12);
   EXPECT_NEAR(r.phase_margin_deg, 180.0 + std::arg(at) * 180 / M_PI, 1e-9);
+}
+
+// Issue 11: `--controller pd` tuned the PID with Ki = 0 plus a velocity feedforward no pd kind
+// accepts, and printed Kp and Kd alone, so copying them gave another loop. The tuned scenario, as
+// written to a file and read back, must give the objective the search reported: the ITAE of the
+// step and of the press stroke, each over the starting design's, recomputed here from the file's
+// runs and the start the reader builds from the kind alone (the paper's PD, the designed PID).
+double Itae(const Scenario& s) {
+  const SignalLog log = Simulate(s).signals;
+  const auto t = log.Column("t_s"), r = log.Column("reference_m"), y = log.Column("position_m");
+  double sum = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    sum += t[i] * std::abs(r[i] - y[i]) * (t[i] - t[i - 1]);
+  return sum;
+}
+
+Scenario PressStroke(Scenario s) {
+  s.reference = Reference::PressStroke({});
+  s.initial_state = {};
+  s.initial_state.Set("position_m", PressStrokeShape{}.start);
+  s.duration_s = s.reference.breakpoints_s().back() + 0.5;
+  return s;
+}
+
+TEST(Tuning, TheWrittenScenarioReproducesTheTunedObjective) {
+  for (const char* controller : {"pd", "pid"}) {
+    TuningOptions o;
+    o.controller = controller;
+    o.max_evaluations = 20;
+    const TuningResult r = Tune(DefaultScenario(), o);
+    const Scenario file = ParseScenario(ScenarioToToml(r.tuned), "tuned.toml");
+    const Scenario start = ParseScenario(
+        fmt::format("[controller]\nkind = \"{}_microcontroller\"\n", controller), "start.toml");
+    const double objective =
+        Itae(file) / Itae(start) + Itae(PressStroke(file)) / Itae(PressStroke(start));
+    EXPECT_NEAR(objective, r.objective, 1e-12) << controller;
+    EXPECT_LT(r.objective, r.initial_objective) << controller;
+    if (std::string(controller) == "pd") {
+      // The kind pd_microcontroller, whose keys are Kp and Kd: no integral, no feedforward.
+      const auto& pd = std::get<MicrocontrollerPdOptions>(file.controller);
+      EXPECT_EQ(pd.kp_v_per_m, r.kp_v_per_m);
+      EXPECT_EQ(pd.kd_v_s_per_m, r.kd_v_s_per_m);
+      EXPECT_EQ(r.velocity_feedforward_v_s_per_m, 0.0);
+    } else {
+      const LawOptions& law = std::get<MicrocontrollerLawOptions>(file.controller).law;
+      EXPECT_EQ(law.ki_v_per_m_s, r.ki_v_per_m_s);
+      // The feedforward the search kept is the design's 1 / K_v, and the file says so.
+      EXPECT_EQ(law.velocity_feedforward_v_s_per_m, r.velocity_feedforward_v_s_per_m);
+      EXPECT_GT(r.velocity_feedforward_v_s_per_m, 0.0);
+    }
+  }
 }
 
 }  // namespace
