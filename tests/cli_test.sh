@@ -485,5 +485,18 @@ check "the tuned pd scenario runs as pd_microcontroller" grep -q "microcontrolle
 run tune --controller pd --min-gain-margin-db 60 --out "$work/infeasible.toml"
 check "an infeasible tune writes no scenario" eval '[ "$code" -ne 0 ] && [ ! -e "$work/infeasible.toml" ]'
 
+# Issue 11.2: gains the reader designs are shown; put into the file, they give the same run.
+for kind in pid_microcontroller state_feedback_microcontroller sliding_mode_continuous; do
+  printf '[controller]\nkind = "%s"\n' "$kind" >"$work/designed.toml"
+  run simulate "$work/designed.toml" --out "$work/designed"
+  sed -n 's/^    \([a-z0-9_]* = [-0-9.e+]*\)$/\1/p' "$work/out" >"$work/gains.txt"
+  { cat "$work/designed.toml" "$work/gains.txt"; } >"$work/explicit.toml"
+  run simulate "$work/explicit.toml" --out "$work/explicit"
+  check "$kind: the printed designed gains, set in the file, give byte-identical signals" \
+    eval '[ "$code" -eq 0 ] && [ "$(wc -l <"$work/gains.txt")" -ge 3 ] && cmp -s "$work/designed/signals.csv" "$work/explicit/signals.csv"'
+  check "$kind: metrics.json names the kind and its gains" \
+    eval "grep -q '\"kind\": \"$kind\"' $work/designed/metrics.json && grep -q \"\$(head -1 $work/gains.txt | cut -d' ' -f1)\" $work/designed/metrics.json"
+done
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

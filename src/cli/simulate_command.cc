@@ -55,7 +55,15 @@ std::string Seconds(const std::optional<double>& v) {
 void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& m,
                   const SolverCounters& c, const std::filesystem::path& dir, std::size_t rows) {
   fmt::print("hydroservo simulate: {}\n", name);
-  fmt::print("  {}, {:g} s\n\n", Describe(s), s.duration_s);
+  fmt::print("  {}, {:g} s\n", Describe(s), s.duration_s);
+  // Each gain in full digits, designed ones included: the [controller] lines that rerun it.
+  const NamedValues gains = ControllerGains(s.controller);
+  if (!gains.entries.empty()) {
+    fmt::print("  gains, designed ones included ([controller] kind = \"{}\"):\n",
+               ControllerKind(s.controller));
+    for (const auto& [key, value] : gains.entries) fmt::print("    {} = {}\n", key, value);
+  }
+  fmt::print("\n");
   if (m.coarse_grid) {
     fmt::print(
         "  {:<26} none: the output grid (output_step_s = {:g} s) is coarser than the {:g} s "
@@ -110,7 +118,9 @@ int Run(const SimulateOptions& o) {
       o.scenario.empty() ? "the paper's closed loop (built-in default scenario)" : o.scenario;
   const SimulationResult r = Simulate(s);
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
-  const std::string metrics = MetricsToJson(m, r.counters, s.solver.method).dump(2) + "\n";
+  nlohmann::ordered_json j = MetricsToJson(m, r.counters, s.solver.method);
+  j["controller"] = ControllerToJson(s.controller);
+  const std::string metrics = j.dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
   const std::filesystem::path dir(o.out);
   CreateOutputFolder(dir);

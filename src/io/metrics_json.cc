@@ -37,4 +37,68 @@ nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& 
   return j;
 }
 
+NamedValues ControllerGains(const ControllerOptions& c) {
+  NamedValues g;
+  const auto law = [&g](const LawOptions& o) {
+    switch (o.kind) {
+      case LawKind::kPid:
+        g.Set("kp_v_per_m", o.kp_v_per_m);
+        g.Set("ki_v_per_m_s", o.ki_v_per_m_s);
+        g.Set("kd_v_s_per_m", o.kd_v_s_per_m);
+        break;
+      case LawKind::kStateFeedback:
+        g.Set("kx_v_per_m", o.kx_v_per_m);
+        g.Set("kv_v_s_per_m", o.kv_v_s_per_m);
+        g.Set("kpl_v_per_pa", o.kpl_v_per_pa);
+        break;
+      case LawKind::kSlidingMode:
+        g.Set("lambda_per_s", o.lambda_per_s);
+        g.Set("switching_gain_v", o.switching_gain_v);
+        g.Set("boundary_layer_m_s", o.boundary_layer_m_s);
+        g.Set("velocity_gain_m_s_per_v", o.velocity_gain_m_s_per_v);
+        return;  // no feedforward: its equivalent control is one
+      case LawKind::kFeedbackLinearization:
+        g.Set("linearization_gain_per_s", o.linearization_gain_per_s);
+        return;
+    }
+    g.Set("velocity_feedforward_v_s_per_m", o.velocity_feedforward_v_s_per_m);
+    g.Set("acceleration_feedforward_v_s2_per_m", o.acceleration_feedforward_v_s2_per_m);
+  };
+  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&c)) {
+    g.Set("kp_v_per_m", m->kp_v_per_m);
+    g.Set("kd_v_s_per_m", m->kd_v_s_per_m);
+  } else if (const auto* p = std::get_if<ContinuousPdOptions>(&c)) {
+    g.Set("kp_v_per_m", p->kp_v_per_m);
+    g.Set("kd_v_s_per_m", p->kd_v_s_per_m);
+  } else if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c)) {
+    law(l->law);
+  } else if (const auto* cl = std::get_if<ContinuousLawOptions>(&c)) {
+    law(cl->law);
+  } else if (const auto* press = std::get_if<PressCycleOptions>(&c)) {
+    g.Set("kp_v_per_m", press->kp_v_per_m);
+    g.Set("ki_v_per_m_s", press->ki_v_per_m_s);
+    g.Set("kd_v_s_per_m", press->kd_v_s_per_m);
+    g.Set("force_kp_v_per_n", press->force_kp_v_per_n);
+    g.Set("force_ki_v_per_n_s", press->force_ki_v_per_n_s);
+  }
+  return g;
+}
+
+std::string ControllerKind(const ControllerOptions& c) {
+  if (std::holds_alternative<MicrocontrollerPdOptions>(c)) return "pd_microcontroller";
+  if (std::holds_alternative<ContinuousPdOptions>(c)) return "pd_continuous";
+  if (std::holds_alternative<OpenLoopOptions>(c)) return "open_loop";
+  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c))
+    return ToString(l->law.kind) + "_microcontroller";
+  if (const auto* cl = std::get_if<ContinuousLawOptions>(&c))
+    return ToString(cl->law.kind) + "_continuous";
+  return "press_cycle";
+}
+
+nlohmann::ordered_json ControllerToJson(const ControllerOptions& c) {
+  nlohmann::ordered_json j{{"kind", ControllerKind(c)}};
+  for (const auto& [key, value] : ControllerGains(c).entries) j[key] = value;
+  return j;
+}
+
 }  // namespace hydroservo

@@ -3,6 +3,8 @@
 #include <nlohmann/json.hpp>
 
 #include "simulation/metrics.h"
+#include "simulation/named_values.h"
+#include "simulation/scenario.h"
 #include "simulation/solver_options.h"
 
 namespace hydroservo {
@@ -10,5 +12,17 @@ namespace hydroservo {
 /// metrics.json: the run's metrics (null where one does not apply) and the solver's counters.
 nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& c,
                                      SolverMethod method);
+
+/// Every gain the controller runs with, by its [controller] key, whether the file set it or the
+/// reader designed it (a PID's velocity feedforward 1 / K_v, a state feedback's pole placement);
+/// empty for the open loop.
+NamedValues ControllerGains(const ControllerOptions& c);
+
+/// {"kind": the [controller] kind, then each of ControllerGains}: what ran, reusable as a file's
+/// [controller] table.
+nlohmann::ordered_json ControllerToJson(const ControllerOptions& c);
+
+/// The [controller] kind of the options ("pd_microcontroller", "pid_continuous", ...).
+std::string ControllerKind(const ControllerOptions& c);
 
 }  // namespace hydroservo
