@@ -498,5 +498,26 @@ for kind in pid_microcontroller state_feedback_microcontroller sliding_mode_cont
     eval "grep -q '\"kind\": \"$kind\"' $work/designed/metrics.json && grep -q \"\$(head -1 $work/gains.txt | cut -d' ' -f1)\" $work/designed/metrics.json"
 done
 
+# Issue 11.3: the firmware's quantization is reported, lossy gains warned, range errors in V/m.
+printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\nkd_v_s_per_m = 0.001\n' >"$work/fw_kd.toml"
+run simulate "$work/fw_kd.toml" --out "$work/fw_kd"
+check "simulate says the firmware ran" grep -q "firmware: firmware/hs_pid.c ran in the loop" "$work/out"
+# 1000 V/m x (0.2/1023 m per count) / (10/1023 V per count) = 20 counts per count = 5120 in Q8.
+check "the firmware report gives Kp as requested, stored and exact" \
+  grep -q "kp_v_per_m (V/m) *1000 *kp_q8 = 5120 *1000 *+0 %" "$work/out"
+# 0.001 V s/m x 0.02 / 1e-3 s = 0.02 counts per (count per sample) = 0.32 in Q4: rounds to 0.
+check "Kd = 0.001 is reported as lost" grep -q "kd_v_s_per_m (V s/m) *0.001 *kd_q4 = 0 *0 *-100 %" "$work/out"
+check "Kd = 0.001 quantizing to zero is warned on stderr" \
+  grep -q "warning: firmware: kd_v_s_per_m = 0.001 V s/m quantizes to 0 in kd_q4" "$work/err"
+check "metrics.json has the firmware report" grep -q '"field": "kd_q4"' "$work/fw_kd/metrics.json"
+run simulate "$examples/paper_mcu.toml" --out "$work/no_fw"
+check "no firmware report without the firmware" not grep -q "firmware" "$work/out"
+printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\n\nkp_v_per_m = 1e7\n' >"$work/fw_kp.toml"
+run simulate "$work/fw_kp.toml" --out "$work/fw_kp"
+# int16 Q8 holds 32767/256 counts per count = 6399.8 V/m at 0.02 counts per count per V/m.
+check "a Kp the firmware cannot hold is refused at its line, in V/m" \
+  fails_with "fw_kp.toml:5:14: \\[controller\\] kp_v_per_m: kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
+check "the refused run writes nothing" [ ! -e "$work/fw_kp" ]
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -8,10 +8,7 @@ FirmwareController::FirmwareController(const MicrocontrollerLawOptions& o,
     : period_s_(o.sample_period_s),
       sensor_(sensor, half_stroke_m),
       noise_(sensor.seed),
-      firmware_({o.law.kp_v_per_m, o.law.ki_v_per_m_s, o.law.kd_v_s_per_m,
-                 o.derivative_filter_time_constant_s, o.sample_period_s, o.law.output_limit_v,
-                 o.delay_samples, o.dac_bits},
-                sensor_),
+      firmware_(o, sensor_),
       position_(RequireSignal(plant, "position_m", "the firmware")) {}
 
 double FirmwareController::Sample(long /*k*/, const ReferenceSample& r, const PlantSignals& y) {

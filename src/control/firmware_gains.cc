@@ -2,26 +2,43 @@
 
 #include <cmath>
 #include <limits>
-#include <stdexcept>
 
 #include <fmt/format.h>
 
 namespace hydroservo {
 namespace {
 
-int16_t Store(const char* name, double wanted, double scale,
-              std::vector<GainQuantization>& report) {
-  const double scaled = std::round(wanted * scale);
-  if (!(std::abs(scaled) <= std::numeric_limits<int16_t>::max()))
-    throw std::invalid_argument(fmt::format(
-        "firmware gain {} = {:g} (firmware units) does not fit its format: at most {:g}", name,
-        wanted, std::numeric_limits<int16_t>::max() / scale));
-  const double stored = scaled / scale;
-  report.push_back({name, wanted, stored, wanted == 0.0 ? 0.0 : (stored - wanted) / wanted});
-  return static_cast<int16_t>(scaled);
+constexpr double kInt16Max = std::numeric_limits<int16_t>::max();
+
+// A gain as key * per_unit firmware units, stored as round(firmware units * 2^q).
+struct Format {
+  const char* key;
+  const char* unit;
+  const char* field;
+  double q_scale;   // 2^q
+  double per_unit;  // firmware units per unit of the key
+};
+
+int16_t Store(const Format& f, double requested, std::vector<GainQuantization>& report) {
+  const double scaled = std::round(requested * f.per_unit * f.q_scale);
+  if (!(std::abs(scaled) <= kInt16Max))
+    throw FirmwareGainError(
+        f.key,
+        fmt::format("{} = {:g} {} does not fit the firmware's {} (int16): at most {:g} {} "
+                    "with this ADC, PWM and sample period",
+                    f.key, requested, f.unit, f.field, kInt16Max / f.q_scale / f.per_unit, f.unit));
+  const auto stored = static_cast<int16_t>(scaled);
+  const double quantized = stored / f.q_scale / f.per_unit;
+  report.push_back({f.key, f.unit, f.field, requested, stored, quantized,
+                    requested == 0.0 ? 0.0 : (quantized - requested) / requested});
+  return stored;
 }
 
 }  // namespace
+
+bool GainQuantization::lossy() const {
+  return (requested != 0.0 && stored == 0) || !(std::abs(relative_error) <= 0.01);
+}
 
 FirmwareGains ConvertGains(double kp, double ki, double kd, double tau_s,
                            const FirmwareScaling& s) {
@@ -30,13 +47,38 @@ FirmwareGains ConvertGains(double kp, double ki, double kd, double tau_s,
         "firmware output range {} PWM counts must be in [1, 2047] (dac_bits 1 to 11)", s.out_max));
   FirmwareGains g;
   const double per_count = s.metres_per_count / s.volts_per_count;  // V/m -> counts per count
-  g.config.kp_q8 = Store("kp_q8", kp * per_count, 256.0, g.report);
-  g.config.ki_q18 = Store("ki_q18", ki * per_count * s.sample_period_s, 262144.0, g.report);
-  g.config.kd_q4 = Store("kd_q4", kd * per_count / s.sample_period_s, 16.0, g.report);
-  const double pole = tau_s > 0.0 ? std::exp(-s.sample_period_s / tau_s) : 0.0;
-  g.config.a_q12 = Store("a_q12", pole, 4096.0, g.report);
+  const double t = s.sample_period_s;
+  g.config.kp_q8 = Store({"kp_v_per_m", "V/m", "kp_q8", 256.0, per_count}, kp, g.report);
+  g.config.ki_q18 =
+      Store({"ki_v_per_m_s", "V/(m s)", "ki_q18", 262144.0, per_count * t}, ki, g.report);
+  g.config.kd_q4 = Store({"kd_v_s_per_m", "V s/m", "kd_q4", 16.0, per_count / t}, kd, g.report);
+  // The filter's pole a = exp(-T / tau) in Q12 (0 for tau = 0), reported as the tau it stands for.
+  const double pole = tau_s > 0.0 ? std::exp(-t / tau_s) : 0.0;
+  g.config.a_q12 = static_cast<int16_t>(std::lround(pole * 4096.0));
+  const double a = g.config.a_q12 / 4096.0;
+  const double tau_quantized = a == 0.0   ? 0.0
+                               : a >= 1.0 ? std::numeric_limits<double>::infinity()
+                                          : -t / std::log(a);
+  g.report.push_back({"derivative_filter_time_constant_s", "s", "a_q12", tau_s, g.config.a_q12,
+                      tau_quantized, tau_s == 0.0 ? 0.0 : (tau_quantized - tau_s) / tau_s});
   g.config.out_max = static_cast<int16_t>(s.out_max);
   return g;
+}
+
+FirmwareScaling LoopScaling(const MicrocontrollerLawOptions& o, const Potentiometer& sensor) {
+  if (sensor.options().adc_bits == 0 || o.dac_bits == 0)
+    throw std::invalid_argument(
+        "controller firmware = true needs adc_bits > 0 and dac_bits > 0: the firmware works in "
+        "counts");
+  const int out_max = (1 << o.dac_bits) - 1;
+  return {sensor.resolution_m(), o.law.output_limit_v / out_max, o.sample_period_s, out_max};
+}
+
+FirmwareGains FirmwareGainsFor(const MicrocontrollerLawOptions& o,
+                               const PotentiometerOptions& sensor, double half_stroke_m) {
+  const Potentiometer pot(sensor, half_stroke_m);
+  return ConvertGains(o.law.kp_v_per_m, o.law.ki_v_per_m_s, o.law.kd_v_s_per_m,
+                      o.derivative_filter_time_constant_s, LoopScaling(o, pot));
 }
 
 }  // namespace hydroservo

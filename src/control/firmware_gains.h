@@ -2,6 +2,8 @@
 // Gains for the fixed-point firmware (firmware/hs_pid.h), converted on the host from engineering
 // units, with the error that the fixed-point formats leave in each.
 
+#include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -9,18 +11,27 @@ extern "C" {
 #include "hs_pid.h"
 }
 
+#include "control/sampled_law.h"
+#include "sensors/potentiometer.h"
+
 namespace hydroservo {
 
+/// One gain as the scenario asked for it and as the firmware stores it.
 struct GainQuantization {
-  std::string name;  ///< "kp_q8"
-  double wanted;     ///< in the firmware's units (output counts per ...)
-  double stored;     ///< what the integer stands for
-  double relative_error;
+  std::string key;        ///< the scenario's key: "kp_v_per_m"
+  std::string unit;       ///< its unit: "V/m"
+  std::string field;      ///< the firmware's field, its Q format in the name: "kp_q8"
+  double requested;       ///< in `unit`
+  std::int16_t stored;    ///< the firmware's integer
+  double quantized;       ///< what `stored` stands for, in `unit`
+  double relative_error;  ///< (quantized - requested) / requested; 0 when requested is 0
+  /// A requested gain stored as 0, or more than 1 % off: the firmware runs another loop.
+  bool lossy() const;
 };
 
 struct FirmwareGains {
   hs_pid_config config;
-  std::vector<GainQuantization> report;
+  std::vector<GainQuantization> report;  ///< Kp, Ki, Kd, the derivative filter's tau
 };
 
 struct FirmwareScaling {
@@ -30,11 +41,33 @@ struct FirmwareScaling {
   int out_max;  ///< PWM counts at the output limit
 };
 
+/// A gain the firmware's format cannot hold; key() is the scenario's key, for the file's line.
+class FirmwareGainError : public std::invalid_argument {
+ public:
+  FirmwareGainError(std::string key, const std::string& message)
+      : std::invalid_argument(message), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
 /// Kp (V/m), Ki (V/(m s)), Kd (V s/m) and the derivative filter's time constant to the firmware's
 /// Q formats (rounded to nearest).
-/// @throws std::invalid_argument naming the gain, its value in the firmware's units and the
-///         largest the format holds, when one does not fit.
+/// @throws FirmwareGainError naming the gain's key, its value and the largest the format holds, in
+///         the scenario's units, when one does not fit; std::invalid_argument for an output range
+///         outside [1, 2047] counts.
 FirmwareGains ConvertGains(double kp_v_per_m, double ki_v_per_m_s, double kd_v_s_per_m,
                            double derivative_filter_time_constant_s, const FirmwareScaling& s);
+
+/// The scaling of the firmware in a scenario's loop: the potentiometer's ADC, a PWM of dac_bits
+/// bits over +-output_limit_v.
+/// @throws std::invalid_argument without ADC or PWM quantization (the firmware works in counts).
+FirmwareScaling LoopScaling(const MicrocontrollerLawOptions& o, const Potentiometer& sensor);
+
+/// The gains the firmware runs with for these options, sensor and stroke.
+/// @throws as ConvertGains and LoopScaling.
+FirmwareGains FirmwareGainsFor(const MicrocontrollerLawOptions& o,
+                               const PotentiometerOptions& sensor, double half_stroke_m);
 
 }  // namespace hydroservo

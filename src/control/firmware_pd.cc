@@ -5,17 +5,12 @@
 
 namespace hydroservo {
 
-FirmwarePd::FirmwarePd(const Gains& g, const Potentiometer& sensor)
-    : sensor_(sensor), delay_(g.delay_samples) {
-  if (sensor.options().adc_bits == 0 || g.dac_bits == 0)
-    throw std::invalid_argument(
-        "controller firmware = true needs adc_bits > 0 and dac_bits > 0: the firmware works in "
-        "counts");
-  const int out_max = (1 << g.dac_bits) - 1;
-  volts_per_count_ = g.output_limit_v / out_max;
-  gains_ = ConvertGains(g.kp_v_per_m, g.ki_v_per_m_s, g.kd_v_s_per_m,
-                        g.derivative_filter_time_constant_s,
-                        {sensor.resolution_m(), volts_per_count_, g.sample_period_s, out_max});
+FirmwarePd::FirmwarePd(const MicrocontrollerLawOptions& o, const Potentiometer& sensor)
+    : sensor_(sensor), delay_(o.delay_samples) {
+  const FirmwareScaling scaling = LoopScaling(o, sensor);
+  volts_per_count_ = scaling.volts_per_count;
+  gains_ = ConvertGains(o.law.kp_v_per_m, o.law.ki_v_per_m_s, o.law.kd_v_s_per_m,
+                        o.derivative_filter_time_constant_s, scaling);
   hs_pid_init(&state_);
 }
 

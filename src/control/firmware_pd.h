@@ -6,21 +6,18 @@
 
 #include "control/delay_line.h"
 #include "control/firmware_gains.h"
+#include "control/sampled_law.h"
 #include "sensors/potentiometer.h"
 
 namespace hydroservo {
 
 class FirmwarePd {
  public:
-  /// The firmware's PID in engineering units, as the sampled law's options give them.
-  struct Gains {
-    double kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m, derivative_filter_time_constant_s;
-    double sample_period_s, output_limit_v;
-    int delay_samples, dac_bits;
-  };
-  /// @throws std::invalid_argument when there is no ADC or PWM quantization or a gain does not
-  ///         fit the firmware's formats.
-  FirmwarePd(const Gains& g, const Potentiometer& sensor);
+  /// The firmware's PID with the sampled law's gains (engineering units), sample period, output
+  /// limit, delay and PWM bits.
+  /// @throws std::invalid_argument when there is no ADC or PWM quantization, FirmwareGainError
+  ///         when a gain does not fit the firmware's formats.
+  FirmwarePd(const MicrocontrollerLawOptions& o, const Potentiometer& sensor);
 
   /// One sample: the reference (m) as the firmware's counts, the ADC reading, the firmware's
   /// step, the PWM counts as volts through the delay line. Returns the command applied now.

@@ -1,5 +1,7 @@
 #include "io/metrics_json.h"
 
+#include <cmath>
+
 namespace hydroservo {
 namespace {
 
@@ -82,6 +84,23 @@ NamedValues ControllerGains(const ControllerOptions& c) {
     g.Set("force_ki_v_per_n_s", press->force_ki_v_per_n_s);
   }
   return g;
+}
+
+nlohmann::ordered_json FirmwareGainsToJson(const FirmwareGains& g) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::array();
+  const auto finite = [](double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+  };
+  for (const GainQuantization& q : g.report)
+    j.push_back({{"key", q.key},
+                 {"unit", q.unit},
+                 {"field", q.field},
+                 {"requested", q.requested},
+                 {"stored", q.stored},
+                 {"quantized", finite(q.quantized)},
+                 {"relative_error", finite(q.relative_error)},
+                 {"lossy", q.lossy()}});
+  return j;
 }
 
 std::string ControllerKind(const ControllerOptions& c) {

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/firmware_gains.h"
 #include "simulation/metrics.h"
 #include "simulation/named_values.h"
 #include "simulation/scenario.h"
@@ -21,6 +22,10 @@ NamedValues ControllerGains(const ControllerOptions& c);
 /// {"kind": the [controller] kind, then each of ControllerGains}: what ran, reusable as a file's
 /// [controller] table.
 nlohmann::ordered_json ControllerToJson(const ControllerOptions& c);
+
+/// The firmware's quantization report: per gain its key, unit, field, requested, stored (the
+/// integer), quantized (what it stands for, null when infinite) and relative_error.
+nlohmann::ordered_json FirmwareGainsToJson(const FirmwareGains& g);
 
 /// The [controller] kind of the options ("pd_microcontroller", "pid_continuous", ...).
 std::string ControllerKind(const ControllerOptions& c);

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "control/firmware_gains.h"
 #include "io/plant_file.h"
 #include "simulation/components.h"
 
@@ -184,8 +185,22 @@ PressureTransducerOptions ReadPressureSensors(TomlTableReader& t, double supply_
   return o;
 }
 
+// With firmware = true, each gain must fit the firmware's fixed-point format: a gain that does
+// not is refused at its own key, in the key's unit.
+void CheckFirmwareGains(TomlTableReader& t, const MicrocontrollerLawOptions& o,
+                        const PotentiometerOptions& sensor, double half_stroke_m) {
+  if (!o.firmware) return;
+  try {
+    FirmwareGainsFor(o, sensor, half_stroke_m);
+  } catch (const FirmwareGainError& e) {
+    t.Fail(e.key(), e.what());
+  } catch (const std::invalid_argument& e) {
+    t.Fail("firmware", e.what());
+  }
+}
+
 ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* paper,
-                                 const PlantRanges& ranges) {
+                                 const PlantRanges& ranges, const PotentiometerOptions& sensor) {
   const std::string kind = t.String("kind", "pd_microcontroller");
   if (kind == "press_cycle") return ReadPressCycle(t, ranges.half_stroke_m);
   for (LawKind law : {LawKind::kPid, LawKind::kStateFeedback, LawKind::kSlidingMode,
@@ -206,6 +221,7 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
       }
       o.derivative_filter_time_constant_s =
           t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
+      CheckFirmwareGains(t, o, sensor, ranges.half_stroke_m);
       return o;
     }
     if (kind == ToString(law) + "_continuous") {
@@ -229,6 +245,7 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
     o.derivative_filter_time_constant_s =
         t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
     o.firmware = t.Boolean("firmware", o.firmware);
+    CheckFirmwareGains(t, AsLaw(o), sensor, ranges.half_stroke_m);
     return o;
   }
   if (kind == "pd_continuous") {
@@ -309,7 +326,7 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
   }
   std::optional<TomlTableReader> controller = top.Table("controller");
   if (controller) {
-    s.controller = ReadController(*controller, s.paper_plant(), ranges);
+    s.controller = ReadController(*controller, s.paper_plant(), ranges, s.sensor);
     controller->RejectUnknownKeys();
   }
   if (auto reference = top.Table("reference")) {

@@ -136,13 +136,53 @@ TEST(Firmware, GainsReportTheirQuantizationAndRefuseWhatDoesNotFit) {
   EXPECT_EQ(g.config.kp_q8, 20 * 256);  // 1000 V/m x (0.2/1023 m) / (10/1023 V) = 20 exactly
   EXPECT_EQ(g.config.kd_q4, 148 * 16);
   EXPECT_EQ(g.config.a_q12, static_cast<int16_t>(std::lround(std::exp(-0.2) * 4096)));
-  for (const GainQuantization& q : g.report) EXPECT_LE(std::abs(q.relative_error), 1e-3) << q.name;
+  for (const GainQuantization& q : g.report) EXPECT_LE(std::abs(q.relative_error), 1e-3) << q.key;
+  // Issue 11: the limit was "kp_q8 = 20000 (firmware units) ... at most 127.996"; it is the
+  // scenario's: int16 Q8 holds 32767 / 256 counts per count, over 0.02 counts per count per V/m
+  // of the paper's 10-bit ADC and PWM (0.2/1023 m, 10/1023 V) = 6399.8046875 V/m.
   try {
     ConvertGains(1e6, 0, 0, 0, kPaper);
     FAIL();
-  } catch (const std::invalid_argument& e) {
-    EXPECT_THAT(e.what(), ::testing::HasSubstr("firmware gain kp_q8 = 20000"));
+  } catch (const FirmwareGainError& e) {
+    EXPECT_EQ(e.key(), "kp_v_per_m");
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("kp_v_per_m = 1e+06 V/m does not fit the "
+                                               "firmware's kp_q8 (int16): at most 6399.8 V/m"));
   }
+}
+
+// Issue 11: the report against the Q formats worked by hand, in the scenario's units, on the
+// paper's scaling (one count of error or velocity is 0.02 output counts per V/m).
+TEST(Firmware, TheReportIsTheQFormatArithmeticInTheScenariosUnits) {
+  const FirmwareGains g = ConvertGains(1234, 0.1, 0.001, 5e-4, kPaper);
+  ASSERT_EQ(g.report.size(), 4u);
+  // Kp: 1234 x 0.02 = 24.68 counts per count, x 2^8 = 6318.08 -> 6318 = 24.6796875 -> 1233.984375.
+  const GainQuantization& kp = g.report[0];
+  EXPECT_EQ(kp.key, "kp_v_per_m");
+  EXPECT_EQ(kp.field, "kp_q8");
+  EXPECT_EQ(kp.stored, 6318);
+  EXPECT_NEAR(kp.quantized, 1233.984375, 1e-9);
+  EXPECT_NEAR(kp.relative_error, (1233.984375 - 1234) / 1234, 1e-12);
+  EXPECT_FALSE(kp.lossy());
+  // Ki: 0.1 x 0.02 x 1e-3 = 2e-6 per sample, x 2^18 = 0.524 -> 1 = 1 / (2^18 x 2e-5) = 0.190735
+  // V/(m s): 91 % lost.
+  const GainQuantization& ki = g.report[1];
+  EXPECT_EQ(ki.stored, 1);
+  EXPECT_NEAR(ki.quantized, 1.0 / 262144 / 2e-5, 1e-12);
+  EXPECT_TRUE(ki.lossy());
+  // Kd: 0.001 x 0.02 / 1e-3 = 0.02, x 2^4 = 0.32 -> 0: the derivative is gone.
+  const GainQuantization& kd = g.report[2];
+  EXPECT_EQ(kd.stored, 0);
+  EXPECT_EQ(kd.quantized, 0.0);
+  EXPECT_EQ(kd.relative_error, -1.0);
+  EXPECT_TRUE(kd.lossy());
+  // tau = 0.5 ms: a = exp(-2) = 0.135335, x 2^12 = 554.33 -> 554, standing for
+  // tau = -1e-3 / ln(554 / 4096).
+  const GainQuantization& tau = g.report[3];
+  EXPECT_EQ(tau.stored, 554);
+  EXPECT_NEAR(tau.quantized, -1e-3 / std::log(554.0 / 4096), 1e-15);
+  EXPECT_FALSE(tau.lossy());  // 0.03 %
+  // Zero asked is zero stored, without loss.
+  EXPECT_FALSE(ConvertGains(1000, 0, 7.4, 0, kPaper).report[1].lossy());
 }
 
 TEST(Firmware, ClosedLoopMatchesTheFloatingPointMicrocontrollerWithinAnAdcCount) {
