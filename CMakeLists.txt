@@ -79,6 +79,7 @@ add_library(hydroservo_core STATIC
   src/control/continuous_pd.cc
   src/control/microcontroller_pd.cc
   src/control/firmware_gains.cc
+  src/control/firmware_report.cc
   src/control/firmware_pd.cc
   src/control/control_law.cc
   src/control/sampled_law.cc
@@ -146,6 +147,7 @@ add_executable(hydroservo
   src/cli/sweep_command.cc
   src/cli/compare_command.cc
   src/cli/tune_command.cc
+  src/cli/firmware_command.cc
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 target_compile_definitions(hydroservo PRIVATE HYDROSERVO_VERSION="${PROJECT_VERSION}")
@@ -194,6 +196,10 @@ if(HYDROSERVO_BUILD_TESTS)
   add_test(NAME firmware_on_atmega328p
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pil_test.sh $<TARGET_FILE:make_pil_inputs>
                    ${CMAKE_CURRENT_SOURCE_DIR})
+  # The header `hydroservo firmware` writes, on the host and the ATmega328P, against the simulation.
+  add_test(NAME firmware_header
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/firmware_header_test.sh
+                   $<TARGET_FILE:hydroservo> $<TARGET_FILE:make_pil_inputs> ${CMAKE_CURRENT_SOURCE_DIR})
   # The reproduction report as a person sees it: rendered by headless Chromium.
   add_test(NAME report_in_browser
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report_browser_test.sh

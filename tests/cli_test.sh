@@ -519,5 +519,26 @@ check "a Kp the firmware cannot hold is refused at its line, in V/m" \
   fails_with "fw_kp.toml:5:14: \\[controller\\] kp_v_per_m: kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
 check "the refused run writes nothing" [ ! -e "$work/fw_kp" ]
 
+# Issue 11.4: `hydroservo firmware` writes the header to flash, or refuses what the firmware cannot run.
+run firmware "$examples/paper_mcu.toml" --out "$work/fw_header"
+check "firmware writes hs_pid_config.h" eval '[ "$code" -eq 0 ] && [ -s "$work/fw_header/hs_pid_config.h" ]'
+# The paper's 10-bit ADC over 0.2 m: 1023 / 0.2 = 5115 counts/m; PWM 1023 / 10 V = 102.3 counts/V.
+check "the header has the initializer and the scaling" eval "grep -q '^#define HS_PID_CONFIG {5120, 0, 2368, 3354, 1023}$' $work/fw_header/hs_pid_config.h && grep -q '^#define HS_PID_ADC_COUNTS_PER_M 5115.0$' $work/fw_header/hs_pid_config.h && grep -q '^#define HS_PID_PWM_COUNTS_PER_V 102.3$' $work/fw_header/hs_pid_config.h"
+check "the header compiles as C99" cc -std=c99 -pedantic -Wall -Wextra -Werror -fsyntax-only \
+  -I"$examples/../firmware" -include "$work/fw_header/hs_pid_config.h" -x c /dev/null
+printf '[controller]\nkind = "pid_microcontroller"\n' >"$work/fw_ff.toml"
+run firmware "$work/fw_ff.toml" --out "$work/fw_ff"
+check "firmware refuses a PID with the designed feedforward" \
+  fails_with "fw_ff.toml: \\[controller\\] controller firmware = true runs the firmware's PID: .*velocity_feedforward_v_s_per_m = 0"
+check "the refused header is not written" [ ! -e "$work/fw_ff" ]
+printf '[controller]\nkind = "state_feedback_microcontroller"\n' >"$work/fw_sf.toml"
+run firmware "$work/fw_sf.toml"
+check "firmware refuses a state feedback" fails_with "fw_sf.toml: \\[controller\\] controller firmware = true runs the firmware's PID: kind pid_microcontroller"
+run firmware "$examples/paper_continuous.toml"
+check "firmware refuses a continuous controller by kind" fails_with 'kind = "pd_continuous": the firmware runs pd_microcontroller or pid_microcontroller'
+printf '[controller]\nkind = "pd_microcontroller"\nkp_v_per_m = 1e7\n' >"$work/fw_big.toml"
+run firmware "$work/fw_big.toml" --out "$work/fw_big"
+check "firmware refuses a gain beyond its format in V/m" fails_with "kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -18,5 +18,6 @@ void AddPlotCommand(CLI::App& app, int& exit_code);
 void AddSweepCommand(CLI::App& app, int& exit_code);
 void AddCompareCommand(CLI::App& app, int& exit_code);
 void AddTuneCommand(CLI::App& app, int& exit_code);
+void AddFirmwareCommand(CLI::App& app, int& exit_code);
 
 }  // namespace hydroservo::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   hydroservo::cli::AddSweepCommand(app, exit_code);
   hydroservo::cli::AddCompareCommand(app, exit_code);
   hydroservo::cli::AddTuneCommand(app, exit_code);
+  hydroservo::cli::AddFirmwareCommand(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -1,4 +1,3 @@
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -8,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "control/firmware_report.h"
 #include "io/atomic_file.h"
 #include "io/metrics_json.h"
 #include "io/scenario_file.h"
@@ -52,49 +52,9 @@ std::string Describe(const Scenario& s) {
 
 // The firmware's gains when the scenario runs it (firmware = true), else none.
 std::optional<FirmwareGains> RunFirmwareGains(const Scenario& s) {
-  std::optional<MicrocontrollerLawOptions> law;
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&s.controller); m && m->firmware)
-    law = AsLaw(*m);
-  if (const auto* m = std::get_if<MicrocontrollerLawOptions>(&s.controller); m && m->firmware)
-    law = *m;
-  if (!law) return std::nullopt;
+  const std::optional<MicrocontrollerLawOptions> law = FirmwareLaw(s.controller);
+  if (!law || !law->firmware) return std::nullopt;
   return FirmwareGainsFor(*law, s.sensor, MakePlant(s)->ranges().half_stroke_m);
-}
-
-std::string Percent(double relative_error) {
-  return std::isfinite(relative_error) ? fmt::format("{:+.3g} %", 100.0 * relative_error)
-                                       : std::string("inf");
-}
-
-void PrintFirmware(const FirmwareGains& g) {
-  fmt::print(
-      "  firmware: firmware/hs_pid.c ran in the loop (fixed point, on the ADC's and the PWM's "
-      "counts), its gains:\n");
-  fmt::print("    {:<42} {:>12} {:>17} {:>14} {:>9}\n", "key (unit)", "requested", "firmware",
-             "stands for", "error");
-  for (const GainQuantization& q : g.report)
-    fmt::print("    {:<42} {:>12.6g} {:>17} {:>14.6g} {:>9}{}\n",
-               fmt::format("{} ({})", q.key, q.unit), q.requested,
-               fmt::format("{} = {}", q.field, q.stored), q.quantized, Percent(q.relative_error),
-               q.lossy() ? "  (!)" : "");
-}
-
-// On stderr: a gain the firmware drops or moves by more than 1 % runs another loop.
-void WarnLossyFirmwareGains(const FirmwareGains& g) {
-  for (const GainQuantization& q : g.report) {
-    if (!q.lossy()) continue;
-    if (q.stored == 0)
-      std::fprintf(stderr,
-                   "hydroservo: warning: firmware: %s = %g %s quantizes to 0 in %s: the firmware "
-                   "runs without it\n",
-                   q.key.c_str(), q.requested, q.unit.c_str(), q.field.c_str());
-    else
-      std::fprintf(stderr,
-                   "hydroservo: warning: firmware: %s = %g %s is stored as %s = %d, which stands "
-                   "for %g %s (%s)\n",
-                   q.key.c_str(), q.requested, q.unit.c_str(), q.field.c_str(), q.stored,
-                   q.quantized, q.unit.c_str(), Percent(q.relative_error).c_str());
-  }
 }
 
 std::string Seconds(const std::optional<double>& v) {
@@ -113,7 +73,11 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
                ControllerKind(s.controller));
     for (const auto& [key, value] : gains.entries) fmt::print("    {} = {}\n", key, value);
   }
-  if (firmware) PrintFirmware(*firmware);
+  if (firmware)
+    fmt::print(
+        "  firmware: firmware/hs_pid.c ran in the loop (fixed point, on the ADC's and the PWM's "
+        "counts), its gains:\n{}",
+        FirmwareReportTable(*firmware, "    "));
   fmt::print("\n");
   if (m.coarse_grid) {
     fmt::print(
@@ -170,7 +134,10 @@ int Run(const SimulateOptions& o) {
   const SimulationResult r = Simulate(s);
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
   const std::optional<FirmwareGains> firmware = RunFirmwareGains(s);
-  if (firmware) WarnLossyFirmwareGains(*firmware);
+  // On stderr: a gain the firmware drops or moves by more than 1 % runs another loop.
+  if (firmware)
+    for (const std::string& w : FirmwareWarnings(*firmware))
+      std::fprintf(stderr, "hydroservo: warning: firmware: %s\n", w.c_str());
   nlohmann::ordered_json j = MetricsToJson(m, r.counters, s.solver.method);
   j["controller"] = ControllerToJson(s.controller);
   if (firmware) j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);
