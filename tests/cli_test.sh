@@ -540,5 +540,9 @@ printf '[controller]\nkind = "pd_microcontroller"\nkp_v_per_m = 1e7\n' >"$work/f
 run firmware "$work/fw_big.toml" --out "$work/fw_big"
 check "firmware refuses a gain beyond its format in V/m" fails_with "kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
 
+# Issue 11.10: time stamps print as the grid's decimals (0.938, not 0.9380000000000001).
+check "signals.csv times are the grid's decimals" \
+  eval '[ "$(cut -d, -f1 "$work/default/signals.csv" | sed 1d | awk "{ if (\$1 != sprintf(\"%.3f\", (NR - 1) / 1000) + 0 || length(\$1) > 5) n++ } END { print n + 0 }")" = 0 ]'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

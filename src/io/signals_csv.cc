@@ -28,8 +28,18 @@ std::string SignalsToCsv(const SignalLog& signals) {
   }
   out.reserve(out.size() + signals.size() * 20 * columns);
   for (std::size_t i = 0; i < signals.size(); ++i)
-    for (std::size_t j = 0; j < columns; ++j)
-      Put(out, signals.Column(static_cast<int>(j))[i], j + 1 == columns ? '\n' : ',');
+    for (std::size_t j = 0; j < columns; ++j) {
+      const double v = signals.Column(static_cast<int>(j))[i];
+      const char end = j + 1 == columns ? '\n' : ',';
+      // A time on the output grid, k * step, is a decimal one rounding off it: 938 x 0.001 is
+      // 0.9380000000000001 in binary. 15 digits print the grid's decimal (0.938) and keep
+      // every step down to 1e-9 s over runs shorter than 1e6 s.
+      if (signals.names()[j] == "t_s" && std::isfinite(v)) {
+        fmt::format_to(std::back_inserter(out), "{:.15g}{}", v, end);
+      } else {
+        Put(out, v, end);
+      }
+    }
   return out;
 }
 
