@@ -520,6 +520,92 @@ run identify "$work/cl_step/signals.csv" --discrete arx --order 3
 check "--discrete with --order is refused" fails_with 'discrete fits its own orders and delay'
 run identify "$work/cl_step/signals.csv" --discrete armax
 check "an unknown --discrete is refused" fails_with 'allowed: arx, oe'
+# Issue 11.1: tune prints and writes every gain it used, and --out reproduces the tuned loop.
+json_number() {  # json_number FILE KEY: the first number of "KEY" in FILE
+  sed -n "s/.*\"$2\": \([-0-9.eE+]*\).*/\1/p" "$1" | head -1
+}
+same_numbers() {  # same_numbers FILE_A FILE_B KEY...: each KEY's number equal in both
+  local a=$1 b=$2
+  shift 2
+  for key in "$@"; do
+    awk -v x="$(json_number "$a" "$key")" -v y="$(json_number "$b" "$key")" \
+      'BEGIN { exit !(x != "" && x + 0 == y + 0) }' || return 1
+  done
+}
+run tune --controller pid --max-evaluations 20 --json --out "$work/tuned_pid.toml"
+cp "$work/out" "$work/tune_pid.json"
+check "tune --json has the velocity feedforward it used" grep -q '"velocity_feedforward_v_s_per_m": [1-9]' "$work/tune_pid.json"
+run simulate "$work/tuned_pid.toml" --json --out "$work/tuned_pid"
+check "the tuned scenario runs" [ "$code" -eq 0 ]
+check "simulate on tune --out gives the tuned metrics" same_numbers "$work/tune_pid.json" "$work/out" \
+  rise_time_s settling_time_s overshoot_percent final_position_m rms_tracking_error_m rhs_evaluations
+check "the tuned file holds the tuned gains" eval "grep -q \"^kp_v_per_m = \$(json_number $work/tune_pid.json kp_v_per_m)\$\" $work/tuned_pid.toml"
+run tune --controller pd --max-evaluations 20 --out "$work/tuned_pd.toml"
+check "tune pd prints the pd kind" grep -q 'kind = "pd_microcontroller"' "$work/out"
+check "tune pd prints no feedforward gain (the pd kinds have none)" not grep -q velocity_feedforward "$work/out"
+run simulate "$work/tuned_pd.toml" --out "$work/tuned_pd"
+check "the tuned pd scenario runs as pd_microcontroller" grep -q "microcontroller PD: Kp" "$work/out"
+run tune --controller pd --min-gain-margin-db 60 --out "$work/infeasible.toml"
+check "an infeasible tune writes no scenario" eval '[ "$code" -ne 0 ] && [ ! -e "$work/infeasible.toml" ]'
+
+# Issue 11.2: gains the reader designs are shown; put into the file, they give the same run.
+for kind in pid_microcontroller state_feedback_microcontroller sliding_mode_continuous; do
+  printf '[controller]\nkind = "%s"\n' "$kind" >"$work/designed.toml"
+  run simulate "$work/designed.toml" --out "$work/designed"
+  sed -n 's/^    \([a-z0-9_]* = [-0-9.e+]*\)$/\1/p' "$work/out" >"$work/gains.txt"
+  { cat "$work/designed.toml" "$work/gains.txt"; } >"$work/explicit.toml"
+  run simulate "$work/explicit.toml" --out "$work/explicit"
+  check "$kind: the printed designed gains, set in the file, give byte-identical signals" \
+    eval '[ "$code" -eq 0 ] && [ "$(wc -l <"$work/gains.txt")" -ge 3 ] && cmp -s "$work/designed/signals.csv" "$work/explicit/signals.csv"'
+  check "$kind: metrics.json names the kind and its gains" \
+    eval "grep -q '\"kind\": \"$kind\"' $work/designed/metrics.json && grep -q \"\$(head -1 $work/gains.txt | cut -d' ' -f1)\" $work/designed/metrics.json"
+done
+
+# Issue 11.3: the firmware's quantization is reported, lossy gains warned, range errors in V/m.
+printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\nkd_v_s_per_m = 0.001\n' >"$work/fw_kd.toml"
+run simulate "$work/fw_kd.toml" --out "$work/fw_kd"
+check "simulate says the firmware ran" grep -q "firmware: firmware/hs_pid.c ran in the loop" "$work/out"
+# 1000 V/m x (0.2/1023 m per count) / (10/1023 V per count) = 20 counts per count = 5120 in Q8.
+check "the firmware report gives Kp as requested, stored and exact" \
+  grep -q "kp_v_per_m (V/m) *1000 *kp_q8 = 5120 *1000 *+0 %" "$work/out"
+# 0.001 V s/m x 0.02 / 1e-3 s = 0.02 counts per (count per sample) = 0.32 in Q4: rounds to 0.
+check "Kd = 0.001 is reported as lost" grep -q "kd_v_s_per_m (V s/m) *0.001 *kd_q4 = 0 *0 *-100 %" "$work/out"
+check "Kd = 0.001 quantizing to zero is warned on stderr" \
+  grep -q "warning: firmware: kd_v_s_per_m = 0.001 V s/m quantizes to 0 in kd_q4" "$work/err"
+check "metrics.json has the firmware report" grep -q '"field": "kd_q4"' "$work/fw_kd/metrics.json"
+run simulate "$examples/paper_mcu.toml" --out "$work/no_fw"
+check "no firmware report without the firmware" not grep -q "firmware" "$work/out"
+printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\n\nkp_v_per_m = 1e7\n' >"$work/fw_kp.toml"
+run simulate "$work/fw_kp.toml" --out "$work/fw_kp"
+# int16 Q8 holds 32767/256 counts per count = 6399.8 V/m at 0.02 counts per count per V/m.
+check "a Kp the firmware cannot hold is refused at its line, in V/m" \
+  fails_with "fw_kp.toml:5:14: \\[controller\\] kp_v_per_m: kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
+check "the refused run writes nothing" [ ! -e "$work/fw_kp" ]
+
+# Issue 11.4: `hydroservo firmware` writes the header to flash, or refuses what the firmware cannot run.
+run firmware "$examples/paper_mcu.toml" --out "$work/fw_header"
+check "firmware writes hs_pid_config.h" eval '[ "$code" -eq 0 ] && [ -s "$work/fw_header/hs_pid_config.h" ]'
+# The paper's 10-bit ADC over 0.2 m: 1023 / 0.2 = 5115 counts/m; PWM 1023 / 10 V = 102.3 counts/V.
+check "the header has the initializer and the scaling" eval "grep -q '^#define HS_PID_CONFIG {5120, 0, 2368, 3354, 1023}$' $work/fw_header/hs_pid_config.h && grep -q '^#define HS_PID_ADC_COUNTS_PER_M 5115.0$' $work/fw_header/hs_pid_config.h && grep -q '^#define HS_PID_PWM_COUNTS_PER_V 102.3$' $work/fw_header/hs_pid_config.h"
+check "the header compiles as C99" cc -std=c99 -pedantic -Wall -Wextra -Werror -fsyntax-only \
+  -I"$examples/../firmware" -include "$work/fw_header/hs_pid_config.h" -x c /dev/null
+printf '[controller]\nkind = "pid_microcontroller"\n' >"$work/fw_ff.toml"
+run firmware "$work/fw_ff.toml" --out "$work/fw_ff"
+check "firmware refuses a PID with the designed feedforward" \
+  fails_with "fw_ff.toml: \\[controller\\] controller firmware = true runs the firmware's PID: .*velocity_feedforward_v_s_per_m = 0"
+check "the refused header is not written" [ ! -e "$work/fw_ff" ]
+printf '[controller]\nkind = "state_feedback_microcontroller"\n' >"$work/fw_sf.toml"
+run firmware "$work/fw_sf.toml"
+check "firmware refuses a state feedback" fails_with "fw_sf.toml: \\[controller\\] controller firmware = true runs the firmware's PID: kind pid_microcontroller"
+run firmware "$examples/paper_continuous.toml"
+check "firmware refuses a continuous controller by kind" fails_with 'kind = "pd_continuous": the firmware runs pd_microcontroller or pid_microcontroller'
+printf '[controller]\nkind = "pd_microcontroller"\nkp_v_per_m = 1e7\n' >"$work/fw_big.toml"
+run firmware "$work/fw_big.toml" --out "$work/fw_big"
+check "firmware refuses a gain beyond its format in V/m" fails_with "kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
+
+# Issue 11.10: time stamps print as the grid's decimals (0.938, not 0.9380000000000001).
+check "signals.csv times are the grid's decimals" \
+  eval '[ "$(cut -d, -f1 "$work/default/signals.csv" | sed 1d | awk "{ if (\$1 != sprintf(\"%.3f\", (NR - 1) / 1000) + 0 || length(\$1) > 5) n++ } END { print n + 0 }")" = 0 ]'
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

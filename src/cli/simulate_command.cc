@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "control/firmware_report.h"
 #include "io/atomic_file.h"
 #include "io/metrics_json.h"
 #include "io/scenario_file.h"
@@ -50,6 +51,13 @@ std::string Describe(const Scenario& s) {
   return "open loop";
 }
 
+// The firmware's gains when the scenario runs it (firmware = true), else none.
+std::optional<FirmwareGains> RunFirmwareGains(const Scenario& s) {
+  const std::optional<MicrocontrollerLawOptions> law = FirmwareLaw(s.controller);
+  if (!law || !law->firmware) return std::nullopt;
+  return FirmwareGainsFor(*law, s.sensor, MakePlant(s)->ranges().half_stroke_m);
+}
+
 std::string Seconds(const std::optional<double>& v) {
   return v ? fmt::format("{:.4f} s", *v) : std::string("-");
 }
@@ -69,9 +77,23 @@ void PrintForceMetrics(const ForceMetrics& f) {
 
 void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& m,
                   const std::optional<ForceMetrics>& force, const SolverCounters& c,
-                  const std::filesystem::path& dir, std::size_t rows) {
+                  const std::optional<FirmwareGains>& firmware, const std::filesystem::path& dir,
+                  std::size_t rows) {
   fmt::print("hydroservo simulate: {}\n", name);
-  fmt::print("  {}, {:g} s\n\n", Describe(s), s.duration_s);
+  fmt::print("  {}, {:g} s\n", Describe(s), s.duration_s);
+  // Each gain in full digits, designed ones included: the [controller] lines that rerun it.
+  const NamedValues gains = ControllerGains(s.controller);
+  if (!gains.entries.empty()) {
+    fmt::print("  gains, designed ones included ([controller] kind = \"{}\"):\n",
+               ControllerKind(s.controller));
+    for (const auto& [key, value] : gains.entries) fmt::print("    {} = {}\n", key, value);
+  }
+  if (firmware)
+    fmt::print(
+        "  firmware: firmware/hs_pid.c ran in the loop (fixed point, on the ADC's and the PWM's "
+        "counts), its gains:\n{}",
+        FirmwareReportTable(*firmware, "    "));
+  fmt::print("\n");
   if (m.coarse_grid) {
     fmt::print(
         "  {:<26} none: the output grid (output_step_s = {:g} s) is coarser than the {:g} s "
@@ -128,10 +150,17 @@ int Run(const SimulateOptions& o) {
       o.scenario.empty() ? "the paper's closed loop (built-in default scenario)" : o.scenario;
   const SimulationResult r = Simulate(s);
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
+  const std::optional<FirmwareGains> firmware = RunFirmwareGains(s);
+  // On stderr: a gain the firmware drops or moves by more than 1 % runs another loop.
+  if (firmware)
+    for (const std::string& w : FirmwareWarnings(*firmware))
+      std::fprintf(stderr, "hydroservo: warning: firmware: %s\n", w.c_str());
   const std::optional<ForceMetrics> force = ComputeForceMetrics(r.signals, PressDwell(s));
-  nlohmann::ordered_json metrics_json = MetricsToJson(m, r.counters, s.solver.method);
-  if (force) metrics_json["chambers"] = ForceMetricsToJson(*force);
-  const std::string metrics = metrics_json.dump(2) + "\n";
+  nlohmann::ordered_json j = MetricsToJson(m, r.counters, s.solver.method);
+  j["controller"] = ControllerToJson(s.controller);
+  if (firmware) j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);
+  if (force) j["chambers"] = ForceMetricsToJson(*force);
+  const std::string metrics = j.dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
   const std::filesystem::path dir(o.out);
   CreateOutputFolder(dir);
@@ -140,7 +169,7 @@ int Run(const SimulateOptions& o) {
   if (o.json) {
     std::fputs(metrics.c_str(), stdout);
   } else {
-    PrintSummary(name, s, m, force, r.counters, dir, r.signals.size());
+    PrintSummary(name, s, m, force, r.counters, firmware, dir, r.signals.size());
   }
   return 0;
 }

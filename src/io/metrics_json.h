@@ -2,8 +2,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include "control/firmware_gains.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
+#include "simulation/named_values.h"
+#include "simulation/scenario.h"
 #include "simulation/solver_options.h"
 
 namespace hydroservo {
@@ -14,5 +17,20 @@ nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& 
 
 /// metrics.json's "chambers": a two-chamber run's pressures and forces, its dwell null when none.
 nlohmann::ordered_json ForceMetricsToJson(const ForceMetrics& m);
+/// Every gain the controller runs with, by its [controller] key, whether the file set it or the
+/// reader designed it (a PID's velocity feedforward 1 / K_v, a state feedback's pole placement);
+/// empty for the open loop.
+NamedValues ControllerGains(const ControllerOptions& c);
+
+/// {"kind": the [controller] kind, then each of ControllerGains}: what ran, reusable as a file's
+/// [controller] table.
+nlohmann::ordered_json ControllerToJson(const ControllerOptions& c);
+
+/// The firmware's quantization report: per gain its key, unit, field, requested, stored (the
+/// integer), quantized (what it stands for, null when infinite) and relative_error.
+nlohmann::ordered_json FirmwareGainsToJson(const FirmwareGains& g);
+
+/// The [controller] kind of the options ("pd_microcontroller", "pid_continuous", ...).
+std::string ControllerKind(const ControllerOptions& c);
 
 }  // namespace hydroservo
