@@ -24,6 +24,17 @@ option(HYDROSERVO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSan
 option(HYDROSERVO_BUILD_TESTS "Build the tests" ON)
 option(HYDROSERVO_BUILD_BENCH "Build the benchmarks" ON)
 option(HYDROSERVO_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only; see scripts/fuzz.sh)" OFF)
+# Debian's interpreter, not whatever `python3` is first on PATH (a pyenv shim may lack numpy).
+set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The interpreter the Python module is built for")
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+find_package(pybind11 2.6 CONFIG QUIET)
+if(Python3_FOUND AND pybind11_FOUND)
+  set(HYDROSERVO_PYTHON_DEFAULT ON)
+else()
+  set(HYDROSERVO_PYTHON_DEFAULT OFF)
+endif()
+option(HYDROSERVO_PYTHON "Build the Python module (python/), on when pybind11 is found"
+       ${HYDROSERVO_PYTHON_DEFAULT})
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(HYDROSERVO_WERROR)
@@ -53,6 +64,10 @@ find_package(NLopt REQUIRED)
 # The microcontroller firmware: plain C99, built as C, linked into the simulator as it is.
 add_library(hydroservo_firmware STATIC firmware/hs_pid.c)
 target_include_directories(hydroservo_firmware PUBLIC firmware)
+if(HYDROSERVO_PYTHON)
+  # Both static libraries are linked into the Python module, a shared object.
+  set_target_properties(hydroservo_firmware PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_library(hydroservo_core STATIC
   src/model/parameters.cc
@@ -126,6 +141,9 @@ add_library(hydroservo_core STATIC
   src/study/tuning.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
+if(HYDROSERVO_PYTHON)
+  set_target_properties(hydroservo_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+endif()
 target_link_libraries(hydroservo_core PUBLIC hydroservo_firmware fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
                                              nlohmann_json::nlohmann_json Threads::Threads NLopt::nlopt)
 
@@ -197,4 +215,9 @@ if(HYDROSERVO_BUILD_TESTS)
   add_test(NAME report_in_browser
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report_browser_test.sh
                    $<TARGET_FILE:hydroservo>)
+endif()
+
+# After enable_testing(): python/ adds the pytest run to ctest.
+if(HYDROSERVO_PYTHON)
+  add_subdirectory(python)
 endif()

@@ -22,7 +22,7 @@ std::pair<std::string, std::string> Split(const std::string& key) {
 
 }  // namespace
 
-Scenario OverrideScenario(const toml::table& base, const std::string& file,
+toml::table OverrideTable(const toml::table& base, const std::string& file,
                           const std::vector<std::pair<std::string, double>>& values) {
   toml::table doc = base;
   for (const auto& [key, value] : values) {
@@ -41,8 +41,13 @@ Scenario OverrideScenario(const toml::table& base, const std::string& file,
       t->insert_or_assign(name, value);
     }
   }
+  return doc;
+}
+
+Scenario OverrideScenario(const toml::table& base, const std::string& file,
+                          const std::vector<std::pair<std::string, double>>& values) {
   std::ostringstream text;
-  text << doc;
+  text << OverrideTable(base, file, values);
   return ParseScenario(text.str(), file);
 }
 

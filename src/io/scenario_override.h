@@ -12,6 +12,11 @@
 
 namespace hydroservo {
 
+/// The scenario's TOML table with each (key, value) set, not yet checked as a scenario.
+/// @throws ScenarioError for a key without a table or an integer key given a fraction.
+toml::table OverrideTable(const toml::table& base, const std::string& file,
+                          const std::vector<std::pair<std::string, double>>& values);
+
 /// The scenario text (TOML) with each (key, value) set; "" is the built-in default.
 /// @throws ScenarioError as ParseScenario does, naming the key.
 Scenario OverrideScenario(const toml::table& base, const std::string& file,

@@ -1,0 +1,315 @@
+"""hydroservo: electro-hydraulic servo systems, the C++ library from Python.
+
+SI units everywhere (m, s, Pa, V, N) and in every name that carries one. Bad input raises
+ValueError (the CLI's message: file, line, key and the rule), a missing file FileNotFoundError,
+a run that cannot go on (diverged, step size collapse) RuntimeError. Polynomial coefficients are
+highest power first, as numpy.polyval and scipy.signal take them.
+
+    import hydroservo as hs
+    s = hs.Scenario.load("examples/paper_closed_loop.toml").with_overrides({"plant.mass_kg": 20})
+    r = hs.simulate(s)
+    r["position_m"], r.t_s, r.metrics["rise_time_s"], r.counters["steps"]
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _core
+from ._core import Scenario
+
+__all__ = [
+    "Scenario",
+    "SimulationResult",
+    "Linearization",
+    "simulate",
+    "experiment",
+    "params",
+    "linearize",
+    "analyze",
+    "step_response",
+    "bode",
+    "c2d",
+    "identify",
+    "identify_files",
+    "sweep",
+    "compare",
+    "tune",
+]
+
+Path = Union[str, "os.PathLike[str]"]
+
+
+class SimulationResult:
+    """One run: its signals on the output grid, its metrics and the solver's counters.
+
+    result["position_m"]  a signal (numpy float64 array; names in result.names: t_s,
+                          reference_m, the plant's states, command_v, the plant's outputs,
+                          each with its unit in its name)
+    result.t_s            the time grid (s)
+    result.metrics        the CLI's metrics.json without "solver": rise_time_s, settling_time_s,
+                          overshoot_percent, steady_state_error_m, ... (None where one does not
+                          apply)
+    result.counters       steps, rejected_steps, rhs_evaluations, controller_samples,
+                          spool_stop_events, method
+    """
+
+    def __init__(self, names: List[str], signals: Dict[str, np.ndarray], metrics: Dict[str, Any],
+                 name: str = "", frequency_hz: float = float("nan")):
+        self.name = name  # an experiment's run: "multisine", "sine_2.5hz", "chirp"
+        self.frequency_hz = frequency_hz  # its sine's frequency, else its lowest line
+        self.names = list(names)
+        self._signals = signals
+        self.counters = dict(metrics.pop("solver"))
+        self.metrics = metrics
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        try:
+            return self._signals[name]
+        except KeyError:
+            raise KeyError(f"no signal {name!r}; the run has {', '.join(self.names)}") from None
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._signals
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.names)
+
+    def __len__(self) -> int:
+        return len(self.t_s)
+
+    @property
+    def t_s(self) -> np.ndarray:
+        """The output grid (s)."""
+        return self._signals["t_s"]
+
+    def to_pandas(self):
+        """The signals as a pandas.DataFrame indexed by t_s (needs pandas, not a dependency)."""
+        try:
+            import pandas as pd
+        except ImportError as e:
+            raise ImportError("to_pandas() needs pandas (Debian: apt install python3-pandas)") from e
+        return pd.DataFrame({n: self._signals[n] for n in self.names}).set_index("t_s")
+
+    def __repr__(self) -> str:
+        return f"<hydroservo.SimulationResult {len(self)} rows: {', '.join(self.names)}>"
+
+
+def simulate(scenario: Scenario) -> SimulationResult:
+    """Runs the scenario (the GIL released) and returns its signals, metrics and counters.
+
+    The same engine and the same numbers as `hydroservo simulate` writes to signals.csv and
+    metrics.json, bit for bit. Raises RuntimeError when the run cannot go on (the message names
+    the time, the state and the likely cause).
+    """
+    names, signals, metrics = _core._simulate(scenario)
+    return SimulationResult(names, signals, metrics)
+
+
+def experiment(
+    scenario: Scenario,
+    signal: str = "multisine",
+    frequencies_hz: Sequence[float] = tuple(np.arange(1.0, 6.01, 0.5)),
+    amplitude_v: float = 1.0,
+    periods: int = 10,
+    settle_s: float = 1.0,
+    chirp_duration_s: float = 20.0,
+    hold_kp_v_per_m: float = 0.0,
+) -> List[SimulationResult]:
+    """Identification experiments on the scenario's plant, as `hydroservo experiment`: signal
+    "sine" (one run per frequency, command amplitude_v cos(2 pi f t)), "multisine" (Schroeder
+    phases over frequencies_hz (Hz), peak amplitude_v (V), periods common periods after settle_s
+    (s)) or "chirp" (chirp_duration_s); open loop, or held about its start by u = excitation -
+    hold_kp_v_per_m x. One SimulationResult per run, its input command_v, its output position_m."""
+    runs = _core._experiment(scenario, signal, frequencies_hz, amplitude_v, periods, settle_s,
+                             chirp_duration_s, hold_kp_v_per_m)
+    return [SimulationResult(names, signals, metrics, name, f) for name, f, names, signals, metrics in runs]
+
+
+def params(scenario: Scenario, spool_position_m: float = 0.0, load_pressure_pa: float = 0.0) -> dict:
+    """The plant's parameters, their units and the derived quantities, as `hydroservo params
+    --json` prints them: {"kind", "parameters", "units", "derived"}. The valve coefficients
+    (flow_gain_m2_s, flow_pressure_coefficient_m3_per_s_pa) are at the operating point
+    spool_position_m (m), load_pressure_pa (Pa); the two-chamber plant has none."""
+    return _core._params(scenario, spool_position_m, load_pressure_pa)
+
+
+@dataclass
+class Linearization:
+    """The 5-state model linearized at an operating point: x' = A x + B u, y = C x + D u with
+    the valve command u (V) and the position y (m), states as deviations of the plant's; the
+    transfer function num/den (m/V, scipy.signal's order) and the paper's third-order reduction
+    K w^2 / (s (s^2 + 2 zeta w s + w^2)) (third_order_num/den)."""
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    num: np.ndarray
+    den: np.ndarray
+    third_order_num: np.ndarray
+    third_order_den: np.ndarray
+    velocity_gain_m_s_per_v: float
+    flow_gain_m2_s: float
+    flow_pressure_m3_per_s_pa: float
+    friction_slope_n_s_per_m: float
+    hydraulic_natural_frequency_rad_s: float
+    hydraulic_damping_ratio: float
+    separation: float
+    third_order_fair: bool
+
+
+def linearize(
+    scenario: Scenario,
+    spool_position_m: float = 0.0,
+    load_pressure_pa: float = 0.0,
+    velocity_m_s: float = 0.0,
+) -> Linearization:
+    """The scenario's load-pressure plant linearized at spool_position_m (m), load_pressure_pa
+    (Pa), velocity_m_s (m/s). ValueError for the two-chamber plant or |P_L| >= P_s."""
+    return Linearization(
+        **_core._linearize(scenario, spool_position_m, load_pressure_pa, velocity_m_s))
+
+
+def analyze(
+    num: Sequence[float],
+    den: Sequence[float],
+    controller: Optional[Mapping[str, float]] = None,
+    rise_limits: Tuple[float, float] = (0.1, 0.9),
+    settling_threshold: float = 0.02,
+) -> dict:
+    """Poles, zeros, step metrics and margins of the plant num/den, alone or in the loop
+    C(s) = kp + ki/s + kd s/(tf_s s + 1) with unity negative feedback, as `hydroservo analyze
+    --json`: {"open_loop", "closed_loop", "routh"}.
+
+    controller: {"kp": V/m, "ki": V/(m s), "kd": V s/m, "tf_s": s}, absent keys 0 (the paper's
+    PD: {"kp": ..., "kd": ...}). Each system: num, den, poles and zeros (complex arrays), stable,
+    dc_gain (None when infinite), step {rise_time_s, settling_time_s, overshoot_percent, peak,
+    peak_time_s (None: approached as t -> inf), steady_state}; the open loop also margins
+    {gain_margin_db, phase_crossover_rad_s, phase_margin_deg, gain_crossover_rad_s,
+    delay_margin_s, all_gain_margins, all_phase_margins} (None where infinite). routh: stable,
+    rhp_roots and, for a PD on a third-order plant, kp_stable_range (V/m)."""
+    return _core._analyze(num, den, controller, tuple(rise_limits), settling_threshold)
+
+
+def step_response(
+    num: Sequence[float], den: Sequence[float], t_final_s: Optional[float] = None, points: int = 1001
+) -> Tuple[np.ndarray, np.ndarray]:
+    """The exact step response (matrix exponential) of num/den on points instants from 0 to
+    t_final_s (s; default: long enough to show it): (t_s, y)."""
+    return _core._step_response(num, den, t_final_s, points)
+
+
+def bode(num: Sequence[float], den: Sequence[float], w_rad_s: Sequence[float]) -> Tuple[np.ndarray, np.ndarray]:
+    """The frequency response of num/den at w_rad_s (rad/s): (magnitude_db, phase_deg), the phase
+    unwrapped (it starts at -90 deg per integrator)."""
+    return _core._bode(num, den, w_rad_s)
+
+
+def c2d(
+    num: Sequence[float],
+    den: Sequence[float],
+    sample_time_s: float,
+    method: str = "zoh",
+    prewarp_rad_s: float = 0.0,
+) -> Tuple[np.ndarray, np.ndarray]:
+    """num/den discretized with sample time sample_time_s (s): (num_z, den_z), monic denominator,
+    highest power of z first. method: zoh, foh, tustin (or scipy's name, bilinear; prewarp_rad_s
+    rad/s), backward_euler, matched."""
+    return _core._c2d(num, den, sample_time_s, method, prewarp_rad_s)
+
+
+def identify(
+    t_s: Sequence[float],
+    u: Sequence[float],
+    y: Sequence[float],
+    order: int = 3,
+    integrator: bool = False,
+    zeros: int = 0,
+    skip_s: Optional[float] = None,
+    detrend: str = "initial",
+    more_records: Sequence[Tuple[Sequence[float], Sequence[float], Sequence[float]]] = (),
+    validation: Optional[Tuple[Sequence[float], Sequence[float], Sequence[float]]] = None,
+) -> dict:
+    """Fits a continuous transfer function to the record t_s (s, increasing), u (input), y
+    (output), as `hydroservo identify`: the frequency response at the excited lines, a
+    frequency-domain fit, then output error on the time data (the GIL released).
+
+    order: denominator degree, the integrator included (eq. 11: 3 with integrator=True); zeros:
+    numerator degree; skip_s: transient left out of the frequency estimates (s); detrend: none,
+    initial, mean or linear. more_records: further (t_s, u, y) estimation records; validation: one
+    record the model is checked on.
+    Returns {"num", "den", "poles" (complex), "fit_percent", "records", "validation",
+    "frequency_fit_num", "frequency_fit_den", "output_error_iterations", "warnings"}."""
+    records = [(t_s, u, y), *more_records]
+    return _core._identify_arrays(records, validation, order, zeros, integrator, skip_s, detrend)
+
+
+def identify_files(
+    files: Union[Path, Sequence[Path]],
+    order: int = 3,
+    integrator: bool = False,
+    zeros: int = 0,
+    skip_s: Optional[float] = None,
+    detrend: str = "initial",
+    time: str = "t_s",
+    input: str = "command_v",
+    output: str = "position_m",
+    time_unit: Optional[str] = None,
+    validation: Optional[Path] = None,
+) -> dict:
+    """identify() on CSV records (hydroservo's signals.csv or a rig's log): the columns time,
+    input and output; time_unit "s" or "ms" (default: the unit the header states, else s).
+    ValueError names the file, line and column of a bad value; FileNotFoundError a missing file."""
+    if isinstance(files, (str, os.PathLike)):
+        files = [files]
+    return _core._identify_files(
+        [os.fspath(f) for f in files],
+        None if validation is None else os.fspath(validation),
+        order, zeros, integrator, skip_s, detrend, time, input, output, time_unit)
+
+
+def sweep(
+    scenario: Scenario,
+    vary: Optional[Mapping[str, Sequence[float]]] = None,
+    monte_carlo: int = 0,
+    spread: Optional[Mapping[str, float]] = None,
+    seed: int = 1,
+    jobs: int = 1,
+) -> Dict[str, np.ndarray]:
+    """A parameter study, as `hydroservo sweep`: every combination of vary's values (dotted keys,
+    "plant.mass_kg": [10, 20, 40], the first key varying slowest), or monte_carlo draws of
+    nominal (1 + relative N(0, 1)) for each spread key (relative standard deviation) from seed;
+    on jobs threads, the GIL released, Ctrl-C stops it cleanly (KeyboardInterrupt).
+
+    Returns a dict of numpy columns, one entry per run: run, each varied key, rise_time_s,
+    settling_time_s, overshoot_percent, steady_state_error_m, peak_speed_m_s,
+    max_abs_load_pressure_pa, final_position_m, rms_tracking_error_m, max_tracking_error_m (NaN
+    where a metric does not apply or the run failed), steps, rhs_evaluations, and error (list of
+    str, "" for a run that succeeded)."""
+    return _core._sweep(scenario, dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs)
+
+
+def compare(scenario: Scenario, controllers: Sequence[str] = ("pd", "pid", "statefb", "smc", "fl")) -> List[dict]:
+    """Each controller (pd, pid, statefb, smc, fl) in the scenario's microcontroller on the 39 mm
+    step and the press stroke, as `hydroservo compare`: one dict per controller with its step and
+    press metrics and control_effort_v (RMS valve command on the press stroke, V)."""
+    return _core._compare(scenario, list(controllers))
+
+
+def tune(
+    scenario: Scenario,
+    controller: str = "pid",
+    min_gain_margin_db: float = 6.0,
+    min_phase_margin_deg: float = 45.0,
+    max_evaluations: int = 150,
+) -> dict:
+    """The gains ("pd" or "pid") that minimize the ITAE of the step and the press stroke on the
+    nonlinear model subject to gain and phase margins of the linearized loop, as `hydroservo
+    tune`: kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m, the margins, feasible and how the search
+    ended."""
+    return _core._tune(scenario, controller, min_gain_margin_db, min_phase_margin_deg, max_evaluations)

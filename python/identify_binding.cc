@@ -1,0 +1,146 @@
+// identify: a continuous transfer function fitted to records given as numpy arrays or CSV files,
+// the fit run without the GIL.
+
+#include <fmt/format.h>
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include "bindings.h"
+#include "convert.h"
+#include "identification/identify.h"
+#include "identification/model_checks.h"
+#include "io/record_csv.h"
+
+namespace hydroservo::python {
+namespace {
+
+// The checks the CSV reader makes, with the array's name and index where it names file and line.
+IoRecord ArraysToRecord(const std::string& name, const py::handle& t, const py::handle& u,
+                        const py::handle& y, std::size_t min_samples) {
+  IoRecord r{name, FiniteVector(t, name + " t_s"), FiniteVector(u, name + " u"),
+             FiniteVector(y, name + " y")};
+  if (r.u.size() != r.t_s.size() || r.y.size() != r.t_s.size())
+    throw py::value_error(
+        fmt::format("{}: t_s, u and y must have the same length; they have {}, {} and {} samples",
+                    name, r.t_s.size(), r.u.size(), r.y.size()));
+  for (std::size_t i = 1; i < r.t_s.size(); ++i)
+    if (!(r.t_s[i] > r.t_s[i - 1]))
+      throw py::value_error(fmt::format("{}: t_s[{}] = {} does not increase (previous {})", name, i,
+                                        r.t_s[i], r.t_s[i - 1]));
+  if (r.t_s.size() < min_samples)
+    throw py::value_error(
+        fmt::format("{}: {} samples; this fit needs at least {}", name, r.t_s.size(), min_samples));
+  return r;
+}
+
+py::dict ReportDict(const RecordReport& r) {
+  py::dict d;
+  d["fit_percent"] = r.fit_percent;
+  d["removed_input_offset"] = r.removed.input_offset;
+  d["removed_output_offset"] = r.removed.output_offset;
+  d["removed_output_slope_per_s"] = r.removed.output_slope_per_s;
+  d["estimated_input_offset"] = r.start.input_offset;
+  d["estimated_initial_output"] = r.start.initial_output;
+  const Linearity& lin = r.linearity;
+  d["distortion_percent"] =
+      lin.defined ? py::object(py::float_(lin.distortion_percent)) : py::none();
+  d["noise_percent"] = lin.defined && std::isfinite(lin.noise_percent)
+                           ? py::object(py::float_(lin.noise_percent))
+                           : py::none();
+  return d;
+}
+
+py::dict Run(const std::vector<IoRecord>& records, const std::optional<IoRecord>& validation,
+             const IdentifyOptions& options) {
+  IdentifyResult result;
+  std::optional<RecordReport> validation_report;
+  std::vector<std::string> warnings;
+  TransferFunction model = result.model;
+  {
+    py::gil_scoped_release release;
+    result = Identify(records, options);
+    model = result.model.Normalized();
+    if (validation) validation_report = ValidateOn(model, *validation, options);
+    warnings = CheckModel(
+        model, options.structure, result.mean_fit_percent(),
+        validation_report ? std::optional<double>(validation_report->fit_percent) : std::nullopt);
+  }
+  py::dict d;
+  d["num"] = ToArray(model.num().coefficients());
+  d["den"] = ToArray(model.den().coefficients());
+  d["poles"] = ToComplexArray(model.Poles());
+  d["fit_percent"] = result.mean_fit_percent();
+  py::list records_out;
+  for (const RecordReport& r : result.records) records_out.append(ReportDict(r));
+  d["records"] = records_out;
+  d["validation"] = validation_report ? py::object(ReportDict(*validation_report)) : py::none();
+  const TransferFunction start = result.frequency_fit.Normalized();
+  d["frequency_fit_num"] = ToArray(start.num().coefficients());
+  d["frequency_fit_den"] = ToArray(start.den().coefficients());
+  d["reflected_start_poles"] = result.reflected_start_poles;
+  d["output_error_iterations"] = result.output_error_iterations;
+  d["warnings"] = warnings;
+  return d;
+}
+
+IdentifyOptions Options(int order, int zeros, bool integrator, std::optional<double> skip_s,
+                        const std::string& detrend) {
+  IdentifyOptions o{ModelStructure{order, zeros, integrator}, skip_s, ParseDetrendMode(detrend)};
+  o.Validate();
+  return o;
+}
+
+py::dict IdentifyArrays(const py::list& records, const py::object& validation, int order, int zeros,
+                        bool integrator, std::optional<double> skip_s, const std::string& detrend) {
+  const IdentifyOptions o = Options(order, zeros, integrator, skip_s, detrend);
+  const std::size_t min_samples = 10 * static_cast<std::size_t>(o.structure.parameters());
+  std::vector<IoRecord> rs;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    const py::tuple tuy = records[i].cast<py::tuple>();
+    rs.push_back(ArraysToRecord(fmt::format("record {}", i), tuy[0], tuy[1], tuy[2], min_samples));
+  }
+  std::optional<IoRecord> v;
+  if (!validation.is_none()) {
+    const py::tuple tuy = validation.cast<py::tuple>();
+    v = ArraysToRecord("validation", tuy[0], tuy[1], tuy[2], min_samples);
+  }
+  return Run(rs, v, o);
+}
+
+py::dict IdentifyFiles(const std::vector<std::filesystem::path>& files,
+                       const std::optional<std::filesystem::path>& validation, int order, int zeros,
+                       bool integrator, std::optional<double> skip_s, const std::string& detrend,
+                       const std::string& time, const std::string& input, const std::string& output,
+                       const std::optional<std::string>& time_unit) {
+  const IdentifyOptions o = Options(order, zeros, integrator, skip_s, detrend);
+  RecordColumns columns{time, input, output, std::nullopt};
+  if (time_unit) columns.time_unit = ParseTimeUnit(*time_unit);
+  const std::size_t min_samples = 10 * static_cast<std::size_t>(o.structure.parameters());
+  const auto read = [&](const std::filesystem::path& p) {
+    if (!std::filesystem::exists(p)) {
+      PyErr_SetObject(PyExc_FileNotFoundError,
+                      py::make_tuple(ENOENT, "no such record file", py::str(p.string())).ptr());
+      throw py::error_already_set();
+    }
+    return ReadRecord(p.string(), columns, min_samples).record;
+  };
+  std::vector<IoRecord> rs;
+  for (const auto& f : files) rs.push_back(read(f));
+  std::optional<IoRecord> v;
+  if (validation) v = read(*validation);
+  return Run(rs, v, o);
+}
+
+}  // namespace
+
+void BindIdentify(py::module_& m) {
+  m.def("_identify_arrays", &IdentifyArrays, py::arg("records"), py::arg("validation"),
+        py::arg("order"), py::arg("zeros"), py::arg("integrator"), py::arg("skip_s"),
+        py::arg("detrend"));
+  m.def("_identify_files", &IdentifyFiles, py::arg("files"), py::arg("validation"),
+        py::arg("order"), py::arg("zeros"), py::arg("integrator"), py::arg("skip_s"),
+        py::arg("detrend"), py::arg("time"), py::arg("input"), py::arg("output"),
+        py::arg("time_unit"));
+}
+
+}  // namespace hydroservo::python

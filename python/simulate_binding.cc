@@ -1,0 +1,96 @@
+// simulate and experiment: runs without the GIL; signals as numpy arrays, metrics and counters as
+// the CLI's metrics.json holds them.
+
+#include <fmt/format.h>
+#include <pybind11/stl.h>
+
+#include "bindings.h"
+#include "convert.h"
+#include "io/metrics_json.h"
+#include "py_scenario.h"
+#include "simulation/experiment.h"
+#include "simulation/metrics.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo::python {
+namespace {
+
+struct Run {
+  SimulationResult result;
+  nlohmann::ordered_json metrics;
+};
+
+// Call without the GIL.
+Run SimulateAndMeasure(const Scenario& s) {
+  Run run{Simulate(s), {}};
+  const RunMetrics m = ComputeMetrics(run.result.signals, s.reference, s.tracks_reference());
+  run.metrics = MetricsToJson(m, run.result.counters, s.solver.method);
+  return run;
+}
+
+// (signal names, {name: array}, metrics.json as a dict)
+py::tuple ToPython(const Run& run) {
+  const SimulationResult& r = run.result;
+  py::list names;
+  py::dict signals;
+  for (std::size_t j = 0; j < r.signals.names().size(); ++j) {
+    names.append(r.signals.names()[j]);
+    signals[py::str(r.signals.names()[j])] = ToArray(r.signals.Column(static_cast<int>(j)));
+  }
+  return py::make_tuple(names, signals, JsonToPython(run.metrics));
+}
+
+py::tuple SimulateScenario(const PyScenario& s) {
+  Run run;
+  {
+    py::gil_scoped_release release;
+    run = SimulateAndMeasure(s.scenario);
+  }
+  return ToPython(run);
+}
+
+// The CLI's experiment: [(run name, frequency_hz, names, signals, metrics)].
+py::list Experiment(const PyScenario& s, const std::string& signal,
+                    const py::handle& frequencies_hz, double amplitude_v, int periods,
+                    double settle_s, double chirp_duration_s, double hold_kp_v_per_m) {
+  ExperimentOptions o;
+  if (signal == "sine") {
+    o.kind = ExcitationKind::kSine;
+  } else if (signal == "multisine") {
+    o.kind = ExcitationKind::kMultisine;
+  } else if (signal == "chirp") {
+    o.kind = ExcitationKind::kChirp;
+  } else {
+    throw py::value_error(
+        fmt::format("signal {}: unknown; allowed: sine, multisine, chirp", signal));
+  }
+  o.frequencies_hz = FiniteVector(frequencies_hz, "frequencies_hz");
+  o.amplitude_v = amplitude_v;
+  o.periods = periods;
+  o.settle_s = settle_s;
+  o.chirp_duration_s = chirp_duration_s;
+  o.hold_kp_v_per_m = hold_kp_v_per_m;
+  const std::vector<ExperimentRun> plan = PlanExperiment(s.scenario, o);
+  std::vector<Run> runs;
+  {
+    py::gil_scoped_release release;
+    for (const ExperimentRun& e : plan) runs.push_back(SimulateAndMeasure(e.scenario));
+  }
+  py::list out;
+  for (std::size_t i = 0; i < plan.size(); ++i) {
+    const py::tuple t = ToPython(runs[i]);
+    out.append(py::make_tuple(plan[i].name, plan[i].frequency_hz, t[0], t[1], t[2]));
+  }
+  return out;
+}
+
+}  // namespace
+
+void BindSimulate(py::module_& m) {
+  m.def("_simulate", &SimulateScenario, py::arg("scenario"));
+  m.def("_experiment", &Experiment, py::arg("scenario"), py::arg("signal"),
+        py::arg("frequencies_hz"), py::arg("amplitude_v"), py::arg("periods"), py::arg("settle_s"),
+        py::arg("chirp_duration_s"), py::arg("hold_kp_v_per_m"));
+}
+
+}  // namespace hydroservo::python

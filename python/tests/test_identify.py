@@ -1,0 +1,69 @@
+"""identify on data that scipy simulated from a known transfer function: the coefficients back."""
+
+import numpy as np
+import pytest
+from scipy import signal
+
+import hydroservo as hs
+
+EQ11 = ([9272.0], [1.0, 205.5, 10560.0, 0.0])
+
+
+def schroeder_multisine(t, frequencies_hz, peak):
+    k = np.arange(1, len(frequencies_hz) + 1)
+    phases = -np.pi * k * (k - 1) / len(frequencies_hz)
+    u = np.sum(np.cos(2 * np.pi * np.outer(t, frequencies_hz) + phases), axis=1)
+    return peak * u / np.max(np.abs(u))
+
+
+def record(num, den, seconds=20.0, dt=1e-3, phase=0.0):
+    t = np.arange(0.0, seconds + dt / 2, dt)
+    u = schroeder_multisine(t + phase, np.arange(1.0, 6.01, 0.5), 1.0)
+    # scipy's own zero-order-hold discretization and simulation, independent of ours
+    num_z, den_z, _ = signal.cont2discrete((num, den), dt, method="zoh")
+    _, y = signal.dlsim((np.ravel(num_z), den_z, dt), u)
+    return t, u, y.ravel()
+
+
+def test_the_paper_plant_comes_back_from_its_data():
+    t, u, y = record(*EQ11)
+    m = hs.identify(t, u, y, order=3, integrator=True)
+    np.testing.assert_allclose(m["den"], EQ11[1], rtol=1e-5, atol=1e-6)
+    np.testing.assert_allclose(m["num"], EQ11[0], rtol=1e-5)
+    assert m["fit_percent"] > 99.99
+    assert np.sort_complex(m["poles"])[-1] == pytest.approx(0.0, abs=1e-6)  # the integrator
+
+
+def test_identify_files_reads_the_same_record(tmp_path):
+    t, u, y = record(*EQ11)
+    path = tmp_path / "rig.csv"
+    np.savetxt(path, np.column_stack([t * 1e3, u, y]), delimiter=",", header="time [ms],u,y",
+               comments="", fmt="%.17g")
+    m = hs.identify_files(path, order=3, integrator=True, time="time", input="u", output="y")
+    np.testing.assert_allclose(m["den"], EQ11[1], rtol=1e-5, atol=1e-6)
+    with pytest.raises(FileNotFoundError):
+        hs.identify_files(tmp_path / "none.csv", order=3, integrator=True)
+    with pytest.raises(ValueError, match="no column"):
+        hs.identify_files(path, order=3, integrator=True)
+
+
+def test_bad_arrays_are_refused_with_the_index():
+    t, u, y = record(*EQ11, seconds=2.0)
+    with pytest.raises(ValueError, match="same length"):
+        hs.identify(t, u[:-1], y, order=3, integrator=True)
+    bad = t.copy()
+    bad[7] = bad[6]
+    with pytest.raises(ValueError, match=r"t_s\[7\] = .* does not increase"):
+        hs.identify(bad, u, y, order=3, integrator=True)
+    nan = y.copy()
+    nan[3] = np.nan
+    with pytest.raises(ValueError, match=r"y\[3\] = nan"):
+        hs.identify(t, u, nan, order=3, integrator=True)
+    with pytest.raises(ValueError, match="needs at least"):
+        hs.identify(t[:5], u[:5], y[:5], order=3, integrator=True)
+    with pytest.raises(ValueError, match="two-dimensional|dimensions"):
+        hs.identify(np.ones((3, 3)), u, y, order=3)
+    with pytest.raises(TypeError):
+        hs.identify("abc", u, y, order=3)
+    with pytest.raises(ValueError, match="detrend|none, initial"):
+        hs.identify(t, u, y, order=3, detrend="quadratic")

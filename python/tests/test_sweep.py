@@ -1,0 +1,41 @@
+"""sweep, compare and tune from Python against the CLI's tables."""
+
+import csv
+
+import numpy as np
+import pytest
+
+import hydroservo as hs
+from conftest import run_cli
+
+
+def test_sweep_equals_the_clis_table(cli, examples, tmp_path):
+    scenario = examples / "paper_mcu.toml"
+    run_cli(cli, "sweep", scenario, "--vary", "plant.mass_kg=5,9.19,20", "--vary",
+            "controller.kp_v_per_m=500,1000", "--out", tmp_path, "--jobs", "2")
+    with open(tmp_path / "sweep.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    got = hs.sweep(hs.Scenario.load(scenario),
+                   vary={"plant.mass_kg": [5, 9.19, 20], "controller.kp_v_per_m": [500, 1000]}, jobs=2)
+    assert len(got["run"]) == len(rows) == 6
+    for column, values in got.items():
+        if column == "error":
+            assert values == [r["error"] for r in rows]
+            continue
+        want = np.array([float(r[column]) if r[column] != "" else np.nan for r in rows])
+        np.testing.assert_array_equal(values.astype(float), want, err_msg=column)
+
+
+def test_monte_carlo_is_deterministic_in_the_seed_not_the_jobs():
+    s = hs.Scenario()
+    a = hs.sweep(s, monte_carlo=4, spread={"plant.mass_kg": 0.1}, seed=3, jobs=1)
+    b = hs.sweep(s, monte_carlo=4, spread={"plant.mass_kg": 0.1}, seed=3, jobs=2)
+    np.testing.assert_array_equal(a["plant.mass_kg"], b["plant.mass_kg"])
+    np.testing.assert_array_equal(a["final_position_m"], b["final_position_m"])
+
+
+def test_sweep_refuses_bad_keys_before_running():
+    with pytest.raises(ValueError, match="mass_kg"):
+        hs.sweep(hs.Scenario(), vary={"plant.mass_kg": [-1.0]})
+    with pytest.raises(ValueError, match="finite"):
+        hs.sweep(hs.Scenario(), vary={"plant.mass_kg": [np.nan]})
