@@ -8,6 +8,7 @@
 #include <unsupported/Eigen/NonLinearOptimization>
 #include <unsupported/Eigen/NumericalDiff>
 
+#include "linear/balance.h"
 #include "linear/state_space.h"
 #include "linear/time_response.h"
 
@@ -36,34 +37,6 @@ Eigen::VectorXd Disassemble(const TransferFunction& g, const ModelStructure& m) 
   const int nd = m.den_order - shift;
   for (int i = 0; i < nd; ++i) c(m.num_order + 1 + i) = n.den().coefficient(m.den_order - 1 - i);
   return c;
-}
-
-// The realization with A balanced by diagonal similarity (Parlett-Reinsch, powers of 2, as
-// LAPACK's gebal): a high-order companion form holds coefficients from 1 to 1e20 or more and
-// its matrix exponential is garbage; the balanced one has the same response to the digit.
-StateSpace Balanced(StateSpace s) {
-  const Eigen::Index n = s.a.rows();
-  if (!s.a.allFinite()) return s;
-  bool changed = true;
-  for (int sweep = 0; sweep < 100 && changed; ++sweep) {
-    changed = false;
-    for (Eigen::Index i = 0; i < n; ++i) {
-      const double row = s.a.row(i).cwiseAbs().sum() - std::abs(s.a(i, i));
-      double col = s.a.col(i).cwiseAbs().sum() - std::abs(s.a(i, i));
-      if (!(row > 0.0) || !(col > 0.0) || !std::isfinite(row + col)) continue;
-      const double sum = row + col;
-      double f = 1.0;
-      while (col < row / 2) f *= 2, col *= 4;
-      while (col > row * 2) f /= 2, col /= 4;
-      if ((col + row) / f >= 0.95 * sum) continue;
-      changed = true;
-      s.a.row(i) /= f;
-      s.a.col(i) *= f;
-      s.b.row(i) /= f;
-      s.c.col(i) *= f;
-    }
-  }
-  return s;
 }
 
 }  // namespace

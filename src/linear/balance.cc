@@ -38,4 +38,29 @@ void Balance(Eigen::MatrixXd& a) {
   }
 }
 
+StateSpace Balanced(StateSpace s) {
+  const Eigen::Index n = s.a.rows();
+  if (!s.a.allFinite()) return s;
+  bool changed = true;
+  for (int sweep = 0; sweep < 100 && changed; ++sweep) {
+    changed = false;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double row = s.a.row(i).cwiseAbs().sum() - std::abs(s.a(i, i));
+      double col = s.a.col(i).cwiseAbs().sum() - std::abs(s.a(i, i));
+      if (!(row > 0.0) || !(col > 0.0) || !std::isfinite(row + col)) continue;
+      const double sum = row + col;
+      double f = 1.0;
+      while (col < row / 2) f *= 2, col *= 4;
+      while (col > row * 2) f /= 2, col /= 4;
+      if ((col + row) / f >= 0.95 * sum) continue;
+      changed = true;
+      s.a.row(i) /= f;
+      s.a.col(i) *= f;
+      s.b.row(i) /= f;
+      s.c.col(i) *= f;
+    }
+  }
+  return s;
+}
+
 }  // namespace hydroservo

@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <unsupported/Eigen/MatrixFunctions>
 
+#include "linear/balance.h"
+
 namespace hydroservo {
 namespace {
 
@@ -81,7 +83,7 @@ double StepValueAt(const StateSpace& s, double t_s) {
 }
 
 TimeResponse StepResponse(const TransferFunction& g, double t_final_s, int points) {
-  const StateSpace s = ToStateSpace(g);
+  const StateSpace s = Balanced(ToStateSpace(g));
   if (g.is_discrete()) {
     const int n = static_cast<int>(std::floor(t_final_s / g.sample_time_s())) + 1;
     return Run(s, Constant(std::max(n, 2), 1.0), g.sample_time_s(), false);
@@ -90,7 +92,7 @@ TimeResponse StepResponse(const TransferFunction& g, double t_final_s, int point
 }
 
 TimeResponse ImpulseResponse(const TransferFunction& g, double t_final_s, int points) {
-  const StateSpace s = ToStateSpace(g);
+  const StateSpace s = Balanced(ToStateSpace(g));
   if (g.is_discrete()) {
     const int n = std::max(2, static_cast<int>(std::floor(t_final_s / g.sample_time_s())) + 1);
     std::vector<double> u(static_cast<std::size_t>(n), 0.0);
@@ -105,7 +107,7 @@ TimeResponse ForcedResponse(const TransferFunction& g, const std::vector<double>
     throw std::invalid_argument(
         fmt::format("input sampled every {:g} s does not match the system's sample time {:g} s",
                     dt_s, g.sample_time_s()));
-  return Run(ToStateSpace(g), u, dt_s, false);
+  return Run(Balanced(ToStateSpace(g)), u, dt_s, false);
 }
 
 double DefaultFinalTime(const TransferFunction& g) {
@@ -136,7 +138,7 @@ StepInfo ComputeStepInfo(const TransferFunction& g, const StepInfoOptions& o) {
     return info;
   }
   info.bounded = true;
-  const StateSpace s = ToStateSpace(g);
+  const StateSpace s = Balanced(ToStateSpace(g));
   const double t_final = DefaultFinalTime(g);
   double fastest = 0.0;
   for (const Complex& p : g.Poles()) fastest = std::max(fastest, std::abs(p));

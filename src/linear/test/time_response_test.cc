@@ -137,5 +137,29 @@ TEST(TimeResponse, ZeroOrderHoldIsExactForHeldInputsAndImpulseIsTheDerivative) {
     EXPECT_NEAR(h.y[i], std::exp(-2.0 * h.t_s[i]), 1e-14);
 }
 
+TEST(StepResponse, WidelySpreadPolesMatchPartialFractions) {
+  // poles from 1 to 1e6 rad/s: the companion form's entries span 1 to 1e13, and its matrix
+  // exponential without balancing lost about five digits (the linearized 5-state plant's step was
+  // 2e-5 off, negative at first). Reference: y = 1 + sum_i K e^{p_i t} / (p_i prod_j (p_i - p_j)).
+  const std::vector<double> p{-1.0, -1e2, -1e4, -1e6};
+  double k = 1.0;
+  for (double pi : p) k *= -pi;
+  std::vector<Complex> roots(p.begin(), p.end());
+  const TransferFunction g(Polynomial({k}), Polynomial::FromRoots(roots));
+  const TimeResponse r = StepResponse(g, 5.0, 5001);
+  double worst = 0.0;
+  for (std::size_t n = 0; n < r.t_s.size(); ++n) {
+    double y = 1.0;
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      double d = p[i];
+      for (std::size_t j = 0; j < p.size(); ++j)
+        if (j != i) d *= p[i] - p[j];
+      y += k * std::exp(p[i] * r.t_s[n]) / d;
+    }
+    worst = std::max(worst, std::abs(r.y[n] - y));
+  }
+  EXPECT_LT(worst, 1e-10);
+}
+
 }  // namespace
 }  // namespace hydroservo
