@@ -47,3 +47,14 @@ if(HYDROSERVO_BUILD_TESTS)
                                ${CMAKE_CURRENT_SOURCE_DIR}/tests)
   set_tests_properties(python PROPERTIES ENVIRONMENT "${python_test_env}" TIMEOUT 600)
 endif()
+
+if(HYDROSERVO_BUILD_TESTS)
+  # The README's Python script, run as a user runs it (python/tests/test_readme.py checks that the
+  # README holds this file's text), in a folder of its own for the figure it writes.
+  set(quickstart_dir ${CMAKE_CURRENT_BINARY_DIR}/quickstart)
+  file(MAKE_DIRECTORY ${quickstart_dir})
+  add_test(NAME python_quickstart
+           COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/python_quickstart.py
+           WORKING_DIRECTORY ${quickstart_dir})
+  set_tests_properties(python_quickstart PROPERTIES ENVIRONMENT "${python_test_env}" TIMEOUT 300)
+endif()

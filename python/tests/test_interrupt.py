@@ -1,0 +1,33 @@
+"""Ctrl-C stops a sweep cleanly: KeyboardInterrupt, soon, and the interpreter goes on."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+
+SCRIPT = r"""
+import sys, time
+import hydroservo as hs
+print("start", flush=True)
+t0 = time.monotonic()
+try:
+    hs.sweep(hs.Scenario(), monte_carlo=100000, spread={"plant.mass_kg": 0.1}, jobs=2)
+except KeyboardInterrupt:
+    print("interrupted after %.2f s" % (time.monotonic() - t0), flush=True)
+    sys.exit(3)
+sys.exit(0)
+"""
+
+
+def test_ctrl_c_interrupts_a_sweep():
+    p = subprocess.Popen([sys.executable, "-c", SCRIPT], stdout=subprocess.PIPE, text=True,
+                         env=os.environ)
+    assert p.stdout.readline().strip() == "start"
+    time.sleep(1.0)
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=60)
+    assert p.returncode == 3, out
+    assert "interrupted" in out
+    assert time.monotonic() - sent < 10.0  # the runs under way finish, no new one starts
