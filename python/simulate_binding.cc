@@ -1,6 +1,8 @@
 // simulate and experiment: runs without the GIL; signals as numpy arrays, metrics and counters as
 // the CLI's metrics.json holds them.
 
+#include <chrono>
+
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
@@ -49,6 +51,15 @@ py::tuple SimulateScenario(const PyScenario& s) {
   return ToPython(run);
 }
 
+// Wall time (s) of one SimulateAndMeasure in C++, for the overhead benchmark (bench_overhead.py).
+double TimeSimulate(const PyScenario& s) {
+  py::gil_scoped_release release;
+  const auto start = std::chrono::steady_clock::now();
+  const Run run = SimulateAndMeasure(s.scenario);
+  const auto end = std::chrono::steady_clock::now();
+  return run.result.signals.empty() ? -1.0 : std::chrono::duration<double>(end - start).count();
+}
+
 // The CLI's experiment: [(run name, frequency_hz, names, signals, metrics)].
 py::list Experiment(const PyScenario& s, const std::string& signal,
                     const py::handle& frequencies_hz, double amplitude_v, int periods,
@@ -88,6 +99,7 @@ py::list Experiment(const PyScenario& s, const std::string& signal,
 
 void BindSimulate(py::module_& m) {
   m.def("_simulate", &SimulateScenario, py::arg("scenario"));
+  m.def("_time_simulate_s", &TimeSimulate, py::arg("scenario"));
   m.def("_experiment", &Experiment, py::arg("scenario"), py::arg("signal"),
         py::arg("frequencies_hz"), py::arg("amplitude_v"), py::arg("periods"), py::arg("settle_s"),
         py::arg("chirp_duration_s"), py::arg("hold_kp_v_per_m"));
