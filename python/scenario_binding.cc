@@ -68,15 +68,30 @@ std::string ToToml(const PyScenario& s) {
 }  // namespace
 
 void BindScenario(py::module_& m) {
-  py::class_<PyScenario>(m, "Scenario")
+  py::class_<PyScenario>(m, "Scenario",
+                         "One run's description: plant, sensor, controller, reference, solver. A "
+                         "value: with_overrides returns a changed copy.")
       .def(py::init([] {
-        return PyScenario{{}, "<default>", DefaultScenario()};
-      }))
-      .def_static("load", &Load, py::arg("path"))
-      .def_static("from_dict", &FromDict, py::arg("d"))
-      .def("with_overrides", &WithOverrides, py::arg("values"))
-      .def("to_dict", [](const PyScenario& s) { return TomlToDict(s.table); })
-      .def("to_toml", &ToToml)
+             return PyScenario{{}, "<default>", DefaultScenario()};
+           }),
+           "The built-in default: the paper's closed loop (microcontroller PD, Kp 1000 V/m, Kd "
+           "7.4 V s/m at 1 kHz, 39 mm step, 1 s), as `hydroservo simulate` without a file.")
+      .def_static("load", &Load, py::arg("path"),
+                  "Reads a scenario file (TOML). Raises FileNotFoundError for a missing file, "
+                  "ValueError with the CLI's message (FILE:LINE:COLUMN, the key and its rule).")
+      .def_static("from_dict", &FromDict, py::arg("d"),
+                  "A scenario from a dict of the file's tables ({'plant': {'mass_kg': 20}}), "
+                  "rendered to TOML and read by the same reader: ValueError naming the key, "
+                  "TypeError for a value TOML cannot hold.")
+      .def("with_overrides", &WithOverrides, py::arg("values"),
+           "A copy with dotted keys set to numbers ({'plant.mass_kg': 20}), checked as "
+           "`hydroservo sweep --vary` checks them; ValueError naming the key.")
+      .def(
+          "to_dict", [](const PyScenario& s) { return TomlToDict(s.table); },
+          "The keys the file, the dict or the overrides set, as a dict; absent keys take the "
+          "built-in defaults (params() lists every plant parameter). from_dict(to_dict()) gives "
+          "the same scenario.")
+      .def("to_toml", &ToToml, "to_dict() as scenario-file text.")
       .def_property_readonly("file", [](const PyScenario& s) { return s.file; })
       .def_property_readonly("duration_s",
                              [](const PyScenario& s) { return s.scenario.duration_s; })
