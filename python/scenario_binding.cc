@@ -102,7 +102,7 @@ void BindScenario(py::module_& m) {
                                return s.scenario.paper_plant() ? "load_pressure" : "two_chamber";
                              })
       .def("__repr__", [](const PyScenario& s) {
-        return fmt::format("<hydroservo.Scenario {} ({} keys set)>", s.file, s.table.size());
+        return fmt::format("<hydroservo.Scenario {} ({} tables set)>", s.file, s.table.size());
       });
 }
 
