@@ -37,11 +37,16 @@ if(HYDROSERVO_BUILD_TESTS)
       HYDROSERVO_SOURCE_DIR=${PROJECT_SOURCE_DIR}
       MPLBACKEND=Agg)
   if(HYDROSERVO_SANITIZE)
-    # The interpreter is not instrumented: ASan's runtime must be loaded first, before the module.
-    # CPython's own allocations at exit are not leaks of ours, so leak checking is off here.
+    # The interpreter is not instrumented: ASan's runtime must be loaded first, before the module,
+    # and libstdc++ with it (the interpreter does not link it, and ASan's __cxa_throw interceptor
+    # finds no real one to call when the first C++ exception is thrown). CPython's own
+    # allocations at exit are not leaks of ours, so leak checking is off here.
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                     OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-    list(APPEND python_test_env LD_PRELOAD=${asan_runtime} ASAN_OPTIONS=detect_leaks=0:abort_on_error=1)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                    OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND python_test_env "LD_PRELOAD=${asan_runtime}:${cxx_runtime}"
+         ASAN_OPTIONS=detect_leaks=0:abort_on_error=1)
   endif()
   add_test(NAME python COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                                ${CMAKE_CURRENT_SOURCE_DIR}/tests)
