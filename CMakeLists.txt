@@ -123,6 +123,7 @@ add_library(hydroservo_core STATIC
   src/io/atomic_file.cc
   src/io/signals_csv.cc
   src/io/metrics_json.cc
+  src/io/run_metrics_json.cc
   src/io/scenario_toml.cc
   src/io/csv_table.cc
   src/io/record_csv.cc

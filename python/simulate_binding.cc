@@ -8,7 +8,7 @@
 
 #include "bindings.h"
 #include "convert.h"
-#include "io/metrics_json.h"
+#include "io/run_metrics_json.h"
 #include "py_scenario.h"
 #include "simulation/experiment.h"
 #include "simulation/metrics.h"
@@ -26,7 +26,7 @@ struct Run {
 Run SimulateAndMeasure(const Scenario& s) {
   Run run{Simulate(s), {}};
   const RunMetrics m = ComputeMetrics(run.result.signals, s.reference, s.tracks_reference());
-  run.metrics = MetricsToJson(m, run.result.counters, s.solver.method);
+  run.metrics = RunMetricsJson(s, run.result, m);
   return run;
 }
 

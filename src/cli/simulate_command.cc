@@ -10,6 +10,7 @@
 #include "control/firmware_report.h"
 #include "io/atomic_file.h"
 #include "io/metrics_json.h"
+#include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
 #include "simulation/components.h"
@@ -49,13 +50,6 @@ std::string Describe(const Scenario& s) {
         p->press_force_n, p->dwell_s, 1.0 / p->sample_period_s, p->delay_samples, s.sensor.adc_bits,
         s.pressure_sensors.adc_bits, p->dac_bits);
   return "open loop";
-}
-
-// The firmware's gains when the scenario runs it (firmware = true), else none.
-std::optional<FirmwareGains> RunFirmwareGains(const Scenario& s) {
-  const std::optional<MicrocontrollerLawOptions> law = FirmwareLaw(s.controller);
-  if (!law || !law->firmware) return std::nullopt;
-  return FirmwareGainsFor(*law, s.sensor, MakePlant(s)->ranges().half_stroke_m);
 }
 
 std::string Seconds(const std::optional<double>& v) {
@@ -156,11 +150,7 @@ int Run(const SimulateOptions& o) {
     for (const std::string& w : FirmwareWarnings(*firmware))
       std::fprintf(stderr, "hydroservo: warning: firmware: %s\n", w.c_str());
   const std::optional<ForceMetrics> force = ComputeForceMetrics(r.signals, PressDwell(s));
-  nlohmann::ordered_json j = MetricsToJson(m, r.counters, s.solver.method);
-  j["controller"] = ControllerToJson(s.controller);
-  if (firmware) j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);
-  if (force) j["chambers"] = ForceMetricsToJson(*force);
-  const std::string metrics = j.dump(2) + "\n";
+  const std::string metrics = RunMetricsJson(s, r, m).dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
   const std::filesystem::path dir(o.out);
   CreateOutputFolder(dir);

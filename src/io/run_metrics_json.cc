@@ -1,0 +1,27 @@
+#include "io/run_metrics_json.h"
+
+#include "control/firmware_report.h"
+#include "io/metrics_json.h"
+#include "simulation/components.h"
+#include "simulation/force_metrics.h"
+
+namespace hydroservo {
+
+std::optional<FirmwareGains> RunFirmwareGains(const Scenario& s) {
+  const std::optional<MicrocontrollerLawOptions> law = FirmwareLaw(s.controller);
+  if (!law || !law->firmware) return std::nullopt;
+  return FirmwareGainsFor(*law, s.sensor, MakePlant(s)->ranges().half_stroke_m);
+}
+
+nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult& r,
+                                      const RunMetrics& m) {
+  nlohmann::ordered_json j = MetricsToJson(m, r.counters, s.solver.method);
+  j["controller"] = ControllerToJson(s.controller);
+  if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
+    j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);
+  if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s)))
+    j["chambers"] = ForceMetricsToJson(*force);
+  return j;
+}
+
+}  // namespace hydroservo
