@@ -22,9 +22,19 @@ struct Run {
   nlohmann::ordered_json metrics;
 };
 
+// Ctrl-C: every this many output instants the run takes the GIL back for a moment and asks
+// Python for a pending signal; a KeyboardInterrupt then unwinds the run.
+constexpr long kOutputsPerSignalCheck = 2000;
+
 // Call without the GIL.
 Run SimulateAndMeasure(const Scenario& s) {
-  Run run{Simulate(s), {}};
+  long outputs = 0;
+  const auto poll = [&outputs] {
+    if (++outputs % kOutputsPerSignalCheck != 0) return;
+    py::gil_scoped_acquire gil;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
+  Run run{Simulate(s, true, poll), {}};
   const RunMetrics m = ComputeMetrics(run.result.signals, s.reference, s.tracks_reference());
   run.metrics = RunMetricsJson(s, run.result, m);
   return run;

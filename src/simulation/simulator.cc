@@ -97,7 +97,8 @@ void RunContinuous(const Scenario& s, const CommandLaw& law, const Reference& br
 
 }  // namespace
 
-SimulationResult Simulate(const Scenario& s, bool record_signals) {
+SimulationResult Simulate(const Scenario& s, bool record_signals,
+                          const std::function<void()>& poll) {
   s.Validate();
   const std::unique_ptr<Plant> plant = MakePlant(s);
   ControllerSetup setup = MakeController(s, *plant);
@@ -112,6 +113,13 @@ SimulationResult Simulate(const Scenario& s, bool record_signals) {
     // NaN where the controller does not follow the reference: open loop, and the press cycle,
     // which leaves it at contact for its own force and return setpoints.
     sink = Recorder{*plant, s.tracks_reference() ? &s.reference : nullptr, &result.signals, &row};
+    // Only where the run records: a sink changes nothing of the stepping then.
+    if (poll)
+      sink = [recorder = std::move(sink), &poll](double t_s, const StateVector& x, PlantMode mode,
+                                                 const CommandLaw& law) {
+        poll();
+        recorder(t_s, x, mode, law);
+      };
   }
   const StateVector atol = AbsoluteTolerances(s, states);
   PlantIntegrator integrator(*plant, s.solver, atol, InitialState(s, states), s.output_step_s,

@@ -1,6 +1,8 @@
 #pragma once
 // The hybrid simulator: continuous plant, sampled or continuous controller, one run.
 
+#include <functional>
+
 #include "simulation/scenario.h"
 #include "simulation/signal_log.h"
 #include "simulation/solver_options.h"
@@ -22,7 +24,11 @@ struct SimulationResult {
 /// A continuous controller is evaluated inside the right-hand side, its states integrated after
 /// the plant's, between the setpoint's breakpoints. Deterministic: no clock, no global state; the
 /// noise generators are seeded from the scenario.
-/// @throws std::invalid_argument for an invalid scenario, SimulationError when the run diverges.
-SimulationResult Simulate(const Scenario& scenario, bool record_signals = true);
+/// `poll`, when given, runs at every recorded output instant and may throw to stop the run (the
+/// Python module checks for Ctrl-C there); it changes nothing else.
+/// @throws std::invalid_argument for an invalid scenario, SimulationError when the run diverges,
+///         and whatever `poll` throws.
+SimulationResult Simulate(const Scenario& scenario, bool record_signals = true,
+                          const std::function<void()>& poll = {});
 
 }  // namespace hydroservo
