@@ -193,6 +193,8 @@ endif()
 if(HYDROSERVO_BUILD_BENCH)
   add_executable(hydroservo_bench_baseline bench/baseline_comparison.cc)
   target_link_libraries(hydroservo_bench_baseline PRIVATE hydroservo_core)
+  add_executable(hydroservo_bench_identify bench/identify_long_record.cc)
+  target_link_libraries(hydroservo_bench_identify PRIVATE hydroservo_core)
 endif()
 
 if(HYDROSERVO_BUILD_TESTS)

@@ -370,11 +370,7 @@ int Run(const IdentifyCliOptions& o) {
                  result.time_domain_reason.empty() ? std::string(" (--method time)")
                                                    : ": " + result.time_domain_reason);
     else
-      fmt::print(
-          "  start      frequency response at the excited lines{}\n",
-          result.time_domain_reason.empty()
-              ? std::string()
-              : " (fitted better than the time-domain start; " + result.time_domain_reason + ")");
+      fmt::print("  start      frequency response at the excited lines (a periodic input)\n");
     if (result.reflected_start_poles > 0)
       fmt::print(
           "  start      {} unstable pole(s) of the frequency-domain fit reflected into the "

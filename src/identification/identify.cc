@@ -105,11 +105,6 @@ IdentifyMethod ParseIdentifyMethod(const std::string& name) {
 
 namespace {
 
-constexpr double kFrequencyStartMargin = 0.99;
-// A cost difference below this (the squared error relative to the output's spread) is rounding:
-// two fits of noise-free data both at 1e-20 are equally good.
-constexpr double kNegligibleCost = 1e-12;
-
 Linearity NotPeriodic() {
   Linearity l;
   l.why_undefined = "no periodic excitation to measure it on (fitted in the time domain)";
@@ -164,9 +159,22 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
       result.time_domain_reason = e.what();
     }
   }
-  std::optional<OutputErrorResult> oe;
-  if (result.time_domain_reason.empty() && o.method != IdentifyMethod::kTime) {
-    oe = FitOutputError(detrended, result.frequency_fit, o.structure);
+  // An input that is not periodic (a step, a log, a chirp) has no exact frequency response at
+  // its lines: in auto, the time-domain start alone (one output-error fit, not two).
+  if (o.method == IdentifyMethod::kAuto && result.time_domain_reason.empty())
+    for (std::size_t i = 0; i < detrended.size(); ++i)
+      if (!linearity[i].defined && result.time_domain_reason.empty())
+        result.time_domain_reason =
+            fmt::format("{}: {}", detrended[i].name, linearity[i].why_undefined);
+  result.time_domain = o.method == IdentifyMethod::kTime || !result.time_domain_reason.empty();
+  if (result.time_domain) {
+    result.frequency_fit = FitTimeDomain(detrended, o.structure);
+    result.frf.clear();
+    result.reflected_start_poles = 0;
+    if (linearity.size() != detrended.size()) linearity.assign(detrended.size(), NotPeriodic());
+  }
+  OutputErrorResult oe = FitOutputError(detrended, result.frequency_fit, o.structure);
+  if (!result.time_domain) {
     // Unstable poles in the frequency-domain fit are the mark of more parameters than the lines
     // pin down, and the reflected start is often far from the optimum. A second start: the best
     // lower structure whose frequency-domain fit is stable, padded with fast poles and zeros;
@@ -174,32 +182,12 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
     if (result.reflected_start_poles > 0) {
       if (const auto start = BestLowerStart(detrended, result.frf, o.structure)) {
         const OutputErrorResult second = FitOutputError(detrended, *start, o.structure);
-        if (second.cost < oe->cost) oe = second;
+        if (second.cost < oe.cost) oe = second;
       }
     }
-    if (o.method == IdentifyMethod::kAuto)
-      for (std::size_t i = 0; i < detrended.size(); ++i)
-        if (!linearity[i].defined && result.time_domain_reason.empty())
-          result.time_domain_reason =
-              fmt::format("{}: {}", detrended[i].name, linearity[i].why_undefined);
   }
-  // An input that is not periodic (a step, a log, a chirp) has no exact frequency response at
-  // its lines: the time-domain start is fitted too, and kept unless the frequency start ends
-  // clearly (1 %) better.
-  if (!result.time_domain_reason.empty() || o.method == IdentifyMethod::kTime) {
-    const TransferFunction start = FitTimeDomain(detrended, o.structure);
-    const OutputErrorResult time = FitOutputError(detrended, start, o.structure);
-    if (!oe || !(oe->cost < kFrequencyStartMargin * time.cost - kNegligibleCost)) {
-      oe = time;
-      result.time_domain = true;
-      result.frequency_fit = start;
-      result.frf.clear();
-      result.reflected_start_poles = 0;
-      if (linearity.size() != detrended.size()) linearity.assign(detrended.size(), NotPeriodic());
-    }
-  }
-  result.model = oe->model;
-  result.output_error_iterations = oe->iterations;
+  result.model = oe.model;
+  result.output_error_iterations = oe.iterations;
   for (std::size_t i = 0; i < detrended.size(); ++i)
     result.records.push_back(Report(result.model, detrended[i], removed[i], linearity[i]));
   return result;

@@ -15,8 +15,8 @@
 namespace hydroservo {
 
 /// How the fit starts: from the frequency response at the excited lines (periodic excitation:
-/// sine tests, multisines, chirps), from the records in the time domain (SRIVC: any input), or
-/// the first when every record allows it and the second otherwise.
+/// sine tests, multisines), from the records in the time domain (SRIVC: any input, chirps
+/// included), or the first when every record's input is periodic and the second otherwise.
 enum class IdentifyMethod { kAuto, kFrequency, kTime };
 
 /// @throws std::invalid_argument naming the allowed names.

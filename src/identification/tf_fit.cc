@@ -158,41 +158,77 @@ struct Responses {
   Eigen::MatrixXd basis;
 };
 
+// Row-major copies of a hold's matrices, for the per-sample recursion: at a few states Eigen's
+// dynamic-size products cost more in dispatch than in arithmetic, and a record has 1e5 samples.
+struct PlainHold {
+  std::vector<double> phi, gamma;
+  void Set(const ZeroOrderHold& h) {
+    const auto n = static_cast<std::size_t>(h.phi.rows());
+    phi.resize(n * n);
+    gamma.resize(n);
+    for (std::size_t r = 0; r < n; ++r) {
+      gamma[r] = h.gamma(static_cast<Eigen::Index>(r), 0);
+      for (std::size_t c = 0; c < n; ++c)
+        phi[r * n + c] = h.phi(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
+    }
+  }
+};
+
 Responses SimulateResponses(const TransferFunction& g, const IoRecord& r) {
   const StateSpace s = Balanced(ToStateSpace(g));
   const Eigen::Index n = s.order(), samples = static_cast<Eigen::Index>(r.t_s.size());
+  const auto states = static_cast<std::size_t>(n);
   Responses out{Eigen::VectorXd(samples), Eigen::MatrixXd(samples, n + 1)};
-  Eigen::VectorXd x_u = Eigen::VectorXd::Zero(n), x_1 = Eigen::VectorXd::Zero(n);
+  std::vector<double> c(states), x_u(states, 0.0), x_1(states, 0.0), next(states);
+  for (std::size_t i = 0; i < states; ++i) c[i] = s.c(0, static_cast<Eigen::Index>(i));
   // Free responses: on a uniform grid C Phi^k as a row (n^2 a step), else the state transition
   // matrix itself.
   const bool uniform = IsUniform(r);
-  Eigen::RowVectorXd row = s.c, next_row(n);
-  Eigen::VectorXd next_u(n), next_1(n);
+  std::vector<double> row = c, next_row(states);
   Eigen::MatrixXd transition = Eigen::MatrixXd::Identity(n, n);
   double dt_cached = -1.0;
   ZeroOrderHold hold;
+  PlainHold plain;
   const double d = s.d(0, 0);
+  const auto dot = [states](const std::vector<double>& a, const std::vector<double>& b) {
+    double v = 0.0;
+    for (std::size_t i = 0; i < states; ++i) v += a[i] * b[i];
+    return v;
+  };
+  // x <- Phi x + gamma input, through `next`.
+  const auto advance = [&](std::vector<double>& x, double input) {
+    for (std::size_t i = 0; i < states; ++i) {
+      double v = plain.gamma[i] * input;
+      for (std::size_t j = 0; j < states; ++j) v += plain.phi[i * states + j] * x[j];
+      next[i] = v;
+    }
+    x.swap(next);
+  };
   for (Eigen::Index k = 0; k < samples; ++k) {
     const auto i = static_cast<std::size_t>(k);
-    out.forced(k) = (n > 0 ? s.c.row(0).dot(x_u) : 0.0) + d * r.u[i];
-    out.basis(k, 0) = (n > 0 ? s.c.row(0).dot(x_1) : 0.0) + d;
-    if (n > 0 && uniform) out.basis.row(k).tail(n) = row;
-    if (n > 0 && !uniform) out.basis.row(k).tail(n).noalias() = s.c * transition;
+    out.forced(k) = dot(c, x_u) + d * r.u[i];
+    out.basis(k, 0) = dot(c, x_1) + d;
+    if (uniform) {
+      for (std::size_t j = 0; j < states; ++j)
+        out.basis(k, static_cast<Eigen::Index>(j) + 1) = row[j];
+    } else if (n > 0) {
+      out.basis.row(k).tail(n).noalias() = s.c * transition;
+    }
     if (k + 1 == samples || n == 0) continue;
     const double dt = r.t_s[i + 1] - r.t_s[i];
     if (std::abs(dt - dt_cached) > 1e-9 * dt) {
       hold = Discretize(s, dt);
+      plain.Set(hold);
       dt_cached = dt;
     }
-    // Into scratch vectors and swapped: no allocation per sample.
-    next_u.noalias() = hold.phi * x_u;
-    next_u += hold.gamma.col(0) * r.u[i];
-    x_u.swap(next_u);
-    next_1.noalias() = hold.phi * x_1;
-    next_1 += hold.gamma.col(0);
-    x_1.swap(next_1);
+    advance(x_u, r.u[i]);
+    advance(x_1, 1.0);
     if (uniform) {
-      next_row.noalias() = row * hold.phi;
+      for (std::size_t j = 0; j < states; ++j) {
+        double v = 0.0;
+        for (std::size_t m = 0; m < states; ++m) v += row[m] * plain.phi[m * states + j];
+        next_row[j] = v;
+      }
       row.swap(next_row);
     } else {
       transition = hold.phi * transition;
