@@ -607,5 +607,18 @@ check "firmware refuses a gain beyond its format in V/m" fails_with "kp_v_per_m 
 check "signals.csv times are the grid's decimals" \
   eval '[ "$(cut -d, -f1 "$work/default/signals.csv" | sed 1d | awk "{ if (\$1 != sprintf(\"%.3f\", (NR - 1) / 1000) + 0 || length(\$1) > 5) n++ } END { print n + 0 }")" = 0 ]'
 
+# Operating-point options of the other plant, a NaN velocity, a motion beyond the valve, an
+# ignored --skip-s and a delay longer than the record: each said, none silent.
+run analyze --linearize "$examples/paper_mcu.toml" --position-m 0.5
+check "--position-m on the paper plant is refused" fails_with 'position-m sets the two-chamber plant.s operating point'
+run analyze --linearize "$examples/paper_mcu.toml" --velocity-m-s 1
+check "a velocity beyond the paper valve's no-load speed is refused" fails_with "beyond the valve's no-load speed"
+run analyze --linearize "$examples/press_single_rod.toml" --velocity-m-s nan
+check "a NaN velocity is refused as such" fails_with 'must be finite numbers'
+run identify "$work/cl_step/signals.csv" --order 3 --skip-s 0.5 --input reference_m --output position_m --bode-file "$work/cl_bode.csv"
+check "--skip-s on the time-domain path is warned of" grep -q "warning: --skip-s applies to the frequency estimates only" "$work/err"
+run identify "$work/cl_step/signals.csv" --order 3 --delay-s 2 --input reference_m --output position_m --bode-file "$work/cl_bode.csv"
+check "a delay longer than half the record is refused" fails_with 'leaves less than half of the record'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -16,6 +16,7 @@
 #include "linear/pole_placement.h"
 #include "linear/routh.h"
 #include "linear/time_response.h"
+#include "model/derived.h"
 #include "model/linearize.h"
 #include "model/plant_linearization.h"
 #include "simulation/components.h"
@@ -30,7 +31,7 @@ struct AnalyzeOptions {
   std::string num, den;
   std::string linearize;
   std::optional<double> spool_position_m, load_pressure_pa;
-  double position_m = 0.0;
+  std::optional<double> position_m;
   double velocity_m_s = 0.0;
   std::string pd, pid, place;
   std::string bode;
@@ -50,8 +51,23 @@ struct System {
 // automatic-differentiation Jacobian.
 System LinearizeScenario(const AnalyzeOptions& o, std::optional<Linearization>& lin,
                          std::optional<PlantLinearization>& general) {
+  if (!std::isfinite(o.velocity_m_s) || (o.position_m && !std::isfinite(*o.position_m)))
+    throw std::invalid_argument("--velocity-m-s and --position-m must be finite numbers");
   const Scenario s = LoadScenario(o.linearize);
   if (const PlantParameters* paper = s.paper_plant()) {
+    if (o.position_m)
+      throw std::invalid_argument(fmt::format(
+          "--position-m sets the two-chamber plant's operating point; the paper's plant of {} "
+          "does not depend on the position and is linearized at --spool-position-m, "
+          "--load-pressure-pa, --velocity-m-s",
+          o.linearize));
+    // A velocity beyond the valve's full opening is no operating point of this plant.
+    const double speed_m_s = Derive(*paper).no_load_speed_m_s;
+    if (!(std::abs(o.velocity_m_s) <= speed_m_s))
+      throw std::invalid_argument(fmt::format(
+          "--velocity-m-s {:g}: beyond the valve's no-load speed {:.4g} m/s (its full opening "
+          "Q_max / A); no steady motion is that fast",
+          o.velocity_m_s, speed_m_s));
     lin = Linearize(*paper, {o.spool_position_m.value_or(0.0), o.load_pressure_pa.value_or(0.0),
                              o.velocity_m_s});
     return {"the linearized 5-state model of " + o.linearize + " (command V to position m)",
@@ -65,8 +81,9 @@ System LinearizeScenario(const AnalyzeOptions& o, std::optional<Linearization>& 
         "spool position and pressures follow",
         plant->kind(), o.linearize));
   const std::vector<StateInfo> states(plant->states().begin(), plant->states().end());
+  const double position_m = o.position_m.value_or(0.0);
   general = LinearizePlant(
-      *plant, FindSteadyMotion(*plant, InitialState(s, states), o.position_m, o.velocity_m_s));
+      *plant, FindSteadyMotion(*plant, InitialState(s, states), position_m, o.velocity_m_s));
   Json point;
   for (std::size_t i = 0; i < states.size(); ++i)
     point[std::string(states[i].name)] = general->point.x[i];
@@ -74,7 +91,7 @@ System LinearizeScenario(const AnalyzeOptions& o, std::optional<Linearization>& 
   point["newton_iterations"] = general->point.newton_iterations;
   return {fmt::format("the linearized {} model of {} at position {:g} m, velocity {:g} m/s "
                       "(command V to position m)",
-                      plant->kind(), o.linearize, o.position_m, o.velocity_m_s),
+                      plant->kind(), o.linearize, position_m, o.velocity_m_s),
           general->full, point};
 }
 
@@ -372,8 +389,8 @@ void AddAnalyzeCommand(CLI::App& app, int& exit_code) {
                   "operating point for --linearize of the paper's plant (Pa, default 0)");
   cmd->add_option("--position-m", o->position_m,
                   "operating point for --linearize of the two-chamber plant: the piston's "
-                  "position from mid-stroke (m); the spool and pressures are solved for")
-      ->capture_default_str();
+                  "position from mid-stroke (m, default 0); the spool and pressures are solved "
+                  "for");
   cmd->add_option("--velocity-m-s", o->velocity_m_s,
                   "operating point for --linearize: the piston's velocity (m/s; positive extends)")
       ->capture_default_str();

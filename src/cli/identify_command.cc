@@ -299,8 +299,11 @@ int Run(const IdentifyCliOptions& o) {
   if (validation) validation_report = ValidateOn(model, *validation, options);
   const std::optional<double> validation_fit =
       validation_report ? std::optional<double>(validation_report->fit_percent) : std::nullopt;
-  const std::vector<std::string> warnings =
-      CheckModel(model, options.structure, fit, validation_fit);
+  std::vector<std::string> warnings = CheckModel(model, options.structure, fit, validation_fit);
+  if (o.skip_s && result.time_domain)
+    warnings.push_back(
+        "--skip-s applies to the frequency estimates only; the time-domain fit used every sample "
+        "(from each record's estimated start)");
 
   // The model first: a file that cannot be written must not take it with it.
   if (o.json) {

@@ -149,6 +149,12 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   } else if (o.delay_s > 0.0) {
     result.delay_samples = static_cast<int>(std::lround(o.delay_s / dt_s));
   }
+  for (const IoRecord& r : detrended)
+    if (result.delay_samples > 0 &&
+        static_cast<std::size_t>(result.delay_samples) * 2 > r.t_s.size())
+      throw std::invalid_argument(
+          fmt::format("{}: a delay of {:g} s leaves less than half of the record's {:g} s to fit",
+                      r.name, result.delay_samples * dt_s, r.t_s.back() - r.t_s.front()));
   result.delay_s = result.delay_samples * dt_s;
   for (IoRecord& r : detrended) r = DelayInput(std::move(r), result.delay_samples);
   if (o.method != IdentifyMethod::kTime) {
