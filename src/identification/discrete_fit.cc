@@ -79,17 +79,15 @@ struct OeFunctor {
   const std::vector<IoRecord>* records;
   DiscreteOrders orders;
   int values_count;
+  std::vector<double> scales;  ///< 1 / |y - mean y| per record, computed once
   int inputs() const { return orders.na + orders.nb; }
   int values() const { return values_count; }
   int operator()(const Eigen::VectorXd& theta, Eigen::VectorXd& f) const {
     Eigen::Index row = 0;
-    for (const IoRecord& r : *records) {
+    for (std::size_t k = 0; k < records->size(); ++k) {
+      const IoRecord& r = (*records)[k];
       const std::vector<double> y = Simulate(Split(theta, orders), orders, r.u);
-      double mean = 0.0, spread = 0.0;
-      for (double v : r.y) mean += v / static_cast<double>(r.y.size());
-      for (double v : r.y) spread += (v - mean) * (v - mean);
-      const double scale = 1.0 / std::sqrt(spread);
-      for (std::size_t i = 0; i < y.size(); ++i) f(row++) = (r.y[i] - y[i]) * scale;
+      for (std::size_t i = 0; i < y.size(); ++i) f(row++) = (r.y[i] - y[i]) * scales[k];
     }
     if (!f.allFinite()) f.setConstant(1e6);  // a diverging trial: refused, not NaN
     return 0;
@@ -98,8 +96,11 @@ struct OeFunctor {
 
 Eigen::VectorXd OutputError(const std::vector<IoRecord>& records, const DiscreteOrders& o,
                             Eigen::VectorXd theta) {
-  OeFunctor functor{&records, o, 0};
-  for (const IoRecord& r : records) functor.values_count += static_cast<int>(r.y.size());
+  OeFunctor functor{&records, o, 0, {}};
+  for (const IoRecord& r : records) {
+    functor.values_count += static_cast<int>(r.y.size());
+    functor.scales.push_back(1.0 / std::sqrt(SquaredSpread(r.y)));
+  }
   Eigen::NumericalDiff<OeFunctor, Eigen::Central> numeric(functor, 1e-8);
   Eigen::LevenbergMarquardt<Eigen::NumericalDiff<OeFunctor, Eigen::Central>> lm(numeric);
   lm.parameters.maxfev = 400 * (functor.inputs() + 1);

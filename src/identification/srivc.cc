@@ -128,14 +128,9 @@ double FromRestCost(const std::vector<IoRecord>& records, const TransferFunction
   double cost = 0.0;
   for (const IoRecord& r : records) {
     const std::vector<double> y = SimulateRecord(g, r);
-    double mean = 0.0;
-    for (double v : r.y) mean += v / static_cast<double>(r.y.size());
-    double error = 0.0, spread = 0.0;
-    for (std::size_t i = 0; i < y.size(); ++i) {
-      error += (r.y[i] - y[i]) * (r.y[i] - y[i]);
-      spread += (r.y[i] - mean) * (r.y[i] - mean);
-    }
-    cost += error / spread;
+    double error = 0.0;
+    for (std::size_t i = 0; i < y.size(); ++i) error += (r.y[i] - y[i]) * (r.y[i] - y[i]);
+    cost += error / SquaredSpread(r.y);
   }
   return cost;
 }

@@ -266,16 +266,19 @@ EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRec
   return out;
 }
 
-double FitPercent(const std::vector<double>& y, const std::vector<double>& y_model) {
+double SquaredSpread(const std::vector<double>& y) {
   double mean = 0.0;
   for (double v : y) mean += v;
   mean /= static_cast<double>(y.size());
-  double err = 0.0, spread = 0.0;
-  for (std::size_t i = 0; i < y.size(); ++i) {
-    err += (y[i] - y_model[i]) * (y[i] - y_model[i]);
-    spread += (y[i] - mean) * (y[i] - mean);
-  }
-  return 100.0 * (1.0 - std::sqrt(err / spread));
+  double spread = 0.0;
+  for (double v : y) spread += (v - mean) * (v - mean);
+  return spread;
+}
+
+double FitPercent(const std::vector<double>& y, const std::vector<double>& y_model) {
+  double err = 0.0;
+  for (std::size_t i = 0; i < y.size(); ++i) err += (y[i] - y_model[i]) * (y[i] - y_model[i]);
+  return 100.0 * (1.0 - std::sqrt(err / SquaredSpread(y)));
 }
 
 double SimulationCost(const std::vector<IoRecord>& records, const TransferFunction& g) {
@@ -315,11 +318,7 @@ struct OutputErrorFunctor {
     Eigen::Index row = 0;
     for (const IoRecord& r : *records) {
       const std::vector<double> y = SimulateFromEstimatedStart(g, r).y;
-      double mean = 0.0, spread = 0.0;
-      for (double v : r.y) mean += v;
-      mean /= static_cast<double>(r.y.size());
-      for (double v : r.y) spread += (v - mean) * (v - mean);
-      const double scale = 1.0 / std::sqrt(spread);
+      const double scale = 1.0 / std::sqrt(SquaredSpread(r.y));
       for (std::size_t i = 0; i < y.size(); ++i) f(row++) = (r.y[i] - y[i]) * scale;
     }
     // A diverging trial model: a large finite cost, so the step is refused rather than NaN

@@ -50,6 +50,9 @@ struct EstimatedStart {
 };
 EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRecord& r);
 
+/// |y - mean(y)|^2: the output's spread that the fit % and the output-error costs are relative to.
+double SquaredSpread(const std::vector<double>& y);
+
 /// 100 (1 - |y - y_model| / |y - mean(y)|), as MATLAB's compare.
 double FitPercent(const std::vector<double>& y, const std::vector<double>& y_model);
 
