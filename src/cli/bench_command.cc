@@ -1,6 +1,7 @@
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <ctime>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +20,7 @@ struct BenchOptions {
   std::string scenario;
   int repeat = 51;
   bool json = false;
+  bool markdown = false;
 };
 
 double Median(std::vector<double> v) {
@@ -26,10 +28,31 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+// The processor's name from /proc/cpuinfo, so that a speed figure says where it was measured.
+std::string CpuName() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind("model name", 0) != 0) continue;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos || colon + 2 > line.size()) break;
+    return line.substr(colon + 2);
+  }
+  return "an unnamed CPU";
+}
+
+// This thread's CPU time (s): on a shared machine a run descheduled halfway inflates its wall
+// time, and a long run is descheduled more often than a short one, which would bias the ratio.
+double ThreadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double TimeRun(const Scenario& s, SolverCounters& counters) {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = ThreadCpuSeconds();
   counters = Simulate(s, /*record_signals=*/false).counters;
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return ThreadCpuSeconds() - start;
 }
 
 int Run(const BenchOptions& o) {
@@ -37,35 +60,57 @@ int Run(const BenchOptions& o) {
   const Scenario baseline = DefaultScenario();
   // A scenario's runs alternate with the default's, so that the machine's noise hits both alike;
   // the ratio is of the cost per simulated second, pair by pair.
-  std::vector<double> wall_s, ratio;
+  std::vector<double> cpu_s, baseline_s, ratio;
   SolverCounters counters, baseline_counters;
   for (int i = 0; i < o.repeat; ++i) {
-    wall_s.push_back(TimeRun(s, counters));
+    cpu_s.push_back(TimeRun(s, counters));
     if (o.scenario.empty()) continue;
     const double base_s = TimeRun(baseline, baseline_counters);
-    ratio.push_back((wall_s.back() / s.duration_s) / (base_s / baseline.duration_s));
+    baseline_s.push_back(base_s);
+    ratio.push_back((cpu_s.back() / s.duration_s) / (base_s / baseline.duration_s));
   }
-  const double median_s = Median(wall_s);
-  std::sort(wall_s.begin(), wall_s.end());
+  const double median_s = Median(cpu_s);
+  std::sort(cpu_s.begin(), cpu_s.end());
   nlohmann::ordered_json j{
       {"scenario", o.scenario.empty() ? "default" : o.scenario},
       {"repeat", o.repeat},
-      {"median_wall_s", median_s},
-      {"simulated_s_per_wall_s", s.duration_s / median_s},
+      {"median_cpu_s", median_s},
+      {"simulated_s_per_cpu_s", s.duration_s / median_s},
       {"rhs_evals_per_simulated_s", static_cast<double>(counters.rhs_evaluations) / s.duration_s},
       {"steps_per_simulated_s", static_cast<double>(counters.steps) / s.duration_s},
-      {"min_wall_s", wall_s.front()},
-      {"max_wall_s", wall_s.back()}};
+      {"min_cpu_s", cpu_s.front()},
+      {"max_cpu_s", cpu_s.back()}};
   if (!ratio.empty()) j["cost_per_simulated_s_vs_default"] = Median(ratio);
   if (o.json) {
     std::puts(j.dump(2).c_str());
     return 0;
   }
+  if (o.markdown) {
+    // A table for the README's speed section (scripts/update-speed.sh).
+    fmt::print("`hydroservo bench {}--repeat {}` on {}{}:\n\n",
+               o.scenario.empty() ? "" : o.scenario + " ", o.repeat, CpuName(),
+               o.scenario.empty() ? "" : ", its runs interleaved with the default scenario's");
+    fmt::print(
+        "| scenario | CPU time per simulated s | steps per simulated s | rhs evaluations per "
+        "simulated s | cost per simulated s vs the default |\n|---|---|---|---|---|\n");
+    const auto row = [](const std::string& name, double cpu_per_s, const SolverCounters& c,
+                        double duration_s, const std::string& versus) {
+      fmt::print("| {} | {:.3f} ms | {:.0f} | {:.0f} | {} |\n", name, cpu_per_s * 1e3,
+                 static_cast<double>(c.steps) / duration_s,
+                 static_cast<double>(c.rhs_evaluations) / duration_s, versus);
+    };
+    row(o.scenario.empty() ? "default" : "`" + o.scenario + "`", median_s / s.duration_s, counters,
+        s.duration_s, ratio.empty() ? "1" : fmt::format("**{:.2f}**", Median(ratio)));
+    if (!ratio.empty())
+      row("default", Median(baseline_s) / baseline.duration_s, baseline_counters,
+          baseline.duration_s, "1");
+    return 0;
+  }
   fmt::print("hydroservo bench: {} ({} runs of {:g} s simulated, signals not recorded)\n",
              o.scenario.empty() ? "built-in default scenario" : o.scenario, o.repeat, s.duration_s);
-  fmt::print("  median wall time per run      {:.3f} ms (min {:.3f}, max {:.3f})\n", median_s * 1e3,
-             wall_s.front() * 1e3, wall_s.back() * 1e3);
-  fmt::print("  simulated s per wall s        {:.0f}\n", s.duration_s / median_s);
+  fmt::print("  median CPU time per run       {:.3f} ms (min {:.3f}, max {:.3f})\n", median_s * 1e3,
+             cpu_s.front() * 1e3, cpu_s.back() * 1e3);
+  fmt::print("  simulated s per CPU s         {:.0f}\n", s.duration_s / median_s);
   fmt::print("  rhs evaluations per sim. s    {:.0f}\n",
              static_cast<double>(counters.rhs_evaluations) / s.duration_s);
   fmt::print("  steps per simulated s         {:.0f}\n",
@@ -88,6 +133,10 @@ void AddBenchCommand(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--markdown", o->markdown,
+                "print one Markdown table row (scenario, CPU time per simulated s, steps and rhs "
+                "evaluations per simulated s, cost vs the default)")
+      ->excludes("--json");
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }
 
