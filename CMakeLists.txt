@@ -60,6 +60,8 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)
+# CVODE's BDF for stiff parameter sets (src/simulation/bdf_integrator.cc), Debian's libsundials-dev.
+find_package(SUNDIALS 6 REQUIRED CONFIG)
 
 # The microcontroller firmware: plain C99, built as C, linked into the simulator as it is.
 add_library(hydroservo_firmware STATIC firmware/hs_pid.c)
@@ -109,6 +111,8 @@ add_library(hydroservo_core STATIC
   src/simulation/solver_options.cc
   src/simulation/simulation_error.cc
   src/simulation/plant_integrator.cc
+  src/simulation/bdf_integrator.cc
+  src/simulation/solver_choice.cc
   src/simulation/scenario.cc
   src/simulation/simulator.cc
   src/simulation/components.cc
@@ -156,6 +160,9 @@ if(HYDROSERVO_PYTHON)
 endif()
 target_link_libraries(hydroservo_core PUBLIC hydroservo_firmware fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
                                              nlohmann_json::nlohmann_json Threads::Threads NLopt::nlopt)
+target_link_libraries(hydroservo_core PUBLIC SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+                                             SUNDIALS::sunmatrixdense_shared
+                                             SUNDIALS::sunlinsoldense_shared)
 
 add_executable(hydroservo
   src/cli/main.cc
@@ -195,6 +202,8 @@ if(HYDROSERVO_BUILD_BENCH)
   target_link_libraries(hydroservo_bench_baseline PRIVATE hydroservo_core)
   add_executable(hydroservo_bench_identify bench/identify_long_record.cc)
   target_link_libraries(hydroservo_bench_identify PRIVATE hydroservo_core)
+  add_executable(hydroservo_bench_stiff bench/stiff_corners.cc)
+  target_link_libraries(hydroservo_bench_stiff PRIVATE hydroservo_core)
 endif()
 
 if(HYDROSERVO_BUILD_TESTS)

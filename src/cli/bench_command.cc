@@ -26,9 +26,11 @@ double Median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-double TimeRun(const Scenario& s, SolverCounters& counters) {
+double TimeRun(const Scenario& s, SolverCounters& counters, SolverChoice* choice = nullptr) {
   const auto start = std::chrono::steady_clock::now();
-  counters = Simulate(s, /*record_signals=*/false).counters;
+  const SimulationResult r = Simulate(s, /*record_signals=*/false);
+  counters = r.counters;
+  if (choice) *choice = r.solver;
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
@@ -39,8 +41,9 @@ int Run(const BenchOptions& o) {
   // the ratio is of the cost per simulated second, pair by pair.
   std::vector<double> wall_s, ratio;
   SolverCounters counters, baseline_counters;
+  SolverChoice choice;
   for (int i = 0; i < o.repeat; ++i) {
-    wall_s.push_back(TimeRun(s, counters));
+    wall_s.push_back(TimeRun(s, counters, &choice));
     if (o.scenario.empty()) continue;
     const double base_s = TimeRun(baseline, baseline_counters);
     ratio.push_back((wall_s.back() / s.duration_s) / (base_s / baseline.duration_s));
@@ -55,7 +58,10 @@ int Run(const BenchOptions& o) {
       {"rhs_evals_per_simulated_s", static_cast<double>(counters.rhs_evaluations) / s.duration_s},
       {"steps_per_simulated_s", static_cast<double>(counters.steps) / s.duration_s},
       {"min_wall_s", wall_s.front()},
-      {"max_wall_s", wall_s.back()}};
+      {"max_wall_s", wall_s.back()},
+      {"solver", {{"method", ToString(counters.method)},
+                  {"requested", ToString(choice.requested)},
+                  {"stiffness_index", choice.stiffness_index}}}};
   if (!ratio.empty()) j["cost_per_simulated_s_vs_default"] = Median(ratio);
   if (o.json) {
     std::puts(j.dump(2).c_str());
@@ -65,6 +71,7 @@ int Run(const BenchOptions& o) {
              o.scenario.empty() ? "built-in default scenario" : o.scenario, o.repeat, s.duration_s);
   fmt::print("  median wall time per run      {:.3f} ms (min {:.3f}, max {:.3f})\n", median_s * 1e3,
              wall_s.front() * 1e3, wall_s.back() * 1e3);
+  fmt::print("  solver                        {}\n", Explain(choice));
   fmt::print("  simulated s per wall s        {:.0f}\n", s.duration_s / median_s);
   fmt::print("  rhs evaluations per sim. s    {:.0f}\n",
              static_cast<double>(counters.rhs_evaluations) / s.duration_s);

@@ -71,8 +71,8 @@ void PrintForceMetrics(const ForceMetrics& f) {
 
 void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& m,
                   const std::optional<ForceMetrics>& force, const SolverCounters& c,
-                  const std::optional<FirmwareGains>& firmware, const std::filesystem::path& dir,
-                  std::size_t rows) {
+                  const SolverChoice& choice, const std::optional<FirmwareGains>& firmware,
+                  const std::filesystem::path& dir, std::size_t rows) {
   fmt::print("hydroservo simulate: {}\n", name);
   fmt::print("  {}, {:g} s\n", Describe(s), s.duration_s);
   // Each gain in full digits, designed ones included: the [controller] lines that rerun it.
@@ -131,9 +131,10 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
   if (force) PrintForceMetrics(*force);
   fmt::print(
       "  {:<26} {}: {} steps ({} rejected), {} rhs evaluations, {} samples, {} spool-stop "
-      "events\n\n",
-      "solver", ToString(s.solver.method), c.steps, c.rejected_steps, c.rhs_evaluations,
+      "events\n",
+      "solver", ToString(c.method), c.steps, c.rejected_steps, c.rhs_evaluations,
       c.controller_samples, c.spool_stop_events);
+  fmt::print("  {:<26} {}\n\n", "", Explain(choice));
   fmt::print("  wrote {} ({} rows) and {}\n", (dir / "signals.csv").string(), rows,
              (dir / "metrics.json").string());
 }
@@ -159,7 +160,7 @@ int Run(const SimulateOptions& o) {
   if (o.json) {
     std::fputs(metrics.c_str(), stdout);
   } else {
-    PrintSummary(name, s, m, force, r.counters, firmware, dir, r.signals.size());
+    PrintSummary(name, s, m, force, r.counters, r.solver, firmware, dir, r.signals.size());
   }
   return 0;
 }

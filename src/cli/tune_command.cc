@@ -69,7 +69,7 @@ int Run(const TuneCliOptions& o) {
         {"gain_crossover_rad_s", NumberOrNull(r.gain_crossover_rad_s)},
         {"evaluations", r.evaluations},
         {"message", r.message},
-        {"metrics", MetricsToJson(m, run.counters, r.tuned.solver.method)}});
+        {"metrics", MetricsToJson(m, run.counters, run.counters.method)}});
     std::puts(j.dump(2).c_str());
   } else {
     fmt::print(

@@ -36,6 +36,10 @@ nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& 
                  {"rhs_evaluations", c.rhs_evaluations},
                  {"controller_samples", c.controller_samples},
                  {"spool_stop_events", c.spool_stop_events}};
+  if (method == SolverMethod::kBdf) {
+    j["solver"]["jacobian_evaluations"] = c.jacobian_evaluations;
+    j["solver"]["restarts"] = c.restarts;
+  }
   return j;
 }
 

@@ -15,7 +15,10 @@ std::optional<FirmwareGains> RunFirmwareGains(const Scenario& s) {
 
 nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult& r,
                                       const RunMetrics& m) {
-  nlohmann::ordered_json j = MetricsToJson(m, r.counters, s.solver.method);
+  nlohmann::ordered_json j = MetricsToJson(m, r.counters, r.counters.method);
+  // Why that method: what the file asked, and the stiffness estimate "auto" decides on.
+  j["solver"]["requested"] = ToString(s.solver.method);
+  j["solver"]["stiffness_index"] = r.solver.stiffness_index;
   j["controller"] = ControllerToJson(s.controller);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);

@@ -288,8 +288,13 @@ void ReadSolver(TomlTableReader& t, const std::vector<StateInfo>& states, Solver
     o.method = SolverMethod::kDopri5;
   } else if (method == "rk4") {
     o.method = SolverMethod::kRk4;
+  } else if (method == "bdf") {
+    o.method = SolverMethod::kBdf;
+  } else if (method == "auto") {
+    o.method = SolverMethod::kAuto;
   } else {
-    t.Fail("method", fmt::format("= \"{}\" is not allowed; allowed: dopri5, rk4", method));
+    t.Fail("method",
+           fmt::format("= \"{}\" is not allowed; allowed: auto, dopri5, bdf, rk4", method));
   }
   o.relative_tolerance = t.Positive("relative_tolerance", o.relative_tolerance);
   // One absolute tolerance per state of this run's plant and controller, by name.

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "simulation/bdf_integrator.h"
 #include "simulation/command_law.h"
 #include "simulation/components.h"
 #include "simulation/plant_integrator.h"
@@ -72,8 +73,9 @@ struct Recorder {
   }
 };
 
+template <class Integrator>
 void RunSampled(const Scenario& s, const Plant& plant, Controller& controller,
-                const Reference& setpoint, PlantIntegrator& integrator) {
+                const Reference& setpoint, Integrator& integrator) {
   const double period_s = controller.sample_period_s();
   SampledInput input{period_s,
                      [&](long k, const StateVector& x) {
@@ -85,8 +87,9 @@ void RunSampled(const Scenario& s, const Plant& plant, Controller& controller,
   integrator.RunSampled(s.duration_s, input);
 }
 
+template <class Integrator>
 void RunContinuous(const Scenario& s, const CommandLaw& law, const Reference& breaks,
-                   PlantIntegrator& integrator) {
+                   Integrator& integrator) {
   for (double b : breaks.breakpoints_s()) {
     if (b <= integrator.time_s() || b >= s.duration_s) continue;
     integrator.AdvanceTo(b, law, true);
@@ -122,15 +125,29 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
       };
   }
   const StateVector atol = AbsoluteTolerances(s, states);
-  PlantIntegrator integrator(*plant, s.solver, atol, InitialState(s, states), s.output_step_s,
-                             sink);
-  if (setup.controller->sample_period_s() > 0.0) {
-    RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator);
+  const StateVector x0 = InitialState(s, states);
+  const double period_s = setup.controller->sample_period_s();
+  result.solver =
+      ChooseSolver(s.solver.method, *plant, x0, period_s > 0.0 ? period_s : s.output_step_s);
+  SolverOptions solver = s.solver;  // outlives the integrator, as it must
+  solver.method = result.solver.method;
+  const auto run = [&](auto& integrator) {
+    if (period_s > 0.0) {
+      RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator);
+    } else {
+      const ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
+      RunContinuous(s, CommandLaw{0.0, &adapter}, *setup.setpoint, integrator);
+    }
+    result.counters = integrator.counters();
+  };
+  if (solver.method == SolverMethod::kBdf) {
+    BdfIntegrator integrator(*plant, solver, atol, x0, states.size(), s.output_step_s, sink);
+    run(integrator);
   } else {
-    const ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
-    RunContinuous(s, CommandLaw{0.0, &adapter}, *setup.setpoint, integrator);
+    PlantIntegrator integrator(*plant, solver, atol, x0, s.output_step_s, sink);
+    run(integrator);
   }
-  result.counters = integrator.counters();
+  result.counters.method = solver.method;
   return result;
 }
 

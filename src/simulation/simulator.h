@@ -5,6 +5,7 @@
 
 #include "simulation/scenario.h"
 #include "simulation/signal_log.h"
+#include "simulation/solver_choice.h"
 #include "simulation/solver_options.h"
 
 namespace hydroservo {
@@ -12,6 +13,8 @@ namespace hydroservo {
 struct SimulationResult {
   SignalLog signals;  ///< empty when not recorded
   SolverCounters counters;
+  SolverChoice
+      solver;  ///< the method that ran (auto's choice) and the stiffness estimate behind it
 };
 
 /// Runs the scenario. The hybrid step order, for a controller sampled every T:

@@ -8,7 +8,19 @@
 
 namespace hydroservo {
 
-std::string ToString(SolverMethod m) { return m == SolverMethod::kDopri5 ? "dopri5" : "rk4"; }
+std::string ToString(SolverMethod m) {
+  switch (m) {
+    case SolverMethod::kDopri5:
+      return "dopri5";
+    case SolverMethod::kRk4:
+      return "rk4";
+    case SolverMethod::kBdf:
+      return "bdf";
+    case SolverMethod::kAuto:
+      return "auto";
+  }
+  return "?";
+}
 
 void SolverOptions::Validate() const {
   auto positive = [](const char* key, double v) {

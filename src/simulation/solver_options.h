@@ -10,13 +10,15 @@ namespace hydroservo {
 enum class SolverMethod {
   kDopri5,  ///< adaptive Dormand-Prince 5(4) (Boost.Odeint), per-state tolerances, dense output
   kRk4,     ///< classical Runge-Kutta 4 with a fixed step (Boost.Odeint)
+  kBdf,     ///< SUNDIALS CVODE's variable-order BDF with Newton on the AD Jacobian (stiff plants)
+  kAuto,    ///< dopri5 unless the plant is stiff for it, then bdf (simulation/solver_choice.h)
 };
 
-/// "dopri5" or "rk4".
+/// "dopri5", "rk4", "bdf" or "auto".
 std::string ToString(SolverMethod m);
 
 struct SolverOptions {
-  SolverMethod method = SolverMethod::kDopri5;
+  SolverMethod method = SolverMethod::kAuto;
   double relative_tolerance = 1e-6;
   /// One absolute tolerance per state, as CVODE advises: each near that state's noise level.
   /// Each state's default is the plant's or controller's StateInfo; these replace it by name.
@@ -40,6 +42,11 @@ struct SolverCounters {
   long rhs_evaluations = 0;  ///< calls of the plant's right-hand side
   long controller_samples = 0;
   long spool_stop_events = 0;  ///< spool captures by and releases from its stops
+  /// The method that ran: never kAuto (auto resolves to dopri5 or bdf before the run).
+  SolverMethod method = SolverMethod::kDopri5;
+  /// bdf only: Jacobian evaluations and restarts (CVodeReInit at events and command jumps).
+  long jacobian_evaluations = 0;
+  long restarts = 0;
 };
 
 }  // namespace hydroservo

@@ -105,7 +105,8 @@ TEST(ScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
               HasSubstr("it needs [controller] kind = \"open_loop\""));
   EXPECT_THAT(ErrorOf("[reference]\nkind = \"sine\"\nfrequency_hz = -1\n"),
               HasSubstr("must be > 0"));
-  EXPECT_THAT(ErrorOf("[solver]\nmethod = \"euler\"\n"), HasSubstr("allowed: dopri5, rk4"));
+  EXPECT_THAT(ErrorOf("[solver]\nmethod = \"euler\"\n"),
+              HasSubstr("allowed: auto, dopri5, bdf, rk4"));
   EXPECT_THAT(ErrorOf("[solver]\nrelative_tolerance = 1\n"),
               HasSubstr("relative_tolerance = 1 must lie in [2.22e-14, 0.1]"));
   EXPECT_THAT(ErrorOf("[reference]\nkind = \"step\"\nfinal_m = 0.15\n"),

@@ -1,0 +1,40 @@
+#pragma once
+// `[solver] method = "auto"`: dopri5 unless the plant is stiff for it, then CVODE's BDF.
+
+#include <string>
+
+#include "model/plant.h"
+#include "simulation/solver_options.h"
+
+namespace hydroservo {
+
+/// Why a run uses the method it uses.
+struct SolverChoice {
+  SolverMethod requested = SolverMethod::kAuto;
+  SolverMethod method = SolverMethod::kDopri5;  ///< what runs: never kAuto
+  /// The largest |eigenvalue| (1/s) of the plant's Jacobian over the probe states (below).
+  double spectral_radius_per_s = 0.0;
+  /// The step the accuracy allows at most, as far as known before the run: the controller's
+  /// sample period (each sample that changes the command ends a step), else the output step.
+  double step_scale_s = 0.0;
+  /// spectral_radius_per_s * step_scale_s: above kStiffnessLimit dopri5, whose stability bounds
+  /// its step to about 3.3 / rho, would take tens of steps where accuracy needs one.
+  double stiffness_index = 0.0;
+};
+
+/// The stiffness index above which "auto" chooses bdf. The default scenario has 0.7 and each
+/// stiff corner of the issue (mass 1e-6 kg: 1,800; bulk modulus 1e13 Pa: 10,000) far more;
+/// bench/stiff_corners measured where bdf's cost falls below dopri5's (README, "Solvers").
+inline constexpr double kStiffnessLimit = 30.0;
+
+/// Estimates the plant's stiffness at the start, on the free-mode Jacobian (automatic
+/// differentiation) at the initial state and with the spool moved to either stop (a fully open
+/// valve has the largest flow-pressure gain), and resolves `requested`: kAuto becomes kBdf when
+/// the stiffness index exceeds kStiffnessLimit and kDopri5 otherwise; any other method stays.
+SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const StateVector& x0,
+                          double step_scale_s);
+
+/// One line for the summaries: what was asked, what ran, and the stiffness behind auto's choice.
+std::string Explain(const SolverChoice& c);
+
+}  // namespace hydroservo

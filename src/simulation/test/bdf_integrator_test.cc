@@ -1,0 +1,169 @@
+// Differential tests of the CVODE BDF path: on the stiff corners (mass 1e-6 kg, bulk
+// modulus 1e13 Pa) against dopri5, whose steps the stiffness forces far below what its
+// tolerances need (so it is accurate there, only slow), and against a fixed small-step rk4; on
+// the default scenario against dopri5; the spool-stop event against dopri5's; and what "auto"
+// chooses.
+//
+// Tolerances: both solvers run at the default ones (position 1e-7 m, rtol 1e-6). A local error
+// per step within tolerance adds up over a run's steps, and BDF's global error is typically a
+// few local tolerances: 1e-6 m (ten position tolerances, two hundredths of an ADC count of
+// 0.196 mm) is the stated bound. A missed or late event, a Jacobian that breaks Newton or a
+// command held over the wrong interval is off by millimetres.
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "io/scenario_file.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo {
+namespace {
+
+constexpr double kPositionBoundM = 1e-6;
+
+Scenario Build(const std::string& plant, const std::string& controller, double duration_s,
+               const std::string& solver, double output_step_s = 1e-3) {
+  const std::string text = fmt::format(
+      "[plant]\n{}\n[controller]\n{}\n[simulation]\nduration_s = {}\noutput_step_s = {}\n"
+      "[solver]\n{}\n",
+      plant, controller, duration_s, output_step_s, solver);
+  return ParseScenario(text, "bdf_test.toml");
+}
+
+double MaxGap(const SignalLog& a, const SignalLog& b, const std::string& column, double* at_s) {
+  EXPECT_EQ(a.size(), b.size());
+  double gap = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i) {
+    const double d = std::abs(a.Column(column)[i] - b.Column(column)[i]);
+    if (d > gap) gap = d, *at_s = a.Column("t_s")[i];
+  }
+  return gap;
+}
+
+void ExpectAgree(const Scenario& bdf, const Scenario& reference, double bound_m) {
+  const SimulationResult r_bdf = Simulate(bdf);
+  const SimulationResult r_ref = Simulate(reference);
+  ASSERT_EQ(r_bdf.counters.method, SolverMethod::kBdf);
+  double at_s = 0.0;
+  EXPECT_LT(MaxGap(r_bdf.signals, r_ref.signals, "position_m", &at_s), bound_m)
+      << "largest at t = " << at_s;
+  // The run moved: 39 mm asked, so a run stuck at rest cannot pass by agreeing on zero.
+  EXPECT_GT(std::abs(r_ref.signals.Column("position_m").back()), 1e-3);
+}
+
+const char* kPd = "kind = \"pd_microcontroller\"";
+const char* kLightMass = "mass_kg = 1e-6";
+const char* kStiffOil = "bulk_modulus_pa = 1e13";
+
+TEST(Bdf, LightMassCornerAgreesWithDopri5) {
+  ExpectAgree(Build(kLightMass, kPd, 0.4, "method = \"bdf\""),
+              Build(kLightMass, kPd, 0.4, "method = \"dopri5\""), kPositionBoundM);
+}
+
+TEST(Bdf, StiffOilCornerAgreesWithDopri5) {
+  ExpectAgree(Build(kStiffOil, kPd, 0.4, "method = \"bdf\""),
+              Build(kStiffOil, kPd, 0.4, "method = \"dopri5\""), kPositionBoundM);
+}
+
+TEST(Bdf, LightMassCornerAgreesWithFixedStepRk4) {
+  // rk4 at h = 2e-7 s: h w_h = 0.37 for w_h = 1.84e6 rad/s, inside its stability bound 2.8, and
+  // (h w_h)^4 ~ 2e-2 of the hydraulic mode's own tiny amplitude; the slow motion (the valve's
+  // 102 rad/s) sees (2e-5)^4. An independent method with no error control and no events located
+  // on an interpolant (rk4 ends a step at every sample).
+  ExpectAgree(Build(kLightMass, kPd, 0.05, "method = \"bdf\""),
+              Build(kLightMass, kPd, 0.05, "method = \"rk4\"\nfixed_step_s = 2e-7"),
+              kPositionBoundM);
+}
+
+TEST(Bdf, ContinuousControllerOnTheLightMassCorner) {
+  // A continuous PD: the command is a function of the state inside CVODE's Newton iteration,
+  // whose Jacobian then carries B dk/dx.
+  const char* pd = "kind = \"pd_continuous\"";
+  ExpectAgree(Build(kLightMass, pd, 0.4, "method = \"bdf\""),
+              Build(kLightMass, pd, 0.4, "method = \"dopri5\""), kPositionBoundM);
+}
+
+TEST(Bdf, DefaultScenarioAgreesWithDopri5) {
+  ExpectAgree(Build("", kPd, 1.0, "method = \"bdf\""), Build("", kPd, 1.0, "method = \"dopri5\""),
+              kPositionBoundM);
+}
+
+// The first instant the spool sits exactly on its stop (the reset sets it there), on a 1 us grid.
+double FirstCaptureS(const Scenario& s) {
+  const SimulationResult r = Simulate(s);
+  const double stop_m = std::get<PlantParameters>(s.plant).max_spool_position_m;
+  const auto& spool = r.signals.Column("spool_position_m");
+  for (std::size_t i = 0; i < spool.size(); ++i)
+    if (std::abs(spool[i]) == stop_m) return r.signals.Column("t_s")[i];
+  ADD_FAILURE() << "the spool never reached its stop";
+  return -1.0;
+}
+
+TEST(Bdf, SpoolStopFiresWhenDopri5Says) {
+  // The default loop's 39 mm step saturates the valve within milliseconds; the witness is located
+  // by CVODE's root finding in one run and on dopri5's dense output in the other.
+  for (const char* plant : {"", kStiffOil}) {
+    SCOPED_TRACE(plant);
+    const double bdf_s = FirstCaptureS(Build(plant, kPd, 0.03, "method = \"bdf\"", 1e-6));
+    const double dopri5_s = FirstCaptureS(Build(plant, kPd, 0.03, "method = \"dopri5\"", 1e-6));
+    EXPECT_GT(dopri5_s, 0.0);
+    EXPECT_NEAR(bdf_s, dopri5_s, 1.5e-6);  // the same grid instant, or the next
+  }
+}
+
+TEST(Bdf, OpenLoopSineCapturesAndReleasesTheSpoolAsDopri5Does) {
+  // 12 V peaks drive the spool onto both stops and a command falling below 10 V pulls it off.
+  const auto sine = [](const char* method) {
+    return ParseScenario(fmt::format("[controller]\nkind = \"open_loop\"\n[command]\nkind = "
+                                     "\"sine\"\namplitude_v = 12.0\nfrequency_hz = 2.0\n"
+                                     "[simulation]\nduration_s = 1.0\n[solver]\nmethod = \"{}\"\n",
+                                     method),
+                         "sine.toml");
+  };
+  const Scenario bdf = sine("bdf");
+  const Scenario dopri5 = sine("dopri5");
+  const SimulationResult a = Simulate(bdf);
+  const SimulationResult b = Simulate(dopri5);
+  EXPECT_EQ(a.counters.spool_stop_events, b.counters.spool_stop_events);
+  EXPECT_GT(b.counters.spool_stop_events, 0);
+  double at_s = 0.0;
+  EXPECT_LT(MaxGap(a.signals, b.signals, "position_m", &at_s), kPositionBoundM) << at_s;
+}
+
+TEST(Auto, ChoosesBdfOnTheCornersAndDopri5OnTheDefault) {
+  EXPECT_EQ(Simulate(Build(kLightMass, kPd, 0.01, "")).counters.method, SolverMethod::kBdf);
+  EXPECT_EQ(Simulate(Build(kStiffOil, kPd, 0.01, "")).counters.method, SolverMethod::kBdf);
+  const SimulationResult def = Simulate(DefaultScenario());
+  EXPECT_EQ(def.solver.requested, SolverMethod::kAuto);
+  EXPECT_EQ(def.counters.method, SolverMethod::kDopri5);
+  EXPECT_LT(def.solver.stiffness_index, kStiffnessLimit);
+}
+
+TEST(Auto, DefaultScenarioIsBitIdenticalToDopri5) {
+  Scenario explicit_dopri5 = DefaultScenario();
+  explicit_dopri5.solver.method = SolverMethod::kDopri5;
+  const SimulationResult a = Simulate(DefaultScenario());
+  const SimulationResult b = Simulate(explicit_dopri5);
+  ASSERT_EQ(a.signals.size(), b.signals.size());
+  for (const std::string& name : a.signals.names())
+    for (std::size_t i = 0; i < a.signals.size(); ++i)
+      ASSERT_EQ(a.signals.Column(name)[i], b.signals.Column(name)[i]) << name << " row " << i;
+  EXPECT_EQ(a.counters.steps, b.counters.steps);
+}
+
+TEST(Auto, EveryShippedExampleRunsDopri5) {
+  for (const char* name : {"paper_mcu", "paper_continuous", "paper_open_loop_sine", "press_stroke",
+                           "press_single_rod"}) {
+    Scenario s = LoadScenario(std::string(HYDROSERVO_EXAMPLES_DIR) + "/" + name + ".toml");
+    s.solver.method = SolverMethod::kAuto;
+    s.duration_s = std::min(s.duration_s, 0.01);
+    s.output_step_s = std::min(s.output_step_s, s.duration_s);
+    EXPECT_EQ(Simulate(s, false).counters.method, SolverMethod::kDopri5) << name;
+  }
+}
+
+}  // namespace
+}  // namespace hydroservo
