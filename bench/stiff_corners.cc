@@ -8,8 +8,8 @@
 //   hydroservo_bench_stiff [--repeat N] [--scan] [--markdown]
 
 #include <algorithm>
-#include <chrono>
 #include <cstring>
+#include <ctime>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,10 +36,18 @@ double Median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// The thread's CPU time, not the wall clock: on a machine shared with other jobs a run's wall
+// time counts the others' too, and unevenly between a pair's two runs.
+double CpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 double TimeRun(const Scenario& s, SimulationResult& result) {
-  const auto start = std::chrono::steady_clock::now();
+  const double start = CpuSeconds();
   result = Simulate(s, /*record_signals=*/false);
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return CpuSeconds() - start;
 }
 
 Case WithParameter(const ParameterInfo& info, double value) {
@@ -94,7 +102,7 @@ int Run(int repeat, bool scan, bool markdown) {
     if (!c.refused && (!worst || Median(c.ratios) > Median(worst->ratios))) worst = &c;
   if (markdown) {
     fmt::print(
-        "| parameter set, 1 s simulated | solver | median wall | x default | steps | rhs "
+        "| parameter set, 1 s simulated | solver | median CPU time | x default | steps | rhs "
         "evaluations |\n|---|---|---|---|---|---|\n");
     fmt::print("| default scenario | {} | {:.2f} ms | 1 | {:.0f} | {:.0f} |\n",
                ToString(base_result.counters.method), Median(base_wall_s) * 1e3,
@@ -103,9 +111,9 @@ int Run(int repeat, bool scan, bool markdown) {
   } else {
     fmt::print(
         "hydroservo stiff corners: {} repeats, each case interleaved with the default scenario;\n"
-        "ratio = median of the paired ratios of wall time per simulated second (goal <= 20)\n\n",
+        "ratio = median of the paired ratios of CPU time per simulated second (goal <= 20)\n\n",
         repeat);
-    fmt::print("  {:<44} {:<7} {:>10} {:>9} {:>10} {:>12} {:>9}\n", "case", "solver", "wall ms",
+    fmt::print("  {:<44} {:<7} {:>10} {:>9} {:>10} {:>12} {:>9}\n", "case", "solver", "CPU ms",
                "ratio", "steps/s", "rhs/s", "stiffness");
     fmt::print("  {:<44} {:<7} {:>10.3f} {:>9} {:>10.0f} {:>12.0f} {:>9.3g}\n", "default scenario",
                ToString(base_result.counters.method), Median(base_wall_s) * 1e3, "1",

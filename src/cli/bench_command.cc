@@ -59,9 +59,10 @@ int Run(const BenchOptions& o) {
       {"steps_per_simulated_s", static_cast<double>(counters.steps) / s.duration_s},
       {"min_wall_s", wall_s.front()},
       {"max_wall_s", wall_s.back()},
-      {"solver", {{"method", ToString(counters.method)},
-                  {"requested", ToString(choice.requested)},
-                  {"stiffness_index", choice.stiffness_index}}}};
+      {"solver",
+       {{"method", ToString(counters.method)},
+        {"requested", ToString(choice.requested)},
+        {"stiffness_index", choice.stiffness_index}}}};
   if (!ratio.empty()) j["cost_per_simulated_s_vs_default"] = Median(ratio);
   if (o.json) {
     std::puts(j.dump(2).c_str());

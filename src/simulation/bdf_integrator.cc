@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -100,6 +101,7 @@ struct BdfIntegrator::Impl {
   // The root functions of the mode: the witnesses, then the rates of those with one.
   std::vector<int> rate_witness;
   std::vector<int> roots_found;
+  std::optional<PlantMode> root_mode;  // the mode the root functions were set for
   double last_return_s = 0.0;
 
   double NextOutputTime() const { return static_cast<double>(next_output) * output_step_s; }
@@ -252,6 +254,12 @@ struct BdfIntegrator::Impl {
       ++counters.restarts;
       Check(CVodeReInit(cvode, t, y), "CVodeReInit");
     }
+    // The root functions persist across CVodeReInit: set them again only for a new mode.
+    if (root_mode == mode) {
+      last_return_s = t;
+      return;
+    }
+    root_mode = mode;
     rate_witness.clear();
     const auto ws = plant.witnesses(mode);
     for (std::size_t i = 0; i < ws.size(); ++i)

@@ -107,8 +107,8 @@ TEST(Bdf, SpoolStopFiresWhenDopri5Says) {
   // by CVODE's root finding in one run and on dopri5's dense output in the other.
   for (const char* plant : {"", kStiffOil}) {
     SCOPED_TRACE(plant);
-    const double bdf_s = FirstCaptureS(Build(plant, kPd, 0.03, "method = \"bdf\"", 1e-6));
-    const double dopri5_s = FirstCaptureS(Build(plant, kPd, 0.03, "method = \"dopri5\"", 1e-6));
+    const double bdf_s = FirstCaptureS(Build(plant, kPd, 0.1, "method = \"bdf\"", 1e-6));
+    const double dopri5_s = FirstCaptureS(Build(plant, kPd, 0.1, "method = \"dopri5\"", 1e-6));
     EXPECT_GT(dopri5_s, 0.0);
     EXPECT_NEAR(bdf_s, dopri5_s, 1.5e-6);  // the same grid instant, or the next
   }
