@@ -49,9 +49,11 @@ double ThreadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
 }
 
-double TimeRun(const Scenario& s, SolverCounters& counters) {
+double TimeRun(const Scenario& s, SolverCounters& counters, SolverChoice* choice = nullptr) {
   const double start = ThreadCpuSeconds();
-  counters = Simulate(s, /*record_signals=*/false).counters;
+  const SimulationResult r = Simulate(s, /*record_signals=*/false);
+  counters = r.counters;
+  if (choice) *choice = r.solver;
   return ThreadCpuSeconds() - start;
 }
 
@@ -62,8 +64,9 @@ int Run(const BenchOptions& o) {
   // the ratio is of the cost per simulated second, pair by pair.
   std::vector<double> cpu_s, baseline_s, ratio;
   SolverCounters counters, baseline_counters;
+  SolverChoice choice;
   for (int i = 0; i < o.repeat; ++i) {
-    cpu_s.push_back(TimeRun(s, counters));
+    cpu_s.push_back(TimeRun(s, counters, &choice));
     if (o.scenario.empty()) continue;
     const double base_s = TimeRun(baseline, baseline_counters);
     baseline_s.push_back(base_s);
@@ -79,7 +82,11 @@ int Run(const BenchOptions& o) {
       {"rhs_evals_per_simulated_s", static_cast<double>(counters.rhs_evaluations) / s.duration_s},
       {"steps_per_simulated_s", static_cast<double>(counters.steps) / s.duration_s},
       {"min_cpu_s", cpu_s.front()},
-      {"max_cpu_s", cpu_s.back()}};
+      {"max_cpu_s", cpu_s.back()},
+      {"solver",
+       {{"method", ToString(counters.method)},
+        {"requested", ToString(choice.requested)},
+        {"stiffness_index", choice.stiffness_index}}}};
   if (!ratio.empty()) j["cost_per_simulated_s_vs_default"] = Median(ratio);
   if (o.json) {
     std::puts(j.dump(2).c_str());
@@ -110,6 +117,7 @@ int Run(const BenchOptions& o) {
              o.scenario.empty() ? "built-in default scenario" : o.scenario, o.repeat, s.duration_s);
   fmt::print("  median CPU time per run       {:.3f} ms (min {:.3f}, max {:.3f})\n", median_s * 1e3,
              cpu_s.front() * 1e3, cpu_s.back() * 1e3);
+  fmt::print("  solver                        {}\n", Explain(choice));
   fmt::print("  simulated s per CPU s         {:.0f}\n", s.duration_s / median_s);
   fmt::print("  rhs evaluations per sim. s    {:.0f}\n",
              static_cast<double>(counters.rhs_evaluations) / s.duration_s);
