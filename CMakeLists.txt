@@ -69,7 +69,27 @@ if(HYDROSERVO_PYTHON)
   set_target_properties(hydroservo_firmware PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endif()
 
+# Processor in the loop: the firmware's ELF for the ATmega328P, built by avr-gcc, run by
+# simavr's library (Debian's libsimavr-dev) inside the closed loop.
+# (find_* rather than pkg-config: simavr.pc names libelf.pc, which only libelf-dev brings.)
+find_path(SIMAVR_INCLUDE_DIR sim_avr.h PATH_SUFFIXES simavr REQUIRED)
+find_library(SIMAVR_LIBRARY simavr REQUIRED)
+find_program(AVR_GCC avr-gcc REQUIRED)
+set(HYDROSERVO_AVR_FIRMWARE ${CMAKE_BINARY_DIR}/firmware/hs_pid_atmega328p.elf)
+add_custom_command(
+  OUTPUT ${HYDROSERVO_AVR_FIRMWARE}
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/firmware
+  COMMAND ${AVR_GCC} -mmcu=atmega328p -Os -std=c99 -Wall -Wextra -Werror
+          -I${CMAKE_CURRENT_SOURCE_DIR}/firmware -I${SIMAVR_INCLUDE_DIR}
+          -o ${HYDROSERVO_AVR_FIRMWARE} ${CMAKE_CURRENT_SOURCE_DIR}/firmware/avr/hs_avr_main.c
+          ${CMAKE_CURRENT_SOURCE_DIR}/firmware/hs_pid.c
+  DEPENDS firmware/avr/hs_avr_main.c firmware/avr/hs_avr_link.h firmware/hs_pid.c
+          firmware/hs_pid.h
+  COMMENT "avr-gcc: the closed-loop firmware for the ATmega328P")
+add_custom_target(hydroservo_avr_firmware ALL DEPENDS ${HYDROSERVO_AVR_FIRMWARE})
+
 add_library(hydroservo_core STATIC
+  src/mcu/avr_target.cc
   src/model/parameters.cc
   src/model/derived.cc
   src/model/plant.cc
@@ -156,6 +176,11 @@ if(HYDROSERVO_PYTHON)
 endif()
 target_link_libraries(hydroservo_core PUBLIC hydroservo_firmware fmt::fmt Boost::headers Eigen3::Eigen tomlplusplus::tomlplusplus
                                              nlohmann_json::nlohmann_json Threads::Threads NLopt::nlopt)
+target_include_directories(hydroservo_core SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
+target_link_libraries(hydroservo_core PRIVATE ${SIMAVR_LIBRARY})
+set_source_files_properties(src/mcu/avr_target.cc PROPERTIES
+  COMPILE_DEFINITIONS HYDROSERVO_AVR_FIRMWARE="${HYDROSERVO_AVR_FIRMWARE}")
+add_dependencies(hydroservo_core hydroservo_avr_firmware)
 
 add_executable(hydroservo
   src/cli/main.cc
@@ -195,6 +220,8 @@ if(HYDROSERVO_BUILD_BENCH)
   target_link_libraries(hydroservo_bench_baseline PRIVATE hydroservo_core)
   add_executable(hydroservo_bench_identify bench/identify_long_record.cc)
   target_link_libraries(hydroservo_bench_identify PRIVATE hydroservo_core)
+  add_executable(hydroservo_bench_pil bench/pil_closed_loop.cc)
+  target_link_libraries(hydroservo_bench_pil PRIVATE hydroservo_core)
 endif()
 
 if(HYDROSERVO_BUILD_TESTS)

@@ -71,7 +71,8 @@ void PrintForceMetrics(const ForceMetrics& f) {
 
 void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& m,
                   const std::optional<ForceMetrics>& force, const SolverCounters& c,
-                  const std::optional<FirmwareGains>& firmware, const std::filesystem::path& dir,
+                  const std::optional<FirmwareGains>& firmware,
+                  const std::optional<ProcessorLoad>& processor, const std::filesystem::path& dir,
                   std::size_t rows) {
   fmt::print("hydroservo simulate: {}\n", name);
   fmt::print("  {}, {:g} s\n", Describe(s), s.duration_s);
@@ -82,11 +83,24 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
                ControllerKind(s.controller));
     for (const auto& [key, value] : gains.entries) fmt::print("    {} = {}\n", key, value);
   }
-  if (firmware)
+  if (firmware && !processor)
     fmt::print(
         "  firmware: firmware/hs_pid.c ran in the loop (fixed point, on the ADC's and the PWM's "
         "counts), its gains:\n{}",
         FirmwareReportTable(*firmware, "    "));
+  if (firmware && processor)
+    fmt::print(
+        "  firmware: its ELF ran on an emulated {} at {:g} MHz (simavr: processor in the loop; "
+        "ADC0 in, PWM register and direction bit out), its gains:\n{}"
+        "  processor: {} to {} cycles per sample (mean {:.1f}) of the {} in a {:g} s period: CPU "
+        "load {:.2f} % at most ({:.2f} % mean); outputs written at most {} cycles after the "
+        "timer's interrupt (the ADC's conversion included)\n",
+        processor->mcu, processor->clock_hz * 1e-6, FirmwareReportTable(*firmware, "    "),
+        processor->min_cycles, processor->max_cycles, processor->mean_cycles,
+        processor->period_cycles,
+        static_cast<double>(processor->period_cycles) / processor->clock_hz,
+        100.0 * processor->max_load(), 100.0 * processor->mean_load(),
+        processor->max_latency_cycles);
   fmt::print("\n");
   if (m.coarse_grid) {
     fmt::print(
@@ -159,7 +173,7 @@ int Run(const SimulateOptions& o) {
   if (o.json) {
     std::fputs(metrics.c_str(), stdout);
   } else {
-    PrintSummary(name, s, m, force, r.counters, firmware, dir, r.signals.size());
+    PrintSummary(name, s, m, force, r.counters, firmware, r.processor, dir, r.signals.size());
   }
   return 0;
 }

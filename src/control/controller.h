@@ -6,6 +6,7 @@
 #include <optional>
 #include <span>
 
+#include "control/processor_load.h"
 #include "model/plant.h"
 
 namespace hydroservo {
@@ -39,6 +40,9 @@ class Controller {
   /// d/dt of the continuous states.
   virtual void ContinuousDerivatives(const ReferenceSample& r, const PlantSignals& y,
                                      std::span<const double> xc, std::span<double> dxc) const;
+
+  /// The cycles an emulated processor ran per sample so far (processor in the loop), else none.
+  virtual std::optional<ProcessorLoad> processor_load() const { return std::nullopt; }
 };
 
 /// The index of a plant signal a controller or sensor needs.

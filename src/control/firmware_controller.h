@@ -1,6 +1,6 @@
 #pragma once
-// Software in the loop: the microcontroller running the firmware's fixed-point C code on the
-// ADC's counts of the potentiometer.
+// The firmware in the loop on the ADC's counts of the potentiometer: its fixed-point C code on
+// the host (software in the loop) or its ELF on the emulated ATmega328P (processor in the loop).
 
 #include <random>
 
@@ -20,6 +20,9 @@ class FirmwareController final : public Controller {
   double sample_period_s() const override { return period_s_; }
   double Sample(long k, const ReferenceSample& r, const PlantSignals& y) override;
   std::optional<double> NextCommand() const override { return firmware_.NextCommand(); }
+  std::optional<ProcessorLoad> processor_load() const override {
+    return firmware_.processor_load();
+  }
 
  private:
   double period_s_;

@@ -12,6 +12,18 @@ FirmwarePd::FirmwarePd(const MicrocontrollerLawOptions& o, const Potentiometer& 
   gains_ = ConvertGains(o.law.kp_v_per_m, o.law.ki_v_per_m_s, o.law.kd_v_s_per_m,
                         o.derivative_filter_time_constant_s, scaling);
   hs_pid_init(&state_);
+  if (o.firmware_target == FirmwareTarget::kAtmega328p) {
+    const std::string elf = o.firmware_elf.empty() ? DefaultAvrFirmwarePath() : o.firmware_elf;
+    avr_ = std::make_unique<AvrTarget>(elf, gains_.config, o.sample_period_s);
+    load_.mcu = "atmega328p";
+    load_.clock_hz = avr_->clock_hz();
+    load_.period_cycles = avr_->period_cycles();
+  }
+}
+
+std::optional<ProcessorLoad> FirmwarePd::processor_load() const {
+  if (!avr_) return std::nullopt;
+  return load_;
 }
 
 std::int16_t FirmwarePd::ReferenceCounts(double reference_m) const {
@@ -19,8 +31,15 @@ std::int16_t FirmwarePd::ReferenceCounts(double reference_m) const {
 }
 
 double FirmwarePd::Sample(double reference_m, std::int32_t measured_counts) {
-  const int16_t u = hs_pid_step(&gains_.config, &state_, ReferenceCounts(reference_m),
-                                static_cast<int16_t>(measured_counts));
+  const auto measured = static_cast<int16_t>(measured_counts);
+  int16_t u = 0;
+  if (avr_) {
+    const AvrSample s = avr_->Sample(measured, ReferenceCounts(reference_m));
+    load_.Add(s.busy_cycles, s.latency_cycles);
+    u = s.command_counts;
+  } else {
+    u = hs_pid_step(&gains_.config, &state_, ReferenceCounts(reference_m), measured);
+  }
   return delay_.Push(u * volts_per_count_);
 }
 

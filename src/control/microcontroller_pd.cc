@@ -10,6 +10,18 @@
 
 namespace hydroservo {
 
+const char* ToString(FirmwareTarget t) {
+  return t == FirmwareTarget::kHost ? "host" : "atmega328p";
+}
+
+void RequireFirmwareForTarget(bool firmware, FirmwareTarget t) {
+  if (t != FirmwareTarget::kHost && !firmware)
+    throw std::invalid_argument(fmt::format(
+        "controller target = \"{}\" runs the firmware on the emulated MCU: it needs firmware = "
+        "true",
+        ToString(t)));
+}
+
 double PwmStepVolts(int dac_bits, double limit_v) {
   return dac_bits == 0 ? 0.0 : limit_v / static_cast<double>((1L << dac_bits) - 1);
 }
@@ -37,6 +49,7 @@ void MicrocontrollerPdOptions::Validate() const {
     throw std::invalid_argument(
         fmt::format("controller derivative_filter_time_constant_s = {:g} must be >= 0",
                     derivative_filter_time_constant_s));
+  RequireFirmwareForTarget(firmware, firmware_target);
 }
 
 }  // namespace hydroservo

@@ -1,7 +1,17 @@
 #pragma once
 // The paper's "discrete microcontroller block" (Fig. 15): a PD sampled by the PIC18F458.
 
+#include <string>
+
 namespace hydroservo {
+
+/// Where the firmware runs with firmware = true: its C code compiled for the host (software in
+/// the loop) or its ELF on an ATmega328P emulated by simavr (processor in the loop).
+enum class FirmwareTarget { kHost, kAtmega328p };
+/// "host", "atmega328p": the scenario's `[controller] target`.
+const char* ToString(FirmwareTarget t);
+/// @throws std::invalid_argument for a target other than the host without firmware = true.
+void RequireFirmwareForTarget(bool firmware, FirmwareTarget t);
 
 /// Sampled PD on the ADC's position reading: the sampled PID with Ki = 0 (AsLaw in
 /// control/sampled_law.h). At each sample k it computes
@@ -19,6 +29,8 @@ struct MicrocontrollerPdOptions {
   /// Run the fixed-point C firmware (firmware/hs_pid.c) instead of this floating-point model of
   /// it: software in the loop. Needs ADC and PWM quantization (the firmware works in counts).
   bool firmware = false;
+  FirmwareTarget firmware_target = FirmwareTarget::kHost;  ///< needs firmware = true
+  std::string firmware_elf;  ///< the ATmega328P's ELF; empty: the build's own
   double derivative_filter_time_constant_s = 0.005;  ///< tau; 0: plain backward difference
 
   /// @throws std::invalid_argument naming the field, its value and the rule.

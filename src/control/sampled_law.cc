@@ -24,6 +24,7 @@ void MicrocontrollerLawOptions::Validate() const {
         "controller firmware = true runs the firmware's PID: kind pid_microcontroller, "
         "anti_windup = \"clamping\", velocity_feedforward_v_s_per_m = 0 and "
         "acceleration_feedforward_v_s2_per_m = 0");
+  RequireFirmwareForTarget(firmware, firmware_target);
   if (pressure_adc_bits < 0 || pressure_adc_bits > 24)
     throw std::invalid_argument(
         fmt::format("controller pressure_adc_bits = {} must be in [0, 24] (0: no quantization)",
@@ -42,6 +43,8 @@ MicrocontrollerLawOptions AsLaw(const MicrocontrollerPdOptions& pd) {
   o.dac_bits = pd.dac_bits;
   o.derivative_filter_time_constant_s = pd.derivative_filter_time_constant_s;
   o.firmware = pd.firmware;
+  o.firmware_target = pd.firmware_target;
+  o.firmware_elf = pd.firmware_elf;
   return o;
 }
 

@@ -4,6 +4,7 @@
 // through the PWM and the delay line.
 
 #include <optional>
+#include <string>
 
 #include "control/control_law.h"
 #include "control/controller.h"
@@ -24,6 +25,8 @@ struct MicrocontrollerLawOptions {
   /// A PID run by the fixed-point C firmware (software in the loop); its clamping anti-windup,
   /// no feedforward.
   bool firmware = false;
+  FirmwareTarget firmware_target = FirmwareTarget::kHost;  ///< needs firmware = true
+  std::string firmware_elf;  ///< the ATmega328P's ELF; empty: the build's own
 
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;

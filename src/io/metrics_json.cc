@@ -119,6 +119,19 @@ nlohmann::ordered_json FirmwareGainsToJson(const FirmwareGains& g) {
   return j;
 }
 
+nlohmann::ordered_json ProcessorLoadToJson(const ProcessorLoad& p) {
+  return {{"mcu", p.mcu},
+          {"clock_hz", p.clock_hz},
+          {"samples", p.samples},
+          {"cycles_per_sample_min", p.min_cycles},
+          {"cycles_per_sample_max", p.max_cycles},
+          {"cycles_per_sample_mean", p.mean_cycles},
+          {"cycles_per_sample_period", p.period_cycles},
+          {"cpu_load_max", p.max_load()},
+          {"cpu_load_mean", p.mean_load()},
+          {"latency_cycles_max", p.max_latency_cycles}};
+}
+
 std::string ControllerKind(const ControllerOptions& c) {
   if (std::holds_alternative<MicrocontrollerPdOptions>(c)) return "pd_microcontroller";
   if (std::holds_alternative<ContinuousPdOptions>(c)) return "pd_continuous";

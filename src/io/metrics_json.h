@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "control/firmware_gains.h"
+#include "control/processor_load.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
 #include "simulation/named_values.h"
@@ -29,6 +30,11 @@ nlohmann::ordered_json ControllerToJson(const ControllerOptions& c);
 /// The firmware's quantization report: per gain its key, unit, field, requested, stored (the
 /// integer), quantized (what it stands for, null when infinite) and relative_error.
 nlohmann::ordered_json FirmwareGainsToJson(const FirmwareGains& g);
+
+/// The emulated processor's cost: {"mcu", "clock_hz", "samples", "cycles_per_sample_min",
+/// "cycles_per_sample_max", "cycles_per_sample_mean", "cycles_per_sample_period" (f_cpu T_s),
+/// "cpu_load_max" (max / (f_cpu T_s)), "cpu_load_mean", "latency_cycles_max"}.
+nlohmann::ordered_json ProcessorLoadToJson(const ProcessorLoad& p);
 
 /// The [controller] kind of the options ("pd_microcontroller", "pid_continuous", ...).
 std::string ControllerKind(const ControllerOptions& c);

@@ -19,6 +19,7 @@ nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult&
   j["controller"] = ControllerToJson(s.controller);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);
+  if (r.processor) j["controller"]["processor"] = ProcessorLoadToJson(*r.processor);
   if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s)))
     j["chambers"] = ForceMetricsToJson(*force);
   return j;

@@ -10,6 +10,7 @@
 
 #include "control/firmware_gains.h"
 #include "io/plant_file.h"
+#include "mcu/avr_target.h"
 #include "simulation/components.h"
 
 namespace hydroservo {
@@ -199,9 +200,79 @@ void CheckFirmwareGains(TomlTableReader& t, const MicrocontrollerLawOptions& o,
   }
 }
 
+// `target` and `firmware_elf`: where the firmware runs (firmware = true). The ATmega328P needs its
+// ELF (a relative path is the scenario file's folder's), its 10-bit ADC and a sample period its
+// timer makes exactly.
+void ReadFirmwareTarget(TomlTableReader& t, bool firmware, double sample_period_s,
+                        const PotentiometerOptions& sensor, const std::string& file,
+                        FirmwareTarget& target, std::string& elf) {
+  const std::string name = t.String("target", "host");
+  if (name == "host") {
+    target = FirmwareTarget::kHost;
+  } else if (name == "atmega328p") {
+    target = FirmwareTarget::kAtmega328p;
+  } else {
+    t.Fail("target", fmt::format("= \"{}\" is not allowed; allowed: host (software in the loop), "
+                                 "atmega328p (its ELF on simavr: processor in the loop)",
+                                 name));
+  }
+  if (target == FirmwareTarget::kHost) {
+    if (t.Has("firmware_elf"))
+      t.Fail("firmware_elf", "is the ATmega328P's firmware: it needs target = \"atmega328p\"");
+    return;
+  }
+  if (!firmware)
+    t.Fail("target",
+           "= \"atmega328p\" runs the firmware on the emulated ATmega328P: it needs firmware = "
+           "true in [controller]");
+  if (sensor.adc_bits != 10)
+    t.Fail("target", fmt::format("= \"atmega328p\": the ATmega328P's ADC has 10 bits, [sensor] "
+                                 "adc_bits = {}; set adc_bits = 10 or target = \"host\"",
+                                 sensor.adc_bits));
+  const bool given = t.Has("firmware_elf");
+  if (given) {
+    std::filesystem::path p(t.String("firmware_elf", ""));
+    if (p.is_relative()) p = std::filesystem::path(file).parent_path() / p;
+    elf = p.string();
+  }
+  const std::string path = given ? elf : DefaultAvrFirmwarePath();
+  AvrFirmwareInfo info{};
+  try {
+    info = ReadAvrFirmwareInfo(path);
+  } catch (const std::invalid_argument& e) {
+    t.Fail(given ? "firmware_elf" : "target",
+           fmt::format("{}: {}", e.what(),
+                       given ? "give the ELF avr-gcc built for the ATmega328P"
+                             : "build it (cmake --build BUILD --target hydroservo_avr_firmware) "
+                               "or give its path in [controller] firmware_elf"));
+  }
+  if (info.mcu != "atmega328p")
+    t.Fail(given ? "firmware_elf" : "target",
+           fmt::format("{} is built for the {}; target = \"atmega328p\" needs an ELF for the "
+                       "atmega328p",
+                       path, info.mcu));
+  const double cycles = sample_period_s * info.clock_hz;
+  const double whole = std::round(cycles);
+  if (std::abs(cycles - whole) > 1e-6 * cycles ||
+      !AvrSampleTimerFor(static_cast<std::int64_t>(whole)))
+    t.Fail("sample_period_s",
+           fmt::format("= {:g} s is {:g} cycles at the ATmega328P's {:g} MHz; its timer 2 makes "
+                       "prescaler (1, 8, 32, 64, 128, 256 or 1024) x 1..256 cycles exactly, so "
+                       "choose such a period (1e-3 s: 64 x 250)",
+                       sample_period_s, cycles, info.clock_hz * 1e-6));
+}
+
 ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* paper,
-                                 const PlantRanges& ranges, const PotentiometerOptions& sensor) {
+                                 const PlantRanges& ranges, const PotentiometerOptions& sensor,
+                                 const std::string& file) {
   const std::string kind = t.String("kind", "pd_microcontroller");
+  if ((t.Has("target") || t.Has("firmware_elf")) && kind != "pd_microcontroller" &&
+      kind.find("_microcontroller") == std::string::npos)
+    t.Fail(t.Has("target") ? "target" : "firmware_elf",
+           fmt::format("chooses where the firmware runs (firmware = true): kind = \"{}\" has no "
+                       "firmware; it runs pd_microcontroller, or pid_microcontroller without "
+                       "feedforward",
+                       kind));
   if (kind == "press_cycle") return ReadPressCycle(t, ranges.half_stroke_m);
   for (LawKind law : {LawKind::kPid, LawKind::kStateFeedback, LawKind::kSlidingMode,
                       LawKind::kFeedbackLinearization}) {
@@ -214,6 +285,8 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
       o.pressure_adc_bits =
           static_cast<int>(t.Integer("pressure_adc_bits", o.pressure_adc_bits, 0, 24));
       o.firmware = t.Boolean("firmware", o.firmware);
+      ReadFirmwareTarget(t, o.firmware, o.sample_period_s, sensor, file, o.firmware_target,
+                         o.firmware_elf);
       try {
         o.Validate();
       } catch (const std::invalid_argument& e) {
@@ -245,6 +318,8 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
     o.derivative_filter_time_constant_s =
         t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
     o.firmware = t.Boolean("firmware", o.firmware);
+    ReadFirmwareTarget(t, o.firmware, o.sample_period_s, sensor, file, o.firmware_target,
+                       o.firmware_elf);
     CheckFirmwareGains(t, AsLaw(o), sensor, ranges.half_stroke_m);
     return o;
   }
@@ -345,7 +420,7 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
   }
   std::optional<TomlTableReader> controller = top.Table("controller");
   if (controller) {
-    s.controller = ReadController(*controller, s.paper_plant(), ranges, s.sensor);
+    s.controller = ReadController(*controller, s.paper_plant(), ranges, s.sensor, file);
     controller->RejectUnknownKeys();
   }
   // A transducer model no controller reads would look modelled and change nothing.

@@ -146,6 +146,11 @@ void WriteTiming(TomlWriter& w, double period_s, int delay_samples, int dac_bits
   w.Number("derivative_filter_time_constant_s", tau_s);
 }
 
+void WriteFirmwareTarget(TomlWriter& w, FirmwareTarget target, const std::string& elf) {
+  w.String("target", ToString(target));
+  if (!elf.empty()) w.String("firmware_elf", elf);
+}
+
 void WriteController(TomlWriter& w, const ControllerOptions& controller) {
   w.Table("controller");
   if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&controller)) {
@@ -156,6 +161,7 @@ void WriteController(TomlWriter& w, const ControllerOptions& controller) {
     WriteTiming(w, m->sample_period_s, m->delay_samples, m->dac_bits,
                 m->derivative_filter_time_constant_s);
     w.Boolean("firmware", m->firmware);
+    WriteFirmwareTarget(w, m->firmware_target, m->firmware_elf);
   } else if (const auto* c = std::get_if<ContinuousPdOptions>(&controller)) {
     w.String("kind", "pd_continuous");
     w.Number("kp_v_per_m", c->kp_v_per_m);
@@ -170,6 +176,7 @@ void WriteController(TomlWriter& w, const ControllerOptions& controller) {
                 l->derivative_filter_time_constant_s);
     w.Integer("pressure_adc_bits", l->pressure_adc_bits);
     w.Boolean("firmware", l->firmware);
+    WriteFirmwareTarget(w, l->firmware_target, l->firmware_elf);
   } else if (const auto* cl = std::get_if<ContinuousLawOptions>(&controller)) {
     w.String("kind", ToString(cl->law.kind) + "_continuous");
     WriteLaw(w, cl->law);

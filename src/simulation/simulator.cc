@@ -131,6 +131,7 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
     RunContinuous(s, CommandLaw{0.0, &adapter}, *setup.setpoint, integrator);
   }
   result.counters = integrator.counters();
+  result.processor = setup.controller->processor_load();
   return result;
 }
 

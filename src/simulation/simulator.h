@@ -2,6 +2,9 @@
 // The hybrid simulator: continuous plant, sampled or continuous controller, one run.
 
 #include <functional>
+#include <optional>
+
+#include "control/processor_load.h"
 
 #include "simulation/scenario.h"
 #include "simulation/signal_log.h"
@@ -12,6 +15,9 @@ namespace hydroservo {
 struct SimulationResult {
   SignalLog signals;  ///< empty when not recorded
   SolverCounters counters;
+  /// The emulated processor's cycles per sample when the firmware ran on it (target =
+  /// "atmega328p"), else none.
+  std::optional<ProcessorLoad> processor;
 };
 
 /// Runs the scenario. The hybrid step order, for a controller sampled every T:
