@@ -22,6 +22,7 @@ cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DHYDROSERVO_SANI
   -DHYDROSERVO_WERROR=ON -DHYDROSERVO_BUILD_BENCH=OFF >/dev/null
 cmake --build build/sanitize -j "$jobs"
 echo "== sanitizer tests"
+export LSAN_OPTIONS="suppressions=$PWD/tests/lsan_simavr.supp"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
 

@@ -191,7 +191,12 @@ void AvrTarget::RunUntilAsleep(std::uint8_t samples_done, std::int64_t limit_cyc
   int state = avr_->state;
   while (!(state == cpu_Sleeping && avr_->data[HS_AVR_ADDR_GPIOR0] == samples_done)) {
     const int before = state;
+    const std::uint64_t slept_before = slept_cycles_;
     state = avr_run(avr_);
+    // The call that runs SLEEP also skips to the next timer event: the CPU fell asleep that many
+    // cycles before the clock now reads.
+    if (before != cpu_Sleeping && state == cpu_Sleeping)
+      asleep_cycle_ = static_cast<std::int64_t>(avr_->cycle - (slept_cycles_ - slept_before));
     if (before == cpu_Sleeping && state == cpu_Running && last_wake_cycle_ < 0)
       last_wake_cycle_ = static_cast<std::int64_t>(avr_->cycle);
     if (state == cpu_Done || state == cpu_Crashed)
@@ -217,10 +222,9 @@ AvrSample AvrTarget::Sample(std::int16_t measured_counts, std::int16_t reference
   ++samples_done_;
   const std::string what = fmt::format("sample {}", samples_);
   RunUntilAsleep(samples_done_, 2 * period_cycles_, what.c_str());
-  const auto end = static_cast<std::int64_t>(avr_->cycle);
   AvrSample s{};
   s.busy_cycles = static_cast<std::int64_t>(avr_->cycle - start - slept_cycles_);
-  s.latency_cycles = end - last_wake_cycle_;
+  s.latency_cycles = asleep_cycle_ - last_wake_cycle_;
   if (s.latency_cycles >= period_cycles_)
     throw std::runtime_error(fmt::format(
         "the ATmega328P overran {}: its step ended {} cycles after the timer's interrupt, the "

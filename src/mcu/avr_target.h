@@ -78,7 +78,8 @@ class AvrTarget {
   std::int64_t period_cycles_ = 0;
   std::uint64_t slept_cycles_ = 0;
   std::uint8_t samples_done_ = 0;
-  std::int64_t last_wake_cycle_ = -1;
+  std::int64_t last_wake_cycle_ = -1;  // the timer's interrupt woke the CPU
+  std::int64_t asleep_cycle_ = -1;     // the CPU went back to sleep
   long samples_ = 0;
 };
 
