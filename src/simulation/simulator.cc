@@ -148,6 +148,7 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
     run(integrator);
   }
   result.counters.method = solver.method;
+  result.processor = setup.controller->processor_load();
   return result;
 }
 
