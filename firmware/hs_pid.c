@@ -1,56 +1,87 @@
 #include "hs_pid.h"
 
+/* A port may name a header (-DHS_PID_PORT_HEADER='"file.h"') that defines the products below
+ * with an exact multiply of its own: firmware/pic18/hs_pid_pic18_mulwf.h puts them on the PIC18's
+ * hardware multiplier, where SDCC calls its 32 x 32 __mullong for each. */
+#ifdef HS_PID_PORT_HEADER
+#include HS_PID_PORT_HEADER
+#endif
+/* a * b for 16-bit a and b. */
+#ifndef HS_MUL_S16_S16
+#define HS_MUL_S16_S16(a, b) ((int32_t)(a) * (int32_t)(b))
+#endif
+/* a * b for a 16-bit a and a 32-bit b whose product fits int32_t. */
+#ifndef HS_MUL_S16_S32
+#define HS_MUL_S16_S32(a, b) ((int32_t)(a) * (int32_t)(b))
+#endif
+
 /* x / 2^n rounded toward minus infinity, for any sign of x: what an arithmetic shift does,
  * written so that it does not depend on the compiler's choice for negative values. */
-static int32_t hs_asr(int32_t x, uint8_t n) {
+static inline int32_t hs_asr(int32_t x, uint8_t n) {
   return x >= 0 ? (x >> n) : -(int32_t)((uint32_t)(-(x + 1)) >> n) - 1;
 }
 
-static int32_t hs_clamp(int32_t x, int32_t lo, int32_t hi) {
+/* x * 2^n, for any sign of x, the product within int32_t: the bits shifted as unsigned (a signed
+ * left shift of a negative value is undefined) and read back as two's complement (conversion of
+ * an unsigned value above INT32_MAX is implementation-defined in C99 6.3.1.3; gcc, clang, avr-gcc
+ * and SDCC wrap it modulo 2^32). SDCC compiles it to byte moves, where x * 256 calls __mullong. */
+static inline int32_t hs_shl(int32_t x, uint8_t n) { return (int32_t)((uint32_t)x << n); }
+
+static inline int32_t hs_clamp(int32_t x, int32_t lo, int32_t hi) {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
-void hs_pid_reset(hs_pid_state* s) {
+/* An input clamped to 0 .. HS_INPUT_MAX, in 16 bits (the differences of two fit too). */
+static inline int16_t hs_clamp_input(int16_t x) {
+  return x < 0 ? 0 : (x > HS_INPUT_MAX ? HS_INPUT_MAX : x);
+}
+
+void hs_pid_reset(HS_PID_DATA hs_pid_state* s) {
   s->started = 0;
   s->y_prev = 0;
   s->v_q8 = 0;
   s->i_q18 = 0;
 }
 
-void hs_pid_init(hs_pid_state* s) { hs_pid_reset(s); }
+void hs_pid_init(HS_PID_DATA hs_pid_state* s) { hs_pid_reset(s); }
 
-int16_t hs_pid_step(const hs_pid_config* c, hs_pid_state* s, int16_t reference, int16_t measured) {
-  const int32_t r = hs_clamp(reference, 0, HS_INPUT_MAX);
-  const int32_t y = hs_clamp(measured, 0, HS_INPUT_MAX);
-  const int32_t e = r - y;
-  const int32_t out_max_q8 = (int32_t)c->out_max * 256;
+int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state* s,
+                    int16_t reference, int16_t measured) {
+  const int16_t y = hs_clamp_input(measured);
+  const int16_t e = (int16_t)(hs_clamp_input(reference) - y);
+  const int32_t out_max_q8 = hs_shl(c->out_max, 8);
+  int32_t v_q8 = s->v_q8;
   int32_t u_q8;
   if (s->started) {
-    const int32_t dy = y - s->y_prev;
-    const int32_t filtered = (int32_t)c->a_q12 * s->v_q8 + (int32_t)(4096 - c->a_q12) * (dy * 256);
-    s->v_q8 = hs_clamp(hs_asr(filtered + 2048, 12), -HS_V_MAX_Q8, HS_V_MAX_Q8); /* rounded */
+    const int16_t dy = (int16_t)(y - s->y_prev);
+    const int32_t filtered =
+        HS_MUL_S16_S32(c->a_q12, v_q8) + hs_shl(HS_MUL_S16_S16(4096 - c->a_q12, dy), 8);
+    v_q8 = hs_clamp(hs_asr(filtered + 2048, 12), -HS_V_MAX_Q8, HS_V_MAX_Q8); /* rounded */
+    s->v_q8 = v_q8;
   }
   s->started = 1;
-  s->y_prev = (int16_t)y;
+  s->y_prev = y;
   /* P and D in Q8 output counts; the derivative acts on the measurement, not on the error. */
-  u_q8 = (int32_t)c->kp_q8 * e - hs_asr((int32_t)c->kd_q4 * s->v_q8, 4);
-  u_q8 = hs_clamp(u_q8, -out_max_q8 * 4, out_max_q8 * 4);
+  u_q8 = HS_MUL_S16_S16(c->kp_q8, e) - hs_asr(HS_MUL_S16_S32(c->kd_q4, v_q8), 4);
+  u_q8 = hs_clamp(u_q8, -hs_shl(out_max_q8, 2), hs_shl(out_max_q8, 2));
   if (c->ki_q18 != 0) {
     /* Integrate unless the output is saturated and the error would push it further (clamping
      * anti-windup); the integral itself stays within the output range. */
-    const int32_t u_now = u_q8 + hs_asr(s->i_q18, 10);
-    const int32_t step = (int32_t)c->ki_q18 * e;
+    int32_t i_q18 = s->i_q18;
+    const int32_t u_now = u_q8 + hs_asr(i_q18, 10);
+    const int32_t step = HS_MUL_S16_S16(c->ki_q18, e);
     const int pushes_out = (u_now >= out_max_q8 && step > 0) || (u_now <= -out_max_q8 && step < 0);
     if (!pushes_out) {
       /* i + step saturated at +-out_max (Q18) without forming a sum beyond it. */
-      const int32_t limit = (int32_t)c->out_max * 262144L;
+      const int32_t limit = hs_shl(c->out_max, 18);
       if (step > 0) {
-        s->i_q18 = s->i_q18 > limit - step ? limit : s->i_q18 + step;
+        i_q18 = i_q18 > limit - step ? limit : i_q18 + step;
       } else {
-        s->i_q18 = s->i_q18 < -limit - step ? -limit : s->i_q18 + step;
+        i_q18 = i_q18 < -limit - step ? -limit : i_q18 + step;
       }
+      s->i_q18 = i_q18;
     }
-    u_q8 += hs_asr(s->i_q18, 10);
+    u_q8 += hs_asr(i_q18, 10);
   }
   /* Round to the nearest count (halves up), then saturate. */
   return (int16_t)hs_clamp(hs_asr(u_q8 + 128, 8), -c->out_max, c->out_max);

@@ -33,6 +33,14 @@
 
 #include <stdint.h>
 
+/* A memory-space qualifier for the pointers the functions take, empty in standard C. A compiler
+ * whose plain pointers are generic can be told where the structs live: the PIC18 builds
+ * (firmware/pic18/Makefile) pass -DHS_PID_DATA=__data, so that SDCC reads them through FSR
+ * registers rather than its generic-pointer routines (the structs must then be in data RAM). */
+#ifndef HS_PID_DATA
+#define HS_PID_DATA
+#endif
+
 #define HS_V_MAX_Q8 ((int32_t)65535)
 #define HS_INPUT_MAX 2047
 
@@ -52,10 +60,11 @@ typedef struct {
 } hs_pid_state;
 
 /* Clears the state: the first step takes no derivative. */
-void hs_pid_reset(hs_pid_state* s);
+void hs_pid_reset(HS_PID_DATA hs_pid_state* s);
 /* Same as reset; kept as the CMSIS-style entry point. */
-void hs_pid_init(hs_pid_state* s);
+void hs_pid_init(HS_PID_DATA hs_pid_state* s);
 /* One sample: returns the output in PWM counts, saturated to +-out_max. */
-int16_t hs_pid_step(const hs_pid_config* c, hs_pid_state* s, int16_t reference, int16_t measured);
+int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state* s,
+                    int16_t reference, int16_t measured);
 
 #endif
