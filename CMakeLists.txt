@@ -228,6 +228,14 @@ if(HYDROSERVO_BUILD_TESTS)
   add_test(NAME firmware_header
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/firmware_header_test.sh
                    $<TARGET_FILE:hydroservo> $<TARGET_FILE:make_pil_inputs> ${CMAKE_CURRENT_SOURCE_DIR})
+  # The firmware on the paper's PIC18F458 in gpsim, bit-exact with the host, with its cycle
+  # budgets. SDCC's pic16 port comes from scripts/build-sdcc-pic16.sh (Debian's sdcc has none):
+  # scripts/test.sh passes its prefix; without it the test is skipped (and fails under CI=true).
+  set(HYDROSERVO_SDCC_PIC16 "" CACHE PATH "prefix of SDCC's pic16 port (scripts/build-sdcc-pic16.sh)")
+  add_test(NAME firmware_on_pic18f458
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/pic18_test.sh $<TARGET_FILE:make_pil_inputs>
+                   $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR} "${HYDROSERVO_SDCC_PIC16}")
+  set_tests_properties(firmware_on_pic18f458 PROPERTIES SKIP_RETURN_CODE 77)
   # The reproduction report as a person sees it: rendered by headless Chromium.
   add_test(NAME report_in_browser
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report_browser_test.sh

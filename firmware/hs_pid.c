@@ -16,10 +16,9 @@
 #endif
 
 /* x / 2^n rounded toward minus infinity, for any sign of x: what an arithmetic shift does,
- * written so that it does not depend on the compiler's choice for negative values. */
-static inline int32_t hs_asr(int32_t x, uint8_t n) {
-  return x >= 0 ? (x >> n) : -(int32_t)((uint32_t)(-(x + 1)) >> n) - 1;
-}
+ * written so that it does not depend on the compiler's choice for negative values (for x < 0,
+ * ~x = -x - 1 >= 0 and ~(~x >> n) = -floor((-x - 1) / 2^n) - 1 = floor(x / 2^n)). */
+static inline int32_t hs_asr(int32_t x, uint8_t n) { return x >= 0 ? (x >> n) : ~(~x >> n); }
 
 /* x * 2^n, for any sign of x, the product within int32_t: the bits shifted as unsigned (a signed
  * left shift of a negative value is undefined) and read back as two's complement (conversion of

@@ -86,7 +86,7 @@ version=$(apt-cache policy sdcc 2>/dev/null | sed -n 's/^ *Candidate: //p')
 if [ -z "$version" ] || [ "$version" = "(none)" ]; then
   write_source_entries
   log "updating the private deb-src lists ($apt_dir)"
-  apt-get "${apt_options[@]}" -qq update >&2
+  apt-get "${apt_options[@]}" -o APT::Sandbox::User=root -qq update >&2
   version=$(apt-cache "${apt_options[@]}" showsrc sdcc | sed -n 's/^Version: //p' | head -1)
   [ -n "$version" ] || die "the Debian archive offers no sdcc source package"
 fi
@@ -112,7 +112,7 @@ work=$(mktemp -d "$cache_root/build.XXXXXX")
 trap 'rm -rf "$work"' EXIT
 write_source_entries
 log "fetching Debian's sdcc $version source"
-apt-get "${apt_options[@]}" -qq update >&2
+apt-get "${apt_options[@]}" -o APT::Sandbox::User=root -qq update >&2
 (cd "$work" && apt-get "${apt_options[@]}" -o APT::Sandbox::User=root -qq source --download-only \
   "sdcc=$version" >&2) || die "apt-get source sdcc=$version failed"
 dpkg-source --no-check -x "$work"/sdcc_*.dsc "$work/src" >&2
@@ -129,7 +129,6 @@ log "configuring (pic16 port only)"
   tail -20 "$work/configure.log" >&2
   die "configure failed"
 }
-grep -q '^ *pic16 *enabled' "$work/configure.log" || true
 
 jobs=$(nproc)
 # The compiler and its preprocessor (the part of `make sdcc-cc` that matters here: the top

@@ -7,10 +7,7 @@
 
 /* Each one a jump, as the device library's own aliases are. */
 #define HS_EEPROM_ALIAS(alias, routine) \
-  void alias(void) __naked {            \
-    __asm extern routine                \
-    goto routine __endasm;              \
-  }
+  void alias(void) __naked { __asm extern routine goto routine __endasm; }
 HS_EEPROM_ALIAS(__eeprom_gptrget1, ___eeprom8_gptrget1)
 HS_EEPROM_ALIAS(__eeprom_gptrget2, ___eeprom8_gptrget2)
 HS_EEPROM_ALIAS(__eeprom_gptrget3, ___eeprom8_gptrget3)

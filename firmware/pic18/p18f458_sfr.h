@@ -80,21 +80,21 @@ HS_P18F458_SFR(TBLPTRU, 0xFF8);
 /* RCON */
 #define HS_RCON_IPEN 0x80u /* interrupt priority levels on */
 /* T1CON */
-#define HS_TCON_RD16 0x80u    /* 16-bit reads and writes in one operation */
-#define HS_TCON_ON 0x01u      /* TMRxON */
+#define HS_TCON_RD16 0x80u /* 16-bit reads and writes in one operation */
+#define HS_TCON_ON 0x01u   /* TMRxON */
 /* T2CON */
 #define HS_T2CON_ON 0x04u /* TMR2ON, prescaler 1:1 with T2CKPS = 00 */
 /* CCP1CON */
-#define HS_CCP_PWM 0x0Cu /* CCP1M = 11xx: PWM */
-#define HS_CCP1CON_DC1B_SHIFT 4    /* DC1B1:DC1B0, the duty's two low bits */
+#define HS_CCP_PWM 0x0Cu        /* CCP1M = 11xx: PWM */
+#define HS_CCP1CON_DC1B_SHIFT 4 /* DC1B1:DC1B0, the duty's two low bits */
 /* ADCON0 */
 #define HS_ADCON0_ADCS_64TOSC 0x80u /* ADCS1:ADCS0 = 10, with ADCS2 = 1: Fosc/64 */
 #define HS_ADCON0_CHS_SHIFT 3       /* CHS2:CHS0 */
 #define HS_ADCON0_GO 0x04u          /* GO/DONE */
 #define HS_ADCON0_ADON 0x01u
 /* ADCON1 */
-#define HS_ADCON1_ADFM 0x80u  /* right-justified result */
-#define HS_ADCON1_ADCS2 0x40u /* with ADCS1:ADCS0 = 10: Fosc/64 */
+#define HS_ADCON1_ADFM 0x80u     /* right-justified result */
+#define HS_ADCON1_ADCS2 0x40u    /* with ADCS1:ADCS0 = 10: Fosc/64 */
 #define HS_ADCON1_AN0_ONLY 0x0Eu /* PCFG3:PCFG0 = 1110: AN0 analog, Vref = Vdd, Vss */
 
 #endif
