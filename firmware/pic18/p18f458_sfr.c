@@ -5,14 +5,55 @@
 #define HS_P18F458_SFR(name, address) __sfr __at(address) name
 #include "p18f458_sfr.h"
 
-/* Each one a jump, as the device library's own aliases are. */
-#define HS_EEPROM_ALIAS(alias, routine) \
-  void alias(void) __naked { __asm extern routine goto routine __endasm; }
-HS_EEPROM_ALIAS(__eeprom_gptrget1, ___eeprom8_gptrget1)
-HS_EEPROM_ALIAS(__eeprom_gptrget2, ___eeprom8_gptrget2)
-HS_EEPROM_ALIAS(__eeprom_gptrget3, ___eeprom8_gptrget3)
-HS_EEPROM_ALIAS(__eeprom_gptrget4, ___eeprom8_gptrget4)
-HS_EEPROM_ALIAS(__eeprom_gptrput1, ___eeprom8_gptrput1)
-HS_EEPROM_ALIAS(__eeprom_gptrput2, ___eeprom8_gptrput2)
-HS_EEPROM_ALIAS(__eeprom_gptrput3, ___eeprom8_gptrput3)
-HS_EEPROM_ALIAS(__eeprom_gptrput4, ___eeprom8_gptrput4)
+/* Each one a jump, as the device library's own aliases are (one instruction a line: SDCC's
+ * inline assembly). */
+// clang-format off
+void __eeprom_gptrget1(void) __naked {
+  __asm
+    extern ___eeprom8_gptrget1
+    goto ___eeprom8_gptrget1
+  __endasm;
+}
+void __eeprom_gptrget2(void) __naked {
+  __asm
+    extern ___eeprom8_gptrget2
+    goto ___eeprom8_gptrget2
+  __endasm;
+}
+void __eeprom_gptrget3(void) __naked {
+  __asm
+    extern ___eeprom8_gptrget3
+    goto ___eeprom8_gptrget3
+  __endasm;
+}
+void __eeprom_gptrget4(void) __naked {
+  __asm
+    extern ___eeprom8_gptrget4
+    goto ___eeprom8_gptrget4
+  __endasm;
+}
+void __eeprom_gptrput1(void) __naked {
+  __asm
+    extern ___eeprom8_gptrput1
+    goto ___eeprom8_gptrput1
+  __endasm;
+}
+void __eeprom_gptrput2(void) __naked {
+  __asm
+    extern ___eeprom8_gptrput2
+    goto ___eeprom8_gptrput2
+  __endasm;
+}
+void __eeprom_gptrput3(void) __naked {
+  __asm
+    extern ___eeprom8_gptrput3
+    goto ___eeprom8_gptrput3
+  __endasm;
+}
+void __eeprom_gptrput4(void) __naked {
+  __asm
+    extern ___eeprom8_gptrput4
+    goto ___eeprom8_gptrput4
+  __endasm;
+}
+// clang-format on
