@@ -149,6 +149,7 @@ add_library(hydroservo_core STATIC
   src/study/sweep.cc
   src/study/compare.cc
   src/study/tuning.cc
+  src/study/loop_models.cc
 )
 target_include_directories(hydroservo_core PUBLIC src)
 if(HYDROSERVO_PYTHON)

@@ -2,6 +2,8 @@
 // numpy arrays and dicts. Coefficients highest power first, as numpy.polyval and scipy.signal.
 
 #include <cmath>
+#include <memory>
+#include <optional>
 
 #include <fmt/format.h>
 #include <pybind11/stl.h>
@@ -15,8 +17,10 @@
 #include "linear/time_response.h"
 #include "model/derived.h"
 #include "model/linearize.h"
+#include "model/plant_linearization.h"
 #include "model/two_chamber_derived.h"
 #include "py_scenario.h"
+#include "simulation/components.h"
 
 namespace hydroservo::python {
 namespace {
@@ -106,10 +110,64 @@ py::dict Params(const PyScenario& s, double spool_position_m, double load_pressu
   return out;
 }
 
-py::dict LinearizeScenario(const PyScenario& s, double spool_position_m, double load_pressure_pa,
+// The two-chamber plant (any plant but the paper's) as `analyze --linearize` takes it: the steady
+// motion through position_m at velocity_m_s (FindSteadyMotion), linearized there (LinearizePlant).
+py::dict LinearizeGeneral(const Scenario& s, std::optional<double> spool_position_m,
+                          std::optional<double> load_pressure_pa, std::optional<double> position_m,
+                          double velocity_m_s) {
+  const std::unique_ptr<Plant> plant = MakePlant(s);
+  if (spool_position_m || load_pressure_pa)
+    throw py::value_error(fmt::format(
+        "spool_position_m and load_pressure_pa set the paper's plant's operating point; the {} "
+        "plant is linearized at the steady motion position_m, velocity_m_s, whose spool position "
+        "and pressures follow",
+        plant->kind()));
+  if (!std::isfinite(velocity_m_s) || (position_m && !std::isfinite(*position_m)))
+    throw py::value_error("velocity_m_s and position_m must be finite numbers");
+  const std::vector<StateInfo> states(plant->states().begin(), plant->states().end());
+  PlantLinearization lin;
+  {
+    py::gil_scoped_release release;
+    lin = LinearizePlant(*plant, FindSteadyMotion(*plant, InitialState(s, states),
+                                                  position_m.value_or(0.0), velocity_m_s));
+  }
+  py::dict point;
+  for (std::size_t i = 0; i < states.size(); ++i)
+    point[py::str(std::string(states[i].name))] = lin.point.x[i];
+  point["command_v"] = lin.point.command_v;
+  point["newton_iterations"] = lin.point.newton_iterations;
+  py::list warnings;
+  if (lin.one_sided) warnings.append(*lin.one_sided);
+  py::list names;
+  for (const StateInfo& state : states) names.append(std::string(state.name));
+  py::dict out;
+  out["kind"] = std::string(plant->kind());
+  out["A"] = Matrix(lin.model.a);
+  out["B"] = Matrix(lin.model.b);
+  out["C"] = Matrix(lin.model.c);
+  out["D"] = Matrix(lin.model.d);
+  out["num"] = Coefficients(lin.full.num());
+  out["den"] = Coefficients(lin.full.den());
+  out["states"] = names;
+  out["operating_point"] = point;
+  out["warnings"] = warnings;
+  return out;
+}
+
+py::dict LinearizeScenario(const PyScenario& s, std::optional<double> spool_position_m,
+                           std::optional<double> load_pressure_pa, std::optional<double> position_m,
                            double velocity_m_s) {
-  const Linearization lin = Linearize(s.scenario.RequirePaperPlant("linearize"),
-                                      {spool_position_m, load_pressure_pa, velocity_m_s});
+  if (!s.scenario.paper_plant())
+    return LinearizeGeneral(s.scenario, spool_position_m, load_pressure_pa, position_m,
+                            velocity_m_s);
+  if (position_m)
+    throw py::value_error(
+        "position_m sets the two-chamber plant's operating point; the paper's plant does not "
+        "depend on the position and is linearized at spool_position_m, load_pressure_pa, "
+        "velocity_m_s");
+  const Linearization lin =
+      Linearize(s.scenario.RequirePaperPlant("linearize"),
+                {spool_position_m.value_or(0.0), load_pressure_pa.value_or(0.0), velocity_m_s});
   py::dict out;
   out["A"] = Matrix(lin.model.a);
   out["B"] = Matrix(lin.model.b);
@@ -127,6 +185,7 @@ py::dict LinearizeScenario(const PyScenario& s, double spool_position_m, double 
   out["hydraulic_damping_ratio"] = lin.hydraulic_damping_ratio;
   out["separation"] = lin.separation;
   out["third_order_fair"] = lin.third_order_fair;
+  out["kind"] = "load_pressure";
   return out;
 }
 
@@ -278,7 +337,7 @@ void BindLinear(py::module_& m) {
   m.def("_params", &Params, py::arg("scenario"), py::arg("spool_position_m"),
         py::arg("load_pressure_pa"));
   m.def("_linearize", &LinearizeScenario, py::arg("scenario"), py::arg("spool_position_m"),
-        py::arg("load_pressure_pa"), py::arg("velocity_m_s"));
+        py::arg("load_pressure_pa"), py::arg("position_m"), py::arg("velocity_m_s"));
   m.def("_analyze", &Analyze, py::arg("num"), py::arg("den"), py::arg("controller"),
         py::arg("rise_limits"), py::arg("settling_threshold"));
   m.def("_step_response", &Step, py::arg("num"), py::arg("den"), py::arg("t_final_s"),

@@ -109,7 +109,8 @@ py::list Compare(const PyScenario& s, const std::vector<std::string>& controller
   std::vector<ComparisonRow> rows;
   {
     py::gil_scoped_release release;
-    rows = CompareControllers(s.scenario, controllers);
+    rows = CompareControllers(
+        s.scenario, controllers.empty() ? DefaultComparedControllers(s.scenario) : controllers);
   }
   py::list out;
   for (const ComparisonRow& r : rows) {
@@ -124,8 +125,8 @@ py::list Compare(const PyScenario& s, const std::vector<std::string>& controller
 }
 
 py::dict TuneScenario(const PyScenario& s, const std::string& controller, double min_gain_margin_db,
-                      double min_phase_margin_deg, int max_evaluations) {
-  const TuningOptions o{controller, min_gain_margin_db, min_phase_margin_deg, max_evaluations};
+                      double min_phase_margin_deg, int max_evaluations, const std::string& loop) {
+  TuningOptions o{controller, min_gain_margin_db, min_phase_margin_deg, max_evaluations, loop, {}};
   o.Validate();
   TuningResult r;
   {
@@ -133,23 +134,45 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
     r = Tune(s.scenario, o);
   }
   py::dict d;
-  d["kp_v_per_m"] = r.kp_v_per_m;
-  d["ki_v_per_m_s"] = r.ki_v_per_m_s;
-  d["kd_v_s_per_m"] = r.kd_v_s_per_m;
-  d["initial_kp_v_per_m"] = r.initial_kp;
-  d["initial_ki_v_per_m_s"] = r.initial_ki;
-  d["initial_kd_v_s_per_m"] = r.initial_kd;
+  d["loop"] = r.loop;
+  d["controller"] = r.controller;
+  d["kind"] = r.kind;
+  for (const TunedGain& g : r.gains) {
+    d[py::str(g.key)] = g.tuned;
+    d[py::str("initial_" + g.key)] = g.start;
+  }
+  if (r.loop == "position") {
+    d["kp_v_per_m"] = r.kp_v_per_m;
+    d["ki_v_per_m_s"] = r.ki_v_per_m_s;
+    d["kd_v_s_per_m"] = r.kd_v_s_per_m;
+    d["initial_kp_v_per_m"] = r.initial_kp;
+    d["initial_ki_v_per_m_s"] = r.initial_ki;
+    d["initial_kd_v_s_per_m"] = r.initial_kd;
+  }
   d["objective"] = r.objective;
   d["initial_objective"] = r.initial_objective;
   d["gain_margin_db"] = r.gain_margin_db;
   d["phase_crossover_rad_s"] = r.phase_crossover_rad_s;
   d["phase_margin_deg"] = r.phase_margin_deg;
   d["gain_crossover_rad_s"] = r.gain_crossover_rad_s;
+  py::list models;
+  for (const ModelMargins& m : r.models) {
+    py::dict md;
+    md["model"] = m.label;
+    md["gain_margin_db"] = m.gain_margin_db;
+    md["phase_crossover_rad_s"] = m.phase_crossover_rad_s;
+    md["phase_margin_deg"] = m.phase_margin_deg;
+    md["gain_crossover_rad_s"] = m.gain_crossover_rad_s;
+    md["closed_loop_stable"] = m.closed_loop_stable;
+    models.append(md);
+  }
+  d["models"] = models;
   d["closed_loop_stable"] = r.closed_loop_stable;
   d["feasible"] = r.feasible;
   d["infeasibility"] = r.infeasibility;
   d["evaluations"] = r.evaluations;
   d["message"] = r.message;
+  d["notes"] = r.notes;
   return d;
 }
 
@@ -160,7 +183,8 @@ void BindSweep(py::module_& m) {
         py::arg("spread"), py::arg("seed"), py::arg("jobs"));
   m.def("_compare", &Compare, py::arg("scenario"), py::arg("controllers"));
   m.def("_tune", &TuneScenario, py::arg("scenario"), py::arg("controller"),
-        py::arg("min_gain_margin_db"), py::arg("min_phase_margin_deg"), py::arg("max_evaluations"));
+        py::arg("min_gain_margin_db"), py::arg("min_phase_margin_deg"), py::arg("max_evaluations"),
+        py::arg("loop"));
 }
 
 }  // namespace hydroservo::python

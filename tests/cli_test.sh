@@ -620,5 +620,47 @@ check "--skip-s on the time-domain path is warned of" grep -q "warning: --skip-s
 run identify "$work/cl_step/signals.csv" --order 3 --delay-s 2 --input reference_m --output position_m --bode-file "$work/cl_bode.csv"
 check "a delay longer than half the record is refused" fails_with 'leaves less than half of the record'
 
+# Issue 9.4 and 11: compare and tune on the two-chamber press; tune keeps the file's family,
+# gains and firmware.
+run tune --max-evaluations 10 --out "$work/tuned_default.toml"
+check "tune without --controller keeps the default scenario's pd" \
+  eval '[ "$code" -eq 0 ] && grep -q "kind = \"pd_microcontroller\"" "$work/tuned_default.toml"'
+check "tune --help documents the --controller default" \
+  eval '"$bin" tune --help | grep -q "default: the scenario controller.s own family"'
+printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\nkp_v_per_m = 800\n' >"$work/fw_tune.toml"
+run tune "$work/fw_tune.toml" --max-evaluations 10 --json --out "$work/fw_tuned.toml"
+check "tune keeps firmware = true and says so" \
+  eval '[ "$code" -eq 0 ] && grep -q "^firmware = true$" "$work/fw_tuned.toml" && grep -q "firmware = true: each gain" "$work/out"'
+check "tune starts from the file's gains" \
+  eval 'grep -q "\"initial_objective\"" "$work/out" && "$bin" tune "$work/fw_tune.toml" --max-evaluations 10 | grep -q "kp_v_per_m (V/m) *800 "'
+check "tune is silent on stderr when stderr is no terminal" [ ! -s "$work/err" ]
+run tune "$examples/press_single_rod.toml" --max-evaluations 10 --json --out "$work/press_pos.toml"
+cp "$work/out" "$work/press_pos.json"
+check "tune runs the press cycle's position loop" \
+  eval '[ "$code" -eq 0 ] && grep -q "\"kind\": \"press_cycle\"" "$work/press_pos.json" && grep -q "retracting at" "$work/press_pos.json"'
+run simulate "$work/press_pos.toml" --json --out "$work/press_pos"
+check "simulate on the tuned press cycle gives the metrics tune printed" same_numbers \
+  "$work/press_pos.json" "$work/out" final_position_m peak_speed_m_s start_s mean_external_force_n \
+  max_external_force_error_n mean_piston_force_n rhs_evaluations
+run tune "$examples/press_single_rod.toml" --loop force --max-evaluations 10 --min-phase-margin-deg 40 --json --out "$work/press_force.toml"
+cp "$work/out" "$work/press_force.json"
+check "tune --loop force tunes the force PI" \
+  eval '[ "$code" -eq 0 ] && grep -q "\"force_kp_v_per_n\"" "$work/press_force.json" && grep -q "pressing on at" "$work/press_force.json"'
+run simulate "$work/press_force.toml" --json --out "$work/press_force"
+check "simulate on the force-tuned press cycle gives the metrics tune printed" same_numbers \
+  "$work/press_force.json" "$work/out" start_s mean_external_force_n max_external_force_error_n \
+  mean_piston_force_n rhs_evaluations
+check "the force-tuned file holds the tuned force gain" \
+  eval "grep -q \"^force_kp_v_per_n = \$(json_number $work/press_force.json force_kp_v_per_n)\$\" $work/press_force.toml"
+run tune --loop force --max-evaluations 10
+check "tune --loop force on the paper's loop is refused by kind" fails_with 'loop force tunes a press cycle.s force PI'
+run tune "$examples/press_single_rod.toml" --loop force --controller pid
+check "tune --loop force with --controller is refused" fails_with 'controller chooses the position loop.s family'
+run compare "$examples/press_single_rod.toml" --json
+check "compare runs on the two-chamber press (pd, pid, smc)" \
+  eval '[ "$code" -eq 0 ] && grep -q "\"controller\": \"smc\"" "$work/out" && not grep -q "\"controller\": \"fl\"" "$work/out"'
+run compare "$examples/press_single_rod.toml" --controllers pd,statefb
+check "compare refuses statefb on the two-chamber plant, saying why" fails_with 'statefb: the state feedback.s design'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -38,6 +38,7 @@ __all__ = [
     "identify_files",
     "sweep",
     "compare",
+    "PlantLinearization",
     "tune",
 ]
 
@@ -165,14 +166,47 @@ class Linearization:
 
 def linearize(
     scenario: Scenario,
-    spool_position_m: float = 0.0,
-    load_pressure_pa: float = 0.0,
+    spool_position_m: Optional[float] = None,
+    load_pressure_pa: Optional[float] = None,
     velocity_m_s: float = 0.0,
-) -> Linearization:
-    """The scenario's load-pressure plant linearized at spool_position_m (m), load_pressure_pa
-    (Pa), velocity_m_s (m/s). ValueError for the two-chamber plant or |P_L| >= P_s."""
-    return Linearization(
-        **_core._linearize(scenario, spool_position_m, load_pressure_pa, velocity_m_s))
+    position_m: Optional[float] = None,
+) -> Union[Linearization, "PlantLinearization"]:
+    """The scenario's plant linearized at an operating point, as `hydroservo analyze --linearize`.
+
+    The paper's load-pressure plant: at spool_position_m (m), load_pressure_pa (Pa), velocity_m_s
+    (m/s), each 0 when not given; returns a Linearization (with the third-order reduction).
+    ValueError for |P_L| >= P_s or a position_m (that plant does not depend on it).
+
+    The two-chamber plant: at the steady motion through position_m (m, default 0: mid-stroke) at
+    velocity_m_s (m/s, > 0 extends), found as `analyze --linearize` finds it; returns a
+    PlantLinearization with the operating point and the warnings (a valve edge at the point, where
+    the extending and retracting gains differ). ValueError for spool_position_m or
+    load_pressure_pa (they follow from the motion), a motion faster than the valve, or a point
+    that is no unique steady state."""
+    d = _core._linearize(scenario, spool_position_m, load_pressure_pa, position_m, velocity_m_s)
+    if d.pop("kind") == "load_pressure":
+        return Linearization(**d)
+    return PlantLinearization(**d)
+
+
+@dataclass
+class PlantLinearization:
+    """A plant other than the paper's linearized at a steady motion: x' = A x + B u, y = C x + D u
+    with the command u (V) and the position y (m), states (named in `states`) as deviations from
+    the operating point; num/den the transfer function (m/V, highest power first). kind is the
+    plant kind, operating_point the states and command_v at the point, warnings what holds the
+    model to one direction of motion."""
+
+    kind: str
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    num: np.ndarray
+    den: np.ndarray
+    states: List[str]
+    operating_point: dict
+    warnings: List[str]
 
 
 def analyze(
@@ -294,22 +328,29 @@ def sweep(
     return _core._sweep(scenario, dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs)
 
 
-def compare(scenario: Scenario, controllers: Sequence[str] = ("pd", "pid", "statefb", "smc", "fl")) -> List[dict]:
-    """Each controller (pd, pid, statefb, smc, fl) in the scenario's microcontroller on the 39 mm
-    step and the press stroke, as `hydroservo compare`: one dict per controller with its step and
-    press metrics and control_effort_v (RMS valve command on the press stroke, V)."""
-    return _core._compare(scenario, list(controllers))
+def compare(scenario: Scenario, controllers: Optional[Sequence[str]] = None) -> List[dict]:
+    """Each controller (pd, pid, statefb, smc, fl; None: every one the plant supports) in the
+    scenario's microcontroller on the 39 mm step and the press stroke, as `hydroservo compare`:
+    one dict per controller with its step and press metrics and control_effort_v (RMS valve
+    command on the press stroke, V)."""
+    return _core._compare(scenario, list(controllers or []))
 
 
 def tune(
     scenario: Scenario,
-    controller: str = "pid",
+    controller: Optional[str] = None,
     min_gain_margin_db: float = 6.0,
     min_phase_margin_deg: float = 45.0,
     max_evaluations: int = 150,
+    loop: str = "position",
 ) -> dict:
-    """The gains ("pd" or "pid") that minimize the ITAE of the step and the press stroke on the
-    nonlinear model subject to gain and phase margins of the linearized loop, as `hydroservo
-    tune`: kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m, the margins, feasible and how the search
-    ended."""
-    return _core._tune(scenario, controller, min_gain_margin_db, min_phase_margin_deg, max_evaluations)
+    """As `hydroservo tune`: the gains that minimize the ITAE of the loop's runs on the nonlinear
+    model subject to gain and phase margins of the linearized loop on each of its models.
+
+    loop "position": controller "pd" or "pid", None for the scenario controller's own family
+    (started from its gains); "force": the press cycle's force PI. Returns kind, each gain by its
+    scenario key (kp_v_per_m, ...; force_kp_v_per_n, ...) with initial_<key>, the smallest
+    margins and each model's (models), feasible, infeasibility, notes and how the search ended
+    (message); for the position loop also kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m."""
+    return _core._tune(scenario, controller or "", min_gain_margin_db, min_phase_margin_deg,
+                       max_evaluations, loop)

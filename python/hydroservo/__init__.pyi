@@ -81,12 +81,25 @@ def experiment(
     hold_kp_v_per_m: float = ...,
 ) -> List[SimulationResult]: ...
 def params(scenario: Scenario, spool_position_m: float = ..., load_pressure_pa: float = ...) -> Dict[str, Any]: ...
+class PlantLinearization:
+    kind: str
+    A: _Array
+    B: _Array
+    C: _Array
+    D: _Array
+    num: _Array
+    den: _Array
+    states: List[str]
+    operating_point: Dict[str, float]
+    warnings: List[str]
+
 def linearize(
     scenario: Scenario,
-    spool_position_m: float = ...,
-    load_pressure_pa: float = ...,
+    spool_position_m: Optional[float] = ...,
+    load_pressure_pa: Optional[float] = ...,
     velocity_m_s: float = ...,
-) -> Linearization: ...
+    position_m: Optional[float] = ...,
+) -> Union[Linearization, PlantLinearization]: ...
 def analyze(
     num: _Floats,
     den: _Floats,
@@ -134,11 +147,12 @@ def sweep(
     seed: int = ...,
     jobs: int = ...,
 ) -> Dict[str, Any]: ...
-def compare(scenario: Scenario, controllers: Sequence[str] = ...) -> List[Dict[str, Any]]: ...
+def compare(scenario: Scenario, controllers: Optional[Sequence[str]] = ...) -> List[Dict[str, Any]]: ...
 def tune(
     scenario: Scenario,
-    controller: str = ...,
+    controller: Optional[str] = ...,
     min_gain_margin_db: float = ...,
     min_phase_margin_deg: float = ...,
     max_evaluations: int = ...,
+    loop: str = ...,
 ) -> Dict[str, Any]: ...

@@ -18,7 +18,7 @@ namespace {
 
 struct CompareOptions {
   std::string scenario;
-  std::vector<std::string> controllers{"pd", "pid", "statefb", "smc", "fl"};
+  std::vector<std::string> controllers;  ///< empty: every one the plant supports
   std::string out;
   bool json = false;
 };
@@ -33,7 +33,11 @@ std::string Cell(const std::optional<double>& v, double scale, int digits) {
 
 int Run(const CompareOptions& o) {
   const Scenario base = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
-  const std::vector<ComparisonRow> rows = CompareControllers(base, o.controllers);
+  const std::vector<std::string> names =
+      o.controllers.empty() ? DefaultComparedControllers(base) : o.controllers;
+  bool removed = false;
+  PositionLoopBase(base, &removed);
+  const std::vector<ComparisonRow> rows = CompareControllers(base, names);
   if (!o.out.empty()) {
     CreateOutputFolder(o.out);
     Figure step{"compare_step", {{"39 mm step", "time (s)", "position (mm)", {}}}};
@@ -72,6 +76,10 @@ int Run(const CompareOptions& o) {
   }
   fmt::print("hydroservo compare: {} on the same plant and microcontroller\n",
              o.scenario.empty() ? "built-in default scenario" : o.scenario);
+  if (removed)
+    fmt::print(
+        "  the position loops run without the press cycle's workpiece (the cycle leaves position "
+        "control at contact), on a 39 mm step from its initial position and the press stroke\n");
   fmt::print("  {:<9} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "", "rise (s)",
              "settle (s)", "overshoot", "sse (mm)", "press rms", "press max", "peak P_L", "effort");
   fmt::print("  {:<9} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "", "", "", "(%)",
@@ -96,9 +104,10 @@ void AddCompareCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "controllers on the same plant: the step and the press stroke, side by side");
   cmd->add_option("scenario", o->scenario, "scenario file (TOML); none: the built-in default");
-  cmd->add_option("--controllers", o->controllers, "pd, pid, statefb, smc, fl")
-      ->delimiter(',')
-      ->capture_default_str();
+  cmd->add_option("--controllers", o->controllers,
+                  "pd, pid, statefb, smc, fl; default: every one the plant supports (all five on "
+                  "the paper's plant, pd, pid, smc on the two-chamber plant)")
+      ->delimiter(',');
   cmd->add_option("--out", o->out, "also plot the responses into this folder");
   cmd->add_flag("--json", o->json, "print JSON");
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });

@@ -1,3 +1,5 @@
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -9,9 +11,10 @@
 
 #include "cli/commands.h"
 #include "io/atomic_file.h"
-#include "io/metrics_json.h"
+#include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
+#include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
 #include "study/tuning.h"
 
@@ -23,6 +26,7 @@ struct TuneCliOptions {
   TuningOptions tuning;
   std::string out;  ///< the tuned scenario's file; empty: none
   bool json = false;
+  bool quiet = false;
 };
 
 nlohmann::ordered_json NumberOrNull(double v) {
@@ -39,23 +43,70 @@ std::string Seconds(const std::optional<double>& v) {
   return v ? fmt::format("{:.4f} s", *v) : std::string("-");
 }
 
+// A one-line progress report on a terminal's stderr, rewritten in place; nothing elsewhere.
+// (A minimal printer: the shared one in src/cli/ takes its place at merge.)
+class ProgressLine {
+ public:
+  explicit ProgressLine(bool enabled) : enabled_(enabled) {}
+  ~ProgressLine() { Finish(); }
+  void Update(const TuningProgress& p) {
+    if (!enabled_) return;
+    std::fprintf(stderr, "\r  tune: evaluation %d of at most %d, best objective %.4f ",
+                 p.evaluation, p.max_evaluations, p.best_objective);
+    std::fflush(stderr);
+    shown_ = true;
+  }
+  void Finish() {
+    if (shown_) std::fputs("\r\033[K", stderr);  // the line cleared for what follows
+    shown_ = false;
+  }
+
+ private:
+  bool enabled_;
+  bool shown_ = false;
+};
+
+std::string Description(const TuningResult& r) {
+  if (r.loop == "force")
+    return "the press cycle's force PI (force_kp_v_per_n, force_ki_v_per_n_s), minimizing the "
+           "ITAE of the piston force from contact through the starting design's dwell (over "
+           "the start's)";
+  const std::string gains = r.controller == "pid" ? "Kp, Ki and Kd" : "Kp and Kd";
+  const std::string what =
+      r.kind == "press_cycle"
+          ? fmt::format("the press cycle's position PID ({}; approach and return)", gains)
+      : r.controller == "pid" ? gains + " tuned, the velocity feedforward kept from the start"
+                              : gains + "; the kind has no integral and no feedforward";
+  return what +
+         ", minimizing the ITAE of the scenario's reference and the press stroke (each over the "
+         "starting design's)";
+}
+
 int Run(const TuneCliOptions& o) {
   const Scenario base = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
   // A base the file cannot hold is refused before the search, not after it.
   if (!o.out.empty()) ScenarioToToml(base);
-  const TuningResult r = Tune(base, o.tuning);
-  const bool pid = o.tuning.controller == "pid";
-  const char* kind = pid ? "pid_microcontroller" : "pd_microcontroller";
+  TuningOptions options = o.tuning;
+  ProgressLine progress(!o.quiet && isatty(fileno(stderr)));
+  options.progress = [&progress](const TuningProgress& p) { progress.Update(p); };
+  const TuningResult r = Tune(base, options);
+  progress.Finish();
   // The tuned loop as `simulate` runs it: the base's reference with the tuned controller.
   const SimulationResult run = Simulate(r.tuned);
   const RunMetrics m = ComputeMetrics(run.signals, r.tuned.reference, r.tuned.tracks_reference());
+  const std::optional<ForceMetrics> force = ComputeForceMetrics(run.signals, PressDwell(r.tuned));
   if (o.json) {
     // The keys of `kind`, each gain the run used: the [controller] table's own.
-    nlohmann::ordered_json j{
-        {"controller", o.tuning.controller}, {"kind", kind}, {"kp_v_per_m", r.kp_v_per_m}};
-    if (pid) j["ki_v_per_m_s"] = r.ki_v_per_m_s;
-    j["kd_v_s_per_m"] = r.kd_v_s_per_m;
-    if (pid) j["velocity_feedforward_v_s_per_m"] = r.velocity_feedforward_v_s_per_m;
+    nlohmann::ordered_json j{{"loop", r.loop}, {"controller", r.controller}, {"kind", r.kind}};
+    for (const TunedGain& g : r.gains) j[g.key] = g.tuned;
+    nlohmann::ordered_json models = nlohmann::ordered_json::array();
+    for (const ModelMargins& mm : r.models)
+      models.push_back({{"model", mm.label},
+                        {"gain_margin_db", NumberOrNull(mm.gain_margin_db)},
+                        {"phase_crossover_rad_s", NumberOrNull(mm.phase_crossover_rad_s)},
+                        {"phase_margin_deg", NumberOrNull(mm.phase_margin_deg)},
+                        {"gain_crossover_rad_s", NumberOrNull(mm.gain_crossover_rad_s)},
+                        {"closed_loop_stable", mm.closed_loop_stable}});
     j.update(nlohmann::ordered_json{
         {"objective", r.objective},
         {"initial_objective", r.initial_objective},
@@ -67,46 +118,55 @@ int Run(const TuneCliOptions& o) {
         {"phase_crossover_rad_s", NumberOrNull(r.phase_crossover_rad_s)},
         {"phase_margin_deg", NumberOrNull(r.phase_margin_deg)},
         {"gain_crossover_rad_s", NumberOrNull(r.gain_crossover_rad_s)},
+        {"models", models},
         {"evaluations", r.evaluations},
         {"message", r.message},
-        {"metrics", MetricsToJson(m, run.counters, r.tuned.solver.method)}});
+        {"notes", r.notes},
+        {"metrics", RunMetricsJson(r.tuned, run, m)}});
     std::puts(j.dump(2).c_str());
   } else {
     fmt::print(
-        "hydroservo tune: [controller] kind = \"{}\" ({}), minimizing ITAE of the scenario's "
-        "reference and the press stroke (each over the starting design's),\n  subject to gain "
-        "margin >= {:g} dB and phase margin >= {:g} deg of the linearized loop\n\n",
-        kind,
-        pid ? "Kp, Ki and Kd tuned, the velocity feedforward 1/K_v kept from the design"
-            : "Kp and Kd; the kind has no integral and no feedforward",
-        o.tuning.min_gain_margin_db, o.tuning.min_phase_margin_deg);
+        "hydroservo tune: [controller] kind = \"{}\": {},\n  subject to gain margin >= {:g} dB "
+        "and phase margin >= {:g} deg of the linearized loop on each model\n\n",
+        r.kind, Description(r), o.tuning.min_gain_margin_db, o.tuning.min_phase_margin_deg);
+    for (const std::string& note : r.notes) fmt::print("  note: {}\n", note);
+    if (!r.notes.empty()) fmt::print("\n");
     fmt::print("  {:<34} {:>12} {:>12}\n", "", "start", r.feasible ? "tuned" : "last (fails)");
-    const auto row = [](const char* name, double start, double tuned) {
-      fmt::print("  {:<34} {:>12.5g} {:>12.5g}\n", name, start, tuned);
-    };
-    row("kp_v_per_m (V/m)", r.initial_kp, r.kp_v_per_m);
-    if (pid) row("ki_v_per_m_s (V/(m s))", r.initial_ki, r.ki_v_per_m_s);
-    row("kd_v_s_per_m (V s/m)", r.initial_kd, r.kd_v_s_per_m);
-    if (pid)
-      row("velocity_feedforward_v_s_per_m", r.velocity_feedforward_v_s_per_m,
-          r.velocity_feedforward_v_s_per_m);
+    for (const TunedGain& g : r.gains)
+      fmt::print("  {:<34} {:>12.5g} {:>12.5g}{}\n", fmt::format("{} ({})", g.key, g.unit), g.start,
+                 g.tuned, g.searched ? "" : "  (kept)");
     fmt::print("  {:<34} {:>12.4f} {:>12.4f}\n", "objective", r.initial_objective, r.objective);
     fmt::print(
-        "\n  margins of the {} loop: gain {}, phase {}{}\n  {} evaluations, {}\n",
-        r.feasible ? "tuned" : "last",
+        "\n  margins of the {} loop (the smallest over {} model{}): gain {}, phase {}{}\n",
+        r.feasible ? "tuned" : "last", r.models.size(), r.models.size() == 1 ? "" : "s",
         Margin(r.gain_margin_db, r.phase_crossover_rad_s, "dB", "infinite (no phase crossover)"),
         Margin(r.phase_margin_deg, r.gain_crossover_rad_s, "deg", "none (no gain crossover)"),
-        r.closed_loop_stable ? "" : "; the closed loop is UNSTABLE", r.evaluations, r.message);
+        r.closed_loop_stable ? "" : "; the closed loop is UNSTABLE");
+    if (r.models.size() > 1)
+      for (const ModelMargins& mm : r.models)
+        fmt::print("    {:<44} gain {}, phase {}{}\n", mm.label,
+                   Margin(mm.gain_margin_db, mm.phase_crossover_rad_s, "dB", "infinite"),
+                   Margin(mm.phase_margin_deg, mm.gain_crossover_rad_s, "deg", "none"),
+                   mm.closed_loop_stable ? "" : ", UNSTABLE");
+    fmt::print("  {} evaluations, {}\n", r.evaluations, r.message);
+    const char* which = r.feasible ? "tuned" : "last";
     if (r.tuned.reference.is_step() && r.tuned.tracks_reference() && !m.unsettled && !m.coarse_grid)
       fmt::print("  {} loop on the scenario's step: rise time {}, settling time {}, overshoot {}\n",
-                 r.feasible ? "tuned" : "last", Seconds(m.rise_time_s), Seconds(m.settling_time_s),
+                 which, Seconds(m.rise_time_s), Seconds(m.settling_time_s),
                  m.overshoot_percent ? fmt::format("{:.3f} %", *m.overshoot_percent) : "-");
+    if (force && force->dwell)
+      fmt::print(
+          "  {} press cycle: dwell from {:.3f} s for {:.3f} s, workpiece force {:.1f} N mean, max "
+          "error {:.1f} N (piston force {:.1f} N mean)\n",
+          which, force->dwell->start_s, force->dwell->covered_s,
+          force->dwell->mean_external_force_n, force->dwell->max_external_force_error_n,
+          force->dwell->mean_piston_force_n);
+    else if (force && PressDwell(r.tuned))
+      fmt::print("  {} press cycle: the force never came within dwell_band_n of the setpoint\n",
+                 which);
     // The gains exactly, for a scenario file (the table rounds them).
-    fmt::print("\n  [controller]\n  kind = \"{}\"\n  kp_v_per_m = {}\n", kind, r.kp_v_per_m);
-    if (pid) fmt::print("  ki_v_per_m_s = {}\n", r.ki_v_per_m_s);
-    fmt::print("  kd_v_s_per_m = {}\n", r.kd_v_s_per_m);
-    if (pid)
-      fmt::print("  velocity_feedforward_v_s_per_m = {}\n", r.velocity_feedforward_v_s_per_m);
+    fmt::print("\n  [controller]\n  kind = \"{}\"\n", r.kind);
+    for (const TunedGain& g : r.gains) fmt::print("  {} = {}\n", g.key, g.tuned);
   }
   if (!r.feasible) {
     std::fprintf(stderr, "hydroservo: error: tune: no feasible gains: %s%s\n",
@@ -125,9 +185,18 @@ int Run(const TuneCliOptions& o) {
 void AddTuneCommand(CLI::App& app, int& exit_code) {
   auto o = std::make_shared<TuneCliOptions>();
   CLI::App* cmd = app.add_subcommand(
-      "tune", "tune a PD or PID on the nonlinear model (ITAE) within margins of its linearization");
+      "tune",
+      "tune a PD or PID, or a press cycle's force PI, on the nonlinear model (ITAE) within "
+      "margins of its linearization");
   cmd->add_option("scenario", o->scenario, "scenario file (TOML); none: the built-in default");
-  cmd->add_option("--controller", o->tuning.controller, "pd or pid")->capture_default_str();
+  cmd->add_option("--loop", o->tuning.loop,
+                  "position, or force: the press cycle's force PI ([controller] kind = "
+                  "\"press_cycle\" against a workpiece)")
+      ->capture_default_str();
+  cmd->add_option("--controller", o->tuning.controller,
+                  "pd or pid (position loop); default: the scenario controller's own family "
+                  "(pd_* stays pd, pid_* pid; press_cycle: pd when its Ki is 0), started from "
+                  "its gains");
   cmd->add_option("--min-gain-margin-db", o->tuning.min_gain_margin_db, "gain margin floor")
       ->capture_default_str();
   cmd->add_option("--min-phase-margin-deg", o->tuning.min_phase_margin_deg, "phase margin floor")
@@ -138,6 +207,7 @@ void AddTuneCommand(CLI::App& app, int& exit_code) {
                   "write the scenario with the tuned controller to this TOML file (every key "
                   "explicit; `simulate FILE` runs the tuned loop)");
   cmd->add_flag("--json", o->json, "print JSON");
+  cmd->add_flag("--quiet", o->quiet, "no progress line on a terminal's stderr");
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }
 

@@ -5,23 +5,36 @@
 
 #include <fmt/format.h>
 
+#include "study/loop_models.h"
+
 namespace hydroservo {
 namespace {
 
 MicrocontrollerPdOptions Timing(const Scenario& base) {
   if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&base.controller)) return *m;
-  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&base.controller)) {
-    MicrocontrollerPdOptions t;
-    t.sample_period_s = l->sample_period_s;
-    t.delay_samples = l->delay_samples;
-    t.dac_bits = l->dac_bits;
-    t.derivative_filter_time_constant_s = l->derivative_filter_time_constant_s;
-    return t;
-  }
-  return {};
+  MicrocontrollerPdOptions t;
+  const auto copy = [&t](const auto& o) {
+    t.sample_period_s = o.sample_period_s;
+    t.delay_samples = o.delay_samples;
+    t.dac_bits = o.dac_bits;
+    t.derivative_filter_time_constant_s = o.derivative_filter_time_constant_s;
+  };
+  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&base.controller)) copy(*l);
+  if (const auto* p = std::get_if<PressCycleOptions>(&base.controller)) copy(*p);
+  return t;
 }
 
 }  // namespace
+
+DirectionalVelocityGains TwoChamberVelocityGains(const Scenario& base) {
+  if (base.paper_plant())
+    throw std::invalid_argument(
+        "the directional velocity gains are the two-chamber plant's; the paper's plant has one "
+        "K_v (model/linearize.h)");
+  const double x_m = base.initial_state.Find("position_m").value_or(0.0);
+  const std::vector<LoopModel> models = PositionLoopModels(base, {x_m});
+  return {VelocityGain(models.at(0).plant), VelocityGain(models.at(1).plant)};
+}
 
 ControllerOptions ControllerFor(const std::string& name, const Scenario& base) {
   const MicrocontrollerPdOptions timing = Timing(base);
@@ -47,7 +60,24 @@ ControllerOptions ControllerFor(const std::string& name, const Scenario& base) {
         fmt::format("--controllers: \"{}\" is unknown; allowed: pd, pid, statefb, smc, fl", name));
   }
   MicrocontrollerLawOptions o;
-  o.law = DesignLaw(kind, base.RequirePaperPlant("compare"));
+  if (const PlantParameters* paper = base.paper_plant()) {
+    o.law = DesignLaw(kind, *paper);
+  } else {
+    if (kind == LawKind::kStateFeedback)
+      throw std::invalid_argument(
+          "--controllers statefb: the state feedback's design places the poles of the paper's "
+          "position-velocity-load-pressure model; on the two-chamber plant P1 - P2 is not the "
+          "piston force (A1 P1 - A2 P2) and no such design exists here: allowed on this plant: "
+          "pd, pid, smc");
+    if (kind == LawKind::kFeedbackLinearization)
+      throw std::invalid_argument(
+          "--controllers fl: the feedback linearization inverts the paper's symmetric orifice "
+          "equation (eq. 4) and runs on that plant alone: allowed on this plant: pd, pid, smc");
+    const DirectionalVelocityGains k = TwoChamberVelocityGains(base);
+    o.law.kind = kind;
+    o.law.velocity_feedforward_v_s_per_m = k.feedforward_v_s_per_m();
+    o.law.velocity_gain_m_s_per_v = 1.0 / k.feedforward_v_s_per_m();
+  }
   o.sample_period_s = timing.sample_period_s;
   o.delay_samples = timing.delay_samples;
   o.dac_bits = timing.dac_bits;
@@ -55,20 +85,48 @@ ControllerOptions ControllerFor(const std::string& name, const Scenario& base) {
   return o;
 }
 
-std::vector<ComparisonRow> CompareControllers(const Scenario& base,
-                                              const std::vector<std::string>& names) {
-  Scenario step = base;
-  if (!base.reference.is_step()) {
-    const double start_m = base.initial_state.Find("position_m").value_or(0.0);
-    step.reference = Reference::Step({start_m, start_m + 0.039, 0.0});
-    step.duration_s = 1.0;
+std::vector<std::string> DefaultComparedControllers(const Scenario& base) {
+  if (base.paper_plant()) return {"pd", "pid", "statefb", "smc", "fl"};
+  return {"pd", "pid", "smc"};
+}
+
+Scenario PositionLoopBase(const Scenario& base, bool* removed) {
+  Scenario s = base;
+  bool cut = false;
+  if (auto* two = std::get_if<TwoChamberOptions>(&s.plant);
+      two && std::holds_alternative<PressCycleOptions>(s.controller) &&
+      two->external_force.kind == ExternalForceKind::kWorkpiece) {
+    two->external_force = ExternalForce{};
+    cut = true;
   }
+  if (removed) *removed = cut;
+  return s;
+}
+
+Scenario PressStrokeRun(const Scenario& base) {
   Scenario press = base;
   const PressStrokeShape shape;
   press.reference = Reference::PressStroke(shape);
   press.initial_state = {};
   press.initial_state.Set("position_m", shape.start);
+  // The two-chamber plant starts from the base's chamber pressures (a balanced piston), not
+  // from both chambers at tank pressure.
+  for (const char* name : {"cap_pressure_pa", "rod_pressure_pa"})
+    if (const auto p = base.initial_state.Find(name)) press.initial_state.Set(name, *p);
   press.duration_s = press.reference.breakpoints_s().back() + 0.5;
+  return press;
+}
+
+std::vector<ComparisonRow> CompareControllers(const Scenario& base,
+                                              const std::vector<std::string>& names) {
+  const Scenario free = PositionLoopBase(base);
+  Scenario step = free;
+  if (!base.reference.is_step()) {
+    const double start_m = base.initial_state.Find("position_m").value_or(0.0);
+    step.reference = Reference::Step({start_m, start_m + 0.039, 0.0});
+    step.duration_s = 1.0;
+  }
+  Scenario press = PressStrokeRun(free);
   std::vector<ComparisonRow> rows;
   for (const std::string& name : names) {
     ComparisonRow row;

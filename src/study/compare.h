@@ -18,12 +18,45 @@ struct ComparisonRow {
   SignalLog step_signals, press_signals;
 };
 
-/// "pd" (the paper's), "pid", "statefb", "smc", "fl" (feedback linearization).
-/// @throws std::invalid_argument for another name, listing the allowed ones.
+/// The two-chamber plant's velocity gains K_v (m/s per V, both > 0) at the base's initial
+/// position, extending and retracting at kDirectionSpeedShare of each direction's full-opening
+/// speed (study/loop_models.h), and the velocity feedforward the designs use with them: the
+/// midpoint of 1 / K_v of the two directions, which leaves the same following error
+/// |1/K_v - ff| v Kp^-1 per unit speed in either (a single-rod cylinder has no one 1 / K_v).
+struct DirectionalVelocityGains {
+  double extend_m_s_per_v, retract_m_s_per_v;
+  double feedforward_v_s_per_m() const {
+    return 0.5 * (1.0 / extend_m_s_per_v + 1.0 / retract_m_s_per_v);
+  }
+};
+/// @throws std::invalid_argument for the paper's plant or one held by a spring.
+DirectionalVelocityGains TwoChamberVelocityGains(const Scenario& base);
+
+/// "pd" (the paper's gains), "pid", "statefb", "smc", "fl" (feedback linearization), in the
+/// base's microcontroller (its sample period, delay, PWM and derivative filter; a press cycle's
+/// too). The paper's plant: DesignLaw's gains. The two-chamber plant: pd and the PID's Kp, Ki,
+/// Kd as on the paper's plant (LawOptions), the PID's velocity feedforward and the sliding
+/// mode's K_v from TwoChamberVelocityGains.
+/// @throws std::invalid_argument for another name, listing the allowed ones, and for statefb
+///         and fl on the two-chamber plant (each says why).
 ControllerOptions ControllerFor(const std::string& name, const Scenario& base);
 
+/// What compare runs when no list is given: every controller the base's plant supports (pd, pid,
+/// statefb, smc, fl on the paper's plant; pd, pid, smc on the two-chamber plant).
+std::vector<std::string> DefaultComparedControllers(const Scenario& base);
+
+/// The base as a position loop runs it: a press cycle's workpiece is removed, since the cycle
+/// leaves position control at contact (a position loop on its approach would press the part at
+/// full force); any other scenario as it is. `removed` says whether it was.
+Scenario PositionLoopBase(const Scenario& base, bool* removed = nullptr);
+
+/// The base on the press stroke (PressStrokeShape's defaults) from rest at its start, for as long
+/// as the stroke lasts plus 0.5 s; a two-chamber base keeps its initial chamber pressures.
+Scenario PressStrokeRun(const Scenario& base);
+
 /// Runs every controller in the base scenario's microcontroller (its sample period, delay and
-/// PWM; the paper's when the base is not sampled).
+/// PWM; the paper's when the base is not sampled) on the base's step (or a 39 mm step from its
+/// initial position when its reference is no step) and the press stroke, on PositionLoopBase.
 std::vector<ComparisonRow> CompareControllers(const Scenario& base,
                                               const std::vector<std::string>& names);
 

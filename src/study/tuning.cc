@@ -2,21 +2,29 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <stdexcept>
 
 #include <fmt/format.h>
 #include <nlopt.hpp>
 
+#include "control/firmware_gains.h"
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
-#include "model/linearize.h"
+#include "simulation/components.h"
 #include "simulation/metrics.h"
 #include "study/compare.h"
 
 namespace hydroservo {
 namespace {
 
-double Itae(const SignalLog& log) {
+// Each gain may move within this log factor of its start: e^3 = 20.
+constexpr double kLogRange = 3.0;
+// A force loop started without an integral starts it at this many times Kp per second: the
+// example press's ratio (5e-3 / 5e-4).
+constexpr double kForceIntegralPerS = 10.0;
+
+double PositionItae(const SignalLog& log) {
   const auto t = log.Column("t_s"), r = log.Column("reference_m"), y = log.Column("position_m");
   double sum = 0.0;
   for (std::size_t i = 1; i < t.size(); ++i)
@@ -24,111 +32,400 @@ double Itae(const SignalLog& log) {
   return sum;
 }
 
-struct Problem {
-  const Scenario* base;
-  const TuningOptions* options;
-  ControllerOptions start;  // the design the gains scale: pd_ or pid_microcontroller
-  double kp0, ki0, kd0;
-  double initial_step_itae = 0.0, initial_press_itae = 0.0;
-  int evaluations = 0;
-  bool integral;
+// The press's force window: from contact (the cycle's own rule on the true signals: the piston
+// force reaches contact_force_n or the position press_position_m) for window_s.
+struct ForceWindow {
+  double setpoint_n, contact_force_n, press_position_m, window_s;
+};
 
-  // Gains from the search variables: log factors of the initial ones.
-  void Gains(const std::vector<double>& x, double* kp, double* ki, double* kd) const {
-    *kp = kp0 * std::exp(x[0]);
-    *kd = kd0 * std::exp(x[1]);
-    *ki = integral ? ki0 * std::exp(x[2]) : 0.0;
+std::optional<double> ContactTime(const SignalLog& log, const ForceWindow& w) {
+  const auto t = log.Column("t_s"), f = log.Column("piston_force_n"), x = log.Column("position_m");
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (f[i] >= w.contact_force_n || x[i] >= w.press_position_m) return t[i];
+  return std::nullopt;
+}
+
+// sum (t - t_c) |F_set - F| dt over the window (N s^2).
+double ForceItae(const SignalLog& log, const ForceWindow& w) {
+  const std::optional<double> contact = ContactTime(log, w);
+  if (!contact) return std::numeric_limits<double>::infinity();
+  const auto t = log.Column("t_s"), f = log.Column("piston_force_n");
+  double sum = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i)
+    if (t[i] > *contact && t[i] <= *contact + w.window_s)
+      sum += (t[i] - *contact) * std::abs(w.setpoint_n - f[i]) * (t[i] - t[i - 1]);
+  return sum;
+}
+
+// The law a press cycle's position PID is on its approach: the PID of control_law.h with the
+// clamping anti-windup and no feedforward, in the cycle's microcontroller.
+MicrocontrollerLawOptions ApproachLaw(const PressCycleOptions& c) {
+  MicrocontrollerLawOptions o;
+  o.law.kind = LawKind::kPid;
+  o.law.kp_v_per_m = c.kp_v_per_m;
+  o.law.ki_v_per_m_s = c.ki_v_per_m_s;
+  o.law.kd_v_s_per_m = c.kd_v_s_per_m;
+  o.law.output_limit_v = c.output_limit_v;
+  o.law.anti_windup = AntiWindup::kClamping;
+  o.law.velocity_feedforward_v_s_per_m = 0.0;
+  o.sample_period_s = c.sample_period_s;
+  o.delay_samples = c.delay_samples;
+  o.dac_bits = c.dac_bits;
+  o.derivative_filter_time_constant_s = c.derivative_filter_time_constant_s;
+  return o;
+}
+
+std::string KindName(const ControllerOptions& c) {
+  if (std::holds_alternative<MicrocontrollerPdOptions>(c)) return "pd_microcontroller";
+  if (std::holds_alternative<ContinuousPdOptions>(c)) return "pd_continuous";
+  if (std::holds_alternative<OpenLoopOptions>(c)) return "open_loop";
+  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c))
+    return ToString(l->law.kind) + "_microcontroller";
+  if (const auto* l = std::get_if<ContinuousLawOptions>(&c))
+    return ToString(l->law.kind) + "_continuous";
+  return "press_cycle";
+}
+
+bool IsPid(const ControllerOptions& c) {
+  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c))
+    return l->law.kind == LawKind::kPid;
+  if (const auto* l = std::get_if<ContinuousLawOptions>(&c)) return l->law.kind == LawKind::kPid;
+  return false;
+}
+
+// "pd" or "pid": given, or the base controller's family.
+std::string PositionFamily(const Scenario& base, const std::string& given) {
+  if (!given.empty()) return given;
+  const ControllerOptions& c = base.controller;
+  if (std::holds_alternative<MicrocontrollerPdOptions>(c) ||
+      std::holds_alternative<ContinuousPdOptions>(c))
+    return "pd";
+  if (IsPid(c)) return "pid";
+  if (const auto* p = std::get_if<PressCycleOptions>(&c))
+    return p->ki_v_per_m_s > 0.0 ? "pid" : "pd";
+  throw std::invalid_argument(fmt::format(
+      "tune: [controller] kind = \"{}\" has no PD or PID gains to tune; give --controller pd or "
+      "pid to tune one in its place",
+      KindName(c)));
+}
+
+// The base's timing, firmware and limits with the family's gains: the base's own gains where it
+// has them (the file's), the design's where it has none.
+ControllerOptions PositionStart(const Scenario& base, const std::string& family) {
+  const ControllerOptions& c = base.controller;
+  const bool pid = family == "pid";
+  if (const auto* p = std::get_if<PressCycleOptions>(&c)) {
+    PressCycleOptions s = *p;
+    if (!pid) s.ki_v_per_m_s = 0.0;
+    if (pid && s.ki_v_per_m_s == 0.0) s.ki_v_per_m_s = LawOptions{}.ki_v_per_m_s;
+    return s;
+  }
+  if (!pid) {
+    if (std::holds_alternative<MicrocontrollerPdOptions>(c) ||
+        std::holds_alternative<ContinuousPdOptions>(c))
+      return c;
+    if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c); l && IsPid(c)) {
+      MicrocontrollerPdOptions pd;
+      pd.kp_v_per_m = l->law.kp_v_per_m;
+      pd.kd_v_s_per_m = l->law.kd_v_s_per_m;
+      pd.output_limit_v = l->law.output_limit_v;
+      pd.sample_period_s = l->sample_period_s;
+      pd.delay_samples = l->delay_samples;
+      pd.dac_bits = l->dac_bits;
+      pd.derivative_filter_time_constant_s = l->derivative_filter_time_constant_s;
+      pd.firmware = l->firmware;
+      return pd;
+    }
+    if (const auto* l = std::get_if<ContinuousLawOptions>(&c); l && IsPid(c))
+      return ContinuousPdOptions{l->law.kp_v_per_m, l->law.kd_v_s_per_m, l->law.output_limit_v};
+    return ControllerFor("pd", base);
+  }
+  if (IsPid(c)) return c;
+  MicrocontrollerLawOptions designed =
+      std::get<MicrocontrollerLawOptions>(ControllerFor("pid", base));
+  if (const auto* pd = std::get_if<MicrocontrollerPdOptions>(&c)) {
+    designed.law.kp_v_per_m = pd->kp_v_per_m;
+    designed.law.kd_v_s_per_m = pd->kd_v_s_per_m;
+    designed.law.output_limit_v = pd->output_limit_v;
+    designed.firmware = pd->firmware;
+    if (pd->firmware) designed.law.velocity_feedforward_v_s_per_m = 0.0;  // the firmware has none
+    return designed;
+  }
+  if (const auto* pd = std::get_if<ContinuousPdOptions>(&c)) {
+    designed.law.kp_v_per_m = pd->kp_v_per_m;
+    designed.law.kd_v_s_per_m = pd->kd_v_s_per_m;
+    designed.law.output_limit_v = pd->output_limit_v;
+    return ContinuousLawOptions{designed.law};
+  }
+  return designed;
+}
+
+// The position gains of a controller of the start's form: Kp, Ki, Kd.
+void SetPositionGains(ControllerOptions& c, double kp, double ki, double kd) {
+  if (auto* m = std::get_if<MicrocontrollerPdOptions>(&c)) {
+    m->kp_v_per_m = kp, m->kd_v_s_per_m = kd;
+  } else if (auto* cp = std::get_if<ContinuousPdOptions>(&c)) {
+    cp->kp_v_per_m = kp, cp->kd_v_s_per_m = kd;
+  } else if (auto* l = std::get_if<MicrocontrollerLawOptions>(&c)) {
+    l->law.kp_v_per_m = kp, l->law.ki_v_per_m_s = ki, l->law.kd_v_s_per_m = kd;
+  } else if (auto* cl = std::get_if<ContinuousLawOptions>(&c)) {
+    cl->law.kp_v_per_m = kp, cl->law.ki_v_per_m_s = ki, cl->law.kd_v_s_per_m = kd;
+  } else {
+    auto& p = std::get<PressCycleOptions>(c);
+    p.kp_v_per_m = kp, p.ki_v_per_m_s = ki, p.kd_v_s_per_m = kd;
+  }
+}
+
+// What the position runs simulate for a controller of the start's form.
+ControllerOptions RunController(const ControllerOptions& c) {
+  if (const auto* p = std::get_if<PressCycleOptions>(&c)) return ApproachLaw(*p);
+  return c;
+}
+
+// The sampled law's options of a controller, for the firmware's formats; null without firmware.
+std::optional<MicrocontrollerLawOptions> FirmwareLawOf(const ControllerOptions& c) {
+  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&c); m && m->firmware) return AsLaw(*m);
+  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c); l && l->firmware) return *l;
+  return std::nullopt;
+}
+
+struct Timing {
+  double delay_s = 0.0;  // (d + 1/2) T: the delay line and the hold
+  double filter_s = 0.0;
+};
+
+Timing TimingOf(const ControllerOptions& c) {
+  const auto of = [](const auto& o) {
+    return Timing{(o.delay_samples + 0.5) * o.sample_period_s, o.derivative_filter_time_constant_s};
+  };
+  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&c)) return of(*m);
+  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c)) return of(*l);
+  if (const auto* p = std::get_if<PressCycleOptions>(&c)) return of(*p);
+  return {};  // continuous: the true velocity, no delay
+}
+
+LoopCheck CheckOn(const TransferFunction& plant, const PidTransfer& c, double delay_s) {
+  LoopCheck check;
+  check.loop = LoopTransfer(c, plant);
+  if (delay_s > 0.0)
+    check.loop = Series(check.loop, TransferFunction(Polynomial({-delay_s / 2, 1.0}),
+                                                     Polynomial({delay_s / 2, 1.0})));
+  check.margins = ComputeMargins(check.loop);
+  check.closed_loop_stable = Feedback(check.loop).IsStable();
+  return check;
+}
+
+struct Problem {
+  const TuningOptions* options = nullptr;
+  bool force = false;
+  bool integral = false;            // position: Ki searched
+  ControllerOptions start;          // the written form
+  std::vector<double> start_gains;  // position: kp, kd[, ki]; force: kp, ki
+  std::vector<double> upper;        // log-factor upper bounds
+  std::vector<LoopModel> models;
+  Timing timing;
+  // Position: the step and press-stroke runs; force: the press cycle.
+  Scenario step_run, press_run;
+  ForceWindow window{};
+  double initial_step = 0.0, initial_press = 0.0;
+  std::optional<MicrocontrollerLawOptions> firmware;
+  PotentiometerOptions sensor;
+  double half_stroke_m = 0.0;
+  int evaluations = 0;
+  double best = std::numeric_limits<double>::infinity();
+
+  std::vector<double> GainsAt(const std::vector<double>& x) const {
+    std::vector<double> g(start_gains.size());
+    for (std::size_t i = 0; i < g.size(); ++i) g[i] = start_gains[i] * std::exp(x[i]);
+    return g;
   }
 
-  // The start's controller with these gains: what the run and the written scenario hold.
-  ControllerOptions Controller(double kp, double ki, double kd) const {
+  // The start's form with these gains.
+  ControllerOptions With(const std::vector<double>& g) const {
     ControllerOptions c = start;
-    if (auto* pd = std::get_if<MicrocontrollerPdOptions>(&c)) {
-      pd->kp_v_per_m = kp;
-      pd->kd_v_s_per_m = kd;
+    if (force) {
+      auto& p = std::get<PressCycleOptions>(c);
+      p.force_kp_v_per_n = g[0], p.force_ki_v_per_n_s = g[1];
     } else {
-      auto& law = std::get<MicrocontrollerLawOptions>(c).law;
-      law.kp_v_per_m = kp;
-      law.ki_v_per_m_s = ki;
-      law.kd_v_s_per_m = kd;
+      SetPositionGains(c, g[0], integral ? g[2] : 0.0, g[1]);
     }
     return c;
   }
 
-  std::pair<double, double> Itaes(double kp, double ki, double kd) {
-    ++evaluations;
-    Scenario step = *base, press = *base;
-    step.controller = press.controller = Controller(kp, ki, kd);
-    const PressStrokeShape shape;
-    press.reference = Reference::PressStroke(shape);
-    press.initial_state = {};
-    press.initial_state.Set("position_m", shape.start);
-    press.duration_s = press.reference.breakpoints_s().back() + 0.5;
-    try {
-      return {Itae(Simulate(step).signals), Itae(Simulate(press).signals)};
-    } catch (const std::exception&) {
-      return {1e9, 1e9};  // a diverging run is as bad as can be
+  // The controller as the margins see it: the firmware's stored gains when it runs.
+  PidTransfer Transfer(const std::vector<double>& g) const {
+    if (force) return {g[0], g[1], 0.0, 0.0};
+    PidTransfer c{g[0], integral ? g[2] : 0.0, g[1], timing.filter_s};
+    if (firmware) {
+      MicrocontrollerLawOptions f = *firmware;
+      f.law.kp_v_per_m = c.kp, f.law.ki_v_per_m_s = c.ki, f.law.kd_v_s_per_m = c.kd;
+      const FirmwareGains stored = FirmwareGainsFor(f, sensor, half_stroke_m);
+      c.kp = stored.report[0].quantized, c.ki = stored.report[1].quantized;
+      c.kd = stored.report[2].quantized, c.tf_s = stored.report[3].quantized;
     }
+    return c;
+  }
+
+  std::vector<LoopCheck> Checks(const std::vector<double>& g) const {
+    const PidTransfer c = Transfer(g);
+    std::vector<LoopCheck> out;
+    for (const LoopModel& m : models) out.push_back(CheckOn(m.plant, c, timing.delay_s));
+    return out;
+  }
+
+  // Position: the step's and the press stroke's ITAE; force: the force ITAE (second 0).
+  std::pair<double, double> Itaes(const std::vector<double>& g) {
+    Scenario a = step_run, b = press_run;
+    if (force) {
+      a.controller = With(g);
+      return {ForceItae(Simulate(a).signals, window), 0.0};
+    }
+    a.controller = b.controller = RunController(With(g));
+    return {PositionItae(Simulate(a).signals), PositionItae(Simulate(b).signals)};
+  }
+
+  double Objective(const std::vector<double>& g) {
+    ++evaluations;
+    double j;
+    try {
+      const auto [first, second] = Itaes(g);
+      j = force ? first / initial_step : first / initial_step + second / initial_press;
+    } catch (const std::exception&) {
+      j = 1e9;  // a diverging run is as bad as can be
+    }
+    if (!std::isfinite(j)) j = 1e9;
+    best = std::min(best, j);
+    if (options->progress) options->progress({evaluations, options->max_evaluations, best});
+    return j;
   }
 };
 
-double Objective(const std::vector<double>& x, std::vector<double>&, void* data) {
+double ObjectiveThunk(const std::vector<double>& x, std::vector<double>&, void* data) {
   auto* p = static_cast<Problem*>(data);
-  double kp, ki, kd;
-  p->Gains(x, &kp, &ki, &kd);
-  const auto [step, press] = p->Itaes(kp, ki, kd);
-  return step / p->initial_step_itae + press / p->initial_press_itae;
+  return p->Objective(p->GainsAt(x));
 }
 
-// Margin floor minus margin (<= 0 when met); data is the problem, the margin picked by `phase`.
+// Margin floor minus the smallest margin over the models (<= 0 when met).
 template <bool phase>
 double MarginConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
   auto* p = static_cast<Problem*>(data);
-  double kp, ki, kd;
-  p->Gains(x, &kp, &ki, &kd);
-  const LoopCheck c = CheckLoop(*p->base, kp, ki, kd);
-  // An unstable closed loop violates both, by more than any margin of -1 would.
-  const double gm = c.closed_loop_stable ? c.margins.gain_margin_db() : -1.0;
-  const double pm = c.closed_loop_stable ? c.margins.phase_margin_deg() : -1.0;
-  return phase ? p->options->min_phase_margin_deg - std::min(pm, 180.0)
-               : p->options->min_gain_margin_db - std::min(gm, 100.0);
+  double worst = -std::numeric_limits<double>::infinity();
+  for (const LoopCheck& c : p->Checks(p->GainsAt(x))) {
+    // An unstable closed loop violates both, by more than any margin of -1 would.
+    const double gm = c.closed_loop_stable ? c.margins.gain_margin_db() : -1.0;
+    const double pm = c.closed_loop_stable ? c.margins.phase_margin_deg() : -1.0;
+    worst = std::max(worst, phase ? p->options->min_phase_margin_deg - std::min(pm, 180.0)
+                                  : p->options->min_gain_margin_db - std::min(gm, 100.0));
+  }
+  return worst;
 }
 
-}  // namespace
-
-void TuningOptions::Validate() const {
-  if (controller != "pd" && controller != "pid")
-    throw std::invalid_argument(fmt::format("--controller {}: tuning takes pd or pid", controller));
-  if (!(min_gain_margin_db >= 0.0))
-    throw std::invalid_argument("--min-gain-margin-db must be >= 0");
-  if (!(min_phase_margin_deg >= 0.0 && min_phase_margin_deg < 90.0))
-    throw std::invalid_argument("--min-phase-margin-deg must be in [0, 90)");
-  if (max_evaluations < 10) throw std::invalid_argument("--max-evaluations must be >= 10");
+// The largest log factor over `start` that the firmware's format holds for gain `index` (Kp 0,
+// Kd 1, Ki 2), at most kLogRange: bisection on the format's refusal.
+double FirmwareUpper(const Problem& p, std::size_t index) {
+  const auto fits = [&](double log_factor) {
+    std::vector<double> g = p.start_gains;
+    g[index] *= std::exp(log_factor);
+    try {
+      p.Transfer(g);
+      return true;
+    } catch (const FirmwareGainError&) {
+      return false;
+    }
+  };
+  if (fits(kLogRange)) return kLogRange;
+  double lo = 0.0, hi = kLogRange;
+  for (int i = 0; i < 60; ++i) (fits(0.5 * (lo + hi)) ? lo : hi) = 0.5 * (lo + hi);
+  return lo;
 }
 
-LoopCheck CheckLoop(const Scenario& base, double kp, double ki, double kd) {
-  const Linearization lin = Linearize(base.RequirePaperPlant("tune"), {});
-  double period = 0.0, filter_s = 0.0;
-  int delay = 0;
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&base.controller))
-    period = m->sample_period_s, delay = m->delay_samples,
-    filter_s = m->derivative_filter_time_constant_s;
-  if (const auto* m = std::get_if<MicrocontrollerLawOptions>(&base.controller))
-    period = m->sample_period_s, delay = m->delay_samples,
-    filter_s = m->derivative_filter_time_constant_s;
-  const double tau = (delay + 0.5) * period;
-  LoopCheck c;
-  // The loop the search simulates: the velocity through the controller's first-order filter.
-  c.loop = LoopTransfer({kp, ki, kd, filter_s}, lin.full);
-  if (tau > 0.0)
-    c.loop =
-        Series(c.loop, TransferFunction(Polynomial({-tau / 2, 1.0}), Polynomial({tau / 2, 1.0})));
-  c.margins = ComputeMargins(c.loop);
-  c.closed_loop_stable = Feedback(c.loop).IsStable();
-  return c;
+// The positions the position loop settles at: where its step starts and ends.
+std::vector<double> OperatingPositions(const Scenario& step_run) {
+  const double start_m = step_run.initial_state.Find("position_m").value_or(0.0);
+  if (const auto* s = std::get_if<StepShape>(&step_run.reference.shape()); s && s->final != start_m)
+    return {start_m, s->final};
+  return {start_m};
 }
 
-namespace {
+void SetUpPosition(Problem& p, const Scenario& base, const TuningOptions& o) {
+  const std::string family = PositionFamily(base, o.controller);
+  p.integral = family == "pid";
+  p.start = PositionStart(base, family);
+  const Scenario free = PositionLoopBase(base);
+  p.step_run = free;
+  if (std::holds_alternative<PressCycleOptions>(base.controller)) {
+    const double start_m = base.initial_state.Find("position_m").value_or(0.0);
+    p.step_run.reference = Reference::Step({start_m, start_m + 0.039, 0.0});
+    p.step_run.duration_s = 1.0;
+  }
+  p.press_run = PressStrokeRun(free);
+  p.models = PositionLoopModels(free, OperatingPositions(p.step_run));
+  p.timing = TimingOf(p.start);
+  double kp = 0, ki = 0, kd = 0;
+  const ControllerOptions run = RunController(p.start);
+  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&run))
+    kp = m->kp_v_per_m, kd = m->kd_v_s_per_m;
+  if (const auto* c = std::get_if<ContinuousPdOptions>(&run))
+    kp = c->kp_v_per_m, kd = c->kd_v_s_per_m;
+  const LawOptions* law = nullptr;
+  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&run)) law = &l->law;
+  if (const auto* l = std::get_if<ContinuousLawOptions>(&run)) law = &l->law;
+  if (law) kp = law->kp_v_per_m, ki = law->ki_v_per_m_s, kd = law->kd_v_s_per_m;
+  if (!(kp > 0.0 && kd > 0.0 && (!p.integral || ki > 0.0)))
+    throw std::invalid_argument(fmt::format(
+        "tune: the starting gains must be > 0 to be scaled (Kp {:g} V/m, Kd {:g} V s/m{}); set "
+        "them in [controller]",
+        kp, kd, p.integral ? fmt::format(", Ki {:g} V/(m s)", ki) : ""));
+  p.start_gains = {kp, kd};
+  if (p.integral) p.start_gains.push_back(ki);
+}
+
+void SetUpForce(Problem& p, const Scenario& base, const TuningOptions& o) {
+  if (!o.controller.empty())
+    throw std::invalid_argument(
+        "--loop force tunes the press cycle's force PI (force_kp_v_per_n, force_ki_v_per_n_s); "
+        "--controller chooses the position loop's family");
+  const auto* cycle = std::get_if<PressCycleOptions>(&base.controller);
+  if (!cycle)
+    throw std::invalid_argument(fmt::format(
+        "--loop force tunes a press cycle's force PI: [controller] kind = \"press_cycle\", not "
+        "\"{}\"",
+        KindName(base.controller)));
+  p.force = true;
+  p.models = ForceLoopModels(base);
+  PressCycleOptions start = *cycle;
+  if (start.force_ki_v_per_n_s == 0.0)
+    start.force_ki_v_per_n_s = kForceIntegralPerS * start.force_kp_v_per_n;
+  p.start = start;
+  p.start_gains = {start.force_kp_v_per_n, start.force_ki_v_per_n_s};
+  p.timing = {(start.delay_samples + 0.5) * start.sample_period_s, 0.0};
+  p.window = {start.press_force_n, start.contact_force_n, start.press_position_m, 0.0};
+  // The window from the start's run: contact to the end of its dwell (its first sample in the
+  // band plus dwell_s), or to the run's end when it never reaches the band.
+  const SignalLog log = Simulate([&] {
+                          Scenario s = base;
+                          s.controller = start;
+                          return s;
+                        }())
+                            .signals;
+  const std::optional<double> contact = ContactTime(log, p.window);
+  if (!contact)
+    throw std::invalid_argument(fmt::format(
+        "--loop force: the starting press never touches the workpiece within the run's {:g} s "
+        "(the piston force stays below contact_force_n = {:g} N)",
+        base.duration_s, start.contact_force_n));
+  const auto t = log.Column("t_s"), f = log.Column("piston_force_n");
+  double end_s = t.back();
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (t[i] >= *contact && std::abs(f[i] - start.press_force_n) <= start.dwell_band_n) {
+      end_s = std::min(t.back(), t[i] + start.dwell_s);
+      break;
+    }
+  p.window.window_s = end_s - *contact;
+  p.step_run = base;
+  // The return is not in the objective: the runs stop a little after the window.
+  p.step_run.duration_s = std::min(base.duration_s, end_s + 0.05);
+}
 
 // Each constraint the tuned loop fails, with its value and floor; empty when all hold.
 std::string Infeasibility(const TuningResult& r, const TuningOptions& o) {
@@ -145,40 +442,82 @@ std::string Infeasibility(const TuningResult& r, const TuningOptions& o) {
 
 }  // namespace
 
+void TuningOptions::Validate() const {
+  if (loop != "position" && loop != "force")
+    throw std::invalid_argument(fmt::format("--loop {}: allowed: position, force", loop));
+  if (!controller.empty() && controller != "pd" && controller != "pid")
+    throw std::invalid_argument(fmt::format("--controller {}: tuning takes pd or pid", controller));
+  if (!(min_gain_margin_db >= 0.0))
+    throw std::invalid_argument("--min-gain-margin-db must be >= 0");
+  if (!(min_phase_margin_deg >= 0.0 && min_phase_margin_deg < 90.0))
+    throw std::invalid_argument("--min-phase-margin-deg must be in [0, 90)");
+  if (max_evaluations < 10) throw std::invalid_argument("--max-evaluations must be >= 10");
+}
+
+LoopCheck CheckLoop(const Scenario& base, double kp, double ki, double kd) {
+  base.RequirePaperPlant("CheckLoop");
+  const Timing t = TimingOf(base.controller);
+  return CheckOn(PositionLoopModels(base, {}).at(0).plant, {kp, ki, kd, t.filter_s}, t.delay_s);
+}
+
 TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   o.Validate();
-  base.RequirePaperPlant("tune");  // its starting design and margins are the paper plant's
   Problem p;
-  p.base = &base;
   p.options = &o;
-  p.integral = o.controller == "pid";
-  // pd: the paper's PD in the base's microcontroller, as pd_microcontroller runs it (no
-  // feedforward, which that kind has no key for); pid: the designed PID with its feedforward.
-  p.start = ControllerFor(o.controller, base);
-  double feedforward = 0.0;
-  if (const auto* pd = std::get_if<MicrocontrollerPdOptions>(&p.start)) {
-    p.kp0 = pd->kp_v_per_m, p.ki0 = 0.0, p.kd0 = pd->kd_v_s_per_m;
+  TuningResult r{};
+  if (o.loop == "force") {
+    SetUpForce(p, base, o);
   } else {
-    const LawOptions& law = std::get<MicrocontrollerLawOptions>(p.start).law;
-    p.kp0 = law.kp_v_per_m, p.ki0 = law.ki_v_per_m_s, p.kd0 = law.kd_v_s_per_m;
-    feedforward = law.velocity_feedforward_v_s_per_m;
+    SetUpPosition(p, base, o);
+    bool removed = false;
+    PositionLoopBase(base, &removed);
+    if (removed)
+      r.notes.push_back(
+          "the position runs leave the workpiece out: the press cycle leaves position control at "
+          "contact; its step is 39 mm from its initial position");
   }
-  const auto [step0, press0] = p.Itaes(p.kp0, p.ki0, p.kd0);
-  p.initial_step_itae = step0;
-  p.initial_press_itae = press0;
-  const unsigned n = p.integral ? 3 : 2;
-  nlopt::opt opt(nlopt::LN_COBYLA, n);
-  opt.set_lower_bounds(std::vector<double>(n, -3.0));  // gains within a factor e^3 = 20
-  opt.set_upper_bounds(std::vector<double>(n, 3.0));
-  opt.set_min_objective(Objective, &p);
+  p.firmware = FirmwareLawOf(p.start);
+  p.sensor = base.sensor;
+  p.half_stroke_m = MakePlant(base)->ranges().half_stroke_m;
+  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&p.start);
+      l && l->firmware && !std::holds_alternative<MicrocontrollerLawOptions>(base.controller))
+    r.notes.push_back(
+        "firmware = true: the firmware's PID has no velocity feedforward, so the tuned PID has "
+        "none (velocity_feedforward_v_s_per_m = 0)");
+  const std::size_t n = p.start_gains.size();
+  p.upper.assign(n, kLogRange);
+  if (p.firmware) {
+    for (std::size_t i = 0; i < n; ++i) p.upper[i] = FirmwareUpper(p, i);
+    r.notes.push_back(
+        "firmware = true: each gain is searched within what the firmware's Q formats hold, and "
+        "the margins are read with the gains as the firmware stores them");
+  }
+  // The start's runs set the scale: a start that cannot run is refused, not tuned.
+  try {
+    const auto [first, second] = p.Itaes(p.start_gains);
+    p.initial_step = first;
+    p.initial_press = second;
+  } catch (const std::exception& e) {
+    throw std::invalid_argument(fmt::format("tune: the starting design's run fails: {}", e.what()));
+  }
+  if (!(p.initial_step > 0.0 && std::isfinite(p.initial_step)) ||
+      (!p.force && !(p.initial_press > 0.0 && std::isfinite(p.initial_press))))
+    throw std::invalid_argument(
+        "tune: the starting design's ITAE is zero or not finite: nothing to scale the objective "
+        "by");
+  p.evaluations = 1;
+  nlopt::opt opt(nlopt::LN_COBYLA, static_cast<unsigned>(n));
+  opt.set_lower_bounds(std::vector<double>(n, -kLogRange));
+  opt.set_upper_bounds(p.upper);
+  opt.set_min_objective(ObjectiveThunk, &p);
   opt.add_inequality_constraint(MarginConstraint<false>, &p, kMarginToleranceDbOrDeg);
   opt.add_inequality_constraint(MarginConstraint<true>, &p, kMarginToleranceDbOrDeg);
   opt.set_maxeval(o.max_evaluations);
   opt.set_xtol_rel(1e-3);
   opt.set_initial_step(0.5);
   std::vector<double> x(n, 0.0);
-  double best = 2.0;
-  TuningResult r{};
+  const double start_objective = p.force ? 1.0 : 2.0;
+  double best = start_objective;
   try {
     const nlopt::result status = opt.optimize(x, best);
     r.message = status == nlopt::MAXEVAL_REACHED ? "the evaluation limit was reached"
@@ -186,21 +525,65 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   } catch (const std::exception& e) {
     r.message = fmt::format("the search stopped: {}", e.what());
   }
-  p.Gains(x, &r.kp_v_per_m, &r.ki_v_per_m_s, &r.kd_v_s_per_m);
-  r.initial_kp = p.kp0;
-  r.initial_ki = p.ki0;
-  r.initial_kd = p.kd0;
-  r.velocity_feedforward_v_s_per_m = feedforward;
+  const std::vector<double> g = p.GainsAt(x);
+  r.loop = o.loop;
   r.tuned = base;
-  r.tuned.controller = p.Controller(r.kp_v_per_m, r.ki_v_per_m_s, r.kd_v_s_per_m);
+  r.tuned.controller = p.With(g);
+  r.kind = KindName(r.tuned.controller);
   r.objective = best;
-  r.initial_objective = 2.0;
-  const LoopCheck c = CheckLoop(base, r.kp_v_per_m, r.ki_v_per_m_s, r.kd_v_s_per_m);
-  r.gain_margin_db = c.margins.gain_margin_db();
-  r.phase_crossover_rad_s = c.margins.phase_crossover_rad_s();
-  r.phase_margin_deg = c.margins.phase_margin_deg();
-  r.gain_crossover_rad_s = c.margins.gain_crossover_rad_s();
-  r.closed_loop_stable = c.closed_loop_stable;
+  r.initial_objective = start_objective;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (p.force) {
+    r.controller = "pi";
+    r.kp_v_per_m = r.ki_v_per_m_s = r.kd_v_s_per_m = nan;
+    r.initial_kp = r.initial_ki = r.initial_kd = nan;
+    r.velocity_feedforward_v_s_per_m = nan;
+    r.gains = {{"force_kp_v_per_n", "V/N", p.start_gains[0], g[0], true},
+               {"force_ki_v_per_n_s", "V/(N s)", p.start_gains[1], g[1], true}};
+  } else {
+    r.controller = p.integral ? "pid" : "pd";
+    r.kp_v_per_m = g[0];
+    r.kd_v_s_per_m = g[1];
+    r.ki_v_per_m_s = p.integral ? g[2] : 0.0;
+    r.initial_kp = p.start_gains[0];
+    r.initial_kd = p.start_gains[1];
+    r.initial_ki = p.integral ? p.start_gains[2] : 0.0;
+    r.velocity_feedforward_v_s_per_m = 0.0;
+    const ControllerOptions run = RunController(r.tuned.controller);
+    if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&run))
+      r.velocity_feedforward_v_s_per_m = l->law.velocity_feedforward_v_s_per_m;
+    if (const auto* l = std::get_if<ContinuousLawOptions>(&run))
+      r.velocity_feedforward_v_s_per_m = l->law.velocity_feedforward_v_s_per_m;
+    r.gains.push_back({"kp_v_per_m", "V/m", r.initial_kp, r.kp_v_per_m, true});
+    if (p.integral)
+      r.gains.push_back({"ki_v_per_m_s", "V/(m s)", r.initial_ki, r.ki_v_per_m_s, true});
+    if (!p.integral && std::holds_alternative<PressCycleOptions>(r.tuned.controller))
+      r.gains.push_back({"ki_v_per_m_s", "V/(m s)", 0.0, 0.0, false});
+    r.gains.push_back({"kd_v_s_per_m", "V s/m", r.initial_kd, r.kd_v_s_per_m, true});
+    if (p.integral && !std::holds_alternative<PressCycleOptions>(r.tuned.controller))
+      r.gains.push_back({"velocity_feedforward_v_s_per_m", "V s/m",
+                         r.velocity_feedforward_v_s_per_m, r.velocity_feedforward_v_s_per_m,
+                         false});
+  }
+  const std::vector<LoopCheck> checks = p.Checks(g);
+  r.closed_loop_stable = true;
+  r.gain_margin_db = r.phase_margin_deg = std::numeric_limits<double>::infinity();
+  r.phase_crossover_rad_s = r.gain_crossover_rad_s = nan;
+  for (std::size_t i = 0; i < checks.size(); ++i) {
+    const Margins& m = checks[i].margins;
+    r.models.push_back({p.models[i].label, m.gain_margin_db(), m.phase_crossover_rad_s(),
+                        m.phase_margin_deg(), m.gain_crossover_rad_s(),
+                        checks[i].closed_loop_stable});
+    r.closed_loop_stable = r.closed_loop_stable && checks[i].closed_loop_stable;
+    if (!(m.gain_margin_db() >= r.gain_margin_db)) {
+      r.gain_margin_db = m.gain_margin_db();
+      r.phase_crossover_rad_s = m.phase_crossover_rad_s();
+    }
+    if (!(m.phase_margin_deg() >= r.phase_margin_deg)) {
+      r.phase_margin_deg = m.phase_margin_deg();
+      r.gain_crossover_rad_s = m.gain_crossover_rad_s();
+    }
+  }
   r.infeasibility = Infeasibility(r, o);
   r.feasible = r.infeasibility.empty();
   if (!r.feasible)  // not "converged": COBYLA stops on its step, feasible or not

@@ -1,21 +1,43 @@
 #pragma once
 // Optimization-based tuning on the nonlinear model: the gains that minimize the time-weighted
-// absolute error (ITAE) of the step and of the press stroke, subject to gain and phase margins of
-// the linearized loop. NLopt's COBYLA (Debian's libnlopt-cxx-dev) does the search.
+// absolute error (ITAE) of the loop's runs, subject to gain and phase margins of the linearized
+// loop on every model of study/loop_models.h. NLopt's COBYLA (Debian's libnlopt-cxx-dev) does the
+// search.
+//
+// Position loop: the ITAE of the scenario's reference plus that of the press stroke, each over
+// the starting design's, on PositionLoopBase (a press cycle's workpiece removed; a press cycle's
+// position PID runs as the pid_microcontroller it is on the approach, and its step is 39 mm from
+// its initial position). Force loop (a press cycle): the ITAE of the piston force against
+// press_force_n from contact over the starting design's press and dwell, over the start's.
 
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "linear/frequency_response.h"
 #include "linear/transfer_function.h"
 #include "simulation/simulator.h"
+#include "study/loop_models.h"
 
 namespace hydroservo {
 
+struct TuningProgress {
+  int evaluation;       ///< objective evaluations so far (each runs the loop's simulations)
+  int max_evaluations;  ///< the limit
+  double best_objective;
+};
+
 struct TuningOptions {
-  std::string controller = "pid";  ///< "pd" or "pid"
+  /// "pd" or "pid" for the position loop; empty: the family of the scenario's controller
+  /// (pd_microcontroller, pd_continuous: pd; pid_*: pid; press_cycle: pd when its position Ki is
+  /// 0, else pid). The force loop takes none (it tunes the press cycle's PI).
+  std::string controller;
   double min_gain_margin_db = 6.0;
   double min_phase_margin_deg = 45.0;
   int max_evaluations = 150;
+  std::string loop = "position";  ///< "position" or "force"
+  /// Called after each objective evaluation (from the calling thread); may be empty.
+  std::function<void(const TuningProgress&)> progress;
   /// @throws std::invalid_argument naming the option and the rule.
   void Validate() const;
 };
@@ -24,33 +46,56 @@ struct TuningOptions {
 /// tolerance, in dB and deg.
 inline constexpr double kMarginToleranceDbOrDeg = 1e-3;
 
-struct TuningResult {
-  double kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m;  ///< tuned (Ki = 0 for pd)
-  double initial_kp, initial_ki, initial_kd;      ///< the starting design
-  /// The PID's velocity feedforward 1 / K_v, kept from the design (0 for pd, which has none).
-  double velocity_feedforward_v_s_per_m;
-  /// The base with the tuned controller (pd_microcontroller or pid_microcontroller in the base's
-  /// microcontroller): the run the step term of the objective measured.
-  Scenario tuned;
-  double objective, initial_objective;  ///< sum of the ITAEs, each over its start's
-  /// The tuned linearized loop's smallest margins and where they are read; a margin is infinite
-  /// (its frequency NaN) when the loop has no crossover of that kind.
+/// One gain of the tuned controller, by its scenario key.
+struct TunedGain {
+  std::string key;   ///< "kp_v_per_m", "force_ki_v_per_n_s"
+  std::string unit;  ///< "V/m"
+  double start, tuned;
+  bool searched;  ///< false: kept from the start (the PID's velocity feedforward)
+};
+
+/// The margins of the loop on one model.
+struct ModelMargins {
+  std::string label;
   double gain_margin_db, phase_crossover_rad_s, phase_margin_deg, gain_crossover_rad_s;
   bool closed_loop_stable;
-  /// Stable with both margins at or above their floors (to kMarginToleranceDbOrDeg). When false,
-  /// the gains are the search's last point, not a design.
+};
+
+struct TuningResult {
+  std::string loop;        ///< "position" or "force"
+  std::string controller;  ///< "pd", "pid" or "pi" (the force loop)
+  std::string kind;        ///< the tuned scenario's [controller] kind
+  std::vector<TunedGain> gains;
+  /// The position loop's gains (Ki = 0 for pd); NaN for the force loop, whose are in `gains`.
+  double kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m;
+  double initial_kp, initial_ki, initial_kd;  ///< the starting design
+  /// The PID's velocity feedforward, kept from the start (0 for pd, which has none).
+  double velocity_feedforward_v_s_per_m;
+  /// The base with the tuned controller, every other key of the base's [controller] kept (its
+  /// firmware, timing, output limit, a press cycle's setpoints): what --out writes.
+  Scenario tuned;
+  double objective, initial_objective;  ///< sum of the ITAEs, each over its start's
+  /// The smallest margins over the models and where they are read; a margin is infinite (its
+  /// frequency NaN) when the loop has no crossover of that kind.
+  double gain_margin_db, phase_crossover_rad_s, phase_margin_deg, gain_crossover_rad_s;
+  bool closed_loop_stable;           ///< on every model
+  std::vector<ModelMargins> models;  ///< the tuned (or last) gains on each model
+  /// Stable with both margins at or above their floors (to kMarginToleranceDbOrDeg) on every
+  /// model. When false, the gains are the search's last point, not a design.
   bool feasible;
   std::string infeasibility;  ///< when not feasible: each failed constraint, value and floor
   int evaluations;
-  std::string message;  ///< how the search ended
+  std::string message;             ///< how the search ended
+  std::vector<std::string> notes;  ///< what the tuning chose beyond the search, each said once
 };
 
-/// The objective runs the scenario's microcontroller (its sample period, delay and PWM) on the
-/// scenario's own reference and the press stroke: pd as pd_microcontroller (Kp, Kd), pid as
-/// pid_microcontroller (Kp, Ki, Kd and the designed velocity feedforward); the valve's saturation
-/// and stops are in the model itself. The margins are those of C(s) G(s) e^{-s (d + 1/2) T} with G
-/// the 5-state linearization at rest and the delay of d samples and the hold as a first-order Pade
-/// approximation.
+/// Tunes the scenario's loop; see the file comment. The margins are those of C(s) G(s)
+/// e^{-s (d + 1/2) T} on each LoopModel G, with the delay of d samples and the hold as a
+/// first-order Pade approximation and the velocity through the controller's derivative filter;
+/// with firmware = true the gains are searched within the firmware's formats and the margins
+/// read with the gains as it stores them.
+/// @throws std::invalid_argument for options outside their rules, a controller the loop cannot
+///         tune (naming its kind), or a starting design whose run fails.
 TuningResult Tune(const Scenario& base, const TuningOptions& o);
 
 struct LoopCheck {
@@ -58,7 +103,8 @@ struct LoopCheck {
   Margins margins;
   bool closed_loop_stable = false;
 };
-/// That loop, its margins and the stability of its unity-feedback closed loop, for the gains.
+/// The position loop on the paper's plant at rest (its one model) for the gains: the loop, its
+/// margins and the stability of its unity-feedback closed loop.
 LoopCheck CheckLoop(const Scenario& base, double kp, double ki, double kd);
 
 }  // namespace hydroservo

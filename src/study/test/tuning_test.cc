@@ -112,3 +112,89 @@ TEST(Tuning, TheWrittenScenarioReproducesTheTunedObjective) {
 
 }  // namespace
 }  // namespace hydroservo
+
+namespace hydroservo {
+namespace {
+
+// Issue 11: tune started from the paper's gains whatever the file said, and --controller
+// defaulted to pid, so a PD scenario came back a PID.
+TEST(Tuning, StartsFromTheFilesGainsInTheFilesFamily) {
+  const Scenario pd = ParseScenario(
+      "[controller]\nkind = \"pd_microcontroller\"\nkp_v_per_m = 600\nkd_v_s_per_m = 5\n",
+      "pd.toml");
+  TuningOptions o;  // no --controller: the file's family
+  o.max_evaluations = 10;
+  const TuningResult r = Tune(pd, o);
+  EXPECT_EQ(r.controller, "pd");
+  EXPECT_EQ(r.kind, "pd_microcontroller");
+  EXPECT_EQ(r.initial_kp, 600.0);
+  EXPECT_EQ(r.initial_kd, 5.0);
+  EXPECT_TRUE(std::holds_alternative<MicrocontrollerPdOptions>(r.tuned.controller));
+
+  const Scenario pid = ParseScenario(
+      "[controller]\nkind = \"pid_microcontroller\"\nkp_v_per_m = 800\nki_v_per_m_s = 900\n"
+      "kd_v_s_per_m = 6\nvelocity_feedforward_v_s_per_m = 50\nanti_windup = \"back_calculation\"\n",
+      "pid.toml");
+  const TuningResult q = Tune(pid, o);
+  EXPECT_EQ(q.controller, "pid");
+  EXPECT_EQ(q.initial_kp, 800.0);
+  EXPECT_EQ(q.initial_ki, 900.0);
+  EXPECT_EQ(q.initial_kd, 6.0);
+  // Everything else of [controller] is the file's: the feedforward and the anti-windup.
+  const auto& law = std::get<MicrocontrollerLawOptions>(q.tuned.controller).law;
+  EXPECT_EQ(law.velocity_feedforward_v_s_per_m, 50.0);
+  EXPECT_EQ(law.anti_windup, AntiWindup::kBackCalculation);
+
+  // A kind with no PD or PID gains needs --controller, and says so.
+  const Scenario sf =
+      ParseScenario("[controller]\nkind = \"state_feedback_microcontroller\"\n", "sf.toml");
+  try {
+    Tune(sf, o);
+    ADD_FAILURE() << "a state feedback was tuned without --controller";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("give --controller pd or pid"), std::string::npos)
+        << e.what();
+  }
+}
+
+// Issue 11: `tune --out` wrote firmware = false for a firmware = true base, without a word.
+TEST(Tuning, KeepsTheFirmwareAndSearchesWithinItsFormats) {
+  // Kp at most 6399.8 V/m in the firmware's kp_q8 on the paper's 10-bit ADC and PWM: a start at
+  // 3000 V/m could reach 20 x 3000 without the format's bound.
+  const Scenario base = ParseScenario(
+      "[controller]\nkind = \"pd_microcontroller\"\nfirmware = true\nkp_v_per_m = 3000\n",
+      "fw.toml");
+  TuningOptions o;
+  o.max_evaluations = 25;
+  const TuningResult r = Tune(base, o);
+  const auto& pd = std::get<MicrocontrollerPdOptions>(r.tuned.controller);
+  EXPECT_TRUE(pd.firmware);
+  EXPECT_LE(pd.kp_v_per_m, 6399.8);
+  // The written file holds it and reads back (the reader refuses a gain the format cannot hold).
+  const std::string toml = ScenarioToToml(r.tuned);
+  EXPECT_NE(toml.find("firmware = true"), std::string::npos);
+  EXPECT_NO_THROW(ParseScenario(toml, "tuned.toml"));
+  bool said = false;
+  for (const std::string& note : r.notes) said = said || note.find("firmware") != std::string::npos;
+  EXPECT_TRUE(said);
+}
+
+TEST(Tuning, ReportsProgressAfterEachEvaluation) {
+  TuningOptions o;
+  o.max_evaluations = 10;
+  int calls = 0, last = 0;
+  double best = 1e300;
+  o.progress = [&](const TuningProgress& p) {
+    ++calls;
+    EXPECT_GT(p.evaluation, last);
+    EXPECT_LE(p.best_objective, best);
+    EXPECT_EQ(p.max_evaluations, 10);
+    last = p.evaluation, best = p.best_objective;
+  };
+  const TuningResult r = Tune(DefaultScenario(), o);
+  EXPECT_GE(calls, 1);
+  EXPECT_EQ(last, r.evaluations);
+}
+
+}  // namespace
+}  // namespace hydroservo
