@@ -628,11 +628,11 @@ check "tune without --controller keeps the default scenario's pd" \
 check "tune --help documents the --controller default" \
   eval '"$bin" tune --help | grep -q "default: the scenario controller.s own family"'
 printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\nkp_v_per_m = 800\n' >"$work/fw_tune.toml"
-run tune "$work/fw_tune.toml" --max-evaluations 10 --json --out "$work/fw_tuned.toml"
+run tune "$work/fw_tune.toml" --max-evaluations 25 --json --out "$work/fw_tuned.toml"
 check "tune keeps firmware = true and says so" \
   eval '[ "$code" -eq 0 ] && grep -q "^firmware = true$" "$work/fw_tuned.toml" && grep -q "firmware = true: each gain" "$work/out"'
 check "tune starts from the file's gains" \
-  eval 'grep -q "\"initial_objective\"" "$work/out" && "$bin" tune "$work/fw_tune.toml" --max-evaluations 10 | grep -q "kp_v_per_m (V/m) *800 "'
+  eval 'grep -q "\"initial_objective\"" "$work/out" && "$bin" tune "$work/fw_tune.toml" --max-evaluations 10 2>/dev/null | grep -q "kp_v_per_m (V/m) *800 "'
 check "tune is silent on stderr when stderr is no terminal" [ ! -s "$work/err" ]
 run tune "$examples/press_single_rod.toml" --max-evaluations 10 --json --out "$work/press_pos.toml"
 cp "$work/out" "$work/press_pos.json"

@@ -131,3 +131,31 @@ def test_c2d_refuses_an_unknown_method():
         hs.c2d(*EQ11, 1e-3, method="impulse")
     with pytest.raises(ValueError, match="sample"):
         hs.c2d(*EQ11, -1.0)
+
+
+def test_linearize_the_two_chamber_plant_as_the_cli_does(cli, examples):
+    """The steady motion and its linearization through the library functions analyze uses: the
+    same transfer function as `analyze --linearize --json`, and A, B, C, D that give it (ss2tf)."""
+    import json
+    import subprocess
+
+    path = examples / "press_single_rod.toml"
+    lin = hs.linearize(hs.Scenario.load(path), position_m=-0.02, velocity_m_s=0.05)
+    assert lin.kind == "two_chamber" and lin.A.shape == (6, 6) and lin.states[0] == "position_m"
+    assert lin.operating_point["velocity_m_s"] == pytest.approx(0.05)
+    assert lin.warnings == []
+    out = subprocess.run([str(cli), "analyze", "--linearize", str(path), "--position-m", "-0.02",
+                          "--velocity-m-s", "0.05", "--json"], check=True, capture_output=True, text=True)
+    j = json.loads(out.stdout)
+    assert j["operating_point"]["command_v"] == pytest.approx(lin.operating_point["command_v"], rel=1e-12)
+    w = np.logspace(0, 3, 7)
+    _, h_ss = signal.freqresp(signal.StateSpace(lin.A, lin.B, lin.C, lin.D), w)
+    _, h_tf = signal.freqresp((lin.num, lin.den), w)
+    np.testing.assert_allclose(h_tf, h_ss, rtol=1e-6)
+    # At rest behind the critical centre the model holds for one direction: said, not hidden.
+    rest = hs.linearize(hs.Scenario.load(path), position_m=0.0)
+    assert any("valve edge" in m for m in rest.warnings)
+    with pytest.raises(ValueError, match="steady motion"):
+        hs.linearize(hs.Scenario.load(path), spool_position_m=1e-5)
+    with pytest.raises(ValueError, match="position_m sets the two-chamber"):
+        hs.linearize(hs.Scenario(), position_m=0.01)
