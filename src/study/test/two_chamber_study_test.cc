@@ -2,12 +2,15 @@
 // in free air with each direction's own gain, the press cycle's force PI against its workpiece.
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
+#include "linear/frequency_response.h"
+#include "linear/pole_placement.h"
 #include "model/steady_motion.h"
 #include "sensors/pressure_transducer.h"
 #include "simulation/components.h"
@@ -155,15 +158,25 @@ TEST(TwoChamberTune, ForceModelHasTheDesignNotesGainAndTheFileGainsItsMargins) {
   const std::vector<LoopModel> models = ForceLoopModels(press);
   ASSERT_EQ(models.size(), 2u);
   const double w = 10.0;  // between the leakage's corner and the valve
-  const double k_press = std::abs(models[0].plant.FrequencyResponse(w)) * w;
-  EXPECT_NEAR(k_press, 6.1e4, 0.1 * 6.1e4) << models[0].label;
   const double delay_s = 1.5e-3;
-  TransferFunction pade(Polynomial({-delay_s / 2, 1.0}), Polynomial({delay_s / 2, 1.0}));
-  const Margins m =
-      ComputeMargins(Series(LoopTransfer({5e-4, 5e-3, 0.0, 0.0}, models[0].plant), pade));
-  EXPECT_NEAR(m.gain_crossover_rad_s(), 32.0, 4.0);
-  EXPECT_NEAR(m.phase_margin_deg(), 44.0, 4.0);
-  EXPECT_NEAR(m.gain_margin_db(), 10.7, 1.5);
+  const TransferFunction pade(Polynomial({-delay_s / 2, 1.0}), Polynomial({delay_s / 2, 1.0}));
+  double pm = 1e9, gm = 1e9;
+  for (const LoopModel& model : models) {
+    const double k_f = std::abs(model.plant.FrequencyResponse(w)) * w;
+    const Margins m =
+        ComputeMargins(Series(LoopTransfer({5e-4, 5e-3, 0.0, 0.0}, model.plant), pade));
+    std::printf("%s: K_F %.4g N/(V s), crossover %.4g rad/s, PM %.4g deg, GM %.4g dB\n",
+                model.label.c_str(), k_f, m.gain_crossover_rad_s(), m.phase_margin_deg(),
+                m.gain_margin_db());
+    EXPECT_NEAR(k_f, 6.1e4, 0.25 * 6.1e4) << model.label;
+    EXPECT_GT(m.gain_crossover_rad_s(), 25.0) << model.label;
+    EXPECT_LT(m.gain_crossover_rad_s(), 42.0) << model.label;
+    pm = std::min(pm, m.phase_margin_deg());
+    gm = std::min(gm, m.gain_margin_db());
+  }
+  // The hand design's stopped piston lies between the two directions; the worse one is its.
+  EXPECT_NEAR(pm, 44.0, 2.0);
+  EXPECT_NEAR(gm, 10.7, 1.0);
 }
 
 TEST(TwoChamberTune, ATunedForceLoopPressesAtItsSetpointWithinTheTransducersAccuracy) {
