@@ -99,7 +99,7 @@ TEST(TwoChamberCompare, RunsTheControllersThePlantSupportsAndRefusesTheOthersByN
   // The PID's feedforward is the midpoint of the two directions' 1 / K_v.
   const DirectionalVelocityGains k = TwoChamberVelocityGains(press);
   EXPECT_GT(k.extend_m_s_per_v, k.retract_m_s_per_v);
-  const auto& pid = std::get<MicrocontrollerLawOptions>(ControllerFor("pid", press));
+  const auto pid = std::get<MicrocontrollerLawOptions>(ControllerFor("pid", press));
   EXPECT_DOUBLE_EQ(pid.law.velocity_feedforward_v_s_per_m,
                    0.5 / k.extend_m_s_per_v + 0.5 / k.retract_m_s_per_v);
 }
@@ -168,13 +168,17 @@ TEST(TwoChamberTune, ForceModelHasTheDesignNotesGainAndTheFileGainsItsMargins) {
     std::printf("%s: K_F %.4g N/(V s), crossover %.4g rad/s, PM %.4g deg, GM %.4g dB\n",
                 model.label.c_str(), k_f, m.gain_crossover_rad_s(), m.phase_margin_deg(),
                 m.gain_margin_db());
-    EXPECT_NEAR(k_f, 6.1e4, 0.25 * 6.1e4) << model.label;
+    // The hand design's flows are the pressing edges' (Q_PA, Q_BT): pressing on's model.
+    if (&model == &models[0]) {
+      EXPECT_NEAR(k_f, 6.1e4, 0.05 * 6.1e4) << model.label;
+      EXPECT_NEAR(m.gain_crossover_rad_s(), 32.0, 0.05 * 32.0) << model.label;
+    }
     EXPECT_GT(m.gain_crossover_rad_s(), 25.0) << model.label;
     EXPECT_LT(m.gain_crossover_rad_s(), 42.0) << model.label;
     pm = std::min(pm, m.phase_margin_deg());
     gm = std::min(gm, m.gain_margin_db());
   }
-  // The hand design's stopped piston lies between the two directions; the worse one is its.
+  // The hand design's margins (44 deg, 10.7 dB) are those of the worse direction, easing off.
   EXPECT_NEAR(pm, 44.0, 2.0);
   EXPECT_NEAR(gm, 10.7, 1.0);
 }
