@@ -85,6 +85,13 @@ py::dict Run(const std::vector<IoRecord>& records, const std::optional<IoRecord>
 
 IdentifyOptions Options(int order, int zeros, bool integrator, std::optional<double> skip_s,
                         const std::string& detrend) {
+  // In this front end's own names: the library's message cannot know them.
+  if (order < 1 || order > kMaxDenominatorOrder)
+    throw std::invalid_argument(
+        fmt::format("order={} must be in [1, {}]", order, kMaxDenominatorOrder));
+  if (zeros < 0 || zeros > order - 1)
+    throw std::invalid_argument(fmt::format(
+        "zeros={} must be in [0, {}]: fewer zeros than poles (order={})", zeros, order - 1, order));
   IdentifyOptions o{ModelStructure{order, zeros, integrator}, skip_s, ParseDetrendMode(detrend)};
   o.Validate();
   return o;

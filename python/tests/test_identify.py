@@ -67,3 +67,16 @@ def test_bad_arrays_are_refused_with_the_index():
         hs.identify("abc", u, y, order=3)
     with pytest.raises(ValueError, match="detrend|none, initial"):
         hs.identify(t, u, y, order=3, detrend="quadratic")
+
+
+def test_orders_out_of_range_are_refused_in_python_names():
+    t, u, y = record(*EQ11, seconds=2.0)
+    # The message names Python's arguments, not the CLI's flags, and one limit for both.
+    for order in (0, 11):
+        with pytest.raises(ValueError, match=rf"^order={order} must be in \[1, 10\]$"):
+            hs.identify(t, u, y, order=order)
+    with pytest.raises(ValueError, match=r"^zeros=3 must be in \[0, 2\]"):
+        hs.identify(t, u, y, order=3, zeros=3)
+    with pytest.raises(ValueError) as e:
+        hs.identify(t, u, y, order=0)
+    assert "--" not in str(e.value)

@@ -121,7 +121,7 @@ void PrintRecord(const std::string& file, const RecordReport& r, const RecordCol
       lin.distortion_percent < 1.0 ? "close to linear" : "visibly nonlinear");
 }
 
-// --order N or LOW:HIGH, each a whole number from 1 to 20.
+// --order N or LOW:HIGH, each a whole number from 1 to the fit's kMaxDenominatorOrder.
 std::pair<int, int> ParseOrders(const std::string& text) {
   const auto colon = text.find(':');
   const auto whole = [&](const std::string& part) {
@@ -132,10 +132,11 @@ std::pair<int, int> ParseOrders(const std::string& text) {
     } catch (const std::exception&) {
       used = 0;
     }
-    if (used == 0 || used != part.size() || v < 1 || v > 20)
-      throw std::invalid_argument(fmt::format(
-          "--order {}: give a denominator order N or a range LOW:HIGH, whole numbers from 1 to 20",
-          text));
+    if (used == 0 || used != part.size() || v < 1 || v > kMaxDenominatorOrder)
+      throw std::invalid_argument(
+          fmt::format("--order {}: give a denominator order N or a range LOW:HIGH, whole numbers "
+                      "from 1 to {}",
+                      text, kMaxDenominatorOrder));
     return v;
   };
   if (colon == std::string::npos) return {whole(text), whole(text)};

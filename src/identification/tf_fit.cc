@@ -42,13 +42,14 @@ Eigen::VectorXd Disassemble(const TransferFunction& g, const ModelStructure& m) 
 }  // namespace
 
 void ModelStructure::Validate() const {
-  if (den_order < 1 || den_order > 10)
-    throw std::invalid_argument(fmt::format("--order {} must be in [1, 10]", den_order));
+  if (den_order < 1 || den_order > kMaxDenominatorOrder)
+    throw std::invalid_argument(fmt::format("the denominator order {} must be in [1, {}]",
+                                            den_order, kMaxDenominatorOrder));
   if (num_order < 0 || num_order > den_order - 1)
     throw std::invalid_argument(
-        fmt::format("--zeros {} must be in [0, {}] (strictly proper for --order {})", num_order,
-                    den_order - 1, den_order));
-  if (integrator && den_order < 1) throw std::invalid_argument("--integrator needs --order >= 1");
+        fmt::format("the numerator order (zeros) {} must be in [0, {}]: strictly proper for "
+                    "the denominator order {}",
+                    num_order, den_order - 1, den_order));
 }
 
 TransferFunction FitFrequencyResponse(const std::vector<FrfPoint>& points, const ModelStructure& m,

@@ -12,6 +12,10 @@
 
 namespace hydroservo {
 
+/// The highest denominator order a fit takes: each front end (the CLI's --order, Python's
+/// order=) checks against it and names its own argument.
+inline constexpr int kMaxDenominatorOrder = 10;
+
 struct ModelStructure {
   int den_order = 3;        ///< denominator degree, the integrator included
   int num_order = 0;        ///< numerator degree (zeros)
