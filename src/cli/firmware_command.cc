@@ -14,6 +14,7 @@
 #include "io/atomic_file.h"
 #include "io/metrics_json.h"
 #include "io/scenario_file.h"
+#include "io/toml_reader.h"
 #include "simulation/components.h"
 
 namespace hydroservo::cli {
@@ -75,6 +76,32 @@ std::string Header(const std::string& scenario, const MicrocontrollerLawOptions&
   return text;
 }
 
+// The [controller] table of the scenario file, to place a message at a key's line; nullopt for
+// the built-in scenario or a file without the table.
+struct ControllerTable {
+  toml::table document;
+  const toml::table* controller = nullptr;
+};
+
+ControllerTable ReadControllerTable(const std::string& scenario) {
+  ControllerTable t;
+  if (scenario.empty()) return t;
+  t.document = ParseToml(ReadScenarioText(scenario), scenario);
+  t.controller = t.document["controller"].as_table();
+  return t;
+}
+
+// "FILE:LINE:COLUMN: [controller] KEY ...": at the key's line, or at the table's when the file
+// leaves the key to the reader's default or design; without a table, at the file.
+[[noreturn]] void Refuse(const std::string& scenario, const ControllerTable& t,
+                         const std::string& key, const std::string& message) {
+  if (t.controller == nullptr)
+    throw std::invalid_argument(
+        fmt::format("firmware: {}: [controller] {}",
+                    scenario.empty() ? "the built-in default scenario" : scenario, message));
+  TomlTableReader(*t.controller, scenario, "controller").Fail(key, message);
+}
+
 int Run(const FirmwareOptions& o) {
   const Scenario s = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
   const std::string where = o.scenario.empty() ? "the default scenario" : o.scenario;
@@ -84,14 +111,23 @@ int Run(const FirmwareOptions& o) {
         "firmware: {}: [controller] kind = \"{}\": the firmware runs pd_microcontroller or "
         "pid_microcontroller (it is a PID)",
         where, ControllerKind(s.controller)));
-  // What the firmware can run, as firmware = true requires it (the reader has checked the gains
-  // at their lines when the file says so).
+  // What the firmware can run, as firmware = true requires it; the reader has checked all of it
+  // at its lines when the file says firmware = true, here the file may not.
   law->firmware = true;
+  const ControllerTable table = ReadControllerTable(o.scenario);
+  const auto in_file = [&](const std::string& key) {
+    return table.controller != nullptr && table.controller->contains(key);
+  };
+  if (const std::optional<FirmwareObstacle> obstacle = FindFirmwareObstacle(*law))
+    Refuse(o.scenario, table, obstacle->key, obstacle->Message(!in_file(obstacle->key)));
   const double half_stroke_m = MakePlant(s)->ranges().half_stroke_m;
   FirmwareGains g;
   try {
     law->Validate();
-    g = FirmwareGainsFor(*law, s.sensor, half_stroke_m);
+    g = OnlyKindKeys(s.controller, FirmwareGainsFor(*law, s.sensor, half_stroke_m));
+  } catch (const FirmwareGainError& e) {
+    Refuse(o.scenario, table, e.key(),
+           in_file(e.key()) ? e.what() : std::string(e.what()) + " (the reader's default)");
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(fmt::format("firmware: {}: [controller] {}", where, e.what()));
   }
@@ -114,7 +150,7 @@ void AddFirmwareCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "firmware",
       "write the C header (hs_pid_config.h) with the scenario's PD/PID gains for "
-      "firmware/hs_pid.c\n  example: hydroservo firmware examples/paper_mcu.toml --out fw");
+      "firmware/hs_pid.c");
   cmd->add_option("scenario", o->scenario, "scenario file (TOML); none: the built-in default");
   cmd->add_option("--out", o->out, "output folder for hs_pid_config.h")->capture_default_str();
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });

@@ -36,6 +36,33 @@ int16_t Store(const Format& f, double requested, std::vector<GainQuantization>& 
 
 }  // namespace
 
+std::string FirmwareObstacle::Message(bool designed) const {
+  return fmt::format("{} = {}{} cannot run on the firmware (firmware/hs_pid.c): {}; set {}", key,
+                     value, designed ? " (designed for the plant: the file does not set it)" : "",
+                     why, fix);
+}
+
+std::optional<FirmwareObstacle> FindFirmwareObstacle(const MicrocontrollerLawOptions& o) {
+  const LawOptions& l = o.law;
+  if (l.kind != LawKind::kPid)
+    return FirmwareObstacle{"kind", fmt::format("\"{}_microcontroller\"", ToString(l.kind)),
+                            "it is a PID",
+                            "kind = \"pid_microcontroller\" or \"pd_microcontroller\""};
+  if (l.velocity_feedforward_v_s_per_m != 0.0)
+    return FirmwareObstacle{"velocity_feedforward_v_s_per_m",
+                            fmt::format("{:g} V s/m", l.velocity_feedforward_v_s_per_m),
+                            "it has no feedforward", "velocity_feedforward_v_s_per_m = 0.0"};
+  if (l.acceleration_feedforward_v_s2_per_m != 0.0)
+    return FirmwareObstacle{"acceleration_feedforward_v_s2_per_m",
+                            fmt::format("{:g} V s^2/m", l.acceleration_feedforward_v_s2_per_m),
+                            "it has no feedforward", "acceleration_feedforward_v_s2_per_m = 0.0"};
+  if (l.anti_windup != AntiWindup::kClamping)
+    return FirmwareObstacle{
+        "anti_windup", l.anti_windup == AntiWindup::kNone ? "\"none\"" : "\"back_calculation\"",
+        "its integral is clamped", "anti_windup = \"clamping\""};
+  return std::nullopt;
+}
+
 bool GainQuantization::lossy() const {
   return (requested != 0.0 && stored == 0) || !(std::abs(relative_error) <= 0.01);
 }

@@ -3,6 +3,7 @@
 // units, with the error that the fixed-point formats leave in each.
 
 #include <cstdint>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -51,6 +52,21 @@ class FirmwareGainError : public std::invalid_argument {
  private:
   std::string key_;
 };
+
+/// A setting that firmware/hs_pid.c (a PID with clamping anti-windup and no feedforward) cannot
+/// run, with the value it has and what to set instead.
+struct FirmwareObstacle {
+  std::string key;    ///< the scenario's key: "velocity_feedforward_v_s_per_m"
+  std::string value;  ///< as the file would write it, with its unit: "94.19 V s/m"
+  std::string why;    ///< "the firmware has no feedforward"
+  std::string fix;    ///< "velocity_feedforward_v_s_per_m = 0"
+  /// "KEY = VALUE[ (designed ...)] cannot run on the firmware (firmware/hs_pid.c): WHY; set FIX".
+  /// `designed`: the file does not set the key, its value is the reader's design.
+  std::string Message(bool designed) const;
+};
+
+/// The first setting of these options the firmware cannot run; nullopt when it can run them all.
+std::optional<FirmwareObstacle> FindFirmwareObstacle(const MicrocontrollerLawOptions& o);
 
 /// Kp (V/m), Ki (V/(m s)), Kd (V s/m) and the derivative filter's time constant to the firmware's
 /// Q formats (rounded to nearest).

@@ -20,6 +20,12 @@ std::optional<MicrocontrollerLawOptions> FirmwareLaw(const ControllerOptions& c)
   return std::nullopt;
 }
 
+FirmwareGains OnlyKindKeys(const ControllerOptions& c, FirmwareGains g) {
+  if (std::holds_alternative<MicrocontrollerPdOptions>(c))
+    std::erase_if(g.report, [](const GainQuantization& q) { return q.key == "ki_v_per_m_s"; });
+  return g;
+}
+
 std::string FirmwareReportTable(const FirmwareGains& g, const std::string& indent) {
   std::string out = fmt::format("{}{:<42} {:>12} {:>17} {:>14} {:>9}\n", indent, "key (unit)",
                                 "requested", "firmware", "stands for", "error");

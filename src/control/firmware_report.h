@@ -15,6 +15,10 @@ namespace hydroservo {
 /// Ki = 0), firmware = true or not; nullopt for another kind.
 std::optional<MicrocontrollerLawOptions> FirmwareLaw(const ControllerOptions& c);
 
+/// The gains without the report rows of keys the controller's kind does not have: a
+/// pd_microcontroller runs the firmware's PID with Ki = 0 but has no ki_v_per_m_s key.
+FirmwareGains OnlyKindKeys(const ControllerOptions& c, FirmwareGains g);
+
 /// A header line and one line per gain (key and unit, requested, field = stored integer, what it
 /// stands for, relative error, "(!)" when lossy), each line starting with `indent`.
 std::string FirmwareReportTable(const FirmwareGains& g, const std::string& indent);

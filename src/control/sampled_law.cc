@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "control/firmware_gains.h"
 #include "control/microcontroller_pd.h"
 
 namespace hydroservo {
@@ -17,13 +18,9 @@ void MicrocontrollerLawOptions::Validate() const {
   timing.dac_bits = dac_bits;
   timing.derivative_filter_time_constant_s = derivative_filter_time_constant_s;
   timing.Validate();
-  if (firmware &&
-      (law.kind != LawKind::kPid || law.velocity_feedforward_v_s_per_m != 0.0 ||
-       law.acceleration_feedforward_v_s2_per_m != 0.0 || law.anti_windup != AntiWindup::kClamping))
-    throw std::invalid_argument(
-        "controller firmware = true runs the firmware's PID: kind pid_microcontroller, "
-        "anti_windup = \"clamping\", velocity_feedforward_v_s_per_m = 0 and "
-        "acceleration_feedforward_v_s2_per_m = 0");
+  if (firmware)
+    if (const std::optional<FirmwareObstacle> o = FindFirmwareObstacle(*this))
+      throw std::invalid_argument("controller firmware = true, but " + o->Message(false));
   if (pressure_adc_bits < 0 || pressure_adc_bits > 24)
     throw std::invalid_argument(
         fmt::format("controller pressure_adc_bits = {} must be in [0, 24] (0: no quantization)",

@@ -10,7 +10,8 @@ namespace hydroservo {
 std::optional<FirmwareGains> RunFirmwareGains(const Scenario& s) {
   const std::optional<MicrocontrollerLawOptions> law = FirmwareLaw(s.controller);
   if (!law || !law->firmware) return std::nullopt;
-  return FirmwareGainsFor(*law, s.sensor, MakePlant(s)->ranges().half_stroke_m);
+  return OnlyKindKeys(s.controller,
+                      FirmwareGainsFor(*law, s.sensor, MakePlant(s)->ranges().half_stroke_m));
 }
 
 nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult& r,

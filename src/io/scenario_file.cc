@@ -214,6 +214,12 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
       o.pressure_adc_bits =
           static_cast<int>(t.Integer("pressure_adc_bits", o.pressure_adc_bits, 0, 24));
       o.firmware = t.Boolean("firmware", o.firmware);
+      // What the firmware cannot run is refused at the key to change, or at firmware = true
+      // when the value is the reader's design (the PID's velocity feedforward).
+      if (const auto obstacle = o.firmware ? FindFirmwareObstacle(o) : std::nullopt) {
+        if (t.Has(obstacle->key)) t.Fail(obstacle->key, obstacle->Message(false));
+        t.Fail("firmware", "= true, but " + obstacle->Message(true));
+      }
       try {
         o.Validate();
       } catch (const std::invalid_argument& e) {

@@ -23,7 +23,14 @@ std::string TomlTableReader::Where(std::string_view key) const {
 }
 
 void TomlTableReader::Fail(std::string_view key, const std::string& message) const {
-  throw ScenarioError(fmt::format("{}: {}", Where(key), message));
+  // "[plant] mass_kg = nan must be ...": a message that goes on from the key ("= VALUE ...") or
+  // that names the key itself ("mass_kg = ...") reads as one sentence, not "key: = ..." or
+  // "key: key = ...".
+  if (message.starts_with("= ")) throw ScenarioError(fmt::format("{} {}", Where(key), message));
+  const std::string where = Where(key);
+  if (message.starts_with(std::string(key) + " ") && where.ends_with(key))
+    throw ScenarioError(where.substr(0, where.size() - key.size()) + message);
+  throw ScenarioError(fmt::format("{}: {}", where, message));
 }
 
 bool TomlTableReader::Has(std::string_view key) const { return table_.contains(key); }

@@ -52,17 +52,17 @@ TEST(PressScenario, PressureSensorsNoControllerReadsAreRefused) {
 
 TEST(PressScenario, BadPressureSensorsNameTheLineAndKey) {
   EXPECT_THAT(ErrorOf("[pressure_sensors]\nmin_pressure_pa = 2e6\nmax_pressure_pa = 1e6\n"),
-              HasSubstr("s.toml:3:19: [pressure_sensors] max_pressure_pa: = 1e+06 must be above "
+              HasSubstr("s.toml:3:19: [pressure_sensors] max_pressure_pa = 1e+06 must be above "
                         "min_pressure_pa = 2e+06"));
   // The paper-5.2 plant's supply is 5 MPa.
   EXPECT_THAT(ErrorOf("[pressure_sensors]\nmin_pressure_pa = 6e6\n"),
-              HasSubstr("s.toml:2:19: [pressure_sensors] min_pressure_pa: = 6e+06 must be below "
+              HasSubstr("s.toml:2:19: [pressure_sensors] min_pressure_pa = 6e+06 must be below "
                         "the full scale, the plant's supply_pressure_pa = 5e+06 as "
                         "max_pressure_pa is unset"));
   EXPECT_THAT(ErrorOf("[pressure_sensors]\nadc_bits = 30\n"),
-              HasSubstr("s.toml:2:12: [pressure_sensors] adc_bits: = 30 must be in [0, 24]"));
+              HasSubstr("s.toml:2:12: [pressure_sensors] adc_bits = 30 must be in [0, 24]"));
   EXPECT_THAT(ErrorOf("[pressure_sensors]\nnoise_std_pa = -1\n"),
-              HasSubstr("[pressure_sensors] noise_std_pa: = -1 must be >= 0"));
+              HasSubstr("[pressure_sensors] noise_std_pa = -1 must be >= 0"));
   EXPECT_THAT(ErrorOf("[pressure_sensors]\nrange_pa = 1\n"),
               HasSubstr("unknown key \"range_pa\" in [pressure_sensors]"));
 }
@@ -70,15 +70,15 @@ TEST(PressScenario, BadPressureSensorsNameTheLineAndKey) {
 TEST(PressScenario, BadPressCycleKeysNameTheLineAndKey) {
   const std::string head = "[controller]\nkind = \"press_cycle\"\n";
   EXPECT_THAT(ErrorOf(head + "contact_force_n = 6000\n"),
-              HasSubstr("s.toml:3:19: [controller] contact_force_n: = 6000 must be below "
+              HasSubstr("s.toml:3:19: [controller] contact_force_n = 6000 must be below "
                         "press_force_n = 5000"));
   EXPECT_THAT(ErrorOf(head + "return_position_m = -0.15\n"),
-              HasSubstr("s.toml:3:21: [controller] return_position_m: = -0.15 must lie inside the "
+              HasSubstr("s.toml:3:21: [controller] return_position_m = -0.15 must lie inside the "
                         "stroke (-0.1, 0.1) m (plant half_stroke_m = 0.1)"));
   EXPECT_THAT(ErrorOf(head + "force_kp_v_per_n = 0\n"),
-              HasSubstr("[controller] force_kp_v_per_n: = 0 must be > 0"));
+              HasSubstr("[controller] force_kp_v_per_n = 0 must be > 0"));
   EXPECT_THAT(ErrorOf(head + "dwell_s = -1\n"),
-              HasSubstr("[controller] dwell_s: = -1 must be >= 0"));
+              HasSubstr("[controller] dwell_s = -1 must be >= 0"));
   EXPECT_THAT(ErrorOf(head + "press_force = 1\n"),
               HasSubstr("unknown key \"press_force\" in [controller]"));
 }

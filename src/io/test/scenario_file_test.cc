@@ -90,11 +90,10 @@ TEST(ScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
   EXPECT_THAT(ErrorOf("[plant]\nmass_kg = nan\n"), HasSubstr("must be a finite number"));
   EXPECT_THAT(ErrorOf("[plant\nmass_kg = 1\n"), HasSubstr("s.toml:1:"));
   EXPECT_THAT(ErrorOf("[plant\nmass_kg = 1\n"), HasSubstr("malformed TOML"));
-  EXPECT_THAT(
-      ErrorOf("[controller]\nkind = \"pid\"\n"),
-      HasSubstr("[controller] kind: = \"pid\" is not allowed; allowed: pd_microcontroller"));
+  EXPECT_THAT(ErrorOf("[controller]\nkind = \"pid\"\n"),
+              HasSubstr("[controller] kind = \"pid\" is not allowed; allowed: pd_microcontroller"));
   EXPECT_THAT(ErrorOf("[controller]\nsample_period_s = 0\n"),
-              HasSubstr("s.toml:2:19: [controller] sample_period_s: = 0 must be > 0"));
+              HasSubstr("s.toml:2:19: [controller] sample_period_s = 0 must be > 0"));
   EXPECT_THAT(ErrorOf("[controller]\ndelay_samples = 1.5\n"), HasSubstr("must be a whole number"));
   EXPECT_THAT(ErrorOf("[plant]\nparameter_set = \"x\"\n"),
               HasSubstr("allowed: paper-5.2, paper-table1"));
