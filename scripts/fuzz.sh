@@ -10,9 +10,9 @@ export CCACHE_BASEDIR="$PWD"
 seconds=${1:-60}
 CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DHYDROSERVO_FUZZ=ON -DHYDROSERVO_BUILD_TESTS=OFF -DHYDROSERVO_BUILD_BENCH=OFF >/dev/null
-cmake --build build/fuzz -j "$(nproc)" --target fuzz_scenario fuzz_ranges
+cmake --build build/fuzz -j "$(nproc)" --target fuzz_scenario fuzz_ranges fuzz_csv
 passed=0
-for name in scenario ranges; do
+for name in scenario ranges csv; do
   harness="$PWD/build/fuzz/fuzz_$name"
   corpus="$PWD/fuzz/corpus/$name"
   scratch=$(mktemp -d)

@@ -25,5 +25,5 @@ echo "== sanitizer tests"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
 
-echo "== fuzzing (libFuzzer, 60 s a harness after replaying the corpus)"
-./scripts/fuzz.sh 60
+echo "== fuzzing (libFuzzer, 45 s a harness after replaying the corpus)"
+./scripts/fuzz.sh 45

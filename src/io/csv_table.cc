@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -113,29 +114,41 @@ std::vector<double> CsvTable::Column(const std::string& name) const {
 }
 
 CsvTable ReadCsv(const std::string& path) {
-  std::ifstream in(path);
+  if (std::filesystem::is_directory(path))
+    throw CsvError(fmt::format("{}: a folder, not a data file", path));
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw CsvError(fmt::format("{}: cannot open the data file (does it exist?)", path));
-  CsvTable t;
-  t.file = path;
-  std::string header;
-  if (!std::getline(in, header) || Trim(header).empty())
-    throw CsvError(fmt::format("{}:1: empty file; expected a header row of column names", path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  return ParseCsv(text.str(), path);
+}
+
+CsvTable ParseCsv(std::string_view text, const std::string& file) {
   std::vector<std::string> lines;
-  for (std::string line; std::getline(in, line);) lines.push_back(line);
-  const auto first_row = std::find_if(lines.begin(), lines.end(), [](const std::string& l) {
+  for (std::size_t at = 0; at < text.size();) {
+    const std::size_t end = std::min(text.find('\n', at), text.size());
+    lines.emplace_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  CsvTable t;
+  t.file = file;
+  if (lines.empty() || Trim(lines.front()).empty())
+    throw CsvError(fmt::format("{}:1: empty file; expected a header row of column names", file));
+  const std::string header = lines.front();
+  const auto first_row = std::find_if(lines.begin() + 1, lines.end(), [](const std::string& l) {
     return l.find_first_not_of(" \t\r") != std::string::npos;
   });
   t.separator =
       DetectSeparator(header, first_row == lines.end() ? "" : *first_row, t.separator_note);
   t.names = Split(header, t.separator);
   t.fields.resize(t.names.size());
-  int line_number = 1;
-  for (const std::string& line : lines) {
-    ++line_number;
+  for (std::size_t i = 1; i < lines.size(); ++i) {
+    const std::string& line = lines[i];
+    const int line_number = static_cast<int>(i) + 1;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::vector<std::string> fields = Split(line, t.separator);
     if (fields.size() != t.names.size())
-      throw CsvError(fmt::format("{}:{}: {} fields, the header has {}", path, line_number,
+      throw CsvError(fmt::format("{}:{}: {} fields, the header has {}", file, line_number,
                                  fields.size(), t.names.size()));
     for (std::size_t c = 0; c < fields.size(); ++c) t.fields[c].push_back(fields[c]);
     t.row_lines.push_back(line_number);

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace hydroservo {
@@ -42,5 +43,9 @@ std::string UnitOf(const std::string& header_name);
 
 /// @throws CsvError for a missing file, an empty file or a row with the wrong number of fields.
 CsvTable ReadCsv(const std::string& path);
+
+/// The table in `text`, its errors naming `file`.
+/// @throws CsvError as ReadCsv.
+CsvTable ParseCsv(std::string_view text, const std::string& file);
 
 }  // namespace hydroservo

@@ -29,7 +29,12 @@ TimeUnit ParseTimeUnit(const std::string& text) {
 
 RecordFile ReadRecord(const std::string& path, const RecordColumns& columns,
                       std::size_t min_samples) {
-  const CsvTable table = ReadCsv(path);
+  return RecordFromTable(ReadCsv(path), columns, min_samples);
+}
+
+RecordFile RecordFromTable(const CsvTable& table, const RecordColumns& columns,
+                           std::size_t min_samples) {
+  const std::string& path = table.file;
   const std::string time_header = table.names[table.Index(columns.time)];
   RecordFile file{
       {path, table.Column(columns.time), table.Column(columns.input), table.Column(columns.output)},

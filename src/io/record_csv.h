@@ -5,6 +5,7 @@
 #include <string>
 
 #include "identification/record.h"
+#include "io/csv_table.h"
 
 namespace hydroservo {
 
@@ -37,5 +38,10 @@ struct RecordFile {
 ///         or fewer than min_samples rows.
 RecordFile ReadRecord(const std::string& path, const RecordColumns& columns,
                       std::size_t min_samples);
+
+/// The record in a table already read (ReadCsv, ParseCsv).
+/// @throws CsvError as ReadRecord.
+RecordFile RecordFromTable(const CsvTable& table, const RecordColumns& columns,
+                           std::size_t min_samples);
 
 }  // namespace hydroservo
