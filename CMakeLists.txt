@@ -165,6 +165,8 @@ add_executable(hydroservo
   src/cli/analyze_command.cc
   src/cli/c2d_command.cc
   src/cli/coefficients.cc
+  src/cli/progress.cc
+  src/cli/help_examples.cc
   src/cli/format.cc
   src/cli/experiment_command.cc
   src/cli/identify_command.cc
@@ -185,7 +187,9 @@ if(HYDROSERVO_FUZZ)
   add_executable(fuzz_ranges fuzz/ranges_fuzz.cc src/cli/coefficients.cc)
   target_include_directories(fuzz_ranges PRIVATE src)
   target_link_libraries(fuzz_ranges PRIVATE fmt::fmt)
-  foreach(harness fuzz_scenario fuzz_ranges)
+  add_executable(fuzz_csv fuzz/csv_fuzz.cc)
+  target_link_libraries(fuzz_csv PRIVATE hydroservo_core)
+  foreach(harness fuzz_scenario fuzz_ranges fuzz_csv)
     target_link_options(${harness} PRIVATE -fsanitize=fuzzer)
   endforeach()
 endif()
@@ -207,6 +211,9 @@ if(HYDROSERVO_BUILD_TESTS)
   target_compile_definitions(hydroservo_tests PRIVATE
     HYDROSERVO_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/examples"
     HYDROSERVO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/golden")
+  # The command line's own helpers (ranges, the progress line) are not in the library.
+  target_sources(hydroservo_tests PRIVATE src/cli/coefficients.cc src/cli/progress.cc)
+  target_link_libraries(hydroservo_tests PRIVATE CLI11::CLI11)
   gtest_discover_tests(hydroservo_tests DISCOVERY_TIMEOUT 60)
   # The command line as a user runs it: exit codes, messages, output files.
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh

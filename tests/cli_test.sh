@@ -117,10 +117,10 @@ run c2d --num 1 --den "1 1" --ts 0.1 --method simpson
 check "an unknown c2d method is refused" fails_with "allowed: zoh, foh, tustin, backward_euler, matched"
 
 # experiment and identify
-run experiment --freqs 1:1:6 --periods 4 --settle-s 0.5 --out "$work/exp"
+run experiment --freqs-hz 1:6:6 --periods 4 --settle-s 0.5 --out "$work/exp"
 check "experiment writes one CSV per frequency" [ "$(ls "$work/exp" | wc -l)" -eq 6 ]
 check "experiment prints the measured response" grep -q "distortion" "$work/out"
-run experiment --signal multisine --freqs 1:1:6 --periods 3 --settle-s 0.5 --out "$work/ms"
+run experiment --signal multisine --freqs-hz 1:6:6 --periods 3 --settle-s 0.5 --out "$work/ms"
 check "a multisine record" [ -s "$work/ms/multisine.csv" ]
 run identify "$work"/exp/*.csv --order 3 --integrator --validate "$work/ms/multisine.csv" \
   --bode-file "$work/id_bode.csv" --json
@@ -208,7 +208,7 @@ assert j["open_loop"]["stable"] is False and j["open_loop"]["step"]["bounded"] i
 ' "$work/out"
 run params --spool-position-m 1 --load-pressure-pa 0
 check "params refuses a spool beyond its stops" fails_with "spool position 1 m must lie within the stops"
-run experiment --freqs 2 --periods 1 --out "$work/one_period"
+run experiment --freqs-hz 2 --periods 1 --out "$work/one_period"
 check "a sine test of one period runs" [ "$code" -eq 0 ]
 : >"$work/a_file"
 run reproduce --out "$work/a_file"
@@ -218,7 +218,7 @@ check "--version answers with the version" grep -q "^hydroservo [0-9]*\.[0-9]*\.
 run sweep --vary plant.mass_kg=5,abc
 check "a bad sweep value gets no polynomial hint" not grep -q "highest power first" "$work/err"
 run sweep --vary plant.mass_kg=5:10:1000001
-check "an over-long LO:HI:N says the limits" fails_with "LO:HI:N needs a whole N from 2 to 1000000"
+check "an over-long LO:HI:N says the limits" fails_with "LO:HI:N, N values from LO to HI with a whole N from 2 to 1000000"
 
 # compare and the controller kinds
 run compare --controllers pd,pid,smc --json
@@ -357,7 +357,7 @@ import json, sys
 r = json.load(open(sys.argv[1]))["records"][0]
 assert r["distortion_percent"] < 1, r
 ' "$work/id_plain.json"
-run experiment --signal chirp --freqs 1,6 --duration-s 8 --out "$work/chirp"
+run experiment --signal chirp --freqs-hz 1,6 --duration-s 8 --out "$work/chirp"
 run identify "$work/chirp/chirp.csv" --order 3 --integrator --bode-file "$work/b4.csv"
 check "a chirp's distortion is not reported" grep -q "distortion not defined: the input is not periodic" "$work/out"
 check "a chirp is not called nonlinear" not grep -q "visibly nonlinear" "$work/out"
@@ -387,7 +387,7 @@ check "a write that fails still shows the model" eval '[ "$code" -ne 0 ] && grep
 run experiment --amplitude 12 --out "$work/amp"
 check "an amplitude above the valve's 10 V is refused" fails_with "allowed: (0, 10\] V"
 check "and nothing is written" not [ -e "$work/amp" ]
-run experiment --freqs 1,600 --out "$work/nyq"
+run experiment --freqs-hz 1,600 --out "$work/nyq"
 check "a frequency above the output's Nyquist is refused" fails_with "600 Hz is not below the Nyquist frequency 500 Hz"
 run identify "$work/ms/multisine.csv" --order 3 --integrator --skip-s -1
 check "a negative --skip-s is refused" fails_with "skip-s -1: must be >= 0 s"
@@ -410,7 +410,7 @@ tc 'lap_pa_m = 6e-4\n'
 check "a lap beyond the spool stroke is refused" fails_with 'tc.toml:3:12: .*lap_pa_m. < max_spool_position_m = 0.0005 m'
 tc '[external_force]\nkind = "workpiece"\nworkpiece_position_m = 0.2\n'
 check "a workpiece outside the stroke is refused at its line" \
-  fails_with 'tc.toml:5:24: \[external_force\] workpiece_position_m: .*inside the stroke'
+  fails_with 'tc.toml:5:24: \[external_force\] workpiece_position_m .*inside the stroke'
 check "and nothing is written" not [ -e "$work/tc" ]
 tc '[controller]\nkind = "feedback_linearization_microcontroller"\n'
 check "a controller the plant cannot run is refused at its kind" \
@@ -579,7 +579,7 @@ printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\n\nkp_v_per_m
 run simulate "$work/fw_kp.toml" --out "$work/fw_kp"
 # int16 Q8 holds 32767/256 counts per count = 6399.8 V/m at 0.02 counts per count per V/m.
 check "a Kp the firmware cannot hold is refused at its line, in V/m" \
-  fails_with "fw_kp.toml:5:14: \\[controller\\] kp_v_per_m: kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
+  fails_with "fw_kp.toml:5:14: \\[controller\\] kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
 check "the refused run writes nothing" [ ! -e "$work/fw_kp" ]
 
 # Issue 11.4: `hydroservo firmware` writes the header to flash, or refuses what the firmware cannot run.
@@ -591,17 +591,17 @@ check "the header compiles as C99" cc -std=c99 -pedantic -Wall -Wextra -Werror -
   -I"$examples/../firmware" -include "$work/fw_header/hs_pid_config.h" -x c /dev/null
 printf '[controller]\nkind = "pid_microcontroller"\n' >"$work/fw_ff.toml"
 run firmware "$work/fw_ff.toml" --out "$work/fw_ff"
-check "firmware refuses a PID with the designed feedforward" \
-  fails_with "fw_ff.toml: \\[controller\\] controller firmware = true runs the firmware's PID: .*velocity_feedforward_v_s_per_m = 0"
+check "firmware refuses a PID with the designed feedforward, naming it and what to set" \
+  fails_with "fw_ff.toml:1:1: \\[controller\\] velocity_feedforward_v_s_per_m = 94.19[0-9]* V s/m (designed for the plant: the file does not set it) cannot run on the firmware (firmware/hs_pid.c): it has no feedforward; set velocity_feedforward_v_s_per_m = 0.0"
 check "the refused header is not written" [ ! -e "$work/fw_ff" ]
 printf '[controller]\nkind = "state_feedback_microcontroller"\n' >"$work/fw_sf.toml"
 run firmware "$work/fw_sf.toml"
-check "firmware refuses a state feedback" fails_with "fw_sf.toml: \\[controller\\] controller firmware = true runs the firmware's PID: kind pid_microcontroller"
+check "firmware refuses a state feedback at its kind" fails_with 'fw_sf.toml:2:8: \[controller\] kind = "state_feedback_microcontroller" cannot run on the firmware (firmware/hs_pid.c): it is a PID; set kind = "pid_microcontroller" or "pd_microcontroller"'
 run firmware "$examples/paper_continuous.toml"
 check "firmware refuses a continuous controller by kind" fails_with 'kind = "pd_continuous": the firmware runs pd_microcontroller or pid_microcontroller'
 printf '[controller]\nkind = "pd_microcontroller"\nkp_v_per_m = 1e7\n' >"$work/fw_big.toml"
 run firmware "$work/fw_big.toml" --out "$work/fw_big"
-check "firmware refuses a gain beyond its format in V/m" fails_with "kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
+check "firmware refuses a gain beyond its format in V/m, at its line" fails_with "fw_big.toml:3:14: \\[controller\\] kp_v_per_m = 1e+07 V/m does not fit the firmware's kp_q8 (int16): at most 6399.8 V/m"
 
 # Issue 11.10: time stamps print as the grid's decimals (0.938, not 0.9380000000000001).
 check "signals.csv times are the grid's decimals" \
@@ -619,6 +619,85 @@ run identify "$work/cl_step/signals.csv" --order 3 --skip-s 0.5 --input referenc
 check "--skip-s on the time-domain path is warned of" grep -q "warning: --skip-s applies to the frequency estimates only" "$work/err"
 run identify "$work/cl_step/signals.csv" --order 3 --delay-s 2 --input reference_m --output position_m --bode-file "$work/cl_bode.csv"
 check "a delay longer than half the record is refused" fails_with 'leaves less than half of the record'
+
+# Issue 11.10: one range syntax, LO:HI:N, with the unit in the option (or its help).
+run analyze --bode 0:10:5 --bode-file "$work/b0.csv"
+check "a Bode range from 0 is refused with the form and the rule" \
+  fails_with "bode 0:10:5: write LO:HI:N, N values from LO to HI in equal ratios, 0 < LO < HI,"
+run analyze --bode 1:1000:4 --bode-file "$work/b4.csv"
+check "--bode LO:HI:N is logspace in rad/s" \
+  eval '[ "$(cut -d, -f1 "$work/b4.csv" | sed 1d | tr "\n" " ")" = "1 10 100 1000 " ]'
+run experiment --freqs 1:1:3 --periods 1 --settle-s 0.2 --out "$work/old_freqs"
+check "the old --freqs START:STEP:STOP still runs, warned of with its LO:HI:N" \
+  eval '[ "$code" -eq 0 ] && grep -q "write --freqs-hz 1:3:3 (LO:HI:N, in Hz" "$work/err" && [ "$(ls "$work/old_freqs" | wc -l)" -eq 3 ]'
+run experiment --freqs-hz 1:3:5 --periods 1 --settle-s 0.2 --out "$work/new_freqs"
+check "--freqs-hz 1:3:5 runs 1, 1.5, 2, 2.5 and 3 Hz" \
+  eval '[ "$code" -eq 0 ] && [ "$(grep -cE "^ +(1|1.5|2|2.5|3) " "$work/out")" -eq 5 ]'
+run experiment --freqs 1:0.5:3 --freqs-hz 1:3:5 --out "$work/both_freqs"
+check "--freqs and --freqs-hz together are refused" eval '[ "$code" -ne 0 ] && [ ! -e "$work/both_freqs" ]'
+
+# Every subcommand's --help ends with an example, and the short examples run as written.
+"$bin" --help | sed -n '/^Subcommands:/,$p' | awk 'NR > 1 && NF { print $1 }' >"$work/commands.txt"
+check "the subcommands are listed" [ "$(wc -l <"$work/commands.txt")" -ge 13 ]
+while read -r command; do
+  run "$command" --help
+  check "$command --help ends with an example of $command" \
+    eval 'grep -q "^Examples\?:$" "$work/out" && grep -q "^  hydroservo $command " "$work/out"'
+done <"$work/commands.txt"
+run analyze --help
+check "analyze --help gives --pd's units for both plants" \
+  eval 'tr -s " \n" " " <"$work/out" | grep -q "V/cm and V s/cm on paper-eq11 .* V/m and V s/m with --linearize"'
+mkdir -p "$work/ex" && ln -s "$examples" "$work/ex/examples"
+for command in params simulate bench analyze c2d experiment identify plot sweep firmware; do
+  "$bin" "$command" --help | sed -n 's/^  hydroservo //p' >"$work/ex/lines.txt"
+  while read -r line; do
+    # shellcheck disable=SC2086  # the example's words, split as a shell would
+    (cd "$work/ex" && eval "\"\$bin\" $line" >/dev/null 2>"$work/ex/err")
+    check "the example runs: hydroservo $line" [ $? -eq 0 ]
+  done <"$work/ex/lines.txt"
+done
+
+# Issue 11.11: progress on a terminal only, and never with --quiet.
+tty_sweep() {  # the sweep under a pseudo-terminal; its stdout and stderr both in $work/tty.txt
+  script -qec "'$bin' sweep --vary plant.mass_kg=5:20:3000 --jobs 1 --plot none --out '$work/tty_sweep' $*" \
+    /dev/null >"$work/tty.txt" 2>&1
+}
+if command -v script >/dev/null; then
+  tty_sweep
+  check "a sweep on a terminal shows its progress, rewritten in place" \
+    eval 'grep -aq "sweep: [0-9]*/3000 runs ([0-9]* %)" "$work/tty.txt" && [ "$(grep -ao "/3000 runs (" "$work/tty.txt" | wc -l)" -ge 2 ]'
+  check "the progress line is erased before the summary" \
+    eval 'grep -aq "$(printf "\r\033\\[K")hydroservo sweep: 3000 run(s)" "$work/tty.txt"'
+  tty_sweep --quiet
+  check "--quiet shows no progress on a terminal" \
+    eval 'grep -aq "hydroservo sweep: 3000 run(s)" "$work/tty.txt" && not grep -aq "runs (" "$work/tty.txt"'
+fi
+run sweep --vary plant.mass_kg=5:20:3000 --jobs 1 --plot none --out "$work/pipe_sweep"
+check "no progress when stderr is not a terminal (CI, a pipe)" eval '[ "$code" -eq 0 ] && [ ! -s "$work/err" ]'
+
+# Messages a new user found: each one names its line and key and says what to set.
+run firmware "$examples/paper_mcu.toml" --out "$work/fw_pd"
+check "a pd_microcontroller's firmware report has no Ki row (the kind has no such key)" \
+  eval '[ "$code" -eq 0 ] && not grep -q ki_v_per_m_s "$work/out" && not grep -q ki_v_per_m_s "$work/fw_pd/hs_pid_config.h"'
+check "nor has its metrics.json" not grep -q '"key": "ki_v_per_m_s"' "$work/fw_kd/metrics.json"
+printf '[controller]\nkind = "pid_microcontroller"\nfirmware = true\n' >"$work/fw_pid.toml"
+run simulate "$work/fw_pid.toml" --out "$work/fw_pid"
+check "firmware = true on a PID names the designed feedforward at the firmware line" \
+  fails_with 'fw_pid.toml:3:12: \[controller\] firmware = true, but velocity_feedforward_v_s_per_m = 94.19[0-9]* V s/m (designed for the plant: the file does not set it) cannot run on the firmware (firmware/hs_pid.c): it has no feedforward; set velocity_feedforward_v_s_per_m = 0.0'
+printf 'velocity_feedforward_v_s_per_m = 0.0\n' >>"$work/fw_pid.toml"
+run simulate "$work/fw_pid.toml" --out "$work/fw_pid"
+check "with the feedforward set to 0 it runs, and reports Ki" \
+  eval '[ "$code" -eq 0 ] && grep -q "ki_v_per_m_s (V/(m s))" "$work/out"'
+printf '[controller]\nkind = "pid_microcontroller"\nfirmware = true\nvelocity_feedforward_v_s_per_m = 50\n' >"$work/fw_vff.toml"
+run simulate "$work/fw_vff.toml" --out "$work/fw_vff"
+check "a feedforward the file sets is refused at its own line" \
+  fails_with 'fw_vff.toml:4:34: \[controller\] velocity_feedforward_v_s_per_m = 50 V s/m cannot run on the firmware'
+printf '[plant]\nmass_kg = nan\n' >"$work/nan.toml"
+run simulate "$work/nan.toml" --out "$work/nan"
+check "a NaN parameter reads as one sentence, without ': ='" \
+  eval 'fails_with "nan.toml:2:11: \[plant\] mass_kg = nan must be a finite number" && not grep -q ": =" "$work/err"'
+run identify "$work" --order 3
+check "a folder given as a record is named as such" fails_with "is a folder\|a folder, not a data file"
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -222,15 +222,7 @@ void PrintSystem(const char* title, const Json& j) {
 
 void WriteBode(const AnalyzeOptions& o, const TransferFunction& loop,
                const TransferFunction& closed) {
-  std::string text = o.bode;
-  for (char& c : text)
-    if (c == ':') c = ' ';
-  const std::vector<double> parts = ParseNumbers("--bode", text);
-  if (parts.size() != 3 || !(parts[0] > 0) || !(parts[1] > parts[0]) || parts[2] < 2 ||
-      parts[2] > 1e6 || parts[2] != std::floor(parts[2]))
-    throw std::invalid_argument(
-        "--bode takes FMIN:FMAX:N in rad/s with 0 < FMIN < FMAX and 2 <= N <= 1e6 points");
-  const std::vector<double> w = LogSpace(parts[0], parts[1], static_cast<int>(parts[2]));
+  const std::vector<double> w = ParseGrid("--bode", o.bode, Spacing::kLogarithmic);
   const std::vector<BodePoint> l = Bode(loop, w), t = Bode(closed, w);
   std::string csv =
       "frequency_rad_s,magnitude_db,phase_deg,closed_loop_magnitude_db,closed_loop_phase_deg\n";
@@ -379,7 +371,9 @@ void AddAnalyzeCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "analyze", "poles, zeros, step metrics, margins and Routh for a plant and its closed loop");
   cmd->add_option("--plant", o->plant, "built-in plant: paper-eq11 (the default)");
-  cmd->add_option("--num", o->num, "plant numerator coefficients, highest power first");
+  cmd->add_option("--num", o->num,
+                  "plant numerator coefficients, highest power first (s in rad/s; the gain in "
+                  "output units per V)");
   cmd->add_option("--den", o->den, "plant denominator coefficients, highest power first");
   cmd->add_option("--linearize", o->linearize,
                   "linearize the plant of this scenario (command V to position m)");
@@ -394,15 +388,25 @@ void AddAnalyzeCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--velocity-m-s", o->velocity_m_s,
                   "operating point for --linearize: the piston's velocity (m/s; positive extends)")
       ->capture_default_str();
-  cmd->add_option("--pd", o->pd, "KP,KD: C(s) = Kp + Kd s in series, unity feedback (eq. 13-15)");
-  cmd->add_option("--pid", o->pid, "KP,KI,KD,TF: C(s) = Kp + Ki/s + Kd s/(Tf s + 1)");
+  cmd->add_option("--pd", o->pd,
+                  "KP,KD: C(s) = Kp + Kd s in series, unity feedback (eq. 13-15), in the plant's "
+                  "units: V/cm and V s/cm on paper-eq11 (its output is in cm: the paper's Kp = "
+                  "10), V/m and V s/m with --linearize (Kp = 1000 is the same gain)");
+  cmd->add_option("--pid", o->pid,
+                  "KP,KI,KD,TF: C(s) = Kp + Ki/s + Kd s/(Tf s + 1): Kp in V per output unit "
+                  "(V/cm on paper-eq11, V/m with --linearize), Ki in V/(unit s), Kd in V s/unit, "
+                  "Tf in s");
   cmd->add_option("--place", o->place,
-                  "ZETA,WN: the PD gains for a dominant pair (third-order plant)");
-  cmd->add_option("--bode", o->bode, "FMIN:FMAX:N (rad/s): write the Bode data as CSV");
+                  "ZETA,WN: the PD gains for a dominant pair of damping ZETA and natural "
+                  "frequency WN (rad/s), on a third-order plant");
+  cmd->add_option("--bode", o->bode,
+                  "LO:HI:N: write the Bode data of the open and the closed loop as CSV at N "
+                  "frequencies from LO to HI rad/s in equal ratios (logspace), or at a list "
+                  "W1,W2,... (rad/s)");
   cmd->add_option("--bode-file", o->bode_file, "where --bode writes")->capture_default_str();
-  cmd->add_option(
-         "--settling-threshold", o->step.settling_threshold,
-         "settling band as a fraction of the peak error (stepinfo's SettlingTimeThreshold)")
+  cmd->add_option("--settling-threshold", o->step.settling_threshold,
+                  "settling band as a fraction of the peak error, 0.02 = 2 % (stepinfo's "
+                  "SettlingTimeThreshold)")
       ->capture_default_str();
   cmd->add_option_function<std::string>(
       "--rise-limits",

@@ -19,7 +19,8 @@ namespace {
 
 struct ExperimentCliOptions {
   std::string scenario;
-  std::string freqs = "1:0.5:6";
+  std::string freqs_hz = "1:6:11";
+  std::string freqs_start_step_stop;  ///< the old --freqs START:STEP:STOP
   std::string signal = "sine";
   std::string out = "hydroservo-experiment";
   ExperimentOptions experiment;
@@ -27,7 +28,17 @@ struct ExperimentCliOptions {
 
 int Run(ExperimentCliOptions o) {
   const Scenario base = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
-  o.experiment.frequencies_hz = ParseRange("--freqs", o.freqs);
+  if (!o.freqs_start_step_stop.empty()) {
+    // The old option, kept working for scripts that have it: its START:STEP:STOP cannot be
+    // given to --freqs-hz, whose LO:HI:N reads the same three numbers differently.
+    o.experiment.frequencies_hz = ParseRange("--freqs", o.freqs_start_step_stop);
+    fmt::print(stderr,
+               "hydroservo: warning: --freqs START:STEP:STOP is the old form; write --freqs-hz {} "
+               "(LO:HI:N, in Hz, as every range)\n",
+               StartStepStopAsGrid(o.freqs_start_step_stop));
+  } else {
+    o.experiment.frequencies_hz = ParseGrid("--freqs-hz", o.freqs_hz);
+  }
   if (o.signal == "sine") {
     o.experiment.kind = ExcitationKind::kSine;
   } else if (o.signal == "multisine") {
@@ -78,7 +89,14 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
       "experiment", "run identification experiments (sine tests, multisine, chirp) on the model");
   cmd->add_option("scenario", o->scenario,
                   "scenario file whose plant is tested (default built-in)");
-  cmd->add_option("--freqs", o->freqs, "START:STEP:STOP or a list, in Hz")->capture_default_str();
+  cmd->add_option("--freqs-hz", o->freqs_hz,
+                  "excitation frequencies (Hz): LO:HI:N, N from LO to HI, or a list F1,F2,...; "
+                  "a multisine or chirp spans the lowest to the highest")
+      ->capture_default_str();
+  cmd->add_option("--freqs", o->freqs_start_step_stop,
+                  "the old form START:STEP:STOP (Hz); write --freqs-hz LO:HI:N")
+      ->group("")
+      ->excludes("--freqs-hz");
   cmd->add_option("--signal", o->signal, "sine (one run per frequency), multisine or chirp")
       ->capture_default_str();
   cmd->add_option("--amplitude", o->experiment.amplitude_v,

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
+#include "cli/help_examples.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   hydroservo::cli::AddCompareCommand(app, exit_code);
   hydroservo::cli::AddTuneCommand(app, exit_code);
   hydroservo::cli::AddFirmwareCommand(app, exit_code);
+  hydroservo::cli::AddHelpExamples(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

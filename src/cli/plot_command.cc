@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "io/atomic_file.h"
 #include "io/csv_table.h"
 #include "report/csv_figures.h"
@@ -15,23 +16,28 @@
 namespace hydroservo::cli {
 namespace {
 
-int Run(const std::string& dir) {
+int Run(const std::string& dir, bool quiet) {
   if (!std::filesystem::is_directory(dir))
     throw std::invalid_argument(fmt::format("{}: not a folder of hydroservo output", dir));
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".csv") files.push_back(e.path());
   std::sort(files.begin(), files.end());
+  ProgressLine progress("plot", quiet);
   std::vector<Figure> figures;
-  for (const auto& path : files)
-    if (auto f = FigureForTable(ReadCsv(path.string()), path.stem().string()))
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    progress.Count(static_cast<long>(i), static_cast<long>(files.size()), "CSV files read");
+    if (auto f = FigureForTable(ReadCsv(files[i].string()), files[i].stem().string()))
       figures.push_back(*f);
+  }
   if (figures.empty())
     throw std::invalid_argument(fmt::format(
         "{}: no signals or Bode CSV files to plot (from simulate, experiment, analyze --bode or "
         "identify)",
         dir));
+  progress.Stage(fmt::format("drawing {} figure(s)", figures.size()));
   const std::vector<std::string> svgs = RenderFigures(figures, dir);
+  progress.Clear();
   std::vector<ReportSection> sections;
   for (std::size_t i = 0; i < figures.size(); ++i)
     sections.push_back({figures[i].name, "", {}, {svgs[i]}});
@@ -46,11 +52,13 @@ int Run(const std::string& dir) {
 
 void AddPlotCommand(CLI::App& app, int& exit_code) {
   auto dir = std::make_shared<std::string>();
+  auto quiet = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "plot", "plot the signals and Bode CSV files of a folder (SVG, PNG and an HTML report)");
   cmd->add_option("dir", *dir, "folder written by simulate, experiment, analyze or identify")
       ->required();
-  cmd->callback([dir, &exit_code] { exit_code = Run(*dir); });
+  AddQuietFlag(*cmd, *quiet);
+  cmd->callback([dir, quiet, &exit_code] { exit_code = Run(*dir, *quiet); });
 }
 
 }  // namespace hydroservo::cli

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "io/atomic_file.h"
 #include "report/html_report.h"
 #include "report/render.h"
@@ -14,10 +15,14 @@
 namespace hydroservo::cli {
 namespace {
 
-int Run(const std::string& out) {
+int Run(const std::string& out, bool quiet) {
   CreateOutputFolder(out);  // before the minutes of work, not after
+  ProgressLine progress("reproduce", quiet);
+  progress.Stage("running the paper's experiments on the model");
   Reproduction r = Reproduce();
+  progress.Stage(fmt::format("drawing {} figures", r.figures.size()));
   const std::vector<std::string> svgs = RenderFigures(r.figures, out);
+  progress.Clear();
   for (std::size_t i = 0; i < svgs.size(); ++i)
     r.sections[static_cast<std::size_t>(r.figure_section[i])].svg.push_back(svgs[i]);
   const std::string report = (std::filesystem::path(out) / "report.html").string();
@@ -39,11 +44,13 @@ int Run(const std::string& out) {
 
 void AddReproduceCommand(CLI::App& app, int& exit_code) {
   auto out = std::make_shared<std::string>("hydroservo-reproduce");
+  auto quiet = std::make_shared<bool>(false);
   CLI::App* cmd = app.add_subcommand(
       "reproduce", "run the paper's experiments on the model and compare with its numbers");
   cmd->add_option("--out", *out, "folder for the report, the figures and the table")
       ->capture_default_str();
-  cmd->callback([out, &exit_code] { exit_code = Run(*out); });
+  AddQuietFlag(*cmd, *quiet);
+  cmd->callback([out, quiet, &exit_code] { exit_code = Run(*out, *quiet); });
 }
 
 }  // namespace hydroservo::cli

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
@@ -7,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "control/firmware_report.h"
 #include "io/atomic_file.h"
 #include "io/metrics_json.h"
@@ -25,6 +27,7 @@ struct SimulateOptions {
   std::string scenario;
   std::string out = "hydroservo-out";
   bool json = false;
+  bool quiet = false;
 };
 
 std::string Describe(const Scenario& s) {
@@ -138,11 +141,26 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
              (dir / "metrics.json").string());
 }
 
+// A long run shows how far it has come: the simulator polls at every output instant.
+SimulationResult SimulateWithProgress(const Scenario& s, bool quiet) {
+  ProgressLine progress("simulate", quiet);
+  if (!progress.enabled()) return Simulate(s);
+  const double instants = std::floor(s.duration_s / s.output_step_s + 1e-9) + 1.0;
+  double polled = 0.0;
+  return Simulate(s, true, [&] {
+    ++polled;
+    if (progress.DrawDue())
+      progress.Fraction(
+          polled / instants,
+          fmt::format("t = {:.4g} of {:g} s", (polled - 1.0) * s.output_step_s, s.duration_s));
+  });
+}
+
 int Run(const SimulateOptions& o) {
   const Scenario s = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
   const std::string name =
       o.scenario.empty() ? "the paper's closed loop (built-in default scenario)" : o.scenario;
-  const SimulationResult r = Simulate(s);
+  const SimulationResult r = SimulateWithProgress(s, o.quiet);
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
   const std::optional<FirmwareGains> firmware = RunFirmwareGains(s);
   // On stderr: a gain the firmware drops or moves by more than 1 % runs another loop.
@@ -174,6 +192,7 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "output folder for signals.csv and metrics.json")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print metrics.json to standard output");
+  AddQuietFlag(*cmd, o->quiet);
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }
 

@@ -15,6 +15,7 @@
 
 #include "cli/coefficients.h"
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "io/sweep_manifest.h"
@@ -33,6 +34,7 @@ struct SweepCliOptions {
   std::string plot = "summary";
   SweepOptions sweep;
   bool json = false;
+  bool quiet = false;
 };
 
 // The responses figure draws the first runs only: a family of more lines is unreadable.
@@ -192,7 +194,12 @@ int Run(SweepCliOptions o) {
   std::vector<SweepRow> responses;
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
   const auto start = std::chrono::steady_clock::now();
+  ProgressLine progress("sweep", o.quiet);
+  const long shard_runs = (plan.size() - o.sweep.shard_index + o.sweep.shard_count) /
+                          o.sweep.shard_count;  // the runs i with i % N == K - 1
+  long finished = 0;
   const SweepSummary done = RunSweep(base, file, plan, o.sweep, [&](SweepRow& row) {
+    progress.Count(++finished, shard_runs, "runs");
     put(SweepRowCsv(row));
     table.flush();  // a study stopped half-way leaves the rows it finished
     if (o.json) json.push_back(RowJson(plan.keys(), row));
@@ -228,7 +235,9 @@ int Run(SweepCliOptions o) {
     figures.push_back(summary.figure);
   }
   if (!responses.empty()) figures.push_back(ResponsesFigure(plan.keys(), responses));
+  if (!figures.empty()) progress.Stage("drawing the figures");
   if (!figures.empty()) RenderFigures(figures, o.out);
+  progress.Clear();
 
   if (o.json) {
     std::puts(json.dump(2).c_str());
@@ -249,10 +258,13 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd =
       app.add_subcommand("sweep", "parameter study: a grid or Monte Carlo, in parallel");
   cmd->add_option("scenario", o->scenario, "scenario file (TOML); none: the built-in default");
-  cmd->add_option("--vary", o->vary, "KEY=V1,V2,... or KEY=LO:HI:N, KEY as plant.mass_kg");
+  cmd->add_option("--vary", o->vary,
+                  "KEY=LO:HI:N (N values from LO to HI, both included) or KEY=V1,V2,..., in the "
+                  "key's unit (plant.mass_kg: kg); repeat for a grid of several keys");
   cmd->add_option("--monte-carlo", o->sweep.monte_carlo, "number of random draws");
   cmd->add_option("--seed", o->sweep.seed, "seed of the draws")->capture_default_str();
-  cmd->add_option("--spread", o->spread, "KEY=REL: relative standard deviation of KEY");
+  cmd->add_option("--spread", o->spread,
+                  "KEY=REL: relative standard deviation of KEY about its value (0.1 = 10 %)");
   cmd->add_option("--jobs", o->sweep.jobs, "threads (default: all cores)");
   cmd->add_option("--shard", o->shard, "K/N: run only the K-th of N disjoint slices");
   cmd->add_option("--merge", o->merge, "join the sweep.csv of these shard folders");
@@ -262,6 +274,7 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
                   "key; all: also the responses of the first 20 runs")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print the rows as JSON");
+  AddQuietFlag(*cmd, o->quiet);
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }
 

@@ -31,10 +31,11 @@ Scenario Driven(const Scenario& base, const Reference& excitation, const Experim
 }  // namespace
 
 void ExperimentOptions::Validate() const {
-  if (frequencies_hz.empty()) throw std::invalid_argument("--freqs: give at least one frequency");
+  if (frequencies_hz.empty())
+    throw std::invalid_argument("--freqs-hz: give at least one frequency");
   for (double f : frequencies_hz)
     if (!(f > 0.0) || !std::isfinite(f))
-      throw std::invalid_argument(fmt::format("--freqs: {:g} Hz must be > 0", f));
+      throw std::invalid_argument(fmt::format("--freqs-hz: {:g} Hz must be > 0", f));
   if (!(amplitude_v > 0.0)) throw std::invalid_argument("--amplitude must be > 0 V");
   if (periods < 1) throw std::invalid_argument("--periods must be >= 1");
   if (!(settle_s >= 0.0)) throw std::invalid_argument("--settle-s must be >= 0");
@@ -70,10 +71,11 @@ std::vector<ExperimentRun> PlanExperiment(const Scenario& base, const Experiment
   const double nyquist_hz = 0.5 / base.output_step_s;
   for (double f : o.frequencies_hz)
     if (!(f < nyquist_hz))
-      throw std::invalid_argument(fmt::format(
-          "--freqs: {:g} Hz is not below the Nyquist frequency {:g} Hz of the output step {:g} s; "
-          "allowed: (0, {:g}) Hz",
-          f, nyquist_hz, base.output_step_s, nyquist_hz));
+      throw std::invalid_argument(
+          fmt::format("--freqs-hz: {:g} Hz is not below the Nyquist frequency {:g} Hz of the "
+                      "output step {:g} s; "
+                      "allowed: (0, {:g}) Hz",
+                      f, nyquist_hz, base.output_step_s, nyquist_hz));
   std::vector<ExperimentRun> runs;
   // Durations land on the output grid, so the record ends after whole periods.
   const auto on_grid = [&](double t) {

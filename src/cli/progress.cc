@@ -1,0 +1,139 @@
+#include "cli/progress.h"
+
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+#include <fmt/format.h>
+#include <CLI/CLI.hpp>
+
+namespace hydroservo::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+bool IsTerminal(std::FILE* f) { return f != nullptr && isatty(fileno(f)) == 1; }
+
+std::size_t Columns(std::FILE* f) {
+  winsize w{};
+  if (!IsTerminal(f) || ioctl(fileno(f), TIOCGWINSZ, &w) != 0 || w.ws_col == 0) return 0;
+  return w.ws_col;
+}
+
+// "7 s", "2 min 05 s", "1 h 02 min".
+std::string Duration(double s) {
+  const long whole = std::lround(std::max(0.0, s));
+  if (whole < 60) return fmt::format("{} s", whole);
+  if (whole < 3600) return fmt::format("{} min {:02} s", whole / 60, whole % 60);
+  return fmt::format("{} h {:02} min", whole / 3600, whole % 3600 / 60);
+}
+
+}  // namespace
+
+bool ProgressWanted(bool quiet) {
+  if (quiet || !IsTerminal(stderr)) return false;
+  const char* term = std::getenv("TERM");
+  return term == nullptr || std::strcmp(term, "dumb") != 0;
+}
+
+void AddQuietFlag(CLI::App& command, bool& quiet) {
+  command.add_flag("-q,--quiet", quiet,
+                   "no progress line on the terminal (it never shows when stderr is not one)");
+}
+
+ProgressLine::ProgressLine(std::string label, std::FILE* out, ProgressTiming timing)
+    : label_(std::move(label)),
+      out_(out),
+      timing_(timing),
+      width_(Columns(out)),
+      start_(Clock::now()) {}
+
+ProgressLine::ProgressLine(std::string label, bool quiet)
+    : ProgressLine(std::move(label), ProgressWanted(quiet) ? stderr : nullptr) {}
+
+ProgressLine::~ProgressLine() { Clear(); }
+
+bool ProgressLine::DrawDue() {
+  if (out_ == nullptr) return false;
+  std::lock_guard lock(mutex_);
+  return DueLocked(Clock::now());
+}
+
+bool ProgressLine::DueLocked(Clock::time_point now) const {
+  return now - start_ >= timing_.first_draw &&
+         (!drawn_ || now - last_draw_ >= timing_.min_interval);
+}
+
+void ProgressLine::Draw(const std::string& text) {
+  std::string line = label_ + ": " + text;
+  // A line longer than the terminal wraps, and "\r" would then rewrite only its last row.
+  if (width_ > 1 && line.size() >= width_) line.resize(width_ - 1);
+  std::fputs(("\r" + line + "\x1b[K").c_str(), out_);
+  std::fflush(out_);
+  drawn_ = true;
+  last_draw_ = Clock::now();
+}
+
+void ProgressLine::Count(long done, long total, std::string_view unit) {
+  if (!DrawDue()) return;
+  const double share = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
+  Fraction(share, fmt::format("{}/{} {}", done, total, unit));
+}
+
+void ProgressLine::Fraction(double done, std::string_view detail) {
+  if (out_ == nullptr) return;
+  StopTicker();
+  const Clock::time_point now = Clock::now();
+  std::lock_guard lock(mutex_);
+  if (!DueLocked(now)) return;
+  const double elapsed_s = std::chrono::duration<double>(now - start_).count();
+  const double share = std::clamp(done, 0.0, 1.0);
+  std::string text = fmt::format("{} ({:.0f} %), {}", detail, 100.0 * share, Duration(elapsed_s));
+  // The rate so far predicts the rest once there is something to go on.
+  if (share > 0.0 && share < 1.0 && elapsed_s >= 1.0)
+    text += ", about " + Duration(elapsed_s * (1.0 - share) / share) + " left";
+  Draw(text);
+}
+
+void ProgressLine::Stage(std::string_view text) {
+  if (out_ == nullptr) return;
+  StopTicker();
+  {
+    std::lock_guard lock(mutex_);
+    stage_ = text;
+  }
+  ticker_ = std::jthread([this](std::stop_token stop) {
+    std::unique_lock lock(mutex_);
+    while (!stop.stop_requested()) {
+      const Clock::time_point now = Clock::now();
+      if (now - start_ >= timing_.first_draw)
+        Draw(fmt::format("{}, {}", stage_,
+                         Duration(std::chrono::duration<double>(now - start_).count())));
+      const auto wait = std::max<Clock::duration>(std::chrono::seconds(1),
+                                                  start_ + timing_.first_draw - Clock::now());
+      ticker_wake_.wait_for(lock, stop, wait, [] { return false; });
+    }
+  });
+}
+
+void ProgressLine::StopTicker() {
+  if (!ticker_.joinable()) return;
+  ticker_.request_stop();
+  ticker_.join();
+}
+
+void ProgressLine::Clear() {
+  if (out_ == nullptr) return;
+  StopTicker();
+  std::lock_guard lock(mutex_);
+  if (!drawn_) return;
+  std::fputs("\r\x1b[K", out_);
+  std::fflush(out_);
+  drawn_ = false;
+}
+
+}  // namespace hydroservo::cli
