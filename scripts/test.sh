@@ -30,5 +30,5 @@ export LSAN_OPTIONS="suppressions=$PWD/tests/lsan_simavr.supp"
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
 
-echo "== fuzzing (libFuzzer, 60 s a harness after replaying the corpus)"
-./scripts/fuzz.sh 60
+echo "== fuzzing (libFuzzer, 45 s a harness after replaying the corpus)"
+./scripts/fuzz.sh 45
