@@ -144,6 +144,7 @@ add_library(hydroservo_core STATIC
   src/report/reproduction_json.cc
   src/report/verdict.cc
   src/report/csv_figures.cc
+  src/report/decimate.cc
   src/io/scenario_override.cc
   src/io/sweep_manifest.cc
   src/study/sweep.cc
@@ -195,6 +196,8 @@ if(HYDROSERVO_BUILD_BENCH)
   target_link_libraries(hydroservo_bench_baseline PRIVATE hydroservo_core)
   add_executable(hydroservo_bench_identify bench/identify_long_record.cc)
   target_link_libraries(hydroservo_bench_identify PRIVATE hydroservo_core)
+  add_executable(hydroservo_bench_sweep bench/sweep_throughput.cc)
+  target_link_libraries(hydroservo_bench_sweep PRIVATE hydroservo_core)
 endif()
 
 if(HYDROSERVO_BUILD_TESTS)
@@ -232,6 +235,11 @@ if(HYDROSERVO_BUILD_TESTS)
   add_test(NAME report_in_browser
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report_browser_test.sh
                    $<TARGET_FILE:hydroservo>)
+  # A sweep as a Slurm job array on a one-node cluster the test starts (skips where it cannot).
+  add_test(NAME slurm_sweep
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/slurm_sweep_test.sh
+                   $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(slurm_sweep PROPERTIES SKIP_REGULAR_EXPRESSION "slurm_sweep: SKIPPED")
 endif()
 
 # After enable_testing(): python/ adds the pytest run to ctest.

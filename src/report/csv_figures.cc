@@ -39,7 +39,7 @@ Figure TimeResponses(const CsvTable& t, const std::string& name) {
   if (Has(t, "reference_m")) {
     const std::vector<double> r = Scaled(Values(t, "reference_m"), 1e3);
     if (std::any_of(r.begin(), r.end(), [](double v) { return std::isfinite(v); }))
-      position.insert(position.begin(), {"reference", time, r, false, true});
+      position.insert(position.begin(), {"reference", time, r, false, LineDash::kDashed});
   }
   Figure f{name, {plot("position", "position (mm)", position)}};
   const struct {
@@ -48,10 +48,10 @@ Figure TimeResponses(const CsvTable& t, const std::string& name) {
     const char* label;
     double scale;
   } others[] = {{"velocity_m_s", "velocity", "velocity (m/s)", 1.0},
-                {"load_pressure_pa", "load pressure", "P_L (MPa)", 1e-6},
-                {"spool_position_m", "spool position", "x_v (mm)", 1e3},
+                {"load_pressure_pa", "load pressure", "P_{L} (MPa)", 1e-6},
+                {"spool_position_m", "spool position", "x_{v} (mm)", 1e3},
                 {"command_v", "valve command", "u (V)", 1.0},
-                {"load_flow_m3_s", "load flow", "Q_L (l/min)", 6e4}};
+                {"load_flow_m3_s", "load flow", "Q_{L} (l/min)", 6e4}};
   for (const auto& o : others)
     if (Has(t, o.column))
       f.plots.push_back(
@@ -62,8 +62,8 @@ Figure TimeResponses(const CsvTable& t, const std::string& name) {
     const char* title;
     const char* label;
     double scale;
-  } pairs[] = {{"piston_force_n", "piston, A1 P1 - A2 P2", "external_force_n", "external", "forces",
-                "F (kN)", 1e-3},
+  } pairs[] = {{"piston_force_n", "piston, A_{1} P_{1} - A_{2} P_{2}", "external_force_n",
+                "external", "forces", "F (kN)", 1e-3},
                {"cap_pressure_pa", "cap chamber", "rod_pressure_pa", "rod chamber",
                 "chamber pressures", "P (MPa)", 1e-6}};
   for (const auto& o : pairs)  // each right below the position: pressures, then forces

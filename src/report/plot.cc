@@ -1,12 +1,14 @@
 #include "report/plot.h"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <filesystem>
 #include <iterator>
 #include <map>
-#include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "report/decimate.h"
 
 namespace hydroservo {
 namespace {
@@ -21,64 +23,189 @@ std::string Quoted(const std::string& s) {
   return out + "\"";
 }
 
-}  // namespace
-
-std::string GnuplotScript(const Figure& f, ImageFormat format, const std::string& output_path) {
-  const int height = 330 * static_cast<int>(f.plots.size()) + 40;
-  std::string s;
-  if (format == ImageFormat::kSvg) {
-    s += fmt::format("set terminal svg size 900,{} dynamic font 'sans,12' background '#ffffff'\n",
-                     height);
-  } else {
-    s += fmt::format("set terminal pngcairo size 900,{} font 'sans,10'\n", height);
+// The characters a reader sees of a label: the marks' braces do not count.
+std::size_t ShownLength(const std::string& text) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((text[i] == '_' || text[i] == '^') && i + 1 < text.size() && text[i + 1] == '{') {
+      ++i;
+      continue;
+    }
+    if (text[i] == '}') continue;
+    if ((static_cast<unsigned char>(text[i]) & 0xC0) != 0x80) ++n;  // one per UTF-8 character
   }
-  s += fmt::format("set output {}\n", Quoted(output_path));
-  s += "set grid lc rgb '#dddddd'\nset key outside right top box opaque\nset tics nomirror\n";
-  s += fmt::format("set multiplot layout {},1\n", f.plots.size());
+  return n;
+}
+
+const char* DashType(LineDash d) {
+  switch (d) {
+    case LineDash::kDashed:
+      return "dt (10,6)";
+    case LineDash::kDotted:
+      return "dt (2,4)";
+    case LineDash::kDashDot:
+      return "dt (12,5,2,5)";
+    case LineDash::kSolid:
+      break;
+  }
+  return "dt solid";
+}
+
+// The x range a plot's autoscale covers at least: its series' finite x (positive on a log axis).
+PixelColumns ColumnsOf(const Plot& p) {
+  PixelColumns c;
+  c.log_x = p.log_x;
+  // Two columns per pixel: a browser zoomed to 200 % or a high-density screen still finds each
+  // of its columns' extremes.
+  c.count = 2 * kFigureWidthPx;
+  double lo = INFINITY, hi = -INFINITY;
+  for (const PlotSeries& s : p.series)
+    for (double x : s.x)
+      if (std::isfinite(x) && (!p.log_x || x > 0.0)) {
+        lo = std::min(lo, x);
+        hi = std::max(hi, x);
+      }
+  if (lo <= hi) {
+    c.x_lo = lo;
+    c.x_hi = hi;
+  }
+  return c;
+}
+
+void AppendData(std::string& s, const PlotSeries& series, const PixelColumns& columns) {
+  const std::size_t n = std::min(series.x.size(), series.y.size());
+  const std::span<const double> x(series.x.data(), n), y(series.y.data(), n);
+  std::vector<std::size_t> kept;
+  if (series.points) {  // every marker is drawn
+    kept.resize(n);
+    for (std::size_t i = 0; i < n; ++i) kept[i] = i;
+  } else {
+    kept = DecimatedIndices(x, y, columns);
+  }
+  auto out = std::back_inserter(s);
+  bool gap = true;  // no blank line before the first point
+  for (std::size_t i : kept) {
+    if (std::isfinite(x[i]) && std::isfinite(y[i])) {
+      fmt::format_to(out, "{} {}\n", x[i], y[i]);
+      gap = false;
+    } else if (!gap) {
+      s += '\n';  // gnuplot breaks the line at a blank line
+      gap = true;
+    }
+  }
+}
+
+// The plots of one figure, drawn from the datablocks $f<figure>_<series> defined before.
+void AppendPlots(std::string& s, const Figure& f, int figure) {
   // One colour per label across the figure, so a line keeps its colour from plot to plot.
   static constexpr const char* kPalette[] = {"#0072b2", "#d55e00", "#009e73", "#cc79a7",
                                              "#e69f00", "#56b4e9", "#000000", "#f0e442"};
   std::map<std::string, std::size_t> colour;
+  // Every plot of the figure gets the same margins, so that their axes line up: the left one
+  // holds the tick labels and the axis label, the right one the longest legend entry.
+  std::size_t longest = 0;
+  for (const Plot& p : f.plots)
+    if (p.legend)
+      for (const PlotSeries& series : p.series)
+        longest = std::max(longest, ShownLength(series.label));
+  // A proportional font is wider than gnuplot's estimate for some text: a fifth more, and the
+  // sample line, the gaps and the box around them.
+  const int right = longest == 0 ? 3 : static_cast<int>(std::ceil(1.2 * longest)) + 10;
+  fmt::format_to(std::back_inserter(s), "set lmargin 12\nset rmargin {}\n", right);
+  fmt::format_to(std::back_inserter(s), "set multiplot layout {},1\n", f.plots.size());
   int block = 0;
   for (const Plot& p : f.plots) {
-    s += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", Quoted(p.title),
-                     Quoted(p.x_label), Quoted(p.y_label));
+    s += fmt::format("set title {}\nset xlabel {}\nset ylabel {}\n", GnuplotText(p.title),
+                     GnuplotText(p.x_label), GnuplotText(p.y_label));
     s += p.legend ? "set key\n" : "unset key\n";
     s += p.log_x ? "set logscale x\nset format x '10^{%L}'\n"
                  : "unset logscale x\nset format x '% h'\n";
     std::string plot = "plot ";
     for (std::size_t i = 0; i < p.series.size(); ++i) {
       const PlotSeries& series = p.series[i];
-      const std::string name = fmt::format("$d{}", block++);
-      s += name + " << EOD\n";
-      for (std::size_t k = 0; k < series.x.size(); ++k)
-        if (std::isfinite(series.x[k]) && std::isfinite(series.y[k]))
-          s += fmt::format("{} {}\n", series.x[k], series.y[k]);
-      s += "EOD\n";
       const std::size_t c = colour.emplace(series.label, colour.size()).first->second;
-      plot += fmt::format("{}{} using 1:2 with {} lw 2 {} lc rgb '{}' title {}", i ? ", " : "",
-                          name, series.points ? "points pt 7 ps 0.8" : "lines",
-                          series.dashed ? "dt 2" : "dt 1", kPalette[c % std::size(kPalette)],
-                          Quoted(series.label));
+      plot += fmt::format("{}$f{}_{} using 1:2 with {} lc rgb '{}' title {}", i ? ", " : "", figure,
+                          block++,
+                          series.points ? std::string("points pt 7 ps 0.8")
+                                        : fmt::format("lines lw 2 {}", DashType(series.dash)),
+                          kPalette[c % std::size(kPalette)], GnuplotText(series.label));
     }
     s += plot + "\n";
   }
   s += "unset multiplot\nset output\n";
-  return s;
 }
 
-void RenderFigure(const Figure& f, ImageFormat format, const std::string& output_path) {
-  const std::string script = GnuplotScript(f, format, output_path);
-  FILE* pipe = popen("gnuplot 2>&1", "w");
-  if (pipe == nullptr)
-    throw std::runtime_error(fmt::format("figure {}: cannot start gnuplot", f.name));
-  std::fwrite(script.data(), 1, script.size(), pipe);
-  const int status = pclose(pipe);
-  if (status != 0)
-    throw std::runtime_error(fmt::format(
-        "figure {}: gnuplot failed (status {}); is it installed? scripts/setup.sh installs "
-        "gnuplot-nox",
-        f.name, status));
+}  // namespace
+
+std::string GnuplotText(const std::string& text) {
+  std::string out;
+  int depth = 0;  // inside a mark's braces
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if ((c == '_' || c == '^') && i + 1 < text.size() && text[i + 1] == '{') {
+      out += c;
+      out += '{';
+      ++i;
+      ++depth;
+    } else if (c == '}' && depth > 0) {
+      out += c;
+      --depth;
+    } else if (c == '_' || c == '^' || c == '@' || c == '&' || c == '~' || c == '{' || c == '}' ||
+               c == '\\') {
+      out += '\\';  // enhanced text's escape; Quoted doubles it for the double-quoted string
+      out += c;
+    } else {
+      out += c;
+    }
+  }
+  return Quoted(out);
+}
+
+std::string PlainText(const std::string& text) {
+  std::string out;
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if ((text[i] == '_' || text[i] == '^') && i + 1 < text.size() && text[i + 1] == '{') {
+      out += text[i++];
+      ++depth;
+    } else if (text[i] == '}' && depth > 0) {
+      --depth;
+    } else {
+      out += text[i];
+    }
+  }
+  return out;
+}
+
+std::string GnuplotScript(const std::vector<Figure>& figures, const std::string& dir) {
+  std::string s =
+      "set grid lc rgb '#dddddd'\nset key outside right top box opaque\n"
+      "set tics nomirror\n";
+  for (std::size_t n = 0; n < figures.size(); ++n) {
+    const Figure& f = figures[n];
+    fmt::format_to(std::back_inserter(s), "print {}\n", Quoted("hydroservo figure " + f.name));
+    int block = 0;
+    for (const Plot& p : f.plots) {
+      const PixelColumns columns = ColumnsOf(p);
+      for (const PlotSeries& series : p.series) {
+        fmt::format_to(std::back_inserter(s), "$f{}_{} << EOD\n", n, block++);
+        AppendData(s, series, columns);
+        s += "EOD\n";
+      }
+    }
+    const int height = 330 * static_cast<int>(f.plots.size()) + 40;
+    const std::filesystem::path stem = std::filesystem::path(dir) / f.name;
+    fmt::format_to(std::back_inserter(s),
+                   "set terminal svg size {},{} dynamic enhanced font 'sans,12' background "
+                   "'#ffffff'\nset output {}\n",
+                   kFigureWidthPx, height, Quoted(stem.string() + ".svg"));
+    AppendPlots(s, f, static_cast<int>(n));
+    fmt::format_to(std::back_inserter(s),
+                   "set terminal pngcairo size {},{} enhanced font 'sans,10'\nset output {}\n",
+                   kFigureWidthPx, height, Quoted(stem.string() + ".png"));
+    AppendPlots(s, f, static_cast<int>(n));
+  }
+  return s;
 }
 
 }  // namespace hydroservo

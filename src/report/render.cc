@@ -1,21 +1,104 @@
 #include "report/render.h"
 
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+extern char** environ;
+
 namespace hydroservo {
+namespace {
+
+constexpr const char* kFigureMark = "hydroservo figure ";
+
+struct FileCloser {
+  void operator()(std::FILE* f) const { std::fclose(f); }
+};
+using TempFile = std::unique_ptr<std::FILE, FileCloser>;
+
+TempFile NewTempFile() {
+  TempFile f(std::tmpfile());
+  if (!f)
+    throw std::runtime_error(
+        fmt::format("figures: cannot create a temporary file: {}", std::strerror(errno)));
+  return f;
+}
+
+std::string ReadAll(std::FILE* f) {
+  std::rewind(f);
+  std::string text;
+  char buffer[4096];
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof buffer, f)) > 0;) text.append(buffer, n);
+  return text;
+}
+
+// Gnuplot's messages, each line after a figure mark prefixed with that figure; the figure of the
+// last mark, the one gnuplot was drawing when it stopped.
+std::string Attributed(const std::string& messages, std::string& figure) {
+  std::istringstream in(messages);
+  std::string out;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind(kFigureMark, 0) == 0) {
+      figure = line.substr(std::strlen(kFigureMark));
+      continue;
+    }
+    if (!line.empty()) out += fmt::format("gnuplot (figure {}): {}\n", figure, line);
+  }
+  return out;
+}
+
+// Runs gnuplot on the script: the script from a temporary file on its stdin, its stdout and
+// stderr to another, so that neither side waits on a full pipe.
+void RunGnuplot(const std::string& script) {
+  TempFile input = NewTempFile(), output = NewTempFile();
+  if (std::fwrite(script.data(), 1, script.size(), input.get()) != script.size() ||
+      std::fflush(input.get()) != 0)
+    throw std::runtime_error("figures: cannot write the gnuplot script to a temporary file");
+  std::rewind(input.get());
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fileno(input.get()), STDIN_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fileno(output.get()), STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fileno(output.get()), STDERR_FILENO);
+  char name[] = "gnuplot";
+  char* argv[] = {name, nullptr};
+  pid_t pid = 0;
+  const int spawned = posix_spawnp(&pid, name, &actions, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (spawned != 0)
+    throw std::runtime_error(
+        fmt::format("figures: cannot run gnuplot ({}); scripts/setup.sh installs gnuplot-nox",
+                    std::strerror(spawned)));
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) throw std::runtime_error("figures: lost the gnuplot process");
+  std::string figure = "(before the first)";
+  const std::string messages = Attributed(ReadAll(output.get()), figure);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(
+        fmt::format("figure {}: gnuplot failed (status {}):\n{}", figure, status, messages));
+  std::fputs(messages.c_str(), stderr);
+}
+
+}  // namespace
 
 std::vector<std::string> RenderFigures(const std::vector<Figure>& figures, const std::string& dir) {
+  if (figures.empty()) return {};
+  RunGnuplot(GnuplotScript(figures, dir));
   std::vector<std::string> svgs;
   for (const Figure& f : figures) {
-    const std::filesystem::path stem = std::filesystem::path(dir) / f.name;
-    const std::string svg_path = stem.string() + ".svg";
-    RenderFigure(f, ImageFormat::kSvg, svg_path);
-    RenderFigure(f, ImageFormat::kPng, stem.string() + ".png");
+    const std::string svg_path = (std::filesystem::path(dir) / f.name).string() + ".svg";
     std::ifstream in(svg_path);
     std::ostringstream text;
     text << in.rdbuf();

@@ -1,5 +1,6 @@
 #include "report/reproduction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <stdexcept>
@@ -33,6 +34,22 @@ RunMetrics SettledMetrics(const SignalLog& log, const Reference& reference, cons
 }
 
 std::string G(double v, int digits = 4) { return fmt::format("{:.{}g}", v, digits); }
+
+// a - b at a's instants, b interpolated linearly between its own (and held beyond its ends).
+PlotSeries Difference(const std::string& label, const PlotSeries& a, const PlotSeries& b) {
+  PlotSeries d{label, a.x, {}};
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < a.x.size(); ++i) {
+    while (j + 2 < b.x.size() && b.x[j + 1] < a.x[i]) ++j;
+    double at = b.y.empty() ? NAN : b.y[j];
+    if (j + 1 < b.x.size() && b.x[j + 1] > b.x[j]) {
+      const double w = std::clamp((a.x[i] - b.x[j]) / (b.x[j + 1] - b.x[j]), 0.0, 1.0);
+      at = b.y[j] + w * (b.y[j + 1] - b.y[j]);
+    }
+    d.y.push_back(a.y[i] - at);
+  }
+  return d;
+}
 
 PlotSeries FromLog(const std::string& label, const SignalLog& log, std::string_view signal,
                    double scale = 1.0) {
@@ -191,24 +208,35 @@ void ClosedLoop(Reproduction& out) {
            "time (s)",
            "position (mm)",
            {}};
+  // The microcontroller's curve lies within a millimetre of the continuous one, and the sampled
+  // eq. 11 within a fraction of one of eq. 11: each pair is a solid line under a dashed one, and
+  // the plot below draws what separates them.
   pos.series.push_back(FromLog("reference", mcu_log, "reference_m", 1e3));
-  pos.series.back().dashed = true;
+  pos.series.back().dash = LineDash::kDotted;
   pos.series.push_back(FromLog("nonlinear, microcontroller 1 kHz", mcu_log, "position_m", 1e3));
   pos.series.push_back(FromLog("nonlinear, continuous PD", cont_log, "position_m", 1e3));
+  pos.series.back().dash = LineDash::kDashed;
   PlotSeries linear{"linear eq. 11", lin.t_s, {}};
   for (double y : lin.y) linear.y.push_back(39.0 * y);
   pos.series.push_back(linear);
   PlotSeries linear_d{"linear eq. 11, sampled 1 kHz", lin_d.t_s, {}};
   for (double y : lin_d.y) linear_d.y.push_back(39.0 * y);
-  linear_d.dashed = true;
+  linear_d.dash = LineDash::kDashed;
   pos.series.push_back(linear_d);
   Plot vel{"velocity (paper Figs. 21-22)", "time (s)", "velocity (m/s)", {}};
   vel.series.push_back(FromLog("nonlinear, microcontroller 1 kHz", mcu_log, "velocity_m_s"));
   vel.series.push_back(FromLog("nonlinear, continuous PD", cont_log, "velocity_m_s"));
+  vel.series.back().dash = LineDash::kDashed;
   PlotSeries linear_v{"linear eq. 11", lin_v.t_s, {}};
   for (double v : lin_v.y) linear_v.y.push_back(0.039 * v);
   vel.series.push_back(linear_v);
-  step.plots = {pos, vel};
+  Plot diff{"what the position plot hides: the sampled loops against the continuous ones",
+            "time (s)",
+            "difference (mm)",
+            {Difference("microcontroller - continuous PD", pos.series[1], pos.series[2]),
+             Difference("eq. 11 sampled - eq. 11", linear_d, linear)}};
+  diff.series.back().dash = LineDash::kDashed;
+  step.plots = {pos, diff, vel};
   out.sections.push_back({"Closed loop: step and velocity responses",
                           "The paper's loop with the gains of its experiments, on the linear model "
                           "of eq. 11 and on the nonlinear 5-state model, continuous and sampled by "
@@ -221,17 +249,17 @@ void ClosedLoop(Reproduction& out) {
   Figure signals{"closed_loop_signals", {}};
   Plot pl{"load pressure",
           "time (s)",
-          "P_L (MPa)",
+          "P_{L} (MPa)",
           {FromLog("microcontroller", mcu_log, "load_pressure_pa", 1e-6)}};
   Plot sp{"spool position",
           "time (s)",
-          "x_v (mm)",
+          "x_{v} (mm)",
           {FromLog("microcontroller", mcu_log, "spool_position_m", 1e3)}};
   Plot cmd{
       "valve command", "time (s)", "u (V)", {FromLog("microcontroller", mcu_log, "command_v")}};
   Plot flow{"load flow",
             "time (s)",
-            "Q_L (l/min)",
+            "Q_{L} (l/min)",
             {FromLog("microcontroller", mcu_log, "load_flow_m3_s", 6e4)}};
   signals.plots = {pl, sp, cmd, flow};
   out.figures.push_back(signals);
@@ -335,8 +363,8 @@ void ParameterEffects(Reproduction& out) {
   };
   const std::vector<Study> studies{
       {"leakage",
-       "leakage C_tm",
-       "m^3/(s Pa)",
+       "leakage C_{tm}",
+       "m^{3}/(s Pa)",
        &PlantParameters::leakage_m3_per_s_pa,
        {7.52e-13, 7.52e-12, 7.52e-11},
        1.0},
@@ -381,10 +409,11 @@ void ParameterEffects(Reproduction& out) {
       const RunMetrics m = ComputeMetrics(log, s.reference, true);
       p.series.push_back(
           FromLog(fmt::format("{} = {:g} {}", st.label, v, st.unit), log, "position_m", 1e3));
-      table.rows.push_back(
-          {st.label, fmt::format("{:g} {}", v, st.unit), m.rise_time_s ? G(*m.rise_time_s) : "-",
-           m.overshoot_percent ? G(*m.overshoot_percent, 3) : "-", G(m.final_position_m * 1e3, 5),
-           G(m.max_abs_load_pressure_pa * 1e-6, 3)});
+      table.rows.push_back({PlainText(st.label), PlainText(fmt::format("{:g} {}", v, st.unit)),
+                            m.rise_time_s ? G(*m.rise_time_s) : "-",
+                            m.overshoot_percent ? G(*m.overshoot_percent, 3) : "-",
+                            G(m.final_position_m * 1e3, 5),
+                            G(m.max_abs_load_pressure_pa * 1e-6, 3)});
     }
     f.plots = {p};
     figures.push_back(f);

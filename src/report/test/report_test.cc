@@ -1,3 +1,6 @@
+#include <algorithm>
+#include <cmath>
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -14,16 +17,49 @@ TEST(Plot, ScriptCarriesTheDataLabelsAndUnits) {
            {{"a \"quoted\" title",
              "time (s)",
              "position (mm)",
-             {{"measured", {0.0, 1.0}, {2.0, 3.0}, true, false}},
+             {{"measured", {0.0, 1.0}, {2.0, 3.0}, true}},
              true}}};
-  const std::string s = GnuplotScript(f, ImageFormat::kSvg, "/tmp/x.svg");
+  const std::string s = GnuplotScript({f}, "/tmp");
+  EXPECT_THAT(s, HasSubstr("print \"hydroservo figure demo\""));
   EXPECT_THAT(s, HasSubstr("set terminal svg"));
+  EXPECT_THAT(s, HasSubstr("set output \"/tmp/demo.svg\""));
+  EXPECT_THAT(s, HasSubstr("set terminal pngcairo"));
+  EXPECT_THAT(s, HasSubstr("set output \"/tmp/demo.png\""));
   EXPECT_THAT(s, HasSubstr("set title \"a \\\"quoted\\\" title\""));
   EXPECT_THAT(s, HasSubstr("set xlabel \"time (s)\""));
   EXPECT_THAT(s, HasSubstr("set logscale x"));
-  EXPECT_THAT(s, HasSubstr("$d0 << EOD\n0 2\n1 3\nEOD"));
+  EXPECT_THAT(s, HasSubstr("$f0_0 << EOD\n0 2\n1 3\nEOD"));
   EXPECT_THAT(s, HasSubstr("with points"));
   EXPECT_THAT(s, HasSubstr("title \"measured\""));
+  // The data once, drawn twice: SVG and PNG from one datablock.
+  EXPECT_EQ(s.find("$f0_0 << EOD"), s.rfind("$f0_0 << EOD"));
+}
+
+TEST(Plot, TextIsLiteralButForSubscriptsAndSuperscripts) {
+  EXPECT_EQ(GnuplotText("C_{tm}"), "\"C_{tm}\"");
+  EXPECT_EQ(GnuplotText("m^{3}/s"), "\"m^{3}/s\"");
+  // A key name: the underscore escaped for enhanced text (\_), the backslash doubled in quotes.
+  EXPECT_EQ(GnuplotText("plant.mass_kg"), "\"plant.mass\\\\_kg\"");
+  EXPECT_EQ(GnuplotText("x^2 & {a} @b ~c"), "\"x\\\\^2 \\\\& \\\\{a\\\\} \\\\@b \\\\~c\"");
+  EXPECT_EQ(PlainText("leakage C_{tm} in m^{3}/(s Pa), plant.mass_kg"),
+            "leakage C_tm in m^3/(s Pa), plant.mass_kg");
+}
+
+TEST(Plot, StackedPlotsShareTheirMarginsAndLongSeriesAreThinned) {
+  PlotSeries a{"a curve with a long legend entry", {}, {}};
+  for (int i = 0; i < 1000000; ++i) {
+    a.x.push_back(1e-3 * i);
+    a.y.push_back(std::sin(1e-3 * i));
+  }
+  Figure f{"two",
+           {{"top", "t (s)", "y", {a}}, {"bottom", "t (s)", "u (V)", {{"u", {0, 1}, {0, 1}}}}}};
+  const std::string s = GnuplotScript({f}, "/tmp");
+  const std::size_t lines = static_cast<std::size_t>(std::count(s.begin(), s.end(), '\n'));
+  EXPECT_LT(lines, 4u * 2 * kFigureWidthPx + 200);  // at most 4 points per column, 2 per pixel
+  // Each plot of both images with the same margins: the right one holds the longest entry.
+  std::size_t at = 0, count = 0;
+  while ((at = s.find("set lmargin 12\nset rmargin 49\n", at)) != std::string::npos) ++count, ++at;
+  EXPECT_EQ(count, 2u);  // once per image, before its multiplot
 }
 
 TEST(HtmlReport, IsSelfContainedAndEscapesText) {
