@@ -9,6 +9,7 @@ packages=(
   libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev
   gnuplot-nox chromium gcc-avr avr-libc simavr clang libclang-rt-14-dev
   pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest python3-matplotlib
+  slurmctld slurmd slurm-client munge parallel
 )
 
 missing=()
