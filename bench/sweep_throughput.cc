@@ -1,5 +1,5 @@
-// Where a sweep's time goes (issue 14): a Monte Carlo study of the default scenario (mass and Kp
-// drawn about their nominal values) timed in stages, each against the plain loop that only
+// Where a sweep's time goes (issue 14): a Monte Carlo study of the default scenario (mass and bulk
+// modulus drawn about their nominal values) timed in stages, each against the plain loop that only
 // simulates the same runs, one after another, in this process:
 //   simulate loop      Simulate() on scenarios made beforehand: the floor of one core
 //   + scenario, metrics the same runs as a sweep makes them: each scenario from the TOML with its
@@ -80,7 +80,7 @@ int main(int argc, char** argv) {
   SweepOptions o;
   o.monte_carlo = static_cast<int>(runs);
   o.seed = 1;
-  o.spreads = {{"plant.mass_kg", 0.1}, {"controller.kp_v_per_m", 0.1}};
+  o.spreads = {{"plant.mass_kg", 0.1}, {"plant.bulk_modulus_pa", 0.1}};
   const SweepPlan plan(base, file, o);
   std::vector<Scenario> scenarios;
   for (long i = 0; i < runs; ++i)
@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
     }
     const std::string study = fmt::format(
         "'{}' sweep --monte-carlo {} --seed 1 --spread plant.mass_kg=0.1 --spread "
-        "controller.kp_v_per_m=0.1 --out '{}/out'",
+        "plant.bulk_modulus_pa=0.1 --out '{}/out'",
         hydroservo, runs, dir);
     for (const auto& [jobs, plot] :
          std::vector<std::pair<int, std::string>>{{1, "none"}, {2, "none"}, {2, "summary"}}) {
@@ -139,7 +139,8 @@ int main(int argc, char** argv) {
   const unsigned cores = std::thread::hardware_concurrency();
   if (markdown) {
     std::printf(
-        "Monte Carlo of %ld runs of the default scenario (mass and Kp drawn with 10 %% spread), "
+        "Monte Carlo of %ld runs of the default scenario (mass and bulk modulus drawn with 10 %% "
+        "spread), "
         "median of %d, on %u cores:\n\n| stage | wall (s) | runs/s | speed vs the simulate "
         "loop |\n|---|---|---|---|\n",
         runs, repeats, cores);

@@ -62,7 +62,8 @@ cat >"$work/check.js" <<'JS'
       if (new Set(p.entries).size !== p.entries.length)
         problems.push(`plot ${panel}: two legend entries drawn alike: ${p.entries.join('; ')}`);
     }
-    // Plot frames: closed rectangles wider than half the figure; stacked ones must line up.
+    // Plot frames: closed rectangles from the left margin (legend boxes sit at the right); stacked
+    // ones must line up.
     const width = svg.viewBox.baseVal.width;
     const frames = new Set();
     svg.querySelectorAll('path').forEach((path) => {
@@ -71,7 +72,7 @@ cat >"$work/check.js" <<'JS'
       if (!m) return;
       const xs = [m[1], m[3], m[5], m[7]].map(Number);
       const left = Math.min(...xs), right = Math.max(...xs);
-      if (right - left > 0.5 * width) frames.add(left.toFixed(0) + '-' + right.toFixed(0));
+      if (left < 0.25 * width && right - left > 0.25 * width) frames.add(left.toFixed(0) + '-' + right.toFixed(0));
     });
     if (frames.size !== 1) problems.push(`stacked plots differ in width: ${[...frames].join(', ')}`);
     lines.push(`figure ${n}: ${panels.size} plot(s), ${curves} curve(s), ${entries} entries: ` +

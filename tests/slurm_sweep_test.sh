@@ -43,7 +43,7 @@ skip() {
   exit 0
 }
 
-study=(--monte-carlo 60 --seed 11 --spread plant.mass_kg=0.2 --spread controller.kp_v_per_m=0.1)
+study=(--monte-carlo 60 --seed 11 --spread plant.mass_kg=0.2 --spread plant.bulk_modulus_pa=0.1)
 cd "$work"
 "$bin" sweep "${study[@]}" --plot none --out "$work/single" >"$work/single.out" 2>&1
 check "the single-machine sweep runs" [ -s "$work/single/sweep.csv" ]

@@ -1,6 +1,7 @@
 #include "report/csv_figures.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 namespace hydroservo {
@@ -10,16 +11,19 @@ bool Has(const CsvTable& t, const std::string& name) {
   return std::find(t.names.begin(), t.names.end(), name) != t.names.end();
 }
 
-// A column with its not-applicable fields (NaN) kept as gaps.
+// A column with its not-applicable fields (NaN, or anything not a number) kept as gaps; without
+// exceptions, which would cost more than the parse on a long record with gaps.
 std::vector<double> Values(const CsvTable& t, const std::string& name) {
   const auto at = std::find(t.names.begin(), t.names.end(), name) - t.names.begin();
   std::vector<double> v;
+  v.reserve(t.fields[static_cast<std::size_t>(at)].size());
   for (const std::string& field : t.fields[static_cast<std::size_t>(at)]) {
-    try {
-      v.push_back(std::stod(field));
-    } catch (const std::exception&) {
-      v.push_back(std::nan(""));
-    }
+    const char* begin = field.data();
+    const char* end = begin + field.size();
+    while (begin < end && *begin == ' ') ++begin;
+    double x = std::nan("");
+    const auto [stop, ec] = std::from_chars(begin, end, x);
+    v.push_back(ec == std::errc() && stop == end ? x : std::nan(""));
   }
   return v;
 }

@@ -108,9 +108,9 @@ void AppendPlots(std::string& s, const Figure& f, int figure) {
     if (p.legend)
       for (const PlotSeries& series : p.series)
         longest = std::max(longest, ShownLength(series.label));
-  // A proportional font is wider than gnuplot's estimate for some text: a fifth more, and the
-  // sample line, the gaps and the box around them.
-  const int right = longest == 0 ? 3 : static_cast<int>(std::ceil(1.2 * longest)) + 10;
+  // The entry, its sample line (4 characters) and the gaps and box around them; the browser test
+  // checks that no entry is cut off at the figure's edge.
+  const int right = longest == 0 ? 3 : static_cast<int>(longest) + 9;
   fmt::format_to(std::back_inserter(s), "set lmargin 12\nset rmargin {}\n", right);
   fmt::format_to(std::back_inserter(s), "set multiplot layout {},1\n", f.plots.size());
   int block = 0;

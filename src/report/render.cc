@@ -58,21 +58,32 @@ std::string Attributed(const std::string& messages, std::string& figure) {
   return out;
 }
 
-// Runs gnuplot on the script: the script from a temporary file on its stdin, its stdout and
-// stderr to another, so that neither side waits on a full pipe.
+// Runs gnuplot on the script, given as a file: gnuplot reads its stdin unbuffered, one system
+// call per byte, but a script file through stdio's buffer. Its stdout and stderr go to a temporary
+// file, so that neither side waits on a full pipe.
 void RunGnuplot(const std::string& script) {
-  TempFile input = NewTempFile(), output = NewTempFile();
-  if (std::fwrite(script.data(), 1, script.size(), input.get()) != script.size() ||
+  char path[] = "/tmp/hydroservo-figures-XXXXXX.gp";
+  const int fd = mkstemps(path, 3);
+  if (fd < 0)
+    throw std::runtime_error(
+        fmt::format("figures: cannot create a temporary file: {}", std::strerror(errno)));
+  const struct Unlink {
+    const char* path;
+    ~Unlink() { std::remove(path); }
+  } unlink_script{path};
+  std::FILE* file = fdopen(fd, "w");
+  if (file == nullptr) ::close(fd);
+  const TempFile input(file);
+  if (!input || std::fwrite(script.data(), 1, script.size(), input.get()) != script.size() ||
       std::fflush(input.get()) != 0)
-    throw std::runtime_error("figures: cannot write the gnuplot script to a temporary file");
-  std::rewind(input.get());
+    throw std::runtime_error(fmt::format("figures: cannot write the gnuplot script {}", path));
+  TempFile output = NewTempFile();
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fileno(input.get()), STDIN_FILENO);
   posix_spawn_file_actions_adddup2(&actions, fileno(output.get()), STDOUT_FILENO);
   posix_spawn_file_actions_adddup2(&actions, fileno(output.get()), STDERR_FILENO);
   char name[] = "gnuplot";
-  char* argv[] = {name, nullptr};
+  char* argv[] = {name, path, nullptr};
   pid_t pid = 0;
   const int spawned = posix_spawnp(&pid, name, &actions, nullptr, argv, environ);
   posix_spawn_file_actions_destroy(&actions);

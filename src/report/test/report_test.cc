@@ -58,7 +58,7 @@ TEST(Plot, StackedPlotsShareTheirMarginsAndLongSeriesAreThinned) {
   EXPECT_LT(lines, 4u * 2 * kFigureWidthPx + 200);  // at most 4 points per column, 2 per pixel
   // Each plot of both images with the same margins: the right one holds the longest entry.
   std::size_t at = 0, count = 0;
-  while ((at = s.find("set lmargin 12\nset rmargin 49\n", at)) != std::string::npos) ++count, ++at;
+  while ((at = s.find("set lmargin 12\nset rmargin 41\n", at)) != std::string::npos) ++count, ++at;
   EXPECT_EQ(count, 2u);  // once per image, before its multiplot
 }
 
