@@ -7,11 +7,13 @@
 //   RunSweep, J jobs   the library's sweep with its rows formatted as CSV, on 1 and 2 threads
 //   CLI ...            `hydroservo sweep` as a user runs it (process start, CSV file, manifest and,
 //                      with the default --plot summary, the figure), when --hydroservo is given
-// Each stage prints its median wall time over the repeats, runs/s and its speed relative to the
-// simulate loop (on one core: 2 jobs can reach 2x).
+// Each stage prints its median wall time over the repeats, runs/s, its CPU time (this process's
+// and its children's) and that CPU time relative to the simulate loop's: on a shared machine the
+// wall time says what else ran, the CPU time what the stage costs.
 //
 //   hydroservo_bench_sweep [--runs N] [--repeats R] [--hydroservo PATH] [--markdown]
 
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -36,21 +38,37 @@ namespace {
 
 using namespace hydroservo;
 
-double MedianSeconds(int repeats, const std::function<void()>& run) {
-  std::vector<double> s;
-  for (int i = 0; i < repeats; ++i) {
-    const auto start = std::chrono::steady_clock::now();
-    run();
-    s.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+// CPU seconds of this process and of its waited-for children (the CLI stages), user and system.
+double CpuSeconds() {
+  double total = 0.0;
+  for (int who : {RUSAGE_SELF, RUSAGE_CHILDREN}) {
+    rusage u{};
+    getrusage(who, &u);
+    total += static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+             1e-6 * static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
   }
-  std::sort(s.begin(), s.end());
-  return s[s.size() / 2];
+  return total;
 }
 
 struct Stage {
   std::string name;
-  double seconds;
+  double wall_s, cpu_s;  ///< medians over the repeats
 };
+
+// Wall time and CPU time beside it: on a shared machine the second is what the stage costs.
+Stage Measure(const std::string& name, int repeats, const std::function<void()>& run) {
+  std::vector<double> wall, cpu;
+  for (int i = 0; i < repeats; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    const double cpu_start = CpuSeconds();
+    run();
+    cpu.push_back(CpuSeconds() - cpu_start);
+    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(wall.begin(), wall.end());
+  std::sort(cpu.begin(), cpu.end());
+  return {name, wall[wall.size() / 2], cpu[cpu.size() / 2]};
+}
 
 }  // namespace
 
@@ -88,25 +106,24 @@ int main(int argc, char** argv) {
 
   std::vector<Stage> stages;
   long steps = 0;
-  stages.push_back({"simulate loop (1 core)", MedianSeconds(repeats, [&] {
-                      steps = 0;
-                      for (const Scenario& s : scenarios) steps += Simulate(s).counters.steps;
-                    })});
-  stages.push_back({"+ scenario from TOML, metrics (1 core)", MedianSeconds(repeats, [&] {
-                      for (long i = 0; i < runs; ++i) {
-                        const Scenario s = OverrideScenario(base, file, plan.Run(i).values);
-                        const SimulationResult r = Simulate(s);
-                        ComputeMetrics(r.signals, s.reference, s.tracks_reference());
-                      }
-                    })});
+  stages.push_back(Measure("simulate loop (1 core)", repeats, [&] {
+    steps = 0;
+    for (const Scenario& s : scenarios) steps += Simulate(s).counters.steps;
+  }));
+  stages.push_back(Measure("+ scenario from TOML, metrics (1 core)", repeats, [&] {
+    for (long i = 0; i < runs; ++i) {
+      const Scenario s = OverrideScenario(base, file, plan.Run(i).values);
+      const SimulationResult r = Simulate(s);
+      ComputeMetrics(r.signals, s.reference, s.tracks_reference());
+    }
+  }));
   for (int jobs : {1, 2}) {
     SweepOptions oj = o;
     oj.jobs = jobs;
-    stages.push_back(
-        {fmt::format("RunSweep, CSV rows, {} job(s)", jobs), MedianSeconds(repeats, [&] {
-           std::string table = SweepHeader(plan.keys());
-           RunSweep(base, file, plan, oj, [&](SweepRow& row) { table += SweepRowCsv(row); });
-         })});
+    stages.push_back(Measure(fmt::format("RunSweep, CSV rows, {} job(s)", jobs), repeats, [&] {
+      std::string table = SweepHeader(plan.keys());
+      RunSweep(base, file, plan, oj, [&](SweepRow& row) { table += SweepRowCsv(row); });
+    }));
   }
   if (!hydroservo.empty()) {
     char dir_template[] = "/tmp/hydroservo_bench_sweep_XXXXXX";
@@ -124,36 +141,37 @@ int main(int argc, char** argv) {
       const std::string command =
           fmt::format("{} --jobs {} --plot {} >/dev/null", study, jobs, plot);
       bool ok = true;
-      const double s =
-          MedianSeconds(repeats, [&] { ok = ok && std::system(command.c_str()) == 0; });
+      stages.push_back(Measure(fmt::format("CLI, {} job(s), --plot {}", jobs, plot), repeats,
+                               [&] { ok = ok && std::system(command.c_str()) == 0; }));
       if (!ok) {
         std::fprintf(stderr, "failed: %s\n", command.c_str());
         return 1;
       }
-      stages.push_back({fmt::format("CLI, {} job(s), --plot {}", jobs, plot), s});
     }
     std::filesystem::remove_all(dir);
   }
 
-  const double base_s = stages.front().seconds;
+  // Ratios of CPU time: what each stage costs beyond the simulation, whatever else runs.
+  const double base_cpu_s = stages.front().cpu_s;
   const unsigned cores = std::thread::hardware_concurrency();
   if (markdown) {
     std::printf(
         "Monte Carlo of %ld runs of the default scenario (mass and bulk modulus drawn with 10 %% "
-        "spread), "
-        "median of %d, on %u cores:\n\n| stage | wall (s) | runs/s | speed vs the simulate "
-        "loop |\n|---|---|---|---|\n",
+        "spread), median of %d, on %u cores:\n\n| stage | wall (s) | runs/s (wall) | CPU (s) | "
+        "CPU vs the simulate loop |\n|---|---|---|---|---|\n",
         runs, repeats, cores);
     for (const Stage& st : stages)
-      std::printf("| %s | %.3f | %.0f | %.2f |\n", st.name.c_str(), st.seconds, runs / st.seconds,
-                  base_s / st.seconds);
+      std::printf("| %s | %.3f | %.0f | %.3f | %.2f |\n", st.name.c_str(), st.wall_s,
+                  runs / st.wall_s, st.cpu_s, st.cpu_s / base_cpu_s);
   } else {
     std::printf(
         "sweep of %ld Monte Carlo runs (%.0f solver steps per run), median of %d, %u cores\n", runs,
         static_cast<double>(steps) / runs, repeats, cores);
+    std::printf("  %-42s %10s %12s %10s %s\n", "stage", "wall", "runs/s", "CPU",
+                "CPU vs simulate loop");
     for (const Stage& st : stages)
-      std::printf("  %-42s %8.3f s %9.0f runs/s %6.2fx\n", st.name.c_str(), st.seconds,
-                  runs / st.seconds, base_s / st.seconds);
+      std::printf("  %-42s %8.3f s %12.0f %8.3f s %6.2fx\n", st.name.c_str(), st.wall_s,
+                  runs / st.wall_s, st.cpu_s, st.cpu_s / base_cpu_s);
   }
   return 0;
 }

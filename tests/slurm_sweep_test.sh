@@ -127,7 +127,10 @@ HYDROSERVO="$bin" SWEEP_OUT="$work/array" timeout 300 \
 code=$?
 [ "$code" -eq 0 ] || { cat "$work/sbatch.out" "$work"/task-*.out 2>/dev/null; show_logs; }
 check "the job array finishes" [ "$code" -eq 0 ]
-check "each array task ran its shard" grep -q '"shard_count": 3' "$work"/array/shard-{1,2,3}/sweep.json
+ran_shard() {  # the shard folder's manifest names slice $1 of 3
+  tr -d ' \n' <"$work/array/shard-$1/sweep.json" | grep -q "\"shard\":{\"index\":$1,\"count\":3}"
+}
+check "each array task ran its own shard" eval 'ran_shard 1 && ran_shard 2 && ran_shard 3'
 "$bin" sweep --merge "$work"/array/shard-* --out "$work/merged" >"$work/merge.out" 2>&1
 check "the shards merge" [ $? -eq 0 ]
 check "the merged table is the single machine's, byte for byte" \

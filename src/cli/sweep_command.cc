@@ -35,6 +35,8 @@ struct SweepCliOptions {
   bool json = false;
 };
 
+constexpr std::chrono::milliseconds kFlushEvery{250};
+
 // The responses figure draws the first runs only: a family of more lines is unreadable.
 constexpr long kPlottedResponses = 20;
 
@@ -192,9 +194,15 @@ int Run(SweepCliOptions o) {
   std::vector<SweepRow> responses;
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
   const auto start = std::chrono::steady_clock::now();
+  auto flushed = start;
   const SweepSummary done = RunSweep(base, file, plan, o.sweep, [&](SweepRow& row) {
     put(SweepRowCsv(row));
-    table.flush();  // a study stopped half-way leaves the rows it finished
+    // A study stopped half-way leaves the rows it finished, all but the last quarter second's:
+    // a flush per row would cost a system call per run.
+    if (const auto now = std::chrono::steady_clock::now(); now - flushed > kFlushEvery) {
+      table.flush();
+      flushed = now;
+    }
     if (o.json) json.push_back(RowJson(plan.keys(), row));
     summary.Add(row);
     if (row.index < o.sweep.keep_signals_of_first && row.metrics)
