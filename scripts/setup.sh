@@ -11,6 +11,7 @@ packages=(
   libsimavr-dev
   pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest python3-matplotlib
   gputils gpsim bison flex texinfo dpkg-dev xz-utils
+  slurmctld slurmd slurm-client munge parallel
 )
 
 missing=()

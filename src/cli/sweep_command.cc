@@ -37,6 +37,8 @@ struct SweepCliOptions {
   bool quiet = false;
 };
 
+constexpr std::chrono::milliseconds kFlushEvery{250};
+
 // The responses figure draws the first runs only: a family of more lines is unreadable.
 constexpr long kPlottedResponses = 20;
 
@@ -198,10 +200,16 @@ int Run(SweepCliOptions o) {
   const long shard_runs = (plan.size() - o.sweep.shard_index + o.sweep.shard_count) /
                           o.sweep.shard_count;  // the runs i with i % N == K - 1
   long finished = 0;
+  auto flushed = start;
   const SweepSummary done = RunSweep(base, file, plan, o.sweep, [&](SweepRow& row) {
     progress.Count(++finished, shard_runs, "runs");
     put(SweepRowCsv(row));
-    table.flush();  // a study stopped half-way leaves the rows it finished
+    // A study stopped half-way leaves the rows it finished, all but the last quarter second's:
+    // a flush per row would cost a system call per run.
+    if (const auto now = std::chrono::steady_clock::now(); now - flushed > kFlushEvery) {
+      table.flush();
+      flushed = now;
+    }
     if (o.json) json.push_back(RowJson(plan.keys(), row));
     summary.Add(row);
     if (row.index < o.sweep.keep_signals_of_first && row.metrics)

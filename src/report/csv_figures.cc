@@ -1,6 +1,7 @@
 #include "report/csv_figures.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 
 namespace hydroservo {
@@ -10,16 +11,19 @@ bool Has(const CsvTable& t, const std::string& name) {
   return std::find(t.names.begin(), t.names.end(), name) != t.names.end();
 }
 
-// A column with its not-applicable fields (NaN) kept as gaps.
+// A column with its not-applicable fields (NaN, or anything not a number) kept as gaps; without
+// exceptions, which would cost more than the parse on a long record with gaps.
 std::vector<double> Values(const CsvTable& t, const std::string& name) {
   const auto at = std::find(t.names.begin(), t.names.end(), name) - t.names.begin();
   std::vector<double> v;
+  v.reserve(t.fields[static_cast<std::size_t>(at)].size());
   for (const std::string& field : t.fields[static_cast<std::size_t>(at)]) {
-    try {
-      v.push_back(std::stod(field));
-    } catch (const std::exception&) {
-      v.push_back(std::nan(""));
-    }
+    const char* begin = field.data();
+    const char* end = begin + field.size();
+    while (begin < end && *begin == ' ') ++begin;
+    double x = std::nan("");
+    const auto [stop, ec] = std::from_chars(begin, end, x);
+    v.push_back(ec == std::errc() && stop == end ? x : std::nan(""));
   }
   return v;
 }
@@ -39,7 +43,7 @@ Figure TimeResponses(const CsvTable& t, const std::string& name) {
   if (Has(t, "reference_m")) {
     const std::vector<double> r = Scaled(Values(t, "reference_m"), 1e3);
     if (std::any_of(r.begin(), r.end(), [](double v) { return std::isfinite(v); }))
-      position.insert(position.begin(), {"reference", time, r, false, true});
+      position.insert(position.begin(), {"reference", time, r, false, LineDash::kDashed});
   }
   Figure f{name, {plot("position", "position (mm)", position)}};
   const struct {
@@ -48,10 +52,10 @@ Figure TimeResponses(const CsvTable& t, const std::string& name) {
     const char* label;
     double scale;
   } others[] = {{"velocity_m_s", "velocity", "velocity (m/s)", 1.0},
-                {"load_pressure_pa", "load pressure", "P_L (MPa)", 1e-6},
-                {"spool_position_m", "spool position", "x_v (mm)", 1e3},
+                {"load_pressure_pa", "load pressure", "P_{L} (MPa)", 1e-6},
+                {"spool_position_m", "spool position", "x_{v} (mm)", 1e3},
                 {"command_v", "valve command", "u (V)", 1.0},
-                {"load_flow_m3_s", "load flow", "Q_L (l/min)", 6e4}};
+                {"load_flow_m3_s", "load flow", "Q_{L} (l/min)", 6e4}};
   for (const auto& o : others)
     if (Has(t, o.column))
       f.plots.push_back(
@@ -62,8 +66,8 @@ Figure TimeResponses(const CsvTable& t, const std::string& name) {
     const char* title;
     const char* label;
     double scale;
-  } pairs[] = {{"piston_force_n", "piston, A1 P1 - A2 P2", "external_force_n", "external", "forces",
-                "F (kN)", 1e-3},
+  } pairs[] = {{"piston_force_n", "piston, A_{1} P_{1} - A_{2} P_{2}", "external_force_n",
+                "external", "forces", "F (kN)", 1e-3},
                {"cap_pressure_pa", "cap chamber", "rod_pressure_pa", "rod chamber",
                 "chamber pressures", "P (MPa)", 1e-6}};
   for (const auto& o : pairs)  // each right below the position: pressures, then forces
