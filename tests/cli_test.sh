@@ -452,8 +452,9 @@ sed 's/^press_force_n = 5000.0/press_force_n = 15000.0/' "$examples/press_single
 run simulate "$work/press_high.toml" --out "$work/press_high"
 check "a press force above the stall force A1 P_s is refused" \
   fails_with 'press_force_n = 15000 N must be below the cylinder.s stall force A1 P_s = 12566.4 N'
-run tune "$examples/press_single_rod.toml"
-check "tune on the two-chamber plant refuses by its own name" fails_with '^hydroservo: error: tune needs the paper'
+printf '[plant]\nkind = "two_chamber"\n[controller]\nkind = "open_loop"\n[command]\nkind = "step"\n' >"$work/two_open.toml"
+run tune "$work/two_open.toml"
+check "tune of a kind with no PD/PID gains asks for --controller" fails_with 'kind = "open_loop" has no PD or PID gains to tune; give --controller pd or pid'
 run params --kind two_chamber --set paper-table1
 check "params refuses a parameter set for the two-chamber plant" fails_with 'the two_chamber plant has none'
 
