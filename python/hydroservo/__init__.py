@@ -184,7 +184,8 @@ def linearize(
     load_pressure_pa (they follow from the motion), a motion faster than the valve, or a point
     that is no unique steady state."""
     d = _core._linearize(scenario, spool_position_m, load_pressure_pa, position_m, velocity_m_s)
-    if d.pop("kind") == "load_pressure":
+    if d["kind"] == "load_pressure":
+        del d["kind"]
         return Linearization(**d)
     return PlantLinearization(**d)
 
