@@ -83,5 +83,21 @@ TEST(RecordCsv, ABareNameThatMatchesTwoColumnsIsRefused) {
   EXPECT_THAT(f.record.y, ElementsAre(2.0, 4.0));
 }
 
+TEST(RecordCsv, TextReadsAsTheSameFileWould) {
+  const std::string text = "t_s,command_v,position_m\n0,1,0\n\n0.001,1,0.002\n0.002,0.5,0.003\n";
+  const CsvTable from_text = ParseCsv(text, "given.csv");
+  const CsvTable from_file = ReadCsv(Write("given.csv", text));
+  EXPECT_EQ(from_text.fields, from_file.fields);
+  EXPECT_EQ(from_text.row_lines, from_file.row_lines);
+  EXPECT_THAT(from_text.row_lines, ElementsAre(2, 4, 5));  // the blank line 3 is skipped
+  const IoRecord r = RecordFromTable(from_text, {}, 2).record;
+  EXPECT_THAT(r.y, ElementsAre(0, 0.002, 0.003));
+  EXPECT_EQ(r.name, "given.csv");
+}
+
+TEST(RecordCsv, AFolderIsNamedAsSuch) {
+  EXPECT_THAT(ErrorOf(::testing::TempDir(), {}), HasSubstr("a folder, not a data file"));
+}
+
 }  // namespace
 }  // namespace hydroservo
