@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <unordered_set>
 
 namespace hydroservo {
 
@@ -52,6 +54,21 @@ std::vector<std::size_t> DecimatedIndices(std::span<const double> x, std::span<c
     std::sort(std::begin(four), std::end(four));
     for (std::size_t k = 0; k < 4; ++k)
       if (k == 0 || four[k] != four[k - 1]) kept.push_back(four[k]);
+  }
+  return kept;
+}
+
+std::vector<std::size_t> DistinctMarkerIndices(std::span<const double> x, std::span<const double> y,
+                                               const PixelColumns& columns, double y_lo,
+                                               double y_hi, int rows) {
+  const PixelColumns vertical{y_lo, y_hi, rows, false};
+  std::unordered_set<std::int64_t> taken;
+  std::vector<std::size_t> kept;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    if (!std::isfinite(x[i]) || !std::isfinite(y[i]) || (columns.log_x && !(x[i] > 0.0))) continue;
+    const std::int64_t pixel =
+        static_cast<std::int64_t>(columns.Of(x[i])) * rows + vertical.Of(y[i]);
+    if (taken.insert(pixel).second) kept.push_back(i);
   }
   return kept;
 }

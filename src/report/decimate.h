@@ -29,4 +29,12 @@ struct PixelColumns {
 std::vector<std::size_t> DecimatedIndices(std::span<const double> x, std::span<const double> y,
                                           const PixelColumns& columns);
 
+/// The indices, increasing, of the markers a scatter plot draws apart: of the markers whose centres
+/// fall in one pixel (a column of `columns`, one of `rows` equal slices of [y_lo, y_hi]) the first
+/// is kept, since the others draw over it to within that pixel. Non-finite points draw nothing.
+/// @pre x.size() == y.size()
+std::vector<std::size_t> DistinctMarkerIndices(std::span<const double> x, std::span<const double> y,
+                                               const PixelColumns& columns, double y_lo,
+                                               double y_hi, int rows);
+
 }  // namespace hydroservo

@@ -51,36 +51,45 @@ const char* DashType(LineDash d) {
   return "dt solid";
 }
 
-// The x range a plot's autoscale covers at least: its series' finite x (positive on a log axis).
-PixelColumns ColumnsOf(const Plot& p) {
-  PixelColumns c;
-  c.log_x = p.log_x;
-  // Two columns per pixel: a browser zoomed to 200 % or a high-density screen still finds each
-  // of its columns' extremes.
-  c.count = 2 * kFigureWidthPx;
-  double lo = INFINITY, hi = -INFINITY;
+// The pixels of one plot: columns for its lines (two per pixel: a browser zoomed to 200 % or a
+// high-density screen still finds each column's extremes) and pixels for its markers, over the
+// range its autoscale covers at least (its series' finite values, x > 0 on a log axis).
+struct PlotPixels {
+  PixelColumns lines, markers;
+  double y_lo = 0.0, y_hi = 1.0;
+  int rows = kPlotHeightPx;
+};
+
+PlotPixels PixelsOf(const Plot& p) {
+  double lo = INFINITY, hi = -INFINITY, y_lo = INFINITY, y_hi = -INFINITY;
   for (const PlotSeries& s : p.series)
-    for (double x : s.x)
-      if (std::isfinite(x) && (!p.log_x || x > 0.0)) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i]) && (!p.log_x || s.x[i] > 0.0)) {
+        lo = std::min(lo, s.x[i]);
+        hi = std::max(hi, s.x[i]);
+        y_lo = std::min(y_lo, s.y[i]);
+        y_hi = std::max(y_hi, s.y[i]);
       }
+  PlotPixels px;
+  px.lines = {0.0, 1.0, 2 * kFigureWidthPx, p.log_x};
+  px.markers = {0.0, 1.0, kFigureWidthPx, p.log_x};
   if (lo <= hi) {
-    c.x_lo = lo;
-    c.x_hi = hi;
+    px.lines.x_lo = px.markers.x_lo = lo;
+    px.lines.x_hi = px.markers.x_hi = hi;
+    px.y_lo = y_lo;
+    px.y_hi = y_hi;
   }
-  return c;
+  return px;
 }
 
-void AppendData(std::string& s, const PlotSeries& series, const PixelColumns& columns) {
+void AppendData(std::string& s, const PlotSeries& series, const PlotPixels& columns) {
   const std::size_t n = std::min(series.x.size(), series.y.size());
   const std::span<const double> x(series.x.data(), n), y(series.y.data(), n);
   std::vector<std::size_t> kept;
-  if (series.points) {  // every marker is drawn
-    kept.resize(n);
-    for (std::size_t i = 0; i < n; ++i) kept[i] = i;
+  if (series.points) {
+    kept = DistinctMarkerIndices(x, y, columns.markers, columns.y_lo, columns.y_hi, columns.rows);
   } else {
-    kept = DecimatedIndices(x, y, columns);
+    kept = DecimatedIndices(x, y, columns.lines);
   }
   auto out = std::back_inserter(s);
   bool gap = true;  // no blank line before the first point
@@ -186,14 +195,14 @@ std::string GnuplotScript(const std::vector<Figure>& figures, const std::string&
     fmt::format_to(std::back_inserter(s), "print {}\n", Quoted("hydroservo figure " + f.name));
     int block = 0;
     for (const Plot& p : f.plots) {
-      const PixelColumns columns = ColumnsOf(p);
+      const PlotPixels columns = PixelsOf(p);
       for (const PlotSeries& series : p.series) {
         fmt::format_to(std::back_inserter(s), "$f{}_{} << EOD\n", n, block++);
         AppendData(s, series, columns);
         s += "EOD\n";
       }
     }
-    const int height = 330 * static_cast<int>(f.plots.size()) + 40;
+    const int height = kPlotHeightPx * static_cast<int>(f.plots.size()) + 40;
     const std::filesystem::path stem = std::filesystem::path(dir) / f.name;
     fmt::format_to(std::back_inserter(s),
                    "set terminal svg size {},{} dynamic enhanced font 'sans,12' background "

@@ -16,7 +16,7 @@ enum class LineDash { kSolid, kDashed, kDotted, kDashDot };
 struct PlotSeries {
   std::string label;
   std::vector<double> x, y;  ///< a non-finite x or y is a gap in the line
-  bool points = false;       ///< markers (measured data) instead of a line
+  bool points = false;       ///< markers (measured data) instead of a line; one per pixel drawn
   LineDash dash = LineDash::kSolid;
 };
 
@@ -36,8 +36,9 @@ struct Figure {
   std::vector<Plot> plots;
 };
 
-/// Figures are this wide, in pixels (SVG and PNG).
+/// Figures are this wide, and each of their stacked plots this high, in pixels (SVG and PNG).
 inline constexpr int kFigureWidthPx = 900;
+inline constexpr int kPlotHeightPx = 330;
 
 /// The gnuplot text of a label: the marks above kept, every other special character of gnuplot's
 /// enhanced text escaped, in double quotes.

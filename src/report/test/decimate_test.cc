@@ -1,5 +1,6 @@
 #include "report/decimate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -122,6 +123,27 @@ TEST(Decimate, KeepsEveryPointOfACurveThatIsNoTraceOverX) {
     y.push_back(std::sin(1e-3 * i));
   }
   EXPECT_EQ(DecimatedIndices(x, y, PixelColumns{-1.0, 1.0, 100, false}).size(), x.size());
+}
+
+TEST(Decimate, KeepsOneMarkerPerPixelTheFirstDrawnThere) {
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> n(0.0, 1.0);
+  std::vector<double> x, y;
+  for (int i = 0; i < 50000; ++i) {
+    x.push_back(9.19 * (1.0 + 0.1 * n(rng)));
+    y.push_back(0.3 + 0.01 * n(rng));
+  }
+  x[10] = std::nan("");
+  const PixelColumns c{*std::min_element(x.begin() + 11, x.end()), 12.5, 300, false};
+  const PixelColumns rows{0.25, 0.35, 100, false};
+  const std::vector<std::size_t> kept = DistinctMarkerIndices(x, y, c, 0.25, 0.35, 100);
+  std::map<std::pair<int, int>, std::size_t> first;  // the reference: each pixel's first marker
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (std::isfinite(x[i])) first.emplace(std::make_pair(c.Of(x[i]), rows.Of(y[i])), i);
+  std::set<std::size_t> expected;
+  for (const auto& [pixel, i] : first) expected.insert(i);
+  EXPECT_EQ(std::vector<std::size_t>(expected.begin(), expected.end()), kept);
+  EXPECT_LT(kept.size(), x.size() / 3);  // a dense cloud: most markers hide under others
 }
 
 }  // namespace

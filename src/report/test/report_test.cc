@@ -17,7 +17,7 @@ TEST(Plot, ScriptCarriesTheDataLabelsAndUnits) {
            {{"a \"quoted\" title",
              "time (s)",
              "position (mm)",
-             {{"measured", {0.0, 1.0}, {2.0, 3.0}, true}},
+             {{"measured", {1.0, 10.0}, {2.0, 3.0}, true}},
              true}}};
   const std::string s = GnuplotScript({f}, "/tmp");
   EXPECT_THAT(s, HasSubstr("print \"hydroservo figure demo\""));
@@ -28,7 +28,7 @@ TEST(Plot, ScriptCarriesTheDataLabelsAndUnits) {
   EXPECT_THAT(s, HasSubstr("set title \"a \\\"quoted\\\" title\""));
   EXPECT_THAT(s, HasSubstr("set xlabel \"time (s)\""));
   EXPECT_THAT(s, HasSubstr("set logscale x"));
-  EXPECT_THAT(s, HasSubstr("$f0_0 << EOD\n0 2\n1 3\nEOD"));
+  EXPECT_THAT(s, HasSubstr("$f0_0 << EOD\n1 2\n10 3\nEOD"));
   EXPECT_THAT(s, HasSubstr("with points"));
   EXPECT_THAT(s, HasSubstr("title \"measured\""));
   // The data once, drawn twice: SVG and PNG from one datablock.
