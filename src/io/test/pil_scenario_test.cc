@@ -115,7 +115,7 @@ TEST(ProcessorInTheLoop, TargetWithoutFirmwareIsRefused) {
 TEST(ProcessorInTheLoop, AKindTheFirmwareLacksIsRefused) {
   EXPECT_THAT(ErrorOf("[controller]\nkind = \"state_feedback_microcontroller\"\nfirmware = "
                       "true\ntarget = \"atmega328p\"\n"),
-              HasSubstr("firmware = true runs the firmware's PID"));
+              HasSubstr("cannot run on the firmware (firmware/hs_pid.c): it is a PID"));
   const std::string continuous =
       ErrorOf("[controller]\nkind = \"pd_continuous\"\ntarget = \"atmega328p\"\n");
   EXPECT_THAT(continuous, HasSubstr("target"));
@@ -137,7 +137,7 @@ TEST(ProcessorInTheLoop, AMissingElfIsRefusedWithItsKey) {
 TEST(ProcessorInTheLoop, WhatTheAtmegaCannotDoIsRefused) {
   EXPECT_THAT(ErrorOf("[controller]\nfirmware = true\ntarget = \"atmega328p\"\nsample_period_s "
                       "= 0.01\n"),
-              HasSubstr("sample_period_s: = 0.01 s is 160000 cycles"));
+              HasSubstr("sample_period_s = 0.01 s is 160000 cycles"));
   EXPECT_THAT(ErrorOf("[sensor]\nadc_bits = 12\n[controller]\nfirmware = true\ntarget = "
                       "\"atmega328p\"\n"),
               HasSubstr("ADC has 10 bits"));
