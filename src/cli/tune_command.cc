@@ -1,5 +1,3 @@
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -10,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/progress.h"
 #include "io/atomic_file.h"
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
@@ -43,29 +42,6 @@ std::string Seconds(const std::optional<double>& v) {
   return v ? fmt::format("{:.4f} s", *v) : std::string("-");
 }
 
-// A one-line progress report on a terminal's stderr, rewritten in place; nothing elsewhere.
-// (A minimal printer: the shared one in src/cli/ takes its place at merge.)
-class ProgressLine {
- public:
-  explicit ProgressLine(bool enabled) : enabled_(enabled) {}
-  ~ProgressLine() { Finish(); }
-  void Update(const TuningProgress& p) {
-    if (!enabled_) return;
-    std::fprintf(stderr, "\r  tune: evaluation %d of at most %d, best objective %.4f ",
-                 p.evaluation, p.max_evaluations, p.best_objective);
-    std::fflush(stderr);
-    shown_ = true;
-  }
-  void Finish() {
-    if (shown_) std::fputs("\r\033[K", stderr);  // the line cleared for what follows
-    shown_ = false;
-  }
-
- private:
-  bool enabled_;
-  bool shown_ = false;
-};
-
 std::string Description(const TuningResult& r) {
   if (r.loop == "force")
     return "the press cycle's force PI (force_kp_v_per_n, force_ki_v_per_n_s), minimizing the "
@@ -87,10 +63,15 @@ int Run(const TuneCliOptions& o) {
   // A base the file cannot hold is refused before the search, not after it.
   if (!o.out.empty()) ScenarioToToml(base);
   TuningOptions options = o.tuning;
-  ProgressLine progress(!o.quiet && isatty(fileno(stderr)));
-  options.progress = [&progress](const TuningProgress& p) { progress.Update(p); };
+  ProgressLine progress("tune", o.quiet);
+  options.progress = [&progress](const TuningProgress& p) {
+    if (!progress.DrawDue()) return;
+    progress.Fraction(static_cast<double>(p.evaluation) / p.max_evaluations,
+                      fmt::format("evaluation {} of at most {}, best objective {:.4f}",
+                                  p.evaluation, p.max_evaluations, p.best_objective));
+  };
   const TuningResult r = Tune(base, options);
-  progress.Finish();
+  progress.Clear();
   // The tuned loop as `simulate` runs it: the base's reference with the tuned controller.
   const SimulationResult run = Simulate(r.tuned);
   const RunMetrics m = ComputeMetrics(run.signals, r.tuned.reference, r.tuned.tracks_reference());
@@ -207,7 +188,7 @@ void AddTuneCommand(CLI::App& app, int& exit_code) {
                   "write the scenario with the tuned controller to this TOML file (every key "
                   "explicit; `simulate FILE` runs the tuned loop)");
   cmd->add_flag("--json", o->json, "print JSON");
-  cmd->add_flag("--quiet", o->quiet, "no progress line on a terminal's stderr");
+  AddQuietFlag(*cmd, o->quiet);
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }
 
