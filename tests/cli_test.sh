@@ -714,6 +714,12 @@ if command -v script >/dev/null; then
   check "--quiet shows no progress on a terminal" \
     eval 'grep -aq "hydroservo sweep: 3000 run(s)" "$work/tty.txt" && not grep -aq "runs (" "$work/tty.txt"'
 fi
+if command -v script >/dev/null; then
+  script -qec "'$bin' identify '$work'/exp/sine_1hz.csv '$work'/exp/sine_2hz.csv '$work'/exp/sine_3hz.csv --order 1:4 --bode-file '$work/tty_bode.csv'" \
+    /dev/null >"$work/tty.txt" 2>&1
+  check "identify on a terminal shows which order it is fitting, then erases the line" \
+    eval 'grep -aq "identify: fitting order [1-4] ([1-4] of 4)" "$work/tty.txt" && grep -aq "$(printf "\r\033\\[K")" "$work/tty.txt"'
+fi
 run sweep --vary plant.mass_kg=5:20:3000 --jobs 1 --plot none --out "$work/pipe_sweep"
 check "no progress when stderr is not a terminal (CI, a pipe)" eval '[ "$code" -eq 0 ] && [ ! -s "$work/err" ]'
 

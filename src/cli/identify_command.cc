@@ -16,6 +16,7 @@
 
 #include "cli/commands.h"
 #include "cli/format.h"
+#include "cli/progress.h"
 #include "identification/discrete_fit.h"
 #include "identification/identify.h"
 #include "identification/model_checks.h"
@@ -42,6 +43,7 @@ struct IdentifyCliOptions {
   std::string validate;
   std::string bode_file = "identify_bode.csv";
   std::string order;         // N, or LOW:HIGH for a choice by AIC
+  bool quiet = false;        // no progress line on a terminal
   ModelStructure structure;  // its den_order set from `order`
   bool json = false;
   bool strict = false;
@@ -194,7 +196,10 @@ int RunDiscrete(const IdentifyCliOptions& o, const std::vector<IoRecord>& record
   const DetrendMode detrend = ParseDetrendMode(o.detrend);
   std::vector<IoRecord> detrended = records;
   for (IoRecord& r : detrended) Detrend(r, detrend);
+  ProgressLine progress("identify", o.quiet);
+  progress.Stage(fmt::format("fitting the discrete {} model", o.discrete));
   const DiscreteFit fit = FitDiscrete(detrended, kind, o.discrete_orders);
+  progress.Clear();
   const DiscreteOrders& d = o.discrete_orders;
   if (o.json) {
     Json j;
@@ -277,7 +282,12 @@ int Run(const IdentifyCliOptions& o) {
   const auto [low_order, high_order] = ParseOrders(o.order);
   std::vector<OrderChoice> choices;
   std::optional<IdentifyResult> chosen;
+  ProgressLine progress("identify", o.quiet);
   for (int n = low_order; n <= high_order; ++n) {
+    progress.Stage(high_order == low_order
+                       ? fmt::format("fitting order {}", n)
+                       : fmt::format("fitting order {} ({} of {})", n, n - low_order + 1,
+                                     high_order - low_order + 1));
     IdentifyOptions trial = options;
     trial.structure.den_order = n;
     trial.structure.num_order = std::min(o.structure.num_order, n - 1);
@@ -292,6 +302,7 @@ int Run(const IdentifyCliOptions& o) {
     }
     choices.push_back(c);
   }
+  progress.Clear();
   const IdentifyResult& result = *chosen;
   options.delay_s = result.delay_s;
   const TransferFunction model = result.model.Normalized();
@@ -454,6 +465,7 @@ void AddIdentifyCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--bode-file", o->bode_file, "where the Bode comparison goes")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
+  AddQuietFlag(*cmd, o->quiet);
   cmd->add_flag("--strict", o->strict, "exit with code 2 when the model draws a warning");
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }
