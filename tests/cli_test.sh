@@ -747,5 +747,17 @@ check "a NaN parameter reads as one sentence, without ': ='" \
 run identify "$work" --order 3
 check "a folder given as a record is named as such" fails_with "is a folder\|a folder, not a data file"
 
+# A new user's findings on the merged round: each refused or said, not passed off.
+run experiment --freqs-hz 2:2:3 --periods 1 --settle-s 0.2 --out "$work/dup_freqs"
+check "a repeated frequency is refused, and nothing is written" \
+  eval 'fails_with "2 Hz is given more than once" && [ ! -e "$work/dup_freqs" ]'
+run tune --max-evaluations 10 --json
+check "tune --max-evaluations 10 runs 10 evaluations, the start included" \
+  eval '[ "$code" -eq 0 ] && grep -q "\"evaluations\": 10," "$work/out"'
+printf '[controller]\nfirmware = true\n' >"$work/fw_compare.toml"
+run compare "$work/fw_compare.toml" --controllers pd
+check "compare warns that a file's firmware is not what it runs" \
+  eval '[ "$code" -eq 0 ] && grep -q "firmware = true is not applied here" "$work/err"'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

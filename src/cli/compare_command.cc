@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "control/firmware_report.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "report/render.h"
@@ -37,6 +38,13 @@ int Run(const CompareOptions& o) {
       o.controllers.empty() ? DefaultComparedControllers(base) : o.controllers;
   bool removed = false;
   PositionLoopBase(base, &removed);
+  // compare runs designed laws in floating point; a file's firmware build is not one of them,
+  // and a row must not pass for it.
+  if (const auto law = FirmwareLaw(base.controller); law && law->firmware)
+    fmt::print(stderr,
+               "warning: each controller runs in floating point with its designed gains; the "
+               "file's [controller] firmware = true{} is not applied here (simulate runs it)\n",
+               law->firmware_target == FirmwareTarget::kHost ? "" : " and its target");
   const std::vector<ComparisonRow> rows = CompareControllers(base, names);
   if (!o.out.empty()) {
     CreateOutputFolder(o.out);

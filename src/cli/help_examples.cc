@@ -23,7 +23,7 @@ constexpr Example kExamples[] = {
      "      the paper's PD on the PIC: run/signals.csv (t_s, position_m, ...), run/metrics.json"},
     {"bench",
      "  hydroservo bench examples/paper_mcu.toml --repeat 20\n"
-     "      the median wall time of 20 runs and the solver's counters"},
+     "      the median CPU time of 20 runs and the solver's counters"},
     {"analyze",
      "  hydroservo analyze --pd 10,0.074 --bode 0.1:1000:200 --bode-file bode.csv\n"
      "      paper-eq11 (V to cm) with Kp = 10 V/cm, Kd = 0.074 V s/cm; 200 frequencies from\n"

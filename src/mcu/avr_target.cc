@@ -228,8 +228,9 @@ AvrSample AvrTarget::Sample(std::int16_t measured_counts, std::int16_t reference
   if (s.latency_cycles >= period_cycles_)
     throw std::runtime_error(fmt::format(
         "the ATmega328P overran {}: its step ended {} cycles after the timer's interrupt, the "
-        "sample period is {} cycles",
-        what, s.latency_cycles, period_cycles_));
+        "sample period is {} cycles; the ADC's conversion alone takes about 1,664 of them, so "
+        "make [controller] sample_period_s longer than the step's {:.3g} s",
+        what, s.latency_cycles, period_cycles_, static_cast<double>(s.latency_cycles) / clock_hz_));
   if (samples_ > 0 && previous_wake >= 0 && last_wake_cycle_ - previous_wake != period_cycles_)
     throw std::runtime_error(fmt::format(
         "the ATmega328P's timer interrupts came {} cycles apart at {}, not the sample period's {}",

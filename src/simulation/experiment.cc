@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -36,6 +37,15 @@ void ExperimentOptions::Validate() const {
   for (double f : frequencies_hz)
     if (!(f > 0.0) || !std::isfinite(f))
       throw std::invalid_argument(fmt::format("--freqs-hz: {:g} Hz must be > 0", f));
+  // Each sine writes its own sine_<f>hz.csv and each line of a multisine is one frequency: a
+  // repeated one would overwrite a record or count a line twice.
+  std::vector<double> sorted = frequencies_hz;
+  std::sort(sorted.begin(), sorted.end());
+  if (const auto same = std::adjacent_find(sorted.begin(), sorted.end()); same != sorted.end())
+    throw std::invalid_argument(
+        fmt::format("--freqs-hz: {:g} Hz is given more than once; give distinct frequencies "
+                    "(LO:HI:N needs LO < HI for N > 1)",
+                    *same));
   if (!(amplitude_v > 0.0)) throw std::invalid_argument("--amplitude must be > 0 V");
   if (periods < 1) throw std::invalid_argument("--periods must be >= 1");
   if (!(settle_s >= 0.0)) throw std::invalid_argument("--settle-s must be >= 0");

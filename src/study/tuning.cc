@@ -451,7 +451,10 @@ void TuningOptions::Validate() const {
     throw std::invalid_argument("--min-gain-margin-db must be >= 0");
   if (!(min_phase_margin_deg >= 0.0 && min_phase_margin_deg < 90.0))
     throw std::invalid_argument("--min-phase-margin-deg must be in [0, 90)");
-  if (max_evaluations < 10) throw std::invalid_argument("--max-evaluations must be >= 10");
+  if (max_evaluations < 10)
+    throw std::invalid_argument(
+        "--max-evaluations must be >= 10: the starting design and a first simplex around it "
+        "(one run per gain) come before the search moves");
 }
 
 LoopCheck CheckLoop(const Scenario& base, double kp, double ki, double kd) {
@@ -512,16 +515,17 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   opt.set_min_objective(ObjectiveThunk, &p);
   opt.add_inequality_constraint(MarginConstraint<false>, &p, kMarginToleranceDbOrDeg);
   opt.add_inequality_constraint(MarginConstraint<true>, &p, kMarginToleranceDbOrDeg);
-  opt.set_maxeval(o.max_evaluations);
+  opt.set_maxeval(o.max_evaluations - 1);  // the starting design's run is the first
   opt.set_xtol_rel(1e-3);
   opt.set_initial_step(0.5);
   std::vector<double> x(n, 0.0);
   const double start_objective = p.force ? 1.0 : 2.0;
   double best = start_objective;
+  bool limit_reached = false;
   try {
     const nlopt::result status = opt.optimize(x, best);
-    r.message = status == nlopt::MAXEVAL_REACHED ? "the evaluation limit was reached"
-                                                 : "the search converged";
+    limit_reached = status == nlopt::MAXEVAL_REACHED;
+    r.message = limit_reached ? "the evaluation limit was reached" : "the search converged";
   } catch (const std::exception& e) {
     r.message = fmt::format("the search stopped: {}", e.what());
   }
@@ -588,8 +592,13 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   r.feasible = r.infeasibility.empty();
   if (!r.feasible)  // not "converged": COBYLA stops on its step, feasible or not
     r.message =
-        "no feasible gains: the search ended outside the constraints, with each gain kept within "
-        "a factor of 20 of the starting design";
+        limit_reached
+            ? fmt::format(
+                  "no feasible gains within {} evaluations: the limit was reached before the "
+                  "constraints were met; raise --max-evaluations",
+                  o.max_evaluations)
+            : "no feasible gains: the search ended outside the constraints, with each gain kept "
+              "within a factor of 20 of the starting design";
   r.evaluations = p.evaluations;
   return r;
 }
