@@ -32,7 +32,8 @@ GPASM ?= gpasm
 GPLINK ?= gplink
 
 # The structs hs_pid_step reads live in data RAM: 2-byte pointers, not SDCC's generic ones.
-CFLAGS := -mpic16 -p18f458 --std-c99 --no-warn-non-free -DHS_PID_DATA=__data \
+# -Wa,-w1: gpasm keeps warnings and errors, not its note on each default destination.
+CFLAGS := -mpic16 -p18f458 --std-c99 --no-warn-non-free -Wa,-w1 -DHS_PID_DATA=__data \
   -I$(firmware) -I$(here)
 objects := $(OUT)/hs_pid.o $(OUT)/p18f458_sfr.o
 ifeq ($(MULWF),1)
