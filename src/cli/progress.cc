@@ -106,6 +106,7 @@ void ProgressLine::Stage(std::string_view text) {
     std::lock_guard lock(mutex_);
     stage_ = text;
   }
+  std::lock_guard ticker_lock(ticker_mutex_);
   ticker_ = std::jthread([this](std::stop_token stop) {
     std::unique_lock lock(mutex_);
     while (!stop.stop_requested()) {
@@ -121,6 +122,8 @@ void ProgressLine::Stage(std::string_view text) {
 }
 
 void ProgressLine::StopTicker() {
+  // The ticker takes mutex_, never ticker_mutex_: joining while holding this one cannot deadlock.
+  std::lock_guard ticker_lock(ticker_mutex_);
   if (!ticker_.joinable()) return;
   ticker_.request_stop();
   ticker_.join();

@@ -70,6 +70,7 @@ class ProgressLine {
   std::mutex mutex_;
   std::condition_variable_any ticker_wake_;
   std::string stage_;
+  std::mutex ticker_mutex_;  ///< guards ticker_: Count may stop it from any thread
   std::jthread ticker_;
 };
 

@@ -218,6 +218,11 @@ int Run(SweepCliOptions o) {
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   table.close();
+  // A row lost to a full disk must not pass for a finished table.
+  if (!table)
+    throw std::runtime_error(
+        fmt::format("{}: writing the table failed (disk full?); the rows so far are in {}",
+                    path.string(), partial.string()));
   std::error_code ec;
   std::filesystem::rename(partial, path, ec);
   if (ec) throw std::runtime_error(fmt::format("{}: cannot replace the file", path.string()));

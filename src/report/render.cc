@@ -97,8 +97,12 @@ void RunGnuplot(const std::string& script) {
   std::string figure = "(before the first)";
   const std::string messages = Attributed(ReadAll(output.get()), figure);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    throw std::runtime_error(
-        fmt::format("figure {}: gnuplot failed (status {}):\n{}", figure, status, messages));
+    throw std::runtime_error(fmt::format(
+        "figure {}: gnuplot failed ({}):\n{}", figure,
+        WIFEXITED(status)
+            ? fmt::format("exit code {}", WEXITSTATUS(status))
+            : fmt::format("killed by signal {}", WIFSIGNALED(status) ? WTERMSIG(status) : 0),
+        messages));
   std::fputs(messages.c_str(), stderr);
 }
 
