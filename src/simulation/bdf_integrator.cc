@@ -14,34 +14,10 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include "simulation/locate_root.h"
 #include "simulation/simulation_error.h"
 
 namespace hydroservo {
-namespace {
-
-/// Illinois (modified regula falsi) root of g on [a, b] with g(a) > 0 >= g(b).
-template <class G>
-double LocateRoot(G g, double a, double ga, double b, double gb, double time_tolerance_s) {
-  int side = 0;
-  for (int i = 0; i < 100 && b - a > time_tolerance_s; ++i) {
-    const double c = (a * gb - b * ga) / (gb - ga);
-    const double gc = g(c);
-    if (gc > 0.0) {
-      a = c, ga = gc;
-      if (side == -1) gb *= 0.5;
-      side = -1;
-    } else {
-      b = c, gb = gc;
-      if (side == 1) ga *= 0.5;
-      side = 1;
-    }
-    if (gc == 0.0) return c;
-  }
-  return b;
-}
-
-}  // namespace
-
 struct BdfIntegrator::Impl {
   Impl(const Plant& plant_in, const SolverOptions& options_in, const StateVector& atol_in,
        const StateVector& x0, std::size_t n_in, double output_step_in, OutputSink sink_in)

@@ -8,6 +8,7 @@
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
+#include "simulation/locate_root.h"
 #include "simulation/per_state_error_checker.h"
 #include "simulation/simulation_error.h"
 
@@ -53,27 +54,6 @@ using Dopri5 = odeint::runge_kutta_dopri5<StateVector>;
 using ControlledDopri5 =
     odeint::controlled_runge_kutta<Dopri5, PerStateErrorChecker, PiStepAdjuster>;
 using Rk4 = odeint::runge_kutta4<StateVector>;
-
-/// Illinois (modified regula falsi) root of g on [a, b] with g(a) > 0 >= g(b).
-template <class G>
-double LocateRoot(G g, double a, double ga, double b, double gb, double time_tolerance_s) {
-  int side = 0;
-  for (int i = 0; i < 100 && b - a > time_tolerance_s; ++i) {
-    const double c = (a * gb - b * ga) / (gb - ga);
-    const double gc = g(c);
-    if (gc > 0.0) {
-      a = c, ga = gc;
-      if (side == -1) gb *= 0.5;
-      side = -1;
-    } else {
-      b = c, gb = gc;
-      if (side == 1) ga *= 0.5;
-      side = 1;
-    }
-    if (gc == 0.0) return c;
-  }
-  return b;
-}
 
 }  // namespace
 

@@ -9,6 +9,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "io/test/scenario_error_of.h"
+
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
@@ -20,15 +22,6 @@ namespace hydroservo {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string ErrorOf(const std::string& text) {
-  try {
-    ParseScenario(text, "s.toml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 std::string ReadExample(const std::string& name) {
   std::ifstream in(std::string(HYDROSERVO_EXAMPLES_DIR) + "/" + name);

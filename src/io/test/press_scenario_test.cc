@@ -4,21 +4,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "io/test/scenario_error_of.h"
+
 #include "io/scenario_file.h"
 
 namespace hydroservo {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string ErrorOf(const std::string& text) {
-  try {
-    ParseScenario(text, "s.toml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 // The press cycle on the two-chamber plant: the controller that reads the transducers.
 constexpr const char* kPress =

@@ -3,19 +3,12 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "io/test/scenario_error_of.h"
+
 namespace hydroservo {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string ErrorOf(const std::string& text) {
-  try {
-    ParseScenario(text, "s.toml");
-  } catch (const ScenarioError& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 TEST(ScenarioFile, EmptyFileIsTheDefaultScenario) {
   const Scenario s = ParseScenario("", "empty.toml");
