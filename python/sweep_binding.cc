@@ -43,7 +43,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   std::vector<std::int64_t> index, steps, rhs;
   std::vector<double> rise, settling, overshoot, sse, speed, pressure, final_position, rms,
       max_error;
-  std::vector<std::string> errors;
+  std::vector<std::string> solvers, errors;
   {
     py::gil_scoped_release release;
     RunSweep(s.table, s.file, plan, o, [&](SweepRow& row) {
@@ -67,6 +67,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
       max_error.push_back(Or(m.max_tracking_error_m));
       steps.push_back(row.steps);
       rhs.push_back(row.rhs_evaluations);
+      solvers.push_back(row.solver);
       errors.push_back(row.error);
     });
   }
@@ -84,6 +85,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   out["max_tracking_error_m"] = ToArray(max_error);
   out["steps"] = IntArray(steps);
   out["rhs_evaluations"] = IntArray(rhs);
+  out["solver"] = py::cast(solvers);
   out["error"] = py::cast(errors);
   return out;
 }

@@ -171,6 +171,12 @@ check "a bad sweep value is refused" fails_with '"abc" is not a finite number'
 run sweep --vary plant.mas_kg=5,10 --out "$work/typo"
 check "a misspelt sweep key is refused before any run" fails_with 'unknown key "mas_kg" in \[plant\]'
 check "a refused sweep writes no table" [ ! -e "$work/typo/sweep.csv" ]
+run sweep --vary plant.mass_kg=5,-1 --plot none --out "$work/neg_mass"
+check "a swept value outside its rule is refused naming the key, with no line of a file it is not in" \
+  fails_with "default scenario: \[plant\] mass_kg: parameter mass_kg = -1 kg violates the rule > 0"
+run sweep --vary plant.mass_kg=5,9 --plot none --out "$work/solver_col"
+check "sweep.csv names the solver that ran" \
+  eval '[ "$(cut -d, -f14 "$work/solver_col/sweep.csv" | sort -u | tr "\n" " ")" = "dopri5 solver " ]'
 printf '[simulation]\nduration_s = 0.05\n' >"$work/short.toml"
 run sweep "$work/short.toml" --monte-carlo 40 --spread plant.mass_kg=1.0 --out "$work/mc_fail"
 check "a sweep with failed runs exits non-zero and says where the reasons are" \

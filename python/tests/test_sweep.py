@@ -19,8 +19,8 @@ def test_sweep_equals_the_clis_table(cli, examples, tmp_path):
                    vary={"plant.mass_kg": [5, 9.19, 20], "controller.kp_v_per_m": [500, 1000]}, jobs=2)
     assert len(got["run"]) == len(rows) == 6
     for column, values in got.items():
-        if column == "error":
-            assert values == [r["error"] for r in rows]
+        if column in ("solver", "error"):
+            assert values == [r[column] for r in rows]
             continue
         want = np.array([float(r[column]) if r[column] != "" else np.nan for r in rows])
         np.testing.assert_array_equal(values.astype(float), want, err_msg=column)

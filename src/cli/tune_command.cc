@@ -51,7 +51,8 @@ std::string Description(const TuningResult& r) {
   const std::string what =
       r.kind == "press_cycle"
           ? fmt::format("the press cycle's position PID ({}; approach and return)", gains)
-      : r.controller == "pid" ? gains + " tuned, the velocity feedforward kept from the start"
+      : r.controller == "pid" ? fmt::format("{} tuned, the velocity feedforward held at {:g} V s/m",
+                                            gains, r.velocity_feedforward_v_s_per_m)
                               : gains + "; the kind has no integral and no feedforward";
   return what +
          ", minimizing the ITAE of the scenario's reference and the press stroke (each over the "

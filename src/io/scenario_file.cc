@@ -396,7 +396,10 @@ void ReadSolver(TomlTableReader& t, const std::vector<StateInfo>& states, Solver
 }  // namespace
 
 Scenario ParseScenario(std::string_view text, const std::string& file) {
-  const toml::table doc = ParseToml(text, file);
+  return ScenarioFromTable(ParseToml(text, file), file);
+}
+
+Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
   TomlTableReader top(doc, file, "");
   Scenario s = DefaultScenario();
   if (auto plant = top.Table("plant")) s.plant = ReadPlant(*plant);

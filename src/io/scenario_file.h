@@ -14,6 +14,12 @@ namespace hydroservo {
 /// @throws ScenarioError whose message starts with "FILE:LINE:COLUMN:" and names the key.
 Scenario ParseScenario(std::string_view text, const std::string& file);
 
+/// Reads a scenario from a parsed TOML table, as ParseScenario does. Messages give the line and
+/// column of the nodes that came from a file; a node set in code has none, so they name only
+/// `file`.
+/// @throws ScenarioError naming the key.
+Scenario ScenarioFromTable(const toml::table& doc, const std::string& file);
+
 /// The text of a scenario file.
 /// @throws ScenarioError when the path is a folder, cannot be read, is not TOML or is empty.
 std::string ReadScenarioText(const std::string& path);

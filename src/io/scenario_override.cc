@@ -1,7 +1,6 @@
 #include "io/scenario_override.h"
 
 #include <cmath>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -46,9 +45,11 @@ toml::table OverrideTable(const toml::table& base, const std::string& file,
 
 Scenario OverrideScenario(const toml::table& base, const std::string& file,
                           const std::vector<std::pair<std::string, double>>& values) {
-  std::ostringstream text;
-  text << OverrideTable(base, file, values);
-  return ParseScenario(text.str(), file);
+  // The table itself, not its text read again, which saves a sweep's run the printing and
+  // parsing. A copied TOML node loses its place in the file (toml++ copies no source), so the
+  // unchanged file is read as it is, with its lines; a changed copy's messages name the key.
+  if (values.empty()) return ScenarioFromTable(base, file);
+  return ScenarioFromTable(OverrideTable(base, file, values), file);
 }
 
 double NominalValue(const toml::table& base, const std::string& file, const std::string& key) {

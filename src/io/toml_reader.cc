@@ -12,6 +12,8 @@ TomlTableReader::TomlTableReader(const toml::table& table, std::string file, std
     : table_(table), file_(std::move(file)), path_(std::move(path)) {}
 
 std::string TomlTableReader::Location(const toml::source_region& region) const {
+  // A node inserted in code (a swept value) has no place in a file: line 0.
+  if (region.begin.line == 0) return file_;
   return fmt::format("{}:{}:{}", file_, region.begin.line, region.begin.column);
 }
 

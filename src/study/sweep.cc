@@ -112,6 +112,7 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
     row.steps = r.counters.steps;
     row.rhs_evaluations = r.counters.rhs_evaluations;
+    row.solver = ToString(r.counters.method);
     if (keep_signals) row.signals = std::move(r.signals);
   } catch (const std::exception& e) {
     row.error = e.what();
@@ -192,7 +193,7 @@ std::string SweepHeader(const std::vector<std::string>& keys) {
   for (const auto& k : keys) h += "," + k;
   h += ",rise_time_s,settling_time_s,overshoot_percent,steady_state_error_m,peak_speed_m_s,"
        "max_abs_load_pressure_pa,final_position_m,rms_tracking_error_m,max_tracking_error_m,"
-       "steps,rhs_evaluations,error\n";
+       "steps,rhs_evaluations,solver,error\n";
   return h;
 }
 
@@ -210,7 +211,7 @@ std::string SweepRowCsv(const SweepRow& row) {
   Put(out, ok ? std::optional<double>(m.final_position_m) : std::nullopt);
   Put(out, m.rms_tracking_error_m);
   Put(out, m.max_tracking_error_m);
-  fmt::format_to(std::back_inserter(out), ",{},{},", row.steps, row.rhs_evaluations);
+  fmt::format_to(std::back_inserter(out), ",{},{},{},", row.steps, row.rhs_evaluations, row.solver);
   // The error in quotes, with quotes doubled (RFC 4180), on one line.
   std::string error = row.error;
   std::replace(error.begin(), error.end(), '\n', ' ');
