@@ -2,17 +2,68 @@
 
 /* A port may name a header (-DHS_PID_PORT_HEADER='"file.h"') that defines the products below
  * with an exact multiply of its own: firmware/pic18/hs_pid_pic18_mulwf.h puts them on the PIC18's
- * hardware multiplier, where SDCC calls its 32 x 32 __mullong for each. */
+ * hardware multiplier in assembly. */
 #ifdef HS_PID_PORT_HEADER
 #include HS_PID_PORT_HEADER
 #endif
-/* a * b for 16-bit a and b. */
-#ifndef HS_MUL_S16_S16
-#define HS_MUL_S16_S16(a, b) ((int32_t)(a) * (int32_t)(b))
+
+/* The product of two bytes (0 .. 65025), the brick of the products below: an 8-bit MCU multiplies
+ * bytes in hardware, and a compiler that sees int32_t * int32_t calls its 32 x 32 routine (SDCC's
+ * __mullong: about 300 PIC18 cycles). SDCC's pic16 port emits its MULWF only for the product of
+ * two unsigned chars, and __mulint for 16-bit operands; elsewhere the operands are widened to
+ * unsigned 16 bits, so that the product cannot overflow a 16-bit int (the ATmega328P's). */
+#ifdef __SDCC
+#define HS_MUL_U8(a, b) ((uint16_t)((uint8_t)(a) * (uint8_t)(b)))
+#else
+#define HS_MUL_U8(a, b) ((uint16_t)((uint16_t)(uint8_t)(a) * (uint16_t)(uint8_t)(b)))
 #endif
-/* a * b for a 16-bit a and a 32-bit b whose product fits int32_t. */
+
+#ifndef HS_MUL_S16_S16
+/* a * b, exact, from the byte products of a_u = a mod 2^16 and b_u = b mod 2^16:
+ * a b = a_u b_u - 2^16 b_u [a < 0] - 2^16 a_u [b < 0]  (mod 2^32, and a b fits int32_t). */
+static int32_t hs_mul_s16_s16(int16_t a, int16_t b) {
+  const uint16_t au = (uint16_t)a;
+  const uint16_t bu = (uint16_t)b;
+  const uint8_t a0 = (uint8_t)au;
+  const uint8_t a1 = (uint8_t)(au >> 8);
+  const uint8_t b0 = (uint8_t)bu;
+  const uint8_t b1 = (uint8_t)(bu >> 8);
+  uint16_t high = HS_MUL_U8(a1, b1);
+  uint32_t r;
+  if (a < 0) high = (uint16_t)(high - bu);
+  if (b < 0) high = (uint16_t)(high - au);
+  r = (uint32_t)high << 16 | HS_MUL_U8(a0, b0);
+  r += (uint32_t)HS_MUL_U8(a0, b1) << 8;
+  r += (uint32_t)HS_MUL_U8(a1, b0) << 8;
+  return (int32_t)r; /* modulo 2^32, as hs_shl's conversion */
+}
+#define HS_MUL_S16_S16(a, b) hs_mul_s16_s16((int16_t)(a), (int16_t)(b))
+#endif
+
 #ifndef HS_MUL_S16_S32
-#define HS_MUL_S16_S32(a, b) ((int32_t)(a) * (int32_t)(b))
+/* a * b modulo 2^32 (the exact product whenever it fits int32_t), with b = 2^16 h + l (l the
+ * unsigned low half, h the signed high half): a b = a l + 2^16 (a h mod 2^16), where
+ * a l = a_u l - 2^16 l [a < 0] and a h mod 2^16 = a0 h0 + 2^8 (a0 h1 + a1 h0 mod 2^8). */
+static int32_t hs_mul_s16_s32(int16_t a, int32_t b) {
+  const uint16_t au = (uint16_t)a;
+  const uint16_t l = (uint16_t)(uint32_t)b;
+  const uint16_t h = (uint16_t)((uint32_t)b >> 16);
+  const uint8_t a0 = (uint8_t)au;
+  const uint8_t a1 = (uint8_t)(au >> 8);
+  const uint8_t l0 = (uint8_t)l;
+  const uint8_t l1 = (uint8_t)(l >> 8);
+  const uint8_t h0 = (uint8_t)h;
+  const uint8_t h1 = (uint8_t)(h >> 8);
+  uint16_t high = (uint16_t)(HS_MUL_U8(a1, l1) + HS_MUL_U8(a0, h0) +
+                             ((uint16_t)(uint8_t)(HS_MUL_U8(a0, h1) + HS_MUL_U8(a1, h0)) << 8));
+  uint32_t r;
+  if (a < 0) high = (uint16_t)(high - l);
+  r = (uint32_t)high << 16 | HS_MUL_U8(a0, l0);
+  r += (uint32_t)HS_MUL_U8(a0, l1) << 8;
+  r += (uint32_t)HS_MUL_U8(a1, l0) << 8;
+  return (int32_t)r;
+}
+#define HS_MUL_S16_S32(a, b) hs_mul_s16_s32((int16_t)(a), (int32_t)(b))
 #endif
 
 /* x / 2^n rounded toward minus infinity, for any sign of x: what an arithmetic shift does,

@@ -6,9 +6,9 @@
 #  3. the recorded closed-loop sequence of make_pil_inputs (the ATmega328P test's) on the plain C
 #     build and the MULWF build: every output bit for bit against the host build (this also guards
 #     against SDCC's pic16 miscompiles, such as its (int16_t)(x >> 15) of an int32_t), and the
-#     cycles per step from the simulated Timer1. Budgets at 10 MIPS (40 MHz): the MULWF build's
-#     longest step within 20 % of the 1 kHz period (2,000 cycles), the plain C build's within the
-#     period itself (10,000); the 10 kHz period (1,000 cycles) for the PD is reported, met or not;
+#     cycles per step from the simulated Timer1. Budget at 10 MIPS (40 MHz): each build's longest
+#     step within 20 % of the 1 kHz period (2,000 cycles); the 10 kHz period (1,000 cycles) for the
+#     PD is reported, met or not;
 #  4. the servo skeleton with the header `hydroservo firmware` writes: the sample interrupt's
 #     period, and after N samples the PWM duty and direction pin against the host's step on the ADC
 #     readings the PIC took.
@@ -157,19 +157,12 @@ for variant in plain mulwf; do
   echo "PIC18F458 $variant: cycles per step, PD $pd_min-$pd_max, PID $pid_min-$pid_max" \
     "($((pd_max / 10)) us and $((pid_max / 10)) us at 10 MIPS)"
   longest=$((pd_max > pid_max ? pd_max : pid_max))
-  if [ $variant = mulwf ]; then
-    check "mulwf: the longest step ($longest cycles) within 20 % of the 1 kHz period (2000)" \
-      [ "$longest" -le 2000 ]
-    if [ "$pd_max" -le 1000 ]; then
-      echo "mulwf: the PD fits the 10 kHz period (1000 cycles) with $((1000 - pd_max)) to spare"
-    else
-      echo "mulwf: the PD misses the 10 kHz period (1000 cycles) by $((pd_max - 1000)) cycles"
-    fi
+  check "$variant: the longest step ($longest cycles) within 20 % of the 1 kHz period (2000)" \
+    [ "$longest" -le 2000 ]
+  if [ "$pd_max" -le 1000 ]; then
+    echo "$variant: the PD fits the 10 kHz period (1000 cycles) with $((1000 - pd_max)) to spare"
   else
-    check "plain: the longest step ($longest cycles) within the 1 kHz period (10000)" \
-      [ "$longest" -le 10000 ]
-    [ "$longest" -le 2000 ] ||
-      echo "plain: the longest step exceeds 20 % of the 1 kHz period (2000) by $((longest - 2000)) cycles"
+    echo "$variant: the PD misses the 10 kHz period (1000 cycles) by $((pd_max - 1000)) cycles"
   fi
 done
 
