@@ -21,7 +21,7 @@
 #ifndef HS_MUL_S16_S16
 /* a * b, exact, from the byte products of a_u = a mod 2^16 and b_u = b mod 2^16:
  * a b = a_u b_u - 2^16 b_u [a < 0] - 2^16 a_u [b < 0]  (mod 2^32, and a b fits int32_t). */
-static int32_t hs_mul_s16_s16(int16_t a, int16_t b) {
+static inline int32_t hs_mul_s16_s16(int16_t a, int16_t b) {
   const uint16_t au = (uint16_t)a;
   const uint16_t bu = (uint16_t)b;
   const uint8_t a0 = (uint8_t)au;
@@ -44,7 +44,7 @@ static int32_t hs_mul_s16_s16(int16_t a, int16_t b) {
 /* a * b modulo 2^32 (the exact product whenever it fits int32_t), with b = 2^16 h + l (l the
  * unsigned low half, h the signed high half): a b = a l + 2^16 (a h mod 2^16), where
  * a l = a_u l - 2^16 l [a < 0] and a h mod 2^16 = a0 h0 + 2^8 (a0 h1 + a1 h0 mod 2^8). */
-static int32_t hs_mul_s16_s32(int16_t a, int32_t b) {
+static inline int32_t hs_mul_s16_s32(int16_t a, int32_t b) {
   const uint16_t au = (uint16_t)a;
   const uint16_t l = (uint16_t)(uint32_t)b;
   const uint16_t h = (uint16_t)((uint32_t)b >> 16);
@@ -99,13 +99,15 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
                     int16_t reference, int16_t measured) {
   const int16_t y = hs_clamp_input(measured);
   const int16_t e = (int16_t)(hs_clamp_input(reference) - y);
-  const int32_t out_max_q8 = hs_shl(c->out_max, 8);
+  const int16_t out_max = c->out_max;
   int32_t v_q8 = s->v_q8;
   int32_t u_q8;
   if (s->started) {
-    const int16_t dy = (int16_t)(y - s->y_prev);
-    const int32_t filtered =
-        HS_MUL_S16_S32(c->a_q12, v_q8) + hs_shl(HS_MUL_S16_S16(4096 - c->a_q12, dy), 8);
+    /* a v + (4096 - a) dy 2^8 = a (v - dy 2^8) + dy 2^20: one product. Its two terms may leave
+     * int32_t where their sum does not, so the sum is formed modulo 2^32 (as hs_shl does). */
+    const int32_t dy_q8 = hs_shl((int16_t)(y - s->y_prev), 8);
+    const int32_t filtered = (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - dy_q8) +
+                                       ((uint32_t)dy_q8 << 12));
     v_q8 = hs_clamp(hs_asr(filtered + 2048, 12), -HS_V_MAX_Q8, HS_V_MAX_Q8); /* rounded */
     s->v_q8 = v_q8;
   }
@@ -113,17 +115,22 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
   s->y_prev = y;
   /* P and D in Q8 output counts; the derivative acts on the measurement, not on the error. */
   u_q8 = HS_MUL_S16_S16(c->kp_q8, e) - hs_asr(HS_MUL_S16_S32(c->kd_q4, v_q8), 4);
-  u_q8 = hs_clamp(u_q8, -hs_shl(out_max_q8, 2), hs_shl(out_max_q8, 2));
   if (c->ki_q18 != 0) {
     /* Integrate unless the output is saturated and the error would push it further (clamping
-     * anti-windup); the integral itself stays within the output range. */
+     * anti-windup); the integral itself stays within the output range. The P and D part is
+     * clamped to 4 out_max first, so that these sums stay within int32_t (without the
+     * integral, that clamp cannot change the output: the final one is tighter). */
+    const int32_t out_max_q8 = hs_shl(out_max, 8);
     int32_t i_q18 = s->i_q18;
-    const int32_t u_now = u_q8 + hs_asr(i_q18, 10);
+    int32_t u_now;
     const int32_t step = HS_MUL_S16_S16(c->ki_q18, e);
-    const int pushes_out = (u_now >= out_max_q8 && step > 0) || (u_now <= -out_max_q8 && step < 0);
+    int pushes_out;
+    u_q8 = hs_clamp(u_q8, -hs_shl(out_max_q8, 2), hs_shl(out_max_q8, 2));
+    u_now = u_q8 + hs_asr(i_q18, 10);
+    pushes_out = (u_now >= out_max_q8 && step > 0) || (u_now <= -out_max_q8 && step < 0);
     if (!pushes_out) {
       /* i + step saturated at +-out_max (Q18) without forming a sum beyond it. */
-      const int32_t limit = hs_shl(c->out_max, 18);
+      const int32_t limit = hs_shl(out_max, 18);
       if (step > 0) {
         i_q18 = i_q18 > limit - step ? limit : i_q18 + step;
       } else {
@@ -134,5 +141,5 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
     u_q8 += hs_asr(i_q18, 10);
   }
   /* Round to the nearest count (halves up), then saturate. */
-  return (int16_t)hs_clamp(hs_asr(u_q8 + 128, 8), -c->out_max, c->out_max);
+  return (int16_t)hs_clamp(hs_asr(u_q8 + 128, 8), -out_max, out_max);
 }
