@@ -2,68 +2,25 @@
 
 /* A port may name a header (-DHS_PID_PORT_HEADER='"file.h"') that defines the products below
  * with an exact multiply of its own: firmware/pic18/hs_pid_pic18_mulwf.h puts them on the PIC18's
- * hardware multiplier in assembly. */
+ * hardware multiplier in assembly. Its HS_MUL_S16_S32 is a product modulo 2^32. */
 #ifdef HS_PID_PORT_HEADER
 #include HS_PID_PORT_HEADER
 #endif
 
-/* The product of two bytes (0 .. 65025), the brick of the products below: an 8-bit MCU multiplies
- * bytes in hardware, and a compiler that sees int32_t * int32_t calls its 32 x 32 routine (SDCC's
- * __mullong: about 300 PIC18 cycles). SDCC's pic16 port emits its MULWF only for the product of
- * two unsigned chars, and __mulint for 16-bit operands; elsewhere the operands are widened to
- * unsigned 16 bits, so that the product cannot overflow a 16-bit int (the ATmega328P's). */
-#ifdef __SDCC
-#define HS_MUL_U8(a, b) ((uint16_t)((uint8_t)(a) * (uint8_t)(b)))
-#else
-#define HS_MUL_U8(a, b) ((uint16_t)((uint16_t)(uint8_t)(a) * (uint16_t)(uint8_t)(b)))
+/* Without one: SDCC's byte products (hs_mul_bytes.h), the compiler's own multiply elsewhere. */
+#if !defined(HS_MUL_S16_S16) && defined(__SDCC)
+#include "hs_mul_bytes.h"
+#define HS_MUL_S16_S16(a, b) hs_mul_bytes_s16_s16((int16_t)(a), (int16_t)(b))
+#define HS_MUL_S16_S32(a, b) hs_mul_bytes_s16_s32((int16_t)(a), (int32_t)(b))
 #endif
-
+/* a * b for 16-bit a and b. */
 #ifndef HS_MUL_S16_S16
-/* a * b, exact, from the byte products of a_u = a mod 2^16 and b_u = b mod 2^16:
- * a b = a_u b_u - 2^16 b_u [a < 0] - 2^16 a_u [b < 0]  (mod 2^32, and a b fits int32_t). */
-static inline int32_t hs_mul_s16_s16(int16_t a, int16_t b) {
-  const uint16_t au = (uint16_t)a;
-  const uint16_t bu = (uint16_t)b;
-  const uint8_t a0 = (uint8_t)au;
-  const uint8_t a1 = (uint8_t)(au >> 8);
-  const uint8_t b0 = (uint8_t)bu;
-  const uint8_t b1 = (uint8_t)(bu >> 8);
-  uint16_t high = HS_MUL_U8(a1, b1);
-  uint32_t r;
-  if (a < 0) high = (uint16_t)(high - bu);
-  if (b < 0) high = (uint16_t)(high - au);
-  r = (uint32_t)high << 16 | HS_MUL_U8(a0, b0);
-  r += (uint32_t)HS_MUL_U8(a0, b1) << 8;
-  r += (uint32_t)HS_MUL_U8(a1, b0) << 8;
-  return (int32_t)r; /* modulo 2^32, as hs_shl's conversion */
-}
-#define HS_MUL_S16_S16(a, b) hs_mul_s16_s16((int16_t)(a), (int16_t)(b))
+#define HS_MUL_S16_S16(a, b) ((int32_t)(a) * (int32_t)(b))
 #endif
-
+/* a * b modulo 2^32 for a 16-bit a and a 32-bit b (in unsigned arithmetic: hs_pid_step sums a
+ * product that may leave int32_t with a term that brings it back). */
 #ifndef HS_MUL_S16_S32
-/* a * b modulo 2^32 (the exact product whenever it fits int32_t), with b = 2^16 h + l (l the
- * unsigned low half, h the signed high half): a b = a l + 2^16 (a h mod 2^16), where
- * a l = a_u l - 2^16 l [a < 0] and a h mod 2^16 = a0 h0 + 2^8 (a0 h1 + a1 h0 mod 2^8). */
-static inline int32_t hs_mul_s16_s32(int16_t a, int32_t b) {
-  const uint16_t au = (uint16_t)a;
-  const uint16_t l = (uint16_t)(uint32_t)b;
-  const uint16_t h = (uint16_t)((uint32_t)b >> 16);
-  const uint8_t a0 = (uint8_t)au;
-  const uint8_t a1 = (uint8_t)(au >> 8);
-  const uint8_t l0 = (uint8_t)l;
-  const uint8_t l1 = (uint8_t)(l >> 8);
-  const uint8_t h0 = (uint8_t)h;
-  const uint8_t h1 = (uint8_t)(h >> 8);
-  uint16_t high = (uint16_t)(HS_MUL_U8(a1, l1) + HS_MUL_U8(a0, h0) +
-                             ((uint16_t)(uint8_t)(HS_MUL_U8(a0, h1) + HS_MUL_U8(a1, h0)) << 8));
-  uint32_t r;
-  if (a < 0) high = (uint16_t)(high - l);
-  r = (uint32_t)high << 16 | HS_MUL_U8(a0, l0);
-  r += (uint32_t)HS_MUL_U8(a0, l1) << 8;
-  r += (uint32_t)HS_MUL_U8(a1, l0) << 8;
-  return (int32_t)r;
-}
-#define HS_MUL_S16_S32(a, b) hs_mul_s16_s32((int16_t)(a), (int32_t)(b))
+#define HS_MUL_S16_S32(a, b) ((int32_t)((uint32_t)(int32_t)(a) * (uint32_t)(int32_t)(b)))
 #endif
 
 /* x / 2^n rounded toward minus infinity, for any sign of x: what an arithmetic shift does,
@@ -104,10 +61,12 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
   int32_t u_q8;
   if (s->started) {
     /* a v + (4096 - a) dy 2^8 = a (v - dy 2^8) + dy 2^20: one product. Its two terms may leave
-     * int32_t where their sum does not, so the sum is formed modulo 2^32 (as hs_shl does). */
-    const int32_t dy_q8 = hs_shl((int16_t)(y - s->y_prev), 8);
-    const int32_t filtered = (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - dy_q8) +
-                                       ((uint32_t)dy_q8 << 12));
+     * int32_t where their sum does not, so the sum is formed modulo 2^32 (as hs_shl does), with
+     * dy 2^20 as (dy 2^4 mod 2^16) 2^16: a shift by 16 is a move of bytes. */
+    const int16_t dy = (int16_t)(y - s->y_prev);
+    const int32_t filtered =
+        (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - hs_shl(dy, 8)) +
+                  ((uint32_t)(uint16_t)((uint16_t)dy << 4) << 16));
     v_q8 = hs_clamp(hs_asr(filtered + 2048, 12), -HS_V_MAX_Q8, HS_V_MAX_Q8); /* rounded */
     s->v_q8 = v_q8;
   }

@@ -2,7 +2,8 @@
 # The firmware on the paper's PIC18F458: built with SDCC's pic16 port (scripts/build-sdcc-pic16.sh)
 # and run in gpsim, which simulates the p18f458.
 #  1. every register address of firmware/pic18/p18f458_sfr.h against gputils' p18f458.inc;
-#  2. the MULWF products (hs_mul_pic18.asm) on extremes and random operands, against Python;
+#  2. the MULWF products (hs_mul_pic18.asm) and the C byte products of the plain build
+#     (firmware/hs_mul_bytes.h) on extremes and random operands, against Python;
 #  3. the recorded closed-loop sequence of make_pil_inputs (the ATmega328P test's) on the plain C
 #     build and the MULWF build: every output bit for bit against the host build (this also guards
 #     against SDCC's pic16 miscompiles, such as its (int16_t)(x >> 15) of an int32_t), and the
@@ -102,8 +103,9 @@ with open(sys.argv[1], "w") as h:
         h.write("static const %s %s[] = {%s};\n" % (t, name, ", ".join("%dL" % x if t == "int32_t" else str(x) for x in v)))
 wrap = lambda x: (x + 2**31) % 2**32 - 2**31
 with open(sys.argv[2], "w") as out:
-    out.writelines("%d\n" % (a * b) for a, b in zip(a16, b16))
-    out.writelines("%d\n" % wrap(a * b) for a, b in zip(a16, b32))
+    for _ in ("MULWF", "C byte products"):
+        out.writelines("%d\n" % (a * b) for a, b in zip(a16, b16))
+        out.writelines("%d\n" % wrap(a * b) for a, b in zip(a16, b32))
 EOF
 if build "$work/mul" mul_test MUL_INPUTS_DIR="$work"; then
   gpsim_run "$work/mul/pic18_mul_test.cod" _pic18_mul_test_done "$work/mul.log" _LATD
@@ -114,7 +116,7 @@ for i in range(len(b) // 4):
     v = b[4 * i] | b[4 * i + 1] << 8 | b[4 * i + 2] << 16 | b[4 * i + 3] << 24
     print(v - 2**32 if v >= 2**31 else v)
 EOF
-  check "hs_mul_s16_s16 and hs_mul_s16_s32 on the PIC18 are the exact products" \
+  check "the MULWF and the C byte products (16 x 16, 16 x 32) on the PIC18 are exact" \
     cmp -s "$work/mul_pic.txt" "$work/mul_expected.txt"
 else
   check "the multiply test builds" false

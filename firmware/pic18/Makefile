@@ -53,7 +53,7 @@ mul_test: $(OUT)/pic18_mul_test.hex
 $(OUT):
 	mkdir -p $@
 
-$(OUT)/hs_pid.o: $(firmware)/hs_pid.c $(firmware)/hs_pid.h $(wildcard $(here)*.h) | $(OUT)
+$(OUT)/hs_pid.o: $(firmware)/hs_pid.c $(firmware)/hs_pid.h $(firmware)/hs_mul_bytes.h $(wildcard $(here)*.h) | $(OUT)
 	$(SDCC) $(CFLAGS) -c $< -o $@
 
 $(OUT)/p18f458_sfr.o: $(here)p18f458_sfr.c $(here)p18f458_sfr.h | $(OUT)
@@ -76,7 +76,8 @@ $(OUT)/pic18_replay.o: $(here)test/pic18_replay.c $(wildcard $(here)*.h) | $(OUT
 $(OUT)/pic18_replay.hex: $(OUT)/pic18_replay.o $(objects)
 	$(link)
 
-$(OUT)/pic18_mul_test.o: $(here)test/pic18_mul_test.c $(here)hs_mul_pic18.h | $(OUT)
+$(OUT)/pic18_mul_test.o: $(here)test/pic18_mul_test.c $(here)hs_mul_pic18.h $(firmware)/hs_mul_bytes.h \
+  | $(OUT)
 	$(if $(MUL_INPUTS_DIR),,$(error MUL_INPUTS_DIR is not set: the folder of mul_inputs.h))
 	$(SDCC) $(CFLAGS) -I$(MUL_INPUTS_DIR) -c $< -o $@
 
