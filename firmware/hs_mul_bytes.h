@@ -2,8 +2,8 @@
  * (int32_t)a * (int32_t)b is a 32 x 32 library call: SDCC's pic16 port calls its __mullong (about
  * 300 PIC18 cycles) where the PIC18 multiplies bytes in hardware. firmware/hs_pid.c takes them
  * under SDCC; other compilers (gcc, avr-gcc) have a widening 16 x 16 multiply of their own, which
- * is faster (on the ATmega328P these would make the step about 40 % longer). tests/pic18_test.sh
- * runs them on the PIC18 against exact products. */
+ * is faster (on the ATmega328P, avr-gcc -Os, these made the longest step 1561 cycles instead of
+ * 1097). tests/pic18_test.sh runs them on the PIC18 against exact products. */
 #ifndef HS_MUL_BYTES_H
 #define HS_MUL_BYTES_H
 

@@ -18,7 +18,9 @@
  * Scaling and overflow (inputs clamped to 0 .. 2047, so |e|, |dy| <= 2047; out_max <= 2047):
  *   a_q12 v_q8 + (4096 - a_q12) dy 2^8   a convex combination scaled by 2^12 of |v_q8| <= 2^16
  *                                        and |dy 2^8| <= 524032: at most 4096 * 524032
- *                                        = 2146435072, + 2048 to round, < 2^31 - 1
+ *                                        = 2146435072, + 2048 to round, < 2^31 - 1 (the
+ *                                        step forms it as a_q12 (v_q8 - dy 2^8) + dy 2^20,
+ *                                        one product, whose terms may leave int32: modulo 2^32)
  *   kp_q8 e                              <= 32768 * 2047 < 2^26
  *   kd_q4 v_q8                           within [-32768 * 65535, 32767 * 65535]
  *                                        = [-2147450880, 2147385345], inside int32

@@ -1,5 +1,6 @@
 ; Signed products on the PIC18's 8 x 8 hardware multiplier (MULWF), for SDCC's pic16 port, whose
-; own code calls its 32 x 32 __mullong for every product of two 16-bit numbers:
+; own code calls its 32 x 32 __mullong for every product of two 16-bit numbers (the plain build
+; forms them from byte products in C instead, firmware/hs_mul_bytes.h: exact too, slower):
 ;   int32_t hs_mul_s16_s16(int16_t a, int16_t b);   a * b, exact
 ;   int32_t hs_mul_s16_s32(int16_t a, int32_t b);   a * b modulo 2^32: exact whenever it fits
 ;
