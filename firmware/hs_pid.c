@@ -2,17 +2,25 @@
 
 /* A port may name a header (-DHS_PID_PORT_HEADER='"file.h"') that defines the products below
  * with an exact multiply of its own: firmware/pic18/hs_pid_pic18_mulwf.h puts them on the PIC18's
- * hardware multiplier, where SDCC calls its 32 x 32 __mullong for each. */
+ * hardware multiplier in assembly. Its HS_MUL_S16_S32 is a product modulo 2^32. */
 #ifdef HS_PID_PORT_HEADER
 #include HS_PID_PORT_HEADER
+#endif
+
+/* Without one: SDCC's byte products (hs_mul_bytes.h), the compiler's own multiply elsewhere. */
+#if !defined(HS_MUL_S16_S16) && defined(__SDCC)
+#include "hs_mul_bytes.h"
+#define HS_MUL_S16_S16(a, b) hs_mul_bytes_s16_s16((int16_t)(a), (int16_t)(b))
+#define HS_MUL_S16_S32(a, b) hs_mul_bytes_s16_s32((int16_t)(a), (int32_t)(b))
 #endif
 /* a * b for 16-bit a and b. */
 #ifndef HS_MUL_S16_S16
 #define HS_MUL_S16_S16(a, b) ((int32_t)(a) * (int32_t)(b))
 #endif
-/* a * b for a 16-bit a and a 32-bit b whose product fits int32_t. */
+/* a * b modulo 2^32 for a 16-bit a and a 32-bit b (in unsigned arithmetic: hs_pid_step sums a
+ * product that may leave int32_t with a term that brings it back). */
 #ifndef HS_MUL_S16_S32
-#define HS_MUL_S16_S32(a, b) ((int32_t)(a) * (int32_t)(b))
+#define HS_MUL_S16_S32(a, b) ((int32_t)((uint32_t)(int32_t)(a) * (uint32_t)(int32_t)(b)))
 #endif
 
 /* x / 2^n rounded toward minus infinity, for any sign of x: what an arithmetic shift does,
@@ -48,13 +56,17 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
                     int16_t reference, int16_t measured) {
   const int16_t y = hs_clamp_input(measured);
   const int16_t e = (int16_t)(hs_clamp_input(reference) - y);
-  const int32_t out_max_q8 = hs_shl(c->out_max, 8);
+  const int16_t out_max = c->out_max;
   int32_t v_q8 = s->v_q8;
   int32_t u_q8;
   if (s->started) {
+    /* a v + (4096 - a) dy 2^8 = a (v - dy 2^8) + dy 2^20: one product. Its two terms may leave
+     * int32_t where their sum does not, so the sum is formed modulo 2^32 (as hs_shl does), with
+     * dy 2^20 as (dy 2^4 mod 2^16) 2^16: a shift by 16 is a move of bytes. */
     const int16_t dy = (int16_t)(y - s->y_prev);
     const int32_t filtered =
-        HS_MUL_S16_S32(c->a_q12, v_q8) + hs_shl(HS_MUL_S16_S16(4096 - c->a_q12, dy), 8);
+        (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - hs_shl(dy, 8)) +
+                  ((uint32_t)(uint16_t)((uint16_t)dy << 4) << 16));
     v_q8 = hs_clamp(hs_asr(filtered + 2048, 12), -HS_V_MAX_Q8, HS_V_MAX_Q8); /* rounded */
     s->v_q8 = v_q8;
   }
@@ -62,17 +74,22 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
   s->y_prev = y;
   /* P and D in Q8 output counts; the derivative acts on the measurement, not on the error. */
   u_q8 = HS_MUL_S16_S16(c->kp_q8, e) - hs_asr(HS_MUL_S16_S32(c->kd_q4, v_q8), 4);
-  u_q8 = hs_clamp(u_q8, -hs_shl(out_max_q8, 2), hs_shl(out_max_q8, 2));
   if (c->ki_q18 != 0) {
     /* Integrate unless the output is saturated and the error would push it further (clamping
-     * anti-windup); the integral itself stays within the output range. */
+     * anti-windup); the integral itself stays within the output range. The P and D part is
+     * clamped to 4 out_max first, so that these sums stay within int32_t (without the
+     * integral, that clamp cannot change the output: the final one is tighter). */
+    const int32_t out_max_q8 = hs_shl(out_max, 8);
     int32_t i_q18 = s->i_q18;
-    const int32_t u_now = u_q8 + hs_asr(i_q18, 10);
+    int32_t u_now;
     const int32_t step = HS_MUL_S16_S16(c->ki_q18, e);
-    const int pushes_out = (u_now >= out_max_q8 && step > 0) || (u_now <= -out_max_q8 && step < 0);
+    int pushes_out;
+    u_q8 = hs_clamp(u_q8, -hs_shl(out_max_q8, 2), hs_shl(out_max_q8, 2));
+    u_now = u_q8 + hs_asr(i_q18, 10);
+    pushes_out = (u_now >= out_max_q8 && step > 0) || (u_now <= -out_max_q8 && step < 0);
     if (!pushes_out) {
       /* i + step saturated at +-out_max (Q18) without forming a sum beyond it. */
-      const int32_t limit = hs_shl(c->out_max, 18);
+      const int32_t limit = hs_shl(out_max, 18);
       if (step > 0) {
         i_q18 = i_q18 > limit - step ? limit : i_q18 + step;
       } else {
@@ -83,5 +100,5 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
     u_q8 += hs_asr(i_q18, 10);
   }
   /* Round to the nearest count (halves up), then saturate. */
-  return (int16_t)hs_clamp(hs_asr(u_q8 + 128, 8), -c->out_max, c->out_max);
+  return (int16_t)hs_clamp(hs_asr(u_q8 + 128, 8), -out_max, out_max);
 }

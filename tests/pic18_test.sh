@@ -2,13 +2,14 @@
 # The firmware on the paper's PIC18F458: built with SDCC's pic16 port (scripts/build-sdcc-pic16.sh)
 # and run in gpsim, which simulates the p18f458.
 #  1. every register address of firmware/pic18/p18f458_sfr.h against gputils' p18f458.inc;
-#  2. the MULWF products (hs_mul_pic18.asm) on extremes and random operands, against Python;
+#  2. the MULWF products (hs_mul_pic18.asm) and the C byte products of the plain build
+#     (firmware/hs_mul_bytes.h) on extremes and random operands, against Python;
 #  3. the recorded closed-loop sequence of make_pil_inputs (the ATmega328P test's) on the plain C
 #     build and the MULWF build: every output bit for bit against the host build (this also guards
 #     against SDCC's pic16 miscompiles, such as its (int16_t)(x >> 15) of an int32_t), and the
-#     cycles per step from the simulated Timer1. Budgets at 10 MIPS (40 MHz): the MULWF build's
-#     longest step within 20 % of the 1 kHz period (2,000 cycles), the plain C build's within the
-#     period itself (10,000); the 10 kHz period (1,000 cycles) for the PD is reported, met or not;
+#     cycles per step from the simulated Timer1. Budget at 10 MIPS (40 MHz): each build's longest
+#     step within 20 % of the 1 kHz period (2,000 cycles); the 10 kHz period (1,000 cycles) for the
+#     PD is reported, met or not;
 #  4. the servo skeleton with the header `hydroservo firmware` writes: the sample interrupt's
 #     period, and after N samples the PWM duty and direction pin against the host's step on the ADC
 #     readings the PIC took.
@@ -102,8 +103,9 @@ with open(sys.argv[1], "w") as h:
         h.write("static const %s %s[] = {%s};\n" % (t, name, ", ".join("%dL" % x if t == "int32_t" else str(x) for x in v)))
 wrap = lambda x: (x + 2**31) % 2**32 - 2**31
 with open(sys.argv[2], "w") as out:
-    out.writelines("%d\n" % (a * b) for a, b in zip(a16, b16))
-    out.writelines("%d\n" % wrap(a * b) for a, b in zip(a16, b32))
+    for _ in ("MULWF", "C byte products"):
+        out.writelines("%d\n" % (a * b) for a, b in zip(a16, b16))
+        out.writelines("%d\n" % wrap(a * b) for a, b in zip(a16, b32))
 EOF
 if build "$work/mul" mul_test MUL_INPUTS_DIR="$work"; then
   gpsim_run "$work/mul/pic18_mul_test.cod" _pic18_mul_test_done "$work/mul.log" _LATD
@@ -114,7 +116,7 @@ for i in range(len(b) // 4):
     v = b[4 * i] | b[4 * i + 1] << 8 | b[4 * i + 2] << 16 | b[4 * i + 3] << 24
     print(v - 2**32 if v >= 2**31 else v)
 EOF
-  check "hs_mul_s16_s16 and hs_mul_s16_s32 on the PIC18 are the exact products" \
+  check "the MULWF and the C byte products (16 x 16, 16 x 32) on the PIC18 are exact" \
     cmp -s "$work/mul_pic.txt" "$work/mul_expected.txt"
 else
   check "the multiply test builds" false
@@ -157,19 +159,12 @@ for variant in plain mulwf; do
   echo "PIC18F458 $variant: cycles per step, PD $pd_min-$pd_max, PID $pid_min-$pid_max" \
     "($((pd_max / 10)) us and $((pid_max / 10)) us at 10 MIPS)"
   longest=$((pd_max > pid_max ? pd_max : pid_max))
-  if [ $variant = mulwf ]; then
-    check "mulwf: the longest step ($longest cycles) within 20 % of the 1 kHz period (2000)" \
-      [ "$longest" -le 2000 ]
-    if [ "$pd_max" -le 1000 ]; then
-      echo "mulwf: the PD fits the 10 kHz period (1000 cycles) with $((1000 - pd_max)) to spare"
-    else
-      echo "mulwf: the PD misses the 10 kHz period (1000 cycles) by $((pd_max - 1000)) cycles"
-    fi
+  check "$variant: the longest step ($longest cycles) within 20 % of the 1 kHz period (2000)" \
+    [ "$longest" -le 2000 ]
+  if [ "$pd_max" -le 1000 ]; then
+    echo "$variant: the PD fits the 10 kHz period (1000 cycles) with $((1000 - pd_max)) to spare"
   else
-    check "plain: the longest step ($longest cycles) within the 1 kHz period (10000)" \
-      [ "$longest" -le 10000 ]
-    [ "$longest" -le 2000 ] ||
-      echo "plain: the longest step exceeds 20 % of the 1 kHz period (2000) by $((longest - 2000)) cycles"
+    echo "$variant: the PD misses the 10 kHz period (1000 cycles) by $((pd_max - 1000)) cycles"
   fi
 done
 
