@@ -130,9 +130,13 @@ struct PlantIntegrator::Impl {
   void CheckHealthy(const StateVector& s, double time_s) const {
     for (double v : s)
       if (!std::isfinite(v))
-        throw SimulationError("the state is not finite", time_s, plant, s,
-                              "a parameter or command that is NaN or infinite, or a solver that "
-                              "diverged (tighten the tolerances or use dopri5)");
+        throw SimulationError(
+            "the state is not finite", time_s, plant, s,
+            options.method == SolverMethod::kRk4
+                ? "a parameter or command that is NaN or infinite, or a fixed step too long "
+                  "for the dynamics (shorten [solver] fixed_step_s, or use method = \"auto\")"
+                : "a parameter or command that is NaN or infinite, or a solver that diverged "
+                  "(tighten the tolerances, or use method = \"bdf\" for a stiff parameter set)");
     if (const auto problem = plant.CheckState(s))
       throw SimulationError(problem->what, time_s, plant, s, problem->hint);
   }
@@ -141,8 +145,14 @@ struct PlantIntegrator::Impl {
     if (++counters.steps > options.max_steps)
       throw SimulationError(fmt::format("more than max_steps = {} steps", options.max_steps),
                             time_s, plant, x,
-                            "too much work: a fixed step far below what the dynamics need, an "
-                            "end-stop contact that is too stiff, or an over-long duration");
+                            options.method == SolverMethod::kRk4
+                                ? "too much work: a fixed step far below what the dynamics "
+                                  "need, an end-stop contact that is too stiff, or an over-long "
+                                  "duration"
+                                : "too much work: a stiff parameter set that holds dopri5 to "
+                                  "its stability limit (set [solver] method = \"bdf\", or "
+                                  "\"auto\" to choose), an end-stop contact that is too stiff, "
+                                  "or an over-long duration");
   }
 
   // Applies at once the reset of a command-dependent witness the command has made negative (a
