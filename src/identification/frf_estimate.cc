@@ -181,11 +181,26 @@ std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double 
   // A bin is 1 / (n dt) wide. The peak of the Hann-tapered spectrum, smooth in f, pins the line
   // far closer: a golden-section search within a bin of the parabolic guess.
   const double bin_hz = 1.0 / (static_cast<double>(n) * dt);
+  std::vector<double> tapered(n);
+  for (std::size_t k = 0; k < n; ++k)
+    tapered[k] = (0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * k / (n - 1))) * u[k];
+  // e^{-j w k dt} for k = kBlock a + b as the block's start times the offset's phasor, each
+  // exact (to rounding): one complex product a sample rather than a sine and a cosine, which
+  // made a chirp's hundreds of lines cost a minute on a 200,000-sample record.
+  constexpr std::size_t kBlock = 64;
+  std::vector<Complex> offset(kBlock);
   const auto strength = [&](double hz) {
+    const double w_dt = -2.0 * std::numbers::pi * hz * dt;
+    for (std::size_t b = 0; b < kBlock; ++b) offset[b] = std::polar(1.0, w_dt * b);
     Complex sum = 0.0;
-    for (std::size_t k = 0; k < n; ++k) {
-      const double taper = 0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * k / (n - 1));
-      sum += taper * u[k] * std::polar(1.0, -2.0 * std::numbers::pi * hz * k * dt);
+    for (std::size_t a = 0; a < n; a += kBlock) {
+      double re = 0.0, im = 0.0;
+      const std::size_t end = std::min(n - a, kBlock);
+      for (std::size_t b = 0; b < end; ++b) {
+        re += tapered[a + b] * offset[b].real();
+        im += tapered[a + b] * offset[b].imag();
+      }
+      sum += std::polar(1.0, w_dt * static_cast<double>(a)) * Complex(re, im);
     }
     return std::abs(sum);
   };
@@ -202,12 +217,17 @@ double NyquistHz(const IoRecord& r) {
   return longest > 0.0 ? 0.5 / longest : 0.0;
 }
 
-FrfPoint EstimateAt(const IoRecord& r, double f_hz, double skip_s) {
+void CheckEstimable(const IoRecord& r, double f_hz, double skip_s) {
   const double nyquist = NyquistHz(r);
   if (!(f_hz < nyquist))
     throw std::invalid_argument(fmt::format(
         "{}: {:g} Hz is not below the record's Nyquist frequency {:g} Hz (half its sample rate)",
         r.name, f_hz, nyquist));
+  WholePeriods(r, 1.0 / f_hz, skip_s);
+}
+
+FrfPoint EstimateAt(const IoRecord& r, double f_hz, double skip_s) {
+  CheckEstimable(r, f_hz, skip_s);
   const double period = 1.0 / f_hz;
   const Window win = WholePeriods(r, period, skip_s);
   const double w = 2.0 * std::numbers::pi * f_hz;

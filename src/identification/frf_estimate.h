@@ -34,6 +34,11 @@ double NyquistHz(const IoRecord& r);
 ///         the record's Nyquist frequency.
 FrfPoint EstimateAt(const IoRecord& r, double f_hz, double skip_s);
 
+/// EstimateAt's checks alone (cheap: no correlation), for a caller that needs only to know
+/// whether it would refuse, and with which message.
+/// @throws as EstimateAt.
+void CheckEstimable(const IoRecord& r, double f_hz, double skip_s);
+
 /// How far a record's output is from the response of a linear system, as the best-linear-
 /// approximation method measures it (Pintelon & Schoukens, System Identification, ch. 3): over
 /// the whole periods of a periodic excitation after skip_s, the output's drift taken out, the

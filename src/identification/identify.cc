@@ -115,15 +115,38 @@ Linearity NotPeriodic() {
 // unstable. @throws std::invalid_argument when a record is not periodic or too few lines.
 void StartFromFrequencyResponse(const std::vector<IoRecord>& detrended, const IdentifyOptions& o,
                                 IdentifyResult& result, std::vector<Linearity>& linearity) {
+  std::vector<std::vector<double>> lines;
+  std::vector<Linearity> analyzed;
+  bool periodic = true;
   for (const IoRecord& r : detrended) {
     const double skip = SkipFor(r, o.skip_s);
-    const std::vector<double> lines = ExcitedFrequencies(r, skip);
-    linearity.push_back(AnalyzeLinearity(r, lines, skip));
-    for (double f : lines) {
+    lines.push_back(ExcitedFrequencies(r, skip));
+    analyzed.push_back(AnalyzeLinearity(r, lines.back(), skip));
+    periodic = periodic && analyzed.back().defined;
+  }
+  // In auto, a record that is not periodic takes the time-domain start whatever the lines give:
+  // their estimates (a chirp has hundreds of lines, each correlated over the whole record) are
+  // only checked, so that a refusal names the same reason.
+  const bool estimate = periodic || o.method != IdentifyMethod::kAuto;
+  std::size_t points = 0;
+  for (std::size_t i = 0; i < detrended.size(); ++i) {
+    const IoRecord& r = detrended[i];
+    const double skip = SkipFor(r, o.skip_s);
+    linearity.push_back(analyzed[i]);
+    for (double f : lines[i]) {
+      ++points;
+      if (!estimate) {
+        CheckEstimable(r, f, skip);
+        continue;
+      }
       FrfPoint p = EstimateAt(r, f, skip);
-      if (linearity.back().defined) p.distortion_percent = linearity.back().distortion_percent;
+      if (analyzed[i].defined) p.distortion_percent = analyzed[i].distortion_percent;
       result.frf.push_back(p);
     }
+  }
+  if (!estimate) {
+    CheckFrequencyPointCount(points, o.structure);
+    return;
   }
   std::sort(result.frf.begin(), result.frf.end(), [](const FrfPoint& a, const FrfPoint& b) {
     return a.frequency_rad_s < b.frequency_rad_s;

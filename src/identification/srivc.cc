@@ -53,43 +53,82 @@ Polynomial Filter(const Scaled& p, double slowest_scaled) {
   return Polynomial::FromRoots(roots);
 }
 
-struct Regression {
-  Eigen::MatrixXd phi, zeta;
-  Eigen::VectorXd target;
+// The instrumental-variable normal equations, summed over every record's samples: zeta' phi,
+// zeta' target and the squares of phi's columns (for their scaling). A row's target is y_f^(n),
+// its regressors -y_f^(k) (k = n-1 .. the integrator's 1 or 0) and u_f^(k) (k = 0..m), its
+// instruments the same with the model's simulated output for y. Summed as the rows come: the
+// record's rows are used once, and storing them cost more than computing them.
+struct NormalEquations {
+  Eigen::MatrixXd zeta_phi;
+  Eigen::VectorXd zeta_target, phi_squares;
 };
 
-// Rows of every record: target y_f^(n), regressors -y_f^(k) (k = n-1 .. the integrator's 1 or 0)
-// and u_f^(k) (k = 0..m), instruments the same with the model's simulated output for y.
-Regression Build(const std::vector<IoRecord>& records, const ModelStructure& m,
-                 const Polynomial& filter, double dt_scaled,
-                 const std::optional<TransferFunction>& auxiliary) {
+NormalEquations Accumulate(const std::vector<IoRecord>& records, const ModelStructure& m,
+                           const Polynomial& filter, double dt_scaled,
+                           const std::optional<TransferFunction>& auxiliary) {
   const int n = m.den_order, first = m.integrator ? 1 : 0;
-  const int cols = (n - first) + (m.num_order + 1);
-  Eigen::Index total = 0;
-  for (const IoRecord& r : records) total += static_cast<Eigen::Index>(r.y.size());
-  Regression g{Eigen::MatrixXd(total, cols), Eigen::MatrixXd(total, cols), Eigen::VectorXd(total)};
-  Eigen::Index row = 0;
+  const auto cols = static_cast<std::size_t>((n - first) + (m.num_order + 1));
+  // Summed in blocks of samples, then the blocks: rounding grows with the block's and the
+  // blocks' count rather than with the record's, near what a blocked matrix product gives (the
+  // columns are nearly collinear on a slow record, and the solve amplifies the sums' rounding).
+  constexpr std::size_t kBlock = 256;
+  // zeta' phi (cols x cols, row-major), zeta' target, phi's squares.
+  std::vector<double> sums(cols * cols + 2 * cols, 0.0), block(sums.size(), 0.0), phi(cols),
+      zeta(cols);
+  std::size_t in_block = 0;
+  std::vector<double> fy(static_cast<std::size_t>(n) + 1), fu(fy.size()), fx(fy.size());
   for (const IoRecord& r : records) {
     // The input held between samples, as the output-error fit and a DAC hold it; the outputs,
     // measured and simulated, linear between them.
-    const Eigen::MatrixXd y = FilteredDerivatives(r.y, dt_scaled, filter, Hold::kFirst);
-    const Eigen::MatrixXd u = FilteredDerivatives(r.u, dt_scaled, filter, Hold::kZero);
-    const Eigen::MatrixXd x = auxiliary ? FilteredDerivatives(SimulateRecord(*auxiliary, r),
-                                                              dt_scaled, filter, Hold::kFirst)
-                                        : y;
-    const auto rows = y.rows();
-    for (int k = first; k < n; ++k) {
-      g.phi.block(row, k - first, rows, 1) = -y.col(k);
-      g.zeta.block(row, k - first, rows, 1) = -x.col(k);
+    FilterRecursion filter_y(dt_scaled, filter, Hold::kFirst);
+    FilterRecursion filter_u(dt_scaled, filter, Hold::kZero);
+    FilterRecursion filter_x(dt_scaled, filter, Hold::kFirst);
+    std::optional<HeldSimulation> simulation;
+    if (auxiliary) simulation.emplace(*auxiliary);
+    const std::size_t samples = r.y.size();
+    double x = simulation ? simulation->Output(r.u[0]) : r.y[0];
+    for (std::size_t i = 0; i < samples; ++i) {
+      filter_y.Row(r.y[i], fy.data());
+      filter_u.Row(r.u[i], fu.data());
+      if (simulation) filter_x.Row(x, fx.data());
+      const std::vector<double>& instrument = simulation ? fx : fy;
+      std::size_t c = 0;
+      for (int k = first; k < n; ++k, ++c) {
+        phi[c] = -fy[static_cast<std::size_t>(k)];
+        zeta[c] = -instrument[static_cast<std::size_t>(k)];
+      }
+      for (int k = 0; k <= m.num_order; ++k, ++c)
+        phi[c] = zeta[c] = fu[static_cast<std::size_t>(k)];
+      const double target = fy[static_cast<std::size_t>(n)];
+      for (std::size_t a = 0; a < cols; ++a) {
+        for (std::size_t b = 0; b < cols; ++b) block[a * cols + b] += zeta[a] * phi[b];
+        block[cols * cols + a] += zeta[a] * target;
+        block[cols * cols + cols + a] += phi[a] * phi[a];
+      }
+      if (++in_block == kBlock || i + 1 == samples) {
+        for (std::size_t j = 0; j < sums.size(); ++j) sums[j] += block[j];
+        block.assign(block.size(), 0.0);
+        in_block = 0;
+      }
+      if (i + 1 == samples) break;
+      filter_y.Advance(r.y[i], r.y[i + 1]);
+      filter_u.Advance(r.u[i], r.u[i + 1]);
+      if (simulation) {
+        simulation->Advance(r.u[i], r.t_s[i + 1] - r.t_s[i]);
+        const double x_next = simulation->Output(r.u[i + 1]);
+        filter_x.Advance(x, x_next);
+        x = x_next;
+      }
     }
-    for (int k = 0; k <= m.num_order; ++k) {
-      g.phi.block(row, n - first + k, rows, 1) = u.col(k);
-      g.zeta.block(row, n - first + k, rows, 1) = u.col(k);
-    }
-    g.target.segment(row, rows) = y.col(n);
-    row += rows;
   }
-  return g;
+  NormalEquations e{Eigen::MatrixXd(cols, cols), Eigen::VectorXd(cols), Eigen::VectorXd(cols)};
+  for (std::size_t a = 0; a < cols; ++a) {
+    for (std::size_t b = 0; b < cols; ++b)
+      e.zeta_phi(static_cast<Eigen::Index>(a), static_cast<Eigen::Index>(b)) = sums[a * cols + b];
+    e.zeta_target(static_cast<Eigen::Index>(a)) = sums[cols * cols + a];
+    e.phi_squares(static_cast<Eigen::Index>(a)) = sums[cols * cols + cols + a];
+  }
+  return e;
 }
 
 std::optional<TransferFunction> Srivc(const std::vector<IoRecord>& records, const ModelStructure& m,
@@ -101,12 +140,11 @@ std::optional<TransferFunction> Srivc(const std::vector<IoRecord>& records, cons
   std::optional<TransferFunction> auxiliary;
   Eigen::VectorXd theta_old;
   for (int it = 0; it < kMaxIterations; ++it) {
-    const Regression g = Build(records, m, filter, wc * dt_s, auxiliary);
+    const NormalEquations g = Accumulate(records, m, filter, wc * dt_s, auxiliary);
     // Columns scaled to unit norm: the normal equations of the instruments are then balanced.
-    const Eigen::VectorXd scale = g.phi.colwise().norm().cwiseMax(1e-300).cwiseInverse();
-    const Eigen::MatrixXd lhs =
-        (g.zeta * scale.asDiagonal()).transpose() * (g.phi * scale.asDiagonal());
-    const Eigen::VectorXd rhs = (g.zeta * scale.asDiagonal()).transpose() * g.target;
+    const Eigen::VectorXd scale = g.phi_squares.cwiseSqrt().cwiseMax(1e-300).cwiseInverse();
+    const Eigen::MatrixXd lhs = scale.asDiagonal() * g.zeta_phi * scale.asDiagonal();
+    const Eigen::VectorXd rhs = scale.asDiagonal() * g.zeta_target;
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(lhs);
     if (qr.rank() < lhs.cols()) return std::nullopt;
     const Eigen::VectorXd theta = scale.cwiseProduct(qr.solve(rhs));

@@ -52,15 +52,20 @@ void ModelStructure::Validate() const {
                     num_order, den_order - 1, den_order));
 }
 
-TransferFunction FitFrequencyResponse(const std::vector<FrfPoint>& points, const ModelStructure& m,
-                                      int iterations) {
+void CheckFrequencyPointCount(std::size_t points, const ModelStructure& m) {
   m.Validate();
-  const int n = m.den_order - (m.integrator ? 1 : 0);  // free denominator degree
-  const int unknowns = m.num_order + 1 + n;
-  if (2 * static_cast<int>(points.size()) < unknowns)
+  const int unknowns = m.parameters();
+  if (2 * static_cast<int>(points) < unknowns)
     throw std::invalid_argument(
         fmt::format("{} frequency points cannot fix {} coefficients: give at least {} frequencies",
-                    points.size(), unknowns, (unknowns + 1) / 2));
+                    points, unknowns, (unknowns + 1) / 2));
+}
+
+TransferFunction FitFrequencyResponse(const std::vector<FrfPoint>& points, const ModelStructure& m,
+                                      int iterations) {
+  CheckFrequencyPointCount(points.size(), m);
+  const int n = m.den_order - (m.integrator ? 1 : 0);  // free denominator degree
+  const int unknowns = m.num_order + 1 + n;
   double log_sum = 0.0;
   for (const FrfPoint& p : points) log_sum += std::log(p.frequency_rad_s);
   const double ws = std::exp(log_sum / static_cast<double>(points.size()));
@@ -130,21 +135,48 @@ std::pair<TransferFunction, int> ReflectUnstablePoles(const TransferFunction& g,
   return {TransferFunction(n.num(), den), reflected};
 }
 
-std::vector<double> SimulateRecord(const TransferFunction& g, const IoRecord& r) {
-  const StateSpace s = Balanced(ToStateSpace(g));
-  std::vector<double> y(r.t_s.size());
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(s.order());
-  double dt_cached = -1.0;
-  ZeroOrderHold hold;
-  for (std::size_t k = 0; k < r.t_s.size(); ++k) {
-    y[k] = (s.order() > 0 ? (s.c * x)(0, 0) : 0.0) + s.d(0, 0) * r.u[k];
-    if (k + 1 == r.t_s.size() || s.order() == 0) continue;
-    const double dt = r.t_s[k + 1] - r.t_s[k];
-    if (std::abs(dt - dt_cached) > 1e-9 * dt) {  // uniform records discretize once
-      hold = Discretize(s, dt);
-      dt_cached = dt;
+HeldSimulation::HeldSimulation(const TransferFunction& g) : s_(Balanced(ToStateSpace(g))) {
+  const auto n = static_cast<std::size_t>(s_.order());
+  c_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) c_[i] = s_.c(0, static_cast<Eigen::Index>(i));
+  x_.assign(n, 0.0);
+  next_.resize(n);
+}
+
+double HeldSimulation::Output(double u) const {
+  double v = 0.0;
+  for (std::size_t i = 0; i < x_.size(); ++i) v += c_[i] * x_[i];
+  return v + s_.d(0, 0) * u;
+}
+
+void HeldSimulation::Advance(double u, double dt_s) {
+  const std::size_t n = x_.size();
+  if (n == 0) return;
+  if (std::abs(dt_s - dt_cached_s_) > 1e-9 * dt_s) {  // uniform records discretize once
+    const ZeroOrderHold hold = Discretize(s_, dt_s);
+    phi_.resize(n * n);
+    gamma_.resize(n);
+    for (std::size_t r = 0; r < n; ++r) {
+      gamma_[r] = hold.gamma(static_cast<Eigen::Index>(r), 0);
+      for (std::size_t c = 0; c < n; ++c)
+        phi_[r * n + c] = hold.phi(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
     }
-    x = hold.phi * x + hold.gamma * r.u[k];
+    dt_cached_s_ = dt_s;
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    double v = 0.0;
+    for (std::size_t c = 0; c < n; ++c) v += phi_[r * n + c] * x_[c];
+    next_[r] = v + gamma_[r] * u;
+  }
+  x_.swap(next_);
+}
+
+std::vector<double> SimulateRecord(const TransferFunction& g, const IoRecord& r) {
+  HeldSimulation sim(g);
+  std::vector<double> y(r.t_s.size());
+  for (std::size_t k = 0; k < r.t_s.size(); ++k) {
+    y[k] = sim.Output(r.u[k]);
+    if (k + 1 < r.t_s.size()) sim.Advance(r.u[k], r.t_s[k + 1] - r.t_s[k]);
   }
   return y;
 }
@@ -241,14 +273,17 @@ Responses SimulateResponses(const TransferFunction& g, const IoRecord& r) {
 }  // namespace
 
 EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRecord& r) {
-  const Responses resp = SimulateResponses(g, r);
+  Responses resp = SimulateResponses(g, r);
   const Eigen::Map<const Eigen::VectorXd> y(r.y.data(), static_cast<Eigen::Index>(r.y.size()));
   EstimatedStart out;
-  out.y.assign(resp.forced.data(), resp.forced.data() + resp.forced.size());
-  if (!resp.forced.allFinite() || !resp.basis.allFinite()) return out;  // a diverging model
+  if (!resp.forced.allFinite() || !resp.basis.allFinite()) {  // a diverging model
+    out.y.assign(resp.forced.data(), resp.forced.data() + resp.forced.size());
+    return out;
+  }
   // Columns scaled to unit norm, so the rank decision sees their shapes, not their units; an
-  // integrating model's constant free response and an offset are one direction.
-  Eigen::MatrixXd basis = resp.basis;
+  // integrating model's constant free response and an offset are one direction. Scaled in place:
+  // a copy of the basis cost more than the decomposition on a long record.
+  Eigen::MatrixXd& basis = resp.basis;
   Eigen::VectorXd scale(basis.cols());
   for (Eigen::Index c = 0; c < basis.cols(); ++c) {
     const double norm = basis.col(c).norm();
@@ -259,10 +294,11 @@ EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRec
   Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
   cod.setThreshold(1e-10);
   cod.compute(basis);
-  const Eigen::VectorXd theta = (cod.solve(y - resp.forced).array() * scale.array()).matrix();
-  const Eigen::VectorXd fitted = resp.forced + resp.basis * theta;
-  out.y.assign(fitted.data(), fitted.data() + fitted.size());
-  out.input_offset = theta(0);
+  const Eigen::VectorXd scaled_theta = cod.solve(y - resp.forced);
+  out.y.resize(r.y.size());
+  Eigen::Map<Eigen::VectorXd> fitted(out.y.data(), static_cast<Eigen::Index>(out.y.size()));
+  fitted = resp.forced + basis * scaled_theta;
+  out.input_offset = scaled_theta(0) * scale(0);
   out.initial_output = fitted(0);
   return out;
 }

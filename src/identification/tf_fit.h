@@ -8,6 +8,7 @@
 
 #include "identification/frf_estimate.h"
 #include "identification/record.h"
+#include "linear/state_space.h"
 #include "linear/transfer_function.h"
 
 namespace hydroservo {
@@ -31,6 +32,10 @@ struct ModelStructure {
 TransferFunction FitFrequencyResponse(const std::vector<FrfPoint>& points, const ModelStructure& m,
                                       int iterations = 30);
 
+/// FitFrequencyResponse's check of the structure and of the points' count alone.
+/// @throws std::invalid_argument as FitFrequencyResponse does for them.
+void CheckFrequencyPointCount(std::size_t points, const ModelStructure& m);
+
 /// `g` with the roots of its denominator in the right half-plane reflected into the left
 /// (p -> -conj(p): the magnitude response is kept), the known integrator left where it is: the
 /// continuous-time form of MATLAB's polystab, so that an output-error fit starts from a model
@@ -41,6 +46,24 @@ std::pair<TransferFunction, int> ReflectUnstablePoles(const TransferFunction& g,
 
 /// The model's output from rest for a record's input, held between samples (zero-order hold).
 std::vector<double> SimulateRecord(const TransferFunction& g, const IoRecord& r);
+
+/// SimulateRecord's recursion one sample at a time (balanced realization, exact zero-order
+/// hold), for callers that use each output once and need not store the record's.
+class HeldSimulation {
+ public:
+  explicit HeldSimulation(const TransferFunction& g);
+  /// The output at the current sample for the input u held from it.
+  double Output(double u) const;
+  /// To the next sample, dt_s after the current one, the input u held over it.
+  void Advance(double u, double dt_s);
+
+ private:
+  StateSpace s_;
+  double dt_cached_s_ = -1.0;
+  // Row-major copies: at a few states Eigen's dynamic-size products cost more in dispatch than
+  // in arithmetic, and a record has 1e5 samples.
+  std::vector<double> phi_, gamma_, c_, x_, next_;
+};
 
 /// The model's output from the start that fits the record best: the initial state and a constant
 /// input offset (the command that holds the plant still, a valve's null offset) solved by linear
