@@ -186,21 +186,30 @@ std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double 
     tapered[k] = (0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * k / (n - 1))) * u[k];
   // e^{-j w k dt} for k = kBlock a + b as the block's start times the offset's phasor, each
   // exact (to rounding): one complex product a sample rather than a sine and a cosine, which
-  // made a chirp's hundreds of lines cost a minute on a 200,000-sample record.
-  constexpr std::size_t kBlock = 64;
-  std::vector<Complex> offset(kBlock);
+  // made a chirp's hundreds of lines cost a minute on a 200,000-sample record. Four partial sums
+  // a block, so that the products run side by side.
+  constexpr std::size_t kBlock = 512, kLanes = 4;
+  std::vector<double> offset_re(kBlock), offset_im(kBlock);
   const auto strength = [&](double hz) {
     const double w_dt = -2.0 * std::numbers::pi * hz * dt;
-    for (std::size_t b = 0; b < kBlock; ++b) offset[b] = std::polar(1.0, w_dt * b);
+    for (std::size_t b = 0; b < std::min(kBlock, n); ++b) {
+      const Complex p = std::polar(1.0, w_dt * static_cast<double>(b));
+      offset_re[b] = p.real(), offset_im[b] = p.imag();
+    }
     Complex sum = 0.0;
     for (std::size_t a = 0; a < n; a += kBlock) {
-      double re = 0.0, im = 0.0;
+      double re[kLanes] = {}, im[kLanes] = {};
       const std::size_t end = std::min(n - a, kBlock);
-      for (std::size_t b = 0; b < end; ++b) {
-        re += tapered[a + b] * offset[b].real();
-        im += tapered[a + b] * offset[b].imag();
-      }
-      sum += std::polar(1.0, w_dt * static_cast<double>(a)) * Complex(re, im);
+      const double* x = tapered.data() + a;
+      std::size_t b = 0;
+      for (; b + kLanes <= end; b += kLanes)
+        for (std::size_t l = 0; l < kLanes; ++l) {
+          re[l] += x[b + l] * offset_re[b + l];
+          im[l] += x[b + l] * offset_im[b + l];
+        }
+      for (; b < end; ++b) re[0] += x[b] * offset_re[b], im[0] += x[b] * offset_im[b];
+      sum += std::polar(1.0, w_dt * static_cast<double>(a)) *
+             Complex((re[0] + re[1]) + (re[2] + re[3]), (im[0] + im[1]) + (im[2] + im[3]));
     }
     return std::abs(sum);
   };

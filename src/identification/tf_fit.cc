@@ -207,11 +207,14 @@ struct PlainHold {
   }
 };
 
-Responses SimulateResponses(const TransferFunction& g, const IoRecord& r) {
+// Into `out`, whose storage a caller simulating many trial models reuses: on a long record
+// fresh pages cost more than the recursion.
+void SimulateResponses(const TransferFunction& g, const IoRecord& r, Responses& out) {
   const StateSpace s = Balanced(ToStateSpace(g));
   const Eigen::Index n = s.order(), samples = static_cast<Eigen::Index>(r.t_s.size());
   const auto states = static_cast<std::size_t>(n);
-  Responses out{Eigen::VectorXd(samples), Eigen::MatrixXd(samples, n + 1)};
+  out.forced.resize(samples);
+  out.basis.resize(samples, n + 1);
   std::vector<double> c(states), x_u(states, 0.0), x_1(states, 0.0), next(states);
   for (std::size_t i = 0; i < states; ++i) c[i] = s.c(0, static_cast<Eigen::Index>(i));
   // Free responses: on a uniform grid C Phi^k as a row (n^2 a step), else the state transition
@@ -267,23 +270,34 @@ Responses SimulateResponses(const TransferFunction& g, const IoRecord& r) {
       transition = hold.phi * transition;
     }
   }
-  return out;
 }
 
 }  // namespace
 
-EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRecord& r) {
-  Responses resp = SimulateResponses(g, r);
+namespace {
+
+// What SimulateFromEstimatedStart allocates, kept across the trial models of a fit.
+struct StartWork {
+  Responses resp;
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
+  Eigen::VectorXd residual, scaled_theta;
+};
+
+void EstimateStart(const TransferFunction& g, const IoRecord& r, StartWork& w,
+                   EstimatedStart& out) {
+  SimulateResponses(g, r, w.resp);
   const Eigen::Map<const Eigen::VectorXd> y(r.y.data(), static_cast<Eigen::Index>(r.y.size()));
-  EstimatedStart out;
-  if (!resp.forced.allFinite() || !resp.basis.allFinite()) {  // a diverging model
-    out.y.assign(resp.forced.data(), resp.forced.data() + resp.forced.size());
-    return out;
+  out.input_offset = out.initial_output = 0.0;
+  out.y.resize(r.y.size());
+  Eigen::Map<Eigen::VectorXd> fitted(out.y.data(), static_cast<Eigen::Index>(out.y.size()));
+  if (!w.resp.forced.allFinite() || !w.resp.basis.allFinite()) {  // a diverging model
+    fitted = w.resp.forced;
+    return;
   }
   // Columns scaled to unit norm, so the rank decision sees their shapes, not their units; an
   // integrating model's constant free response and an offset are one direction. Scaled in place:
   // a copy of the basis cost more than the decomposition on a long record.
-  Eigen::MatrixXd& basis = resp.basis;
+  Eigen::MatrixXd& basis = w.resp.basis;
   Eigen::VectorXd scale(basis.cols());
   for (Eigen::Index c = 0; c < basis.cols(); ++c) {
     const double norm = basis.col(c).norm();
@@ -291,15 +305,21 @@ EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRec
     basis.col(c) *= scale(c);
   }
   // The threshold before the decomposition: the rank it sets decides the decomposition's shape.
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
-  cod.setThreshold(1e-10);
-  cod.compute(basis);
-  const Eigen::VectorXd scaled_theta = cod.solve(y - resp.forced);
-  out.y.resize(r.y.size());
-  Eigen::Map<Eigen::VectorXd> fitted(out.y.data(), static_cast<Eigen::Index>(out.y.size()));
-  fitted = resp.forced + basis * scaled_theta;
-  out.input_offset = scaled_theta(0) * scale(0);
+  w.cod.setThreshold(1e-10);
+  w.cod.compute(basis);
+  w.residual = y - w.resp.forced;
+  w.scaled_theta = w.cod.solve(w.residual);
+  fitted = w.resp.forced + basis * w.scaled_theta;
+  out.input_offset = w.scaled_theta(0) * scale(0);
   out.initial_output = fitted(0);
+}
+
+}  // namespace
+
+EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRecord& r) {
+  StartWork w;
+  EstimatedStart out;
+  EstimateStart(g, r, w, out);
   return out;
 }
 
@@ -342,6 +362,9 @@ struct OutputErrorFunctor {
   const ModelStructure* m;
   Eigen::VectorXd c0;
   int values_count;
+  // Each record's buffers, reused by every trial model (the solver's calls are const).
+  mutable std::vector<StartWork> work;
+  mutable EstimatedStart start;
 
   int inputs() const { return static_cast<int>(c0.size()); }
   int values() const { return values_count; }
@@ -353,8 +376,11 @@ struct OutputErrorFunctor {
     const TransferFunction g =
         ReflectUnstablePoles(Assemble(c0.array() * (1.0 + theta.array()), *m), *m).first;
     Eigen::Index row = 0;
-    for (const IoRecord& r : *records) {
-      const std::vector<double> y = SimulateFromEstimatedStart(g, r).y;
+    work.resize(records->size());
+    for (std::size_t k = 0; k < records->size(); ++k) {
+      const IoRecord& r = (*records)[k];
+      EstimateStart(g, r, work[k], start);
+      const std::vector<double>& y = start.y;
       const double scale = 1.0 / std::sqrt(SquaredSpread(r.y));
       for (std::size_t i = 0; i < y.size(); ++i) f(row++) = (r.y[i] - y[i]) * scale;
     }
