@@ -15,6 +15,7 @@
 #include "identification/identify.h"
 #include "identification/state_variable_filter.h"
 #include "linear/time_response.h"
+#include "simulation/reference.h"
 
 namespace hydroservo {
 namespace {
@@ -86,6 +87,31 @@ TEST(Srivc, StepRecordsOfASecondOrderPlantGiveItsCoefficients) {
   EXPECT_THAT(r.time_domain_reason, HasSubstr("steps.csv: "));
   ExpectCoefficientsNear(r.model, g, 1e-6);
   EXPECT_GT(r.mean_fit_percent(), 99.99);
+}
+
+// A chirp is not periodic: in auto its lines are only checked, not estimated (on a long record
+// that was most of the cost), and it takes the time-domain start with the frequency path's own
+// reason and linearity; forced to the frequency path, its lines are estimated as before.
+TEST(Srivc, AChirpInAutoTakesTheTimeDomainStartWithoutEstimatingItsLines) {
+  const TransferFunction g(Polynomial({9272.0}), Polynomial({1.0, 205.5, 10560.0, 0.0}));
+  const Reference chirp = Reference::Chirp({0.0, 1.0, 1.0, 6.0, 20.0, 0.0});
+  IoRecord rec;
+  rec.name = "chirp.csv";
+  for (int k = 0; k <= 20000; ++k) {
+    rec.t_s.push_back(k * 1e-3);
+    rec.u.push_back(chirp.Value(k * 1e-3));
+  }
+  rec.y = SimulateRecord(g, rec);
+  const IdentifyResult r = Identify({rec}, IdentifyOptions{{3, 0, true}});
+  EXPECT_TRUE(r.time_domain);
+  EXPECT_THAT(r.time_domain_reason, HasSubstr("chirp.csv: the input is not periodic"));
+  EXPECT_TRUE(r.frf.empty());
+  ASSERT_EQ(r.records.size(), 1u);
+  EXPECT_THAT(r.records[0].linearity.why_undefined, HasSubstr("not periodic over the record"));
+  ExpectCoefficientsNear(r.model, g, 1e-6);
+  IdentifyOptions frequency{{3, 0, true}};
+  frequency.method = IdentifyMethod::kFrequency;
+  EXPECT_GT(Identify({rec}, frequency).frf.size(), 10u);
 }
 
 TEST(Srivc, TheCylindersIntegratorStaysAtZero) {
