@@ -58,21 +58,4 @@ void FilterRecursion::Advance(double x, double x_next) {
   z_.swap(next_);
 }
 
-void FilterRecursion::Reset() { z_.assign(z_.size(), 0.0); }
-
-Eigen::MatrixXd FilteredDerivatives(const std::vector<double>& x, double dt,
-                                    const Polynomial& filter, Hold hold) {
-  FilterRecursion f(dt, filter, hold);
-  const int n = f.order();
-  const auto rows = static_cast<Eigen::Index>(x.size());
-  // Row-major, so that each sample's row is contiguous for Row.
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> out(rows, n + 1);
-  for (Eigen::Index k = 0; k < rows; ++k) {
-    const auto i = static_cast<std::size_t>(k);
-    f.Row(x[i], out.row(k).data());
-    if (k + 1 < rows) f.Advance(x[i], x[i + 1]);
-  }
-  return out;
-}
-
 }  // namespace hydroservo

@@ -5,8 +5,6 @@
 
 #include <vector>
 
-#include <Eigen/Dense>
-
 #include "linear/polynomial.h"
 
 namespace hydroservo {
@@ -15,20 +13,18 @@ namespace hydroservo {
 /// simulates it) or linear (a measured, continuous signal).
 enum class Hold { kZero, kFirst };
 
-/// The filter's recursion one sample at a time, for callers that use each row once (SRIVC's
-/// normal equations) and need not store the record's n + 1 columns.
-/// Time is in the units F's coefficients are in (a scaled time keeps the columns comparable).
+/// s^k / F(s) applied to x from rest (k = 0..n, n = deg F, F stable), one sample at a time: a
+/// caller uses each sample's row once (SRIVC's normal equations) and need not store the record's
+/// n + 1 columns. Time is in the units F's coefficients are in (a scaled time keeps the columns
+/// comparable).
 class FilterRecursion {
  public:
-  /// @pre F monic-able (nonzero leading coefficient) and stable; dt > 0.
+  /// @pre F stable (so nonzero leading coefficient); dt > 0.
   FilterRecursion(double dt, const Polynomial& filter, Hold hold);
-  int order() const { return static_cast<int>(z_.size()); }
   /// s^k / F(s) x at the current sample, k = 0..n, into out[0..n]; x is the current sample.
   void Row(double x, double* out) const;
   /// To the next sample: x the current sample, x_next the next (read by the first-order hold).
   void Advance(double x, double x_next);
-  /// Back to rest.
-  void Reset();
 
  private:
   double lead_;
@@ -37,10 +33,5 @@ class FilterRecursion {
   // arithmetic, and a record has 1e5 samples.
   std::vector<double> phi_, gamma_sample_, gamma_ramp_, last_row_, z_, next_;
 };
-
-/// Column k (k = 0..n) holds s^k / F(s) applied to x from rest, n = deg F, F monic and stable.
-/// @pre x is uniformly sampled with step dt (in the same time unit).
-Eigen::MatrixXd FilteredDerivatives(const std::vector<double>& x, double dt,
-                                    const Polynomial& filter, Hold hold);
 
 }  // namespace hydroservo

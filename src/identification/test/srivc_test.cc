@@ -23,15 +23,24 @@ namespace {
 using ::testing::HasSubstr;
 
 // u(t) = t: through 1/(s + 1) from rest, x_f = t - 1 + e^-t, its derivative 1 - e^-t. A ramp is
-// linear between samples, so the first-order hold is exact.
-TEST(StateVariableFilter, RampThroughAFirstOrderFilterIsExact) {
-  std::vector<double> u;
-  for (int k = 0; k <= 300; ++k) u.push_back(0.01 * k);
-  const Eigen::MatrixXd f = FilteredDerivatives(u, 0.01, Polynomial({1.0, 1.0}), Hold::kFirst);
-  for (int k = 0; k <= 300; k += 37) {
+// linear between samples, so the first-order hold is exact. A unit step held from t = 0 gives
+// 1 - e^-t and e^-t, exactly with the zero-order hold.
+TEST(StateVariableFilter, RampAndHeldStepThroughAFirstOrderFilterAreExact) {
+  FilterRecursion ramp(0.01, Polynomial({1.0, 1.0}), Hold::kFirst);
+  FilterRecursion step(0.01, Polynomial({1.0, 1.0}), Hold::kZero);
+  double r[2], h[2];
+  for (int k = 0; k <= 300; ++k) {
     const double t = 0.01 * k;
-    EXPECT_NEAR(f(k, 0), t - 1 + std::exp(-t), 1e-13);
-    EXPECT_NEAR(f(k, 1), 1 - std::exp(-t), 1e-13);
+    ramp.Row(t, r);
+    step.Row(1.0, h);
+    if (k % 37 == 0) {
+      EXPECT_NEAR(r[0], t - 1 + std::exp(-t), 1e-13);
+      EXPECT_NEAR(r[1], 1 - std::exp(-t), 1e-13);
+      EXPECT_NEAR(h[0], 1 - std::exp(-t), 1e-13);
+      EXPECT_NEAR(h[1], std::exp(-t), 1e-13);
+    }
+    ramp.Advance(t, 0.01 * (k + 1));
+    step.Advance(1.0, 1.0);
   }
 }
 
