@@ -52,15 +52,20 @@ void ModelStructure::Validate() const {
                     num_order, den_order - 1, den_order));
 }
 
-TransferFunction FitFrequencyResponse(const std::vector<FrfPoint>& points, const ModelStructure& m,
-                                      int iterations) {
+void CheckFrequencyPointCount(std::size_t points, const ModelStructure& m) {
   m.Validate();
-  const int n = m.den_order - (m.integrator ? 1 : 0);  // free denominator degree
-  const int unknowns = m.num_order + 1 + n;
-  if (2 * static_cast<int>(points.size()) < unknowns)
+  const int unknowns = m.parameters();
+  if (2 * static_cast<int>(points) < unknowns)
     throw std::invalid_argument(
         fmt::format("{} frequency points cannot fix {} coefficients: give at least {} frequencies",
-                    points.size(), unknowns, (unknowns + 1) / 2));
+                    points, unknowns, (unknowns + 1) / 2));
+}
+
+TransferFunction FitFrequencyResponse(const std::vector<FrfPoint>& points, const ModelStructure& m,
+                                      int iterations) {
+  CheckFrequencyPointCount(points.size(), m);
+  const int n = m.den_order - (m.integrator ? 1 : 0);  // free denominator degree
+  const int unknowns = m.num_order + 1 + n;
   double log_sum = 0.0;
   for (const FrfPoint& p : points) log_sum += std::log(p.frequency_rad_s);
   const double ws = std::exp(log_sum / static_cast<double>(points.size()));
@@ -130,21 +135,48 @@ std::pair<TransferFunction, int> ReflectUnstablePoles(const TransferFunction& g,
   return {TransferFunction(n.num(), den), reflected};
 }
 
-std::vector<double> SimulateRecord(const TransferFunction& g, const IoRecord& r) {
-  const StateSpace s = Balanced(ToStateSpace(g));
-  std::vector<double> y(r.t_s.size());
-  Eigen::VectorXd x = Eigen::VectorXd::Zero(s.order());
-  double dt_cached = -1.0;
-  ZeroOrderHold hold;
-  for (std::size_t k = 0; k < r.t_s.size(); ++k) {
-    y[k] = (s.order() > 0 ? (s.c * x)(0, 0) : 0.0) + s.d(0, 0) * r.u[k];
-    if (k + 1 == r.t_s.size() || s.order() == 0) continue;
-    const double dt = r.t_s[k + 1] - r.t_s[k];
-    if (std::abs(dt - dt_cached) > 1e-9 * dt) {  // uniform records discretize once
-      hold = Discretize(s, dt);
-      dt_cached = dt;
+HeldSimulation::HeldSimulation(const TransferFunction& g) : s_(Balanced(ToStateSpace(g))) {
+  const auto n = static_cast<std::size_t>(s_.order());
+  c_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) c_[i] = s_.c(0, static_cast<Eigen::Index>(i));
+  x_.assign(n, 0.0);
+  next_.resize(n);
+}
+
+double HeldSimulation::Output(double u) const {
+  double v = 0.0;
+  for (std::size_t i = 0; i < x_.size(); ++i) v += c_[i] * x_[i];
+  return v + s_.d(0, 0) * u;
+}
+
+void HeldSimulation::Advance(double u, double dt_s) {
+  const std::size_t n = x_.size();
+  if (n == 0) return;
+  if (std::abs(dt_s - dt_cached_s_) > 1e-9 * dt_s) {  // uniform records discretize once
+    const ZeroOrderHold hold = Discretize(s_, dt_s);
+    phi_.resize(n * n);
+    gamma_.resize(n);
+    for (std::size_t r = 0; r < n; ++r) {
+      gamma_[r] = hold.gamma(static_cast<Eigen::Index>(r), 0);
+      for (std::size_t c = 0; c < n; ++c)
+        phi_[r * n + c] = hold.phi(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
     }
-    x = hold.phi * x + hold.gamma * r.u[k];
+    dt_cached_s_ = dt_s;
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    double v = 0.0;
+    for (std::size_t c = 0; c < n; ++c) v += phi_[r * n + c] * x_[c];
+    next_[r] = v + gamma_[r] * u;
+  }
+  x_.swap(next_);
+}
+
+std::vector<double> SimulateRecord(const TransferFunction& g, const IoRecord& r) {
+  HeldSimulation sim(g);
+  std::vector<double> y(r.t_s.size());
+  for (std::size_t k = 0; k < r.t_s.size(); ++k) {
+    y[k] = sim.Output(r.u[k]);
+    if (k + 1 < r.t_s.size()) sim.Advance(r.u[k], r.t_s[k + 1] - r.t_s[k]);
   }
   return y;
 }
@@ -175,11 +207,14 @@ struct PlainHold {
   }
 };
 
-Responses SimulateResponses(const TransferFunction& g, const IoRecord& r) {
+// Into `out`, whose storage a caller simulating many trial models reuses: on a long record
+// fresh pages cost more than the recursion.
+void SimulateResponses(const TransferFunction& g, const IoRecord& r, Responses& out) {
   const StateSpace s = Balanced(ToStateSpace(g));
   const Eigen::Index n = s.order(), samples = static_cast<Eigen::Index>(r.t_s.size());
   const auto states = static_cast<std::size_t>(n);
-  Responses out{Eigen::VectorXd(samples), Eigen::MatrixXd(samples, n + 1)};
+  out.forced.resize(samples);
+  out.basis.resize(samples, n + 1);
   std::vector<double> c(states), x_u(states, 0.0), x_1(states, 0.0), next(states);
   for (std::size_t i = 0; i < states; ++i) c[i] = s.c(0, static_cast<Eigen::Index>(i));
   // Free responses: on a uniform grid C Phi^k as a row (n^2 a step), else the state transition
@@ -235,20 +270,34 @@ Responses SimulateResponses(const TransferFunction& g, const IoRecord& r) {
       transition = hold.phi * transition;
     }
   }
-  return out;
 }
 
 }  // namespace
 
-EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRecord& r) {
-  const Responses resp = SimulateResponses(g, r);
+namespace {
+
+// What SimulateFromEstimatedStart allocates, kept across the trial models of a fit.
+struct StartWork {
+  Responses resp;
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
+  Eigen::VectorXd residual, scaled_theta;
+};
+
+void EstimateStart(const TransferFunction& g, const IoRecord& r, StartWork& w,
+                   EstimatedStart& out) {
+  SimulateResponses(g, r, w.resp);
   const Eigen::Map<const Eigen::VectorXd> y(r.y.data(), static_cast<Eigen::Index>(r.y.size()));
-  EstimatedStart out;
-  out.y.assign(resp.forced.data(), resp.forced.data() + resp.forced.size());
-  if (!resp.forced.allFinite() || !resp.basis.allFinite()) return out;  // a diverging model
+  out.input_offset = out.initial_output = 0.0;
+  out.y.resize(r.y.size());
+  Eigen::Map<Eigen::VectorXd> fitted(out.y.data(), static_cast<Eigen::Index>(out.y.size()));
+  if (!w.resp.forced.allFinite() || !w.resp.basis.allFinite()) {  // a diverging model
+    fitted = w.resp.forced;
+    return;
+  }
   // Columns scaled to unit norm, so the rank decision sees their shapes, not their units; an
-  // integrating model's constant free response and an offset are one direction.
-  Eigen::MatrixXd basis = resp.basis;
+  // integrating model's constant free response and an offset are one direction. Scaled in place:
+  // a copy of the basis cost more than the decomposition on a long record.
+  Eigen::MatrixXd& basis = w.resp.basis;
   Eigen::VectorXd scale(basis.cols());
   for (Eigen::Index c = 0; c < basis.cols(); ++c) {
     const double norm = basis.col(c).norm();
@@ -256,14 +305,21 @@ EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRec
     basis.col(c) *= scale(c);
   }
   // The threshold before the decomposition: the rank it sets decides the decomposition's shape.
-  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> cod;
-  cod.setThreshold(1e-10);
-  cod.compute(basis);
-  const Eigen::VectorXd theta = (cod.solve(y - resp.forced).array() * scale.array()).matrix();
-  const Eigen::VectorXd fitted = resp.forced + resp.basis * theta;
-  out.y.assign(fitted.data(), fitted.data() + fitted.size());
-  out.input_offset = theta(0);
+  w.cod.setThreshold(1e-10);
+  w.cod.compute(basis);
+  w.residual = y - w.resp.forced;
+  w.scaled_theta = w.cod.solve(w.residual);
+  fitted = w.resp.forced + basis * w.scaled_theta;
+  out.input_offset = w.scaled_theta(0) * scale(0);
   out.initial_output = fitted(0);
+}
+
+}  // namespace
+
+EstimatedStart SimulateFromEstimatedStart(const TransferFunction& g, const IoRecord& r) {
+  StartWork w;
+  EstimatedStart out;
+  EstimateStart(g, r, w, out);
   return out;
 }
 
@@ -306,6 +362,9 @@ struct OutputErrorFunctor {
   const ModelStructure* m;
   Eigen::VectorXd c0;
   int values_count;
+  // Each record's buffers, reused by every trial model (the solver's calls are const).
+  mutable std::vector<StartWork> work;
+  mutable EstimatedStart start;
 
   int inputs() const { return static_cast<int>(c0.size()); }
   int values() const { return values_count; }
@@ -317,8 +376,11 @@ struct OutputErrorFunctor {
     const TransferFunction g =
         ReflectUnstablePoles(Assemble(c0.array() * (1.0 + theta.array()), *m), *m).first;
     Eigen::Index row = 0;
-    for (const IoRecord& r : *records) {
-      const std::vector<double> y = SimulateFromEstimatedStart(g, r).y;
+    work.resize(records->size());
+    for (std::size_t k = 0; k < records->size(); ++k) {
+      const IoRecord& r = (*records)[k];
+      EstimateStart(g, r, work[k], start);
+      const std::vector<double>& y = start.y;
       const double scale = 1.0 / std::sqrt(SquaredSpread(r.y));
       for (std::size_t i = 0; i < y.size(); ++i) f(row++) = (r.y[i] - y[i]) * scale;
     }

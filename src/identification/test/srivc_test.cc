@@ -15,6 +15,7 @@
 #include "identification/identify.h"
 #include "identification/state_variable_filter.h"
 #include "linear/time_response.h"
+#include "simulation/reference.h"
 
 namespace hydroservo {
 namespace {
@@ -22,15 +23,24 @@ namespace {
 using ::testing::HasSubstr;
 
 // u(t) = t: through 1/(s + 1) from rest, x_f = t - 1 + e^-t, its derivative 1 - e^-t. A ramp is
-// linear between samples, so the first-order hold is exact.
-TEST(StateVariableFilter, RampThroughAFirstOrderFilterIsExact) {
-  std::vector<double> u;
-  for (int k = 0; k <= 300; ++k) u.push_back(0.01 * k);
-  const Eigen::MatrixXd f = FilteredDerivatives(u, 0.01, Polynomial({1.0, 1.0}), Hold::kFirst);
-  for (int k = 0; k <= 300; k += 37) {
+// linear between samples, so the first-order hold is exact. A unit step held from t = 0 gives
+// 1 - e^-t and e^-t, exactly with the zero-order hold.
+TEST(StateVariableFilter, RampAndHeldStepThroughAFirstOrderFilterAreExact) {
+  FilterRecursion ramp(0.01, Polynomial({1.0, 1.0}), Hold::kFirst);
+  FilterRecursion step(0.01, Polynomial({1.0, 1.0}), Hold::kZero);
+  double r[2], h[2];
+  for (int k = 0; k <= 300; ++k) {
     const double t = 0.01 * k;
-    EXPECT_NEAR(f(k, 0), t - 1 + std::exp(-t), 1e-13);
-    EXPECT_NEAR(f(k, 1), 1 - std::exp(-t), 1e-13);
+    ramp.Row(t, r);
+    step.Row(1.0, h);
+    if (k % 37 == 0) {
+      EXPECT_NEAR(r[0], t - 1 + std::exp(-t), 1e-13);
+      EXPECT_NEAR(r[1], 1 - std::exp(-t), 1e-13);
+      EXPECT_NEAR(h[0], 1 - std::exp(-t), 1e-13);
+      EXPECT_NEAR(h[1], std::exp(-t), 1e-13);
+    }
+    ramp.Advance(t, 0.01 * (k + 1));
+    step.Advance(1.0, 1.0);
   }
 }
 
@@ -86,6 +96,31 @@ TEST(Srivc, StepRecordsOfASecondOrderPlantGiveItsCoefficients) {
   EXPECT_THAT(r.time_domain_reason, HasSubstr("steps.csv: "));
   ExpectCoefficientsNear(r.model, g, 1e-6);
   EXPECT_GT(r.mean_fit_percent(), 99.99);
+}
+
+// A chirp is not periodic: in auto its lines are only checked, not estimated (on a long record
+// that was most of the cost), and it takes the time-domain start with the frequency path's own
+// reason and linearity; forced to the frequency path, its lines are estimated as before.
+TEST(Srivc, AChirpInAutoTakesTheTimeDomainStartWithoutEstimatingItsLines) {
+  const TransferFunction g(Polynomial({9272.0}), Polynomial({1.0, 205.5, 10560.0, 0.0}));
+  const Reference chirp = Reference::Chirp({0.0, 1.0, 1.0, 6.0, 20.0, 0.0});
+  IoRecord rec;
+  rec.name = "chirp.csv";
+  for (int k = 0; k <= 20000; ++k) {
+    rec.t_s.push_back(k * 1e-3);
+    rec.u.push_back(chirp.Value(k * 1e-3));
+  }
+  rec.y = SimulateRecord(g, rec);
+  const IdentifyResult r = Identify({rec}, IdentifyOptions{{3, 0, true}});
+  EXPECT_TRUE(r.time_domain);
+  EXPECT_THAT(r.time_domain_reason, HasSubstr("chirp.csv: the input is not periodic"));
+  EXPECT_TRUE(r.frf.empty());
+  ASSERT_EQ(r.records.size(), 1u);
+  EXPECT_THAT(r.records[0].linearity.why_undefined, HasSubstr("not periodic over the record"));
+  ExpectCoefficientsNear(r.model, g, 1e-6);
+  IdentifyOptions frequency{{3, 0, true}};
+  frequency.method = IdentifyMethod::kFrequency;
+  EXPECT_GT(Identify({rec}, frequency).frf.size(), 10u);
 }
 
 TEST(Srivc, TheCylindersIntegratorStaysAtZero) {
