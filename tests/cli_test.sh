@@ -74,6 +74,9 @@ check "an rk4 divergence names rk4's step" fails_with "fixed_step_s"
 printf '[plant]\nmass_kg = 1e-6\n[solver]\nmethod = "dopri5"\nmax_steps = 2000\n' >"$work/stiff_dopri5.toml"
 run simulate "$work/stiff_dopri5.toml" --out "$work/stiff_dopri5"
 check "dopri5 held to its stability limit is told to use bdf" fails_with 'max_steps = 2000 .*method = "bdf"'
+check "a run at max_steps is told it may be just long" fails_with 'raise \[solver\] max_steps'
+run sweep --monte-carlo 3 --spread plant.viscous_friction_n_s_per_m=0.1 --out "$work/zero_spread"
+check "a relative spread around a nominal of 0 is refused" fails_with "is 0 in default scenario, and a relative spread around 0 draws only 0"
 run params --set nope
 check "unknown parameter set is refused" fails_with "allowed: paper-5.2, paper-table1"
 run simulate --bogus-flag

@@ -53,7 +53,7 @@ std::string Description(const TuningResult& r) {
           ? fmt::format("the press cycle's position PID ({}; approach and return)", gains)
       : r.controller == "pid" ? fmt::format("{} tuned, the velocity feedforward held at {:g} V s/m",
                                             gains, r.velocity_feedforward_v_s_per_m)
-                              : gains + "; the kind has no integral and no feedforward";
+                              : gains + " tuned; the kind has no integral and no feedforward";
   return what +
          ", minimizing the ITAE of the scenario's reference and the press stroke (each over the "
          "starting design's)";

@@ -39,6 +39,19 @@ Eigen::VectorXd Disassemble(const TransferFunction& g, const ModelStructure& m) 
   return c;
 }
 
+// Row-major copies of a hold's matrices, for the per-sample recursions: at a few states Eigen's
+// dynamic-size products cost more in dispatch than in arithmetic, and a record has 1e5 samples.
+void CopyRowMajor(const ZeroOrderHold& h, std::vector<double>& phi, std::vector<double>& gamma) {
+  const auto n = static_cast<std::size_t>(h.phi.rows());
+  phi.resize(n * n);
+  gamma.resize(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    gamma[r] = h.gamma(static_cast<Eigen::Index>(r), 0);
+    for (std::size_t c = 0; c < n; ++c)
+      phi[r * n + c] = h.phi(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
+  }
+}
+
 }  // namespace
 
 void ModelStructure::Validate() const {
@@ -153,14 +166,7 @@ void HeldSimulation::Advance(double u, double dt_s) {
   const std::size_t n = x_.size();
   if (n == 0) return;
   if (std::abs(dt_s - dt_cached_s_) > 1e-9 * dt_s) {  // uniform records discretize once
-    const ZeroOrderHold hold = Discretize(s_, dt_s);
-    phi_.resize(n * n);
-    gamma_.resize(n);
-    for (std::size_t r = 0; r < n; ++r) {
-      gamma_[r] = hold.gamma(static_cast<Eigen::Index>(r), 0);
-      for (std::size_t c = 0; c < n; ++c)
-        phi_[r * n + c] = hold.phi(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
-    }
+    CopyRowMajor(Discretize(s_, dt_s), phi_, gamma_);
     dt_cached_s_ = dt_s;
   }
   for (std::size_t r = 0; r < n; ++r) {
@@ -191,22 +197,6 @@ struct Responses {
   Eigen::MatrixXd basis;
 };
 
-// Row-major copies of a hold's matrices, for the per-sample recursion: at a few states Eigen's
-// dynamic-size products cost more in dispatch than in arithmetic, and a record has 1e5 samples.
-struct PlainHold {
-  std::vector<double> phi, gamma;
-  void Set(const ZeroOrderHold& h) {
-    const auto n = static_cast<std::size_t>(h.phi.rows());
-    phi.resize(n * n);
-    gamma.resize(n);
-    for (std::size_t r = 0; r < n; ++r) {
-      gamma[r] = h.gamma(static_cast<Eigen::Index>(r), 0);
-      for (std::size_t c = 0; c < n; ++c)
-        phi[r * n + c] = h.phi(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c));
-    }
-  }
-};
-
 // Into `out`, whose storage a caller simulating many trial models reuses: on a long record
 // fresh pages cost more than the recursion.
 void SimulateResponses(const TransferFunction& g, const IoRecord& r, Responses& out) {
@@ -224,7 +214,7 @@ void SimulateResponses(const TransferFunction& g, const IoRecord& r, Responses& 
   Eigen::MatrixXd transition = Eigen::MatrixXd::Identity(n, n);
   double dt_cached = -1.0;
   ZeroOrderHold hold;
-  PlainHold plain;
+  std::vector<double> phi, gamma;  // the hold's, row-major
   const double d = s.d(0, 0);
   const auto dot = [states](const std::vector<double>& a, const std::vector<double>& b) {
     double v = 0.0;
@@ -234,8 +224,8 @@ void SimulateResponses(const TransferFunction& g, const IoRecord& r, Responses& 
   // x <- Phi x + gamma input, through `next`.
   const auto advance = [&](std::vector<double>& x, double input) {
     for (std::size_t i = 0; i < states; ++i) {
-      double v = plain.gamma[i] * input;
-      for (std::size_t j = 0; j < states; ++j) v += plain.phi[i * states + j] * x[j];
+      double v = gamma[i] * input;
+      for (std::size_t j = 0; j < states; ++j) v += phi[i * states + j] * x[j];
       next[i] = v;
     }
     x.swap(next);
@@ -254,7 +244,7 @@ void SimulateResponses(const TransferFunction& g, const IoRecord& r, Responses& 
     const double dt = r.t_s[i + 1] - r.t_s[i];
     if (std::abs(dt - dt_cached) > 1e-9 * dt) {
       hold = Discretize(s, dt);
-      plain.Set(hold);
+      CopyRowMajor(hold, phi, gamma);
       dt_cached = dt;
     }
     advance(x_u, r.u[i]);
@@ -262,7 +252,7 @@ void SimulateResponses(const TransferFunction& g, const IoRecord& r, Responses& 
     if (uniform) {
       for (std::size_t j = 0; j < states; ++j) {
         double v = 0.0;
-        for (std::size_t m = 0; m < states; ++m) v += row[m] * plain.phi[m * states + j];
+        for (std::size_t m = 0; m < states; ++m) v += row[m] * phi[m * states + j];
         next_row[j] = v;
       }
       row.swap(next_row);

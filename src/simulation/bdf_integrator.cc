@@ -205,8 +205,8 @@ struct BdfIntegrator::Impl {
     if (counters.steps > options.max_steps)
       throw SimulationError(fmt::format("more than max_steps = {} steps", options.max_steps), t,
                             plant, x,
-                            "too much work: an end-stop contact that is too stiff, or an "
-                            "over-long duration");
+                            "too much work: a long run (raise [solver] max_steps), or an "
+                            "end-stop contact that is too stiff");
   }
 
   // (Re)starts CVODE at (t, x) in the current mode under `law`: at the start, after a reset map

@@ -137,8 +137,14 @@ struct PlantIntegrator::Impl {
                   "for the dynamics (shorten [solver] fixed_step_s, or use method = \"auto\")"
                 : "a parameter or command that is NaN or infinite, or a solver that diverged "
                   "(tighten the tolerances, or use method = \"bdf\" for a stiff parameter set)");
+    // A fixed step too long for the dynamics breaks any of the plant's bounds first.
     if (const auto problem = plant.CheckState(s))
-      throw SimulationError(problem->what, time_s, plant, s, problem->hint);
+      throw SimulationError(problem->what, time_s, plant, s,
+                            options.method == SolverMethod::kRk4
+                                ? problem->hint +
+                                      "; or rk4's fixed_step_s too long for the "
+                                      "dynamics (shorten it, or use method = \"auto\")"
+                                : problem->hint);
   }
 
   void CountStep(double time_s) {
@@ -146,13 +152,13 @@ struct PlantIntegrator::Impl {
       throw SimulationError(fmt::format("more than max_steps = {} steps", options.max_steps),
                             time_s, plant, x,
                             options.method == SolverMethod::kRk4
-                                ? "too much work: a fixed step far below what the dynamics "
-                                  "need, an end-stop contact that is too stiff, or an over-long "
-                                  "duration"
-                                : "too much work: a stiff parameter set that holds dopri5 to "
-                                  "its stability limit (set [solver] method = \"bdf\", or "
-                                  "\"auto\" to choose), an end-stop contact that is too stiff, "
-                                  "or an over-long duration");
+                                ? "too much work: a long run (raise [solver] max_steps), a "
+                                  "fixed_step_s far below what the dynamics need, or an "
+                                  "end-stop contact that is too stiff"
+                                : "too much work: a long run (raise [solver] max_steps), a "
+                                  "stiff parameter set that holds dopri5 to its stability limit "
+                                  "(method = \"bdf\" takes far fewer steps there), or an "
+                                  "end-stop contact that is too stiff");
   }
 
   // Applies at once the reset of a command-dependent witness the command has made negative (a

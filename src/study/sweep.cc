@@ -60,6 +60,12 @@ SweepPlan::SweepPlan(const toml::table& base, const std::string& file, const Swe
   if (o_.monte_carlo > 0) {
     for (const Spread& s : o_.spreads) {
       nominal_.push_back(NominalValue(base, file, s.key));
+      // A relative spread around 0 draws 0 every time: a study that varies nothing, refused.
+      if (nominal_.back() == 0.0 && s.relative > 0.0)
+        throw std::invalid_argument(fmt::format(
+            "--spread {}={:g}: {} is 0 in {}, and a relative spread around 0 draws only 0: set a "
+            "nonzero value in the scenario file, or sweep it with --vary",
+            s.key, s.relative, s.key, file));
       OverrideScenario(base, file, {{s.key, nominal_.back()}});
       keys_.push_back(s.key);
     }

@@ -432,10 +432,10 @@ std::string Infeasibility(const TuningResult& r, const TuningOptions& o) {
   if (!r.closed_loop_stable) return "the linearized closed loop is unstable";
   std::string out;
   if (r.gain_margin_db < o.min_gain_margin_db - kMarginToleranceDbOrDeg)
-    out = fmt::format("gain margin {:.4g} dB is below the floor {:g} dB", r.gain_margin_db,
+    out = fmt::format("gain margin {:.3f} dB is below the floor {:g} dB", r.gain_margin_db,
                       o.min_gain_margin_db);
   if (r.phase_margin_deg < o.min_phase_margin_deg - kMarginToleranceDbOrDeg)
-    out += fmt::format("{}phase margin {:.4g} deg is below the floor {:g} deg",
+    out += fmt::format("{}phase margin {:.3f} deg is below the floor {:g} deg",
                        out.empty() ? "" : "; ", r.phase_margin_deg, o.min_phase_margin_deg);
   return out;
 }
