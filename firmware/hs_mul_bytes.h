@@ -11,7 +11,9 @@
 
 /* The product of two bytes (0 .. 65025). SDCC's pic16 port emits its MULWF only for the product
  * of two unsigned chars (and calls __mulint for 16-bit operands); elsewhere the operands are
- * widened to unsigned 16 bits, so that the product cannot overflow a 16-bit int. */
+ * widened to unsigned 16 bits, so that the product cannot overflow a 16-bit int. Under SDCC the
+ * bytes are promoted to its 16-bit int and 255 * 255 overflows it, undefined in ISO C: this
+ * relies on SDCC's MULWF giving the 16-bit unsigned product, which tests/pic18_test.sh checks. */
 #ifdef __SDCC
 #define HS_MUL_U8(a, b) ((uint16_t)((uint8_t)(a) * (uint8_t)(b)))
 #else

@@ -26,8 +26,9 @@
  *                                        = [-2147450880, 2147385345], inside int32
  *   ki_q18 e                             <= 2^26 per sample; i_q18 <= 2047 * 2^18 < 2^29, and
  *                                        i + step is saturated before it is formed
- * so no intermediate leaves int32 (the tests run every (e, dy) pair at the extreme states against
- * a 64-bit reference). Shifts of negative values round toward minus infinity (hs_asr), the same
+ * so no intermediate leaves int32 but the velocity filter's two terms, whose sum is formed modulo
+ * 2^32 and is inside int32 (the tests run every (e, dy) pair at the extreme states against a
+ * 64-bit reference). Shifts of negative values round toward minus infinity (hs_asr), the same
  * on every compiler, whatever it does with >> on a negative int.
  */
 #ifndef HS_PID_H

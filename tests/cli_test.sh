@@ -70,7 +70,7 @@ printf '[controller]\nkind = "pd_continuous"\n[solver]\nmethod = "rk4"\nfixed_st
 run simulate "$work/diverges.toml" --out "$work/diverged"
 check "a diverging run stops with the time and the state" fails_with "simulation stopped at t = .* s: .*(state: position_m"
 check "a diverging run writes nothing" [ ! -e "$work/diverged/signals.csv" ]
-check "an rk4 divergence names rk4's step" fails_with "fixed_step_s"
+check "an rk4 divergence names rk4's step" fails_with 'fixed_step_s too long for the dynamics (shorten it, or use method = "auto")'
 printf '[plant]\nmass_kg = 1e-6\n[solver]\nmethod = "dopri5"\nmax_steps = 2000\n' >"$work/stiff_dopri5.toml"
 run simulate "$work/stiff_dopri5.toml" --out "$work/stiff_dopri5"
 check "dopri5 held to its stability limit is told to use bdf" fails_with 'max_steps = 2000 .*method = "bdf"'

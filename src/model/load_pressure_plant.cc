@@ -101,8 +101,7 @@ std::optional<StateProblem> LoadPressurePlant::CheckState(const StateVector& x) 
   if (std::abs(x[kLoadPressure]) <= bound_pa) return std::nullopt;
   return StateProblem{
       fmt::format("the load pressure left [-2 P_s, 2 P_s] = [-{0:g}, {0:g}] Pa", bound_pa),
-      "the integration diverged against the hydraulic stiffness 4 beta_e / V_t: tolerances "
-      "too loose, or a parameter set stiff enough for [solver] method = \"bdf\""};
+      "the integration diverged against the hydraulic stiffness 4 beta_e / V_t"};
 }
 
 }  // namespace hydroservo

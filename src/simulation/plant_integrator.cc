@@ -137,14 +137,16 @@ struct PlantIntegrator::Impl {
                   "for the dynamics (shorten [solver] fixed_step_s, or use method = \"auto\")"
                 : "a parameter or command that is NaN or infinite, or a solver that diverged "
                   "(tighten the tolerances, or use method = \"bdf\" for a stiff parameter set)");
-    // A fixed step too long for the dynamics breaks any of the plant's bounds first.
+    // A solver diverging breaks any of the plant's bounds first: its own remedy follows the
+    // plant's physical causes.
     if (const auto problem = plant.CheckState(s))
-      throw SimulationError(problem->what, time_s, plant, s,
-                            options.method == SolverMethod::kRk4
-                                ? problem->hint +
-                                      "; or rk4's fixed_step_s too long for the "
-                                      "dynamics (shorten it, or use method = \"auto\")"
-                                : problem->hint);
+      throw SimulationError(
+          problem->what, time_s, plant, s,
+          problem->hint + (options.method == SolverMethod::kRk4
+                               ? "; or rk4's fixed_step_s too long for the dynamics "
+                                 "(shorten it, or use method = \"auto\")"
+                               : "; or dopri5 diverging: tighten the tolerances, or use "
+                                 "method = \"bdf\" for a stiff parameter set"));
   }
 
   void CountStep(double time_s) {

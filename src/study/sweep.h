@@ -69,7 +69,7 @@ struct SweepRow {
   std::vector<double> values;
   std::optional<RunMetrics> metrics;  ///< empty when the run failed
   long steps = 0, rhs_evaluations = 0;
-  std::string solver;  ///< the method that ran (auto's choice); empty when the run never started
+  std::string solver;  ///< the method that ran (auto's choice); empty for a failed run
   std::string error;
   SignalLog signals;  ///< empty unless index < keep_signals_of_first
 };

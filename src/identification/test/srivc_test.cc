@@ -98,10 +98,10 @@ TEST(Srivc, StepRecordsOfASecondOrderPlantGiveItsCoefficients) {
   EXPECT_GT(r.mean_fit_percent(), 99.99);
 }
 
-// A chirp is not periodic: in auto its lines are only checked, not estimated (on a long record
-// that was most of the cost), and it takes the time-domain start with the frequency path's own
-// reason and linearity; forced to the frequency path, its lines are estimated as before.
-TEST(Srivc, AChirpInAutoTakesTheTimeDomainStartWithoutEstimatingItsLines) {
+// A chirp is not periodic: in auto it takes the time-domain start with the frequency path's own
+// reason and linearity (its lines are only checked now, which this cannot see: the time-domain
+// result carries no lines either way); forced to the frequency path, its lines are estimated.
+TEST(Srivc, AChirpInAutoTakesTheTimeDomainStartWithTheFrequencyPathsReason) {
   const TransferFunction g(Polynomial({9272.0}), Polynomial({1.0, 205.5, 10560.0, 0.0}));
   const Reference chirp = Reference::Chirp({0.0, 1.0, 1.0, 6.0, 20.0, 0.0});
   IoRecord rec;
