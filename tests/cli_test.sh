@@ -77,6 +77,9 @@ check "dopri5 held to its stability limit is told to use bdf" fails_with 'max_st
 check "a run at max_steps is told it may be just long" fails_with 'raise \[solver\] max_steps'
 run sweep --monte-carlo 3 --spread plant.viscous_friction_n_s_per_m=0.1 --out "$work/zero_spread"
 check "a relative spread around a nominal of 0 is refused" fails_with "is 0 in default scenario, and a relative spread around 0 draws only 0"
+run simulate --out "$work/held_ref"
+run identify "$work/held_ref/signals.csv" --input reference_m --output position_m --order 3 --bode-file "$work/held_ref/bode.csv"
+check "identify refuses an input that never changes (a reference held from t = 0)" fails_with "the input is constant over the record, so the records do not excite the model"
 run params --set nope
 check "unknown parameter set is refused" fails_with "allowed: paper-5.2, paper-table1"
 run simulate --bogus-flag

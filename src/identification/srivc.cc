@@ -1,5 +1,6 @@
 #include "identification/srivc.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -221,6 +222,18 @@ std::optional<TimeDomainFit> FitTimeDomainFrom(const std::vector<IoRecord>& reco
 }
 
 TimeDomainFit BestTimeDomainFit(const std::vector<IoRecord>& records, const ModelStructure& m) {
+  // The start and the input's offset are estimated, so an input that never changes is all
+  // offset: any model then fits the free response, and its gain would be a number from nothing.
+  const auto constant = [](const IoRecord& r) {
+    const auto [lo, hi] = std::minmax_element(r.u.begin(), r.u.end());
+    return lo == r.u.end() || *hi - *lo <= 1e-12 * std::max(std::abs(*hi), std::abs(*lo));
+  };
+  if (std::all_of(records.begin(), records.end(), constant))
+    throw std::invalid_argument(fmt::format(
+        "{}: the input is constant over the record, so the records do not excite the model (its "
+        "offset and the start are estimated): give a record that starts before the input "
+        "changes",
+        records.empty() ? std::string("no record") : records.front().name));
   const Band band = RecordsBand(records, m);
   std::optional<TimeDomainFit> best;
   for (int i = 0; i < kStarts; ++i) {

@@ -21,6 +21,7 @@ namespace hydroservo {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::ThrowsMessage;
 
 // u(t) = t: through 1/(s + 1) from rest, x_f = t - 1 + e^-t, its derivative 1 - e^-t. A ramp is
 // linear between samples, so the first-order hold is exact. A unit step held from t = 0 gives
@@ -121,6 +122,23 @@ TEST(Srivc, AChirpInAutoTakesTheTimeDomainStartWithTheFrequencyPathsReason) {
   IdentifyOptions frequency{{3, 0, true}};
   frequency.method = IdentifyMethod::kFrequency;
   EXPECT_GT(Identify({rec}, frequency).frf.size(), 10u);
+}
+
+// A reference held from t = 0 is all offset to a fit that estimates the offset and the start:
+// refused, not a gain from nothing.
+TEST(Srivc, AnInputThatNeverChangesIsRefused) {
+  IoRecord rec;
+  rec.name = "held.csv";
+  for (int k = 0; k <= 2000; ++k) {
+    rec.t_s.push_back(k * 1e-3);
+    rec.u.push_back(0.039);
+    rec.y.push_back(0.039 * (1.0 - std::exp(-5.0 * k * 1e-3)));
+  }
+  EXPECT_THAT(
+      [&] {
+        FitTimeDomain({rec}, {3, 0, false});
+      },
+      ThrowsMessage<std::invalid_argument>(HasSubstr("held.csv: the input is constant")));
 }
 
 TEST(Srivc, TheCylindersIntegratorStaysAtZero) {
