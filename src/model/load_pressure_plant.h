@@ -46,7 +46,6 @@ class LoadPressurePlant final : public Plant {
   double EndStopForce(double position_m, double velocity_m_s) const {
     return hydroservo::EndStopForce(stops_, position_m, velocity_m_s);
   }
-  const SpoolValve& spool() const { return spool_; }
 
   /// The right-hand side on any scalar (double, or AutoDiff for the linearization).
   template <class T>
@@ -81,6 +80,7 @@ class LoadPressurePlant final : public Plant {
   double WitnessRate(int witness, const StateVector& x, PlantMode mode) const override;
   PlantMode Reset(int witness, StateVector& x, PlantMode mode) const override;
   PlantMode InitialMode(StateVector& x) const override;
+  const SpoolValve* spool() const override { return &spool_; }
   PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override;
   void ValidateInitialState(const StateVector& x) const override;
   std::optional<StateProblem> CheckState(const StateVector& x) const override;

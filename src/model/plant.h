@@ -13,6 +13,8 @@
 
 namespace hydroservo {
 
+class SpoolValve;
+
 /// The integrated state: the plant's states first, then the controller's continuous states. A
 /// fixed capacity keeps every step free of heap allocation; unused entries stay 0 with derivative 0
 /// and so add nothing to the error norm.
@@ -104,6 +106,11 @@ class Plant {
   /// The mode of an initial state (a spool that starts on its stop is held), the state set onto
   /// the contact.
   virtual PlantMode InitialMode(StateVector& x) const = 0;
+
+  /// The servo valve's spool, whose two states the held command alone drives, linearly: an
+  /// integrator may advance them in closed form between command changes instead of stepping them
+  /// (a spool far faster than the hydraulics then costs nothing). nullptr when the plant has none.
+  virtual const SpoolValve* spool() const { return nullptr; }
 
   /// d(dx/dt)/dx and d(dx/dt)/du in the free mode at (x, command_v), by automatic
   /// differentiation of the same right-hand side Derivatives runs.

@@ -55,6 +55,17 @@ class SpoolValve {
   void ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,
                                  PlantMode mode) const;
 
+  /// Advances the spool's two states by dt_s >= 0 in closed form under a command held at
+  /// command_v: the free mode's linear response (exp(A dt) about the target k_u sat(u)), or no
+  /// change while held. The stop is not applied: the plant's witness finds where it is reached.
+  void Advance(StateVector& x, double command_v, PlantMode mode, double dt_s) const;
+  int position_index() const { return index_; }
+  /// The time scale (s) of the spool's response to a command step: 1 / w_e, or the fast pole's
+  /// 1 / (zeta w_e + w_e sqrt(zeta^2 - 1)) when overdamped. A step much longer than this from a
+  /// command change would cross the flow's fast transient with the first stage alone on its old
+  /// side, where dopri5's error estimate, whose weights on that stage nearly agree, misses it.
+  double ResponseTime_s() const;
+
   std::span<const WitnessInfo> witnesses(PlantMode mode) const;
   double WitnessValue(const StateVector& x, double command_v, PlantMode mode) const;
   double WitnessRate(const StateVector& x, PlantMode mode) const;

@@ -84,6 +84,7 @@ class TwoChamberPlant : public Plant {
   double WitnessRate(int witness, const StateVector& x, PlantMode mode) const override;
   PlantMode Reset(int witness, StateVector& x, PlantMode mode) const override;
   PlantMode InitialMode(StateVector& x) const override;
+  const SpoolValve* spool() const override { return &spool_; }
 
   PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override;
 

@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
+#include "model/spool_valve.h"
 #include "simulation/locate_root.h"
 #include "simulation/per_state_error_checker.h"
 #include "simulation/simulation_error.h"
@@ -68,7 +70,15 @@ struct PlantIntegrator::Impl {
         output_step_s(output_step_in),
         time_epsilon_s(1e-9 * output_step_in),
         suggested_step_s(options_in.initial_step_s),
-        sink(std::move(sink_in)) {}
+        sink(std::move(sink_in)),
+        closed_spool(options_in.spool_in_closed_form && options_in.method == SolverMethod::kDopri5
+                         ? plant_in.spool()
+                         : nullptr) {
+    if (closed_spool) {
+      const auto i = static_cast<std::size_t>(closed_spool->position_index());
+      spool_states = {i, i + 1};
+    }
+  }
 
   const Plant& plant;
   const SolverOptions& options;
@@ -86,6 +96,13 @@ struct PlantIntegrator::Impl {
   double suggested_step_s;
   SolverCounters counters;
   OutputSink sink;
+  // The spool in closed form (SolverOptions::spool_in_closed_form), else nullptr. Its states then
+  // have derivative 0 in the steps (so no error either) and are set from Advance instead.
+  const SpoolValve* closed_spool;
+  std::vector<std::size_t> spool_states;
+  // The held command jumped or the spool left its stop: the next step starts no longer than the
+  // spool's response time (SpoolValve::ResponseTime_s), its growth from there the controller's.
+  bool spool_transient = true;
 
   // The last accepted trial step, from (t0, x0) to (t1, x1), valid for interpolation.
   double t0 = 0.0, t1 = 0.0;
@@ -93,9 +110,23 @@ struct PlantIntegrator::Impl {
 
   double NextOutputTime() const { return static_cast<double>(next_output) * output_step_s; }
 
+  // Under a held command with the spool in closed form: the spool of `state`, which is the
+  // step's start spool (its derivative is 0 in the steps), carried to time_s.
+  bool SpoolClosed(const CommandLaw& law) const { return closed_spool && !law.varies(); }
+  void AdvanceSpool(const CommandLaw& law, StateVector& state, double time_s) const {
+    closed_spool->Advance(state, law.held_v, mode, time_s - t0);
+  }
+
   void Rhs(const CommandLaw& law, const StateVector& state, StateVector& deriv, double time_s) {
     ++counters.rhs_evaluations;
-    plant.Derivatives(time_s, state, law.Command(time_s, state, mode), mode, deriv);
+    if (SpoolClosed(law)) {
+      StateVector q = state;
+      AdvanceSpool(law, q, time_s);
+      plant.Derivatives(time_s, q, law.held_v, mode, deriv);
+      for (std::size_t j : spool_states) deriv[j] = 0.0;
+    } else {
+      plant.Derivatives(time_s, state, law.Command(time_s, state, mode), mode, deriv);
+    }
     // Every entry past the plant's: odeint's stage buffers are not zeroed.
     std::fill(deriv.begin() + static_cast<std::ptrdiff_t>(plant_states), deriv.end(), 0.0);
     law.ControllerDerivatives(time_s, state, mode, deriv);
@@ -107,6 +138,10 @@ struct PlantIntegrator::Impl {
     StateVector xs;
     if (options.method == SolverMethod::kDopri5) {
       controlled.stepper().calc_state(s, xs, x0, dxdt0, t0, x1, dxdt1, t1);
+      if (SpoolClosed(law)) {
+        for (std::size_t j : spool_states) xs[j] = x0[j];
+        AdvanceSpool(law, xs, s);
+      }
     } else {
       auto system = [&](const StateVector& q, StateVector& d, double ts) { Rhs(law, q, d, ts); };
       rk4.do_step(system, x0, t0, xs, s - t0);
@@ -174,6 +209,7 @@ struct PlantIntegrator::Impl {
       mode = plant.Reset(w, x, mode);
       ++counters.spool_stop_events;
       dxdt_valid = false;
+      spool_transient = true;
       return;
     }
   }
@@ -198,6 +234,9 @@ struct PlantIntegrator::Impl {
       dxdt_valid = true;
     }
     dxdt0 = dxdt;
+    if (spool_transient && SpoolClosed(law))
+      suggested_step_s = std::min(suggested_step_s, closed_spool->ResponseTime_s());
+    spool_transient = false;
     for (;;) {
       const double remaining_s = t_limit - t;
       // Land exactly on t_limit; keep the controller's suggestion for the next interval.
@@ -207,6 +246,7 @@ struct PlantIntegrator::Impl {
       if (controlled.try_step(system, x0, dxdt0, t_try, x1, dxdt1, dt) == odeint::success) {
         CountStep(t0);
         t1 = last ? t_limit : t_try;
+        if (SpoolClosed(law)) AdvanceSpool(law, x1, t1);
         if (!last || dt > suggested_step_s) suggested_step_s = dt;
         return;
       }
@@ -314,7 +354,10 @@ PlantIntegrator::~PlantIntegrator() = default;
 
 void PlantIntegrator::AdvanceTo(double t_end, const CommandLaw& law, bool law_jumped) {
   Impl& s = *impl_;
-  if (law_jumped) s.dxdt_valid = false;
+  if (law_jumped) {
+    s.dxdt_valid = false;
+    s.spool_transient = true;
+  }
   s.ResetIfCommanded(law);
   while (s.t < t_end - s.time_epsilon_s) {
     s.EmitNow(law);
@@ -337,7 +380,10 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
     const bool changed = k == 0 || u != law.held_v;
     ++k;
     stable = !changed;
-    if (changed && s.dxdt_valid) s.plant.ShiftDerivativeForCommand(s.dxdt, law.held_v, u, s.mode);
+    if (changed) s.spool_transient = true;
+    // In closed form the spool's derivatives are not stepped, and the rest do not see the command.
+    if (changed && s.dxdt_valid && !s.SpoolClosed(law))
+      s.plant.ShiftDerivativeForCommand(s.dxdt, law.held_v, u, s.mode);
     law.held_v = u;
     s.ResetIfCommanded(law);
   };
@@ -367,6 +413,7 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
         s.MoveTo(law, t_k, -1, true);
         law.held_v = u;
         stable = false;
+        s.spool_transient = true;
         s.ResetIfCommanded(law);
       }
     }

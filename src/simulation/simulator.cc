@@ -128,9 +128,15 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
   const StateVector x0 = InitialState(s, states);
   const double period_s = setup.controller->sample_period_s();
   result.solver =
-      ChooseSolver(s.solver.method, *plant, x0, period_s > 0.0 ? period_s : s.output_step_s);
+      ChooseSolver(s.solver.method, *plant, x0, period_s > 0.0 ? period_s : s.output_step_s,
+                   /*command_held=*/period_s > 0.0);
   SolverOptions solver = s.solver;  // outlives the integrator, as it must
   solver.method = result.solver.method;
+  // Asked of the library directly (a test's reference), or chosen by auto.
+  solver.spool_in_closed_form =
+      (s.solver.spool_in_closed_form && period_s > 0.0 && solver.method == SolverMethod::kDopri5) ||
+      result.solver.spool_in_closed_form;
+  result.solver.spool_in_closed_form = solver.spool_in_closed_form;
   const auto run = [&](auto& integrator) {
     if (period_s > 0.0) {
       RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator);

@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <fmt/format.h>
 #include <Eigen/Eigenvalues>
+
+#include "model/spool_valve.h"
 
 namespace hydroservo {
 namespace {
@@ -15,10 +18,20 @@ double SpectralRadius(const Eigen::MatrixXd& a) {
   return lambda.cwiseAbs().maxCoeff();
 }
 
+// The Jacobian without the spool's two states (index `spool` and the next): with the spool in
+// closed form its position is an input of the rest, not a state.
+Eigen::MatrixXd WithoutSpool(const Eigen::MatrixXd& a, Eigen::Index spool) {
+  const Eigen::Index n = a.rows();
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (i != spool && i != spool + 1) keep.push_back(i);
+  return a(keep, keep);
+}
+
 }  // namespace
 
 SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const StateVector& x0,
-                          double step_scale_s) {
+                          double step_scale_s, bool command_held) {
   SolverChoice c;
   c.requested = requested;
   c.step_scale_s = step_scale_s;
@@ -30,13 +43,24 @@ SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const Stat
       x[static_cast<std::size_t>(spool)] = side * plant.ranges().max_spool_position_m;
       probes.push_back(x);
     }
-  for (const StateVector& x : probes)
-    c.spectral_radius_per_s =
-        std::max(c.spectral_radius_per_s, SpectralRadius(plant.Linearize(0.0, x, 0.0).a));
+  double radius_without_spool_per_s = 0.0;
+  for (const StateVector& x : probes) {
+    const Eigen::MatrixXd a = plant.Linearize(0.0, x, 0.0).a;
+    c.spectral_radius_per_s = std::max(c.spectral_radius_per_s, SpectralRadius(a));
+    if (plant.spool())
+      radius_without_spool_per_s =
+          std::max(radius_without_spool_per_s,
+                   SpectralRadius(WithoutSpool(a, plant.spool()->position_index())));
+  }
   c.stiffness_index = c.spectral_radius_per_s * step_scale_s;
+  c.stiffness_index_without_spool = radius_without_spool_per_s * step_scale_s;
   c.method = requested;
-  if (requested == SolverMethod::kAuto)
-    c.method = c.stiffness_index > kStiffnessLimit ? SolverMethod::kBdf : SolverMethod::kDopri5;
+  if (requested != SolverMethod::kAuto) return c;
+  c.method = SolverMethod::kDopri5;
+  if (c.stiffness_index <= kStiffnessLimit) return c;
+  c.spool_in_closed_form =
+      command_held && plant.spool() && c.stiffness_index_without_spool <= kStiffnessLimit;
+  if (!c.spool_in_closed_form) c.method = SolverMethod::kBdf;
   return c;
 }
 
@@ -44,6 +68,10 @@ std::string Explain(const SolverChoice& c) {
   const std::string index =
       fmt::format("stiffness index {:.3g} = spectral radius {:.3g} 1/s x {:.3g} s",
                   c.stiffness_index, c.spectral_radius_per_s, c.step_scale_s);
+  if (c.spool_in_closed_form)
+    return fmt::format(
+        "auto chose dopri5 with the spool in closed form: {} > {:g}, {:.3g} without the spool",
+        index, kStiffnessLimit, c.stiffness_index_without_spool);
   if (c.requested == SolverMethod::kAuto)
     return fmt::format("auto chose {}: {} {} {:g}", ToString(c.method), index,
                        c.method == SolverMethod::kBdf ? ">" : "<=", kStiffnessLimit);

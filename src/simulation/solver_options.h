@@ -30,6 +30,10 @@ struct SolverOptions {
   double initial_step_s = 1e-5;  ///< first trial step of dopri5
   double min_step_s = 1e-12;     ///< below this the run stops: step size collapse
   long max_steps = 50'000'000;   ///< above this the run stops: too much work
+  /// dopri5 under a held (sampled) command only: the spool's states advanced in closed form
+  /// (SpoolValve::Advance) rather than stepped. Set by "auto" when the spool is dopri5's only
+  /// stiff mode (solver_choice.h); not a scenario key.
+  bool spool_in_closed_form = false;
 
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;

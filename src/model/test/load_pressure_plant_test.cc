@@ -72,7 +72,7 @@ TEST(Derivatives, ShiftForCommandEqualsAFreshEvaluation) {
 
 TEST(SpoolStop, HoldMarginSaysWhenTheCommandPullsTheSpoolOff) {
   const LoadPressurePlant plant(ParameterSet("paper-5.2"));
-  const SpoolValve& spool = plant.spool();
+  const SpoolValve& spool = *plant.spool();
   EXPECT_GE(spool.HoldMargin(10.0, kSpoolAtPositiveStop), 0.0);
   EXPECT_LT(spool.HoldMargin(9.9, kSpoolAtPositiveStop), 0.0);
   EXPECT_GE(spool.HoldMargin(-10.0, kSpoolAtNegativeStop), 0.0);

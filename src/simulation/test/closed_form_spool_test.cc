@@ -1,0 +1,156 @@
+// The spool in closed form (SpoolValve::Advance, SolverOptions::spool_in_closed_form): the
+// closed form against a small-step rk4 of the spool's own ODE for each damping regime, and whole
+// runs on a servo valve 1000 times faster than the paper's (w_e = 102,760 rad/s, where dopri5 on
+// the stepped spool is held to its stability bound) against fixed-step rk4 with the spool stepped
+// at h = 5e-7 s, far inside its stability bound of 2.8 / w_e = 2.7e-5 s.
+//
+// The run's bound is one position tolerance (1e-7 m); the closed form measures 7.4e-10 m. A first
+// step that crosses the flow's fast transient after a command change (what ResponseTime_s
+// prevents) was measured 2.6e-6 m off, and a wrong command or event is off by millimetres.
+
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "io/scenario_file.h"
+#include "model/spool_valve.h"
+#include "simulation/simulator.h"
+#include "simulation/solver_choice.h"
+
+namespace hydroservo {
+namespace {
+
+constexpr double kMaxSpoolM = 2.38e-4;
+constexpr double kMaxCommandV = 10.0;
+
+// x_v'' = w^2 (k u - x_v) - 2 zeta w x_v' by rk4 at `steps` steps over dt_s.
+std::array<double, 2> SteppedSpool(const SpoolDynamics& d, double x, double v, double u,
+                                   double dt_s, int steps) {
+  const double w = d.natural_frequency_rad_s, k = d.max_spool_position_m / d.max_command_v;
+  const auto f = [&](double p, double q) {
+    return std::array<double, 2>{q, w * w * (k * u - p) - 2.0 * d.damping_ratio * w * q};
+  };
+  const double h = dt_s / steps;
+  for (int i = 0; i < steps; ++i) {
+    const auto k1 = f(x, v);
+    const auto k2 = f(x + 0.5 * h * k1[0], v + 0.5 * h * k1[1]);
+    const auto k3 = f(x + 0.5 * h * k2[0], v + 0.5 * h * k2[1]);
+    const auto k4 = f(x + h * k3[0], v + h * k3[1]);
+    x += h / 6.0 * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]);
+    v += h / 6.0 * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]);
+  }
+  return {x, v};
+}
+
+TEST(SpoolAdvance, AgreesWithTheSteppedOdeInEveryDampingRegime) {
+  for (double zeta : {0.05, 0.7, 1.0, 1.0 + 1e-9, 3.0, 700.0}) {
+    const SpoolDynamics d{kMaxSpoolM, 102.76, zeta, kMaxCommandV};
+    const SpoolValve spool(d, 3);
+    for (double dt_s : {1e-4, 1e-3, 2e-2}) {
+      StateVector x{0, 0, 0, -1e-4, 3e-3};
+      spool.Advance(x, 4.0, kSpoolFree, dt_s);
+      const auto ref = SteppedSpool(d, -1e-4, 3e-3, 4.0, dt_s, 20000);
+      EXPECT_NEAR(x[3], ref[0], 1e-13) << "zeta " << zeta << " dt " << dt_s;
+      EXPECT_NEAR(x[4], ref[1], 1e-11) << "zeta " << zeta << " dt " << dt_s;
+    }
+  }
+}
+
+TEST(SpoolAdvance, ComposesSaturatesHoldsAndNeverOverflows) {
+  const SpoolValve spool({kMaxSpoolM, 102.76, 0.7, kMaxCommandV}, 3);
+  StateVector once{0, 0, 0, 5e-5, 0.0}, twice = once;
+  spool.Advance(once, 3.0, kSpoolFree, 7e-3);
+  spool.Advance(twice, 3.0, kSpoolFree, 3e-3);
+  spool.Advance(twice, 3.0, kSpoolFree, 4e-3);
+  EXPECT_NEAR(once[3], twice[3], 1e-18);
+  EXPECT_NEAR(once[4], twice[4], 1e-15);
+  // A command beyond the valve's range drives it to the same target as the range's end.
+  StateVector high{0, 0, 0, 0.0, 0.0}, end = high;
+  spool.Advance(high, 50.0, kSpoolFree, 1e-3);
+  spool.Advance(end, kMaxCommandV, kSpoolFree, 1e-3);
+  EXPECT_EQ(high[3], end[3]);
+  // Held at a stop it stays.
+  StateVector held{0, 0, 0, kMaxSpoolM, 0.0};
+  spool.Advance(held, -10.0, kSpoolAtPositiveStop, 1e-3);
+  EXPECT_EQ(held[3], kMaxSpoolM);
+  // Overdamped over a long time: the cosh and sinh of beta t alone would overflow.
+  const SpoolValve slow({kMaxSpoolM, 1e5, 700.0, kMaxCommandV}, 3);
+  StateVector x{0, 0, 0, 0.0, 0.0};
+  slow.Advance(x, 5.0, kSpoolFree, 10.0);
+  EXPECT_NEAR(x[3], 0.5 * kMaxSpoolM, 1e-12);
+  EXPECT_TRUE(std::isfinite(x[4]));
+}
+
+Scenario FastValve(const std::string& solver, double duration_s,
+                   const char* controller = "pd_microcontroller") {
+  return ParseScenario(fmt::format("[plant]\nvalve_natural_frequency_rad_s = 102760.0\n"
+                                   "[controller]\nkind = \"{}\"\n"
+                                   "[simulation]\nduration_s = {}\n[solver]\n{}\n",
+                                   controller, duration_s, solver),
+                       "fast_valve.toml");
+}
+
+TEST(ClosedFormSpool, AutoChoosesItForAFastValveUnderASampledController) {
+  const SimulationResult r = Simulate(FastValve("", 0.01), false);
+  EXPECT_EQ(r.counters.method, SolverMethod::kDopri5);
+  EXPECT_TRUE(r.solver.spool_in_closed_form);
+  EXPECT_GT(r.solver.stiffness_index, kStiffnessLimit);
+  EXPECT_LE(r.solver.stiffness_index_without_spool, kStiffnessLimit);
+  // The default scenario's spool is slow: it is stepped, as before.
+  EXPECT_FALSE(Simulate(DefaultScenario(), false).solver.spool_in_closed_form);
+  // A continuous controller's command follows the state: no closed form, so bdf.
+  const SimulationResult c = Simulate(FastValve("", 0.01, "pd_continuous"), false);
+  EXPECT_FALSE(c.solver.spool_in_closed_form);
+  EXPECT_EQ(c.counters.method, SolverMethod::kBdf);
+}
+
+TEST(ClosedFormSpool, FastValveRunAgreesWithSmallStepRk4) {
+  const SimulationResult closed = Simulate(FastValve("", 0.6));
+  const SimulationResult rk4 = Simulate(FastValve("method = \"rk4\"\nfixed_step_s = 5e-7", 0.6));
+  ASSERT_TRUE(closed.solver.spool_in_closed_form);
+  ASSERT_EQ(closed.signals.size(), rk4.signals.size());
+  const auto& command = closed.signals.Column("command_v");
+  double gap_m = 0.0, spool_gap_m = 0.0;
+  for (std::size_t i = 0; i < closed.signals.size(); ++i) {
+    ASSERT_EQ(command[i], rk4.signals.Column("command_v")[i]) << "row " << i;
+    gap_m = std::max(gap_m, std::abs(closed.signals.Column("position_m")[i] -
+                                     rk4.signals.Column("position_m")[i]));
+    spool_gap_m = std::max(spool_gap_m, std::abs(closed.signals.Column("spool_position_m")[i] -
+                                                 rk4.signals.Column("spool_position_m")[i]));
+  }
+  EXPECT_LT(gap_m, 1e-7);
+  EXPECT_LT(spool_gap_m, 1e-12);  // the closed form itself, not the tolerances
+  EXPECT_EQ(closed.counters.spool_stop_events, rk4.counters.spool_stop_events);
+  EXPECT_GT(closed.counters.spool_stop_events, 0);
+  // The run moved toward the 39 mm step: agreeing at rest proves nothing.
+  EXPECT_GT(closed.signals.Column("position_m").back(), 0.03);
+}
+
+// The two-chamber press: the spool in closed form (asked of the library, on the example's own
+// valve) against the stepped spool, both dopri5 at the default tolerances, through the approach;
+// the bounds are one position tolerance and ten pressure tolerances.
+TEST(ClosedFormSpool, PressApproachAgreesWithTheSteppedSpool) {
+  Scenario stepped = LoadScenario(std::string(HYDROSERVO_EXAMPLES_DIR) + "/press_single_rod.toml");
+  stepped.duration_s = 0.8;
+  stepped.solver.method = SolverMethod::kDopri5;
+  Scenario closed = stepped;
+  closed.solver.spool_in_closed_form = true;
+  const SimulationResult a = Simulate(stepped), b = Simulate(closed);
+  ASSERT_TRUE(b.solver.spool_in_closed_form);
+  ASSERT_EQ(a.signals.size(), b.signals.size());
+  double gap_m = 0.0, gap_pa = 0.0;
+  for (std::size_t i = 0; i < a.signals.size(); ++i) {
+    gap_m = std::max(
+        gap_m, std::abs(a.signals.Column("position_m")[i] - b.signals.Column("position_m")[i]));
+    gap_pa = std::max(gap_pa, std::abs(a.signals.Column("cap_pressure_pa")[i] -
+                                       b.signals.Column("cap_pressure_pa")[i]));
+  }
+  EXPECT_LT(gap_m, 1e-7);    // measured 3.0e-10 m
+  EXPECT_LT(gap_pa, 100.0);  // measured 3.9 Pa
+  EXPECT_GT(b.signals.Column("position_m").back() - b.signals.Column("position_m").front(), 0.05);
+}
+
+}  // namespace
+}  // namespace hydroservo
