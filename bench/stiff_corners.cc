@@ -1,9 +1,9 @@
 // Cost per simulated second of stiff parameter sets against the default scenario, in one
 // process, interleaved (each repeat runs the default, then every case), so that the machine's
 // noise hits both alike. Prints the medians of the paired ratios: the corners (mass
-// 1e-6 kg, bulk modulus 1e13 Pa) and, with --scan, every plant parameter at 1e-3 and 1e3 times
-// its default (within its rule), reporting the worst. Every case runs with method = "auto", as a
-// user's sweep does.
+// 1e-6 kg, bulk modulus 1e13 Pa), a valve natural frequency of 102,760 rad/s and, with --scan,
+// every plant parameter at 1e-3 and 1e3 times its default (within its rule), reporting the worst.
+// Every case runs with method = "auto", as a user's sweep does.
 //
 //   hydroservo_bench_stiff [--repeat N] [--scan] [--markdown]
 
@@ -59,7 +59,10 @@ Case WithParameter(const ParameterInfo& info, double value) {
 std::vector<Case> Cases(bool scan) {
   std::vector<Case> cases;
   const PlantParameters defaults;
-  for (const auto& [key, value] : {std::pair{"mass_kg", 1e-6}, std::pair{"bulk_modulus_pa", 1e13}})
+  // The two corners, and the scan's former worst (a spool 1000 times faster: auto's
+  // closed-form spool).
+  for (const auto& [key, value] : {std::pair{"mass_kg", 1e-6}, std::pair{"bulk_modulus_pa", 1e13},
+                                   std::pair{"valve_natural_frequency_rad_s", 102760.0}})
     for (const ParameterInfo& info : ParameterTable())
       if (info.key == key) cases.push_back(WithParameter(info, value));
   if (!scan) return cases;
@@ -69,7 +72,9 @@ std::vector<Case> Cases(bool scan) {
     for (double factor : {1e-3, 1e3}) {
       const double v = std::min(d * factor, info.max_value);
       if (v == d || !info.Admits(v)) continue;
-      cases.push_back(WithParameter(info, v));
+      Case c = WithParameter(info, v);
+      const auto named = [&](const Case& e) { return e.name == c.name; };
+      if (std::none_of(cases.begin(), cases.end(), named)) cases.push_back(std::move(c));
     }
   }
   return cases;
@@ -113,9 +118,9 @@ int Run(int repeat, bool scan, bool markdown) {
         "hydroservo stiff corners: {} repeats, each case interleaved with the default scenario;\n"
         "ratio = median of the paired ratios of CPU time per simulated second (goal <= 20)\n\n",
         repeat);
-    fmt::print("  {:<44} {:<7} {:>10} {:>9} {:>10} {:>12} {:>9}\n", "case", "solver", "CPU ms",
+    fmt::print("  {:<44} {:<12} {:>10} {:>9} {:>10} {:>12} {:>9}\n", "case", "solver", "CPU ms",
                "ratio", "steps/s", "rhs/s", "stiffness");
-    fmt::print("  {:<44} {:<7} {:>10.3f} {:>9} {:>10.0f} {:>12.0f} {:>9.3g}\n", "default scenario",
+    fmt::print("  {:<44} {:<12} {:>10.3f} {:>9} {:>10.0f} {:>12.0f} {:>9.3g}\n", "default scenario",
                ToString(base_result.counters.method), Median(base_wall_s) * 1e3, "1",
                per_s(base_result.counters.steps, base),
                per_s(base_result.counters.rhs_evaluations, base),
@@ -130,15 +135,16 @@ int Run(int repeat, bool scan, bool markdown) {
       continue;
     }
     const SolverCounters& k = c.last.counters;
+    const std::string solver =
+        ToString(k.method) + (c.last.solver.spool_in_closed_form ? "+spool" : "");
     if (markdown)
-      fmt::print("| {} | {} | {:.2f} ms | {:.2f} | {:.0f} | {:.0f} |\n", c.name, ToString(k.method),
+      fmt::print("| {} | {} | {:.2f} ms | {:.2f} | {:.0f} | {:.0f} |\n", c.name, solver,
                  Median(c.wall_s) * 1e3, Median(c.ratios), per_s(k.steps, c.scenario),
                  per_s(k.rhs_evaluations, c.scenario));
     else
-      fmt::print("  {:<44} {:<7} {:>10.3f} {:>9.2f} {:>10.0f} {:>12.0f} {:>9.3g}\n", c.name,
-                 ToString(k.method), Median(c.wall_s) * 1e3, Median(c.ratios),
-                 per_s(k.steps, c.scenario), per_s(k.rhs_evaluations, c.scenario),
-                 c.last.solver.stiffness_index);
+      fmt::print("  {:<44} {:<12} {:>10.3f} {:>9.2f} {:>10.0f} {:>12.0f} {:>9.3g}\n", c.name,
+                 solver, Median(c.wall_s) * 1e3, Median(c.ratios), per_s(k.steps, c.scenario),
+                 per_s(k.rhs_evaluations, c.scenario), c.last.solver.stiffness_index);
   }
   if (worst && scan)
     fmt::print("{}worst case: {} at {:.2f} x the default ({})\n", markdown ? "\n" : "\n  ",

@@ -75,6 +75,13 @@ printf '[plant]\nmass_kg = 1e-6\n[solver]\nmethod = "dopri5"\nmax_steps = 2000\n
 run simulate "$work/stiff_dopri5.toml" --out "$work/stiff_dopri5"
 check "dopri5 held to its stability limit is told to use bdf" fails_with 'max_steps = 2000 .*method = "bdf"'
 check "a run at max_steps is told it may be just long" fails_with 'raise \[solver\] max_steps'
+printf '[plant]\nvalve_natural_frequency_rad_s = 102760\n[simulation]\nduration_s = 0.2\n' >"$work/fast_valve.toml"
+run simulate "$work/fast_valve.toml" --out "$work/fast_valve"
+check "a valve far faster than the hydraulics runs" [ "$code" -eq 0 ]
+check "a valve far faster than the hydraulics runs dopri5 with the spool in closed form" \
+  grep -q "auto chose dopri5 with the spool in closed form: stiffness index 103 .*, 0.621 without the spool" "$work/out"
+check "metrics.json says the spool ran in closed form" grep -q '"spool_in_closed_form": true' "$work/fast_valve/metrics.json"
+check "the default run's metrics.json has no closed-form key" not grep -q spool_in_closed_form "$work/default/metrics.json"
 run sweep --monte-carlo 3 --spread plant.viscous_friction_n_s_per_m=0.1 --out "$work/zero_spread"
 check "a relative spread around a nominal of 0 is refused" fails_with "is 0 in default scenario, and a relative spread around 0 draws only 0"
 run simulate --out "$work/held_ref"

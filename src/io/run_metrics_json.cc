@@ -20,6 +20,8 @@ nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult&
   // Why that method: what the file asked, and the stiffness estimate "auto" decides on.
   j["solver"]["requested"] = ToString(s.solver.method);
   j["solver"]["stiffness_index"] = r.solver.stiffness_index;
+  // Only when it ran (auto on a valve far faster than the hydraulics): other files keep their keys.
+  if (r.solver.spool_in_closed_form) j["solver"]["spool_in_closed_form"] = true;
   j["controller"] = ControllerToJson(s.controller);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);
