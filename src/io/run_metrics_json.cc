@@ -21,7 +21,7 @@ nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult&
   j["solver"]["requested"] = ToString(s.solver.method);
   j["solver"]["stiffness_index"] = r.solver.stiffness_index;
   // Only when it ran (auto on a valve far faster than the hydraulics): other files keep their keys.
-  if (r.solver.spool_in_closed_form) j["solver"]["spool_in_closed_form"] = true;
+  if (r.counters.spool_in_closed_form) j["solver"]["spool_in_closed_form"] = true;
   j["controller"] = ControllerToJson(s.controller);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);

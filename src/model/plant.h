@@ -109,7 +109,8 @@ class Plant {
 
   /// The servo valve's spool, whose two states the held command alone drives, linearly: an
   /// integrator may advance them in closed form between command changes instead of stepping them
-  /// (a spool far faster than the hydraulics then costs nothing). nullptr when the plant has none.
+  /// (a spool far faster than the hydraulics then costs nothing). Its witnesses come first in
+  /// witnesses(mode), and free is mode 0. nullptr when the plant has none.
   virtual const SpoolValve* spool() const { return nullptr; }
 
   /// d(dx/dt)/dx and d(dx/dt)/du in the free mode at (x, command_v), by automatic

@@ -3,7 +3,9 @@
 // inelastic stop at +-x_v,max (DESIGN.md section 2), as the plant's witness functions.
 
 #include <algorithm>
+#include <optional>
 #include <span>
+#include <utility>
 
 #include "model/plant.h"
 
@@ -59,12 +61,24 @@ class SpoolValve {
   /// command_v: the free mode's linear response (exp(A dt) about the target k_u sat(u)), or no
   /// change while held. The stop is not applied: the plant's witness finds where it is reached.
   void Advance(StateVector& x, double command_v, PlantMode mode, double dt_s) const;
+  /// Where an underdamped (half_damped_period_s finite), free spool starting at x first touches
+  /// a stop within [0, horizon_s] under a held command, as a bracket [from_s, to_s] with
+  /// Clearance positive at from_s, non-positive at to_s and one crossing inside; nullopt when it
+  /// does not (or no clear start is found). Such a spool can touch a stop and swing back between
+  /// two instants an integrator looks at, so each of its turning points (pi / w_d apart) is
+  /// looked at until its envelope lies inside the stops.
+  std::optional<std::pair<double, double>> FirstContact(const StateVector& x, double command_v,
+                                                        double horizon_s) const;
+  /// The state index of x_v (x_v' follows it).
   int position_index() const { return index_; }
   /// The time scale (s) of the spool's response to a command step: 1 / w_e, or the fast pole's
   /// 1 / (zeta w_e + w_e sqrt(zeta^2 - 1)) when overdamped. A step much longer than this from a
   /// command change would cross the flow's fast transient with the first stage alone on its old
   /// side, where dopri5's error estimate, whose weights on that stage nearly agree, misses it.
-  double ResponseTime_s() const;
+  double response_time_s() const { return response_time_s_; }
+  /// Half the damped period pi / w_d (s), infinite unless underdamped: a step no longer than
+  /// this holds at most one turning point of the spool.
+  double half_damped_period_s() const { return half_damped_period_s_; }
 
   std::span<const WitnessInfo> witnesses(PlantMode mode) const;
   double WitnessValue(const StateVector& x, double command_v, PlantMode mode) const;
@@ -83,6 +97,11 @@ class SpoolValve {
   double we2_;
   double two_zeta_we_;
   double gain_m_per_v_;
+  // The closed form's constants: decay a = zeta w_e, b2 = w_e^2 - a^2 (w_d^2 when positive).
+  double decay_per_s_;
+  double b2_per_s2_;
+  double response_time_s_;
+  double half_damped_period_s_;
 };
 
 }  // namespace hydroservo

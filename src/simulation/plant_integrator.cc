@@ -101,7 +101,7 @@ struct PlantIntegrator::Impl {
   const SpoolValve* closed_spool;
   std::vector<std::size_t> spool_states;
   // The held command jumped or the spool left its stop: the next step starts no longer than the
-  // spool's response time (SpoolValve::ResponseTime_s), its growth from there the controller's.
+  // spool's response time (SpoolValve::response_time_s), its growth from there the controller's.
   bool spool_transient = true;
 
   // The last accepted trial step, from (t0, x0) to (t1, x1), valid for interpolation.
@@ -120,6 +120,7 @@ struct PlantIntegrator::Impl {
   void Rhs(const CommandLaw& law, const StateVector& state, StateVector& deriv, double time_s) {
     ++counters.rhs_evaluations;
     if (SpoolClosed(law)) {
+      counters.spool_in_closed_form = true;
       StateVector q = state;
       AdvanceSpool(law, q, time_s);
       plant.Derivatives(time_s, q, law.held_v, mode, deriv);
@@ -235,7 +236,7 @@ struct PlantIntegrator::Impl {
     }
     dxdt0 = dxdt;
     if (spool_transient && SpoolClosed(law))
-      suggested_step_s = std::min(suggested_step_s, closed_spool->ResponseTime_s());
+      suggested_step_s = std::min(suggested_step_s, closed_spool->response_time_s());
     spool_transient = false;
     for (;;) {
       const double remaining_s = t_limit - t;
@@ -285,6 +286,15 @@ struct PlantIntegrator::Impl {
       const StateVector xs = Interpolate(law, s);
       return plant.WitnessValue(w, xs, law.Command(s, xs, mode), mode);
     };
+    // A spool in closed form may swing to its stop and back inside a step: its turning points
+    // are found in closed form (the spool's witnesses are the plant's first, Plant::spool).
+    if (w == 0 && mode == kSpoolFree && SpoolClosed(law) &&
+        std::isfinite(closed_spool->half_damped_period_s())) {
+      const auto contact = closed_spool->FirstContact(x0, law.held_v, until - t0);
+      if (!contact) return until;
+      const double from_s = t0 + contact->first, to_s = t0 + contact->second;
+      return LocateRoot(value, from_s, value(from_s), to_s, value(to_s), tol);
+    }
     if (info.depends_on_command) {
       if (!law.varies()) return until;
       const double gu = plant.WitnessValue(w, xu, law.Command(until, xu, mode), mode);

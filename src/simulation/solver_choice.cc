@@ -30,37 +30,53 @@ Eigen::MatrixXd WithoutSpool(const Eigen::MatrixXd& a, Eigen::Index spool) {
 
 }  // namespace
 
+// What auto runs for the indices in c.
+void DecideAuto(SolverChoice& c, const Plant& plant, bool command_held) {
+  c.auto_method = SolverMethod::kDopri5;
+  c.auto_spool_in_closed_form = false;
+  if (c.stiffness_index <= kStiffnessLimit) return;
+  c.auto_method = SolverMethod::kBdf;
+  // A spool far faster than the hydraulics, under a held command, is the only stiff mode: in
+  // closed form it leaves dopri5 the hydraulics, bdf restarting into its transient at every
+  // command change being far slower. Stiff hydraulics keep bdf with the spool stepped: bdf with
+  // it in closed form and no restarts was measured 3e-5 m off rk4 on the stiff-oil corner
+  // (plain bdf: 5e-8 m).
+  if (command_held && plant.spool() && c.stiffness_index_without_spool <= kStiffnessLimit) {
+    c.auto_method = SolverMethod::kDopri5;
+    c.auto_spool_in_closed_form = true;
+  }
+}
+
 SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const StateVector& x0,
                           double step_scale_s, bool command_held) {
   SolverChoice c;
   c.requested = requested;
   c.step_scale_s = step_scale_s;
+  const SpoolValve* spool = plant.spool();
   std::vector<StateVector> probes{x0};
-  const int spool = plant.StateIndex("spool_position_m");
-  if (spool >= 0)
+  if (spool)
     for (double side : {1.0, -1.0}) {
       StateVector x = x0;
-      x[static_cast<std::size_t>(spool)] = side * plant.ranges().max_spool_position_m;
+      x[static_cast<std::size_t>(spool->position_index())] =
+          side * plant.ranges().max_spool_position_m;
       probes.push_back(x);
     }
   double radius_without_spool_per_s = 0.0;
   for (const StateVector& x : probes) {
     const Eigen::MatrixXd a = plant.Linearize(0.0, x, 0.0).a;
     c.spectral_radius_per_s = std::max(c.spectral_radius_per_s, SpectralRadius(a));
-    if (plant.spool())
-      radius_without_spool_per_s =
-          std::max(radius_without_spool_per_s,
-                   SpectralRadius(WithoutSpool(a, plant.spool()->position_index())));
+    if (spool)
+      radius_without_spool_per_s = std::max(
+          radius_without_spool_per_s, SpectralRadius(WithoutSpool(a, spool->position_index())));
   }
   c.stiffness_index = c.spectral_radius_per_s * step_scale_s;
   c.stiffness_index_without_spool = radius_without_spool_per_s * step_scale_s;
+  DecideAuto(c, plant, command_held);
   c.method = requested;
-  if (requested != SolverMethod::kAuto) return c;
-  c.method = SolverMethod::kDopri5;
-  if (c.stiffness_index <= kStiffnessLimit) return c;
-  c.spool_in_closed_form =
-      command_held && plant.spool() && c.stiffness_index_without_spool <= kStiffnessLimit;
-  if (!c.spool_in_closed_form) c.method = SolverMethod::kBdf;
+  if (requested == SolverMethod::kAuto) {
+    c.method = c.auto_method;
+    c.spool_in_closed_form = c.auto_spool_in_closed_form;
+  }
   return c;
 }
 
@@ -68,15 +84,18 @@ std::string Explain(const SolverChoice& c) {
   const std::string index =
       fmt::format("stiffness index {:.3g} = spectral radius {:.3g} 1/s x {:.3g} s",
                   c.stiffness_index, c.spectral_radius_per_s, c.step_scale_s);
-  if (c.spool_in_closed_form)
-    return fmt::format(
-        "auto chose dopri5 with the spool in closed form: {} > {:g}, {:.3g} without the spool",
-        index, kStiffnessLimit, c.stiffness_index_without_spool);
+  const auto name = [](SolverMethod m, bool closed) {
+    return ToString(m) + (closed ? " with the spool in closed form" : "");
+  };
+  if (c.requested == SolverMethod::kAuto && c.spool_in_closed_form)
+    return fmt::format("auto chose {}: {} > {:g}, {:.3g} without the spool", name(c.method, true),
+                       index, kStiffnessLimit, c.stiffness_index_without_spool);
   if (c.requested == SolverMethod::kAuto)
     return fmt::format("auto chose {}: {} {} {:g}", ToString(c.method), index,
                        c.method == SolverMethod::kBdf ? ">" : "<=", kStiffnessLimit);
-  return fmt::format("{} as requested ({}; auto would choose {})", ToString(c.method), index,
-                     c.stiffness_index > kStiffnessLimit ? "bdf" : "dopri5");
+  return fmt::format("{} as requested ({}; auto would choose {})",
+                     name(c.method, c.spool_in_closed_form), index,
+                     name(c.auto_method, c.auto_spool_in_closed_form));
 }
 
 }  // namespace hydroservo

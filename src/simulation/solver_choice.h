@@ -23,8 +23,11 @@ struct SolverChoice {
   /// The same over the Jacobian without the spool's rows and columns: the stiffness dopri5 sees
   /// when the spool is advanced in closed form (0 for a plant without a spool).
   double stiffness_index_without_spool = 0.0;
-  /// dopri5 advances the spool in closed form (SolverOptions::spool_in_closed_form).
+  /// The run advances the spool in closed form (SolverOptions::spool_in_closed_form).
   bool spool_in_closed_form = false;
+  /// What "auto" runs, or would run, on these indices.
+  SolverMethod auto_method = SolverMethod::kDopri5;
+  bool auto_spool_in_closed_form = false;
 };
 
 /// The stiffness index above which "auto" chooses bdf. The default scenario has 0.7 and each
@@ -35,10 +38,9 @@ inline constexpr double kStiffnessLimit = 30.0;
 /// Estimates the plant's stiffness at the start, on the free-mode Jacobian (automatic
 /// differentiation) at the initial state and with the spool moved to either stop (a fully open
 /// valve has the largest flow-pressure gain), and resolves `requested`: kAuto becomes kDopri5
-/// when the stiffness index is at most kStiffnessLimit; else, under a held (sampled) command,
-/// kDopri5 with the spool in closed form when that leaves an index within the limit (a servo
-/// valve far faster than the hydraulics: its linear spool needs no steps, and bdf would restart
-/// into its transient at every command change); else kBdf. Any other method stays as asked.
+/// when the stiffness index is at most kStiffnessLimit; past it, under a held (sampled) command,
+/// kDopri5 with the spool in closed form when the index without the spool is within the limit (a
+/// servo valve far faster than the hydraulics); else kBdf. Any other method stays as asked.
 SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const StateVector& x0,
                           double step_scale_s, bool command_held);
 

@@ -51,6 +51,8 @@ struct SolverCounters {
   /// bdf only: Jacobian evaluations and restarts (CVodeReInit at events and command jumps).
   long jacobian_evaluations = 0;
   long restarts = 0;
+  /// The integrator advanced the spool in closed form (SolverOptions::spool_in_closed_form).
+  bool spool_in_closed_form = false;
 };
 
 }  // namespace hydroservo

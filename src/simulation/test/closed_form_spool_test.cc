@@ -5,7 +5,7 @@
 // at h = 5e-7 s, far inside its stability bound of 2.8 / w_e = 2.7e-5 s.
 //
 // The run's bound is one position tolerance (1e-7 m); the closed form measures 7.4e-10 m. A first
-// step that crosses the flow's fast transient after a command change (what ResponseTime_s
+// step that crosses the flow's fast transient after a command change (what response_time_s
 // prevents) was measured 2.6e-6 m off, and a wrong command or event is off by millimetres.
 
 #include <cmath>
@@ -45,7 +45,7 @@ std::array<double, 2> SteppedSpool(const SpoolDynamics& d, double x, double v, d
 }
 
 TEST(SpoolAdvance, AgreesWithTheSteppedOdeInEveryDampingRegime) {
-  for (double zeta : {0.05, 0.7, 1.0, 1.0 + 1e-9, 3.0, 700.0}) {
+  for (double zeta : {0.05, 0.7, 1.0 - 1e-9, 1.0, 1.0 + 1e-9, 3.0, 700.0}) {
     const SpoolDynamics d{kMaxSpoolM, 102.76, zeta, kMaxCommandV};
     const SpoolValve spool(d, 3);
     for (double dt_s : {1e-4, 1e-3, 2e-2}) {
@@ -80,7 +80,37 @@ TEST(SpoolAdvance, ComposesSaturatesHoldsAndNeverOverflows) {
   StateVector x{0, 0, 0, 0.0, 0.0};
   slow.Advance(x, 5.0, kSpoolFree, 10.0);
   EXPECT_NEAR(x[3], 0.5 * kMaxSpoolM, 1e-12);
-  EXPECT_TRUE(std::isfinite(x[4]));
+  EXPECT_NEAR(x[4], 0.0, 1e-15);
+  // Underdamped over a thousand natural periods: decayed onto the target, nothing left over.
+  const SpoolValve fast({kMaxSpoolM, 1e5, 0.01, kMaxCommandV}, 3);
+  StateVector y{0, 0, 0, -2e-4, 1.0};
+  fast.Advance(y, -2.0, kSpoolFree, 10.0);
+  EXPECT_NEAR(y[3], -0.2 * kMaxSpoolM, 1e-18);
+  EXPECT_NEAR(y[4], 0.0, 1e-15);
+}
+
+// At a large damping ratio the slow pole is w / (zeta + sqrt(zeta^2 - 1)); started on the slow
+// mode alone (x_v' = -lambda e) the spool follows e^{-lambda t} exactly. The difference form
+// a - beta loses 6e-5 of it at zeta = 1e6.
+TEST(SpoolAdvance, FollowsTheSlowPoleOfAHeavilyDampedSpool) {
+  const double w = 102.76, zeta = 1e6;
+  const double lambda = w / (zeta + std::sqrt(zeta * zeta - 1.0));
+  const SpoolValve spool({kMaxSpoolM, w, zeta, kMaxCommandV}, 3);
+  const double e0 = 1e-4, dt_s = 1000.0;
+  StateVector x{0, 0, 0, e0, -lambda * e0};
+  spool.Advance(x, 0.0, kSpoolFree, dt_s);
+  EXPECT_NEAR(x[3] / e0, std::exp(-lambda * dt_s), 1e-12);
+}
+
+// Both sides of the overdamped form's switch (beta t = 1) give one trajectory.
+TEST(SpoolAdvance, IsContinuousAcrossItsOverdampedBranches) {
+  const double w = 102.76, zeta = 1.5, beta = w * std::sqrt(zeta * zeta - 1.0);
+  const SpoolValve spool({kMaxSpoolM, w, zeta, kMaxCommandV}, 3);
+  StateVector below{0, 0, 0, 1e-4, 0.02}, above = below;
+  spool.Advance(below, 2.0, kSpoolFree, (1.0 - 1e-12) / beta);
+  spool.Advance(above, 2.0, kSpoolFree, (1.0 + 1e-12) / beta);
+  EXPECT_NEAR(below[3], above[3], 1e-15);
+  EXPECT_NEAR(below[4], above[4], 1e-13);
 }
 
 Scenario FastValve(const std::string& solver, double duration_s,
@@ -104,12 +134,21 @@ TEST(ClosedFormSpool, AutoChoosesItForAFastValveUnderASampledController) {
   const SimulationResult c = Simulate(FastValve("", 0.01, "pd_continuous"), false);
   EXPECT_FALSE(c.solver.spool_in_closed_form);
   EXPECT_EQ(c.counters.method, SolverMethod::kBdf);
+  // Stiff hydraulics keep bdf with the spool stepped (solver_choice.cc says why).
+  const SimulationResult oil =
+      Simulate(ParseScenario("[plant]\nbulk_modulus_pa = 1e13\n[simulation]\nduration_s = 0.01\n",
+                             "oil.toml"),
+               false);
+  EXPECT_EQ(oil.counters.method, SolverMethod::kBdf);
+  EXPECT_FALSE(oil.counters.spool_in_closed_form);
 }
 
 TEST(ClosedFormSpool, FastValveRunAgreesWithSmallStepRk4) {
   const SimulationResult closed = Simulate(FastValve("", 0.6));
   const SimulationResult rk4 = Simulate(FastValve("method = \"rk4\"\nfixed_step_s = 5e-7", 0.6));
-  ASSERT_TRUE(closed.solver.spool_in_closed_form);
+  ASSERT_TRUE(closed.counters.spool_in_closed_form);
+  // The stepped spool holds dopri5 to its stability bound: 35,178 steps per simulated second.
+  EXPECT_LT(closed.counters.steps, 3000);
   ASSERT_EQ(closed.signals.size(), rk4.signals.size());
   const auto& command = closed.signals.Column("command_v");
   double gap_m = 0.0, spool_gap_m = 0.0;
@@ -138,7 +177,8 @@ TEST(ClosedFormSpool, PressApproachAgreesWithTheSteppedSpool) {
   Scenario closed = stepped;
   closed.solver.spool_in_closed_form = true;
   const SimulationResult a = Simulate(stepped), b = Simulate(closed);
-  ASSERT_TRUE(b.solver.spool_in_closed_form);
+  ASSERT_TRUE(b.counters.spool_in_closed_form);
+  ASSERT_FALSE(a.counters.spool_in_closed_form);
   ASSERT_EQ(a.signals.size(), b.signals.size());
   double gap_m = 0.0, gap_pa = 0.0;
   for (std::size_t i = 0; i < a.signals.size(); ++i) {
@@ -150,6 +190,52 @@ TEST(ClosedFormSpool, PressApproachAgreesWithTheSteppedSpool) {
   EXPECT_LT(gap_m, 1e-7);    // measured 3.0e-10 m
   EXPECT_LT(gap_pa, 100.0);  // measured 3.9 Pa
   EXPECT_GT(b.signals.Column("position_m").back() - b.signals.Column("position_m").front(), 0.05);
+}
+
+// The largest position gap (m) over the rows where both runs' commands agree; a command that
+// parts is a failure, since the runs' samples then differ.
+double PositionGapWhileCommandsAgree(const SimulationResult& a, const SimulationResult& b) {
+  double gap_m = 0.0;
+  for (std::size_t i = 0; i < std::min(a.signals.size(), b.signals.size()); ++i) {
+    if (a.signals.Column("command_v")[i] != b.signals.Column("command_v")[i]) {
+      ADD_FAILURE() << "the commands part at t = " << a.signals.Column("t_s")[i];
+      break;
+    }
+    gap_m = std::max(
+        gap_m, std::abs(a.signals.Column("position_m")[i] - b.signals.Column("position_m")[i]));
+  }
+  return gap_m;
+}
+
+// A lightly damped fast spool (zeta 0.1) rings against its stops: every touch the closed form
+// finds between the steps' ends, as rk4 at 5e-7 s sees it.
+TEST(ClosedFormSpool, ARingingSpoolTouchesItsStopsAsRk4Sees) {
+  const auto build = [](const char* solver) {
+    return ParseScenario(fmt::format("[plant]\nvalve_natural_frequency_rad_s = 102760.0\n"
+                                     "valve_damping_ratio = 0.1\n[simulation]\nduration_s = "
+                                     "0.4\n[solver]\n{}\n",
+                                     solver),
+                         "ringing_valve.toml");
+  };
+  const SimulationResult closed = Simulate(build(""));
+  const SimulationResult rk4 = Simulate(build("method = \"rk4\"\nfixed_step_s = 5e-7"));
+  ASSERT_TRUE(closed.counters.spool_in_closed_form);
+  EXPECT_EQ(closed.counters.spool_stop_events, rk4.counters.spool_stop_events);
+  EXPECT_GT(closed.counters.spool_stop_events, 0);
+  EXPECT_LT(PositionGapWhileCommandsAgree(closed, rk4), 1e-7);
+}
+
+TEST(ClosedFormSpool, IsNotUsedWhereTheCommandIsNotHeld) {
+  for (SolverMethod m : {SolverMethod::kRk4, SolverMethod::kBdf}) {
+    Scenario s = DefaultScenario();
+    s.duration_s = 0.05;
+    s.solver.method = m;
+    s.solver.spool_in_closed_form = true;
+    EXPECT_FALSE(Simulate(s, false).counters.spool_in_closed_form) << ToString(m);
+  }
+  Scenario continuous = FastValve("method = \"dopri5\"", 0.02, "pd_continuous");
+  continuous.solver.spool_in_closed_form = true;
+  EXPECT_FALSE(Simulate(continuous, false).counters.spool_in_closed_form);
 }
 
 }  // namespace
