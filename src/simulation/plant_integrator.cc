@@ -221,8 +221,9 @@ struct PlantIntegrator::Impl {
     t0 = t;
     x0 = x;
     if (options.method == SolverMethod::kRk4) {
-      // rk4 has no interpolant of its own: land on outputs too. Outputs at t are out already.
-      const double target = std::min(t_limit, NextOutputTime());
+      // rk4 has no interpolant of its own: land on outputs too, when there is a sink to take
+      // them (without one the output time never advances). Outputs at t are out already.
+      const double target = sink ? std::min(t_limit, NextOutputTime()) : t_limit;
       const double span_s = target - t;
       const double n = std::max(1.0, std::ceil(span_s / options.fixed_step_s - 1e-9));
       t1 = n == 1.0 ? target : t0 + span_s / n;

@@ -129,3 +129,20 @@ TEST(Integrator, StopsWithTheTimeTheStateAndTheCauseInsteadOfRunningOn) {
 
 }  // namespace
 }  // namespace hydroservo
+
+namespace hydroservo {
+namespace {
+
+// rk4 lands on the output grid only when something records it: a run that records nothing (a
+// bench, a sweep's metrics-only run) once stepped 0 s at t = 0 until max_steps.
+TEST(Rk4, RunsWithoutRecordingAsItDoesRecording) {
+  Scenario s = DefaultScenario();
+  s.duration_s = 0.05;
+  s.solver.method = SolverMethod::kRk4;
+  const SimulationResult recorded = Simulate(s, true), bare = Simulate(s, false);
+  EXPECT_EQ(bare.counters.steps, recorded.counters.steps);
+  EXPECT_EQ(bare.counters.controller_samples, recorded.counters.controller_samples);
+}
+
+}  // namespace
+}  // namespace hydroservo
