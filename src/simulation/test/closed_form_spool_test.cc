@@ -113,12 +113,13 @@ TEST(SpoolAdvance, IsContinuousAcrossItsOverdampedBranches) {
   EXPECT_NEAR(below[4], above[4], 1e-13);
 }
 
+// The default scenario with a servo valve 1000 times faster than the paper's.
 Scenario FastValve(const std::string& solver, double duration_s,
-                   const char* controller = "pd_microcontroller") {
-  return ParseScenario(fmt::format("[plant]\nvalve_natural_frequency_rad_s = 102760.0\n"
+                   const char* controller = "pd_microcontroller", const char* plant = "") {
+  return ParseScenario(fmt::format("[plant]\nvalve_natural_frequency_rad_s = 102760.0\n{}\n"
                                    "[controller]\nkind = \"{}\"\n"
                                    "[simulation]\nduration_s = {}\n[solver]\n{}\n",
-                                   controller, duration_s, solver),
+                                   plant, controller, duration_s, solver),
                        "fast_valve.toml");
 }
 
@@ -211,11 +212,7 @@ double PositionGapWhileCommandsAgree(const SimulationResult& a, const Simulation
 // finds between the steps' ends, as rk4 at 5e-7 s sees it.
 TEST(ClosedFormSpool, ARingingSpoolTouchesItsStopsAsRk4Sees) {
   const auto build = [](const char* solver) {
-    return ParseScenario(fmt::format("[plant]\nvalve_natural_frequency_rad_s = 102760.0\n"
-                                     "valve_damping_ratio = 0.1\n[simulation]\nduration_s = "
-                                     "0.4\n[solver]\n{}\n",
-                                     solver),
-                         "ringing_valve.toml");
+    return FastValve(solver, 0.4, "pd_microcontroller", "valve_damping_ratio = 0.1");
   };
   const SimulationResult closed = Simulate(build(""));
   const SimulationResult rk4 = Simulate(build("method = \"rk4\"\nfixed_step_s = 5e-7"));
