@@ -87,7 +87,7 @@ int Run(const BenchOptions& o) {
        {{"method", ToString(counters.method)},
         {"requested", ToString(choice.requested)},
         {"stiffness_index", choice.stiffness_index},
-        {"spool_in_closed_form", choice.spool_in_closed_form}}}};
+        {"spool_in_closed_form", counters.spool_in_closed_form}}}};
   if (!ratio.empty()) j["cost_per_simulated_s_vs_default"] = Median(ratio);
   if (o.json) {
     std::puts(j.dump(2).c_str());

@@ -1,5 +1,6 @@
 #include "model/spool_valve.h"
 
+#include <cassert>
 #include <cmath>
 #include <limits>
 
@@ -65,9 +66,10 @@ void SpoolValve::Advance(StateVector& x, double command_v, PlantMode mode, doubl
   x[i + 1] = -we2_ * s * e + (c - a * s) * v;
 }
 
-std::optional<std::pair<double, double>> SpoolValve::FirstContact(const StateVector& x,
-                                                                  double command_v,
-                                                                  double horizon_s) const {
+std::optional<SpoolValve::ContactBracket> SpoolValve::FirstContact(const StateVector& x,
+                                                                   double command_v,
+                                                                   double horizon_s) const {
+  assert(std::isfinite(half_damped_period_s_));
   const auto clearance_at = [&](double t_s) {
     StateVector q = x;
     Advance(q, command_v, kSpoolFree, t_s);
@@ -82,16 +84,16 @@ std::optional<std::pair<double, double>> SpoolValve::FirstContact(const StateVec
   const double e = x[i] - target_m, v = x[i + 1];
   const double amplitude_m = std::hypot(e, (v + a * e) / b);
   const double room_m = d_.max_spool_position_m - std::abs(target_m);
-  double phase = std::atan2(v * b, we2_ * e + a * v);
-  if (phase <= 0.0) phase += M_PI;
+  double phase_rad = std::atan2(v * b, we2_ * e + a * v);
+  if (phase_rad <= 0.0) phase_rad += M_PI;
   // The bracket's start must be clear of the stops: a spool just released from one starts on it,
   // and half-way to its first turning point it is off it.
-  double from_s = clearance_at(0.0) > 0.0 ? 0.0 : 0.5 * phase / b;
-  if (clearance_at(from_s) <= 0.0) return std::nullopt;
-  for (double t_s = phase / b;; t_s += half_damped_period_s_) {
+  double from_s = clearance_at(0.0) > 0.0 ? 0.0 : 0.5 * phase_rad / b;
+  if (from_s >= horizon_s || clearance_at(from_s) <= 0.0) return std::nullopt;
+  for (double t_s = phase_rad / b;; t_s += half_damped_period_s_) {
     if (room_m > 0.0 && amplitude_m * std::exp(-a * t_s) < room_m) return std::nullopt;
     const double to_s = std::min(t_s, horizon_s);
-    if (clearance_at(to_s) <= 0.0) return std::pair{from_s, to_s};
+    if (clearance_at(to_s) <= 0.0) return ContactBracket{from_s, to_s};
     if (t_s >= horizon_s) return std::nullopt;
     from_s = t_s;
   }

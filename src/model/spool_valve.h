@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <optional>
 #include <span>
-#include <utility>
 
 #include "model/plant.h"
 
@@ -61,14 +60,19 @@ class SpoolValve {
   /// command_v: the free mode's linear response (exp(A dt) about the target k_u sat(u)), or no
   /// change while held. The stop is not applied: the plant's witness finds where it is reached.
   void Advance(StateVector& x, double command_v, PlantMode mode, double dt_s) const;
-  /// Where an underdamped (half_damped_period_s finite), free spool starting at x first touches
-  /// a stop within [0, horizon_s] under a held command, as a bracket [from_s, to_s] with
-  /// Clearance positive at from_s, non-positive at to_s and one crossing inside; nullopt when it
-  /// does not (or no clear start is found). Such a spool can touch a stop and swing back between
-  /// two instants an integrator looks at, so each of its turning points (pi / w_d apart) is
-  /// looked at until its envelope lies inside the stops.
-  std::optional<std::pair<double, double>> FirstContact(const StateVector& x, double command_v,
-                                                        double horizon_s) const;
+  /// Times (s, from the start) around a spool's first touch of a stop: Clearance is positive at
+  /// from_s and non-positive at to_s, with one crossing between.
+  struct ContactBracket {
+    double from_s;
+    double to_s;
+  };
+  /// Where a free spool starting at x first touches a stop within [0, horizon_s] under a held
+  /// command; nullopt when it does not (or no clear start lies within the horizon). Such a spool
+  /// can touch a stop and swing back between two instants an integrator looks at, so each of
+  /// its turning points (pi / w_d apart) is looked at until its envelope lies inside the stops.
+  /// @pre underdamped: half_damped_period_s() is finite.
+  std::optional<ContactBracket> FirstContact(const StateVector& x, double command_v,
+                                             double horizon_s) const;
   /// The state index of x_v (x_v' follows it).
   int position_index() const { return index_; }
   /// The time scale (s) of the spool's response to a command step: 1 / w_e, or the fast pole's

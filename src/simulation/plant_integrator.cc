@@ -1,8 +1,8 @@
 #include "simulation/plant_integrator.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
-#include <vector>
 
 #include <fmt/format.h>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
@@ -74,6 +74,11 @@ struct PlantIntegrator::Impl {
         closed_spool(options_in.spool_in_closed_form && options_in.method == SolverMethod::kDopri5
                          ? plant_in.spool()
                          : nullptr) {
+    // FindCrossing takes the free mode's witness 0 for the spool's stop (Plant::spool): a plant
+    // that breaks that contract has its spool stepped, which is always right.
+    if (closed_spool &&
+        plant_in.witnesses(kSpoolFree).data() != closed_spool->witnesses(kSpoolFree).data())
+      closed_spool = nullptr;
     if (closed_spool) {
       const auto i = static_cast<std::size_t>(closed_spool->position_index());
       spool_states = {i, i + 1};
@@ -99,7 +104,7 @@ struct PlantIntegrator::Impl {
   // The spool in closed form (SolverOptions::spool_in_closed_form), else nullptr. Its states then
   // have derivative 0 in the steps (so no error either) and are set from Advance instead.
   const SpoolValve* closed_spool;
-  std::vector<std::size_t> spool_states;
+  std::array<std::size_t, 2> spool_states{};
   // The held command jumped or the spool left its stop: the next step starts no longer than the
   // spool's response time (SpoolValve::response_time_s), its growth from there the controller's.
   bool spool_transient = true;
@@ -293,7 +298,7 @@ struct PlantIntegrator::Impl {
         std::isfinite(closed_spool->half_damped_period_s())) {
       const auto contact = closed_spool->FirstContact(x0, law.held_v, until - t0);
       if (!contact) return until;
-      const double from_s = t0 + contact->first, to_s = t0 + contact->second;
+      const double from_s = t0 + contact->from_s, to_s = t0 + contact->to_s;
       return LocateRoot(value, from_s, value(from_s), to_s, value(to_s), tol);
     }
     if (info.depends_on_command) {

@@ -28,8 +28,6 @@ Eigen::MatrixXd WithoutSpool(const Eigen::MatrixXd& a, Eigen::Index spool) {
   return a(keep, keep);
 }
 
-}  // namespace
-
 // What auto runs for the indices in c.
 void DecideAuto(SolverChoice& c, const Plant& plant, bool command_held) {
   c.auto_method = SolverMethod::kDopri5;
@@ -38,14 +36,17 @@ void DecideAuto(SolverChoice& c, const Plant& plant, bool command_held) {
   c.auto_method = SolverMethod::kBdf;
   // A spool far faster than the hydraulics, under a held command, is the only stiff mode: in
   // closed form it leaves dopri5 the hydraulics, bdf restarting into its transient at every
-  // command change being far slower. Stiff hydraulics keep bdf with the spool stepped: bdf with
-  // it in closed form and no restarts was measured 3e-5 m off rk4 on the stiff-oil corner
-  // (plain bdf: 5e-8 m).
+  // command change being far slower. Stiff hydraulics keep bdf with the spool stepped: in an
+  // experiment, bdf with it in closed form (no restart at a new command, the order capped at 2
+  // for the light-mass corner) took 18 % fewer steps but was 5e-7 m off rk4 on both corners,
+  // where plain bdf is 5e-8 m off.
   if (command_held && plant.spool() && c.stiffness_index_without_spool <= kStiffnessLimit) {
     c.auto_method = SolverMethod::kDopri5;
     c.auto_spool_in_closed_form = true;
   }
 }
+
+}  // namespace
 
 SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const StateVector& x0,
                           double step_scale_s, bool command_held) {

@@ -1,5 +1,6 @@
 #pragma once
-// `[solver] method = "auto"`: dopri5 unless the plant is stiff for it, then CVODE's BDF.
+// `[solver] method = "auto"`: dopri5 unless the plant is stiff for it; then dopri5 with the spool
+// in closed form when the spool alone is stiff, else CVODE's BDF.
 
 #include <string>
 

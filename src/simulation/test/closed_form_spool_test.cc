@@ -4,10 +4,13 @@
 // the stepped spool is held to its stability bound) against fixed-step rk4 with the spool stepped
 // at h = 5e-7 s, far inside its stability bound of 2.8 / w_e = 2.7e-5 s.
 //
-// The run's bound is one position tolerance (1e-7 m); the closed form measures 7.4e-10 m. A first
+// The run's bound is a tenth of a position tolerance (1e-8 m); the closed form measures 6e-10 m
+// over 0.6 s. A first
 // step that crosses the flow's fast transient after a command change (what response_time_s
 // prevents) was measured 2.6e-6 m off, and a wrong command or event is off by millimetres.
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <string>
 
@@ -113,6 +116,51 @@ TEST(SpoolAdvance, IsContinuousAcrossItsOverdampedBranches) {
   EXPECT_NEAR(below[4], above[4], 1e-13);
 }
 
+// FirstContact's bracket: clear at its start, on or past a stop at its end.
+void ExpectBracket(const SpoolValve& spool, const StateVector& x, double command_v,
+                   const SpoolValve::ContactBracket& c) {
+  StateVector from = x, to = x;
+  spool.Advance(from, command_v, kSpoolFree, c.from_s);
+  spool.Advance(to, command_v, kSpoolFree, c.to_s);
+  EXPECT_LT(c.from_s, c.to_s);
+  EXPECT_GT(spool.Clearance(from), 0.0);
+  EXPECT_LE(spool.Clearance(to), 0.0);
+}
+
+TEST(SpoolFirstContact, FindsASwingToTheStopAndBackBetweenClearEnds) {
+  const SpoolValve spool({kMaxSpoolM, 1e5, 0.1, kMaxCommandV}, 3);
+  // From rest at -0.9 x_v,max toward a target at 0.9: the first swing overshoots past +x_v,max,
+  // then rings back inside; both ends of a 2 ms span are clear.
+  const StateVector x{0, 0, 0, -0.9 * kMaxSpoolM, 0.0};
+  StateVector end = x;
+  spool.Advance(end, 9.0, kSpoolFree, 2e-3);
+  ASSERT_GT(spool.Clearance(end), 0.0);
+  const auto c = spool.FirstContact(x, 9.0, 2e-3);
+  ASSERT_TRUE(c.has_value());
+  ExpectBracket(spool, x, 9.0, *c);
+  EXPECT_NEAR(c->to_s, spool.half_damped_period_s(), 1e-9);  // the first turning point
+  // A horizon that ends before the first turning point sees no contact yet.
+  EXPECT_FALSE(spool.FirstContact(x, 9.0, 0.5 * spool.half_damped_period_s()).has_value());
+  // A small step leaves the ringing inside the stops: the envelope ends the search.
+  EXPECT_FALSE(spool.FirstContact(x, -8.0, 1.0).has_value());
+}
+
+TEST(SpoolFirstContact, FromAStopItLooksOnlyPastHalfItsFirstSwing) {
+  const SpoolValve spool({kMaxSpoolM, 1e5, 0.05, kMaxCommandV}, 3);
+  // Released from the positive stop toward -0.95 x_v,max: it swings onto the negative stop.
+  const StateVector x{0, 0, 0, kMaxSpoolM, 0.0};
+  const auto c = spool.FirstContact(x, -9.5, 1e-3);
+  ASSERT_TRUE(c.has_value());
+  ExpectBracket(spool, x, -9.5, *c);
+  // A horizon shorter than half the first swing: no clear start, so no bracket.
+  EXPECT_FALSE(spool.FirstContact(x, -9.5, 0.25 * spool.half_damped_period_s()).has_value());
+  // Pushed into the stop by a saturated command from inside: it reaches the stop.
+  const StateVector inside{0, 0, 0, 0.5 * kMaxSpoolM, 0.0};
+  const auto s = spool.FirstContact(inside, 20.0, 1e-3);
+  ASSERT_TRUE(s.has_value());
+  ExpectBracket(spool, inside, 20.0, *s);
+}
+
 // The default scenario with a servo valve 1000 times faster than the paper's.
 Scenario FastValve(const std::string& solver, double duration_s,
                    const char* controller = "pd_microcontroller", const char* plant = "") {
@@ -141,7 +189,7 @@ TEST(ClosedFormSpool, AutoChoosesItForAFastValveUnderASampledController) {
                              "oil.toml"),
                false);
   EXPECT_EQ(oil.counters.method, SolverMethod::kBdf);
-  EXPECT_FALSE(oil.counters.spool_in_closed_form);
+  EXPECT_FALSE(oil.solver.spool_in_closed_form);
 }
 
 TEST(ClosedFormSpool, FastValveRunAgreesWithSmallStepRk4) {
@@ -160,7 +208,7 @@ TEST(ClosedFormSpool, FastValveRunAgreesWithSmallStepRk4) {
     spool_gap_m = std::max(spool_gap_m, std::abs(closed.signals.Column("spool_position_m")[i] -
                                                  rk4.signals.Column("spool_position_m")[i]));
   }
-  EXPECT_LT(gap_m, 1e-7);
+  EXPECT_LT(gap_m, 1e-8);
   EXPECT_LT(spool_gap_m, 1e-12);  // the closed form itself, not the tolerances
   EXPECT_EQ(closed.counters.spool_stop_events, rk4.counters.spool_stop_events);
   EXPECT_GT(closed.counters.spool_stop_events, 0);

@@ -127,12 +127,6 @@ TEST(Integrator, StopsWithTheTimeTheStateAndTheCauseInsteadOfRunningOn) {
   EXPECT_THAT(FailureOf(unstable), ::testing::HasSubstr("the load pressure left [-2 P_s, 2 P_s]"));
 }
 
-}  // namespace
-}  // namespace hydroservo
-
-namespace hydroservo {
-namespace {
-
 // rk4 lands on the output grid only when something records it: a run that records nothing (a
 // bench, a sweep's metrics-only run) once stepped 0 s at t = 0 until max_steps.
 TEST(Rk4, RunsWithoutRecordingAsItDoesRecording) {
@@ -142,6 +136,8 @@ TEST(Rk4, RunsWithoutRecordingAsItDoesRecording) {
   const SimulationResult recorded = Simulate(s, true), bare = Simulate(s, false);
   EXPECT_EQ(bare.counters.steps, recorded.counters.steps);
   EXPECT_EQ(bare.counters.controller_samples, recorded.counters.controller_samples);
+  EXPECT_EQ(bare.counters.rhs_evaluations, recorded.counters.rhs_evaluations);
+  EXPECT_EQ(bare.counters.spool_stop_events, recorded.counters.spool_stop_events);
 }
 
 }  // namespace
