@@ -82,6 +82,16 @@ check "a valve far faster than the hydraulics runs dopri5 with the spool in clos
   grep -q "auto chose dopri5 with the spool in closed form: stiffness index 103 .*, 0.621 without the spool" "$work/out"
 check "metrics.json says the spool ran in closed form" grep -q '"spool_in_closed_form": true' "$work/fast_valve/metrics.json"
 check "the default run's metrics.json has no closed-form key" not grep -q spool_in_closed_form "$work/default/metrics.json"
+printf '[plant]\nvalve_natural_frequency_rad_s = 1e5\nvalve_damping_ratio = 100\n[solver]\nmethod = "rk4"\nfixed_step_s = 5e-7\n' >"$work/rk4_spool.toml"
+run simulate "$work/rk4_spool.toml" --out "$work/rk4_spool"
+check "rk4 beyond the spool's stability limit is refused" fails_with 'rk4_spool.toml: \[solver\] fixed_step_s: rk4 steps of 5e-07 s exceed its stability limit on the spool'
+check "an rk4 refusal writes nothing" [ ! -e "$work/rk4_spool/signals.csv" ]
+run sweep --vary plant.valve_natural_frequency_rad_s=102.76,102760 --plot none --out "$work/sweep_valve"
+check "a sweep's solver column names the closed-form spool" grep -q ',dopri5+spool,' "$work/sweep_valve/sweep.csv"
+check "a sweep's solver column names plain dopri5" grep -q ',dopri5,' "$work/sweep_valve/sweep.csv"
+printf '[plant]\nvalve_natural_frequency_rad_s = 1e20\n' >"$work/valve_1e20.toml"
+run simulate "$work/valve_1e20.toml"
+check "a valve frequency past the rule is refused at its line" fails_with 'valve_1e20.toml:2:.*valve_natural_frequency_rad_s = 1e+20 rad/s violates the rule in (0, 1e+08\]'
 run sweep --monte-carlo 3 --spread plant.viscous_friction_n_s_per_m=0.1 --out "$work/zero_spread"
 check "a relative spread around a nominal of 0 is refused" fails_with "is 0 in default scenario, and a relative spread around 0 draws only 0"
 run simulate --out "$work/held_ref"

@@ -325,7 +325,8 @@ def sweep(
     settling_time_s, overshoot_percent, steady_state_error_m, peak_speed_m_s,
     max_abs_load_pressure_pa, final_position_m, rms_tracking_error_m, max_tracking_error_m (NaN
     where a metric does not apply or the run failed), steps, rhs_evaluations, solver (list of
-    str: the method that ran, auto's choice; "" for a failed run) and error (list of str, "" for a run that
+    str: the method that ran, auto's choice, "dopri5+spool" for dopri5 with the spool in closed
+    form; "" for a failed run) and error (list of str, "" for a run that
     succeeded)."""
     return _core._sweep(scenario, dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs)
 

@@ -20,7 +20,10 @@ constexpr Example kExamples[] = {
      "      Table 1's parameters with C_0, gamma, alpha, Q_max and w_h (SI units)"},
     {"simulate",
      "  hydroservo simulate examples/paper_mcu.toml --out run\n"
-     "      the paper's PD on the PIC: run/signals.csv (t_s, position_m, ...), run/metrics.json"},
+     "      the paper's PD on the PIC: run/signals.csv (t_s, position_m, ...), run/metrics.json;\n"
+     "      its [solver] method is \"auto\" (the default), \"dopri5\", \"bdf\" or \"rk4\", and "
+     "the\n"
+     "      summary's solver line names the one that ran and why (README, Solvers)"},
     {"bench",
      "  hydroservo bench examples/paper_mcu.toml --repeat 20\n"
      "      the median CPU time of 20 runs and the solver's counters"},

@@ -42,6 +42,12 @@ struct PlantParameters {
 /// The text of a bound: "> 0", ">= 0", "<= 1", "in (0, 1]", or "finite" when there is none.
 std::string ParameterRule(double min_value, bool min_exclusive, double max_value);
 
+/// The spool's bounds, shared by the plants' tables: far past any servo valve (about 1e4 rad/s,
+/// zeta near 0.7), they keep its response time 1 / w_e a step the clock can take at t = 1e3 s
+/// and its exponentials finite (w_e = 1e20 stalled at t = 1 ms, zeta = 1e300 at t = 0).
+inline constexpr double kMaxValveFrequencyRadS = 1e8;
+inline constexpr double kMaxValveDampingRatio = 1e6;
+
 /// Whether a value is finite and within its bounds.
 bool ParameterAdmits(double value, double min_value, bool min_exclusive, double max_value);
 

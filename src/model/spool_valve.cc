@@ -82,7 +82,7 @@ std::optional<SpoolValve::ContactBracket> SpoolValve::FirstContact(const StateVe
   const double a = decay_per_s_, b = std::sqrt(b2_per_s2_);
   const double target_m = gain_m_per_v_ * SaturateCommand(command_v);
   const double e = x[i] - target_m, v = x[i + 1];
-  const double amplitude_m = std::hypot(e, (v + a * e) / b);
+  const double amplitude_m = RingingAmplitude_m(x, command_v);
   const double room_m = d_.max_spool_position_m - std::abs(target_m);
   double phase_rad = std::atan2(v * b, we2_ * e + a * v);
   if (phase_rad <= 0.0) phase_rad += M_PI;
@@ -97,6 +97,12 @@ std::optional<SpoolValve::ContactBracket> SpoolValve::FirstContact(const StateVe
     if (t_s >= horizon_s) return std::nullopt;
     from_s = t_s;
   }
+}
+
+double SpoolValve::RingingAmplitude_m(const StateVector& x, double command_v) const {
+  const int i = index_;
+  const double e = x[i] - gain_m_per_v_ * SaturateCommand(command_v), v = x[i + 1];
+  return std::hypot(e, (v + decay_per_s_ * e) / std::sqrt(b2_per_s2_));
 }
 
 std::span<const WitnessInfo> SpoolValve::witnesses(PlantMode mode) const {

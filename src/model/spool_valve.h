@@ -73,6 +73,10 @@ class SpoolValve {
   /// @pre underdamped: half_damped_period_s() is finite.
   std::optional<ContactBracket> FirstContact(const StateVector& x, double command_v,
                                              double horizon_s) const;
+  /// The envelope (m) of an underdamped free spool's ringing about its target, sqrt(e^2 +
+  /// ((v + a e) / w_d)^2) for e = x_v - k_u sat(u): it decays as e^{-zeta w_e t}.
+  /// @pre underdamped.
+  double RingingAmplitude_m(const StateVector& x, double command_v) const;
   /// The state index of x_v (x_v' follows it).
   int position_index() const { return index_; }
   /// The time scale (s) of the spool's response to a command step: 1 / w_e, or the fast pole's

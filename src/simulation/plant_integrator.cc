@@ -82,6 +82,7 @@ struct PlantIntegrator::Impl {
     if (closed_spool) {
       const auto i = static_cast<std::size_t>(closed_spool->position_index());
       spool_states = {i, i + 1};
+      spool_tolerance_m = atol[i];
     }
   }
 
@@ -105,6 +106,7 @@ struct PlantIntegrator::Impl {
   // have derivative 0 in the steps (so no error either) and are set from Advance instead.
   const SpoolValve* closed_spool;
   std::array<std::size_t, 2> spool_states{};
+  double spool_tolerance_m = 0.0;  // the spool position's absolute tolerance
   // The held command jumped or the spool left its stop: the next step starts no longer than the
   // spool's response time (SpoolValve::response_time_s), its growth from there the controller's.
   bool spool_transient = true;
@@ -220,6 +222,18 @@ struct PlantIntegrator::Impl {
     }
   }
 
+  // The closed-form spool's bounds on the next step: its response time after a command change,
+  // and, while an underdamped spool rings above its tolerance, half its damped period, so that
+  // the stages follow the oscillation in the flow rather than alias it (a spool at zeta = 0.01
+  // was 135 nm off rk4 without it).
+  void LimitStepForSpool(const CommandLaw& law) {
+    if (spool_transient)
+      suggested_step_s = std::min(suggested_step_s, closed_spool->response_time_s());
+    if (mode == kSpoolFree && std::isfinite(closed_spool->half_damped_period_s()) &&
+        closed_spool->RingingAmplitude_m(x, law.held_v) > spool_tolerance_m)
+      suggested_step_s = std::min(suggested_step_s, closed_spool->half_damped_period_s());
+  }
+
   // One accepted step from t toward at most t_limit (and, for rk4, the next output time).
   void TryStep(double t_limit, const CommandLaw& law) {
     auto system = [&](const StateVector& s, StateVector& d, double ts) { Rhs(law, s, d, ts); };
@@ -241,8 +255,7 @@ struct PlantIntegrator::Impl {
       dxdt_valid = true;
     }
     dxdt0 = dxdt;
-    if (spool_transient && SpoolClosed(law))
-      suggested_step_s = std::min(suggested_step_s, closed_spool->response_time_s());
+    if (SpoolClosed(law)) LimitStepForSpool(law);
     spool_transient = false;
     for (;;) {
       const double remaining_s = t_limit - t;

@@ -1,11 +1,14 @@
 #include "simulation/scenario.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "model/spool_valve.h"
 #include "simulation/components.h"
+#include "simulation/solver_choice.h"
 
 namespace hydroservo {
 
@@ -23,6 +26,23 @@ PlantParameters& Scenario::RequirePaperPlant(std::string_view job) {
 void Scenario::Validate() const {
   const std::unique_ptr<Plant> p = MakePlant(*this);  // validates the parameters
   solver.Validate();
+  // rk4 beyond its stability limit on the spool gives numbers, not a divergence the checks
+  // catch: the stop clamps what grows (w_e = 1e3 rad/s at zeta = 1e6 gave 29.6 mm after 2.9
+  // million stop events, exit 0). The spool is linear, so its bound is exact; the rest of the
+  // plant's stiffness varies along a run (a light mass at rest is far stiffer than in motion),
+  // and a divergence there leaves the pressure bounds, which the integrator reports. rk4's step
+  // is fixed_step_s cut to the outputs (and the samples, not counted here).
+  if (solver.method == SolverMethod::kRk4 && p->spool()) {
+    const double step_s = std::min(solver.fixed_step_s, output_step_s);
+    const double limit_s = kRk4StabilityBound * p->spool()->response_time_s();
+    if (step_s > limit_s)
+      throw std::invalid_argument(fmt::format(
+          "[solver] fixed_step_s: rk4 steps of {:g} s exceed its stability limit on the spool, "
+          "{:g} times its response time of {:.3g} s (plant valve_natural_frequency_rad_s and "
+          "valve_damping_ratio): shorten fixed_step_s to at most {:.3g} s, or use method = "
+          "\"auto\"",
+          step_s, kRk4StabilityBound, p->spool()->response_time_s(), limit_s));
+  }
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
     throw std::invalid_argument(
         fmt::format("simulation duration_s = {:g} must be > 0", duration_s));

@@ -35,6 +35,9 @@ struct SolverChoice {
 /// stiff corner of the issue (mass 1e-6 kg: 1,800; bulk modulus 1e13 Pa: 10,000) far more;
 /// bench/stiff_corners measured where bdf's cost falls below dopri5's (README, "Solvers").
 inline constexpr double kStiffnessLimit = 30.0;
+/// |h lambda| within which classical rk4 is stable: 2.785 on the negative real axis, 2.83 on
+/// the imaginary one; the smaller, rounded down.
+inline constexpr double kRk4StabilityBound = 2.78;
 
 /// Estimates the plant's stiffness at the start, on the free-mode Jacobian (automatic
 /// differentiation) at the initial state and with the spool moved to either stop (a fully open

@@ -118,7 +118,7 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
     row.steps = r.counters.steps;
     row.rhs_evaluations = r.counters.rhs_evaluations;
-    row.solver = ToString(r.counters.method);
+    row.solver = ToString(r.counters.method) + (r.counters.spool_in_closed_form ? "+spool" : "");
     if (keep_signals) row.signals = std::move(r.signals);
   } catch (const std::exception& e) {
     row.error = e.what();

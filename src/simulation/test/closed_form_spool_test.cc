@@ -15,6 +15,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "io/scenario_file.h"
@@ -256,18 +257,42 @@ double PositionGapWhileCommandsAgree(const SimulationResult& a, const Simulation
   return gap_m;
 }
 
-// A lightly damped fast spool (zeta 0.1) rings against its stops: every touch the closed form
-// finds between the steps' ends, as rk4 at 5e-7 s sees it.
+// A lightly damped fast spool (zeta 0.01) rings for hundreds of periods after each command
+// change, and against its stops: the steps follow the ringing (half a damped period while it
+// lasts; without that bound the run was 1.35e-7 m off) and the closed form finds every touch
+// between the steps' ends, as rk4 at 5e-7 s sees them. Measured 7e-10 m.
 TEST(ClosedFormSpool, ARingingSpoolTouchesItsStopsAsRk4Sees) {
   const auto build = [](const char* solver) {
-    return FastValve(solver, 0.4, "pd_microcontroller", "valve_damping_ratio = 0.1");
+    return FastValve(solver, 0.4, "pd_microcontroller", "valve_damping_ratio = 0.01");
   };
   const SimulationResult closed = Simulate(build(""));
   const SimulationResult rk4 = Simulate(build("method = \"rk4\"\nfixed_step_s = 5e-7"));
   ASSERT_TRUE(closed.counters.spool_in_closed_form);
   EXPECT_EQ(closed.counters.spool_stop_events, rk4.counters.spool_stop_events);
   EXPECT_GT(closed.counters.spool_stop_events, 0);
-  EXPECT_LT(PositionGapWhileCommandsAgree(closed, rk4), 1e-7);
+  EXPECT_LT(PositionGapWhileCommandsAgree(closed, rk4), 1e-8);
+}
+
+// rk4 past its stability limit on the spool would print numbers (the stop clamps what grows):
+// refused when the scenario is read, naming the key and the step that would do.
+TEST(ClosedFormSpool, Rk4BeyondTheSpoolsStabilityIsRefused) {
+  const auto read = [](const char* step) {
+    return ParseScenario(fmt::format("[plant]\nvalve_natural_frequency_rad_s = 1e3\n"
+                                     "valve_damping_ratio = 1e6\n[solver]\nmethod = \"rk4\"\n"
+                                     "fixed_step_s = {}\n",
+                                     step),
+                         "rk4.toml");
+  };
+  try {
+    read("5e-7");
+    ADD_FAILURE() << "no refusal";
+  } catch (const std::exception& e) {
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("rk4.toml: [solver] fixed_step_s: rk4 steps of "
+                                               "5e-07 s exceed its stability limit on the spool"));
+    EXPECT_THAT(e.what(), ::testing::HasSubstr("at most 1.39e-09 s"));
+  }
+  // The spool's fast pole is 2 zeta w_e = 2e9 1/s: 2.78 / 2e9 = 1.39e-9 s is the last step.
+  EXPECT_NO_THROW(read("1.3e-9"));
 }
 
 TEST(ClosedFormSpool, IsNotUsedWhereTheCommandIsNotHeld) {
