@@ -89,6 +89,12 @@ check "an rk4 refusal writes nothing" [ ! -e "$work/rk4_spool/signals.csv" ]
 run sweep --vary plant.valve_natural_frequency_rad_s=102.76,102760 --plot none --out "$work/sweep_valve"
 check "a sweep's solver column names the closed-form spool" grep -q ',dopri5+spool,' "$work/sweep_valve/sweep.csv"
 check "a sweep's solver column names plain dopri5" grep -q ',dopri5,' "$work/sweep_valve/sweep.csv"
+run sweep --vary plant.valve_natural_frequency_rad_s=102760 --plot none --json --out "$work/sweep_valve_json"
+check "sweep --json rows name the solver and its steps" grep -q '"solver": "dopri5+spool"' "$work/out"
+check "sweep --json rows give the steps" grep -q '"steps": [0-9]' "$work/out"
+printf '[plant]\nvalve_damping_ratio = -1\n' >"$work/ratio.toml"
+run simulate "$work/ratio.toml"
+check "a ratio's violation prints no unit 1" fails_with 'valve_damping_ratio = -1 violates the rule in (0, 1e+06\]'
 printf '[plant]\nvalve_natural_frequency_rad_s = 1e20\n' >"$work/valve_1e20.toml"
 run simulate "$work/valve_1e20.toml"
 check "a valve frequency past the rule is refused at its line" fails_with 'valve_1e20.toml:2:.*valve_natural_frequency_rad_s = 1e+20 rad/s violates the rule in (0, 1e+08\]'

@@ -145,6 +145,9 @@ nlohmann::ordered_json RowJson(const std::vector<std::string>& keys, const Sweep
   nlohmann::ordered_json row{{"run", r.index}};
   for (std::size_t k = 0; k < keys.size(); ++k) row[keys[k]] = r.values[k];
   row["ok"] = r.metrics.has_value();
+  row["solver"] = r.solver;  // empty for a failed run
+  row["steps"] = r.steps;
+  row["rhs_evaluations"] = r.rhs_evaluations;
   if (r.metrics) {
     row["rise_time_s"] = or_null(r.metrics->rise_time_s);
     row["settling_time_s"] = or_null(r.metrics->settling_time_s);

@@ -72,8 +72,10 @@ bool ParameterAdmits(double value, double min_value, bool min_exclusive, double 
 void ThrowParameterViolation(const std::string& prefix, std::string_view key, double value,
                              std::string_view unit, const std::string& rule,
                              std::string_view description) {
-  throw std::invalid_argument(fmt::format("{}parameter {} = {:g} {} violates the rule {} ({})",
-                                          prefix, key, value, unit, rule, description));
+  // A ratio's unit "1" reads as a second number ("= -1 1 violates"): it is left out.
+  throw std::invalid_argument(fmt::format("{}parameter {} = {:g}{}{} violates the rule {} ({})",
+                                          prefix, key, value, unit == "1" ? "" : " ",
+                                          unit == "1" ? "" : unit, rule, description));
 }
 
 std::span<const ParameterInfo> ParameterTable() { return kTable; }

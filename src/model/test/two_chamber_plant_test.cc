@@ -722,7 +722,7 @@ TEST(TwoChamberParameters, EveryRuleNamesItsKey) {
   EXPECT_THAT(broken([](auto& p) { p.bulk_modulus_pa = std::nan(""); }),
               HasSubstr("parameter bulk_modulus_pa = nan Pa"));
   EXPECT_THAT(broken([](auto& p) { p.discharge_coefficient = 1.5; }),
-              HasSubstr("discharge_coefficient = 1.5 1 violates the rule in (0, 1]"));
+              HasSubstr("discharge_coefficient = 1.5 violates the rule in (0, 1]"));
   EXPECT_THAT(broken([](auto& p) { p.lap_pa_m = p.max_spool_position_m; }),
               HasSubstr("parameter lap_pa_m = 0.0005 m violates the rule |lap_pa_m| < "
                         "max_spool_position_m = 0.0005 m"));
