@@ -132,6 +132,7 @@ add_library(hydroservo_core STATIC
   src/simulation/simulation_error.cc
   src/simulation/plant_integrator.cc
   src/simulation/bdf_integrator.cc
+  src/simulation/state_jacobian.cc
   src/simulation/solver_choice.cc
   src/simulation/scenario.cc
   src/simulation/simulator.cc

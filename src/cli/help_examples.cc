@@ -21,9 +21,9 @@ constexpr Example kExamples[] = {
     {"simulate",
      "  hydroservo simulate examples/paper_mcu.toml --out run\n"
      "      the paper's PD on the PIC: run/signals.csv (t_s, position_m, ...), run/metrics.json;\n"
-     "      its [solver] method is \"auto\" (the default), \"dopri5\", \"bdf\" or \"rk4\", and "
-     "the\n"
-     "      summary's solver line names the one that ran and why (README, Solvers)"},
+     "      its [solver] method is \"auto\" (the default), \"dopri5\", \"rosenbrock\", \"bdf\"\n"
+     "      or \"rk4\", and the summary's solver line names the one that ran and why (README,\n"
+     "      Solvers)"},
     {"bench",
      "  hydroservo bench examples/paper_mcu.toml --repeat 20\n"
      "      the median CPU time of 20 runs and the solver's counters"},

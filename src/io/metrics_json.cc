@@ -36,10 +36,9 @@ nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& 
                  {"rhs_evaluations", c.rhs_evaluations},
                  {"controller_samples", c.controller_samples},
                  {"spool_stop_events", c.spool_stop_events}};
-  if (method == SolverMethod::kBdf) {
+  if (method == SolverMethod::kBdf || method == SolverMethod::kRosenbrock)
     j["solver"]["jacobian_evaluations"] = c.jacobian_evaluations;
-    j["solver"]["restarts"] = c.restarts;
-  }
+  if (method == SolverMethod::kBdf) j["solver"]["restarts"] = c.restarts;
   return j;
 }
 

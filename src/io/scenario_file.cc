@@ -371,11 +371,14 @@ void ReadSolver(TomlTableReader& t, const std::vector<StateInfo>& states, Solver
     o.method = SolverMethod::kRk4;
   } else if (method == "bdf") {
     o.method = SolverMethod::kBdf;
+  } else if (method == "rosenbrock") {
+    o.method = SolverMethod::kRosenbrock;
   } else if (method == "auto") {
     o.method = SolverMethod::kAuto;
   } else {
     t.Fail("method",
-           fmt::format("= \"{}\" is not allowed; allowed: auto, dopri5, bdf, rk4", method));
+           fmt::format("= \"{}\" is not allowed; allowed: auto, dopri5, rosenbrock, bdf, rk4",
+                       method));
   }
   o.relative_tolerance = t.Positive("relative_tolerance", o.relative_tolerance);
   // One absolute tolerance per state of this run's plant and controller, by name.

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +15,7 @@
 
 #include "simulation/locate_root.h"
 #include "simulation/simulation_error.h"
+#include "simulation/state_jacobian.h"
 
 namespace hydroservo {
 struct BdfIntegrator::Impl {
@@ -107,47 +107,10 @@ struct BdfIntegrator::Impl {
     return 0;
   }
 
-  // The difference increment of state j: sqrt(eps) of its scale atol / rtol (0.1 m, 5 MPa, ...).
-  double Increment(const StateVector& s, std::size_t j) const {
-    const double scale = std::max(std::abs(s[j]), atol[j] / options.relative_tolerance);
-    return std::sqrt(std::numeric_limits<double>::epsilon()) * scale;
-  }
-
-  // d(dx/dt)/dx: the plant's AD Jacobian (free mode; Plant::Linearize is of that mode) with the
-  // command's dependence on the state (a continuous law) by differences of the scalar command;
-  // a held mode's plant rows, and the controller's own rows, by forward differences.
   void Jacobian(double t_s, const StateVector& s, SUNMatrix jac) {
-    const double u = law->Command(t_s, s, mode);
-    Eigen::MatrixXd a =
-        Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
-    const auto np = static_cast<Eigen::Index>(plant_states);
-    if (mode == 0) {
-      const PlantJacobian pj = plant.Linearize(t_s, s, u);
-      a.topLeftCorner(np, np) = pj.a;
-      if (law->varies()) {
-        for (std::size_t j = 0; j < n; ++j) {
-          StateVector q = s;
-          const double h = Increment(s, j);
-          q[j] += h;
-          const double du_dxj = (law->Command(t_s, q, mode) - u) / h;
-          a.col(static_cast<Eigen::Index>(j)).head(np) += pj.b * du_dxj;
-        }
-      }
-    }
-    const bool plant_rows_by_difference = mode != 0;
-    if (plant_rows_by_difference || n > plant_states) {
-      StateVector f0, f1;
-      Rhs(t_s, s, f0);
-      for (std::size_t j = 0; j < n; ++j) {
-        StateVector q = s;
-        const double h = Increment(s, j);
-        q[j] += h;
-        Rhs(t_s, q, f1);
-        const std::size_t first = plant_rows_by_difference ? 0 : plant_states;
-        for (std::size_t i = first; i < n; ++i)
-          a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (f1[i] - f0[i]) / h;
-      }
-    }
+    const Eigen::MatrixXd a =
+        StateJacobian(plant, *law, mode, t_s, s, n, atol, options.relative_tolerance,
+                      [this](double ts, const StateVector& q, StateVector& d) { Rhs(ts, q, d); });
     for (std::size_t j = 0; j < n; ++j) {
       sunrealtype* column = SUNDenseMatrix_Column(jac, static_cast<sunindextype>(j));
       for (std::size_t i = 0; i < n; ++i)

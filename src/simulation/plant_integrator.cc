@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
@@ -12,7 +13,9 @@
 #include "model/spool_valve.h"
 #include "simulation/locate_root.h"
 #include "simulation/per_state_error_checker.h"
+#include "simulation/rosenbrock4.h"
 #include "simulation/simulation_error.h"
+#include "simulation/state_jacobian.h"
 
 namespace hydroservo {
 namespace {
@@ -25,14 +28,18 @@ namespace odeint = boost::numeric::odeint;
 /// stability (here the hydraulic mode at w_h = 608 rad/s bounds dopri5 to about 5 ms).
 class PiStepAdjuster {
  public:
+  /// `exponent`: 1 / (the order of the local error the estimate measures): 1/5 for dopri5's
+  /// 4th-order estimate, 1/4 for rosenbrock's 3rd-order one.
+  explicit PiStepAdjuster(double exponent) : alpha_(exponent - 0.75 * kBeta) {}
+
   double decrease_step(double dt, double error, int /*error_order*/) {
     rejected_ = true;
-    return dt * std::max(kMinFactor, kSafety * std::exp(-kAlpha * std::log(error)));
+    return dt * std::max(kMinFactor, kSafety * std::exp(-alpha_ * std::log(error)));
   }
   double increase_step(double dt, double error, int /*stepper_order*/) {
     // err^-alpha * err_previous^beta, as one exp of logs (pow costs twice as much).
     const double log_error = std::log(std::max(error, 1e-10));
-    double factor = kSafety * std::exp(-kAlpha * log_error + kBeta * previous_log_error_);
+    double factor = kSafety * std::exp(-alpha_ * log_error + kBeta * previous_log_error_);
     factor = std::clamp(factor, kMinFactor, kMaxFactor);
     if (rejected_) factor = std::min(factor, 1.0);  // no growth right after a rejection
     rejected_ = false;
@@ -44,13 +51,15 @@ class PiStepAdjuster {
 
  private:
   static constexpr double kBeta = 0.04;
-  static constexpr double kAlpha = 0.2 - 0.75 * kBeta;  // 1/5 for the 4th-order error estimate
   static constexpr double kSafety = 0.9;
   static constexpr double kMinFactor = 0.2;
   static constexpr double kMaxFactor = 5.0;
+  double alpha_;
   double previous_log_error_ = -9.21;  // log(1e-4)
   bool rejected_ = false;
 };
+
+constexpr double kDopri5ErrorExponent = 0.2;  // 1/5 for the 4th-order error estimate
 
 using Dopri5 = odeint::runge_kutta_dopri5<StateVector>;
 using ControlledDopri5 =
@@ -65,7 +74,10 @@ struct PlantIntegrator::Impl {
       : plant(plant_in),
         options(options_in),
         plant_states(plant_in.states().size()),
-        controlled(PerStateErrorChecker(atol, options_in.relative_tolerance)),
+        atol(atol),
+        controlled(PerStateErrorChecker(atol, options_in.relative_tolerance),
+                   PiStepAdjuster(kDopri5ErrorExponent)),
+        rosenbrock_checker(atol, options_in.relative_tolerance),
         x(x0),
         output_step_s(output_step_in),
         time_epsilon_s(1e-9 * output_step_in),
@@ -89,7 +101,11 @@ struct PlantIntegrator::Impl {
   const Plant& plant;
   const SolverOptions& options;
   std::size_t plant_states;
+  StateVector atol;
   ControlledDopri5 controlled;
+  // rosenbrock's error norm and step control (odeint's controller drives dopri5 alone).
+  PerStateErrorChecker rosenbrock_checker;
+  PiStepAdjuster rosenbrock_adjuster{1.0 / rosenbrock4::kErrorOrder};
   Rk4 rk4;
   double t = 0.0;
   StateVector x;
@@ -144,7 +160,16 @@ struct PlantIntegrator::Impl {
   StateVector Interpolate(const CommandLaw& law, double s) {
     if (s >= t1) return x1;
     StateVector xs;
-    if (options.method == SolverMethod::kDopri5) {
+    if (options.method == SolverMethod::kRosenbrock) {
+      // The cubic Hermite interpolant on both ends' states and derivatives, 3rd order as the
+      // step's error estimate; written from x0 so that a state that does not move (a held
+      // spool) is not blurred by rounding.
+      const double h = t1 - t0, th = (s - t0) / h, rest = 1.0 - th;
+      const double w_x1 = th * th * (3.0 - 2.0 * th), w_f0 = th * rest * rest * h,
+                   w_f1 = -th * th * rest * h;
+      for (std::size_t i = 0; i < xs.size(); ++i)
+        xs[i] = x0[i] + w_x1 * (x1[i] - x0[i]) + w_f0 * dxdt0[i] + w_f1 * dxdt1[i];
+    } else if (options.method == SolverMethod::kDopri5) {
       controlled.stepper().calc_state(s, xs, x0, dxdt0, t0, x1, dxdt1, t1);
       if (SpoolClosed(law)) {
         for (std::size_t j : spool_states) xs[j] = x0[j];
@@ -178,8 +203,11 @@ struct PlantIntegrator::Impl {
             options.method == SolverMethod::kRk4
                 ? "a parameter or command that is NaN or infinite, or a fixed step too long "
                   "for the dynamics (shorten [solver] fixed_step_s, or use method = \"auto\")"
+            : options.method == SolverMethod::kRosenbrock
+                ? "a parameter or command that is NaN or infinite, or a solver that diverged "
+                  "(tighten the tolerances)"
                 : "a parameter or command that is NaN or infinite, or a solver that diverged "
-                  "(tighten the tolerances, or use method = \"bdf\" for a stiff parameter set)");
+                  "(tighten the tolerances, or use method = \"auto\" for a stiff parameter set)");
     // A solver diverging breaks any of the plant's bounds first: its own remedy follows the
     // plant's physical causes.
     if (const auto problem = plant.CheckState(s))
@@ -188,8 +216,10 @@ struct PlantIntegrator::Impl {
           problem->hint + (options.method == SolverMethod::kRk4
                                ? "; or rk4's fixed_step_s too long for the dynamics "
                                  "(shorten it, or use method = \"auto\")"
+                           : options.method == SolverMethod::kRosenbrock
+                               ? "; or rosenbrock diverging: tighten the tolerances"
                                : "; or dopri5 diverging: tighten the tolerances, or use "
-                                 "method = \"bdf\" for a stiff parameter set"));
+                                 "method = \"auto\" for a stiff parameter set"));
   }
 
   void CountStep(double time_s) {
@@ -200,10 +230,14 @@ struct PlantIntegrator::Impl {
                                 ? "too much work: a long run (raise [solver] max_steps), a "
                                   "fixed_step_s far below what the dynamics need, or an "
                                   "end-stop contact that is too stiff"
+                            : options.method == SolverMethod::kRosenbrock
+                                ? "too much work: a long run (raise [solver] max_steps), or an "
+                                  "end-stop contact that is too stiff"
                                 : "too much work: a long run (raise [solver] max_steps), a "
                                   "stiff parameter set that holds dopri5 to its stability limit "
-                                  "(method = \"bdf\" takes far fewer steps there), or an "
-                                  "end-stop contact that is too stiff");
+                                  "(method = \"auto\" runs a stiff solver there, rosenbrock or "
+                                  "bdf, in far fewer steps), or an end-stop contact that is too "
+                                  "stiff");
   }
 
   // Applies at once the reset of a command-dependent witness the command has made negative (a
@@ -255,6 +289,10 @@ struct PlantIntegrator::Impl {
       dxdt_valid = true;
     }
     dxdt0 = dxdt;
+    if (options.method == SolverMethod::kRosenbrock) {
+      TryRosenbrockStep(t_limit, law);
+      return;
+    }
     if (SpoolClosed(law)) LimitStepForSpool(law);
     spool_transient = false;
     for (;;) {
@@ -270,15 +308,51 @@ struct PlantIntegrator::Impl {
         if (!last || dt > suggested_step_s) suggested_step_s = dt;
         return;
       }
-      ++counters.rejected_steps;
-      suggested_step_s = dt;
-      if (dt < options.min_step_s)
-        throw SimulationError(
-            fmt::format("the step size collapsed to {:.3g} s (min_step_s = {:g})", dt,
-                        options.min_step_s),
-            t, plant, x,
-            "a discontinuity the model does not smooth, tolerances tighter than double precision "
-            "allows, or a stiff end-stop contact");
+      Reject(dt);
+    }
+  }
+
+  // A trial step refused by the error control: `dt` is the step to try next.
+  void Reject(double dt) {
+    ++counters.rejected_steps;
+    suggested_step_s = dt;
+    if (dt < options.min_step_s)
+      throw SimulationError(
+          fmt::format("the step size collapsed to {:.3g} s (min_step_s = {:g})", dt,
+                      options.min_step_s),
+          t, plant, x,
+          "a discontinuity the model does not smooth, tolerances tighter than double precision "
+          "allows, or a stiff end-stop contact");
+  }
+
+  // One accepted rosenbrock step from (t0, x0), dxdt0 toward at most t_limit: one Jacobian serves
+  // its trials. The held command makes the right-hand side autonomous (Scenario::Validate refuses
+  // rosenbrock for a continuous controller).
+  void TryRosenbrockStep(double t_limit, const CommandLaw& law) {
+    if (law.varies()) throw std::logic_error("rosenbrock integrates under a held command only");
+    const StateRhs rhs = [&](double ts, const StateVector& q, StateVector& d) {
+      Rhs(law, q, d, ts);
+    };
+    ++counters.jacobian_evaluations;
+    const SmallMatrix jacobian = StateJacobian(plant, law, mode, t0, x0, plant_states, atol,
+                                               options.relative_tolerance, rhs);
+    StateVector error;
+    for (;;) {
+      const double remaining_s = t_limit - t0;
+      const bool last = suggested_step_s >= remaining_s * (1.0 - 1e-12);
+      const double dt = last ? remaining_s : suggested_step_s;
+      Rosenbrock4Step(rhs, plant_states, t0, x0, dxdt0, jacobian, dt, x1, error);
+      int no_algebra = 0;
+      const double norm = rosenbrock_checker.error(no_algebra, x0, dxdt0, error, dt);
+      if (norm <= 1.0) {
+        CountStep(t0);
+        t1 = last ? t_limit : t0 + dt;
+        Rhs(law, x1, dxdt1, t1);
+        const double next_s = rosenbrock_adjuster.increase_step(dt, norm, 0);
+        if (!last || next_s > suggested_step_s) suggested_step_s = next_s;
+        return;
+      }
+      Reject(rosenbrock_adjuster.decrease_step(dt, norm, 0));
     }
   }
 

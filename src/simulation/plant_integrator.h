@@ -1,6 +1,7 @@
 #pragma once
 // Integrates the plant between the instants where its input may jump, with exact spool-stop
-// events. The hybrid step order itself lives in simulator.cc.
+// events: dopri5, rk4 and rosenbrock (CVODE's BDF is BdfIntegrator). The hybrid step order
+// itself lives in simulator.cc.
 
 #include <functional>
 #include <memory>
@@ -51,7 +52,8 @@ class PlantIntegrator {
   /// is smooth across sample instants, so a step may span several samples: the samples inside
   /// read the step's interpolant (dopri5's 4th-order dense output), and the first sample that
   /// changes the command cuts the step there. Samples whose command is known to change, and
-  /// the sample after a change, end a step exactly. rk4 ends a step at every sample.
+  /// the sample after a change, end a step exactly. rk4 and rosenbrock end a step at every
+  /// sample.
   /// @throws SimulationError as AdvanceTo does.
   void RunSampled(double t_end, SampledInput& input);
 

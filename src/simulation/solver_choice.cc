@@ -33,14 +33,18 @@ void DecideAuto(SolverChoice& c, const Plant& plant, bool command_held) {
   c.auto_method = SolverMethod::kDopri5;
   c.auto_spool_in_closed_form = false;
   if (c.stiffness_index <= kStiffnessLimit) return;
-  c.auto_method = SolverMethod::kBdf;
-  // A spool far faster than the hydraulics, under a held command, is the only stiff mode: in
-  // closed form it leaves dopri5 the hydraulics, bdf restarting into its transient at every
-  // command change being far slower. Stiff hydraulics keep bdf with the spool stepped: in an
-  // experiment, bdf with it in closed form (no restart at a new command, the order capped at 2
-  // for the light-mass corner) took 18 % fewer steps but was 5e-7 m off rk4 on both corners,
-  // where plain bdf is 5e-8 m off.
-  if (command_held && plant.spool() && c.stiffness_index_without_spool <= kStiffnessLimit) {
+  // A continuous controller's command varies inside a step, which rosenbrock does not take.
+  if (!command_held) {
+    c.auto_method = SolverMethod::kBdf;
+    return;
+  }
+  c.auto_method = SolverMethod::kRosenbrock;
+  // A spool far faster than the hydraulics is the only stiff mode: in closed form it leaves
+  // dopri5 the hydraulics, bdf restarting into its transient at every command change being far
+  // slower. Stiff hydraulics keep the spool stepped: in an experiment, bdf with it in closed form
+  // (no restart at a new command, the order capped at 2 for the light-mass corner) took 18 %
+  // fewer steps but was 5e-7 m off rk4 on both corners, where plain bdf is 5e-8 m off.
+  if (plant.spool() && c.stiffness_index_without_spool <= kStiffnessLimit) {
     c.auto_method = SolverMethod::kDopri5;
     c.auto_spool_in_closed_form = true;
   }
@@ -93,7 +97,7 @@ std::string Explain(const SolverChoice& c) {
                        index, kStiffnessLimit, c.stiffness_index_without_spool);
   if (c.requested == SolverMethod::kAuto)
     return fmt::format("auto chose {}: {} {} {:g}", ToString(c.method), index,
-                       c.method == SolverMethod::kBdf ? ">" : "<=", kStiffnessLimit);
+                       c.method == SolverMethod::kDopri5 ? "<=" : ">", kStiffnessLimit);
   return fmt::format("{} as requested ({}; auto would choose {})",
                      name(c.method, c.spool_in_closed_form), index,
                      name(c.auto_method, c.auto_spool_in_closed_form));

@@ -1,6 +1,7 @@
 #pragma once
-// `[solver] method = "auto"`: dopri5 unless the plant is stiff for it; then dopri5 with the spool
-// in closed form when the spool alone is stiff, else CVODE's BDF.
+// `[solver] method = "auto"`: dopri5 unless the plant is stiff for it; then, under a sampled
+// controller, dopri5 with the spool in closed form when the spool alone is stiff, else rosenbrock;
+// under a continuous one CVODE's BDF.
 
 #include <string>
 
@@ -31,10 +32,13 @@ struct SolverChoice {
   bool auto_spool_in_closed_form = false;
 };
 
-/// The stiffness index above which "auto" chooses bdf. The default scenario has 0.7 and each
-/// stiff corner of the issue (mass 1e-6 kg: 1,800; bulk modulus 1e13 Pa: 10,000) far more;
-/// bench/stiff_corners measured where bdf's cost falls below dopri5's (README, "Solvers").
-inline constexpr double kStiffnessLimit = 30.0;
+/// The stiffness index above which "auto" chooses a stiff method. The default scenario has 0.62
+/// and each stiff corner of the issue (mass 1e-6 kg: 2.5e5; bulk modulus 1e13 Pa: 1.7e4) far
+/// more. Measured with `hydroservo bench` (README, "Solvers"): along a mass sweep rosenbrock's
+/// cost falls below dopri5's at index 8 (5.6 and 5.9 times the default), along a bulk-modulus
+/// sweep near 12; dopri5's cost grows with the index (18 times the default at 49), rosenbrock's
+/// stays near 5.
+inline constexpr double kStiffnessLimit = 8.0;
 /// |h lambda| within which classical rk4 is stable: 2.785 on the negative real axis, 2.83 on
 /// the imaginary one; the smaller, rounded down.
 inline constexpr double kRk4StabilityBound = 2.78;
@@ -44,7 +48,8 @@ inline constexpr double kRk4StabilityBound = 2.78;
 /// valve has the largest flow-pressure gain), and resolves `requested`: kAuto becomes kDopri5
 /// when the stiffness index is at most kStiffnessLimit; past it, under a held (sampled) command,
 /// kDopri5 with the spool in closed form when the index without the spool is within the limit (a
-/// servo valve far faster than the hydraulics); else kBdf. Any other method stays as asked.
+/// servo valve far faster than the hydraulics), else kRosenbrock; under a continuous command
+/// kBdf. Any other method stays as asked.
 SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const StateVector& x0,
                           double step_scale_s, bool command_held);
 

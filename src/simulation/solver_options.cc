@@ -16,6 +16,8 @@ std::string ToString(SolverMethod m) {
       return "rk4";
     case SolverMethod::kBdf:
       return "bdf";
+    case SolverMethod::kRosenbrock:
+      return "rosenbrock";
     case SolverMethod::kAuto:
       return "auto";
   }

@@ -11,10 +11,13 @@ enum class SolverMethod {
   kDopri5,  ///< adaptive Dormand-Prince 5(4) (Boost.Odeint), per-state tolerances, dense output
   kRk4,     ///< classical Runge-Kutta 4 with a fixed step (Boost.Odeint)
   kBdf,     ///< SUNDIALS CVODE's variable-order BDF with Newton on the AD Jacobian (stiff plants)
-  kAuto,    ///< dopri5 unless the plant is stiff for it, then bdf (simulation/solver_choice.h)
+  /// Shampine's 4th-order Rosenbrock method on the AD Jacobian (stiff plants, sampled loops only:
+  /// simulation/rosenbrock4.h)
+  kRosenbrock,
+  kAuto,  ///< dopri5 unless the plant is stiff for it (simulation/solver_choice.h)
 };
 
-/// "dopri5", "rk4", "bdf" or "auto".
+/// "dopri5", "rk4", "bdf", "rosenbrock" or "auto".
 std::string ToString(SolverMethod m);
 
 struct SolverOptions {
@@ -46,9 +49,10 @@ struct SolverCounters {
   long rhs_evaluations = 0;  ///< calls of the plant's right-hand side
   long controller_samples = 0;
   long spool_stop_events = 0;  ///< spool captures by and releases from its stops
-  /// The method that ran: never kAuto (auto resolves to dopri5 or bdf before the run).
+  /// The method that ran: never kAuto (auto resolves before the run).
   SolverMethod method = SolverMethod::kDopri5;
-  /// bdf only: Jacobian evaluations and restarts (CVodeReInit at events and command jumps).
+  /// bdf and rosenbrock: Jacobian evaluations; bdf only: restarts (CVodeReInit at events and
+  /// command jumps).
   long jacobian_evaluations = 0;
   long restarts = 0;
   /// The integrator advanced the spool in closed form (SolverOptions::spool_in_closed_form).

@@ -98,7 +98,7 @@ TEST(ScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
   EXPECT_THAT(ErrorOf("[reference]\nkind = \"sine\"\nfrequency_hz = -1\n"),
               HasSubstr("must be > 0"));
   EXPECT_THAT(ErrorOf("[solver]\nmethod = \"euler\"\n"),
-              HasSubstr("allowed: auto, dopri5, bdf, rk4"));
+              HasSubstr("allowed: auto, dopri5, rosenbrock, bdf, rk4"));
   EXPECT_THAT(ErrorOf("[solver]\nrelative_tolerance = 1\n"),
               HasSubstr("relative_tolerance = 1 must lie in [2.22e-14, 0.1]"));
   EXPECT_THAT(ErrorOf("[reference]\nkind = \"step\"\nfinal_m = 0.15\n"),

@@ -184,12 +184,12 @@ TEST(ClosedFormSpool, AutoChoosesItForAFastValveUnderASampledController) {
   const SimulationResult c = Simulate(FastValve("", 0.01, "pd_continuous"), false);
   EXPECT_FALSE(c.solver.spool_in_closed_form);
   EXPECT_EQ(c.counters.method, SolverMethod::kBdf);
-  // Stiff hydraulics keep bdf with the spool stepped (solver_choice.cc says why).
+  // Stiff hydraulics get rosenbrock with the spool stepped (solver_choice.cc says why).
   const SimulationResult oil =
       Simulate(ParseScenario("[plant]\nbulk_modulus_pa = 1e13\n[simulation]\nduration_s = 0.01\n",
                              "oil.toml"),
                false);
-  EXPECT_EQ(oil.counters.method, SolverMethod::kBdf);
+  EXPECT_EQ(oil.counters.method, SolverMethod::kRosenbrock);
   EXPECT_FALSE(oil.solver.spool_in_closed_form);
 }
 
@@ -296,7 +296,7 @@ TEST(ClosedFormSpool, Rk4BeyondTheSpoolsStabilityIsRefused) {
 }
 
 TEST(ClosedFormSpool, IsNotUsedWhereTheCommandIsNotHeld) {
-  for (SolverMethod m : {SolverMethod::kRk4, SolverMethod::kBdf}) {
+  for (SolverMethod m : {SolverMethod::kRk4, SolverMethod::kBdf, SolverMethod::kRosenbrock}) {
     Scenario s = DefaultScenario();
     s.duration_s = 0.05;
     s.solver.method = m;

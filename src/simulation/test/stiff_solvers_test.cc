@@ -1,11 +1,11 @@
-// Differential tests of the CVODE BDF path: on the stiff corners (mass 1e-6 kg, bulk
-// modulus 1e13 Pa) against dopri5, whose steps the stiffness forces far below what its
-// tolerances need (so it is accurate there, only slow), and against a fixed small-step rk4; on
-// the default scenario against dopri5; the spool-stop event against dopri5's; and what "auto"
-// chooses.
+// Differential tests of the stiff methods, CVODE's BDF and rosenbrock: on the stiff
+// corners (mass 1e-6 kg, bulk modulus 1e13 Pa) against dopri5, whose steps the stiffness forces
+// far below what its tolerances need (so it is accurate there, only slow), and against a fixed
+// small-step rk4; on the default scenario and the two-chamber press against dopri5; the
+// spool-stop event against dopri5's; and what "auto" chooses.
 //
-// Tolerances: both solvers run at the default ones (position 1e-7 m, rtol 1e-6). A local error
-// per step within tolerance adds up over a run's steps, and BDF's global error is typically a
+// Tolerances: all solvers run at the default ones (position 1e-7 m, rtol 1e-6). A local error
+// per step within tolerance adds up over a run's steps, and the global error is typically a
 // few local tolerances: 1e-6 m (ten position tolerances, two hundredths of an ADC count of
 // 0.196 mm) is the stated bound. A missed or late event, a Jacobian that breaks Newton or a
 // command held over the wrong interval is off by millimetres.
@@ -43,12 +43,13 @@ double MaxGap(const SignalLog& a, const SignalLog& b, const std::string& column,
   return gap;
 }
 
-void ExpectAgree(const Scenario& bdf, const Scenario& reference, double bound_m) {
-  const SimulationResult r_bdf = Simulate(bdf);
+// The scenario under test runs the method it asks for and agrees with the reference.
+void ExpectAgree(const Scenario& tested, const Scenario& reference, double bound_m) {
+  const SimulationResult r_tested = Simulate(tested);
   const SimulationResult r_ref = Simulate(reference);
-  ASSERT_EQ(r_bdf.counters.method, SolverMethod::kBdf);
+  ASSERT_EQ(r_tested.counters.method, tested.solver.method);
   double at_s = 0.0;
-  EXPECT_LT(MaxGap(r_bdf.signals, r_ref.signals, "position_m", &at_s), bound_m)
+  EXPECT_LT(MaxGap(r_tested.signals, r_ref.signals, "position_m", &at_s), bound_m)
       << "largest at t = " << at_s;
   // The run moved: 39 mm asked, so a run stuck at rest cannot pass by agreeing on zero.
   EXPECT_GT(std::abs(r_ref.signals.Column("position_m").back()), 1e-3);
@@ -58,24 +59,53 @@ const char* kPd = "kind = \"pd_microcontroller\"";
 const char* kLightMass = "mass_kg = 1e-6";
 const char* kStiffOil = "bulk_modulus_pa = 1e13";
 
-TEST(Bdf, LightMassCornerAgreesWithDopri5) {
-  ExpectAgree(Build(kLightMass, kPd, 0.4, "method = \"bdf\""),
+// The stiff methods a sampled loop can run, as SolverMethod names.
+class StiffMethod : public testing::TestWithParam<const char*> {
+ protected:
+  std::string Line() const { return fmt::format("method = \"{}\"", GetParam()); }
+};
+INSTANTIATE_TEST_SUITE_P(Sampled, StiffMethod, testing::Values("bdf", "rosenbrock"));
+
+TEST_P(StiffMethod, LightMassCornerAgreesWithDopri5) {
+  ExpectAgree(Build(kLightMass, kPd, 0.4, Line()),
               Build(kLightMass, kPd, 0.4, "method = \"dopri5\""), kPositionBoundM);
 }
 
-TEST(Bdf, StiffOilCornerAgreesWithDopri5) {
-  ExpectAgree(Build(kStiffOil, kPd, 0.4, "method = \"bdf\""),
-              Build(kStiffOil, kPd, 0.4, "method = \"dopri5\""), kPositionBoundM);
+TEST_P(StiffMethod, StiffOilCornerAgreesWithDopri5) {
+  ExpectAgree(Build(kStiffOil, kPd, 0.4, Line()), Build(kStiffOil, kPd, 0.4, "method = \"dopri5\""),
+              kPositionBoundM);
 }
 
-TEST(Bdf, LightMassCornerAgreesWithFixedStepRk4) {
+TEST_P(StiffMethod, LightMassCornerAgreesWithFixedStepRk4) {
   // rk4 at h = 2e-7 s: h w_h = 0.37 for w_h = 1.84e6 rad/s, inside its stability bound 2.8, and
   // (h w_h)^4 ~ 2e-2 of the hydraulic mode's own tiny amplitude; the slow motion (the valve's
   // 102 rad/s) sees (2e-5)^4. An independent method with no error control and no events located
   // on an interpolant (rk4 ends a step at every sample).
-  ExpectAgree(Build(kLightMass, kPd, 0.05, "method = \"bdf\""),
+  ExpectAgree(Build(kLightMass, kPd, 0.05, Line()),
               Build(kLightMass, kPd, 0.05, "method = \"rk4\"\nfixed_step_s = 2e-7"),
               kPositionBoundM);
+}
+
+TEST_P(StiffMethod, StiffOilCornerAgreesWithFixedStepRk4) {
+  // rk4 at h = 2e-8 s: h w_h = 0.05 on the hydraulic mode (2.7e6 rad/s).
+  ExpectAgree(Build(kStiffOil, kPd, 0.03, Line()),
+              Build(kStiffOil, kPd, 0.03, "method = \"rk4\"\nfixed_step_s = 2e-8"),
+              kPositionBoundM);
+}
+
+TEST_P(StiffMethod, DefaultScenarioAgreesWithDopri5) {
+  ExpectAgree(Build("", kPd, 1.0, Line()), Build("", kPd, 1.0, "method = \"dopri5\""),
+              kPositionBoundM);
+}
+
+TEST_P(StiffMethod, TwoChamberPressAgreesWithDopri5) {
+  // The single-rod press: six states, the approach and the start of pressing.
+  Scenario tested = LoadScenario(std::string(HYDROSERVO_EXAMPLES_DIR) + "/press_single_rod.toml");
+  tested.duration_s = 0.4;
+  Scenario reference = tested;
+  tested.solver.method = Build("", kPd, 0.01, Line()).solver.method;
+  reference.solver.method = SolverMethod::kDopri5;
+  ExpectAgree(tested, reference, kPositionBoundM);
 }
 
 TEST(Bdf, ContinuousControllerOnTheLightMassCorner) {
@@ -84,11 +114,6 @@ TEST(Bdf, ContinuousControllerOnTheLightMassCorner) {
   const char* pd = "kind = \"pd_continuous\"";
   ExpectAgree(Build(kLightMass, pd, 0.4, "method = \"bdf\""),
               Build(kLightMass, pd, 0.4, "method = \"dopri5\""), kPositionBoundM);
-}
-
-TEST(Bdf, DefaultScenarioAgreesWithDopri5) {
-  ExpectAgree(Build("", kPd, 1.0, "method = \"bdf\""), Build("", kPd, 1.0, "method = \"dopri5\""),
-              kPositionBoundM);
 }
 
 // The first instant the spool sits exactly on its stop (the reset sets it there), on a 1 us grid.
@@ -102,15 +127,15 @@ double FirstCaptureS(const Scenario& s) {
   return -1.0;
 }
 
-TEST(Bdf, SpoolStopFiresWhenDopri5Says) {
+TEST_P(StiffMethod, SpoolStopFiresWhenDopri5Says) {
   // The default loop's 39 mm step saturates the valve within milliseconds; the witness is located
-  // by CVODE's root finding in one run and on dopri5's dense output in the other.
+  // by CVODE's root finding, or on rosenbrock's Hermite interpolant, and on dopri5's dense output.
   for (const char* plant : {"", kStiffOil}) {
     SCOPED_TRACE(plant);
-    const double bdf_s = FirstCaptureS(Build(plant, kPd, 0.1, "method = \"bdf\"", 1e-6));
+    const double tested_s = FirstCaptureS(Build(plant, kPd, 0.1, Line(), 1e-6));
     const double dopri5_s = FirstCaptureS(Build(plant, kPd, 0.1, "method = \"dopri5\"", 1e-6));
     EXPECT_GT(dopri5_s, 0.0);
-    EXPECT_NEAR(bdf_s, dopri5_s, 1.5e-6);  // the same grid instant, or the next
+    EXPECT_NEAR(tested_s, dopri5_s, 1.5e-6);  // the same grid instant, or the next
   }
 }
 
@@ -133,9 +158,21 @@ TEST(Bdf, OpenLoopSineCapturesAndReleasesTheSpoolAsDopri5Does) {
   EXPECT_LT(MaxGap(a.signals, b.signals, "position_m", &at_s), kPositionBoundM) << at_s;
 }
 
-TEST(Auto, ChoosesBdfOnTheCornersAndDopri5OnTheDefault) {
-  EXPECT_EQ(Simulate(Build(kLightMass, kPd, 0.01, "")).counters.method, SolverMethod::kBdf);
-  EXPECT_EQ(Simulate(Build(kStiffOil, kPd, 0.01, "")).counters.method, SolverMethod::kBdf);
+TEST(Rosenbrock, IsRefusedForAContinuousController) {
+  try {
+    Build(kLightMass, "kind = \"pd_continuous\"", 0.01, "method = \"rosenbrock\"");
+    ADD_FAILURE() << "accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("needs a sampled controller"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Auto, ChoosesRosenbrockOnTheCornersBdfWhenContinuousAndDopri5OnTheDefault) {
+  EXPECT_EQ(Simulate(Build(kLightMass, kPd, 0.01, "")).counters.method, SolverMethod::kRosenbrock);
+  EXPECT_EQ(Simulate(Build(kStiffOil, kPd, 0.01, "")).counters.method, SolverMethod::kRosenbrock);
+  EXPECT_EQ(Simulate(Build(kLightMass, "kind = \"pd_continuous\"", 0.01, "")).counters.method,
+            SolverMethod::kBdf);
   const SimulationResult def = Simulate(DefaultScenario());
   EXPECT_EQ(def.solver.requested, SolverMethod::kAuto);
   EXPECT_EQ(def.counters.method, SolverMethod::kDopri5);
