@@ -73,16 +73,17 @@ check "a diverging run writes nothing" [ ! -e "$work/diverged/signals.csv" ]
 check "an rk4 divergence names rk4's step" fails_with 'fixed_step_s too long for the dynamics (shorten it, or use method = "auto")'
 printf '[plant]\nmass_kg = 1e-6\n[solver]\nmethod = "dopri5"\nmax_steps = 2000\n' >"$work/stiff_dopri5.toml"
 run simulate "$work/stiff_dopri5.toml" --out "$work/stiff_dopri5"
-check "dopri5 held to its stability limit is told to use auto's stiff solver" fails_with 'max_steps = 2000 .*method = "auto" runs a stiff solver there, rosenbrock or bdf'
+check "dopri5 held to its stability limit is told to use rosenbrock" fails_with 'max_steps = 2000 .*method = "rosenbrock" takes far fewer steps there'
 check "a run at max_steps is told it may be just long" fails_with 'raise \[solver\] max_steps'
 printf '[plant]\nmass_kg = 1e-6\n[simulation]\nduration_s = 0.2\n' >"$work/stiff_auto.toml"
 run simulate "$work/stiff_auto.toml" --out "$work/stiff_auto"
 check "auto runs rosenbrock on a stiff plant under a sampled controller" \
   grep -q "auto chose rosenbrock: stiffness index .* > 8" "$work/out"
 check "a rosenbrock run's metrics.json counts its Jacobians" grep -q '"jacobian_evaluations"' "$work/stiff_auto/metrics.json"
-printf '[plant]\nmass_kg = 1e-6\n[controller]\nkind = "pd_continuous"\n[solver]\nmethod = "rosenbrock"\n' >"$work/rosenbrock_continuous.toml"
-run simulate "$work/rosenbrock_continuous.toml" --out "$work/rosenbrock_continuous"
-check "rosenbrock under a continuous controller is refused" fails_with 'rosenbrock_continuous.toml: \[solver\] method = "rosenbrock" needs a sampled controller'
+printf '[plant]\nmass_kg = 1e-6\n[controller]\nkind = "pd_continuous"\n[simulation]\nduration_s = 0.2\n' >"$work/stiff_continuous.toml"
+run simulate "$work/stiff_continuous.toml" --out "$work/stiff_continuous"
+check "auto runs rosenbrock on a stiff plant under a continuous controller" \
+  grep -q "auto chose rosenbrock: stiffness index .* > 8" "$work/out"
 printf '[plant]\nvalve_natural_frequency_rad_s = 102760\n[simulation]\nduration_s = 0.2\n' >"$work/fast_valve.toml"
 run simulate "$work/fast_valve.toml" --out "$work/fast_valve"
 check "a valve far faster than the hydraulics runs" [ "$code" -eq 0 ]

@@ -13,7 +13,8 @@
 namespace hydroservo {
 
 /// metrics.json: the run's metrics (null where one does not apply) and the solver's counters;
-/// `method` is the one that ran (SolverCounters::method), bdf's counters only for bdf.
+/// `method` is the one that ran (SolverCounters::method); the Jacobians only for rosenbrock and
+/// bdf, the restarts only for bdf.
 nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& c,
                                      SolverMethod method);
 

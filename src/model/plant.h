@@ -113,6 +113,10 @@ class Plant {
   /// witnesses(mode), and free is mode 0. nullptr when the plant has none.
   virtual const SpoolValve* spool() const { return nullptr; }
 
+  /// Derivatives depends on t_s itself, not only through the state and the command (an external
+  /// force table): a Rosenbrock step then needs d(dx/dt)/dt.
+  virtual bool time_varying() const { return false; }
+
   /// d(dx/dt)/dx and d(dx/dt)/du in the free mode at (x, command_v), by automatic
   /// differentiation of the same right-hand side Derivatives runs.
   virtual PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const = 0;

@@ -85,6 +85,7 @@ class TwoChamberPlant : public Plant {
   PlantMode Reset(int witness, StateVector& x, PlantMode mode) const override;
   PlantMode InitialMode(StateVector& x) const override;
   const SpoolValve* spool() const override { return &spool_; }
+  bool time_varying() const override { return force_.kind == ExternalForceKind::kTable; }
 
   PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override;
 

@@ -107,9 +107,9 @@ struct BdfIntegrator::Impl {
     return 0;
   }
 
-  void Jacobian(double t_s, const StateVector& s, SUNMatrix jac) {
+  void Jacobian(double t_s, const StateVector& s, const StateVector& f0, SUNMatrix jac) {
     const Eigen::MatrixXd a =
-        StateJacobian(plant, *law, mode, t_s, s, n, atol, options.relative_tolerance,
+        StateJacobian(plant, *law, mode, t_s, s, f0, n, atol, options.relative_tolerance,
                       [this](double ts, const StateVector& q, StateVector& d) { Rhs(ts, q, d); });
     for (std::size_t j = 0; j < n; ++j) {
       sunrealtype* column = SUNDenseMatrix_Column(jac, static_cast<sunindextype>(j));
@@ -118,11 +118,11 @@ struct BdfIntegrator::Impl {
     }
   }
 
-  static int JacFn(sunrealtype t_s, N_Vector yv, N_Vector /*fy*/, SUNMatrix jac, void* data,
-                   N_Vector, N_Vector, N_Vector) {
+  static int JacFn(sunrealtype t_s, N_Vector yv, N_Vector fy, SUNMatrix jac, void* data, N_Vector,
+                   N_Vector, N_Vector) {
     Impl& s = *static_cast<Impl*>(data);
     ++s.counters.jacobian_evaluations;
-    s.Jacobian(t_s, s.FromVector(yv), jac);
+    s.Jacobian(t_s, s.FromVector(yv), s.FromVector(fy), jac);
     return 0;
   }
 

@@ -14,14 +14,18 @@ class PerStateErrorChecker {
  public:
   PerStateErrorChecker(const StateVector& atol, double rtol) : atol_(atol), rtol_(rtol) {}
 
-  /// The interface odeint::controlled_runge_kutta calls.
-  template <class Algebra>
-  double error(Algebra&, const StateVector& x_old, const StateVector& /*dxdt_old*/,
-               StateVector& x_err, double /*dt*/) const {
+  double Norm(const StateVector& x_old, const StateVector& x_err) const {
     double worst = 0.0;
     for (std::size_t i = 0; i < x_err.size(); ++i)
       worst = std::max(worst, std::abs(x_err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i])));
     return worst;
+  }
+
+  /// The interface odeint::controlled_runge_kutta calls.
+  template <class Algebra>
+  double error(Algebra&, const StateVector& x_old, const StateVector& /*dxdt_old*/,
+               StateVector& x_err, double /*dt*/) const {
+    return Norm(x_old, x_err);
   }
 
  private:

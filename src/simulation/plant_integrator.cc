@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <stdexcept>
+#include <limits>
 
 #include <fmt/format.h>
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
@@ -69,15 +69,16 @@ using Rk4 = odeint::runge_kutta4<StateVector>;
 }  // namespace
 
 struct PlantIntegrator::Impl {
-  Impl(const Plant& plant_in, const SolverOptions& options_in, const StateVector& atol,
-       const StateVector& x0, double output_step_in, OutputSink sink_in)
+  Impl(const Plant& plant_in, const SolverOptions& options_in, const StateVector& atol_in,
+       const StateVector& x0, std::size_t state_count, double output_step_in, OutputSink sink_in)
       : plant(plant_in),
         options(options_in),
         plant_states(plant_in.states().size()),
-        atol(atol),
-        controlled(PerStateErrorChecker(atol, options_in.relative_tolerance),
+        integrated_states(state_count),
+        atol(atol_in),
+        controlled(PerStateErrorChecker(atol_in, options_in.relative_tolerance),
                    PiStepAdjuster(kDopri5ErrorExponent)),
-        rosenbrock_checker(atol, options_in.relative_tolerance),
+        rosenbrock_checker(atol_in, options_in.relative_tolerance),
         x(x0),
         output_step_s(output_step_in),
         time_epsilon_s(1e-9 * output_step_in),
@@ -101,10 +102,15 @@ struct PlantIntegrator::Impl {
   const Plant& plant;
   const SolverOptions& options;
   std::size_t plant_states;
+  std::size_t integrated_states;  // the plant's and the controller's continuous states
   StateVector atol;
   ControlledDopri5 controlled;
   // rosenbrock's error norm and step control (odeint's controller drives dopri5 alone).
   PerStateErrorChecker rosenbrock_checker;
+  // Of the current step, at (t0, x0): d(dx/dt)/dx, and d(dx/dt)/dt (0 under a held command).
+  SmallMatrix rosenbrock_jacobian;
+  StateVector rosenbrock_dfdt{};
+  HeldStates rosenbrock_held{};
   PiStepAdjuster rosenbrock_adjuster{1.0 / rosenbrock4::kErrorOrder};
   Rk4 rk4;
   double t = 0.0;
@@ -156,7 +162,37 @@ struct PlantIntegrator::Impl {
     law.ControllerDerivatives(time_s, state, mode, deriv);
   }
 
-  // The trial step's trajectory at s in [t0, t1]: dopri5's dense output, or an rk4 step to s.
+  // The states the mode holds still: a spool on its stop (Plant::spool: free is mode 0).
+  HeldStates ModeHeldStates() const {
+    HeldStates held{};
+    if (mode != kSpoolFree && plant.spool()) {
+      const auto i = static_cast<std::size_t>(plant.spool()->position_index());
+      held[i] = held[i + 1] = true;
+    }
+    return held;
+  }
+
+  // The state at s inside the accepted rosenbrock step: a step of its own from (t0, x0). The
+  // Hermite interpolant's end derivatives carry a stiff mode's residual times its eigenvalue
+  // (a light mass's velocity read 0.0078 m/s off between samples), fine for finding where a
+  // witness crosses but not for the state there.
+  StateVector RosenbrockStateAt(const CommandLaw& law, double s) {
+    if (s >= t1) return x1;
+    StateVector xs, error;
+    Rosenbrock4Step([&](double ts, const StateVector& q, StateVector& d) { Rhs(law, q, d, ts); },
+                    integrated_states, t0, x0, dxdt0, rosenbrock_dfdt, rosenbrock_jacobian,
+                    rosenbrock_held, s - t0, xs, error);
+    return xs;
+  }
+
+  // The state the run takes at s in [t0, t1]: the interpolant, or rosenbrock's own step to s.
+  StateVector StateAlongStep(const CommandLaw& law, double s) {
+    return options.method == SolverMethod::kRosenbrock ? RosenbrockStateAt(law, s)
+                                                       : Interpolate(law, s);
+  }
+
+  // The trial step's trajectory at s in [t0, t1]: dopri5's dense output, an rk4 step to s, or
+  // rosenbrock's cubic Hermite interpolant (for locating witnesses only: RosenbrockStateAt).
   StateVector Interpolate(const CommandLaw& law, double s) {
     if (s >= t1) return x1;
     StateVector xs;
@@ -190,7 +226,7 @@ struct PlantIntegrator::Impl {
     if (!sink) return;
     while (NextOutputTime() < limit) {
       const double t_out = NextOutputTime();
-      sink(t_out, along_step ? Interpolate(law, t_out) : x, mode, law);
+      sink(t_out, along_step ? StateAlongStep(law, t_out) : x, mode, law);
       ++next_output;
     }
   }
@@ -207,7 +243,8 @@ struct PlantIntegrator::Impl {
                 ? "a parameter or command that is NaN or infinite, or a solver that diverged "
                   "(tighten the tolerances)"
                 : "a parameter or command that is NaN or infinite, or a solver that diverged "
-                  "(tighten the tolerances, or use method = \"auto\" for a stiff parameter set)");
+                  "(tighten the tolerances, or use method = \"rosenbrock\" for a stiff "
+                  "parameter set)");
     // A solver diverging breaks any of the plant's bounds first: its own remedy follows the
     // plant's physical causes.
     if (const auto problem = plant.CheckState(s))
@@ -219,7 +256,7 @@ struct PlantIntegrator::Impl {
                            : options.method == SolverMethod::kRosenbrock
                                ? "; or rosenbrock diverging: tighten the tolerances"
                                : "; or dopri5 diverging: tighten the tolerances, or use "
-                                 "method = \"auto\" for a stiff parameter set"));
+                                 "method = \"rosenbrock\" for a stiff parameter set"));
   }
 
   void CountStep(double time_s) {
@@ -235,9 +272,8 @@ struct PlantIntegrator::Impl {
                                   "end-stop contact that is too stiff"
                                 : "too much work: a long run (raise [solver] max_steps), a "
                                   "stiff parameter set that holds dopri5 to its stability limit "
-                                  "(method = \"auto\" runs a stiff solver there, rosenbrock or "
-                                  "bdf, in far fewer steps), or an end-stop contact that is too "
-                                  "stiff");
+                                  "(method = \"rosenbrock\" takes far fewer steps there), or an "
+                                  "end-stop contact that is too stiff");
   }
 
   // Applies at once the reset of a command-dependent witness the command has made negative (a
@@ -290,7 +326,9 @@ struct PlantIntegrator::Impl {
     }
     dxdt0 = dxdt;
     if (options.method == SolverMethod::kRosenbrock) {
-      TryRosenbrockStep(t_limit, law);
+      // Its interpolant is good for locating a witness but not for a stiff state: land on the
+      // outputs too, as rk4 does (outputs at t are out already).
+      TryRosenbrockStep(sink ? std::min(t_limit, NextOutputTime()) : t_limit, law);
       return;
     }
     if (SpoolClosed(law)) LimitStepForSpool(law);
@@ -329,21 +367,32 @@ struct PlantIntegrator::Impl {
   // its trials. The held command makes the right-hand side autonomous (Scenario::Validate refuses
   // rosenbrock for a continuous controller).
   void TryRosenbrockStep(double t_limit, const CommandLaw& law) {
-    if (law.varies()) throw std::logic_error("rosenbrock integrates under a held command only");
-    const StateRhs rhs = [&](double ts, const StateVector& q, StateVector& d) {
-      Rhs(law, q, d, ts);
-    };
+    const auto rhs = [&](double ts, const StateVector& q, StateVector& d) { Rhs(law, q, d, ts); };
     ++counters.jacobian_evaluations;
-    const SmallMatrix jacobian = StateJacobian(plant, law, mode, t0, x0, plant_states, atol,
-                                               options.relative_tolerance, rhs);
+    rosenbrock_jacobian = StateJacobian(plant, law, mode, t0, x0, dxdt0, integrated_states, atol,
+                                        options.relative_tolerance, rhs);
+    rosenbrock_held = ModeHeldStates();
+    rosenbrock_dfdt.fill(0.0);
+    if (law.varies() || plant.time_varying()) {
+      // A forward difference over sqrt(eps) of a second (or of t, later on): references, commands
+      // and force tables vary over milliseconds at the fastest, so its truncation is about 1e-5
+      // of df/dt and its rounding 1e-8 of f; it stays inside the interval, short of a jump.
+      const double delta_s =
+          std::min(std::sqrt(std::numeric_limits<double>::epsilon()) * std::max(1.0, std::abs(t0)),
+                   0.5 * (t_limit - t0));
+      StateVector f_later;
+      Rhs(law, x0, f_later, t0 + delta_s);
+      for (std::size_t i = 0; i < integrated_states; ++i)
+        rosenbrock_dfdt[i] = (f_later[i] - dxdt0[i]) / delta_s;
+    }
     StateVector error;
     for (;;) {
       const double remaining_s = t_limit - t0;
       const bool last = suggested_step_s >= remaining_s * (1.0 - 1e-12);
       const double dt = last ? remaining_s : suggested_step_s;
-      Rosenbrock4Step(rhs, plant_states, t0, x0, dxdt0, jacobian, dt, x1, error);
-      int no_algebra = 0;
-      const double norm = rosenbrock_checker.error(no_algebra, x0, dxdt0, error, dt);
+      Rosenbrock4Step(rhs, integrated_states, t0, x0, dxdt0, rosenbrock_dfdt, rosenbrock_jacobian,
+                      rosenbrock_held, dt, x1, error);
+      const double norm = rosenbrock_checker.Norm(x0, error);
       if (norm <= 1.0) {
         CountStep(t0);
         t1 = last ? t_limit : t0 + dt;
@@ -420,7 +469,7 @@ struct PlantIntegrator::Impl {
   void MoveTo(const CommandLaw& law, double until, int witness, bool cut) {
     const bool event = witness >= 0;
     EmitUpTo(until, law);
-    x = Interpolate(law, until);
+    x = StateAlongStep(law, until);
     t = until;
     if (event) {
       mode = plant.Reset(witness, x, mode);
@@ -446,9 +495,9 @@ struct PlantIntegrator::Impl {
 
 PlantIntegrator::PlantIntegrator(const Plant& plant, const SolverOptions& options,
                                  const StateVector& absolute_tolerance, const StateVector& x0,
-                                 double output_step_s, OutputSink sink)
-    : impl_(std::make_unique<Impl>(plant, options, absolute_tolerance, x0, output_step_s,
-                                   std::move(sink))) {
+                                 std::size_t state_count, double output_step_s, OutputSink sink)
+    : impl_(std::make_unique<Impl>(plant, options, absolute_tolerance, x0, state_count,
+                                   output_step_s, std::move(sink))) {
   impl_->CheckHealthy(x0, 0.0);
   impl_->mode = plant.InitialMode(impl_->x);
 }
@@ -508,7 +557,7 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
     while (!cut && sample_time(k) < t_event - s.time_epsilon_s) {
       const double t_k = sample_time(k);
       s.EmitUpTo(t_k, law);
-      const double u = input.sample(k, s.Interpolate(law, t_k));
+      const double u = input.sample(k, s.StateAlongStep(law, t_k));
       ++s.counters.controller_samples;
       ++k;
       if (u != law.held_v) {

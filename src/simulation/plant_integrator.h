@@ -30,13 +30,14 @@ class PlantIntegrator {
   using OutputSink =
       std::function<void(double t_s, const StateVector& x, PlantMode mode, const CommandLaw& law)>;
 
-  /// Integrates the plant's states and, after them, `controller_states` continuous states of the
-  /// controller (their derivatives come from the CommandLaw), with one absolute tolerance per
-  /// state in `absolute_tolerance`.
-  /// @pre plant and options outlive the integrator; options are valid.
+  /// Integrates the first `state_count` entries of the state: the plant's states and, after
+  /// them, the controller's continuous states (their derivatives come from the CommandLaw), with
+  /// one absolute tolerance per state in `absolute_tolerance`.
+  /// @pre plant and options outlive the integrator; options are valid;
+  ///      plant.states().size() <= state_count <= kMaxStates.
   PlantIntegrator(const Plant& plant, const SolverOptions& options,
                   const StateVector& absolute_tolerance, const StateVector& x0,
-                  double output_step_s, OutputSink sink);
+                  std::size_t state_count, double output_step_s, OutputSink sink);
   ~PlantIntegrator();
   PlantIntegrator(const PlantIntegrator&) = delete;
   PlantIntegrator& operator=(const PlantIntegrator&) = delete;

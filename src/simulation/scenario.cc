@@ -79,10 +79,6 @@ void Scenario::Validate() const {
   // The components themselves: a controller that reads a signal the plant lacks, a state name the
   // run does not have, an initial state outside the plant's bounds.
   const ControllerSetup c = MakeController(*this, *p);
-  if (solver.method == SolverMethod::kRosenbrock && !(c.controller->sample_period_s() > 0.0))
-    throw std::invalid_argument(
-        "[solver] method = \"rosenbrock\" needs a sampled controller (its command held between "
-        "samples); this scenario's controller is continuous: use method = \"bdf\" or \"auto\"");
   const std::vector<StateInfo> states = IntegratedStates(*p, *c.controller);
   const StateVector x0 = InitialState(*this, states);
   p->ValidateInitialState(x0);

@@ -150,7 +150,7 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
     BdfIntegrator integrator(*plant, solver, atol, x0, states.size(), s.output_step_s, sink);
     run(integrator);
   } else {
-    PlantIntegrator integrator(*plant, solver, atol, x0, s.output_step_s, sink);
+    PlantIntegrator integrator(*plant, solver, atol, x0, states.size(), s.output_step_s, sink);
     run(integrator);
   }
   result.counters.method = solver.method;

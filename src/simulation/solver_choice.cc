@@ -33,18 +33,19 @@ void DecideAuto(SolverChoice& c, const Plant& plant, bool command_held) {
   c.auto_method = SolverMethod::kDopri5;
   c.auto_spool_in_closed_form = false;
   if (c.stiffness_index <= kStiffnessLimit) return;
-  // A continuous controller's command varies inside a step, which rosenbrock does not take.
-  if (!command_held) {
-    c.auto_method = SolverMethod::kBdf;
-    return;
-  }
+  // rosenbrock, not CVODE's BDF: under a sampled controller BDF restarts behind every command
+  // change, under a continuous one its orders 3-5 are not A-stable and a light piston's lightly
+  // damped mode held it to 62,000 steps per simulated second (mass 1e-3 kg, 323 times the
+  // default; rosenbrock 1,373 steps, 2.2 times).
   c.auto_method = SolverMethod::kRosenbrock;
-  // A spool far faster than the hydraulics is the only stiff mode: in closed form it leaves
-  // dopri5 the hydraulics, bdf restarting into its transient at every command change being far
-  // slower. Stiff hydraulics keep the spool stepped: in an experiment, bdf with it in closed form
+  // Under a held command, a spool far faster than the hydraulics that is the only stiff mode: in
+  // closed form it leaves dopri5 the hydraulics, where rosenbrock, whose stability function is
+  // 1/3 at infinity, is held to the spool's transient at every command change (151 times the
+  // default). Stiff hydraulics keep the spool stepped: in an experiment, bdf with it in closed form
   // (no restart at a new command, the order capped at 2 for the light-mass corner) took 18 %
   // fewer steps but was 5e-7 m off rk4 on both corners, where plain bdf is 5e-8 m off.
-  if (plant.spool() && c.stiffness_index_without_spool <= kStiffnessLimit) {
+  if (command_held && plant.spool() &&
+      c.stiffness_index_without_spool <= kClosedFormSpoolStiffnessLimit) {
     c.auto_method = SolverMethod::kDopri5;
     c.auto_spool_in_closed_form = true;
   }

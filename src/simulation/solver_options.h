@@ -11,7 +11,7 @@ enum class SolverMethod {
   kDopri5,  ///< adaptive Dormand-Prince 5(4) (Boost.Odeint), per-state tolerances, dense output
   kRk4,     ///< classical Runge-Kutta 4 with a fixed step (Boost.Odeint)
   kBdf,     ///< SUNDIALS CVODE's variable-order BDF with Newton on the AD Jacobian (stiff plants)
-  /// Shampine's 4th-order Rosenbrock method on the AD Jacobian (stiff plants, sampled loops only:
+  /// Shampine's 4th-order Rosenbrock method on the AD Jacobian (stiff plants:
   /// simulation/rosenbrock4.h)
   kRosenbrock,
   kAuto,  ///< dopri5 unless the plant is stiff for it (simulation/solver_choice.h)

@@ -7,8 +7,8 @@
 namespace hydroservo {
 
 Eigen::MatrixXd StateJacobian(const Plant& plant, const CommandLaw& law, PlantMode mode, double t_s,
-                              const StateVector& x, std::size_t n, const StateVector& atol,
-                              double rtol, const StateRhs& rhs) {
+                              const StateVector& x, const StateVector& f0, std::size_t n,
+                              const StateVector& atol, double rtol, const StateRhs& rhs) {
   const std::size_t plant_states = plant.states().size();
   const auto increment = [&](std::size_t j) {
     const double scale = std::max(std::abs(x[j]), atol[j] / rtol);
@@ -33,8 +33,7 @@ Eigen::MatrixXd StateJacobian(const Plant& plant, const CommandLaw& law, PlantMo
   }
   const bool plant_rows_by_difference = mode != 0;
   if (plant_rows_by_difference || n > plant_states) {
-    StateVector f0, f1;
-    rhs(t_s, x, f0);
+    StateVector f1;
     const std::size_t first = plant_rows_by_difference ? 0 : plant_states;
     for (std::size_t j = 0; j < n; ++j) {
       StateVector q = x;

@@ -69,8 +69,8 @@ struct SweepRow {
   std::vector<double> values;
   std::optional<RunMetrics> metrics;  ///< empty when the run failed
   long steps = 0, rhs_evaluations = 0;
-  /// The method that ran (auto's choice): dopri5, dopri5+spool (the spool in closed form), bdf
-  /// or rk4; empty for a failed run.
+  /// The method that ran (auto's choice): dopri5, dopri5+spool (the spool in closed form),
+  /// rosenbrock, bdf or rk4; empty for a failed run.
   std::string solver;
   std::string error;
   SignalLog signals;  ///< empty unless index < keep_signals_of_first

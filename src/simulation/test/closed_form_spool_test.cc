@@ -180,10 +180,10 @@ TEST(ClosedFormSpool, AutoChoosesItForAFastValveUnderASampledController) {
   EXPECT_LE(r.solver.stiffness_index_without_spool, kStiffnessLimit);
   // The default scenario's spool is slow: it is stepped, as before.
   EXPECT_FALSE(Simulate(DefaultScenario(), false).solver.spool_in_closed_form);
-  // A continuous controller's command follows the state: no closed form, so bdf.
+  // A continuous controller's command follows the state: no closed form, so rosenbrock.
   const SimulationResult c = Simulate(FastValve("", 0.01, "pd_continuous"), false);
   EXPECT_FALSE(c.solver.spool_in_closed_form);
-  EXPECT_EQ(c.counters.method, SolverMethod::kBdf);
+  EXPECT_EQ(c.counters.method, SolverMethod::kRosenbrock);
   // Stiff hydraulics get rosenbrock with the spool stepped (solver_choice.cc says why).
   const SimulationResult oil =
       Simulate(ParseScenario("[plant]\nbulk_modulus_pa = 1e13\n[simulation]\nduration_s = 0.01\n",

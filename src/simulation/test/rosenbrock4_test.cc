@@ -12,6 +12,9 @@
 namespace hydroservo {
 namespace {
 
+const StateVector kAutonomous{};  // df/dt = 0
+const HeldStates kNoneHeld{};
+
 // One step of x' = z x (h = 1): the stability function R(z).
 double StabilityFunction(double z) {
   const auto f = [z](double, const StateVector& x, StateVector& d) {
@@ -23,7 +26,7 @@ double StabilityFunction(double z) {
   f(0.0, x0, f0);
   SmallMatrix jacobian(1, 1);
   jacobian(0, 0) = z;
-  Rosenbrock4Step(f, 1, 0.0, x0, f0, jacobian, 1.0, x1, error);
+  Rosenbrock4Step(f, 1, 0.0, x0, f0, kAutonomous, jacobian, kNoneHeld, 1.0, x1, error);
   return x1[0];
 }
 
@@ -58,7 +61,7 @@ Errors SquareLaw(int steps) {
     f(k * h, x, fx);
     SmallMatrix jacobian(1, 1);
     jacobian(0, 0) = 2.0 * x[0];
-    Rosenbrock4Step(f, 1, k * h, x, fx, jacobian, h, x1, error);
+    Rosenbrock4Step(f, 1, k * h, x, fx, kAutonomous, jacobian, kNoneHeld, h, x1, error);
     if (k == 0) first_estimate = std::abs(error[0]);
     x = x1;
   }
@@ -69,6 +72,34 @@ TEST(Rosenbrock4, GlobalErrorFallsAsTheFourthPowerOfTheStep) {
   const Errors coarse = SquareLaw(20), fine = SquareLaw(40);
   EXPECT_NEAR(std::log2(coarse.global / fine.global), 4.0, 0.25);
   EXPECT_LT(fine.global, 1e-6);
+}
+
+// x' = -50 (x - sin t) + cos t from x(0) = 0: x(t) = sin t, stiff (lambda = -50) and driven by
+// time, which the step takes through df/dt. Returns the error at t = 1 after `steps` steps.
+double DrivenError(int steps) {
+  const auto f = [](double t, const StateVector& x, StateVector& d) {
+    d.fill(0.0);
+    d[0] = -50.0 * (x[0] - std::sin(t)) + std::cos(t);
+  };
+  const double h = 1.0 / steps;
+  StateVector x{}, fx{}, dfdt{}, x1{}, error{};
+  SmallMatrix jacobian(1, 1);
+  jacobian(0, 0) = -50.0;
+  for (int k = 0; k < steps; ++k) {
+    const double t = k * h;
+    f(t, x, fx);
+    dfdt[0] = 50.0 * std::cos(t) - std::sin(t);
+    Rosenbrock4Step(f, 1, t, x, fx, dfdt, jacobian, kNoneHeld, h, x1, error);
+    x = x1;
+  }
+  return std::abs(x[0] - std::sin(1.0));
+}
+
+TEST(Rosenbrock4, TakesTimeDependenceToFourthOrder) {
+  // Without df/dt, or with its stage coefficients wrong, the order falls to 1 or 2.
+  // h lambda = 0.06 and 0.03: past the stiff range, where the order shows.
+  EXPECT_NEAR(std::log2(DrivenError(800) / DrivenError(1600)), 4.0, 0.3);
+  EXPECT_LT(DrivenError(1600), 1e-10);
 }
 
 TEST(Rosenbrock4, ErrorEstimateFallsAsTheFourthPowerOfTheStep) {
@@ -89,7 +120,9 @@ TEST(Rosenbrock4, KeepsAHeldStateBitForBit) {
   SmallMatrix jacobian = SmallMatrix::Zero(2, 2);
   jacobian(1, 0) = 1e6;
   jacobian(1, 1) = -1e6;
-  Rosenbrock4Step(f, 2, 0.0, x0, f0, jacobian, 1e-3, x1, error);
+  HeldStates held{};
+  held[0] = true;
+  Rosenbrock4Step(f, 2, 0.0, x0, f0, kAutonomous, jacobian, held, 1e-3, x1, error);
   EXPECT_EQ(x1[0], 2.38e-4);
   EXPECT_EQ(error[0], 0.0);
   EXPECT_NEAR(x1[1], 2.38e-4, 1.4e-4 / 3.0 + 1e-12);  // R(-1000) is within 1/3 of the gap
@@ -105,7 +138,7 @@ TEST(Rosenbrock4, LeavesTheEntriesPastTheIntegratedOnes) {
   f(0.0, x0, f0);
   SmallMatrix jacobian(1, 1);
   jacobian(0, 0) = -1.0;
-  Rosenbrock4Step(f, 1, 0.0, x0, f0, jacobian, 0.1, x1, error);
+  Rosenbrock4Step(f, 1, 0.0, x0, f0, kAutonomous, jacobian, kNoneHeld, 0.1, x1, error);
   EXPECT_EQ(x1[1], 7.0);
   EXPECT_EQ(x1[2], 8.0);
   EXPECT_EQ(error[1], 0.0);

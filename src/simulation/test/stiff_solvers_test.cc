@@ -10,6 +10,7 @@
 // 0.196 mm) is the stated bound. A missed or late event, a Jacobian that breaks Newton or a
 // command held over the wrong interval is off by millimetres.
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -30,7 +31,7 @@ Scenario Build(const std::string& plant, const std::string& controller, double d
       "[plant]\n{}\n[controller]\n{}\n[simulation]\nduration_s = {}\noutput_step_s = {}\n"
       "[solver]\n{}\n",
       plant, controller, duration_s, output_step_s, solver);
-  return ParseScenario(text, "bdf_test.toml");
+  return ParseScenario(text, "stiff_test.toml");
 }
 
 double MaxGap(const SignalLog& a, const SignalLog& b, const std::string& column, double* at_s) {
@@ -93,27 +94,82 @@ TEST_P(StiffMethod, StiffOilCornerAgreesWithFixedStepRk4) {
               kPositionBoundM);
 }
 
+TEST_P(StiffMethod, OutputsBetweenSamplesAgreeWithDopri5) {
+  // Ten outputs per sample, the samples off the output grid: every row, not only the sample
+  // instants, holds the stiff states right. rosenbrock's Hermite interpolant put the load
+  // pressure 12-18 kPa off between samples here before its steps landed on the outputs.
+  const std::string plant = std::string(kStiffOil);
+  const std::string pd = std::string(kPd) + "\nsample_period_s = 7e-4";
+  const SimulationResult tested = Simulate(Build(plant, pd, 0.05, Line(), 1e-4));
+  const SimulationResult reference = Simulate(Build(plant, pd, 0.05, "method = \"dopri5\"", 1e-4));
+  ASSERT_EQ(ToString(tested.counters.method), GetParam());
+  double at_s = 0.0;
+  EXPECT_LT(MaxGap(tested.signals, reference.signals, "load_pressure_pa", &at_s), 100.0) << at_s;
+  EXPECT_LT(MaxGap(tested.signals, reference.signals, "velocity_m_s", &at_s), 1e-5) << at_s;
+  EXPECT_LT(MaxGap(tested.signals, reference.signals, "position_m", &at_s), kPositionBoundM)
+      << at_s;
+}
+
 TEST_P(StiffMethod, DefaultScenarioAgreesWithDopri5) {
   ExpectAgree(Build("", kPd, 1.0, Line()), Build("", kPd, 1.0, "method = \"dopri5\""),
               kPositionBoundM);
 }
 
+SolverMethod Method(const char* name) {
+  return std::string(name) == "bdf" ? SolverMethod::kBdf : SolverMethod::kRosenbrock;
+}
+
 TEST_P(StiffMethod, TwoChamberPressAgreesWithDopri5) {
-  // The single-rod press: six states, the approach and the start of pressing.
+  // The single-rod press: six states, the approach, the contact with the workpiece and the
+  // pressing in force control.
   Scenario tested = LoadScenario(std::string(HYDROSERVO_EXAMPLES_DIR) + "/press_single_rod.toml");
-  tested.duration_s = 0.4;
+  tested.duration_s = 2.2;
   Scenario reference = tested;
-  tested.solver.method = Build("", kPd, 0.01, Line()).solver.method;
+  tested.solver.method = Method(GetParam());
   reference.solver.method = SolverMethod::kDopri5;
+  const SimulationResult pressed = Simulate(tested);
+  const auto& force = pressed.signals.Column("external_force_n");
+  EXPECT_GT(*std::max_element(force.begin(), force.end()), 1000.0);  // it pressed
   ExpectAgree(tested, reference, kPositionBoundM);
 }
 
-TEST(Bdf, ContinuousControllerOnTheLightMassCorner) {
-  // A continuous PD: the command is a function of the state inside CVODE's Newton iteration,
-  // whose Jacobian then carries B dk/dx.
+TEST_P(StiffMethod, ForceTableAgreesWithDopri5) {
+  // A two-chamber plant driven by a force table: its right-hand side depends on time itself,
+  // which rosenbrock takes through df/dt. Without it the step's order in time falls to 1 and
+  // the error control pays in steps: 10,441 on the press against 1,721 with a constant force.
+  const auto build = [](const char* force, const std::string& solver) {
+    return ParseScenario(fmt::format("[plant]\nkind = \"two_chamber\"\nmass_kg = 1e-3\n"
+                                     "[external_force]\n{}\n[simulation]\nduration_s = 0.4\n"
+                                     "[solver]\n{}\n",
+                                     force, solver),
+                         "table.toml");
+  };
+  const char* table = "kind = \"table\"\ntimes_s = [0.0, 0.2, 0.4]\nforces_n = [0.0, 2000.0, 0.0]";
+  const char* constant = "kind = \"constant\"\nforce_n = 1000.0";
+  const std::string line = fmt::format("method = \"{}\"", GetParam());
+  ExpectAgree(build(table, line), build(table, "method = \"dopri5\""), kPositionBoundM);
+  const long table_steps = Simulate(build(table, line), false).counters.steps;
+  const long constant_steps = Simulate(build(constant, line), false).counters.steps;
+  EXPECT_LT(table_steps, 2 * constant_steps);
+}
+
+TEST_P(StiffMethod, ContinuousControllerOnTheLightMassCorner) {
+  // A continuous PD: the command is a function of the state inside the step, whose Jacobian
+  // then carries B dk/dx.
   const char* pd = "kind = \"pd_continuous\"";
-  ExpectAgree(Build(kLightMass, pd, 0.4, "method = \"bdf\""),
-              Build(kLightMass, pd, 0.4, "method = \"dopri5\""), kPositionBoundM);
+  ExpectAgree(Build(kLightMass, pd, 0.4, Line()), Build(kLightMass, pd, 0.4, "method = \"dopri5\""),
+              kPositionBoundM);
+}
+
+TEST_P(StiffMethod, ContinuousPidOnASineAgreesWithDopri5) {
+  // A controller state (the PID's integral, integrated with the plant's) and a reference that
+  // moves with time inside every step (rosenbrock takes it through df/dt), on a light piston
+  // whose lightly damped mode BDF's orders 3-5 are not stable for.
+  const std::string pid =
+      "kind = \"pid_continuous\"\nki_v_per_m_s = 2000\n[reference]\nkind = \"sine\"\n"
+      "amplitude_m = 0.01\nfrequency_hz = 2";
+  ExpectAgree(Build("mass_kg = 1e-3", pid, 0.3, Line()),
+              Build("mass_kg = 1e-3", pid, 0.3, "method = \"dopri5\""), kPositionBoundM);
 }
 
 // The first instant the spool sits exactly on its stop (the reset sets it there), on a 1 us grid.
@@ -158,21 +214,11 @@ TEST(Bdf, OpenLoopSineCapturesAndReleasesTheSpoolAsDopri5Does) {
   EXPECT_LT(MaxGap(a.signals, b.signals, "position_m", &at_s), kPositionBoundM) << at_s;
 }
 
-TEST(Rosenbrock, IsRefusedForAContinuousController) {
-  try {
-    Build(kLightMass, "kind = \"pd_continuous\"", 0.01, "method = \"rosenbrock\"");
-    ADD_FAILURE() << "accepted";
-  } catch (const std::exception& e) {
-    EXPECT_NE(std::string(e.what()).find("needs a sampled controller"), std::string::npos)
-        << e.what();
-  }
-}
-
-TEST(Auto, ChoosesRosenbrockOnTheCornersBdfWhenContinuousAndDopri5OnTheDefault) {
+TEST(Auto, ChoosesRosenbrockOnTheCornersAndDopri5OnTheDefault) {
   EXPECT_EQ(Simulate(Build(kLightMass, kPd, 0.01, "")).counters.method, SolverMethod::kRosenbrock);
   EXPECT_EQ(Simulate(Build(kStiffOil, kPd, 0.01, "")).counters.method, SolverMethod::kRosenbrock);
   EXPECT_EQ(Simulate(Build(kLightMass, "kind = \"pd_continuous\"", 0.01, "")).counters.method,
-            SolverMethod::kBdf);
+            SolverMethod::kRosenbrock);
   const SimulationResult def = Simulate(DefaultScenario());
   EXPECT_EQ(def.solver.requested, SolverMethod::kAuto);
   EXPECT_EQ(def.counters.method, SolverMethod::kDopri5);
