@@ -360,7 +360,8 @@ struct PlantIntegrator::Impl {
                       options.min_step_s),
           t, plant, x,
           "a discontinuity the model does not smooth, tolerances tighter than double precision "
-          "allows, or a stiff end-stop contact");
+          "allows, a stiff end-stop contact, or a [solver] min_step_s above the steps the run "
+          "needs");
   }
 
   // One accepted rosenbrock step from (t0, x0), dxdt0 toward at most t_limit: one Jacobian serves

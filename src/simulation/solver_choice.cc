@@ -35,16 +35,19 @@ void DecideAuto(SolverChoice& c, const Plant& plant, bool command_held) {
   if (c.stiffness_index <= kStiffnessLimit) return;
   // rosenbrock, not CVODE's BDF: under a sampled controller BDF restarts behind every command
   // change, under a continuous one its orders 3-5 are not A-stable and a light piston's lightly
-  // damped mode held it to 62,000 steps per simulated second (mass 1e-3 kg, 323 times the
-  // default; rosenbrock 1,373 steps, 2.2 times).
+  // damped mode held it to 58,000 steps per simulated second (mass 1e-3 kg, 330 times the
+  // default; rosenbrock 506 steps, 2.7 times).
   c.auto_method = SolverMethod::kRosenbrock;
-  // Under a held command, a spool far faster than the hydraulics that is the only stiff mode: in
-  // closed form it leaves dopri5 the hydraulics, where rosenbrock, whose stability function is
-  // 1/3 at infinity, is held to the spool's transient at every command change (151 times the
-  // default). Stiff hydraulics keep the spool stepped: in an experiment, bdf with it in closed form
-  // (no restart at a new command, the order capped at 2 for the light-mass corner) took 18 %
-  // fewer steps but was 5e-7 m off rk4 on both corners, where plain bdf is 5e-8 m off.
-  if (command_held && plant.spool() &&
+  // Under a held command, a stiff spool (its own index, the step over its response time, past the
+  // limit) in closed form leaves dopri5 the hydraulics, where rosenbrock, whose stability
+  // function is 1/3 at infinity, is held to the spool's transient at every command change (151
+  // times the default). A slow spool stays stepped under rosenbrock, whatever else is stiff (the
+  // closed form would leave dopri5 that stiffness: mass 0.00919 kg cost 19 times the default so,
+  // 5 under rosenbrock). In an experiment, bdf with the spool in closed form (no restart at a new
+  // command, the order capped at 2 for the light-mass corner) took 18 % fewer steps but was
+  // 5e-7 m off rk4 on both corners, where plain bdf is 5e-8 m off.
+  const SpoolValve* spool = plant.spool();
+  if (command_held && spool && c.step_scale_s / spool->response_time_s() > kStiffnessLimit &&
       c.stiffness_index_without_spool <= kClosedFormSpoolStiffnessLimit) {
     c.auto_method = SolverMethod::kDopri5;
     c.auto_spool_in_closed_form = true;

@@ -39,10 +39,10 @@ struct SolverChoice {
 /// sweep near 12; dopri5's cost grows with the index (18 times the default at 49), rosenbrock's
 /// stays near 5.
 inline constexpr double kStiffnessLimit = 8.0;
-/// The stiffness index without the spool up to which "auto" runs dopri5 with the spool in closed
-/// form rather than rosenbrock, which a fast spool holds to its transient at every command change:
-/// a valve at 102,760 rad/s with mass 0.0145 kg (15.6 without the spool) costs 34 times the
-/// default so and about 220 times under rosenbrock.
+/// For a stiff spool, the stiffness index without it up to which "auto" runs dopri5 with the
+/// spool in closed form rather than rosenbrock, which a fast spool holds to its transient at every
+/// command change: a valve at 102,760 rad/s with mass 0.0145 kg (15.6 without the spool) costs 34
+/// times the default so and about 220 times under rosenbrock.
 inline constexpr double kClosedFormSpoolStiffnessLimit = 30.0;
 /// |h lambda| within which classical rk4 is stable: 2.785 on the negative real axis, 2.83 on
 /// the imaginary one; the smaller, rounded down.
@@ -52,9 +52,9 @@ inline constexpr double kRk4StabilityBound = 2.78;
 /// differentiation) at the initial state and with the spool moved to either stop (a fully open
 /// valve has the largest flow-pressure gain), and resolves `requested`: kAuto becomes kDopri5
 /// when the stiffness index is at most kStiffnessLimit; past it, under a held (sampled) command,
-/// kDopri5 with the spool in closed form when the index without the spool is within the limit (a
-/// servo valve far faster than the hydraulics); else kRosenbrock. Any other method stays as
-/// asked.
+/// kDopri5 with the spool in closed form when the spool itself is stiff and the index without it
+/// is within kClosedFormSpoolStiffnessLimit (a servo valve far faster than the hydraulics); else
+/// kRosenbrock. Any other method stays as asked.
 SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const StateVector& x0,
                           double step_scale_s, bool command_held);
 

@@ -191,6 +191,16 @@ TEST(ClosedFormSpool, AutoChoosesItForAFastValveUnderASampledController) {
                false);
   EXPECT_EQ(oil.counters.method, SolverMethod::kRosenbrock);
   EXPECT_FALSE(oil.solver.spool_in_closed_form);
+  // Moderately stiff hydraulics: a slow spool stays stepped under rosenbrock (the closed form
+  // would leave dopri5 an index of 19.6), a fast one goes to the closed form all the same.
+  const SimulationResult light = Simulate(
+      ParseScenario("[plant]\nmass_kg = 0.00919\n[simulation]\nduration_s = 0.01\n", "m.toml"),
+      false);
+  EXPECT_EQ(light.counters.method, SolverMethod::kRosenbrock);
+  const SimulationResult both =
+      Simulate(FastValve("", 0.01, "pd_microcontroller", "mass_kg = 0.0145"), false);
+  EXPECT_GT(both.solver.stiffness_index_without_spool, kStiffnessLimit);
+  EXPECT_TRUE(both.solver.spool_in_closed_form);
 }
 
 TEST(ClosedFormSpool, FastValveRunAgreesWithSmallStepRk4) {
