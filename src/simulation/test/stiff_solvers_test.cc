@@ -60,12 +60,12 @@ const char* kPd = "kind = \"pd_microcontroller\"";
 const char* kLightMass = "mass_kg = 1e-6";
 const char* kStiffOil = "bulk_modulus_pa = 1e13";
 
-// The stiff methods a sampled loop can run, as SolverMethod names.
+// The stiff methods, by their [solver] method names.
 class StiffMethod : public testing::TestWithParam<const char*> {
  protected:
   std::string Line() const { return fmt::format("method = \"{}\"", GetParam()); }
 };
-INSTANTIATE_TEST_SUITE_P(Sampled, StiffMethod, testing::Values("bdf", "rosenbrock"));
+INSTANTIATE_TEST_SUITE_P(Implicit, StiffMethod, testing::Values("bdf", "rosenbrock"));
 
 TEST_P(StiffMethod, LightMassCornerAgreesWithDopri5) {
   ExpectAgree(Build(kLightMass, kPd, 0.4, Line()),
@@ -195,8 +195,9 @@ TEST_P(StiffMethod, SpoolStopFiresWhenDopri5Says) {
   }
 }
 
-TEST(Bdf, OpenLoopSineCapturesAndReleasesTheSpoolAsDopri5Does) {
-  // 12 V peaks drive the spool onto both stops and a command falling below 10 V pulls it off.
+TEST_P(StiffMethod, OpenLoopSineCapturesAndReleasesTheSpoolAsDopri5Does) {
+  // 12 V peaks drive the spool onto both stops and a command falling below 10 V pulls it off:
+  // a command that moves inside every step, and a witness that depends on it.
   const auto sine = [](const char* method) {
     return ParseScenario(fmt::format("[controller]\nkind = \"open_loop\"\n[command]\nkind = "
                                      "\"sine\"\namplitude_v = 12.0\nfrequency_hz = 2.0\n"
@@ -204,10 +205,8 @@ TEST(Bdf, OpenLoopSineCapturesAndReleasesTheSpoolAsDopri5Does) {
                                      method),
                          "sine.toml");
   };
-  const Scenario bdf = sine("bdf");
-  const Scenario dopri5 = sine("dopri5");
-  const SimulationResult a = Simulate(bdf);
-  const SimulationResult b = Simulate(dopri5);
+  const SimulationResult a = Simulate(sine(GetParam()));
+  const SimulationResult b = Simulate(sine("dopri5"));
   EXPECT_EQ(a.counters.spool_stop_events, b.counters.spool_stop_events);
   EXPECT_GT(b.counters.spool_stop_events, 0);
   double at_s = 0.0;
