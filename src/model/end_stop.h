@@ -26,4 +26,15 @@ T EndStopForce(const EndStopLaw& s, const T& position_m, const T& velocity_m_s) 
   return -outward * push_n;
 }
 
+/// The contact's regime, continuous across its kinks: the push over the stiffness (m) while the
+/// stop pushes, the non-positive gap or pull otherwise. Its sign changes where the force's
+/// Jacobian jumps: at touch-down, and where the damping term ends the push.
+inline double EndStopContact(const EndStopLaw& s, double position_m, double velocity_m_s) {
+  const double over_m = std::abs(position_m) - s.half_stroke_m;
+  if (over_m <= 0.0) return over_m;
+  const double outward = position_m > 0.0 ? 1.0 : -1.0;
+  return over_m * (s.stiffness_n_per_m + s.damping_n_s_per_m2 * outward * velocity_m_s) /
+         s.stiffness_n_per_m;
+}
+
 }  // namespace hydroservo

@@ -47,6 +47,16 @@ struct ExternalForce {
     return T(0.0);
   }
 
+  /// A workpiece's contact regime, as EndStopContact's: positive while it pushes; 1 for the other
+  /// kinds, which have no contact.
+  double Contact(double position_m, double velocity_m_s) const {
+    if (kind != ExternalForceKind::kWorkpiece) return 1.0;
+    const double depth_m = position_m - workpiece_position_m;
+    if (depth_m <= 0.0) return depth_m;
+    return depth_m * (workpiece_stiffness_n_per_m + workpiece_damping_n_s_per_m2 * velocity_m_s) /
+           workpiece_stiffness_n_per_m;
+  }
+
   /// The table's force at t_s: linear between points, the end values beyond them.
   double TableForce(double t_s) const;
 };

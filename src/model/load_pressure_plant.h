@@ -80,6 +80,10 @@ class LoadPressurePlant final : public Plant {
   double WitnessRate(int witness, const StateVector& x, PlantMode mode) const override;
   PlantMode Reset(int witness, StateVector& x, PlantMode mode) const override;
   PlantMode InitialMode(StateVector& x) const override;
+  int kink_count() const override { return 1; }
+  double KinkValue(int /*kink*/, const StateVector& x) const override {
+    return EndStopContact(stops_, x[kPosition], x[kVelocity]);
+  }
   const SpoolValve* spool() const override { return &spool_; }
   PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override;
   void ValidateInitialState(const StateVector& x) const override;

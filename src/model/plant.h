@@ -113,6 +113,13 @@ class Plant {
   /// witnesses(mode), and free is mode 0. nullptr when the plant has none.
   virtual const SpoolValve* spool() const { return nullptr; }
 
+  /// Where the right-hand side has a kink, its Jacobian jumping: a contact (an end stop, a
+  /// workpiece) starting or ending. KinkValue changes sign there and is continuous across it. A
+  /// one-step implicit method, whose Jacobian holds on one side only, crosses one in a sliver of
+  /// a step.
+  virtual int kink_count() const { return 0; }
+  virtual double KinkValue(int /*kink*/, const StateVector& /*x*/) const { return 1.0; }
+
   /// Derivatives depends on t_s itself, not only through the state and the command (an external
   /// force table): a Rosenbrock step then needs d(dx/dt)/dt.
   virtual bool time_varying() const { return false; }

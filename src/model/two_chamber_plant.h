@@ -85,6 +85,11 @@ class TwoChamberPlant : public Plant {
   PlantMode Reset(int witness, StateVector& x, PlantMode mode) const override;
   PlantMode InitialMode(StateVector& x) const override;
   const SpoolValve* spool() const override { return &spool_; }
+  int kink_count() const override { return 2; }
+  double KinkValue(int kink, const StateVector& x) const override {
+    return kink == 0 ? EndStopContact(end_stop_, x[kPosition], x[kVelocity])
+                     : force_.Contact(x[kPosition], x[kVelocity]);
+  }
   bool time_varying() const override { return force_.kind == ExternalForceKind::kTable; }
 
   PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override;

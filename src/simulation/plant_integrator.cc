@@ -82,6 +82,7 @@ struct PlantIntegrator::Impl {
         x(x0),
         output_step_s(output_step_in),
         time_epsilon_s(1e-9 * output_step_in),
+        kink_step_s(1e-4 * output_step_in),
         suggested_step_s(options_in.initial_step_s),
         sink(std::move(sink_in)),
         closed_spool(options_in.spool_in_closed_form && options_in.method == SolverMethod::kDopri5
@@ -120,6 +121,8 @@ struct PlantIntegrator::Impl {
   PlantMode mode = 0;
   double output_step_s;
   double time_epsilon_s;
+  // The longest rosenbrock step across a kink: a ten-thousandth of the output step.
+  double kink_step_s;
   long next_output = 0;
   double suggested_step_s;
   SolverCounters counters;
@@ -160,6 +163,13 @@ struct PlantIntegrator::Impl {
     // Every entry past the plant's: odeint's stage buffers are not zeroed.
     std::fill(deriv.begin() + static_cast<std::ptrdiff_t>(plant_states), deriv.end(), 0.0);
     law.ControllerDerivatives(time_s, state, mode, deriv);
+  }
+
+  // Whether the trial step's ends lie on either side of one of the plant's kinks.
+  bool CrossesKink() const {
+    for (int k = 0; k < plant.kink_count(); ++k)
+      if ((plant.KinkValue(k, x0) > 0.0) != (plant.KinkValue(k, x1) > 0.0)) return true;
+    return false;
   }
 
   // The states the mode holds still: a spool on its stop (Plant::spool: free is mode 0).
@@ -394,6 +404,14 @@ struct PlantIntegrator::Impl {
       Rosenbrock4Step(rhs, integrated_states, t0, x0, dxdt0, rosenbrock_dfdt, rosenbrock_jacobian,
                       rosenbrock_held, dt, x1, error);
       const double norm = rosenbrock_checker.Norm(x0, error);
+      // The Jacobian at x0 holds on x0's side of a kink (a contact starting or ending): a step
+      // across one is shortened to a sliver, where its error is negligible. The error estimate
+      // shares the Jacobian and misses it (a piston leaving its end stop read its velocity 90 %
+      // off on the next output).
+      if (norm <= 1.0 && dt > kink_step_s && CrossesKink()) {
+        Reject(std::max(0.25 * dt, kink_step_s));
+        continue;
+      }
       if (norm <= 1.0) {
         CountStep(t0);
         t1 = last ? t_limit : t0 + dt;

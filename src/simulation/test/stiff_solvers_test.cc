@@ -213,6 +213,30 @@ TEST_P(StiffMethod, OpenLoopSineCapturesAndReleasesTheSpoolAsDopri5Does) {
   EXPECT_LT(MaxGap(a.signals, b.signals, "position_m", &at_s), kPositionBoundM) << at_s;
 }
 
+TEST(Rosenbrock, FollowsAPistonLeavingItsEndStop) {
+  // A light piston pressed onto its +0.1 m stop by a slow sine, released near t = 0.516 s: the
+  // step across the release (a kink of the contact force) was cut to a sliver, else the next
+  // output's velocity was 9.4e-5 m/s off (90 % of it), its pressure 17 Pa.
+  const auto run = [](const char* method) {
+    return Simulate(ParseScenario(
+        fmt::format("[plant]\nmass_kg = 1e-3\n[initial]\nposition_m = 0.096\n[controller]\n"
+                    "kind = \"open_loop\"\n[command]\nkind = \"sine\"\namplitude_v = 2.0\n"
+                    "frequency_hz = 1.0\n[simulation]\nduration_s = 0.6\n[solver]\nmethod = "
+                    "\"{}\"\n",
+                    method),
+        "release.toml"));
+  };
+  const SimulationResult tested = run("rosenbrock");
+  const SimulationResult reference = run("dopri5");
+  double at_s = 0.0;
+  EXPECT_LT(MaxGap(tested.signals, reference.signals, "velocity_m_s", &at_s), 2e-5) << at_s;
+  EXPECT_LT(MaxGap(tested.signals, reference.signals, "load_pressure_pa", &at_s), 5.0) << at_s;
+  // It did reach the stop and leave it.
+  const auto& x = reference.signals.Column("position_m");
+  EXPECT_GT(*std::max_element(x.begin(), x.end()), 0.1);
+  EXPECT_LT(x.back(), 0.1);
+}
+
 TEST(Auto, ChoosesRosenbrockOnTheCornersAndDopri5OnTheDefault) {
   EXPECT_EQ(Simulate(Build(kLightMass, kPd, 0.01, "")).counters.method, SolverMethod::kRosenbrock);
   EXPECT_EQ(Simulate(Build(kStiffOil, kPd, 0.01, "")).counters.method, SolverMethod::kRosenbrock);
