@@ -82,7 +82,7 @@ struct PlantIntegrator::Impl {
         x(x0),
         output_step_s(output_step_in),
         time_epsilon_s(1e-9 * output_step_in),
-        kink_step_s(1e-4 * output_step_in),
+        kink_step_s(std::max(1e-4 * output_step_in, options_in.min_step_s)),
         suggested_step_s(options_in.initial_step_s),
         sink(std::move(sink_in)),
         closed_spool(options_in.spool_in_closed_form && options_in.method == SolverMethod::kDopri5
@@ -121,7 +121,8 @@ struct PlantIntegrator::Impl {
   PlantMode mode = 0;
   double output_step_s;
   double time_epsilon_s;
-  // The longest rosenbrock step across a kink: a ten-thousandth of the output step.
+  // The longest rosenbrock step across a kink: a ten-thousandth of the output step (min_step_s
+  // if longer).
   double kink_step_s;
   long next_output = 0;
   double suggested_step_s;
@@ -188,6 +189,7 @@ struct PlantIntegrator::Impl {
   // witness crosses but not for the state there.
   StateVector RosenbrockStateAt(const CommandLaw& law, double s) {
     if (s >= t1) return x1;
+    if (s <= t0) return x0;  // a step of 0 divides by it
     StateVector xs, error;
     Rosenbrock4Step([&](double ts, const StateVector& q, StateVector& d) { Rhs(law, q, d, ts); },
                     integrated_states, t0, x0, dxdt0, rosenbrock_dfdt, rosenbrock_jacobian,
@@ -374,9 +376,8 @@ struct PlantIntegrator::Impl {
           "needs");
   }
 
-  // One accepted rosenbrock step from (t0, x0), dxdt0 toward at most t_limit: one Jacobian serves
-  // its trials. The held command makes the right-hand side autonomous (Scenario::Validate refuses
-  // rosenbrock for a continuous controller).
+  // One accepted rosenbrock step from (t0, x0), dxdt0 toward at most t_limit: one Jacobian, and
+  // one df/dt where the right-hand side moves with time, serve its trials.
   void TryRosenbrockStep(double t_limit, const CommandLaw& law) {
     const auto rhs = [&](double ts, const StateVector& q, StateVector& d) { Rhs(law, q, d, ts); };
     ++counters.jacobian_evaluations;
@@ -394,7 +395,7 @@ struct PlantIntegrator::Impl {
       StateVector f_later;
       Rhs(law, x0, f_later, t0 + delta_s);
       for (std::size_t i = 0; i < integrated_states; ++i)
-        rosenbrock_dfdt[i] = (f_later[i] - dxdt0[i]) / delta_s;
+        rosenbrock_dfdt[i] = (f_later[i] - dxdt0[i]) / ((t0 + delta_s) - t0);
     }
     StateVector error;
     for (;;) {
