@@ -37,6 +37,13 @@ inline constexpr double kC21 = -8.0, kC31 = 372.0 / 25.0, kC32 = 12.0 / 5.0;
 inline constexpr double kC41 = -112.0 / 125.0, kC42 = -54.0 / 125.0, kC43 = -2.0 / 5.0;
 inline constexpr double kB1 = 19.0 / 9.0, kB2 = 1.0 / 2.0, kB3 = 25.0 / 108.0, kB4 = 125.0 / 108.0;
 inline constexpr double kE1 = 17.0 / 54.0, kE2 = 7.0 / 36.0, kE3 = 0.0, kE4 = 125.0 / 108.0;
+/// Time as one more state, t' = 1, with a zero Jacobian row: its stage increments over the step
+/// (Numerical Recipes' c1x..c4x: 1/2, -3/2, 121/50, 29/250). Its stage values are the stage
+/// times (t0 + h, t0 + 3h/5), and df/dt times them joins each stage's right-hand side.
+inline constexpr double kT1 = kGamma;
+inline constexpr double kT2 = kGamma * (1.0 + kC21 * kT1);
+inline constexpr double kT3 = kGamma * (1.0 + kC31 * kT1 + kC32 * kT2);
+inline constexpr double kT4 = kGamma * (1.0 + kC41 * kT1 + kC42 * kT2 + kC43 * kT3);
 /// The error estimate's order + 1: the step-size exponent is 1 / kErrorOrder.
 inline constexpr double kErrorOrder = 4.0;
 }  // namespace rosenbrock4
@@ -60,21 +67,14 @@ template <class Rhs>
 void Rosenbrock4Step(const Rhs& f, std::size_t n, double t0_s, const StateVector& x0,
                      const StateVector& f0, const StateVector& dfdt, const SmallMatrix& jacobian,
                      const HeldStates& held, double h_s, StateVector& x1, StateVector& error) {
-  const double h = h_s;
   using namespace rosenbrock4;
   const auto m = static_cast<Eigen::Index>(n);
   const auto vec = [m](const StateVector& v) {
     return Eigen::Map<const Eigen::VectorXd>(v.data(), m);
   };
-  const Eigen::PartialPivLU<SmallMatrix> lu(SmallMatrix::Identity(m, m) * (1.0 / (kGamma * h)) -
+  const Eigen::PartialPivLU<SmallMatrix> lu(SmallMatrix::Identity(m, m) * (1.0 / (kGamma * h_s)) -
                                             jacobian);
-  // Time as one more state, t' = 1, with a zero Jacobian row: its stage increments are these
-  // scalars (h times Numerical Recipes' c1x..c4x: 1/2, -3/2, 121/50, 29/250), its stage values
-  // the stage times (t0 + h, t0 + 3h/5), and df/dt times them joins each stage's right-hand side.
-  const double gt1 = kGamma * h;
-  const double gt2 = kGamma * h * (1.0 + kC21 * gt1 / h);
-  const double gt3 = kGamma * h * (1.0 + (kC31 * gt1 + kC32 * gt2) / h);
-  const double gt4 = kGamma * h * (1.0 + (kC41 * gt1 + kC42 * gt2 + kC43 * gt3) / h);
+  const double gt1 = kT1 * h_s, gt2 = kT2 * h_s, gt3 = kT3 * h_s, gt4 = kT4 * h_s;
   const auto at = [&](const auto& dx) {
     StateVector y = x0;
     for (Eigen::Index i = 0; i < m; ++i)
@@ -84,12 +84,12 @@ void Rosenbrock4Step(const Rhs& f, std::size_t n, double t0_s, const StateVector
   StateVector fs;
   const SmallVector g1 = lu.solve(vec(f0) + gt1 * vec(dfdt));
   f(t0_s + kA21 * gt1, at(kA21 * g1), fs);
-  const SmallVector g2 = lu.solve(vec(fs) + gt2 * vec(dfdt) + (kC21 / h) * g1);
+  const SmallVector g2 = lu.solve(vec(fs) + gt2 * vec(dfdt) + (kC21 / h_s) * g1);
   f(t0_s + kA31 * gt1 + kA32 * gt2, at(kA31 * g1 + kA32 * g2), fs);
   const SmallVector f3 = vec(fs);
-  const SmallVector g3 = lu.solve(f3 + gt3 * vec(dfdt) + (1.0 / h) * (kC31 * g1 + kC32 * g2));
+  const SmallVector g3 = lu.solve(f3 + gt3 * vec(dfdt) + (1.0 / h_s) * (kC31 * g1 + kC32 * g2));
   const SmallVector g4 =
-      lu.solve(f3 + gt4 * vec(dfdt) + (1.0 / h) * (kC41 * g1 + kC42 * g2 + kC43 * g3));
+      lu.solve(f3 + gt4 * vec(dfdt) + (1.0 / h_s) * (kC41 * g1 + kC42 * g2 + kC43 * g3));
   x1 = at(kB1 * g1 + kB2 * g2 + kB3 * g3 + kB4 * g4);
   const SmallVector e = kE1 * g1 + kE2 * g2 + kE3 * g3 + kE4 * g4;
   error.fill(0.0);
