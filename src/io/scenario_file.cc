@@ -415,7 +415,8 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
           "plant has its load in [plant] spring_stiffness_n_per_m)");
     two_chamber->external_force = ReadExternalForce(*force, two_chamber->parameters.half_stroke_m);
   }
-  if (auto sensor = top.Table("sensor")) {
+  std::optional<TomlTableReader> sensor = top.Table("sensor");
+  if (sensor) {
     s.sensor.supply_voltage_v = sensor->Positive("supply_voltage_v", s.sensor.supply_voltage_v);
     s.sensor.adc_bits = static_cast<int>(sensor->Integer("adc_bits", s.sensor.adc_bits, 0, 24));
     s.sensor.noise_std_v = sensor->NonNegative("noise_std_v", s.sensor.noise_std_v);
@@ -440,7 +441,13 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
     s.controller = ReadController(*controller, s.paper_plant(), ranges, s.sensor, file);
     controller->RejectUnknownKeys();
   }
-  // A transducer model no controller reads would look modelled and change nothing.
+  // A sensor or transducer model no controller reads would look modelled and change nothing.
+  if (sensor && !s.reads_position_sensor())
+    top.Fail(
+        "sensor",
+        "is the potentiometer a sampled controller reads through its ADC (the _microcontroller "
+        "kinds and press_cycle); this scenario's controller is continuous or open loop and "
+        "reads no sensor: remove the table or use a _microcontroller kind");
   if (pressure && !std::holds_alternative<PressCycleOptions>(s.controller))
     top.Fail("pressure_sensors",
              "is read by the press_cycle controller only; this scenario's controller reads no "

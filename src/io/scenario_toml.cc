@@ -81,6 +81,8 @@ void WritePlant(TomlWriter& w, const Scenario& s) {
 }
 
 void WriteSensors(TomlWriter& w, const Scenario& s) {
+  // The reader refuses a sensor table the controller does not read.
+  if (!s.reads_position_sensor()) return;
   w.Table("sensor");
   w.Number("supply_voltage_v", s.sensor.supply_voltage_v);
   w.Integer("adc_bits", s.sensor.adc_bits);

@@ -64,6 +64,13 @@ struct Scenario {
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;
   bool closed_loop() const { return !std::holds_alternative<OpenLoopOptions>(controller); }
+  /// The controller samples the position through `sensor` (a microcontroller's ADC); a
+  /// continuous or open-loop one reads it exactly or not at all.
+  bool reads_position_sensor() const {
+    return std::holds_alternative<MicrocontrollerPdOptions>(controller) ||
+           std::holds_alternative<MicrocontrollerLawOptions>(controller) ||
+           std::holds_alternative<PressCycleOptions>(controller);
+  }
   /// The controller follows `reference` for the whole run, so tracking and step metrics measure
   /// it; press_cycle follows it on the approach alone (then its force and return ramp).
   bool tracks_reference() const {

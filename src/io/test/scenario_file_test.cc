@@ -29,7 +29,7 @@ adc_bits = 12
 noise_std_v = 0.001
 seed = 9
 [controller]
-kind = "pd_continuous"
+kind = "pd_microcontroller"
 kp_v_per_m = 500
 [reference]
 kind = "press_stroke"
@@ -48,7 +48,7 @@ atol_load_pressure_pa = 1
   EXPECT_EQ(s.initial_state.Find("position_m"), -0.05);
   EXPECT_EQ(s.sensor.adc_bits, 12);
   EXPECT_EQ(s.sensor.seed, 9u);
-  EXPECT_EQ(std::get<ContinuousPdOptions>(s.controller).kp_v_per_m, 500.0);
+  EXPECT_EQ(std::get<MicrocontrollerPdOptions>(s.controller).kp_v_per_m, 500.0);
   EXPECT_FALSE(s.reference.is_step());
   EXPECT_EQ(s.duration_s, 2.5);
   EXPECT_EQ(s.solver.method, SolverMethod::kRk4);
@@ -108,6 +108,9 @@ TEST(ScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
   EXPECT_THAT(ErrorOf("[initial]\nposition_m = -0.075\n[reference]\nkind = \"press_stroke\"\n"
                       "press_distance_m = 0.15\n[simulation]\nduration_s = 10\n"),
               HasSubstr("reaches 0.125 m at t = "));
+  // A continuous controller reads the position exactly: a sensor model would change nothing.
+  EXPECT_THAT(ErrorOf("[controller]\nkind = \"pd_continuous\"\n[sensor]\nnoise_std_v = 0.1\n"),
+              HasSubstr("s.toml:3:1: sensor: is the potentiometer a sampled controller reads"));
 }
 
 TEST(ScenarioFile, MissingFileIsAClearError) {
