@@ -34,7 +34,8 @@ toml::table OverrideTable(const toml::table& base, const std::string& file,
     // Integers stay integers (delay_samples, adc_bits): the value must then be whole.
     if (const toml::node* old = t->get(name); old && old->is_integer()) {
       if (value != std::floor(value) || std::abs(value) > 9e15)
-        throw ScenarioError(fmt::format("{}: {} = {:g} must be a whole number", file, key, value));
+        throw WholeNumberError(
+            fmt::format("{}: {} = {:g} must be a whole number", file, key, value));
       t->insert_or_assign(name, static_cast<std::int64_t>(value));
     } else {
       t->insert_or_assign(name, value);

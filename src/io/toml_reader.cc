@@ -79,7 +79,9 @@ std::int64_t TomlTableReader::Integer(std::string_view key, std::int64_t fallbac
   if (const auto* f = node->as_floating_point();
       f && f->get() == std::floor(f->get()) && std::abs(f->get()) < 9e15)
     value = static_cast<std::int64_t>(f->get());
-  if (!value) Fail(key, fmt::format("must be a whole number in [{}, {}]", min, max));
+  if (!value)
+    throw WholeNumberError(
+        fmt::format("{}: must be a whole number in [{}, {}]", Where(key), min, max));
   if (*value < min || *value > max)
     Fail(key, fmt::format("= {} must be in [{}, {}]", *value, min, max));
   return *value;

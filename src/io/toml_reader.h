@@ -20,6 +20,12 @@ class ScenarioError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A key that takes whole numbers got a fraction (a sweep tells this from other rules).
+class WholeNumberError : public ScenarioError {
+ public:
+  using ScenarioError::ScenarioError;
+};
+
 class TomlTableReader {
  public:
   /// `file` names the file in messages; `path` is the table's name ("plant", "solver").

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "io/scenario_override.h"
+#include "io/toml_reader.h"
 #include "simulation/simulator.h"
 
 namespace hydroservo {
@@ -31,12 +32,24 @@ void SweepOptions::Validate() const {
   if (monte_carlo < 0) throw std::invalid_argument("--monte-carlo must be >= 0");
   if (monte_carlo > 0 && spreads.empty())
     throw std::invalid_argument("--monte-carlo needs at least one --spread KEY=REL");
+  if (monte_carlo == 0 && !spreads.empty())
+    throw std::invalid_argument(
+        "--spread needs --monte-carlo N with N >= 1 draws: a grid (--vary) draws nothing");
   if (monte_carlo == 0 && grid.empty())
     throw std::invalid_argument("give --vary KEY=V1,V2,... or --monte-carlo N with --spread");
   if (monte_carlo > 0 && !grid.empty())
     throw std::invalid_argument("--vary and --monte-carlo do not go together");
-  if (monte_carlo == 0 && !spreads.empty())
-    throw std::invalid_argument("--spread needs --monte-carlo N: a grid (--vary) draws nothing");
+  // A value given twice runs the same scenario twice and weighs it double in the table's
+  // statistics: a typo (5:5:3, or 10,12,10), refused.
+  for (const Variation& v : grid) {
+    std::vector<double> sorted = v.values;
+    std::sort(sorted.begin(), sorted.end());
+    if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
+      throw std::invalid_argument(
+          fmt::format("--vary {}: the value {:g} is given more than once: give each value once "
+                      "(LO:HI:N with HI != LO, or N = 1)",
+                      v.key, *twice));
+  }
   for (const Spread& s : spreads)
     if (!(s.relative >= 0.0) || !std::isfinite(s.relative))
       throw std::invalid_argument(fmt::format("--spread {}={:g}: must be >= 0", s.key, s.relative));
@@ -67,6 +80,17 @@ SweepPlan::SweepPlan(const toml::table& base, const std::string& file, const Swe
             "nonzero value in the scenario file, or sweep it with --vary",
             s.key, s.relative, s.key, file));
       OverrideScenario(base, file, {{s.key, nominal_.back()}});
+      // A whole-number key (bits, samples, a seed) would refuse every draw: refused before the
+      // first. A trial value's other rules are the draws' own business.
+      try {
+        OverrideScenario(base, file, {{s.key, nominal_.back() + 0.5}});
+      } catch (const WholeNumberError&) {
+        throw std::invalid_argument(fmt::format(
+            "--spread {}={:g}: {} takes whole numbers and a spread draws real ones: sweep it "
+            "with --vary {}=V1,V2,...",
+            s.key, s.relative, s.key, s.key));
+      } catch (const ScenarioError&) {
+      }
       keys_.push_back(s.key);
     }
     size_ = o_.monte_carlo;

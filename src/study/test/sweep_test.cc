@@ -116,5 +116,36 @@ TEST(Sweep, MonteCarloDrawsHaveTheStatedSpread) {
   EXPECT_NEAR(sd / 0.919, 1.0, 0.05);
 }
 
+TEST(Sweep, AStudyThatCannotMeanWhatItSaysIsRefused) {
+  const auto message = [](const std::string& text, const SweepOptions& o) {
+    const toml::table base = ParseToml(text, "s.toml");
+    try {
+      SweepPlan(base, "s.toml", o);
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  SweepOptions o;
+  // Every draw of a whole-number key would fail: refused before the first.
+  o.monte_carlo = 10;
+  o.spreads = {{"sensor.adc_bits", 0.1}};
+  EXPECT_THAT(message("[sensor]\nadc_bits = 12\n", o),
+              ::testing::HasSubstr("--spread sensor.adc_bits=0.1: sensor.adc_bits takes whole "
+                                   "numbers"));
+  // A real-valued key whose trial value (0.61 + 0.5) breaks another rule (<= 1) is still drawn.
+  o.spreads = {{"plant.discharge_coefficient", 0.01}};
+  EXPECT_EQ(message("", o), "accepted");
+  o.monte_carlo = 0;
+  EXPECT_THAT(message("", o), ::testing::HasSubstr("--spread needs --monte-carlo N with N >= 1"));
+  // A grid value given twice runs one scenario twice.
+  o.spreads.clear();
+  o.grid = {{"plant.mass_kg", {5.0, 5.0, 5.0}}};
+  EXPECT_THAT(message("", o),
+              ::testing::HasSubstr("--vary plant.mass_kg: the value 5 is given more than once"));
+  o.grid = {{"plant.mass_kg", {10.0, 12.0, 10.0}}};
+  EXPECT_THAT(message("", o), ::testing::HasSubstr("the value 10 is given more than once"));
+}
+
 }  // namespace
 }  // namespace hydroservo
