@@ -135,8 +135,7 @@ int Run(int repeat, bool scan, bool markdown) {
       continue;
     }
     const SolverCounters& k = c.last.counters;
-    const std::string solver =
-        ToString(k.method) + (c.last.solver.spool_in_closed_form ? "+spool" : "");
+    const std::string solver = SolverName(k.method, c.last.solver.spool_in_closed_form);
     if (markdown)
       fmt::print("| {} | {} | {:.2f} ms | {:.2f} | {:.0f} | {:.0f} |\n", c.name, solver,
                  Median(c.wall_s) * 1e3, Median(c.ratios), per_s(k.steps, c.scenario),

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "model/plant.h"
 
@@ -14,9 +15,21 @@ class SimulationError : public std::runtime_error {
   SimulationError(const std::string& what, double t_s, const Plant& plant, const StateVector& x,
                   const std::string& likely_cause);
   double time_s() const { return time_s_; }
+  /// The method that ran ("dopri5", "dopri5+spool", ...) and its work up to the stop, once the
+  /// simulator has named them.
+  const std::string& solver() const { return solver_; }
+  long steps() const { return steps_; }
+  long rhs_evaluations() const { return rhs_evaluations_; }
+  void set_work(std::string solver, long steps, long rhs_evaluations) {
+    solver_ = std::move(solver);
+    steps_ = steps;
+    rhs_evaluations_ = rhs_evaluations;
+  }
 
  private:
   double time_s_;
+  std::string solver_;
+  long steps_ = 0, rhs_evaluations_ = 0;
 };
 
 }  // namespace hydroservo

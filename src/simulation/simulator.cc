@@ -7,6 +7,7 @@
 #include "simulation/command_law.h"
 #include "simulation/components.h"
 #include "simulation/plant_integrator.h"
+#include "simulation/simulation_error.h"
 
 namespace hydroservo {
 namespace {
@@ -138,11 +139,18 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
       result.solver.spool_in_closed_form;
   result.solver.spool_in_closed_form = solver.spool_in_closed_form;
   const auto run = [&](auto& integrator) {
-    if (period_s > 0.0) {
-      RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator);
-    } else {
-      const ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
-      RunContinuous(s, CommandLaw{0.0, &adapter}, *setup.setpoint, integrator);
+    try {
+      if (period_s > 0.0) {
+        RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator);
+      } else {
+        const ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
+        RunContinuous(s, CommandLaw{0.0, &adapter}, *setup.setpoint, integrator);
+      }
+    } catch (SimulationError& e) {
+      // A sweep's table names the method of a failed run too: where it helps most.
+      e.set_work(SolverName(solver.method, solver.spool_in_closed_form),
+                 integrator.counters().steps, integrator.counters().rhs_evaluations);
+      throw;
     }
     result.counters = integrator.counters();
   };

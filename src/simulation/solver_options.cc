@@ -24,6 +24,10 @@ std::string ToString(SolverMethod m) {
   return "?";
 }
 
+std::string SolverName(SolverMethod m, bool spool_in_closed_form) {
+  return ToString(m) + (spool_in_closed_form ? "+spool" : "");
+}
+
 void SolverOptions::Validate() const {
   auto positive = [](const char* key, double v) {
     if (!(v > 0.0) || !std::isfinite(v))

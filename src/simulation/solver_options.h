@@ -19,6 +19,8 @@ enum class SolverMethod {
 
 /// "dopri5", "rk4", "bdf", "rosenbrock" or "auto".
 std::string ToString(SolverMethod m);
+/// The method as the tables name what ran: "dopri5+spool" with the spool in closed form.
+std::string SolverName(SolverMethod m, bool spool_in_closed_form);
 
 struct SolverOptions {
   SolverMethod method = SolverMethod::kAuto;

@@ -16,6 +16,7 @@
 
 #include "io/scenario_override.h"
 #include "io/toml_reader.h"
+#include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
 
 namespace hydroservo {
@@ -142,8 +143,13 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
     row.steps = r.counters.steps;
     row.rhs_evaluations = r.counters.rhs_evaluations;
-    row.solver = ToString(r.counters.method) + (r.counters.spool_in_closed_form ? "+spool" : "");
+    row.solver = SolverName(r.counters.method, r.counters.spool_in_closed_form);
     if (keep_signals) row.signals = std::move(r.signals);
+  } catch (const SimulationError& e) {
+    row.error = e.what();
+    row.solver = e.solver();
+    row.steps = e.steps();
+    row.rhs_evaluations = e.rhs_evaluations();
   } catch (const std::exception& e) {
     row.error = e.what();
   }

@@ -67,10 +67,10 @@ class SweepPlan {
 struct SweepRow {
   long index;
   std::vector<double> values;
-  std::optional<RunMetrics> metrics;  ///< empty when the run failed
-  long steps = 0, rhs_evaluations = 0;
+  std::optional<RunMetrics> metrics;    ///< empty when the run failed
+  long steps = 0, rhs_evaluations = 0;  ///< up to the stop for a run that stopped
   /// The method that ran (auto's choice): dopri5, dopri5+spool (the spool in closed form),
-  /// rosenbrock, bdf or rk4; empty for a failed run.
+  /// rosenbrock, bdf or rk4; empty for a run refused before it started.
   std::string solver;
   std::string error;
   SignalLog signals;  ///< empty unless index < keep_signals_of_first

@@ -70,6 +70,19 @@ TEST(Sweep, ARunThatFailsKeepsItsReason) {
   EXPECT_GT(summary.failed, 0);  // P(N(0,1) < -1) = 16 %: about 6 of 40
 }
 
+TEST(Sweep, ARunThatStopsNamesTheSolverThatRan) {
+  const toml::table base = ParseToml("", "s.toml");
+  SweepOptions o;
+  o.grid = {{"solver.max_steps", {50.0, 100000.0}}};
+  const std::vector<SweepRow> rows = Rows(base, o);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_THAT(rows[0].error, ::testing::HasSubstr("more than max_steps = 50 steps"));
+  EXPECT_EQ(rows[0].solver, "dopri5");
+  EXPECT_EQ(rows[0].steps, 51);  // the step past the limit stopped it
+  EXPECT_TRUE(rows[1].error.empty());
+  EXPECT_EQ(rows[1].solver, "dopri5");
+}
+
 TEST(Sweep, SameTableWhateverTheJobsAndTheShards) {
   const toml::table base = ParseToml("[simulation]\nduration_s = 0.3\n", "s.toml");
   SweepOptions o;
