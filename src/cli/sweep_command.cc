@@ -202,7 +202,8 @@ int Run(SweepCliOptions o) {
   ProgressLine progress("sweep", o.quiet);
   const long shard_runs = (plan.size() - o.sweep.shard_index + o.sweep.shard_count) /
                           o.sweep.shard_count;  // the runs i with i % N == K - 1
-  long finished = 0;
+  long finished = 0, warned = 0;
+  std::string first_warning;
   auto flushed = start;
   const SweepSummary done = RunSweep(base, file, plan, o.sweep, [&](SweepRow& row) {
     progress.Count(++finished, shard_runs, "runs");
@@ -214,6 +215,8 @@ int Run(SweepCliOptions o) {
       flushed = now;
     }
     if (o.json) json.push_back(RowJson(plan.keys(), row));
+    if (!row.warnings.empty() && warned++ == 0)
+      first_warning = fmt::format("run {}: {}", row.index, row.warnings.front());
     summary.Add(row);
     if (row.index < o.sweep.keep_signals_of_first && row.metrics)
       responses.push_back(std::move(row));
@@ -254,6 +257,12 @@ int Run(SweepCliOptions o) {
   if (!figures.empty()) progress.Stage("drawing the figures");
   if (!figures.empty()) RenderFigures(figures, o.out);
   progress.Clear();
+  // As simulate warns, once for the study: its rows hold gains the firmware did not run.
+  if (warned > 0)
+    std::fprintf(stderr,
+                 "hydroservo: warning: firmware: %ld of %ld run(s) have a gain the firmware drops "
+                 "or moves by more than 1 %% (the table holds the requested gains); %s\n",
+                 warned, done.runs, first_warning.c_str());
 
   if (o.json) {
     std::puts(json.dump(2).c_str());

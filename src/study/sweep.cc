@@ -14,6 +14,8 @@
 
 #include <fmt/format.h>
 
+#include "control/firmware_report.h"
+#include "io/run_metrics_json.h"
 #include "io/scenario_override.h"
 #include "io/toml_reader.h"
 #include "simulation/simulation_error.h"
@@ -144,6 +146,8 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     row.steps = r.counters.steps;
     row.rhs_evaluations = r.counters.rhs_evaluations;
     row.solver = SolverName(r.counters.method, r.counters.spool_in_closed_form);
+    if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
+      row.warnings = FirmwareWarnings(*firmware);
     if (keep_signals) row.signals = std::move(r.signals);
   } catch (const SimulationError& e) {
     row.error = e.what();
