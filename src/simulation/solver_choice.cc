@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
 #include <vector>
 
 #include <fmt/format.h>
@@ -12,10 +13,27 @@
 namespace hydroservo {
 namespace {
 
+Eigen::VectorXcd Eigenvalues(const Eigen::MatrixXd& a) {
+  if (a.size() == 0 || !a.allFinite()) return {};
+  return Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
+}
+
 double SpectralRadius(const Eigen::MatrixXd& a) {
-  if (a.size() == 0 || !a.allFinite()) return 0.0;
-  const Eigen::VectorXcd lambda = Eigen::EigenSolver<Eigen::MatrixXd>(a, false).eigenvalues();
-  return lambda.cwiseAbs().maxCoeff();
+  const Eigen::VectorXcd lambda = Eigenvalues(a);
+  return lambda.size() == 0 ? 0.0 : lambda.cwiseAbs().maxCoeff();
+}
+
+// Keeps in c the fastest stiff mode of `lambda` outside BDF5's stability sector.
+void NoteLightlyDampedStiffMode(const Eigen::VectorXcd& lambda, SolverChoice& c) {
+  for (const std::complex<double>& l : lambda) {
+    const double radius_per_s = std::abs(l);
+    if (radius_per_s * c.step_scale_s <= kStiffnessLimit) continue;
+    const double damping = -l.real() / radius_per_s;
+    if (damping >= kBdf5SectorDamping || radius_per_s <= c.lightly_damped_stiff_mode_rad_s)
+      continue;
+    c.lightly_damped_stiff_mode_rad_s = radius_per_s;
+    c.lightly_damped_stiff_mode_damping = damping;
+  }
 }
 
 // The Jacobian without the spool's two states (index `spool` and the next): with the spool in
@@ -73,11 +91,24 @@ SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const Stat
   double radius_without_spool_per_s = 0.0;
   for (const StateVector& x : probes) {
     const Eigen::MatrixXd a = plant.Linearize(0.0, x, 0.0).a;
-    c.spectral_radius_per_s = std::max(c.spectral_radius_per_s, SpectralRadius(a));
+    const Eigen::VectorXcd lambda = Eigenvalues(a);
+    if (lambda.size() > 0)
+      c.spectral_radius_per_s = std::max(c.spectral_radius_per_s, lambda.cwiseAbs().maxCoeff());
+    NoteLightlyDampedStiffMode(lambda, c);
     if (spool)
       radius_without_spool_per_s = std::max(
           radius_without_spool_per_s, SpectralRadius(WithoutSpool(a, spool->position_index())));
   }
+  // At rest, friction's steep slope at v = 0 damps the hydraulic mode; in motion it may ring.
+  // One more probe, for the BDF note alone (auto's indices stay the rest probes', and other runs
+  // skip its cost): the piston crossing half its stroke in a second.
+  const auto states = plant.states();
+  for (std::size_t i = 0; i < states.size() && requested == SolverMethod::kBdf; ++i)
+    if (states[i].name == "velocity_m_s") {
+      StateVector moving = x0;
+      moving[i] = plant.ranges().half_stroke_m / 1.0;
+      NoteLightlyDampedStiffMode(Eigenvalues(plant.Linearize(0.0, moving, 0.0).a), c);
+    }
   c.stiffness_index = c.spectral_radius_per_s * step_scale_s;
   c.stiffness_index_without_spool = radius_without_spool_per_s * step_scale_s;
   DecideAuto(c, plant, command_held);
@@ -102,9 +133,16 @@ std::string Explain(const SolverChoice& c) {
   if (c.requested == SolverMethod::kAuto)
     return fmt::format("auto chose {}: {} {} {:g}", ToString(c.method), index,
                        c.method == SolverMethod::kDopri5 ? "<=" : ">", kStiffnessLimit);
-  return fmt::format("{} as requested ({}; auto would choose {})",
-                     name(c.method, c.spool_in_closed_form), index,
-                     name(c.auto_method, c.auto_spool_in_closed_form));
+  std::string line = fmt::format("{} as requested ({}; auto would choose {})",
+                                 name(c.method, c.spool_in_closed_form), index,
+                                 name(c.auto_method, c.auto_spool_in_closed_form));
+  if (c.method == SolverMethod::kBdf && c.lightly_damped_stiff_mode_rad_s > 0.0)
+    line += fmt::format(
+        "; a stiff mode at {:.3g} rad/s with damping ratio {:.2g} lies outside the stability "
+        "sector of BDF's orders 3 to 5, so its errors can exceed the tolerance (rosenbrock is "
+        "A-stable)",
+        c.lightly_damped_stiff_mode_rad_s, c.lightly_damped_stiff_mode_damping);
+  return line;
 }
 
 }  // namespace hydroservo

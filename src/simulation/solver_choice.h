@@ -25,6 +25,12 @@ struct SolverChoice {
   /// The same over the Jacobian without the spool's rows and columns: the stiffness dopri5 sees
   /// when the spool is advanced in closed form (0 for a plant without a spool).
   double stiffness_index_without_spool = 0.0;
+  /// The fastest stiff mode (|lambda| step_scale_s above kStiffnessLimit) that lies outside
+  /// BDF5's stability sector (damping ratio below kBdf5SectorDamping), and its damping ratio:
+  /// 0 when there is none. CVODE's BDF may then miss the tolerance (Explain says so). A moving
+  /// piston is probed too when bdf was asked for.
+  double lightly_damped_stiff_mode_rad_s = 0.0;
+  double lightly_damped_stiff_mode_damping = 1.0;
   /// The run advances the spool in closed form (SolverOptions::spool_in_closed_form).
   bool spool_in_closed_form = false;
   /// What "auto" runs, or would run, on these indices.
@@ -44,6 +50,11 @@ inline constexpr double kStiffnessLimit = 8.0;
 /// command change: a valve at 102,760 rad/s with mass 0.0145 kg (15.6 without the spool) costs 34
 /// times the default so and about 220 times under rosenbrock.
 inline constexpr double kClosedFormSpoolStiffnessLimit = 30.0;
+/// BDF of order 5 is A(alpha)-stable with alpha = 51.84 degrees (Hairer & Wanner II, V.2): a
+/// stiff mode of damping ratio below cos(alpha) lies outside its sector, where CVODE's order and
+/// error control leave errors past the tolerance (a 1e-3 kg piston in open loop: its velocity
+/// 9.3e-5 m/s off, 900 times its absolute tolerance, where rosenbrock is 6e-6 off).
+inline constexpr double kBdf5SectorDamping = 0.618;
 /// |h lambda| within which classical rk4 is stable: 2.785 on the negative real axis, 2.83 on
 /// the imaginary one; the smaller, rounded down.
 inline constexpr double kRk4StabilityBound = 2.78;

@@ -237,6 +237,26 @@ TEST(Rosenbrock, FollowsAPistonLeavingItsEndStop) {
   EXPECT_LT(x.back(), 0.1);
 }
 
+TEST(Bdf, NamesAStiffModeOutsideItsStabilitySector) {
+  // mass 0.00919 kg: the hydraulic mode at 1.92e4 rad/s rings in motion (damping ratio 0.012);
+  // bdf's velocity is 6.3e-5 m/s and its load pressure 40 Pa off dopri5 there, rosenbrock's
+  // 6e-6 m/s and 3.7 Pa. At rest friction's slope at v = 0 damps it: only the moving probe sees it.
+  const SolverChoice light =
+      Simulate(Build("mass_kg = 0.00919", kPd, 0.01, "method = \"bdf\"")).solver;
+  EXPECT_NEAR(light.lightly_damped_stiff_mode_rad_s, 1.92e4, 0.01e4);
+  EXPECT_LT(light.lightly_damped_stiff_mode_damping, 0.05);
+  EXPECT_NE(Explain(light).find("outside the stability sector of BDF's orders 3 to 5"),
+            std::string::npos);
+  // The bulk-modulus corner's stiff modes are well damped (bdf is 5e-8 m off rk4 there); the
+  // default is not stiff; and the note is bdf's alone.
+  const SolverChoice oil = Simulate(Build(kStiffOil, kPd, 0.01, "method = \"bdf\"")).solver;
+  EXPECT_EQ(oil.lightly_damped_stiff_mode_rad_s, 0.0);
+  EXPECT_EQ(Simulate(DefaultScenario()).solver.lightly_damped_stiff_mode_rad_s, 0.0);
+  const SolverChoice ros =
+      Simulate(Build("mass_kg = 0.00919", kPd, 0.01, "method = \"rosenbrock\"")).solver;
+  EXPECT_EQ(Explain(ros).find("stability sector"), std::string::npos);
+}
+
 TEST(Auto, ChoosesRosenbrockOnTheCornersAndDopri5OnTheDefault) {
   EXPECT_EQ(Simulate(Build(kLightMass, kPd, 0.01, "")).counters.method, SolverMethod::kRosenbrock);
   EXPECT_EQ(Simulate(Build(kStiffOil, kPd, 0.01, "")).counters.method, SolverMethod::kRosenbrock);
