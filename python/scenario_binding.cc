@@ -54,7 +54,7 @@ PyScenario WithOverrides(const PyScenario& base, const py::dict& values) {
                                        py::repr(x).cast<std::string>()));
     v.emplace_back(key, py::float_(py::reinterpret_borrow<py::object>(x)).cast<double>());
   }
-  toml::table table = OverrideTable(base.table, base.file, v);
+  toml::table table = OverrideTable(base.table, v);
   Scenario s = OverrideScenario(table, base.file, {});
   return {std::move(table), base.file, std::move(s)};
 }

@@ -624,7 +624,7 @@ check "Kd = 0.001 quantizing to zero is warned on stderr" \
 check "metrics.json has the firmware report" grep -q '"field": "kd_q4"' "$work/fw_kd/metrics.json"
 run sweep "$work/fw_kd.toml" --vary plant.mass_kg=9,10 --plot none --out "$work/fw_kd_sweep"
 check "a sweep warns of the gain its firmware runs without, as simulate does" \
-  grep -q "warning: firmware: 2 of 2 run(s) have a gain .* run 0: kd_v_s_per_m = 0.001 V s/m quantizes to 0" "$work/err"
+  grep -q "warning: firmware: 2 of the 2 run(s) that finished have a gain .* run 0: kd_v_s_per_m = 0.001 V s/m quantizes to 0" "$work/err"
 run simulate "$examples/paper_mcu.toml" --out "$work/no_fw"
 check "no firmware report without the firmware" not grep -q "firmware" "$work/out"
 printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\n\nkp_v_per_m = 1e7\n' >"$work/fw_kp.toml"

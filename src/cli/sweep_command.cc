@@ -260,9 +260,10 @@ int Run(SweepCliOptions o) {
   // As simulate warns, once for the study: its rows hold gains the firmware did not run.
   if (warned > 0)
     std::fprintf(stderr,
-                 "hydroservo: warning: firmware: %ld of %ld run(s) have a gain the firmware drops "
-                 "or moves by more than 1 %% (the table holds the requested gains); %s\n",
-                 warned, done.runs, first_warning.c_str());
+                 "hydroservo: warning: firmware: %ld of the %ld run(s) that finished have a gain "
+                 "the firmware drops or moves by more than 1 %% (the table holds the requested "
+                 "gains); %s\n",
+                 warned, done.runs - done.failed, first_warning.c_str());
 
   if (o.json) {
     std::puts(json.dump(2).c_str());

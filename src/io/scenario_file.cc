@@ -443,11 +443,12 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
   }
   // A sensor or transducer model no controller reads would look modelled and change nothing.
   if (sensor && !s.reads_position_sensor())
-    top.Fail(
-        "sensor",
-        "is the potentiometer a sampled controller reads through its ADC (the _microcontroller "
-        "kinds and press_cycle); this scenario's controller is continuous or open loop and "
-        "reads no sensor: remove the table or use a _microcontroller kind");
+    top.Fail("sensor",
+             fmt::format("is the potentiometer a sampled controller reads through its ADC (the "
+                         "_microcontroller kinds and press_cycle); [controller] kind = \"{}\" is "
+                         "continuous or open loop and reads no sensor: remove the table or use a "
+                         "_microcontroller kind",
+                         doc["controller"]["kind"].value_or(std::string("?"))));
   if (pressure && !std::holds_alternative<PressCycleOptions>(s.controller))
     top.Fail("pressure_sensors",
              "is read by the press_cycle controller only; this scenario's controller reads no "

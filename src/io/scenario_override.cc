@@ -5,8 +5,7 @@
 #include <fmt/format.h>
 
 #include "io/scenario_file.h"
-#include "model/parameters.h"
-#include "model/two_chamber_parameters.h"
+#include "io/scenario_toml.h"
 
 namespace hydroservo {
 namespace {
@@ -21,7 +20,7 @@ std::pair<std::string, std::string> Split(const std::string& key) {
 
 }  // namespace
 
-toml::table OverrideTable(const toml::table& base, const std::string& file,
+toml::table OverrideTable(const toml::table& base,
                           const std::vector<std::pair<std::string, double>>& values) {
   toml::table doc = base;
   for (const auto& [key, value] : values) {
@@ -31,11 +30,11 @@ toml::table OverrideTable(const toml::table& base, const std::string& file,
       doc.insert(table, toml::table{});
       t = doc[table].as_table();
     }
-    // Integers stay integers (delay_samples, adc_bits): the value must then be whole.
-    if (const toml::node* old = t->get(name); old && old->is_integer()) {
-      if (value != std::floor(value) || std::abs(value) > 9e15)
-        throw WholeNumberError(
-            fmt::format("{}: {} = {:g} must be a whole number", file, key, value));
+    // A whole value stays an integer where the file wrote one (delay_samples = 1 reads back as
+    // written); a fraction goes in as it is, and the reader decides: a whole-number key refuses
+    // it, a real one written without a decimal point (mass_kg = 5) takes it.
+    const toml::node* old = t->get(name);
+    if (old && old->is_integer() && value == std::floor(value) && std::abs(value) < 9e15) {
       t->insert_or_assign(name, static_cast<std::int64_t>(value));
     } else {
       t->insert_or_assign(name, value);
@@ -50,7 +49,7 @@ Scenario OverrideScenario(const toml::table& base, const std::string& file,
   // parsing. A copied TOML node loses its place in the file (toml++ copies no source), so the
   // unchanged file is read as it is, with its lines; a changed copy's messages name the key.
   if (values.empty()) return ScenarioFromTable(base, file);
-  return ScenarioFromTable(OverrideTable(base, file, values), file);
+  return ScenarioFromTable(OverrideTable(base, values), file);
 }
 
 double NominalValue(const toml::table& base, const std::string& file, const std::string& key) {
@@ -58,18 +57,21 @@ double NominalValue(const toml::table& base, const std::string& file, const std:
   if (const toml::table* t = base[table].as_table()) {
     if (const auto v = (*t)[name].value<double>()) return *v;
   }
-  // A plant key's default is its kind's: the parameter set's, or the two-chamber plant's.
-  if (table == "plant") {
-    const Scenario s = OverrideScenario(base, file, {});
-    if (const PlantParameters* paper = s.paper_plant()) {
-      if (const ParameterInfo* info = FindParameter(name)) return paper->*info->member;
-    } else if (const auto* two_chamber = std::get_if<TwoChamberOptions>(&s.plant)) {
-      if (const TwoChamberParameterInfo* info = FindTwoChamberParameter(name))
-        return two_chamber->parameters.*info->member;
+  // A key the file leaves out has the value the run uses: its default (the parameter set's, the
+  // controller kind's, ...), which the writer spells out with every key the run reads.
+  try {
+    const toml::table written = ParseToml(ScenarioToToml(OverrideScenario(base, file, {})), file);
+    if (const toml::table* t = written[table].as_table()) {
+      if (const auto v = (*t)[name].value<double>()) return *v;
     }
+  } catch (const std::invalid_argument&) {
+    // A scenario a file cannot say (a chirp reference): its keys must be in the file.
   }
-  throw ScenarioError(
-      fmt::format("{}: {} has no value to spread around: set it in the scenario file", file, key));
+  throw ScenarioError(fmt::format(
+      "{}: {} has no value to spread around: this scenario does not read it (a sensor under a "
+      "continuous controller, a key of another kind), or its value lives in a form a file "
+      "cannot say",
+      file, key));
 }
 
 }  // namespace hydroservo

@@ -12,9 +12,10 @@
 
 namespace hydroservo {
 
-/// The scenario's TOML table with each (key, value) set, not yet checked as a scenario.
-/// @throws ScenarioError for a key without a table or an integer key given a fraction.
-toml::table OverrideTable(const toml::table& base, const std::string& file,
+/// The scenario's TOML table with each (key, value) set, not yet checked as a scenario (the
+/// reader refuses a fraction for a whole-number key).
+/// @throws ScenarioError for a key without a table.
+toml::table OverrideTable(const toml::table& base,
                           const std::vector<std::pair<std::string, double>>& values);
 
 /// The scenario text (TOML) with each (key, value) set; "" is the built-in default.

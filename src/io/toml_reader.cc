@@ -24,15 +24,19 @@ std::string TomlTableReader::Where(std::string_view key) const {
   return fmt::format("{}: [{}] {}", at, path_, key);
 }
 
-void TomlTableReader::Fail(std::string_view key, const std::string& message) const {
+std::string TomlTableReader::Message(std::string_view key, const std::string& message) const {
   // "[plant] mass_kg = nan must be ...": a message that goes on from the key ("= VALUE ...") or
   // that names the key itself ("mass_kg = ...") reads as one sentence, not "key: = ..." or
   // "key: key = ...".
-  if (message.starts_with("= ")) throw ScenarioError(fmt::format("{} {}", Where(key), message));
+  if (message.starts_with("= ")) return fmt::format("{} {}", Where(key), message);
   const std::string where = Where(key);
   if (message.starts_with(std::string(key) + " ") && where.ends_with(key))
-    throw ScenarioError(where.substr(0, where.size() - key.size()) + message);
-  throw ScenarioError(fmt::format("{}: {}", where, message));
+    return where.substr(0, where.size() - key.size()) + message;
+  return fmt::format("{}: {}", where, message);
+}
+
+void TomlTableReader::Fail(std::string_view key, const std::string& message) const {
+  throw ScenarioError(Message(key, message));
 }
 
 bool TomlTableReader::Has(std::string_view key) const { return table_.contains(key); }
@@ -81,7 +85,7 @@ std::int64_t TomlTableReader::Integer(std::string_view key, std::int64_t fallbac
     value = static_cast<std::int64_t>(f->get());
   if (!value)
     throw WholeNumberError(
-        fmt::format("{}: must be a whole number in [{}, {}]", Where(key), min, max));
+        Message(key, fmt::format("must be a whole number in [{}, {}]", min, max)));
   if (*value < min || *value > max)
     Fail(key, fmt::format("= {} must be in [{}, {}]", *value, min, max));
   return *value;

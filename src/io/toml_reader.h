@@ -54,7 +54,9 @@ class TomlTableReader {
 
   /// "FILE:LINE:COLUMN: [path] key" for messages about a value.
   std::string Where(std::string_view key) const;
-  /// @throws ScenarioError with `message` placed at `key`.
+  /// `message` placed at `key`: "FILE:LINE:COLUMN: [path] key = ... message".
+  std::string Message(std::string_view key, const std::string& message) const;
+  /// @throws ScenarioError with Message(key, message).
   [[noreturn]] void Fail(std::string_view key, const std::string& message) const;
 
  private:

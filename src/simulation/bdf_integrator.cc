@@ -150,6 +150,7 @@ struct BdfIntegrator::Impl {
 
   void Check(int flag, const char* call) {
     if (flag >= 0) return;
+    if (initialised) ReadCounters();  // the work up to the failure, for the error's report
     throw SimulationError(
         fmt::format("CVODE {} failed: {} ({})", call, CVodeGetReturnFlagName(flag), cvode_message),
         t, plant, x,
@@ -158,13 +159,17 @@ struct BdfIntegrator::Impl {
         "double precision allows, or a stiff end-stop contact");
   }
 
-  void SyncCounters() {
+  void ReadCounters() {
     long steps = 0, fails = 0, conv = 0;
     CVodeGetNumSteps(cvode, &steps);
     CVodeGetNumErrTestFails(cvode, &fails);
     CVodeGetNumNonlinSolvConvFails(cvode, &conv);
     counters.steps = before_restart.steps + steps;
     counters.rejected_steps = before_restart.rejected_steps + fails + conv;
+  }
+
+  void SyncCounters() {
+    ReadCounters();
     if (counters.steps > options.max_steps)
       throw SimulationError(fmt::format("more than max_steps = {} steps", options.max_steps), t,
                             plant, x,

@@ -27,7 +27,9 @@ double SpectralRadius(const Eigen::MatrixXd& a) {
 void NoteLightlyDampedStiffMode(const Eigen::VectorXcd& lambda, SolverChoice& c) {
   for (const std::complex<double>& l : lambda) {
     const double radius_per_s = std::abs(l);
-    if (radius_per_s * c.step_scale_s <= kStiffnessLimit) continue;
+    // Faster than the step the accuracy allows: a step may pass over it (the step scale is the
+    // sample period or the output step; CVODE's own steps may be longer still).
+    if (radius_per_s * c.step_scale_s <= 1.0) continue;
     const double damping = -l.real() / radius_per_s;
     if (damping >= kBdf5SectorDamping || radius_per_s <= c.lightly_damped_stiff_mode_rad_s)
       continue;
@@ -102,13 +104,13 @@ SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const Stat
   // At rest, friction's steep slope at v = 0 damps the hydraulic mode; in motion it may ring.
   // One more probe, for the BDF note alone (auto's indices stay the rest probes', and other runs
   // skip its cost): the piston crossing half its stroke in a second.
-  const auto states = plant.states();
-  for (std::size_t i = 0; i < states.size() && requested == SolverMethod::kBdf; ++i)
-    if (states[i].name == "velocity_m_s") {
-      StateVector moving = x0;
-      moving[i] = plant.ranges().half_stroke_m / 1.0;
-      NoteLightlyDampedStiffMode(Eigenvalues(plant.Linearize(0.0, moving, 0.0).a), c);
-    }
+  if (const int velocity = plant.StateIndex("velocity_m_s");
+      requested == SolverMethod::kBdf && velocity >= 0) {
+    const double probe_speed_m_s = plant.ranges().half_stroke_m / 1.0;
+    StateVector moving = x0;
+    moving[static_cast<std::size_t>(velocity)] = probe_speed_m_s;
+    NoteLightlyDampedStiffMode(Eigenvalues(plant.Linearize(0.0, moving, 0.0).a), c);
+  }
   c.stiffness_index = c.spectral_radius_per_s * step_scale_s;
   c.stiffness_index_without_spool = radius_without_spool_per_s * step_scale_s;
   DecideAuto(c, plant, command_held);
@@ -136,12 +138,19 @@ std::string Explain(const SolverChoice& c) {
   std::string line = fmt::format("{} as requested ({}; auto would choose {})",
                                  name(c.method, c.spool_in_closed_form), index,
                                  name(c.auto_method, c.auto_spool_in_closed_form));
-  if (c.method == SolverMethod::kBdf && c.lightly_damped_stiff_mode_rad_s > 0.0)
+  if (c.method == SolverMethod::kBdf && c.lightly_damped_stiff_mode_rad_s > 0.0) {
+    int lowest_order = 5;
+    while (lowest_order > 3 &&
+           c.lightly_damped_stiff_mode_damping < kBdfSectorDamping[lowest_order - 4])
+      --lowest_order;
     line += fmt::format(
-        "; a stiff mode at {:.3g} rad/s with damping ratio {:.2g} lies outside the stability "
-        "sector of BDF's orders 3 to 5, so its errors can exceed the tolerance (rosenbrock is "
-        "A-stable)",
-        c.lightly_damped_stiff_mode_rad_s, c.lightly_damped_stiff_mode_damping);
+        "; a mode at {:.3g} rad/s with damping ratio {:.2g} lies outside the stability sector of "
+        "{}, where bdf's errors measured 10 to 20 times rosenbrock's (A-stable; README, "
+        "Solvers)",
+        c.lightly_damped_stiff_mode_rad_s, c.lightly_damped_stiff_mode_damping,
+        lowest_order == 5 ? std::string("BDF5")
+                          : fmt::format("BDF's orders {} to 5", lowest_order));
+  }
   return line;
 }
 

@@ -25,10 +25,10 @@ struct SolverChoice {
   /// The same over the Jacobian without the spool's rows and columns: the stiffness dopri5 sees
   /// when the spool is advanced in closed form (0 for a plant without a spool).
   double stiffness_index_without_spool = 0.0;
-  /// The fastest stiff mode (|lambda| step_scale_s above kStiffnessLimit) that lies outside
+  /// The fastest mode past the step scale (|lambda| step_scale_s above 1) that lies outside
   /// BDF5's stability sector (damping ratio below kBdf5SectorDamping), and its damping ratio:
   /// 0 when there is none. CVODE's BDF may then miss the tolerance (Explain says so). A moving
-  /// piston is probed too when bdf was asked for.
+  /// piston is probed too when bdf was asked for; other methods see the rest probes' only.
   double lightly_damped_stiff_mode_rad_s = 0.0;
   double lightly_damped_stiff_mode_damping = 1.0;
   /// The run advances the spool in closed form (SolverOptions::spool_in_closed_form).
@@ -50,11 +50,13 @@ inline constexpr double kStiffnessLimit = 8.0;
 /// command change: a valve at 102,760 rad/s with mass 0.0145 kg (15.6 without the spool) costs 34
 /// times the default so and about 220 times under rosenbrock.
 inline constexpr double kClosedFormSpoolStiffnessLimit = 30.0;
-/// BDF of order 5 is A(alpha)-stable with alpha = 51.84 degrees (Hairer & Wanner II, V.2): a
-/// stiff mode of damping ratio below cos(alpha) lies outside its sector, where CVODE's order and
-/// error control leave errors past the tolerance (a 1e-3 kg piston in open loop: its velocity
-/// 9.3e-5 m/s off, 900 times its absolute tolerance, where rosenbrock is 6e-6 off).
-inline constexpr double kBdf5SectorDamping = 0.618;
+/// BDF of orders 3, 4 and 5 is A(alpha)-stable with alpha = 86.03, 73.35 and 51.84 degrees
+/// (Hairer & Wanner II, V.2): a stiff mode of damping ratio below cos(alpha) lies outside that
+/// order's sector, where CVODE's order and error control leave errors past the tolerance (a
+/// 1e-3 kg piston in open loop: its velocity 9.3e-5 m/s off, 900 times its absolute tolerance,
+/// where rosenbrock is 6e-6 off). cos(alpha) by order, from 3.
+inline constexpr double kBdfSectorDamping[] = {0.0692, 0.2865, 0.6179};
+inline constexpr double kBdf5SectorDamping = kBdfSectorDamping[2];
 /// |h lambda| within which classical rk4 is stable: 2.785 on the negative real axis, 2.83 on
 /// the imaginary one; the smaller, rounded down.
 inline constexpr double kRk4StabilityBound = 2.78;

@@ -29,6 +29,20 @@ void Put(std::string& out, const std::optional<double>& v) {
   if (v && std::isfinite(*v)) fmt::format_to(std::back_inserter(out), "{}", *v);
 }
 
+// The scenario with one key changed, checked; an error names the option that changed it (the
+// table it made may not be in the file at all).
+void CheckOneValue(const toml::table& base, const std::string& file, const char* option,
+                   const std::string& key, double value) {
+  const std::string by = fmt::format("{} {}={:g}: ", option, key, value);
+  try {
+    OverrideScenario(base, file, {{key, value}});
+  } catch (const WholeNumberError& e) {
+    throw WholeNumberError(by + e.what());
+  } catch (const ScenarioError& e) {
+    throw ScenarioError(by + e.what());
+  }
+}
+
 }  // namespace
 
 void SweepOptions::Validate() const {
@@ -50,8 +64,8 @@ void SweepOptions::Validate() const {
     if (const auto twice = std::adjacent_find(sorted.begin(), sorted.end()); twice != sorted.end())
       throw std::invalid_argument(
           fmt::format("--vary {}: the value {:g} is given more than once: give each value once "
-                      "(LO:HI:N with HI != LO, or N = 1)",
-                      v.key, *twice));
+                      "(LO:HI:N with HI != LO; one value as --vary {}=V)",
+                      v.key, *twice, v.key));
   }
   for (const Spread& s : spreads)
     if (!(s.relative >= 0.0) || !std::isfinite(s.relative))
@@ -82,7 +96,7 @@ SweepPlan::SweepPlan(const toml::table& base, const std::string& file, const Swe
             "--spread {}={:g}: {} is 0 in {}, and a relative spread around 0 draws only 0: set a "
             "nonzero value in the scenario file, or sweep it with --vary",
             s.key, s.relative, s.key, file));
-      OverrideScenario(base, file, {{s.key, nominal_.back()}});
+      CheckOneValue(base, file, "--spread", s.key, nominal_.back());
       // A whole-number key (bits, samples, a seed) would refuse every draw: refused before the
       // first. A trial value's other rules are the draws' own business.
       try {
@@ -103,7 +117,7 @@ SweepPlan::SweepPlan(const toml::table& base, const std::string& file, const Swe
   // finds a misspelt key or a value outside its rule before the first run.
   size_ = 1;
   for (const Variation& v : o_.grid) {
-    for (double value : v.values) OverrideScenario(base, file, {{v.key, value}});
+    for (double value : v.values) CheckOneValue(base, file, "--vary", v.key, value);
     keys_.push_back(v.key);
     size_ *= static_cast<long>(v.values.size());
   }

@@ -111,6 +111,8 @@ TEST(ScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
   // A continuous controller reads the position exactly: a sensor model would change nothing.
   EXPECT_THAT(ErrorOf("[controller]\nkind = \"pd_continuous\"\n[sensor]\nnoise_std_v = 0.1\n"),
               HasSubstr("s.toml:3:1: sensor: is the potentiometer a sampled controller reads"));
+  EXPECT_THAT(ErrorOf("[controller]\nkind = \"pd_continuous\"\n[sensor]\nnoise_std_v = 0.1\n"),
+              HasSubstr("[controller] kind = \"pd_continuous\" is continuous or open loop"));
 }
 
 TEST(ScenarioFile, MissingFileIsAClearError) {

@@ -247,6 +247,23 @@ TEST(Bdf, NamesAStiffModeOutsideItsStabilitySector) {
   EXPECT_LT(light.lightly_damped_stiff_mode_damping, 0.05);
   EXPECT_NE(Explain(light).find("outside the stability sector of BDF's orders 3 to 5"),
             std::string::npos);
+  // A continuous PD with outputs every 1e-4 s: the mode is past that step too.
+  EXPECT_NEAR(Simulate(Build("mass_kg = 0.00919", "kind = \"pd_continuous\"", 0.01,
+                             "method = \"bdf\"", 1e-4))
+                  .solver.lightly_damped_stiff_mode_rad_s,
+              1.92e4, 0.01e4);
+  // The note is earned: bdf is off there by far more than its tolerance (1e-7 m/s), rosenbrock
+  // not.
+  const auto run = [](const char* method) {
+    return Simulate(Build("mass_kg = 0.00919", kPd, 0.2, fmt::format("method = \"{}\"", method)));
+  };
+  const SimulationResult reference = run("dopri5");
+  double at_s = 0.0;
+  const double bdf_gap = MaxGap(run("bdf").signals, reference.signals, "velocity_m_s", &at_s);
+  EXPECT_GT(bdf_gap, 1e-5) << at_s;
+  EXPECT_LT(MaxGap(run("rosenbrock").signals, reference.signals, "velocity_m_s", &at_s),
+            bdf_gap / 3.0)
+      << at_s;
   // The bulk-modulus corner's stiff modes are well damped (bdf is 5e-8 m off rk4 there); the
   // default is not stiff; and the note is bdf's alone.
   const SolverChoice oil = Simulate(Build(kStiffOil, kPd, 0.01, "method = \"bdf\"")).solver;

@@ -81,6 +81,13 @@ TEST(Sweep, ARunThatStopsNamesTheSolverThatRan) {
   EXPECT_EQ(rows[0].steps, 51);  // the step past the limit stopped it
   EXPECT_TRUE(rows[1].error.empty());
   EXPECT_EQ(rows[1].solver, "dopri5");
+  // CVODE stops inside its own call: the counts are its, up to there.
+  const toml::table bdf = ParseToml("[solver]\nmethod = \"bdf\"\n", "s.toml");
+  o.grid = {{"solver.max_steps", {5.0}}};
+  const std::vector<SweepRow> stopped = Rows(bdf, o);
+  ASSERT_EQ(stopped.size(), 1u);
+  EXPECT_EQ(stopped[0].solver, "bdf");
+  EXPECT_GE(stopped[0].steps, 5);
 }
 
 TEST(Sweep, SameTableWhateverTheJobsAndTheShards) {
@@ -146,6 +153,9 @@ TEST(Sweep, AStudyThatCannotMeanWhatItSaysIsRefused) {
   EXPECT_THAT(message("[sensor]\nadc_bits = 12\n", o),
               ::testing::HasSubstr("--spread sensor.adc_bits=0.1: sensor.adc_bits takes whole "
                                    "numbers"));
+  // A real-valued key the file writes without a decimal point is drawn.
+  o.spreads = {{"plant.mass_kg", 0.1}};
+  EXPECT_EQ(message("[plant]\nmass_kg = 5\n", o), "accepted");
   // A real-valued key whose trial value (0.61 + 0.5) breaks another rule (<= 1) is still drawn.
   o.spreads = {{"plant.discharge_coefficient", 0.01}};
   EXPECT_EQ(message("", o), "accepted");
