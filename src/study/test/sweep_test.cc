@@ -41,8 +41,9 @@ TEST(Sweep, EveryKeyAndValueIsCheckedBeforeTheFirstRun) {
   int runs = 0;
   const auto count = [&](SweepRow&) { ++runs; };
   EXPECT_THAT([&] { RunSweep(base, "s.toml", SweepPlan(base, "s.toml", o), o, count); },
-              ::testing::ThrowsMessage<ScenarioError>(
-                  ::testing::HasSubstr("mass_kg = -1 kg violates the rule > 0")));
+              ::testing::ThrowsMessage<ScenarioError>(::testing::HasSubstr(
+                  "--vary plant.mass_kg=-1: s.toml: [plant] mass_kg: parameter mass_kg = -1 kg "
+                  "violates the rule > 0")));
   o.grid = {{"plant.mas_kg", {5.0}}};
   EXPECT_THAT([&] { RunSweep(base, "s.toml", SweepPlan(base, "s.toml", o), o, count); },
               ::testing::ThrowsMessage<ScenarioError>(
@@ -153,6 +154,13 @@ TEST(Sweep, AStudyThatCannotMeanWhatItSaysIsRefused) {
   EXPECT_THAT(message("[sensor]\nadc_bits = 12\n", o),
               ::testing::HasSubstr("--spread sensor.adc_bits=0.1: sensor.adc_bits takes whole "
                                    "numbers"));
+  // A key the file leaves out is drawn around its default (Kp 1000 V/m); one the scenario does not
+  // read has none.
+  o.spreads = {{"controller.kp_v_per_m", 0.1}};
+  EXPECT_EQ(message("", o), "accepted");
+  o.spreads = {{"sensor.noise_std_v", 0.1}};
+  EXPECT_THAT(message("[controller]\nkind = \"pd_continuous\"\n", o),
+              ::testing::HasSubstr("sensor.noise_std_v has no value to spread around"));
   // A real-valued key the file writes without a decimal point is drawn.
   o.spreads = {{"plant.mass_kg", 0.1}};
   EXPECT_EQ(message("[plant]\nmass_kg = 5\n", o), "accepted");
