@@ -503,6 +503,12 @@ check "a press force above the stall force A1 P_s is refused" \
 printf '[plant]\nkind = "two_chamber"\n[controller]\nkind = "open_loop"\n[command]\nkind = "step"\n' >"$work/two_open.toml"
 run tune "$work/two_open.toml"
 check "tune of a kind with no PD/PID gains asks for --controller" fails_with 'kind = "open_loop" has no PD or PID gains to tune; give --controller pd or pid'
+printf '[controller]\nkind = "open_loop"\n[command]\nkind = "sine"\namplitude_v = 20\nfrequency_hz = 1\n' >"$work/open_20v.toml"
+run simulate "$work/open_20v.toml" --out "$work/open_20v"
+check "an open-loop command past the valve's full opening is warned, the run kept" \
+  eval '[ "$code" -eq 0 ] && grep -q "warning: \[command\] reaches -20 V at t = 0.75 s, beyond the valve.s full opening at +-10 V" "$work/err"'
+run simulate "$examples/paper_open_loop_sine.toml" --out "$work/open_sine"
+check "a command within the valve's opening is not warned" not grep -q "warning" "$work/err"
 run params --kind two_chamber --set paper-table1
 check "params refuses a parameter set for the two-chamber plant" fails_with 'the two_chamber plant has none'
 
