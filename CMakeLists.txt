@@ -137,6 +137,7 @@ add_library(hydroservo_core STATIC
   src/simulation/scenario.cc
   src/simulation/simulator.cc
   src/simulation/components.cc
+  src/simulation/scenario_firmware.cc
   src/simulation/signal_log.cc
   src/simulation/metrics.cc
   src/simulation/force_metrics.cc
@@ -259,6 +260,9 @@ if(HYDROSERVO_BUILD_TESTS)
   # The command line as a user runs it: exit codes, messages, output files.
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
                             $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+  # README's layout: no folder includes one above it.
+  add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/layering_test.sh
+                                 ${CMAKE_CURRENT_SOURCE_DIR}/src)
   # Memory flat in the number of runs; ASan's quarantine would measure itself, not the sweep.
   if(NOT HYDROSERVO_SANITIZE)
     add_test(NAME sweep_memory COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/sweep_memory_test.sh

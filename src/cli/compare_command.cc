@@ -8,10 +8,10 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "control/firmware_report.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "report/render.h"
+#include "simulation/scenario_firmware.h"
 #include "study/compare.h"
 
 namespace hydroservo::cli {

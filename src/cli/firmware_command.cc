@@ -16,6 +16,7 @@
 #include "io/scenario_file.h"
 #include "io/toml_reader.h"
 #include "simulation/components.h"
+#include "simulation/scenario_firmware.h"
 
 namespace hydroservo::cli {
 namespace {

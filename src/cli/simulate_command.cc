@@ -18,6 +18,7 @@
 #include "simulation/components.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
+#include "simulation/scenario_firmware.h"
 #include "simulation/simulator.h"
 
 namespace hydroservo::cli {

@@ -14,18 +14,6 @@ std::string Percent(double relative_error) {
 
 }  // namespace
 
-std::optional<MicrocontrollerLawOptions> FirmwareLaw(const ControllerOptions& c) {
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&c)) return AsLaw(*m);
-  if (const auto* m = std::get_if<MicrocontrollerLawOptions>(&c)) return *m;
-  return std::nullopt;
-}
-
-FirmwareGains OnlyKindKeys(const ControllerOptions& c, FirmwareGains g) {
-  if (std::holds_alternative<MicrocontrollerPdOptions>(c))
-    std::erase_if(g.report, [](const GainQuantization& q) { return q.key == "ki_v_per_m_s"; });
-  return g;
-}
-
 std::string FirmwareReportTable(const FirmwareGains& g, const std::string& indent) {
   std::string out = fmt::format("{}{:<42} {:>12} {:>17} {:>14} {:>9}\n", indent, "key (unit)",
                                 "requested", "firmware", "stands for", "error");

@@ -4,15 +4,9 @@
 #include "io/metrics_json.h"
 #include "simulation/components.h"
 #include "simulation/force_metrics.h"
+#include "simulation/scenario_firmware.h"
 
 namespace hydroservo {
-
-std::optional<FirmwareGains> RunFirmwareGains(const Scenario& s) {
-  const std::optional<MicrocontrollerLawOptions> law = FirmwareLaw(s.controller);
-  if (!law || !law->firmware) return std::nullopt;
-  return OnlyKindKeys(s.controller,
-                      FirmwareGainsFor(*law, s.sensor, MakePlant(s)->ranges().half_stroke_m));
-}
 
 nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult& r,
                                       const RunMetrics& m) {

@@ -13,9 +13,6 @@
 
 namespace hydroservo {
 
-/// The firmware's gains when the scenario runs it (firmware = true), else none.
-std::optional<FirmwareGains> RunFirmwareGains(const Scenario& s);
-
 /// The run's metrics and solver counters, the controller with every gain it ran with (and the
 /// firmware's quantization when it ran), and a two-chamber run's chamber pressures and forces.
 nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult& r,

@@ -15,9 +15,9 @@
 #include <fmt/format.h>
 
 #include "control/firmware_report.h"
-#include "io/run_metrics_json.h"
 #include "io/scenario_override.h"
 #include "io/toml_reader.h"
+#include "simulation/scenario_firmware.h"
 #include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
 

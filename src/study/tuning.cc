@@ -13,6 +13,7 @@
 #include "linear/pole_placement.h"
 #include "simulation/components.h"
 #include "simulation/metrics.h"
+#include "simulation/scenario_firmware.h"
 #include "study/compare.h"
 
 namespace hydroservo {
@@ -184,9 +185,9 @@ ControllerOptions RunController(const ControllerOptions& c) {
 
 // The sampled law's options of a controller, for the firmware's formats; null without firmware.
 std::optional<MicrocontrollerLawOptions> FirmwareLawOf(const ControllerOptions& c) {
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&c); m && m->firmware) return AsLaw(*m);
-  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c); l && l->firmware) return *l;
-  return std::nullopt;
+  std::optional<MicrocontrollerLawOptions> law = FirmwareLaw(c);
+  if (law && !law->firmware) law.reset();
+  return law;
 }
 
 struct Timing {

@@ -17,10 +17,10 @@ extern "C" {
 #include "hs_pid.h"
 }
 
-#include "control/firmware_report.h"
 #include "io/scenario_file.h"
 #include "sensors/potentiometer.h"
 #include "simulation/components.h"
+#include "simulation/scenario_firmware.h"
 #include "simulation/simulator.h"
 
 namespace {
