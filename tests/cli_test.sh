@@ -101,6 +101,19 @@ check "a sweep's solver column names plain dopri5" grep -q ',dopri5,' "$work/swe
 run sweep --vary plant.valve_natural_frequency_rad_s=102760 --plot none --json --out "$work/sweep_valve_json"
 check "sweep --json rows name the solver and its steps" grep -q '"solver": "dopri5+spool"' "$work/out"
 check "sweep --json rows give the steps" grep -q '"steps": [0-9]' "$work/out"
+check "sweep --json rows hold every metric sweep.csv has, with the same values" python3 -c '
+import csv, json, math, sys
+rows = json.load(open(sys.argv[1]))
+table = list(csv.DictReader(open(sys.argv[2])))
+assert len(rows) == len(table) == 1
+for key, cell in table[0].items():
+    if key in ("run", "error"):
+        continue
+    value = rows[0][key]
+    assert (cell == "") == (value is None), (key, cell, value)
+    if cell and key != "solver":
+        assert math.isclose(float(cell), float(value), rel_tol=1e-15), (key, cell, value)
+' "$work/out" "$work/sweep_valve_json/sweep.csv"
 printf '[plant]\nvalve_damping_ratio = -1\n' >"$work/ratio.toml"
 run simulate "$work/ratio.toml"
 check "a ratio's violation prints no unit 1" fails_with 'valve_damping_ratio = -1 violates the rule in (0, 1e+06\]'

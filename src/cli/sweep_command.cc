@@ -139,21 +139,28 @@ Figure ResponsesFigure(const std::vector<std::string>& keys, const std::vector<S
 }
 
 nlohmann::ordered_json RowJson(const std::vector<std::string>& keys, const SweepRow& r) {
+  // Null where sweep.csv leaves the cell empty: no value, or one withheld as NaN.
   const auto or_null = [](const std::optional<double>& v) {
-    return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+    return v && std::isfinite(*v) ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
   };
   nlohmann::ordered_json row{{"run", r.index}};
   for (std::size_t k = 0; k < keys.size(); ++k) row[keys[k]] = r.values[k];
   row["ok"] = r.metrics.has_value();
-  row["solver"] = r.solver;  // empty for a failed run
+  row["solver"] = r.solver;  // empty for a run refused before it started
   row["steps"] = r.steps;
   row["rhs_evaluations"] = r.rhs_evaluations;
   if (r.metrics) {
-    row["rise_time_s"] = or_null(r.metrics->rise_time_s);
-    row["settling_time_s"] = or_null(r.metrics->settling_time_s);
-    row["overshoot_percent"] = or_null(r.metrics->overshoot_percent);
-    row["max_abs_load_pressure_pa"] = r.metrics->max_abs_load_pressure_pa;
-    row["final_position_m"] = r.metrics->final_position_m;
+    // sweep.csv's metric columns, in its order.
+    const RunMetrics& m = *r.metrics;
+    row["rise_time_s"] = or_null(m.rise_time_s);
+    row["settling_time_s"] = or_null(m.settling_time_s);
+    row["overshoot_percent"] = or_null(m.overshoot_percent);
+    row["steady_state_error_m"] = or_null(m.steady_state_error_m);
+    row["peak_speed_m_s"] = or_null(m.peak_speed_m_s);
+    row["max_abs_load_pressure_pa"] = or_null(m.max_abs_load_pressure_pa);
+    row["final_position_m"] = or_null(m.final_position_m);
+    row["rms_tracking_error_m"] = or_null(m.rms_tracking_error_m);
+    row["max_tracking_error_m"] = or_null(m.max_tracking_error_m);
   } else {
     row["error"] = r.error;
   }
