@@ -519,7 +519,10 @@ check "tune of a kind with no PD/PID gains asks for --controller" fails_with 'ki
 printf '[controller]\nkind = "open_loop"\n[command]\nkind = "sine"\namplitude_v = 20\nfrequency_hz = 1\n' >"$work/open_20v.toml"
 run simulate "$work/open_20v.toml" --out "$work/open_20v"
 check "an open-loop command past the valve's full opening is warned, the run kept" \
-  eval '[ "$code" -eq 0 ] && grep -q "warning: \[command\] reaches -20 V at t = 0.75 s, beyond the valve.s full opening at +-10 V" "$work/err"'
+  eval '[ "$code" -eq 0 ] && grep -q "warning: \[command\] spans \[-20, 20\] V over the run, beyond the valve.s full opening at +-10 V" "$work/err"'
+run sweep "$examples/paper_open_loop_sine.toml" --vary command.amplitude_v=2,12 --plot none --out "$work/open_sweep"
+check "a sweep warns of the command its valve clips, as simulate does" \
+  grep -q "warning: 1 of the 2 run(s) that finished have a warning .* run 1: \[command\] spans \[-12, 12\] V" "$work/err"
 run simulate "$examples/paper_open_loop_sine.toml" --out "$work/open_sine"
 check "a command within the valve's opening is not warned" not grep -q "warning" "$work/err"
 run params --kind two_chamber --set paper-table1
@@ -643,7 +646,7 @@ check "Kd = 0.001 quantizing to zero is warned on stderr" \
 check "metrics.json has the firmware report" grep -q '"field": "kd_q4"' "$work/fw_kd/metrics.json"
 run sweep "$work/fw_kd.toml" --vary plant.mass_kg=9,10 --plot none --out "$work/fw_kd_sweep"
 check "a sweep warns of the gain its firmware runs without, as simulate does" \
-  grep -q "warning: firmware: 2 of the 2 run(s) that finished have a gain .* run 0: kd_v_s_per_m = 0.001 V s/m quantizes to 0" "$work/err"
+  grep -q "warning: 2 of the 2 run(s) that finished have a warning .* run 0: firmware: kd_v_s_per_m = 0.001 V s/m quantizes to 0" "$work/err"
 run simulate "$examples/paper_mcu.toml" --out "$work/no_fw"
 check "no firmware report without the firmware" not grep -q "firmware" "$work/out"
 printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\n\nkp_v_per_m = 1e7\n' >"$work/fw_kp.toml"

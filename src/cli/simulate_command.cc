@@ -183,20 +183,8 @@ int Run(const SimulateOptions& o) {
   if (firmware)
     for (const std::string& w : FirmwareWarnings(*firmware))
       std::fprintf(stderr, "hydroservo: warning: firmware: %s\n", w.c_str());
-  // The plant clips an open-loop command past the valve's full opening; signals.csv keeps the
-  // command as given, so the run is not the response to it.
-  if (const auto* open = std::get_if<OpenLoopOptions>(&s.controller)) {
-    const ValueRange r = open->command_v.Range(s.duration_s);
-    const double max_v = MakePlant(s)->ranges().max_command_v;
-    if (r.low < -max_v || r.high > max_v) {
-      const bool low = r.low < -max_v;
-      std::fprintf(stderr,
-                   "hydroservo: warning: [command] reaches %g V at t = %g s, beyond the valve's "
-                   "full opening at +-%g V (plant max_command_v): the valve gets +-%g V there, "
-                   "signals.csv's command_v the command as given\n",
-                   low ? r.low : r.high, low ? r.low_at_s : r.high_at_s, max_v, max_v);
-    }
-  }
+  if (const std::optional<std::string> w = ClippedCommandWarning(s))
+    std::fprintf(stderr, "hydroservo: warning: %s\n", w->c_str());
   const std::optional<ForceMetrics> force = ComputeForceMetrics(r.signals, PressDwell(s));
   const std::string metrics = RunMetricsJson(s, r, m).dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.

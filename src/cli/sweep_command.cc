@@ -264,12 +264,12 @@ int Run(SweepCliOptions o) {
   if (!figures.empty()) progress.Stage("drawing the figures");
   if (!figures.empty()) RenderFigures(figures, o.out);
   progress.Clear();
-  // As simulate warns, once for the study: its rows hold gains the firmware did not run.
+  // What simulate warns of, once for the study: rows that hold values the run did not use (a
+  // gain the firmware dropped, a command the valve clipped).
   if (warned > 0)
     std::fprintf(stderr,
-                 "hydroservo: warning: firmware: %ld of the %ld run(s) that finished have a gain "
-                 "the firmware drops or moves by more than 1 %% (the table holds the requested "
-                 "gains); %s\n",
+                 "hydroservo: warning: %ld of the %ld run(s) that finished have a warning "
+                 "`simulate` gives (the table holds the values as asked); %s\n",
                  warned, done.runs - done.failed, first_warning.c_str());
 
   if (o.json) {
@@ -306,7 +306,7 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
                   "none; summary: rise, overshoot and settling of every run against the first "
                   "key; all: also the responses of the first 20 runs")
       ->capture_default_str();
-  cmd->add_flag("--json", o->json, "print the rows as JSON");
+  cmd->add_flag("--json", o->json, "print the rows as JSON")->excludes("--merge");
   AddQuietFlag(*cmd, o->quiet);
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }

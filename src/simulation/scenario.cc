@@ -85,6 +85,19 @@ void Scenario::Validate() const {
   AbsoluteTolerances(*this, states);
 }
 
+std::optional<std::string> ClippedCommandWarning(const Scenario& s) {
+  const auto* open = std::get_if<OpenLoopOptions>(&s.controller);
+  if (open == nullptr) return std::nullopt;
+  const ValueRange r = open->command_v.Range(s.duration_s);
+  const double max_v = MakePlant(s)->ranges().max_command_v;
+  if (r.low >= -max_v && r.high <= max_v) return std::nullopt;
+  return fmt::format(
+      "[command] spans [{:g}, {:g}] V over the run, beyond the valve's full opening at +-{:g} V "
+      "(plant max_command_v): the valve gets at most that, signals.csv's command_v the command "
+      "as given",
+      r.low, r.high, max_v);
+}
+
 Scenario DefaultScenario() { return Scenario{}; }
 
 }  // namespace hydroservo

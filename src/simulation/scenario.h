@@ -2,6 +2,8 @@
 // One run's description: plant, sensor, controller, reference, solver. A value: sweeps copy and
 // change it.
 
+#include <optional>
+#include <string>
 #include <variant>
 
 #include "control/continuous_pd.h"
@@ -77,6 +79,10 @@ struct Scenario {
     return closed_loop() && !std::holds_alternative<PressCycleOptions>(controller);
   }
 };
+
+/// An open-loop command past the valve's full opening, which the plant clips (the run is then not
+/// the response to the command it names): the warning's text, else nullopt.
+std::optional<std::string> ClippedCommandWarning(const Scenario& s);
 
 /// The paper's closed loop: "paper-5.2", microcontroller PD with Kp = 10 V/cm, Kd = 0.074
 /// V/(cm/s) at 1 kHz with one sample of delay and 10-bit ADC and PWM, 39 mm step, 1 s.

@@ -27,9 +27,8 @@ double SpectralRadius(const Eigen::MatrixXd& a) {
 void NoteLightlyDampedStiffMode(const Eigen::VectorXcd& lambda, SolverChoice& c) {
   for (const std::complex<double>& l : lambda) {
     const double radius_per_s = std::abs(l);
-    // Faster than the step the accuracy allows: a step may pass over it (the step scale is the
-    // sample period or the output step; CVODE's own steps may be longer still).
-    if (radius_per_s * c.step_scale_s <= 1.0) continue;
+    // CVODE's steps are its own, whatever the sample period or output step: any ringing mode.
+    if (!(radius_per_s > 0.0)) continue;
     const double damping = -l.real() / radius_per_s;
     if (damping >= kBdf5SectorDamping || radius_per_s <= c.lightly_damped_stiff_mode_rad_s)
       continue;
@@ -145,8 +144,8 @@ std::string Explain(const SolverChoice& c) {
       --lowest_order;
     line += fmt::format(
         "; a mode at {:.3g} rad/s with damping ratio {:.2g} lies outside the stability sector of "
-        "{}, where bdf's errors measured 10 to 20 times rosenbrock's (A-stable; README, "
-        "Solvers)",
+        "{}, where its errors can pass the tolerance many times over (rosenbrock is A-stable; "
+        "README, Solvers)",
         c.lightly_damped_stiff_mode_rad_s, c.lightly_damped_stiff_mode_damping,
         lowest_order == 5 ? std::string("BDF5")
                           : fmt::format("BDF's orders {} to 5", lowest_order));

@@ -25,10 +25,10 @@ struct SolverChoice {
   /// The same over the Jacobian without the spool's rows and columns: the stiffness dopri5 sees
   /// when the spool is advanced in closed form (0 for a plant without a spool).
   double stiffness_index_without_spool = 0.0;
-  /// The fastest mode past the step scale (|lambda| step_scale_s above 1) that lies outside
-  /// BDF5's stability sector (damping ratio below kBdf5SectorDamping), and its damping ratio:
-  /// 0 when there is none. CVODE's BDF may then miss the tolerance (Explain says so). A moving
-  /// piston is probed too when bdf was asked for; other methods see the rest probes' only.
+  /// The fastest mode that lies outside BDF5's stability sector (damping ratio below
+  /// kBdf5SectorDamping), and its damping ratio: 0 when there is none. CVODE's BDF may then miss
+  /// the tolerance (Explain says so). A moving piston is probed too when bdf was asked for; other
+  /// methods see the rest probes' only.
   double lightly_damped_stiff_mode_rad_s = 0.0;
   double lightly_damped_stiff_mode_damping = 1.0;
   /// The run advances the spool in closed form (SolverOptions::spool_in_closed_form).

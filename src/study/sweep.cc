@@ -161,7 +161,9 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     row.rhs_evaluations = r.counters.rhs_evaluations;
     row.solver = SolverName(r.counters.method, r.counters.spool_in_closed_form);
     if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
-      row.warnings = FirmwareWarnings(*firmware);
+      for (const std::string& w : FirmwareWarnings(*firmware))
+        row.warnings.push_back("firmware: " + w);
+    if (const std::optional<std::string> w = ClippedCommandWarning(s)) row.warnings.push_back(*w);
     if (keep_signals) row.signals = std::move(r.signals);
   } catch (const SimulationError& e) {
     row.error = e.what();

@@ -73,7 +73,8 @@ struct SweepRow {
   /// rosenbrock, bdf or rk4; empty for a run refused before it started.
   std::string solver;
   std::string error;
-  /// What `simulate` warns of for this run: a gain the firmware drops or moves by over 1 %.
+  /// What `simulate` warns of for this run: a gain the firmware drops or moves by over 1 %, an
+  /// open-loop command the valve clips.
   std::vector<std::string> warnings;
   SignalLog signals;  ///< empty unless index < keep_signals_of_first
 };

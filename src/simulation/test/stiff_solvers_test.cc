@@ -247,7 +247,7 @@ TEST(Bdf, NamesAStiffModeOutsideItsStabilitySector) {
   EXPECT_LT(light.lightly_damped_stiff_mode_damping, 0.05);
   EXPECT_NE(Explain(light).find("outside the stability sector of BDF's orders 3 to 5"),
             std::string::npos);
-  // A continuous PD with outputs every 1e-4 s: the mode is past that step too.
+  // A continuous PD with outputs every 1e-4 s: CVODE's steps are its own, the note stays.
   EXPECT_NEAR(Simulate(Build("mass_kg = 0.00919", "kind = \"pd_continuous\"", 0.01,
                              "method = \"bdf\"", 1e-4))
                   .solver.lightly_damped_stiff_mode_rad_s,
@@ -264,11 +264,16 @@ TEST(Bdf, NamesAStiffModeOutsideItsStabilitySector) {
   EXPECT_LT(MaxGap(run("rosenbrock").signals, reference.signals, "velocity_m_s", &at_s),
             bdf_gap / 3.0)
       << at_s;
-  // The bulk-modulus corner's stiff modes are well damped (bdf is 5e-8 m off rk4 there); the
-  // default is not stiff; and the note is bdf's alone.
+  // The bulk-modulus corner's modes are well damped (bdf is 5e-8 m off rk4 there). The default's
+  // hydraulic mode, damping ratio 0.5, leaves BDF5's sector alone (bdf's position is 4.3e-8 m off
+  // dopri5 there, rosenbrock's 4.5e-10 m). The note is bdf's alone.
   const SolverChoice oil = Simulate(Build(kStiffOil, kPd, 0.01, "method = \"bdf\"")).solver;
   EXPECT_EQ(oil.lightly_damped_stiff_mode_rad_s, 0.0);
-  EXPECT_EQ(Simulate(DefaultScenario()).solver.lightly_damped_stiff_mode_rad_s, 0.0);
+  Scenario default_bdf = DefaultScenario();
+  default_bdf.solver.method = SolverMethod::kBdf;
+  const SolverChoice def = Simulate(default_bdf).solver;
+  EXPECT_NEAR(def.lightly_damped_stiff_mode_rad_s, 621.0, 1.0);
+  EXPECT_NE(Explain(def).find("outside the stability sector of BDF5,"), std::string::npos);
   const SolverChoice ros =
       Simulate(Build("mass_kg = 0.00919", kPd, 0.01, "method = \"rosenbrock\"")).solver;
   EXPECT_EQ(Explain(ros).find("stability sector"), std::string::npos);
