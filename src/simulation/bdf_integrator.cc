@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -151,9 +153,12 @@ struct BdfIntegrator::Impl {
   void Check(int flag, const char* call) {
     if (flag >= 0) return;
     if (initialised) ReadCounters();  // the work up to the failure, for the error's report
+    // SUNDIALS 6 returns the name in memory of its malloc, the caller's to free.
+    const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag),
+                                                           &std::free);
     throw SimulationError(
-        fmt::format("CVODE {} failed: {} ({})", call, CVodeGetReturnFlagName(flag), cvode_message),
-        t, plant, x,
+        fmt::format("CVODE {} failed: {} ({})", call, name ? name.get() : "?", cvode_message), t,
+        plant, x,
         "a right-hand side CVODE's Newton iteration cannot follow (a "
         "discontinuity the model does not smooth), tolerances tighter than "
         "double precision allows, or a stiff end-stop contact");
