@@ -180,11 +180,8 @@ int Run(const SimulateOptions& o) {
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
   const std::optional<FirmwareGains> firmware = RunFirmwareGains(s);
   // On stderr: a gain the firmware drops or moves by more than 1 % runs another loop.
-  if (firmware)
-    for (const std::string& w : FirmwareWarnings(*firmware))
-      std::fprintf(stderr, "hydroservo: warning: firmware: %s\n", w.c_str());
-  if (const std::optional<std::string> w = ClippedCommandWarning(s))
-    std::fprintf(stderr, "hydroservo: warning: %s\n", w->c_str());
+  for (const std::string& w : RunWarnings(s))
+    std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   const std::optional<ForceMetrics> force = ComputeForceMetrics(r.signals, PressDwell(s));
   const std::string metrics = RunMetricsJson(s, r, m).dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.

@@ -15,9 +15,9 @@ nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult&
   j["solver"]["requested"] = ToString(s.solver.method);
   j["solver"]["stiffness_index"] = r.solver.stiffness_index;
   // bdf's note of the summary line, for scripts (simulation/solver_choice.h).
-  if (r.solver.method == SolverMethod::kBdf && r.solver.lightly_damped_stiff_mode_rad_s > 0.0) {
-    j["solver"]["lightly_damped_mode_rad_s"] = r.solver.lightly_damped_stiff_mode_rad_s;
-    j["solver"]["lightly_damped_mode_damping"] = r.solver.lightly_damped_stiff_mode_damping;
+  if (r.solver.method == SolverMethod::kBdf && r.solver.lightly_damped_mode_rad_s > 0.0) {
+    j["solver"]["lightly_damped_mode_rad_s"] = r.solver.lightly_damped_mode_rad_s;
+    j["solver"]["lightly_damped_mode_damping"] = r.solver.lightly_damped_mode_damping;
   }
   // Only when it ran (auto on a valve far faster than the hydraulics): other files keep their keys.
   if (r.counters.spool_in_closed_form) j["solver"]["spool_in_closed_form"] = true;

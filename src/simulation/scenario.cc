@@ -6,8 +6,10 @@
 
 #include <fmt/format.h>
 
+#include "control/firmware_report.h"
 #include "model/spool_valve.h"
 #include "simulation/components.h"
+#include "simulation/scenario_firmware.h"
 #include "simulation/solver_choice.h"
 
 namespace hydroservo {
@@ -85,17 +87,21 @@ void Scenario::Validate() const {
   AbsoluteTolerances(*this, states);
 }
 
-std::optional<std::string> ClippedCommandWarning(const Scenario& s) {
+std::vector<std::string> RunWarnings(const Scenario& s) {
+  std::vector<std::string> out;
+  if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
+    for (const std::string& w : FirmwareWarnings(*firmware)) out.push_back("firmware: " + w);
   const auto* open = std::get_if<OpenLoopOptions>(&s.controller);
-  if (open == nullptr) return std::nullopt;
+  if (open == nullptr) return out;
   const ValueRange r = open->command_v.Range(s.duration_s);
   const double max_v = MakePlant(s)->ranges().max_command_v;
-  if (r.low >= -max_v && r.high <= max_v) return std::nullopt;
-  return fmt::format(
+  if (r.low >= -max_v && r.high <= max_v) return out;
+  out.push_back(fmt::format(
       "[command] spans [{:g}, {:g}] V over the run, beyond the valve's full opening at +-{:g} V "
       "(plant max_command_v): the valve gets at most that, signals.csv's command_v the command "
       "as given",
-      r.low, r.high, max_v);
+      r.low, r.high, max_v));
+  return out;
 }
 
 Scenario DefaultScenario() { return Scenario{}; }

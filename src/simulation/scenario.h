@@ -2,9 +2,9 @@
 // One run's description: plant, sensor, controller, reference, solver. A value: sweeps copy and
 // change it.
 
-#include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "control/continuous_pd.h"
 #include "control/microcontroller_pd.h"
@@ -80,9 +80,10 @@ struct Scenario {
   }
 };
 
-/// An open-loop command past the valve's full opening, which the plant clips (the run is then not
-/// the response to the command it names): the warning's text, else nullopt.
-std::optional<std::string> ClippedCommandWarning(const Scenario& s);
+/// What simulate and sweep warn of for a run of s, whose record then holds values the run did not
+/// use: a gain the firmware drops or moves by over 1 % ("firmware: ..."), an open-loop command
+/// past the valve's full opening, which the plant clips.
+std::vector<std::string> RunWarnings(const Scenario& s);
 
 /// The paper's closed loop: "paper-5.2", microcontroller PD with Kp = 10 V/cm, Kd = 0.074
 /// V/(cm/s) at 1 kHz with one sample of delay and 10-bit ADC and PWM, 39 mm step, 1 s.

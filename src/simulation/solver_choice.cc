@@ -23,17 +23,16 @@ double SpectralRadius(const Eigen::MatrixXd& a) {
   return lambda.size() == 0 ? 0.0 : lambda.cwiseAbs().maxCoeff();
 }
 
-// Keeps in c the fastest stiff mode of `lambda` outside BDF5's stability sector.
-void NoteLightlyDampedStiffMode(const Eigen::VectorXcd& lambda, SolverChoice& c) {
+// Keeps in c the fastest mode of `lambda` outside BDF5's stability sector.
+void NoteLightlyDampedMode(const Eigen::VectorXcd& lambda, SolverChoice& c) {
   for (const std::complex<double>& l : lambda) {
     const double radius_per_s = std::abs(l);
     // CVODE's steps are its own, whatever the sample period or output step: any ringing mode.
     if (!(radius_per_s > 0.0)) continue;
     const double damping = -l.real() / radius_per_s;
-    if (damping >= kBdf5SectorDamping || radius_per_s <= c.lightly_damped_stiff_mode_rad_s)
-      continue;
-    c.lightly_damped_stiff_mode_rad_s = radius_per_s;
-    c.lightly_damped_stiff_mode_damping = damping;
+    if (damping >= kBdf5SectorDamping || radius_per_s <= c.lightly_damped_mode_rad_s) continue;
+    c.lightly_damped_mode_rad_s = radius_per_s;
+    c.lightly_damped_mode_damping = damping;
   }
 }
 
@@ -95,20 +94,20 @@ SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const Stat
     const Eigen::VectorXcd lambda = Eigenvalues(a);
     if (lambda.size() > 0)
       c.spectral_radius_per_s = std::max(c.spectral_radius_per_s, lambda.cwiseAbs().maxCoeff());
-    NoteLightlyDampedStiffMode(lambda, c);
+    if (requested == SolverMethod::kBdf) NoteLightlyDampedMode(lambda, c);
     if (spool)
       radius_without_spool_per_s = std::max(
           radius_without_spool_per_s, SpectralRadius(WithoutSpool(a, spool->position_index())));
   }
   // At rest, friction's steep slope at v = 0 damps the hydraulic mode; in motion it may ring.
-  // One more probe, for the BDF note alone (auto's indices stay the rest probes', and other runs
-  // skip its cost): the piston crossing half its stroke in a second.
+  // One more probe, for the BDF note alone (auto's indices stay the rest probes'): the piston
+  // crossing half its stroke in a second.
   if (const int velocity = plant.StateIndex("velocity_m_s");
       requested == SolverMethod::kBdf && velocity >= 0) {
     const double probe_speed_m_s = plant.ranges().half_stroke_m / 1.0;
     StateVector moving = x0;
     moving[static_cast<std::size_t>(velocity)] = probe_speed_m_s;
-    NoteLightlyDampedStiffMode(Eigenvalues(plant.Linearize(0.0, moving, 0.0).a), c);
+    NoteLightlyDampedMode(Eigenvalues(plant.Linearize(0.0, moving, 0.0).a), c);
   }
   c.stiffness_index = c.spectral_radius_per_s * step_scale_s;
   c.stiffness_index_without_spool = radius_without_spool_per_s * step_scale_s;
@@ -137,16 +136,15 @@ std::string Explain(const SolverChoice& c) {
   std::string line = fmt::format("{} as requested ({}; auto would choose {})",
                                  name(c.method, c.spool_in_closed_form), index,
                                  name(c.auto_method, c.auto_spool_in_closed_form));
-  if (c.method == SolverMethod::kBdf && c.lightly_damped_stiff_mode_rad_s > 0.0) {
+  if (c.method == SolverMethod::kBdf && c.lightly_damped_mode_rad_s > 0.0) {
     int lowest_order = 5;
-    while (lowest_order > 3 &&
-           c.lightly_damped_stiff_mode_damping < kBdfSectorDamping[lowest_order - 4])
+    while (lowest_order > 3 && c.lightly_damped_mode_damping < kBdfSectorDamping[lowest_order - 4])
       --lowest_order;
     line += fmt::format(
         "; a mode at {:.3g} rad/s with damping ratio {:.2g} lies outside the stability sector of "
         "{}, where its errors can pass the tolerance many times over (rosenbrock is A-stable; "
         "README, Solvers)",
-        c.lightly_damped_stiff_mode_rad_s, c.lightly_damped_stiff_mode_damping,
+        c.lightly_damped_mode_rad_s, c.lightly_damped_mode_damping,
         lowest_order == 5 ? std::string("BDF5")
                           : fmt::format("BDF's orders {} to 5", lowest_order));
   }

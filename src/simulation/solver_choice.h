@@ -27,10 +27,10 @@ struct SolverChoice {
   double stiffness_index_without_spool = 0.0;
   /// The fastest mode that lies outside BDF5's stability sector (damping ratio below
   /// kBdf5SectorDamping), and its damping ratio: 0 when there is none. CVODE's BDF may then miss
-  /// the tolerance (Explain says so). A moving piston is probed too when bdf was asked for; other
-  /// methods see the rest probes' only.
-  double lightly_damped_stiff_mode_rad_s = 0.0;
-  double lightly_damped_stiff_mode_damping = 1.0;
+  /// the tolerance (Explain says so). Probed at rest and with the piston moving, when bdf was
+  /// asked for; 0 for the other methods.
+  double lightly_damped_mode_rad_s = 0.0;
+  double lightly_damped_mode_damping = 1.0;
   /// The run advances the spool in closed form (SolverOptions::spool_in_closed_form).
   bool spool_in_closed_form = false;
   /// What "auto" runs, or would run, on these indices.
@@ -51,7 +51,7 @@ inline constexpr double kStiffnessLimit = 8.0;
 /// times the default so and about 220 times under rosenbrock.
 inline constexpr double kClosedFormSpoolStiffnessLimit = 30.0;
 /// BDF of orders 3, 4 and 5 is A(alpha)-stable with alpha = 86.03, 73.35 and 51.84 degrees
-/// (Hairer & Wanner II, V.2): a stiff mode of damping ratio below cos(alpha) lies outside that
+/// (Hairer & Wanner II, V.2): a mode of damping ratio below cos(alpha) lies outside that
 /// order's sector, where CVODE's order and error control leave errors past the tolerance (a
 /// 1e-3 kg piston in open loop: its velocity 9.3e-5 m/s off, 900 times its absolute tolerance,
 /// where rosenbrock is 6e-6 off). cos(alpha) by order, from 3.

@@ -14,10 +14,8 @@
 
 #include <fmt/format.h>
 
-#include "control/firmware_report.h"
 #include "io/scenario_override.h"
 #include "io/toml_reader.h"
-#include "simulation/scenario_firmware.h"
 #include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
 
@@ -160,10 +158,7 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     row.steps = r.counters.steps;
     row.rhs_evaluations = r.counters.rhs_evaluations;
     row.solver = SolverName(r.counters.method, r.counters.spool_in_closed_form);
-    if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
-      for (const std::string& w : FirmwareWarnings(*firmware))
-        row.warnings.push_back("firmware: " + w);
-    if (const std::optional<std::string> w = ClippedCommandWarning(s)) row.warnings.push_back(*w);
+    row.warnings = RunWarnings(s);
     if (keep_signals) row.signals = std::move(r.signals);
   } catch (const SimulationError& e) {
     row.error = e.what();

@@ -243,14 +243,14 @@ TEST(Bdf, NamesAStiffModeOutsideItsStabilitySector) {
   // 6e-6 m/s and 3.7 Pa. At rest friction's slope at v = 0 damps it: only the moving probe sees it.
   const SolverChoice light =
       Simulate(Build("mass_kg = 0.00919", kPd, 0.01, "method = \"bdf\"")).solver;
-  EXPECT_NEAR(light.lightly_damped_stiff_mode_rad_s, 1.92e4, 0.01e4);
-  EXPECT_LT(light.lightly_damped_stiff_mode_damping, 0.05);
+  EXPECT_NEAR(light.lightly_damped_mode_rad_s, 1.92e4, 0.01e4);
+  EXPECT_LT(light.lightly_damped_mode_damping, 0.05);
   EXPECT_NE(Explain(light).find("outside the stability sector of BDF's orders 3 to 5"),
             std::string::npos);
   // A continuous PD with outputs every 1e-4 s: CVODE's steps are its own, the note stays.
   EXPECT_NEAR(Simulate(Build("mass_kg = 0.00919", "kind = \"pd_continuous\"", 0.01,
                              "method = \"bdf\"", 1e-4))
-                  .solver.lightly_damped_stiff_mode_rad_s,
+                  .solver.lightly_damped_mode_rad_s,
               1.92e4, 0.01e4);
   // The note is earned: bdf is off there by far more than its tolerance (1e-7 m/s), rosenbrock
   // not.
@@ -268,11 +268,11 @@ TEST(Bdf, NamesAStiffModeOutsideItsStabilitySector) {
   // hydraulic mode, damping ratio 0.5, leaves BDF5's sector alone (bdf's position is 4.3e-8 m off
   // dopri5 there, rosenbrock's 4.5e-10 m). The note is bdf's alone.
   const SolverChoice oil = Simulate(Build(kStiffOil, kPd, 0.01, "method = \"bdf\"")).solver;
-  EXPECT_EQ(oil.lightly_damped_stiff_mode_rad_s, 0.0);
+  EXPECT_EQ(oil.lightly_damped_mode_rad_s, 0.0);
   Scenario default_bdf = DefaultScenario();
   default_bdf.solver.method = SolverMethod::kBdf;
   const SolverChoice def = Simulate(default_bdf).solver;
-  EXPECT_NEAR(def.lightly_damped_stiff_mode_rad_s, 621.0, 1.0);
+  EXPECT_NEAR(def.lightly_damped_mode_rad_s, 621.0, 1.0);
   EXPECT_NE(Explain(def).find("outside the stability sector of BDF5,"), std::string::npos);
   const SolverChoice ros =
       Simulate(Build("mass_kg = 0.00919", kPd, 0.01, "method = \"rosenbrock\"")).solver;
