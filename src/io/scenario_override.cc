@@ -67,6 +67,13 @@ double NominalValue(const toml::table& base, const std::string& file, const std:
   } catch (const std::invalid_argument&) {
     // A scenario a file cannot say (a chirp reference): its keys must be in the file.
   }
+  // A misspelt key is said as the reader says it; a trial value's other rules do not matter here.
+  try {
+    OverrideScenario(base, file, {{key, 0.0}});
+  } catch (const UnknownKeyError&) {
+    throw;
+  } catch (const ScenarioError&) {
+  }
   throw ScenarioError(fmt::format(
       "{}: {} has no value to spread around: this scenario does not read it (a sensor under a "
       "continuous controller, a key of another kind), or its value lives in a form a file "

@@ -139,9 +139,9 @@ void TomlTableReader::RejectUnknownKeys() const {
     if (known_.count(std::string(key.str())) != 0) continue;
     std::string allowed;
     for (const auto& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
-    throw ScenarioError(fmt::format("{}: unknown key \"{}\" in [{}]; allowed here: {}",
-                                    Location(key.source()), key.str(),
-                                    path_.empty() ? "top level" : path_, allowed));
+    throw UnknownKeyError(fmt::format("{}: unknown key \"{}\" in [{}]; allowed here: {}",
+                                      Location(key.source()), key.str(),
+                                      path_.empty() ? "top level" : path_, allowed));
   }
 }
 

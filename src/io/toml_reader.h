@@ -26,6 +26,12 @@ class WholeNumberError : public ScenarioError {
   using ScenarioError::ScenarioError;
 };
 
+/// A key the table does not have (a sweep tells a misspelt key from one the run does not read).
+class UnknownKeyError : public ScenarioError {
+ public:
+  using ScenarioError::ScenarioError;
+};
+
 class TomlTableReader {
  public:
   /// `file` names the file in messages; `path` is the table's name ("plant", "solver").
@@ -49,7 +55,7 @@ class TomlTableReader {
 
   /// Marks a key as known without reading it (read elsewhere).
   void Accept(std::string_view key) { known_.insert(std::string(key)); }
-  /// @throws ScenarioError for the first key that was not read, listing the keys allowed here.
+  /// @throws UnknownKeyError for the first key that was not read, listing the keys allowed here.
   void RejectUnknownKeys() const;
 
   /// "FILE:LINE:COLUMN: [path] key" for messages about a value.

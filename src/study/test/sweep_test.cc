@@ -158,6 +158,8 @@ TEST(Sweep, AStudyThatCannotMeanWhatItSaysIsRefused) {
   // read has none.
   o.spreads = {{"controller.kp_v_per_m", 0.1}};
   EXPECT_EQ(message("", o), "accepted");
+  o.spreads = {{"plant.mas_kg", 0.1}};
+  EXPECT_THAT(message("", o), ::testing::HasSubstr("unknown key \"mas_kg\" in [plant]"));
   o.spreads = {{"sensor.noise_std_v", 0.1}};
   EXPECT_THAT(message("[controller]\nkind = \"pd_continuous\"\n", o),
               ::testing::HasSubstr("sensor.noise_std_v has no value to spread around"));
