@@ -6,43 +6,69 @@
 #include <stdexcept>
 
 namespace hydroservo {
+namespace {
+
+// A difference of two products is zero when it is within a few roundings of the products
+// themselves: a threshold on the entry alone (1e-12 of the largest coefficient) took a real
+// entry for zero whenever the coefficients spanned 12 decades, as SI units do.
+constexpr double kCancellation = 64.0 * std::numeric_limits<double>::epsilon();
+
+// The exponent e of s -> 2^e s that brings the outer coefficients c_n and c_0 to one magnitude
+// (2^e n ~ |c_0 / c_n|): a power of two, so that the scaling and its undoing are exact.
+int BalancingExponent(const Polynomial& p) {
+  const int n = p.degree();
+  const double lead = std::abs(p.coefficient(n)), last = std::abs(p.coefficient(0));
+  if (lead == 0.0 || last == 0.0) return 0;
+  return static_cast<int>(std::lround(std::log2(last / lead) / n));
+}
+
+}  // namespace
 
 RouthTable Routh(const Polynomial& p) {
   const int n = p.degree();
   if (n < 1) throw std::invalid_argument("the Routh table needs a polynomial of degree >= 1");
+  // The table of q(z) = p(2^e z), whose roots are p's over 2^e: the same half planes.
+  const int e = BalancingExponent(p);
+  const auto scaled = [&](int power) { return std::ldexp(p.coefficient(power), e * power); };
   RouthTable t;
   const std::size_t width = static_cast<std::size_t>(n / 2 + 1);
   std::vector<double> first(width, 0.0), second(width, 0.0);
   for (int power = n, i = 0; power >= 0; power -= 2, ++i)
-    first[static_cast<std::size_t>(i)] = p.coefficient(power);
+    first[static_cast<std::size_t>(i)] = scaled(power);
   for (int power = n - 1, i = 0; power >= 0; power -= 2, ++i)
-    second[static_cast<std::size_t>(i)] = p.coefficient(power);
+    second[static_cast<std::size_t>(i)] = scaled(power);
   t.rows = {first, second};
-  double scale = 0.0;
-  for (double c : p.coefficients()) scale = std::max(scale, std::abs(c));
-  const double epsilon = 1e-9 * scale;
+  const auto magnitude = [](const std::vector<double>& row) {
+    double m = 0.0;
+    for (double v : row) m = std::max(m, std::abs(v));
+    return m;
+  };
   for (int r = 2; r <= n; ++r) {
     std::vector<double>& above = t.rows[static_cast<std::size_t>(r - 1)];
     const std::vector<double>& two_above = t.rows[static_cast<std::size_t>(r - 2)];
-    const bool zero_row = std::all_of(above.begin(), above.end(),
-                                      [&](double v) { return std::abs(v) <= 1e-12 * scale; });
-    if (zero_row) {
-      // Replace by the derivative of the auxiliary polynomial of the row above it.
+    if (std::all_of(above.begin(), above.end(), [](double v) { return v == 0.0; })) {
+      // Replace by the derivative of the auxiliary polynomial of the row above it. d/dz of
+      // A(2^e z) is 2^e A'(2^e z): the 2^-e makes the row p's own once the scaling is undone.
       const int power = n - (r - 2);
       for (std::size_t i = 0; i < above.size(); ++i)
-        above[i] = two_above[i] * static_cast<double>(power - 2 * static_cast<int>(i));
+        above[i] =
+            std::ldexp(two_above[i] * static_cast<double>(power - 2 * static_cast<int>(i)), -e);
       t.special_case = "auxiliary";
-    } else if (std::abs(above[0]) <= 1e-12 * scale) {
-      above[0] = epsilon;
+    } else if (above[0] == 0.0) {
+      above[0] = 1e-9 * std::max(magnitude(above), magnitude(two_above));
       if (t.special_case.empty()) t.special_case = "epsilon";
     }
     std::vector<double> row(width, 0.0);
-    for (std::size_t i = 0; i + 1 < width; ++i)
-      row[i] = (above[0] * two_above[i + 1] - two_above[0] * above[i + 1]) / above[0];
+    for (std::size_t i = 0; i + 1 < width; ++i) {
+      const double left = above[0] * two_above[i + 1], right = two_above[0] * above[i + 1];
+      const bool cancels =
+          std::abs(left - right) <= kCancellation * (std::abs(left) + std::abs(right));
+      row[i] = cancels ? 0.0 : (left - right) / above[0];
+    }
     t.rows.push_back(row);
   }
-  if (std::abs(t.rows.back()[0]) <= 1e-12 * scale && t.special_case.empty()) {
-    t.rows.back()[0] = epsilon;
+  if (t.rows.back()[0] == 0.0 && t.special_case.empty()) {
+    t.rows.back()[0] = 1e-9 * magnitude(t.rows[t.rows.size() - 2]);
     t.special_case = "epsilon";
   }
   for (std::size_t r = 1; r < t.rows.size(); ++r)
@@ -50,6 +76,13 @@ RouthTable Routh(const Polynomial& p) {
   t.stable = t.rhp_roots == 0 && t.special_case.empty() &&
              std::all_of(t.rows.begin(), t.rows.end(),
                          [](const std::vector<double>& row) { return row[0] > 0 || row[0] < 0; });
+  // Back to p's table: the entry of row s^m in column j goes with z^(m - 2j), scaled by 2^(e (m -
+  // 2j)).
+  for (std::size_t r = 0; r < t.rows.size(); ++r) {
+    const int m = n - static_cast<int>(r);
+    for (std::size_t j = 0; j < width; ++j)
+      t.rows[r][j] = std::ldexp(t.rows[r][j], -e * (m - 2 * static_cast<int>(j)));
+  }
   return t;
 }
 

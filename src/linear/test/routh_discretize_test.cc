@@ -1,4 +1,5 @@
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -46,6 +47,67 @@ TEST(Routh, TextbookSpecialCases) {
   EXPECT_EQ(tb.rhp_roots, 1);
   EXPECT_FALSE(tb.stable);
   EXPECT_TRUE(Routh(Polynomial({1, 6, 11, 6})).stable);
+}
+
+// The table printed is the polynomial's own, though it is computed on p(2^e s).
+TEST(Routh, RowsAreThePolynomialsOwnWhateverTheBalancingScale) {
+  const RouthTable t = Routh(Polynomial({1, 6, 11, 6}));
+  const std::vector<std::vector<double>> want{{1, 11}, {6, 6}, {10, 0}, {6, 0}};
+  ASSERT_EQ(t.rows.size(), want.size());
+  for (std::size_t r = 0; r < want.size(); ++r)
+    for (std::size_t j = 0; j < want[r].size(); ++j)
+      EXPECT_NEAR(t.rows[r][j], want[r][j], 1e-13 * 11) << r << "," << j;
+  // The auxiliary row: d/ds (2 s^4 + 48 s^2 - 50) = 8 s^3 + 96 s.
+  const RouthTable b = Routh(Polynomial({1, 2, 24, 48, -25, -50}));
+  EXPECT_NEAR(b.rows[2][0], 8.0, 1e-12);
+  EXPECT_NEAR(b.rows[2][1], 96.0, 1e-12);
+  EXPECT_NEAR(b.rows[3][0], 24.0, 1e-12);
+  EXPECT_NEAR(b.rows[3][1], -50.0, 1e-12);
+}
+
+// Issue 25.4: s^3 + s^2 + 1e14 s + 1e13 (poles -0.1 and -0.45 +- 1e7j) was "not stable
+// (epsilon case)": a real entry was taken for zero relative to the largest coefficient.
+TEST(Routh, CoefficientsSpanningManyDecadesAreNotTakenForZero) {
+  const RouthTable t = Routh(Polynomial({1, 1, 1e14, 1e13}));
+  EXPECT_EQ(t.special_case, "");
+  EXPECT_TRUE(t.stable);
+  EXPECT_EQ(t.rhp_roots, 0);
+}
+
+// The verdict against the roots on random polynomials made from their roots: magnitudes over 10
+// decades and a leading coefficient over 10 more, so coefficients span 20 decades and more;
+// no root within 0.6 degrees of the imaginary axis, where the roots' own real parts are noise.
+TEST(Routh, CountsTheRightHalfPlaneRootsOfRandomPolynomialsSpanningTwentyDecades) {
+  std::mt19937_64 rng(25004);
+  std::uniform_real_distribution<double> decade(-3.0, 7.0), leading(-5.0, 5.0), unit(0.0, 1.0),
+      angle(0.01, 1.5607);
+  std::uniform_int_distribution<int> degree(1, 7);
+  int special = 0;
+  for (int trial = 0; trial < 5000; ++trial) {
+    const int n = degree(rng);
+    std::vector<Complex> roots;
+    int rhp = 0;
+    while (static_cast<int>(roots.size()) < n) {
+      const double mag = std::pow(10.0, decade(rng)), sign = unit(rng) < 0.3 ? 1.0 : -1.0;
+      if (n - static_cast<int>(roots.size()) >= 2 && unit(rng) < 0.5) {
+        const double a = angle(rng);
+        roots.push_back({sign * mag * std::sin(a), mag * std::cos(a)});
+        roots.push_back({sign * mag * std::sin(a), -mag * std::cos(a)});
+        rhp += sign > 0 ? 2 : 0;
+      } else {
+        roots.push_back({sign * mag, 0.0});
+        rhp += sign > 0;
+      }
+    }
+    const Polynomial p = Polynomial::FromRoots(roots, std::pow(10.0, leading(rng)));
+    const RouthTable t = Routh(p);
+    special += !t.special_case.empty();
+    EXPECT_EQ(t.rhp_roots, rhp) << "trial " << trial << ": "
+                                << ::testing::PrintToString(p.coefficients());
+    EXPECT_EQ(t.stable, rhp == 0) << "trial " << trial << ": "
+                                  << ::testing::PrintToString(p.coefficients());
+  }
+  EXPECT_EQ(special, 0);
 }
 
 void ExpectCoefficients(const Polynomial& got, const std::vector<double>& want, double rel) {
