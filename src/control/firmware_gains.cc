@@ -9,6 +9,9 @@ namespace hydroservo {
 namespace {
 
 constexpr double kInt16Max = std::numeric_limits<int16_t>::max();
+// The width of HS_INPUT_MAX = 2^11 - 1.
+constexpr int kFirmwareInputBits = 11;
+static_assert((1 << kFirmwareInputBits) - 1 == HS_INPUT_MAX);
 
 // A gain as key * per_unit firmware units, stored as round(firmware units * 2^q).
 struct Format {
@@ -97,6 +100,15 @@ FirmwareScaling LoopScaling(const MicrocontrollerLawOptions& o, const Potentiome
     throw std::invalid_argument(
         "controller firmware = true needs adc_bits > 0 and dac_bits > 0: the firmware works in "
         "counts");
+  // hs_pid.h clamps its inputs to 0 .. HS_INPUT_MAX: counts of a wider ADC above it would be
+  // read as full scale, and the loop would stall there.
+  const int adc_bits = sensor.options().adc_bits;
+  if ((1 << adc_bits) - 1 > HS_INPUT_MAX)
+    throw std::invalid_argument(fmt::format(
+        "[sensor] adc_bits = {} gives counts up to {}, but the firmware (firmware/"
+        "hs_pid.h) takes inputs of 0 .. {} counts ({} bits); set adc_bits <= {} or "
+        "firmware = false",
+        adc_bits, (1 << adc_bits) - 1, HS_INPUT_MAX, kFirmwareInputBits, kFirmwareInputBits));
   const int out_max = (1 << o.dac_bits) - 1;
   return {sensor.resolution_m(), o.law.output_limit_v / out_max, o.sample_period_s, out_max};
 }

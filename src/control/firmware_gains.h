@@ -78,7 +78,8 @@ FirmwareGains ConvertGains(double kp_v_per_m, double ki_v_per_m_s, double kd_v_s
 
 /// The scaling of the firmware in a scenario's loop: the potentiometer's ADC, a PWM of dac_bits
 /// bits over +-output_limit_v.
-/// @throws std::invalid_argument without ADC or PWM quantization (the firmware works in counts).
+/// @throws std::invalid_argument without ADC or PWM quantization (the firmware works in counts),
+///         or for an ADC wider than the firmware's inputs (HS_INPUT_MAX, 11 bits).
 FirmwareScaling LoopScaling(const MicrocontrollerLawOptions& o, const Potentiometer& sensor);
 
 /// The gains the firmware runs with for these options, sensor and stroke.
