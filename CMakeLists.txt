@@ -141,6 +141,7 @@ add_library(hydroservo_core STATIC
   src/simulation/signal_log.cc
   src/simulation/metrics.cc
   src/simulation/force_metrics.cc
+  src/simulation/end_stop_contacts.cc
   src/simulation/excitation.cc
   src/simulation/experiment.cc
   src/io/toml_reader.cc

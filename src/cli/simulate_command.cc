@@ -16,6 +16,7 @@
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
 #include "simulation/components.h"
+#include "simulation/end_stop_contacts.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
 #include "simulation/scenario_firmware.h"
@@ -65,6 +66,8 @@ void PrintForceMetrics(const ForceMetrics& f) {
              "peak chamber pressure", f.max_cap_pressure_pa * 1e-6, f.max_rod_pressure_pa * 1e-6,
              f.min_chamber_pressure_pa * 1e-6);
   fmt::print("  {:<26} {:.1f} N\n", "peak |piston force|", f.max_abs_piston_force_n);
+  if (f.press)
+    fmt::print("  {:<26} {}: {}\n", "press verdict", ToString(f.press->outcome), f.press->reason);
   if (!f.dwell) return;
   fmt::print(
       "  {:<26} from {:.3f} s for {:.3f} s: workpiece force {:.1f} N mean, max error {:.1f} N "
@@ -76,7 +79,8 @@ void PrintForceMetrics(const ForceMetrics& f) {
 void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& m,
                   const std::optional<ForceMetrics>& force, const SolverCounters& c,
                   const SolverChoice& choice, const std::optional<FirmwareGains>& firmware,
-                  const std::optional<ProcessorLoad>& processor, const std::filesystem::path& dir,
+                  const std::optional<ProcessorLoad>& processor,
+                  const std::vector<EndStopContact>& contacts, const std::filesystem::path& dir,
                   std::size_t rows) {
   fmt::print("hydroservo simulate: {}\n", name);
   fmt::print("  {}, {:g} s\n", Describe(s), s.duration_s);
@@ -147,6 +151,8 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
                MakePlant(s)->ranges().supply_pressure_pa * 1e-6);
   }
   if (force) PrintForceMetrics(*force);
+  fmt::print("  {:<26} {}\n", "end stops",
+             contacts.empty() ? std::string("not touched") : DescribeEndStopContacts(contacts));
   fmt::print(
       "  {:<26} {}: {} steps ({} rejected), {} rhs evaluations, {} samples, {} spool-stop "
       "events\n",
@@ -176,13 +182,25 @@ int Run(const SimulateOptions& o) {
   const Scenario s = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
   const std::string name =
       o.scenario.empty() ? "the paper's closed loop (built-in default scenario)" : o.scenario;
+  // On stderr, before the run: a likely unit slip, a gain the firmware drops or moves by more
+  // than 1 % (another loop runs), a command the valve clips.
+  for (const std::string& w : RunWarnings(s))
+    std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   const SimulationResult r = SimulateWithProgress(s, o.quiet);
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
   const std::optional<FirmwareGains> firmware = RunFirmwareGains(s);
-  // On stderr: a gain the firmware drops or moves by more than 1 % runs another loop.
-  for (const std::string& w : RunWarnings(s))
-    std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   const std::optional<ForceMetrics> force = ComputeForceMetrics(r.signals, PressDwell(s));
+  // A press that did not hold its force is the run's answer, whatever the other figures say.
+  if (force && force->press && force->press->outcome != PressOutcome::kHeld)
+    std::fprintf(stderr, "hydroservo: warning: press cycle %s: %s\n",
+                 ToString(force->press->outcome), force->press->reason.c_str());
+  const std::vector<EndStopContact> contacts =
+      EndStopContacts(r.signals, MakePlant(s)->ranges().half_stroke_m);
+  if (!contacts.empty())
+    std::fprintf(stderr,
+                 "hydroservo: warning: the piston hit its end stops: %s (the result depends on "
+                 "end_stop_stiffness_n_per_m and end_stop_damping_n_s_per_m2 there)\n",
+                 DescribeEndStopContacts(contacts).c_str());
   const std::string metrics = RunMetricsJson(s, r, m).dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
   const std::filesystem::path dir(o.out);
@@ -192,7 +210,7 @@ int Run(const SimulateOptions& o) {
   if (o.json) {
     std::fputs(metrics.c_str(), stdout);
   } else {
-    PrintSummary(name, s, m, force, r.counters, r.solver, firmware, r.processor, dir,
+    PrintSummary(name, s, m, force, r.counters, r.solver, firmware, r.processor, contacts, dir,
                  r.signals.size());
   }
   return 0;

@@ -58,6 +58,20 @@ nlohmann::ordered_json ForceMetricsToJson(const ForceMetrics& m) {
   return j;
 }
 
+nlohmann::ordered_json PressVerdictToJson(const PressVerdict& v) {
+  const auto number = [](double x) {
+    return std::isnan(x) ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(x);
+  };
+  nlohmann::ordered_json j;
+  j["verdict"] = ToString(v.outcome);
+  j["from_s"] = number(v.from_s);
+  j["worst_error_n"] = v.worst_error_n;
+  j["worst_error_at_s"] = number(v.worst_error_at_s);
+  j["longest_in_band_s"] = v.longest_in_band_s;
+  j["reason"] = v.reason;
+  return j;
+}
+
 NamedValues ControllerGains(const ControllerOptions& c) {
   NamedValues g;
   const auto law = [&g](const LawOptions& o) {

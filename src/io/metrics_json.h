@@ -20,6 +20,9 @@ nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& 
 
 /// metrics.json's "chambers": a two-chamber run's pressures and forces, its dwell null when none.
 nlohmann::ordered_json ForceMetricsToJson(const ForceMetrics& m);
+/// metrics.json's "press": the verdict ("held", "not_reached", "not_held"), the entry it counts
+/// from, the worst excursion and when (null where there is none), and the reason.
+nlohmann::ordered_json PressVerdictToJson(const PressVerdict& v);
 /// Every gain the controller runs with, by its [controller] key, whether the file set it or the
 /// reader designed it (a PID's velocity feedforward 1 / K_v, a state feedback's pole placement);
 /// empty for the open loop.

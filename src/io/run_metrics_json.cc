@@ -3,6 +3,7 @@
 #include "control/firmware_report.h"
 #include "io/metrics_json.h"
 #include "simulation/components.h"
+#include "simulation/end_stop_contacts.h"
 #include "simulation/force_metrics.h"
 #include "simulation/scenario_firmware.h"
 
@@ -25,8 +26,18 @@ nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult&
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);
   if (r.processor) j["controller"]["processor"] = ProcessorLoadToJson(*r.processor);
-  if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s)))
+  if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s))) {
     j["chambers"] = ForceMetricsToJson(*force);
+    if (force->press) j["press"] = PressVerdictToJson(*force->press);
+  }
+  nlohmann::ordered_json stops = nlohmann::ordered_json::array();
+  for (const EndStopContact& c : EndStopContacts(r.signals, MakePlant(s)->ranges().half_stroke_m))
+    stops.push_back({{"start_s", c.start_s},
+                     {"end_s", c.end_s},
+                     {"side", c.side > 0 ? "outer" : "inner"},
+                     {"impact_speed_m_s", c.impact_speed_m_s},
+                     {"max_penetration_m", c.max_penetration_m}});
+  j["end_stop_contacts"] = stops;
   return j;
 }
 

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include <fmt/format.h>
 
 namespace hydroservo {
 namespace {
@@ -29,6 +32,83 @@ std::optional<DwellMetrics> Dwell(const SignalLog& signals, const DwellWindow& w
 
 }  // namespace
 
+const char* ToString(PressOutcome o) {
+  switch (o) {
+    case PressOutcome::kHeld:
+      return "held";
+    case PressOutcome::kNotReached:
+      return "not_reached";
+    case PressOutcome::kNotHeld:
+      return "not_held";
+  }
+  return "not_held";
+}
+
+PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
+  const auto t = signals.Column("t_s");
+  const auto f = signals.Column("external_force_n");
+  const auto in_band = [&](std::size_t i) { return std::abs(f[i] - w.force_n) <= w.band_n; };
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  PressVerdict v{PressOutcome::kNotReached, nan, 0.0, nan, 0.0, ""};
+  std::size_t first = 0;
+  while (first < t.size() && !in_band(first)) ++first;
+  if (first == t.size()) {
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (i == 0 || std::abs(f[i] - w.force_n) < v.worst_error_n) {
+        v.worst_error_n = std::abs(f[i] - w.force_n);
+        v.worst_error_at_s = t[i];
+      }
+    v.reason = fmt::format(
+        "the workpiece force never came within {:g} N of {:g} N (closest {:.1f} N off, at {:.3f} "
+        "s)",
+        w.band_n, w.force_n, v.worst_error_n, v.worst_error_at_s);
+    return v;
+  }
+  const double step_s = t.size() > 1 ? t[1] - t[0] : 0.0;
+  // Stretches in the band: held when one spans dwell_s; it counts from its own entry.
+  for (std::size_t i = first; i < t.size();) {
+    if (!in_band(i)) {
+      ++i;
+      continue;
+    }
+    std::size_t end = i;
+    while (end + 1 < t.size() && in_band(end + 1)) ++end;
+    const double length_s = t[end] - t[i];
+    if (length_s + step_s >= w.dwell_s && (end + 1 < t.size() || length_s >= w.dwell_s)) {
+      v.outcome = PressOutcome::kHeld;
+      v.from_s = t[i];
+      v.worst_error_at_s = t[i];
+      v.longest_in_band_s = length_s;
+      v.reason = fmt::format(
+          "the workpiece force stayed within {:g} N of {:g} N for {:g} s from "
+          "{:.3f} s",
+          w.band_n, w.force_n, w.dwell_s, t[i]);
+      return v;
+    }
+    v.longest_in_band_s = std::max(v.longest_in_band_s, length_s);
+    i = end + 1;
+  }
+  v.outcome = PressOutcome::kNotHeld;
+  v.from_s = t[first];
+  for (std::size_t i = first; i < t.size() && t[i] <= t[first] + w.dwell_s; ++i)
+    if (std::abs(f[i] - w.force_n) > v.worst_error_n) {
+      v.worst_error_n = std::abs(f[i] - w.force_n);
+      v.worst_error_at_s = t[i];
+    }
+  if (v.worst_error_n <= w.band_n)
+    v.reason = fmt::format(
+        "the run ended {:.3f} s into the dwell of {:g} s, the workpiece force within {:g} N of "
+        "{:g} N until then: lengthen duration_s",
+        t.back() - t[first], w.dwell_s, w.band_n, w.force_n);
+  else
+    v.reason = fmt::format(
+        "the workpiece force left the {:g} N band about {:g} N during the dwell: {:.1f} N off at "
+        "{:.3f} s (first in the band at {:.3f} s; longest stretch in it {:.3f} s of {:g} s)",
+        w.band_n, w.force_n, v.worst_error_n, v.worst_error_at_s, t[first], v.longest_in_band_s,
+        w.dwell_s);
+  return v;
+}
+
 std::optional<DwellWindow> PressDwell(const Scenario& s) {
   const auto* press = std::get_if<PressCycleOptions>(&s.controller);
   if (!press) return std::nullopt;
@@ -47,10 +127,15 @@ std::optional<ForceMetrics> ComputeForceMetrics(const SignalLog& signals,
                  *std::max_element(rod.begin(), rod.end()),
                  std::min(*std::min_element(cap.begin(), cap.end()),
                           *std::min_element(rod.begin(), rod.end())),
-                 0.0, std::nullopt};
+                 0.0,
+                 std::nullopt,
+                 std::nullopt};
   for (double f : piston)
     m.max_abs_piston_force_n = std::max(m.max_abs_piston_force_n, std::abs(f));
-  if (dwell && signals.Has("external_force_n")) m.dwell = Dwell(signals, *dwell);
+  if (dwell && signals.Has("external_force_n")) {
+    m.dwell = Dwell(signals, *dwell);
+    m.press = JudgePress(signals, *dwell);
+  }
   return m;
 }
 

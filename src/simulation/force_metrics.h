@@ -4,6 +4,7 @@
 // the dwell.
 
 #include <optional>
+#include <string>
 
 #include "simulation/scenario.h"
 #include "simulation/signal_log.h"
@@ -27,13 +28,46 @@ struct DwellMetrics {
   double mean_piston_force_n;
 };
 
+/// A press cycle judged on the force on the workpiece (external_force_n), what the press is for.
+/// The piston force can sit in the band while the workpiece sees none of it (the piston on its end
+/// stop), and the controller's dwell clock runs from the first pass through the band on the way
+/// up, so neither tells whether the force was held.
+enum class PressOutcome {
+  kHeld,        ///< within band_n of force_n for dwell_s without a break, from its last entry
+  kNotReached,  ///< never within the band
+  kNotHeld,     ///< in the band at some time, but not for dwell_s without a break
+};
+
+/// "held", "not_reached" or "not_held": metrics.json's press.verdict and sweep.csv's column.
+const char* ToString(PressOutcome o);
+
+struct PressVerdict {
+  PressOutcome outcome;
+  /// held: the entry into the band the dwell counts from; otherwise the first entry (NaN for
+  /// not_reached).
+  double from_s;
+  /// not_held: the largest |F_ext - force_n| from the first entry to dwell_s after it (or to the
+  /// run's end), and when; not_reached: the closest the force came; held: 0 at from_s.
+  double worst_error_n;
+  double worst_error_at_s;
+  /// not_held: the longest stretch in the band (of dwell_s asked).
+  double longest_in_band_s;
+  std::string reason;  ///< one sentence with the numbers, for the summary and the warning
+};
+
 struct ForceMetrics {
   double max_cap_pressure_pa;
   double max_rod_pressure_pa;
   double min_chamber_pressure_pa;  ///< the nearer a chamber came to cavitation
   double max_abs_piston_force_n;
   std::optional<DwellMetrics> dwell;  ///< a press cycle that reached its force
+  std::optional<PressVerdict> press;  ///< every press cycle
 };
+
+/// The verdict of a press cycle on a record with t_s and external_force_n. A stretch in the band
+/// counts as dwell_s when it spans it to within one output step (the band is seen at the output
+/// instants only).
+PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w);
 
 /// The dwell of a press-cycle controller; nullopt for another.
 std::optional<DwellWindow> PressDwell(const Scenario& s);

@@ -60,5 +60,70 @@ TEST(ForceMetrics, NoneForAPlantWithoutChambers) {
   EXPECT_FALSE(ComputeForceMetrics(log, DwellWindow{5000.0, 50.0, 0.5}).has_value());
 }
 
+// A workpiece force on a 1 ms grid from a function of time.
+template <typename F>
+SignalLog WorkpieceRecord(double duration_s, F force) {
+  SignalLog log({"t_s", "external_force_n"});
+  for (int k = 0; k <= static_cast<int>(std::lround(duration_s * 1e3)); ++k)
+    log.Append(std::array<double, 2>{1e-3 * k, force(1e-3 * k)});
+  return log;
+}
+
+// Issue 25.2: a force that passes the band on the way up, overshoots out of it and comes back
+// holds from its last entry; the dwell is not counted from the first pass.
+TEST(PressVerdict, HeldCountsFromTheLastEntryIntoTheBand) {
+  const DwellWindow w{5000.0, 50.0, 0.5};
+  // Up through the band at 0.1 s, 5400 N from 0.102 s, back to 5000 N from 0.3 s to 0.9 s.
+  const SignalLog log = WorkpieceRecord(1.2, [](double t) {
+    return t < 0.1 ? 5e4 * t : t < 0.2995 ? 5400.0 : t <= 0.9005 ? 5000.0 : 0.0;
+  });
+  const PressVerdict v = JudgePress(log, w);
+  EXPECT_EQ(v.outcome, PressOutcome::kHeld);
+  EXPECT_STREQ(ToString(v.outcome), "held");
+  EXPECT_NEAR(v.from_s, 0.3, 1e-9);
+  // The same force held 0.4 s only: not held, with the overshoot as its worst excursion.
+  const SignalLog short_hold = WorkpieceRecord(1.2, [](double t) {
+    return t < 0.1 ? 5e4 * t : t < 0.2995 ? 5400.0 : t <= 0.7005 ? 5000.0 : 0.0;
+  });
+  const PressVerdict n = JudgePress(short_hold, w);
+  EXPECT_EQ(n.outcome, PressOutcome::kNotHeld);
+  EXPECT_NEAR(n.from_s, 0.099, 1e-9);  // 4950 N at 0.099 s
+  EXPECT_NEAR(n.worst_error_n, 400.0, 1e-9);
+  EXPECT_NEAR(n.worst_error_at_s, 0.1, 1e-9);
+  EXPECT_NEAR(n.longest_in_band_s, 0.4, 1e-9);
+  EXPECT_NE(n.reason.find("400.0 N off at 0.100 s"), std::string::npos) << n.reason;
+}
+
+// The piston on its end stop: the piston force may be in the band, the workpiece's is 0.
+TEST(PressVerdict, NotReachedNamesTheClosestApproach) {
+  const PressVerdict v =
+      JudgePress(WorkpieceRecord(1.0, [](double t) { return 3000.0 * std::min(t, 0.5); }),
+                 DwellWindow{5000.0, 50.0, 0.5});
+  EXPECT_EQ(v.outcome, PressOutcome::kNotReached);
+  EXPECT_NEAR(v.worst_error_n, 3500.0, 1e-9);
+  EXPECT_NE(v.reason.find("never came within 50 N of 5000 N"), std::string::npos) << v.reason;
+}
+
+TEST(PressVerdict, ARunEndingInsideTheDwellIsNotHeldAndSaysSo) {
+  const PressVerdict v =
+      JudgePress(WorkpieceRecord(0.8, [](double t) { return t < 0.4995 ? 0.0 : 5000.0; }),
+                 DwellWindow{5000.0, 50.0, 0.5});
+  EXPECT_EQ(v.outcome, PressOutcome::kNotHeld);
+  EXPECT_NE(v.reason.find("the run ended 0.300 s into the dwell"), std::string::npos) << v.reason;
+  // The whole dwell inside the run, to the last instant: held.
+  EXPECT_EQ(JudgePress(WorkpieceRecord(1.0, [](double t) { return t < 0.4995 ? 0.0 : 5000.0; }),
+                       DwellWindow{5000.0, 50.0, 0.5})
+                .outcome,
+            PressOutcome::kHeld);
+}
+
+TEST(PressVerdict, ForceMetricsCarryTheVerdictOfTheRampPastTheBand) {
+  // PressRecord's force passes the band and settles 80 N above the setpoint: not held.
+  const auto m = ComputeForceMetrics(PressRecord(), DwellWindow{5000.0, 50.0, 0.5});
+  ASSERT_TRUE(m.has_value() && m->press.has_value());
+  EXPECT_EQ(m->press->outcome, PressOutcome::kNotHeld);
+  EXPECT_NEAR(m->press->worst_error_n, 80.0, 1e-9);
+}
+
 }  // namespace
 }  // namespace hydroservo
