@@ -104,6 +104,7 @@ add_library(hydroservo_core STATIC
   src/model/linearize.cc
   src/model/plant_linearization.cc
   src/model/steady_motion.cc
+  src/model/plausible_values.cc
   src/linear/balance.cc
   src/linear/polynomial.cc
   src/linear/transfer_function.cc

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "control/firmware_report.h"
+#include "model/plausible_values.h"
 #include "model/spool_valve.h"
 #include "simulation/components.h"
 #include "simulation/scenario_firmware.h"
@@ -87,8 +88,22 @@ void Scenario::Validate() const {
   AbsoluteTolerances(*this, states);
 }
 
+namespace {
+
+std::vector<std::string> PlantImplausibleValues(const PlantParameters& p) {
+  return ImplausibleValues(ParameterTable(), p);
+}
+
+std::vector<std::string> PlantImplausibleValues(const TwoChamberOptions& p) {
+  return ImplausibleValues(TwoChamberParameterTable(), p.parameters);
+}
+
+}  // namespace
+
 std::vector<std::string> RunWarnings(const Scenario& s) {
-  std::vector<std::string> out;
+  // One overload per plant kind: a new kind without one does not compile.
+  std::vector<std::string> out =
+      std::visit([](const auto& p) { return PlantImplausibleValues(p); }, s.plant);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     for (const std::string& w : FirmwareWarnings(*firmware)) out.push_back("firmware: " + w);
   const auto* open = std::get_if<OpenLoopOptions>(&s.controller);

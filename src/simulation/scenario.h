@@ -80,9 +80,10 @@ struct Scenario {
   }
 };
 
-/// What simulate and sweep warn of for a run of s, whose record then holds values the run did not
-/// use: a gain the firmware drops or moves by over 1 % ("firmware: ..."), an open-loop command
-/// past the valve's full opening, which the plant clips.
+/// What simulate and sweep warn of for a run of s, known before it runs: a plant value no real
+/// servo press has (a likely unit slip, model/plausible_values.h), a gain the firmware drops or
+/// moves by over 1 % ("firmware: ..."), an open-loop command past the valve's full opening, which
+/// the plant clips (the record then holds values the run did not use).
 std::vector<std::string> RunWarnings(const Scenario& s);
 
 /// The paper's closed loop: "paper-5.2", microcontroller PD with Kp = 10 V/cm, Kd = 0.074
