@@ -42,8 +42,8 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   std::vector<std::vector<double>> values(keys);
   std::vector<std::int64_t> index, steps, rhs;
   std::vector<double> rise, settling, overshoot, sse, speed, pressure, final_position, rms,
-      max_error;
-  std::vector<std::string> solvers, errors;
+      max_error, swing_m, swing_hz;
+  std::vector<std::string> solvers, verdicts, press_verdicts, errors;
   {
     py::gil_scoped_release release;
     RunSweep(s.table, s.file, plan, o, [&](SweepRow& row) {
@@ -68,6 +68,10 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
       steps.push_back(row.steps);
       rhs.push_back(row.rhs_evaluations);
       solvers.push_back(row.solver);
+      verdicts.push_back(RunVerdict(row));
+      swing_m.push_back(m.oscillation ? m.oscillation->amplitude_m : nan);
+      swing_hz.push_back(m.oscillation ? m.oscillation->frequency_hz : nan);
+      press_verdicts.push_back(row.press_verdict);
       errors.push_back(row.error);
     });
   }
@@ -86,6 +90,10 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   out["steps"] = IntArray(steps);
   out["rhs_evaluations"] = IntArray(rhs);
   out["solver"] = py::cast(solvers);
+  out["verdict"] = py::cast(verdicts);
+  out["oscillation_amplitude_m"] = ToArray(swing_m);
+  out["oscillation_frequency_hz"] = ToArray(swing_hz);
+  out["press_verdict"] = py::cast(press_verdicts);
   out["error"] = py::cast(errors);
   return out;
 }

@@ -331,11 +331,14 @@ def sweep(
     return _core._sweep(scenario, dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs)
 
 
-def compare(scenario: Scenario, controllers: Optional[Sequence[str]] = None) -> List[dict]:
+def compare(scenario: Scenario,
+            controllers: Union[str, Sequence[str], None] = None) -> List[dict]:
     """Each controller (pd, pid, statefb, smc, fl; None: every one the plant supports) in the
     scenario's microcontroller on the 39 mm step and the press stroke, as `hydroservo compare`:
     one dict per controller with its step and press metrics and control_effort_v (RMS valve
     command on the press stroke, V)."""
+    if isinstance(controllers, str):  # one name, not its letters
+        controllers = [controllers]
     return _core._compare(scenario, list(controllers or []))
 
 

@@ -19,7 +19,7 @@ def test_sweep_equals_the_clis_table(cli, examples, tmp_path):
                    vary={"plant.mass_kg": [5, 9.19, 20], "controller.kp_v_per_m": [500, 1000]}, jobs=2)
     assert len(got["run"]) == len(rows) == 6
     for column, values in got.items():
-        if column in ("solver", "error"):
+        if column in ("solver", "verdict", "press_verdict", "error"):
             assert values == [r[column] for r in rows]
             continue
         want = np.array([float(r[column]) if r[column] != "" else np.nan for r in rows])
@@ -39,3 +39,11 @@ def test_sweep_refuses_bad_keys_before_running():
         hs.sweep(hs.Scenario(), vary={"plant.mass_kg": [-1.0]})
     with pytest.raises(ValueError, match="finite"):
         hs.sweep(hs.Scenario(), vary={"plant.mass_kg": [np.nan]})
+
+
+def test_compare_takes_one_name_as_a_string():
+    # Issue 25.13: "pd" was iterated as "p", "d" ("p" is unknown).
+    s = hs.Scenario()
+    one = hs.compare(s, "pd")
+    assert [r["controller"] for r in one] == ["pd"]
+    assert str(one) == str(hs.compare(s, ["pd"]))  # str: NaN cells compare equal

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <sstream>
 #include <string>
@@ -102,7 +103,8 @@ struct SummaryFigure {
        {"overshoot", "", "overshoot (%)", {{"runs", {}, {}, true}}, false},
        {"settling time (2 %)", "", "settling time (s)", {{"runs", {}, {}, true}}, false}}};
   void Add(const SweepRow& row) {
-    if (!row.metrics || row.values.empty()) return;
+    // Settled runs only: an oscillating run's rise and overshoot would pass for a step's.
+    if (!row.metrics || row.values.empty() || (row.step && RunVerdict(row) != "settled")) return;
     const std::optional<double> y[] = {row.metrics->rise_time_s, row.metrics->overshoot_percent,
                                        row.metrics->settling_time_s};
     for (std::size_t i = 0; i < 3; ++i) {
@@ -149,6 +151,18 @@ nlohmann::ordered_json RowJson(const std::vector<std::string>& keys, const Sweep
   row["solver"] = r.solver;  // empty for a run refused before it started
   row["steps"] = r.steps;
   row["rhs_evaluations"] = r.rhs_evaluations;
+  const std::string verdict = RunVerdict(r);
+  row["verdict"] =
+      verdict.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(verdict);
+  row["oscillation_amplitude_m"] = r.metrics && r.metrics->oscillation
+                                       ? nlohmann::ordered_json(r.metrics->oscillation->amplitude_m)
+                                       : nlohmann::ordered_json(nullptr);
+  row["oscillation_frequency_hz"] =
+      r.metrics && r.metrics->oscillation
+          ? nlohmann::ordered_json(r.metrics->oscillation->frequency_hz)
+          : nlohmann::ordered_json(nullptr);
+  row["press_verdict"] = r.press_verdict.empty() ? nlohmann::ordered_json(nullptr)
+                                                 : nlohmann::ordered_json(r.press_verdict);
   if (r.metrics) {
     // sweep.csv's metric columns, in its order.
     const RunMetrics& m = *r.metrics;
@@ -210,6 +224,7 @@ int Run(SweepCliOptions o) {
   const long shard_runs = (plan.size() - o.sweep.shard_index + o.sweep.shard_count) /
                           o.sweep.shard_count;  // the runs i with i % N == K - 1
   long finished = 0, warned = 0;
+  std::map<std::string, long> verdicts;  // RunVerdict's kinds, counted for the summary
   std::string first_warning;
   auto flushed = start;
   const SweepSummary done = RunSweep(base, file, plan, o.sweep, [&](SweepRow& row) {
@@ -224,6 +239,7 @@ int Run(SweepCliOptions o) {
     if (o.json) json.push_back(RowJson(plan.keys(), row));
     if (!row.warnings.empty() && warned++ == 0)
       first_warning = fmt::format("run {}: {}", row.index, row.warnings.front());
+    ++verdicts[RunVerdict(row)];
     summary.Add(row);
     if (row.index < o.sweep.keep_signals_of_first && row.metrics)
       responses.push_back(std::move(row));
@@ -272,12 +288,22 @@ int Run(SweepCliOptions o) {
                  "`simulate` gives (the table holds the values as asked); %s\n",
                  warned, done.runs - done.failed, first_warning.c_str());
 
+  // A limit cycle is no success, though the run finished: said on stderr, --json or not.
+  if (verdicts.count("oscillating"))
+    std::fprintf(stderr,
+                 "hydroservo: warning: %ld of the %ld run(s) end in a sustained oscillation "
+                 "(verdict \"oscillating\" in %s, with its amplitude and frequency)\n",
+                 verdicts.at("oscillating"), done.runs, path.string().c_str());
   if (o.json) {
     std::puts(json.dump(2).c_str());
   } else {
     fmt::print(
         "hydroservo sweep: {} run(s), {} failed, {:.3f} s wall on {} job(s) ({:.1f} runs/s)\n",
         done.runs, done.failed, wall_s, o.sweep.jobs, static_cast<double>(done.runs) / wall_s);
+    std::string kinds;
+    for (const char* kind : {"settled", "oscillating", "unsettled", "failed"})
+      if (verdicts.count(kind)) kinds += fmt::format(", {} {}", verdicts.at(kind), kind);
+    if (!kinds.empty()) fmt::print("  step responses:{}\n", kinds.substr(1));
     fmt::print("  wrote {} and {}\n", path.string(), (dir / "sweep.json").string());
   }
   return ReportFailures(done.failed, done.runs, path);

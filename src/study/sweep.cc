@@ -16,6 +16,7 @@
 
 #include "io/scenario_override.h"
 #include "io/toml_reader.h"
+#include "simulation/force_metrics.h"
 #include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
 
@@ -155,10 +156,16 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     const Scenario s = OverrideScenario(base, where + ")", run.values);
     SimulationResult r = Simulate(s, true);
     row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
+    row.step = s.reference.is_step() && s.tracks_reference();
     row.steps = r.counters.steps;
     row.rhs_evaluations = r.counters.rhs_evaluations;
     row.solver = SolverName(r.counters.method, r.counters.spool_in_closed_form);
     row.warnings = RunWarnings(s);
+    if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s)); force && force->press) {
+      row.press_verdict = ToString(force->press->outcome);
+      if (force->press->outcome != PressOutcome::kHeld)
+        row.warnings.push_back("press cycle " + row.press_verdict + ": " + force->press->reason);
+    }
     if (keep_signals) row.signals = std::move(r.signals);
   } catch (const SimulationError& e) {
     row.error = e.what();
@@ -239,12 +246,22 @@ SweepSummary RunSweep(const toml::table& base, const std::string& file, const Sw
   return summary;
 }
 
+std::string RunVerdict(const SweepRow& row) {
+  if (!row.metrics) return "failed";
+  const RunMetrics& m = *row.metrics;
+  if (!row.step || m.coarse_grid) return "";
+  if (m.settling_time_s) return "settled";
+  if (m.oscillation) return "oscillating";
+  return "unsettled";
+}
+
 std::string SweepHeader(const std::vector<std::string>& keys) {
   std::string h = "run";
   for (const auto& k : keys) h += "," + k;
   h += ",rise_time_s,settling_time_s,overshoot_percent,steady_state_error_m,peak_speed_m_s,"
        "max_abs_load_pressure_pa,final_position_m,rms_tracking_error_m,max_tracking_error_m,"
-       "steps,rhs_evaluations,solver,error\n";
+       "steps,rhs_evaluations,solver,verdict,oscillation_amplitude_m,oscillation_frequency_hz,"
+       "press_verdict,error\n";
   return h;
 }
 
@@ -262,7 +279,12 @@ std::string SweepRowCsv(const SweepRow& row) {
   Put(out, ok ? std::optional<double>(m.final_position_m) : std::nullopt);
   Put(out, m.rms_tracking_error_m);
   Put(out, m.max_tracking_error_m);
-  fmt::format_to(std::back_inserter(out), ",{},{},{},", row.steps, row.rhs_evaluations, row.solver);
+  fmt::format_to(std::back_inserter(out), ",{},{},{},{}", row.steps, row.rhs_evaluations,
+                 row.solver, RunVerdict(row));
+  const std::optional<SustainedOscillation>& swing = m.oscillation;
+  Put(out, swing ? std::optional<double>(swing->amplitude_m) : std::nullopt);
+  Put(out, swing ? std::optional<double>(swing->frequency_hz) : std::nullopt);
+  fmt::format_to(std::back_inserter(out), ",{},", row.press_verdict);
   // The error in quotes, with quotes doubled (RFC 4180), on one line.
   std::string error = row.error;
   std::replace(error.begin(), error.end(), '\n', ' ');

@@ -72,12 +72,22 @@ struct SweepRow {
   /// The method that ran (auto's choice): dopri5, dopri5+spool (the spool in closed form),
   /// rosenbrock, bdf or rk4; empty for a run refused before it started.
   std::string solver;
+  /// A press cycle's verdict (held, not_reached, not_held: simulation/force_metrics.h); empty
+  /// for another controller or a failed run.
+  std::string press_verdict;
+  bool step = false;  ///< the run tracks a step reference: RunVerdict judges it
   std::string error;
   /// What `simulate` warns of for this run: a gain the firmware drops or moves by over 1 %, an
-  /// open-loop command the valve clips.
+  /// open-loop command the valve clips, a press cycle that did not hold its force.
   std::vector<std::string> warnings;
   SignalLog signals;  ///< empty unless index < keep_signals_of_first
 };
+
+/// What a run's step response came to: "settled" (a settling time), "oscillating" (a sustained
+/// oscillation wider than the settling band), "unsettled" (still moving at the end), "failed"
+/// (no metrics: the error column says why), or "" where there is no step to judge (another
+/// reference, an open loop, an output grid too coarse for the metrics).
+std::string RunVerdict(const SweepRow& row);
 
 struct SweepSummary {
   long runs = 0;    ///< of this shard
@@ -91,7 +101,8 @@ struct SweepSummary {
 SweepSummary RunSweep(const toml::table& base, const std::string& file, const SweepPlan& plan,
                       const SweepOptions& o, const std::function<void(SweepRow&)>& sink);
 
-/// The table as CSV: run, the varied keys, the metrics, the counters and the error.
+/// The table as CSV: run, the varied keys, the metrics, the counters, the press verdict and the
+/// error.
 std::string SweepHeader(const std::vector<std::string>& keys);
 std::string SweepRowCsv(const SweepRow& row);
 
