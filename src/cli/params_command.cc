@@ -23,6 +23,18 @@ struct ParamsOptions {
   double load_pressure_pa = 0.0;
 };
 
+// Whether p is one of the paper's parameter sets, every value as the set has it.
+bool IsParameterSet(const PlantParameters& p) {
+  for (const std::string& name : ParameterSetNames()) {
+    const PlantParameters set = ParameterSet(name);
+    bool same = true;
+    for (const ParameterInfo& info : ParameterTable())
+      same = same && p.*info.member == set.*info.member;
+    if (same) return true;
+  }
+  return false;
+}
+
 void PrintText(const std::string& source, const PlantParameters& p, const DerivedQuantities& d,
                const BlockedPiston& b, const ValveCoefficients& v, const ParamsOptions& o) {
   fmt::print("parameters ({})\n", source);
@@ -30,15 +42,23 @@ void PrintText(const std::string& source, const PlantParameters& p, const Derive
     fmt::print("  {:<32} {:>12.6g} {:<11} {} [{}]\n", info.key, p.*info.member, info.unit,
                info.description, info.Rule());
   fmt::print("\nderived quantities\n");
-  const auto row = [](const char* key, double value, const char* unit, const char* note) {
+  const auto row = [](const char* key, double value, const char* unit, const std::string& note) {
     fmt::print("  {:<38} {:>12.6g} {:<20} {}\n", key, value, unit, note);
   };
-  row("c0", d.c0, "m^2/sqrt(kg/m^3)", "C_d w / sqrt(rho); paper 5.2 prints 4.9427e-5");
-  row("gamma", d.gamma, "(Pa/s)/(m sqrt(Pa))", "4 beta_e C_0 / V_t; paper prints 2.917e9");
-  row("alpha", d.alpha, "Pa/m", "4 beta_e A / V_t; paper prints 7.2e9, a misprint");
-  row("beta", d.beta, "1/s", "4 beta_e C_tm / V_t; paper's \"beta = 29.5\" is sqrt(rho), not this");
+  // What the paper printed for its own press only: a user's plant is not the paper's.
+  const bool papers = IsParameterSet(p);
+  const auto paper_note = [papers](std::string formula, const char* note) {
+    return papers ? formula + "; " + note : formula;
+  };
+  row("c0", d.c0, "m^2/sqrt(kg/m^3)",
+      paper_note("C_d w / sqrt(rho)", "paper 5.2 prints 4.9427e-5"));
+  row("gamma", d.gamma, "(Pa/s)/(m sqrt(Pa))",
+      paper_note("4 beta_e C_0 / V_t", "paper prints 2.917e9"));
+  row("alpha", d.alpha, "Pa/m", paper_note("4 beta_e A / V_t", "paper prints 7.2e9, a misprint"));
+  row("beta", d.beta, "1/s",
+      paper_note("4 beta_e C_tm / V_t", "paper's \"beta = 29.5\" is sqrt(rho), not this"));
   row("max_flow_m3_s", d.max_flow_m3_s, "m^3/s",
-      "C_0 x_v,max sqrt(P_s); paper's valve limit 2.5e-5");
+      paper_note("C_0 x_v,max sqrt(P_s)", "paper's valve limit 2.5e-5"));
   row("no_load_speed_m_s", d.no_load_speed_m_s, "m/s", "max_flow / A");
   row("hydraulic_natural_frequency_rad_s", d.hydraulic_natural_frequency_rad_s, "rad/s",
       "sqrt(4 beta_e A^2 / (V_t m))");

@@ -120,11 +120,17 @@ SteadyMotion Newton(const Plant& plant, const Layout& l, SteadyMotion s, double 
     qr.setThreshold(1e-12);
     if (qr.rank() < unknowns) {
       RequireWithinValve(plant, s, velocity_m_s);
+      // On the two-chamber plant an internal leakage only moves oil between the chambers, so
+      // their common pressure stays free: only an external one fixes it.
+      const bool chambers = plant.kind() == "two_chamber";
       throw std::invalid_argument(fmt::format(
           "no unique steady state of the {} plant at position {:g} m, velocity {:g} m/s: the "
-          "Jacobian has rank {} of {} (a closed valve with no leakage holds the chambers at any "
-          "pressure; give a leakage or a velocity)",
-          plant.kind(), position_m, velocity_m_s, qr.rank(), unknowns));
+          "Jacobian has rank {} of {} (a closed valve holds the chambers at any pressure unless "
+          "oil can leave them; give {} or a velocity)",
+          plant.kind(), position_m, velocity_m_s, qr.rank(), unknowns,
+          chambers ? "external_leakage_m3_per_s_pa (internal leakage only moves oil between the "
+                     "chambers)"
+                   : "leakage_m3_per_s_pa"));
     }
     const Eigen::VectorXd step_scaled =
         qr.solve(-(row_weight.asDiagonal() * Residual(plant, l, s.x, s.command_v)));
