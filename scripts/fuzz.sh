@@ -7,6 +7,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CCACHE_BASEDIR="$PWD"
+export CCACHE_NOHASHDIR=1  # RelWithDebInfo: -g would hash the folder
 seconds=${1:-60}
 CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DHYDROSERVO_FUZZ=ON -DHYDROSERVO_BUILD_TESTS=OFF -DHYDROSERVO_BUILD_BENCH=OFF >/dev/null

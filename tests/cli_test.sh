@@ -111,7 +111,7 @@ for key, cell in table[0].items():
         continue
     value = rows[0][key]
     assert (cell == "") == (value is None), (key, cell, value)
-    if cell and key != "solver":
+    if cell and key not in ("solver", "verdict", "press_verdict"):
         assert math.isclose(float(cell), float(value), rel_tol=1e-15), (key, cell, value)
 ' "$work/out" "$work/sweep_valve_json/sweep.csv"
 printf '[plant]\nvalve_damping_ratio = -1\n' >"$work/ratio.toml"
@@ -831,6 +831,27 @@ printf '[controller]\nfirmware = true\n' >"$work/fw_compare.toml"
 run compare "$work/fw_compare.toml" --controllers pd
 check "compare warns that a file's firmware is not what it runs" \
   eval '[ "$code" -eq 0 ] && grep -q "firmware = true is not applied here" "$work/err"'
+
+# Issue 25.1: a 12-bit ADC's counts pass the firmware's 11-bit inputs; it stalled at full scale
+# (0.0000 mm, "steady-state error 39 mm", exit 0). Refused, naming the key, by simulate and firmware.
+sed -e 's/^adc_bits = 10/adc_bits = 12/' -e 's/^kind = "pd_microcontroller"/&\nfirmware = true/' \
+  "$examples/paper_mcu.toml" >"$work/fw_adc12.toml"
+run simulate "$work/fw_adc12.toml" --out "$work/fw_adc12"
+check "firmware = true with a 12-bit ADC is refused, naming adc_bits" \
+  eval 'fails_with "\[sensor\] adc_bits = 12 gives counts up to 4095, but the firmware" && [ ! -e "$work/fw_adc12" ]'
+run firmware "$work/fw_adc12.toml" --out "$work/fw_adc12_header"
+check "the firmware header for a 12-bit ADC is refused" \
+  eval 'fails_with "set adc_bits <= 11 or firmware = false" && [ ! -e "$work/fw_adc12_header" ]'
+sed -i 's/^adc_bits = 12/adc_bits = 11/' "$work/fw_adc12.toml"
+run simulate "$work/fw_adc12.toml" --out "$work/fw_adc11"
+check "an 11-bit ADC runs on the firmware and reaches the step" \
+  eval '[ "$code" -eq 0 ] && grep -q "\"final_position_m\": 0.038" "$work/fw_adc11/metrics.json"'
+
+# Issue 25.4: a closed loop whose coefficients span 14 decades (poles -0.1, -0.45 +- 1e7j) was
+# "not stable, 0 right-half-plane root(s) (epsilon case)" beside its stable poles.
+run analyze --num "1e13" --den "1 1 1e14 0"
+check "Routh agrees with the poles on coefficients spanning 14 decades" \
+  eval '[ "$code" -eq 0 ] && grep -q "^Routh table of .*: stable, 0 right-half-plane root(s)$" "$work/out"'
 
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
