@@ -30,7 +30,10 @@ class LoadPressurePlant final : public Plant {
   /// Load flow Q_L (m^3/s) of eq. 4 with the pressure drop's root regularized below
   /// transition_pressure_pa: sqrt(dp) becomes dp / (dp^2 + p_cr^2)^(1/4), which is continuous
   /// with a finite slope at dp = 0 and flows backwards when dp < 0 (as the real valve does when
-  /// P_L would exceed P_s), so P_L stays within [-P_s, P_s].
+  /// P_L would exceed P_s), which pulls P_L back toward [-P_s, P_s]. With the spool near centre
+  /// there is little backflow, and a decelerating mass drives |P_L| past P_s by up to about
+  /// v sqrt(4 beta_e m / V_t), the pressure spike a real press shows (its relief valve, not
+  /// modelled here, bounds it).
   template <class T>
   T LoadFlow(const T& spool_position_m, const T& load_pressure_pa) const {
     using std::sqrt;

@@ -33,7 +33,9 @@ namespace hydroservo {
 /// The cavitation floor P_c (cavitation_pressure_pa): c = 1 while a chamber fills (q >= 0); while
 /// it drains, c fades the bulk modulus as the oil turns to vapour, c = s^2 (3 - 2 s) with s = (P -
 /// P_c) / kCavitationBandPa clamped to [0, 1]. So the drain slows smoothly to a stop at P_c and the
-/// floor is never crossed, with no event, no chattering (c's slope is 0 at both ends of the band)
+/// model never crosses the floor (an integrator's step may, by its error: up to 1.3e-5 P_s at the
+/// default tolerances on random presses), with no event, no chattering (c's slope is 0 at both
+/// ends of the band)
 /// and a stiffness no larger than 1.5 beta_e |q| / (V kCavitationBandPa); filling is never slowed,
 /// so a chamber leaves the floor the moment its net inflow turns positive.
 class TwoChamberPlant : public Plant {

@@ -1,0 +1,199 @@
+// The property suite: what must hold for any physical press, asserted on random ones
+// (random_press.h). A failure prints the seed, the press and the scenario as TOML to replay:
+//   hydroservo simulate replay.toml
+// CI runs kPressesInCi of them; the nightly size is one command:
+//   HYDROSERVO_RANDOM_PRESSES=3000 build/release/hydroservo_tests --gtest_filter='RandomPress*'
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/scenario_toml.h"
+#include "simulation/metrics.h"
+#include "simulation/scenario_firmware.h"
+#include "simulation/simulation_error.h"
+#include "simulation/simulator.h"
+#include "study/test/random_press.h"
+
+namespace hydroservo {
+namespace {
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr int kPressesInCi = 40;  // the sanitizer build runs about 20 times slower
+#else
+constexpr int kPressesInCi = 400;
+#endif
+
+int PressCount() {
+  const char* n = std::getenv("HYDROSERVO_RANDOM_PRESSES");
+  return n ? std::max(1, std::atoi(n)) : kPressesInCi;
+}
+
+std::string Replay(const random_press::PressDraw& d) {
+  return "seed " + std::to_string(d.seed) + ": " + d.summary + "\n--- replay.toml ---\n" +
+         ScenarioToToml(d.scenario);
+}
+
+double HalfStroke(const Scenario& s) {
+  if (const PlantParameters* p = s.paper_plant()) return p->half_stroke_m;
+  return std::get<TwoChamberOptions>(s.plant).parameters.half_stroke_m;
+}
+
+// One ADC count of the position, 0 without quantization (a continuous controller).
+double AdcCount(const Scenario& s) {
+  if (std::holds_alternative<ContinuousPdOptions>(s.controller)) return 0.0;
+  return 2.0 * HalfStroke(s) / ((1 << s.sensor.adc_bits) - 1);
+}
+
+// Every signal finite, and the pressures within what the physics allows: the two-chamber plant's
+// above its cavitation floor, less the integration error (up to 1.3e-5 P_s seen at the default
+// tolerances, where the floor's fade bends the rate); the load-pressure plant's |P_L| within P_s
+// plus twice the spike of the piston's kinetic energy stopped by the oil column,
+// v_max sqrt(4 beta m / V_t) (with the spool near centre a decelerating mass drives P_L past P_s,
+// as on a real press: 3555 kg drove it 2.1 kPa past a 6.3 MPa supply).
+void ExpectPhysical(const SignalLog& log, const Scenario& s, const std::string& replay) {
+  for (const std::string& name : log.names())
+    for (double v : log.Column(name)) ASSERT_TRUE(std::isfinite(v)) << name << "\n" << replay;
+  double v_max = 0.0;
+  for (double v : log.Column("velocity_m_s")) v_max = std::max(v_max, std::abs(v));
+  if (const PlantParameters* p = s.paper_plant()) {
+    const double spike_pa =
+        v_max * std::sqrt(4.0 * p->bulk_modulus_pa * p->mass_kg / p->total_volume_m3);
+    for (double v : log.Column("load_pressure_pa"))
+      ASSERT_LE(std::abs(v), p->supply_pressure_pa + 2.0 * spike_pa) << replay;
+    return;
+  }
+  const TwoChamberParameters& p = std::get<TwoChamberOptions>(s.plant).parameters;
+  for (const char* name : {"cap_pressure_pa", "rod_pressure_pa"})
+    for (double v : log.Column(name))
+      ASSERT_GE(v, p.cavitation_pressure_pa - 1e-4 * p.supply_pressure_pa) << name << "\n"
+                                                                           << replay;
+}
+
+// The step metrics against the signals they came from, by their definitions (README, Commands):
+// a settling time means the response stays within 2 % of the step's change about its final
+// value from then on; an oscillation wider than that band has none.
+void ExpectMetricsAgreeWithTheSignals(const SignalLog& log, const Scenario& s, const RunMetrics& m,
+                                      const std::string& replay) {
+  const auto t = log.Column("t_s"), x = log.Column("position_m");
+  if (m.settling_time_s) {
+    const double final_m = m.oscillation ? m.oscillation->mean_m : x.back();
+    const double band_m = 0.02 * std::abs(final_m - x.front());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < *m.settling_time_s + s.output_step_s) continue;
+      ASSERT_LE(std::abs(x[i] - final_m), band_m * (1 + 1e-9) + 1e-15)
+          << "settled at " << *m.settling_time_s << " s but out of the band at " << t[i] << " s\n"
+          << replay;
+    }
+  }
+  if (m.oscillation && !m.settling_time_s && !m.unsettled) {
+    const double band_m = 0.02 * std::abs(m.oscillation->mean_m - x.front());
+    EXPECT_GT(m.oscillation->amplitude_m, band_m) << replay;
+  }
+}
+
+// dopri5 (auto's choice) against rk4 at a step small enough to be a reference: the positions
+// agree at every output instant within two ADC counts (a count flipped by 1e-9 m moves one
+// sample's command) and 1e-4 of the half stroke. The default tolerances (rtol 1e-6) bound each
+// step's error, not the run's: continuous loops on two-chamber presses came to 3.9e-5 of the half
+// stroke (6 um on 308 mm, against rk4 at 1e-6 s and dopri5 at rtol 1e-10, which agreed to 2e-10
+// m). A press rk4 cannot step at 2.5e-6 s is skipped.
+bool ExpectSolversAgree(const SignalLog& adaptive, Scenario s, const std::string& replay) {
+  s.solver.method = SolverMethod::kRk4;
+  for (double h_s : {1e-5, 2.5e-6}) {
+    s.solver.fixed_step_s = h_s;
+    s.solver.max_steps = 20'000'000;
+    SignalLog fixed;
+    try {
+      fixed = Simulate(s).signals;
+    } catch (const std::exception&) {
+      continue;  // past rk4's stability limit at this step: try a smaller one
+    }
+    const auto a = adaptive.Column("position_m"), b = fixed.Column("position_m");
+    EXPECT_EQ(a.size(), b.size()) << replay;
+    const double tol_m = 2.0 * AdcCount(s) + 1e-4 * HalfStroke(s);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+      worst = std::max(worst, std::abs(a[i] - b[i]));
+    EXPECT_LE(worst, tol_m) << "rk4 at " << h_s << " s\n" << replay;
+    return true;
+  }
+  return false;
+}
+
+// The fixed-point firmware (firmware = true) against the float law it implements, where it can
+// run the loop (ADC of at most 11 bits, gains its formats hold within 1 %): the positions agree
+// within three ADC counts. Returns whether it ran.
+bool ExpectFirmwareAgrees(const SignalLog& float_law, Scenario s, const std::string& replay) {
+  auto* pd = std::get_if<MicrocontrollerPdOptions>(&s.controller);
+  if (pd == nullptr || s.sensor.adc_bits > 11) return false;
+  pd->firmware = true;
+  try {
+    const std::optional<FirmwareGains> gains = RunFirmwareGains(s);
+    if (!gains) return false;
+    for (const GainQuantization& q : gains->report)
+      if (q.lossy()) return false;
+  } catch (const FirmwareGainError&) {
+    return false;  // a gain beyond its format: refused at its key, never run
+  }
+  SignalLog fixed;
+  try {
+    fixed = Simulate(s).signals;
+  } catch (const SimulationError& e) {
+    ADD_FAILURE() << "the float law ran, the firmware stopped: " << e.what() << "\n" << replay;
+    return false;
+  }
+  const auto a = float_law.Column("position_m"), b = fixed.Column("position_m");
+  double worst = 0.0;
+  for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    worst = std::max(worst, std::abs(a[i] - b[i]));
+  EXPECT_LE(worst, 3.0 * AdcCount(s)) << "firmware = true\n" << replay;
+  return true;
+}
+
+TEST(RandomPress, EveryPressRunsPhysicallyAndItsMetricsAndSolversAgree) {
+  const int n = PressCount();
+  int stopped = 0, compared = 0, firmware = 0;
+  for (int k = 0; k < n; ++k) {
+    const random_press::PressDraw d =
+        random_press::RandomPress(25000 + static_cast<std::uint64_t>(k));
+    const std::string replay = Replay(d);
+    SimulationResult r;
+    try {
+      r = Simulate(d.scenario);
+    } catch (const SimulationError& e) {
+      // A refusal is allowed (it names the time and the state); a crash or a NaN is not.
+      ++stopped;
+      EXPECT_NE(std::string(e.what()).find("t = "), std::string::npos) << e.what() << replay;
+      continue;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not a simulation error: " << e.what() << "\n" << replay;
+      continue;
+    }
+    ExpectPhysical(r.signals, d.scenario, replay);
+    const RunMetrics m =
+        ComputeMetrics(r.signals, d.scenario.reference, d.scenario.tracks_reference());
+    ExpectMetricsAgreeWithTheSignals(r.signals, d.scenario, m, replay);
+    compared += ExpectSolversAgree(r.signals, d.scenario, replay);
+    firmware += ExpectFirmwareAgrees(r.signals, d.scenario, replay);
+    if (HasFailure()) break;  // one replay is enough to go on
+  }
+  // The generator makes runnable presses: most of them run, and most are compared.
+  EXPECT_LE(stopped, n / 10);
+  EXPECT_GE(compared, (n - stopped) * 8 / 10);
+  std::printf(
+      "random presses: %d, %d stopped by the simulator, %d against rk4, %d on the firmware\n", n,
+      stopped, compared, firmware);
+  RecordProperty("presses", n);
+  RecordProperty("stopped", stopped);
+  RecordProperty("compared", compared);
+  RecordProperty("firmware", firmware);
+  EXPECT_GT(firmware, 0);
+}
+
+}  // namespace
+}  // namespace hydroservo
