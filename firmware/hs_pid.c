@@ -38,9 +38,11 @@ static inline int32_t hs_clamp(int32_t x, int32_t lo, int32_t hi) {
   return x < lo ? lo : (x > hi ? hi : x);
 }
 
-/* An input clamped to 0 .. HS_INPUT_MAX, in 16 bits (the differences of two fit too). */
-static inline int16_t hs_clamp_input(int16_t x) {
-  return x < 0 ? 0 : (x > HS_INPUT_MAX ? HS_INPUT_MAX : x);
+/* gain * (r - y) / 2^k, the error in Qk times a gain, rounded toward minus infinity: up to 11
+ * bits (k = 0) the error fits 16 bits and needs no shift; above, the product is formed in 32. */
+static inline int32_t hs_mul_error(int16_t gain, uint16_t r, uint16_t y, uint8_t k) {
+  if (k == 0) return HS_MUL_S16_S16(gain, (int16_t)(r - y));
+  return hs_asr(HS_MUL_S16_S32(gain, (int32_t)r - (int32_t)y), k);
 }
 
 void hs_pid_reset(HS_PID_DATA hs_pid_state* s) {
@@ -53,27 +55,39 @@ void hs_pid_reset(HS_PID_DATA hs_pid_state* s) {
 void hs_pid_init(HS_PID_DATA hs_pid_state* s) { hs_pid_reset(s); }
 
 int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state* s,
-                    int16_t reference, int16_t measured) {
-  const int16_t y = hs_clamp_input(measured);
-  const int16_t e = (int16_t)(hs_clamp_input(reference) - y);
+                    uint16_t reference, uint16_t measured) {
+  const uint8_t k =
+      c->input_frac_bits < HS_INPUT_FRAC_BITS_MAX ? c->input_frac_bits : HS_INPUT_FRAC_BITS_MAX;
+  /* In 16 bits, where an 8-bit core's compares cost half those of 32 (2^(11 + k) - 1 <= 65535). */
+  const uint16_t in_max =
+      k == 0 ? HS_INPUT_MAX : (uint16_t)((((uint32_t)HS_INPUT_MAX + 1u) << k) - 1u);
+  const uint16_t y = measured > in_max ? in_max : measured;
+  const uint16_t r = reference > in_max ? in_max : reference;
   const int16_t out_max = c->out_max;
   int32_t v_q8 = s->v_q8;
   int32_t u_q8;
   if (s->started) {
-    /* a v + (4096 - a) dy 2^8 = a (v - dy 2^8) + dy 2^20: one product. Its two terms may leave
-     * int32_t where their sum does not, so the sum is formed modulo 2^32 (as hs_shl does), with
-     * dy 2^20 as (dy 2^4 mod 2^16) 2^16: a shift by 16 is a move of bytes. */
-    const int16_t dy = (int16_t)(y - s->y_prev);
-    const int32_t filtered =
-        (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - hs_shl(dy, 8)) +
-                  ((uint32_t)(uint16_t)((uint16_t)dy << 4) << 16));
+    /* a v + (4096 - a) dy 2^(8 - k) = a (v - dy 2^(8 - k)) + dy 2^(20 - k): one product. Its two
+     * terms may leave int32_t where their sum does not, so the sum is formed modulo 2^32 (as
+     * hs_shl does). Up to 11 bits (k = 0) dy fits 16 bits and dy 2^20 is (dy 2^4 mod 2^16) 2^16:
+     * a shift by 16 is a move of bytes, where an 8-bit core loops over a shift by a count. */
+    int32_t filtered;
+    if (k == 0) {
+      const int16_t dy = (int16_t)(y - s->y_prev);
+      filtered = (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - hs_shl(dy, 8)) +
+                           ((uint32_t)(uint16_t)((uint16_t)dy << 4) << 16));
+    } else {
+      const int32_t dy = (int32_t)y - (int32_t)s->y_prev;
+      filtered = (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - hs_shl(dy, (uint8_t)(8 - k))) +
+                           ((uint32_t)dy << (20 - k)));
+    }
     v_q8 = hs_clamp(hs_asr(filtered + 2048, 12), -HS_V_MAX_Q8, HS_V_MAX_Q8); /* rounded */
     s->v_q8 = v_q8;
   }
   s->started = 1;
   s->y_prev = y;
   /* P and D in Q8 output counts; the derivative acts on the measurement, not on the error. */
-  u_q8 = HS_MUL_S16_S16(c->kp_q8, e) - hs_asr(HS_MUL_S16_S32(c->kd_q4, v_q8), 4);
+  u_q8 = hs_mul_error(c->kp_q8, r, y, k) - hs_asr(HS_MUL_S16_S32(c->kd_q4, v_q8), 4);
   if (c->ki_q18 != 0) {
     /* Integrate unless the output is saturated and the error would push it further (clamping
      * anti-windup); the integral itself stays within the output range. The P and D part is
@@ -82,7 +96,7 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
     const int32_t out_max_q8 = hs_shl(out_max, 8);
     int32_t i_q18 = s->i_q18;
     int32_t u_now;
-    const int32_t step = HS_MUL_S16_S16(c->ki_q18, e);
+    const int32_t step = hs_mul_error(c->ki_q18, r, y, k);
     int pushes_out;
     u_q8 = hs_clamp(u_q8, -hs_shl(out_max_q8, 2), hs_shl(out_max_q8, 2));
     u_now = u_q8 + hs_asr(i_q18, 10);

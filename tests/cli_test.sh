@@ -660,7 +660,7 @@ check "the refused run writes nothing" [ ! -e "$work/fw_kp" ]
 run firmware "$examples/paper_mcu.toml" --out "$work/fw_header"
 check "firmware writes hs_pid_config.h" eval '[ "$code" -eq 0 ] && [ -s "$work/fw_header/hs_pid_config.h" ]'
 # The paper's 10-bit ADC over 0.2 m: 1023 / 0.2 = 5115 counts/m; PWM 1023 / 10 V = 102.3 counts/V.
-check "the header has the initializer and the scaling" eval "grep -q '^#define HS_PID_CONFIG {5120, 0, 2368, 3354, 1023}$' $work/fw_header/hs_pid_config.h && grep -q '^#define HS_PID_ADC_COUNTS_PER_M 5115.0$' $work/fw_header/hs_pid_config.h && grep -q '^#define HS_PID_PWM_COUNTS_PER_V 102.3$' $work/fw_header/hs_pid_config.h"
+check "the header has the initializer and the scaling" eval "grep -q '^#define HS_PID_CONFIG {5120, 0, 2368, 3354, 1023, 0}$' $work/fw_header/hs_pid_config.h && grep -q '^#define HS_PID_ADC_COUNTS_PER_M 5115.0$' $work/fw_header/hs_pid_config.h && grep -q '^#define HS_PID_PWM_COUNTS_PER_V 102.3$' $work/fw_header/hs_pid_config.h"
 check "the header compiles as C99" cc -std=c99 -pedantic -Wall -Wextra -Werror -fsyntax-only \
   -I"$examples/../firmware" -include "$work/fw_header/hs_pid_config.h" -x c /dev/null
 printf '[controller]\nkind = "pid_microcontroller"\n' >"$work/fw_ff.toml"
@@ -832,20 +832,27 @@ run compare "$work/fw_compare.toml" --controllers pd
 check "compare warns that a file's firmware is not what it runs" \
   eval '[ "$code" -eq 0 ] && grep -q "firmware = true is not applied here" "$work/err"'
 
-# Issue 25.1: a 12-bit ADC's counts pass the firmware's 11-bit inputs; it stalled at full scale
-# (0.0000 mm, "steady-state error 39 mm", exit 0). Refused, naming the key, by simulate and firmware.
+# Issue 25.1: a 12-bit ADC's counts passed the firmware's 11-bit inputs; it stalled at full scale
+# (0.0000 mm, "steady-state error 39 mm", exit 0). The firmware takes ADCs of up to 16 bits: a
+# 12-bit and a 16-bit one reach the step as the float law does; a 17-bit one is refused.
 sed -e 's/^adc_bits = 10/adc_bits = 12/' -e 's/^kind = "pd_microcontroller"/&\nfirmware = true/' \
-  "$examples/paper_mcu.toml" >"$work/fw_adc12.toml"
-run simulate "$work/fw_adc12.toml" --out "$work/fw_adc12"
-check "firmware = true with a 12-bit ADC is refused, naming adc_bits" \
-  eval 'fails_with "\[sensor\] adc_bits = 12 gives counts up to 4095, but the firmware" && [ ! -e "$work/fw_adc12" ]'
+  "$examples/paper_mcu.toml" >"$work/fw_adc.toml"
+for bits in 12 16; do
+  sed "s/^adc_bits = 12/adc_bits = $bits/" "$work/fw_adc.toml" >"$work/fw_adc$bits.toml"
+  run simulate "$work/fw_adc$bits.toml" --out "$work/fw_adc$bits"
+  check "firmware = true with a $bits-bit ADC reaches the 39 mm step" \
+    eval '[ "$code" -eq 0 ] && python3 -c "import json,sys; x = json.load(open(sys.argv[1]))[\"final_position_m\"]; sys.exit(abs(x - 0.039) > 2e-4)" "$work/fw_adc$bits/metrics.json"'
+done
 run firmware "$work/fw_adc12.toml" --out "$work/fw_adc12_header"
-check "the firmware header for a 12-bit ADC is refused" \
-  eval 'fails_with "set adc_bits <= 11 or firmware = false" && [ ! -e "$work/fw_adc12_header" ]'
-sed -i 's/^adc_bits = 12/adc_bits = 11/' "$work/fw_adc12.toml"
-run simulate "$work/fw_adc12.toml" --out "$work/fw_adc11"
-check "an 11-bit ADC runs on the firmware and reaches the step" \
-  eval '[ "$code" -eq 0 ] && grep -q "\"final_position_m\": 0.038" "$work/fw_adc11/metrics.json"'
+check "the header of a 12-bit ADC's firmware says its inputs' fraction bit" \
+  eval '[ "$code" -eq 0 ] && grep -q "^#define HS_PID_CONFIG {.*, 1}$" "$work/fw_adc12_header/hs_pid_config.h"'
+sed 's/^adc_bits = 12/adc_bits = 17/' "$work/fw_adc.toml" >"$work/fw_adc17.toml"
+run simulate "$work/fw_adc17.toml" --out "$work/fw_adc17"
+check "firmware = true with a 17-bit ADC is refused, naming adc_bits" \
+  eval 'fails_with "\[sensor\] adc_bits = 17 gives counts up to 131071, but the firmware" && [ ! -e "$work/fw_adc17" ]'
+run firmware "$work/fw_adc17.toml" --out "$work/fw_adc17_header"
+check "the firmware header for a 17-bit ADC is refused" \
+  eval 'fails_with "set adc_bits <= 16 or firmware = false" && [ ! -e "$work/fw_adc17_header" ]'
 
 # Issue 25.4: a closed loop whose coefficients span 14 decades (poles -0.1, -0.45 +- 1e7j) was
 # "not stable, 0 right-half-plane root(s) (epsilon case)" beside its stable poles.

@@ -11,7 +11,8 @@
  *   3      timer 2 clock select, TCCR2B CS22:0 (1..7: prescaler 1, 8, 32, 64, 128, 256, 1024)
  *   4      OCR2A: the sample period is prescaler * (OCR2A + 1) cycles (timer 2 in CTC mode)
  *   5      0
- *   6..15  hs_pid_config: kp_q8, ki_q18, kd_q4, a_q12, out_max (int16 each)
+ *   6..15  hs_pid_config: kp_q8, ki_q18, kd_q4, a_q12, out_max (int16 each); its
+ *          input_frac_bits is 0, that of the ATmega328P's 10-bit ADC
  *
  * Each sample (the timer 2 compare interrupt starts it):
  *   in     ADC0, AVCC reference: the potentiometer's reading (10 bits)

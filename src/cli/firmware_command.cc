@@ -46,16 +46,20 @@ std::string Header(const std::string& scenario, const MicrocontrollerLawOptions&
       "/* hs_pid_config.h: written by `hydroservo firmware` from {} for firmware/hs_pid.c.\n"
       " *\n"
       " * Call hs_pid_step every HS_PID_SAMPLE_PERIOD_S = {} s with the reference and the\n"
-      " * measured position in the potentiometer's ADC counts, {} bits over 0 .. {} V:\n"
+      " * measured position in the potentiometer's ADC counts, {} bits over 0 .. {} V{}:\n"
       " *   counts = round((x + {} m) * {} counts/m), 0 at x = -{} m, {} at x = +{} m.\n"
       " * Apply its output {} sample(s) later (HS_PID_DELAY_SAMPLES) as a PWM duty of |u| counts,\n"
       " * its sign the direction: {} counts per volt, +-{} counts = +-{} V.\n"
       " *\n"
       " * The scenario's gains as the formats store them:\n",
       scenario.empty() ? "the built-in default scenario" : scenario, law.sample_period_s,
-      s.sensor.adc_bits, s.sensor.supply_voltage_v, half_stroke_m, counts_per_m, half_stroke_m,
-      adc_max, half_stroke_m, law.delay_samples, counts_per_v, scaling.out_max,
-      law.law.output_limit_v);
+      s.sensor.adc_bits, s.sensor.supply_voltage_v,
+      scaling.input_frac_bits == 0
+          ? std::string()
+          : fmt::format(" (input_frac_bits = {}: the gains are per {} counts)",
+                        scaling.input_frac_bits, 1 << scaling.input_frac_bits),
+      half_stroke_m, counts_per_m, half_stroke_m, adc_max, half_stroke_m, law.delay_samples,
+      counts_per_v, scaling.out_max, law.law.output_limit_v);
   text += report;
   for (const std::string& w : FirmwareWarnings(g)) text += " * warning: " + w + "\n";
   const hs_pid_config& c = g.config;
@@ -69,11 +73,11 @@ std::string Header(const std::string& scenario, const MicrocontrollerLawOptions&
       "#define HS_PID_ADC_COUNTS_PER_M {}\n"
       "#define HS_PID_PWM_COUNTS_PER_V {}\n\n"
       "/* const hs_pid_config config = HS_PID_CONFIG;\n"
-      " * fields: kp_q8, ki_q18, kd_q4, a_q12, out_max */\n"
-      "#define HS_PID_CONFIG {{{}, {}, {}, {}, {}}}\n\n"
+      " * fields: kp_q8, ki_q18, kd_q4, a_q12, out_max, input_frac_bits */\n"
+      "#define HS_PID_CONFIG {{{}, {}, {}, {}, {}, {}}}\n\n"
       "#endif\n",
       CDouble(law.sample_period_s), law.delay_samples, CDouble(counts_per_m), CDouble(counts_per_v),
-      c.kp_q8, c.ki_q18, c.kd_q4, c.a_q12, c.out_max);
+      c.kp_q8, c.ki_q18, c.kd_q4, c.a_q12, c.out_max, c.input_frac_bits);
   return text;
 }
 

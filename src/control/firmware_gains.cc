@@ -1,5 +1,6 @@
 #include "control/firmware_gains.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -9,9 +10,10 @@ namespace hydroservo {
 namespace {
 
 constexpr double kInt16Max = std::numeric_limits<int16_t>::max();
-// The width of HS_INPUT_MAX = 2^11 - 1.
-constexpr int kFirmwareInputBits = 11;
-static_assert((1 << kFirmwareInputBits) - 1 == HS_INPUT_MAX);
+// The width of HS_INPUT_MAX = 2^11 - 1, the counts the gains are in, and of the widest input.
+constexpr int kFirmwareGainBits = 11;
+static_assert((1 << kFirmwareGainBits) - 1 == HS_INPUT_MAX);
+constexpr int kFirmwareInputBits = kFirmwareGainBits + HS_INPUT_FRAC_BITS_MAX;
 
 // A gain as key * per_unit firmware units, stored as round(firmware units * 2^q).
 struct Format {
@@ -76,7 +78,11 @@ FirmwareGains ConvertGains(double kp, double ki, double kd, double tau_s,
     throw std::invalid_argument(fmt::format(
         "firmware output range {} PWM counts must be in [1, 2047] (dac_bits 1 to 11)", s.out_max));
   FirmwareGains g;
-  const double per_count = s.metres_per_count / s.volts_per_count;  // V/m -> counts per count
+  if (s.input_frac_bits < 0 || s.input_frac_bits > HS_INPUT_FRAC_BITS_MAX)
+    throw std::invalid_argument(fmt::format("firmware input fraction bits {} must be in [0, {}]",
+                                            s.input_frac_bits, HS_INPUT_FRAC_BITS_MAX));
+  // V/m -> output counts per input count, the input counts 2^k ADC counts (hs_pid.h).
+  const double per_count = std::ldexp(s.metres_per_count, s.input_frac_bits) / s.volts_per_count;
   const double t = s.sample_period_s;
   g.config.kp_q8 = Store({"kp_v_per_m", "V/m", "kp_q8", 256.0, per_count}, kp, g.report);
   g.config.ki_q18 =
@@ -92,6 +98,7 @@ FirmwareGains ConvertGains(double kp, double ki, double kd, double tau_s,
   g.report.push_back({"derivative_filter_time_constant_s", "s", "a_q12", tau_s, g.config.a_q12,
                       tau_quantized, tau_s == 0.0 ? 0.0 : (tau_quantized - tau_s) / tau_s});
   g.config.out_max = static_cast<int16_t>(s.out_max);
+  g.config.input_frac_bits = static_cast<uint8_t>(s.input_frac_bits);
   return g;
 }
 
@@ -100,17 +107,19 @@ FirmwareScaling LoopScaling(const MicrocontrollerLawOptions& o, const Potentiome
     throw std::invalid_argument(
         "controller firmware = true needs adc_bits > 0 and dac_bits > 0: the firmware works in "
         "counts");
-  // hs_pid.h clamps its inputs to 0 .. HS_INPUT_MAX: counts of a wider ADC above it would be
-  // read as full scale, and the loop would stall there.
+  // hs_pid.h clamps its inputs to 0 .. 2^16 - 1: counts of a wider ADC above it would be read as
+  // full scale, and the loop would stall there.
   const int adc_bits = sensor.options().adc_bits;
-  if ((1 << adc_bits) - 1 > HS_INPUT_MAX)
-    throw std::invalid_argument(fmt::format(
-        "[sensor] adc_bits = {} gives counts up to {}, but the firmware (firmware/"
-        "hs_pid.h) takes inputs of 0 .. {} counts ({} bits); set adc_bits <= {} or "
-        "firmware = false",
-        adc_bits, (1 << adc_bits) - 1, HS_INPUT_MAX, kFirmwareInputBits, kFirmwareInputBits));
+  if (adc_bits > kFirmwareInputBits)
+    throw std::invalid_argument(
+        fmt::format("[sensor] adc_bits = {} gives counts up to {}, but the firmware (firmware/"
+                    "hs_pid.h) takes inputs of 0 .. {} counts ({} bits); set adc_bits <= {} or "
+                    "firmware = false",
+                    adc_bits, (1L << adc_bits) - 1, (1L << kFirmwareInputBits) - 1,
+                    kFirmwareInputBits, kFirmwareInputBits));
   const int out_max = (1 << o.dac_bits) - 1;
-  return {sensor.resolution_m(), o.law.output_limit_v / out_max, o.sample_period_s, out_max};
+  return {sensor.resolution_m(), o.law.output_limit_v / out_max, o.sample_period_s, out_max,
+          std::max(0, adc_bits - kFirmwareGainBits)};
 }
 
 FirmwareGains FirmwareGainsFor(const MicrocontrollerLawOptions& o,

@@ -40,6 +40,9 @@ struct FirmwareScaling {
   double volts_per_count;   ///< one PWM level
   double sample_period_s;
   int out_max;  ///< PWM counts at the output limit
+  /// k = adc_bits - 11 for a 12- to 16-bit ADC, 0 below: the gains are per 2^k ADC counts, the
+  /// firmware's inputs counts in Qk (firmware/hs_pid.h).
+  int input_frac_bits = 0;
 };
 
 /// A gain the firmware's format cannot hold; key() is the scenario's key, for the file's line.
@@ -79,7 +82,7 @@ FirmwareGains ConvertGains(double kp_v_per_m, double ki_v_per_m_s, double kd_v_s
 /// The scaling of the firmware in a scenario's loop: the potentiometer's ADC, a PWM of dac_bits
 /// bits over +-output_limit_v.
 /// @throws std::invalid_argument without ADC or PWM quantization (the firmware works in counts),
-///         or for an ADC wider than the firmware's inputs (HS_INPUT_MAX, 11 bits).
+///         or for an ADC wider than the firmware's inputs (16 bits).
 FirmwareScaling LoopScaling(const MicrocontrollerLawOptions& o, const Potentiometer& sensor);
 
 /// The gains the firmware runs with for these options, sensor and stroke.

@@ -26,19 +26,23 @@ std::optional<ProcessorLoad> FirmwarePd::processor_load() const {
   return load_;
 }
 
-std::int16_t FirmwarePd::ReferenceCounts(double reference_m) const {
-  return static_cast<std::int16_t>(sensor_.Counts(sensor_.Voltage(reference_m)));
+std::int32_t FirmwarePd::ReferenceCounts(double reference_m) const {
+  return sensor_.Counts(sensor_.Voltage(reference_m));
 }
 
 double FirmwarePd::Sample(double reference_m, std::int32_t measured_counts) {
-  const auto measured = static_cast<int16_t>(measured_counts);
   int16_t u = 0;
   if (avr_) {
-    const AvrSample s = avr_->Sample(measured, ReferenceCounts(reference_m));
+    // The ATmega328P's 10-bit ADC (the reader refuses another), so its counts fit 16 bits.
+    const AvrSample s = avr_->Sample(static_cast<std::int16_t>(measured_counts),
+                                     static_cast<std::int16_t>(ReferenceCounts(reference_m)));
     load_.Add(s.busy_cycles, s.latency_cycles);
     u = s.command_counts;
   } else {
-    u = hs_pid_step(&gains_.config, &state_, ReferenceCounts(reference_m), measured);
+    // Counts of at most 16 bits (LoopScaling refuses a wider ADC).
+    u = hs_pid_step(&gains_.config, &state_,
+                    static_cast<std::uint16_t>(ReferenceCounts(reference_m)),
+                    static_cast<std::uint16_t>(measured_counts));
   }
   return delay_.Push(u * volts_per_count_);
 }

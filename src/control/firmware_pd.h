@@ -29,7 +29,7 @@ class FirmwarePd {
   std::optional<double> NextCommand() const { return delay_.Next(); }
   const FirmwareGains& gains() const { return gains_; }
   /// The reference in ADC counts, as the host would send it.
-  std::int16_t ReferenceCounts(double reference_m) const;
+  std::int32_t ReferenceCounts(double reference_m) const;
   /// The cycles the emulated processor ran per sample; none when the step runs on the host.
   std::optional<ProcessorLoad> processor_load() const;
 

@@ -96,7 +96,7 @@ int main(int argc, char** argv) {
   h << "static const hs_pid_config kPilConfigs[] = {\n";
   for (const auto& c : configs)
     h << "  {" << c.kp_q8 << ", " << c.ki_q18 << ", " << c.kd_q4 << ", " << c.a_q12 << ", "
-      << c.out_max << "},\n";
+      << c.out_max << ", " << static_cast<int>(c.input_frac_bits) << "},\n";
   h << "};\nstatic const int16_t kPilReference[] PROGMEM = {";
   for (std::size_t k = 0; k < r.size(); ++k) h << (k % 16 ? " " : "\n  ") << r[k] << ",";
   h << "\n};\nstatic const int16_t kPilMeasured[] PROGMEM = {";

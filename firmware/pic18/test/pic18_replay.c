@@ -54,6 +54,7 @@ void main(void) {
     config.kd_q4 = kPilConfigs[c].kd_q4;
     config.a_q12 = kPilConfigs[c].a_q12;
     config.out_max = kPilConfigs[c].out_max;
+    config.input_frac_bits = kPilConfigs[c].input_frac_bits;
     hs_pid_init(&state);
     for (k = 0; k < PIL_STEPS; ++k) {
       const int16_t r = kPilReference[k];

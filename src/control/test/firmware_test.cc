@@ -25,18 +25,24 @@ struct Reference {
   int64_t y_prev = 0, v_q8 = 0, i_q18 = 0;
   static int64_t FloorDiv(int64_t x, int64_t d) { return x >= 0 ? x / d : -((-x + d - 1) / d); }
   static int64_t Clamp(int64_t x, int64_t lo, int64_t hi) { return std::min(std::max(x, lo), hi); }
+  // Inputs in Qk of 11-bit counts (k = input_frac_bits): each product with them is divided by
+  // 2^k, the velocity's step is dy 2^(8 - k).
   int16_t Step(const hs_pid_config& c, int64_t r, int64_t y) {
-    r = Clamp(r, 0, 2047);
-    y = Clamp(y, 0, 2047);
+    const int k = c.input_frac_bits;
+    const int64_t scale = int64_t{1} << k;
+    r = Clamp(r, 0, 2048 * scale - 1);
+    y = Clamp(y, 0, 2048 * scale - 1);
     const int64_t e = r - y, out_max_q8 = c.out_max * 256;
     if (started)
-      v_q8 = Clamp(FloorDiv(c.a_q12 * v_q8 + (4096 - c.a_q12) * (y - y_prev) * 256 + 2048, 4096),
-                   -65535, 65535);
+      v_q8 = Clamp(
+          FloorDiv(c.a_q12 * v_q8 + (4096 - c.a_q12) * (y - y_prev) * (256 / scale) + 2048, 4096),
+          -65535, 65535);
     started = true;
     y_prev = y;
-    int64_t u = Clamp(c.kp_q8 * e - FloorDiv(c.kd_q4 * v_q8, 16), -4 * out_max_q8, 4 * out_max_q8);
+    int64_t u = Clamp(FloorDiv(c.kp_q8 * e, scale) - FloorDiv(c.kd_q4 * v_q8, 16), -4 * out_max_q8,
+                      4 * out_max_q8);
     if (c.ki_q18 != 0) {
-      const int64_t now = u + FloorDiv(i_q18, 1024), step = c.ki_q18 * e;
+      const int64_t now = u + FloorDiv(i_q18, 1024), step = FloorDiv(c.ki_q18 * e, scale);
       if (!((now >= out_max_q8 && step > 0) || (now <= -out_max_q8 && step < 0)))
         i_q18 =
             Clamp(i_q18 + step, -c.out_max * (int64_t{1} << 18), c.out_max * (int64_t{1} << 18));
@@ -56,12 +62,12 @@ TEST(Firmware, BitExactWithTheReferenceOverLongRandomSequences) {
     hs_pid_state s;
     hs_pid_init(&s);
     Reference ref;
-    std::uniform_int_distribution<int> any(-100, 2200), jump(0, 9);
+    std::uniform_int_distribution<int> any(0, 2200), jump(0, 9);  // past the inputs' 2047
     int r = 500, y = 500;
     for (int k = 0; k < 200000; ++k) {
       if (jump(rng) == 0) r = any(rng);
       y = jump(rng) < 2 ? any(rng) : std::clamp(y + jump(rng) - 4, 0, 1023);
-      ASSERT_EQ(hs_pid_step(&gains.config, &s, static_cast<int16_t>(r), static_cast<int16_t>(y)),
+      ASSERT_EQ(hs_pid_step(&gains.config, &s, static_cast<uint16_t>(r), static_cast<uint16_t>(y)),
                 ref.Step(gains.config, r, y))
           << "step " << k;
       ASSERT_EQ(s.v_q8, ref.v_q8);
@@ -70,12 +76,73 @@ TEST(Firmware, BitExactWithTheReferenceOverLongRandomSequences) {
   }
 }
 
+// Issue 25.1: the inputs of a 12- to 16-bit ADC, in Qk of 11-bit counts, against the reference on
+// long random sequences over the whole range (a 12-bit ADC's counts above 2047 were clamped, and
+// the loop stalled at full scale).
+TEST(Firmware, BitExactWithTheReferenceForEveryAdcWidthUpToSixteenBits) {
+  std::mt19937_64 rng(25001);
+  for (int bits = 12; bits <= 16; ++bits) {
+    const FirmwareScaling wide{0.2 / ((1 << bits) - 1), 10.0 / 1023, 1e-3, 1023, bits - 11};
+    const FirmwareGains g = ConvertGains(1000, 500, 7.4, 5e-3, wide);
+    ASSERT_EQ(g.config.input_frac_bits, bits - 11);
+    // The gains are per 2^k counts: the paper's 20 counts per count at 10 bits, about 40 at 11.
+    EXPECT_NEAR(g.config.kp_q8 / 256.0, 1000 * 0.2 / ((1 << bits) - 1) * (1 << (bits - 11)) * 102.3,
+                1.0 / 256);
+    hs_pid_state s;
+    hs_pid_init(&s);
+    Reference ref;
+    const int top = (1 << bits) - 1;
+    std::uniform_int_distribution<int> any(0, std::min(top + 100, 65535)), jump(0, 9),
+        walk(-40, 40);
+    int r = top / 2, y = top / 2;
+    for (int k = 0; k < 100000; ++k) {
+      if (jump(rng) == 0) r = any(rng);
+      y = jump(rng) < 2 ? any(rng) : std::clamp(y + walk(rng), 0, top);
+      ASSERT_EQ(hs_pid_step(&g.config, &s, static_cast<uint16_t>(r), static_cast<uint16_t>(y)),
+                ref.Step(g.config, r, y))
+          << bits << " bits, step " << k;
+      ASSERT_EQ(s.v_q8, ref.v_q8);
+      ASSERT_EQ(s.i_q18, ref.i_q18);
+    }
+  }
+}
+
+// The widest input (16 bits, k = 5) at the extreme gains and states: every dy with every
+// reference at the ends and the middle, and every reference with the extreme dy.
+TEST(Firmware, NoOverflowForSixteenBitInputsAtTheExtremeGainsAndStates) {
+  constexpr int top = 65535;
+  for (const hs_pid_config c : {hs_pid_config{32767, 32767, 32767, 0, 2047, 5},
+                                hs_pid_config{-32768, -32768, -32768, 4096, 2047, 5},
+                                hs_pid_config{32767, -32768, 32767, 2048, 1023, 5}}) {
+    const int64_t i_max = int64_t{c.out_max} << 18;
+    const auto check = [&](int64_t v0, int dy, int r) {
+      const int y_prev = dy >= 0 ? 0 : top, y = y_prev + dy;
+      const int64_t i0 = (r % 2 == 0) ? i_max : -i_max;
+      hs_pid_state s{1, static_cast<uint16_t>(y_prev), static_cast<int32_t>(v0),
+                     static_cast<int32_t>(i0)};
+      Reference ref{true, y_prev, v0, i0};
+      ASSERT_EQ(hs_pid_step(&c, &s, static_cast<uint16_t>(r), static_cast<uint16_t>(y)),
+                ref.Step(c, r, y))
+          << dy << " " << r;
+      ASSERT_EQ(s.v_q8, ref.v_q8);
+      ASSERT_EQ(s.i_q18, ref.i_q18);
+    };
+    for (int64_t v0 : {-65535, 0, 65535}) {
+      for (int dy = -top; dy <= top; ++dy)
+        for (int r : {0, 1, top / 2, top - 1, top}) check(v0, dy, r);
+      for (int r = 0; r <= top; ++r)
+        for (int dy : {-top, -1, 0, 1, top}) check(v0, dy, r);
+      if (::testing::Test::HasFatalFailure()) return;
+    }
+  }
+}
+
 TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
   // Every (e, dy) with |e|, |dy| <= 2047 from the extreme filter states, at the largest gains of
   // either sign; int32 overflow would differ from the 64-bit reference (and trip UBSan).
-  for (const hs_pid_config c : {hs_pid_config{32767, 32767, 32767, 0, 2047},
-                                hs_pid_config{-32768, -32768, -32768, 4096, 2047},
-                                hs_pid_config{32767, -32768, 32767, 2048, 1023}}) {
+  for (const hs_pid_config c : {hs_pid_config{32767, 32767, 32767, 0, 2047, 0},
+                                hs_pid_config{-32768, -32768, -32768, 4096, 2047, 0},
+                                hs_pid_config{32767, -32768, 32767, 2048, 1023, 0}}) {
     // The integral at either end of its range (it never leaves it after a reset).
     const int64_t i_max = int64_t{c.out_max} << 18;
     for (int64_t v0 : {-65535, 0, 65535}) {
@@ -83,10 +150,10 @@ TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
         const int y_prev = dy >= 0 ? 0 : 2047, y = y_prev + dy;
         for (int r = 0; r <= 2047; ++r) {
           const int64_t i0 = (r % 2 == 0) ? i_max : -i_max;
-          hs_pid_state s{1, static_cast<int16_t>(y_prev), static_cast<int32_t>(v0),
+          hs_pid_state s{1, static_cast<uint16_t>(y_prev), static_cast<int32_t>(v0),
                          static_cast<int32_t>(i0)};
           Reference ref{true, y_prev, v0, i0};
-          ASSERT_EQ(hs_pid_step(&c, &s, static_cast<int16_t>(r), static_cast<int16_t>(y)),
+          ASSERT_EQ(hs_pid_step(&c, &s, static_cast<uint16_t>(r), static_cast<uint16_t>(y)),
                     ref.Step(c, r, y));
           ASSERT_EQ(s.v_q8, ref.v_q8);
           ASSERT_EQ(s.i_q18, ref.i_q18);

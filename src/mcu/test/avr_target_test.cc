@@ -25,7 +25,7 @@ constexpr std::int64_t kConversionCycles = 13 * 128;
 
 hs_pid_config Pid(std::int16_t ki_q18, std::int16_t out_max) {
   // Kp 2 counts per count, Kd 7.4 V s/m on the paper's scaling, the 5 ms filter at 1 kHz.
-  return hs_pid_config{512, ki_q18, 2404, 3344, out_max};
+  return hs_pid_config{512, ki_q18, 2404, 3344, out_max, 0};
 }
 
 // References and readings that cross each other, saturate the output both ways and span

@@ -3,6 +3,7 @@
 // from a 20 mm bench cylinder to a 200 mm press, so that a defect hiding where a press differs
 // from the shipped examples shows up on some seed.
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <random>
@@ -21,9 +22,9 @@ struct PressDraw {
 
 /// One press from `seed`: bore 20-200 mm, rod ratio 0.3-0.8 (two-chamber), stroke 50 mm-2 m,
 /// supply 5-35 MPa, a valve of 5-200 L/min (at 35 bar per edge) and 20-200 Hz, mass 1-5000 kg (no
-/// lighter than a 100 mm steel piston of the bore), ADC 10-16 bits at 0.5-10 kHz; the paper's
-/// load-pressure plant or the two-chamber one; a microcontroller PD, a continuous PD or a
-/// microcontroller PID whose proportional gain puts the loop's crossover a quarter below the
+/// lighter than a 100 mm steel piston of the bore), ADC 10-16 bits at 0.5-10 kHz, PWM 8-12 bits;
+/// the paper's load-pressure plant or the two-chamber one; a microcontroller PD, a continuous PD or
+/// a microcontroller PID whose proportional gain puts the loop's crossover a quarter below the
 /// slowest of the valve, the hydraulics and the sample rate's limit; a step of 10-40 % of the half
 /// stroke from mid-stroke.
 inline PressDraw RandomPress(std::uint64_t seed) {
@@ -50,6 +51,8 @@ inline PressDraw RandomPress(std::uint64_t seed) {
   const int controller = std::uniform_int_distribution<int>(0, 2)(rng);
   const double step_share = uniform(0.1, 0.4);
   const double dead_share = uniform(0.05, 0.5);  // dead volume per chamber over its swept one
+  const int dac_bits =
+      std::array<int, 4>{8, 10, 11, 12}[std::uniform_int_distribution<int>(0, 3)(rng)];
 
   const double cap_m2 = bore_area_m2;
   const double rod_m2 = cap_m2 - pi * std::pow(rod_ratio * bore_m, 2) / 4.0;
@@ -117,7 +120,7 @@ inline PressDraw RandomPress(std::uint64_t seed) {
     c.kp_v_per_m = kp_v_per_m;
     c.kd_v_s_per_m = 0.0;
     c.sample_period_s = period_s;
-    c.dac_bits = std::min(adc_bits, 12);
+    c.dac_bits = dac_bits;
     s.controller = c;
     controller_name = "pd_microcontroller";
   } else if (controller == 1) {
@@ -134,7 +137,7 @@ inline PressDraw RandomPress(std::uint64_t seed) {
     c.law.kd_v_s_per_m = 0.0;
     c.law.velocity_feedforward_v_s_per_m = 0.0;
     c.sample_period_s = period_s;
-    c.dac_bits = std::min(adc_bits, 12);
+    c.dac_bits = dac_bits;
     s.controller = c;
     controller_name = "pid_microcontroller";
   }

@@ -126,19 +126,19 @@ bool ExpectSolversAgree(const SignalLog& adaptive, Scenario s, const std::string
 }
 
 // The fixed-point firmware (firmware = true) against the float law it implements, where it can
-// run the loop (ADC of at most 11 bits, gains its formats hold within 1 %): the positions agree
-// within three ADC counts. Returns whether it ran.
+// run the loop (gains its formats hold within 1 %; ADCs of 10 to 16 bits): the positions agree
+// within three ADC counts and two PWM counts' worth of position. Returns whether it ran.
 bool ExpectFirmwareAgrees(const SignalLog& float_law, Scenario s, const std::string& replay) {
   auto* pd = std::get_if<MicrocontrollerPdOptions>(&s.controller);
-  if (pd == nullptr || s.sensor.adc_bits > 11) return false;
+  if (pd == nullptr) return false;
   pd->firmware = true;
   try {
     const std::optional<FirmwareGains> gains = RunFirmwareGains(s);
     if (!gains) return false;
     for (const GainQuantization& q : gains->report)
       if (q.lossy()) return false;
-  } catch (const FirmwareGainError&) {
-    return false;  // a gain beyond its format: refused at its key, never run
+  } catch (const std::invalid_argument&) {
+    return false;  // a gain or a PWM beyond its format: refused at its key, never run
   }
   SignalLog fixed;
   try {
@@ -151,7 +151,10 @@ bool ExpectFirmwareAgrees(const SignalLog& float_law, Scenario s, const std::str
   double worst = 0.0;
   for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
     worst = std::max(worst, std::abs(a[i] - b[i]));
-  EXPECT_LE(worst, 3.0 * AdcCount(s)) << "firmware = true\n" << replay;
+  // A PWM count is a dead band of the loop: the float law and the firmware may rest at two
+  // points of it, a PWM count over Kp apart.
+  const double pwm_count_m = pd->output_limit_v / ((1 << pd->dac_bits) - 1) / pd->kp_v_per_m;
+  EXPECT_LE(worst, 3.0 * AdcCount(s) + 2.0 * pwm_count_m) << "firmware = true\n" << replay;
   return true;
 }
 
