@@ -126,6 +126,11 @@ py::list Compare(const PyScenario& s, const std::vector<std::string>& controller
   for (const ComparisonRow& r : rows) {
     py::dict d;
     d["controller"] = r.controller;
+    d["origin"] = r.origin;
+    py::dict gains;
+    for (const auto& [key, value] : r.gains.entries) gains[py::str(key)] = value;
+    d["gains"] = gains;
+    d["step_verdict"] = r.step_verdict;
     d["step"] = MetricsDict(r.step);
     d["press"] = MetricsDict(r.press);
     d["control_effort_v"] = r.control_effort_v;

@@ -334,9 +334,11 @@ def sweep(
 def compare(scenario: Scenario,
             controllers: Union[str, Sequence[str], None] = None) -> List[dict]:
     """Each controller (pd, pid, statefb, smc, fl; None: every one the plant supports) in the
-    scenario's microcontroller on the 39 mm step and the press stroke, as `hydroservo compare`:
-    one dict per controller with its step and press metrics and control_effort_v (RMS valve
-    command on the press stroke, V)."""
+    scenario's microcontroller on the scenario's step (or a 39 mm one) and the press stroke, as
+    `hydroservo compare`: one dict per controller with its origin ("file": the scenario's own
+    controller as given; "designed"), the gains that ran, its step_verdict (settled, oscillating,
+    unsettled), its step and press metrics and control_effort_v (RMS valve command on the press
+    stroke, V)."""
     if isinstance(controllers, str):  # one name, not its letters
         controllers = [controllers]
     return _core._compare(scenario, list(controllers or []))

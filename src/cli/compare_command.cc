@@ -28,6 +28,12 @@ nlohmann::ordered_json OrNull(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
 }
 
+nlohmann::ordered_json GainsJson(const NamedValues& gains) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [key, value] : gains.entries) j[key] = value;
+  return j;
+}
+
 std::string Cell(const std::optional<double>& v, double scale, int digits) {
   return v ? fmt::format("{:.{}f}", *v * scale, digits) : std::string("-");
 }
@@ -46,9 +52,14 @@ int Run(const CompareOptions& o) {
                "file's [controller] firmware = true{} is not applied here (simulate runs it)\n",
                law->firmware_target == FirmwareTarget::kHost ? "" : " and its target");
   const std::vector<ComparisonRow> rows = CompareControllers(base, names);
+  const auto* own_step = std::get_if<StepShape>(&base.reference.shape());
+  const std::string step_label =
+      DescribeStep(own_step && base.reference.is_step() ? *own_step : ComparisonStep(base));
+  bool press_scaled = false;
+  PressStrokeFor(base, &press_scaled);
   if (!o.out.empty()) {
     CreateOutputFolder(o.out);
-    Figure step{"compare_step", {{"39 mm step", "time (s)", "position (mm)", {}}}};
+    Figure step{"compare_step", {{step_label, "time (s)", "position (mm)", {}}}};
     Figure press{"compare_press", {{"press stroke: tracking error", "time (s)", "error (mm)", {}}}};
     for (const ComparisonRow& r : rows) {
       PlotSeries a{r.controller, {}, {}}, b{r.controller, {}, {}};
@@ -70,6 +81,10 @@ int Run(const CompareOptions& o) {
     nlohmann::ordered_json j = nlohmann::ordered_json::array();
     for (const ComparisonRow& r : rows)
       j.push_back({{"controller", r.controller},
+                   {"origin", r.origin},
+                   {"gains", GainsJson(r.gains)},
+                   {"step", step_label},
+                   {"step_verdict", r.step_verdict},
                    {"rise_time_s", OrNull(r.step.rise_time_s)},
                    {"settling_time_s", OrNull(r.step.settling_time_s)},
                    {"overshoot_percent", OrNull(r.step.overshoot_percent)},
@@ -87,19 +102,39 @@ int Run(const CompareOptions& o) {
   if (removed)
     fmt::print(
         "  the position loops run without the press cycle's workpiece (the cycle leaves position "
-        "control at contact), on a 39 mm step from its initial position and the press stroke\n");
-  fmt::print("  {:<9} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "", "rise (s)",
-             "settle (s)", "overshoot", "sse (mm)", "press rms", "press max", "peak P_L", "effort");
-  fmt::print("  {:<9} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "", "", "", "(%)",
-             "", "(mm)", "(mm)", "(MPa)", "(V rms)");
+        "control at contact)\n");
+  fmt::print("  on {} and the press stroke{}\n", step_label,
+             press_scaled ? " (its 150 mm scaled down to 80 % of this plant's half stroke, the "
+                            "same motion in time)"
+                          : "");
+  fmt::print("  {:<9} {:<10} {:<12} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "",
+             "gains", "step", "rise (s)", "settle (s)", "overshoot", "sse (mm)", "press rms",
+             "press max", "peak P_L", "effort");
+  fmt::print("  {:<9} {:<10} {:<12} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "",
+             "", "", "", "", "(%)", "", "(mm)", "(mm)", "(MPa)", "(V rms)");
   for (const ComparisonRow& r : rows)
-    fmt::print("  {:<9} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10.3f} {:>10.3f}\n",
-               r.controller, Cell(r.step.rise_time_s, 1, 4), Cell(r.step.settling_time_s, 1, 4),
-               Cell(r.step.overshoot_percent, 1, 3), Cell(r.step.steady_state_error_m, 1e3, 3),
-               Cell(r.press.rms_tracking_error_m, 1e3, 3),
-               Cell(r.press.max_tracking_error_m, 1e3, 3),
-               std::max(r.step.max_abs_load_pressure_pa, r.press.max_abs_load_pressure_pa) * 1e-6,
-               r.control_effort_v);
+    fmt::print(
+        "  {:<9} {:<10} {:<12} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10.3f} {:>10.3f}\n",
+        r.controller, r.origin == "file" ? "the file's" : "designed", r.step_verdict,
+        Cell(r.step.rise_time_s, 1, 4), Cell(r.step.settling_time_s, 1, 4),
+        Cell(r.step.overshoot_percent, 1, 3), Cell(r.step.steady_state_error_m, 1e3, 3),
+        Cell(r.press.rms_tracking_error_m, 1e3, 3), Cell(r.press.max_tracking_error_m, 1e3, 3),
+        std::max(r.step.max_abs_load_pressure_pa, r.press.max_abs_load_pressure_pa) * 1e-6,
+        r.control_effort_v);
+  for (const ComparisonRow& r : rows) {
+    std::string gains;
+    for (const auto& [key, value] : r.gains.entries)
+      gains += fmt::format("{}{} = {:g}", gains.empty() ? "" : ", ", key, value);
+    fmt::print("  {} gains ({}): {}\n", r.controller,
+               r.origin == "file" ? "the file's" : "designed", gains);
+  }
+  for (const ComparisonRow& r : rows)
+    if (r.step_verdict == "oscillating")
+      fmt::print(stderr,
+                 "hydroservo: warning: compare: {} ends the step in a sustained oscillation of "
+                 "+-{:.4f} mm at {:.3g} Hz: its rise and overshoot are a limit cycle's\n",
+                 r.controller, r.step.oscillation->amplitude_m * 1e3,
+                 r.step.oscillation->frequency_hz);
   if (!o.out.empty())
     fmt::print("  wrote compare_step and compare_press (SVG, PNG) in {}\n", o.out);
   return 0;

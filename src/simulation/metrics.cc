@@ -139,6 +139,13 @@ void AddStepMetrics(const Trace& s, const Reference& reference, const StepMetric
 
 }  // namespace
 
+std::string StepVerdict(const RunMetrics& m, bool step) {
+  if (!step || m.coarse_grid) return "";
+  if (m.settling_time_s) return "settled";
+  if (m.oscillation) return "oscillating";
+  return "unsettled";
+}
+
 RunMetrics ComputeMetrics(const SignalLog& log, const Reference& reference, bool closed_loop,
                           const StepMetricOptions& options) {
   RunMetrics m;

@@ -3,6 +3,7 @@
 // step_info: rise time 10-90 % and settling time 2 % of the response's own final change.
 
 #include <optional>
+#include <string>
 
 #include "simulation/reference.h"
 #include "simulation/signal_log.h"
@@ -51,6 +52,11 @@ struct RunMetrics {
   std::optional<double> rms_tracking_error_m;
   std::optional<double> max_tracking_error_m;
 };
+
+/// What a step response came to: "settled" (a settling time), "oscillating" (a sustained
+/// oscillation wider than the settling band), "unsettled" (still moving at the run's end); ""
+/// when the run had no step to judge (`step` false) or a grid too coarse for the metrics.
+std::string StepVerdict(const RunMetrics& m, bool step);
 
 /// @pre signals is non-empty and on an increasing time grid.
 RunMetrics ComputeMetrics(const SignalLog& signals, const Reference& reference, bool closed_loop,

@@ -1,10 +1,13 @@
 #include "study/compare.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
 
+#include "io/metrics_json.h"
+#include "simulation/components.h"
 #include "study/loop_models.h"
 
 namespace hydroservo {
@@ -23,6 +26,8 @@ MicrocontrollerPdOptions Timing(const Scenario& base) {
   if (const auto* p = std::get_if<PressCycleOptions>(&base.controller)) copy(*p);
   return t;
 }
+
+double HalfStroke(const Scenario& base) { return MakePlant(base)->ranges().half_stroke_m; }
 
 }  // namespace
 
@@ -103,9 +108,56 @@ Scenario PositionLoopBase(const Scenario& base, bool* removed) {
   return s;
 }
 
+PressStrokeShape PressStrokeFor(const Scenario& base, bool* scaled) {
+  PressStrokeShape shape;
+  const double reach_m =
+      std::max(std::abs(shape.start),
+               std::abs(shape.start + shape.approach_distance + shape.press_distance));
+  const double room_m = 0.8 * HalfStroke(base);
+  const double f = reach_m > room_m ? room_m / reach_m : 1.0;
+  if (scaled) *scaled = f < 1.0;
+  for (double* v :
+       {&shape.start, &shape.approach_distance, &shape.approach_speed_per_s, &shape.press_distance,
+        &shape.press_speed_per_s, &shape.return_speed_per_s, &shape.acceleration_per_s2})
+    *v *= f;
+  return shape;
+}
+
+StepShape ComparisonStep(const Scenario& base) {
+  const double start_m = base.initial_state.Find("position_m").value_or(0.0);
+  const double step_m = std::min(0.039, 0.5 * (HalfStroke(base) - start_m));
+  return {start_m, start_m + step_m, 0.0};
+}
+
+std::string DescribeStep(const StepShape& s) {
+  return fmt::format("a {:g} mm step from {:g} mm", (s.final - s.initial) * 1e3, s.initial * 1e3);
+}
+
+std::optional<ControllerOptions> FileController(const std::string& name, const Scenario& base) {
+  if (const auto* pd = std::get_if<MicrocontrollerPdOptions>(&base.controller);
+      pd && name == "pd") {
+    MicrocontrollerPdOptions o = *pd;
+    o.firmware = false;
+    o.firmware_target = FirmwareTarget::kHost;
+    return o;
+  }
+  const auto* law = std::get_if<MicrocontrollerLawOptions>(&base.controller);
+  if (!law) return std::nullopt;
+  const LawKind kind = law->law.kind;
+  const bool same = (name == "pid" && kind == LawKind::kPid) ||
+                    (name == "statefb" && kind == LawKind::kStateFeedback) ||
+                    (name == "smc" && kind == LawKind::kSlidingMode) ||
+                    (name == "fl" && kind == LawKind::kFeedbackLinearization);
+  if (!same) return std::nullopt;
+  MicrocontrollerLawOptions o = *law;
+  o.firmware = false;
+  o.firmware_target = FirmwareTarget::kHost;
+  return o;
+}
+
 Scenario PressStrokeRun(const Scenario& base) {
   Scenario press = base;
-  const PressStrokeShape shape;
+  const PressStrokeShape shape = PressStrokeFor(base);
   press.reference = Reference::PressStroke(shape);
   press.initial_state = {};
   press.initial_state.Set("position_m", shape.start);
@@ -122,8 +174,7 @@ std::vector<ComparisonRow> CompareControllers(const Scenario& base,
   const Scenario free = PositionLoopBase(base);
   Scenario step = free;
   if (!base.reference.is_step()) {
-    const double start_m = base.initial_state.Find("position_m").value_or(0.0);
-    step.reference = Reference::Step({start_m, start_m + 0.039, 0.0});
+    step.reference = Reference::Step(ComparisonStep(base));
     step.duration_s = 1.0;
   }
   Scenario press = PressStrokeRun(free);
@@ -131,10 +182,14 @@ std::vector<ComparisonRow> CompareControllers(const Scenario& base,
   for (const std::string& name : names) {
     ComparisonRow row;
     row.controller = name;
-    step.controller = press.controller = ControllerFor(name, base);
+    const std::optional<ControllerOptions> own = FileController(name, base);
+    row.origin = own ? "file" : "designed";
+    step.controller = press.controller = own ? *own : ControllerFor(name, base);
+    row.gains = ControllerGains(step.controller);
     row.step_signals = Simulate(step).signals;
     row.press_signals = Simulate(press).signals;
     row.step = ComputeMetrics(row.step_signals, step.reference, true);
+    row.step_verdict = StepVerdict(row.step, true);
     row.press = ComputeMetrics(row.press_signals, press.reference, true);
     double sum_sq = 0.0;
     for (double u : row.press_signals.Column("command_v")) sum_sq += u * u;

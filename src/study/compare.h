@@ -2,6 +2,7 @@
 // The paper's claim checked on equal terms: each controller on the same plant, the same
 // microcontroller and the same references (the 39 mm step and the press stroke).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,7 +13,12 @@ namespace hydroservo {
 
 struct ComparisonRow {
   std::string controller;
+  /// "file": the scenario's own [controller] as given (in floating point); "designed": gains
+  /// designed for the plant (ControllerFor).
+  std::string origin;
+  NamedValues gains;              ///< the gains that ran, by their scenario keys
   RunMetrics step;                ///< on the step
+  std::string step_verdict;       ///< StepVerdict: settled, oscillating or unsettled
   RunMetrics press;               ///< on the press stroke
   double control_effort_v = 0.0;  ///< RMS valve command over the press stroke
   SignalLog step_signals, press_signals;
@@ -50,13 +56,30 @@ std::vector<std::string> DefaultComparedControllers(const Scenario& base);
 /// full force); any other scenario as it is. `removed` says whether it was.
 Scenario PositionLoopBase(const Scenario& base, bool* removed = nullptr);
 
-/// The base on the press stroke (PressStrokeShape's defaults) from rest at its start, for as long
-/// as the stroke lasts plus 0.5 s; a two-chamber base keeps its initial chamber pressures.
+/// The press stroke of PressStrokeShape's defaults (150 mm from 75 mm before mid-stroke), its
+/// distances, speeds and acceleration scaled by the same factor to keep within 80 % of a shorter
+/// stroke (the same motion in time); `scaled`, when given, says whether it was.
+PressStrokeShape PressStrokeFor(const Scenario& base, bool* scaled = nullptr);
+
+/// The step compare and tune run where the base has none: 39 mm from the initial position, or
+/// half the room to the far end of a stroke too short for it.
+StepShape ComparisonStep(const Scenario& base);
+
+/// "a 39 mm step from 0 mm": the step the rows ran, as the summary and the figure name it.
+std::string DescribeStep(const StepShape& s);
+
+/// The base on PressStrokeFor's stroke from rest at its start, for as long as the stroke lasts
+/// plus 0.5 s; a two-chamber base keeps its initial chamber pressures.
 Scenario PressStrokeRun(const Scenario& base);
 
+/// The base's own controller for `name` when it is that kind (pd: pd_microcontroller; pid,
+/// statefb, smc, fl: that law's _microcontroller), in floating point; nullopt otherwise.
+std::optional<ControllerOptions> FileController(const std::string& name, const Scenario& base);
+
 /// Runs every controller in the base scenario's microcontroller (its sample period, delay and
-/// PWM; the paper's when the base is not sampled) on the base's step (or a 39 mm step from its
-/// initial position when its reference is no step) and the press stroke, on PositionLoopBase.
+/// PWM; the paper's when the base is not sampled) on the base's step (or ComparisonStep when its
+/// reference is no step) and the press stroke, on PositionLoopBase: the base's own controller as
+/// given (FileController), the others designed.
 std::vector<ComparisonRow> CompareControllers(const Scenario& base,
                                               const std::vector<std::string>& names);
 

@@ -247,12 +247,7 @@ SweepSummary RunSweep(const toml::table& base, const std::string& file, const Sw
 }
 
 std::string RunVerdict(const SweepRow& row) {
-  if (!row.metrics) return "failed";
-  const RunMetrics& m = *row.metrics;
-  if (!row.step || m.coarse_grid) return "";
-  if (m.settling_time_s) return "settled";
-  if (m.oscillation) return "oscillating";
-  return "unsettled";
+  return row.metrics ? StepVerdict(*row.metrics, row.step) : "failed";
 }
 
 std::string SweepHeader(const std::vector<std::string>& keys) {

@@ -355,8 +355,7 @@ void SetUpPosition(Problem& p, const Scenario& base, const TuningOptions& o) {
   const Scenario free = PositionLoopBase(base);
   p.step_run = free;
   if (std::holds_alternative<PressCycleOptions>(base.controller)) {
-    const double start_m = base.initial_state.Find("position_m").value_or(0.0);
-    p.step_run.reference = Reference::Step({start_m, start_m + 0.039, 0.0});
+    p.step_run.reference = Reference::Step(ComparisonStep(base));
     p.step_run.duration_s = 1.0;
   }
   p.press_run = PressStrokeRun(free);

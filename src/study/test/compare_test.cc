@@ -25,6 +25,51 @@ TEST(Controllers, EverySettlesOnTheStepWithinTheSupplyPressure) {
   }
 }
 
+// Issue 25.9: the pd row ran the paper's gains (1000, 7.4) on a file that gives 400, 0.5, and its
+// figure said "39 mm step" for a 10 mm one. The file's controller runs as given, labelled so; the
+// others are designed and say it, each with its gains.
+TEST(Compare, RunsTheFilesControllerAsGivenAndLabelsTheDesignedOnes) {
+  Scenario base = DefaultScenario();
+  MicrocontrollerPdOptions pd;
+  pd.kp_v_per_m = 400;
+  pd.kd_v_s_per_m = 0.5;
+  base.controller = pd;
+  base.reference = Reference::Step({0.0, 0.01, 0.0});
+  const std::vector<ComparisonRow> rows = CompareControllers(base, {"pd", "pid"});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].origin, "file");
+  EXPECT_EQ(rows[0].gains.Find("kp_v_per_m"), 400.0);
+  EXPECT_EQ(rows[0].gains.Find("kd_v_s_per_m"), 0.5);
+  EXPECT_EQ(rows[1].origin, "designed");
+  // The row is the file's run: the same metrics as simulating the file itself.
+  const RunMetrics own = ComputeMetrics(Simulate(base).signals, base.reference, true);
+  EXPECT_EQ(rows[0].step.final_position_m, own.final_position_m);
+  EXPECT_EQ(rows[0].step_verdict, StepVerdict(own, true));
+  EXPECT_EQ(DescribeStep(std::get<StepShape>(base.reference.shape())), "a 10 mm step from 0 mm");
+}
+
+// Issue 25.12: on a 100 mm stroke the built-in 150 mm press stroke was refused, and the message
+// named the user's reference. The motion is scaled to 80 % of the half stroke, the same in time.
+TEST(Compare, FitsTheBuiltInMotionsToAShortStroke) {
+  Scenario base = DefaultScenario();
+  std::get<PlantParameters>(base.plant).half_stroke_m = 0.05;
+  bool scaled = false;
+  const PressStrokeShape shape = PressStrokeFor(base, &scaled);
+  EXPECT_TRUE(scaled);
+  EXPECT_NEAR(shape.start, -0.04, 1e-12);
+  EXPECT_NEAR(shape.start + shape.approach_distance + shape.press_distance, 0.04, 1e-12);
+  EXPECT_NEAR(shape.approach_distance / shape.approach_speed_per_s, 0.5, 1e-12);  // same timing
+  const ValueRange r = PressStrokeRun(base).reference.Range(10.0);
+  EXPECT_GE(r.low, -0.04 - 1e-12);
+  EXPECT_LE(r.high, 0.04 + 1e-12);
+  base.reference = Reference::Ramp({});  // no step of its own: the 39 mm one fits 50 mm
+  EXPECT_NEAR(ComparisonStep(base).final, 0.025, 1e-12);
+  EXPECT_NO_THROW(CompareControllers(base, {"pd"}));
+  bool full = true;
+  PressStrokeFor(DefaultScenario(), &full);
+  EXPECT_FALSE(full);
+}
+
 TEST(Controllers, IntegralActionRemovesTheSpringLoadsSteadyStateError) {
   // A spring of 1e4 N/m holds 390 N at 39 mm: the load pressure leaks C_tm P_L through the piston,
   // which the PD can only feed with a standing error; the PID's integral supplies the command.
