@@ -26,7 +26,7 @@ py::array_t<std::int64_t> IntArray(const std::vector<std::int64_t>& v) {
 
 // Columns as SweepHeader names them; NaN where a metric does not apply or the run failed.
 py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carlo,
-                       const py::dict& spread, std::uint64_t seed, int jobs) {
+                       const py::dict& spread, std::uint64_t seed, int jobs, bool redesign) {
   SweepOptions o;
   for (const auto& [k, v] : vary)
     o.grid.push_back({py::str(k).cast<std::string>(),
@@ -36,6 +36,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   o.monte_carlo = monte_carlo;
   o.seed = seed;
   o.jobs = jobs;
+  o.redesign = redesign;
   const SweepPlan plan(s.table, s.file, o);
 
   const std::size_t keys = plan.keys().size();
@@ -195,7 +196,7 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
 
 void BindSweep(py::module_& m) {
   m.def("_sweep", &SweepScenario, py::arg("scenario"), py::arg("vary"), py::arg("monte_carlo"),
-        py::arg("spread"), py::arg("seed"), py::arg("jobs"));
+        py::arg("spread"), py::arg("seed"), py::arg("jobs"), py::arg("redesign"));
   m.def("_compare", &Compare, py::arg("scenario"), py::arg("controllers"));
   m.def("_tune", &TuneScenario, py::arg("scenario"), py::arg("controller"),
         py::arg("min_gain_margin_db"), py::arg("min_phase_margin_deg"), py::arg("max_evaluations"),

@@ -315,20 +315,26 @@ def sweep(
     spread: Optional[Mapping[str, float]] = None,
     seed: int = 1,
     jobs: int = 1,
+    redesign: bool = False,
 ) -> Dict[str, np.ndarray]:
     """A parameter study, as `hydroservo sweep`: every combination of vary's values (dotted keys,
     "plant.mass_kg": [10, 20, 40], the first key varying slowest), or monte_carlo draws of
     nominal (1 + relative N(0, 1)) for each spread key (relative standard deviation) from seed;
-    on jobs threads, the GIL released, Ctrl-C stops it cleanly (KeyboardInterrupt).
+    on jobs threads, the GIL released, Ctrl-C stops it cleanly (KeyboardInterrupt). The
+    controller's designed values are designed once, on the nominal scenario (redesign=True:
+    for each run's own plant).
 
     Returns a dict of numpy columns, one entry per run: run, each varied key, rise_time_s,
     settling_time_s, overshoot_percent, steady_state_error_m, peak_speed_m_s,
     max_abs_load_pressure_pa, final_position_m, rms_tracking_error_m, max_tracking_error_m (NaN
     where a metric does not apply or the run failed), steps, rhs_evaluations, solver (list of
     str: the method that ran, auto's choice, "dopri5+spool" for dopri5 with the spool in closed
-    form; "" for a failed run) and error (list of str, "" for a run that
-    succeeded)."""
-    return _core._sweep(scenario, dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs)
+    form; "" for a failed run), verdict (list of str: settled, oscillating, unsettled, failed, ""
+    where there is no step to judge), oscillation_amplitude_m and oscillation_frequency_hz,
+    press_verdict (list of str: held, not_reached, not_held, "" for another controller) and
+    error (list of str, "" for a run that succeeded)."""
+    return _core._sweep(scenario, dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs,
+                        redesign)
 
 
 def compare(scenario: Scenario,

@@ -257,11 +257,9 @@ int Run(SweepCliOptions o) {
   if (ec) throw std::runtime_error(fmt::format("{}: cannot replace the file", path.string()));
 
   SweepManifest manifest;
-  manifest.identity = {{"scenario", text},
-                       {"vary", o.vary},
-                       {"monte_carlo", o.sweep.monte_carlo},
-                       {"seed", o.sweep.seed},
-                       {"spread", o.spread}};
+  manifest.identity = {
+      {"scenario", text},     {"vary", o.vary},     {"monte_carlo", o.sweep.monte_carlo},
+      {"seed", o.sweep.seed}, {"spread", o.spread}, {"redesign", o.sweep.redesign}};
   manifest.shard_index = o.sweep.shard_index;
   manifest.shard_count = o.sweep.shard_count;
   manifest.runs_total = plan.size();
@@ -304,6 +302,10 @@ int Run(SweepCliOptions o) {
     for (const char* kind : {"settled", "oscillating", "unsettled", "failed"})
       if (verdicts.count(kind)) kinds += fmt::format(", {} {}", verdicts.at(kind), kind);
     if (!kinds.empty()) fmt::print("  step responses:{}\n", kinds.substr(1));
+    fmt::print("  controller: {}\n",
+               o.sweep.redesign ? "designed for each run's own plant (--redesign)"
+                                : "designed once, on the nominal scenario; the runs change the "
+                                  "plant under it (--redesign designs per run)");
     fmt::print("  wrote {} and {}\n", path.string(), (dir / "sweep.json").string());
   }
   return ReportFailures(done.failed, done.runs, path);
@@ -325,6 +327,9 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--spread", o->spread,
                   "KEY=REL: relative standard deviation of KEY about its value (0.1 = 10 %)");
   cmd->add_option("--jobs", o->sweep.jobs, "threads (default: all cores)");
+  cmd->add_flag("--redesign", o->sweep.redesign,
+                "design the controller for each run's perturbed plant (default: once, on the "
+                "nominal scenario, as a robustness study needs)");
   cmd->add_option("--shard", o->shard, "K/N: run only the K-th of N disjoint slices");
   cmd->add_option("--merge", o->merge, "join the sweep.csv of these shard folders");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();

@@ -15,7 +15,9 @@
 #include <fmt/format.h>
 
 #include "io/scenario_override.h"
+#include "io/scenario_toml.h"
 #include "io/toml_reader.h"
+#include "simulation/components.h"
 #include "simulation/force_metrics.h"
 #include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
@@ -180,8 +182,22 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
 
 }  // namespace
 
-SweepSummary RunSweep(const toml::table& base, const std::string& file, const SweepPlan& plan,
+toml::table FreezeDesign(const toml::table& base, const std::string& file) {
+  const Scenario nominal = OverrideScenario(base, file, {});
+  toml::table written = ParseToml(ScenarioToToml(nominal), file);
+  // The transducers' full scale defaults to the plant's supply: spelled, it stays the nominal's.
+  if (toml::table* sensors = written["pressure_sensors"].as_table();
+      sensors && !sensors->contains("max_pressure_pa"))
+    sensors->insert("max_pressure_pa", MakePlant(nominal)->ranges().supply_pressure_pa);
+  toml::table frozen = base;
+  for (const char* name : {"controller", "pressure_sensors"})
+    if (const toml::table* t = written[name].as_table()) frozen.insert_or_assign(name, *t);
+  return frozen;
+}
+
+SweepSummary RunSweep(const toml::table& given, const std::string& file, const SweepPlan& plan,
                       const SweepOptions& o, const std::function<void(SweepRow&)>& sink) {
+  const toml::table base = o.redesign ? given : FreezeDesign(given, file);
   // This shard's runs are first + k stride, k = 0 .. count - 1.
   const long first = o.shard_index - 1, stride = o.shard_count;
   const long count = plan.size() > first ? (plan.size() - first + stride - 1) / stride : 0;

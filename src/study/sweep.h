@@ -31,6 +31,11 @@ struct SweepOptions {
   int monte_carlo = 0;          ///< > 0: this many draws instead of a grid
   std::uint64_t seed = 1;
   std::vector<Spread> spreads;  ///< Monte Carlo: value = nominal (1 + relative N(0, 1))
+  /// false (the default): what the reader designs for the plant (a PID's feedforward, the state
+  /// feedback's gains, the pressure transducers' full scale) is designed once, on the nominal
+  /// scenario, and every run perturbs the plant under that controller, as a robustness study
+  /// must; true: each run's reader designs for its own perturbed plant.
+  bool redesign = false;
   int jobs = 1;
   int shard_index = 1, shard_count = 1;  ///< run only the runs i with i % count == index - 1
   long keep_signals_of_first = 0;        ///< rows of runs below this index carry their signals
@@ -100,6 +105,12 @@ struct SweepSummary {
 /// @throws what `sink` throws, after the running runs end.
 SweepSummary RunSweep(const toml::table& base, const std::string& file, const SweepPlan& plan,
                       const SweepOptions& o, const std::function<void(SweepRow&)>& sink);
+
+/// The base with the nominal scenario's controller and pressure transducers written out, every
+/// designed value spelled as a key, so that runs that change the plant keep them (the TOML writer
+/// spells what the reader designed; io/scenario_toml.h).
+/// @throws ScenarioError as the reader does for the base.
+toml::table FreezeDesign(const toml::table& base, const std::string& file);
 
 /// The table as CSV: run, the varied keys, the metrics, the counters, the press verdict and the
 /// error.

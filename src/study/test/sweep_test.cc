@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include "io/scenario_file.h"
+#include "io/scenario_override.h"
 #include "io/toml_reader.h"
+#include "simulation/metrics.h"
 
 namespace hydroservo {
 namespace {
@@ -32,6 +34,41 @@ TEST(Sweep, GridRunsEveryCombinationInOrder) {
   EXPECT_EQ(rows[4].values, (std::vector<double>{9.19, 1000.0}));
   // A higher gain rises faster: the runs really differ.
   EXPECT_GT(*rows[3].metrics->rise_time_s, *rows[5].metrics->rise_time_s);
+}
+
+// Issue 25.11: each draw's reader redesigned the PID's feedforward for the draw's own plant, so
+// a robustness study measured a controller that knew the perturbation. The design is frozen on
+// the nominal scenario; --redesign keeps the old behaviour, on request.
+TEST(Sweep, TheDesignIsTheNominalsAndEachRunPerturbsThePlantOnly) {
+  // A ramp, which the feedforward acts on (a step has no velocity to feed forward).
+  const toml::table base = ParseToml(
+      "[controller]\nkind = \"pid_microcontroller\"\n[reference]\nkind = \"ramp\"\n"
+      "rate_m_per_s = 0.05\nfinal_m = 0.04\n",
+      "s.toml");
+  const auto feedforward = [](const Scenario& s) {
+    return std::get<MicrocontrollerLawOptions>(s.controller).law.velocity_feedforward_v_s_per_m;
+  };
+  const std::vector<std::pair<std::string, double>> weaker{{"plant.supply_pressure_pa", 2.5e6}};
+  const double nominal = feedforward(OverrideScenario(base, "s.toml", {}));
+  const double redesigned = feedforward(OverrideScenario(base, "s.toml", weaker));
+  const double frozen =
+      feedforward(OverrideScenario(FreezeDesign(base, "s.toml"), "s.toml", weaker));
+  EXPECT_NE(redesigned, nominal);  // the feedforward follows the valve's gain, sqrt(P_s)
+  EXPECT_EQ(frozen, nominal);
+  // The frozen run is the nominal controller on the weaker plant: the same result as a file
+  // that spells the nominal's gains.
+  SweepOptions o;
+  o.grid = {{"plant.supply_pressure_pa", {2.5e6}}};
+  const double frozen_rms = *Rows(base, o).at(0).metrics->rms_tracking_error_m;
+  o.redesign = true;
+  const double redesigned_rms = *Rows(base, o).at(0).metrics->rms_tracking_error_m;
+  Scenario by_hand = OverrideScenario(base, "s.toml", weaker);
+  std::get<MicrocontrollerLawOptions>(by_hand.controller).law.velocity_feedforward_v_s_per_m =
+      nominal;
+  EXPECT_EQ(
+      frozen_rms,
+      *ComputeMetrics(Simulate(by_hand).signals, by_hand.reference, true).rms_tracking_error_m);
+  EXPECT_NE(frozen_rms, redesigned_rms);
 }
 
 TEST(Sweep, EveryKeyAndValueIsCheckedBeforeTheFirstRun) {
