@@ -611,7 +611,7 @@ check "the tuned scenario runs" [ "$code" -eq 0 ]
 check "simulate on tune --out gives the tuned metrics" same_numbers "$work/tune_pid.json" "$work/out" \
   rise_time_s settling_time_s overshoot_percent final_position_m rms_tracking_error_m rhs_evaluations
 check "the tuned file holds the tuned gains" eval "grep -q \"^kp_v_per_m = \$(json_number $work/tune_pid.json kp_v_per_m)\$\" $work/tuned_pid.toml"
-run tune --controller pd --max-evaluations 20 --out "$work/tuned_pd.toml"
+run tune --controller pd --max-evaluations 40 --out "$work/tuned_pd.toml"
 check "tune pd prints the pd kind" grep -q 'kind = "pd_microcontroller"' "$work/out"
 check "tune pd prints no feedforward gain (the pd kinds have none)" not grep -q velocity_feedforward "$work/out"
 run simulate "$work/tuned_pd.toml" --out "$work/tuned_pd"
@@ -666,7 +666,7 @@ check "the header compiles as C99" cc -std=c99 -pedantic -Wall -Wextra -Werror -
 printf '[controller]\nkind = "pid_microcontroller"\n' >"$work/fw_ff.toml"
 run firmware "$work/fw_ff.toml" --out "$work/fw_ff"
 check "firmware refuses a PID with the designed feedforward, naming it and what to set" \
-  fails_with "fw_ff.toml:1:1: \\[controller\\] velocity_feedforward_v_s_per_m = 94.19[0-9]* V s/m (designed for the plant: the file does not set it) cannot run on the firmware (firmware/hs_pid.c): it has no feedforward; set velocity_feedforward_v_s_per_m = 0.0"
+  fails_with "fw_ff.toml:1:1: \\[controller\\] velocity_feedforward_v_s_per_m = 91.24[0-9]* V s/m (designed for the plant: the file does not set it) cannot run on the firmware (firmware/hs_pid.c): it has no feedforward; set velocity_feedforward_v_s_per_m = 0.0"
 check "the refused header is not written" [ ! -e "$work/fw_ff" ]
 printf '[controller]\nkind = "state_feedback_microcontroller"\n' >"$work/fw_sf.toml"
 run firmware "$work/fw_sf.toml"
@@ -702,7 +702,7 @@ check "tune without --controller keeps the default scenario's pd" \
 check "tune --help documents the --controller default" \
   eval '"$bin" tune --help | grep -q "default: the scenario controller.s own family"'
 printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\nkp_v_per_m = 800\n' >"$work/fw_tune.toml"
-run tune "$work/fw_tune.toml" --max-evaluations 25 --json --out "$work/fw_tuned.toml"
+run tune "$work/fw_tune.toml" --max-evaluations 40 --json --out "$work/fw_tuned.toml"
 check "tune keeps firmware = true and says so" \
   eval '[ "$code" -eq 0 ] && grep -q "^firmware = true$" "$work/fw_tuned.toml" && grep -q "firmware = true: each gain" "$work/out"'
 check "tune starts from the file's gains" \
@@ -804,7 +804,7 @@ check "nor has its metrics.json" not grep -q '"key": "ki_v_per_m_s"' "$work/fw_k
 printf '[controller]\nkind = "pid_microcontroller"\nfirmware = true\n' >"$work/fw_pid.toml"
 run simulate "$work/fw_pid.toml" --out "$work/fw_pid"
 check "firmware = true on a PID names the designed feedforward at the firmware line" \
-  fails_with 'fw_pid.toml:3:12: \[controller\] firmware = true, but velocity_feedforward_v_s_per_m = 94.19[0-9]* V s/m (designed for the plant: the file does not set it) cannot run on the firmware (firmware/hs_pid.c): it has no feedforward; set velocity_feedforward_v_s_per_m = 0.0'
+  fails_with 'fw_pid.toml:3:12: \[controller\] firmware = true, but velocity_feedforward_v_s_per_m = 91.24[0-9]* V s/m (designed for the plant: the file does not set it) cannot run on the firmware (firmware/hs_pid.c): it has no feedforward; set velocity_feedforward_v_s_per_m = 0.0'
 printf 'velocity_feedforward_v_s_per_m = 0.0\n' >>"$work/fw_pid.toml"
 run simulate "$work/fw_pid.toml" --out "$work/fw_pid"
 check "with the feedforward set to 0 it runs, and reports Ki" \

@@ -37,4 +37,14 @@ T FrictionForce(const FrictionLaw& f, const T& velocity_m_s) {
   return level * direction + f.viscous_n_s_per_m * velocity_m_s;
 }
 
+/// The slope (N s/m) the tanh smoothing alone gives F_f at v: (F_c + (F_s - F_c)
+/// e^{-(v/v_st)^2}) sech^2(v / v_s) / v_s. A numerical device, not damping: a linearization for
+/// design leaves it out (at rest it is F_c / v_s, 50,000 N s/m for 50 N over 1 mm/s).
+inline double SmoothingSlope(const FrictionLaw& f, double velocity_m_s) {
+  const double th = std::tanh(velocity_m_s / f.velocity_scale_m_s);
+  const double rs = velocity_m_s / f.stribeck_velocity_m_s;
+  const double level = f.coulomb_n + f.stribeck_excess_n * std::exp(-rs * rs);
+  return level * (1.0 - th * th) / f.velocity_scale_m_s;
+}
+
 }  // namespace hydroservo

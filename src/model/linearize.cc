@@ -24,14 +24,16 @@ Linearization Linearize(const PlantParameters& p, const OperatingPoint& op) {
   const ValveCoefficients orifice = LinearizeValve(p, op.spool_position_m, op.load_pressure_pa);
   lin.flow_gain_m2_s = orifice.flow_gain_m2_s;
   lin.flow_pressure_m3_per_s_pa = orifice.flow_pressure_m3_per_s_pa;
-  // Friction slope: (F_c + F_s e^{-(v/v_st)^2}) sech^2(v/v_s) / v_s + tanh(v/v_s) dF_s/dv + b.
+  // Friction slope of the law the tanh smooths, (F_c + F_s e^{-(v/v_st)^2}) sgn(v) + b v, while
+  // moving: sgn(v) dF_s/dv + b, and b in the limit v -> 0 (the Stribeck slope vanishes there).
+  // The smoothing's own slope at rest, (F_c + F_s) / v_s, is a numerical device, not damping: with
+  // F_c = 50 N and v_s = 1 mm/s it would damp the oil column at 2.3 instead of about 0.09.
   const double v = op.velocity_m_s;
-  const double th = std::tanh(v / p.friction_velocity_scale_m_s);
+  const double sign = v > 0.0 ? 1.0 : (v < 0.0 ? -1.0 : 0.0);
   const double stribeck =
       p.stribeck_excess_friction_n * std::exp(-std::pow(v / p.stribeck_velocity_m_s, 2));
   lin.friction_slope_n_s_per_m =
-      (p.coulomb_friction_n + stribeck) * (1.0 - th * th) / p.friction_velocity_scale_m_s +
-      th * stribeck * (-2.0 * v / (p.stribeck_velocity_m_s * p.stribeck_velocity_m_s)) +
+      sign * stribeck * (-2.0 * v / (p.stribeck_velocity_m_s * p.stribeck_velocity_m_s)) +
       p.viscous_friction_n_s_per_m;
 
   StateSpace& s = lin.model;

@@ -22,11 +22,12 @@ struct Linearization {
   /// k_u K_v w_e^2 / (s (s^2 + 2 zeta w_e s + w_e^2)): the valve kept, the hydraulic-mechanical
   /// part replaced by its low-frequency gain K_v (velocity per spool metre).
   TransferFunction third_order{Polynomial({0.0}), Polynomial({1.0})};
-  double velocity_gain_m_s_per_v = 0.0;            ///< K of the third-order form
-  double flow_gain_m2_s = 0.0;                     ///< K_q of the regularized orifice
-  double flow_pressure_m3_per_s_pa = 0.0;          ///< K_c
-  double friction_slope_n_s_per_m = 0.0;           ///< dF_f/dv (the tanh smoothing acts as viscous
-                                                   ///< friction F_c / v_s at rest)
+  double velocity_gain_m_s_per_v = 0.0;    ///< K of the third-order form
+  double flow_gain_m2_s = 0.0;             ///< K_q of the regularized orifice
+  double flow_pressure_m3_per_s_pa = 0.0;  ///< K_c
+  /// dF_f/dv of the friction law the tanh smooths (viscous and Stribeck while moving; the
+  /// smoothing's own F_c / v_s at rest is left out: it is no damping)
+  double friction_slope_n_s_per_m = 0.0;
   double hydraulic_natural_frequency_rad_s = 0.0;  ///< of the neglected pair
   double hydraulic_damping_ratio = 0.0;
   /// The reduction is fair when the neglected resonance lies well above the valve's: the ratio

@@ -72,6 +72,10 @@ PlantMode LoadPressurePlant::Reset(int /*witness*/, StateVector& x, PlantMode mo
 }
 PlantMode LoadPressurePlant::InitialMode(StateVector& x) const { return spool_.InitialMode(x); }
 
+void LoadPressurePlant::RemoveFrictionSmoothing(PlantJacobian& j, const StateVector& x) const {
+  j.a(kVelocity, kVelocity) += SmoothingSlope(friction_, x[kVelocity]) * inv_mass_;
+}
+
 PlantJacobian LoadPressurePlant::Linearize(double /*t_s*/, const StateVector& x,
                                            double command_v) const {
   using Scalar = AutoDiff<5>;

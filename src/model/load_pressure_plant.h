@@ -89,6 +89,7 @@ class LoadPressurePlant final : public Plant {
   }
   const SpoolValve* spool() const override { return &spool_; }
   PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override;
+  void RemoveFrictionSmoothing(PlantJacobian& j, const StateVector& x) const override;
   void ValidateInitialState(const StateVector& x) const override;
   std::optional<StateProblem> CheckState(const StateVector& x) const override;
 

@@ -127,6 +127,10 @@ class Plant {
   /// d(dx/dt)/dx and d(dx/dt)/du in the free mode at (x, command_v), by automatic
   /// differentiation of the same right-hand side Derivatives runs.
   virtual PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const = 0;
+  /// Takes the friction's tanh smoothing (friction.h's SmoothingSlope) out of a Jacobian of
+  /// Linearize at x, for a model to design and check a controller on: the solvers need the
+  /// smoothed right-hand side's own slope, a design the physics' (a Coulomb force has none).
+  virtual void RemoveFrictionSmoothing(PlantJacobian& j, const StateVector& x) const = 0;
 
   /// @throws std::invalid_argument naming the state, its value and its bounds when an initial
   /// state lies outside what the plant allows (beyond the stroke or the spool's stops).

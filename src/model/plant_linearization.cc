@@ -21,8 +21,10 @@ constexpr double kConversionShare = 1e-6;
 // A pole below this share of the fastest pole's magnitude is an integrator to rounding.
 constexpr double kIntegratorShare = 1e-12;
 
+// The model a controller is designed and checked on: the friction's smoothing taken out.
 StateSpace ModelAt(const Plant& plant, const StateVector& x, double command_v, int position) {
-  const PlantJacobian j = plant.Linearize(0.0, x, command_v);
+  PlantJacobian j = plant.Linearize(0.0, x, command_v);
+  plant.RemoveFrictionSmoothing(j, x);
   const auto n = j.a.rows();
   StateSpace s;
   s.a = j.a;

@@ -1,5 +1,6 @@
 #include "model/two_chamber_plant.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <fmt/format.h>
@@ -177,6 +178,15 @@ PlantMode TwoChamberPlant::Reset(int, StateVector& x, PlantMode mode) const {
 }
 
 PlantMode TwoChamberPlant::InitialMode(StateVector& x) const { return spool_.InitialMode(x); }
+
+void TwoChamberPlant::RemoveFrictionSmoothing(PlantJacobian& j, const StateVector& x) const {
+  // The seals' pressure-loaded Coulomb level is smoothed by the same tanh.
+  const double loaded_pa = std::max(x[kCapPressure], 0.0) + std::max(x[kRodPressure], 0.0);
+  const double slope =
+      SmoothingSlope(friction_, x[kVelocity]) +
+      p_.seal_friction_n_per_pa * loaded_pa * SmoothingSlope(seal_direction_, x[kVelocity]);
+  j.a(kVelocity, kVelocity) += slope * inv_mass_;
+}
 
 PlantJacobian TwoChamberPlant::Linearize(double t_s, const StateVector& x, double command_v) const {
   using Scalar = AutoDiff<kStateCount>;

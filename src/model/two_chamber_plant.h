@@ -95,6 +95,7 @@ class TwoChamberPlant : public Plant {
   bool time_varying() const override { return force_.kind == ExternalForceKind::kTable; }
 
   PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override;
+  void RemoveFrictionSmoothing(PlantJacobian& j, const StateVector& x) const override;
 
   /// A chamber pressure below the floor by more than a margin of 5 % of P_s, or above 2 P_s; a
   /// chamber squeezed below half its dead volume (the piston far beyond its end stop).

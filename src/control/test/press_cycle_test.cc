@@ -44,6 +44,7 @@ class FakePlant final : public Plant {
   PlantMode Reset(int, StateVector&, PlantMode mode) const override { return mode; }
   PlantMode InitialMode(StateVector&) const override { return 0; }
   PlantJacobian Linearize(double, const StateVector&, double) const override { return {}; }
+  void RemoveFrictionSmoothing(PlantJacobian&, const StateVector&) const override {}
   void ValidateInitialState(const StateVector&) const override {}
   std::optional<StateProblem> CheckState(const StateVector&) const override { return {}; }
 

@@ -12,6 +12,32 @@
 namespace hydroservo {
 namespace {
 
+// The slope the tanh smoothing of Coulomb and Stribeck friction adds at velocity v, (F_c + F_s
+// e^{-(v/v_st)^2}) sech^2(v / v_s) / v_s: a numerical device the linearization leaves out
+// (issue 25.8: at rest it damped the paper's oil column as 247 N s/m of viscous friction).
+double SmoothingSlope(const PlantParameters& p, double v) {
+  const double th = std::tanh(v / p.friction_velocity_scale_m_s);
+  const double level =
+      p.coulomb_friction_n +
+      p.stribeck_excess_friction_n * std::exp(-std::pow(v / p.stribeck_velocity_m_s, 2));
+  return level * (1.0 - th * th) / p.friction_velocity_scale_m_s;
+}
+
+// Issue 25.8: with a real Coulomb friction (50 N over v_s = 1 mm/s) the at-rest model saw the
+// hydraulic resonance damped at 2.3; without the smoothing's slope it is the oil column's own.
+TEST(Linearize, TheFrictionsSmoothingIsNoDampingAtRest) {
+  PlantParameters p = ParameterSet("paper-5.2");
+  p.coulomb_friction_n = 50.0;
+  const Linearization rest = Linearize(p, {});
+  const Linearization moving = Linearize(p, {0.0, 0.0, 0.05});
+  EXPECT_EQ(rest.friction_slope_n_s_per_m, p.viscous_friction_n_s_per_m);
+  EXPECT_NEAR(rest.hydraulic_damping_ratio, moving.hydraulic_damping_ratio,
+              1e-6 * moving.hydraulic_damping_ratio);
+  // The same damping as without any Coulomb friction: the oil column's and the leakage's own.
+  p.coulomb_friction_n = 0.0;
+  EXPECT_EQ(rest.hydraulic_damping_ratio, Linearize(p, {}).hydraulic_damping_ratio);
+}
+
 TEST(Linearize, JacobianMatchesFiniteDifferencesOfTheModel) {
   const PlantParameters p = ParameterSet("paper-5.2");
   const LoadPressurePlant plant(p);
@@ -28,18 +54,23 @@ TEST(Linearize, JacobianMatchesFiniteDifferencesOfTheModel) {
       plant.Derivatives(0.0, up, u0, kSpoolFree, fu);
       plant.Derivatives(0.0, down, u0, kSpoolFree, fd);
       for (int i = 0; i < 5; ++i) {
-        const double fdiff = (fu[static_cast<std::size_t>(i)] - fd[static_cast<std::size_t>(i)]) /
-                             (2 * step[static_cast<std::size_t>(j)]);
+        double fdiff = (fu[static_cast<std::size_t>(i)] - fd[static_cast<std::size_t>(i)]) /
+                       (2 * step[static_cast<std::size_t>(j)]);
+        if (i == 1 && j == 1) fdiff += SmoothingSlope(p, op.velocity_m_s) / p.mass_kg;
         EXPECT_NEAR(lin.model.a(i, j), fdiff, 1e-6 * std::max(1.0, std::abs(fdiff)))
             << "A(" << i << "," << j << ") at x_v = " << op.spool_position_m;
       }
     }
-    // The analytic Jacobian against the plant's own, by automatic differentiation.
+    // The analytic Jacobian against the plant's own, by automatic differentiation, less the
+    // smoothing's slope.
     const PlantJacobian ad = plant.Linearize(0.0, x0, u0);
     for (int i = 0; i < 5; ++i) {
-      for (int j = 0; j < 5; ++j)
-        EXPECT_NEAR(lin.model.a(i, j), ad.a(i, j), 1e-9 * std::max(1.0, std::abs(ad.a(i, j))))
+      for (int j = 0; j < 5; ++j) {
+        const double want =
+            ad.a(i, j) + (i == 1 && j == 1 ? SmoothingSlope(p, op.velocity_m_s) / p.mass_kg : 0.0);
+        EXPECT_NEAR(lin.model.a(i, j), want, 1e-9 * std::max(1.0, std::abs(want)))
             << "A(" << i << "," << j << ")";
+      }
       EXPECT_NEAR(lin.model.b(i, 0), ad.b(i), 1e-9 * std::max(1.0, std::abs(ad.b(i))));
     }
     StateVector fu{}, fd{};
@@ -54,7 +85,7 @@ TEST(Linearize, ThirdOrderFormKeepsTheValveAndTheLowFrequencyGain) {
   const Linearization lin = Linearize(p, {});
   // Eq. 10's form with the valve's w_e and zeta; the hydraulic pair is cut. Its frequency is the
   // eigenvalue pair of the Jacobian's position-velocity-pressure block: sqrt(4 beta_e A^2 / (V_t
-  // m)) = 608 rad/s raised a little by the friction slope at rest, F_c / v_s = 247 N s/m.
+  // m)) = 608 rad/s (the friction's smoothing adds no slope: the linearization leaves it out).
   Eigen::EigenSolver<Eigen::MatrixXd> block(lin.model.a.topLeftCorner(3, 3));
   double pair = 0.0;
   for (Eigen::Index i = 0; i < 3; ++i)

@@ -116,7 +116,10 @@ TEST(Controllers, StateFeedbackPlacesThePolesOfTheReducedModel) {
   b(2) = lin.model.a(2, 3) * p.spool_gain_m_per_v();
   const Eigen::Matrix3d closed =
       a - b * Eigen::RowVector3d(o.kx_v_per_m, o.kv_v_s_per_m, o.kpl_v_per_pa);
-  Eigen::EigenSolver<Eigen::Matrix3d> e(closed);
+  // Its eigenvalues in the coordinates z = T^-1 x, T = diag(1, 1, m / A): the same poles, from a
+  // matrix whose entries span a few decades rather than 13 (the unscaled solve errs by 3e-4).
+  const Eigen::Vector3d t(1.0, 1.0, p.mass_kg / p.piston_area_m2);
+  Eigen::EigenSolver<Eigen::Matrix3d> e(t.cwiseInverse().asDiagonal() * closed * t.asDiagonal());
   std::vector<std::complex<double>> poles(e.eigenvalues().data(), e.eigenvalues().data() + 3);
   std::sort(poles.begin(), poles.end(), [](auto x, auto y) { return x.imag() < y.imag(); });
   EXPECT_LT(std::abs(poles[0] - std::complex<double>(-300, -300)), 1e-6 * 424);
