@@ -34,6 +34,11 @@ nlohmann::ordered_json GainsJson(const NamedValues& gains) {
   return j;
 }
 
+// How a row's gains came: the file's, the paper's, designed for the plant.
+std::string Origin(const ComparisonRow& r) {
+  return r.origin == "file" ? "the file's" : r.origin == "paper" ? "the paper's" : "designed";
+}
+
 std::string Cell(const std::optional<double>& v, double scale, int digits) {
   return v ? fmt::format("{:.{}f}", *v * scale, digits) : std::string("-");
 }
@@ -48,8 +53,8 @@ int Run(const CompareOptions& o) {
   // and a row must not pass for it.
   if (const auto law = FirmwareLaw(base.controller); law && law->firmware)
     fmt::print(stderr,
-               "warning: each controller runs in floating point with its designed gains; the "
-               "file's [controller] firmware = true{} is not applied here (simulate runs it)\n",
+               "hydroservo: warning: each controller runs in floating point; the file's "
+               "[controller] firmware = true{} is not applied here (simulate runs it)\n",
                law->firmware_target == FirmwareTarget::kHost ? "" : " and its target");
   const std::vector<ComparisonRow> rows = CompareControllers(base, names);
   const auto* own_step = std::get_if<StepShape>(&base.reference.shape());
@@ -107,26 +112,25 @@ int Run(const CompareOptions& o) {
              press_scaled ? " (its 150 mm scaled down to 80 % of this plant's half stroke, the "
                             "same motion in time)"
                           : "");
-  fmt::print("  {:<9} {:<10} {:<12} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "",
+  fmt::print("  {:<9} {:<11} {:<12} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "",
              "gains", "step", "rise (s)", "settle (s)", "overshoot", "sse (mm)", "press rms",
              "press max", "peak P_L", "effort");
-  fmt::print("  {:<9} {:<10} {:<12} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "",
+  fmt::print("  {:<9} {:<11} {:<12} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10} {:>10}\n", "",
              "", "", "", "", "(%)", "", "(mm)", "(mm)", "(MPa)", "(V rms)");
   for (const ComparisonRow& r : rows)
     fmt::print(
-        "  {:<9} {:<10} {:<12} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10.3f} {:>10.3f}\n",
-        r.controller, r.origin == "file" ? "the file's" : "designed", r.step_verdict,
-        Cell(r.step.rise_time_s, 1, 4), Cell(r.step.settling_time_s, 1, 4),
-        Cell(r.step.overshoot_percent, 1, 3), Cell(r.step.steady_state_error_m, 1e3, 3),
-        Cell(r.press.rms_tracking_error_m, 1e3, 3), Cell(r.press.max_tracking_error_m, 1e3, 3),
+        "  {:<9} {:<11} {:<12} {:>9} {:>11} {:>10} {:>9} {:>12} {:>12} {:>10.3f} {:>10.3f}\n",
+        r.controller, Origin(r), r.step_verdict, Cell(r.step.rise_time_s, 1, 4),
+        Cell(r.step.settling_time_s, 1, 4), Cell(r.step.overshoot_percent, 1, 3),
+        Cell(r.step.steady_state_error_m, 1e3, 3), Cell(r.press.rms_tracking_error_m, 1e3, 3),
+        Cell(r.press.max_tracking_error_m, 1e3, 3),
         std::max(r.step.max_abs_load_pressure_pa, r.press.max_abs_load_pressure_pa) * 1e-6,
         r.control_effort_v);
   for (const ComparisonRow& r : rows) {
     std::string gains;
     for (const auto& [key, value] : r.gains.entries)
       gains += fmt::format("{}{} = {:g}", gains.empty() ? "" : ", ", key, value);
-    fmt::print("  {} gains ({}): {}\n", r.controller,
-               r.origin == "file" ? "the file's" : "designed", gains);
+    fmt::print("  {} gains ({}): {}\n", r.controller, Origin(r), gains);
   }
   for (const ComparisonRow& r : rows)
     if (r.step_verdict == "oscillating")

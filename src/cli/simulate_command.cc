@@ -66,8 +66,11 @@ void PrintForceMetrics(const ForceMetrics& f) {
              "peak chamber pressure", f.max_cap_pressure_pa * 1e-6, f.max_rod_pressure_pa * 1e-6,
              f.min_chamber_pressure_pa * 1e-6);
   fmt::print("  {:<26} {:.1f} N\n", "peak |piston force|", f.max_abs_piston_force_n);
-  if (f.press)
+  if (f.press) {
     fmt::print("  {:<26} {}: {}\n", "press verdict", ToString(f.press->outcome), f.press->reason);
+    fmt::print("  {:<26} {:.1f} N at {:.3f} s{}\n", "peak workpiece force", f.press->peak_force_n,
+               f.press->peak_at_s, f.press->overshot ? ", above the band" : "");
+  }
   if (!f.dwell) return;
   fmt::print(
       "  {:<26} from {:.3f} s for {:.3f} s: workpiece force {:.1f} N mean, max error {:.1f} N "
@@ -194,6 +197,11 @@ int Run(const SimulateOptions& o) {
   if (force && force->press && force->press->outcome != PressOutcome::kHeld)
     std::fprintf(stderr, "hydroservo: warning: press cycle %s: %s\n",
                  ToString(force->press->outcome), force->press->reason.c_str());
+  if (force && force->press && force->press->overshot)
+    std::fprintf(stderr,
+                 "hydroservo: warning: press cycle: the workpiece force peaked at %.1f N at %.3f "
+                 "s, above press_force_n + dwell_band_n (the part saw more than the setpoint)\n",
+                 force->press->peak_force_n, force->press->peak_at_s);
   const std::vector<EndStopContact> contacts =
       EndStopContacts(r.signals, MakePlant(s)->ranges().half_stroke_m);
   if (!contacts.empty())

@@ -224,7 +224,8 @@ int Run(SweepCliOptions o) {
   const long shard_runs = (plan.size() - o.sweep.shard_index + o.sweep.shard_count) /
                           o.sweep.shard_count;  // the runs i with i % N == K - 1
   long finished = 0, warned = 0;
-  std::map<std::string, long> verdicts;  // RunVerdict's kinds, counted for the summary
+  std::map<std::string, long> verdicts;        // RunVerdict's kinds, counted for the summary
+  std::map<std::string, long> press_verdicts;  // a press cycle's, likewise
   std::string first_warning;
   auto flushed = start;
   const SweepSummary done = RunSweep(base, file, plan, o.sweep, [&](SweepRow& row) {
@@ -240,6 +241,7 @@ int Run(SweepCliOptions o) {
     if (!row.warnings.empty() && warned++ == 0)
       first_warning = fmt::format("run {}: {}", row.index, row.warnings.front());
     ++verdicts[RunVerdict(row)];
+    if (!row.press_verdict.empty()) ++press_verdicts[row.press_verdict];
     summary.Add(row);
     if (row.index < o.sweep.keep_signals_of_first && row.metrics)
       responses.push_back(std::move(row));
@@ -302,6 +304,11 @@ int Run(SweepCliOptions o) {
     for (const char* kind : {"settled", "oscillating", "unsettled", "failed"})
       if (verdicts.count(kind)) kinds += fmt::format(", {} {}", verdicts.at(kind), kind);
     if (!kinds.empty()) fmt::print("  step responses:{}\n", kinds.substr(1));
+    std::string presses;
+    for (const char* kind : {"held", "not_held", "not_reached"})
+      if (press_verdicts.count(kind))
+        presses += fmt::format(", {} {}", press_verdicts.at(kind), kind);
+    if (!presses.empty()) fmt::print("  press cycles:{}\n", presses.substr(1));
     fmt::print("  controller: {}\n",
                o.sweep.redesign ? "designed for each run's own plant (--redesign)"
                                 : "designed once, on the nominal scenario; the runs change the "

@@ -77,6 +77,10 @@ int Run(const TuneCliOptions& o) {
   const SimulationResult run = Simulate(r.tuned);
   const RunMetrics m = ComputeMetrics(run.signals, r.tuned.reference, r.tuned.tracks_reference());
   const std::optional<ForceMetrics> force = ComputeForceMetrics(run.signals, PressDwell(r.tuned));
+  // Margins met on the linear models do not make a press that holds its force.
+  if (force && force->press && force->press->outcome != PressOutcome::kHeld)
+    std::fprintf(stderr, "hydroservo: warning: tune: the tuned press cycle is %s: %s\n",
+                 ToString(force->press->outcome), force->press->reason.c_str());
   if (o.json) {
     // The keys of `kind`, each gain the run used: the [controller] table's own.
     nlohmann::ordered_json j{{"loop", r.loop}, {"controller", r.controller}, {"kind", r.kind}};
@@ -143,9 +147,9 @@ int Run(const TuneCliOptions& o) {
           which, force->dwell->start_s, force->dwell->covered_s,
           force->dwell->mean_external_force_n, force->dwell->max_external_force_error_n,
           force->dwell->mean_piston_force_n);
-    else if (force && PressDwell(r.tuned))
-      fmt::print("  {} press cycle: the force never came within dwell_band_n of the setpoint\n",
-                 which);
+    if (force && force->press)
+      fmt::print("  {} press cycle: {}: {}\n", which, ToString(force->press->outcome),
+                 force->press->reason);
     // The gains exactly, for a scenario file (the table rounds them).
     fmt::print("\n  [controller]\n  kind = \"{}\"\n", r.kind);
     for (const TunedGain& g : r.gains) fmt::print("  {} = {}\n", g.key, g.tuned);

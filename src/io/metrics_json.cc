@@ -68,6 +68,9 @@ nlohmann::ordered_json PressVerdictToJson(const PressVerdict& v) {
   j["worst_error_n"] = v.worst_error_n;
   j["worst_error_at_s"] = number(v.worst_error_at_s);
   j["longest_in_band_s"] = v.longest_in_band_s;
+  j["peak_force_n"] = number(v.peak_force_n);
+  j["peak_at_s"] = number(v.peak_at_s);
+  j["overshot"] = v.overshot;
   j["reason"] = v.reason;
   return j;
 }

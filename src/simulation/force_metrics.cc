@@ -47,15 +47,23 @@ const char* ToString(PressOutcome o) {
 PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
   const auto t = signals.Column("t_s");
   const auto f = signals.Column("external_force_n");
-  const auto in_band = [&](std::size_t i) { return std::abs(f[i] - w.force_n) <= w.band_n; };
+  const auto error_n = [&](std::size_t i) { return f[i] - w.force_n; };
+  const auto in_band = [&](std::size_t i) { return std::abs(error_n(i)) <= w.band_n; };
+  // A force that jumps across the whole band between two instants has reached the setpoint too.
+  const auto crosses = [&](std::size_t i) {
+    return i > 0 && (error_n(i - 1) < 0.0) != (error_n(i) < 0.0);
+  };
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  PressVerdict v{PressOutcome::kNotReached, nan, 0.0, nan, 0.0, ""};
+  PressVerdict v{PressOutcome::kNotReached, nan, 0.0, nan, 0.0, nan, nan, false, ""};
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (i == 0 || f[i] > v.peak_force_n) v.peak_force_n = f[i], v.peak_at_s = t[i];
+  v.overshot = v.peak_force_n > w.force_n + w.band_n;
   std::size_t first = 0;
-  while (first < t.size() && !in_band(first)) ++first;
+  while (first < t.size() && !in_band(first) && !crosses(first)) ++first;
   if (first == t.size()) {
     for (std::size_t i = 0; i < t.size(); ++i)
-      if (i == 0 || std::abs(f[i] - w.force_n) < v.worst_error_n) {
-        v.worst_error_n = std::abs(f[i] - w.force_n);
+      if (i == 0 || std::abs(error_n(i)) < v.worst_error_n) {
+        v.worst_error_n = std::abs(error_n(i));
         v.worst_error_at_s = t[i];
       }
     v.reason = fmt::format(
@@ -65,7 +73,17 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
     return v;
   }
   const double step_s = t.size() > 1 ? t[1] - t[0] : 0.0;
-  // Stretches in the band: held when one spans dwell_s; it counts from its own entry.
+  const double dwell_s = w.dwell_s * (1.0 - 1e-9);  // spans of the grid's sums, not rounding
+  // The worst |error| from instant `from` over the dwell after it (or to the run's end).
+  const auto worst_over_dwell = [&](std::size_t from) {
+    for (std::size_t i = from; i < t.size() && t[i] <= t[from] + w.dwell_s; ++i)
+      if (std::abs(error_n(i)) > v.worst_error_n) {
+        v.worst_error_n = std::abs(error_n(i));
+        v.worst_error_at_s = t[i];
+      }
+  };
+  // Stretches in the band: held when one spans dwell_s (to within an output step where the
+  // band's edges fall between instants); it counts from its own entry.
   for (std::size_t i = first; i < t.size();) {
     if (!in_band(i)) {
       ++i;
@@ -74,15 +92,15 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
     std::size_t end = i;
     while (end + 1 < t.size() && in_band(end + 1)) ++end;
     const double length_s = t[end] - t[i];
-    if (length_s + step_s >= w.dwell_s && (end + 1 < t.size() || length_s >= w.dwell_s)) {
+    if (length_s + step_s >= dwell_s && (end + 1 < t.size() || length_s >= dwell_s)) {
       v.outcome = PressOutcome::kHeld;
       v.from_s = t[i];
-      v.worst_error_at_s = t[i];
       v.longest_in_band_s = length_s;
+      worst_over_dwell(i);
       v.reason = fmt::format(
-          "the workpiece force stayed within {:g} N of {:g} N for {:g} s from "
-          "{:.3f} s",
-          w.band_n, w.force_n, w.dwell_s, t[i]);
+          "the workpiece force stayed within {:g} N of {:g} N for {:g} s from {:.3f} s (at most "
+          "{:.1f} N off)",
+          w.band_n, w.force_n, w.dwell_s, t[i], v.worst_error_n);
       return v;
     }
     v.longest_in_band_s = std::max(v.longest_in_band_s, length_s);
@@ -90,11 +108,7 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
   }
   v.outcome = PressOutcome::kNotHeld;
   v.from_s = t[first];
-  for (std::size_t i = first; i < t.size() && t[i] <= t[first] + w.dwell_s; ++i)
-    if (std::abs(f[i] - w.force_n) > v.worst_error_n) {
-      v.worst_error_n = std::abs(f[i] - w.force_n);
-      v.worst_error_at_s = t[i];
-    }
+  worst_over_dwell(first);
   if (v.worst_error_n <= w.band_n)
     v.reason = fmt::format(
         "the run ended {:.3f} s into the dwell of {:g} s, the workpiece force within {:g} N of "

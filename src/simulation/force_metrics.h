@@ -33,9 +33,9 @@ struct DwellMetrics {
 /// stop), and the controller's dwell clock runs from the first pass through the band on the way
 /// up, so neither tells whether the force was held.
 enum class PressOutcome {
-  kHeld,        ///< within band_n of force_n for dwell_s without a break, from its last entry
-  kNotReached,  ///< never within the band
-  kNotHeld,     ///< in the band at some time, but not for dwell_s without a break
+  kHeld,        ///< within band_n of force_n for dwell_s without a break: the first such stretch
+  kNotReached,  ///< never within the band, nor across it between two output instants
+  kNotHeld,     ///< reached, but not in the band for dwell_s without a break
 };
 
 /// "held", "not_reached" or "not_held": metrics.json's press.verdict and sweep.csv's column.
@@ -46,12 +46,17 @@ struct PressVerdict {
   /// held: the entry into the band the dwell counts from; otherwise the first entry (NaN for
   /// not_reached).
   double from_s;
-  /// not_held: the largest |F_ext - force_n| from the first entry to dwell_s after it (or to the
-  /// run's end), and when; not_reached: the closest the force came; held: 0 at from_s.
+  /// The largest |F_ext - force_n| over dwell_s from from_s (or to the run's end), and when;
+  /// not_reached: the closest the force came.
   double worst_error_n;
   double worst_error_at_s;
-  /// not_held: the longest stretch in the band (of dwell_s asked).
+  /// The longest stretch in the band (of dwell_s asked); held: the stretch that held.
   double longest_in_band_s;
+  /// The largest workpiece force of the run, and when: an overshoot past the band before the dwell
+  /// (a part crushed at 2.5 times the setpoint) leaves the verdict held.
+  double peak_force_n;
+  double peak_at_s;
+  bool overshot;       ///< the peak passed the band's top, force_n + band_n
   std::string reason;  ///< one sentence with the numbers, for the summary and the warning
 };
 

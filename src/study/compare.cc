@@ -183,7 +183,7 @@ std::vector<ComparisonRow> CompareControllers(const Scenario& base,
     ComparisonRow row;
     row.controller = name;
     const std::optional<ControllerOptions> own = FileController(name, base);
-    row.origin = own ? "file" : "designed";
+    row.origin = own ? "file" : name == "pd" ? "paper" : "designed";
     step.controller = press.controller = own ? *own : ControllerFor(name, base);
     row.gains = ControllerGains(step.controller);
     row.step_signals = Simulate(step).signals;

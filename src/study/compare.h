@@ -13,8 +13,8 @@ namespace hydroservo {
 
 struct ComparisonRow {
   std::string controller;
-  /// "file": the scenario's own [controller] as given (in floating point); "designed": gains
-  /// designed for the plant (ControllerFor).
+  /// "file": the scenario's own [controller] as given (in floating point); "paper": the paper's
+  /// PD gains; "designed": gains designed for the plant (ControllerFor).
   std::string origin;
   NamedValues gains;              ///< the gains that ran, by their scenario keys
   RunMetrics step;                ///< on the step

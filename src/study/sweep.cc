@@ -167,6 +167,10 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
       row.press_verdict = ToString(force->press->outcome);
       if (force->press->outcome != PressOutcome::kHeld)
         row.warnings.push_back("press cycle " + row.press_verdict + ": " + force->press->reason);
+      if (force->press->overshot)
+        row.warnings.push_back(fmt::format(
+            "press cycle: the workpiece force peaked at {:.1f} N at {:.3f} s, above the band",
+            force->press->peak_force_n, force->press->peak_at_s));
     }
     if (keep_signals) row.signals = std::move(r.signals);
   } catch (const SimulationError& e) {

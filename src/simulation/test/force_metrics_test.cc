@@ -81,6 +81,11 @@ TEST(PressVerdict, HeldCountsFromTheLastEntryIntoTheBand) {
   EXPECT_EQ(v.outcome, PressOutcome::kHeld);
   EXPECT_STREQ(ToString(v.outcome), "held");
   EXPECT_NEAR(v.from_s, 0.3, 1e-9);
+  // The overshoot before the dwell leaves it held, and is reported as the run's peak.
+  EXPECT_TRUE(v.overshot);
+  EXPECT_EQ(v.peak_force_n, 5400.0);
+  EXPECT_NEAR(v.peak_at_s, 0.1, 1e-9);
+  EXPECT_EQ(v.worst_error_n, 0.0);  // exactly 5000 N over the held dwell
   // The same force held 0.4 s only: not held, with the overshoot as its worst excursion.
   const SignalLog short_hold = WorkpieceRecord(1.2, [](double t) {
     return t < 0.1 ? 5e4 * t : t < 0.2995 ? 5400.0 : t <= 0.7005 ? 5000.0 : 0.0;
@@ -102,6 +107,27 @@ TEST(PressVerdict, NotReachedNamesTheClosestApproach) {
   EXPECT_EQ(v.outcome, PressOutcome::kNotReached);
   EXPECT_NEAR(v.worst_error_n, 3500.0, 1e-9);
   EXPECT_NE(v.reason.find("never came within 50 N of 5000 N"), std::string::npos) << v.reason;
+}
+
+// A force that jumps across the whole band between two output instants reached the setpoint:
+// it is not "not reached" (a bulk modulus typed in bar drove 20 kN to 23.9 kN in one step).
+TEST(PressVerdict, AJumpAcrossTheBandBetweenInstantsIsReached) {
+  const PressVerdict v =
+      JudgePress(WorkpieceRecord(1.0, [](double t) { return t < 0.4995 ? 4000.0 : 6000.0; }),
+                 DwellWindow{5000.0, 50.0, 0.2});
+  EXPECT_EQ(v.outcome, PressOutcome::kNotHeld);
+  EXPECT_NEAR(v.from_s, 0.5, 1e-9);
+  EXPECT_EQ(v.worst_error_n, 1000.0);
+}
+
+// A stretch that spans dwell_s to within the grid's rounding holds: 0.49975 + 0.00025 < 0.5.
+TEST(PressVerdict, TheDwellsLengthIsComparedWithoutRoundingOnTheGrid) {
+  SignalLog log({"t_s", "external_force_n"});
+  for (int k = 0; k <= 4000; ++k) {
+    const double t = 2.5e-4 * k;
+    log.Append(std::array<double, 2>{t, t >= 0.25 && t <= 0.74975 + 1e-12 ? 5000.0 : 0.0});
+  }
+  EXPECT_EQ(JudgePress(log, DwellWindow{5000.0, 50.0, 0.5}).outcome, PressOutcome::kHeld);
 }
 
 TEST(PressVerdict, ARunEndingInsideTheDwellIsNotHeldAndSaysSo) {
