@@ -9,8 +9,8 @@ namespace hydroservo {
 namespace {
 
 // A difference of two products is zero when it is within a few roundings of the products
-// themselves: a threshold on the entry alone (1e-12 of the largest coefficient) took a real
-// entry for zero whenever the coefficients spanned 12 decades, as SI units do.
+// themselves: the only scale that tells rounding from a real entry when the coefficients span
+// 12 decades and more, as SI units give.
 constexpr double kCancellation = 64.0 * std::numeric_limits<double>::epsilon();
 
 // The exponent e of s -> 2^e s that brings the outer coefficients c_n and c_0 to one magnitude
@@ -20,6 +20,19 @@ int BalancingExponent(const Polynomial& p) {
   const double lead = std::abs(p.coefficient(n)), last = std::abs(p.coefficient(0));
   if (lead == 0.0 || last == 0.0) return 0;
   return static_cast<int>(std::lround(std::log2(last / lead) / n));
+}
+
+// The small positive number a zero leading entry stands for, small enough that the rows after
+// it take the signs of the limit epsilon -> 0+: an entry (eps a - b c) / eps must read as
+// -b c / eps, so eps |a| must be far below the smallest |b c|: 1e-10 of the smallest nonzero
+// entry squared over the largest.
+double Epsilon(const std::vector<std::vector<double>>& rows) {
+  double smallest = std::numeric_limits<double>::infinity(), largest = 0.0;
+  for (const std::vector<double>& row : rows)
+    for (double v : row)
+      if (v != 0.0)
+        smallest = std::min(smallest, std::abs(v)), largest = std::max(largest, std::abs(v));
+  return largest > 0.0 ? 1e-10 * smallest * (smallest / largest) : 1e-10;
 }
 
 }  // namespace
@@ -38,11 +51,6 @@ RouthTable Routh(const Polynomial& p) {
   for (int power = n - 1, i = 0; power >= 0; power -= 2, ++i)
     second[static_cast<std::size_t>(i)] = scaled(power);
   t.rows = {first, second};
-  const auto magnitude = [](const std::vector<double>& row) {
-    double m = 0.0;
-    for (double v : row) m = std::max(m, std::abs(v));
-    return m;
-  };
   for (int r = 2; r <= n; ++r) {
     std::vector<double>& above = t.rows[static_cast<std::size_t>(r - 1)];
     const std::vector<double>& two_above = t.rows[static_cast<std::size_t>(r - 2)];
@@ -55,7 +63,7 @@ RouthTable Routh(const Polynomial& p) {
             std::ldexp(two_above[i] * static_cast<double>(power - 2 * static_cast<int>(i)), -e);
       t.special_case = "auxiliary";
     } else if (above[0] == 0.0) {
-      above[0] = 1e-9 * std::max(magnitude(above), magnitude(two_above));
+      above[0] = Epsilon(t.rows);
       if (t.special_case.empty()) t.special_case = "epsilon";
     }
     std::vector<double> row(width, 0.0);
@@ -68,7 +76,7 @@ RouthTable Routh(const Polynomial& p) {
     t.rows.push_back(row);
   }
   if (t.rows.back()[0] == 0.0 && t.special_case.empty()) {
-    t.rows.back()[0] = 1e-9 * magnitude(t.rows[t.rows.size() - 2]);
+    t.rows.back()[0] = Epsilon(t.rows);
     t.special_case = "epsilon";
   }
   for (std::size_t r = 1; r < t.rows.size(); ++r)

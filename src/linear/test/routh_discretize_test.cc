@@ -74,6 +74,18 @@ TEST(Routh, CoefficientsSpanningManyDecadesAreNotTakenForZero) {
   EXPECT_EQ(t.rhp_roots, 0);
 }
 
+// From a new-user trial: s^4 + 100 s^3 + 1e4 s^2 + 1e6 s + 1 (a loop with poles near
+// 2.5e-7 +- 100j) is an epsilon case whose limit eps -> 0+ counts 2 right-half-plane roots; an
+// epsilon of 1e-9 of the largest entry (1e-3) made it 0.
+TEST(Routh, TheEpsilonCaseTakesTheLimitOfASmallEpsilon) {
+  const Polynomial p({1, 100, 1e4, 1e6, 1});
+  const RouthTable t = Routh(p);
+  EXPECT_EQ(t.special_case, "epsilon");
+  EXPECT_EQ(RhpCount(p), 2);
+  EXPECT_EQ(t.rhp_roots, 2);
+  EXPECT_FALSE(t.stable);
+}
+
 // The verdict against the roots on random polynomials made from their roots: magnitudes over 10
 // decades and a leading coefficient over 10 more, so coefficients span 20 decades and more;
 // no root within 0.6 degrees of the imaginary axis, where the roots' own real parts are noise.
