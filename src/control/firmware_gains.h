@@ -75,7 +75,7 @@ std::optional<FirmwareObstacle> FindFirmwareObstacle(const MicrocontrollerLawOpt
 /// Q formats (rounded to nearest).
 /// @throws FirmwareGainError naming the gain's key, its value and the largest the format holds, in
 ///         the scenario's units, when one does not fit; std::invalid_argument for an output range
-///         outside [1, 2047] counts.
+///         outside [1, 2047] counts or input fraction bits outside [0, HS_INPUT_FRAC_BITS_MAX].
 FirmwareGains ConvertGains(double kp_v_per_m, double ki_v_per_m_s, double kd_v_s_per_m,
                            double derivative_filter_time_constant_s, const FirmwareScaling& s);
 

@@ -22,7 +22,7 @@ struct EndStopContact {
 /// @pre the signals have t_s, position_m and velocity_m_s.
 std::vector<EndStopContact> EndStopContacts(const SignalLog& signals, double half_stroke_m);
 
-/// "2 end-stop contact(s): at 0.412 s on the outer stop at 0.31 m/s, 0.4 mm deep; ..."
+/// "2 end-stop contact(s): at 0.4120 s on the outer stop, coming in at 0.31 m/s, 0.4 mm deep; ..."
 /// (the first three, and how many more).
 std::string DescribeEndStopContacts(const std::vector<EndStopContact>& contacts);
 

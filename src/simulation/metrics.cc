@@ -143,7 +143,7 @@ std::string StepVerdict(const RunMetrics& m, bool step) {
   if (!step || m.coarse_grid) return "";
   if (m.settling_time_s) return "settled";
   if (m.oscillation) return "oscillating";
-  return "unsettled";
+  return m.unsettled ? "unsettled" : "";  // "": a step of no height, nothing to settle
 }
 
 RunMetrics ComputeMetrics(const SignalLog& log, const Reference& reference, bool closed_loop,

@@ -54,8 +54,9 @@ struct RunMetrics {
 };
 
 /// What a step response came to: "settled" (a settling time), "oscillating" (a sustained
-/// oscillation wider than the settling band), "unsettled" (still moving at the run's end); ""
-/// when the run had no step to judge (`step` false) or a grid too coarse for the metrics.
+/// oscillation wider than the settling band), "unsettled" (RunMetrics::unsettled: not in its band
+/// for good before the run's last tenth); "" when the run had no step to judge (`step` false, a
+/// step of no height) or a grid too coarse for the metrics.
 std::string StepVerdict(const RunMetrics& m, bool step);
 
 /// @pre signals is non-empty and on an increasing time grid.

@@ -29,6 +29,23 @@ MicrocontrollerPdOptions Timing(const Scenario& base) {
 
 double HalfStroke(const Scenario& base) { return MakePlant(base)->ranges().half_stroke_m; }
 
+// The law a compare name stands for: pid, statefb, smc, fl; nullopt for another (pd is no law).
+std::optional<LawKind> LawKindNamed(const std::string& name) {
+  if (name == "pid") return LawKind::kPid;
+  if (name == "statefb") return LawKind::kStateFeedback;
+  if (name == "smc") return LawKind::kSlidingMode;
+  if (name == "fl") return LawKind::kFeedbackLinearization;
+  return std::nullopt;
+}
+
+// The file's controller as compare runs it: in floating point on the host.
+template <class Options>
+Options Float(Options o) {
+  o.firmware = false;
+  o.firmware_target = FirmwareTarget::kHost;
+  return o;
+}
+
 }  // namespace
 
 DirectionalVelocityGains TwoChamberVelocityGains(const Scenario& base) {
@@ -51,19 +68,11 @@ ControllerOptions ControllerFor(const std::string& name, const Scenario& base) {
     pd.derivative_filter_time_constant_s = timing.derivative_filter_time_constant_s;
     return pd;
   }
-  LawKind kind;
-  if (name == "pid") {
-    kind = LawKind::kPid;
-  } else if (name == "statefb") {
-    kind = LawKind::kStateFeedback;
-  } else if (name == "smc") {
-    kind = LawKind::kSlidingMode;
-  } else if (name == "fl") {
-    kind = LawKind::kFeedbackLinearization;
-  } else {
+  const std::optional<LawKind> named = LawKindNamed(name);
+  if (!named)
     throw std::invalid_argument(
         fmt::format("--controllers: \"{}\" is unknown; allowed: pd, pid, statefb, smc, fl", name));
-  }
+  const LawKind kind = *named;
   MicrocontrollerLawOptions o;
   if (const PlantParameters* paper = base.paper_plant()) {
     o.law = DesignLaw(kind, *paper);
@@ -125,8 +134,10 @@ PressStrokeShape PressStrokeFor(const Scenario& base, bool* scaled) {
 
 StepShape ComparisonStep(const Scenario& base) {
   const double start_m = base.initial_state.Find("position_m").value_or(0.0);
-  const double step_m = std::min(0.039, 0.5 * (HalfStroke(base) - start_m));
-  return {start_m, start_m + step_m, 0.0};
+  // Toward the farther end: a piston that starts at the outer end steps inward.
+  const double direction = start_m > 0.0 ? -1.0 : 1.0;
+  const double step_m = std::min(0.039, 0.5 * (HalfStroke(base) + std::abs(start_m)));
+  return {start_m, start_m + direction * step_m, 0.0};
 }
 
 std::string DescribeStep(const StepShape& s) {
@@ -134,25 +145,11 @@ std::string DescribeStep(const StepShape& s) {
 }
 
 std::optional<ControllerOptions> FileController(const std::string& name, const Scenario& base) {
-  if (const auto* pd = std::get_if<MicrocontrollerPdOptions>(&base.controller);
-      pd && name == "pd") {
-    MicrocontrollerPdOptions o = *pd;
-    o.firmware = false;
-    o.firmware_target = FirmwareTarget::kHost;
-    return o;
-  }
+  if (const auto* pd = std::get_if<MicrocontrollerPdOptions>(&base.controller); pd && name == "pd")
+    return Float(*pd);
   const auto* law = std::get_if<MicrocontrollerLawOptions>(&base.controller);
-  if (!law) return std::nullopt;
-  const LawKind kind = law->law.kind;
-  const bool same = (name == "pid" && kind == LawKind::kPid) ||
-                    (name == "statefb" && kind == LawKind::kStateFeedback) ||
-                    (name == "smc" && kind == LawKind::kSlidingMode) ||
-                    (name == "fl" && kind == LawKind::kFeedbackLinearization);
-  if (!same) return std::nullopt;
-  MicrocontrollerLawOptions o = *law;
-  o.firmware = false;
-  o.firmware_target = FirmwareTarget::kHost;
-  return o;
+  if (!law || LawKindNamed(name) != law->law.kind) return std::nullopt;
+  return Float(*law);
 }
 
 Scenario PressStrokeRun(const Scenario& base) {

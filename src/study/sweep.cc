@@ -188,7 +188,9 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
 
 toml::table FreezeDesign(const toml::table& base, const std::string& file) {
   const Scenario nominal = OverrideScenario(base, file, {});
-  toml::table written = ParseToml(ScenarioToToml(nominal), file);
+  // Its own name, so that a message at one of its keys does not point at a line of the user's.
+  toml::table written =
+      ParseToml(ScenarioToToml(nominal), file + " (its nominal design, as hydroservo writes it)");
   // The transducers' full scale defaults to the plant's supply: spelled, it stays the nominal's.
   if (toml::table* sensors = written["pressure_sensors"].as_table();
       sensors && !sensors->contains("max_pressure_pa"))

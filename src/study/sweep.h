@@ -34,7 +34,9 @@ struct SweepOptions {
   /// false (the default): what the reader designs for the plant (a PID's feedforward, the state
   /// feedback's gains, the pressure transducers' full scale) is designed once, on the nominal
   /// scenario, and every run perturbs the plant under that controller, as a robustness study
-  /// must; true: each run's reader designs for its own perturbed plant.
+  /// must; true: each run's reader designs for its own perturbed plant. Feedback linearization's
+  /// inverse model and the press cycle's piston areas are the run's plant's either way (the laws
+  /// read the plant as they run).
   bool redesign = false;
   int jobs = 1;
   int shard_index = 1, shard_count = 1;  ///< run only the runs i with i % count == index - 1

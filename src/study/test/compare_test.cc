@@ -65,6 +65,9 @@ TEST(Compare, FitsTheBuiltInMotionsToAShortStroke) {
   base.reference = Reference::Ramp({});  // no step of its own: the 39 mm one fits 50 mm
   EXPECT_NEAR(ComparisonStep(base).final, 0.025, 1e-12);
   EXPECT_NO_THROW(CompareControllers(base, {"pd"}));
+  // From the outer end it steps inward, never by 0 mm.
+  base.initial_state.Set("position_m", 0.05);
+  EXPECT_NEAR(ComparisonStep(base).final, 0.05 - 0.039, 1e-12);
   bool full = true;
   PressStrokeFor(DefaultScenario(), &full);
   EXPECT_FALSE(full);

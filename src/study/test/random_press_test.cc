@@ -2,7 +2,7 @@
 // (random_press.h). A failure prints the seed, the press and the scenario as TOML to replay:
 //   hydroservo simulate replay.toml
 // CI runs kPressesInCi of them; the nightly size is one command:
-//   HYDROSERVO_RANDOM_PRESSES=3000 build/release/hydroservo_tests --gtest_filter='RandomPress*'
+//   HYDROSERVO_RANDOM_PRESSES=5000 build/release/hydroservo_tests --gtest_filter='RandomPress*'
 
 #include <algorithm>
 #include <cmath>
@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "io/scenario_toml.h"
+#include "simulation/components.h"
 #include "simulation/metrics.h"
 #include "simulation/scenario_firmware.h"
 #include "simulation/simulation_error.h"
@@ -38,10 +39,7 @@ std::string Replay(const random_press::PressDraw& d) {
          ScenarioToToml(d.scenario);
 }
 
-double HalfStroke(const Scenario& s) {
-  if (const PlantParameters* p = s.paper_plant()) return p->half_stroke_m;
-  return std::get<TwoChamberOptions>(s.plant).parameters.half_stroke_m;
-}
+double HalfStroke(const Scenario& s) { return MakePlant(s)->ranges().half_stroke_m; }
 
 // One ADC count of the position, 0 without quantization (a continuous controller).
 double AdcCount(const Scenario& s) {
