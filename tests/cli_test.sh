@@ -860,5 +860,32 @@ run analyze --num "1e13" --den "1 1 1e14 0"
 check "Routh agrees with the poles on coefficients spanning 14 decades" \
   eval '[ "$code" -eq 0 ] && grep -q "^Routh table of .*: stable, 0 right-half-plane root(s)$" "$work/out"'
 
+# Issue 25.2: every press cycle has a verdict, in the summary, metrics.json and a warning.
+run simulate "$examples/press_single_rod.toml" --out "$work/press_verdict"
+check "the example press holds its force, and says so" \
+  eval '[ "$code" -eq 0 ] && grep -q "press verdict  *held: the workpiece force stayed within 50 N of 5000 N" "$work/out" && python3 -c "import json,sys; sys.exit(json.load(open(sys.argv[1]))[\"press\"][\"verdict\"] != \"held\")" "$work/press_verdict/metrics.json"'
+check "a held press gives no press warning" not grep -q "press cycle" "$work/err"
+sed 's/^kind = "two_chamber".*/kind = "two_chamber"\nbulk_modulus_pa = 14000/' "$examples/press_single_rod.toml" >"$work/bar.toml"
+run simulate "$work/bar.toml" --out "$work/bar"
+check "a bulk modulus typed in bar is warned as a unit slip before the run" \
+  grep -q "warning: \[plant\] bulk_modulus_pa = 14000 Pa is below 1e+07 Pa, beyond any real servo press: bar or MPa typed as Pa?" "$work/err"
+check "its press cycle is not held, and the warning says so" \
+  eval 'grep -q "warning: press cycle not_" "$work/err" && grep -q "press verdict  *not_" "$work/out"'
+# Issue 25.2: end-stop contacts, reported with when and how hard.
+printf '[controller]\nkind = "open_loop"\n[command]\nkind = "step"\nfinal_v = 5.0\n[simulation]\nduration_s = 2.0\n' >"$work/to_stop.toml"
+run simulate "$work/to_stop.toml" --out "$work/to_stop"
+check "a run into the end stop reports the contact and warns" \
+  eval 'grep -q "end stops  *[0-9]* end-stop contact(s): at .* on the outer stop, coming in at" "$work/out" && grep -q "warning: the piston hit its end stops" "$work/err" && grep -q "\"side\": \"outer\"" "$work/to_stop/metrics.json"'
+run simulate --out "$work/no_stop"
+check "the default run touches no end stop" eval 'grep -q "end stops  *not touched" "$work/out" && grep -q "\"end_stop_contacts\": \[\]" "$work/no_stop/metrics.json"'
+# Issue 25.10 and 25.11: a sweep's verdicts and its one design.
+run sweep --vary controller.kp_v_per_m=500,1000 --plot none --out "$work/verdicts"
+check "sweep.csv has a verdict per run, and the summary counts them (Kp 500 is slower than 1 s)" \
+  eval '[ "$(cut -d, -f15 "$work/verdicts/sweep.csv" | tr "\n" " ")" = "verdict unsettled settled " ] && grep -q "step responses: 1 settled, 1 unsettled" "$work/out"'
+check "the sweep says its controller is designed once" grep -q "controller: designed once, on the nominal scenario" "$work/out"
+run sweep --vary controller.kp_v_per_m=500 --redesign --plot none --out "$work/redesign"
+check "--redesign says it designs per run, and sweep.json records it" \
+  eval 'grep -q "designed for each run.s own plant (--redesign)" "$work/out" && grep -q "\"redesign\": true" "$work/redesign/sweep.json"'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]
