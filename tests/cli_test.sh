@@ -603,7 +603,7 @@ same_numbers() {  # same_numbers FILE_A FILE_B KEY...: each KEY's number equal i
       'BEGIN { exit !(x != "" && x + 0 == y + 0) }' || return 1
   done
 }
-run tune --controller pid --max-evaluations 20 --json --out "$work/tuned_pid.toml"
+run tune --controller pid --max-evaluations 40 --json --out "$work/tuned_pid.toml"
 cp "$work/out" "$work/tune_pid.json"
 check "tune --json has the velocity feedforward it used" grep -q '"velocity_feedforward_v_s_per_m": [1-9]' "$work/tune_pid.json"
 run simulate "$work/tuned_pid.toml" --json --out "$work/tuned_pid"
@@ -708,7 +708,7 @@ check "tune keeps firmware = true and says so" \
 check "tune starts from the file's gains" \
   eval 'grep -q "\"initial_objective\"" "$work/out" && "$bin" tune "$work/fw_tune.toml" --max-evaluations 10 2>/dev/null | grep -q "kp_v_per_m (V/m) *800 "'
 check "tune is silent on stderr when stderr is no terminal" [ ! -s "$work/err" ]
-run tune "$examples/press_single_rod.toml" --max-evaluations 10 --json --out "$work/press_pos.toml"
+run tune "$examples/press_single_rod.toml" --max-evaluations 40 --json --out "$work/press_pos.toml"
 cp "$work/out" "$work/press_pos.json"
 check "tune runs the press cycle's position loop" \
   eval '[ "$code" -eq 0 ] && grep -q "\"kind\": \"press_cycle\"" "$work/press_pos.json" && grep -q "retracting at" "$work/press_pos.json"'

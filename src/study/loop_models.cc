@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "model/derived.h"
 #include "model/linearize.h"
 #include "model/plant_linearization.h"
 #include "model/two_chamber_derived.h"
@@ -51,8 +52,18 @@ const TwoChamberOptions& RequireTwoChamber(const Scenario& s, const char* job) {
 
 std::vector<LoopModel> PositionLoopModels(const Scenario& s,
                                           const std::vector<double>& positions_m) {
-  if (const PlantParameters* paper = s.paper_plant())
-    return {{"at rest", Linearize(*paper, {}).full}};
+  if (const PlantParameters* paper = s.paper_plant()) {
+    // Its volumes do not depend on the position: at rest (the least damped: the closed spool
+    // adds no flow-pressure coefficient) and moving either way at kDirectionSpeedShare of the
+    // no-load speed, where the loop works.
+    const std::unique_ptr<Plant> plant = MakePlant(s);
+    const double v_m_s = kDirectionSpeedShare * Derive(*paper).no_load_speed_m_s;
+    std::vector<LoopModel> models{{"at rest", Linearize(*paper, {}).full}};
+    for (const Direction& d : {Direction{"extending", v_m_s}, Direction{"retracting", -v_m_s}})
+      models.push_back({fmt::format("{} at {:.4g} m/s", d.name, d.velocity_m_s),
+                        LinearizeAt(s, *plant, 0.0, d.velocity_m_s).full});
+    return models;
+  }
   const TwoChamberOptions& two = RequireTwoChamber(s, "the position loop's model");
   const std::unique_ptr<Plant> plant = MakePlant(s);
   std::vector<LoopModel> models;

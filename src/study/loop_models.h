@@ -24,9 +24,10 @@ struct LoopModel {
 /// that the metering edges of that direction alone are open.
 inline constexpr double kDirectionSpeedShare = 0.01;
 
-/// Position loop: the paper's plant at rest (Linearize, analytic); the two-chamber plant at each
-/// of `positions_m`, extending and retracting at kDirectionSpeedShare of that direction's
-/// full-opening speed (FindSteadyMotion, LinearizePlant).
+/// Position loop: the paper's plant at rest (Linearize, analytic) and extending and retracting at
+/// kDirectionSpeedShare of its no-load speed (its volumes do not depend on the position); the
+/// two-chamber plant at each of `positions_m`, extending and retracting at kDirectionSpeedShare
+/// of that direction's full-opening speed (FindSteadyMotion, LinearizePlant).
 /// @throws std::invalid_argument as FindSteadyMotion, or for a plant with a spring (no free
 ///         integrator is needed here, but the two-chamber plant must have a steady motion).
 std::vector<LoopModel> PositionLoopModels(const Scenario& s,

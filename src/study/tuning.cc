@@ -1,5 +1,6 @@
 #include "study/tuning.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <memory>
@@ -340,12 +341,24 @@ double FirmwareUpper(const Problem& p, std::size_t index) {
   return lo;
 }
 
-// The positions the position loop settles at: where its step starts and ends.
-std::vector<double> OperatingPositions(const Scenario& step_run) {
+// The positions the position loop is checked at: where its step starts and ends, and five across
+// the travel both runs span (the press stroke's too): a two-chamber press's oil column is softest
+// at mid-stroke, which a model at the step's ends alone misses.
+std::vector<double> OperatingPositions(const Scenario& step_run, const Scenario& press_run) {
   const double start_m = step_run.initial_state.Find("position_m").value_or(0.0);
+  std::vector<double> positions{start_m};
   if (const auto* s = std::get_if<StepShape>(&step_run.reference.shape()); s && s->final != start_m)
-    return {start_m, s->final};
-  return {start_m};
+    positions.push_back(s->final);
+  const ValueRange a = step_run.reference.Range(step_run.duration_s),
+                   b = press_run.reference.Range(press_run.duration_s);
+  const double lo = std::min({a.low, b.low, start_m}), hi = std::max({a.high, b.high, start_m});
+  for (int k = 0; k < 5; ++k) {
+    const double x = lo + (hi - lo) * k / 4.0;
+    if (std::none_of(positions.begin(), positions.end(),
+                     [&](double p) { return std::abs(p - x) <= 1e-9 * (hi - lo); }))
+      positions.push_back(x);
+  }
+  return positions;
 }
 
 void SetUpPosition(Problem& p, const Scenario& base, const TuningOptions& o) {
@@ -359,7 +372,7 @@ void SetUpPosition(Problem& p, const Scenario& base, const TuningOptions& o) {
     p.step_run.duration_s = 1.0;
   }
   p.press_run = PressStrokeRun(free);
-  p.models = PositionLoopModels(free, OperatingPositions(p.step_run));
+  p.models = PositionLoopModels(free, OperatingPositions(p.step_run, p.press_run));
   p.timing = TimingOf(p.start);
   double kp = 0, ki = 0, kd = 0;
   const ControllerOptions run = RunController(p.start);

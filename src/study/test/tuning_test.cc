@@ -52,11 +52,15 @@ TEST(Tuning, AFloorNoGainsCanMeetIsReportedAsInfeasible) {
   EXPECT_EQ(r.message.find("converged"), std::string::npos) << r.message;
   // The phase margin is a true one, checked against its definition on the loop itself: |L| = 1
   // at the crossover and PM = 180 deg + arg L there (the old grid missed this low crossover).
-  ASSERT_TRUE(std::isfinite(r.phase_margin_deg));
+  // CheckLoop's loop is the at-rest model's, the first of the result's.
+  const ModelMargins& rest = r.models.at(0);
+  ASSERT_EQ(rest.label, "at rest");
+  ASSERT_TRUE(std::isfinite(rest.phase_margin_deg));
   const TransferFunction l = CheckLoop(base, r.kp_v_per_m, r.ki_v_per_m_s, r.kd_v_s_per_m).loop;
-  const Complex at = l.FrequencyResponse(r.gain_crossover_rad_s);
+  const Complex at = l.FrequencyResponse(rest.gain_crossover_rad_s);
   EXPECT_NEAR(std::abs(at), 1.0, 1e-12);
-  EXPECT_NEAR(r.phase_margin_deg, 180.0 + std::arg(at) * 180 / M_PI, 1e-9);
+  EXPECT_NEAR(rest.phase_margin_deg, 180.0 + std::arg(at) * 180 / M_PI, 1e-9);
+  EXPECT_LE(r.phase_margin_deg, rest.phase_margin_deg);  // the result's is the worst model's
 }
 
 // Issue 11: `--controller pd` tuned the PID with Ki = 0 plus a velocity feedforward no pd kind

@@ -133,8 +133,10 @@ TEST(TwoChamberTune, PositionLoopOfThePressCycleMeetsItsFloorsOnBothDirections) 
   o.max_evaluations = 20;
   const TuningResult r = Tune(Press(), o);
   EXPECT_EQ(r.kind, "press_cycle");
-  EXPECT_EQ(r.controller, "pd");   // the file's Ki is 0
-  ASSERT_EQ(r.models.size(), 4u);  // the step's two ends, extending and retracting
+  EXPECT_EQ(r.controller, "pd");  // the file's Ki is 0
+  // Seven positions (the step's two ends, five across the travel of the step and the press
+  // stroke), extending and retracting at each.
+  ASSERT_EQ(r.models.size(), 14u);
   EXPECT_TRUE(r.feasible) << r.infeasibility;
   for (const ModelMargins& m : r.models) {
     EXPECT_GE(m.phase_margin_deg, o.min_phase_margin_deg - 1e-3) << m.label;
