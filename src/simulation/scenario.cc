@@ -68,10 +68,19 @@ void Scenario::Validate() const {
     const double half_m = p->ranges().half_stroke_m;
     if (r.low < -half_m || r.high > half_m) {
       const bool low = r.low < -half_m;
+      // A file without [reference] runs the default's 39 mm step: say so, or the user looks for a
+      // table the file does not have.
+      const auto* step = std::get_if<StepShape>(&reference.shape());
+      const bool built_in =
+          step && step->initial == 0.0 && step->final == 0.039 && step->time_s == 0.0;
       throw std::invalid_argument(fmt::format(
           "[reference]: the position reference reaches {0:g} m at t = {1:g} s, outside the stroke "
-          "[-{2:g}, {2:g}] m (plant half_stroke_m = {2:g}): the piston would rest on its end stop",
-          low ? r.low : r.high, low ? r.low_at_s : r.high_at_s, half_m));
+          "[-{2:g}, {2:g}] m (plant half_stroke_m = {2:g}): the piston would rest on its end "
+          "stop{3}",
+          low ? r.low : r.high, low ? r.low_at_s : r.high_at_s, half_m,
+          built_in ? "; it is the built-in 39 mm step a file without [reference] runs: give a "
+                     "[reference] within the stroke"
+                   : ""));
     }
   }
   std::visit(
