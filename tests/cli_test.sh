@@ -887,5 +887,12 @@ run sweep --vary controller.kp_v_per_m=500 --redesign --plot none --out "$work/r
 check "--redesign says it designs per run, and sweep.json records it" \
   eval 'grep -q "designed for each run.s own plant (--redesign)" "$work/out" && grep -q "\"redesign\": true" "$work/redesign/sweep.json"'
 
+# A press force above the stall force is refused at its own line, not at [controller] kind.
+sed 's/^press_force_n = .*/press_force_n = 60000.0/' "$examples/press_single_rod.toml" >"$work/overstall.toml"
+line=$(grep -n "^press_force_n" "$work/overstall.toml" | cut -d: -f1)
+run simulate "$work/overstall.toml" --out "$work/overstall"
+check "a press force above stall is refused at its key's line" \
+  fails_with "overstall.toml:$line:[0-9]*: \[controller\] press_force_n: controller press_force_n = 60000 N must be below the cylinder's stall force"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -1,5 +1,6 @@
 #include "io/scenario_file.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -345,6 +346,23 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
                   kind));
 }
 
+// The first key of table t that a component's message names as "KEY = VALUE ..." ("press_force_n
+// = 60000 N must be below the cylinder's stall force"), for the line to point at; "kind" when it
+// names none the file sets.
+std::string KeyNamedIn(const TomlTableReader& t, const std::string& message) {
+  for (std::size_t at = message.find(" ="); at != std::string::npos;
+       at = message.find(" =", at + 2)) {
+    std::size_t begin = at;
+    while (begin > 0 && (std::islower(static_cast<unsigned char>(message[begin - 1])) ||
+                         std::isdigit(static_cast<unsigned char>(message[begin - 1])) ||
+                         message[begin - 1] == '_'))
+      --begin;
+    const std::string key = message.substr(begin, at - begin);
+    if (!key.empty() && t.Has(key)) return key;
+  }
+  return "kind";
+}
+
 // An initial state the plant cannot start from (beyond the stroke or the spool's stops), refused
 // at the key it names rather than when the run starts.
 void RequireValidInitialState(const Scenario& s, const TomlTableReader& initial,
@@ -472,7 +490,8 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
     const std::unique_ptr<Plant> plant = MakePlant(s);
     states = IntegratedStates(*plant, *MakeController(s, *plant).controller);
   } catch (const std::invalid_argument& e) {
-    if (controller) controller->Fail("kind", e.what());  // a controller this plant cannot run
+    // A controller this plant cannot run: at the key the message names, or at its kind.
+    if (controller) controller->Fail(KeyNamedIn(*controller, e.what()), e.what());
     throw ScenarioError(fmt::format("{}: {}", file, e.what()));
   }
   if (auto initial = top.Table("initial")) {
