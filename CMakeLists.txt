@@ -143,6 +143,7 @@ add_library(hydroservo_core STATIC
   src/simulation/metrics.cc
   src/simulation/force_metrics.cc
   src/simulation/end_stop_contacts.cc
+  src/simulation/result_warnings.cc
   src/simulation/excitation.cc
   src/simulation/experiment.cc
   src/io/toml_reader.cc

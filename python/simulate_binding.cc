@@ -12,6 +12,7 @@
 #include "py_scenario.h"
 #include "simulation/experiment.h"
 #include "simulation/metrics.h"
+#include "simulation/result_warnings.h"
 #include "simulation/simulator.h"
 
 namespace hydroservo::python {
@@ -37,6 +38,11 @@ Run SimulateAndMeasure(const Scenario& s) {
   Run run{Simulate(s, true, poll), {}};
   const RunMetrics m = ComputeMetrics(run.result.signals, s.reference, s.tracks_reference());
   run.metrics = RunMetricsJson(s, run.result, m);
+  // What `simulate` prints on stderr, for the wrapper to raise as Python warnings.
+  nlohmann::ordered_json warnings = nlohmann::ordered_json::array();
+  for (const std::string& w : RunWarnings(s)) warnings.push_back(w);
+  for (const std::string& w : ResultWarnings(s, run.result)) warnings.push_back(w);
+  run.metrics["warnings"] = warnings;
   return run;
 }
 

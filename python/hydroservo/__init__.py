@@ -14,6 +14,7 @@ highest power first, as numpy.polyval and scipy.signal take them.
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass
 from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
 
@@ -57,6 +58,9 @@ class SimulationResult:
                           apply)
     result.counters       steps, rejected_steps, rhs_evaluations, controller_samples,
                           spool_stop_events, method
+    result.warnings       what `hydroservo simulate` warns of on stderr (a likely unit slip, a
+                          press cycle that did not hold its force, end-stop contacts, ...):
+                          simulate() also raises each as a RuntimeWarning
     """
 
     def __init__(self, names: List[str], signals: Dict[str, np.ndarray], metrics: Dict[str, Any],
@@ -66,6 +70,7 @@ class SimulationResult:
         self.names = list(names)
         self._signals = signals
         self.counters = dict(metrics.pop("solver"))
+        self.warnings = list(metrics.pop("warnings", []))
         self.metrics = metrics
 
     def __getitem__(self, name: str) -> np.ndarray:
@@ -108,7 +113,10 @@ def simulate(scenario: Scenario) -> SimulationResult:
     the time, the state and the likely cause).
     """
     names, signals, metrics = _core._simulate(scenario)
-    return SimulationResult(names, signals, metrics)
+    result = SimulationResult(names, signals, metrics)
+    for message in result.warnings:
+        warnings.warn(message, RuntimeWarning, stacklevel=2)
+    return result
 
 
 def experiment(

@@ -70,3 +70,14 @@ def test_a_diverging_run_is_a_runtime_error():
     s = hs.Scenario.from_dict({"solver": {"max_steps": 10}})
     with pytest.raises(RuntimeError):
         hs.simulate(s)
+
+
+def test_warnings_reach_python_as_the_cli_prints_them():
+    # Issue 25.6 and 25.2: a unit slip and a press that does not hold its force were printed by
+    # the CLI alone; a Python user saw neither.
+    s = hs.Scenario.from_dict({"plant": {"kind": "two_chamber", "bulk_modulus_pa": 14000.0}})
+    with pytest.warns(RuntimeWarning, match=r"bulk_modulus_pa = 14000 Pa is below 1e\+07 Pa"):
+        r = hs.simulate(s)
+    assert any("bar or MPa typed as Pa" in w for w in r.warnings)
+    quiet = hs.simulate(hs.Scenario())
+    assert quiet.warnings == []

@@ -19,6 +19,7 @@
 #include "simulation/end_stop_contacts.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
+#include "simulation/result_warnings.h"
 #include "simulation/scenario_firmware.h"
 #include "simulation/simulator.h"
 
@@ -193,22 +194,10 @@ int Run(const SimulateOptions& o) {
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
   const std::optional<FirmwareGains> firmware = RunFirmwareGains(s);
   const std::optional<ForceMetrics> force = ComputeForceMetrics(r.signals, PressDwell(s));
-  // A press that did not hold its force is the run's answer, whatever the other figures say.
-  if (force && force->press && force->press->outcome != PressOutcome::kHeld)
-    std::fprintf(stderr, "hydroservo: warning: press cycle %s: %s\n",
-                 ToString(force->press->outcome), force->press->reason.c_str());
-  if (force && force->press && force->press->overshot)
-    std::fprintf(stderr,
-                 "hydroservo: warning: press cycle: the workpiece force peaked at %.1f N at %.3f "
-                 "s, above press_force_n + dwell_band_n (the part saw more than the setpoint)\n",
-                 force->press->peak_force_n, force->press->peak_at_s);
+  for (const std::string& w : ResultWarnings(s, r))
+    std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   const std::vector<EndStopContact> contacts =
       EndStopContacts(r.signals, MakePlant(s)->ranges().half_stroke_m);
-  if (!contacts.empty())
-    std::fprintf(stderr,
-                 "hydroservo: warning: the piston hit its end stops: %s (the result depends on "
-                 "end_stop_stiffness_n_per_m and end_stop_damping_n_s_per_m2 there)\n",
-                 DescribeEndStopContacts(contacts).c_str());
   const std::string metrics = RunMetricsJson(s, r, m).dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
   const std::filesystem::path dir(o.out);

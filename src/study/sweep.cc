@@ -19,6 +19,7 @@
 #include "io/toml_reader.h"
 #include "simulation/components.h"
 #include "simulation/force_metrics.h"
+#include "simulation/result_warnings.h"
 #include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
 
@@ -163,15 +164,9 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     row.rhs_evaluations = r.counters.rhs_evaluations;
     row.solver = SolverName(r.counters.method, r.counters.spool_in_closed_form);
     row.warnings = RunWarnings(s);
-    if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s)); force && force->press) {
+    if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s)); force && force->press)
       row.press_verdict = ToString(force->press->outcome);
-      if (force->press->outcome != PressOutcome::kHeld)
-        row.warnings.push_back("press cycle " + row.press_verdict + ": " + force->press->reason);
-      if (force->press->overshot)
-        row.warnings.push_back(fmt::format(
-            "press cycle: the workpiece force peaked at {:.1f} N at {:.3f} s, above the band",
-            force->press->peak_force_n, force->press->peak_at_s));
-    }
+    for (std::string& w : ResultWarnings(s, r)) row.warnings.push_back(std::move(w));
     if (keep_signals) row.signals = std::move(r.signals);
   } catch (const SimulationError& e) {
     row.error = e.what();

@@ -84,8 +84,9 @@ struct SweepRow {
   std::string press_verdict;
   bool step = false;  ///< the run tracks a step reference: RunVerdict judges it
   std::string error;
-  /// What `simulate` warns of for this run: a gain the firmware drops or moves by over 1 %, an
-  /// open-loop command the valve clips, a press cycle that did not hold its force.
+  /// What `simulate` warns of for this run: RunWarnings (a unit slip, a gain the firmware drops or
+  /// moves by over 1 %, an open-loop command the valve clips) and ResultWarnings (a press cycle
+  /// that did not hold its force or pressed past it, end-stop contacts).
   std::vector<std::string> warnings;
   SignalLog signals;  ///< empty unless index < keep_signals_of_first
 };

@@ -1,0 +1,34 @@
+#include "simulation/result_warnings.h"
+
+#include <fmt/format.h>
+
+#include "simulation/components.h"
+#include "simulation/end_stop_contacts.h"
+#include "simulation/force_metrics.h"
+
+namespace hydroservo {
+
+std::vector<std::string> ResultWarnings(const Scenario& s, const SimulationResult& r) {
+  std::vector<std::string> out;
+  if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s)); force && force->press) {
+    const PressVerdict& v = *force->press;
+    // A press that did not hold its force is the run's answer, whatever the other figures say.
+    if (v.outcome != PressOutcome::kHeld)
+      out.push_back(fmt::format("press cycle {}: {}", ToString(v.outcome), v.reason));
+    if (v.overshot)
+      out.push_back(fmt::format(
+          "press cycle: the workpiece force peaked at {:.1f} N at {:.3f} s, above press_force_n + "
+          "dwell_band_n (the part saw more than the setpoint)",
+          v.peak_force_n, v.peak_at_s));
+  }
+  const std::vector<EndStopContact> contacts =
+      EndStopContacts(r.signals, MakePlant(s)->ranges().half_stroke_m);
+  if (!contacts.empty())
+    out.push_back(fmt::format(
+        "the piston hit its end stops: {} (the result depends on end_stop_stiffness_n_per_m and "
+        "end_stop_damping_n_s_per_m2 there)",
+        DescribeEndStopContacts(contacts)));
+  return out;
+}
+
+}  // namespace hydroservo
