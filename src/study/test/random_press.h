@@ -64,16 +64,9 @@ inline PressDraw RandomPress(std::uint64_t seed) {
       rated_flow_m3_s / (cd * spool_m * std::sqrt(2.0 * per_edge_drop_pa / density));
   const double w_e = 2.0 * pi * valve_hz;
 
-  Scenario s;
-  double area_m2 = cap_m2, volume_m3 = 0.0, flow_gain = 0.0;
-  if (two_chamber) {
-    TwoChamberOptions o;
-    TwoChamberParameters& p = o.parameters;
-    p.cap_area_m2 = cap_m2;
-    p.rod_side_area_m2 = rod_m2;
+  // The keys both plants' parameters share.
+  const auto common = [&](auto& p) {
     p.half_stroke_m = half_stroke_m;
-    p.cap_dead_volume_m3 = dead_share * cap_m2 * 2.0 * half_stroke_m;
-    p.rod_dead_volume_m3 = dead_share * rod_m2 * 2.0 * half_stroke_m;
     p.supply_pressure_pa = supply_pa;
     p.bulk_modulus_pa = beta;
     p.area_gradient_m = gradient_m;
@@ -81,6 +74,17 @@ inline PressDraw RandomPress(std::uint64_t seed) {
     p.max_spool_position_m = spool_m;
     p.valve_natural_frequency_rad_s = w_e;
     p.coulomb_friction_n = 2e-3 * supply_pa * cap_m2;  // seal preload, 0.2 % of stall
+  };
+  Scenario s;
+  double area_m2 = cap_m2, volume_m3 = 0.0, flow_gain = 0.0;
+  if (two_chamber) {
+    TwoChamberOptions o;
+    TwoChamberParameters& p = o.parameters;
+    common(p);
+    p.cap_area_m2 = cap_m2;
+    p.rod_side_area_m2 = rod_m2;
+    p.cap_dead_volume_m3 = dead_share * cap_m2 * 2.0 * half_stroke_m;
+    p.rod_dead_volume_m3 = dead_share * rod_m2 * 2.0 * half_stroke_m;
     p.viscous_friction_n_s_per_m = 0.0;
     p.internal_leakage_m3_per_s_pa = 1e-13 * cap_m2 / 1.2566e-3;
     s.plant = o;
@@ -88,18 +92,11 @@ inline PressDraw RandomPress(std::uint64_t seed) {
     flow_gain = cd * gradient_m * std::sqrt(supply_pa / density);  // per edge at P_s / 2
   } else {
     PlantParameters p;
-    p.piston_area_m2 = cap_m2;
-    p.half_stroke_m = half_stroke_m;
-    p.total_volume_m3 = (1.0 + dead_share) * cap_m2 * 2.0 * half_stroke_m;
-    p.supply_pressure_pa = supply_pa;
-    p.bulk_modulus_pa = beta;
     // The paper's C_0 has no 2 under the root: the valve gives the rated flow at 70 bar across
     // both edges, the same gradient.
-    p.area_gradient_m = gradient_m;
-    p.mass_kg = mass_kg;
-    p.max_spool_position_m = spool_m;
-    p.valve_natural_frequency_rad_s = w_e;
-    p.coulomb_friction_n = 2e-3 * supply_pa * cap_m2;
+    common(p);
+    p.piston_area_m2 = cap_m2;
+    p.total_volume_m3 = (1.0 + dead_share) * cap_m2 * 2.0 * half_stroke_m;
     p.leakage_m3_per_s_pa = 1e-12 * cap_m2 / 2.4e-4;
     p.end_stop_damping_n_s_per_m2 = 7e8;
     s.plant = p;
