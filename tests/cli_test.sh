@@ -894,5 +894,15 @@ run simulate "$work/overstall.toml" --out "$work/overstall"
 check "a press force above stall is refused at its key's line" \
   fails_with "overstall.toml:$line:[0-9]*: \[controller\] press_force_n: controller press_force_n = 60000 N must be below the cylinder's stall force"
 
+# Issue 25.13: --spread 20 meant as 20 % drew 2000 % and failed its runs without a hint.
+run sweep --monte-carlo 4 --spread plant.mass_kg=20 --plot none --out "$work/spread20"
+check "a spread above 1 is refused as a likely percentage" \
+  eval 'fails_with "spread plant.mass_kg=20: a relative standard deviation of 2000 % of the nominal value; give a fraction of at most 1 (0.2 for 20 %)" && [ ! -e "$work/spread20" ]'
+
+# Issue 25.13: a position outside the stroke said "Newton iteration stalled".
+run analyze --linearize "$examples/press_single_rod.toml" --position-m 0.2
+check "analyze at a position outside the stroke names the stroke" \
+  fails_with "position 0.2 m lies outside the stroke (-0.1, 0.1) m (plant half_stroke_m = 0.1)"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

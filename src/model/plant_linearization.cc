@@ -123,16 +123,22 @@ PlantLinearization LinearizePlant(const Plant& plant, const SteadyMotion& point)
     if (!Near(sides.gain_above, sides.gain_below)) {
       const bool uses_above =
           std::abs(g_point - sides.gain_above) < std::abs(g_point - sides.gain_below);
+      const int velocity = plant.StateIndex("velocity_m_s");
+      const double v_m_s = velocity >= 0 ? point.x[static_cast<std::size_t>(velocity)] : 0.0;
       lin.one_sided = fmt::format(
           "the operating point sits on a valve edge (spool at {:.4g} m), where the flow's slope "
           "changes: |G| at {:g} rad/s is {:.6g} m/V with the spool 1 % of its stroke above and "
-          "{:.6g} m/V 1 % below ({:.1f} % apart); this model is the one {} it. Linearize at a "
-          "velocity (--velocity-m-s, positive extends) to choose a direction of motion.",
+          "{:.6g} m/V 1 % below ({:.1f} % apart); this model is the one {} it. {}",
           point.x[static_cast<std::size_t>(spool)], kProbeFrequencyRadS, sides.gain_above,
           sides.gain_below,
           100.0 * std::abs(sides.gain_above - sides.gain_below) /
               std::max(sides.gain_above, sides.gain_below),
-          uses_above ? "above" : "below");
+          uses_above ? "above" : "below",
+          v_m_s == 0.0 ? "Linearize at a velocity (--velocity-m-s, positive extends) to choose a "
+                         "direction of motion."
+                       : fmt::format("At {:g} m/s the spool that holds the motion is on the edge "
+                                     "(a lap): a faster motion opens it past it.",
+                                     v_m_s));
     } else if (!Near(g_point, sides.gain_above)) {
       // Exactly on an edge whose two sides agree (a symmetric critical centre at null): the
       // automatic derivative took the closed edge's zero slope, and the one-sided slopes, equal,

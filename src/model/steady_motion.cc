@@ -186,6 +186,12 @@ bool Interior(const Plant& plant, const SteadyMotion& s) {
 
 SteadyMotion FindSteadyMotion(const Plant& plant, const StateVector& guess, double position_m,
                               double velocity_m_s) {
+  const double half_m = plant.ranges().half_stroke_m;
+  if (!(std::abs(position_m) < half_m))
+    throw std::invalid_argument(fmt::format(
+        "position {:g} m lies outside the stroke (-{:g}, {:g}) m (plant half_stroke_m = {:g}): "
+        "the piston rests on its end stop there, in no steady motion",
+        position_m, half_m, half_m, half_m));
   const Layout l = MakeLayout(plant);
   const double ps = plant.ranges().supply_pressure_pa;
   const int spool = plant.StateIndex("spool_position_m");

@@ -19,7 +19,8 @@ struct SteadyMotion {
 /// A plant with pressure states (unit Pa) that start at 0 starts them from half the supply, where a
 /// blocked valve leaves a symmetric cylinder; a spool at 0 starts
 /// cracked open toward the motion (1 % moving, 1e-6 of its stroke at rest).
-/// @throws std::invalid_argument when the plant has no position_m or velocity_m_s state, the
+/// @throws std::invalid_argument for a position outside the stroke, when the plant has no
+///         position_m or velocity_m_s state, the
 ///         iteration does not converge (the steady motion does not exist, or is not unique: a
 ///         closed valve with no leakage holds any pressures), or the command it needs lies beyond
 ///         the valve's (saying how far).

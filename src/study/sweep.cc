@@ -69,9 +69,17 @@ void SweepOptions::Validate() const {
                       "(LO:HI:N with HI != LO; one value as --vary {}=V)",
                       v.key, *twice, v.key));
   }
-  for (const Spread& s : spreads)
+  for (const Spread& s : spreads) {
     if (!(s.relative >= 0.0) || !std::isfinite(s.relative))
       throw std::invalid_argument(fmt::format("--spread {}={:g}: must be >= 0", s.key, s.relative));
+    // A standard deviation of more than the value itself draws a sign flip in one run of six:
+    // most likely a percentage typed as a fraction (20 for 20 %).
+    if (s.relative > 1.0)
+      throw std::invalid_argument(fmt::format(
+          "--spread {}={:g}: a relative standard deviation of {:g} % of the nominal value; give "
+          "a fraction of at most 1 ({:g} for {:g} %)",
+          s.key, s.relative, 100.0 * s.relative, s.relative / 100.0, s.relative));
+  }
   if (jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
   std::vector<std::string> keys;
   for (const Variation& v : grid) keys.push_back(v.key);
