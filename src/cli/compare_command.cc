@@ -59,7 +59,8 @@ int Run(const CompareOptions& o) {
   const std::vector<ComparisonRow> rows = CompareControllers(base, names);
   const auto* own_step = std::get_if<StepShape>(&base.reference.shape());
   const std::string step_label =
-      DescribeStep(own_step && base.reference.is_step() ? *own_step : ComparisonStep(base));
+      DescribeStep(own_step && base.reference.is_step() ? *own_step : ComparisonStep(base),
+                   base.initial_state.Find("position_m").value_or(0.0));
   bool press_scaled = false;
   PressStrokeFor(base, &press_scaled);
   if (!o.out.empty()) {

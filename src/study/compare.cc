@@ -140,8 +140,13 @@ StepShape ComparisonStep(const Scenario& base) {
   return {start_m, start_m + direction * step_m, 0.0};
 }
 
-std::string DescribeStep(const StepShape& s) {
-  return fmt::format("a {:g} mm step from {:g} mm", (s.final - s.initial) * 1e3, s.initial * 1e3);
+std::string DescribeStep(const StepShape& s, double start_m) {
+  if (s.initial == start_m)
+    return fmt::format("a {:g} mm step from {:g} mm", (s.final - s.initial) * 1e3, s.initial * 1e3);
+  return fmt::format(
+      "a step to {:g} mm from {:g} mm (the piston's initial position; the "
+      "reference's initial_m is {:g} mm)",
+      s.final * 1e3, start_m * 1e3, s.initial * 1e3);
 }
 
 std::optional<ControllerOptions> FileController(const std::string& name, const Scenario& base) {

@@ -65,8 +65,10 @@ PressStrokeShape PressStrokeFor(const Scenario& base, bool* scaled = nullptr);
 /// half the room to the far end of a stroke too short for it.
 StepShape ComparisonStep(const Scenario& base);
 
-/// "a 39 mm step from 0 mm": the step the rows ran, as the summary and the figure name it.
-std::string DescribeStep(const StepShape& s);
+/// "a 39 mm step from 0 mm": the step the rows ran from the piston's initial position
+/// `start_m`, as the summary and the figure name it ("a step to 50 mm from 100 mm" when the
+/// reference's own initial value is not where the piston starts).
+std::string DescribeStep(const StepShape& s, double start_m);
 
 /// The base on PressStrokeFor's stroke from rest at its start, for as long as the stroke lasts
 /// plus 0.5 s; a two-chamber base keeps its initial chamber pressures.

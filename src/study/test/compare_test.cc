@@ -45,7 +45,11 @@ TEST(Compare, RunsTheFilesControllerAsGivenAndLabelsTheDesignedOnes) {
   const RunMetrics own = ComputeMetrics(Simulate(base).signals, base.reference, true);
   EXPECT_EQ(rows[0].step.final_position_m, own.final_position_m);
   EXPECT_EQ(rows[0].step_verdict, StepVerdict(own, true));
-  EXPECT_EQ(DescribeStep(std::get<StepShape>(base.reference.shape())), "a 10 mm step from 0 mm");
+  EXPECT_EQ(DescribeStep(std::get<StepShape>(base.reference.shape()), 0.0),
+            "a 10 mm step from 0 mm");
+  EXPECT_EQ(DescribeStep({0.0, 0.05, 0.0}, 0.1),
+            "a step to 50 mm from 100 mm (the piston's initial position; the reference's "
+            "initial_m is 0 mm)");
 }
 
 // Issue 25.12: on a 100 mm stroke the built-in 150 mm press stroke was refused, and the message
