@@ -253,9 +253,17 @@ if(HYDROSERVO_BUILD_TESTS)
   file(GLOB HYDROSERVO_TEST_SOURCES CONFIGURE_DEPENDS src/*/test/*_test.cc)
   add_executable(hydroservo_tests ${HYDROSERVO_TEST_SOURCES})
   target_link_libraries(hydroservo_tests PRIVATE hydroservo_core GTest::gmock GTest::gtest_main)
-  target_compile_definitions(hydroservo_tests PRIVATE
-    HYDROSERVO_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/examples"
-    HYDROSERVO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/golden")
+  # The clone's folder only in the tests that read examples/ or tests/golden: the others compile
+  # to the same object in any folder, so that ccache serves them to CI's clone elsewhere.
+  foreach(test_source ${HYDROSERVO_TEST_SOURCES})
+    file(READ ${test_source} test_text)
+    string(REGEX MATCH "HYDROSERVO_(EXAMPLES|GOLDEN)_DIR" reads_files "${test_text}")
+    if(reads_files)
+      set_property(SOURCE ${test_source} APPEND PROPERTY COMPILE_DEFINITIONS
+        HYDROSERVO_EXAMPLES_DIR="${CMAKE_CURRENT_SOURCE_DIR}/examples"
+        HYDROSERVO_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/tests/golden")
+    endif()
+  endforeach()
   # The command line's own helpers (ranges, the progress line) are not in the library.
   target_sources(hydroservo_tests PRIVATE src/cli/coefficients.cc src/cli/progress.cc)
   target_link_libraries(hydroservo_tests PRIVATE CLI11::CLI11)
