@@ -904,5 +904,11 @@ run analyze --linearize "$examples/press_single_rod.toml" --position-m 0.2
 check "analyze at a position outside the stroke names the stroke" \
   fails_with "position 0.2 m lies outside the stroke (-0.1, 0.1) m (plant half_stroke_m = 0.1)"
 
+# Issue 25.13: A2 > A1 was reported at the cap_area_m2 line.
+printf '[plant]\nkind = "two_chamber"\ncap_area_m2 = 1e-3\nrod_side_area_m2 = 2e-3\n' >"$work/a2.toml"
+run simulate "$work/a2.toml" --out "$work/a2"
+check "a rod side larger than the cap is refused at rod_side_area_m2's line" \
+  fails_with "a2.toml:4:[0-9]*: \[plant\] rod_side_area_m2: parameter rod_side_area_m2 = 0.002 m^2 violates the rule"
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -30,10 +30,15 @@ void ReadKeys(TomlTableReader& t, std::span<const BasicParameterInfo<P>> table, 
   try {
     Validate(p);
   } catch (const std::invalid_argument& e) {
+    // At the key the message names first ("parameter rod_side_area_m2 = ... <= cap_area_m2"):
+    // the one it is about, when the file has it.
     const std::string message = e.what();
+    std::size_t first = std::string::npos;
+    std::string_view key;
     for (const auto& info : table)
-      if (t.Has(info.key) && message.find(info.key) != std::string::npos) t.Fail(info.key, message);
-    t.Fail("kind", message);
+      if (const std::size_t at = message.find(info.key); t.Has(info.key) && at < first)
+        first = at, key = info.key;
+    t.Fail(key.empty() ? std::string_view("kind") : key, message);
   }
 }
 
