@@ -910,5 +910,11 @@ run simulate "$work/a2.toml" --out "$work/a2"
 check "a rod side larger than the cap is refused at rod_side_area_m2's line" \
   fails_with "a2.toml:4:[0-9]*: \[plant\] rod_side_area_m2: parameter rod_side_area_m2 = 0.002 m^2 violates the rule"
 
+# Issue 25.13: a reference faster than the valve ran silently saturated.
+printf '[reference]\nkind = "ramp"\nrate_m_per_s = 0.3\nfinal_m = 0.05\n' >"$work/fast.toml"
+run simulate "$work/fast.toml" --out "$work/fast"
+check "a ramp faster than the valve can move the piston is warned before the run" \
+  eval '[ "$code" -eq 0 ] && grep -q "warning: \[reference\] moves at 0.3 m/s at t = 0 s, 274 % of the 0.1096 m/s the fully open valve gives the unloaded piston extending" "$work/err"'
+
 echo "cli: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

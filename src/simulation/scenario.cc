@@ -7,8 +7,10 @@
 #include <fmt/format.h>
 
 #include "control/firmware_report.h"
+#include "model/derived.h"
 #include "model/plausible_values.h"
 #include "model/spool_valve.h"
+#include "model/two_chamber_derived.h"
 #include "simulation/components.h"
 #include "simulation/scenario_firmware.h"
 #include "simulation/solver_choice.h"
@@ -107,12 +109,45 @@ std::vector<std::string> PlantImplausibleValues(const TwoChamberOptions& p) {
   return ImplausibleValues(TwoChamberParameterTable(), p.parameters);
 }
 
+// The unloaded piston's speed with the valve fully open, extending and retracting (m/s).
+std::pair<double, double> FullOpeningSpeeds(const PlantParameters& p) {
+  const double v = Derive(p).no_load_speed_m_s;
+  return {v, v};
+}
+std::pair<double, double> FullOpeningSpeeds(const TwoChamberOptions& p) {
+  const TwoChamberDerived d = DeriveTwoChamber(p.parameters);
+  return {d.extend_speed_m_s, d.retract_speed_m_s};
+}
+
+// A reference faster than the valve can move the piston: the loop runs saturated, lagging, and
+// its tracking figures measure the valve.
+std::optional<std::string> TooFastReference(const Scenario& s) {
+  if (!s.tracks_reference() || s.reference.is_step()) return std::nullopt;
+  const auto [extend_m_s, retract_m_s] =
+      std::visit([](const auto& p) { return FullOpeningSpeeds(p); }, s.plant);
+  double fastest = 0.0, at_s = 0.0;
+  const double step_s = std::min(1e-3, s.duration_s / 1000.0);
+  for (double t = 0.0; t <= s.duration_s; t += step_s) {
+    const double rate = s.reference.Rate(t);
+    const double limit = rate >= 0.0 ? extend_m_s : retract_m_s;
+    if (std::abs(rate) / limit > fastest) fastest = std::abs(rate) / limit, at_s = t;
+  }
+  if (!(fastest > 1.0)) return std::nullopt;
+  const double rate = s.reference.Rate(at_s);
+  return fmt::format(
+      "[reference] moves at {:.4g} m/s at t = {:.4g} s, {:.0f} % of the {:.4g} m/s the fully open "
+      "valve gives the unloaded piston {}: the loop runs saturated there and lags",
+      rate, at_s, 100.0 * fastest, rate >= 0.0 ? extend_m_s : retract_m_s,
+      rate >= 0.0 ? "extending" : "retracting");
+}
+
 }  // namespace
 
 std::vector<std::string> RunWarnings(const Scenario& s) {
   // One overload per plant kind: a new kind without one does not compile.
   std::vector<std::string> out =
       std::visit([](const auto& p) { return PlantImplausibleValues(p); }, s.plant);
+  if (const std::optional<std::string> fast = TooFastReference(s)) out.push_back(*fast);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     for (const std::string& w : FirmwareWarnings(*firmware)) out.push_back("firmware: " + w);
   const auto* open = std::get_if<OpenLoopOptions>(&s.controller);
