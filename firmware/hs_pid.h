@@ -34,14 +34,15 @@
  * 2^32 and is inside int32 (the tests run every (e, dy) pair at the extreme states against a
  * 64-bit reference). For k = 1 .. 5 the inputs are clamped to 0 .. 2^(11 + k) - 1, so |e|, |dy|
  * < 2^(11 + k) <= 65536 in Qk, and the bounds are the same ones in Qk:
- *   dy 2^(8 - k)                         |.| < 2^19, the Q8 velocity step (exact: k <= 8), so the
- *                                        filter's convex combination is bounded as above
+ *   dy 2^(8 - k)                         |.| <= (2^(11 + k) - 1) 2^(8 - k) <= 524280 (k = 5),
+ *                                        the Q8 velocity step (exact: k <= 8); the filter's
+ *                                        convex combination is at most 4096 * 524280 + 2048
+ *                                        = 2147452928 < 2^31 - 1
  *   kp_q8 e                              <= 32768 * 65535 = 2147450880 < 2^31 - 1 in Q(8 + k),
  *                                        shifted by k to Q8: |kp_q8 e / 2^k| < 2^26 as above
  *   ki_q18 e                             likewise in Q(18 + k), shifted by k to Q18
- * The shifts round toward minus infinity, as the 64-bit reference of the tests does. Shifts of
- * negative values round toward minus infinity (hs_asr), the same on every compiler, whatever it
- * does with >> on a negative int.
+ * Shifts of negative values round toward minus infinity (hs_asr), as the 64-bit reference of the
+ * tests does, the same on every compiler, whatever it does with >> on a negative int.
  */
 #ifndef HS_PID_H
 #define HS_PID_H
