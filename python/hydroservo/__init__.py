@@ -350,7 +350,7 @@ def compare(scenario: Scenario,
     """Each controller (pd, pid, statefb, smc, fl; None: every one the plant supports) in the
     scenario's microcontroller on the scenario's step (or a 39 mm one) and the press stroke, as
     `hydroservo compare`: one dict per controller with its origin ("file": the scenario's own
-    controller as given; "designed"), the gains that ran, its step_verdict (settled, oscillating,
+    controller as given; "paper": the paper's PD gains; "designed"), the gains that ran, its step_verdict (settled, oscillating,
     unsettled), its step and press metrics and control_effort_v (RMS valve command on the press
     stroke, V)."""
     if isinstance(controllers, str):  # one name, not its letters
