@@ -461,8 +461,7 @@ struct PlantIntegrator::Impl {
       if (!law.varies()) return until;
       const double gu = plant.WitnessValue(w, xu, law.Command(until, xu, mode), mode);
       if (gu >= 0.0) return until;
-      const double g0 = std::max(plant.WitnessValue(w, x0, law.Command(t0, x0, mode), mode), 0.0);
-      return LocateRoot(value, t0, g0, until, gu, tol);
+      return CrossingAfterStart(value, value(t0), until, gu, tol);
     }
     double gu = plant.WitnessValue(w, xu, 0.0, mode);
     double end = until;
@@ -480,7 +479,26 @@ struct PlantIntegrator::Impl {
       }
     }
     if (gu >= 0.0) return until;
-    return LocateRoot(value, t0, plant.WitnessValue(w, x0, 0.0, mode), end, gu, tol);
+    return CrossingAfterStart(value, plant.WitnessValue(w, x0, 0.0, mode), end, gu, tol);
+  }
+
+  // Where g goes from positive to non-positive on (t0, end], given g(end) < 0. A witness that is
+  // not positive at the step's start (exactly zero on the stop a reset just left) does not
+  // trigger there, which would recapture a spool at the instant it was released and make no
+  // progress: its crossing is bracketed from the latest of the probes t0 + (end - t0) / 2^k that
+  // finds it positive. One positive at no probe triggers at the smallest: the step still moves.
+  template <class G>
+  double CrossingAfterStart(G g, double g0, double end, double g_end, double tol) {
+    if (g0 > 0.0) return LocateRoot(g, t0, g0, end, g_end, tol);
+    double b = end, gb = g_end;
+    for (int k = 1; k <= 40; ++k) {
+      const double a = t0 + std::ldexp(end - t0, -k);
+      if (a <= t0) break;
+      const double ga = g(a);
+      if (ga > 0.0) return LocateRoot(g, a, ga, b, gb, tol);
+      b = a, gb = ga;
+    }
+    return b;
   }
 
   // Moves along the trial step to `until` (<= t1), emitting the outputs before it. `witness` >= 0:

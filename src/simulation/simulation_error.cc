@@ -22,6 +22,8 @@ std::string Compose(const std::string& what, double t_s, const Plant& plant, con
 
 SimulationError::SimulationError(const std::string& what, double t_s, const Plant& plant,
                                  const StateVector& x, const std::string& likely_cause)
-    : std::runtime_error(Compose(what, t_s, plant, x, likely_cause)), time_s_(t_s) {}
+    : std::runtime_error(what),
+      message_(Compose(what, t_s, plant, x, likely_cause)),
+      time_s_(t_s) {}
 
 }  // namespace hydroservo

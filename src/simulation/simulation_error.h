@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "model/plant.h"
@@ -14,7 +15,12 @@ class SimulationError : public std::runtime_error {
  public:
   SimulationError(const std::string& what, double t_s, const Plant& plant, const StateVector& x,
                   const std::string& likely_cause);
+  const char* what() const noexcept override { return message_.c_str(); }
   double time_s() const { return time_s_; }
+  /// Appends what the caller knows of the stop (the input jump at that instant).
+  void AddNote(std::string_view note) {
+    message_.append(message_.ends_with('.') ? " " : ". ").append(note);
+  }
   /// The method that ran ("dopri5", "dopri5+spool", ...) and its work up to the stop, once the
   /// simulator has named them.
   const std::string& solver() const { return solver_; }
@@ -27,6 +33,7 @@ class SimulationError : public std::runtime_error {
   }
 
  private:
+  std::string message_;
   double time_s_;
   std::string solver_;
   long steps_ = 0, rhs_evaluations_ = 0;

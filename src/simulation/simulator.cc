@@ -1,7 +1,10 @@
 #include "simulation/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+
+#include <fmt/format.h>
 
 #include "simulation/bdf_integrator.h"
 #include "simulation/command_law.h"
@@ -13,6 +16,7 @@ namespace hydroservo {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 ReferenceSample SampleOf(const Reference& r, double t_s) {
   return {r.Value(t_s), r.Rate(t_s), r.Acceleration(t_s)};
@@ -28,23 +32,33 @@ class ContinuousAdapter final : public ContinuousCommand {
         offset_(plant.states().size()),
         count_(controller.continuous_states().size()) {}
 
+  /// The end of the interval being integrated, a breakpoint of the setpoint: a stage evaluated
+  /// there reads the setpoint's value just before it, the left limit of a step. The jumped value
+  /// in the last stage of each attempt failed the error test until the step collapsed.
+  void SetIntervalEnd(double end_s) { end_s_ = end_s; }
+
   double Command(double t_s, const StateVector& x, PlantMode mode) const override {
-    return controller_.Command(SampleOf(setpoint_, t_s), PlantSignals{&plant_, t_s, &x, mode},
+    return controller_.Command(SetpointAt(t_s), PlantSignals{&plant_, t_s, &x, mode},
                                {x.data() + offset_, count_});
   }
   void Derivatives(double t_s, const StateVector& x, PlantMode mode,
                    StateVector& dxdt) const override {
     if (count_ == 0) return;
-    controller_.ContinuousDerivatives(
-        SampleOf(setpoint_, t_s), PlantSignals{&plant_, t_s, &x, mode},
-        {x.data() + offset_, count_}, {dxdt.data() + offset_, count_});
+    controller_.ContinuousDerivatives(SetpointAt(t_s), PlantSignals{&plant_, t_s, &x, mode},
+                                      {x.data() + offset_, count_},
+                                      {dxdt.data() + offset_, count_});
   }
 
  private:
+  ReferenceSample SetpointAt(double t_s) const {
+    return SampleOf(setpoint_, t_s < end_s_ ? t_s : std::nextafter(end_s_, -kInfinity));
+  }
+
   const Plant& plant_;
   const Controller& controller_;
   const Reference& setpoint_;
   std::size_t offset_, count_;
+  double end_s_ = kInfinity;
 };
 
 std::vector<std::string> ColumnNames(const Plant& plant) {
@@ -89,14 +103,34 @@ void RunSampled(const Scenario& s, const Plant& plant, Controller& controller,
 }
 
 template <class Integrator>
-void RunContinuous(const Scenario& s, const CommandLaw& law, const Reference& breaks,
+void RunContinuous(const Scenario& s, ContinuousAdapter& adapter, const Reference& breaks,
                    Integrator& integrator) {
+  const CommandLaw law{0.0, &adapter};
   for (double b : breaks.breakpoints_s()) {
     if (b <= integrator.time_s() || b >= s.duration_s) continue;
+    adapter.SetIntervalEnd(b);
     integrator.AdvanceTo(b, law, true);
   }
+  adapter.SetIntervalEnd(kInfinity);
   integrator.AdvanceTo(s.duration_s, law, true);
   integrator.EmitPending(law);
+}
+
+// A run that stops at an instant where its input jumps or kinks (or within the sample that first
+// reads it) stopped there because of it: say so, naming the table that sets it.
+void NameTheInputJump(const Scenario& s, const Reference& setpoint, double period_s,
+                      SimulationError& e) {
+  for (double b_s : setpoint.breakpoints_s()) {
+    const double after_s = e.time_s() - b_s;
+    if (after_s < -1e-12 * std::max(1.0, b_s) || after_s > std::max(period_s, 1e-12 * b_s))
+      continue;
+    e.AddNote(fmt::format(
+        "The {} changes abruptly at t = {:.9g} s (a step, or a ramp's corner, of [{}]), where "
+        "the run stopped: a smaller jump, a ramp or looser tolerances let the solver across.",
+        s.closed_loop() ? "position reference" : "valve command", b_s,
+        s.closed_loop() ? "reference" : "command"));
+    return;
+  }
 }
 
 }  // namespace
@@ -143,10 +177,11 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
       if (period_s > 0.0) {
         RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator);
       } else {
-        const ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
-        RunContinuous(s, CommandLaw{0.0, &adapter}, *setup.setpoint, integrator);
+        ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
+        RunContinuous(s, adapter, *setup.setpoint, integrator);
       }
     } catch (SimulationError& e) {
+      NameTheInputJump(s, *setup.setpoint, period_s, e);
       // A sweep's table names the method of a failed run too: where it helps most.
       e.set_work(SolverName(solver.method, solver.spool_in_closed_form),
                  integrator.counters().steps, integrator.counters().rhs_evaluations);

@@ -127,6 +127,49 @@ TEST(Integrator, StopsWithTheTimeTheStateAndTheCauseInsteadOfRunningOn) {
   EXPECT_THAT(FailureOf(unstable), ::testing::HasSubstr("the load pressure left [-2 P_s, 2 P_s]"));
 }
 
+// An open-loop command step at an output instant under tight tolerances: the stages of a step
+// that ends on the step's instant read the command there, 2 V already, and each attempt's error
+// estimate failed until the step collapsed, below 1 us here (7.7e-13 s in a user's run with
+// looser state tolerances). Every method runs it, and agrees with the others on the response.
+TEST(Integrator, CrossesACommandStepAtAnOutputInstantUnderTightTolerances) {
+  Scenario s;
+  s.controller = OpenLoopOptions{Reference::Step({0.0, 2.0, 0.3})};
+  s.duration_s = 0.4;
+  s.output_step_s = 1e-4;
+  s.solver.relative_tolerance = 1e-10;
+  s.solver.absolute_tolerance_scale = 1e-5;
+  std::vector<SignalLog> runs;
+  for (SolverMethod m : {SolverMethod::kDopri5, SolverMethod::kRosenbrock, SolverMethod::kBdf}) {
+    s.solver.method = m;
+    // bdf restarts at order 1 after the jump, where it does need steps below 1 us.
+    s.solver.min_step_s = m == SolverMethod::kBdf ? SolverOptions{}.min_step_s : 1e-6;
+    ASSERT_EQ(FailureOf(s), "no error") << SolverName(m, false);
+    runs.push_back(Simulate(s).signals);
+  }
+  // The piston rests until 0.3 s and then moves: the step arrived, at its instant.
+  const auto& x = runs[0].Column("position_m");
+  EXPECT_EQ(x[3000], 0.0);
+  EXPECT_GT(x.back(), 1e-3);
+  for (const SignalLog& r : runs) EXPECT_LT(Compare(r, runs[0]).position_m, 1e-8);
+}
+
+TEST(Integrator, NamesTheCommandStepWhereARunStops) {
+  Scenario s;
+  s.controller = OpenLoopOptions{Reference::Step({0.0, 2.0, 0.3})};
+  s.duration_s = 0.4;
+  s.solver.method = SolverMethod::kDopri5;
+  // At rest until the step, and then a response that needs shorter steps than the minimum.
+  s.solver.min_step_s = 1e-3;
+  s.solver.relative_tolerance = 1e-12;
+  s.solver.absolute_tolerance_scale = 1e-5;
+  EXPECT_THAT(FailureOf(s),
+              ::testing::HasSubstr("The valve command changes abruptly at t = 0.3 s"));
+  EXPECT_THAT(FailureOf(s), ::testing::HasSubstr("[command]"));
+  s.controller = ContinuousPdOptions{};
+  s.reference = Reference::Step({0.0, 0.01, 0.3});
+  EXPECT_THAT(FailureOf(s), ::testing::HasSubstr("[reference]"));
+}
+
 // rk4 lands on the output grid only when something records it: a run that records nothing (a
 // bench, a sweep's metrics-only run) once stepped 0 s at t = 0 until max_steps.
 TEST(Rk4, RunsWithoutRecordingAsItDoesRecording) {
