@@ -1,7 +1,9 @@
 #include "model/steady_motion.h"
 
+#include <array>
 #include <cmath>
 #include <optional>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,11 +19,13 @@ constexpr int kMaxIterations = 60;
 // Converged once the last step moved every unknown by less than this share of its absolute
 // tolerance: far below what the solver resolves.
 constexpr double kStepShareOfTolerance = 1e-3;
-// The spool's start, as shares of its stroke: moving, about what a slow motion needs; at rest, a
-// crack that passes no more than a seal's leakage, so that the first step does not drain a chamber
-// to the tank (a steady state too, with every pressure at the tank's).
-constexpr double kStartOpeningMoving = 0.01;
-constexpr double kStartOpeningAtRest = 1e-6;
+// The spool's starts, as shares of its stroke: moving, about what a slow motion needs, and then
+// wider ones past an overlapped valve's closed band (where every edge is shut, the flows have no
+// slope and Newton no direction); at rest, a crack that passes no more than a seal's leakage, so
+// that the first step does not drain a chamber to the tank (a steady state too, with every
+// pressure at the tank's).
+constexpr std::array<double, 3> kStartOpeningsMoving{0.01, 0.1, 0.4};
+constexpr std::array<double, 1> kStartOpeningAtRest{1e-6};
 // A pressure within this share of the supply of 0 or P_s is at a rail.
 constexpr double kInteriorShare = 0.01;
 
@@ -114,10 +118,14 @@ SteadyMotion Newton(const Plant& plant, const Layout& l, SteadyMotion s, double 
     return (row_weight.asDiagonal() * Residual(plant, l, x, u)).norm();
   };
   double merit_now = merit(s.x, s.command_v);
-  for (int it = 1; it <= kMaxIterations; ++it) {
-    const Eigen::MatrixXd jz = row_weight.asDiagonal() * ScaledJacobian(plant, l, s.x, s.command_v);
-    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(jz);
+  const auto decompose = [&](const StateVector& x, double u) {
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(row_weight.asDiagonal() *
+                                                   ScaledJacobian(plant, l, x, u));
     qr.setThreshold(1e-12);
+    return qr;
+  };
+  for (int it = 1; it <= kMaxIterations; ++it) {
+    const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr = decompose(s.x, s.command_v);
     if (qr.rank() < unknowns) {
       RequireWithinValve(plant, s, velocity_m_s);
       // On the two-chamber plant an internal leakage only moves oil between the chambers, so
@@ -145,6 +153,10 @@ SteadyMotion Newton(const Plant& plant, const Layout& l, SteadyMotion s, double 
       const bool negligible =
           lambda * step_scaled.lpNorm<Eigen::Infinity>() < kStepShareOfTolerance;
       if (!(m < merit_now) && !negligible) continue;
+      // A motion needs an open valve: a step into an overlapped valve's closed band, where no
+      // direction is left, is shortened. (At rest a closed valve is the answer, and its lost
+      // rank is reported.)
+      if (velocity_m_s != 0.0 && !negligible && decompose(x_try, u_try).rank() < unknowns) continue;
       z += lambda * step;
       s.x = x_try;
       s.command_v = u_try;
@@ -201,24 +213,29 @@ SteadyMotion FindSteadyMotion(const Plant& plant, const StateVector& guess, doub
   // can sit on either side of an edge, and Newton's linear model of one side does not see the
   // other.
   std::vector<SteadyMotion> starts;
+  // A guess with its spool off centre starts there, once per side and supply.
+  const bool spool_guessed = spool < 0 || guess[static_cast<std::size_t>(spool)] != 0.0;
+  const std::span<const double> openings = velocity_m_s == 0.0 || spool_guessed
+                                               ? std::span<const double>(kStartOpeningAtRest)
+                                               : kStartOpeningsMoving;
   for (bool half_supply : {false, true})
-    for (double side : {1.0, -1.0}) {
-      SteadyMotion start;
-      start.x = guess;
-      start.x[static_cast<std::size_t>(l.position)] = position_m;
-      start.x[static_cast<std::size_t>(plant.StateIndex("velocity_m_s"))] = velocity_m_s;
-      for (int i : l.free) {
-        double& xi = start.x[static_cast<std::size_t>(i)];
-        if (plant.states()[static_cast<std::size_t>(i)].unit == "Pa" && (half_supply || xi == 0.0))
-          xi = 0.5 * ps;
+    for (double opening : openings)
+      for (double side : {1.0, -1.0}) {
+        SteadyMotion start;
+        start.x = guess;
+        start.x[static_cast<std::size_t>(l.position)] = position_m;
+        start.x[static_cast<std::size_t>(plant.StateIndex("velocity_m_s"))] = velocity_m_s;
+        for (int i : l.free) {
+          double& xi = start.x[static_cast<std::size_t>(i)];
+          if (plant.states()[static_cast<std::size_t>(i)].unit == "Pa" &&
+              (half_supply || xi == 0.0))
+            xi = 0.5 * ps;
+        }
+        if (!spool_guessed)
+          start.x[static_cast<std::size_t>(spool)] = side * (velocity_m_s < 0.0 ? -1.0 : 1.0) *
+                                                     opening * plant.ranges().max_spool_position_m;
+        starts.push_back(start);
       }
-      if (spool >= 0 && guess[static_cast<std::size_t>(spool)] == 0.0)
-        start.x[static_cast<std::size_t>(spool)] =
-            side * (velocity_m_s < 0.0 ? -1.0 : 1.0) *
-            (velocity_m_s == 0.0 ? kStartOpeningAtRest : kStartOpeningMoving) *
-            plant.ranges().max_spool_position_m;
-      starts.push_back(start);
-    }
   std::optional<SteadyMotion> found;
   std::string first_error;
   for (const SteadyMotion& start : starts) {

@@ -18,7 +18,8 @@ struct SteadyMotion {
 /// Newton iterations on the plant's automatic-differentiation Jacobian, started from `guess`.
 /// A plant with pressure states (unit Pa) that start at 0 starts them from half the supply, where a
 /// blocked valve leaves a symmetric cylinder; a spool at 0 starts
-/// cracked open toward the motion (1 % moving, 1e-6 of its stroke at rest).
+/// cracked open toward the motion (1 %, then 10 % and 40 %, of its stroke moving, past an
+/// overlapped valve's closed band; 1e-6 of it at rest).
 /// @throws std::invalid_argument for a position outside the stroke, when the plant has no
 ///         position_m or velocity_m_s state, the
 ///         iteration does not converge (the steady motion does not exist, or is not unique: a

@@ -79,6 +79,26 @@ TEST(SteadyMotion, AtRestTheLeakageSetsThePressures) {
   EXPECT_GT(s.x[TC::kSpoolPosition], -1e-2 * p.max_spool_position_m);
 }
 
+// An overlapped valve (each edge closed for 20 % of the spool's stroke past the null) opens only
+// past its lap: the edge's opening x_v + u, so the motion's spool is the critical centre's plus
+// the overlap. A slow motion's start (1 % of the stroke) lies in the closed band, where Newton has
+// no direction: "no unique steady state ... give external_leakage_m3_per_s_pa or a velocity" was
+// printed for a motion with both.
+TEST(SteadyMotion, AnOverlappedValveMovesPastItsClosedBand) {
+  TwoChamberParameters p = FrictionlessSingleRod();
+  const double lap_m = -0.2 * p.max_spool_position_m;
+  p.lap_pa_m = p.lap_at_m = p.lap_pb_m = p.lap_bt_m = lap_m;
+  const TC plant(p);
+  for (double v_m_s : {0.0016, -0.0016, 0.05}) {
+    SCOPED_TRACE(v_m_s);
+    const SteadyMotion s = FindSteadyMotion(plant, StateVector{}, 0.0, v_m_s);
+    const SingleRodSteadyMotion want = Analytic(p, v_m_s);
+    EXPECT_NEAR(s.x[TC::kCapPressure], want.cap_pa, 1e-9 * p.supply_pressure_pa);
+    EXPECT_NEAR(s.x[TC::kSpoolPosition], want.spool_m + std::copysign(std::abs(lap_m), v_m_s),
+                1e-9 * p.max_spool_position_m);
+  }
+}
+
 TEST(SteadyMotion, RefusesWhatTheValveCannotDeliver) {
   const TC plant(FrictionlessSingleRod());
   EXPECT_THAT([&] { FindSteadyMotion(plant, StateVector{}, 0.0, 2.0); },
