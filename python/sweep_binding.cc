@@ -180,12 +180,16 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
     md["phase_margin_deg"] = m.phase_margin_deg;
     md["gain_crossover_rad_s"] = m.gain_crossover_rad_s;
     md["closed_loop_stable"] = m.closed_loop_stable;
+    md["least_damping_ratio"] = m.least_damping_ratio;
+    md["least_damped_rad_s"] = m.least_damped_rad_s;
+    md["least_damped_loop_peak_db"] = m.least_damped_loop_peak_db;
     models.append(md);
   }
   d["models"] = models;
   d["closed_loop_stable"] = r.closed_loop_stable;
   d["feasible"] = r.feasible;
   d["infeasibility"] = r.infeasibility;
+  d["simulation_check"] = r.simulation_check;
   d["evaluations"] = r.evaluations;
   d["message"] = r.message;
   d["notes"] = r.notes;

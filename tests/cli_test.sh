@@ -324,6 +324,15 @@ check "tune refuses a result below its gain margin floor" fails_with "no feasibl
 check "tune prints a finite phase margin" grep -q "phase [0-9.]* deg at [0-9.]* rad/s" "$work/out"
 check "an infeasible tune does not say it converged" not grep -q "converged" "$work/out"
 
+# Issue 25.3: tune checks the nonlinear loop by simulation before it says it converged.
+printf '[plant]\nhalf_stroke_m = 0.5\n[sensor]\nadc_bits = 8\n' >"$work/coarse_adc.toml"
+run tune "$work/coarse_adc.toml" --out "$work/coarse_tuned.toml"
+check "tune refuses gains whose loop limit-cycles in simulation" fails_with "no feasible gains: by simulation, with the tuned gains the scenario's step ends in a sustained oscillation of .* mm at .* Hz; within two steps of the position ADC"
+check "and writes no tuned file" [ ! -e "$work/coarse_tuned.toml" ]
+run tune --max-evaluations 30
+check "tune says what it simulated" grep -q "checked by simulation: the tuned gains and every gain x1.41 .*: no sustained oscillation" "$work/out"
+check "tune prints the least damped closed-loop pole" grep -q "least damped closed-loop pole: damping ratio 0\.[0-9]* at" "$work/out"
+
 # Issue 10: margins are the open loop's only; a monotone step peaks at its final value.
 run analyze --pd 10,0.074 --json
 check "analyze --json has no closed-loop margins, a monotone peak at infinity" python3 -c '

@@ -1,6 +1,7 @@
 """sweep, compare and tune from Python against the CLI's tables."""
 
 import csv
+import json
 
 import numpy as np
 import pytest
@@ -47,3 +48,15 @@ def test_compare_takes_one_name_as_a_string():
     one = hs.compare(s, "pd")
     assert [r["controller"] for r in one] == ["pd"]
     assert str(one) == str(hs.compare(s, ["pd"]))  # str: NaN cells compare equal
+
+
+def test_tune_equals_the_clis_json_and_is_checked_by_simulation(cli, examples):
+    scenario = examples / "paper_mcu.toml"
+    want = json.loads(run_cli(cli, "tune", scenario, "--json", "--quiet").stdout)
+    got = hs.tune(hs.Scenario.load(scenario))
+    for key in ("kp_v_per_m", "kd_v_s_per_m", "feasible", "simulation_check"):
+        assert got[key] == want[key], key
+    assert "no sustained oscillation" in got["simulation_check"]
+    for mine, theirs in zip(got["models"], want["models"]):
+        assert mine["least_damping_ratio"] == theirs["least_damping_ratio"]
+        assert 0.0 < mine["least_damping_ratio"] < 1.0

@@ -59,6 +59,16 @@ std::string Description(const TuningResult& r) {
          "starting design's)";
 }
 
+// The model whose closed loop has the least damped pole; null when every pole is real.
+const ModelMargins* LeastDampedModel(const TuningResult& r) {
+  const ModelMargins* worst = nullptr;
+  for (const ModelMargins& m : r.models)
+    if (std::isfinite(m.least_damped_rad_s) &&
+        (!worst || m.least_damping_ratio < worst->least_damping_ratio))
+      worst = &m;
+  return worst;
+}
+
 int Run(const TuneCliOptions& o) {
   const Scenario base = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
   // A base the file cannot hold is refused before the search, not after it.
@@ -77,6 +87,16 @@ int Run(const TuneCliOptions& o) {
   const SimulationResult run = Simulate(r.tuned);
   const RunMetrics m = ComputeMetrics(run.signals, r.tuned.reference, r.tuned.tracks_reference());
   const std::optional<ForceMetrics> force = ComputeForceMetrics(run.signals, PressDwell(r.tuned));
+  if (const ModelMargins* w = LeastDampedModel(r); w && w->closed_loop_stable &&
+                                                   w->least_damping_ratio < kLightDampingRatio &&
+                                                   w->least_damped_loop_peak_db >= 0.0)
+    std::fprintf(stderr,
+                 "hydroservo: warning: tune: a lightly damped resonance lifts the loop above 0 dB: "
+                 "closed-loop damping ratio %.3f at %.4g rad/s (%s), below %g, with the loop gain "
+                 "peaking at %+.1f dB there; a disturbance rings for many periods, which the "
+                 "margins do not show\n",
+                 w->least_damping_ratio, w->least_damped_rad_s, w->label.c_str(),
+                 kLightDampingRatio, w->least_damped_loop_peak_db);
   // Margins met on the linear models do not make a press that holds its force.
   if (force && force->press && force->press->outcome != PressOutcome::kHeld)
     std::fprintf(stderr, "hydroservo: warning: tune: the tuned press cycle is %s: %s\n",
@@ -92,7 +112,10 @@ int Run(const TuneCliOptions& o) {
                         {"phase_crossover_rad_s", NumberOrNull(mm.phase_crossover_rad_s)},
                         {"phase_margin_deg", NumberOrNull(mm.phase_margin_deg)},
                         {"gain_crossover_rad_s", NumberOrNull(mm.gain_crossover_rad_s)},
-                        {"closed_loop_stable", mm.closed_loop_stable}});
+                        {"closed_loop_stable", mm.closed_loop_stable},
+                        {"least_damping_ratio", mm.least_damping_ratio},
+                        {"least_damped_rad_s", NumberOrNull(mm.least_damped_rad_s)},
+                        {"least_damped_loop_peak_db", NumberOrNull(mm.least_damped_loop_peak_db)}});
     j.update(nlohmann::ordered_json{
         {"objective", r.objective},
         {"initial_objective", r.initial_objective},
@@ -105,6 +128,7 @@ int Run(const TuneCliOptions& o) {
         {"phase_margin_deg", NumberOrNull(r.phase_margin_deg)},
         {"gain_crossover_rad_s", NumberOrNull(r.gain_crossover_rad_s)},
         {"models", models},
+        {"simulation_check", r.simulation_check},
         {"evaluations", r.evaluations},
         {"message", r.message},
         {"notes", r.notes},
@@ -134,6 +158,13 @@ int Run(const TuneCliOptions& o) {
                    Margin(mm.gain_margin_db, mm.phase_crossover_rad_s, "dB", "infinite"),
                    Margin(mm.phase_margin_deg, mm.gain_crossover_rad_s, "deg", "none"),
                    mm.closed_loop_stable ? "" : ", UNSTABLE");
+    if (const ModelMargins* w = LeastDampedModel(r))
+      fmt::print(
+          "  least damped closed-loop pole: damping ratio {:.3f} at {:.4g} rad/s ({}), loop gain "
+          "{:+.1f} dB there\n",
+          w->least_damping_ratio, w->least_damped_rad_s, w->label, w->least_damped_loop_peak_db);
+    if (!r.simulation_check.empty())
+      fmt::print("  checked by simulation: {}\n", r.simulation_check);
     fmt::print("  {} evaluations, {}\n", r.evaluations, r.message);
     const char* which = r.feasible ? "tuned" : "last";
     if (r.tuned.reference.is_step() && r.tuned.tracks_reference() && !m.unsettled && !m.coarse_grid)

@@ -139,6 +139,14 @@ void AddStepMetrics(const Trace& s, const Reference& reference, const StepMetric
 
 }  // namespace
 
+std::optional<SustainedOscillation> FinalOscillation(const SignalLog& log, double after_s,
+                                                     double floor_m) {
+  const Trace s{log.Column("t_s"), log.Column("position_m")};
+  const auto first = std::lower_bound(s.t.begin(), s.t.end(), after_s);
+  const std::size_t begin = static_cast<std::size_t>(first - s.t.begin());
+  return FindOscillation(s, s.size() - (s.size() - begin) / 2, s.size(), floor_m);
+}
+
 std::string StepVerdict(const RunMetrics& m, bool step) {
   if (!step || m.coarse_grid) return "";
   if (m.settling_time_s) return "settled";

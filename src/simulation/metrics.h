@@ -59,6 +59,11 @@ struct RunMetrics {
 /// step of no height) or a grid too coarse for the metrics.
 std::string StepVerdict(const RunMetrics& m, bool step);
 
+/// A sustained oscillation of the position (as RunMetrics::oscillation) over the later half of
+/// the rows after `after_s`, wider than floor_m; nullopt when there is none.
+std::optional<SustainedOscillation> FinalOscillation(const SignalLog& signals, double after_s,
+                                                     double floor_m);
+
 /// @pre signals is non-empty and on an increasing time grid.
 RunMetrics ComputeMetrics(const SignalLog& signals, const Reference& reference, bool closed_loop,
                           const StepMetricOptions& options = {});

@@ -286,6 +286,40 @@ struct Problem {
     return {PositionItae(Simulate(a).signals), PositionItae(Simulate(b).signals)};
   }
 
+  // The sustained oscillations of the objective's runs with gains g, each held 1 s longer at its
+  // end: `wide` those wider than the settling band (2 % of the run's travel, where a step's verdict
+  // turns "oscillating"), `narrow` the limit cycles inside it (friction's hunting). A step is
+  // judged after its step, the press stroke after its last corner; a reference still moving at
+  // the end (not a step) is not judged.
+  struct Oscillations {
+    std::string wide, narrow;
+    double widest_m = 0.0;  ///< the largest amplitude among `wide`
+  };
+  Oscillations OscillationsWith(const std::vector<double>& g) const {
+    Oscillations found;
+    for (const Scenario* run : {&step_run, &press_run}) {
+      if (run == &step_run && !run->reference.is_step()) continue;
+      Scenario s = *run;
+      s.controller = RunController(With(g));
+      s.duration_s += 1.0;
+      // From the piston's start: a step at t = 0 has its final value only in the range.
+      const ValueRange span = s.reference.Range(s.duration_s);
+      const double start_m = s.initial_state.Find("position_m").value_or(0.0);
+      const double travel_m = std::max(span.high, start_m) - std::min(span.low, start_m);
+      const auto o = FinalOscillation(Simulate(s).signals, s.reference.breakpoints_s().back(),
+                                      1e-3 * travel_m);
+      if (!o) continue;
+      const bool wide = o->amplitude_m > StepMetricOptions{}.settling_threshold * travel_m;
+      if (wide) found.widest_m = std::max(found.widest_m, o->amplitude_m);
+      std::string& list = wide ? found.wide : found.narrow;
+      list += fmt::format("{}the {} ends in a sustained oscillation of {:.3g} mm at {:.3g} Hz",
+                          list.empty() ? "" : "; ",
+                          run == &step_run ? "scenario's step" : "press stroke",
+                          1e3 * o->amplitude_m, o->frequency_hz);
+    }
+    return found;
+  }
+
   double Objective(const std::vector<double>& g) {
     ++evaluations;
     double j;
@@ -441,6 +475,89 @@ void SetUpForce(Problem& p, const Scenario& base, const TuningOptions& o) {
 }
 
 // Each constraint the tuned loop fails, with its value and floor; empty when all hold.
+// The closed loop's least damped pole: its damping ratio, natural frequency, and the loop's
+// peak gain about it (dB): above 0 dB the loop itself lifts that resonance, not only the plant.
+struct LeastDampedPole {
+  double damping_ratio = 1.0;
+  double natural_rad_s = std::numeric_limits<double>::quiet_NaN();
+  double loop_peak_db = -std::numeric_limits<double>::infinity();
+};
+
+LeastDampedPole LeastDamped(const TransferFunction& loop) {
+  LeastDampedPole worst;
+  for (const Complex& pole : Feedback(loop).Poles()) {
+    if (pole.imag() == 0.0 || std::abs(pole) == 0.0) continue;
+    const double z = -pole.real() / std::abs(pole);
+    if (z < worst.damping_ratio) worst.damping_ratio = z, worst.natural_rad_s = std::abs(pole);
+  }
+  if (!std::isfinite(worst.natural_rad_s)) return worst;
+  // The resonance's peak is about 2 zeta wide: sampled at a quarter of that, 10 widths each side.
+  const double share = std::max(std::abs(worst.damping_ratio), 1e-4) / 4.0;
+  std::vector<double> w;
+  for (int k = -40; k <= 40; ++k) w.push_back(worst.natural_rad_s * (1.0 + share * k));
+  for (const BodePoint& b : Bode(loop, w))
+    worst.loop_peak_db = std::max(worst.loop_peak_db, b.magnitude_db);
+  return worst;
+}
+
+// The simulation check of the position loop's gains g (TuningResult::simulation_check): what ran
+// and, when a run oscillates, the reason the result is infeasible.
+std::pair<std::string, std::string> CheckBySimulation(const Problem& p,
+                                                      const std::vector<double>& g,
+                                                      double min_gain_margin_db) {
+  const double factor = std::pow(10.0, min_gain_margin_db / 40.0);
+  std::vector<double> raised = g;
+  for (double& gain : raised) gain *= factor;
+  bool raised_fits = true;
+  try {
+    p.Transfer(raised);
+  } catch (const FirmwareGainError&) {
+    raised_fits = false;  // the firmware cannot store them: only the tuned gains run
+  }
+  std::string what = fmt::format(
+      "the tuned gains{} on the {}press stroke, each held 1 s at its end",
+      raised_fits
+          ? fmt::format(" and every gain x{:.3g} (half the {:g} dB gain-margin floor)", factor,
+                        min_gain_margin_db)
+          : fmt::format(" (every gain x{:.3g} does not fit the firmware's formats)", factor),
+      p.step_run.reference.is_step() ? "scenario's step and the " : "");
+  // An oscillation within two steps of the position ADC is its quantization's limit cycle.
+  const double lsb_m =
+      p.sensor.adc_bits > 0 ? 2.0 * p.half_stroke_m / std::ldexp(1.0, p.sensor.adc_bits) : 0.0;
+  const auto cause = [&](double amplitude_m) {
+    return amplitude_m <= 2.0 * lsb_m
+               ? fmt::format(
+                     "; within two steps of the position ADC ({:.3g} mm: [sensor] adc_bits = {} "
+                     "over the {:g} mm stroke), a quantization limit cycle, which a finer ADC or "
+                     "lower gains shrink",
+                     1e3 * lsb_m, p.sensor.adc_bits, 2e3 * p.half_stroke_m)
+               : std::string();
+  };
+  std::string failure;
+  const Problem::Oscillations tuned = p.OscillationsWith(g);
+  std::string narrow = tuned.narrow;
+  if (!tuned.wide.empty()) {
+    failure =
+        fmt::format("by simulation, with the tuned gains {}{}", tuned.wide, cause(tuned.widest_m));
+  } else if (raised_fits) {
+    const Problem::Oscillations high = p.OscillationsWith(raised);
+    if (!high.wide.empty())
+      failure = fmt::format(
+          "by simulation, with every gain x{:.3g} (half the {:g} dB gain-margin floor) {}: the "
+          "margins of the linear models do not hold on the nonlinear loop{}",
+          factor, min_gain_margin_db, high.wide, cause(high.widest_m));
+    else if (narrow.empty() && !high.narrow.empty())
+      narrow = fmt::format("with every gain x{:.3g}, {}", factor, high.narrow);
+  }
+  if (failure.empty())
+    what += narrow.empty() ? ": no sustained oscillation"
+                           : fmt::format(
+                                 ": none wider than the 2 % settling band, but a limit "
+                                 "cycle inside it ({})",
+                                 narrow);
+  return {what, failure};
+}
+
 std::string Infeasibility(const TuningResult& r, const TuningOptions& o) {
   if (!r.closed_loop_stable) return "the linearized closed loop is unstable";
   std::string out;
@@ -588,9 +705,11 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   r.phase_crossover_rad_s = r.gain_crossover_rad_s = nan;
   for (std::size_t i = 0; i < checks.size(); ++i) {
     const Margins& m = checks[i].margins;
+    const LeastDampedPole pole = LeastDamped(checks[i].loop);
     r.models.push_back({p.models[i].label, m.gain_margin_db(), m.phase_crossover_rad_s(),
                         m.phase_margin_deg(), m.gain_crossover_rad_s(),
-                        checks[i].closed_loop_stable});
+                        checks[i].closed_loop_stable, pole.damping_ratio, pole.natural_rad_s,
+                        pole.loop_peak_db});
     r.closed_loop_stable = r.closed_loop_stable && checks[i].closed_loop_stable;
     if (!(m.gain_margin_db() >= r.gain_margin_db)) {
       r.gain_margin_db = m.gain_margin_db();
@@ -602,8 +721,16 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
     }
   }
   r.infeasibility = Infeasibility(r, o);
+  const bool margins_met = r.infeasibility.empty();
+  if (margins_met && !p.force) {
+    const auto [what, failure] = CheckBySimulation(p, g, o.min_gain_margin_db);
+    r.simulation_check = what;
+    r.infeasibility = failure;
+  }
   r.feasible = r.infeasibility.empty();
-  if (!r.feasible)  // not "converged": COBYLA stops on its step, feasible or not
+  if (!r.feasible && margins_met)
+    r.message = "the margins are met on every linear model, but the simulation check fails";
+  else if (!r.feasible)  // not "converged": COBYLA stops on its step, feasible or not
     r.message =
         limit_reached
             ? fmt::format(

@@ -54,12 +54,22 @@ struct TunedGain {
   bool searched;  ///< false: kept from the start (the PID's velocity feedforward)
 };
 
-/// The margins of the loop on one model.
+/// The margins of the loop on one model, and its closed loop's least damped pole (a lightly
+/// damped hydraulic resonance the margins can pass: its gain crossovers keep their phase).
 struct ModelMargins {
   std::string label;
   double gain_margin_db, phase_crossover_rad_s, phase_margin_deg, gain_crossover_rad_s;
   bool closed_loop_stable;
+  double least_damping_ratio;  ///< of the closed loop's poles; 1 when all are real
+  double least_damped_rad_s;   ///< that pole's natural frequency; NaN when all are real
+  /// The loop gain's peak about that frequency (dB): above 0 dB the resonance lifts the loop
+  /// over its crossover there, which the margins read only as further crossings.
+  double least_damped_loop_peak_db;
 };
+
+/// Below this damping ratio a closed-loop pole rings: its swing decays by less than half per
+/// period (e^(-2 pi 0.1) = 0.53). tune warns of one whose resonance lifts the loop above 0 dB.
+inline constexpr double kLightDampingRatio = 0.1;
 
 struct TuningResult {
   std::string loop;        ///< "position" or "force"
@@ -80,6 +90,11 @@ struct TuningResult {
   double gain_margin_db, phase_crossover_rad_s, phase_margin_deg, gain_crossover_rad_s;
   bool closed_loop_stable;           ///< on every model
   std::vector<ModelMargins> models;  ///< the tuned (or last) gains on each model
+  /// The nonlinear loop checked by simulation (position loop): the tuned gains, and every gain
+  /// times 10^(floor / 40 dB) (half the gain-margin floor), on the step and the press stroke, each
+  /// held 1 s at its end; a sustained oscillation in any makes the result infeasible. What was
+  /// run and found, for the report.
+  std::string simulation_check;
   /// Stable with both margins at or above their floors (to kMarginToleranceDbOrDeg) on every
   /// model. When false, the gains are the search's last point, not a design.
   bool feasible;

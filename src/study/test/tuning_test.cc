@@ -9,6 +9,7 @@
 
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
+#include "simulation/metrics.h"
 
 namespace hydroservo {
 namespace {
@@ -198,6 +199,55 @@ TEST(Tuning, ReportsProgressAfterEachEvaluation) {
   const TuningResult r = Tune(DefaultScenario(), o);
   EXPECT_GE(calls, 1);
   EXPECT_EQ(last, r.evaluations);
+}
+
+// Issue 25.3: margins met on every linear model do not make a loop that settles. An 8-bit ADC over
+// a 1 m stroke reads the position in 3.9 mm steps; the tuned PD met 6 dB and 45 deg and "the search
+// converged", while `simulate` of the written scenario ended in a 1.2 mm limit cycle, wider than
+// the 39 mm step's 2 % band. The check by simulation must agree with simulate's verdict, either
+// way.
+TEST(Tuning, ChecksTheNonlinearLoopBySimulationAsSimulateJudgesIt) {
+  const Scenario coarse = ParseScenario(
+      "[plant]\nhalf_stroke_m = 0.5\n[sensor]\nadc_bits = 8\n[controller]\n"
+      "kind = \"pd_microcontroller\"\n",
+      "coarse.toml");
+  for (bool quantized : {false, true}) {
+    const TuningResult r = Tune(quantized ? coarse : DefaultScenario(), TuningOptions{});
+    const SimulationResult run = Simulate(r.tuned);
+    const std::string verdict = StepVerdict(
+        ComputeMetrics(run.signals, r.tuned.reference, r.tuned.tracks_reference()), true);
+    ASSERT_FALSE(r.simulation_check.empty());
+    if (quantized) {
+      EXPECT_EQ(verdict, "oscillating");
+      EXPECT_FALSE(r.feasible);
+      EXPECT_NE(r.infeasibility.find("by simulation, with the tuned gains the scenario's step ends "
+                                     "in a sustained oscillation"),
+                std::string::npos)
+          << r.infeasibility;
+      EXPECT_NE(r.infeasibility.find("a quantization limit cycle"), std::string::npos);
+      EXPECT_NE(r.message.find("the simulation check fails"), std::string::npos);
+    } else {
+      EXPECT_EQ(verdict, "settled");
+      EXPECT_TRUE(r.feasible) << r.infeasibility;
+      EXPECT_NE(r.simulation_check.find("x1.41 (half the 6 dB gain-margin floor)"),
+                std::string::npos)
+          << r.simulation_check;
+      EXPECT_NE(r.simulation_check.find("no sustained oscillation"), std::string::npos);
+    }
+  }
+}
+
+// The closed loop's least damped pole on each model, against the poles of the loop itself.
+TEST(Tuning, ReportsTheLeastDampedClosedLoopPoleOfEachModel) {
+  const TuningResult r = Tune(DefaultScenario(), TuningOptions{});
+  const LoopCheck at_rest = CheckLoop(DefaultScenario(), r.kp_v_per_m, 0.0, r.kd_v_s_per_m);
+  double zeta = 1.0;
+  for (const Complex& pole : Feedback(at_rest.loop).Poles())
+    if (pole.imag() != 0.0) zeta = std::min(zeta, -pole.real() / std::abs(pole));
+  ASSERT_EQ(r.models.front().label, "at rest");
+  EXPECT_NEAR(r.models.front().least_damping_ratio, zeta, 1e-9);
+  EXPECT_GT(zeta, 0.0);
+  EXPECT_LT(zeta, 1.0);
 }
 
 }  // namespace
