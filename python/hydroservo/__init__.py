@@ -1,12 +1,13 @@
 """hydroservo: electro-hydraulic servo systems, the C++ library from Python.
 
 SI units everywhere (m, s, Pa, V, N) and in every name that carries one. Bad input raises
-ValueError (the CLI's message: file, line, key and the rule), a missing file FileNotFoundError,
+ValueError (the CLI's message: file, line, key and the rule; an option by its keyword), a missing
+file FileNotFoundError, a scenario that is neither a Scenario nor a path TypeError,
 a run that cannot go on (diverged, step size collapse) RuntimeError. Polynomial coefficients are
 highest power first, as numpy.polyval and scipy.signal take them.
 
     import hydroservo as hs
-    s = hs.Scenario.load("examples/paper_closed_loop.toml").with_overrides({"plant.mass_kg": 20})
+    s = hs.Scenario.load("examples/paper_mcu.toml").with_overrides({"plant.mass_kg": 20})
     r = hs.simulate(s)
     r["position_m"], r.t_s, r.metrics["rise_time_s"], r.counters["steps"]
 """
@@ -105,14 +106,24 @@ class SimulationResult:
         return f"<hydroservo.SimulationResult {len(self)} rows: {', '.join(self.names)}>"
 
 
-def simulate(scenario: Scenario) -> SimulationResult:
+def _as_scenario(scenario: Union[Scenario, Path], function: str) -> Scenario:
+    """A Scenario as given, or read from a path; else a TypeError naming the public function."""
+    if isinstance(scenario, Scenario):
+        return scenario
+    if isinstance(scenario, (str, os.PathLike)):
+        return Scenario.load(os.fspath(scenario))
+    raise TypeError(f"{function}(): scenario must be a hydroservo.Scenario or the path of a "
+                    f"scenario file, not {type(scenario).__name__}")
+
+
+def simulate(scenario: Union[Scenario, Path]) -> SimulationResult:
     """Runs the scenario (the GIL released) and returns its signals, metrics and counters.
 
     The same engine and the same numbers as `hydroservo simulate` writes to signals.csv and
     metrics.json, bit for bit. Raises RuntimeError when the run cannot go on (the message names
     the time, the state and the likely cause).
     """
-    names, signals, metrics = _core._simulate(scenario)
+    names, signals, metrics = _core._simulate(_as_scenario(scenario, "simulate"))
     result = SimulationResult(names, signals, metrics)
     for message in result.warnings:
         warnings.warn(message, RuntimeWarning, stacklevel=2)
@@ -120,7 +131,7 @@ def simulate(scenario: Scenario) -> SimulationResult:
 
 
 def experiment(
-    scenario: Scenario,
+    scenario: Union[Scenario, Path],
     signal: str = "multisine",
     frequencies_hz: Sequence[float] = tuple(np.arange(1.0, 6.01, 0.5)),
     amplitude_v: float = 1.0,
@@ -134,17 +145,17 @@ def experiment(
     phases over frequencies_hz (Hz), peak amplitude_v (V), periods common periods after settle_s
     (s)) or "chirp" (chirp_duration_s); open loop, or held about its start by u = excitation -
     hold_kp_v_per_m x. One SimulationResult per run, its input command_v, its output position_m."""
-    runs = _core._experiment(scenario, signal, frequencies_hz, amplitude_v, periods, settle_s,
+    runs = _core._experiment(_as_scenario(scenario, "experiment"), signal, frequencies_hz, amplitude_v, periods, settle_s,
                              chirp_duration_s, hold_kp_v_per_m)
     return [SimulationResult(names, signals, metrics, name, f) for name, f, names, signals, metrics in runs]
 
 
-def params(scenario: Scenario, spool_position_m: float = 0.0, load_pressure_pa: float = 0.0) -> dict:
+def params(scenario: Union[Scenario, Path], spool_position_m: float = 0.0, load_pressure_pa: float = 0.0) -> dict:
     """The plant's parameters, their units and the derived quantities, as `hydroservo params
     --json` prints them: {"kind", "parameters", "units", "derived"}. The valve coefficients
     (flow_gain_m2_s, flow_pressure_coefficient_m3_per_s_pa) are at the operating point
     spool_position_m (m), load_pressure_pa (Pa); the two-chamber plant has none."""
-    return _core._params(scenario, spool_position_m, load_pressure_pa)
+    return _core._params(_as_scenario(scenario, "params"), spool_position_m, load_pressure_pa)
 
 
 @dataclass
@@ -173,7 +184,7 @@ class Linearization:
 
 
 def linearize(
-    scenario: Scenario,
+    scenario: Union[Scenario, Path],
     spool_position_m: Optional[float] = None,
     load_pressure_pa: Optional[float] = None,
     velocity_m_s: float = 0.0,
@@ -191,7 +202,7 @@ def linearize(
     the extending and retracting gains differ). ValueError for spool_position_m or
     load_pressure_pa (they follow from the motion), a motion faster than the valve, or a point
     that is no unique steady state."""
-    d = _core._linearize(scenario, spool_position_m, load_pressure_pa, position_m, velocity_m_s)
+    d = _core._linearize(_as_scenario(scenario, "linearize"), spool_position_m, load_pressure_pa, position_m, velocity_m_s)
     if d["kind"] == "load_pressure":
         del d["kind"]
         return Linearization(**d)
@@ -317,7 +328,7 @@ def identify_files(
 
 
 def sweep(
-    scenario: Scenario,
+    scenario: Union[Scenario, Path],
     vary: Optional[Mapping[str, Sequence[float]]] = None,
     monte_carlo: int = 0,
     spread: Optional[Mapping[str, float]] = None,
@@ -341,11 +352,11 @@ def sweep(
     where there is no step to judge), oscillation_amplitude_m and oscillation_frequency_hz,
     press_verdict (list of str: held, not_reached, not_held, "" for another controller) and
     error (list of str, "" for a run that succeeded)."""
-    return _core._sweep(scenario, dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs,
+    return _core._sweep(_as_scenario(scenario, "sweep"), dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs,
                         redesign)
 
 
-def compare(scenario: Scenario,
+def compare(scenario: Union[Scenario, Path],
             controllers: Union[str, Sequence[str], None] = None) -> List[dict]:
     """Each controller (pd, pid, statefb, smc, fl; None: every one the plant supports) in the
     scenario's microcontroller on the scenario's step (or a 39 mm one) and the press stroke, as
@@ -355,11 +366,11 @@ def compare(scenario: Scenario,
     stroke, V)."""
     if isinstance(controllers, str):  # one name, not its letters
         controllers = [controllers]
-    return _core._compare(scenario, list(controllers or []))
+    return _core._compare(_as_scenario(scenario, "compare"), list(controllers or []))
 
 
 def tune(
-    scenario: Scenario,
+    scenario: Union[Scenario, Path],
     controller: Optional[str] = None,
     min_gain_margin_db: float = 6.0,
     min_phase_margin_deg: float = 45.0,
@@ -374,5 +385,5 @@ def tune(
     scenario key (kp_v_per_m, ...; force_kp_v_per_n, ...) with initial_<key>, the smallest
     margins and each model's (models), feasible, infeasibility, notes and how the search ended
     (message); for the position loop also kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m."""
-    return _core._tune(scenario, controller or "", min_gain_margin_db, min_phase_margin_deg,
+    return _core._tune(_as_scenario(scenario, "tune"), controller or "", min_gain_margin_db, min_phase_margin_deg,
                        max_evaluations, loop)

@@ -69,9 +69,9 @@ class Linearization:
     separation: float
     third_order_fair: bool
 
-def simulate(scenario: Scenario) -> SimulationResult: ...
+def simulate(scenario: Union[Scenario, _Path]) -> SimulationResult: ...
 def experiment(
-    scenario: Scenario,
+    scenario: Union[Scenario, _Path],
     signal: str = ...,
     frequencies_hz: _Floats = ...,
     amplitude_v: float = ...,
@@ -80,7 +80,7 @@ def experiment(
     chirp_duration_s: float = ...,
     hold_kp_v_per_m: float = ...,
 ) -> List[SimulationResult]: ...
-def params(scenario: Scenario, spool_position_m: float = ..., load_pressure_pa: float = ...) -> Dict[str, Any]: ...
+def params(scenario: Union[Scenario, _Path], spool_position_m: float = ..., load_pressure_pa: float = ...) -> Dict[str, Any]: ...
 class PlantLinearization:
     kind: str
     A: _Array
@@ -94,7 +94,7 @@ class PlantLinearization:
     warnings: List[str]
 
 def linearize(
-    scenario: Scenario,
+    scenario: Union[Scenario, _Path],
     spool_position_m: Optional[float] = ...,
     load_pressure_pa: Optional[float] = ...,
     velocity_m_s: float = ...,
@@ -140,16 +140,16 @@ def identify_files(
     validation: Optional[_Path] = ...,
 ) -> Dict[str, Any]: ...
 def sweep(
-    scenario: Scenario,
+    scenario: Union[Scenario, _Path],
     vary: Optional[Mapping[str, _Floats]] = ...,
     monte_carlo: int = ...,
     spread: Optional[Mapping[str, float]] = ...,
     seed: int = ...,
     jobs: int = ...,
 ) -> Dict[str, Any]: ...
-def compare(scenario: Scenario, controllers: Optional[Sequence[str]] = ...) -> List[Dict[str, Any]]: ...
+def compare(scenario: Union[Scenario, _Path], controllers: Optional[Sequence[str]] = ...) -> List[Dict[str, Any]]: ...
 def tune(
-    scenario: Scenario,
+    scenario: Union[Scenario, _Path],
     controller: Optional[str] = ...,
     min_gain_margin_db: float = ...,
     min_phase_margin_deg: float = ...,

@@ -60,3 +60,25 @@ def test_tune_equals_the_clis_json_and_is_checked_by_simulation(cli, examples):
     for mine, theirs in zip(got["models"], want["models"]):
         assert mine["least_damping_ratio"] == theirs["least_damping_ratio"]
         assert 0.0 < mine["least_damping_ratio"] < 1.0
+
+
+@pytest.mark.parametrize("call, keyword", [
+    (lambda s: hs.sweep(s, monte_carlo=4, spread={"plant.mass_kg": 20}), "spread plant.mass_kg=20"),
+    (lambda s: hs.sweep(s, monte_carlo=4, spread={"plant.mass_kg": 0.1}, jobs=0), "jobs must be"),
+    (lambda s: hs.sweep(s, monte_carlo=-1), "monte_carlo must be"),
+    (lambda s: hs.tune(s, max_evaluations=3), "max_evaluations must be"),
+    (lambda s: hs.tune(s, min_gain_margin_db=-1), "min_gain_margin_db must be"),
+    (lambda s: hs.compare(s, controllers=["zz"]), "controllers: \"zz\" is unknown"),
+])
+def test_option_errors_name_the_keyword_not_the_clis_flag(call, keyword):
+    with pytest.raises(ValueError) as e:
+        call(hs.Scenario())
+    assert keyword in str(e.value)
+    assert "--" not in str(e.value)
+
+
+def test_a_scenario_is_a_scenario_or_a_path(examples):
+    path = examples / "paper_mcu.toml"
+    assert hs.simulate(path).metrics == hs.simulate(hs.Scenario.load(path)).metrics
+    with pytest.raises(TypeError, match=r"^simulate\(\): scenario must be a hydroservo.Scenario"):
+        hs.simulate(3)
