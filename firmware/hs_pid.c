@@ -28,6 +28,13 @@
  * ~x = -x - 1 >= 0 and ~(~x >> n) = -floor((-x - 1) / 2^n) - 1 = floor(x / 2^n)). */
 static inline int32_t hs_asr(int32_t x, uint8_t n) { return x >= 0 ? (x >> n) : ~(~x >> n); }
 
+/* x / 2^n rounded toward zero (magnitude truncation), for |x| < 2^31: the velocity filter's
+ * rounding. Rounded to nearest, a filter with no input keeps |v| <= 2^11 / (4096 - a) forever
+ * (a v / 4096 rounds back to v: a dead band of 10 Q8 counts at a = 3896, whose constant D term
+ * stalled a PD 0.35 mm short where the float law came within 0.05 mm); truncated, |v| shrinks
+ * every step until it is 0. */
+static inline int32_t hs_trunc(int32_t x, uint8_t n) { return x >= 0 ? (x >> n) : -((-x) >> n); }
+
 /* x * 2^n, for any sign of x, the product within int32_t: the bits shifted as unsigned (a signed
  * left shift of a negative value is undefined) and read back as two's complement (conversion of
  * an unsigned value above INT32_MAX is implementation-defined in C99 6.3.1.3; gcc, clang, avr-gcc
@@ -81,7 +88,7 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
       filtered = (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - hs_shl(dy, (uint8_t)(8 - k))) +
                            ((uint32_t)dy << (20 - k)));
     }
-    v_q8 = hs_clamp(hs_asr(filtered + 2048, 12), -HS_V_MAX_Q8, HS_V_MAX_Q8); /* rounded */
+    v_q8 = hs_clamp(hs_trunc(filtered, 12), -HS_V_MAX_Q8, HS_V_MAX_Q8);
     s->v_q8 = v_q8;
   }
   s->started = 1;

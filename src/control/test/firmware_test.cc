@@ -19,11 +19,13 @@ namespace hydroservo {
 namespace {
 
 // The firmware's arithmetic in 64 bits, written from its documented formats: floor division for
-// the shifts, saturation where the firmware stores.
+// the shifts (truncation toward zero for the velocity filter's), saturation where the firmware
+// stores.
 struct Reference {
   bool started = false;
   int64_t y_prev = 0, v_q8 = 0, i_q18 = 0;
   static int64_t FloorDiv(int64_t x, int64_t d) { return x >= 0 ? x / d : -((-x + d - 1) / d); }
+  static int64_t TruncDiv(int64_t x, int64_t d) { return x / d; }  // C++ rounds toward zero
   static int64_t Clamp(int64_t x, int64_t lo, int64_t hi) { return std::min(std::max(x, lo), hi); }
   // Inputs in Qk of 11-bit counts (k = input_frac_bits): each product with them is divided by
   // 2^k, the velocity's step is dy 2^(8 - k).
@@ -34,9 +36,8 @@ struct Reference {
     y = Clamp(y, 0, 2048 * scale - 1);
     const int64_t e = r - y, out_max_q8 = c.out_max * 256;
     if (started)
-      v_q8 = Clamp(
-          FloorDiv(c.a_q12 * v_q8 + (4096 - c.a_q12) * (y - y_prev) * (256 / scale) + 2048, 4096),
-          -65535, 65535);
+      v_q8 = Clamp(TruncDiv(c.a_q12 * v_q8 + (4096 - c.a_q12) * (y - y_prev) * (256 / scale), 4096),
+                   -65535, 65535);
     started = true;
     y_prev = y;
     int64_t u = Clamp(FloorDiv(c.kp_q8 * e, scale) - FloorDiv(c.kd_q4 * v_q8, 16), -4 * out_max_q8,
@@ -109,6 +110,28 @@ TEST(Firmware, BitExactWithTheReferenceForEveryAdcWidthUpToSixteenBits) {
 
 // The widest input (16 bits, k = 5) at the extreme gains and states: every dy with every
 // reference at the ends and the middle, and every reference with the extreme dy.
+// The velocity filter with no input decays to zero whatever its pole. Rounded to nearest, a v /
+// 4096 rounds back to v once |v| <= 2^11 / (4096 - a): at a = 3896 (4 kHz, tau 5 ms) a one-count
+// move left v_q8 at 10 for good, a constant D term that stalled a PD short of its target.
+TEST(Firmware, TheVelocityFilterHasNoDeadBand) {
+  for (int16_t a_q12 : {0, 2048, 3896, 4000, 4095}) {
+    for (int dy : {1, -1, 40, -40}) {
+      const hs_pid_config c{256, 0, 16, a_q12, 1023, 0};
+      hs_pid_state s;
+      hs_pid_init(&s);
+      hs_pid_step(&c, &s, 1000, 1000);
+      hs_pid_step(&c, &s, 1000, static_cast<uint16_t>(1000 + dy));
+      if (a_q12 <= 4000) {
+        EXPECT_NE(s.v_q8, 0) << "the move is seen: a_q12 " << a_q12;
+      }
+      // |v| falls by at least one every step: from at most 2^8 |dy| it is 0 within that many.
+      for (int i = 0; i < 256 * 40; ++i)
+        hs_pid_step(&c, &s, 1000, static_cast<uint16_t>(1000 + dy));
+      EXPECT_EQ(s.v_q8, 0) << "a_q12 " << a_q12 << ", a step of " << dy << " counts";
+    }
+  }
+}
+
 TEST(Firmware, NoOverflowForSixteenBitInputsAtTheExtremeGainsAndStates) {
   constexpr int top = 65535;
   for (const hs_pid_config c : {hs_pid_config{32767, 32767, 32767, 0, 2047, 5},
@@ -165,8 +188,9 @@ TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
 
 TEST(Firmware, StaysWithinItsQuantizationOfTheFloatingPointController) {
   // The float PD on the same counts, without PWM rounding or delay. The difference is the output's
-  // rounding (half a count) and the filter's rounding carried through it: half of 1/256 count per
-  // sample, over (1 - a), times Kd in counts.
+  // rounding (half a count) and the filter's truncation toward zero carried through it: under
+  // 1/256 count per sample, over (1 - a), times Kd in counts (twice what rounding to nearest would
+  // leave while moving, the price of no dead band at rest).
   MicrocontrollerPdOptions o;
   o.delay_samples = 0;
   o.dac_bits = 0;
@@ -174,7 +198,7 @@ TEST(Firmware, StaysWithinItsQuantizationOfTheFloatingPointController) {
       ConvertGains(o.kp_v_per_m, 0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s, kPaper);
   const double a = g.config.a_q12 / 4096.0;
   const double kd_counts = g.config.kd_q4 / 16.0;
-  const double bound_counts = 0.5 + kd_counts * (0.5 / 256.0) / (1.0 - a) + 1e-3;
+  const double bound_counts = 0.5 + kd_counts * (1.0 / 256.0) / (1.0 - a) + 1e-3;
   SampledLaw fs(AsLaw(o), nullptr, 5e6);
   hs_pid_state s;
   hs_pid_init(&s);
