@@ -487,8 +487,8 @@ check "a controller the plant cannot run is refused at its kind" \
   fails_with 'tc.toml:4:8: \[controller\] kind: .*needs \[plant\] kind = "load_pressure"'
 tc '[initial]\ncap_pressure_pa = 2e6\nrod_pressure_pa = 3e6\n'
 check "a two-chamber run exits 0" [ "$code" -eq 0 ]
-check "its signals carry both chamber pressures and the forces" \
-  grep -q '^t_s,reference_m,position_m,velocity_m_s,cap_pressure_pa,rod_pressure_pa,spool_position_m,spool_velocity_m_s,command_v,piston_force_n,external_force_n,' "$work/tc/signals.csv"
+check "its signals carry both chamber pressures, the forces, the edge flows, the friction and the stops" \
+  grep -q '^t_s,reference_m,position_m,velocity_m_s,cap_pressure_pa,rod_pressure_pa,spool_position_m,spool_velocity_m_s,command_v,piston_force_n,external_force_n,load_pressure_pa,q_pa_m3_s,q_at_m3_s,q_pb_m3_s,q_bt_m3_s,friction_force_n,end_stop_force_n$' "$work/tc/signals.csv"
 run params --kind two_chamber
 check "params prints the two-chamber plant's derived quantities" \
   grep -q 'hydraulic_natural_frequency_min_rad_s' "$work/out"

@@ -10,7 +10,7 @@
 namespace hydroservo {
 namespace {
 
-constexpr std::array<OutputInfo, 7> kOutputs{{
+constexpr std::array<OutputInfo, 9> kOutputs{{
     {"piston_force_n", "N"},
     {"external_force_n", "N"},
     {"load_pressure_pa", "Pa"},
@@ -18,6 +18,8 @@ constexpr std::array<OutputInfo, 7> kOutputs{{
     {"q_at_m3_s", "m^3/s"},
     {"q_pb_m3_s", "m^3/s"},
     {"q_bt_m3_s", "m^3/s"},
+    {"friction_force_n", "N"},
+    {"end_stop_force_n", "N"},
 }};
 
 // The relative noise level of each state's default absolute tolerance (CVODE's advice, as
@@ -71,6 +73,19 @@ TwoChamberPlant::TwoChamberPlant(const TwoChamberParameters& parameters,
 std::span<const OutputInfo> TwoChamberPlant::outputs() const { return kOutputs; }
 
 template <class T>
+T TwoChamberPlant::Friction(const T& velocity_m_s, const T& cap_pa, const T& rod_pa) const {
+  T friction_n = FrictionForce(friction_, velocity_m_s);
+  if (p_.seal_friction_n_per_pa > 0.0) {
+    T loaded_pa = T(0.0);
+    if (cap_pa > 0.0) loaded_pa += cap_pa;
+    if (rod_pa > 0.0) loaded_pa += rod_pa;
+    friction_n +=
+        p_.seal_friction_n_per_pa * loaded_pa * FrictionForce(seal_direction_, velocity_m_s);
+  }
+  return friction_n;
+}
+
+template <class T>
 void TwoChamberPlant::Rhs(double t_s, const T* x, const T& command_v, PlantMode mode,
                           T* dxdt) const {
   const T& position_m = x[kPosition];
@@ -87,15 +102,8 @@ void TwoChamberPlant::Rhs(double t_s, const T* x, const T& command_v, PlantMode 
   const T cap_volume_m3 = cap_volume_mid_m3_ + p_.cap_area_m2 * position_m;
   const T rod_volume_m3 = rod_volume_mid_m3_ - p_.rod_side_area_m2 * position_m;
 
-  T friction_n = FrictionForce(friction_, velocity_m_s);
-  if (p_.seal_friction_n_per_pa > 0.0) {
-    T loaded_pa = T(0.0);
-    if (cap_pa > 0.0) loaded_pa += cap_pa;
-    if (rod_pa > 0.0) loaded_pa += rod_pa;
-    friction_n +=
-        p_.seal_friction_n_per_pa * loaded_pa * FrictionForce(seal_direction_, velocity_m_s);
-  }
-  const T force_n = p_.cap_area_m2 * cap_pa - p_.rod_side_area_m2 * rod_pa - friction_n -
+  const T force_n = p_.cap_area_m2 * cap_pa - p_.rod_side_area_m2 * rod_pa -
+                    Friction(velocity_m_s, cap_pa, rod_pa) -
                     p_.spring_stiffness_n_per_m * position_m -
                     force_.Force(t_s, position_m, velocity_m_s) +
                     EndStopForce(end_stop_, position_m, velocity_m_s);
@@ -126,6 +134,10 @@ double TwoChamberPlant::Output(int output, double t_s, const StateVector& x, Pla
       return force_.Force(t_s, x[kPosition], x[kVelocity]);
     case kLoadPressure:
       return cap_pa - rod_pa;
+    case kFrictionForce:
+      return Friction(x[kVelocity], cap_pa, rod_pa);
+    case kEndStopForce:
+      return EndStopForce(end_stop_, x[kPosition], x[kVelocity]);
     default:
       break;
   }

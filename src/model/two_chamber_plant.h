@@ -57,6 +57,8 @@ class TwoChamberPlant : public Plant {
     kFlowAT = 4,
     kFlowPB = 5,
     kFlowBT = 6,
+    kFrictionForce = 7,  ///< F_f(v, P1, P2), opposing the motion
+    kEndStopForce = 8,   ///< F_stop(x, v), positive pushing toward extension
   };
   /// The width (Pa) above the cavitation floor over which a draining chamber's bulk modulus fades.
   static constexpr double kCavitationBandPa = 5e4;
@@ -135,6 +137,10 @@ class TwoChamberPlant : public Plant {
     const T s = (pressure_pa - p_.cavitation_pressure_pa) * (1.0 / kCavitationBandPa);
     rate_pa_s *= s * s * (3.0 - 2.0 * s);
   }
+
+  /// F_f(v, P1, P2) of the class comment: friction.h's law, the seals' level loaded by pressure.
+  template <class T>
+  T Friction(const T& velocity_m_s, const T& cap_pa, const T& rod_pa) const;
 
   /// The right-hand side of the class comment, for double and AutoDiff.
   template <class T>

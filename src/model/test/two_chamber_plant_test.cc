@@ -429,17 +429,24 @@ TEST(TwoChamberPlant, RightHandSideIsDesignSection2bOffMidStroke) {
   EXPECT_NEAR(dxdt[TC::kRodPressure], p2_dot, 1e-11 * std::abs(p2_dot));
   EXPECT_EQ(dxdt[TC::kSpoolPosition], xv_dot);
   EXPECT_NEAR(dxdt[TC::kSpoolVelocity], xv_ddot, 1e-12 * std::abs(xv_ddot));
-  // The outputs' flows are the same edges.
-  std::array<double, 7> y{};
+  // The outputs' flows are the same edges, their friction and stop the same forces.
+  std::array<double, 9> y{};
   {
     const StateVector xo = State(x, v, p1, p2, xv, xv_dot);
-    for (int j = 0; j < 7; ++j) y[j] = plant.Output(j, 0.0, xo, kSpoolFree);
+    for (int j = 0; j < 9; ++j) y[j] = plant.Output(j, 0.0, xo, kSpoolFree);
   }
   EXPECT_NEAR(y[TC::kFlowPA], q_pa, 1e-12 * q_pa);
   EXPECT_NEAR(y[TC::kFlowAT], q_at, 1e-12 * q_at);
   EXPECT_NEAR(y[TC::kFlowPB], q_pb, 1e-12 * q_pb);
   EXPECT_NEAR(y[TC::kFlowBT], q_bt, 1e-12 * q_bt);
   EXPECT_NEAR(y[TC::kExternalForceOutput], f_ext, 1e-12 * f_ext);
+  EXPECT_NEAR(y[TC::kFrictionForce], friction, 1e-12 * friction);
+  EXPECT_EQ(y[TC::kEndStopForce], 0.0);
+  // Beyond the stop at +L/2 the contact pushes back, delta (k + lambda v).
+  const double over_m = 1e-5;
+  const StateVector beyond = State(p.half_stroke_m + over_m, v, p1, p2, xv, xv_dot);
+  EXPECT_NEAR(plant.Output(TC::kEndStopForce, 0.0, beyond, kSpoolFree),
+              -over_m * (p.end_stop_stiffness_n_per_m + p.end_stop_damping_n_s_per_m2 * v), 1e-9);
 }
 
 TEST(TwoChamberPlant, SpoolStopCapturesAndReleasesAsThePaperPlant) {
@@ -560,19 +567,21 @@ TEST(TwoChamberPlant, DeclaresItsStatesOutputsAndKind) {
                    1e-6 * p.supply_pressure_pa);
   EXPECT_DOUBLE_EQ(plant.states()[TC::kPosition].default_absolute_tolerance,
                    1e-6 * p.half_stroke_m);
-  // Outputs: the piston force A1 P1 - A2 P2, the external force, P1 - P2.
+  // Outputs: the piston force A1 P1 - A2 P2, the external force, P1 - P2, ..., friction, stops.
   ExternalForce f;
   f.kind = ExternalForceKind::kConstant;
   f.force_n = 1234.0;
   const TwoChamberPlant loaded(p, f);
-  ASSERT_GE(loaded.outputs().size(), 3u);
+  ASSERT_EQ(loaded.outputs().size(), 9u);
   EXPECT_EQ(loaded.outputs()[TC::kPistonForce].name, "piston_force_n");
   EXPECT_EQ(loaded.outputs()[TC::kExternalForceOutput].name, "external_force_n");
   EXPECT_EQ(loaded.outputs()[TC::kLoadPressure].name, "load_pressure_pa");
-  std::array<double, 7> y{};
+  EXPECT_EQ(loaded.outputs()[TC::kFrictionForce].name, "friction_force_n");
+  EXPECT_EQ(loaded.outputs()[TC::kEndStopForce].name, "end_stop_force_n");
+  std::array<double, 9> y{};
   {
     const StateVector xo = State(0.0, 0.0, 6e6, 2e6, 0.0, 0.0);
-    for (int j = 0; j < 7; ++j) y[j] = loaded.Output(j, 0.0, xo, kSpoolFree);
+    for (int j = 0; j < 9; ++j) y[j] = loaded.Output(j, 0.0, xo, kSpoolFree);
   }
   EXPECT_NEAR(y[TC::kPistonForce], p.cap_area_m2 * 6e6 - p.rod_side_area_m2 * 2e6, 1e-9);
   EXPECT_EQ(y[TC::kExternalForceOutput], 1234.0);
