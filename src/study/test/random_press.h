@@ -18,6 +18,9 @@ struct PressDraw {
   std::uint64_t seed;
   std::string summary;  ///< "two_chamber, bore 63 mm, rod ratio 0.5, stroke 400 mm, ..."
   Scenario scenario;
+  /// The output step the oil and energy balances integrate on (balances.h), finer than the
+  /// scenario's.
+  double balance_step_s = 0.0;
 };
 
 /// One press from `seed`: bore 20-200 mm, rod ratio 0.3-0.8 (two-chamber), stroke 50 mm-2 m,
@@ -145,7 +148,9 @@ inline PressDraw RandomPress(std::uint64_t seed) {
   s.output_step_s = std::min(1e-3, s.duration_s / 200.0);
   s.solver.max_steps = 2'000'000;
 
-  PressDraw d{seed, "", s};
+  // A fifth of a radian of the valve and of the oil column: the trapezoid errs by (h w)^2 / 12 of
+  // a mode's swing.
+  PressDraw d{seed, "", s, std::min(s.output_step_s, 0.2 / std::max(w_e, w_h))};
   d.summary = std::string(two_chamber ? "two_chamber" : "load_pressure") + ", bore " +
               std::to_string(bore_m * 1e3) + " mm, rod ratio " + std::to_string(rod_ratio) +
               ", stroke " + std::to_string(2e3 * half_stroke_m) + " mm, supply " +

@@ -8,7 +8,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <map>
+#include <memory>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -18,6 +21,7 @@
 #include "simulation/scenario_firmware.h"
 #include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
+#include "study/test/balances.h"
 #include "study/test/random_press.h"
 
 namespace hydroservo {
@@ -156,9 +160,74 @@ bool ExpectFirmwareAgrees(const SignalLog& float_law, Scenario s, const std::str
   return true;
 }
 
+// The worst of each law over the presses, for the summary.
+struct Worst {
+  double relative = 0.0;      // |residual| / scale
+  double of_tolerance = 0.0;  // |residual| / tolerance
+  double tolerance = 0.0;     // tolerance / scale
+  std::uint64_t seed = 0;
+};
+
+// Oil and energy conserved (balances.h), each law within its tolerance: the trapezoid's error bound
+// on the output grid, plus what the solver's accepted steps may leave: each step's local error is
+// within sqrt(n) (atol + rtol |y|) per state (the solver accepts an RMS norm of n weighted errors
+// up to 1), so the run's is within (steps + 2) sqrt(n) step_error (the 2: the dense output's error
+// in the first and last samples). The run is the press's again, by the method auto chose for it, on
+// the balances' finer grid (a grid of its own would change auto's choice for a continuous loop,
+// which weighs the stiffness against the output step). The two-chamber plant's laws leave out the
+// stretches where a chamber's pressure lies in the cavitation band, where its bulk modulus fades
+// and the oil's volume is no longer its liquid's. Returns the time left out.
+double ExpectOilAndEnergyConserved(const SolverChoice& chosen, const random_press::PressDraw& d,
+                                   std::map<std::string, Worst>& worst) {
+  Scenario s = d.scenario;
+  s.output_step_s = d.balance_step_s;
+  s.solver.method = chosen.method;
+  s.solver.spool_in_closed_form = chosen.spool_in_closed_form;
+  random_press::PressDraw fine = d;
+  fine.scenario = s;
+  const std::string replay = Replay(fine);
+  SimulationResult r;
+  try {
+    r = Simulate(s);
+  } catch (const SimulationError& e) {
+    ADD_FAILURE() << "the run stopped on the balances' grid: " << e.what() << "\n" << replay;
+    return 0.0;
+  }
+  const std::unique_ptr<Plant> plant = MakePlant(s);
+  const std::vector<StateInfo> states =
+      IntegratedStates(*plant, *MakeController(s, *plant).controller);
+  const StateVector atol = AbsoluteTolerances(s, states);
+  const balances::StateTolerance tol{s.solver.relative_tolerance,
+                                     {atol.begin(), atol.begin() + plant->states().size()}};
+  const std::vector<balances::Balance> laws =
+      s.paper_plant() ? balances::LoadPressureBalances(r.signals, *s.paper_plant(), tol)
+                      : balances::TwoChamberBalances(
+                            r.signals, std::get<TwoChamberOptions>(s.plant).parameters, tol);
+  const double solver_steps =
+      static_cast<double>(r.counters.steps + 2) * std::sqrt(static_cast<double>(states.size()));
+  double skipped_s = 0.0;
+  for (const balances::Balance& b : laws) {
+    const double tolerance = b.quadrature_bound + solver_steps * b.step_error;
+    EXPECT_LE(std::abs(b.residual), tolerance)
+        << b.name << ": residual " << b.residual << " of " << b.scale << " moved ("
+        << b.residual / b.scale << "), trapezoid bound " << b.quadrature_bound << ", solver bound "
+        << solver_steps * b.step_error << " (" << r.counters.steps << " steps)\n"
+        << replay;
+    Worst& w = worst[b.name];
+    if (std::abs(b.residual) / tolerance > w.of_tolerance)
+      w = {std::max(w.relative, std::abs(b.residual) / b.scale), std::abs(b.residual) / tolerance,
+           tolerance / b.scale, d.seed};
+    else
+      w.relative = std::max(w.relative, std::abs(b.residual) / b.scale);
+    skipped_s = std::max(skipped_s, b.skipped_s);
+  }
+  return skipped_s;
+}
+
 TEST(RandomPress, EveryPressRunsPhysicallyAndItsMetricsAndSolversAgree) {
   const int n = PressCount();
-  int stopped = 0, compared = 0, firmware = 0;
+  int stopped = 0, compared = 0, firmware = 0, cavitated = 0;
+  std::map<std::string, Worst> worst;
   for (int k = 0; k < n; ++k) {
     const random_press::PressDraw d =
         random_press::RandomPress(25000 + static_cast<std::uint64_t>(k));
@@ -179,6 +248,7 @@ TEST(RandomPress, EveryPressRunsPhysicallyAndItsMetricsAndSolversAgree) {
     const RunMetrics m =
         ComputeMetrics(r.signals, d.scenario.reference, d.scenario.tracks_reference());
     ExpectMetricsAgreeWithTheSignals(r.signals, d.scenario, m, replay);
+    cavitated += ExpectOilAndEnergyConserved(r.solver, d, worst) > 0.0;
     compared += ExpectSolversAgree(r.signals, d.scenario, replay);
     firmware += ExpectFirmwareAgrees(r.signals, d.scenario, replay);
     if (HasFailure()) break;  // one replay is enough to go on
@@ -189,6 +259,11 @@ TEST(RandomPress, EveryPressRunsPhysicallyAndItsMetricsAndSolversAgree) {
   std::printf(
       "random presses: %d, %d stopped by the simulator, %d against rk4, %d on the firmware\n", n,
       stopped, compared, firmware);
+  std::printf("  balances, worst |residual| / moved and / tolerance (%d cavitated in part):\n",
+              cavitated);
+  for (const auto& [name, w] : worst)
+    std::printf("    %-24s %.3g, %.3g of the tolerance %.3g (seed %llu)\n", name.c_str(),
+                w.relative, w.of_tolerance, w.tolerance, static_cast<unsigned long long>(w.seed));
   RecordProperty("presses", n);
   RecordProperty("stopped", stopped);
   RecordProperty("compared", compared);
