@@ -56,9 +56,14 @@ Polynomial Filter(const Scaled& p, double slowest_scaled) {
 
 // The instrumental-variable normal equations, summed over every record's samples: zeta' phi,
 // zeta' target and the squares of phi's columns (for their scaling). A row's target is y_f^(n),
-// its regressors -y_f^(k) (k = n-1 .. the integrator's 1 or 0) and u_f^(k) (k = 0..m), its
-// instruments the same with the model's simulated output for y. Summed as the rows come: the
-// record's rows are used once, and storing them cost more than computing them.
+// its regressors -y_f^(k) (k = n-1 .. the integrator's 1 or 0), u_f^(k) (k = 0..m) and, per
+// record, the unit step through s^k / F (k = 0..n). A(s) y = B(s) u holds for a record that
+// starts at rest and is logged without offsets; a rig's record adds a constant (the valve's null
+// offset, an output offset times a_0) and its initial conditions, a polynomial in s of degree
+// n - 1: the step's n + 1 columns take both up, each record its own. The instruments are the
+// regressors with the current model's output, simulated from its estimated start, for y. Summed
+// as the rows come: the record's rows are used once, and storing them cost more than computing
+// them.
 struct NormalEquations {
   Eigen::MatrixXd zeta_phi;
   Eigen::VectorXd zeta_target, phi_squares;
@@ -66,33 +71,46 @@ struct NormalEquations {
 
 NormalEquations Accumulate(const std::vector<IoRecord>& records, const ModelStructure& m,
                            const Polynomial& filter, double dt_scaled,
-                           const std::optional<TransferFunction>& auxiliary) {
+                           const std::optional<TransferFunction>& auxiliary,
+                           const std::vector<TransferFunction>& starts) {
   const int n = m.den_order, first = m.integrator ? 1 : 0;
-  const auto cols = static_cast<std::size_t>((n - first) + (m.num_order + 1));
+  const auto model_cols = static_cast<std::size_t>((n - first) + (m.num_order + 1));
+  const auto start_cols = static_cast<std::size_t>(n) + 1;
+  const std::size_t cols = model_cols + start_cols * records.size();
+  // A record's rows touch the model's columns and its own start's: summed over those `local`
+  // columns, then placed.
+  const std::size_t local = model_cols + start_cols;
   // Summed in blocks of samples, then the blocks: rounding grows with the block's and the
   // blocks' count rather than with the record's, near what a blocked matrix product gives (the
   // columns are nearly collinear on a slow record, and the solve amplifies the sums' rounding).
   constexpr std::size_t kBlock = 256;
-  // zeta' phi (cols x cols, row-major), zeta' target, phi's squares.
-  std::vector<double> sums(cols * cols + 2 * cols, 0.0), block(sums.size(), 0.0), phi(cols),
-      zeta(cols);
-  std::size_t in_block = 0;
+  // zeta' phi (row-major), zeta' target, phi's squares: over all columns, and a record's own.
+  std::vector<double> sums(cols * cols + 2 * cols, 0.0), own(local * local + 2 * local),
+      block(own.size()), phi(local), zeta(local);
   std::vector<double> fy(static_cast<std::size_t>(n) + 1), fu(fy.size()), fx(fy.size());
-  for (const IoRecord& r : records) {
+  for (std::size_t ri = 0; ri < records.size(); ++ri) {
+    const IoRecord& r = records[ri];
     // The input held between samples, as the output-error fit and a DAC hold it; the outputs,
     // measured and simulated, linear between them.
     FilterRecursion filter_y(dt_scaled, filter, Hold::kFirst);
     FilterRecursion filter_u(dt_scaled, filter, Hold::kZero);
     FilterRecursion filter_x(dt_scaled, filter, Hold::kFirst);
-    std::optional<HeldSimulation> simulation;
-    if (auxiliary) simulation.emplace(*auxiliary);
+    FilterRecursion filter_step(dt_scaled, filter, Hold::kZero);
+    // The instrument: the model's response to u plus its start's, the step through C(s) / A(s).
+    std::optional<HeldSimulation> simulation, start;
+    if (auxiliary) simulation.emplace(*auxiliary), start.emplace(starts[ri]);
+    const auto simulated = [&](double u) { return simulation->Output(u) + start->Output(1.0); };
+    double x = auxiliary ? simulated(r.u[0]) : r.y[0];
+    own.assign(own.size(), 0.0);
+    block.assign(block.size(), 0.0);
+    std::size_t in_block = 0;
     const std::size_t samples = r.y.size();
-    double x = simulation ? simulation->Output(r.u[0]) : r.y[0];
     for (std::size_t i = 0; i < samples; ++i) {
       filter_y.Row(r.y[i], fy.data());
       filter_u.Row(r.u[i], fu.data());
-      if (simulation) filter_x.Row(x, fx.data());
-      const std::vector<double>& instrument = simulation ? fx : fy;
+      filter_step.Row(1.0, zeta.data() + model_cols);
+      if (auxiliary) filter_x.Row(x, fx.data());
+      const std::vector<double>& instrument = auxiliary ? fx : fy;
       std::size_t c = 0;
       for (int k = first; k < n; ++k, ++c) {
         phi[c] = -fy[static_cast<std::size_t>(k)];
@@ -100,26 +118,37 @@ NormalEquations Accumulate(const std::vector<IoRecord>& records, const ModelStru
       }
       for (int k = 0; k <= m.num_order; ++k, ++c)
         phi[c] = zeta[c] = fu[static_cast<std::size_t>(k)];
+      for (; c < local; ++c) phi[c] = zeta[c];  // the step's columns, noise-free
       const double target = fy[static_cast<std::size_t>(n)];
-      for (std::size_t a = 0; a < cols; ++a) {
-        for (std::size_t b = 0; b < cols; ++b) block[a * cols + b] += zeta[a] * phi[b];
-        block[cols * cols + a] += zeta[a] * target;
-        block[cols * cols + cols + a] += phi[a] * phi[a];
+      for (std::size_t a = 0; a < local; ++a) {
+        for (std::size_t b = 0; b < local; ++b) block[a * local + b] += zeta[a] * phi[b];
+        block[local * local + a] += zeta[a] * target;
+        block[local * local + local + a] += phi[a] * phi[a];
       }
       if (++in_block == kBlock || i + 1 == samples) {
-        for (std::size_t j = 0; j < sums.size(); ++j) sums[j] += block[j];
+        for (std::size_t j = 0; j < own.size(); ++j) own[j] += block[j];
         block.assign(block.size(), 0.0);
         in_block = 0;
       }
       if (i + 1 == samples) break;
       filter_y.Advance(r.y[i], r.y[i + 1]);
       filter_u.Advance(r.u[i], r.u[i + 1]);
-      if (simulation) {
-        simulation->Advance(r.u[i], r.t_s[i + 1] - r.t_s[i]);
-        const double x_next = simulation->Output(r.u[i + 1]);
+      filter_step.Advance(1.0, 1.0);
+      if (auxiliary) {
+        const double dt_s = r.t_s[i + 1] - r.t_s[i];
+        simulation->Advance(r.u[i], dt_s);
+        start->Advance(1.0, dt_s);
+        const double x_next = simulated(r.u[i + 1]);
         filter_x.Advance(x, x_next);
         x = x_next;
       }
+    }
+    const auto column = [&](std::size_t j) { return j < model_cols ? j : j + start_cols * ri; };
+    for (std::size_t a = 0; a < local; ++a) {
+      for (std::size_t b = 0; b < local; ++b)
+        sums[column(a) * cols + column(b)] += own[a * local + b];
+      sums[cols * cols + column(a)] += own[local * local + a];
+      sums[cols * cols + cols + column(a)] += own[local * local + local + a];
     }
   }
   NormalEquations e{Eigen::MatrixXd(cols, cols), Eigen::VectorXd(cols), Eigen::VectorXd(cols)};
@@ -135,21 +164,24 @@ NormalEquations Accumulate(const std::vector<IoRecord>& records, const ModelStru
 std::optional<TransferFunction> Srivc(const std::vector<IoRecord>& records, const ModelStructure& m,
                                       double dt_s, double wc, double slowest_rad_s) {
   const int n = m.den_order, first = m.integrator ? 1 : 0;
+  const Eigen::Index model_cols = (n - first) + (m.num_order + 1);
   Scaled p{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(m.num_order + 1)};
   Polynomial filter =
       Polynomial::FromRoots(std::vector<Complex>(static_cast<std::size_t>(n), -1.0));
   std::optional<TransferFunction> auxiliary;
+  std::vector<TransferFunction> starts;
   Eigen::VectorXd theta_old;
   for (int it = 0; it < kMaxIterations; ++it) {
-    const NormalEquations g = Accumulate(records, m, filter, wc * dt_s, auxiliary);
+    const NormalEquations g = Accumulate(records, m, filter, wc * dt_s, auxiliary, starts);
     // Columns scaled to unit norm: the normal equations of the instruments are then balanced.
     const Eigen::VectorXd scale = g.phi_squares.cwiseSqrt().cwiseMax(1e-300).cwiseInverse();
     const Eigen::MatrixXd lhs = scale.asDiagonal() * g.zeta_phi * scale.asDiagonal();
     const Eigen::VectorXd rhs = scale.asDiagonal() * g.zeta_target;
     Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(lhs);
     if (qr.rank() < lhs.cols()) return std::nullopt;
-    const Eigen::VectorXd theta = scale.cwiseProduct(qr.solve(rhs));
-    if (!theta.allFinite()) return std::nullopt;
+    const Eigen::VectorXd solution = scale.cwiseProduct(qr.solve(rhs));
+    const Eigen::VectorXd theta = solution.head(model_cols);  // the rest: the records' starts
+    if (!solution.allFinite()) return std::nullopt;
     for (int k = first; k < n; ++k) p.a(k) = theta(k - first);
     for (int k = 0; k <= m.num_order; ++k) p.b(k) = theta(n - first + k);
     const TransferFunction model = Unscaled(p, wc);
@@ -157,21 +189,18 @@ std::optional<TransferFunction> Srivc(const std::vector<IoRecord>& records, cons
     filter = Filter(p, slowest_rad_s / wc);
     if (it > 0 && (theta - theta_old).norm() <= kConverged * theta.norm()) break;
     theta_old = theta;
+    // Each record's start C(s) = sum c_k s^k, unscaled as B is.
+    starts.clear();
+    for (std::size_t ri = 0; ri < records.size(); ++ri) {
+      std::vector<double> c(static_cast<std::size_t>(n) + 1);
+      for (int k = 0; k <= n; ++k)
+        c[static_cast<std::size_t>(n - k)] =
+            solution(model_cols + (n + 1) * static_cast<Eigen::Index>(ri) + k) *
+            std::pow(wc, static_cast<double>(n - k));
+      starts.emplace_back(Polynomial(c), auxiliary->den());
+    }
   }
   return auxiliary;
-}
-
-// The simulation error from rest, as the filters assume: an estimated start (an input offset and
-// initial states) could make up for a wrong model on a short record before the step.
-double FromRestCost(const std::vector<IoRecord>& records, const TransferFunction& g) {
-  double cost = 0.0;
-  for (const IoRecord& r : records) {
-    const std::vector<double> y = SimulateRecord(g, r);
-    double error = 0.0;
-    for (std::size_t i = 0; i < y.size(); ++i) error += (r.y[i] - y[i]) * (r.y[i] - y[i]);
-    cost += error / SquaredSpread(r.y);
-  }
-  return cost;
 }
 
 }  // namespace
@@ -216,7 +245,7 @@ std::optional<TimeDomainFit> FitTimeDomainFrom(const std::vector<IoRecord>& reco
   const std::optional<TransferFunction> g =
       Srivc(records, m, band.dt_s, corner_rad_s, 0.1 * band.low_rad_s);
   if (!g) return std::nullopt;
-  const double cost = FromRestCost(records, *g);
+  const double cost = SimulationCost(records, *g);
   if (!std::isfinite(cost)) return std::nullopt;
   return TimeDomainFit{*g, corner_rad_s, cost};
 }

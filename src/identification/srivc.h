@@ -12,18 +12,21 @@
 
 namespace hydroservo {
 
-/// The SRIVC estimate of structure m, jointly over the records, each from rest (detrended so).
-/// Each iteration filters u and y by 1/A(s) of the current model (state-variable filter), fits
-/// B and A by instrumental variables whose instruments come from the current model's simulated
-/// output, and repeats to convergence. A known integrator stays at s = 0 (the filter uses a
-/// stable pole in its place). Started from the filter (s + w_c)^n for w_c across the records'
-/// band; the estimate that simulates the records best is kept.
+/// The SRIVC estimate of structure m, jointly over the records, each with its own start: a
+/// constant input offset and initial conditions (a position offset among them) estimated with
+/// the model, as the output-error fit estimates them. Each iteration filters u and y by 1/A(s)
+/// of the current model (state-variable filter), fits B and A by instrumental variables whose
+/// instruments come from the current model's output simulated from its estimated start (free of
+/// the output's noise), and repeats to convergence. A known integrator stays at s = 0 (the filter
+/// uses a stable pole in its place). Started from the filter (s + w_c)^n for w_c across the
+/// records' band; the estimate that simulates the records best (each from its estimated start) is
+/// kept.
 /// @throws std::invalid_argument when the records are not uniformly sampled with one step, are
 ///         shorter than the parameters need, or no start gives a model.
 TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m);
 
-/// The SRIVC estimate from one filter corner w_c (rad/s), and its simulation error from rest
-/// (sum over the records of |y - y_model|^2 / |y - mean y|^2); nullopt when it gives no model.
+/// The SRIVC estimate from one filter corner w_c (rad/s), and its SimulationCost (each record
+/// from its estimated start); nullopt when it gives no model.
 struct TimeDomainFit {
   TransferFunction model;
   double corner_rad_s;
