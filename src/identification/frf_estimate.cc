@@ -109,14 +109,20 @@ double RepeatError(const IoRecord& r, const Window& win, double period) {
   return spread > 0.0 ? diff / spread : 0.0;
 }
 
-// An input repeats when the difference is within 1 % (rms) of its spread.
-constexpr double kRepeatTolerance = 1e-4;
+// An input repeats when the difference is within what white noise of 10 % of its RMS gives (the
+// difference of two periods' noise, 2 sigma^2): a rig logs its command with noise (0.5 to 2 %
+// of the RMS gives 5e-5 to 8e-4), while an input that does not repeat (a step's hold, a sweep,
+// a random log) differs from itself a period on by about its whole spread (near 1 to 2).
+constexpr double kRepeatTolerance = 2.0 * 0.1 * 0.1;
 
 // The period of lines near k f0: f0 by least squares over all lines f_i = k_i f0, so every
 // line's refinement counts; then, as the lines of a short record are refined only to a fraction
 // of its bin, the T that makes u(t) - u(t - T) smallest (golden section within a quarter period
 // of the highest line, closer than the next local minimum); and a whole number of samples when
-// that repeats at least as well (a generated excitation's period mostly is).
+// that repeats as well (a generated excitation's period mostly is). As well, for a noisy input,
+// is within 4/3: the shifted input interpolated between samples averages its noise, which at
+// half a sample leaves 3/4 of the difference's noise power, so the noise alone pulls the
+// minimum between samples.
 double RefinePeriod(const IoRecord& r, const std::vector<double>& excited_hz, double f0,
                     double skip_s) {
   double sum_kf = 0.0, sum_kk = 0.0;
@@ -137,7 +143,7 @@ double RefinePeriod(const IoRecord& r, const std::vector<double>& excited_hz, do
   if (IsUniform(r)) {
     const double dt = (r.t_s.back() - r.t_s.front()) / static_cast<double>(r.t_s.size() - 1);
     const double whole = std::max(1.0, std::round(period / dt)) * dt;
-    if (error(whole) <= error(period)) period = whole;
+    if (error(whole) <= 4.0 / 3.0 * error(period)) period = whole;
   }
   return period;
 }

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "identification/identify.h"
@@ -19,6 +20,8 @@
 
 namespace hydroservo {
 namespace {
+
+using ::testing::HasSubstr;
 
 // What the rig's logger adds to what the plant saw: white noise of a share of each signal's RMS
 // (the plant is driven by the clean command), and constant offsets.
@@ -54,6 +57,14 @@ IoRecord Logged(const TransferFunction& g, const std::function<double(double)>& 
   return r;
 }
 
+// The paper's sine-test lines, 1 to 6 Hz every 0.5 Hz (a 2 s period), Schroeder phases.
+std::function<double(double)> Multisine(double amplitude) {
+  std::vector<double> f;
+  for (double hz = 1.0; hz <= 6.0 + 1e-9; hz += 0.5) f.push_back(hz);
+  const Reference r = Reference::Multisine(SchroederMultisine(f, amplitude));
+  return [r](double t) { return r.Value(t); };
+}
+
 // A 1 to 6 Hz sweep over 20 s, not repeated.
 std::function<double(double)> Chirp(double amplitude) {
   const Reference r = Reference::Chirp({0.0, amplitude, 1.0, 6.0, 20.0, 0.0});
@@ -70,6 +81,11 @@ std::function<double(double)> RandomSteps(double amplitude, std::uint64_t seed) 
   return [levels](double t) {
     return t < 0.1 ? 0.0 : levels[static_cast<std::size_t>((t - 0.1) / 0.05) % levels.size()];
   };
+}
+
+// A step after 0.5 s.
+std::function<double(double)> Step(double amplitude) {
+  return [amplitude](double t) { return t < 0.5 ? 0.0 : amplitude; };
 }
 
 // The default plant's command to position in SI (102.6 m/s^3/V over the valve's pair and the
@@ -134,6 +150,37 @@ TEST(NoisyRecords, TimeDomainFitsOfNoisyOffsetRecordsGiveThePlant) {
     // As good as the true plant's own fit, to half a point: the noise is all that is left.
     const double true_fit = FitPercent(r.y, SimulateFromEstimatedStart(c.plant, r).y);
     EXPECT_GT(fit.mean_fit_percent(), true_fit - 0.5);
+  }
+}
+
+// A multisine logged with 0.5 to 2 % noise on the command and the position is periodic: the
+// frequency path takes it (1 % input noise sent it to the time-domain start before, whose
+// model then depended on the start being right). A step, a sweep and a random log, with the
+// same noise, are not.
+TEST(NoisyRecords, PeriodicityIsJudgedWithTheRecordsNoise) {
+  for (const auto& [input_noise, output_noise] :
+       std::vector<std::pair<double, double>>{{0.005, 0.005}, {0.01, 0.02}, {0.02, 0.02}}) {
+    SCOPED_TRACE(::testing::Message() << "noise " << input_noise << " / " << output_noise);
+    const IoRecord r =
+        Logged(OpenLoop(), Multisine(1.0), 20.0, {input_noise, output_noise, 0.05, 0.01, 8});
+    const double skip_s = SkipFor(r, std::nullopt);
+    const Linearity lin = AnalyzeLinearity(r, ExcitedFrequencies(r, skip_s), skip_s);
+    ASSERT_TRUE(lin.defined) << lin.why_undefined;
+    EXPECT_NEAR(lin.period_s, 2.0, 1e-6);
+    const IdentifyResult fit = Identify({r}, IdentifyOptions{{3, 0, true}});
+    EXPECT_FALSE(fit.time_domain) << fit.time_domain_reason;
+    ExpectPlant(fit.model, OpenLoop(), 0.03);
+  }
+  const std::vector<std::pair<const char*, std::function<double(double)>>> aperiodic = {
+      {"step", Step(1.0)}, {"chirp", Chirp(1.0)}, {"random steps", RandomSteps(1.0, 9)}};
+  for (const auto& [name, input] : aperiodic) {
+    SCOPED_TRACE(name);
+    const IoRecord r = Logged(OpenLoop(), input, 20.0, {0.02, 0.02, 0.05, 0.01, 10});
+    const double skip_s = SkipFor(r, std::nullopt);
+    EXPECT_FALSE(AnalyzeLinearity(r, ExcitedFrequencies(r, skip_s), skip_s).defined);
+    const IdentifyResult fit = Identify({r}, IdentifyOptions{{3, 0, true}});
+    EXPECT_TRUE(fit.time_domain);
+    EXPECT_THAT(fit.time_domain_reason, HasSubstr("not periodic"));
   }
 }
 
