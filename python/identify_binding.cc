@@ -61,9 +61,12 @@ py::dict Run(const std::vector<IoRecord>& records, const std::optional<IoRecord>
     result = Identify(records, options);
     model = result.model.Normalized();
     if (validation) validation_report = ValidateOn(model, *validation, options);
-    warnings = CheckModel(
-        model, options.structure, result.mean_fit_percent(),
-        validation_report ? std::optional<double>(validation_report->fit_percent) : std::nullopt);
+    warnings = result.warnings;
+    for (std::string& w :
+         CheckModel(model, options.structure, result.mean_fit_percent(),
+                    validation_report ? std::optional<double>(validation_report->fit_percent)
+                                      : std::nullopt))
+      warnings.push_back(std::move(w));
   }
   py::dict d;
   d["num"] = ToArray(model.num().coefficients());

@@ -311,7 +311,9 @@ int Run(const IdentifyCliOptions& o) {
   if (validation) validation_report = ValidateOn(model, *validation, options);
   const std::optional<double> validation_fit =
       validation_report ? std::optional<double>(validation_report->fit_percent) : std::nullopt;
-  std::vector<std::string> warnings = CheckModel(model, options.structure, fit, validation_fit);
+  std::vector<std::string> warnings = result.warnings;
+  for (std::string& w : CheckModel(model, options.structure, fit, validation_fit))
+    warnings.push_back(std::move(w));
   if (o.skip_s && result.time_domain)
     warnings.push_back(
         "--skip-s applies to the frequency estimates only; the time-domain fit used every sample "

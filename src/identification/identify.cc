@@ -217,9 +217,35 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   }
   result.model = oe.model;
   result.output_error_iterations = oe.iterations;
+  if (result.time_domain)
+    if (auto w = StartDisagreement(detrended, result.frequency_fit, result.model))
+      result.warnings.push_back(*w);
   for (std::size_t i = 0; i < detrended.size(); ++i)
     result.records.push_back(Report(result.model, detrended[i], removed[i], linearity[i]));
   return result;
+}
+
+std::optional<std::string> StartDisagreement(const std::vector<IoRecord>& records,
+                                             const TransferFunction& start,
+                                             const TransferFunction& fit) {
+  // SRIVC's instruments make its estimate consistent under noise, and the output-error fit then
+  // only polishes it: a fit whose response to a record moved further from the start's was not
+  // refined from the optimum's neighbourhood (too little excitation for the structure, or what
+  // the start does not model), and its minimum may be any.
+  constexpr double kDisagreementPercent = 10.0;
+  for (const IoRecord& r : records) {
+    const std::vector<double> y_fit = SimulateFromEstimatedStart(fit, r).y;
+    const std::vector<double> y_start = SimulateFromEstimatedStart(start, r).y;
+    const double differ_percent = 100.0 - FitPercent(y_fit, y_start);
+    if (!(differ_percent <= kDisagreementPercent))
+      return fmt::format(
+          "{}: the time-domain start (SRIVC) and the output-error fit disagree (their responses "
+          "differ by {:.3g} % of the fit's spread): the record does not pin the model down, so it "
+          "may be a wrong one however well it fits; check it on another record (--validate), "
+          "with fewer parameters, or with --method frequency on a periodic record",
+          r.name, differ_percent);
+  }
+  return std::nullopt;
 }
 
 RecordReport ValidateOn(const TransferFunction& model, IoRecord r, const IdentifyOptions& o) {

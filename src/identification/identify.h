@@ -65,6 +65,10 @@ struct IdentifyResult {
   std::vector<FrfPoint> frf;          ///< every record's lines, by frequency
   std::vector<RecordReport> records;  ///< per estimation record, in order
   int output_error_iterations = 0;
+  /// What the fit itself found doubtful, one sentence each: on the time-domain path, a start
+  /// (SRIVC) whose response to a record the output-error fit moved far from (an estimate the
+  /// records did not pin down, refined into whatever minimum was nearest).
+  std::vector<std::string> warnings;
   int delay_samples = 0;  ///< the input's dead time the model is fitted with
   double delay_s = 0.0;   ///< the same in seconds: the model is model(s) e^{-s delay_s}
   double mean_fit_percent() const;
@@ -77,6 +81,14 @@ struct IdentifyResult {
 /// @throws std::invalid_argument when the records excite too few frequencies for the structure,
 ///         or a line lies above a record's Nyquist frequency.
 IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOptions& o);
+
+/// On the time-domain path, a warning when the output-error fit's response to a record differs
+/// from its start's by more than 10 % of the fit's spread: SRIVC's estimate is consistent under
+/// noise and the fit only polishes it, so a fit that moved far from it found a minimum the
+/// records do not pin down. nullopt when they agree.
+std::optional<std::string> StartDisagreement(const std::vector<IoRecord>& records,
+                                             const TransferFunction& start,
+                                             const TransferFunction& fit);
 
 /// The model on a record it was not fitted to: detrended as the estimation records, its input
 /// delayed by o.delay_s (set it to the fit's delay_s), simulated from its estimated start.

@@ -150,6 +150,7 @@ TEST(NoisyRecords, TimeDomainFitsOfNoisyOffsetRecordsGiveThePlant) {
     // As good as the true plant's own fit, to half a point: the noise is all that is left.
     const double true_fit = FitPercent(r.y, SimulateFromEstimatedStart(c.plant, r).y);
     EXPECT_GT(fit.mean_fit_percent(), true_fit - 0.5);
+    EXPECT_TRUE(fit.warnings.empty()) << fit.warnings.front();
   }
 }
 
@@ -182,6 +183,21 @@ TEST(NoisyRecords, PeriodicityIsJudgedWithTheRecordsNoise) {
     EXPECT_TRUE(fit.time_domain);
     EXPECT_THAT(fit.time_domain_reason, HasSubstr("not periodic"));
   }
+}
+
+// A fit that ends far from its time-domain start is warned about, not printed as a good model:
+// the negative-gain model the output-error fit reached from the old start's estimate of an
+// open-loop record with a 0.05 V offset (41 % fit) against the true plant, and the true plant
+// against itself.
+TEST(NoisyRecords, AFitFarFromItsTimeDomainStartIsWarned) {
+  const IoRecord r = Logged(OpenLoop(), RandomSteps(1.0, 5), 20.0, {0.01, 0.02, 0.05, 0.01, 3});
+  const TransferFunction wrong(Polynomial({-0.465}), Polynomial({1.0, 0.0, 2.01, 0.0}));
+  const std::optional<std::string> w = StartDisagreement({r}, OpenLoop(), wrong);
+  ASSERT_TRUE(w.has_value());
+  EXPECT_THAT(*w, HasSubstr("rig.csv: the time-domain start (SRIVC) and the output-error fit "
+                            "disagree"));
+  EXPECT_FALSE(StartDisagreement({r}, wrong, wrong).has_value());
+  EXPECT_FALSE(StartDisagreement({r}, OpenLoop(), OpenLoop()).has_value());
 }
 
 }  // namespace
