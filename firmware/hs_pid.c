@@ -28,13 +28,6 @@
  * ~x = -x - 1 >= 0 and ~(~x >> n) = -floor((-x - 1) / 2^n) - 1 = floor(x / 2^n)). */
 static inline int32_t hs_asr(int32_t x, uint8_t n) { return x >= 0 ? (x >> n) : ~(~x >> n); }
 
-/* x / 2^n rounded toward zero (magnitude truncation), for |x| < 2^31: the velocity filter's
- * rounding. Rounded to nearest, a filter with no input keeps |v| <= 2^11 / (4096 - a) forever
- * (a v / 4096 rounds back to v: a dead band of 10 Q8 counts at a = 3896, whose constant D term
- * stalled a PD 0.35 mm short where the float law came within 0.05 mm); truncated, |v| shrinks
- * every step until it is 0. */
-static inline int32_t hs_trunc(int32_t x, uint8_t n) { return x >= 0 ? (x >> n) : -((-x) >> n); }
-
 /* x * 2^n, for any sign of x, the product within int32_t: the bits shifted as unsigned (a signed
  * left shift of a negative value is undefined) and read back as two's complement (conversion of
  * an unsigned value above INT32_MAX is implementation-defined in C99 6.3.1.3; gcc, clang, avr-gcc
@@ -57,6 +50,7 @@ void hs_pid_reset(HS_PID_DATA hs_pid_state* s) {
   s->y_prev = 0;
   s->v_q8 = 0;
   s->i_q18 = 0;
+  s->v_rem_q20 = 0;
 }
 
 void hs_pid_init(HS_PID_DATA hs_pid_state* s) { hs_pid_reset(s); }
@@ -79,17 +73,33 @@ int16_t hs_pid_step(const HS_PID_DATA hs_pid_config* c, HS_PID_DATA hs_pid_state
      * hs_shl does). Up to 11 bits (k = 0) dy fits 16 bits and dy 2^20 is (dy 2^4 mod 2^16) 2^16:
      * a shift by 16 is a move of bytes, where an 8-bit core loops over a shift by a count. */
     int32_t filtered;
+    int16_t rem_q20;
     if (k == 0) {
       const int16_t dy = (int16_t)(y - s->y_prev);
       filtered = (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - hs_shl(dy, 8)) +
-                           ((uint32_t)(uint16_t)((uint16_t)dy << 4) << 16));
+                           ((uint32_t)(uint16_t)((uint16_t)dy << 4) << 16) +
+                           (uint32_t)(int32_t)s->v_rem_q20);
     } else {
       const int32_t dy = (int32_t)y - (int32_t)s->y_prev;
       filtered = (int32_t)((uint32_t)HS_MUL_S16_S32(c->a_q12, v_q8 - hs_shl(dy, (uint8_t)(8 - k))) +
-                           ((uint32_t)dy << (20 - k)));
+                           ((uint32_t)dy << (20 - k)) + (uint32_t)(int32_t)s->v_rem_q20);
     }
-    v_q8 = hs_clamp(hs_trunc(filtered, 12), -HS_V_MAX_Q8, HS_V_MAX_Q8);
+    /* Rounded to Q8, the rest carried into the next step (error feedback): the velocity stays
+     * within one Q8 count of the exact filter's for any pole, and decays to 0 with no input.
+     * Rounded alone, a v / 4096 rounds back to v once |v| <= 2^11 / (4096 - a): a dead band (10
+     * Q8 counts at a = 3896) whose constant D term stalled a PD 0.35 mm short of its target. */
+    v_q8 = hs_asr(filtered + 2048, 12);
+    /* filtered + 2048 = 2^12 v_q8 + m with 0 <= m < 2^12: m is its low 12 bits, a 16-bit sum. */
+    rem_q20 = (int16_t)(((uint16_t)filtered + 2048u) & 0x0FFFu) - 2048;
+    if (v_q8 > HS_V_MAX_Q8) {
+      v_q8 = HS_V_MAX_Q8;
+      rem_q20 = 0;
+    } else if (v_q8 < -HS_V_MAX_Q8) {
+      v_q8 = -HS_V_MAX_Q8;
+      rem_q20 = 0;
+    }
     s->v_q8 = v_q8;
+    s->v_rem_q20 = rem_q20;
   }
   s->started = 1;
   s->y_prev = y;

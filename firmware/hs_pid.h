@@ -21,13 +21,11 @@
  * Scaling and overflow, for k = 0 (inputs clamped to 0 .. 2047, so |e|, |dy| <= 2047;
  * out_max <= 2047):
  *   a_q12 v_q8 + (4096 - a_q12) dy 2^8   a convex combination scaled by 2^12 of |v_q8| <= 2^16
- *                                        and |dy 2^8| <= 524032: at most 4096 * 524032
- *                                        = 2146435072 < 2^31 - 1 (the step forms it as
- *                                        a_q12 (v_q8 - dy 2^8) + dy 2^20, one product, whose
- *                                        terms may leave int32: modulo 2^32), then divides it by
- *                                        2^12 rounding toward zero, so that with no input |v_q8|
- *                                        falls to 0 (rounded to nearest it would stay at up to
- *                                        2^11 / (4096 - a_q12): a dead band)
+ *    + v_rem_q20                         and |dy 2^8| <= 524032: at most 4096 * 524032
+ *                                        = 2146435072, + 2048 of carried remainder + 2048 to
+ *                                        round, < 2^31 - 1 (the step forms it as
+ *                                        a_q12 (v_q8 - dy 2^8) + dy 2^20 + v_rem_q20, one
+ *                                        product, whose terms may leave int32: modulo 2^32)
  *   kp_q8 e                              <= 32768 * 2047 < 2^26
  *   kd_q4 v_q8                           within [-32768 * 65535, 32767 * 65535]
  *                                        = [-2147450880, 2147385345], inside int32
@@ -39,14 +37,15 @@
  * < 2^(11 + k) <= 65536 in Qk, and the bounds are the same ones in Qk:
  *   dy 2^(8 - k)                         |.| <= (2^(11 + k) - 1) 2^(8 - k) <= 524280 (k = 5),
  *                                        the Q8 velocity step (exact: k <= 8); the filter's
- *                                        convex combination is at most 4096 * 524280
- *                                        = 2147450880 < 2^31 - 1
+ *                                        convex combination is at most 4096 * 524280 + 4096
+ *                                        = 2147454976 < 2^31 - 1
  *   kp_q8 e                              <= 32768 * 65535 = 2147450880 < 2^31 - 1 in Q(8 + k),
  *                                        shifted by k to Q8: |kp_q8 e / 2^k| < 2^26 as above
  *   ki_q18 e                             likewise in Q(18 + k), shifted by k to Q18
- * Shifts of negative values round toward minus infinity (hs_asr), the velocity filter's toward
- * zero (hs_trunc), as the 64-bit reference of the tests does, the same on every compiler,
- * whatever it does with >> on a negative int.
+ * The filtered velocity is rounded to Q8 and its remainder (|.| <= 2048 in Q20) carried into the
+ * next step: it stays within one Q8 count of the exact filter's and has no dead band at rest.
+ * Shifts of negative values round toward minus infinity (hs_asr), as the 64-bit reference of the
+ * tests does, the same on every compiler, whatever it does with >> on a negative int.
  */
 #ifndef HS_PID_H
 #define HS_PID_H
@@ -81,6 +80,7 @@ typedef struct {
   uint16_t y_prev;
   int32_t v_q8;
   int32_t i_q18;
+  int16_t v_rem_q20; /* what rounding v_q8 left, Q20, -2048 .. 2047: carried into the next step */
 } hs_pid_state;
 
 /* Clears the state: the first step takes no derivative. */

@@ -188,9 +188,9 @@ for m in re.finditer(r'^([0-9a-f]{4}):  ((?:[0-9a-f]{2} ){16})', dump, re.M):
         ram[int(m.group(1), 16) + i] = int(x, 16)
 word = lambda a: ram[a] | ram[a + 1] << 8
 # hs_servo: config (11 bytes: five int16, input_frac_bits), state (started 1, y_prev 2, v_q8 4,
-# i_q18 4), pending[1] (2), next (1), samples (2), last_measured (2): SDCC packs structs
-# without padding.
-samples, measured = word(servo + 25), word(servo + 27)
+# i_q18 4, v_rem_q20 2), pending[1] (2), next (1), samples (2), last_measured (2): SDCC packs
+# structs without padding.
+samples, measured = word(servo + 27), word(servo + 29)
 writes, cycle = [], None  # (cycle, value, register), from each instruction's "Wrote:" lines
 for line in log.split('\n'):
     m = re.match(r'(0x[0-9A-F]+) ', line)

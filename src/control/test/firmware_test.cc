@@ -19,13 +19,11 @@ namespace hydroservo {
 namespace {
 
 // The firmware's arithmetic in 64 bits, written from its documented formats: floor division for
-// the shifts (truncation toward zero for the velocity filter's), saturation where the firmware
-// stores.
+// the shifts, the velocity filter's remainder carried, saturation where the firmware stores.
 struct Reference {
   bool started = false;
-  int64_t y_prev = 0, v_q8 = 0, i_q18 = 0;
+  int64_t y_prev = 0, v_q8 = 0, i_q18 = 0, rem_q20 = 0;
   static int64_t FloorDiv(int64_t x, int64_t d) { return x >= 0 ? x / d : -((-x + d - 1) / d); }
-  static int64_t TruncDiv(int64_t x, int64_t d) { return x / d; }  // C++ rounds toward zero
   static int64_t Clamp(int64_t x, int64_t lo, int64_t hi) { return std::min(std::max(x, lo), hi); }
   // Inputs in Qk of 11-bit counts (k = input_frac_bits): each product with them is divided by
   // 2^k, the velocity's step is dy 2^(8 - k).
@@ -35,9 +33,13 @@ struct Reference {
     r = Clamp(r, 0, 2048 * scale - 1);
     y = Clamp(y, 0, 2048 * scale - 1);
     const int64_t e = r - y, out_max_q8 = c.out_max * 256;
-    if (started)
-      v_q8 = Clamp(TruncDiv(c.a_q12 * v_q8 + (4096 - c.a_q12) * (y - y_prev) * (256 / scale), 4096),
-                   -65535, 65535);
+    if (started) {
+      // Rounded to Q8, the remainder carried into the next step; none once saturated.
+      const int64_t f = c.a_q12 * v_q8 + (4096 - c.a_q12) * (y - y_prev) * (256 / scale) + rem_q20;
+      v_q8 = FloorDiv(f + 2048, 4096);
+      rem_q20 = f - 4096 * v_q8;
+      if (v_q8 != Clamp(v_q8, -65535, 65535)) v_q8 = Clamp(v_q8, -65535, 65535), rem_q20 = 0;
+    }
     started = true;
     y_prev = y;
     int64_t u = Clamp(FloorDiv(c.kp_q8 * e, scale) - FloorDiv(c.kd_q4 * v_q8, 16), -4 * out_max_q8,
@@ -72,6 +74,7 @@ TEST(Firmware, BitExactWithTheReferenceOverLongRandomSequences) {
                 ref.Step(gains.config, r, y))
           << "step " << k;
       ASSERT_EQ(s.v_q8, ref.v_q8);
+      ASSERT_EQ(s.v_rem_q20, ref.rem_q20);
       ASSERT_EQ(s.i_q18, ref.i_q18);
     }
   }
@@ -103,6 +106,7 @@ TEST(Firmware, BitExactWithTheReferenceForEveryAdcWidthUpToSixteenBits) {
                 ref.Step(g.config, r, y))
           << bits << " bits, step " << k;
       ASSERT_EQ(s.v_q8, ref.v_q8);
+      ASSERT_EQ(s.v_rem_q20, ref.rem_q20);
       ASSERT_EQ(s.i_q18, ref.i_q18);
     }
   }
@@ -110,9 +114,10 @@ TEST(Firmware, BitExactWithTheReferenceForEveryAdcWidthUpToSixteenBits) {
 
 // The widest input (16 bits, k = 5) at the extreme gains and states: every dy with every
 // reference at the ends and the middle, and every reference with the extreme dy.
-// The velocity filter with no input decays to zero whatever its pole. Rounded to nearest, a v /
-// 4096 rounds back to v once |v| <= 2^11 / (4096 - a): at a = 3896 (4 kHz, tau 5 ms) a one-count
-// move left v_q8 at 10 for good, a constant D term that stalled a PD short of its target.
+// The velocity filter with no input decays to zero whatever its pole. Rounded to nearest with no
+// remainder carried, a v / 4096 rounds back to v once |v| <= 2^11 / (4096 - a): at a = 3896
+// (4 kHz, tau 5 ms) a one-count move left v_q8 at 10 for good, a constant D term that stalled a
+// PD short of its target.
 TEST(Firmware, TheVelocityFilterHasNoDeadBand) {
   for (int16_t a_q12 : {0, 2048, 3896, 4000, 4095}) {
     for (int dy : {1, -1, 40, -40}) {
@@ -141,13 +146,15 @@ TEST(Firmware, NoOverflowForSixteenBitInputsAtTheExtremeGainsAndStates) {
     const auto check = [&](int64_t v0, int dy, int r) {
       const int y_prev = dy >= 0 ? 0 : top, y = y_prev + dy;
       const int64_t i0 = (r % 2 == 0) ? i_max : -i_max;
+      const int16_t rem0 = dy % 2 == 0 ? -2048 : 2047;  // the carried remainder's extremes
       hs_pid_state s{1, static_cast<uint16_t>(y_prev), static_cast<int32_t>(v0),
-                     static_cast<int32_t>(i0)};
-      Reference ref{true, y_prev, v0, i0};
+                     static_cast<int32_t>(i0), rem0};
+      Reference ref{true, y_prev, v0, i0, rem0};
       ASSERT_EQ(hs_pid_step(&c, &s, static_cast<uint16_t>(r), static_cast<uint16_t>(y)),
                 ref.Step(c, r, y))
           << dy << " " << r;
       ASSERT_EQ(s.v_q8, ref.v_q8);
+      ASSERT_EQ(s.v_rem_q20, ref.rem_q20);
       ASSERT_EQ(s.i_q18, ref.i_q18);
     };
     for (int64_t v0 : {-65535, 0, 65535}) {
@@ -173,12 +180,15 @@ TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
         const int y_prev = dy >= 0 ? 0 : 2047, y = y_prev + dy;
         for (int r = 0; r <= 2047; ++r) {
           const int64_t i0 = (r % 2 == 0) ? i_max : -i_max;
+          const int16_t rem0 = dy % 2 == 0 ? -2048 : 2047;  // the carried remainder's extremes
           hs_pid_state s{1, static_cast<uint16_t>(y_prev), static_cast<int32_t>(v0),
-                         static_cast<int32_t>(i0)};
-          Reference ref{true, y_prev, v0, i0};
+                         static_cast<int32_t>(i0), rem0};
+          Reference ref{true, y_prev, v0, i0, rem0};
           ASSERT_EQ(hs_pid_step(&c, &s, static_cast<uint16_t>(r), static_cast<uint16_t>(y)),
                     ref.Step(c, r, y));
           ASSERT_EQ(s.v_q8, ref.v_q8);
+          ASSERT_EQ(s.v_rem_q20, ref.rem_q20);
+          ASSERT_EQ(s.v_rem_q20, ref.rem_q20);
           ASSERT_EQ(s.i_q18, ref.i_q18);
         }
       }
@@ -188,17 +198,17 @@ TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
 
 TEST(Firmware, StaysWithinItsQuantizationOfTheFloatingPointController) {
   // The float PD on the same counts, without PWM rounding or delay. The difference is the output's
-  // rounding (half a count) and the filter's truncation toward zero carried through it: under
-  // 1/256 count per sample, over (1 - a), times Kd in counts (twice what rounding to nearest would
-  // leave while moving, the price of no dead band at rest).
+  // rounding (half a count) and the filtered velocity's: with its remainder carried it stays
+  // within one Q8 count (1/256 count per sample) of the exact filter's, times Kd in counts. (The
+  // remainder is within 2048 in Q20, and the carried state's error e' = (a e + r (4096 - a)) /
+  // 4096 stays within it too.)
   MicrocontrollerPdOptions o;
   o.delay_samples = 0;
   o.dac_bits = 0;
   const FirmwareGains g =
       ConvertGains(o.kp_v_per_m, 0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s, kPaper);
-  const double a = g.config.a_q12 / 4096.0;
   const double kd_counts = g.config.kd_q4 / 16.0;
-  const double bound_counts = 0.5 + kd_counts * (1.0 / 256.0) / (1.0 - a) + 1e-3;
+  const double bound_counts = 0.5 + kd_counts / 256.0 + 1e-3;
   SampledLaw fs(AsLaw(o), nullptr, 5e6);
   hs_pid_state s;
   hs_pid_init(&s);
