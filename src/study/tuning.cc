@@ -235,6 +235,8 @@ struct Problem {
   double half_stroke_m = 0.0;
   int evaluations = 0;
   double best = std::numeric_limits<double>::infinity();
+  double best_feasible_objective = std::numeric_limits<double>::infinity();
+  std::vector<double> best_feasible_x;  // empty until a point meets both floors
 
   std::vector<double> GainsAt(const std::vector<double>& x) const {
     std::vector<double> g(start_gains.size());
@@ -336,24 +338,40 @@ struct Problem {
   }
 };
 
-double ObjectiveThunk(const std::vector<double>& x, std::vector<double>&, void* data) {
-  auto* p = static_cast<Problem*>(data);
-  return p->Objective(p->GainsAt(x));
-}
-
 // Margin floor minus the smallest margin over the models (<= 0 when met).
 template <bool phase>
-double MarginConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
-  auto* p = static_cast<Problem*>(data);
+double MarginShortfall(const Problem& p, const std::vector<double>& x) {
   double worst = -std::numeric_limits<double>::infinity();
-  for (const LoopCheck& c : p->Checks(p->GainsAt(x))) {
+  for (const LoopCheck& c : p.Checks(p.GainsAt(x))) {
     // An unstable closed loop violates both, by more than any margin of -1 would.
     const double gm = c.closed_loop_stable ? c.margins.gain_margin_db() : -1.0;
     const double pm = c.closed_loop_stable ? c.margins.phase_margin_deg() : -1.0;
-    worst = std::max(worst, phase ? p->options->min_phase_margin_deg - std::min(pm, 180.0)
-                                  : p->options->min_gain_margin_db - std::min(gm, 100.0));
+    worst = std::max(worst, phase ? p.options->min_phase_margin_deg - std::min(pm, 180.0)
+                                  : p.options->min_gain_margin_db - std::min(gm, 100.0));
   }
   return worst;
+}
+
+bool MeetsTheFloors(const Problem& p, const std::vector<double>& x) {
+  return MarginShortfall<false>(p, x) <= kMarginToleranceDbOrDeg &&
+         MarginShortfall<true>(p, x) <= kMarginToleranceDbOrDeg;
+}
+
+// COBYLA's last point may lie just outside a floor when the evaluation limit stops it: the best
+// point that met them is kept beside it.
+double ObjectiveThunk(const std::vector<double>& x, std::vector<double>&, void* data) {
+  auto* p = static_cast<Problem*>(data);
+  const double j = p->Objective(p->GainsAt(x));
+  if (j < p->best_feasible_objective && MeetsTheFloors(*p, x)) {
+    p->best_feasible_objective = j;
+    p->best_feasible_x = x;
+  }
+  return j;
+}
+
+template <bool phase>
+double MarginConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
+  return MarginShortfall<phase>(*static_cast<const Problem*>(data), x);
 }
 
 // The largest log factor over `start` that the firmware's format holds for gain `index` (Kp 0,
@@ -651,6 +669,7 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   std::vector<double> x(n, 0.0);
   const double start_objective = p.force ? 1.0 : 2.0;
   double best = start_objective;
+  if (MeetsTheFloors(p, x)) p.best_feasible_objective = start_objective, p.best_feasible_x = x;
   bool limit_reached = false;
   try {
     const nlopt::result status = opt.optimize(x, best);
@@ -658,6 +677,12 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
     r.message = limit_reached ? "the evaluation limit was reached" : "the search converged";
   } catch (const std::exception& e) {
     r.message = fmt::format("the search stopped: {}", e.what());
+  }
+  if (!p.best_feasible_x.empty() && (!MeetsTheFloors(p, x) || p.best_feasible_objective < best)) {
+    x = p.best_feasible_x;
+    best = p.best_feasible_objective;
+    if (limit_reached)
+      r.message = "the evaluation limit was reached; the best point within the floors is kept";
   }
   const std::vector<double> g = p.GainsAt(x);
   r.loop = o.loop;
