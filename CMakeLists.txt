@@ -48,7 +48,17 @@ if(HYDROSERVO_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 if(HYDROSERVO_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # -O1, as the sanitizers' documentation advises: Eigen and the solvers at -O0 ran the tests 10 to
+  # 40 times slower than Release, most of CI's time. Assertions stay on (a Debug build has no
+  # NDEBUG).
+  add_compile_options(-O1 -fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  # GCC 12 at -O1 with the sanitizers flags libstdc++'s own std::regex internals (std::function in
+  # _StateT) as maybe uninitialized, a known false positive (GCC bug 105562); the Release build
+  # keeps the warning for our code.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -271,6 +281,9 @@ if(HYDROSERVO_BUILD_TESTS)
   # The command line as a user runs it: exit codes, messages, output files.
   add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
                             $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+  # The longest test: started first, so that it runs beside the others, when ctest has no times
+  # of an earlier run to order by.
+  set_tests_properties(cli PROPERTIES COST 1000)
   # README's layout: no folder includes one above it.
   add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/layering_test.sh
                                  ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -12,19 +12,39 @@ seconds=${1:-60}
 CC=clang CXX=clang++ cmake -S . -B build/fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DHYDROSERVO_FUZZ=ON -DHYDROSERVO_BUILD_TESTS=OFF -DHYDROSERVO_BUILD_BENCH=OFF >/dev/null
 cmake --build build/fuzz -j "$(nproc)" --target fuzz_scenario fuzz_ranges fuzz_csv
-passed=0
-for name in scenario ranges csv; do
-  harness="$PWD/build/fuzz/fuzz_$name"
-  corpus="$PWD/fuzz/corpus/$name"
+# Each harness on a core of its own, as many at once as there are cores: the same fuzzing time
+# each, in a third less wall time on two cores.
+fuzz_one() {  # fuzz_one NAME: replays, then fuzzes; its report in build/fuzz/NAME.report
+  local name=$1 harness="$PWD/build/fuzz/fuzz_$1" corpus="$PWD/fuzz/corpus/$1" scratch
   scratch=$(mktemp -d)
   cp "$corpus"/* "$scratch"/
-  echo "== fuzz_$name: replaying $(ls "$corpus" | wc -l) corpus inputs, then ${seconds} s of fuzzing"
-  (cd "$scratch" && "$harness" -runs=0 "$corpus" >replay.log 2>&1) ||
-    { tail -n 30 "$scratch/replay.log"; echo "FAILED: fuzz_$name on its corpus"; exit 1; }
-  (cd "$scratch" && "$harness" -max_total_time="$seconds" -print_final_stats=1 . >fuzz.log 2>&1) ||
-    { tail -n 40 "$scratch/fuzz.log"; echo "FAILED: fuzz_$name; the input is $scratch/crash-*"; exit 1; }
-  grep -E "^stat::number_of_executed_units" "$scratch/fuzz.log" || true
+  {
+    echo "== fuzz_$name: replaying $(ls "$corpus" | wc -l) corpus inputs, then ${seconds} s of fuzzing"
+    if ! (cd "$scratch" && "$harness" -runs=0 "$corpus" >replay.log 2>&1); then
+      tail -n 30 "$scratch/replay.log"
+      echo "FAILED: fuzz_$name on its corpus"
+      return 1
+    fi
+    if ! (cd "$scratch" && "$harness" -max_total_time="$seconds" -print_final_stats=1 . >fuzz.log 2>&1); then
+      tail -n 40 "$scratch/fuzz.log"
+      echo "FAILED: fuzz_$name; the input is $scratch/crash-*"
+      return 1
+    fi
+    grep -E "^stat::number_of_executed_units" "$scratch/fuzz.log" || true
+  } >"build/fuzz/$name.report"
   rm -rf "$scratch"
-  passed=$((passed + 1))
+}
+names=(scenario ranges csv)
+for name in "${names[@]}"; do
+  while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
+  (if fuzz_one "$name"; then echo 0; else echo 1; fi >"build/fuzz/$name.status") &
 done
-echo "fuzz: $passed passed, 0 failed"
+wait
+passed=0
+failed=0
+for name in "${names[@]}"; do
+  cat "build/fuzz/$name.report"
+  if [ "$(cat "build/fuzz/$name.status")" = 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+done
+echo "fuzz: $passed passed, $failed failed"
+[ "$failed" -eq 0 ]
