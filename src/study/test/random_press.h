@@ -13,6 +13,23 @@
 
 namespace hydroservo::random_press {
 
+/// The loop's design quantities the generator derived, for a controller drawn on the same press
+/// (random_loop.h).
+struct LoopDesign {
+  bool two_chamber;
+  double kp_v_per_m;          ///< crossover at w_c for the valve and cylinder's K_v / s
+  double crossover_rad_s;     ///< w_c
+  double valve_rad_s;         ///< w_e
+  double hydraulic_rad_s;     ///< w_h of the oil column at mid-stroke
+  double flow_per_volt_m3_s;  ///< the valve's flow gain per volt of command about centre
+  double area_m2;             ///< the cap side's (both sides' on the paper's plant)
+  double volume_m3;           ///< one chamber's at mid-stroke
+  double mass_kg;
+  double bulk_modulus_pa;
+  double sample_period_s;
+  int dac_bits;
+};
+
 /// What the generator drew, in a press engineer's terms, for the failure message.
 struct PressDraw {
   std::uint64_t seed;
@@ -21,6 +38,7 @@ struct PressDraw {
   /// The output step the oil and energy balances integrate on (balances.h), finer than the
   /// scenario's.
   double balance_step_s = 0.0;
+  LoopDesign design;
 };
 
 /// One press from `seed`: bore 20-200 mm, rod ratio 0.3-0.8 (two-chamber), stroke 50 mm-2 m,
@@ -150,7 +168,12 @@ inline PressDraw RandomPress(std::uint64_t seed) {
 
   // A fifth of a radian of the valve and of the oil column: the trapezoid errs by (h w)^2 / 12 of
   // a mode's swing.
-  PressDraw d{seed, "", s, std::min(s.output_step_s, 0.2 / std::max(w_e, w_h))};
+  PressDraw d{seed,
+              "",
+              s,
+              std::min(s.output_step_s, 0.2 / std::max(w_e, w_h)),
+              {two_chamber, kp_v_per_m, w_c, w_e, w_h, flow_gain * k_u, area_m2, volume_m3, mass_kg,
+               beta, period_s, dac_bits}};
   d.summary = std::string(two_chamber ? "two_chamber" : "load_pressure") + ", bore " +
               std::to_string(bore_m * 1e3) + " mm, rod ratio " + std::to_string(rod_ratio) +
               ", stroke " + std::to_string(2e3 * half_stroke_m) + " mm, supply " +

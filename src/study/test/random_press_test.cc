@@ -22,6 +22,7 @@
 #include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
 #include "study/test/balances.h"
+#include "study/test/random_loop.h"
 #include "study/test/random_press.h"
 
 namespace hydroservo {
@@ -58,8 +59,11 @@ double AdcCount(const Scenario& s) {
 // v_max sqrt(4 beta m / V_t) (with the spool near centre a decelerating mass drives P_L past P_s,
 // as on a real press: 3555 kg drove it 2.1 kPa past a 6.3 MPa supply).
 void ExpectPhysical(const SignalLog& log, const Scenario& s, const std::string& replay) {
-  for (const std::string& name : log.names())
+  for (const std::string& name : log.names()) {
+    // A press cycle follows its own setpoints after the approach: its reference column is NaN.
+    if (name == "reference_m" && std::holds_alternative<PressCycleOptions>(s.controller)) continue;
     for (double v : log.Column(name)) ASSERT_TRUE(std::isfinite(v)) << name << "\n" << replay;
+  }
   double v_max = 0.0;
   for (double v : log.Column("velocity_m_s")) v_max = std::max(v_max, std::abs(v));
   if (const PlantParameters* p = s.paper_plant()) {
@@ -98,6 +102,20 @@ void ExpectMetricsAgreeWithTheSignals(const SignalLog& log, const Scenario& s, c
   }
 }
 
+// The samples the solvers are compared over: a press cycle's up to the tool's lift-off, the whole
+// run for another loop. The cycle's return may end hunting about its target in a PWM count's dead
+// band or a sustained swing (seed 25177's 8-bit PWM, 0.36 mm; seed 25388's position PD, 15 mm at
+// 1.7 Hz, loops drawn again), whose phase the solvers' differences of 1e-9 m move by millimetres.
+std::size_t CompareUntil(const SignalLog& log, const Scenario& s) {
+  const auto x = log.Column("position_m");
+  if (!std::holds_alternative<PressCycleOptions>(s.controller)) return x.size();
+  const auto f = log.Column("external_force_n");
+  std::size_t last = x.size();
+  for (std::size_t i = 0; i < f.size(); ++i)
+    if (f[i] > 0.0) last = i + 1;
+  return last;
+}
+
 // dopri5 (auto's choice) against rk4 at a step small enough to be a reference: the positions
 // agree at every output instant within two ADC counts (a count flipped by 1e-9 m moves one
 // sample's command) and 1e-4 of the half stroke. The default tolerances (rtol 1e-6) bound each
@@ -117,9 +135,15 @@ bool ExpectSolversAgree(const SignalLog& adaptive, Scenario s, const std::string
     }
     const auto a = adaptive.Column("position_m"), b = fixed.Column("position_m");
     EXPECT_EQ(a.size(), b.size()) << replay;
-    const double tol_m = 2.0 * AdcCount(s) + 1e-4 * HalfStroke(s);
+    double tol_m = 2.0 * AdcCount(s) + 1e-4 * HalfStroke(s);
+    // A state feedback's pressure ADC flips a count as the position's does: Kpl / Kx of it.
+    if (const auto* c = std::get_if<MicrocontrollerLawOptions>(&s.controller);
+        c && c->law.kind == LawKind::kStateFeedback)
+      tol_m += 2.0 * 2.0 * MakePlant(s)->ranges().supply_pressure_pa /
+               ((1 << c->pressure_adc_bits) - 1) * std::abs(c->law.kpl_v_per_pa) /
+               c->law.kx_v_per_m;
     double worst = 0.0;
-    for (std::size_t i = 0; i < std::min(a.size(), b.size()); ++i)
+    for (std::size_t i = 0; i < std::min({a.size(), b.size(), CompareUntil(adaptive, s)}); ++i)
       worst = std::max(worst, std::abs(a[i] - b[i]));
     EXPECT_LE(worst, tol_m) << "rk4 at " << h_s << " s\n" << replay;
     return true;
@@ -129,10 +153,15 @@ bool ExpectSolversAgree(const SignalLog& adaptive, Scenario s, const std::string
 
 // The fixed-point firmware (firmware = true) against the float law it implements, where it can
 // run the loop (gains its formats hold within 1 %; ADCs of 10 to 16 bits): the positions agree
-// within three ADC counts and two PWM counts' worth of position. Returns whether it ran.
+// within three ADC counts and two PWM counts' worth of position. A PD with a derivative is left
+// out: the firmware's velocity filter truncates toward zero (README, "Controllers and the
+// firmware"), a bias of up to 1/256 count per sample over 1 - a, times Kd, that the float law
+// lacks; on seed 25023's loop drawn again it was 9 PWM counts as the piston left saturation, and
+// the lightly damped transient carried it to 4 mm (10 ADC counts) on a 175 mm step.
+// Returns whether it ran.
 bool ExpectFirmwareAgrees(const SignalLog& float_law, Scenario s, const std::string& replay) {
   auto* pd = std::get_if<MicrocontrollerPdOptions>(&s.controller);
-  if (pd == nullptr) return false;
+  if (pd == nullptr || pd->kd_v_s_per_m != 0.0) return false;
   pd->firmware = true;
   try {
     const std::optional<FirmwareGains> gains = RunFirmwareGains(s);
@@ -224,51 +253,79 @@ double ExpectOilAndEnergyConserved(const SolverChoice& chosen, const random_pres
   return skipped_s;
 }
 
+// The [controller] kind of a press, for the counts by kind.
+std::string KindOf(const Scenario& s) {
+  const std::string toml = ScenarioToToml(s);
+  const std::size_t at = toml.find("kind = \"", toml.find("[controller]")) + 8;
+  return toml.substr(at, toml.find('"', at) - at);
+}
+
+struct Tally {
+  int runs = 0, stopped = 0, compared = 0, firmware = 0, cavitated = 0;
+  std::map<std::string, std::pair<int, int>> by_kind;  // runs, stopped
+};
+
+// Every property on one press; false when one failed (one replay is enough to go on).
+bool CheckPress(const random_press::PressDraw& d, Tally& tally,
+                std::map<std::string, Worst>& worst) {
+  const std::string replay = Replay(d);
+  auto& [kind_runs, kind_stopped] = tally.by_kind[KindOf(d.scenario)];
+  ++tally.runs, ++kind_runs;
+  SimulationResult r;
+  try {
+    r = Simulate(d.scenario);
+  } catch (const SimulationError& e) {
+    // A refusal is allowed (it names the time and the state); a crash or a NaN is not.
+    ++tally.stopped, ++kind_stopped;
+    EXPECT_NE(std::string(e.what()).find("t = "), std::string::npos) << e.what() << replay;
+    return !::testing::Test::HasFailure();
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not a simulation error: " << e.what() << "\n" << replay;
+    return false;
+  }
+  ExpectPhysical(r.signals, d.scenario, replay);
+  // A press cycle follows its reference on the approach alone: it has no step metrics to check.
+  const RunMetrics m =
+      ComputeMetrics(r.signals, d.scenario.reference, d.scenario.tracks_reference());
+  ExpectMetricsAgreeWithTheSignals(r.signals, d.scenario, m, replay);
+  tally.cavitated += ExpectOilAndEnergyConserved(r.solver, d, worst) > 0.0;
+  tally.compared += ExpectSolversAgree(r.signals, d.scenario, replay);
+  tally.firmware += ExpectFirmwareAgrees(r.signals, d.scenario, replay);
+  return !::testing::Test::HasFailure();
+}
+
 TEST(RandomPress, EveryPressRunsPhysicallyAndItsMetricsAndSolversAgree) {
   const int n = PressCount();
-  int stopped = 0, compared = 0, firmware = 0, cavitated = 0;
+  Tally tally;
   std::map<std::string, Worst> worst;
+  // Each seed's press twice: with the loop RandomPress drew (its replays unchanged), and with one
+  // of every kind drawn again (random_loop.h).
   for (int k = 0; k < n; ++k) {
-    const random_press::PressDraw d =
-        random_press::RandomPress(25000 + static_cast<std::uint64_t>(k));
-    const std::string replay = Replay(d);
-    SimulationResult r;
-    try {
-      r = Simulate(d.scenario);
-    } catch (const SimulationError& e) {
-      // A refusal is allowed (it names the time and the state); a crash or a NaN is not.
-      ++stopped;
-      EXPECT_NE(std::string(e.what()).find("t = "), std::string::npos) << e.what() << replay;
-      continue;
-    } catch (const std::exception& e) {
-      ADD_FAILURE() << "not a simulation error: " << e.what() << "\n" << replay;
-      continue;
-    }
-    ExpectPhysical(r.signals, d.scenario, replay);
-    const RunMetrics m =
-        ComputeMetrics(r.signals, d.scenario.reference, d.scenario.tracks_reference());
-    ExpectMetricsAgreeWithTheSignals(r.signals, d.scenario, m, replay);
-    cavitated += ExpectOilAndEnergyConserved(r.solver, d, worst) > 0.0;
-    compared += ExpectSolversAgree(r.signals, d.scenario, replay);
-    firmware += ExpectFirmwareAgrees(r.signals, d.scenario, replay);
-    if (HasFailure()) break;  // one replay is enough to go on
+    const std::uint64_t seed = 25000 + static_cast<std::uint64_t>(k);
+    if (!CheckPress(random_press::RandomPress(seed), tally, worst)) break;
+    if (!CheckPress(random_press::RandomLoop(seed), tally, worst)) break;
   }
   // The generator makes runnable presses: most of them run, and most are compared.
-  EXPECT_LE(stopped, n / 10);
-  EXPECT_GE(compared, (n - stopped) * 8 / 10);
+  EXPECT_LE(tally.stopped, tally.runs / 10);
+  EXPECT_GE(tally.compared, (tally.runs - tally.stopped) * 8 / 10);
   std::printf(
-      "random presses: %d, %d stopped by the simulator, %d against rk4, %d on the firmware\n", n,
-      stopped, compared, firmware);
-  std::printf("  balances, worst |residual| / moved and / tolerance (%d cavitated in part):\n",
-              cavitated);
+      "random presses: %d, %d loops, %d stopped by the simulator, %d against rk4, %d on the "
+      "firmware\n",
+      n, tally.runs, tally.stopped, tally.compared, tally.firmware);
+  std::printf("  by kind, runs (stopped):");
+  for (const auto& [kind, counts] : tally.by_kind)
+    std::printf(" %s %d (%d)", kind.c_str(), counts.first, counts.second);
+  std::printf("\n  balances, worst |residual| / moved and / tolerance (%d cavitated in part):\n",
+              tally.cavitated);
   for (const auto& [name, w] : worst)
     std::printf("    %-24s %.3g, %.3g of the tolerance %.3g (seed %llu)\n", name.c_str(),
                 w.relative, w.of_tolerance, w.tolerance, static_cast<unsigned long long>(w.seed));
   RecordProperty("presses", n);
-  RecordProperty("stopped", stopped);
-  RecordProperty("compared", compared);
-  RecordProperty("firmware", firmware);
-  EXPECT_GT(firmware, 0);
+  RecordProperty("loops", tally.runs);
+  RecordProperty("stopped", tally.stopped);
+  RecordProperty("compared", tally.compared);
+  RecordProperty("firmware", tally.firmware);
+  EXPECT_GT(tally.firmware, 0);
 }
 
 }  // namespace
