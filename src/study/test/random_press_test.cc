@@ -22,27 +22,16 @@
 #include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
 #include "study/test/balances.h"
+#include "study/test/press_suite.h"
 #include "study/test/random_loop.h"
 #include "study/test/random_press.h"
 
 namespace hydroservo {
 namespace {
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr int kPressesInCi = 40;  // the sanitizer build runs about 20 times slower
-#else
-constexpr int kPressesInCi = 400;
-#endif
-
-int PressCount() {
-  const char* n = std::getenv("HYDROSERVO_RANDOM_PRESSES");
-  return n ? std::max(1, std::atoi(n)) : kPressesInCi;
-}
-
-std::string Replay(const random_press::PressDraw& d) {
-  return "seed " + std::to_string(d.seed) + ": " + d.summary + "\n--- replay.toml ---\n" +
-         ScenarioToToml(d.scenario);
-}
+using random_press::KindOf;
+using random_press::PressCount;
+using random_press::Replay;
 
 double HalfStroke(const Scenario& s) { return MakePlant(s)->ranges().half_stroke_m; }
 
@@ -251,13 +240,6 @@ double ExpectOilAndEnergyConserved(const SolverChoice& chosen, const random_pres
     skipped_s = std::max(skipped_s, b.skipped_s);
   }
   return skipped_s;
-}
-
-// The [controller] kind of a press, for the counts by kind.
-std::string KindOf(const Scenario& s) {
-  const std::string toml = ScenarioToToml(s);
-  const std::size_t at = toml.find("kind = \"", toml.find("[controller]")) + 8;
-  return toml.substr(at, toml.find('"', at) - at);
 }
 
 struct Tally {
