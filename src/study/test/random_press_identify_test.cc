@@ -45,7 +45,9 @@ constexpr double kMaxControllerSamples = 2e5;
 // The agreement asked of the identified loop, |T_id - T| / |T| at each excited line, against the
 // nearest of the plant's linear models (the two-chamber plant's extending and retracting: a
 // multisine about rest drives both, its record lies between them). Measured: 0.2 at the CI size,
-// 0.374 over 2000 presses (seed 25850). What it allows: a third-order fit with a dead time of a
+// 0.374 over the first 24 sampled every 10th seed of 2000; sampled every 5th, 2000 presses fail on
+// seed 25695 (0.88, a fit of 88 % with a pole pair at 391 rad/s and a damping ratio of 0.005:
+// open, README "Random presses"). What it allows: a third-order fit with a dead time of a
 // loop of higher order (valve, oil column, derivative filter and the sampled delay near the
 // band's top: seed 25180's 750 Hz PID came to 0.22 without the dead time, 0.13 with it), the
 // hold taken as half a sample of delay (its gain sinc(w T / 2) is above 0.999 at 2.2 w_c <=
