@@ -15,6 +15,7 @@
 #include "io/scenario_toml.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
+#include "simulation/simulation_error.h"
 #include "study/tuning.h"
 
 namespace hydroservo::cli {
@@ -84,9 +85,19 @@ int Run(const TuneCliOptions& o) {
   const TuningResult r = Tune(base, options);
   progress.Clear();
   // The tuned loop as `simulate` runs it: the base's reference with the tuned controller.
-  const SimulationResult run = Simulate(r.tuned);
-  const RunMetrics m = ComputeMetrics(run.signals, r.tuned.reference, r.tuned.tracks_reference());
-  const std::optional<ForceMetrics> force = ComputeForceMetrics(run.signals, PressDwell(r.tuned));
+  // The last gains of an infeasible search may not run: the report says so, without metrics.
+  std::optional<SimulationResult> run;
+  try {
+    run = Simulate(r.tuned);
+  } catch (const SimulationError& e) {
+    if (r.feasible) throw;
+    std::fprintf(stderr, "hydroservo: warning: tune: the last gains' run stops: %s\n", e.what());
+  }
+  const RunMetrics m =
+      run ? ComputeMetrics(run->signals, r.tuned.reference, r.tuned.tracks_reference())
+          : RunMetrics{};
+  const std::optional<ForceMetrics> force =
+      run ? ComputeForceMetrics(run->signals, PressDwell(r.tuned)) : std::nullopt;
   if (const ModelMargins* w = LeastDampedModel(r); w && w->closed_loop_stable &&
                                                    w->least_damping_ratio < kLightDampingRatio &&
                                                    w->least_damped_loop_peak_db >= 0.0)
@@ -132,7 +143,7 @@ int Run(const TuneCliOptions& o) {
         {"evaluations", r.evaluations},
         {"message", r.message},
         {"notes", r.notes},
-        {"metrics", RunMetricsJson(r.tuned, run, m)}});
+        {"metrics", run ? RunMetricsJson(r.tuned, *run, m) : nlohmann::ordered_json(nullptr)}});
     std::puts(j.dump(2).c_str());
   } else {
     fmt::print(
@@ -167,7 +178,8 @@ int Run(const TuneCliOptions& o) {
       fmt::print("  checked by simulation: {}\n", r.simulation_check);
     fmt::print("  {} evaluations, {}\n", r.evaluations, r.message);
     const char* which = r.feasible ? "tuned" : "last";
-    if (r.tuned.reference.is_step() && r.tuned.tracks_reference() && !m.unsettled && !m.coarse_grid)
+    if (run && r.tuned.reference.is_step() && r.tuned.tracks_reference() && !m.unsettled &&
+        !m.coarse_grid)
       fmt::print("  {} loop on the scenario's step: rise time {}, settling time {}, overshoot {}\n",
                  which, Seconds(m.rise_time_s), Seconds(m.settling_time_s),
                  m.overshoot_percent ? fmt::format("{:.3f} %", *m.overshoot_percent) : "-");

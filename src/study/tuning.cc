@@ -15,6 +15,7 @@
 #include "simulation/components.h"
 #include "simulation/metrics.h"
 #include "simulation/scenario_firmware.h"
+#include "simulation/simulation_error.h"
 #include "study/compare.h"
 
 namespace hydroservo {
@@ -308,16 +309,22 @@ struct Problem {
       const ValueRange span = s.reference.Range(s.duration_s);
       const double start_m = s.initial_state.Find("position_m").value_or(0.0);
       const double travel_m = std::max(span.high, start_m) - std::min(span.low, start_m);
-      const auto o = FinalOscillation(Simulate(s).signals, s.reference.breakpoints_s().back(),
-                                      1e-3 * travel_m);
+      const char* which = run == &step_run ? "scenario's step" : "press stroke";
+      SignalLog log;
+      try {
+        log = Simulate(s).signals;
+      } catch (const SimulationError& e) {  // a run that cannot go on fails the check, said so
+        found.wide +=
+            fmt::format("{}the {} stops: {}", found.wide.empty() ? "" : "; ", which, e.what());
+        continue;
+      }
+      const auto o = FinalOscillation(log, s.reference.breakpoints_s().back(), 1e-3 * travel_m);
       if (!o) continue;
       const bool wide = o->amplitude_m > StepMetricOptions{}.settling_threshold * travel_m;
       if (wide) found.widest_m = std::max(found.widest_m, o->amplitude_m);
       std::string& list = wide ? found.wide : found.narrow;
       list += fmt::format("{}the {} ends in a sustained oscillation of {:.3g} mm at {:.3g} Hz",
-                          list.empty() ? "" : "; ",
-                          run == &step_run ? "scenario's step" : "press stroke",
-                          1e3 * o->amplitude_m, o->frequency_hz);
+                          list.empty() ? "" : "; ", which, 1e3 * o->amplitude_m, o->frequency_hz);
     }
     return found;
   }

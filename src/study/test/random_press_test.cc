@@ -142,15 +142,13 @@ bool ExpectSolversAgree(const SignalLog& adaptive, Scenario s, const std::string
 
 // The fixed-point firmware (firmware = true) against the float law it implements, where it can
 // run the loop (gains its formats hold within 1 %; ADCs of 10 to 16 bits): the positions agree
-// within three ADC counts and two PWM counts' worth of position. A PD with a derivative is left
-// out: the firmware's velocity filter truncates toward zero (README, "Controllers and the
-// firmware"), a bias of up to 1/256 count per sample over 1 - a, times Kd, that the float law
-// lacks; on seed 25023's loop drawn again it was 9 PWM counts as the piston left saturation, and
-// the lightly damped transient carried it to 4 mm (10 ADC counts) on a 175 mm step.
+// within three ADC counts and two PWM counts' worth of position, with or without a derivative
+// (the velocity filter carries its remainder: within one Q8 count of the exact filter's; when it
+// truncated toward zero, seed 25023's loop drawn again was 4 mm off on a 175 mm step).
 // Returns whether it ran.
 bool ExpectFirmwareAgrees(const SignalLog& float_law, Scenario s, const std::string& replay) {
   auto* pd = std::get_if<MicrocontrollerPdOptions>(&s.controller);
-  if (pd == nullptr || pd->kd_v_s_per_m != 0.0) return false;
+  if (pd == nullptr) return false;
   pd->firmware = true;
   try {
     const std::optional<FirmwareGains> gains = RunFirmwareGains(s);

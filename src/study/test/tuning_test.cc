@@ -250,5 +250,48 @@ TEST(Tuning, ReportsTheLeastDampedClosedLoopPoleOfEachModel) {
   EXPECT_LT(zeta, 1.0);
 }
 
+// A check run that cannot go on fails the check, said so: on the random press of seed 26180 (a
+// 6 kg piston at 1.6 m/s into a closed rod chamber) a run with every gain x1.41 stopped, and that
+// SimulationError escaped tune as its only message.
+TEST(Tuning, ACheckRunThatStopsMakesTheResultInfeasible) {
+  const Scenario press = ParseScenario(R"(
+[plant]
+kind = "two_chamber"
+cap_area_m2 = 0.00031898600667685096
+rod_side_area_m2 = 0.00011929499004658656
+half_stroke_m = 0.08608147776933671
+cap_dead_volume_m3 = 1.685913499183348e-05
+rod_dead_volume_m3 = 6.305011188413328e-06
+internal_leakage_m3_per_s_pa = 2.538484853388914e-14
+supply_pressure_pa = 16658396.783516362
+area_gradient_m = 0.11277128549886671
+mass_kg = 6.203014461044473
+valve_natural_frequency_rad_s = 223.99985353495185
+coulomb_friction_n = 10.627590935224767
+[sensor]
+adc_bits = 14
+[controller]
+kind = "pd_microcontroller"
+kp_v_per_m = 37.5322006643015
+kd_v_s_per_m = 0.05004096870416274
+sample_period_s = 0.00018631718568917183
+dac_bits = 8
+derivative_filter_time_constant_s = 0.0035714309066508915
+[reference]
+kind = "step"
+final_m = 0.0239270260858195
+[simulation]
+duration_s = 0.2
+)",
+                                       "seed_26180.toml");
+  TuningOptions o;
+  o.max_evaluations = 30;
+  const TuningResult r = Tune(press, o);
+  EXPECT_FALSE(r.feasible);
+  EXPECT_NE(r.infeasibility.find("stops: simulation stopped at t = "), std::string::npos)
+      << r.infeasibility;
+  EXPECT_NE(r.message.find("the simulation check fails"), std::string::npos) << r.message;
+}
+
 }  // namespace
 }  // namespace hydroservo
