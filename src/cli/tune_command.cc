@@ -98,16 +98,16 @@ int Run(const TuneCliOptions& o) {
           : RunMetrics{};
   const std::optional<ForceMetrics> force =
       run ? ComputeForceMetrics(run->signals, PressDwell(r.tuned)) : std::nullopt;
-  if (const ModelMargins* w = LeastDampedModel(r); w && w->closed_loop_stable &&
-                                                   w->least_damping_ratio < kLightDampingRatio &&
-                                                   w->least_damped_loop_peak_db >= 0.0)
-    std::fprintf(stderr,
-                 "hydroservo: warning: tune: a lightly damped resonance lifts the loop above 0 dB: "
-                 "closed-loop damping ratio %.3f at %.4g rad/s (%s), below %g, with the loop gain "
-                 "peaking at %+.1f dB there; a disturbance rings for many periods, which the "
-                 "margins do not show\n",
-                 w->least_damping_ratio, w->least_damped_rad_s, w->label.c_str(),
-                 kLightDampingRatio, w->least_damped_loop_peak_db);
+  // Each model's own: the least damped pole overall may be another model's, below 0 dB.
+  for (const ModelMargins& w : r.models)
+    if (w.closed_loop_stable && w.least_damping_ratio < kLightDampingRatio &&
+        w.least_damped_loop_peak_db >= 0.0)
+      std::fprintf(stderr,
+                   "hydroservo: warning: tune: a lightly damped resonance lifts the loop above 0 "
+                   "dB: closed-loop damping ratio %.3f at %.4g rad/s (%s), below %g, with the loop "
+                   "gain peaking at %+.1f dB there; a disturbance rings for many periods\n",
+                   w.least_damping_ratio, w.least_damped_rad_s, w.label.c_str(), kLightDampingRatio,
+                   w.least_damped_loop_peak_db);
   // Margins met on the linear models do not make a press that holds its force.
   if (force && force->press && force->press->outcome != PressOutcome::kHeld)
     std::fprintf(stderr, "hydroservo: warning: tune: the tuned press cycle is %s: %s\n",
@@ -170,10 +170,12 @@ int Run(const TuneCliOptions& o) {
                    Margin(mm.phase_margin_deg, mm.gain_crossover_rad_s, "deg", "none"),
                    mm.closed_loop_stable ? "" : ", UNSTABLE");
     if (const ModelMargins* w = LeastDampedModel(r))
-      fmt::print(
-          "  least damped closed-loop pole: damping ratio {:.3f} at {:.4g} rad/s ({}), loop gain "
-          "{:+.1f} dB there\n",
-          w->least_damping_ratio, w->least_damped_rad_s, w->label, w->least_damped_loop_peak_db);
+      fmt::print("  least damped closed-loop pole: damping ratio {:.3f} at {:.4g} rad/s ({}){}\n",
+                 w->least_damping_ratio, w->least_damped_rad_s, w->label,
+                 std::isfinite(w->least_damped_loop_peak_db)
+                     ? fmt::format(", the loop gain peaking at {:+.1f} dB about it",
+                                   w->least_damped_loop_peak_db)
+                     : "");
     if (!r.simulation_check.empty())
       fmt::print("  checked by simulation: {}\n", r.simulation_check);
     fmt::print("  {} evaluations, {}\n", r.evaluations, r.message);

@@ -500,30 +500,30 @@ void SetUpForce(Problem& p, const Scenario& base, const TuningOptions& o) {
 }
 
 // Each constraint the tuned loop fails, with its value and floor; empty when all hold.
-// The closed loop's least damped pole: its damping ratio, natural frequency, and the loop's
-// peak gain about it (dB): above 0 dB the loop itself lifts that resonance, not only the plant.
-struct LeastDampedPole {
-  double damping_ratio = 1.0;
-  double natural_rad_s = std::numeric_limits<double>::quiet_NaN();
-  double loop_peak_db = -std::numeric_limits<double>::infinity();
-};
+}  // namespace
 
-LeastDampedPole LeastDamped(const TransferFunction& loop) {
+LeastDampedPole LeastDampedPoleOf(const TransferFunction& loop) {
   LeastDampedPole worst;
   for (const Complex& pole : Feedback(loop).Poles()) {
     if (pole.imag() == 0.0 || std::abs(pole) == 0.0) continue;
     const double z = -pole.real() / std::abs(pole);
     if (z < worst.damping_ratio) worst.damping_ratio = z, worst.natural_rad_s = std::abs(pole);
   }
-  if (!std::isfinite(worst.natural_rad_s)) return worst;
-  // The resonance's peak is about 2 zeta wide: sampled at a quarter of that, 10 widths each side.
-  const double share = std::max(std::abs(worst.damping_ratio), 1e-4) / 4.0;
-  std::vector<double> w;
-  for (int k = -40; k <= 40; ++k) w.push_back(worst.natural_rad_s * (1.0 + share * k));
+  // A resonance only when lightly damped (either side of the axis): a well-damped pole has no
+  // peak of its own, and a window about it reads the crossover's or a type-1 loop's gain instead.
+  if (!std::isfinite(worst.natural_rad_s) || !(std::abs(worst.damping_ratio) < kLightDampingRatio))
+    return worst;
+  // Its peak is about 2 zeta wide: 161 points over two widths each side, a fortieth of one apart.
+  const double width = 4.0 * std::max(std::abs(worst.damping_ratio), 1e-4);
+  const std::vector<double> w =
+      LogSpace(worst.natural_rad_s * (1.0 - width), worst.natural_rad_s * (1.0 + width), 161);
+  worst.loop_peak_db = -std::numeric_limits<double>::infinity();
   for (const BodePoint& b : Bode(loop, w))
     worst.loop_peak_db = std::max(worst.loop_peak_db, b.magnitude_db);
   return worst;
 }
+
+namespace {
 
 // The simulation check of the position loop's gains g (TuningResult::simulation_check): what ran
 // and, when a run oscillates, the reason the result is infeasible.
@@ -737,7 +737,7 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   r.phase_crossover_rad_s = r.gain_crossover_rad_s = nan;
   for (std::size_t i = 0; i < checks.size(); ++i) {
     const Margins& m = checks[i].margins;
-    const LeastDampedPole pole = LeastDamped(checks[i].loop);
+    const LeastDampedPole pole = LeastDampedPoleOf(checks[i].loop);
     r.models.push_back({p.models[i].label, m.gain_margin_db(), m.phase_crossover_rad_s(),
                         m.phase_margin_deg(), m.gain_crossover_rad_s(),
                         checks[i].closed_loop_stable, pole.damping_ratio, pole.natural_rad_s,

@@ -11,6 +11,7 @@
 // press_force_n from contact over the starting design's press and dwell, over the start's.
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -62,10 +63,21 @@ struct ModelMargins {
   bool closed_loop_stable;
   double least_damping_ratio;  ///< of the closed loop's poles; 1 when all are real
   double least_damped_rad_s;   ///< that pole's natural frequency; NaN when all are real
-  /// The loop gain's peak about that frequency (dB): above 0 dB the resonance lifts the loop
-  /// over its crossover there, which the margins read only as further crossings.
+  /// The loop gain's peak about that frequency (dB) when the pole is lightly damped (below
+  /// kLightDampingRatio; NaN otherwise): above 0 dB the resonance lifts the loop over its
+  /// crossover there.
   double least_damped_loop_peak_db;
 };
+
+/// The closed loop's (unity feedback of `loop`) least damped complex pole: its damping ratio and
+/// natural frequency (1 and NaN when every pole is real), and, when it is lightly damped, the
+/// loop gain's peak about it in dB (NaN otherwise).
+struct LeastDampedPole {
+  double damping_ratio = 1.0;
+  double natural_rad_s = std::numeric_limits<double>::quiet_NaN();
+  double loop_peak_db = std::numeric_limits<double>::quiet_NaN();
+};
+LeastDampedPole LeastDampedPoleOf(const TransferFunction& loop);
 
 /// Below this damping ratio a closed-loop pole rings: its swing decays by less than half per
 /// period (e^(-2 pi 0.1) = 0.53). tune warns of one whose resonance lifts the loop above 0 dB.

@@ -106,6 +106,23 @@ TEST(Margins, ResonantLoopWithSeveralGainCrossovers) {
   }
 }
 
+// A lightly damped resonance that peaks just above 0 dB (an oil column at 460 rad/s, damping
+// 0.004, as a press's): the two crossings 1 % apart about the peak are roots of |N|^2 - |D|^2
+// that rounding can turn into a complex pair; a press's loop was once reported with one
+// crossover where it had three.
+TEST(Margins, APairOfCrossingsAtALightlyDampedPeakJustAbove0Db) {
+  // L = K w^2 / (s (s^2 + 2 z w s + w^2)): |L(jw)| = K / (2 z w), +0.17 dB at K = 1.02 (2 z w).
+  const double w = 460.0, z = 0.004, k = 1.02 * 2.0 * z * w;
+  const TransferFunction l(Polynomial({k * w * w}), Polynomial({1.0, 2.0 * z * w, w * w, 0.0}));
+  const Margins m = ComputeMargins(l);
+  const Exact e = ExactCrossings(l);
+  ASSERT_EQ(e.gain_crossovers.size(), 3u);
+  ASSERT_EQ(m.phase_margins_deg.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i)
+    EXPECT_NEAR(m.phase_margins_deg[i].frequency_rad_s, e.gain_crossovers[i],
+                1e-9 * e.gain_crossovers[i]);
+}
+
 // L(s / alpha): the same margins at alpha times the frequencies.
 TransferFunction TimeScaled(const TransferFunction& g, double alpha) {
   const auto scale = [&](const Polynomial& p) {

@@ -197,8 +197,11 @@ void IdentifyLoop(const random_press::PressDraw& press, Found& found) {
 
 TEST(RandomPressIdentify, AClosedLoopRecordIdentifiesTheLinearLoop) {
   const int n = random_press::PressCount();
+  // Every seed when fewer than the Release tree's presses are drawn (the sanitizer tree's 40):
+  // every 5th of those held no sampled PD or PID to identify.
+  const int every = n >= 400 ? kIdentifyEvery : 1;
   Found found;
-  for (int k = 0; k < n && !HasFailure(); k += kIdentifyEvery) {
+  for (int k = 0; k < n && !HasFailure(); k += every) {
     const random_press::PressDraw d =
         random_press::RandomLoop(25000 + static_cast<std::uint64_t>(k));
     const std::string kind = KindOf(d.scenario);

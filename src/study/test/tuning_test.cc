@@ -237,17 +237,43 @@ TEST(Tuning, ChecksTheNonlinearLoopBySimulationAsSimulateJudgesIt) {
   }
 }
 
-// The closed loop's least damped pole on each model, against the poles of the loop itself.
+// The closed loop's least damped pole on the paper's plant at rest, against the closed loop's own
+// second-order factor found independently (the complex pair of Feedback(L)'s poles nearest the
+// imaginary axis by angle) and the loop gain's peak read on a dense grid about it. On the default
+// scenario that pole lies past the gain crossover, so the loop is below 0 dB there (a window
+// reaching down to the integrator's low frequencies once read +25 dB).
 TEST(Tuning, ReportsTheLeastDampedClosedLoopPoleOfEachModel) {
   const TuningResult r = Tune(DefaultScenario(), TuningOptions{});
   const LoopCheck at_rest = CheckLoop(DefaultScenario(), r.kp_v_per_m, 0.0, r.kd_v_s_per_m);
-  double zeta = 1.0;
+  Complex least{-1.0, 0.0};  // by its angle from the negative real axis
+  const auto angle = [](const Complex& p) { return std::atan2(p.imag(), -p.real()); };
   for (const Complex& pole : Feedback(at_rest.loop).Poles())
-    if (pole.imag() != 0.0) zeta = std::min(zeta, -pole.real() / std::abs(pole));
+    if (pole.imag() > 0.0 && angle(pole) > angle(least)) least = pole;
+  const double wn = std::abs(least), zeta = -least.real() / wn;
   ASSERT_EQ(r.models.front().label, "at rest");
-  EXPECT_NEAR(r.models.front().least_damping_ratio, zeta, 1e-9);
-  EXPECT_GT(zeta, 0.0);
-  EXPECT_LT(zeta, 1.0);
+  const ModelMargins& m = r.models.front();
+  EXPECT_NEAR(m.least_damping_ratio, zeta, 1e-9);
+  EXPECT_NEAR(m.least_damped_rad_s, wn, 1e-9 * wn);
+  // Well damped: no resonance of its own, so no peak is read (a window about it once read the
+  // crossover's gain, +25 dB).
+  EXPECT_GT(zeta, kLightDampingRatio);
+  EXPECT_TRUE(std::isnan(m.least_damped_loop_peak_db));
+}
+
+// A lightly damped pair: the loop's peak about it against a dense grid's. L = K w^2 / (s (s^2 +
+// 2 z w s + w^2)) with w = 400 rad/s, z = 0.01, K = 3 1/s: stable in closed loop (K < 2 z w), its
+// peak K / (2 z w) = -8.5 dB.
+TEST(Tuning, ReadsALightlyDampedResonancesPeak) {
+  const double w = 400.0, z = 0.01, k = 3.0;
+  const TransferFunction loop(Polynomial({k * w * w}), Polynomial({1.0, 2 * z * w, w * w, 0.0}));
+  const LeastDampedPole pole = LeastDampedPoleOf(loop);
+  double peak_db = -1e300;
+  for (const BodePoint& b :
+       Bode(loop, LogSpace(0.8 * pole.natural_rad_s, 1.2 * pole.natural_rad_s, 200001)))
+    peak_db = std::max(peak_db, b.magnitude_db);
+  EXPECT_LT(pole.damping_ratio, kLightDampingRatio);
+  EXPECT_NEAR(peak_db, 20.0 * std::log10(k / (2 * z * w)), 0.1);
+  EXPECT_NEAR(pole.loop_peak_db, peak_db, 0.05);
 }
 
 // A check run that cannot go on fails the check, said so: on the random press of seed 26180 (a
