@@ -1,12 +1,69 @@
 #include "convert.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
+#include <string_view>
+#include <utility>
 
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
 namespace hydroservo::python {
+
+namespace {
+
+// The library's option errors name the command line's flags (--spread, --freqs-hz); from Python
+// the same option is a keyword argument (spread, frequencies_hz). Only flags with a keyword are
+// respelled, whole; the others are left as they are.
+constexpr std::array<std::pair<std::string_view, std::string_view>, 20> kKeywordOfFlag{{
+    {"--amplitude", "amplitude_v"},
+    {"--controller", "controller"},
+    {"--controllers", "controllers"},
+    {"--detrend", "detrend"},
+    {"--duration-s", "chirp_duration_s"},
+    {"--freqs-hz", "frequencies_hz"},
+    {"--hold-kp", "hold_kp_v_per_m"},
+    {"--jobs", "jobs"},
+    {"--loop", "loop"},
+    {"--max-evaluations", "max_evaluations"},
+    {"--min-gain-margin-db", "min_gain_margin_db"},
+    {"--min-phase-margin-deg", "min_phase_margin_deg"},
+    {"--monte-carlo", "monte_carlo"},
+    {"--periods", "periods"},
+    {"--settle-s", "settle_s"},
+    {"--skip-s", "skip_s"},
+    {"--spread", "spread"},
+    {"--time-unit", "time_unit"},
+    {"--validate", "validation"},
+    {"--vary", "vary"},
+}};
+
+}  // namespace
+
+std::string KeywordSpelling(const std::string& message) {
+  const auto in_flag = [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-';
+  };
+  std::string out;
+  for (std::size_t i = 0; i < message.size();) {
+    std::size_t end = i;
+    if (message.compare(i, 2, "--") == 0)
+      for (end = i + 2; end < message.size() && in_flag(message[end]);) ++end;
+    const std::string_view flag = std::string_view(message).substr(i, end - i);
+    const auto known = std::find_if(kKeywordOfFlag.begin(), kKeywordOfFlag.end(),
+                                    [&](const auto& f) { return f.first == flag; });
+    if (end > i && known != kKeywordOfFlag.end()) {
+      out += known->second;
+      i = end;
+    } else {
+      out += message[i++];
+    }
+  }
+  return out;
+}
+
 namespace {
 
 std::string Join(const std::string& prefix, const std::string& key) {

@@ -27,6 +27,10 @@ py::array_t<double> ToArray(std::span<const double> values);
 /// complex numpy array of roots
 py::array_t<std::complex<double>> ToComplexArray(const std::vector<std::complex<double>>& values);
 
+/// A library message with the command line's flags respelled as the module's keywords
+/// (--freqs-hz: frequencies_hz), for the errors and warnings Python shows.
+std::string KeywordSpelling(const std::string& message);
+
 /// A one-dimensional sequence of finite numbers.
 /// @throws py::value_error naming `what` and the first entry that is not finite, or an empty or
 ///         multi-dimensional array.

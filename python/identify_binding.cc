@@ -82,6 +82,7 @@ py::dict Run(const std::vector<IoRecord>& records, const std::optional<IoRecord>
   d["frequency_fit_den"] = ToArray(start.den().coefficients());
   d["reflected_start_poles"] = result.reflected_start_poles;
   d["output_error_iterations"] = result.output_error_iterations;
+  for (std::string& w : warnings) w = KeywordSpelling(w);
   d["warnings"] = warnings;
   return d;
 }

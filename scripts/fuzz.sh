@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses of fuzz/ with clang (ASan + UBSan), replays the committed corpus,
-# then fuzzes each harness for SECONDS (default 60) on a scratch copy of it. A crash stops the
-# script with the input that caused it; add that input to fuzz/corpus/HARNESS/ so that every
-# later run replays it. Longer runs: scripts/fuzz.sh 3600; new inputs that widen coverage can be
+# then fuzzes each harness for SECONDS (default 60) on a scratch copy of it, the harnesses side by
+# side on the cores. A crash fails the script (after the others finish) and names the input that
+# caused it; add that input to fuzz/corpus/HARNESS/ so that every later run replays it. Longer runs: scripts/fuzz.sh 3600; new inputs that widen coverage can be
 # folded into the corpus with `build/fuzz/fuzz_NAME -merge=1 fuzz/corpus/NAME DIR`.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,8 +16,8 @@ cmake --build build/fuzz -j "$(nproc)" --target fuzz_scenario fuzz_ranges fuzz_c
 # each, in a third less wall time on two cores.
 fuzz_one() {  # fuzz_one NAME: replays, then fuzzes; its report in build/fuzz/NAME.report
   local name=$1 harness="$PWD/build/fuzz/fuzz_$1" corpus="$PWD/fuzz/corpus/$1" scratch
-  scratch=$(mktemp -d)
-  cp "$corpus"/* "$scratch"/
+  scratch=$(mktemp -d) || return 1
+  cp "$corpus"/* "$scratch"/ || { echo "FAILED: fuzz_$name: no corpus in $corpus"; return 1; }
   {
     echo "== fuzz_$name: replaying $(ls "$corpus" | wc -l) corpus inputs, then ${seconds} s of fuzzing"
     if ! (cd "$scratch" && "$harness" -runs=0 "$corpus" >replay.log 2>&1); then
@@ -31,10 +31,11 @@ fuzz_one() {  # fuzz_one NAME: replays, then fuzzes; its report in build/fuzz/NA
       return 1
     fi
     grep -E "^stat::number_of_executed_units" "$scratch/fuzz.log" || true
-  } >"build/fuzz/$name.report"
+  } >"build/fuzz/$name.report" || return 1
   rm -rf "$scratch"
 }
 names=(scenario ranges csv)
+rm -f build/fuzz/*.report build/fuzz/*.status  # an earlier run's must not stand for this one's
 for name in "${names[@]}"; do
   while [ "$(jobs -rp | wc -l)" -ge "$(nproc)" ]; do wait -n || true; done
   (if fuzz_one "$name"; then echo 0; else echo 1; fi >"build/fuzz/$name.status") &
@@ -43,8 +44,12 @@ wait
 passed=0
 failed=0
 for name in "${names[@]}"; do
-  cat "build/fuzz/$name.report"
-  if [ "$(cat "build/fuzz/$name.status")" = 0 ]; then passed=$((passed + 1)); else failed=$((failed + 1)); fi
+  cat "build/fuzz/$name.report" 2>/dev/null || echo "FAILED: fuzz_$name wrote no report"
+  if [ "$(cat "build/fuzz/$name.status" 2>/dev/null)" = 0 ]; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1))
+  fi
 done
 echo "fuzz: $passed passed, $failed failed"
 [ "$failed" -eq 0 ]

@@ -82,3 +82,9 @@ def test_a_scenario_is_a_scenario_or_a_path(examples):
     assert hs.simulate(path).metrics == hs.simulate(hs.Scenario.load(path)).metrics
     with pytest.raises(TypeError, match=r"^simulate\(\): scenario must be a hydroservo.Scenario"):
         hs.simulate(3)
+
+
+def test_an_experiment_error_names_its_keyword_not_a_like_named_flag():
+    # The CLI's --freqs-hz is Python's frequencies_hz, not freqs_hz.
+    with pytest.raises(ValueError, match=r"^frequencies_hz: 5 Hz is given more than once"):
+        hs.experiment(hs.Scenario(), signal="multisine", frequencies_hz=[5.0, 5.0])

@@ -112,8 +112,6 @@ TEST(Firmware, BitExactWithTheReferenceForEveryAdcWidthUpToSixteenBits) {
   }
 }
 
-// The widest input (16 bits, k = 5) at the extreme gains and states: every dy with every
-// reference at the ends and the middle, and every reference with the extreme dy.
 // The velocity filter with no input decays to zero whatever its pole. Rounded to nearest with no
 // remainder carried, a v / 4096 rounds back to v once |v| <= 2^11 / (4096 - a): at a = 3896
 // (4 kHz, tau 5 ms) a one-count move left v_q8 at 10 for good, a constant D term that stalled a
@@ -137,6 +135,8 @@ TEST(Firmware, TheVelocityFilterHasNoDeadBand) {
   }
 }
 
+// The widest input (16 bits, k = 5) at the extreme gains and states: every dy with every
+// reference at the ends and the middle, and every reference with the extreme dy.
 TEST(Firmware, NoOverflowForSixteenBitInputsAtTheExtremeGainsAndStates) {
   constexpr int top = 65535;
   for (const hs_pid_config c : {hs_pid_config{32767, 32767, 32767, 0, 2047, 5},
@@ -146,7 +146,10 @@ TEST(Firmware, NoOverflowForSixteenBitInputsAtTheExtremeGainsAndStates) {
     const auto check = [&](int64_t v0, int dy, int r) {
       const int y_prev = dy >= 0 ? 0 : top, y = y_prev + dy;
       const int64_t i0 = (r % 2 == 0) ? i_max : -i_max;
-      const int16_t rem0 = dy % 2 == 0 ? -2048 : 2047;  // the carried remainder's extremes
+      // The carried remainder at either extreme, each at the extreme steps too (r takes both
+      // parities). The carried remainder at either extreme, at the extreme steps too (r takes both
+      // parities).
+      const int16_t rem0 = (dy + r) % 2 == 0 ? -2048 : 2047;
       hs_pid_state s{1, static_cast<uint16_t>(y_prev), static_cast<int32_t>(v0),
                      static_cast<int32_t>(i0), rem0};
       Reference ref{true, y_prev, v0, i0, rem0};
@@ -180,14 +183,17 @@ TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
         const int y_prev = dy >= 0 ? 0 : 2047, y = y_prev + dy;
         for (int r = 0; r <= 2047; ++r) {
           const int64_t i0 = (r % 2 == 0) ? i_max : -i_max;
-          const int16_t rem0 = dy % 2 == 0 ? -2048 : 2047;  // the carried remainder's extremes
+          // The carried remainder at either extreme, each at the extreme steps too (r takes both
+          // parities).
+          // The carried remainder at either extreme, at the extreme steps too (r takes both
+          // parities).
+          const int16_t rem0 = (dy + r) % 2 == 0 ? -2048 : 2047;
           hs_pid_state s{1, static_cast<uint16_t>(y_prev), static_cast<int32_t>(v0),
                          static_cast<int32_t>(i0), rem0};
           Reference ref{true, y_prev, v0, i0, rem0};
           ASSERT_EQ(hs_pid_step(&c, &s, static_cast<uint16_t>(r), static_cast<uint16_t>(y)),
                     ref.Step(c, r, y));
           ASSERT_EQ(s.v_q8, ref.v_q8);
-          ASSERT_EQ(s.v_rem_q20, ref.rem_q20);
           ASSERT_EQ(s.v_rem_q20, ref.rem_q20);
           ASSERT_EQ(s.i_q18, ref.i_q18);
         }
@@ -199,9 +205,9 @@ TEST(Firmware, NoOverflowForEveryErrorAndStepAtTheExtremeGainsAndStates) {
 TEST(Firmware, StaysWithinItsQuantizationOfTheFloatingPointController) {
   // The float PD on the same counts, without PWM rounding or delay. The difference is the output's
   // rounding (half a count) and the filtered velocity's: with its remainder carried it stays
-  // within one Q8 count (1/256 count per sample) of the exact filter's, times Kd in counts. (The
-  // remainder is within 2048 in Q20, and the carried state's error e' = (a e + r (4096 - a)) /
-  // 4096 stays within it too.)
+  // within one Q8 count (1/256 count per sample) of the exact filter's, times Kd in counts. (In
+  // Q20 the carried state 4096 v + r differs from the exact filter's by d, d' = (a d + (4096 - a)
+  // r) / 4096 with |r| <= 2048, so |d| <= 2048 throughout, and 4096 v by |d - r| <= 4096.)
   MicrocontrollerPdOptions o;
   o.delay_samples = 0;
   o.dac_bits = 0;
