@@ -324,6 +324,13 @@ check "tune refuses a result below its gain margin floor" fails_with "no feasibl
 check "tune prints a finite phase margin" grep -q "phase [0-9.]* deg at [0-9.]* rad/s" "$work/out"
 check "an infeasible tune does not say it converged" not grep -q "converged" "$work/out"
 
+# A new user's open-loop chirp on a single-rod cylinder drifted into the end stop in silence.
+printf '[plant]\nkind = "two_chamber"\n' >"$work/single_rod.toml"
+run experiment "$work/single_rod.toml" --signal chirp --freqs-hz 0.5:30:2 --duration-s 10 --amplitude 2 --out "$work/chirp_drift"
+check "experiment warns of an open-loop record that drifts" grep -q "warning: experiment chirp: the piston drifted +.* mm in open loop .*--hold-kp" "$work/err"
+run experiment --out "$work/sine_quiet"
+check "and not of the paper's sine tests" not grep -q "warning" "$work/err"
+
 # Issue 25.3: tune checks the nonlinear loop by simulation before it says it converged.
 printf '[plant]\nhalf_stroke_m = 0.5\n[sensor]\nadc_bits = 8\n' >"$work/coarse_adc.toml"
 run tune "$work/coarse_adc.toml" --out "$work/coarse_tuned.toml"

@@ -1,5 +1,6 @@
 #include <cmath>
 #include <complex>
+#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
@@ -12,7 +13,9 @@
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
+#include "simulation/components.h"
 #include "simulation/experiment.h"
+#include "simulation/result_warnings.h"
 
 namespace hydroservo::cli {
 namespace {
@@ -53,6 +56,23 @@ int Run(ExperimentCliOptions o) {
   // Every run first, then the files: a run that fails leaves the folder as it was.
   std::vector<SimulationResult> results;
   for (const ExperimentRun& run : runs) results.push_back(Simulate(run.scenario));
+  // A record that ran into an end stop, or drifted far in open loop, is no small-signal test of
+  // the plant: identify would fit it as one (a new user's single-rod chirp hit the stop, and the
+  // fit came out with a negative gain at 92 %).
+  const double half_stroke_m = MakePlant(base)->ranges().half_stroke_m;
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    for (const std::string& w : ResultWarnings(runs[i].scenario, results[i]))
+      std::fprintf(stderr, "hydroservo: warning: experiment %s: %s\n", runs[i].name.c_str(),
+                   w.c_str());
+    const auto x = results[i].signals.Column("position_m");
+    const double drift_m = x.back() - x.front();
+    if (o.experiment.hold_kp_v_per_m == 0.0 && std::abs(drift_m) > 0.1 * half_stroke_m)
+      std::fprintf(stderr,
+                   "hydroservo: warning: experiment %s: the piston drifted %+.4g mm in open loop "
+                   "(%.0f %% of the half stroke): a record far from its operating point; "
+                   "--hold-kp holds the position with a weak P loop\n",
+                   runs[i].name.c_str(), 1e3 * drift_m, 100.0 * std::abs(drift_m) / half_stroke_m);
+  }
   CreateOutputFolder(o.out);
   fmt::print("hydroservo experiment: {} on {} ({} V, {}), files in {}\n", o.signal,
              o.scenario.empty() ? "the built-in default plant" : o.scenario,
