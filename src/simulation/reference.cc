@@ -135,14 +135,14 @@ ValueRange Reference::Range(double t_end_s) const {
     if (v < r.low) r.low = v, r.low_at_s = t;
     if (v > r.high) r.high = v, r.high_at_s = t;
   };
-  visit(t_end_s);
+  // In time order, so that an extreme held to the end is named where it is first reached.
   if (kind_ == Kind::kMultisine || kind_ == Kind::kChirp) {
     double top_hz = kind_ == Kind::kChirp ? std::max(chirp_.start_hz, chirp_.end_hz) : 0.0;
     for (const Tone& tone : multisine_.tones) top_hz = std::max(top_hz, tone.frequency_hz);
     const double dt_s = 1.0 / (64.0 * std::max(top_hz, 1e-3));
     const double n = std::min(std::ceil(t_end_s / dt_s), 1e7);
     for (double i = 0; i <= n; ++i) visit(i * t_end_s / n);
-    return r;
+    return r;  // the last visit is t_end_s
   }
   for (std::size_t i = 0; i < segments_.size(); ++i) {
     const Segment& seg = segments_[i];
@@ -156,6 +156,7 @@ ValueRange Reference::Range(double t_end_s) const {
     }
     if (!last) visit(std::nextafter(end_s, seg.t0));  // the segment's own end value
   }
+  visit(t_end_s);
   return r;
 }
 

@@ -53,6 +53,11 @@ TEST(Reference, RangeIsExactForSegmentsAndCloseForTones) {
   EXPECT_DOUBLE_EQ(ramp.low, 0.01);
   EXPECT_NEAR(ramp.high, 0.01 + 0.02 * 1.5, 1e-15);
   EXPECT_DOUBLE_EQ(ramp.high_at_s, 2.0);
+  // An extreme held to the end is named where it is first reached: a step out of the stroke at
+  // 0.05 s was reported "at t = 1.5 s", the run's end.
+  const ValueRange step = Reference::Step({0.0, 0.5, 0.05}).Range(1.5);
+  EXPECT_DOUBLE_EQ(step.high, 0.5);
+  EXPECT_DOUBLE_EQ(step.high_at_s, 0.05);
   // A sine: offset +- amplitude, to the grid's cos(pi / 64) = 0.12 %.
   const ValueRange sine = Reference::Sine({0.02, 0.05, 3.0, 0.0}).Range(1.0);
   EXPECT_NEAR(sine.high, 0.07, 0.05 * 1.3e-3);
