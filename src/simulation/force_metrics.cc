@@ -9,6 +9,10 @@
 namespace hydroservo {
 namespace {
 
+// How late the workpiece force may enter the band after the piston force the press cycle times
+// its dwell by, as a share of the dwell, and still have been held for the dwell the cycle ran.
+constexpr double kCycleLagShare = 0.1;
+
 std::optional<DwellMetrics> Dwell(const SignalLog& signals, const DwellWindow& w) {
   const auto t = signals.Column("t_s");
   const auto piston = signals.Column("piston_force_n");
@@ -74,16 +78,24 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
   }
   const double step_s = t.size() > 1 ? t[1] - t[0] : 0.0;
   const double dwell_s = w.dwell_s * (1.0 - 1e-9);  // spans of the grid's sums, not rounding
-  // The worst |error| from instant `from` over the dwell after it (or to the run's end).
-  const auto worst_over_dwell = [&](std::size_t from) {
-    for (std::size_t i = from; i < t.size() && t[i] <= t[from] + w.dwell_s; ++i)
+  // The worst |error| from instant `from` to until_s (or to the run's end).
+  const auto worst_until = [&](std::size_t from, double until_s) {
+    for (std::size_t i = from; i < t.size() && t[i] <= until_s; ++i)
       if (std::abs(error_n(i)) > v.worst_error_n) {
         v.worst_error_n = std::abs(error_n(i));
         v.worst_error_at_s = t[i];
       }
   };
+  // The press cycle times its dwell from its piston force (from the chamber pressures), which
+  // reaches the band before the workpiece force when friction and inertia lie between them, and
+  // returns at that dwell's end: a workpiece force in the band from its entry to there, up to a
+  // tenth of the dwell late, was held for the dwell the cycle ran (a press with 400 N of seal
+  // friction read not_held, 0.492 s in the band of 0.5 s, 21 ms late).
+  const std::optional<DwellMetrics> cycle =
+      signals.Has("piston_force_n") ? Dwell(signals, w) : std::nullopt;
+  const double cycle_end_s = cycle ? cycle->start_s + w.dwell_s : nan;
   // Stretches in the band: held when one spans dwell_s (to within an output step where the
-  // band's edges fall between instants); it counts from its own entry.
+  // band's edges fall between instants), counted from its own entry, or reaches the cycle's end.
   for (std::size_t i = first; i < t.size();) {
     if (!in_band(i)) {
       ++i;
@@ -92,15 +104,31 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
     std::size_t end = i;
     while (end + 1 < t.size() && in_band(end + 1)) ++end;
     const double length_s = t[end] - t[i];
+    const double late_s = t[i] - (cycle ? cycle->start_s : t[i]);
+    const bool to_cycle_end = late_s > 0.0 && late_s <= kCycleLagShare * w.dwell_s &&
+                              t[end] + step_s >= cycle_end_s && end + 1 < t.size();
     if (length_s + step_s >= dwell_s && (end + 1 < t.size() || length_s >= dwell_s)) {
       v.outcome = PressOutcome::kHeld;
       v.from_s = t[i];
       v.longest_in_band_s = length_s;
-      worst_over_dwell(i);
+      worst_until(i, t[i] + w.dwell_s);
       v.reason = fmt::format(
           "the workpiece force stayed within {:g} N of {:g} N for {:g} s from {:.3f} s (at most "
           "{:.1f} N off)",
           w.band_n, w.force_n, w.dwell_s, t[i], v.worst_error_n);
+      return v;
+    }
+    if (to_cycle_end) {
+      v.outcome = PressOutcome::kHeld;
+      v.from_s = t[i];
+      v.longest_in_band_s = length_s;
+      worst_until(i, cycle_end_s);
+      v.reason = fmt::format(
+          "the workpiece force stayed within {:g} N of {:g} N from {:.3f} s to the end of the "
+          "cycle's {:g} s dwell at {:.3f} s (at most {:.1f} N off); the cycle counts its dwell "
+          "from its piston force, in the band {:.3f} s earlier (friction and inertia between the "
+          "two)",
+          w.band_n, w.force_n, t[i], w.dwell_s, cycle_end_s, v.worst_error_n, late_s);
       return v;
     }
     v.longest_in_band_s = std::max(v.longest_in_band_s, length_s);
@@ -108,7 +136,7 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
   }
   v.outcome = PressOutcome::kNotHeld;
   v.from_s = t[first];
-  worst_over_dwell(first);
+  worst_until(first, t[first] + w.dwell_s);
   if (v.worst_error_n <= w.band_n)
     v.reason = fmt::format(
         "the run ended {:.3f} s into the dwell of {:g} s, the workpiece force within {:g} N of "

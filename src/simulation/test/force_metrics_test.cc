@@ -99,6 +99,33 @@ TEST(PressVerdict, HeldCountsFromTheLastEntryIntoTheBand) {
   EXPECT_NE(n.reason.find("400.0 N off at 0.100 s"), std::string::npos) << n.reason;
 }
 
+// The press cycle times its dwell by its piston force, which reaches the band before the
+// workpiece's when friction lies between them, and returns 0.5 s after that: a workpiece force in
+// the band from 21 ms later to the return was held for the dwell the cycle ran (a new user's press
+// with 400 N of seal friction read not_held, 0.479 s in the band of 0.5 s). Entering later than a
+// tenth of the dwell, it was not.
+TEST(PressVerdict, HeldForTheDwellTheCycleTimedByItsPistonForce) {
+  const DwellWindow w{120000.0, 1000.0, 0.5};
+  const auto record = [](double lag_s) {
+    SignalLog log({"t_s", "piston_force_n", "external_force_n"});
+    for (int k = 0; k <= 2000; ++k) {
+      const double t = 1e-3 * k;
+      // The piston force in the band from 1.0 s to the return at 1.5 s; the workpiece's lag_s late.
+      const double piston = t < 1.0 ? 100000.0 : t <= 1.5 ? 120000.0 : 0.0;
+      const double workpiece = t < 1.0 + lag_s ? 100000.0 : t <= 1.5 ? 120500.0 : 0.0;
+      log.Append(std::array<double, 3>{t, piston, workpiece});
+    }
+    return log;
+  };
+  const PressVerdict held = JudgePress(record(0.021), w);
+  EXPECT_EQ(held.outcome, PressOutcome::kHeld) << held.reason;
+  EXPECT_NEAR(held.from_s, 1.021, 1e-9);
+  EXPECT_NEAR(held.worst_error_n, 500.0, 1e-9);  // up to the return, not through it
+  EXPECT_NE(held.reason.find("the cycle counts its dwell from its piston force"),
+            std::string::npos);
+  EXPECT_EQ(JudgePress(record(0.06), w).outcome, PressOutcome::kNotHeld);
+}
+
 // The piston on its end stop: the piston force may be in the band, the workpiece's is 0.
 TEST(PressVerdict, NotReachedNamesTheClosestApproach) {
   const PressVerdict v =
