@@ -331,6 +331,10 @@ check "experiment warns of an open-loop record that drifts" grep -q "warning: ex
 run experiment --out "$work/sine_quiet"
 check "and not of the paper's sine tests" not grep -q "warning" "$work/err"
 
+printf '[controller]\nkind = "pid_microcontroller"\nki_v_per_m_s = 0\n' >"$work/pid_ki0.toml"
+run tune "$work/pid_ki0.toml"
+check "a PID started at Ki = 0 is refused with the way on" fails_with "a PID started with Ki = 0 is a PD: --controller pd tunes Kp and Kd alone"
+
 # Issue 25.3: tune checks the nonlinear loop by simulation before it says it converged.
 printf '[plant]\nhalf_stroke_m = 0.5\n[sensor]\nadc_bits = 8\n' >"$work/coarse_adc.toml"
 run tune "$work/coarse_adc.toml" --out "$work/coarse_tuned.toml"

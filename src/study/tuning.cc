@@ -446,8 +446,12 @@ void SetUpPosition(Problem& p, const Scenario& base, const TuningOptions& o) {
   if (!(kp > 0.0 && kd > 0.0 && (!p.integral || ki > 0.0)))
     throw std::invalid_argument(fmt::format(
         "tune: the starting gains must be > 0 to be scaled (Kp {:g} V/m, Kd {:g} V s/m{}); set "
-        "them in [controller]",
-        kp, kd, p.integral ? fmt::format(", Ki {:g} V/(m s)", ki) : ""));
+        "them in [controller]{}",
+        kp, kd, p.integral ? fmt::format(", Ki {:g} V/(m s)", ki) : "",
+        p.integral && ki == 0.0 && kp > 0.0 && kd > 0.0
+            ? " (a PID started with Ki = 0 is a PD: --controller pd tunes Kp and Kd alone; or "
+              "give ki_v_per_m_s a start: Kp times a tenth of the crossover in rad/s is usual)"
+            : ""));
   p.start_gains = {kp, kd};
   if (p.integral) p.start_gains.push_back(ki);
 }
