@@ -149,9 +149,30 @@ std::string DescribeStep(const StepShape& s, double start_m) {
       s.final * 1e3, start_m * 1e3, s.initial * 1e3);
 }
 
+MicrocontrollerLawOptions ApproachLaw(const PressCycleOptions& c) {
+  MicrocontrollerLawOptions o;
+  o.law.kind = LawKind::kPid;
+  o.law.kp_v_per_m = c.kp_v_per_m;
+  o.law.ki_v_per_m_s = c.ki_v_per_m_s;
+  o.law.kd_v_s_per_m = c.kd_v_s_per_m;
+  o.law.output_limit_v = c.output_limit_v;
+  o.law.anti_windup = AntiWindup::kClamping;
+  o.law.velocity_feedforward_v_s_per_m = 0.0;
+  o.sample_period_s = c.sample_period_s;
+  o.delay_samples = c.delay_samples;
+  o.dac_bits = c.dac_bits;
+  o.derivative_filter_time_constant_s = c.derivative_filter_time_constant_s;
+  return o;
+}
+
 std::optional<ControllerOptions> FileController(const std::string& name, const Scenario& base) {
   if (const auto* pd = std::get_if<MicrocontrollerPdOptions>(&base.controller); pd && name == "pd")
     return Float(*pd);
+  // A press cycle's position loop is its own PID until contact (a new user's press compared the
+  // paper's PD where the file gave Kp 1000, Kd 0.5).
+  if (const auto* cycle = std::get_if<PressCycleOptions>(&base.controller);
+      cycle && name == (cycle->ki_v_per_m_s == 0.0 ? "pd" : "pid"))
+    return Float(ApproachLaw(*cycle));
   const auto* law = std::get_if<MicrocontrollerLawOptions>(&base.controller);
   if (!law || LawKindNamed(name) != law->law.kind) return std::nullopt;
   return Float(*law);

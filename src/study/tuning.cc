@@ -60,24 +60,6 @@ double ForceItae(const SignalLog& log, const ForceWindow& w) {
   return sum;
 }
 
-// The law a press cycle's position PID is on its approach: the PID of control_law.h with the
-// clamping anti-windup and no feedforward, in the cycle's microcontroller.
-MicrocontrollerLawOptions ApproachLaw(const PressCycleOptions& c) {
-  MicrocontrollerLawOptions o;
-  o.law.kind = LawKind::kPid;
-  o.law.kp_v_per_m = c.kp_v_per_m;
-  o.law.ki_v_per_m_s = c.ki_v_per_m_s;
-  o.law.kd_v_s_per_m = c.kd_v_s_per_m;
-  o.law.output_limit_v = c.output_limit_v;
-  o.law.anti_windup = AntiWindup::kClamping;
-  o.law.velocity_feedforward_v_s_per_m = 0.0;
-  o.sample_period_s = c.sample_period_s;
-  o.delay_samples = c.delay_samples;
-  o.dac_bits = c.dac_bits;
-  o.derivative_filter_time_constant_s = c.derivative_filter_time_constant_s;
-  return o;
-}
-
 std::string KindName(const ControllerOptions& c) {
   if (std::holds_alternative<MicrocontrollerPdOptions>(c)) return "pd_microcontroller";
   if (std::holds_alternative<ContinuousPdOptions>(c)) return "pd_continuous";

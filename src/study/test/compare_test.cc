@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "control/control_law.h"
+#include "io/scenario_file.h"
 #include "model/linearize.h"
 #include "simulation/test/signal_rows.h"
 
@@ -50,6 +51,26 @@ TEST(Compare, RunsTheFilesControllerAsGivenAndLabelsTheDesignedOnes) {
   EXPECT_EQ(DescribeStep({0.0, 0.05, 0.0}, 0.1),
             "a step to 50 mm from 100 mm (the piston's initial position; the reference's "
             "initial_m is 0 mm)");
+}
+
+// A press cycle's position loop is the file's PID until contact: its pd row (Ki = 0) ran the
+// paper's PD where the file gave Kp 1000, Kd 0.5; with a Ki it is the pid row.
+TEST(Compare, RunsAPressCyclesPositionPidAsTheFilesRow) {
+  Scenario base = ParseScenario(
+      "[plant]\nkind = \"two_chamber\"\n[external_force]\nkind = \"workpiece\"\n"
+      "workpiece_position_m = 0.05\n[initial]\nposition_m = -0.05\ncap_pressure_pa = 1.828e6\n"
+      "rod_pressure_pa = 3.0e6\n[controller]\nkind = \"press_cycle\"\nkd_v_s_per_m = 0.5\n",
+      "press.toml");
+  auto& cycle = std::get<PressCycleOptions>(base.controller);
+  std::vector<ComparisonRow> rows = CompareControllers(base, {"pd", "pid"});
+  EXPECT_EQ(rows[0].origin, "file");
+  EXPECT_EQ(rows[0].gains.Find("kd_v_s_per_m"), 0.5);
+  EXPECT_EQ(rows[1].origin, "designed");
+  cycle.ki_v_per_m_s = 300.0;
+  rows = CompareControllers(base, {"pd", "pid"});
+  EXPECT_NE(rows[0].origin, "file");
+  EXPECT_EQ(rows[1].origin, "file");
+  EXPECT_EQ(rows[1].gains.Find("ki_v_per_m_s"), 300.0);
 }
 
 // Issue 25.12: on a 100 mm stroke the built-in 150 mm press stroke was refused, and the message
