@@ -335,6 +335,10 @@ printf '[controller]\nkind = "pid_microcontroller"\nki_v_per_m_s = 0\n' >"$work/
 run tune "$work/pid_ki0.toml"
 check "a PID started at Ki = 0 is refused with the way on" fails_with "a PID started with Ki = 0 is a PD: --controller pd tunes Kp and Kd alone"
 
+printf '[plant]\nkind = "two_chamber"\nsupply_pressure_pa = 210\n[initial]\ncap_pressure_pa = 1e6\n' >"$work/supply_bar.toml"
+run simulate "$work/supply_bar.toml" --out "$work/supply_bar"
+check "an initial pressure above a supply typed in bar names the likely slip" fails_with "outside \[cavitation_pressure_pa, supply_pressure_pa\] = \[-100000, 210\] Pa; and \[plant\] supply_pressure_pa = 210 Pa is below 100000 Pa.*bar or MPa typed as Pa"
+
 # Issue 25.3: tune checks the nonlinear loop by simulation before it says it converged.
 printf '[plant]\nhalf_stroke_m = 0.5\n[sensor]\nadc_bits = 8\n' >"$work/coarse_adc.toml"
 run tune "$work/coarse_adc.toml" --out "$work/coarse_tuned.toml"

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "model/autodiff_jacobian.h"
+#include "model/plausible_values.h"
 
 namespace hydroservo {
 namespace {
@@ -158,12 +159,16 @@ void TwoChamberPlant::ValidateInitialState(const StateVector& x) const {
         x[kSpoolPosition], p_.max_spool_position_m));
   const std::pair<int, const char*> chambers[] = {{kCapPressure, "cap_pressure_pa"},
                                                   {kRodPressure, "rod_pressure_pa"}};
+  // A supply typed in bar makes every sound initial pressure look out of range: say which.
+  const std::optional<std::string> slip =
+      ImplausibleValue("supply_pressure_pa", p_.supply_pressure_pa, "Pa");
   for (const auto& [slot, name] : chambers)
     if (!(x[slot] >= p_.cavitation_pressure_pa && x[slot] <= p_.supply_pressure_pa))
       throw std::invalid_argument(fmt::format(
           "initial {} = {:g} lies outside [cavitation_pressure_pa, supply_pressure_pa] = "
-          "[{:g}, {:g}] Pa",
-          name, x[slot], p_.cavitation_pressure_pa, p_.supply_pressure_pa));
+          "[{:g}, {:g}] Pa{}",
+          name, x[slot], p_.cavitation_pressure_pa, p_.supply_pressure_pa,
+          slip ? "; and " + *slip : std::string()));
 }
 
 void TwoChamberPlant::ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,
