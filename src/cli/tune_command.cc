@@ -218,7 +218,8 @@ void AddTuneCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "tune",
       "tune a PD or PID, or a press cycle's force PI, on the nonlinear model (ITAE) within "
-      "margins of its linearization");
+      "margins of its linearization at every operating point, the result checked by simulation "
+      "(the tuned gains, and all raised by half the gain-margin floor, must not oscillate)");
   cmd->add_option("scenario", o->scenario, "scenario file (TOML); none: the built-in default");
   cmd->add_option("--loop", o->tuning.loop,
                   "position, or force: the press cycle's force PI ([controller] kind = "
