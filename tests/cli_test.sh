@@ -339,6 +339,10 @@ printf '[plant]\nkind = "two_chamber"\nsupply_pressure_pa = 210\n[initial]\ncap_
 run simulate "$work/supply_bar.toml" --out "$work/supply_bar"
 check "an initial pressure above a supply typed in bar names the likely slip" fails_with "outside \[cavitation_pressure_pa, supply_pressure_pa\] = \[-100000, 210\] Pa; and \[plant\] supply_pressure_pa = 210 Pa is below 100000 Pa.*bar or MPa typed as Pa"
 
+printf '[controller]\nkind = "pd_microcontroller"\ndac_bits = 12\nfirmware = true\n' >"$work/fw_pwm12.toml"
+run simulate "$work/fw_pwm12.toml" --out "$work/fw_pwm12"
+check "a PWM wider than the firmware's is refused at dac_bits" fails_with "fw_pwm12.toml:3:12: \[controller\] dac_bits = 12 with firmware = true: the firmware's PWM output takes at most 11 bits"
+
 # Issue 25.3: tune checks the nonlinear loop by simulation before it says it converged.
 printf '[plant]\nhalf_stroke_m = 0.5\n[sensor]\nadc_bits = 8\n' >"$work/coarse_adc.toml"
 run tune "$work/coarse_adc.toml" --out "$work/coarse_tuned.toml"

@@ -192,6 +192,12 @@ PressureTransducerOptions ReadPressureSensors(TomlTableReader& t, double supply_
 void CheckFirmwareGains(TomlTableReader& t, const MicrocontrollerLawOptions& o,
                         const PotentiometerOptions& sensor, double half_stroke_m) {
   if (!o.firmware) return;
+  // The PWM's width is the controller's own key: refused there, not at `firmware`.
+  if (o.dac_bits > 11 && t.Has("dac_bits"))
+    t.Fail("dac_bits", fmt::format("= {} with firmware = true: the firmware's PWM output takes at "
+                                   "most 11 bits (2047 counts, firmware/hs_pid.h); set dac_bits "
+                                   "<= 11 or firmware = false",
+                                   o.dac_bits));
   try {
     FirmwareGainsFor(o, sensor, half_stroke_m);
   } catch (const FirmwareGainError& e) {
