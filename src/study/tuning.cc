@@ -327,23 +327,22 @@ struct Problem {
   }
 };
 
-// Margin floor minus the smallest margin over the models (<= 0 when met).
-template <bool phase>
-double MarginShortfall(const Problem& p, const std::vector<double>& x) {
-  double worst = -std::numeric_limits<double>::infinity();
+// Each floor minus the smallest margin over the models (<= 0 when met): gain (dB), phase (deg).
+std::pair<double, double> MarginShortfalls(const Problem& p, const std::vector<double>& x) {
+  double gain = -std::numeric_limits<double>::infinity(), phase = gain;
   for (const LoopCheck& c : p.Checks(p.GainsAt(x))) {
     // An unstable closed loop violates both, by more than any margin of -1 would.
     const double gm = c.closed_loop_stable ? c.margins.gain_margin_db() : -1.0;
     const double pm = c.closed_loop_stable ? c.margins.phase_margin_deg() : -1.0;
-    worst = std::max(worst, phase ? p.options->min_phase_margin_deg - std::min(pm, 180.0)
-                                  : p.options->min_gain_margin_db - std::min(gm, 100.0));
+    gain = std::max(gain, p.options->min_gain_margin_db - std::min(gm, 100.0));
+    phase = std::max(phase, p.options->min_phase_margin_deg - std::min(pm, 180.0));
   }
-  return worst;
+  return {gain, phase};
 }
 
 bool MeetsTheFloors(const Problem& p, const std::vector<double>& x) {
-  return MarginShortfall<false>(p, x) <= kMarginToleranceDbOrDeg &&
-         MarginShortfall<true>(p, x) <= kMarginToleranceDbOrDeg;
+  const auto [gain, phase] = MarginShortfalls(p, x);
+  return gain <= kMarginToleranceDbOrDeg && phase <= kMarginToleranceDbOrDeg;
 }
 
 // COBYLA's last point may lie just outside a floor when the evaluation limit stops it: the best
@@ -360,7 +359,8 @@ double ObjectiveThunk(const std::vector<double>& x, std::vector<double>&, void* 
 
 template <bool phase>
 double MarginConstraint(const std::vector<double>& x, std::vector<double>&, void* data) {
-  return MarginShortfall<phase>(*static_cast<const Problem*>(data), x);
+  const auto [gain, phase_deg] = MarginShortfalls(*static_cast<const Problem*>(data), x);
+  return phase ? phase_deg : gain;
 }
 
 // The largest log factor over `start` that the firmware's format holds for gain `index` (Kp 0,
