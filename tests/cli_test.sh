@@ -343,6 +343,10 @@ printf '[controller]\nkind = "pd_microcontroller"\ndac_bits = 12\nfirmware = tru
 run simulate "$work/fw_pwm12.toml" --out "$work/fw_pwm12"
 check "a PWM wider than the firmware's is refused at dac_bits" fails_with "fw_pwm12.toml:3:12: \[controller\] dac_bits = 12 with firmware = true: the firmware's PWM output takes at most 11 bits"
 
+printf '[plant]\nkind = "two_chamber"\nsupply_pressure_pa = 160\n' >"$work/tune_bar.toml"
+run tune "$work/tune_bar.toml"
+check "tune warns of a supply typed in bar before the search" grep -q "warning: \[plant\] supply_pressure_pa = 160 Pa is below 100000 Pa.*bar or MPa typed as Pa" "$work/err"
+
 # Issue 25.3: tune checks the nonlinear loop by simulation before it says it converged.
 printf '[plant]\nhalf_stroke_m = 0.5\n[sensor]\nadc_bits = 8\n' >"$work/coarse_adc.toml"
 run tune "$work/coarse_adc.toml" --out "$work/coarse_tuned.toml"

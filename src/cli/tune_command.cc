@@ -72,6 +72,10 @@ const ModelMargins* LeastDampedModel(const TuningResult& r) {
 
 int Run(const TuneCliOptions& o) {
   const Scenario base = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
+  // As simulate warns, before the search: a likely unit slip explains a refusal that follows (a
+  // supply typed in bar was refused as "faster than the valve opens").
+  for (const std::string& w : RunWarnings(base))
+    std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   // A base the file cannot hold is refused before the search, not after it.
   if (!o.out.empty()) ScenarioToToml(base);
   TuningOptions options = o.tuning;
