@@ -157,6 +157,7 @@ struct BdfIntegrator::Impl {
     const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag),
                                                            &std::free);
     throw SimulationError(
+        TerminationStatus::kSolverFailure,
         fmt::format("CVODE {} failed: {} ({})", call, name ? name.get() : "?", cvode_message), t,
         plant, x,
         "a right-hand side CVODE's Newton iteration cannot follow (a "
@@ -176,7 +177,8 @@ struct BdfIntegrator::Impl {
   void SyncCounters() {
     ReadCounters();
     if (counters.steps > options.max_steps)
-      throw SimulationError(fmt::format("more than max_steps = {} steps", options.max_steps), t,
+      throw SimulationError(TerminationStatus::kTooMuchWork,
+                            fmt::format("more than max_steps = {} steps", options.max_steps), t,
                             plant, x,
                             "too much work: a long run (raise [solver] max_steps), or an "
                             "end-stop contact that is too stiff");
@@ -229,10 +231,11 @@ struct BdfIntegrator::Impl {
   void CheckHealthy(const StateVector& s, double time_s) const {
     for (std::size_t i = 0; i < n; ++i)
       if (!std::isfinite(s[i]))
-        throw SimulationError("the state is not finite", time_s, plant, s,
-                              "a parameter or command that is NaN or infinite");
+        throw SimulationError(TerminationStatus::kNonFiniteState, "the state is not finite", time_s,
+                              plant, s, "a parameter or command that is NaN or infinite");
     if (const auto problem = plant.CheckState(s))
-      throw SimulationError(problem->what, time_s, plant, s, problem->hint);
+      throw SimulationError(TerminationStatus::kOutOfBounds, problem->what, time_s, plant, s,
+                            problem->hint);
   }
 
   void EmitNow() {

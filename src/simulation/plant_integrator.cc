@@ -247,7 +247,7 @@ struct PlantIntegrator::Impl {
     for (double v : s)
       if (!std::isfinite(v))
         throw SimulationError(
-            "the state is not finite", time_s, plant, s,
+            TerminationStatus::kNonFiniteState, "the state is not finite", time_s, plant, s,
             options.method == SolverMethod::kRk4
                 ? "a parameter or command that is NaN or infinite, or a fixed step too long "
                   "for the dynamics (shorten [solver] fixed_step_s, or use method = \"auto\")"
@@ -261,7 +261,7 @@ struct PlantIntegrator::Impl {
     // plant's physical causes.
     if (const auto problem = plant.CheckState(s))
       throw SimulationError(
-          problem->what, time_s, plant, s,
+          TerminationStatus::kOutOfBounds, problem->what, time_s, plant, s,
           problem->hint + (options.method == SolverMethod::kRk4
                                ? "; or rk4's fixed_step_s too long for the dynamics "
                                  "(shorten it, or use method = \"auto\")"
@@ -273,7 +273,8 @@ struct PlantIntegrator::Impl {
 
   void CountStep(double time_s) {
     if (++counters.steps > options.max_steps)
-      throw SimulationError(fmt::format("more than max_steps = {} steps", options.max_steps),
+      throw SimulationError(TerminationStatus::kTooMuchWork,
+                            fmt::format("more than max_steps = {} steps", options.max_steps),
                             time_s, plant, x,
                             options.method == SolverMethod::kRk4
                                 ? "too much work: a long run (raise [solver] max_steps), a "
@@ -368,6 +369,7 @@ struct PlantIntegrator::Impl {
     suggested_step_s = dt;
     if (dt < options.min_step_s)
       throw SimulationError(
+          TerminationStatus::kStepCollapse,
           fmt::format("the step size collapsed to {:.3g} s (min_step_s = {:g})", dt,
                       options.min_step_s),
           t, plant, x,
