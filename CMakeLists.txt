@@ -278,12 +278,22 @@ if(HYDROSERVO_BUILD_TESTS)
   target_sources(hydroservo_tests PRIVATE src/cli/coefficients.cc src/cli/progress.cc)
   target_link_libraries(hydroservo_tests PRIVATE CLI11::CLI11)
   gtest_discover_tests(hydroservo_tests DISCOVERY_TIMEOUT 60)
-  # The command line as a user runs it: exit codes, messages, output files.
-  add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli_test.sh
-                            $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)
-  # The longest test: started first, so that it runs beside the others, when ctest has no times
-  # of an earlier run to order by.
-  set_tests_properties(cli PROPERTIES COST 1000)
+  # `reproduce` once per tree, for the tests that read its folder.
+  set(HYDROSERVO_REPRODUCTION_DIR ${CMAKE_CURRENT_BINARY_DIR}/test-reproduction)
+  add_test(NAME reproduce COMMAND $<TARGET_FILE:hydroservo> reproduce --quiet
+                                  --out ${HYDROSERVO_REPRODUCTION_DIR})
+  set_tests_properties(reproduce PROPERTIES FIXTURES_SETUP reproduction)
+  # The command line as a user runs it (exit codes, messages, output files), in four parts that
+  # ctest -j runs side by side. The longest tests: started first when ctest has no times of an
+  # earlier run to order by.
+  foreach(part cli/simulate cli/identify cli/studies cli)
+    string(REPLACE "/" "_" name ${part})
+    add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/${part}_test.sh
+                                  $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)
+    set_tests_properties(${name} PROPERTIES COST 1000)
+  endforeach()
+  set_tests_properties(cli_studies PROPERTIES FIXTURES_REQUIRED reproduction
+                       ENVIRONMENT HYDROSERVO_REPRODUCTION_DIR=${HYDROSERVO_REPRODUCTION_DIR})
   # README's layout: no folder includes one above it.
   add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/layering_test.sh
                                  ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -316,11 +326,17 @@ if(HYDROSERVO_BUILD_TESTS)
   add_test(NAME report_in_browser
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/report_browser_test.sh
                    $<TARGET_FILE:hydroservo>)
+  set_tests_properties(report_in_browser PROPERTIES FIXTURES_REQUIRED reproduction
+                       ENVIRONMENT HYDROSERVO_REPRODUCTION_DIR=${HYDROSERVO_REPRODUCTION_DIR})
   # A sweep as a Slurm job array on a one-node cluster the test starts (skips where it cannot).
   add_test(NAME slurm_sweep
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/slurm_sweep_test.sh
                    $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(slurm_sweep PROPERTIES SKIP_REGULAR_EXPRESSION "slurm_sweep: SKIPPED")
+  # The tests that drive external tools (simavr, gpsim, Chromium, Slurm) check what the tools
+  # see, not our memory: scripts/test.sh runs them once, in the Release tree.
+  set_tests_properties(firmware_on_atmega328p firmware_header firmware_on_pic18f458
+                       report_in_browser slurm_sweep PROPERTIES LABELS external)
 endif()
 
 # After enable_testing(): python/ adds the pytest run to ctest.

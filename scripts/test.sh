@@ -44,8 +44,9 @@ cmake --build build/sanitize -j "$jobs"
 echo "== sanitizer tests"
 export LSAN_OPTIONS="suppressions=$PWD/tests/lsan_simavr.supp"
 restore_costs build/sanitize
+# The tests labelled external (simavr, gpsim, Chromium, Slurm) ran in the Release tree.
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build/sanitize --output-on-failure -j "$jobs"
+  ctest --test-dir build/sanitize --output-on-failure -j "$jobs" --label-exclude external
 save_costs build/sanitize
 
 echo "== fuzzing (libFuzzer, 45 s a harness after replaying the corpus)"

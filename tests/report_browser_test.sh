@@ -7,7 +7,12 @@ set -u
 bin=$1
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$bin" reproduce --out "$work/rep" >"$work/out" 2>&1 || { cat "$work/out"; echo "report: 0 passed, 1 failed"; exit 1; }
+# The folder of ctest's reproduce fixture (copied: the check writes beside the report), or a run.
+if [ -n "${HYDROSERVO_REPRODUCTION_DIR:-}" ]; then
+  cp -r "$HYDROSERVO_REPRODUCTION_DIR" "$work/rep"
+else
+  "$bin" reproduce --out "$work/rep" >"$work/out" 2>&1 || { cat "$work/out"; echo "report: 0 passed, 1 failed"; exit 1; }
+fi
 figures=$(ls "$work"/rep/*.svg | wc -l)
 
 # The checks run in the page, after the report's own script: a copy of the report with this one
