@@ -12,7 +12,9 @@
 // that releases the spool late or misses an event is off by millimetres.
 
 #include <cmath>
+#include <iterator>
 #include <string>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -102,10 +104,23 @@ void ExpectAgreement(const Case& c, const Motion& m) {
   EXPECT_LT(MaxPositionGap(adaptive, fixed, &at_s), 1e-7) << "largest at t = " << at_s;
 }
 
-TEST(SolverAgreement, AdaptiveMatchesFixedSmallStepsForEveryControllerAndMotion) {
-  for (const Motion& m : kMotions)
-    for (const Case& c : kControllers) ExpectAgreement(c, m);
+// One test per controller and motion (42), so that ctest -j spreads them.
+class AdaptiveMatchesFixedSmallSteps
+    : public testing::TestWithParam<std::tuple<std::size_t, std::size_t>> {};
+
+TEST_P(AdaptiveMatchesFixedSmallSteps, OnEveryControllerAndMotion) {
+  const auto [controller, motion] = GetParam();
+  ExpectAgreement(kControllers[controller], kMotions[motion]);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    SolverAgreement, AdaptiveMatchesFixedSmallSteps,
+    testing::Combine(testing::Range<std::size_t>(0, std::size(kControllers)),
+                     testing::Range<std::size_t>(0, std::size(kMotions))),
+    [](const testing::TestParamInfo<std::tuple<std::size_t, std::size_t>>& info) {
+      return kControllers[std::get<0>(info.param)].name + "_on_" +
+             kMotions[std::get<1>(info.param)].name;
+    });
 
 TEST(SolverAgreement, OpenLoopCommandsAgreeToo) {
   // An open-loop sine whose peaks drive the spool onto its stops and back.
