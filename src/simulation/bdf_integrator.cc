@@ -53,7 +53,7 @@ struct BdfIntegrator::Impl {
   Impl& operator=(const Impl&) = delete;
 
   const Plant& plant;
-  const SolverOptions& options;
+  const SolverOptions options;
   StateVector atol;
   std::size_t n;
   std::size_t plant_states;

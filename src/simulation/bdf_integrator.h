@@ -20,7 +20,7 @@ class BdfIntegrator {
 
   /// Integrates the first `state_count` entries of the state: the plant's states, then the
   /// controller's continuous ones. Otherwise as PlantIntegrator's constructor.
-  /// @pre plant and options outlive the integrator; options are valid;
+  /// @pre plant outlives the integrator (options are copied); options are valid;
   ///      plant.states().size() <= state_count <= kMaxStates.
   BdfIntegrator(const Plant& plant, const SolverOptions& options,
                 const StateVector& absolute_tolerance, const StateVector& x0,

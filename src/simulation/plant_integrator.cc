@@ -13,6 +13,7 @@
 #include "model/spool_valve.h"
 #include "simulation/locate_root.h"
 #include "simulation/per_state_error_checker.h"
+#include "simulation/pi_step_adjuster.h"
 #include "simulation/rosenbrock4.h"
 #include "simulation/simulation_error.h"
 #include "simulation/state_jacobian.h"
@@ -21,43 +22,6 @@ namespace hydroservo {
 namespace {
 
 namespace odeint = boost::numeric::odeint;
-
-/// Odeint step adjuster with proportional-integral control (Gustafsson; Hairer's DOPRI5 uses
-/// beta = 0.04): the new step uses this step's error and the last accepted one's, which damps the
-/// accept/reject cycles that plain error-per-step control falls into when the step is limited by
-/// stability (here the hydraulic mode at w_h = 608 rad/s bounds dopri5 to about 5 ms).
-class PiStepAdjuster {
- public:
-  /// `exponent`: 1 / (the order of the local error the estimate measures): 1/5 for dopri5's
-  /// 4th-order estimate, 1/4 for rosenbrock's 3rd-order one.
-  explicit PiStepAdjuster(double exponent) : alpha_(exponent - 0.75 * kBeta) {}
-
-  double decrease_step(double dt, double error, int /*error_order*/) {
-    rejected_ = true;
-    return dt * std::max(kMinFactor, kSafety * std::exp(-alpha_ * std::log(error)));
-  }
-  double increase_step(double dt, double error, int /*stepper_order*/) {
-    // err^-alpha * err_previous^beta, as one exp of logs (pow costs twice as much).
-    const double log_error = std::log(std::max(error, 1e-10));
-    double factor = kSafety * std::exp(-alpha_ * log_error + kBeta * previous_log_error_);
-    factor = std::clamp(factor, kMinFactor, kMaxFactor);
-    if (rejected_) factor = std::min(factor, 1.0);  // no growth right after a rejection
-    rejected_ = false;
-    previous_log_error_ = log_error;
-    return dt * factor;
-  }
-  bool check_step_size_limit(double) { return true; }
-  double get_max_dt() { return 0.0; }
-
- private:
-  static constexpr double kBeta = 0.04;
-  static constexpr double kSafety = 0.9;
-  static constexpr double kMinFactor = 0.2;
-  static constexpr double kMaxFactor = 5.0;
-  double alpha_;
-  double previous_log_error_ = -9.21;  // log(1e-4)
-  bool rejected_ = false;
-};
 
 constexpr double kDopri5ErrorExponent = 0.2;  // 1/5 for the 4th-order error estimate
 
@@ -101,7 +65,7 @@ struct PlantIntegrator::Impl {
   }
 
   const Plant& plant;
-  const SolverOptions& options;
+  const SolverOptions options;
   std::size_t plant_states;
   std::size_t integrated_states;  // the plant's and the controller's continuous states
   StateVector atol;

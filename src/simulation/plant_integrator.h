@@ -33,7 +33,7 @@ class PlantIntegrator {
   /// Integrates the first `state_count` entries of the state: the plant's states and, after
   /// them, the controller's continuous states (their derivatives come from the CommandLaw), with
   /// one absolute tolerance per state in `absolute_tolerance`.
-  /// @pre plant and options outlive the integrator; options are valid;
+  /// @pre plant outlives the integrator (options are copied); options are valid;
   ///      plant.states().size() <= state_count <= kMaxStates.
   PlantIntegrator(const Plant& plant, const SolverOptions& options,
                   const StateVector& absolute_tolerance, const StateVector& x0,

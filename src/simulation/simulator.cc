@@ -165,7 +165,7 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
   result.solver =
       ChooseSolver(s.solver.method, *plant, x0, period_s > 0.0 ? period_s : s.output_step_s,
                    /*command_held=*/period_s > 0.0);
-  SolverOptions solver = s.solver;  // outlives the integrator, as it must
+  SolverOptions solver = s.solver;
   solver.method = result.solver.method;
   // Asked of the library directly (a test's reference), or chosen by auto.
   solver.spool_in_closed_form =
