@@ -142,6 +142,10 @@ add_library(hydroservo_core STATIC
   src/simulation/solver_options.cc
   src/simulation/simulation_error.cc
   src/simulation/plant_integrator.cc
+  src/simulation/stepper.cc
+  src/simulation/dopri5_stepper.cc
+  src/simulation/rk4_stepper.cc
+  src/simulation/rosenbrock_stepper.cc
   src/simulation/bdf_integrator.cc
   src/simulation/state_jacobian.cc
   src/simulation/solver_choice.cc
