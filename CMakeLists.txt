@@ -70,7 +70,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(NLopt REQUIRED)
-# CVODE's BDF for stiff parameter sets (src/simulation/bdf_integrator.cc), Debian's libsundials-dev.
+# CVODE's BDF for stiff parameter sets (src/simulation/bdf_stepper.cc), Debian's libsundials-dev.
 find_package(SUNDIALS 6 REQUIRED CONFIG)
 
 # The microcontroller firmware: plain C99, built as C, linked into the simulator as it is.
@@ -146,7 +146,7 @@ add_library(hydroservo_core STATIC
   src/simulation/dopri5_stepper.cc
   src/simulation/rk4_stepper.cc
   src/simulation/rosenbrock_stepper.cc
-  src/simulation/bdf_integrator.cc
+  src/simulation/bdf_stepper.cc
   src/simulation/state_jacobian.cc
   src/simulation/solver_choice.cc
   src/simulation/scenario.cc

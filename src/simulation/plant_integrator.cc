@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "model/spool_valve.h"
+#include "simulation/bdf_stepper.h"
 #include "simulation/dopri5_stepper.h"
 #include "simulation/locate_root.h"
 #include "simulation/plant_system.h"
@@ -18,8 +19,10 @@ namespace hydroservo {
 namespace {
 
 std::unique_ptr<Stepper> MakeStepper(const SolverOptions& options, const StateVector& atol,
-                                     double output_step_s) {
+                                     std::size_t state_count, double output_step_s) {
   switch (options.method) {
+    case SolverMethod::kBdf:
+      return MakeBdfStepper(options, atol, state_count);
     case SolverMethod::kRk4:
       return MakeRk4Stepper(options.fixed_step_s);
     case SolverMethod::kRosenbrock:
@@ -39,7 +42,7 @@ struct PlantIntegrator::Impl {
        const StateVector& x0, std::size_t state_count, double output_step_in, OutputSink sink_in)
       : plant(plant_in),
         options(options_in),
-        stepper(MakeStepper(options_in, atol, output_step_in)),
+        stepper(MakeStepper(options_in, atol, state_count, output_step_in)),
         x(x0),
         output_step_s(output_step_in),
         time_epsilon_s(1e-9 * output_step_in),
@@ -48,6 +51,7 @@ struct PlantIntegrator::Impl {
     system.plant_states = plant_in.states().size();
     system.integrated_states = state_count;
     system.counters = &counters;
+    counters.method = options_in.method;
     const SpoolValve* spool = plant_in.spool();
     // FindCrossing takes the free mode's witness 0 for the spool's stop (Plant::spool): a plant
     // that breaks that contract has its spool stepped, which is always right.

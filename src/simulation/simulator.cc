@@ -6,7 +6,6 @@
 
 #include <fmt/format.h>
 
-#include "simulation/bdf_integrator.h"
 #include "simulation/command_law.h"
 #include "simulation/components.h"
 #include "simulation/plant_integrator.h"
@@ -189,13 +188,8 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
     }
     result.counters = integrator.counters();
   };
-  if (solver.method == SolverMethod::kBdf) {
-    BdfIntegrator integrator(*plant, solver, atol, x0, states.size(), s.output_step_s, sink);
-    run(integrator);
-  } else {
-    PlantIntegrator integrator(*plant, solver, atol, x0, states.size(), s.output_step_s, sink);
-    run(integrator);
-  }
+  PlantIntegrator integrator(*plant, solver, atol, x0, states.size(), s.output_step_s, sink);
+  run(integrator);
   result.counters.method = solver.method;
   result.processor = setup.controller->processor_load();
   return result;
