@@ -104,9 +104,8 @@ class BdfStepper final : public Stepper {
     BdfStepper& s = *static_cast<BdfStepper*>(data);
     const PlantSystem& f = *s.f_;
     ++f.counters->jacobian_evaluations;
-    const Eigen::MatrixXd a =
-        StateJacobian(*f.plant, *f.law, f.mode, t_s, s.FromVector(yv), s.FromVector(fy), s.n_,
-                      s.atol_, s.relative_tolerance_, f);
+    SmallMatrix& a = s.jacobian_;
+    StateJacobian(f, t_s, s.FromVector(yv), s.FromVector(fy), s.atol_, s.relative_tolerance_, a);
     for (std::size_t j = 0; j < s.n_; ++j) {
       sunrealtype* column = SUNDenseMatrix_Column(jac, static_cast<sunindextype>(j));
       for (std::size_t i = 0; i < s.n_; ++i)
@@ -185,6 +184,7 @@ class BdfStepper final : public Stepper {
   const PlantSystem* f_ = nullptr;
   const StepWindow* window_ = nullptr;
   SolverCounters before_restart_;  // CVODE's counters of the runs before the last CVodeReInit
+  SmallMatrix jacobian_;           // JacFn's, before it is copied into CVODE's matrix
 };
 
 }  // namespace

@@ -27,6 +27,7 @@
 #include <Eigen/LU>
 
 #include "model/plant.h"
+#include "simulation/small_matrix.h"
 
 namespace hydroservo {
 
@@ -47,12 +48,6 @@ inline constexpr double kT4 = kGamma * (1.0 + kC41 * kT1 + kC42 * kT2 + kC43 * k
 /// The error estimate's order + 1: the step-size exponent is 1 / kErrorOrder.
 inline constexpr double kErrorOrder = 4.0;
 }  // namespace rosenbrock4
-
-/// Up to kMaxStates entries, without a heap allocation.
-inline constexpr int kMaxStatesInt = static_cast<int>(kMaxStates);
-using SmallMatrix =
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, kMaxStatesInt, kMaxStatesInt>;
-using SmallVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxStatesInt, 1>;
 
 /// The states a mode holds still (a spool on its stop): their derivative is 0 whatever the rest.
 using HeldStates = std::array<bool, kMaxStates>;

@@ -33,8 +33,7 @@ class RosenbrockStepper final : public Stepper {
     const Plant& plant = *f.plant;
     const double t0 = w.t0;
     ++f.counters->jacobian_evaluations;
-    jacobian_ = StateJacobian(plant, *f.law, f.mode, t0, w.x0, w.dxdt0, f.integrated_states, atol_,
-                              relative_tolerance_, f);
+    StateJacobian(f, t0, w.x0, w.dxdt0, atol_, relative_tolerance_, jacobian_);
     held_ = ModeHeldStates(f);
     dfdt_.fill(0.0);
     if (f.law->varies() || plant.time_varying()) {

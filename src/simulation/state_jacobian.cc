@@ -6,9 +6,12 @@
 
 namespace hydroservo {
 
-Eigen::MatrixXd StateJacobian(const Plant& plant, const CommandLaw& law, PlantMode mode, double t_s,
-                              const StateVector& x, const StateVector& f0, std::size_t n,
-                              const StateVector& atol, double rtol, const StateRhs& rhs) {
+void StateJacobian(const PlantSystem& f, double t_s, const StateVector& x, const StateVector& f0,
+                   const StateVector& atol, double rtol, SmallMatrix& a) {
+  const Plant& plant = *f.plant;
+  const CommandLaw& law = *f.law;
+  const PlantMode mode = f.mode;
+  const std::size_t n = f.integrated_states;
   const std::size_t plant_states = plant.states().size();
   const auto increment = [&](std::size_t j) {
     const double scale = std::max(std::abs(x[j]), atol[j] / rtol);
@@ -16,7 +19,7 @@ Eigen::MatrixXd StateJacobian(const Plant& plant, const CommandLaw& law, PlantMo
   };
   const double u = law.Command(t_s, x, mode);
   const auto rows = static_cast<Eigen::Index>(n);
-  Eigen::MatrixXd a = Eigen::MatrixXd::Zero(rows, rows);
+  a.setZero(rows, rows);
   const auto np = static_cast<Eigen::Index>(plant_states);
   if (mode == 0) {
     const PlantJacobian pj = plant.Linearize(t_s, x, u);
@@ -39,12 +42,11 @@ Eigen::MatrixXd StateJacobian(const Plant& plant, const CommandLaw& law, PlantMo
       StateVector q = x;
       const double h = increment(j);
       q[j] += h;
-      rhs(t_s, q, f1);
+      f(t_s, q, f1);
       for (std::size_t i = first; i < n; ++i)
         a(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j)) = (f1[i] - f0[i]) / h;
     }
   }
-  return a;
 }
 
 }  // namespace hydroservo
