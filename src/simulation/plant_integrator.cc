@@ -297,14 +297,14 @@ void PlantIntegrator::AdvanceTo(double t_end, const CommandLaw& law, bool law_ju
 
 void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
   Impl& s = *impl_;
-  const double period_s = input.period_s;
+  const double period_s = input.period_s();
   long k = 0;
   CommandLaw law;
   s.system.law = &law;
   bool unchanged = false;  // the last sample left the command unchanged
   // Runs sample k at the current state.
   auto sample_here = [&]() {
-    const double u = input.sample(k, s.x);
+    const double u = input.Sample(k, s.x, s.mode());
     ++s.counters.controller_samples;
     const bool changed = k == 0 || u != law.held_v;
     ++k;
@@ -324,7 +324,7 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
     // the samples inside the step then read the interpolant, and the first one that changes the
     // command cuts the step.
     const double t_next = sample_time(k);
-    const auto known = input.next_command();
+    const auto known = input.NextCommand();
     const bool speculate =
         s.stepper->spans_samples() && unchanged && !(known && *known != law.held_v);
     s.TryStep(speculate ? t_end : std::min(t_end, t_next));
@@ -334,7 +334,7 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
     while (!cut && sample_time(k) < t_event - s.time_epsilon_s) {
       const double t_k = sample_time(k);
       s.EmitUpTo(t_k, law);
-      const double u = input.sample(k, s.StateAlongStep(t_k));
+      const double u = input.Sample(k, s.StateAlongStep(t_k), s.mode());
       ++s.counters.controller_samples;
       ++k;
       if (u != law.held_v) {

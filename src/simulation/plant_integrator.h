@@ -15,14 +15,17 @@
 
 namespace hydroservo {
 
-/// A controller sampled every period_s whose command is held in between (zero-order hold).
-struct SampledInput {
-  double period_s;
-  /// Runs sample k at t_k = k period_s on the plant state there; returns the command the valve
-  /// gets from t_k on.
-  std::function<double(long k, const StateVector& x)> sample;
+/// A controller sampled every period_s() whose command is held in between (zero-order hold):
+/// one virtual call per sample and per step, no std::function on that path.
+class SampledInput {
+ public:
+  virtual ~SampledInput() = default;
+  virtual double period_s() const = 0;
+  /// Runs sample k at t_k = k period_s() on the plant state there, in `mode`; returns the command
+  /// the valve gets from t_k on.
+  virtual double Sample(long k, const StateVector& x, PlantMode mode) = 0;
   /// The command the next sample will apply, when it is known already (a delay line holds it).
-  std::function<std::optional<double>()> next_command;
+  virtual std::optional<double> NextCommand() const = 0;
 };
 
 class PlantIntegrator {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -87,17 +88,33 @@ struct Recorder {
   }
 };
 
+// A sampled controller as the integrator's input: its samples read the setpoint at t_k.
+class SampledAdapter final : public SampledInput {
+ public:
+  SampledAdapter(const Plant& plant, Controller& controller, const Reference& setpoint)
+      : plant_(plant),
+        controller_(controller),
+        setpoint_(setpoint),
+        period_s_(controller.sample_period_s()) {}
+
+  double period_s() const override { return period_s_; }
+  double Sample(long k, const StateVector& x, PlantMode mode) override {
+    const double t_k = static_cast<double>(k) * period_s_;
+    return controller_.Sample(k, SampleOf(setpoint_, t_k), PlantSignals{&plant_, t_k, &x, mode});
+  }
+  std::optional<double> NextCommand() const override { return controller_.NextCommand(); }
+
+ private:
+  const Plant& plant_;
+  Controller& controller_;
+  const Reference& setpoint_;
+  double period_s_;
+};
+
 template <class Integrator>
 void RunSampled(const Scenario& s, const Plant& plant, Controller& controller,
                 const Reference& setpoint, Integrator& integrator) {
-  const double period_s = controller.sample_period_s();
-  SampledInput input{period_s,
-                     [&](long k, const StateVector& x) {
-                       const double t_k = static_cast<double>(k) * period_s;
-                       return controller.Sample(k, SampleOf(setpoint, t_k),
-                                                PlantSignals{&plant, t_k, &x, integrator.mode()});
-                     },
-                     [&]() { return controller.NextCommand(); }};
+  SampledAdapter input(plant, controller, setpoint);
   integrator.RunSampled(s.duration_s, input);
 }
 
