@@ -47,7 +47,8 @@ class BdfStepper final : public Stepper {
   BdfStepper(const BdfStepper&) = delete;
   BdfStepper& operator=(const BdfStepper&) = delete;
 
-  bool spans_samples() const override { return true; }
+  // CVODE's own steps run across samples, which read its interpolant; the driver's windows end
+  // at each sample, so that a restart there sizes CVODE's first step to the next one.
   // CVODE sizes its first step after a restart from the distance to t_limit: to the next output,
   // as its normal mode had it (sized to the run's end, a force table's run and a continuous PD on
   // a light mass ended 4e-6 m and 5e-4 m off dopri5).

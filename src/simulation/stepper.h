@@ -36,9 +36,11 @@ class Stepper {
  public:
   virtual ~Stepper() = default;
 
-  /// dopri5 and bdf step across sample instants, whose samples read the step's interpolant.
+  /// A step may run past sample instants while the command is steady (dopri5): the samples
+  /// inside read the step's interpolant, and the first that changes the command cuts it there.
   virtual bool spans_samples() const { return false; }
-  /// The step also ends at the next output instant: the interpolant is not good enough there.
+  /// The step also ends at the next output instant (rk4, rosenbrock: their interpolant is not
+  /// good enough there; bdf: CVODE sizes its first step from the distance to the limit).
   virtual bool lands_on_outputs() const = 0;
   /// The stepper takes dxdt0 = f(t0, x0) and gives dxdt1 = f(t1, x1) (first same as last).
   virtual bool has_end_derivatives() const = 0;
