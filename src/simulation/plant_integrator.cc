@@ -30,9 +30,11 @@ std::unique_ptr<Stepper> MakeStepper(const SolverOptions& options, const StateVe
       // longer).
       return MakeRosenbrockStepper(options, atol,
                                    std::max(1e-4 * output_step_s, options.min_step_s));
-    default:
-      return MakeDopri5Stepper(options, atol);
+    case SolverMethod::kDopri5:
+    case SolverMethod::kAuto:  // resolved before a run; a caller that leaves it gets dopri5
+      break;
   }
+  return MakeDopri5Stepper(options, atol);
 }
 
 }  // namespace
