@@ -53,7 +53,9 @@ struct PlantIntegrator::Impl {
     system.plant_states = plant_in.states().size();
     system.integrated_states = state_count;
     system.counters = &counters;
-    counters.method = options_in.method;
+    // The method that runs (SolverCounters::method is never kAuto): MakeStepper's.
+    counters.method =
+        options_in.method == SolverMethod::kAuto ? SolverMethod::kDopri5 : options_in.method;
     const SpoolValve* spool = plant_in.spool();
     // FindCrossing takes the free mode's witness 0 for the spool's stop (Plant::spool): a plant
     // that breaks that contract has its spool stepped, which is always right.
