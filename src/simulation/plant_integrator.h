@@ -1,9 +1,9 @@
 #pragma once
 // The hybrid driver: integrates the plant between the instants where its input may jump, with
-// exact witness events (a spool's stop), through one Stepper (stepper.h: dopri5, rk4, rosenbrock,
-// CVODE's BDF). The sampled loop, witness location, reset maps, health
-// checks, max_steps and the outputs are written here once. The order of a run's intervals lives
-// in simulator.cc.
+// exact witness events (a spool's stop), through one Stepper (stepper.h: dopri5, rk4,
+// rosenbrock, CVODE's BDF). The sampled loop, witness location, reset maps, health checks,
+// max_steps and the outputs are written here once. The order of a run's intervals lives in
+// simulator.cc.
 
 #include <functional>
 #include <memory>

@@ -1,7 +1,7 @@
 #pragma once
 // The one interface the hybrid driver (PlantIntegrator) steps every method through: try a step,
 // read the state inside it, name what a failure likely means. The sampled loop, the witnesses,
-// the resets, the health checks, the step count and the outputs are the driver's alone.
+// the resets, the health checks, max_steps and the outputs are the driver's alone.
 
 #include <string_view>
 
