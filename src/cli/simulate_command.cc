@@ -15,6 +15,7 @@
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
+#include "model/overloaded.h"
 #include "simulation/components.h"
 #include "simulation/end_stop_contacts.h"
 #include "simulation/force_metrics.h"
@@ -34,28 +35,37 @@ struct SimulateOptions {
 };
 
 std::string Describe(const Scenario& s) {
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&s.controller))
-    return fmt::format(
-        "microcontroller PD: Kp {:g} V/m, Kd {:g} V/(m/s), {:g} Hz, delay {} sample(s), "
-        "{}-bit ADC, {}-bit PWM",
-        m->kp_v_per_m, m->kd_v_s_per_m, 1.0 / m->sample_period_s, m->delay_samples,
-        s.sensor.adc_bits, m->dac_bits);
-  if (const auto* c = std::get_if<ContinuousPdOptions>(&s.controller))
-    return fmt::format("continuous PD: Kp {:g} V/m, Kd {:g} V/(m/s)", c->kp_v_per_m,
-                       c->kd_v_s_per_m);
-  if (const auto* m = std::get_if<MicrocontrollerLawOptions>(&s.controller))
-    return fmt::format("microcontroller {}: {:g} Hz, delay {} sample(s), {}-bit ADC, {}-bit PWM",
-                       ToString(m->law.kind), 1.0 / m->sample_period_s, m->delay_samples,
-                       s.sensor.adc_bits, m->dac_bits);
-  if (const auto* c = std::get_if<ContinuousLawOptions>(&s.controller))
-    return fmt::format("continuous {}", ToString(c->law.kind));
-  if (const auto* p = std::get_if<PressCycleOptions>(&s.controller))
-    return fmt::format(
-        "microcontroller press cycle: {:g} N for {:g} s, {:g} Hz, delay {} sample(s), {}-bit "
-        "position ADC, {}-bit pressure ADCs, {}-bit PWM",
-        p->press_force_n, p->dwell_s, 1.0 / p->sample_period_s, p->delay_samples, s.sensor.adc_bits,
-        s.pressure_sensors.adc_bits, p->dac_bits);
-  return "open loop";
+  return std::visit(
+      Overloaded{
+          [&s](const MicrocontrollerPdOptions& m) {
+            return fmt::format(
+                "microcontroller PD: Kp {:g} V/m, Kd {:g} V/(m/s), {:g} Hz, delay {} sample(s), "
+                "{}-bit ADC, {}-bit PWM",
+                m.kp_v_per_m, m.kd_v_s_per_m, 1.0 / m.sample_period_s, m.delay_samples,
+                s.sensor.adc_bits, m.dac_bits);
+          },
+          [](const ContinuousPdOptions& c) {
+            return fmt::format("continuous PD: Kp {:g} V/m, Kd {:g} V/(m/s)", c.kp_v_per_m,
+                               c.kd_v_s_per_m);
+          },
+          [](const OpenLoopOptions&) { return std::string("open loop"); },
+          [&s](const MicrocontrollerLawOptions& m) {
+            return fmt::format(
+                "microcontroller {}: {:g} Hz, delay {} sample(s), {}-bit ADC, {}-bit PWM",
+                ToString(m.law.kind), 1.0 / m.sample_period_s, m.delay_samples, s.sensor.adc_bits,
+                m.dac_bits);
+          },
+          [](const ContinuousLawOptions& c) {
+            return fmt::format("continuous {}", ToString(c.law.kind));
+          },
+          [&s](const PressCycleOptions& p) {
+            return fmt::format(
+                "microcontroller press cycle: {:g} N for {:g} s, {:g} Hz, delay {} sample(s), "
+                "{}-bit position ADC, {}-bit pressure ADCs, {}-bit PWM",
+                p.press_force_n, p.dwell_s, 1.0 / p.sample_period_s, p.delay_samples,
+                s.sensor.adc_bits, s.pressure_sensors.adc_bits, p.dac_bits);
+          }},
+      s.controller);
 }
 
 std::string Seconds(const std::optional<double>& v) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "model/overloaded.h"
+
 namespace hydroservo {
 namespace {
 
@@ -102,23 +104,22 @@ NamedValues ControllerGains(const ControllerOptions& c) {
     g.Set("velocity_feedforward_v_s_per_m", o.velocity_feedforward_v_s_per_m);
     g.Set("acceleration_feedforward_v_s2_per_m", o.acceleration_feedforward_v_s2_per_m);
   };
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&c)) {
-    g.Set("kp_v_per_m", m->kp_v_per_m);
-    g.Set("kd_v_s_per_m", m->kd_v_s_per_m);
-  } else if (const auto* p = std::get_if<ContinuousPdOptions>(&c)) {
-    g.Set("kp_v_per_m", p->kp_v_per_m);
-    g.Set("kd_v_s_per_m", p->kd_v_s_per_m);
-  } else if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c)) {
-    law(l->law);
-  } else if (const auto* cl = std::get_if<ContinuousLawOptions>(&c)) {
-    law(cl->law);
-  } else if (const auto* press = std::get_if<PressCycleOptions>(&c)) {
-    g.Set("kp_v_per_m", press->kp_v_per_m);
-    g.Set("ki_v_per_m_s", press->ki_v_per_m_s);
-    g.Set("kd_v_s_per_m", press->kd_v_s_per_m);
-    g.Set("force_kp_v_per_n", press->force_kp_v_per_n);
-    g.Set("force_ki_v_per_n_s", press->force_ki_v_per_n_s);
-  }
+  const auto pd = [&g](const auto& o) {
+    g.Set("kp_v_per_m", o.kp_v_per_m);
+    g.Set("kd_v_s_per_m", o.kd_v_s_per_m);
+  };
+  std::visit(Overloaded{[&](const MicrocontrollerPdOptions& o) { pd(o); },
+                        [&](const ContinuousPdOptions& o) { pd(o); }, [](const OpenLoopOptions&) {},
+                        [&](const MicrocontrollerLawOptions& o) { law(o.law); },
+                        [&](const ContinuousLawOptions& o) { law(o.law); },
+                        [&g](const PressCycleOptions& o) {
+                          g.Set("kp_v_per_m", o.kp_v_per_m);
+                          g.Set("ki_v_per_m_s", o.ki_v_per_m_s);
+                          g.Set("kd_v_s_per_m", o.kd_v_s_per_m);
+                          g.Set("force_kp_v_per_n", o.force_kp_v_per_n);
+                          g.Set("force_ki_v_per_n_s", o.force_ki_v_per_n_s);
+                        }},
+             c);
   return g;
 }
 
@@ -153,14 +154,16 @@ nlohmann::ordered_json ProcessorLoadToJson(const ProcessorLoad& p) {
 }
 
 std::string ControllerKind(const ControllerOptions& c) {
-  if (std::holds_alternative<MicrocontrollerPdOptions>(c)) return "pd_microcontroller";
-  if (std::holds_alternative<ContinuousPdOptions>(c)) return "pd_continuous";
-  if (std::holds_alternative<OpenLoopOptions>(c)) return "open_loop";
-  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c))
-    return ToString(l->law.kind) + "_microcontroller";
-  if (const auto* cl = std::get_if<ContinuousLawOptions>(&c))
-    return ToString(cl->law.kind) + "_continuous";
-  return "press_cycle";
+  return std::visit(
+      Overloaded{[](const MicrocontrollerPdOptions&) { return std::string("pd_microcontroller"); },
+                 [](const ContinuousPdOptions&) { return std::string("pd_continuous"); },
+                 [](const OpenLoopOptions&) { return std::string("open_loop"); },
+                 [](const MicrocontrollerLawOptions& o) {
+                   return ToString(o.law.kind) + "_microcontroller";
+                 },
+                 [](const ContinuousLawOptions& o) { return ToString(o.law.kind) + "_continuous"; },
+                 [](const PressCycleOptions&) { return std::string("press_cycle"); }},
+      c);
 }
 
 nlohmann::ordered_json ControllerToJson(const ControllerOptions& c) {

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "model/overloaded.h"
+
 namespace hydroservo {
 namespace {
 
@@ -155,52 +157,55 @@ void WriteFirmwareTarget(TomlWriter& w, FirmwareTarget target, const std::string
 
 void WriteController(TomlWriter& w, const ControllerOptions& controller) {
   w.Table("controller");
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&controller)) {
-    w.String("kind", "pd_microcontroller");
-    w.Number("kp_v_per_m", m->kp_v_per_m);
-    w.Number("kd_v_s_per_m", m->kd_v_s_per_m);
-    w.Number("output_limit_v", m->output_limit_v);
-    WriteTiming(w, m->sample_period_s, m->delay_samples, m->dac_bits,
-                m->derivative_filter_time_constant_s);
-    w.Boolean("firmware", m->firmware);
-    WriteFirmwareTarget(w, m->firmware_target, m->firmware_elf);
-  } else if (const auto* c = std::get_if<ContinuousPdOptions>(&controller)) {
-    w.String("kind", "pd_continuous");
-    w.Number("kp_v_per_m", c->kp_v_per_m);
-    w.Number("kd_v_s_per_m", c->kd_v_s_per_m);
-    w.Number("output_limit_v", c->output_limit_v);
-  } else if (std::holds_alternative<OpenLoopOptions>(controller)) {
-    w.String("kind", "open_loop");
-  } else if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&controller)) {
-    w.String("kind", ToString(l->law.kind) + "_microcontroller");
-    WriteLaw(w, l->law);
-    WriteTiming(w, l->sample_period_s, l->delay_samples, l->dac_bits,
-                l->derivative_filter_time_constant_s);
-    w.Integer("pressure_adc_bits", l->pressure_adc_bits);
-    w.Boolean("firmware", l->firmware);
-    WriteFirmwareTarget(w, l->firmware_target, l->firmware_elf);
-  } else if (const auto* cl = std::get_if<ContinuousLawOptions>(&controller)) {
-    w.String("kind", ToString(cl->law.kind) + "_continuous");
-    WriteLaw(w, cl->law);
-  } else {
-    const auto& p = std::get<PressCycleOptions>(controller);
-    w.String("kind", "press_cycle");
-    WriteTiming(w, p.sample_period_s, p.delay_samples, p.dac_bits,
-                p.derivative_filter_time_constant_s);
-    w.Number("output_limit_v", p.output_limit_v);
-    w.Number("kp_v_per_m", p.kp_v_per_m);
-    w.Number("ki_v_per_m_s", p.ki_v_per_m_s);
-    w.Number("kd_v_s_per_m", p.kd_v_s_per_m);
-    w.Number("force_kp_v_per_n", p.force_kp_v_per_n);
-    w.Number("force_ki_v_per_n_s", p.force_ki_v_per_n_s);
-    w.Number("press_force_n", p.press_force_n);
-    w.Number("contact_force_n", p.contact_force_n);
-    w.Number("press_position_m", p.press_position_m);
-    w.Number("dwell_s", p.dwell_s);
-    w.Number("dwell_band_n", p.dwell_band_n);
-    w.Number("return_position_m", p.return_position_m);
-    w.Number("return_speed_m_s", p.return_speed_m_s);
-  }
+  std::visit(Overloaded{[&w](const MicrocontrollerPdOptions& m) {
+                          w.String("kind", "pd_microcontroller");
+                          w.Number("kp_v_per_m", m.kp_v_per_m);
+                          w.Number("kd_v_s_per_m", m.kd_v_s_per_m);
+                          w.Number("output_limit_v", m.output_limit_v);
+                          WriteTiming(w, m.sample_period_s, m.delay_samples, m.dac_bits,
+                                      m.derivative_filter_time_constant_s);
+                          w.Boolean("firmware", m.firmware);
+                          WriteFirmwareTarget(w, m.firmware_target, m.firmware_elf);
+                        },
+                        [&w](const ContinuousPdOptions& c) {
+                          w.String("kind", "pd_continuous");
+                          w.Number("kp_v_per_m", c.kp_v_per_m);
+                          w.Number("kd_v_s_per_m", c.kd_v_s_per_m);
+                          w.Number("output_limit_v", c.output_limit_v);
+                        },
+                        [&w](const OpenLoopOptions&) { w.String("kind", "open_loop"); },
+                        [&w](const MicrocontrollerLawOptions& l) {
+                          w.String("kind", ToString(l.law.kind) + "_microcontroller");
+                          WriteLaw(w, l.law);
+                          WriteTiming(w, l.sample_period_s, l.delay_samples, l.dac_bits,
+                                      l.derivative_filter_time_constant_s);
+                          w.Integer("pressure_adc_bits", l.pressure_adc_bits);
+                          w.Boolean("firmware", l.firmware);
+                          WriteFirmwareTarget(w, l.firmware_target, l.firmware_elf);
+                        },
+                        [&w](const ContinuousLawOptions& cl) {
+                          w.String("kind", ToString(cl.law.kind) + "_continuous");
+                          WriteLaw(w, cl.law);
+                        },
+                        [&w](const PressCycleOptions& p) {
+                          w.String("kind", "press_cycle");
+                          WriteTiming(w, p.sample_period_s, p.delay_samples, p.dac_bits,
+                                      p.derivative_filter_time_constant_s);
+                          w.Number("output_limit_v", p.output_limit_v);
+                          w.Number("kp_v_per_m", p.kp_v_per_m);
+                          w.Number("ki_v_per_m_s", p.ki_v_per_m_s);
+                          w.Number("kd_v_s_per_m", p.kd_v_s_per_m);
+                          w.Number("force_kp_v_per_n", p.force_kp_v_per_n);
+                          w.Number("force_ki_v_per_n_s", p.force_ki_v_per_n_s);
+                          w.Number("press_force_n", p.press_force_n);
+                          w.Number("contact_force_n", p.contact_force_n);
+                          w.Number("press_position_m", p.press_position_m);
+                          w.Number("dwell_s", p.dwell_s);
+                          w.Number("dwell_band_n", p.dwell_band_n);
+                          w.Number("return_position_m", p.return_position_m);
+                          w.Number("return_speed_m_s", p.return_speed_m_s);
+                        }},
+             controller);
 }
 
 // `unit`: "m" for the position reference, "v" for the open-loop command.

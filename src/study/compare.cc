@@ -7,14 +7,15 @@
 #include <fmt/format.h>
 
 #include "io/metrics_json.h"
+#include "model/overloaded.h"
 #include "simulation/components.h"
 #include "study/loop_models.h"
 
 namespace hydroservo {
 namespace {
 
+// The base's microcontroller timing, the paper's for a continuous or open-loop base.
 MicrocontrollerPdOptions Timing(const Scenario& base) {
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&base.controller)) return *m;
   MicrocontrollerPdOptions t;
   const auto copy = [&t](const auto& o) {
     t.sample_period_s = o.sample_period_s;
@@ -22,8 +23,12 @@ MicrocontrollerPdOptions Timing(const Scenario& base) {
     t.dac_bits = o.dac_bits;
     t.derivative_filter_time_constant_s = o.derivative_filter_time_constant_s;
   };
-  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&base.controller)) copy(*l);
-  if (const auto* p = std::get_if<PressCycleOptions>(&base.controller)) copy(*p);
+  std::visit(
+      Overloaded{[&t](const MicrocontrollerPdOptions& o) { t = o; },
+                 [](const ContinuousPdOptions&) {}, [](const OpenLoopOptions&) {},
+                 [&](const MicrocontrollerLawOptions& o) { copy(o); },
+                 [](const ContinuousLawOptions&) {}, [&](const PressCycleOptions& o) { copy(o); }},
+      base.controller);
   return t;
 }
 
@@ -166,16 +171,25 @@ MicrocontrollerLawOptions ApproachLaw(const PressCycleOptions& c) {
 }
 
 std::optional<ControllerOptions> FileController(const std::string& name, const Scenario& base) {
-  if (const auto* pd = std::get_if<MicrocontrollerPdOptions>(&base.controller); pd && name == "pd")
-    return Float(*pd);
-  // A press cycle's position loop is its own PID until contact (a new user's press compared the
-  // paper's PD where the file gave Kp 1000, Kd 0.5).
-  if (const auto* cycle = std::get_if<PressCycleOptions>(&base.controller);
-      cycle && name == (cycle->ki_v_per_m_s == 0.0 ? "pd" : "pid"))
-    return Float(ApproachLaw(*cycle));
-  const auto* law = std::get_if<MicrocontrollerLawOptions>(&base.controller);
-  if (!law || LawKindNamed(name) != law->law.kind) return std::nullopt;
-  return Float(*law);
+  using Row = std::optional<ControllerOptions>;
+  return std::visit(
+      Overloaded{
+          [&](const MicrocontrollerPdOptions& pd) { return name == "pd" ? Row(Float(pd)) : Row(); },
+          // A press cycle's position loop is its own PID until contact (a new user's press
+          // compared the paper's PD where the file gave Kp 1000, Kd 0.5).
+          [&](const PressCycleOptions& cycle) {
+            return name == (cycle.ki_v_per_m_s == 0.0 ? "pd" : "pid")
+                       ? Row(Float(ApproachLaw(cycle)))
+                       : Row();
+          },
+          [&](const MicrocontrollerLawOptions& law) {
+            return LawKindNamed(name) == law.law.kind ? Row(Float(law)) : Row();
+          },
+          // compare runs microcontrollers: a continuous or open-loop file has no row of its own.
+          [](const ContinuousPdOptions&) { return Row(); },
+          [](const ContinuousLawOptions&) { return Row(); },
+          [](const OpenLoopOptions&) { return Row(); }},
+      base.controller);
 }
 
 Scenario PressStrokeRun(const Scenario& base) {

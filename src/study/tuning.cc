@@ -10,8 +10,10 @@
 #include <nlopt.hpp>
 
 #include "control/firmware_gains.h"
+#include "io/metrics_json.h"
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
+#include "model/overloaded.h"
 #include "simulation/components.h"
 #include "simulation/metrics.h"
 #include "simulation/scenario_firmware.h"
@@ -60,17 +62,6 @@ double ForceItae(const SignalLog& log, const ForceWindow& w) {
   return sum;
 }
 
-std::string KindName(const ControllerOptions& c) {
-  if (std::holds_alternative<MicrocontrollerPdOptions>(c)) return "pd_microcontroller";
-  if (std::holds_alternative<ContinuousPdOptions>(c)) return "pd_continuous";
-  if (std::holds_alternative<OpenLoopOptions>(c)) return "open_loop";
-  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c))
-    return ToString(l->law.kind) + "_microcontroller";
-  if (const auto* l = std::get_if<ContinuousLawOptions>(&c))
-    return ToString(l->law.kind) + "_continuous";
-  return "press_cycle";
-}
-
 bool IsPid(const ControllerOptions& c) {
   if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c))
     return l->law.kind == LawKind::kPid;
@@ -82,16 +73,24 @@ bool IsPid(const ControllerOptions& c) {
 std::string PositionFamily(const Scenario& base, const std::string& given) {
   if (!given.empty()) return given;
   const ControllerOptions& c = base.controller;
-  if (std::holds_alternative<MicrocontrollerPdOptions>(c) ||
-      std::holds_alternative<ContinuousPdOptions>(c))
-    return "pd";
-  if (IsPid(c)) return "pid";
-  if (const auto* p = std::get_if<PressCycleOptions>(&c))
-    return p->ki_v_per_m_s > 0.0 ? "pid" : "pd";
-  throw std::invalid_argument(fmt::format(
-      "tune: [controller] kind = \"{}\" has no PD or PID gains to tune; give --controller pd or "
-      "pid to tune one in its place",
-      KindName(c)));
+  const auto none = [&c]() -> std::string {
+    throw std::invalid_argument(fmt::format(
+        "tune: [controller] kind = \"{}\" has no PD or PID gains to tune; give --controller pd "
+        "or pid to tune one in its place",
+        ControllerKind(c)));
+  };
+  const auto law = [&](const LawOptions& o) {
+    return o.kind == LawKind::kPid ? std::string("pid") : none();
+  };
+  return std::visit(Overloaded{[](const MicrocontrollerPdOptions&) { return std::string("pd"); },
+                               [](const ContinuousPdOptions&) { return std::string("pd"); },
+                               [&](const OpenLoopOptions&) { return none(); },
+                               [&](const MicrocontrollerLawOptions& o) { return law(o.law); },
+                               [&](const ContinuousLawOptions& o) { return law(o.law); },
+                               [](const PressCycleOptions& o) {
+                                 return std::string(o.ki_v_per_m_s > 0.0 ? "pid" : "pd");
+                               }},
+                    c);
 }
 
 // The base's timing, firmware and limits with the family's gains: the base's own gains where it
@@ -145,20 +144,19 @@ ControllerOptions PositionStart(const Scenario& base, const std::string& family)
   return designed;
 }
 
-// The position gains of a controller of the start's form: Kp, Ki, Kd.
+// The position gains of a controller of the start's form: Kp, Ki, Kd (a PD has no Ki).
 void SetPositionGains(ControllerOptions& c, double kp, double ki, double kd) {
-  if (auto* m = std::get_if<MicrocontrollerPdOptions>(&c)) {
-    m->kp_v_per_m = kp, m->kd_v_s_per_m = kd;
-  } else if (auto* cp = std::get_if<ContinuousPdOptions>(&c)) {
-    cp->kp_v_per_m = kp, cp->kd_v_s_per_m = kd;
-  } else if (auto* l = std::get_if<MicrocontrollerLawOptions>(&c)) {
-    l->law.kp_v_per_m = kp, l->law.ki_v_per_m_s = ki, l->law.kd_v_s_per_m = kd;
-  } else if (auto* cl = std::get_if<ContinuousLawOptions>(&c)) {
-    cl->law.kp_v_per_m = kp, cl->law.ki_v_per_m_s = ki, cl->law.kd_v_s_per_m = kd;
-  } else {
-    auto& p = std::get<PressCycleOptions>(c);
-    p.kp_v_per_m = kp, p.ki_v_per_m_s = ki, p.kd_v_s_per_m = kd;
-  }
+  const auto pd = [=](auto& o) { o.kp_v_per_m = kp, o.kd_v_s_per_m = kd; };
+  const auto pid = [=](auto& o) { o.kp_v_per_m = kp, o.ki_v_per_m_s = ki, o.kd_v_s_per_m = kd; };
+  std::visit(Overloaded{[&](MicrocontrollerPdOptions& o) { pd(o); },
+                        [&](ContinuousPdOptions& o) { pd(o); },
+                        [](OpenLoopOptions&) {
+                          throw std::logic_error("tune: an open loop has no position gains");
+                        },
+                        [&](MicrocontrollerLawOptions& o) { pid(o.law); },
+                        [&](ContinuousLawOptions& o) { pid(o.law); },
+                        [&](PressCycleOptions& o) { pid(o); }},
+             c);
 }
 
 // What the position runs simulate for a controller of the start's form.
@@ -180,13 +178,17 @@ struct Timing {
 };
 
 Timing TimingOf(const ControllerOptions& c) {
-  const auto of = [](const auto& o) {
+  const auto sampled = [](const auto& o) {
     return Timing{(o.delay_samples + 0.5) * o.sample_period_s, o.derivative_filter_time_constant_s};
   };
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&c)) return of(*m);
-  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&c)) return of(*l);
-  if (const auto* p = std::get_if<PressCycleOptions>(&c)) return of(*p);
-  return {};  // continuous: the true velocity, no delay
+  const auto continuous = [](const auto&) { return Timing{}; };  // the true velocity, no delay
+  return std::visit(Overloaded{[&](const MicrocontrollerPdOptions& o) { return sampled(o); },
+                               [&](const ContinuousPdOptions& o) { return continuous(o); },
+                               [&](const OpenLoopOptions& o) { return continuous(o); },
+                               [&](const MicrocontrollerLawOptions& o) { return sampled(o); },
+                               [&](const ContinuousLawOptions& o) { return continuous(o); },
+                               [&](const PressCycleOptions& o) { return sampled(o); }},
+                    c);
 }
 
 LoopCheck CheckOn(const TransferFunction& plant, const PidTransfer& c, double delay_s) {
@@ -416,15 +418,14 @@ void SetUpPosition(Problem& p, const Scenario& base, const TuningOptions& o) {
   p.models = PositionLoopModels(free, OperatingPositions(p.step_run, p.press_run));
   p.timing = TimingOf(p.start);
   double kp = 0, ki = 0, kd = 0;
-  const ControllerOptions run = RunController(p.start);
-  if (const auto* m = std::get_if<MicrocontrollerPdOptions>(&run))
-    kp = m->kp_v_per_m, kd = m->kd_v_s_per_m;
-  if (const auto* c = std::get_if<ContinuousPdOptions>(&run))
-    kp = c->kp_v_per_m, kd = c->kd_v_s_per_m;
-  const LawOptions* law = nullptr;
-  if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&run)) law = &l->law;
-  if (const auto* l = std::get_if<ContinuousLawOptions>(&run)) law = &l->law;
-  if (law) kp = law->kp_v_per_m, ki = law->ki_v_per_m_s, kd = law->kd_v_s_per_m;
+  const auto pd = [&](const auto& o) { kp = o.kp_v_per_m, kd = o.kd_v_s_per_m; };
+  const auto pid = [&](const auto& o) { pd(o), ki = o.ki_v_per_m_s; };
+  std::visit(Overloaded{[&](const MicrocontrollerPdOptions& o) { pd(o); },
+                        [&](const ContinuousPdOptions& o) { pd(o); }, [](const OpenLoopOptions&) {},
+                        [&](const MicrocontrollerLawOptions& o) { pid(o.law); },
+                        [&](const ContinuousLawOptions& o) { pid(o.law); },
+                        [&](const PressCycleOptions& o) { pid(o); }},
+             RunController(p.start));
   if (!(kp > 0.0 && kd > 0.0 && (!p.integral || ki > 0.0)))
     throw std::invalid_argument(fmt::format(
         "tune: the starting gains must be > 0 to be scaled (Kp {:g} V/m, Kd {:g} V s/m{}); set "
@@ -448,7 +449,7 @@ void SetUpForce(Problem& p, const Scenario& base, const TuningOptions& o) {
     throw std::invalid_argument(fmt::format(
         "--loop force tunes a press cycle's force PI: [controller] kind = \"press_cycle\", not "
         "\"{}\"",
-        KindName(base.controller)));
+        ControllerKind(base.controller)));
   p.force = true;
   p.models = ForceLoopModels(base);
   PressCycleOptions start = *cycle;
@@ -681,7 +682,7 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   r.loop = o.loop;
   r.tuned = base;
   r.tuned.controller = p.With(g);
-  r.kind = KindName(r.tuned.controller);
+  r.kind = ControllerKind(r.tuned.controller);
   r.objective = best;
   r.initial_objective = start_objective;
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -701,11 +702,16 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
     r.initial_kd = p.start_gains[1];
     r.initial_ki = p.integral ? p.start_gains[2] : 0.0;
     r.velocity_feedforward_v_s_per_m = 0.0;
-    const ControllerOptions run = RunController(r.tuned.controller);
-    if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&run))
-      r.velocity_feedforward_v_s_per_m = l->law.velocity_feedforward_v_s_per_m;
-    if (const auto* l = std::get_if<ContinuousLawOptions>(&run))
-      r.velocity_feedforward_v_s_per_m = l->law.velocity_feedforward_v_s_per_m;
+    r.velocity_feedforward_v_s_per_m = std::visit(
+        Overloaded{
+            [](const MicrocontrollerLawOptions& o) { return o.law.velocity_feedforward_v_s_per_m; },
+            [](const ContinuousLawOptions& o) { return o.law.velocity_feedforward_v_s_per_m; },
+            // The PDs and the open loop have none; the press cycle runs as its PID.
+            [](const MicrocontrollerPdOptions&) { return 0.0; },
+            [](const ContinuousPdOptions&) { return 0.0; },
+            [](const OpenLoopOptions&) { return 0.0; },
+            [](const PressCycleOptions&) { return 0.0; }},
+        RunController(r.tuned.controller));
     r.gains.push_back({"kp_v_per_m", "V/m", r.initial_kp, r.kp_v_per_m, true});
     if (p.integral)
       r.gains.push_back({"ki_v_per_m_s", "V/(m s)", r.initial_ki, r.ki_v_per_m_s, true});
