@@ -127,6 +127,7 @@ add_library(hydroservo_core STATIC
   src/sensors/potentiometer.cc
   src/sensors/pressure_transducer.cc
   src/control/continuous_pd.cc
+  src/control/sample_timing.cc
   src/control/microcontroller_pd.cc
   src/control/firmware_gains.cc
   src/control/firmware_report.cc

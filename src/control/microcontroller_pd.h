@@ -3,6 +3,8 @@
 
 #include <string>
 
+#include "control/sample_timing.h"
+
 namespace hydroservo {
 
 /// Where the firmware runs with firmware = true: its C code compiled for the host (software in
@@ -19,19 +21,15 @@ void RequireFirmwareForTarget(bool firmware, FirmwareTarget t);
 ///   u_k = q_DAC(sat(Kp (r_k - y_k) - Kd v_k))
 /// and applies u_k `delay_samples` samples later (the paper's digital delay line), holding it
 /// in between (zero-order hold).
-struct MicrocontrollerPdOptions {
+struct MicrocontrollerPdOptions : SampleTiming {
   double kp_v_per_m = 1000.0;
   double kd_v_s_per_m = 7.4;
   double output_limit_v = 10.0;
-  double sample_period_s = 1e-3;
-  int delay_samples = 1;
-  int dac_bits = 10;  ///< PWM duty resolution (plus a direction bit); 0: no quantization
   /// Run the fixed-point C firmware (firmware/hs_pid.c) instead of this floating-point model of
   /// it: software in the loop. Needs ADC and PWM quantization (the firmware works in counts).
   bool firmware = false;
   FirmwareTarget firmware_target = FirmwareTarget::kHost;  ///< needs firmware = true
   std::string firmware_elf;  ///< the ATmega328P's ELF; empty: the build's own
-  double derivative_filter_time_constant_s = 0.005;  ///< tau; 0: plain backward difference
 
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "control/continuous_pd.h"
 #include "control/microcontroller_pd.h"
 #include "control/option_checks.h"
 
@@ -42,15 +43,8 @@ double WithoutIntegral(const LawOptions& o, const LawInput& in) {
 }  // namespace
 
 void PressCycleOptions::Validate() const {
-  MicrocontrollerPdOptions timing;
-  timing.sample_period_s = sample_period_s;
-  timing.delay_samples = delay_samples;
-  timing.dac_bits = dac_bits;
-  timing.derivative_filter_time_constant_s = derivative_filter_time_constant_s;
-  timing.output_limit_v = output_limit_v;
-  timing.kp_v_per_m = kp_v_per_m;
-  timing.kd_v_s_per_m = kd_v_s_per_m;
-  timing.Validate();
+  ContinuousPdOptions{kp_v_per_m, kd_v_s_per_m, output_limit_v}.Validate();
+  SampleTiming::Validate();
   RequireNonNegative("ki_v_per_m_s", ki_v_per_m_s);
   RequirePositive("force_kp_v_per_n", force_kp_v_per_n);
   RequireNonNegative("force_ki_v_per_n_s", force_ki_v_per_n_s);

@@ -9,6 +9,7 @@
 #include "control/controller.h"
 #include "control/delay_line.h"
 #include "control/filtered_difference.h"
+#include "control/sample_timing.h"
 #include "sensors/potentiometer.h"
 #include "sensors/pressure_transducer.h"
 
@@ -38,12 +39,7 @@ namespace hydroservo {
 /// over at 32 rad/s with 44 deg of phase and 10.7 dB of gain margin. K_F grows with the
 /// workpiece's stiffness toward 2.9e5 N/(V s) (a rigid one): these gains hold up to k_w ~ 5e7
 /// N/m; scale force_kp_v_per_n and force_ki_v_per_n_s down by K_F's growth for a stiffer one.
-struct PressCycleOptions {
-  // The microcontroller, as pid_microcontroller's.
-  double sample_period_s = 1e-3;
-  int delay_samples = 1;
-  int dac_bits = 10;
-  double derivative_filter_time_constant_s = 0.005;
+struct PressCycleOptions : SampleTiming {
   double output_limit_v = 10.0;
   // Position PID (approach and return).
   double kp_v_per_m = 1000.0;

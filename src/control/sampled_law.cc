@@ -12,12 +12,7 @@ namespace hydroservo {
 
 void MicrocontrollerLawOptions::Validate() const {
   law.Validate();
-  MicrocontrollerPdOptions timing;
-  timing.sample_period_s = sample_period_s;
-  timing.delay_samples = delay_samples;
-  timing.dac_bits = dac_bits;
-  timing.derivative_filter_time_constant_s = derivative_filter_time_constant_s;
-  timing.Validate();
+  SampleTiming::Validate();
   if (firmware)
     if (const std::optional<FirmwareObstacle> o = FindFirmwareObstacle(*this))
       throw std::invalid_argument("controller firmware = true, but " + o->Message(false));
@@ -35,10 +30,7 @@ MicrocontrollerLawOptions AsLaw(const MicrocontrollerPdOptions& pd) {
   o.law.ki_v_per_m_s = 0.0;
   o.law.kd_v_s_per_m = pd.kd_v_s_per_m;
   o.law.output_limit_v = pd.output_limit_v;
-  o.sample_period_s = pd.sample_period_s;
-  o.delay_samples = pd.delay_samples;
-  o.dac_bits = pd.dac_bits;
-  o.derivative_filter_time_constant_s = pd.derivative_filter_time_constant_s;
+  o.timing() = pd.timing();
   o.firmware = pd.firmware;
   o.firmware_target = pd.firmware_target;
   o.firmware_elf = pd.firmware_elf;

@@ -11,16 +11,13 @@
 #include "control/delay_line.h"
 #include "control/filtered_difference.h"
 #include "control/microcontroller_pd.h"
+#include "control/sample_timing.h"
 #include "model/parameters.h"
 
 namespace hydroservo {
 
-struct MicrocontrollerLawOptions {
+struct MicrocontrollerLawOptions : SampleTiming {
   LawOptions law;
-  double sample_period_s = 1e-3;
-  int delay_samples = 1;
-  int dac_bits = 10;
-  double derivative_filter_time_constant_s = 0.005;
   int pressure_adc_bits = 12;  ///< P_L from two transducers, quantized over [-P_s, P_s]
   /// A PID run by the fixed-point C firmware (software in the loop); its clamping anti-windup,
   /// no feedforward.

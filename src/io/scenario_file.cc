@@ -122,14 +122,19 @@ LawOptions ReadLaw(TomlTableReader& t, LawKind kind, const PlantParameters* pape
   return o;
 }
 
-// `kind = "press_cycle"`: the positions must lie inside the plant's stroke.
-PressCycleOptions ReadPressCycle(TomlTableReader& t, double half_stroke_m) {
-  PressCycleOptions o;
+// Every sampled kind's timing keys, with SampleTiming::Validate's rules.
+void ReadSampleTiming(TomlTableReader& t, SampleTiming& o) {
   o.sample_period_s = t.Positive("sample_period_s", o.sample_period_s);
   o.delay_samples = static_cast<int>(t.Integer("delay_samples", o.delay_samples, 0, 1000));
   o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
   o.derivative_filter_time_constant_s =
       t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
+}
+
+// `kind = "press_cycle"`: the positions must lie inside the plant's stroke.
+PressCycleOptions ReadPressCycle(TomlTableReader& t, double half_stroke_m) {
+  PressCycleOptions o;
+  ReadSampleTiming(t, o);
   o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
   o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
   o.ki_v_per_m_s = t.NonNegative("ki_v_per_m_s", o.ki_v_per_m_s);
@@ -286,9 +291,7 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
     if (kind == ToString(law) + "_microcontroller") {
       MicrocontrollerLawOptions o;
       o.law = ReadLaw(t, law, paper);
-      o.sample_period_s = t.Positive("sample_period_s", o.sample_period_s);
-      o.delay_samples = static_cast<int>(t.Integer("delay_samples", o.delay_samples, 0, 1000));
-      o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
+      ReadSampleTiming(t, o);
       o.pressure_adc_bits =
           static_cast<int>(t.Integer("pressure_adc_bits", o.pressure_adc_bits, 0, 24));
       o.firmware = t.Boolean("firmware", o.firmware);
@@ -305,8 +308,6 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
       } catch (const std::invalid_argument& e) {
         t.Fail("kind", e.what());
       }
-      o.derivative_filter_time_constant_s =
-          t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
       CheckFirmwareGains(t, o, sensor, ranges.half_stroke_m);
       return o;
     }
@@ -325,11 +326,7 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
     o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
     o.kd_v_s_per_m = t.NonNegative("kd_v_s_per_m", o.kd_v_s_per_m);
     o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
-    o.sample_period_s = t.Positive("sample_period_s", o.sample_period_s);
-    o.delay_samples = static_cast<int>(t.Integer("delay_samples", o.delay_samples, 0, 1000));
-    o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
-    o.derivative_filter_time_constant_s =
-        t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
+    ReadSampleTiming(t, o);
     o.firmware = t.Boolean("firmware", o.firmware);
     ReadFirmwareTarget(t, o.firmware, o.sample_period_s, sensor, file, o.firmware_target,
                        o.firmware_elf);

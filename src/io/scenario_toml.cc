@@ -143,11 +143,11 @@ void WriteLaw(TomlWriter& w, const LawOptions& o) {
   }
 }
 
-void WriteTiming(TomlWriter& w, double period_s, int delay_samples, int dac_bits, double tau_s) {
-  w.Number("sample_period_s", period_s);
-  w.Integer("delay_samples", delay_samples);
-  w.Integer("dac_bits", dac_bits);
-  w.Number("derivative_filter_time_constant_s", tau_s);
+void WriteTiming(TomlWriter& w, const SampleTiming& t) {
+  w.Number("sample_period_s", t.sample_period_s);
+  w.Integer("delay_samples", t.delay_samples);
+  w.Integer("dac_bits", t.dac_bits);
+  w.Number("derivative_filter_time_constant_s", t.derivative_filter_time_constant_s);
 }
 
 void WriteFirmwareTarget(TomlWriter& w, FirmwareTarget target, const std::string& elf) {
@@ -162,8 +162,7 @@ void WriteController(TomlWriter& w, const ControllerOptions& controller) {
                           w.Number("kp_v_per_m", m.kp_v_per_m);
                           w.Number("kd_v_s_per_m", m.kd_v_s_per_m);
                           w.Number("output_limit_v", m.output_limit_v);
-                          WriteTiming(w, m.sample_period_s, m.delay_samples, m.dac_bits,
-                                      m.derivative_filter_time_constant_s);
+                          WriteTiming(w, m);
                           w.Boolean("firmware", m.firmware);
                           WriteFirmwareTarget(w, m.firmware_target, m.firmware_elf);
                         },
@@ -177,8 +176,7 @@ void WriteController(TomlWriter& w, const ControllerOptions& controller) {
                         [&w](const MicrocontrollerLawOptions& l) {
                           w.String("kind", ToString(l.law.kind) + "_microcontroller");
                           WriteLaw(w, l.law);
-                          WriteTiming(w, l.sample_period_s, l.delay_samples, l.dac_bits,
-                                      l.derivative_filter_time_constant_s);
+                          WriteTiming(w, l);
                           w.Integer("pressure_adc_bits", l.pressure_adc_bits);
                           w.Boolean("firmware", l.firmware);
                           WriteFirmwareTarget(w, l.firmware_target, l.firmware_elf);
@@ -189,8 +187,7 @@ void WriteController(TomlWriter& w, const ControllerOptions& controller) {
                         },
                         [&w](const PressCycleOptions& p) {
                           w.String("kind", "press_cycle");
-                          WriteTiming(w, p.sample_period_s, p.delay_samples, p.dac_bits,
-                                      p.derivative_filter_time_constant_s);
+                          WriteTiming(w, p);
                           w.Number("output_limit_v", p.output_limit_v);
                           w.Number("kp_v_per_m", p.kp_v_per_m);
                           w.Number("ki_v_per_m_s", p.ki_v_per_m_s);

@@ -32,6 +32,10 @@ using ControllerOptions =
     std::variant<MicrocontrollerPdOptions, ContinuousPdOptions, OpenLoopOptions,
                  MicrocontrollerLawOptions, ContinuousLawOptions, PressCycleOptions>;
 
+/// The microcontroller timing of a sampled kind (the _microcontroller kinds and press_cycle), null
+/// for a continuous or open-loop one.
+const SampleTiming* SampleTimingOf(const ControllerOptions& c);
+
 /// `[plant] kind = "two_chamber"` with the force on its piston, `[external_force]`.
 struct TwoChamberOptions {
   TwoChamberParameters parameters;
@@ -68,11 +72,7 @@ struct Scenario {
   bool closed_loop() const { return !std::holds_alternative<OpenLoopOptions>(controller); }
   /// The controller samples the position through `sensor` (a microcontroller's ADC); a
   /// continuous or open-loop one reads it exactly or not at all.
-  bool reads_position_sensor() const {
-    return std::holds_alternative<MicrocontrollerPdOptions>(controller) ||
-           std::holds_alternative<MicrocontrollerLawOptions>(controller) ||
-           std::holds_alternative<PressCycleOptions>(controller);
-  }
+  bool reads_position_sensor() const { return SampleTimingOf(controller) != nullptr; }
   /// The controller follows `reference` for the whole run, so tracking and step metrics measure
   /// it; press_cycle follows it on the approach alone (then its force and return ramp).
   bool tracks_reference() const {

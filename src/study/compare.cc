@@ -15,21 +15,9 @@ namespace hydroservo {
 namespace {
 
 // The base's microcontroller timing, the paper's for a continuous or open-loop base.
-MicrocontrollerPdOptions Timing(const Scenario& base) {
-  MicrocontrollerPdOptions t;
-  const auto copy = [&t](const auto& o) {
-    t.sample_period_s = o.sample_period_s;
-    t.delay_samples = o.delay_samples;
-    t.dac_bits = o.dac_bits;
-    t.derivative_filter_time_constant_s = o.derivative_filter_time_constant_s;
-  };
-  std::visit(
-      Overloaded{[&t](const MicrocontrollerPdOptions& o) { t = o; },
-                 [](const ContinuousPdOptions&) {}, [](const OpenLoopOptions&) {},
-                 [&](const MicrocontrollerLawOptions& o) { copy(o); },
-                 [](const ContinuousLawOptions&) {}, [&](const PressCycleOptions& o) { copy(o); }},
-      base.controller);
-  return t;
+SampleTiming Timing(const Scenario& base) {
+  const SampleTiming* t = SampleTimingOf(base.controller);
+  return t ? *t : SampleTiming{};
 }
 
 double HalfStroke(const Scenario& base) { return MakePlant(base)->ranges().half_stroke_m; }
@@ -64,13 +52,10 @@ DirectionalVelocityGains TwoChamberVelocityGains(const Scenario& base) {
 }
 
 ControllerOptions ControllerFor(const std::string& name, const Scenario& base) {
-  const MicrocontrollerPdOptions timing = Timing(base);
+  const SampleTiming timing = Timing(base);
   if (name == "pd") {
     MicrocontrollerPdOptions pd;  // the paper's gains in the base's microcontroller
-    pd.sample_period_s = timing.sample_period_s;
-    pd.delay_samples = timing.delay_samples;
-    pd.dac_bits = timing.dac_bits;
-    pd.derivative_filter_time_constant_s = timing.derivative_filter_time_constant_s;
+    pd.timing() = timing;
     return pd;
   }
   const std::optional<LawKind> named = LawKindNamed(name);
@@ -97,10 +82,7 @@ ControllerOptions ControllerFor(const std::string& name, const Scenario& base) {
     o.law.velocity_feedforward_v_s_per_m = k.feedforward_v_s_per_m();
     o.law.velocity_gain_m_s_per_v = 1.0 / k.feedforward_v_s_per_m();
   }
-  o.sample_period_s = timing.sample_period_s;
-  o.delay_samples = timing.delay_samples;
-  o.dac_bits = timing.dac_bits;
-  o.derivative_filter_time_constant_s = timing.derivative_filter_time_constant_s;
+  o.timing() = timing;
   return o;
 }
 
@@ -163,10 +145,7 @@ MicrocontrollerLawOptions ApproachLaw(const PressCycleOptions& c) {
   o.law.output_limit_v = c.output_limit_v;
   o.law.anti_windup = AntiWindup::kClamping;
   o.law.velocity_feedforward_v_s_per_m = 0.0;
-  o.sample_period_s = c.sample_period_s;
-  o.delay_samples = c.delay_samples;
-  o.dac_bits = c.dac_bits;
-  o.derivative_filter_time_constant_s = c.derivative_filter_time_constant_s;
+  o.timing() = c.timing();
   return o;
 }
 

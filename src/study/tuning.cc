@@ -113,10 +113,7 @@ ControllerOptions PositionStart(const Scenario& base, const std::string& family)
       pd.kp_v_per_m = l->law.kp_v_per_m;
       pd.kd_v_s_per_m = l->law.kd_v_s_per_m;
       pd.output_limit_v = l->law.output_limit_v;
-      pd.sample_period_s = l->sample_period_s;
-      pd.delay_samples = l->delay_samples;
-      pd.dac_bits = l->dac_bits;
-      pd.derivative_filter_time_constant_s = l->derivative_filter_time_constant_s;
+      pd.timing() = l->timing();
       pd.firmware = l->firmware;
       return pd;
     }
@@ -178,17 +175,9 @@ struct Timing {
 };
 
 Timing TimingOf(const ControllerOptions& c) {
-  const auto sampled = [](const auto& o) {
-    return Timing{(o.delay_samples + 0.5) * o.sample_period_s, o.derivative_filter_time_constant_s};
-  };
-  const auto continuous = [](const auto&) { return Timing{}; };  // the true velocity, no delay
-  return std::visit(Overloaded{[&](const MicrocontrollerPdOptions& o) { return sampled(o); },
-                               [&](const ContinuousPdOptions& o) { return continuous(o); },
-                               [&](const OpenLoopOptions& o) { return continuous(o); },
-                               [&](const MicrocontrollerLawOptions& o) { return sampled(o); },
-                               [&](const ContinuousLawOptions& o) { return continuous(o); },
-                               [&](const PressCycleOptions& o) { return sampled(o); }},
-                    c);
+  const SampleTiming* t = SampleTimingOf(c);
+  if (!t) return {};  // continuous: the true velocity, no delay
+  return {(t->delay_samples + 0.5) * t->sample_period_s, t->derivative_filter_time_constant_s};
 }
 
 LoopCheck CheckOn(const TransferFunction& plant, const PidTransfer& c, double delay_s) {

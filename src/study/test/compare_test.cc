@@ -123,7 +123,7 @@ TEST(Controllers, ContinuousPidIntegratesItsTermWithThePlantAndMatchesAFastMicro
   law.velocity_feedforward_v_s_per_m = 0.0;
   s.controller = ContinuousLawOptions{law};
   const SignalLog continuous = Simulate(s).signals;
-  MicrocontrollerLawOptions fast{law, 1e-4, 0, 0, 0.0, 0, false, FirmwareTarget::kHost, {}};
+  MicrocontrollerLawOptions fast{{1e-4, 0, 0, 0.0}, law, 0, false, FirmwareTarget::kHost, {}};
   s.controller = fast;
   const SignalLog sampled = Simulate(s).signals;
   double worst = 0.0;
