@@ -12,7 +12,9 @@
 #include "control/firmware_gains.h"
 #include "io/plant_file.h"
 #include "mcu/avr_target.h"
+#include "model/overloaded.h"
 #include "simulation/components.h"
+#include "simulation/controller_keys.h"
 
 namespace hydroservo {
 namespace {
@@ -61,6 +63,28 @@ Reference ReadReference(TomlTableReader& t, const std::string& unit) {
                              unit == "m" ? "step, ramp, sine, press_stroke" : "step, ramp, sine"));
 }
 
+// Each row of a controller key table, by its rule; the value in `o` is the default.
+template <class O>
+void ReadKeys(TomlTableReader& t, std::span<const ControllerKey<O>> keys, O& o) {
+  const auto number = [&t](const ControllerKey<O>& k, double fallback) {
+    switch (k.rule) {
+      case KeyRule::kPositive:
+        return t.Positive(k.key, fallback);
+      case KeyRule::kNonNegative:
+        return t.NonNegative(k.key, fallback);
+      default:
+        return t.Number(k.key, fallback);
+    }
+  };
+  for (const auto& k : keys)
+    std::visit(Overloaded{[&](double O::*m) { o.*m = number(k, o.*m); },
+                          [&](int O::*m) {
+                            o.*m = static_cast<int>(t.Integer(k.key, o.*m, k.min, k.max));
+                          },
+                          [&](bool O::*m) { o.*m = t.Boolean(k.key, o.*m); }},
+               k.member);
+}
+
 // The law's own keys; the defaults are DesignLaw's for the paper's plant, LawOptions' own for
 // another (whose design would need its own linearization: give the gains).
 LawOptions ReadLaw(TomlTableReader& t, LawKind kind, const PlantParameters* paper) {
@@ -78,89 +102,44 @@ LawOptions ReadLaw(TomlTableReader& t, LawKind kind, const PlantParameters* pape
                                    "([plant] kind = \"load_pressure\") alone",
                                    ToString(kind), key));
   }
-  o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
-  o.velocity_feedforward_v_s_per_m =
-      t.Number("velocity_feedforward_v_s_per_m", o.velocity_feedforward_v_s_per_m);
-  o.acceleration_feedforward_v_s2_per_m =
-      t.Number("acceleration_feedforward_v_s2_per_m", o.acceleration_feedforward_v_s2_per_m);
-  switch (kind) {
-    case LawKind::kPid: {
-      o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
-      o.ki_v_per_m_s = t.NonNegative("ki_v_per_m_s", o.ki_v_per_m_s);
-      o.kd_v_s_per_m = t.NonNegative("kd_v_s_per_m", o.kd_v_s_per_m);
-      o.tracking_time_s = t.Positive("tracking_time_s", o.tracking_time_s);
-      const std::string aw = t.String("anti_windup", "clamping");
-      if (aw == "none") {
-        o.anti_windup = AntiWindup::kNone;
-      } else if (aw == "clamping") {
-        o.anti_windup = AntiWindup::kClamping;
-      } else if (aw == "back_calculation") {
-        o.anti_windup = AntiWindup::kBackCalculation;
-      } else {
-        t.Fail("anti_windup", fmt::format("= \"{}\" is not allowed; allowed: none, clamping, "
-                                          "back_calculation",
-                                          aw));
-      }
-      break;
+  ReadKeys(t, LawKeys(kind), o);
+  if (kind == LawKind::kPid) {
+    const std::string aw = t.String("anti_windup", "clamping");
+    if (aw == "none") {
+      o.anti_windup = AntiWindup::kNone;
+    } else if (aw == "clamping") {
+      o.anti_windup = AntiWindup::kClamping;
+    } else if (aw == "back_calculation") {
+      o.anti_windup = AntiWindup::kBackCalculation;
+    } else {
+      t.Fail("anti_windup", fmt::format("= \"{}\" is not allowed; allowed: none, clamping, "
+                                        "back_calculation",
+                                        aw));
     }
-    case LawKind::kStateFeedback:
-      o.kx_v_per_m = t.Number("kx_v_per_m", o.kx_v_per_m);
-      o.kv_v_s_per_m = t.Number("kv_v_s_per_m", o.kv_v_s_per_m);
-      o.kpl_v_per_pa = t.Number("kpl_v_per_pa", o.kpl_v_per_pa);
-      break;
-    case LawKind::kSlidingMode:
-      o.lambda_per_s = t.Positive("lambda_per_s", o.lambda_per_s);
-      o.switching_gain_v = t.NonNegative("switching_gain_v", o.switching_gain_v);
-      o.boundary_layer_m_s = t.Positive("boundary_layer_m_s", o.boundary_layer_m_s);
-      o.velocity_gain_m_s_per_v = t.Positive("velocity_gain_m_s_per_v", o.velocity_gain_m_s_per_v);
-      break;
-    case LawKind::kFeedbackLinearization:
-      o.linearization_gain_per_s =
-          t.Positive("linearization_gain_per_s", o.linearization_gain_per_s);
-      break;
   }
   return o;
 }
 
-// Every sampled kind's timing keys, with SampleTiming::Validate's rules.
-void ReadSampleTiming(TomlTableReader& t, SampleTiming& o) {
-  o.sample_period_s = t.Positive("sample_period_s", o.sample_period_s);
-  o.delay_samples = static_cast<int>(t.Integer("delay_samples", o.delay_samples, 0, 1000));
-  o.dac_bits = static_cast<int>(t.Integer("dac_bits", o.dac_bits, 0, 24));
-  o.derivative_filter_time_constant_s =
-      t.NonNegative("derivative_filter_time_constant_s", o.derivative_filter_time_constant_s);
-}
+void ReadSampleTiming(TomlTableReader& t, SampleTiming& o) { ReadKeys(t, SampleTimingKeys(), o); }
 
 // `kind = "press_cycle"`: the positions must lie inside the plant's stroke.
 PressCycleOptions ReadPressCycle(TomlTableReader& t, double half_stroke_m) {
   PressCycleOptions o;
   ReadSampleTiming(t, o);
-  o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
-  o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
-  o.ki_v_per_m_s = t.NonNegative("ki_v_per_m_s", o.ki_v_per_m_s);
-  o.kd_v_s_per_m = t.NonNegative("kd_v_s_per_m", o.kd_v_s_per_m);
-  o.force_kp_v_per_n = t.Positive("force_kp_v_per_n", o.force_kp_v_per_n);
-  o.force_ki_v_per_n_s = t.NonNegative("force_ki_v_per_n_s", o.force_ki_v_per_n_s);
-  o.press_force_n = t.Positive("press_force_n", o.press_force_n);
-  o.contact_force_n = t.Positive("contact_force_n", o.contact_force_n);
+  ReadKeys(t, PressCycleKeys(), o);
   if (!(o.contact_force_n < o.press_force_n))
     t.Fail("contact_force_n",
            fmt::format("= {:g} must be below press_force_n = {:g}: the press starts on the way up "
                        "to the setpoint",
                        o.contact_force_n, o.press_force_n));
-  const auto in_stroke = [&](const char* key, double fallback) {
-    const double v = t.Number(key, fallback);
+  for (const char* key : {"press_position_m", "return_position_m"}) {
+    const double v =
+        key == std::string_view("press_position_m") ? o.press_position_m : o.return_position_m;
     if (!(std::abs(v) < half_stroke_m))
       t.Fail(key, fmt::format("= {0:g} must lie inside the stroke (-{1:g}, {1:g}) m (plant "
                               "half_stroke_m = {1:g})",
                               v, half_stroke_m));
-    return v;
-  };
-  o.press_position_m = in_stroke("press_position_m", o.press_position_m);
-  o.dwell_s = t.NonNegative("dwell_s", o.dwell_s);
-  o.dwell_band_n = t.Positive("dwell_band_n", o.dwell_band_n);
-  o.return_position_m = in_stroke("return_position_m", o.return_position_m);
-  o.return_speed_m_s = t.Positive("return_speed_m_s", o.return_speed_m_s);
+  }
   try {
     o.Validate();
   } catch (const std::invalid_argument& e) {
@@ -292,9 +271,8 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
       MicrocontrollerLawOptions o;
       o.law = ReadLaw(t, law, paper);
       ReadSampleTiming(t, o);
-      o.pressure_adc_bits =
-          static_cast<int>(t.Integer("pressure_adc_bits", o.pressure_adc_bits, 0, 24));
-      o.firmware = t.Boolean("firmware", o.firmware);
+      ReadKeys(t, MicrocontrollerLawKeys(), o);
+      ReadKeys(t, FirmwareKeys<MicrocontrollerLawOptions>(), o);
       // What the firmware cannot run is refused at the key to change, or at firmware = true
       // when the value is the reader's design (the PID's velocity feedforward).
       if (const auto obstacle = o.firmware ? FindFirmwareObstacle(o) : std::nullopt) {
@@ -323,11 +301,9 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
   }
   if (kind == "pd_microcontroller") {
     MicrocontrollerPdOptions o;
-    o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
-    o.kd_v_s_per_m = t.NonNegative("kd_v_s_per_m", o.kd_v_s_per_m);
-    o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
+    ReadKeys(t, PdKeys<MicrocontrollerPdOptions>(), o);
     ReadSampleTiming(t, o);
-    o.firmware = t.Boolean("firmware", o.firmware);
+    ReadKeys(t, FirmwareKeys<MicrocontrollerPdOptions>(), o);
     ReadFirmwareTarget(t, o.firmware, o.sample_period_s, sensor, file, o.firmware_target,
                        o.firmware_elf);
     CheckFirmwareGains(t, AsLaw(o), sensor, ranges.half_stroke_m);
@@ -335,9 +311,7 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
   }
   if (kind == "pd_continuous") {
     ContinuousPdOptions o;
-    o.kp_v_per_m = t.NonNegative("kp_v_per_m", o.kp_v_per_m);
-    o.kd_v_s_per_m = t.NonNegative("kd_v_s_per_m", o.kd_v_s_per_m);
-    o.output_limit_v = t.Positive("output_limit_v", o.output_limit_v);
+    ReadKeys(t, PdKeys<ContinuousPdOptions>(), o);
     return o;
   }
   if (kind == "open_loop") return OpenLoopOptions{};

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "model/overloaded.h"
+#include "simulation/controller_keys.h"
 
 namespace hydroservo {
 namespace {
@@ -113,42 +114,23 @@ std::string ToString(AntiWindup a) {
   return "?";
 }
 
-// The keys ReadLaw reads for the law's kind.
-void WriteLaw(TomlWriter& w, const LawOptions& o) {
-  w.Number("output_limit_v", o.output_limit_v);
-  w.Number("velocity_feedforward_v_s_per_m", o.velocity_feedforward_v_s_per_m);
-  w.Number("acceleration_feedforward_v_s2_per_m", o.acceleration_feedforward_v_s2_per_m);
-  switch (o.kind) {
-    case LawKind::kPid:
-      w.Number("kp_v_per_m", o.kp_v_per_m);
-      w.Number("ki_v_per_m_s", o.ki_v_per_m_s);
-      w.Number("kd_v_s_per_m", o.kd_v_s_per_m);
-      w.Number("tracking_time_s", o.tracking_time_s);
-      w.String("anti_windup", ToString(o.anti_windup));
-      break;
-    case LawKind::kStateFeedback:
-      w.Number("kx_v_per_m", o.kx_v_per_m);
-      w.Number("kv_v_s_per_m", o.kv_v_s_per_m);
-      w.Number("kpl_v_per_pa", o.kpl_v_per_pa);
-      break;
-    case LawKind::kSlidingMode:
-      w.Number("lambda_per_s", o.lambda_per_s);
-      w.Number("switching_gain_v", o.switching_gain_v);
-      w.Number("boundary_layer_m_s", o.boundary_layer_m_s);
-      w.Number("velocity_gain_m_s_per_v", o.velocity_gain_m_s_per_v);
-      break;
-    case LawKind::kFeedbackLinearization:
-      w.Number("linearization_gain_per_s", o.linearization_gain_per_s);
-      break;
-  }
+// Each row of a controller key table, as the reader reads it back.
+template <class O>
+void WriteKeys(TomlWriter& w, std::span<const ControllerKey<O>> keys, const O& o) {
+  for (const auto& k : keys)
+    std::visit(Overloaded{[&](double O::*m) { w.Number(k.key, o.*m); },
+                          [&](int O::*m) { w.Integer(k.key, o.*m); },
+                          [&](bool O::*m) { w.Boolean(k.key, o.*m); }},
+               k.member);
 }
 
-void WriteTiming(TomlWriter& w, const SampleTiming& t) {
-  w.Number("sample_period_s", t.sample_period_s);
-  w.Integer("delay_samples", t.delay_samples);
-  w.Integer("dac_bits", t.dac_bits);
-  w.Number("derivative_filter_time_constant_s", t.derivative_filter_time_constant_s);
+// The keys ReadLaw reads for the law's kind.
+void WriteLaw(TomlWriter& w, const LawOptions& o) {
+  WriteKeys(w, LawKeys(o.kind), o);
+  if (o.kind == LawKind::kPid) w.String("anti_windup", ToString(o.anti_windup));
 }
+
+void WriteTiming(TomlWriter& w, const SampleTiming& t) { WriteKeys(w, SampleTimingKeys(), t); }
 
 void WriteFirmwareTarget(TomlWriter& w, FirmwareTarget target, const std::string& elf) {
   w.String("target", ToString(target));
@@ -159,26 +141,22 @@ void WriteController(TomlWriter& w, const ControllerOptions& controller) {
   w.Table("controller");
   std::visit(Overloaded{[&w](const MicrocontrollerPdOptions& m) {
                           w.String("kind", "pd_microcontroller");
-                          w.Number("kp_v_per_m", m.kp_v_per_m);
-                          w.Number("kd_v_s_per_m", m.kd_v_s_per_m);
-                          w.Number("output_limit_v", m.output_limit_v);
+                          WriteKeys(w, PdKeys<MicrocontrollerPdOptions>(), m);
                           WriteTiming(w, m);
-                          w.Boolean("firmware", m.firmware);
+                          WriteKeys(w, FirmwareKeys<MicrocontrollerPdOptions>(), m);
                           WriteFirmwareTarget(w, m.firmware_target, m.firmware_elf);
                         },
                         [&w](const ContinuousPdOptions& c) {
                           w.String("kind", "pd_continuous");
-                          w.Number("kp_v_per_m", c.kp_v_per_m);
-                          w.Number("kd_v_s_per_m", c.kd_v_s_per_m);
-                          w.Number("output_limit_v", c.output_limit_v);
+                          WriteKeys(w, PdKeys<ContinuousPdOptions>(), c);
                         },
                         [&w](const OpenLoopOptions&) { w.String("kind", "open_loop"); },
                         [&w](const MicrocontrollerLawOptions& l) {
                           w.String("kind", ToString(l.law.kind) + "_microcontroller");
                           WriteLaw(w, l.law);
                           WriteTiming(w, l);
-                          w.Integer("pressure_adc_bits", l.pressure_adc_bits);
-                          w.Boolean("firmware", l.firmware);
+                          WriteKeys(w, MicrocontrollerLawKeys(), l);
+                          WriteKeys(w, FirmwareKeys<MicrocontrollerLawOptions>(), l);
                           WriteFirmwareTarget(w, l.firmware_target, l.firmware_elf);
                         },
                         [&w](const ContinuousLawOptions& cl) {
@@ -188,19 +166,7 @@ void WriteController(TomlWriter& w, const ControllerOptions& controller) {
                         [&w](const PressCycleOptions& p) {
                           w.String("kind", "press_cycle");
                           WriteTiming(w, p);
-                          w.Number("output_limit_v", p.output_limit_v);
-                          w.Number("kp_v_per_m", p.kp_v_per_m);
-                          w.Number("ki_v_per_m_s", p.ki_v_per_m_s);
-                          w.Number("kd_v_s_per_m", p.kd_v_s_per_m);
-                          w.Number("force_kp_v_per_n", p.force_kp_v_per_n);
-                          w.Number("force_ki_v_per_n_s", p.force_ki_v_per_n_s);
-                          w.Number("press_force_n", p.press_force_n);
-                          w.Number("contact_force_n", p.contact_force_n);
-                          w.Number("press_position_m", p.press_position_m);
-                          w.Number("dwell_s", p.dwell_s);
-                          w.Number("dwell_band_n", p.dwell_band_n);
-                          w.Number("return_position_m", p.return_position_m);
-                          w.Number("return_speed_m_s", p.return_speed_m_s);
+                          WriteKeys(w, PressCycleKeys(), p);
                         }},
              controller);
 }

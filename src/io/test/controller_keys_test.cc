@@ -1,0 +1,107 @@
+// Every controller kind's key table against the scenario reader and writer: each key the table
+// lists is read, written and read back with the value it was given, and a key outside the table
+// is refused, naming the kind's keys.
+
+#include "simulation/controller_keys.h"
+
+#include <cstdlib>
+#include <set>
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "io/scenario_file.h"
+#include "io/scenario_toml.h"
+
+namespace hydroservo {
+namespace {
+
+// The file's tables but [controller]; press_cycle needs the example press's two-chamber plant and
+// transducers, open_loop a [command] and no [sensor].
+std::string OtherTables(const std::string& kind) {
+  if (kind != "press_cycle")
+    return kind == "open_loop" ? "[command]\nkind = \"step\"\nfinal_v = 1.0\n" : "";
+  const std::string text =
+      ScenarioToToml(LoadScenario(std::string(HYDROSERVO_EXAMPLES_DIR) + "/press_single_rod.toml"));
+  const std::size_t begin = text.find("[controller]\n");
+  const std::size_t end = text.find("\n[", begin);
+  return text.substr(0, begin) + text.substr(end + 1);
+}
+
+// A value the key admits other than its default: a default's 0.8 (1e-3 for 0), one more for a
+// count. nullopt for a name or a switch, whose values the reader checks against other keys.
+std::optional<std::string> OtherValue(const ControllerKeyDoc& k) {
+  if (k.rule.starts_with("whole")) return std::to_string(std::atoi(k.default_value.c_str()) + 1);
+  if (k.rule != "> 0" && k.rule != ">= 0" && k.rule != "finite") return std::nullopt;
+  const double v = std::stod(k.default_value);
+  return fmt::format("{}", v == 0.0 ? 1e-3 : 0.8 * v);
+}
+
+std::string ControllerTable(const ControllerKindInfo& kind) {
+  std::string text = fmt::format("[controller]\nkind = \"{}\"\n", kind.name);
+  for (const ControllerKeyDoc& k : kind.keys)
+    if (const auto v = OtherValue(k)) text += fmt::format("{} = {}\n", k.key, *v);
+  return text;
+}
+
+// The value the written file gives `key` in [controller], "" when it gives none.
+std::string WrittenValue(const std::string& text, const std::string& key) {
+  const std::size_t table = text.find("[controller]\n");
+  const std::size_t at = text.find("\n" + key + " = ", table);
+  if (at == std::string::npos || at > text.find("\n[", table + 1)) return "";
+  const std::size_t from = at + key.size() + 4;
+  return text.substr(from, text.find('\n', from) - from);
+}
+
+TEST(ControllerKeys, EveryKindsKeysReadAndWriteBackTheirValues) {
+  const std::vector<ControllerKindInfo> kinds = ControllerKinds();
+  ASSERT_EQ(kinds.size(), 12u);  // pd x2, open_loop, press_cycle, four laws x2
+  for (const ControllerKindInfo& kind : kinds) {
+    SCOPED_TRACE(kind.name);
+    const std::string file = OtherTables(kind.name) + ControllerTable(kind);
+    const Scenario s = ParseScenario(file, kind.name + ".toml");
+    const std::string written = ScenarioToToml(s);
+    EXPECT_EQ(WrittenValue(written, "kind"), "\"" + kind.name + "\"");
+    for (const ControllerKeyDoc& k : kind.keys) {
+      if (k.key == "firmware_elf") continue;  // written only when set, with target = "atmega328p"
+      const std::string value = WrittenValue(written, k.key);
+      ASSERT_FALSE(value.empty()) << k.key << " is not written";
+      if (const auto given = OtherValue(k)) {
+        EXPECT_DOUBLE_EQ(std::stod(value), std::stod(*given)) << k.key;
+        EXPECT_NE(value, WrittenValue(ScenarioToToml(ParseScenario(OtherTables(kind.name) +
+                                                                       "[controller]\nkind = \"" +
+                                                                       kind.name + "\"\n",
+                                                                   "defaults.toml")),
+                                      k.key))
+            << k.key << ": the test's value is its default";
+      }
+    }
+    EXPECT_EQ(ScenarioToToml(ParseScenario(written, "written.toml")), written);
+  }
+}
+
+TEST(ControllerKeys, AKeyOutsideTheKindsTableIsRefusedNamingItsKeys) {
+  for (const ControllerKindInfo& kind : ControllerKinds()) {
+    SCOPED_TRACE(kind.name);
+    std::set<std::string> allowed{"kind"};
+    for (const ControllerKeyDoc& k : kind.keys)
+      if (k.key != "firmware_elf") allowed.insert(k.key);  // read only when given
+    std::string list;
+    for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
+    const std::string file =
+        OtherTables(kind.name) +
+        fmt::format("[controller]\nkind = \"{}\"\nkp_v_per_mm = 1.0\n", kind.name);
+    try {
+      ParseScenario(file, "unknown.toml");
+      ADD_FAILURE() << "accepted an unknown key";
+    } catch (const UnknownKeyError& e) {
+      EXPECT_THAT(e.what(),
+                  ::testing::EndsWith(fmt::format(
+                      "unknown key \"kp_v_per_mm\" in [controller]; allowed here: {}", list)));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace hydroservo
