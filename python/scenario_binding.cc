@@ -13,6 +13,7 @@
 #include "io/scenario_file.h"
 #include "io/scenario_override.h"
 #include "py_scenario.h"
+#include "simulation/controller_keys.h"
 
 namespace hydroservo::python {
 namespace {
@@ -59,6 +60,29 @@ PyScenario WithOverrides(const PyScenario& base, const py::dict& values) {
   return {std::move(table), base.file, std::move(s)};
 }
 
+// ControllerKinds() as dicts: the table the scenario reader checks [controller] against.
+py::list ControllerKindList() {
+  py::list kinds;
+  for (const ControllerKindInfo& k : ControllerKinds()) {
+    py::list keys;
+    for (const ControllerKeyDoc& key : k.keys) {
+      py::dict d;
+      d["key"] = key.key;
+      d["unit"] = key.unit;
+      d["rule"] = key.rule;
+      d["default"] = key.default_value;
+      d["description"] = key.description;
+      keys.append(d);
+    }
+    py::dict d;
+    d["name"] = k.name;
+    d["description"] = k.description;
+    d["keys"] = keys;
+    kinds.append(d);
+  }
+  return kinds;
+}
+
 std::string ToToml(const PyScenario& s) {
   std::ostringstream text;
   text << s.table;
@@ -68,6 +92,7 @@ std::string ToToml(const PyScenario& s) {
 }  // namespace
 
 void BindScenario(py::module_& m) {
+  m.def("_controller_kinds", &ControllerKindList);
   py::class_<PyScenario>(m, "Scenario",
                          "One run's description: plant, sensor, controller, reference, solver. A "
                          "value: with_overrides returns a changed copy.")

@@ -31,6 +31,7 @@ __all__ = [
     "simulate",
     "experiment",
     "params",
+    "controller_kinds",
     "linearize",
     "analyze",
     "step_response",
@@ -354,6 +355,13 @@ def sweep(
     error (list of str, "" for a run that succeeded)."""
     return _core._sweep(_as_scenario(scenario, "sweep"), dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs,
                         redesign)
+
+
+def controller_kinds() -> List[dict]:
+    """Every `[controller] kind` the scenario reader accepts: one dict per kind with its name,
+    description and keys (each with key, unit, rule, default and description, as text), the table
+    the reader checks a scenario's [controller] against."""
+    return _core._controller_kinds()
 
 
 def compare(scenario: Union[Scenario, Path],

@@ -1,6 +1,7 @@
 """Scenario from Python: the scenario reader's checks and messages, raised as Python errors."""
 
 import math
+import re
 
 import numpy as np
 import pytest
@@ -110,3 +111,19 @@ def test_the_default_scenario_is_the_clis():
     s = hs.Scenario()
     assert s.to_dict() == {}
     assert s.duration_s == 1.0 and s.output_step_s == 1e-3
+
+
+def test_controller_kinds_list_what_the_reader_accepts():
+    kinds = {k["name"]: k for k in hs.controller_kinds()}
+    assert len(kinds) == 12 and {"pd_microcontroller", "open_loop", "press_cycle"} <= set(kinds)
+    pd = {k["key"]: k for k in kinds["pd_microcontroller"]["keys"]}
+    assert pd["sample_period_s"]["default"] == "0.001" and pd["sample_period_s"]["rule"] == "> 0"
+    # Each key's default is the reader's: the default scenario's PD is the table's.
+    s = hs.Scenario.from_dict({"controller": {k: float(pd[k]["default"]) for k in ("kp_v_per_m", "kd_v_s_per_m")}})
+    assert hs.simulate(s).metrics["final_position_m"] == hs.simulate(hs.Scenario()).metrics["final_position_m"]
+    # A key outside the table is refused, naming the kind's keys.
+    allowed = ", ".join(sorted([k["key"] for k in kinds["pd_continuous"]["keys"]] + ["kind"]))
+    assert allowed == "kd_v_s_per_m, kind, kp_v_per_m, output_limit_v"
+    with pytest.raises(ValueError, match=re.escape(
+            f'unknown key "sample_period_s" in [controller]; allowed here: {allowed}')):
+        hs.Scenario.from_dict({"controller": {"kind": "pd_continuous", "sample_period_s": 1e-3}})
