@@ -152,6 +152,7 @@ add_library(hydroservo_core STATIC
   src/simulation/solver_choice.cc
   src/simulation/scenario.cc
   src/simulation/controller_keys.cc
+  src/simulation/controller_descriptors.cc
   src/simulation/simulator.cc
   src/simulation/components.cc
   src/simulation/scenario_firmware.cc

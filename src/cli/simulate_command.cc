@@ -15,7 +15,6 @@
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
-#include "model/overloaded.h"
 #include "simulation/components.h"
 #include "simulation/end_stop_contacts.h"
 #include "simulation/force_metrics.h"
@@ -33,40 +32,6 @@ struct SimulateOptions {
   bool json = false;
   bool quiet = false;
 };
-
-std::string Describe(const Scenario& s) {
-  return std::visit(
-      Overloaded{
-          [&s](const MicrocontrollerPdOptions& m) {
-            return fmt::format(
-                "microcontroller PD: Kp {:g} V/m, Kd {:g} V/(m/s), {:g} Hz, delay {} sample(s), "
-                "{}-bit ADC, {}-bit PWM",
-                m.kp_v_per_m, m.kd_v_s_per_m, 1.0 / m.sample_period_s, m.delay_samples,
-                s.sensor.adc_bits, m.dac_bits);
-          },
-          [](const ContinuousPdOptions& c) {
-            return fmt::format("continuous PD: Kp {:g} V/m, Kd {:g} V/(m/s)", c.kp_v_per_m,
-                               c.kd_v_s_per_m);
-          },
-          [](const OpenLoopOptions&) { return std::string("open loop"); },
-          [&s](const MicrocontrollerLawOptions& m) {
-            return fmt::format(
-                "microcontroller {}: {:g} Hz, delay {} sample(s), {}-bit ADC, {}-bit PWM",
-                ToString(m.law.kind), 1.0 / m.sample_period_s, m.delay_samples, s.sensor.adc_bits,
-                m.dac_bits);
-          },
-          [](const ContinuousLawOptions& c) {
-            return fmt::format("continuous {}", ToString(c.law.kind));
-          },
-          [&s](const PressCycleOptions& p) {
-            return fmt::format(
-                "microcontroller press cycle: {:g} N for {:g} s, {:g} Hz, delay {} sample(s), "
-                "{}-bit position ADC, {}-bit pressure ADCs, {}-bit PWM",
-                p.press_force_n, p.dwell_s, 1.0 / p.sample_period_s, p.delay_samples,
-                s.sensor.adc_bits, s.pressure_sensors.adc_bits, p.dac_bits);
-          }},
-      s.controller);
-}
 
 std::string Seconds(const std::optional<double>& v) {
   return v ? fmt::format("{:.4f} s", *v) : std::string("-");
@@ -97,7 +62,7 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
                   const std::vector<EndStopContact>& contacts, const std::filesystem::path& dir,
                   std::size_t rows) {
   fmt::print("hydroservo simulate: {}\n", name);
-  fmt::print("  {}, {:g} s\n", Describe(s), s.duration_s);
+  fmt::print("  {}, {:g} s\n", DescribeController(s), s.duration_s);
   // Each gain in full digits, designed ones included: the [controller] lines that rerun it.
   const NamedValues gains = ControllerGains(s.controller);
   if (!gains.entries.empty()) {

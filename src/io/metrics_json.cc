@@ -2,8 +2,6 @@
 
 #include <cmath>
 
-#include "model/overloaded.h"
-
 namespace hydroservo {
 namespace {
 
@@ -77,52 +75,6 @@ nlohmann::ordered_json PressVerdictToJson(const PressVerdict& v) {
   return j;
 }
 
-NamedValues ControllerGains(const ControllerOptions& c) {
-  NamedValues g;
-  const auto law = [&g](const LawOptions& o) {
-    switch (o.kind) {
-      case LawKind::kPid:
-        g.Set("kp_v_per_m", o.kp_v_per_m);
-        g.Set("ki_v_per_m_s", o.ki_v_per_m_s);
-        g.Set("kd_v_s_per_m", o.kd_v_s_per_m);
-        break;
-      case LawKind::kStateFeedback:
-        g.Set("kx_v_per_m", o.kx_v_per_m);
-        g.Set("kv_v_s_per_m", o.kv_v_s_per_m);
-        g.Set("kpl_v_per_pa", o.kpl_v_per_pa);
-        break;
-      case LawKind::kSlidingMode:
-        g.Set("lambda_per_s", o.lambda_per_s);
-        g.Set("switching_gain_v", o.switching_gain_v);
-        g.Set("boundary_layer_m_s", o.boundary_layer_m_s);
-        g.Set("velocity_gain_m_s_per_v", o.velocity_gain_m_s_per_v);
-        return;  // no feedforward: its equivalent control is one
-      case LawKind::kFeedbackLinearization:
-        g.Set("linearization_gain_per_s", o.linearization_gain_per_s);
-        return;
-    }
-    g.Set("velocity_feedforward_v_s_per_m", o.velocity_feedforward_v_s_per_m);
-    g.Set("acceleration_feedforward_v_s2_per_m", o.acceleration_feedforward_v_s2_per_m);
-  };
-  const auto pd = [&g](const auto& o) {
-    g.Set("kp_v_per_m", o.kp_v_per_m);
-    g.Set("kd_v_s_per_m", o.kd_v_s_per_m);
-  };
-  std::visit(Overloaded{[&](const MicrocontrollerPdOptions& o) { pd(o); },
-                        [&](const ContinuousPdOptions& o) { pd(o); }, [](const OpenLoopOptions&) {},
-                        [&](const MicrocontrollerLawOptions& o) { law(o.law); },
-                        [&](const ContinuousLawOptions& o) { law(o.law); },
-                        [&g](const PressCycleOptions& o) {
-                          g.Set("kp_v_per_m", o.kp_v_per_m);
-                          g.Set("ki_v_per_m_s", o.ki_v_per_m_s);
-                          g.Set("kd_v_s_per_m", o.kd_v_s_per_m);
-                          g.Set("force_kp_v_per_n", o.force_kp_v_per_n);
-                          g.Set("force_ki_v_per_n_s", o.force_ki_v_per_n_s);
-                        }},
-             c);
-  return g;
-}
-
 nlohmann::ordered_json FirmwareGainsToJson(const FirmwareGains& g) {
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
   const auto finite = [](double v) {
@@ -151,19 +103,6 @@ nlohmann::ordered_json ProcessorLoadToJson(const ProcessorLoad& p) {
           {"cpu_load_max", p.max_load()},
           {"cpu_load_mean", p.mean_load()},
           {"latency_cycles_max", p.max_latency_cycles}};
-}
-
-std::string ControllerKind(const ControllerOptions& c) {
-  return std::visit(
-      Overloaded{[](const MicrocontrollerPdOptions&) { return std::string("pd_microcontroller"); },
-                 [](const ContinuousPdOptions&) { return std::string("pd_continuous"); },
-                 [](const OpenLoopOptions&) { return std::string("open_loop"); },
-                 [](const MicrocontrollerLawOptions& o) {
-                   return ToString(o.law.kind) + "_microcontroller";
-                 },
-                 [](const ContinuousLawOptions& o) { return ToString(o.law.kind) + "_continuous"; },
-                 [](const PressCycleOptions&) { return std::string("press_cycle"); }},
-      c);
 }
 
 nlohmann::ordered_json ControllerToJson(const ControllerOptions& c) {

@@ -4,6 +4,7 @@
 
 #include "control/firmware_gains.h"
 #include "control/processor_load.h"
+#include "simulation/controller_descriptors.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
 #include "simulation/named_values.h"
@@ -23,11 +24,6 @@ nlohmann::ordered_json ForceMetricsToJson(const ForceMetrics& m);
 /// metrics.json's "press": the verdict ("held", "not_reached", "not_held"), the entry it counts
 /// from, the worst excursion and when (null where there is none), and the reason.
 nlohmann::ordered_json PressVerdictToJson(const PressVerdict& v);
-/// Every gain the controller runs with, by its [controller] key, whether the file set it or the
-/// reader designed it (a PID's velocity feedforward 1 / K_v, a state feedback's pole placement);
-/// empty for the open loop.
-NamedValues ControllerGains(const ControllerOptions& c);
-
 /// {"kind": the [controller] kind, then each of ControllerGains}: what ran, reusable as a file's
 /// [controller] table.
 nlohmann::ordered_json ControllerToJson(const ControllerOptions& c);
@@ -40,8 +36,5 @@ nlohmann::ordered_json FirmwareGainsToJson(const FirmwareGains& g);
 /// "cycles_per_sample_max", "cycles_per_sample_mean", "cycles_per_sample_period" (f_cpu T_s),
 /// "cpu_load_max" (max / (f_cpu T_s)), "cpu_load_mean", "latency_cycles_max"}.
 nlohmann::ordered_json ProcessorLoadToJson(const ProcessorLoad& p);
-
-/// The [controller] kind of the options ("pd_microcontroller", "pid_continuous", ...).
-std::string ControllerKind(const ControllerOptions& c);
 
 }  // namespace hydroservo

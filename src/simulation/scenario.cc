@@ -8,7 +8,6 @@
 
 #include "control/firmware_report.h"
 #include "model/derived.h"
-#include "model/overloaded.h"
 #include "model/plausible_values.h"
 #include "model/spool_valve.h"
 #include "model/two_chamber_derived.h"
@@ -17,18 +16,6 @@
 #include "simulation/solver_choice.h"
 
 namespace hydroservo {
-
-const SampleTiming* SampleTimingOf(const ControllerOptions& c) {
-  const auto sampled = [](const SampleTiming& o) { return &o; };
-  const auto continuous = [](const auto&) -> const SampleTiming* { return nullptr; };
-  return std::visit(Overloaded{[&](const MicrocontrollerPdOptions& o) { return sampled(o); },
-                               [&](const ContinuousPdOptions& o) { return continuous(o); },
-                               [&](const OpenLoopOptions& o) { return continuous(o); },
-                               [&](const MicrocontrollerLawOptions& o) { return sampled(o); },
-                               [&](const ContinuousLawOptions& o) { return continuous(o); },
-                               [&](const PressCycleOptions& o) { return sampled(o); }},
-                    c);
-}
 
 const PlantParameters& Scenario::RequirePaperPlant(std::string_view job) const {
   if (const PlantParameters* p = paper_plant()) return *p;

@@ -33,7 +33,7 @@ using ControllerOptions =
                  MicrocontrollerLawOptions, ContinuousLawOptions, PressCycleOptions>;
 
 /// The microcontroller timing of a sampled kind (the _microcontroller kinds and press_cycle), null
-/// for a continuous or open-loop one.
+/// for a continuous or open-loop one; each kind's descriptor answers (controller_descriptors.h).
 const SampleTiming* SampleTimingOf(const ControllerOptions& c);
 
 /// `[plant] kind = "two_chamber"` with the force on its piston, `[external_force]`.

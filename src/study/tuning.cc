@@ -10,11 +10,11 @@
 #include <nlopt.hpp>
 
 #include "control/firmware_gains.h"
-#include "io/metrics_json.h"
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
 #include "model/overloaded.h"
 #include "simulation/components.h"
+#include "simulation/controller_descriptors.h"
 #include "simulation/metrics.h"
 #include "simulation/scenario_firmware.h"
 #include "simulation/simulation_error.h"
