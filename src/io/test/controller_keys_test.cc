@@ -13,6 +13,7 @@
 
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
+#include "simulation/controller_descriptors.h"
 
 namespace hydroservo {
 namespace {
@@ -63,6 +64,12 @@ TEST(ControllerKeys, EveryKindsKeysReadAndWriteBackTheirValues) {
     const Scenario s = ParseScenario(file, kind.name + ".toml");
     const std::string written = ScenarioToToml(s);
     EXPECT_EQ(WrittenValue(written, "kind"), "\"" + kind.name + "\"");
+    EXPECT_EQ(ControllerKind(s.controller), kind.name);
+    // metrics.json's gains are reusable as a [controller] table: each is one of the kind's keys.
+    std::set<std::string> keys;
+    for (const ControllerKeyDoc& k : kind.keys) keys.insert(k.key);
+    for (const auto& [gain, value] : ControllerGains(s.controller).entries)
+      EXPECT_TRUE(keys.contains(gain)) << gain << " is no key of " << kind.name;
     for (const ControllerKeyDoc& k : kind.keys) {
       if (k.key == "firmware_elf") continue;  // written only when set, with target = "atmega328p"
       const std::string value = WrittenValue(written, k.key);
