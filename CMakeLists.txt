@@ -115,6 +115,10 @@ add_library(hydroservo_core STATIC
   src/model/plant_linearization.cc
   src/model/steady_motion.cc
   src/model/plausible_values.cc
+  src/model/load_pressure_kind.cc
+  src/model/two_chamber_kind.cc
+  src/model/plant_kinds.cc
+  src/model/plant_description.cc
   src/linear/balance.cc
   src/linear/polynomial.cc
   src/linear/transfer_function.cc

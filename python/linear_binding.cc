@@ -15,10 +15,9 @@
 #include "linear/pole_placement.h"
 #include "linear/routh.h"
 #include "linear/time_response.h"
-#include "model/derived.h"
 #include "model/linearize.h"
+#include "model/plant_description.h"
 #include "model/plant_linearization.h"
-#include "model/two_chamber_derived.h"
 #include "py_scenario.h"
 #include "simulation/components.h"
 
@@ -44,66 +43,20 @@ TransferFunction MakeTf(const py::handle& num, const py::handle& den, double ts 
                           Polynomial(FiniteVector(den, "den")), ts);
 }
 
-py::dict ParamsTwoChamber(const TwoChamberParameters& p) {
-  Validate(p);
-  const TwoChamberDerived d = DeriveTwoChamber(p);
-  const BlockedChambers extend = SolveBlockedChambers(p, p.max_spool_position_m);
-  const BlockedChambers retract = SolveBlockedChambers(p, -p.max_spool_position_m);
-  py::dict parameters, units, derived;
-  for (const TwoChamberParameterInfo& info : TwoChamberParameterTable()) {
-    parameters[py::str(std::string(info.key))] = p.*info.member;
-    units[py::str(std::string(info.key))] = info.unit;
-  }
-  derived["hydraulic_natural_frequency_mid_stroke_rad_s"] = d.mid_stroke_frequency_rad_s;
-  derived["hydraulic_natural_frequency_min_rad_s"] = d.min_frequency_rad_s;
-  derived["hydraulic_natural_frequency_min_at_m"] = d.min_frequency_position_m;
-  derived["extend_speed_m_s"] = d.extend_speed_m_s;
-  derived["retract_speed_m_s"] = d.retract_speed_m_s;
-  derived["extend_stall_force_n"] = d.extend_stall_force_n;
-  derived["retract_stall_force_n"] = d.retract_stall_force_n;
-  derived["blocked_extend_cap_pressure_pa"] = extend.cap_pressure_pa;
-  derived["blocked_extend_rod_pressure_pa"] = extend.rod_pressure_pa;
-  derived["blocked_extend_force_n"] = extend.piston_force_n;
-  derived["blocked_retract_force_n"] = retract.piston_force_n;
-  derived["null_leakage_m3_s"] = NullLeakageFlow(p);
-  py::dict out;
-  out["kind"] = "two_chamber";
-  out["parameters"] = parameters;
-  out["units"] = units;
-  out["derived"] = derived;
-  return out;
-}
-
-// The keys of `hydroservo params --json`.
+// The keys of `hydroservo params --json` but "source".
 py::dict Params(const PyScenario& s, double spool_position_m, double load_pressure_pa) {
-  if (const auto* two_chamber = std::get_if<TwoChamberOptions>(&s.scenario.plant))
-    return ParamsTwoChamber(two_chamber->parameters);
-  const PlantParameters& p = s.scenario.RequirePaperPlant("params");
-  Validate(p);
-  const DerivedQuantities d = Derive(p);
-  const BlockedPiston b = SolveBlockedPiston(p);
-  const ValveCoefficients v = LinearizeValve(p, spool_position_m, load_pressure_pa);
+  const PlantDescription d = DescribePlant(s.scenario.plant, {spool_position_m, load_pressure_pa});
   py::dict parameters, units, derived;
-  for (const ParameterInfo& info : ParameterTable()) {
-    parameters[py::str(std::string(info.key))] = p.*info.member;
-    units[py::str(std::string(info.key))] = info.unit;
+  for (const ParameterRow& r : d.parameters) {
+    parameters[py::str(std::string(r.key))] = r.value;
+    units[py::str(std::string(r.key))] = std::string(r.unit);
   }
-  derived["c0"] = d.c0;
-  derived["gamma"] = d.gamma;
-  derived["alpha"] = d.alpha;
-  derived["beta"] = d.beta;
-  derived["max_flow_m3_s"] = d.max_flow_m3_s;
-  derived["no_load_speed_m_s"] = d.no_load_speed_m_s;
-  derived["hydraulic_natural_frequency_rad_s"] = d.hydraulic_natural_frequency_rad_s;
-  derived["stall_force_n"] = d.stall_force_n;
-  derived["blocked_piston_load_pressure_pa"] = b.load_pressure_pa;
-  derived["blocked_piston_force_n"] = b.force_n;
-  derived["spool_position_m"] = spool_position_m;
-  derived["load_pressure_pa"] = load_pressure_pa;
-  derived["flow_gain_m2_s"] = v.flow_gain_m2_s;
-  derived["flow_pressure_coefficient_m3_per_s_pa"] = v.flow_pressure_m3_per_s_pa;
+  for (const DerivedSection& section : d.derived) {
+    for (const DerivedRow& r : section.inputs) derived[py::str(r.key)] = r.value;
+    for (const DerivedRow& r : section.rows) derived[py::str(r.key)] = r.value;
+  }
   py::dict out;
-  out["kind"] = "load_pressure";
+  out["kind"] = std::string(d.kind);
   out["parameters"] = parameters;
   out["units"] = units;
   out["derived"] = derived;

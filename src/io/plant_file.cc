@@ -1,20 +1,26 @@
 #include "io/plant_file.h"
 
 #include <algorithm>
+#include <optional>
 #include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
 
 #include <fmt/format.h>
 
-#include "model/two_chamber_parameters.h"
+#include "model/plant_kinds.h"
 
 namespace hydroservo {
 namespace {
 
-// Reads every key of `table` present in the reader onto p, each checked against its own rule at
-// once so that the message points at its line; then the rules between keys on the whole table,
-// placed at the first key of the file the message names.
-template <class P>
-void ReadKeys(TomlTableReader& t, std::span<const BasicParameterInfo<P>> table, P& p) {
+// Reads every key of the kind's table present in the reader onto o, each checked against its own
+// rule at once so that the message points at its line; then the rules between keys on the whole
+// table, placed at the first key of the file the message names.
+template <PlantKindDescriptor K>
+void ReadKeys(TomlTableReader& t, typename K::Options& o) {
+  const auto table = K::Table();
+  auto& p = K::ParametersOf(o);
   for (const auto& info : table) {
     if (!t.Has(info.key)) {
       t.Accept(info.key);
@@ -28,7 +34,7 @@ void ReadKeys(TomlTableReader& t, std::span<const BasicParameterInfo<P>> table, 
     }
   }
   try {
-    Validate(p);
+    K::Validate(o);
   } catch (const std::invalid_argument& e) {
     // At the key the message names first ("parameter rod_side_area_m2 = ... <= cap_area_m2"):
     // the one it is about, when the file has it.
@@ -42,61 +48,61 @@ void ReadKeys(TomlTableReader& t, std::span<const BasicParameterInfo<P>> table, 
   }
 }
 
-// A key that belongs to the other plant kind alone gets a message that says so.
-template <class P, class Q>
-void RejectOtherKindsKeys(const TomlTableReader& t, std::span<const BasicParameterInfo<P>> own,
-                          std::span<const BasicParameterInfo<Q>> other, std::string_view kind,
-                          std::string_view other_kind) {
-  const auto ours = [&](std::string_view key) {
+// A key that belongs to another plant kind alone gets a message that says which.
+template <PlantKindDescriptor K>
+void RejectOtherKindsKeys(const TomlTableReader& t) {
+  const auto own = K::Table();
+  const auto ours = [&own](std::string_view key) {
     return std::any_of(own.begin(), own.end(), [&](const auto& i) { return i.key == key; });
   };
-  for (const auto& info : other)
-    if (t.Has(info.key) && !ours(info.key))
-      t.Fail(info.key, fmt::format("is a key of the {} plant; this [plant] is kind = \"{}\" "
-                                   "(set kind = \"{}\" to use it)",
-                                   other_kind, kind, other_kind));
+  ForEachPlantKind([&](auto other) {
+    using O = decltype(other);
+    if constexpr (!std::is_same_v<O, K>)
+      for (const auto& info : O::Table())
+        if (t.Has(info.key) && !ours(info.key))
+          t.Fail(info.key, fmt::format("is a key of the {} plant; this [plant] is kind = \"{}\" "
+                                       "(set kind = \"{}\" to use it)",
+                                       O::kName, K::kName, O::kName));
+  });
 }
 
-PlantParameters ReadLoadPressure(TomlTableReader& t) {
-  const std::string set = t.String("parameter_set", ParameterSetNames().front());
-  PlantParameters p;
-  try {
-    p = ParameterSet(set);
-  } catch (const std::invalid_argument& e) {
-    t.Fail("parameter_set", e.what());
+// The kind's options: its parameter set (or defaults) with the table's keys over it.
+template <PlantKindDescriptor K>
+typename K::Options ReadKind(TomlTableReader& t) {
+  typename K::Options o;
+  const std::vector<std::string> sets = K::SetNames();
+  if (sets.empty()) {
+    if (t.Has("parameter_set"))
+      t.Fail("parameter_set", fmt::format("names a parameter set of the {} plant; the {} plant "
+                                          "has none",
+                                          PlantKindsWithSets(), K::kName));
+    o = K::FromSet("");
+  } else {
+    const std::string set = t.String("parameter_set", sets.front());
+    try {
+      o = K::FromSet(set);
+    } catch (const std::invalid_argument& e) {
+      t.Fail("parameter_set", e.what());
+    }
   }
-  RejectOtherKindsKeys(t, ParameterTable(), TwoChamberParameterTable(), "load_pressure",
-                       "two_chamber");
-  ReadKeys(t, ParameterTable(), p);
-  return p;
-}
-
-TwoChamberOptions ReadTwoChamber(TomlTableReader& t) {
-  if (t.Has("parameter_set"))
-    t.Fail("parameter_set", "names a set of the paper's plant; the two_chamber plant has none");
-  RejectOtherKindsKeys(t, TwoChamberParameterTable(), ParameterTable(), "two_chamber",
-                       "load_pressure");
-  TwoChamberOptions o;
-  ReadKeys(t, TwoChamberParameterTable(), o.parameters);
+  RejectOtherKindsKeys<K>(t);
+  ReadKeys<K>(t, o);
   return o;
 }
 
 }  // namespace
 
 PlantOptions ReadPlant(TomlTableReader& t) {
-  const std::string kind = t.String("kind", "load_pressure");
-  PlantOptions plant;
-  if (kind == "load_pressure") {
-    plant = ReadLoadPressure(t);
-  } else if (kind == "two_chamber") {
-    plant = ReadTwoChamber(t);
-  } else {
-    t.Fail("kind", fmt::format("= \"{}\" is not allowed; allowed: load_pressure (the paper's "
-                               "symmetric plant), two_chamber (a single- or double-rod cylinder)",
-                               kind));
-  }
+  const std::string kind =
+      t.String("kind", std::string(std::tuple_element_t<0, PlantKinds>::kName));
+  std::optional<PlantOptions> plant;
+  ForEachPlantKind([&](auto k) {
+    if (decltype(k)::kName == kind) plant = ReadKind<decltype(k)>(t);
+  });
+  if (!plant)
+    t.Fail("kind", fmt::format("= \"{}\" is not allowed; allowed: {}", kind, PlantKindList()));
   t.RejectUnknownKeys();
-  return plant;
+  return *plant;
 }
 
 ExternalForce ReadExternalForce(TomlTableReader& t, double half_stroke_m) {

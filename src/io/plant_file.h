@@ -6,8 +6,9 @@
 
 namespace hydroservo {
 
-/// `kind = "load_pressure"` (the default: a parameter set with overrides) or "two_chamber". A key
-/// of the other kind is refused with a message saying which kind it belongs to.
+/// `kind =` one of PlantKinds (model/plant_kinds.h), the first by default: the kind's parameter
+/// set or defaults, with its table's keys over them. A key of another kind is refused with a
+/// message saying which kind it belongs to; any other unknown key with the keys allowed.
 /// @throws ScenarioError naming the file, line, key and rule.
 PlantOptions ReadPlant(TomlTableReader& plant);
 

@@ -19,6 +19,17 @@
 namespace hydroservo {
 namespace {
 
+// "two_chamber": the kinds whose options carry an external force.
+std::string KindsTakingExternalForce() {
+  std::string out;
+  ForEachPlantKind([&out](auto kind) {
+    using K = decltype(kind);
+    if constexpr (TakesExternalForce<typename K::Options>)
+      out += fmt::format("{}{}", out.empty() ? "" : ", ", K::kName);
+  });
+  return out;
+}
+
 // Reads a reference table whose values carry `unit` ("m" for a position, "v" for a command).
 Reference ReadReference(TomlTableReader& t, const std::string& unit) {
   const std::string kind = t.String("kind", "step");
@@ -402,13 +413,16 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
   Scenario s = DefaultScenario();
   if (auto plant = top.Table("plant")) s.plant = ReadPlant(*plant);
   if (auto force = top.Table("external_force")) {
-    auto* two_chamber = std::get_if<TwoChamberOptions>(&s.plant);
-    if (two_chamber == nullptr)
-      top.Fail(
-          "external_force",
-          "acts on the two-chamber plant: it needs [plant] kind = \"two_chamber\" (the paper's "
-          "plant has its load in [plant] spring_stiffness_n_per_m)");
-    two_chamber->external_force = ReadExternalForce(*force, two_chamber->parameters.half_stroke_m);
+    VisitPlantKind(s.plant, [&](auto kind, auto& o) {
+      using K = decltype(kind);
+      if constexpr (TakesExternalForce<typename K::Options>)
+        o.external_force = ReadExternalForce(*force, K::ParametersOf(o).half_stroke_m);
+      else
+        top.Fail("external_force",
+                 fmt::format("acts on the piston of a plant of kind {}; this [plant] is kind = "
+                             "\"{}\" (its load is [plant] spring_stiffness_n_per_m)",
+                             KindsTakingExternalForce(), K::kName));
+    });
   }
   std::optional<TomlTableReader> sensor = top.Table("sensor");
   if (sensor) {

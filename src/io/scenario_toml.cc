@@ -44,22 +44,7 @@ class TomlWriter {
   std::string text_;
 };
 
-template <class P>
-void WriteParameters(TomlWriter& w, std::span<const BasicParameterInfo<P>> table, const P& p) {
-  for (const auto& info : table) w.Number(info.key, p.*info.member);
-}
-
-void WritePlant(TomlWriter& w, const Scenario& s) {
-  w.Table("plant");
-  if (const PlantParameters* p = s.paper_plant()) {
-    w.String("kind", "load_pressure");
-    WriteParameters(w, ParameterTable(), *p);
-    return;
-  }
-  const auto& two = std::get<TwoChamberOptions>(s.plant);
-  w.String("kind", "two_chamber");
-  WriteParameters(w, TwoChamberParameterTable(), two.parameters);
-  const ExternalForce& f = two.external_force;
+void WriteExternalForce(TomlWriter& w, const ExternalForce& f) {
   w.Table("external_force");
   switch (f.kind) {
     case ExternalForceKind::kNone:
@@ -81,6 +66,16 @@ void WritePlant(TomlWriter& w, const Scenario& s) {
       w.Number(kWorkpieceDampingKey, f.workpiece_damping_n_s_per_m2);
       break;
   }
+}
+
+void WritePlant(TomlWriter& w, const Scenario& s) {
+  w.Table("plant");
+  VisitPlantKind(s.plant, [&w](auto kind, const auto& o) {
+    using K = decltype(kind);
+    w.String("kind", K::kName);
+    for (const auto& info : K::Table()) w.Number(info.key, K::ParametersOf(o).*info.member);
+    if constexpr (TakesExternalForce<typename K::Options>) WriteExternalForce(w, o.external_force);
+  });
 }
 
 void WriteSensors(TomlWriter& w, const Scenario& s) {

@@ -11,17 +11,9 @@
 #include "control/open_loop_controller.h"
 #include "control/press_cycle_controller.h"
 #include "control/sampled_law_controller.h"
-#include "model/load_pressure_plant.h"
-#include "model/two_chamber_plant.h"
 
 namespace hydroservo {
 namespace {
-
-// A1 and A2 of a plant's piston: the paper's double-rod cylinder has one area on both sides.
-PistonAreas AreasOf(const PlantParameters& p) { return {p.piston_area_m2, p.piston_area_m2}; }
-PistonAreas AreasOf(const TwoChamberOptions& o) {
-  return {o.parameters.cap_area_m2, o.parameters.rod_side_area_m2};
-}
 
 struct Maker {
   const Scenario& s;
@@ -51,7 +43,9 @@ struct Maker {
     return {std::make_unique<ContinuousLawController>(o.law, plant, paper), &s.reference};
   }
   ControllerSetup operator()(const PressCycleOptions& o) const {
-    const PistonAreas areas = std::visit([](const auto& p) { return AreasOf(p); }, s.plant);
+    const auto [cap_m2, rod_side_m2] = VisitPlantKind(
+        s.plant, [](auto kind, const auto& p) { return decltype(kind)::PistonAreasM2(p); });
+    const PistonAreas areas{cap_m2, rod_side_m2};
     return {std::make_unique<PressCycleController>(o, s.sensor, s.pressure_sensors, ranges, areas,
                                                    plant),
             &s.reference};
@@ -60,14 +54,6 @@ struct Maker {
     return {std::make_unique<OpenLoopController>(), &o.command_v};
   }
 };
-
-std::unique_ptr<Plant> MakePlant(const PlantParameters& p) {
-  return std::make_unique<LoadPressurePlant>(p);
-}
-
-std::unique_ptr<Plant> MakePlant(const TwoChamberOptions& o) {
-  return std::make_unique<TwoChamberPlant>(o.parameters, o.external_force);
-}
 
 // Resolves a value per integrated state by name; a name no state has is refused.
 StateVector ByName(const NamedValues& values, const std::vector<StateInfo>& states,
@@ -109,9 +95,7 @@ StateVector AbsoluteTolerances(const Scenario& s, const std::vector<StateInfo>& 
   return atol;
 }
 
-std::unique_ptr<Plant> MakePlant(const Scenario& s) {
-  return std::visit([](const auto& o) { return MakePlant(o); }, s.plant);
-}
+std::unique_ptr<Plant> MakePlant(const Scenario& s) { return MakePlant(s.plant); }
 
 ControllerSetup MakeController(const Scenario& s, const Plant& plant) {
   return std::visit(Maker{s, plant}, s.controller);

@@ -7,10 +7,8 @@
 #include <fmt/format.h>
 
 #include "control/firmware_report.h"
-#include "model/derived.h"
 #include "model/plausible_values.h"
 #include "model/spool_valve.h"
-#include "model/two_chamber_derived.h"
 #include "simulation/components.h"
 #include "simulation/scenario_firmware.h"
 #include "simulation/solver_choice.h"
@@ -21,7 +19,7 @@ const PlantParameters& Scenario::RequirePaperPlant(std::string_view job) const {
   if (const PlantParameters* p = paper_plant()) return *p;
   throw std::invalid_argument(fmt::format(
       "{} needs the paper's plant, [plant] kind = \"load_pressure\"; this scenario's is \"{}\"",
-      job, std::holds_alternative<TwoChamberOptions>(plant) ? "two_chamber" : "another kind"));
+      job, PlantKindName(plant)));
 }
 
 PlantParameters& Scenario::RequirePaperPlant(std::string_view job) {
@@ -101,30 +99,12 @@ void Scenario::Validate() const {
 
 namespace {
 
-std::vector<std::string> PlantImplausibleValues(const PlantParameters& p) {
-  return ImplausibleValues(ParameterTable(), p);
-}
-
-std::vector<std::string> PlantImplausibleValues(const TwoChamberOptions& p) {
-  return ImplausibleValues(TwoChamberParameterTable(), p.parameters);
-}
-
-// The unloaded piston's speed with the valve fully open, extending and retracting (m/s).
-std::pair<double, double> FullOpeningSpeeds(const PlantParameters& p) {
-  const double v = Derive(p).no_load_speed_m_s;
-  return {v, v};
-}
-std::pair<double, double> FullOpeningSpeeds(const TwoChamberOptions& p) {
-  const TwoChamberDerived d = DeriveTwoChamber(p.parameters);
-  return {d.extend_speed_m_s, d.retract_speed_m_s};
-}
-
 // A reference faster than the valve can move the piston: the loop runs saturated, lagging, and
 // its tracking figures measure the valve.
 std::optional<std::string> TooFastReference(const Scenario& s) {
   if (!s.tracks_reference() || s.reference.is_step()) return std::nullopt;
-  const auto [extend_m_s, retract_m_s] =
-      std::visit([](const auto& p) { return FullOpeningSpeeds(p); }, s.plant);
+  const auto [extend_m_s, retract_m_s] = VisitPlantKind(
+      s.plant, [](auto kind, const auto& o) { return decltype(kind)::FullOpeningSpeeds(o); });
   double fastest = 0.0, at_s = 0.0;
   const double step_s = std::min(1e-3, s.duration_s / 1000.0);
   for (double t = 0.0; t <= s.duration_s; t += step_s) {
@@ -144,9 +124,9 @@ std::optional<std::string> TooFastReference(const Scenario& s) {
 }  // namespace
 
 std::vector<std::string> RunWarnings(const Scenario& s) {
-  // One overload per plant kind: a new kind without one does not compile.
-  std::vector<std::string> out =
-      std::visit([](const auto& p) { return PlantImplausibleValues(p); }, s.plant);
+  std::vector<std::string> out = VisitPlantKind(s.plant, [](auto kind, const auto& o) {
+    return ImplausibleValues(decltype(kind)::Table(), decltype(kind)::ParametersOf(o));
+  });
   if (const std::optional<std::string> fast = TooFastReference(s)) out.push_back(*fast);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     for (const std::string& w : FirmwareWarnings(*firmware)) out.push_back("firmware: " + w);

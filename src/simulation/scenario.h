@@ -10,9 +10,7 @@
 #include "control/microcontroller_pd.h"
 #include "control/press_cycle_controller.h"
 #include "control/sampled_law.h"
-#include "model/external_force.h"
-#include "model/parameters.h"
-#include "model/two_chamber_parameters.h"
+#include "model/plant_kinds.h"
 #include "sensors/potentiometer.h"
 #include "sensors/pressure_transducer.h"
 #include "simulation/named_values.h"
@@ -35,15 +33,6 @@ using ControllerOptions =
 /// The microcontroller timing of a sampled kind (the _microcontroller kinds and press_cycle), null
 /// for a continuous or open-loop one; each kind's descriptor answers (controller_descriptors.h).
 const SampleTiming* SampleTimingOf(const ControllerOptions& c);
-
-/// `[plant] kind = "two_chamber"` with the force on its piston, `[external_force]`.
-struct TwoChamberOptions {
-  TwoChamberParameters parameters;
-  ExternalForce external_force;
-};
-
-/// One alternative per `[plant] kind`; simulation/components.cc makes the Plant of each.
-using PlantOptions = std::variant<PlantParameters, TwoChamberOptions>;
 
 struct Scenario {
   PlantOptions plant;  ///< the paper's load-pressure plant unless the scenario says otherwise
