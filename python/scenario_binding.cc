@@ -122,10 +122,9 @@ void BindScenario(py::module_& m) {
                              [](const PyScenario& s) { return s.scenario.duration_s; })
       .def_property_readonly("output_step_s",
                              [](const PyScenario& s) { return s.scenario.output_step_s; })
-      .def_property_readonly("plant_kind",
-                             [](const PyScenario& s) {
-                               return s.scenario.paper_plant() ? "load_pressure" : "two_chamber";
-                             })
+      .def_property_readonly(
+          "plant_kind",
+          [](const PyScenario& s) { return std::string(PlantKindName(s.scenario.plant)); })
       .def("__repr__", [](const PyScenario& s) {
         return fmt::format("<hydroservo.Scenario {} ({} tables set)>", s.file, s.table.size());
       });

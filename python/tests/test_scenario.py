@@ -21,6 +21,7 @@ def test_load_gives_the_file_and_its_keys(examples):
     assert s.file.endswith("paper_mcu.toml")
     assert s.to_dict()["plant"]["mass_kg"] == 9.19
     assert s.plant_kind == "load_pressure"
+    assert hs.Scenario.load(examples / "press_single_rod.toml").plant_kind == "two_chamber"
 
 
 def test_a_missing_file_is_file_not_found(tmp_path):

@@ -101,7 +101,12 @@ PlantOptions ReadPlant(TomlTableReader& t) {
   });
   if (!plant)
     t.Fail("kind", fmt::format("= \"{}\" is not allowed; allowed: {}", kind, PlantKindList()));
-  t.RejectUnknownKeys();
+  try {
+    t.RejectUnknownKeys();
+  } catch (const UnknownKeyError& e) {
+    // The list is the kind's own keys: say which kind, since another kind allows others.
+    throw UnknownKeyError(fmt::format("{} (the keys of kind = \"{}\")", e.what(), kind));
+  }
   return *plant;
 }
 

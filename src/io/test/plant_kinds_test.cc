@@ -69,6 +69,7 @@ TEST(PlantKinds, UnknownAndOtherKindsKeysAreRefusedNamingTheKind) {
         ErrorOf(fmt::format("[plant]\nkind = \"{}\"\nbogus_key_m = 1.0\n", K::kName));
     EXPECT_THAT(unknown, HasSubstr("unknown key \"bogus_key_m\" in [plant]")) << K::kName;
     for (const auto& info : K::Table()) EXPECT_THAT(unknown, HasSubstr(info.key)) << K::kName;
+    EXPECT_THAT(unknown, HasSubstr(fmt::format("(the keys of kind = \"{}\")", K::kName)));
     ForEachPlantKind([](auto other) {
       using O = decltype(other);
       if constexpr (!std::is_same_v<O, K>) {
