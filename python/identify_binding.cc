@@ -9,6 +9,7 @@
 #include "convert.h"
 #include "identification/identify.h"
 #include "identification/model_checks.h"
+#include "identification/order_selection.h"
 #include "io/record_csv.h"
 
 namespace hydroservo::python {
@@ -50,33 +51,60 @@ py::dict ReportDict(const RecordReport& r) {
   return d;
 }
 
+py::list SelectionList(const OrderSelection& selection) {
+  py::list out;
+  for (std::size_t i = 0; i < selection.candidates.size(); ++i) {
+    const OrderCandidate& c = selection.candidates[i];
+    py::dict d;
+    d["poles"] = c.structure.den_order;
+    d["zeros"] = c.structure.num_order;
+    d["fit_percent"] = c.fit_percent;
+    d["validation_fit_percent"] =
+        c.validation_fit_percent ? py::object(py::float_(*c.validation_fit_percent)) : py::none();
+    d["aic"] = c.aic;
+    d["recommended"] = i == selection.recommended;
+    out.append(d);
+  }
+  return out;
+}
+
+// The order range as the CLI's --order LOW:HIGH: each order fitted, the lowest AIC kept.
+struct OrderRange {
+  int low, high;
+};
+
 py::dict Run(const std::vector<IoRecord>& records, const std::optional<IoRecord>& validation,
-             const IdentifyOptions& options) {
-  IdentifyResult result;
+             const IdentifyOptions& options, const OrderRange& orders) {
+  std::optional<OrderSelection> selection;
   std::optional<RecordReport> validation_report;
   std::vector<std::string> warnings;
-  TransferFunction model = result.model;
+  TransferFunction model{Polynomial({0.0}), Polynomial({1.0})};
   {
     py::gil_scoped_release release;
-    result = Identify(records, options);
+    selection = SelectOrderByAic(records, validation, options, orders.low, orders.high);
+    const IdentifyResult& result = selection->result;
     model = result.model.Normalized();
-    if (validation) validation_report = ValidateOn(model, *validation, options);
+    if (validation) validation_report = ValidateOn(model, *validation, selection->options);
     warnings = result.warnings;
     for (std::string& w :
-         CheckModel(model, options.structure, result.mean_fit_percent(),
+         CheckModel(model, selection->options.structure, result.mean_fit_percent(),
                     validation_report ? std::optional<double>(validation_report->fit_percent)
                                       : std::nullopt))
       warnings.push_back(std::move(w));
   }
+  const IdentifyResult& result = selection->result;
   py::dict d;
   d["num"] = ToArray(model.num().coefficients());
   d["den"] = ToArray(model.den().coefficients());
   d["poles"] = ToComplexArray(model.Poles());
+  d["order"] = selection->options.structure.den_order;
+  d["zeros"] = selection->options.structure.num_order;
   d["fit_percent"] = result.mean_fit_percent();
   py::list records_out;
   for (const RecordReport& r : result.records) records_out.append(ReportDict(r));
   d["records"] = records_out;
   d["validation"] = validation_report ? py::object(ReportDict(*validation_report)) : py::none();
+  d["order_selection"] = SelectionList(*selection);
   const TransferFunction start = result.frequency_fit.Normalized();
   d["frequency_fit_num"] = ToArray(start.num().coefficients());
   d["frequency_fit_den"] = ToArray(start.den().coefficients());
@@ -87,23 +115,32 @@ py::dict Run(const std::vector<IoRecord>& records, const std::optional<IoRecord>
   return d;
 }
 
-IdentifyOptions Options(int order, int zeros, bool integrator, std::optional<double> skip_s,
-                        const std::string& detrend) {
+IdentifyOptions Options(const OrderRange& orders, int zeros, bool integrator,
+                        std::optional<double> skip_s, const std::string& detrend) {
   // In this front end's own names: the library's message cannot know them.
-  if (order < 1 || order > kMaxDenominatorOrder)
-    throw std::invalid_argument(
-        fmt::format("order={} must be in [1, {}]", order, kMaxDenominatorOrder));
-  if (zeros < 0 || zeros > order - 1)
+  const std::string given = orders.low == orders.high
+                                ? fmt::format("order={}", orders.low)
+                                : fmt::format("order=({}, {})", orders.low, orders.high);
+  for (const int order : {orders.low, orders.high})
+    if (order < 1 || order > kMaxDenominatorOrder)
+      throw std::invalid_argument(
+          fmt::format("{} must be in [1, {}]", given, kMaxDenominatorOrder));
+  if (orders.low > orders.high)
+    throw std::invalid_argument(fmt::format("{}: low must not exceed high", given));
+  if (zeros < 0 || zeros > orders.high - 1)
     throw std::invalid_argument(fmt::format(
-        "zeros={} must be in [0, {}]: fewer zeros than poles (order={})", zeros, order - 1, order));
-  IdentifyOptions o{ModelStructure{order, zeros, integrator}, skip_s, ParseDetrendMode(detrend)};
+        "zeros={} must be in [0, {}]: fewer zeros than poles ({})", zeros, orders.high - 1, given));
+  IdentifyOptions o{ModelStructure{orders.high, zeros, integrator}, skip_s,
+                    ParseDetrendMode(detrend)};
   o.Validate();
   return o;
 }
 
-py::dict IdentifyArrays(const py::list& records, const py::object& validation, int order, int zeros,
-                        bool integrator, std::optional<double> skip_s, const std::string& detrend) {
-  const IdentifyOptions o = Options(order, zeros, integrator, skip_s, detrend);
+py::dict IdentifyArrays(const py::list& records, const py::object& validation, int order_low,
+                        int order_high, int zeros, bool integrator, std::optional<double> skip_s,
+                        const std::string& detrend) {
+  const OrderRange orders{order_low, order_high};
+  const IdentifyOptions o = Options(orders, zeros, integrator, skip_s, detrend);
   const std::size_t min_samples = 10 * static_cast<std::size_t>(o.structure.parameters());
   std::vector<IoRecord> rs;
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -115,15 +152,17 @@ py::dict IdentifyArrays(const py::list& records, const py::object& validation, i
     const py::tuple tuy = validation.cast<py::tuple>();
     v = ArraysToRecord("validation", tuy[0], tuy[1], tuy[2], min_samples);
   }
-  return Run(rs, v, o);
+  return Run(rs, v, o, orders);
 }
 
 py::dict IdentifyFiles(const std::vector<std::filesystem::path>& files,
-                       const std::optional<std::filesystem::path>& validation, int order, int zeros,
-                       bool integrator, std::optional<double> skip_s, const std::string& detrend,
-                       const std::string& time, const std::string& input, const std::string& output,
+                       const std::optional<std::filesystem::path>& validation, int order_low,
+                       int order_high, int zeros, bool integrator, std::optional<double> skip_s,
+                       const std::string& detrend, const std::string& time,
+                       const std::string& input, const std::string& output,
                        const std::optional<std::string>& time_unit) {
-  const IdentifyOptions o = Options(order, zeros, integrator, skip_s, detrend);
+  const OrderRange orders{order_low, order_high};
+  const IdentifyOptions o = Options(orders, zeros, integrator, skip_s, detrend);
   RecordColumns columns{time, input, output, std::nullopt};
   if (time_unit) columns.time_unit = ParseTimeUnit(*time_unit);
   const std::size_t min_samples = 10 * static_cast<std::size_t>(o.structure.parameters());
@@ -139,18 +178,18 @@ py::dict IdentifyFiles(const std::vector<std::filesystem::path>& files,
   for (const auto& f : files) rs.push_back(read(f));
   std::optional<IoRecord> v;
   if (validation) v = read(*validation);
-  return Run(rs, v, o);
+  return Run(rs, v, o, orders);
 }
 
 }  // namespace
 
 void BindIdentify(py::module_& m) {
   m.def("_identify_arrays", &IdentifyArrays, py::arg("records"), py::arg("validation"),
-        py::arg("order"), py::arg("zeros"), py::arg("integrator"), py::arg("skip_s"),
-        py::arg("detrend"));
+        py::arg("order_low"), py::arg("order_high"), py::arg("zeros"), py::arg("integrator"),
+        py::arg("skip_s"), py::arg("detrend"));
   m.def("_identify_files", &IdentifyFiles, py::arg("files"), py::arg("validation"),
-        py::arg("order"), py::arg("zeros"), py::arg("integrator"), py::arg("skip_s"),
-        py::arg("detrend"), py::arg("time"), py::arg("input"), py::arg("output"),
+        py::arg("order_low"), py::arg("order_high"), py::arg("zeros"), py::arg("integrator"),
+        py::arg("skip_s"), py::arg("detrend"), py::arg("time"), py::arg("input"), py::arg("output"),
         py::arg("time_unit"));
 }
 

@@ -278,11 +278,20 @@ def c2d(
     return _core._c2d(num, den, sample_time_s, method, prewarp_rad_s)
 
 
+def _order_range(order: Union[int, Tuple[int, int]]) -> Tuple[int, int]:
+    """order=N or order=(low, high) as the pair the module takes."""
+    if isinstance(order, tuple):
+        if len(order) != 2:
+            raise ValueError(f"order={order!r}: give an order N or a range (low, high)")
+        return order[0], order[1]
+    return order, order
+
+
 def identify(
     t_s: Sequence[float],
     u: Sequence[float],
     y: Sequence[float],
-    order: int = 3,
+    order: Union[int, Tuple[int, int]] = 3,
     integrator: bool = False,
     zeros: int = 0,
     skip_s: Optional[float] = None,
@@ -294,19 +303,23 @@ def identify(
     (output), as `hydroservo identify`: the frequency response at the excited lines, a
     frequency-domain fit, then output error on the time data (the GIL released).
 
-    order: denominator degree, the integrator included (eq. 11: 3 with integrator=True); zeros:
-    numerator degree; skip_s: transient left out of the frequency estimates (s); detrend: none,
+    order: denominator degree, the integrator included (eq. 11: 3 with integrator=True), or a range
+    (low, high): each order fitted, the lowest AIC kept, as `identify --order LOW:HIGH`; zeros:
+    numerator degree (at most order - 1 for each order of a range); skip_s: transient left out of the frequency estimates (s); detrend: none,
     initial, mean or linear. more_records: further (t_s, u, y) estimation records; validation: one
     record the model is checked on.
-    Returns {"num", "den", "poles" (complex), "fit_percent", "records", "validation",
-    "frequency_fit_num", "frequency_fit_den", "output_error_iterations", "warnings"}."""
+    Returns {"num", "den", "poles" (complex), "order", "zeros" (the chosen structure's),
+    "fit_percent", "records", "validation", "order_selection" (per order of the range: "poles",
+    "zeros", "fit_percent", "validation_fit_percent", "aic", "recommended"), "frequency_fit_num",
+    "frequency_fit_den", "output_error_iterations", "warnings"}."""
     records = [(t_s, u, y), *more_records]
-    return _core._identify_arrays(records, validation, order, zeros, integrator, skip_s, detrend)
+    low, high = _order_range(order)
+    return _core._identify_arrays(records, validation, low, high, zeros, integrator, skip_s, detrend)
 
 
 def identify_files(
     files: Union[Path, Sequence[Path]],
-    order: int = 3,
+    order: Union[int, Tuple[int, int]] = 3,
     integrator: bool = False,
     zeros: int = 0,
     skip_s: Optional[float] = None,
@@ -322,10 +335,11 @@ def identify_files(
     ValueError names the file, line and column of a bad value; FileNotFoundError a missing file."""
     if isinstance(files, (str, os.PathLike)):
         files = [files]
+    low, high = _order_range(order)
     return _core._identify_files(
         [os.fspath(f) for f in files],
         None if validation is None else os.fspath(validation),
-        order, zeros, integrator, skip_s, detrend, time, input, output, time_unit)
+        low, high, zeros, integrator, skip_s, detrend, time, input, output, time_unit)
 
 
 def sweep(

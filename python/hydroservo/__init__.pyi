@@ -118,7 +118,7 @@ def identify(
     t_s: _Floats,
     u: _Floats,
     y: _Floats,
-    order: int = ...,
+    order: Union[int, Tuple[int, int]] = ...,
     integrator: bool = ...,
     zeros: int = ...,
     skip_s: Optional[float] = ...,
@@ -128,7 +128,7 @@ def identify(
 ) -> Dict[str, Any]: ...
 def identify_files(
     files: Union[_Path, Sequence[_Path]],
-    order: int = ...,
+    order: Union[int, Tuple[int, int]] = ...,
     integrator: bool = ...,
     zeros: int = ...,
     skip_s: Optional[float] = ...,

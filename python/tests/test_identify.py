@@ -1,10 +1,13 @@
 """identify on data that scipy simulated from a known transfer function: the coefficients back."""
 
+import json
+
 import numpy as np
 import pytest
 from scipy import signal
 
 import hydroservo as hs
+from conftest import run_cli
 
 EQ11 = ([9272.0], [1.0, 205.5, 10560.0, 0.0])
 
@@ -80,3 +83,40 @@ def test_orders_out_of_range_are_refused_in_python_names():
     with pytest.raises(ValueError) as e:
         hs.identify(t, u, y, order=0)
     assert "--" not in str(e.value)
+
+
+def test_an_order_range_chooses_as_the_cli_does(tmp_path, cli):
+    # A third-order plant measured with noise (fixed seed): AIC must pick 3 of 2..4, and the
+    # module and the CLI, both handed the same file, the same order and coefficients.
+    t, u, y = record(*EQ11, seconds=10.0)
+    y = y + np.random.default_rng(23497).normal(0.0, 1e-3 * np.std(y), y.size)
+    path = tmp_path / "rig.csv"
+    np.savetxt(path, np.column_stack([t, u, y]), delimiter=",", header="t_s,u,y", comments="",
+               fmt="%.17g")
+    m = hs.identify_files(path, order=(2, 4), integrator=True, input="u", output="y")
+    out = run_cli(cli, "identify", path, "--order", "2:4", "--integrator", "--input", "u",
+                  "--output", "y", "--json", "--bode-file", tmp_path / "bode.csv")
+    c = json.loads(out.stdout)
+    assert m["order"] == 3 and m["zeros"] == 0
+    recommended = [o for o in c["order_selection"] if o["recommended"]]
+    assert [o["poles"] for o in recommended] == [3]
+    assert [o["poles"] for o in m["order_selection"] if o["recommended"]] == [3]
+    np.testing.assert_allclose(m["den"], c["denominator"], rtol=1e-12)
+    np.testing.assert_allclose(m["num"], c["numerator"], rtol=1e-12)
+    np.testing.assert_allclose([o["aic"] for o in m["order_selection"]],
+                               [o["aic"] for o in c["order_selection"]], rtol=1e-12)
+    np.testing.assert_allclose(m["den"], EQ11[1], rtol=1e-2, atol=1e-6)
+    # One order is a range of one, recommended.
+    single = hs.identify_files(path, order=3, integrator=True, input="u", output="y")
+    assert [o["recommended"] for o in single["order_selection"]] == [True]
+    np.testing.assert_allclose(single["den"], m["den"], rtol=1e-12)
+
+
+def test_an_order_range_is_checked_in_python_names():
+    t, u, y = record(*EQ11, seconds=2.0)
+    with pytest.raises(ValueError, match=r"^order=\(4, 2\): low must not exceed high$"):
+        hs.identify(t, u, y, order=(4, 2))
+    with pytest.raises(ValueError, match=r"^order=\(2, 11\) must be in \[1, 10\]$"):
+        hs.identify(t, u, y, order=(2, 11))
+    with pytest.raises(ValueError, match=r"^zeros=3 must be in \[0, 2\]"):
+        hs.identify(t, u, y, order=(1, 3), zeros=3)

@@ -20,6 +20,7 @@
 #include "identification/discrete_fit.h"
 #include "identification/identify.h"
 #include "identification/model_checks.h"
+#include "identification/order_selection.h"
 #include "io/atomic_file.h"
 #include "io/record_csv.h"
 #include "linear/frequency_response.h"
@@ -163,27 +164,16 @@ double ParseDelay(const std::string& text) {
   return v;
 }
 
-struct OrderChoice {
-  ModelStructure structure;
-  double fit_percent;
-  std::optional<double> validation_fit;
-  double aic;
-};
-
-const OrderChoice& BestAic(const std::vector<OrderChoice>& choices) {
-  return *std::min_element(
-      choices.begin(), choices.end(),
-      [](const OrderChoice& a, const OrderChoice& b) { return a.aic < b.aic; });
-}
-
-void PrintOrderChoices(const std::vector<OrderChoice>& choices) {
-  const OrderChoice& best = BestAic(choices);
+void PrintOrderChoices(const OrderSelection& selection) {
   fmt::print("  orders     poles zeros   fit (%)  validation (%)          AIC\n");
-  for (const OrderChoice& c : choices)
+  for (std::size_t i = 0; i < selection.candidates.size(); ++i) {
+    const OrderCandidate& c = selection.candidates[i];
     fmt::print("             {:>5} {:>5} {:>9.2f} {:>15} {:>12.1f}{}\n", c.structure.den_order,
                c.structure.num_order, c.fit_percent,
-               c.validation_fit ? fmt::format("{:.2f}", *c.validation_fit) : std::string("-"),
-               c.aic, &c == &best ? "  <- recommended (lowest AIC)" : "");
+               c.validation_fit_percent ? fmt::format("{:.2f}", *c.validation_fit_percent)
+                                        : std::string("-"),
+               c.aic, i == selection.recommended ? "  <- recommended (lowest AIC)" : "");
+  }
 }
 
 // --discrete: the records (detrended as asked) fitted by ARX or OE in discrete time.
@@ -280,31 +270,17 @@ int Run(const IdentifyCliOptions& o) {
   // One fit per order of the range, each with the zeros asked for (at most order - 1); the
   // lowest AIC is recommended and reported in full.
   const auto [low_order, high_order] = ParseOrders(o.order);
-  std::vector<OrderChoice> choices;
-  std::optional<IdentifyResult> chosen;
   ProgressLine progress("identify", o.quiet);
-  for (int n = low_order; n <= high_order; ++n) {
-    progress.Stage(high_order == low_order
-                       ? fmt::format("fitting order {}", n)
-                       : fmt::format("fitting order {} ({} of {})", n, n - low_order + 1,
-                                     high_order - low_order + 1));
-    IdentifyOptions trial = options;
-    trial.structure.den_order = n;
-    trial.structure.num_order = std::min(o.structure.num_order, n - 1);
-    trial.structure.Validate();
-    IdentifyResult r = Identify(records, trial);
-    trial.delay_s = r.delay_s;
-    OrderChoice c{trial.structure, r.mean_fit_percent(), std::nullopt, r.aic(trial.structure)};
-    if (validation) c.validation_fit = ValidateOn(r.model, *validation, trial).fit_percent;
-    if (choices.empty() || c.aic < BestAic(choices).aic) {
-      chosen = std::move(r);
-      options.structure = trial.structure;
-    }
-    choices.push_back(c);
-  }
+  const OrderSelection selection = SelectOrderByAic(
+      records, validation, options, low_order, high_order, [&](int n, int index, int count) {
+        progress.Stage(count == 1
+                           ? fmt::format("fitting order {}", n)
+                           : fmt::format("fitting order {} ({} of {})", n, index + 1, count));
+      });
   progress.Clear();
-  const IdentifyResult& result = *chosen;
-  options.delay_s = result.delay_s;
+  const IdentifyResult& result = selection.result;
+  options = selection.options;
+  const std::vector<OrderCandidate>& choices = selection.candidates;
   const TransferFunction model = result.model.Normalized();
   const double fit = result.mean_fit_percent();
   std::optional<RecordReport> validation_report;
@@ -352,14 +328,17 @@ int Run(const IdentifyCliOptions& o) {
     j["delay_samples"] = result.delay_samples;
     if (choices.size() > 1) {
       Json table = Json::array();
-      for (const OrderChoice& c : choices)
+      for (std::size_t i = 0; i < choices.size(); ++i) {
+        const OrderCandidate& c = choices[i];
         table.push_back(
             {{"poles", c.structure.den_order},
              {"zeros", c.structure.num_order},
              {"fit_percent", c.fit_percent},
-             {"validation_fit_percent", c.validation_fit ? Json(*c.validation_fit) : Json(nullptr)},
+             {"validation_fit_percent",
+              c.validation_fit_percent ? Json(*c.validation_fit_percent) : Json(nullptr)},
              {"aic", c.aic},
-             {"recommended", &c == &BestAic(choices)}});
+             {"recommended", i == selection.recommended}});
+      }
       j["order_selection"] = table;
     }
     j["notes"] = notes;
@@ -369,7 +348,7 @@ int Run(const IdentifyCliOptions& o) {
     fmt::print("hydroservo identify: {} record(s), {} frequency point(s), {} zeros / {} poles{}\n",
                records.size(), result.frf.size(), options.structure.num_order,
                options.structure.den_order, options.structure.integrator ? " (one at s = 0)" : "");
-    if (choices.size() > 1) PrintOrderChoices(choices);
+    if (choices.size() > 1) PrintOrderChoices(selection);
     for (const std::string& n : notes) fmt::print("  note       {}\n", n);
     fmt::print("  model      {}\n", model.ToString());
     fmt::print("  num        {}\n", fmt::join(model.num().coefficients(), " "));
