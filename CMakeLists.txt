@@ -177,6 +177,7 @@ add_library(hydroservo_core STATIC
   src/io/scenario_toml.cc
   src/io/csv_table.cc
   src/io/record_csv.cc
+  src/io/record_from_signals.cc
   src/identification/record.cc
   src/identification/detrend.cc
   src/identification/frf_estimate.cc

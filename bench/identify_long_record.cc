@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "identification/identify.h"
+#include "io/record_from_signals.h"
 #include "simulation/experiment.h"
 #include "simulation/simulator.h"
 

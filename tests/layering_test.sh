@@ -31,5 +31,12 @@ for dir in "$src"/*/; do
     done < <(sed -n 's|^#include "\([a-z_]*\)/.*|\1|p' "$file")
   done
 done
+# Fits need no simulator: identification/ takes records as data (io/ turns a run's signals into one).
+for file in "$src"/identification/*.h "$src"/identification/*.cc; do
+  if grep -q '^#include "simulation/' "$file"; then
+    echo "FAILED: ${file#"$src"/} includes simulation/: identification takes records, not runs"
+    failed=1
+  fi
+done
 [ "$failed" -eq 0 ] && echo "layering: every include goes down the layout's order"
 exit "$failed"

@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "identification/frf_estimate.h"
 #include "io/atomic_file.h"
+#include "io/record_from_signals.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
 #include "simulation/components.h"

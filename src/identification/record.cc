@@ -4,16 +4,6 @@
 
 namespace hydroservo {
 
-IoRecord RecordFromSignals(const std::string& name, const SignalLog& signals) {
-  IoRecord r{name, {}, {}, {}};
-  const auto t = signals.Column("t_s"), u = signals.Column("command_v"),
-             y = signals.Column("position_m");
-  r.t_s.assign(t.begin(), t.end());
-  r.u.assign(u.begin(), u.end());
-  r.y.assign(y.begin(), y.end());
-  return r;
-}
-
 bool IsUniform(const IoRecord& r) {
   if (r.t_s.size() < 3) return true;
   const double dt = (r.t_s.back() - r.t_s.front()) / static_cast<double>(r.t_s.size() - 1);

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "identification/identify.h"
+#include "io/record_from_signals.h"
 #include "linear/discretize.h"
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"

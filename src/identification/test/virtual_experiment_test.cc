@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "identification/identify.h"
+#include "io/record_from_signals.h"
 #include "model/linearize.h"
 #include "simulation/experiment.h"
 
