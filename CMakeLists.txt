@@ -189,6 +189,7 @@ add_library(hydroservo_core STATIC
   src/identification/state_variable_filter.cc
   src/identification/model_checks.cc
   src/identification/order_selection.cc
+  src/identification/fit_status.cc
   src/report/plot.cc
   src/report/html_report.cc
   src/report/render.cc

@@ -110,6 +110,7 @@ py::dict Run(const std::vector<IoRecord>& records, const std::optional<IoRecord>
   d["frequency_fit_den"] = ToArray(start.den().coefficients());
   d["reflected_start_poles"] = result.reflected_start_poles;
   d["output_error_iterations"] = result.output_error_iterations;
+  d["output_error_status"] = ToString(result.output_error_status);
   for (std::string& w : warnings) w = KeywordSpelling(w);
   d["warnings"] = warnings;
   return d;

@@ -221,6 +221,11 @@ int RunDiscrete(const IdentifyCliOptions& o, const std::vector<IoRecord>& record
   for (std::size_t i = 0; i < records.size(); ++i)
     fmt::print("    {}: fit {:.2f} % (simulated from rest, detrend {})\n", o.files[i],
                fit.fit_percent[i], o.detrend);
+  if (fit.status && !Converged(*fit.status))
+    fmt::print(stderr,
+               "hydroservo: warning: the output-error fit {}: the model is its last iterate, not "
+               "a converged minimum\n",
+               Describe(*fit.status));
   for (std::size_t i = 0; i < records.size(); ++i)
     if (!(fit.fit_percent[i] > 0.0))
       fmt::print(stderr,

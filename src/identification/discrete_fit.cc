@@ -94,8 +94,9 @@ struct OeFunctor {
   }
 };
 
-Eigen::VectorXd OutputError(const std::vector<IoRecord>& records, const DiscreteOrders& o,
-                            Eigen::VectorXd theta) {
+// Refines theta in place; returns how the fit ended.
+FitStatus OutputError(const std::vector<IoRecord>& records, const DiscreteOrders& o,
+                      int evaluations_per_parameter, Eigen::VectorXd& theta) {
   OeFunctor functor{&records, o, 0, {}};
   for (const IoRecord& r : records) {
     functor.values_count += static_cast<int>(r.y.size());
@@ -103,11 +104,10 @@ Eigen::VectorXd OutputError(const std::vector<IoRecord>& records, const Discrete
   }
   Eigen::NumericalDiff<OeFunctor, Eigen::Central> numeric(functor, 1e-8);
   Eigen::LevenbergMarquardt<Eigen::NumericalDiff<OeFunctor, Eigen::Central>> lm(numeric);
-  lm.parameters.maxfev = 400 * (functor.inputs() + 1);
+  lm.parameters.maxfev = evaluations_per_parameter * (functor.inputs() + 1);
   lm.parameters.xtol = 1e-14;
   lm.parameters.ftol = 1e-16;
-  lm.minimize(theta);
-  return theta;
+  return FitStatusFromMinpack(lm.minimize(theta));
 }
 
 }  // namespace
@@ -128,8 +128,12 @@ void DiscreteOrders::Validate() const {
 }
 
 DiscreteFit FitDiscrete(const std::vector<IoRecord>& records, DiscreteModel kind,
-                        const DiscreteOrders& o) {
+                        const DiscreteOrders& o, int evaluations_per_parameter) {
   o.Validate();
+  if (evaluations_per_parameter < 1)
+    throw std::invalid_argument(
+        fmt::format("the output-error fit's evaluations per parameter {} must be >= 1",
+                    evaluations_per_parameter));
   if (records.empty()) throw std::invalid_argument("no records to fit");
   const double dt_s =
       records.front().t_s.size() > 1 ? records.front().t_s[1] - records.front().t_s[0] : 0.0;
@@ -147,8 +151,9 @@ DiscreteFit FitDiscrete(const std::vector<IoRecord>& records, DiscreteModel kind
           r.name, dt_s, records.front().name));
   }
   Eigen::VectorXd theta = Arx(records, o);
-  if (kind == DiscreteModel::kOutputError) theta = OutputError(records, o, theta);
   DiscreteFit fit;
+  if (kind == DiscreteModel::kOutputError)
+    fit.status = OutputError(records, o, evaluations_per_parameter, theta);
   const Coefficients c = Split(theta, o);
   fit.model = Assemble(c, o, dt_s);
   for (const IoRecord& r : records) fit.fit_percent.push_back(FitPercent(r.y, Simulate(c, o, r.u)));

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "identification/fit_status.h"
 #include "identification/record.h"
 #include "linear/transfer_function.h"
 
@@ -31,15 +32,20 @@ struct DiscreteFit {
   /// B(z) / A(z) in positive powers of z with the records' sample time: z^-nk (b1 + b2 z^-1 + ...)
   /// / (1 + a1 z^-1 + ...).
   TransferFunction model{Polynomial({0.0}), Polynomial({1.0})};
-  std::vector<double> fit_percent;             ///< per record, the model simulated from rest
+  std::vector<double> fit_percent;  ///< per record, the model simulated from rest
+  /// How the output-error fit's Levenberg-Marquardt ended; nullopt for ARX (linear least
+  /// squares, solved directly).
+  std::optional<FitStatus> status;
   std::optional<TransferFunction> continuous;  ///< d2c (zoh), when it exists
   std::string no_continuous_because;           ///< else why not
 };
 
-/// Jointly over the records (from rest, detrended so, one uniform sample step).
+/// Jointly over the records (from rest, detrended so, one uniform sample step); output error
+/// from the ARX estimate with at most evaluations_per_parameter (na + nb + 1) evaluations.
 /// @throws std::invalid_argument when the records are not uniformly sampled with one step or are
-///         too short for the orders.
+///         too short for the orders, or evaluations_per_parameter < 1.
 DiscreteFit FitDiscrete(const std::vector<IoRecord>& records, DiscreteModel kind,
-                        const DiscreteOrders& orders);
+                        const DiscreteOrders& orders,
+                        int evaluations_per_parameter = kEvaluationsPerParameter);
 
 }  // namespace hydroservo

@@ -73,6 +73,10 @@ void IdentifyOptions::Validate() const {
         fmt::format("--delay-s {:g}: must be a time >= 0 s, or auto", delay_s));
   if (!(max_delay_s >= 0.0 && std::isfinite(max_delay_s)))
     throw std::invalid_argument(fmt::format("--max-delay-s {:g}: must be >= 0 s", max_delay_s));
+  if (evaluations_per_parameter < 1)
+    throw std::invalid_argument(
+        fmt::format("evaluations_per_parameter {}: the output-error fit needs at least 1",
+                    evaluations_per_parameter));
 }
 
 double IdentifyResult::mean_fit_percent() const {
@@ -202,7 +206,8 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
     result.reflected_start_poles = 0;
     if (linearity.size() != detrended.size()) linearity.assign(detrended.size(), NotPeriodic());
   }
-  OutputErrorResult oe = FitOutputError(detrended, result.frequency_fit, o.structure);
+  OutputErrorResult oe =
+      FitOutputError(detrended, result.frequency_fit, o.structure, o.evaluations_per_parameter);
   if (!result.time_domain) {
     // Unstable poles in the frequency-domain fit are the mark of more parameters than the lines
     // pin down, and the reflected start is often far from the optimum. A second start: the best
@@ -210,13 +215,20 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
     // the output-error fit with the lower cost is kept.
     if (result.reflected_start_poles > 0) {
       if (const auto start = BestLowerStart(detrended, result.frf, o.structure)) {
-        const OutputErrorResult second = FitOutputError(detrended, *start, o.structure);
+        const OutputErrorResult second =
+            FitOutputError(detrended, *start, o.structure, o.evaluations_per_parameter);
         if (second.cost < oe.cost) oe = second;
       }
     }
   }
   result.model = oe.model;
   result.output_error_iterations = oe.iterations;
+  result.output_error_status = oe.status;
+  if (!Converged(oe.status))
+    result.warnings.push_back(fmt::format(
+        "the output-error fit {} ({} iteration(s)): the model is its last iterate, not a "
+        "converged minimum",
+        Describe(oe.status), oe.iterations));
   if (result.time_domain)
     if (auto w = StartDisagreement(detrended, result.frequency_fit, result.model))
       result.warnings.push_back(*w);

@@ -34,8 +34,11 @@ struct IdentifyOptions {
   /// Estimate the dead time in [0, max_delay_s] (time-domain fits of each whole-sample delay).
   bool estimate_delay = false;
   double max_delay_s = 0.05;
+  /// The output-error fit's evaluation limit per parameter (FitOutputError), >= 1.
+  int evaluations_per_parameter = kEvaluationsPerParameter;
   /// @throws std::invalid_argument naming --skip-s when it is negative, --delay-s or
-  ///         --max-delay-s when negative or not finite, and the structure's rules.
+  ///         --max-delay-s when negative or not finite, evaluations_per_parameter below 1, and
+  ///         the structure's rules.
   void Validate() const;
 };
 
@@ -65,9 +68,11 @@ struct IdentifyResult {
   std::vector<FrfPoint> frf;          ///< every record's lines, by frequency
   std::vector<RecordReport> records;  ///< per estimation record, in order
   int output_error_iterations = 0;
-  /// What the fit itself found doubtful, one sentence each: on the time-domain path, a start
-  /// (SRIVC) whose response to a record the output-error fit moved far from (an estimate the
-  /// records did not pin down, refined into whatever minimum was nearest).
+  FitStatus output_error_status = FitStatus::kFailed;  ///< of the output-error fit kept
+  /// What the fit itself found doubtful, one sentence each: an output-error fit that did not
+  /// converge (its evaluation limit, a failure); on the time-domain path, a start (SRIVC) whose
+  /// response to a record the output-error fit moved far from (an estimate the records did not
+  /// pin down, refined into whatever minimum was nearest).
   std::vector<std::string> warnings;
   int delay_samples = 0;  ///< the input's dead time the model is fitted with
   double delay_s = 0.0;   ///< the same in seconds: the model is model(s) e^{-s delay_s}

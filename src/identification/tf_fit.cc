@@ -384,8 +384,13 @@ struct OutputErrorFunctor {
 }  // namespace
 
 OutputErrorResult FitOutputError(const std::vector<IoRecord>& records,
-                                 const TransferFunction& initial, const ModelStructure& m) {
+                                 const TransferFunction& initial, const ModelStructure& m,
+                                 int evaluations_per_parameter) {
   m.Validate();
+  if (evaluations_per_parameter < 1)
+    throw std::invalid_argument(
+        fmt::format("the output-error fit's evaluations per parameter {} must be >= 1",
+                    evaluations_per_parameter));
   OutputErrorFunctor functor;
   functor.records = &records;
   functor.m = &m;
@@ -397,14 +402,14 @@ OutputErrorResult FitOutputError(const std::vector<IoRecord>& records,
   using Jacobian = Eigen::NumericalDiff<OutputErrorFunctor, Eigen::Central>;
   Jacobian numeric(functor, 1e-10);  // steps of 1e-5 of each coefficient
   Eigen::LevenbergMarquardt<Jacobian> lm(numeric);
-  lm.parameters.maxfev = 400 * (functor.inputs() + 1);
+  lm.parameters.maxfev = evaluations_per_parameter * (functor.inputs() + 1);
   lm.parameters.xtol = 1e-14;
   lm.parameters.ftol = 1e-16;
   Eigen::VectorXd theta = Eigen::VectorXd::Zero(functor.inputs());
-  lm.minimize(theta);
+  const FitStatus status = FitStatusFromMinpack(lm.minimize(theta));
   const TransferFunction model =
       ReflectUnstablePoles(Assemble(functor.c0.array() * (1.0 + theta.array()), m), m).first;
-  return {model, static_cast<int>(lm.iter), SimulationCost(records, model)};
+  return {model, static_cast<int>(lm.iter), SimulationCost(records, model), status};
 }
 
 }  // namespace hydroservo

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "identification/fit_status.h"
 #include "identification/frf_estimate.h"
 #include "identification/record.h"
 #include "linear/state_space.h"
@@ -90,14 +91,19 @@ double SimulationCost(const std::vector<IoRecord>& records, const TransferFuncti
 struct OutputErrorResult {
   TransferFunction model;
   int iterations = 0;
-  double cost = 0.0;  ///< SimulationCost of `model`
+  double cost = 0.0;                      ///< SimulationCost of `model`
+  FitStatus status = FitStatus::kFailed;  ///< how Levenberg-Marquardt ended
 };
 
 /// Refines `initial` to minimize the simulation error over the records (Eigen's
 /// Levenberg-Marquardt on coefficients relative to the initial ones), each record simulated from
 /// its estimated start (SimulateFromEstimatedStart: the linear parameters projected out), over
 /// stable models only: a trial model's unstable poles are reflected into the left half-plane.
+/// At most evaluations_per_parameter (parameters + 1) evaluations; the last iterate is returned
+/// whatever the status.
+/// @throws std::invalid_argument when evaluations_per_parameter < 1.
 OutputErrorResult FitOutputError(const std::vector<IoRecord>& records,
-                                 const TransferFunction& initial, const ModelStructure& m);
+                                 const TransferFunction& initial, const ModelStructure& m,
+                                 int evaluations_per_parameter = kEvaluationsPerParameter);
 
 }  // namespace hydroservo

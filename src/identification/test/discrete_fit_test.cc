@@ -74,6 +74,30 @@ TEST(DiscreteFit, OutputErrorRemovesTheBiasOfArxUnderOutputNoise) {
             3 * (std::abs(d_oe[1] + 1.5) + std::abs(d_oe[2] - 0.7)));
 }
 
+// Levenberg-Marquardt's end is carried: converged from ARX's start by default, its evaluation
+// limit when that allows one evaluation per parameter, and nothing for ARX (solved directly).
+TEST(DiscreteFit, TheOutputErrorFitSaysHowItEnded) {
+  IoRecord r = RandomSteps();
+  r.y = KnownSystem(r.u);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  for (double& v : r.y) v += noise(rng);
+  const DiscreteFit converged = FitDiscrete({r}, DiscreteModel::kOutputError, {2, 2, 1});
+  ASSERT_TRUE(converged.status.has_value());
+  EXPECT_TRUE(Converged(*converged.status)) << ToString(*converged.status);
+  const DiscreteFit stopped = FitDiscrete({r}, DiscreteModel::kOutputError, {2, 2, 1}, 1);
+  ASSERT_TRUE(stopped.status.has_value());
+  EXPECT_EQ(*stopped.status, FitStatus::kEvaluationLimit);
+  EXPECT_FALSE(Converged(*stopped.status));
+  // Stopped early, it is still on ARX's biased side of the converged fit.
+  const auto d_stop = stopped.model.den().coefficients(),
+             d_oe = converged.model.den().coefficients();
+  EXPECT_GT(std::abs(d_stop[1] + 1.5) + std::abs(d_stop[2] - 0.7),
+            std::abs(d_oe[1] + 1.5) + std::abs(d_oe[2] - 0.7));
+  EXPECT_FALSE(FitDiscrete({r}, DiscreteModel::kArx, {2, 2, 1}).status.has_value());
+  EXPECT_THROW(FitDiscrete({r}, DiscreteModel::kOutputError, {2, 2, 1}, 0), std::invalid_argument);
+}
+
 // A continuous plant sampled with a hold is exactly an ARX model of (2, 2, 1): the fit and its
 // continuous equivalent give the plant back (our c2d and d2c on either side of the fit).
 TEST(DiscreteFit, TheContinuousEquivalentOfASampledPlantIsThePlant) {
