@@ -105,7 +105,7 @@ py::dict Run(const std::vector<IoRecord>& records, const std::optional<IoRecord>
   d["records"] = records_out;
   d["validation"] = validation_report ? py::object(ReportDict(*validation_report)) : py::none();
   d["order_selection"] = SelectionList(*selection);
-  const TransferFunction start = result.frequency_fit.Normalized();
+  const TransferFunction start = result.output_error_start.Normalized();
   d["frequency_fit_num"] = ToArray(start.num().coefficients());
   d["frequency_fit_den"] = ToArray(start.den().coefficients());
   d["reflected_start_poles"] = result.reflected_start_poles;

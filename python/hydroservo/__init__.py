@@ -311,7 +311,8 @@ def identify(
     Returns {"num", "den", "poles" (complex), "order", "zeros" (the chosen structure's),
     "fit_percent", "records", "validation", "order_selection" (per order of the range: "poles",
     "zeros", "fit_percent", "validation_fit_percent", "aic", "recommended"), "frequency_fit_num",
-    "frequency_fit_den", "output_error_iterations", "output_error_status" ("converged_cost",
+    "frequency_fit_den" (the output-error fit's start: the frequency-domain fit, or SRIVC's on
+    the time-domain path), "output_error_iterations", "output_error_status" ("converged_cost",
     "converged_step", "converged_cost_and_step", "converged_gradient", "converged_to_rounding",
     "evaluation_limit" or "failed": a warning when not converged), "warnings"}."""
     records = [(t_s, u, y), *more_records]

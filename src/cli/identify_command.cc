@@ -325,8 +325,8 @@ int Run(const IdentifyCliOptions& o) {
         {"why_time_domain",
          result.time_domain_reason.empty() ? Json(nullptr) : Json(result.time_domain_reason)}};
     j["frequency_domain_fit"] = {
-        {"numerator", result.frequency_fit.Normalized().num().coefficients()},
-        {"denominator", result.frequency_fit.Normalized().den().coefficients()},
+        {"numerator", result.output_error_start.Normalized().num().coefficients()},
+        {"denominator", result.output_error_start.Normalized().den().coefficients()},
         {"reflected_unstable_poles", result.reflected_start_poles}};
     j["output_error_iterations"] = result.output_error_iterations;
     j["delay_s"] = result.delay_s;

@@ -155,7 +155,7 @@ void StartFromFrequencyResponse(const std::vector<IoRecord>& detrended, const Id
   std::sort(result.frf.begin(), result.frf.end(), [](const FrfPoint& a, const FrfPoint& b) {
     return a.frequency_rad_s < b.frequency_rad_s;
   });
-  std::tie(result.frequency_fit, result.reflected_start_poles) =
+  std::tie(result.output_error_start, result.reflected_start_poles) =
       ReflectUnstablePoles(FitFrequencyResponse(result.frf, o.structure), o.structure);
 }
 
@@ -201,13 +201,13 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
             fmt::format("{}: {}", detrended[i].name, linearity[i].why_undefined);
   result.time_domain = o.method == IdentifyMethod::kTime || !result.time_domain_reason.empty();
   if (result.time_domain) {
-    result.frequency_fit = FitTimeDomain(detrended, o.structure);
+    result.output_error_start = FitTimeDomain(detrended, o.structure);
     result.frf.clear();
     result.reflected_start_poles = 0;
     if (linearity.size() != detrended.size()) linearity.assign(detrended.size(), NotPeriodic());
   }
-  OutputErrorResult oe =
-      FitOutputError(detrended, result.frequency_fit, o.structure, o.evaluations_per_parameter);
+  OutputErrorResult oe = FitOutputError(detrended, result.output_error_start, o.structure,
+                                        o.evaluations_per_parameter);
   if (!result.time_domain) {
     // Unstable poles in the frequency-domain fit are the mark of more parameters than the lines
     // pin down, and the reflected start is often far from the optimum. A second start: the best
@@ -230,7 +230,7 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
         "converged minimum",
         Describe(oe.status), oe.iterations));
   if (result.time_domain)
-    if (auto w = StartDisagreement(detrended, result.frequency_fit, result.model))
+    if (auto w = StartDisagreement(detrended, result.output_error_start, result.model))
       result.warnings.push_back(*w);
   for (std::size_t i = 0; i < detrended.size(); ++i)
     result.records.push_back(Report(result.model, detrended[i], removed[i], linearity[i]));

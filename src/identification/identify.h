@@ -55,7 +55,7 @@ struct RecordReport {
 struct IdentifyResult {
   /// The start the output-error fit refined: Levy + SK on the frequency response (stabilized),
   /// or the time-domain SRIVC estimate.
-  TransferFunction frequency_fit{Polynomial({0.0}), Polynomial({1.0})};
+  TransferFunction output_error_start{Polynomial({0.0}), Polynomial({1.0})};
   bool time_domain = false;  ///< which of the two it was
   /// Why the time-domain start was tried, when chosen automatically: the frequency path's
   /// refusal, or a record whose input is not periodic.

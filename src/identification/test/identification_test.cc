@@ -333,7 +333,7 @@ TEST(ModelChecks, AnOverParameterizedFitOnStableDataStaysStableAndFitsAsTheTrueP
   EXPECT_GT(result.reflected_start_poles, 0);
   std::vector<Complex> poles = result.model.Poles();
   for (const auto& p : poles) EXPECT_LE(p.real(), 0.0) << p;
-  for (const auto& p : result.frequency_fit.Poles()) EXPECT_LE(p.real(), 0.0) << p;
+  for (const auto& p : result.output_error_start.Poles()) EXPECT_LE(p.real(), 0.0) << p;
   // Within 3 points (96.6 against 99.0 %): 11 lines pin 7 poles only loosely.
   const double true_fit = FitPercent(r.y, SimulateFromEstimatedStart(PaperEq11(), r).y);
   EXPECT_GT(result.records[0].fit_percent, true_fit - 3.0);
