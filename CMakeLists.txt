@@ -193,6 +193,7 @@ add_library(hydroservo_core STATIC
   src/report/plot.cc
   src/report/html_report.cc
   src/report/render.cc
+  src/report/tuning_text.cc
   src/report/reproduction.cc
   src/report/reproduction_json.cc
   src/report/verdict.cc

@@ -9,6 +9,7 @@
 #include "bindings.h"
 #include "convert.h"
 #include "py_scenario.h"
+#include "report/tuning_text.h"
 #include "study/compare.h"
 #include "study/sweep.h"
 #include "study/tuning.h"
@@ -150,14 +151,14 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
     r = Tune(s.scenario, o);
   }
   py::dict d;
-  d["loop"] = r.loop;
-  d["controller"] = r.controller;
+  d["loop"] = ToString(r.loop);
+  d["controller"] = ToString(r.controller);
   d["kind"] = r.kind;
   for (const TunedGain& g : r.gains) {
     d[py::str(g.key)] = g.tuned;
     d[py::str("initial_" + g.key)] = g.start;
   }
-  if (r.loop == "position") {
+  if (r.loop == TuningLoop::kPosition) {
     d["kp_v_per_m"] = r.kp_v_per_m;
     d["ki_v_per_m_s"] = r.ki_v_per_m_s;
     d["kd_v_s_per_m"] = r.kd_v_s_per_m;
@@ -188,9 +189,10 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
   d["models"] = models;
   d["closed_loop_stable"] = r.closed_loop_stable;
   d["feasible"] = r.feasible;
-  d["infeasibility"] = r.infeasibility;
-  d["simulation_check"] = r.simulation_check;
+  d["infeasibility"] = TuningInfeasibility(r);
+  d["simulation_check"] = SimulationCheckSummary(r.simulation_check);
   d["evaluations"] = r.evaluations;
+  d["search_status"] = ToString(r.search_status);
   d["message"] = r.message;
   d["notes"] = r.notes;
   return d;

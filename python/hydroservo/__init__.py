@@ -409,6 +409,7 @@ def tune(
     (started from its gains); "force": the press cycle's force PI. Returns kind, each gain by its
     scenario key (kp_v_per_m, ...; force_kp_v_per_n, ...) with initial_<key>, the smallest
     margins and each model's (models), feasible, infeasibility, notes and how the search ended
-    (message); for the position loop also kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m."""
+    (search_status: "converged_step", "converged_objective", "evaluation_limit",
+    "roundoff_limited" or "failed"; message, in words); for the position loop also kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m."""
     return _core._tune(_as_scenario(scenario, "tune"), controller or "", min_gain_margin_db, min_phase_margin_deg,
                        max_evaluations, loop)

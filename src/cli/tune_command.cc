@@ -13,6 +13,7 @@
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
+#include "report/tuning_text.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
 #include "simulation/simulation_error.h"
@@ -44,17 +45,18 @@ std::string Seconds(const std::optional<double>& v) {
 }
 
 std::string Description(const TuningResult& r) {
-  if (r.loop == "force")
+  if (r.loop == TuningLoop::kForce)
     return "the press cycle's force PI (force_kp_v_per_n, force_ki_v_per_n_s), minimizing the "
            "ITAE of the piston force from contact through the starting design's dwell (over "
            "the start's)";
-  const std::string gains = r.controller == "pid" ? "Kp, Ki and Kd" : "Kp and Kd";
+  const bool pid = r.controller == TunedLaw::kPid;
+  const std::string gains = pid ? "Kp, Ki and Kd" : "Kp and Kd";
   const std::string what =
       r.kind == "press_cycle"
           ? fmt::format("the press cycle's position PID ({}; approach and return)", gains)
-      : r.controller == "pid" ? fmt::format("{} tuned, the velocity feedforward held at {:g} V s/m",
-                                            gains, r.velocity_feedforward_v_s_per_m)
-                              : gains + " tuned; the kind has no integral and no feedforward";
+      : pid ? fmt::format("{} tuned, the velocity feedforward held at {:g} V s/m", gains,
+                          r.velocity_feedforward_v_s_per_m)
+            : gains + " tuned; the kind has no integral and no feedforward";
   return what +
          ", minimizing the ITAE of the scenario's reference and the press stroke (each over the "
          "starting design's)";
@@ -118,7 +120,8 @@ int Run(const TuneCliOptions& o) {
                  ToString(force->press->outcome), force->press->reason.c_str());
   if (o.json) {
     // The keys of `kind`, each gain the run used: the [controller] table's own.
-    nlohmann::ordered_json j{{"loop", r.loop}, {"controller", r.controller}, {"kind", r.kind}};
+    nlohmann::ordered_json j{
+        {"loop", ToString(r.loop)}, {"controller", ToString(r.controller)}, {"kind", r.kind}};
     for (const TunedGain& g : r.gains) j[g.key] = g.tuned;
     nlohmann::ordered_json models = nlohmann::ordered_json::array();
     for (const ModelMargins& mm : r.models)
@@ -135,15 +138,15 @@ int Run(const TuneCliOptions& o) {
         {"objective", r.objective},
         {"initial_objective", r.initial_objective},
         {"feasible", r.feasible},
-        {"infeasibility",
-         r.feasible ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.infeasibility)},
+        {"infeasibility", r.feasible ? nlohmann::ordered_json(nullptr)
+                                     : nlohmann::ordered_json(TuningInfeasibility(r))},
         {"closed_loop_stable", r.closed_loop_stable},
         {"gain_margin_db", NumberOrNull(r.gain_margin_db)},
         {"phase_crossover_rad_s", NumberOrNull(r.phase_crossover_rad_s)},
         {"phase_margin_deg", NumberOrNull(r.phase_margin_deg)},
         {"gain_crossover_rad_s", NumberOrNull(r.gain_crossover_rad_s)},
         {"models", models},
-        {"simulation_check", r.simulation_check},
+        {"simulation_check", SimulationCheckSummary(r.simulation_check)},
         {"evaluations", r.evaluations},
         {"message", r.message},
         {"notes", r.notes},
@@ -180,8 +183,8 @@ int Run(const TuneCliOptions& o) {
                      ? fmt::format(", the loop gain peaking at {:+.1f} dB about it",
                                    w->least_damped_loop_peak_db)
                      : "");
-    if (!r.simulation_check.empty())
-      fmt::print("  checked by simulation: {}\n", r.simulation_check);
+    if (r.simulation_check.ran)
+      fmt::print("  checked by simulation: {}\n", SimulationCheckSummary(r.simulation_check));
     fmt::print("  {} evaluations, {}\n", r.evaluations, r.message);
     const char* which = r.feasible ? "tuned" : "last";
     if (run && r.tuned.reference.is_step() && r.tuned.tracks_reference() && !m.unsettled &&
@@ -205,7 +208,7 @@ int Run(const TuneCliOptions& o) {
   }
   if (!r.feasible) {
     std::fprintf(stderr, "hydroservo: error: tune: no feasible gains: %s%s\n",
-                 r.infeasibility.c_str(), o.out.empty() ? "" : "; --out not written");
+                 TuningInfeasibility(r).c_str(), o.out.empty() ? "" : "; --out not written");
     return 1;
   }
   if (!o.out.empty()) {

@@ -262,17 +262,13 @@ struct Problem {
     return {PositionItae(Simulate(a).signals), PositionItae(Simulate(b).signals)};
   }
 
-  // The sustained oscillations of the objective's runs with gains g, each held 1 s longer at its
-  // end: `wide` those wider than the settling band (2 % of the run's travel, where a step's verdict
-  // turns "oscillating"), `narrow` the limit cycles inside it (friction's hunting). A step is
+  // What the objective's runs with gains g end in, each held 1 s longer at its end: a stop, or a
+  // sustained oscillation wider than the settling band (2 % of the run's travel, where a step's
+  // verdict turns "oscillating") or inside it (a limit cycle: friction's hunting). A step is
   // judged after its step, the press stroke after its last corner; a reference still moving at
   // the end (not a step) is not judged.
-  struct Oscillations {
-    std::string wide, narrow;
-    double widest_m = 0.0;  ///< the largest amplitude among `wide`
-  };
-  Oscillations OscillationsWith(const std::vector<double>& g) const {
-    Oscillations found;
+  std::vector<CheckFinding> FindingsWith(const std::vector<double>& g) const {
+    std::vector<CheckFinding> found;
     for (const Scenario* run : {&step_run, &press_run}) {
       if (run == &step_run && !run->reference.is_step()) continue;
       Scenario s = *run;
@@ -282,22 +278,23 @@ struct Problem {
       const ValueRange span = s.reference.Range(s.duration_s);
       const double start_m = s.initial_state.Find("position_m").value_or(0.0);
       const double travel_m = std::max(span.high, start_m) - std::min(span.low, start_m);
-      const char* which = run == &step_run ? "scenario's step" : "press stroke";
+      const CheckFinding::Run which =
+          run == &step_run ? CheckFinding::Run::kStep : CheckFinding::Run::kPressStroke;
       SignalLog log;
       try {
         log = Simulate(s).signals;
       } catch (const SimulationError& e) {  // a run that cannot go on fails the check, said so
-        found.wide +=
-            fmt::format("{}the {} stops: {}", found.wide.empty() ? "" : "; ", which, e.what());
+        found.push_back({which, CheckFinding::Kind::kStopped, 0.0, 0.0, e.what()});
         continue;
       }
       const auto o = FinalOscillation(log, s.reference.breakpoints_s().back(), 1e-3 * travel_m);
       if (!o) continue;
       const bool wide = o->amplitude_m > StepMetricOptions{}.settling_threshold * travel_m;
-      if (wide) found.widest_m = std::max(found.widest_m, o->amplitude_m);
-      std::string& list = wide ? found.wide : found.narrow;
-      list += fmt::format("{}the {} ends in a sustained oscillation of {:.3g} mm at {:.3g} Hz",
-                          list.empty() ? "" : "; ", which, 1e3 * o->amplitude_m, o->frequency_hz);
+      found.push_back({which,
+                       wide ? CheckFinding::Kind::kOscillating : CheckFinding::Kind::kLimitCycle,
+                       o->amplitude_m,
+                       o->frequency_hz,
+                       {}});
     }
     return found;
   }
@@ -475,8 +472,53 @@ void SetUpForce(Problem& p, const Scenario& base, const TuningOptions& o) {
   p.step_run.duration_s = std::min(base.duration_s, end_s + 0.05);
 }
 
-// Each constraint the tuned loop fails, with its value and floor; empty when all hold.
+SearchStatus SearchStatusOf(nlopt::result result) {
+  switch (result) {
+    case nlopt::XTOL_REACHED:
+      return SearchStatus::kConvergedStep;
+    case nlopt::SUCCESS:
+    case nlopt::FTOL_REACHED:
+    case nlopt::STOPVAL_REACHED:
+      return SearchStatus::kConvergedObjective;
+    case nlopt::MAXEVAL_REACHED:
+    case nlopt::MAXTIME_REACHED:
+      return SearchStatus::kEvaluationLimit;
+    default:  // the failures NLopt's C++ interface throws instead
+      return SearchStatus::kFailed;
+  }
+}
+
 }  // namespace
+
+std::string ToString(TuningLoop loop) { return loop == TuningLoop::kForce ? "force" : "position"; }
+
+std::string ToString(TunedLaw law) {
+  switch (law) {
+    case TunedLaw::kPd:
+      return "pd";
+    case TunedLaw::kPid:
+      return "pid";
+    case TunedLaw::kPi:
+      return "pi";
+  }
+  return "pd";
+}
+
+std::string ToString(SearchStatus status) {
+  switch (status) {
+    case SearchStatus::kConvergedStep:
+      return "converged_step";
+    case SearchStatus::kConvergedObjective:
+      return "converged_objective";
+    case SearchStatus::kEvaluationLimit:
+      return "evaluation_limit";
+    case SearchStatus::kRoundoffLimited:
+      return "roundoff_limited";
+    case SearchStatus::kFailed:
+      return "failed";
+  }
+  return "failed";
+}
 
 LeastDampedPole LeastDampedPoleOf(const TransferFunction& loop) {
   LeastDampedPole worst;
@@ -501,64 +543,65 @@ LeastDampedPole LeastDampedPoleOf(const TransferFunction& loop) {
 
 namespace {
 
-// The simulation check of the position loop's gains g (TuningResult::simulation_check): what ran
-// and, when a run oscillates, the reason the result is infeasible.
-std::pair<std::string, std::string> CheckBySimulation(const Problem& p,
-                                                      const std::vector<double>& g,
-                                                      double min_gain_margin_db) {
-  const double factor = std::pow(10.0, min_gain_margin_db / 40.0);
+bool Fails(const std::vector<CheckFinding>& findings) {
+  return std::any_of(findings.begin(), findings.end(), [](const CheckFinding& f) {
+    return f.kind != CheckFinding::Kind::kLimitCycle;
+  });
+}
+
+bool HasLimitCycle(const std::vector<CheckFinding>& findings) {
+  return std::any_of(findings.begin(), findings.end(), [](const CheckFinding& f) {
+    return f.kind == CheckFinding::Kind::kLimitCycle;
+  });
+}
+
+// The widest oscillation among the findings that fail the check (0 when only stops).
+double WidestFailingM(const std::vector<CheckFinding>& findings) {
+  double widest_m = 0.0;
+  for (const CheckFinding& f : findings)
+    if (f.kind == CheckFinding::Kind::kOscillating) widest_m = std::max(widest_m, f.amplitude_m);
+  return widest_m;
+}
+
+// The simulation check of the position loop's gains g (TuningResult::simulation_check).
+SimulationCheck CheckBySimulation(const Problem& p, const std::vector<double>& g,
+                                  double min_gain_margin_db) {
+  SimulationCheck check;
+  check.ran = true;
+  check.step_run = p.step_run.reference.is_step();
+  check.min_gain_margin_db = min_gain_margin_db;
+  check.raise_factor = std::pow(10.0, min_gain_margin_db / 40.0);
   std::vector<double> raised = g;
-  for (double& gain : raised) gain *= factor;
-  bool raised_fits = true;
+  for (double& gain : raised) gain *= check.raise_factor;
   try {
     p.Transfer(raised);
   } catch (const FirmwareGainError&) {
-    raised_fits = false;  // the firmware cannot store them: only the tuned gains run
+    check.raised_fits = false;  // the firmware cannot store them: only the tuned gains run
   }
-  std::string what = fmt::format(
-      "the tuned gains{} on the {}press stroke, each held 1 s at its end",
-      raised_fits
-          ? fmt::format(" and every gain x{:.3g} (half the {:g} dB gain-margin floor)", factor,
-                        min_gain_margin_db)
-          : fmt::format(" (every gain x{:.3g} does not fit the firmware's formats)", factor),
-      p.step_run.reference.is_step() ? "scenario's step and the " : "");
   // An oscillation within two steps of the position ADC is its quantization's limit cycle.
-  const double lsb_m =
-      p.sensor.adc_bits > 0 ? 2.0 * p.half_stroke_m / std::ldexp(1.0, p.sensor.adc_bits) : 0.0;
-  const auto cause = [&](double amplitude_m) {
-    return amplitude_m <= 2.0 * lsb_m
-               ? fmt::format(
-                     "; within two steps of the position ADC ({:.3g} mm: [sensor] adc_bits = {} "
-                     "over the {:g} mm stroke), a quantization limit cycle, which a finer ADC or "
-                     "lower gains shrink",
-                     1e3 * lsb_m, p.sensor.adc_bits, 2e3 * p.half_stroke_m)
-               : std::string();
-  };
-  std::string failure;
-  const Problem::Oscillations tuned = p.OscillationsWith(g);
-  std::string narrow = tuned.narrow;
-  if (!tuned.wide.empty()) {
-    failure =
-        fmt::format("by simulation, with the tuned gains {}{}", tuned.wide, cause(tuned.widest_m));
-  } else if (raised_fits) {
-    const Problem::Oscillations high = p.OscillationsWith(raised);
-    if (!high.wide.empty())
-      failure = fmt::format(
-          "by simulation, with every gain x{:.3g} (half the {:g} dB gain-margin floor) {}: the "
-          "margins of the linear models do not hold on the nonlinear loop{}",
-          factor, min_gain_margin_db, high.wide, cause(high.widest_m));
-    else if (narrow.empty() && !high.narrow.empty())
-      narrow = fmt::format("with every gain x{:.3g}, {}", factor, high.narrow);
+  check.adc_bits = p.sensor.adc_bits;
+  check.stroke_m = 2.0 * p.half_stroke_m;
+  check.adc_step_m =
+      p.sensor.adc_bits > 0 ? check.stroke_m / std::ldexp(1.0, p.sensor.adc_bits) : 0.0;
+  check.tuned = p.FindingsWith(g);
+  if (Fails(check.tuned)) {
+    check.verdict = CheckVerdict::kTunedGainsFail;
+  } else if (check.raised_fits) {
+    check.raised = p.FindingsWith(raised);
+    if (Fails(check.raised)) check.verdict = CheckVerdict::kRaisedGainsFail;
   }
-  if (failure.empty())
-    what += narrow.empty() ? ": no sustained oscillation"
-                           : fmt::format(
-                                 ": none wider than the 2 % settling band, but a limit "
-                                 "cycle inside it ({})",
-                                 narrow);
-  return {what, failure};
+  if (check.passed())
+    check.verdict = HasLimitCycle(check.tuned) || HasLimitCycle(check.raised)
+                        ? CheckVerdict::kLimitCycle
+                        : CheckVerdict::kNoOscillation;
+  else
+    check.quantization_limit_cycle = WidestFailingM(check.verdict == CheckVerdict::kTunedGainsFail
+                                                        ? check.tuned
+                                                        : check.raised) <= 2.0 * check.adc_step_m;
+  return check;
 }
 
+// Each constraint the tuned loop fails, with its value and floor; empty when all hold.
 std::string Infeasibility(const TuningResult& r, const TuningOptions& o) {
   if (!r.closed_loop_stable) return "the linearized closed loop is unstable";
   std::string out;
@@ -653,14 +696,18 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   const double start_objective = p.force ? 1.0 : 2.0;
   double best = start_objective;
   if (MeetsTheFloors(p, x)) p.best_feasible_objective = start_objective, p.best_feasible_x = x;
-  bool limit_reached = false;
   try {
-    const nlopt::result status = opt.optimize(x, best);
-    limit_reached = status == nlopt::MAXEVAL_REACHED;
-    r.message = limit_reached ? "the evaluation limit was reached" : "the search converged";
+    r.search_status = SearchStatusOf(opt.optimize(x, best));
+  } catch (const nlopt::roundoff_limited& e) {
+    r.search_status = SearchStatus::kRoundoffLimited;
+    r.message = fmt::format("the search stopped: {}", e.what());
   } catch (const std::exception& e) {
+    r.search_status = SearchStatus::kFailed;
     r.message = fmt::format("the search stopped: {}", e.what());
   }
+  const bool limit_reached = r.search_status == SearchStatus::kEvaluationLimit;
+  if (r.message.empty())
+    r.message = limit_reached ? "the evaluation limit was reached" : "the search converged";
   if (!p.best_feasible_x.empty() && (!MeetsTheFloors(p, x) || p.best_feasible_objective < best)) {
     x = p.best_feasible_x;
     best = p.best_feasible_objective;
@@ -668,7 +715,7 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
       r.message = "the evaluation limit was reached; the best point within the floors is kept";
   }
   const std::vector<double> g = p.GainsAt(x);
-  r.loop = o.loop;
+  r.loop = p.force ? TuningLoop::kForce : TuningLoop::kPosition;
   r.tuned = base;
   r.tuned.controller = p.With(g);
   r.kind = ControllerKind(r.tuned.controller);
@@ -676,14 +723,14 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   r.initial_objective = start_objective;
   const double nan = std::numeric_limits<double>::quiet_NaN();
   if (p.force) {
-    r.controller = "pi";
+    r.controller = TunedLaw::kPi;
     r.kp_v_per_m = r.ki_v_per_m_s = r.kd_v_s_per_m = nan;
     r.initial_kp = r.initial_ki = r.initial_kd = nan;
     r.velocity_feedforward_v_s_per_m = nan;
     r.gains = {{"force_kp_v_per_n", "V/N", p.start_gains[0], g[0], true},
                {"force_ki_v_per_n_s", "V/(N s)", p.start_gains[1], g[1], true}};
   } else {
-    r.controller = p.integral ? "pid" : "pd";
+    r.controller = p.integral ? TunedLaw::kPid : TunedLaw::kPd;
     r.kp_v_per_m = g[0];
     r.kd_v_s_per_m = g[1];
     r.ki_v_per_m_s = p.integral ? g[2] : 0.0;
@@ -735,12 +782,8 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   }
   r.infeasibility = Infeasibility(r, o);
   const bool margins_met = r.infeasibility.empty();
-  if (margins_met && !p.force) {
-    const auto [what, failure] = CheckBySimulation(p, g, o.min_gain_margin_db);
-    r.simulation_check = what;
-    r.infeasibility = failure;
-  }
-  r.feasible = r.infeasibility.empty();
+  if (margins_met && !p.force) r.simulation_check = CheckBySimulation(p, g, o.min_gain_margin_db);
+  r.feasible = margins_met && r.simulation_check.passed();
   if (!r.feasible && margins_met)
     r.message = "the margins are met on every linear model, but the simulation check fails";
   else if (!r.feasible)  // not "converged": COBYLA stops on its step, feasible or not

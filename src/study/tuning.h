@@ -83,10 +83,66 @@ LeastDampedPole LeastDampedPoleOf(const TransferFunction& loop);
 /// period (e^(-2 pi 0.1) = 0.53). tune warns of one whose resonance lifts the loop above 0 dB.
 inline constexpr double kLightDampingRatio = 0.1;
 
+/// One run of the simulation check that did not come to rest: it stopped, or it ends in a
+/// sustained oscillation wider than the settling band (2 % of the run's travel) or inside it.
+struct CheckFinding {
+  enum class Run { kStep, kPressStroke };  ///< the scenario's step, the press stroke
+  enum class Kind { kStopped, kOscillating, kLimitCycle };
+  Run run = Run::kStep;
+  Kind kind = Kind::kStopped;
+  double amplitude_m = 0.0, frequency_hz = 0.0;  ///< of an oscillation
+  std::string stop_reason;                       ///< kStopped: the SimulationError's message
+};
+
+/// The check's verdict: passed (with a limit cycle inside the band, or none), or failed by an
+/// oscillation (or a stop) of the tuned gains' runs or of the raised gains'.
+enum class CheckVerdict { kNoOscillation, kLimitCycle, kTunedGainsFail, kRaisedGainsFail };
+
+/// The nonlinear loop checked by simulation (position loop, margins met): the tuned gains, and
+/// every gain times raise_factor = 10^(floor / 40 dB) (half the gain-margin floor), on the step
+/// (when the reference is one) and the press stroke, each held 1 s at its end.
+struct SimulationCheck {
+  bool ran = false;       ///< false: the force loop, or margins not met
+  bool step_run = false;  ///< the scenario's step among the runs
+  double raise_factor = 1.0, min_gain_margin_db = 0.0;
+  bool raised_fits = true;  ///< false: the firmware cannot store the raised gains, not run
+  CheckVerdict verdict = CheckVerdict::kNoOscillation;
+  std::vector<CheckFinding> tuned, raised;  ///< per run, in run order; raised: when run
+  /// The failing findings' widest oscillation is within two steps of the position ADC
+  /// (adc_step_m, [sensor] adc_bits over stroke_m): its quantization's limit cycle.
+  bool quantization_limit_cycle = false;
+  double adc_step_m = 0.0, stroke_m = 0.0;
+  int adc_bits = 0;
+  bool passed() const {
+    return verdict == CheckVerdict::kNoOscillation || verdict == CheckVerdict::kLimitCycle;
+  }
+};
+
+/// Which loop was tuned.
+enum class TuningLoop { kPosition, kForce };
+/// "position", "force": TuningOptions::loop's names.
+std::string ToString(TuningLoop loop);
+
+/// The law whose gains were searched: the position loop's PD or PID, the force loop's PI.
+enum class TunedLaw { kPd, kPid, kPi };
+/// "pd", "pid", "pi".
+std::string ToString(TunedLaw law);
+
+/// How COBYLA's search ended (NLopt's result, or the exception it threw).
+enum class SearchStatus {
+  kConvergedStep,       ///< the step fell below its relative tolerance (XTOL_REACHED)
+  kConvergedObjective,  ///< NLopt's SUCCESS, FTOL_REACHED or STOPVAL_REACHED
+  kEvaluationLimit,     ///< max_evaluations reached (MAXEVAL_REACHED)
+  kRoundoffLimited,     ///< no further progress in floating point (nlopt::roundoff_limited)
+  kFailed,              ///< NLopt threw another error: its text is in `message`
+};
+/// "converged_step", "converged_objective", "evaluation_limit", "roundoff_limited", "failed".
+std::string ToString(SearchStatus status);
+
 struct TuningResult {
-  std::string loop;        ///< "position" or "force"
-  std::string controller;  ///< "pd", "pid" or "pi" (the force loop)
-  std::string kind;        ///< the tuned scenario's [controller] kind
+  TuningLoop loop = TuningLoop::kPosition;
+  TunedLaw controller = TunedLaw::kPd;
+  std::string kind;  ///< the tuned scenario's [controller] kind
   std::vector<TunedGain> gains;
   /// The position loop's gains (Ki = 0 for pd); NaN for the force loop, whose are in `gains`.
   double kp_v_per_m, ki_v_per_m_s, kd_v_s_per_m;
@@ -102,17 +158,18 @@ struct TuningResult {
   double gain_margin_db, phase_crossover_rad_s, phase_margin_deg, gain_crossover_rad_s;
   bool closed_loop_stable;           ///< on every model
   std::vector<ModelMargins> models;  ///< the tuned (or last) gains on each model
-  /// The nonlinear loop checked by simulation (position loop): the tuned gains, and every gain
-  /// times 10^(floor / 40 dB) (half the gain-margin floor), on the step and the press stroke, each
-  /// held 1 s at its end; a sustained oscillation in any makes the result infeasible. What was
-  /// run and found, for the report.
-  std::string simulation_check;
+  /// What the simulation check ran and found; a failed check makes the result infeasible.
+  SimulationCheck simulation_check;
   /// Stable with both margins at or above their floors (to kMarginToleranceDbOrDeg) on every
-  /// model. When false, the gains are the search's last point, not a design.
+  /// model, and the simulation check passed. When false, the gains are the search's last point,
+  /// not a design.
   bool feasible;
-  std::string infeasibility;  ///< when not feasible: each failed constraint, value and floor
+  /// Each failed margin constraint, value and floor; empty when they hold (a failed simulation
+  /// check is in simulation_check: report/tuning_text.h words both).
+  std::string infeasibility;
   int evaluations;
-  std::string message;             ///< how the search ended
+  SearchStatus search_status = SearchStatus::kFailed;
+  std::string message;             ///< how the search ended, in words
   std::vector<std::string> notes;  ///< what the tuning chose beyond the search, each said once
 };
 

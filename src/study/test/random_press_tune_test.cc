@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include "report/tuning_text.h"
 #include "simulation/metrics.h"
 #include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
@@ -55,14 +56,14 @@ double ExpectFeasibleClaimsHold(const TuningResult& r, const TuningOptions& o,
     const RunMetrics metrics =
         ComputeMetrics(run.signals, r.tuned.reference, r.tuned.tracks_reference());
     EXPECT_NE(StepVerdict(metrics, r.tuned.reference.is_step()), "oscillating")
-        << "tune said feasible: " << r.simulation_check << "\n"
+        << "tune said feasible: " << SimulationCheckSummary(r.simulation_check) << "\n"
         << replay;
   } catch (const SimulationError& e) {
     ADD_FAILURE() << "tune said feasible, its tuned loop stops: " << e.what() << "\n" << replay;
   }
-  const bool none = r.simulation_check.find("no sustained oscillation") != std::string::npos;
-  const bool narrow = r.simulation_check.find("limit cycle inside") != std::string::npos;
-  EXPECT_TRUE(none || narrow) << r.simulation_check << "\n" << replay;
+  EXPECT_TRUE(r.simulation_check.ran) << replay;
+  EXPECT_TRUE(r.simulation_check.passed()) << SimulationCheckSummary(r.simulation_check) << "\n"
+                                           << replay;
   return slack;
 }
 
@@ -96,7 +97,7 @@ TEST(RandomPressTune, TunesClaimsHoldOnItsTunedLoop) {
       ++feasible;
       least_slack = std::min(least_slack, ExpectFeasibleClaimsHold(r, o, replay));
     } else {
-      EXPECT_FALSE(r.infeasibility.empty()) << replay;
+      EXPECT_FALSE(TuningInfeasibility(r).empty()) << replay;
       EXPECT_EQ(r.message.find("converged"), std::string::npos) << r.message << "\n" << replay;
     }
   }

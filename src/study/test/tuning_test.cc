@@ -9,6 +9,7 @@
 
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
+#include "report/tuning_text.h"
 #include "simulation/metrics.h"
 
 namespace hydroservo {
@@ -25,6 +26,9 @@ TEST(Tuning, LowersTheItaeAndKeepsTheMargins) {
     EXPECT_LT(r.objective, 0.8 * r.initial_objective) << controller;
     EXPECT_GE(r.gain_margin_db, 8.0 - 0.05) << controller;
     EXPECT_GE(r.phase_margin_deg, 50.0 - 0.5) << controller;
+    // COBYLA's own end: its step fell below xtol_rel within the 150 evaluations.
+    EXPECT_EQ(r.search_status, SearchStatus::kConvergedStep) << ToString(r.search_status);
+    EXPECT_LT(r.evaluations, o.max_evaluations) << controller;
     // Deterministic: the same search gives the same gains.
     const TuningResult again = Tune(DefaultScenario(), o);
     EXPECT_EQ(again.kp_v_per_m, r.kp_v_per_m);
@@ -32,6 +36,17 @@ TEST(Tuning, LowersTheItaeAndKeepsTheMargins) {
   TuningOptions bad;
   bad.controller = "lqr";
   EXPECT_THROW(Tune(DefaultScenario(), bad), std::invalid_argument);
+}
+
+TEST(Tuning, TheEvaluationLimitIsTheSearchsStatus) {
+  TuningOptions o;
+  o.controller = "pd";
+  o.max_evaluations = 10;  // the start and a first simplex: COBYLA cannot have converged
+  const TuningResult r = Tune(DefaultScenario(), o);
+  EXPECT_EQ(r.search_status, SearchStatus::kEvaluationLimit) << ToString(r.search_status);
+  EXPECT_EQ(r.evaluations, 10);
+  EXPECT_EQ(r.loop, TuningLoop::kPosition);
+  EXPECT_EQ(ToString(r.search_status), "evaluation_limit");
 }
 
 TEST(Tuning, AFloorNoGainsCanMeetIsReportedAsInfeasible) {
@@ -51,6 +66,10 @@ TEST(Tuning, AFloorNoGainsCanMeetIsReportedAsInfeasible) {
   EXPECT_NE(r.infeasibility.find("below the floor 60 dB"), std::string::npos) << r.infeasibility;
   EXPECT_EQ(r.infeasibility.find("phase margin"), std::string::npos) << r.infeasibility;
   EXPECT_EQ(r.message.find("converged"), std::string::npos) << r.message;
+  // The search's own end is kept beside the verdict: infeasible whichever way COBYLA stopped.
+  if (r.search_status == SearchStatus::kEvaluationLimit) {
+    EXPECT_EQ(r.evaluations, o.max_evaluations);
+  }
   // The phase margin is a true one, checked against its definition on the loop itself: |L| = 1
   // at the crossover and PM = 180 deg + arg L there (the old grid missed this low crossover).
   // CheckLoop's loop is the at-rest model's, the first of the result's.
@@ -130,7 +149,7 @@ TEST(Tuning, StartsFromTheFilesGainsInTheFilesFamily) {
   TuningOptions o;  // no --controller: the file's family
   o.max_evaluations = 10;
   const TuningResult r = Tune(pd, o);
-  EXPECT_EQ(r.controller, "pd");
+  EXPECT_EQ(r.controller, TunedLaw::kPd);
   EXPECT_EQ(r.kind, "pd_microcontroller");
   EXPECT_EQ(r.initial_kp, 600.0);
   EXPECT_EQ(r.initial_kd, 5.0);
@@ -141,7 +160,7 @@ TEST(Tuning, StartsFromTheFilesGainsInTheFilesFamily) {
       "kd_v_s_per_m = 6\nvelocity_feedforward_v_s_per_m = 50\nanti_windup = \"back_calculation\"\n",
       "pid.toml");
   const TuningResult q = Tune(pid, o);
-  EXPECT_EQ(q.controller, "pid");
+  EXPECT_EQ(q.controller, TunedLaw::kPid);
   EXPECT_EQ(q.initial_kp, 800.0);
   EXPECT_EQ(q.initial_ki, 900.0);
   EXPECT_EQ(q.initial_kd, 6.0);
@@ -216,23 +235,31 @@ TEST(Tuning, ChecksTheNonlinearLoopBySimulationAsSimulateJudgesIt) {
     const SimulationResult run = Simulate(r.tuned);
     const std::string verdict = StepVerdict(
         ComputeMetrics(run.signals, r.tuned.reference, r.tuned.tracks_reference()), true);
-    ASSERT_FALSE(r.simulation_check.empty());
+    ASSERT_TRUE(r.simulation_check.ran);
+    const std::string summary = SimulationCheckSummary(r.simulation_check);
+    const std::string why = TuningInfeasibility(r);
     if (quantized) {
       EXPECT_EQ(verdict, "oscillating");
       EXPECT_FALSE(r.feasible);
-      EXPECT_NE(r.infeasibility.find("by simulation, with the tuned gains the scenario's step ends "
-                                     "in a sustained oscillation"),
+      EXPECT_EQ(r.simulation_check.verdict, CheckVerdict::kTunedGainsFail);
+      EXPECT_TRUE(r.simulation_check.quantization_limit_cycle);
+      ASSERT_FALSE(r.simulation_check.tuned.empty());
+      EXPECT_EQ(r.simulation_check.tuned.front().run, CheckFinding::Run::kStep);
+      EXPECT_EQ(r.simulation_check.tuned.front().kind, CheckFinding::Kind::kOscillating);
+      EXPECT_NE(why.find("by simulation, with the tuned gains the scenario's step ends "
+                         "in a sustained oscillation"),
                 std::string::npos)
-          << r.infeasibility;
-      EXPECT_NE(r.infeasibility.find("a quantization limit cycle"), std::string::npos);
+          << why;
+      EXPECT_NE(why.find("a quantization limit cycle"), std::string::npos);
       EXPECT_NE(r.message.find("the simulation check fails"), std::string::npos);
     } else {
       EXPECT_EQ(verdict, "settled");
-      EXPECT_TRUE(r.feasible) << r.infeasibility;
-      EXPECT_NE(r.simulation_check.find("x1.41 (half the 6 dB gain-margin floor)"),
-                std::string::npos)
-          << r.simulation_check;
-      EXPECT_NE(r.simulation_check.find("no sustained oscillation"), std::string::npos);
+      EXPECT_TRUE(r.feasible) << why;
+      EXPECT_EQ(r.simulation_check.verdict, CheckVerdict::kNoOscillation);
+      EXPECT_NEAR(r.simulation_check.raise_factor, std::pow(10.0, 6.0 / 40.0), 1e-12);
+      EXPECT_NE(summary.find("x1.41 (half the 6 dB gain-margin floor)"), std::string::npos)
+          << summary;
+      EXPECT_NE(summary.find("no sustained oscillation"), std::string::npos);
     }
   }
 }
@@ -314,8 +341,8 @@ duration_s = 0.2
   o.max_evaluations = 30;
   const TuningResult r = Tune(press, o);
   EXPECT_FALSE(r.feasible);
-  EXPECT_NE(r.infeasibility.find("stops: simulation stopped at t = "), std::string::npos)
-      << r.infeasibility;
+  EXPECT_NE(TuningInfeasibility(r).find("stops: simulation stopped at t = "), std::string::npos)
+      << TuningInfeasibility(r);
   EXPECT_NE(r.message.find("the simulation check fails"), std::string::npos) << r.message;
 }
 

@@ -133,7 +133,7 @@ TEST(TwoChamberTune, PositionLoopOfThePressCycleMeetsItsFloorsOnBothDirections) 
   o.max_evaluations = 20;
   const TuningResult r = Tune(Press(), o);
   EXPECT_EQ(r.kind, "press_cycle");
-  EXPECT_EQ(r.controller, "pd");  // the file's Ki is 0
+  EXPECT_EQ(r.controller, TunedLaw::kPd);  // the file's Ki is 0
   // Seven positions (the step's two ends, five across the travel of the step and the press
   // stroke), extending and retracting at each.
   ASSERT_EQ(r.models.size(), 14u);
