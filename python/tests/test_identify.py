@@ -35,6 +35,7 @@ def test_the_paper_plant_comes_back_from_its_data():
     np.testing.assert_allclose(m["num"], EQ11[0], rtol=1e-5)
     assert m["fit_percent"] > 99.99
     assert np.sort_complex(m["poles"])[-1] == pytest.approx(0.0, abs=1e-6)  # the integrator
+    assert m["output_error_status"].startswith("converged"), m["output_error_status"]
 
 
 def test_identify_files_reads_the_same_record(tmp_path):

@@ -57,6 +57,9 @@ def test_tune_equals_the_clis_json_and_is_checked_by_simulation(cli, examples):
     for key in ("kp_v_per_m", "kd_v_s_per_m", "feasible", "simulation_check"):
         assert got[key] == want[key], key
     assert "no sustained oscillation" in got["simulation_check"]
+    # How COBYLA ended, beside the CLI's words for it.
+    assert got["search_status"] == "converged_step" and want["message"] == "the search converged"
+    assert hs.tune(hs.Scenario.load(scenario), max_evaluations=10)["search_status"] == "evaluation_limit"
     for mine, theirs in zip(got["models"], want["models"]):
         assert mine["least_damping_ratio"] == theirs["least_damping_ratio"]
         assert 0.0 < mine["least_damping_ratio"] < 1.0
