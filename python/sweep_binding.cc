@@ -193,7 +193,7 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
   d["simulation_check"] = SimulationCheckSummary(r.simulation_check);
   d["evaluations"] = r.evaluations;
   d["search_status"] = ToString(r.search_status);
-  d["message"] = r.message;
+  d["message"] = SearchSummary(r);
   d["notes"] = r.notes;
   return d;
 }

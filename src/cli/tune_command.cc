@@ -148,7 +148,7 @@ int Run(const TuneCliOptions& o) {
         {"models", models},
         {"simulation_check", SimulationCheckSummary(r.simulation_check)},
         {"evaluations", r.evaluations},
-        {"message", r.message},
+        {"message", SearchSummary(r)},
         {"notes", r.notes},
         {"metrics", run ? RunMetricsJson(r.tuned, *run, m) : nlohmann::ordered_json(nullptr)}});
     std::puts(j.dump(2).c_str());
@@ -185,7 +185,7 @@ int Run(const TuneCliOptions& o) {
                      : "");
     if (r.simulation_check.ran)
       fmt::print("  checked by simulation: {}\n", SimulationCheckSummary(r.simulation_check));
-    fmt::print("  {} evaluations, {}\n", r.evaluations, r.message);
+    fmt::print("  {} evaluations, {}\n", r.evaluations, SearchSummary(r));
     const char* which = r.feasible ? "tuned" : "last";
     if (run && r.tuned.reference.is_step() && r.tuned.tracks_reference() && !m.unsettled &&
         !m.coarse_grid)

@@ -66,6 +66,26 @@ std::string SimulationCheckFailure(const SimulationCheck& c) {
       Raised(c), List(c.raised, false), cause);
 }
 
+std::string SearchSummary(const TuningResult& r) {
+  const bool limit_reached = r.search_status == SearchStatus::kEvaluationLimit;
+  if (!r.feasible && r.infeasibility.empty())
+    return "the margins are met on every linear model, but the simulation check fails";
+  if (!r.feasible)  // not "converged": COBYLA stops on its step, feasible or not
+    return limit_reached
+               ? fmt::format(
+                     "no feasible gains within {} evaluations: the limit was reached before the "
+                     "constraints were met; raise --max-evaluations",
+                     r.max_evaluations)
+               : "no feasible gains: the search ended outside the constraints, with each gain "
+                 "kept within a factor of 20 of the starting design";
+  if (!r.search_error.empty()) return "the search stopped: " + r.search_error;
+  if (limit_reached)
+    return r.kept_best_within_floors
+               ? "the evaluation limit was reached; the best point within the floors is kept"
+               : "the evaluation limit was reached";
+  return "the search converged";
+}
+
 std::string TuningInfeasibility(const TuningResult& r) {
   return r.infeasibility.empty() ? SimulationCheckFailure(r.simulation_check) : r.infeasibility;
 }

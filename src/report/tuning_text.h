@@ -1,6 +1,6 @@
 #pragma once
-// tune's result in words: the simulation check's summary and failure, rendered from its struct
-// for the CLI's report and Python alike.
+// tune's result in words: how the search ended, the simulation check's summary and failure,
+// rendered from the result's enums and structs for the CLI's report and Python alike.
 
 #include <string>
 
@@ -16,6 +16,10 @@ std::string SimulationCheckSummary(const SimulationCheck& check);
 /// Why a failed check makes the result infeasible ("by simulation, with the tuned gains the
 /// scenario's step ends in a sustained oscillation of ..."); empty when it passed.
 std::string SimulationCheckFailure(const SimulationCheck& check);
+
+/// How the search ended, in words: "the search converged", "the evaluation limit was reached;
+/// the best point within the floors is kept", "no feasible gains within 150 evaluations: ...".
+std::string SearchSummary(const TuningResult& r);
 
 /// Every reason the result is not feasible: the failed margin constraints, else the simulation
 /// check's failure; empty when feasible.

@@ -700,19 +700,15 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
     r.search_status = SearchStatusOf(opt.optimize(x, best));
   } catch (const nlopt::roundoff_limited& e) {
     r.search_status = SearchStatus::kRoundoffLimited;
-    r.message = fmt::format("the search stopped: {}", e.what());
+    r.search_error = e.what();
   } catch (const std::exception& e) {
     r.search_status = SearchStatus::kFailed;
-    r.message = fmt::format("the search stopped: {}", e.what());
+    r.search_error = e.what();
   }
-  const bool limit_reached = r.search_status == SearchStatus::kEvaluationLimit;
-  if (r.message.empty())
-    r.message = limit_reached ? "the evaluation limit was reached" : "the search converged";
   if (!p.best_feasible_x.empty() && (!MeetsTheFloors(p, x) || p.best_feasible_objective < best)) {
     x = p.best_feasible_x;
     best = p.best_feasible_objective;
-    if (limit_reached)
-      r.message = "the evaluation limit was reached; the best point within the floors is kept";
+    r.kept_best_within_floors = true;
   }
   const std::vector<double> g = p.GainsAt(x);
   r.loop = p.force ? TuningLoop::kForce : TuningLoop::kPosition;
@@ -784,18 +780,8 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   const bool margins_met = r.infeasibility.empty();
   if (margins_met && !p.force) r.simulation_check = CheckBySimulation(p, g, o.min_gain_margin_db);
   r.feasible = margins_met && r.simulation_check.passed();
-  if (!r.feasible && margins_met)
-    r.message = "the margins are met on every linear model, but the simulation check fails";
-  else if (!r.feasible)  // not "converged": COBYLA stops on its step, feasible or not
-    r.message =
-        limit_reached
-            ? fmt::format(
-                  "no feasible gains within {} evaluations: the limit was reached before the "
-                  "constraints were met; raise --max-evaluations",
-                  o.max_evaluations)
-            : "no feasible gains: the search ended outside the constraints, with each gain kept "
-              "within a factor of 20 of the starting design";
   r.evaluations = p.evaluations;
+  r.max_evaluations = o.max_evaluations;
   return r;
 }
 

@@ -134,7 +134,7 @@ enum class SearchStatus {
   kConvergedObjective,  ///< NLopt's SUCCESS, FTOL_REACHED or STOPVAL_REACHED
   kEvaluationLimit,     ///< max_evaluations reached (MAXEVAL_REACHED)
   kRoundoffLimited,     ///< no further progress in floating point (nlopt::roundoff_limited)
-  kFailed,              ///< NLopt threw another error: its text is in `message`
+  kFailed,              ///< NLopt threw another error: its text is in `search_error`
 };
 /// "converged_step", "converged_objective", "evaluation_limit", "roundoff_limited", "failed".
 std::string ToString(SearchStatus status);
@@ -168,8 +168,12 @@ struct TuningResult {
   /// check is in simulation_check: report/tuning_text.h words both).
   std::string infeasibility;
   int evaluations;
+  int max_evaluations;  ///< the limit it was given
   SearchStatus search_status = SearchStatus::kFailed;
-  std::string message;             ///< how the search ended, in words
+  std::string search_error;  ///< kRoundoffLimited, kFailed: NLopt's message
+  /// The search's last point lay outside a floor or scored worse than the best point within
+  /// them, which is kept instead.
+  bool kept_best_within_floors = false;
   std::vector<std::string> notes;  ///< what the tuning chose beyond the search, each said once
 };
 

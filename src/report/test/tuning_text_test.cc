@@ -1,5 +1,5 @@
-// tune's simulation check in words, from hand-built checks: each branch of the summary and the
-// failure as tune has printed them.
+// tune's result in words, from hand-built results: each branch of the search's summary and of
+// the simulation check's summary and failure, as tune has printed them.
 
 #include "report/tuning_text.h"
 
@@ -77,6 +77,33 @@ TEST(SimulationCheckText, ACheckThatDidNotRunHasNoWords) {
   EXPECT_EQ(TuningInfeasibility(r), "");
   r.infeasibility = "gain margin 4.000 dB is below the floor 6 dB";
   EXPECT_EQ(TuningInfeasibility(r), r.infeasibility);
+}
+
+TEST(SearchSummary, SaysHowTheSearchEndedAndWhyNoGainsAreFeasible) {
+  TuningResult r{};
+  r.feasible = true;
+  r.max_evaluations = 150;
+  r.search_status = SearchStatus::kConvergedStep;
+  EXPECT_EQ(SearchSummary(r), "the search converged");
+  r.search_status = SearchStatus::kEvaluationLimit;
+  EXPECT_EQ(SearchSummary(r), "the evaluation limit was reached");
+  r.kept_best_within_floors = true;
+  EXPECT_EQ(SearchSummary(r),
+            "the evaluation limit was reached; the best point within the floors is kept");
+  r.feasible = false;
+  r.infeasibility = "gain margin 4.000 dB is below the floor 6 dB";
+  EXPECT_EQ(SearchSummary(r),
+            "no feasible gains within 150 evaluations: the limit was reached before the "
+            "constraints were met; raise --max-evaluations");
+  r.search_status = SearchStatus::kConvergedStep;  // COBYLA stops on its step, feasible or not
+  EXPECT_EQ(SearchSummary(r).find("converged"), std::string::npos) << SearchSummary(r);
+  r.infeasibility.clear();  // the margins met: the simulation check failed
+  EXPECT_EQ(SearchSummary(r),
+            "the margins are met on every linear model, but the simulation check fails");
+  r.feasible = true;
+  r.search_status = SearchStatus::kRoundoffLimited;
+  r.search_error = "nlopt roundoff-limited";
+  EXPECT_EQ(SearchSummary(r), "the search stopped: nlopt roundoff-limited");
 }
 
 }  // namespace

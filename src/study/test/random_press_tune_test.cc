@@ -98,7 +98,8 @@ TEST(RandomPressTune, TunesClaimsHoldOnItsTunedLoop) {
       least_slack = std::min(least_slack, ExpectFeasibleClaimsHold(r, o, replay));
     } else {
       EXPECT_FALSE(TuningInfeasibility(r).empty()) << replay;
-      EXPECT_EQ(r.message.find("converged"), std::string::npos) << r.message << "\n" << replay;
+      EXPECT_EQ(SearchSummary(r).find("converged"), std::string::npos) << SearchSummary(r) << "\n"
+                                                                       << replay;
     }
   }
   std::printf(

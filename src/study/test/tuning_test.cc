@@ -65,7 +65,7 @@ TEST(Tuning, AFloorNoGainsCanMeetIsReportedAsInfeasible) {
   EXPECT_NE(r.infeasibility.find("gain margin"), std::string::npos) << r.infeasibility;
   EXPECT_NE(r.infeasibility.find("below the floor 60 dB"), std::string::npos) << r.infeasibility;
   EXPECT_EQ(r.infeasibility.find("phase margin"), std::string::npos) << r.infeasibility;
-  EXPECT_EQ(r.message.find("converged"), std::string::npos) << r.message;
+  EXPECT_EQ(SearchSummary(r).find("converged"), std::string::npos) << SearchSummary(r);
   // The search's own end is kept beside the verdict: infeasible whichever way COBYLA stopped.
   if (r.search_status == SearchStatus::kEvaluationLimit) {
     EXPECT_EQ(r.evaluations, o.max_evaluations);
@@ -251,7 +251,7 @@ TEST(Tuning, ChecksTheNonlinearLoopBySimulationAsSimulateJudgesIt) {
                 std::string::npos)
           << why;
       EXPECT_NE(why.find("a quantization limit cycle"), std::string::npos);
-      EXPECT_NE(r.message.find("the simulation check fails"), std::string::npos);
+      EXPECT_NE(SearchSummary(r).find("the simulation check fails"), std::string::npos);
     } else {
       EXPECT_EQ(verdict, "settled");
       EXPECT_TRUE(r.feasible) << why;
@@ -343,7 +343,8 @@ duration_s = 0.2
   EXPECT_FALSE(r.feasible);
   EXPECT_NE(TuningInfeasibility(r).find("stops: simulation stopped at t = "), std::string::npos)
       << TuningInfeasibility(r);
-  EXPECT_NE(r.message.find("the simulation check fails"), std::string::npos) << r.message;
+  EXPECT_NE(SearchSummary(r).find("the simulation check fails"), std::string::npos)
+      << SearchSummary(r);
 }
 
 }  // namespace
