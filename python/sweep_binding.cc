@@ -143,7 +143,8 @@ py::list Compare(const PyScenario& s, const std::vector<std::string>& controller
 
 py::dict TuneScenario(const PyScenario& s, const std::string& controller, double min_gain_margin_db,
                       double min_phase_margin_deg, int max_evaluations, const std::string& loop) {
-  TuningOptions o{controller, min_gain_margin_db, min_phase_margin_deg, max_evaluations, loop, {}};
+  TuningOptions o{controller,      min_gain_margin_db,    min_phase_margin_deg,
+                  max_evaluations, ParseTuningLoop(loop), {}};
   o.Validate();
   TuningResult r;
   {

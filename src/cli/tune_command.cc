@@ -25,7 +25,8 @@ namespace {
 struct TuneCliOptions {
   std::string scenario;
   TuningOptions tuning;
-  std::string out;  ///< the tuned scenario's file; empty: none
+  std::string loop = "position";  ///< --loop, parsed where Tune checked it
+  std::string out;                ///< the tuned scenario's file; empty: none
   bool json = false;
   bool quiet = false;
 };
@@ -88,6 +89,7 @@ int Run(const TuneCliOptions& o) {
                       fmt::format("evaluation {} of at most {}, best objective {:.4f}",
                                   p.evaluation, p.max_evaluations, p.best_objective));
   };
+  options.loop = ParseTuningLoop(o.loop);
   const TuningResult r = Tune(base, options);
   progress.Clear();
   // The tuned loop as `simulate` runs it: the base's reference with the tuned controller.
@@ -228,7 +230,7 @@ void AddTuneCommand(CLI::App& app, int& exit_code) {
       "margins of its linearization at every operating point, the result checked by simulation "
       "(the tuned gains, and all raised by half the gain-margin floor, must not oscillate)");
   cmd->add_option("scenario", o->scenario, "scenario file (TOML); none: the built-in default");
-  cmd->add_option("--loop", o->tuning.loop,
+  cmd->add_option("--loop", o->loop,
                   "position, or force: the press cycle's force PI ([controller] kind = "
                   "\"press_cycle\" against a workpiece)")
       ->capture_default_str();

@@ -492,6 +492,12 @@ SearchStatus SearchStatusOf(nlopt::result result) {
 
 std::string ToString(TuningLoop loop) { return loop == TuningLoop::kForce ? "force" : "position"; }
 
+TuningLoop ParseTuningLoop(const std::string& name) {
+  if (name == "position") return TuningLoop::kPosition;
+  if (name == "force") return TuningLoop::kForce;
+  throw std::invalid_argument(fmt::format("--loop {}: allowed: position, force", name));
+}
+
 std::string ToString(TunedLaw law) {
   switch (law) {
     case TunedLaw::kPd:
@@ -617,8 +623,6 @@ std::string Infeasibility(const TuningResult& r, const TuningOptions& o) {
 }  // namespace
 
 void TuningOptions::Validate() const {
-  if (loop != "position" && loop != "force")
-    throw std::invalid_argument(fmt::format("--loop {}: allowed: position, force", loop));
   if (!controller.empty() && controller != "pd" && controller != "pid")
     throw std::invalid_argument(fmt::format("--controller {}: tuning takes pd or pid", controller));
   if (!(min_gain_margin_db >= 0.0))
@@ -642,7 +646,7 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   Problem p;
   p.options = &o;
   TuningResult r{};
-  if (o.loop == "force") {
+  if (o.loop == TuningLoop::kForce) {
     SetUpForce(p, base, o);
   } else {
     SetUpPosition(p, base, o);

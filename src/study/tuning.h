@@ -28,6 +28,13 @@ struct TuningProgress {
   double best_objective;
 };
 
+/// Which loop is tuned: the position loop, or a press cycle's force loop.
+enum class TuningLoop { kPosition, kForce };
+/// "position", "force".
+std::string ToString(TuningLoop loop);
+/// @throws std::invalid_argument naming --loop and the allowed names.
+TuningLoop ParseTuningLoop(const std::string& name);
+
 struct TuningOptions {
   /// "pd" or "pid" for the position loop; empty: the family of the scenario's controller
   /// (pd_microcontroller, pd_continuous: pd; pid_*: pid; press_cycle: pd when its position Ki is
@@ -36,7 +43,7 @@ struct TuningOptions {
   double min_gain_margin_db = 6.0;
   double min_phase_margin_deg = 45.0;
   int max_evaluations = 150;
-  std::string loop = "position";  ///< "position" or "force"
+  TuningLoop loop = TuningLoop::kPosition;
   /// Called after each objective evaluation (from the calling thread); may be empty.
   std::function<void(const TuningProgress&)> progress;
   /// @throws std::invalid_argument naming the option and the rule.
@@ -117,11 +124,6 @@ struct SimulationCheck {
     return verdict == CheckVerdict::kNoOscillation || verdict == CheckVerdict::kLimitCycle;
   }
 };
-
-/// Which loop was tuned.
-enum class TuningLoop { kPosition, kForce };
-/// "position", "force": TuningOptions::loop's names.
-std::string ToString(TuningLoop loop);
 
 /// The law whose gains were searched: the position loop's PD or PID, the force loop's PI.
 enum class TunedLaw { kPd, kPid, kPi };

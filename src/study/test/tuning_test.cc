@@ -36,6 +36,14 @@ TEST(Tuning, LowersTheItaeAndKeepsTheMargins) {
   TuningOptions bad;
   bad.controller = "lqr";
   EXPECT_THROW(Tune(DefaultScenario(), bad), std::invalid_argument);
+  EXPECT_EQ(ParseTuningLoop("force"), TuningLoop::kForce);
+  EXPECT_EQ(ToString(ParseTuningLoop("position")), "position");
+  try {
+    ParseTuningLoop("speed");
+    ADD_FAILURE() << "--loop speed was taken";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "--loop speed: allowed: position, force");
+  }
 }
 
 TEST(Tuning, TheEvaluationLimitIsTheSearchsStatus) {

@@ -189,7 +189,7 @@ TEST(TwoChamberTune, ForceModelHasTheDesignNotesGainAndTheFileGainsItsMargins) {
 
 TEST(TwoChamberTune, ATunedForceLoopPressesAtItsSetpointWithinTheTransducersAccuracy) {
   TuningOptions o;
-  o.loop = "force";
+  o.loop = TuningLoop::kForce;
   o.max_evaluations = 40;  // the file's gains sit at 44.99 deg easing off: the search needs ~34
   const Scenario press = Press();
   const TuningResult r = Tune(press, o);
