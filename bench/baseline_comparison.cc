@@ -212,7 +212,7 @@ int main(int argc, char** argv) {
 
   std::vector<double> ours_s, base_s, ratio;
   for (int i = 0; i < repeats; ++i) {
-    const double ours = Seconds([&] { Simulate(s, false); });
+    const double ours = Seconds([&] { Simulate(s, {.record_signals = false}); });
     const double base = Seconds([&] { RunOneStepper(s); });
     ours_s.push_back(ours);
     base_s.push_back(base);
@@ -230,8 +230,9 @@ int main(int argc, char** argv) {
   Scenario continuous = s;
   continuous.controller = ContinuousPdOptions{};
   std::vector<double> cont_s;
-  for (int i = 0; i < repeats; ++i) cont_s.push_back(Seconds([&] { Simulate(continuous, false); }));
-  const SolverCounters c = Simulate(continuous, false).counters;
+  for (int i = 0; i < repeats; ++i)
+    cont_s.push_back(Seconds([&] { Simulate(continuous, {.record_signals = false}); }));
+  const SolverCounters c = Simulate(continuous, {.record_signals = false}).counters;
   const std::string cpu = CpuName();
 
   if (markdown) {

@@ -46,7 +46,7 @@ double CpuSeconds() {
 
 double TimeRun(const Scenario& s, SimulationResult& result) {
   const double start = CpuSeconds();
-  result = Simulate(s, /*record_signals=*/false);
+  result = Simulate(s, {.record_signals = false});
   return CpuSeconds() - start;
 }
 

@@ -30,12 +30,13 @@ constexpr long kOutputsPerSignalCheck = 2000;
 // Call without the GIL.
 Run SimulateAndMeasure(const Scenario& s) {
   long outputs = 0;
-  const auto poll = [&outputs] {
+  SimulateOptions options;
+  options.poll = [&outputs] {
     if (++outputs % kOutputsPerSignalCheck != 0) return;
     py::gil_scoped_acquire gil;
     if (PyErr_CheckSignals() != 0) throw py::error_already_set();
   };
-  Run run{Simulate(s, true, poll), {}};
+  Run run{Simulate(s, options), {}};
   const RunMetrics m = ComputeMetrics(run.result.signals, s.reference, s.tracks_reference());
   run.metrics = RunMetricsJson(s, run.result, m);
   // What `simulate` prints on stderr, for the wrapper to raise as Python warnings.

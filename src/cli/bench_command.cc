@@ -51,7 +51,7 @@ double ThreadCpuSeconds() {
 
 double TimeRun(const Scenario& s, SolverCounters& counters, SolverChoice* choice = nullptr) {
   const double start = ThreadCpuSeconds();
-  const SimulationResult r = Simulate(s, /*record_signals=*/false);
+  const SimulationResult r = Simulate(s, {.record_signals = false});
   counters = r.counters;
   if (choice) *choice = r.solver;
   return ThreadCpuSeconds() - start;

@@ -26,7 +26,7 @@
 namespace hydroservo::cli {
 namespace {
 
-struct SimulateOptions {
+struct SimulateCommandOptions {
   std::string scenario;
   std::string out = "hydroservo-out";
   bool json = false;
@@ -148,16 +148,17 @@ SimulationResult SimulateWithProgress(const Scenario& s, bool quiet) {
   if (!progress.enabled()) return Simulate(s);
   const double instants = std::floor(s.duration_s / s.output_step_s + 1e-9) + 1.0;
   double polled = 0.0;
-  return Simulate(s, true, [&] {
-    ++polled;
-    if (progress.DrawDue())
-      progress.Fraction(
-          polled / instants,
-          fmt::format("t = {:.4g} of {:g} s", (polled - 1.0) * s.output_step_s, s.duration_s));
-  });
+  return Simulate(
+      s, {.poll = [&] {
+        ++polled;
+        if (progress.DrawDue())
+          progress.Fraction(
+              polled / instants,
+              fmt::format("t = {:.4g} of {:g} s", (polled - 1.0) * s.output_step_s, s.duration_s));
+      }});
 }
 
-int Run(const SimulateOptions& o) {
+int Run(const SimulateCommandOptions& o) {
   const Scenario s = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
   const std::string name =
       o.scenario.empty() ? "the paper's closed loop (built-in default scenario)" : o.scenario;
@@ -191,7 +192,7 @@ int Run(const SimulateOptions& o) {
 }  // namespace
 
 void AddSimulateCommand(CLI::App& app, int& exit_code) {
-  auto o = std::make_shared<SimulateOptions>();
+  auto o = std::make_shared<SimulateCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "simulate", "run a scenario (default: the paper's closed loop) and write its signals");
   cmd->add_option("scenario", o->scenario, "scenario file (TOML); none: the built-in default");

@@ -151,8 +151,7 @@ void NameTheInputJump(const Scenario& s, const Reference& setpoint, double perio
 
 }  // namespace
 
-SimulationResult Simulate(const Scenario& s, bool record_signals,
-                          const std::function<void()>& poll) {
+SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
   s.Validate();
   const std::unique_ptr<Plant> plant = MakePlant(s);
   ControllerSetup setup = MakeController(s, *plant);
@@ -160,7 +159,7 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
   SimulationResult result;
   std::vector<double> row;
   PlantIntegrator::OutputSink sink;
-  if (record_signals) {
+  if (options.record_signals) {
     result.signals = SignalLog(ColumnNames(*plant));
     result.signals.reserve(static_cast<std::size_t>(s.duration_s / s.output_step_s) + 2);
     row.resize(result.signals.names().size());
@@ -168,9 +167,9 @@ SimulationResult Simulate(const Scenario& s, bool record_signals,
     // which leaves it at contact for its own force and return setpoints.
     sink = Recorder{*plant, s.tracks_reference() ? &s.reference : nullptr, &result.signals, &row};
     // Only where the run records: a sink changes nothing of the stepping then.
-    if (poll)
-      sink = [recorder = std::move(sink), &poll](double t_s, const StateVector& x, PlantMode mode,
-                                                 const CommandLaw& law) {
+    if (options.poll)
+      sink = [recorder = std::move(sink), &poll = options.poll](
+                 double t_s, const StateVector& x, PlantMode mode, const CommandLaw& law) {
         poll();
         recorder(t_s, x, mode, law);
       };

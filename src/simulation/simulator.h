@@ -23,6 +23,18 @@ struct SimulationResult {
   std::optional<ProcessorLoad> processor;
 };
 
+/// How to run a scenario: what to record and whom to tell (Drake's SimulatorConfig, a plain struct
+/// with defaults).
+struct SimulateOptions {
+  /// false: the result's signals stay empty, for callers that need the counters alone (bench,
+  /// searches); the stepping is the same either way.
+  bool record_signals = true;
+  /// When given, runs at every recorded output instant and may throw to stop the run (the
+  /// Python module checks for Ctrl-C there, the CLI draws its progress line); it changes nothing
+  /// else. Not called when signals are not recorded.
+  std::function<void()> poll = {};
+};
+
 /// Runs the scenario. The hybrid step order, for a controller sampled every T:
 ///   for k = 0, 1, ...:  t_k = k T
 ///     1. the controller reads the plant's signals at t_k through its sensors
@@ -33,11 +45,8 @@ struct SimulationResult {
 /// A continuous controller is evaluated inside the right-hand side, its states integrated after
 /// the plant's, between the setpoint's breakpoints. Deterministic: no clock, no global state; the
 /// noise generators are seeded from the scenario.
-/// `poll`, when given, runs at every recorded output instant and may throw to stop the run (the
-/// Python module checks for Ctrl-C there); it changes nothing else.
 /// @throws std::invalid_argument for an invalid scenario, SimulationError when the run diverges,
-///         and whatever `poll` throws.
-SimulationResult Simulate(const Scenario& scenario, bool record_signals = true,
-                          const std::function<void()>& poll = {});
+///         and whatever options.poll throws.
+SimulationResult Simulate(const Scenario& scenario, const SimulateOptions& options = {});
 
 }  // namespace hydroservo

@@ -165,7 +165,7 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     std::string where = fmt::format("{} (run {}:", file, row.index);
     for (const auto& [key, value] : run.values) where += fmt::format(" {} = {:g}", key, value);
     const Scenario s = OverrideScenario(base, where + ")", run.values);
-    SimulationResult r = Simulate(s, true);
+    SimulationResult r = Simulate(s);
     row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
     row.step = s.reference.is_step() && s.tracks_reference();
     row.steps = r.counters.steps;

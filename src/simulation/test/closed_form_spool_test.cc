@@ -173,32 +173,33 @@ Scenario FastValve(const std::string& solver, double duration_s,
 }
 
 TEST(ClosedFormSpool, AutoChoosesItForAFastValveUnderASampledController) {
-  const SimulationResult r = Simulate(FastValve("", 0.01), false);
+  const SimulationResult r = Simulate(FastValve("", 0.01), {.record_signals = false});
   EXPECT_EQ(r.counters.method, SolverMethod::kDopri5);
   EXPECT_TRUE(r.solver.spool_in_closed_form);
   EXPECT_GT(r.solver.stiffness_index, kStiffnessLimit);
   EXPECT_LE(r.solver.stiffness_index_without_spool, kStiffnessLimit);
   // The default scenario's spool is slow: it is stepped, as before.
-  EXPECT_FALSE(Simulate(DefaultScenario(), false).solver.spool_in_closed_form);
+  EXPECT_FALSE(Simulate(DefaultScenario(), {.record_signals = false}).solver.spool_in_closed_form);
   // A continuous controller's command follows the state: no closed form, so rosenbrock.
-  const SimulationResult c = Simulate(FastValve("", 0.01, "pd_continuous"), false);
+  const SimulationResult c =
+      Simulate(FastValve("", 0.01, "pd_continuous"), {.record_signals = false});
   EXPECT_FALSE(c.solver.spool_in_closed_form);
   EXPECT_EQ(c.counters.method, SolverMethod::kRosenbrock);
   // Stiff hydraulics get rosenbrock with the spool stepped (solver_choice.cc says why).
   const SimulationResult oil =
       Simulate(ParseScenario("[plant]\nbulk_modulus_pa = 1e13\n[simulation]\nduration_s = 0.01\n",
                              "oil.toml"),
-               false);
+               {.record_signals = false});
   EXPECT_EQ(oil.counters.method, SolverMethod::kRosenbrock);
   EXPECT_FALSE(oil.solver.spool_in_closed_form);
   // Moderately stiff hydraulics: a slow spool stays stepped under rosenbrock (the closed form
   // would leave dopri5 an index of 19.6), a fast one goes to the closed form all the same.
   const SimulationResult light = Simulate(
       ParseScenario("[plant]\nmass_kg = 0.00919\n[simulation]\nduration_s = 0.01\n", "m.toml"),
-      false);
+      {.record_signals = false});
   EXPECT_EQ(light.counters.method, SolverMethod::kRosenbrock);
-  const SimulationResult both =
-      Simulate(FastValve("", 0.01, "pd_microcontroller", "mass_kg = 0.0145"), false);
+  const SimulationResult both = Simulate(
+      FastValve("", 0.01, "pd_microcontroller", "mass_kg = 0.0145"), {.record_signals = false});
   EXPECT_GT(both.solver.stiffness_index_without_spool, kStiffnessLimit);
   EXPECT_TRUE(both.solver.spool_in_closed_form);
 }
@@ -311,11 +312,12 @@ TEST(ClosedFormSpool, IsNotUsedWhereTheCommandIsNotHeld) {
     s.duration_s = 0.05;
     s.solver.method = m;
     s.solver.spool_in_closed_form = true;
-    EXPECT_FALSE(Simulate(s, false).counters.spool_in_closed_form) << ToString(m);
+    EXPECT_FALSE(Simulate(s, {.record_signals = false}).counters.spool_in_closed_form)
+        << ToString(m);
   }
   Scenario continuous = FastValve("method = \"dopri5\"", 0.02, "pd_continuous");
   continuous.solver.spool_in_closed_form = true;
-  EXPECT_FALSE(Simulate(continuous, false).counters.spool_in_closed_form);
+  EXPECT_FALSE(Simulate(continuous, {.record_signals = false}).counters.spool_in_closed_form);
 }
 
 }  // namespace

@@ -176,7 +176,7 @@ TEST(Rk4, RunsWithoutRecordingAsItDoesRecording) {
   Scenario s = DefaultScenario();
   s.duration_s = 0.05;
   s.solver.method = SolverMethod::kRk4;
-  const SimulationResult recorded = Simulate(s, true), bare = Simulate(s, false);
+  const SimulationResult recorded = Simulate(s), bare = Simulate(s, {.record_signals = false});
   EXPECT_EQ(bare.counters.steps, recorded.counters.steps);
   EXPECT_EQ(bare.counters.controller_samples, recorded.counters.controller_samples);
   EXPECT_EQ(bare.counters.rhs_evaluations, recorded.counters.rhs_evaluations);

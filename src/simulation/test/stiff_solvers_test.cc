@@ -148,8 +148,9 @@ TEST_P(StiffMethod, ForceTableAgreesWithDopri5) {
   const char* constant = "kind = \"constant\"\nforce_n = 1000.0";
   const std::string line = fmt::format("method = \"{}\"", GetParam());
   ExpectAgree(build(table, line), build(table, "method = \"dopri5\""), kPositionBoundM);
-  const long table_steps = Simulate(build(table, line), false).counters.steps;
-  const long constant_steps = Simulate(build(constant, line), false).counters.steps;
+  const long table_steps = Simulate(build(table, line), {.record_signals = false}).counters.steps;
+  const long constant_steps =
+      Simulate(build(constant, line), {.record_signals = false}).counters.steps;
   EXPECT_LT(table_steps, 2 * constant_steps);
 }
 
@@ -309,7 +310,8 @@ TEST(Auto, EveryShippedExampleRunsDopri5) {
     s.solver.method = SolverMethod::kAuto;
     s.duration_s = std::min(s.duration_s, 0.01);
     s.output_step_s = std::min(s.output_step_s, s.duration_s);
-    EXPECT_EQ(Simulate(s, false).counters.method, SolverMethod::kDopri5) << name;
+    EXPECT_EQ(Simulate(s, {.record_signals = false}).counters.method, SolverMethod::kDopri5)
+        << name;
   }
 }
 
