@@ -2,12 +2,15 @@
 // the CLI's metrics.json holds them.
 
 #include <chrono>
+#include <optional>
+#include <stdexcept>
 
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
 #include "bindings.h"
 #include "convert.h"
+#include "io/metrics_json.h"
 #include "io/run_metrics_json.h"
 #include "py_scenario.h"
 #include "simulation/experiment.h"
@@ -27,16 +30,30 @@ struct Run {
 // Python for a pending signal; a KeyboardInterrupt then unwinds the run.
 constexpr long kOutputsPerSignalCheck = 2000;
 
-// Call without the GIL.
+// Call without the GIL. A run that stops returns its status, message, end time and counters in
+// place of the metrics (the wrapper raises them as hydroservo.SimulationError); Ctrl-C raises
+// Python's own KeyboardInterrupt.
 Run SimulateAndMeasure(const Scenario& s) {
   long outputs = 0;
-  SimulateOptions options;
-  options.poll = [&outputs] {
+  std::optional<py::error_already_set> interrupt;
+  SimulateOptions options{.return_stopped_run = true};
+  options.poll = [&outputs, &interrupt] {
     if (++outputs % kOutputsPerSignalCheck != 0) return;
     py::gil_scoped_acquire gil;
-    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+    if (PyErr_CheckSignals() == 0) return;
+    interrupt.emplace();  // takes the pending KeyboardInterrupt
+    throw std::runtime_error("interrupted");
   };
   Run run{Simulate(s, options), {}};
+  if (interrupt) throw *interrupt;
+  if (!run.result.completed()) {
+    run.metrics["status"] = TerminationStatusName(run.result.status);
+    run.metrics["message"] = run.result.message;
+    run.metrics["end_time_s"] = run.result.end_time_s;
+    run.metrics["solver"] =
+        MetricsToJson({}, run.result.counters, run.result.counters.method)["solver"];
+    return run;
+  }
   const RunMetrics m = ComputeMetrics(run.result.signals, s.reference, s.tracks_reference());
   run.metrics = RunMetricsJson(s, run.result, m);
   // What `simulate` prints on stderr, for the wrapper to raise as Python warnings.

@@ -3,7 +3,8 @@
 SI units everywhere (m, s, Pa, V, N) and in every name that carries one. Bad input raises
 ValueError (the CLI's message: file, line, key and the rule; an option by its keyword), a missing
 file FileNotFoundError, a scenario that is neither a Scenario nor a path TypeError,
-a run that cannot go on (diverged, step size collapse) RuntimeError. Polynomial coefficients are
+a run that cannot go on (diverged, step size collapse) SimulationError, a RuntimeError that
+carries its status and the signals up to the stop. Polynomial coefficients are
 highest power first, as numpy.polyval and scipy.signal take them.
 
     import hydroservo as hs
@@ -27,6 +28,7 @@ from ._core import Scenario
 __all__ = [
     "Scenario",
     "SimulationResult",
+    "SimulationError",
     "Linearization",
     "simulate",
     "experiment",
@@ -60,6 +62,9 @@ class SimulationResult:
                           apply)
     result.counters       steps, rejected_steps, rhs_evaluations, controller_samples,
                           spool_stop_events, method
+    result.status         why the run ended: "completed" (as metrics.json's "status"); a
+                          SimulationError's result names its stop instead ("non_finite_state",
+                          "out_of_bounds", "step_collapse", "too_much_work", "solver_failure")
     result.warnings       what `hydroservo simulate` warns of on stderr (a likely unit slip, a
                           press cycle that did not hold its force, end-stop contacts, ...):
                           simulate() also raises each as a RuntimeWarning
@@ -73,6 +78,7 @@ class SimulationResult:
         self._signals = signals
         self.counters = dict(metrics.pop("solver"))
         self.warnings = list(metrics.pop("warnings", []))
+        self.status = metrics.get("status", "completed")
         self.metrics = metrics
 
     def __getitem__(self, name: str) -> np.ndarray:
@@ -107,6 +113,31 @@ class SimulationResult:
         return f"<hydroservo.SimulationResult {len(self)} rows: {', '.join(self.names)}>"
 
 
+class SimulationError(RuntimeError):
+    """A run that cannot go on: the message names the time, the state and the likely cause.
+
+    status   why it stopped: "non_finite_state", "out_of_bounds", "step_collapse",
+             "too_much_work" or "solver_failure"
+    time_s   when it stopped (s)
+    result   the SimulationResult so far: its signals up to the stop, the last row at time_s (the
+             state there, possibly not finite), its counters; no metrics
+    """
+
+    def __init__(self, message: str, status: str, time_s: float, result: SimulationResult):
+        super().__init__(message)
+        self.status = status
+        self.time_s = time_s
+        self.result = result
+
+
+def _completed(result: SimulationResult) -> SimulationResult:
+    """The result of a run that completed; else its SimulationError, raised."""
+    if result.status != "completed":
+        message = result.metrics.pop("message")
+        raise SimulationError(message, result.status, result.metrics.pop("end_time_s"), result)
+    return result
+
+
 def _as_scenario(scenario: Union[Scenario, Path], function: str) -> Scenario:
     """A Scenario as given, or read from a path; else a TypeError naming the public function."""
     if isinstance(scenario, Scenario):
@@ -121,11 +152,12 @@ def simulate(scenario: Union[Scenario, Path]) -> SimulationResult:
     """Runs the scenario (the GIL released) and returns its signals, metrics and counters.
 
     The same engine and the same numbers as `hydroservo simulate` writes to signals.csv and
-    metrics.json, bit for bit. Raises RuntimeError when the run cannot go on (the message names
-    the time, the state and the likely cause).
+    metrics.json, bit for bit. Raises SimulationError (a RuntimeError) when the run cannot go on (the message names
+    the time, the state and the likely cause): a SimulationError, its status and partial result
+    attached.
     """
     names, signals, metrics = _core._simulate(_as_scenario(scenario, "simulate"))
-    result = SimulationResult(names, signals, metrics)
+    result = _completed(SimulationResult(names, signals, metrics))
     for message in result.warnings:
         warnings.warn(message, RuntimeWarning, stacklevel=2)
     return result
@@ -148,7 +180,8 @@ def experiment(
     hold_kp_v_per_m x. One SimulationResult per run, its input command_v, its output position_m."""
     runs = _core._experiment(_as_scenario(scenario, "experiment"), signal, frequencies_hz, amplitude_v, periods, settle_s,
                              chirp_duration_s, hold_kp_v_per_m)
-    return [SimulationResult(names, signals, metrics, name, f) for name, f, names, signals, metrics in runs]
+    return [_completed(SimulationResult(names, signals, metrics, name, f))
+            for name, f, names, signals, metrics in runs]
 
 
 def params(scenario: Union[Scenario, Path], spool_position_m: float = 0.0, load_pressure_pa: float = 0.0) -> dict:

@@ -42,6 +42,8 @@ class SimulationResult:
     names: List[str]
     metrics: Dict[str, Any]
     counters: Dict[str, Any]
+    status: str
+    warnings: List[str]
     def __getitem__(self, name: str) -> _Array: ...
     def __contains__(self, name: object) -> bool: ...
     def __iter__(self) -> Iterator[str]: ...
@@ -68,6 +70,12 @@ class Linearization:
     hydraulic_damping_ratio: float
     separation: float
     third_order_fair: bool
+
+class SimulationError(RuntimeError):
+    status: str
+    time_s: float
+    result: SimulationResult
+    def __init__(self, message: str, status: str, time_s: float, result: SimulationResult) -> None: ...
 
 def simulate(scenario: Union[Scenario, _Path]) -> SimulationResult: ...
 def experiment(

@@ -81,3 +81,29 @@ def test_warnings_reach_python_as_the_cli_prints_them():
     assert any("bar or MPa typed as Pa" in w for w in r.warnings)
     quiet = hs.simulate(hs.Scenario())
     assert quiet.warnings == []
+
+
+def test_a_run_that_stops_raises_its_status_and_keeps_its_signals():
+    # rk4 steps of 5 ms on the continuous PD: beyond rk4's stability for w_h = 608 rad/s.
+    s = hs.Scenario.from_dict({"controller": {"kind": "pd_continuous"},
+                               "solver": {"method": "rk4", "fixed_step_s": 5e-3},
+                               "simulation": {"output_step_s": 1e-2}})
+    with pytest.raises(hs.SimulationError, match="the load pressure left") as stop:
+        hs.simulate(s)
+    e = stop.value
+    assert isinstance(e, RuntimeError)
+    assert e.status == "out_of_bounds"
+    r = e.result
+    assert r.status == "out_of_bounds"
+    assert 0.0 < e.time_s < 1.0 and r.t_s[-1] == e.time_s
+    # The last row holds the state that broke the bound, |P_L| > 2 P_s.
+    assert abs(r["load_pressure_pa"][-1]) > 2 * hs.params(s)["parameters"]["supply_pressure_pa"]
+    np.testing.assert_allclose(np.diff(r.t_s[:-1]), 1e-2, rtol=1e-9)
+    # The rows before it are those of the same run cut short before the stop.
+    whole = hs.simulate(s.with_overrides({"simulation.duration_s": float(r.t_s[-2])}))
+    np.testing.assert_array_equal(whole["position_m"], r["position_m"][:-1])
+    assert whole.status == "completed" == whole.metrics["status"]
+    with pytest.raises(hs.SimulationError) as work:
+        hs.simulate(hs.Scenario.from_dict({"solver": {"max_steps": 10}}))
+    assert work.value.status == "too_much_work"
+    assert work.value.result.counters["steps"] == 11

@@ -163,6 +163,8 @@ nlohmann::ordered_json RowJson(const std::vector<std::string>& keys, const Sweep
           : nlohmann::ordered_json(nullptr);
   row["press_verdict"] = r.press_verdict.empty() ? nlohmann::ordered_json(nullptr)
                                                  : nlohmann::ordered_json(r.press_verdict);
+  const std::string stop = StopName(r);
+  row["stop"] = stop.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(stop);
   if (r.metrics) {
     // sweep.csv's metric columns, in its order.
     const RunMetrics& m = *r.metrics;

@@ -22,6 +22,7 @@ nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult&
   }
   // Only when it ran (auto on a valve far faster than the hydraulics): other files keep their keys.
   if (r.counters.spool_in_closed_form) j["solver"]["spool_in_closed_form"] = true;
+  j["status"] = TerminationStatusName(r.status);  // "completed": the CLI writes no other run
   j["controller"] = ControllerToJson(s.controller);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     j["controller"]["firmware"] = FirmwareGainsToJson(*firmware);

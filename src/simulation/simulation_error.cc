@@ -46,6 +46,7 @@ SimulationError::SimulationError(TerminationStatus status, const std::string& wh
     : std::runtime_error(what),
       status_(status),
       message_(Compose(what, t_s, plant, x, likely_cause)),
-      time_s_(t_s) {}
+      time_s_(t_s),
+      state_(x) {}
 
 }  // namespace hydroservo

@@ -33,6 +33,8 @@ class SimulationError : public std::runtime_error {
   TerminationStatus status() const { return status_; }
   const char* what() const noexcept override { return message_.c_str(); }
   double time_s() const { return time_s_; }
+  /// The state at the stop, as the message shows it (possibly not finite).
+  const StateVector& state() const { return state_; }
   /// Appends what the caller knows of the stop (the input jump at that instant).
   void AddNote(std::string_view note) {
     message_.append(message_.ends_with('.') ? " " : ". ").append(note);
@@ -52,6 +54,7 @@ class SimulationError : public std::runtime_error {
   TerminationStatus status_;
   std::string message_;
   double time_s_;
+  StateVector state_;
   std::string solver_;
   long steps_ = 0, rhs_evaluations_ = 0;
 };

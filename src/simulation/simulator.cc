@@ -89,18 +89,22 @@ struct Recorder {
 };
 
 // A sampled controller as the integrator's input: its samples read the setpoint at t_k.
+// `held_v` follows the command in force, for the row a stopped run ends with.
 class SampledAdapter final : public SampledInput {
  public:
-  SampledAdapter(const Plant& plant, Controller& controller, const Reference& setpoint)
+  SampledAdapter(const Plant& plant, Controller& controller, const Reference& setpoint,
+                 double& held_v)
       : plant_(plant),
         controller_(controller),
         setpoint_(setpoint),
-        period_s_(controller.sample_period_s()) {}
+        period_s_(controller.sample_period_s()),
+        held_v_(held_v) {}
 
   double period_s() const override { return period_s_; }
   double Sample(long k, const StateVector& x, PlantMode mode) override {
     const double t_k = static_cast<double>(k) * period_s_;
-    return controller_.Sample(k, SampleOf(setpoint_, t_k), PlantSignals{&plant_, t_k, &x, mode});
+    return held_v_ = controller_.Sample(k, SampleOf(setpoint_, t_k),
+                                        PlantSignals{&plant_, t_k, &x, mode});
   }
   std::optional<double> NextCommand() const override { return controller_.NextCommand(); }
 
@@ -109,12 +113,13 @@ class SampledAdapter final : public SampledInput {
   Controller& controller_;
   const Reference& setpoint_;
   double period_s_;
+  double& held_v_;
 };
 
 template <class Integrator>
 void RunSampled(const Scenario& s, const Plant& plant, Controller& controller,
-                const Reference& setpoint, Integrator& integrator) {
-  SampledAdapter input(plant, controller, setpoint);
+                const Reference& setpoint, Integrator& integrator, double& held_v) {
+  SampledAdapter input(plant, controller, setpoint, held_v);
   integrator.RunSampled(s.duration_s, input);
 }
 
@@ -149,6 +154,16 @@ void NameTheInputJump(const Scenario& s, const Reference& setpoint, double perio
   }
 }
 
+// What the caller's poll threw, in a run that returns its stop: told apart from the run's errors.
+class PollStopped : public std::runtime_error {
+ public:
+  PollStopped(const std::string& what, double t_s) : std::runtime_error(what), time_s_(t_s) {}
+  double time_s() const { return time_s_; }
+
+ private:
+  double time_s_;
+};
+
 }  // namespace
 
 SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
@@ -158,20 +173,28 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
   const std::vector<StateInfo> states = IntegratedStates(*plant, *setup.controller);
   SimulationResult result;
   std::vector<double> row;
+  // NaN where the controller does not follow the reference: open loop, and the press cycle,
+  // which leaves it at contact for its own force and return setpoints.
+  const Recorder recorder{*plant, s.tracks_reference() ? &s.reference : nullptr, &result.signals,
+                          &row};
   PlantIntegrator::OutputSink sink;
   if (options.record_signals) {
     result.signals = SignalLog(ColumnNames(*plant));
     result.signals.reserve(static_cast<std::size_t>(s.duration_s / s.output_step_s) + 2);
     row.resize(result.signals.names().size());
-    // NaN where the controller does not follow the reference: open loop, and the press cycle,
-    // which leaves it at contact for its own force and return setpoints.
-    sink = Recorder{*plant, s.tracks_reference() ? &s.reference : nullptr, &result.signals, &row};
-    // Only where the run records: a sink changes nothing of the stepping then.
+    sink = recorder;
+    // Only where the run records: a sink changes nothing of the stepping then. The row first: a
+    // poll that stops the run leaves the log ending at its instant.
     if (options.poll)
-      sink = [recorder = std::move(sink), &poll = options.poll](
-                 double t_s, const StateVector& x, PlantMode mode, const CommandLaw& law) {
-        poll();
+      sink = [&recorder, &options](double t_s, const StateVector& x, PlantMode mode,
+                                   const CommandLaw& law) {
         recorder(t_s, x, mode, law);
+        if (!options.return_stopped_run) return options.poll();
+        try {
+          options.poll();
+        } catch (const std::exception& e) {
+          throw PollStopped(e.what(), t_s);
+        }
       };
   }
   const StateVector atol = AbsoluteTolerances(s, states);
@@ -187,20 +210,36 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
       (s.solver.spool_in_closed_form && period_s > 0.0 && solver.method == SolverMethod::kDopri5) ||
       result.solver.spool_in_closed_form;
   result.solver.spool_in_closed_form = solver.spool_in_closed_form;
+  ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
+  double held_v = 0.0;
+  // A run that stops keeps its story, and its log ends with a row at the stop.
+  const auto stop = [&](TerminationStatus status, const char* message, double t_s,
+                        const StateVector& x, PlantMode mode) {
+    result.status = status;
+    result.message = message;
+    result.end_time_s = t_s;
+    if (options.record_signals && (result.signals.empty() || result.signals.Column(0).back() < t_s))
+      recorder(t_s, x, mode,
+               period_s > 0.0 ? CommandLaw{held_v, nullptr} : CommandLaw{0.0, &adapter});
+  };
   const auto run = [&](auto& integrator) {
     try {
       if (period_s > 0.0) {
-        RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator);
+        RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator, held_v);
       } else {
-        ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
         RunContinuous(s, adapter, *setup.setpoint, integrator);
       }
+      result.end_time_s = s.duration_s;
     } catch (SimulationError& e) {
       NameTheInputJump(s, *setup.setpoint, period_s, e);
       // A sweep's table names the method of a failed run too: where it helps most.
       e.set_work(SolverName(solver.method, solver.spool_in_closed_form),
                  integrator.counters().steps, integrator.counters().rhs_evaluations);
-      throw;
+      if (!options.return_stopped_run) throw;
+      stop(e.status(), e.what(), e.time_s(), e.state(), integrator.mode());
+    } catch (const PollStopped& e) {
+      stop(TerminationStatus::kStoppedByUser, e.what(), e.time_s(), integrator.state(),
+           integrator.mode());
     }
     result.counters = integrator.counters();
   };

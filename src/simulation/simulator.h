@@ -3,24 +3,34 @@
 
 #include <functional>
 #include <optional>
+#include <string>
 
 #include "control/processor_load.h"
 
 #include "simulation/scenario.h"
 #include "simulation/signal_log.h"
+#include "simulation/simulation_error.h"
 #include "simulation/solver_choice.h"
 #include "simulation/solver_options.h"
 
 namespace hydroservo {
 
+/// A run and its story (Ceres' Solver::Summary): what it computed, and why and where it ended.
 struct SimulationResult {
-  SignalLog signals;  ///< empty when not recorded
-  SolverCounters counters;
+  /// On the output grid; empty when not recorded. A run that stopped holds the rows up to the
+  /// stop and a last one at the stop's time (the state there, not finite for kNonFiniteState).
+  SignalLog signals;
+  SolverCounters counters;  ///< up to the stop for a run that stopped
   SolverChoice
       solver;  ///< the method that ran (auto's choice) and the stiffness estimate behind it
   /// The emulated processor's cycles per sample when the firmware ran on it (target =
   /// "atmega328p"), else none.
   std::optional<ProcessorLoad> processor;
+  TerminationStatus status = TerminationStatus::kCompleted;
+  std::string message;      ///< a stop's SimulationError text (or the poll's); empty when completed
+  double end_time_s = 0.0;  ///< the scenario's duration, or the time of the stop
+
+  bool completed() const { return status == TerminationStatus::kCompleted; }
 };
 
 /// How to run a scenario: what to record and whom to tell (Drake's SimulatorConfig, a plain struct
@@ -33,6 +43,11 @@ struct SimulateOptions {
   /// Python module checks for Ctrl-C there, the CLI draws its progress line); it changes nothing
   /// else. Not called when signals are not recorded.
   std::function<void()> poll = {};
+  /// What a run that cannot go on does. false: Simulate throws its SimulationError, and what the
+  /// poll throws, as callers that need a whole run want. true: Simulate returns the result so
+  /// far, its status, message and end time saying why and where it stopped (a poll that threw:
+  /// kStoppedByUser, its message): sweeps record it per run.
+  bool return_stopped_run = false;
 };
 
 /// Runs the scenario. The hybrid step order, for a controller sampled every T:
@@ -45,8 +60,8 @@ struct SimulateOptions {
 /// A continuous controller is evaluated inside the right-hand side, its states integrated after
 /// the plant's, between the setpoint's breakpoints. Deterministic: no clock, no global state; the
 /// noise generators are seeded from the scenario.
-/// @throws std::invalid_argument for an invalid scenario, SimulationError when the run diverges,
-///         and whatever options.poll throws.
+/// @throws std::invalid_argument for an invalid scenario; unless options.return_stopped_run,
+///         SimulationError when the run diverges and whatever options.poll throws.
 SimulationResult Simulate(const Scenario& scenario, const SimulateOptions& options = {});
 
 }  // namespace hydroservo

@@ -20,7 +20,6 @@
 #include "simulation/components.h"
 #include "simulation/force_metrics.h"
 #include "simulation/result_warnings.h"
-#include "simulation/simulation_error.h"
 #include "simulation/simulator.h"
 
 namespace hydroservo {
@@ -165,22 +164,23 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     std::string where = fmt::format("{} (run {}:", file, row.index);
     for (const auto& [key, value] : run.values) where += fmt::format(" {} = {:g}", key, value);
     const Scenario s = OverrideScenario(base, where + ")", run.values);
-    SimulationResult r = Simulate(s);
-    row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
-    row.step = s.reference.is_step() && s.tracks_reference();
+    SimulationResult r = Simulate(s, {.return_stopped_run = true});
+    row.status = r.status;
     row.steps = r.counters.steps;
     row.rhs_evaluations = r.counters.rhs_evaluations;
+    // A failed run names its method too: where it helps most.
     row.solver = SolverName(r.counters.method, r.counters.spool_in_closed_form);
+    if (!r.completed()) {
+      row.error = r.message;
+      return row;
+    }
+    row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
+    row.step = s.reference.is_step() && s.tracks_reference();
     row.warnings = RunWarnings(s);
     if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s)); force && force->press)
       row.press_verdict = ToString(force->press->outcome);
     for (std::string& w : ResultWarnings(s, r)) row.warnings.push_back(std::move(w));
     if (keep_signals) row.signals = std::move(r.signals);
-  } catch (const SimulationError& e) {
-    row.error = e.what();
-    row.solver = e.solver();
-    row.steps = e.steps();
-    row.rhs_evaluations = e.rhs_evaluations();
   } catch (const std::exception& e) {
     row.error = e.what();
   }
@@ -271,6 +271,11 @@ SweepSummary RunSweep(const toml::table& given, const std::string& file, const S
   return summary;
 }
 
+std::string StopName(const SweepRow& row) {
+  if (!row.status || *row.status == TerminationStatus::kCompleted) return "";
+  return std::string(TerminationStatusName(*row.status));
+}
+
 std::string RunVerdict(const SweepRow& row) {
   return row.metrics ? StepVerdict(*row.metrics, row.step) : "failed";
 }
@@ -281,7 +286,7 @@ std::string SweepHeader(const std::vector<std::string>& keys) {
   h += ",rise_time_s,settling_time_s,overshoot_percent,steady_state_error_m,peak_speed_m_s,"
        "max_abs_load_pressure_pa,final_position_m,rms_tracking_error_m,max_tracking_error_m,"
        "steps,rhs_evaluations,solver,verdict,oscillation_amplitude_m,oscillation_frequency_hz,"
-       "press_verdict,error\n";
+       "press_verdict,stop,error\n";
   return h;
 }
 
@@ -304,7 +309,7 @@ std::string SweepRowCsv(const SweepRow& row) {
   const std::optional<SustainedOscillation>& swing = m.oscillation;
   Put(out, swing ? std::optional<double>(swing->amplitude_m) : std::nullopt);
   Put(out, swing ? std::optional<double>(swing->frequency_hz) : std::nullopt);
-  fmt::format_to(std::back_inserter(out), ",{},", row.press_verdict);
+  fmt::format_to(std::back_inserter(out), ",{},{},", row.press_verdict, StopName(row));
   // The error in quotes, with quotes doubled (RFC 4180), on one line.
   std::string error = row.error;
   std::replace(error.begin(), error.end(), '\n', ' ');

@@ -13,6 +13,7 @@
 
 #include "simulation/metrics.h"
 #include "simulation/signal_log.h"
+#include "simulation/simulation_error.h"
 
 namespace hydroservo {
 
@@ -83,7 +84,9 @@ struct SweepRow {
   /// for another controller or a failed run.
   std::string press_verdict;
   bool step = false;  ///< the run tracks a step reference: RunVerdict judges it
-  std::string error;
+  /// Why the run ended (completed, or its stop's kind); none for a run refused before it started.
+  std::optional<TerminationStatus> status;
+  std::string error;  ///< the stop's or the refusal's message; empty for a completed run
   /// What `simulate` warns of for this run: RunWarnings (a unit slip, a gain the firmware drops or
   /// moves by over 1 %, an open-loop command the valve clips) and ResultWarnings (a press cycle
   /// that did not hold its force or pressed past it, end-stop contacts).
@@ -96,6 +99,10 @@ struct SweepRow {
 /// (no metrics: the error column says why), or "" where there is no step to judge (another
 /// reference, an open loop, an output grid too coarse for the metrics).
 std::string RunVerdict(const SweepRow& row);
+
+/// sweep.csv's stop column: the status's name (step_collapse, too_much_work, ...) for a run that
+/// stopped before its end, "" for one that completed or was refused before it started.
+std::string StopName(const SweepRow& row);
 
 struct SweepSummary {
   long runs = 0;    ///< of this shard

@@ -128,6 +128,33 @@ TEST(Sweep, ARunThatStopsNamesTheSolverThatRan) {
   EXPECT_GE(stopped[0].steps, 5);
 }
 
+TEST(Sweep, EachRowRecordsWhyItsRunEnded) {
+  const toml::table base = ParseToml("[simulation]\nduration_s = 0.05\n", "s.toml");
+  SweepOptions o;
+  o.grid = {{"solver.max_steps", {20.0, 100000.0}}};
+  const std::vector<SweepRow> rows = Rows(base, o);
+  ASSERT_EQ(rows.size(), 2u);
+  ASSERT_TRUE(rows[0].status && rows[1].status);
+  EXPECT_EQ(*rows[0].status, TerminationStatus::kTooMuchWork);
+  EXPECT_EQ(*rows[1].status, TerminationStatus::kCompleted);
+  // sweep.csv's stop column, just before the error: the status of a run that stopped only.
+  EXPECT_EQ(StopName(rows[0]), "too_much_work");
+  EXPECT_EQ(StopName(rows[1]), "");
+  EXPECT_THAT(SweepRowCsv(rows[0]), ::testing::HasSubstr(",too_much_work,\"simulation stopped"));
+  EXPECT_THAT(SweepHeader({"solver.max_steps"}),
+              ::testing::EndsWith(",press_verdict,stop,error\n"));
+  // A run the scenario reader refuses never started: no status, its error says why.
+  SweepOptions mc;
+  mc.monte_carlo = 40;
+  mc.spreads = {{"plant.mass_kg", 1.0}};
+  for (const SweepRow& row : Rows(base, mc)) {
+    if (row.values[0] > 0.0) continue;
+    EXPECT_FALSE(row.status);
+    EXPECT_EQ(StopName(row), "");
+    EXPECT_FALSE(row.error.empty());
+  }
+}
+
 TEST(Sweep, SameTableWhateverTheJobsAndTheShards) {
   const toml::table base = ParseToml("[simulation]\nduration_s = 0.3\n", "s.toml");
   SweepOptions o;
