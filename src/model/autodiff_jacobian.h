@@ -2,9 +2,11 @@
 // Jacobians of a scalar-templated right-hand side by forward-mode automatic differentiation
 // (Eigen's AutoDiffScalar): exact to rounding, with no step size to choose.
 
+#include <Eigen/Core>
 #include <unsupported/Eigen/AutoDiff>
 
 #include "model/plant.h"
+#include "model/plant_jacobian.h"
 
 namespace hydroservo {
 

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "model/autodiff_jacobian.h"
+#include "model/plant_jacobian.h"
 
 namespace hydroservo {
 namespace {

@@ -9,8 +9,6 @@
 #include <string>
 #include <string_view>
 
-#include <Eigen/Dense>
-
 namespace hydroservo {
 
 class SpoolValve;
@@ -54,11 +52,7 @@ struct WitnessInfo {
   bool has_rate;
 };
 
-/// The Jacobians of the derivatives at an operating point: dx/dt = A dx + B du.
-struct PlantJacobian {
-  Eigen::MatrixXd a;  ///< d(dx/dt)/dx, states x states
-  Eigen::VectorXd b;  ///< d(dx/dt)/du, the valve command (V)
-};
+struct PlantJacobian;  // model/plant_jacobian.h, which parses Eigen
 
 /// A state the model cannot be in (a pressure far outside its bounds): what and a likely cause.
 struct StateProblem {

@@ -8,6 +8,8 @@
 
 #include <Eigen/LU>
 
+#include "model/plant_jacobian.h"
+
 namespace hydroservo {
 namespace {
 

@@ -12,6 +12,8 @@
 
 #include <Eigen/QR>
 
+#include "model/plant_jacobian.h"
+
 namespace hydroservo {
 namespace {
 

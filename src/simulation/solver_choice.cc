@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <Eigen/Eigenvalues>
 
+#include "model/plant_jacobian.h"
 #include "model/spool_valve.h"
 
 namespace hydroservo {

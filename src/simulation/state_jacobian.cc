@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "model/plant_jacobian.h"
+
 namespace hydroservo {
 
 void StateJacobian(const PlantSystem& f, double t_s, const StateVector& x, const StateVector& f0,

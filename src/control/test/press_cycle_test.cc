@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "control/microcontroller_pd.h"
+#include "model/plant_jacobian.h"
 
 namespace hydroservo {
 namespace {

@@ -7,6 +7,7 @@
 
 #include "model/derived.h"
 #include "model/load_pressure_plant.h"
+#include "model/plant_jacobian.h"
 #include "simulation/simulator.h"
 
 namespace hydroservo {

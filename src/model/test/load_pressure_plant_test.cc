@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "model/derived.h"
+#include "model/plant_jacobian.h"
 
 namespace hydroservo {
 namespace {

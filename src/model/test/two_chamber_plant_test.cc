@@ -12,6 +12,7 @@
 #include <boost/numeric/odeint.hpp>
 
 #include "model/load_pressure_plant.h"
+#include "model/plant_jacobian.h"
 #include "model/two_chamber_derived.h"
 
 namespace hydroservo {
