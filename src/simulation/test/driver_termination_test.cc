@@ -15,7 +15,7 @@ namespace {
 
 std::optional<SimulationError> StopOf(const Scenario& s) {
   try {
-    Simulate(s, false);
+    Simulate(s, {.record_signals = false});
   } catch (const SimulationError& e) {
     return e;
   }

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "model/plant.h"
+#include "model/plant_jacobian.h"
 #include "simulation/command_law.h"
 #include "simulation/plant_integrator.h"
 
