@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
@@ -9,6 +10,7 @@
 #include "model/spool_valve.h"
 #include "simulation/per_state_error_checker.h"
 #include "simulation/pi_step_adjuster.h"
+#include "simulation/prefix_algebra.h"
 
 namespace hydroservo {
 namespace {
@@ -17,13 +19,34 @@ namespace odeint = boost::numeric::odeint;
 
 constexpr double kDopri5ErrorExponent = 0.2;  // 1/5 for the 4th-order error estimate
 
-using ControlledDopri5 = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<StateVector>,
-                                                        PerStateErrorChecker, PiStepAdjuster>;
+// The error norm over the N integrated states: odeint's error buffer is not written past them.
+template <std::size_t N>
+struct PrefixErrorChecker {
+  PerStateErrorChecker all;
+  template <class Algebra>
+  double error(Algebra&, const StateVector& x_old, const StateVector& /*dxdt_old*/,
+               StateVector& x_err, double /*dt*/) const {
+    return all.NormOver<N>(x_old, x_err);
+  }
+};
 
+// odeint's stage buffers: zeroed at construction, so that the entries past N, which the algebra
+// never writes, hold a value when a stage state is handed to the right-hand side as a StateVector.
+struct StageState : StateVector {
+  StageState() : StateVector{} {}
+};
+
+// Dormand-Prince on the first N entries (the integrated states): the entries past them cost no
+// stage arithmetic, error norm or interpolation, and keep their step-start values.
+template <std::size_t N>
 class Dopri5Stepper final : public Stepper {
+  using ControlledDopri5 = odeint::controlled_runge_kutta<
+      odeint::runge_kutta_dopri5<StageState, double, StageState, double, PrefixAlgebra<N>>,
+      PrefixErrorChecker<N>, PiStepAdjuster>;
+
  public:
   Dopri5Stepper(const SolverOptions& options, const StateVector& atol)
-      : controlled_(PerStateErrorChecker(atol, options.relative_tolerance),
+      : controlled_(PrefixErrorChecker<N>{PerStateErrorChecker(atol, options.relative_tolerance)},
                     PiStepAdjuster(kDopri5ErrorExponent)),
         atol_(atol),
         min_step_s_(options.min_step_s),
@@ -36,6 +59,7 @@ class Dopri5Stepper final : public Stepper {
   void TryStep(const PlantSystem& f, StepWindow& w, double t_limit, StepStart start) override {
     if (f.SpoolClosed()) LimitStepForSpool(f, w, start.command_jumped);
     const auto system = [&f](const StateVector& s, StateVector& d, double ts) { f(ts, s, d); };
+    std::copy(w.x0.begin() + N, w.x0.end(), w.x1.begin() + N);
     for (;;) {
       const double remaining_s = t_limit - w.t0;
       // Land exactly on t_limit; keep the controller's suggestion for the next interval.
@@ -57,7 +81,7 @@ class Dopri5Stepper final : public Stepper {
   }
 
   StateVector StateAt(const PlantSystem& f, const StepWindow& w, double s) override {
-    StateVector xs;
+    StateVector xs = w.x0;
     controlled_.stepper().calc_state(s, xs, w.x0, w.dxdt0, w.t0, w.x1, w.dxdt1, w.t1);
     if (f.SpoolClosed()) {
       for (std::size_t j : f.spool_states) xs[j] = w.x0[j];
@@ -96,10 +120,23 @@ class Dopri5Stepper final : public Stepper {
   double suggested_step_s_;
 };
 
+// The stepper for the smallest N >= state_count.
+template <std::size_t N>
+std::unique_ptr<Stepper> MakeSized(const SolverOptions& options, const StateVector& atol,
+                                   std::size_t state_count) {
+  if constexpr (N == kMaxStates) {
+    return std::make_unique<Dopri5Stepper<N>>(options, atol);
+  } else {
+    if (state_count <= N) return std::make_unique<Dopri5Stepper<N>>(options, atol);
+    return MakeSized<N + 1>(options, atol, state_count);
+  }
+}
+
 }  // namespace
 
-std::unique_ptr<Stepper> MakeDopri5Stepper(const SolverOptions& options, const StateVector& atol) {
-  return std::make_unique<Dopri5Stepper>(options, atol);
+std::unique_ptr<Stepper> MakeDopri5Stepper(const SolverOptions& options, const StateVector& atol,
+                                           std::size_t state_count) {
+  return MakeSized<1>(options, atol, state_count);
 }
 
 }  // namespace hydroservo

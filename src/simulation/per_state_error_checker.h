@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "model/plant.h"
 
@@ -15,8 +16,13 @@ class PerStateErrorChecker {
   PerStateErrorChecker(const StateVector& atol, double rtol) : atol_(atol), rtol_(rtol) {}
 
   double Norm(const StateVector& x_old, const StateVector& x_err) const {
+    return NormOver<kMaxStates>(x_old, x_err);
+  }
+  /// The norm over the first Count entries alone (the integrated states).
+  template <std::size_t Count>
+  double NormOver(const StateVector& x_old, const StateVector& x_err) const {
     double worst = 0.0;
-    for (std::size_t i = 0; i < x_err.size(); ++i)
+    for (std::size_t i = 0; i < Count; ++i)
       worst = std::max(worst, std::abs(x_err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i])));
     return worst;
   }

@@ -34,7 +34,7 @@ std::unique_ptr<Stepper> MakeStepper(const SolverOptions& options, const StateVe
     case SolverMethod::kAuto:  // resolved before a run; a caller that leaves it gets dopri5
       break;
   }
-  return MakeDopri5Stepper(options, atol);
+  return MakeDopri5Stepper(options, atol, state_count);
 }
 
 }  // namespace
