@@ -50,7 +50,6 @@ struct PlantIntegrator::Impl {
         time_epsilon_s(1e-9 * output_step_in),
         sink(std::move(sink_in)) {
     system.plant = &plant_in;
-    system.plant_states = plant_in.states().size();
     system.integrated_states = state_count;
     system.counters = &counters;
     // The method that runs (SolverCounters::method is never kAuto): MakeStepper's.

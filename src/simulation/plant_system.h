@@ -2,7 +2,6 @@
 // The right-hand side every stepper integrates: the plant in its current mode under the command
 // law of the interval, the controller's continuous states after the plant's.
 
-#include <algorithm>
 #include <array>
 #include <cstddef>
 
@@ -17,7 +16,6 @@ namespace hydroservo {
 /// which sets the law, the mode and the step's start; steppers only evaluate it.
 struct PlantSystem {
   const Plant* plant = nullptr;
-  std::size_t plant_states = 0;       ///< the plant's states: the entries Derivatives fills
   std::size_t integrated_states = 0;  ///< the plant's and the controller's continuous states
   const CommandLaw* law = nullptr;
   PlantMode mode = 0;
@@ -39,6 +37,10 @@ struct PlantSystem {
 
   void operator()(double time_s, const StateVector& state, StateVector& deriv) const {
     ++counters->rhs_evaluations;
+    // Every entry past the plant's is 0 unless the controller's: a stepper's stage buffers are
+    // not zeroed. Zeroing all kMaxStates first (which the plant then overwrites) is a few stores;
+    // zeroing only the tail, of a length known at run time, was a memset call per evaluation.
+    deriv.fill(0.0);
     if (SpoolClosed()) {
       counters->spool_in_closed_form = true;
       StateVector q = state;
@@ -48,8 +50,6 @@ struct PlantSystem {
     } else {
       plant->Derivatives(time_s, state, law->Command(time_s, state, mode), mode, deriv);
     }
-    // Every entry past the plant's: a stepper's stage buffers are not zeroed.
-    std::fill(deriv.begin() + static_cast<std::ptrdiff_t>(plant_states), deriv.end(), 0.0);
     law->ControllerDerivatives(time_s, state, mode, deriv);
   }
 };

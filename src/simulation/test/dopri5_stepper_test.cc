@@ -35,7 +35,6 @@ Track StepsOn(std::size_t state_count) {
   const CommandLaw law{plant.parameters().max_command_v, nullptr};
   PlantSystem f;
   f.plant = &plant;
-  f.plant_states = plant.states().size();
   f.integrated_states = plant.states().size();
   f.law = &law;
   f.counters = &counters;
