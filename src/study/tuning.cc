@@ -600,10 +600,12 @@ SimulationCheck CheckBySimulation(const Problem& p, const std::vector<double>& g
     check.verdict = HasLimitCycle(check.tuned) || HasLimitCycle(check.raised)
                         ? CheckVerdict::kLimitCycle
                         : CheckVerdict::kNoOscillation;
-  else
-    check.quantization_limit_cycle = WidestFailingM(check.verdict == CheckVerdict::kTunedGainsFail
-                                                        ? check.tuned
-                                                        : check.raised) <= 2.0 * check.adc_step_m;
+  else {
+    // A run that only stopped has no oscillation to call a limit cycle.
+    const double widest_m =
+        WidestFailingM(check.verdict == CheckVerdict::kTunedGainsFail ? check.tuned : check.raised);
+    check.quantization_limit_cycle = widest_m > 0.0 && widest_m <= 2.0 * check.adc_step_m;
+  }
   return check;
 }
 

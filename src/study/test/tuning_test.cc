@@ -353,6 +353,10 @@ duration_s = 0.2
       << TuningInfeasibility(r);
   EXPECT_NE(SearchSummary(r).find("the simulation check fails"), std::string::npos)
       << SearchSummary(r);
+  // A run that stops has no oscillation: it is not called a limit cycle.
+  EXPECT_FALSE(r.simulation_check.quantization_limit_cycle);
+  EXPECT_EQ(TuningInfeasibility(r).find("limit cycle"), std::string::npos)
+      << TuningInfeasibility(r);
 }
 
 }  // namespace
