@@ -10,6 +10,7 @@
 #include "cli/commands.h"
 #include "io/atomic_file.h"
 #include "io/scenario_file.h"
+#include "model/signal_names.h"
 #include "report/render.h"
 #include "simulation/scenario_firmware.h"
 #include "study/compare.h"
@@ -60,7 +61,7 @@ int Run(const CompareOptions& o) {
   const auto* own_step = std::get_if<StepShape>(&base.reference.shape());
   const std::string step_label =
       DescribeStep(own_step && base.reference.is_step() ? *own_step : ComparisonStep(base),
-                   base.initial_state.Find("position_m").value_or(0.0));
+                   base.initial_state.Find(signal_name::kPositionM).value_or(0.0));
   bool press_scaled = false;
   PressStrokeFor(base, &press_scaled);
   if (!o.out.empty()) {
@@ -69,13 +70,13 @@ int Run(const CompareOptions& o) {
     Figure press{"compare_press", {{"press stroke: tracking error", "time (s)", "error (mm)", {}}}};
     for (const ComparisonRow& r : rows) {
       PlotSeries a{r.controller, {}, {}}, b{r.controller, {}, {}};
-      const auto t_step = r.step_signals.Column("t_s"),
-                 y_step = r.step_signals.Column("position_m");
+      const auto t_step = r.step_signals.Column(signal_name::kTimeS),
+                 y_step = r.step_signals.Column(signal_name::kPositionM);
       for (std::size_t i = 0; i < t_step.size(); ++i)
         a.x.push_back(t_step[i]), a.y.push_back(y_step[i] * 1e3);
-      const auto t_press = r.press_signals.Column("t_s"),
-                 ref = r.press_signals.Column("reference_m"),
-                 y_press = r.press_signals.Column("position_m");
+      const auto t_press = r.press_signals.Column(signal_name::kTimeS),
+                 ref = r.press_signals.Column(signal_name::kReferenceM),
+                 y_press = r.press_signals.Column(signal_name::kPositionM);
       for (std::size_t i = 0; i < t_press.size(); ++i)
         b.x.push_back(t_press[i]), b.y.push_back((ref[i] - y_press[i]) * 1e3);
       step.plots[0].series.push_back(a);

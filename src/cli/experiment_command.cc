@@ -14,6 +14,7 @@
 #include "io/record_from_signals.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
+#include "model/signal_names.h"
 #include "simulation/components.h"
 #include "simulation/experiment.h"
 #include "simulation/result_warnings.h"
@@ -65,7 +66,7 @@ int Run(ExperimentCliOptions o) {
     for (const std::string& w : ResultWarnings(runs[i].scenario, results[i]))
       std::fprintf(stderr, "hydroservo: warning: experiment %s: %s\n", runs[i].name.c_str(),
                    w.c_str());
-    const auto x = results[i].signals.Column("position_m");
+    const auto x = results[i].signals.Column(signal_name::kPositionM);
     const double drift_m = x.back() - x.front();
     if (o.experiment.hold_kp_v_per_m == 0.0 && std::abs(drift_m) > 0.1 * half_stroke_m)
       std::fprintf(stderr,

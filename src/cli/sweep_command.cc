@@ -21,6 +21,7 @@
 #include "io/scenario_file.h"
 #include "io/sweep_manifest.h"
 #include "io/toml_reader.h"
+#include "model/signal_names.h"
 #include "report/render.h"
 #include "study/sweep.h"
 
@@ -131,7 +132,8 @@ Figure ResponsesFigure(const std::vector<std::string>& keys, const std::vector<S
     PlotSeries s{fmt::format("run {}", row.index), {}, {}};
     for (std::size_t k = 0; k < keys.size(); ++k)
       s.label += fmt::format(" {}={:.4g}", keys[k], row.values[k]);
-    const auto t = row.signals.Column("t_s"), y = row.signals.Column("position_m");
+    const auto t = row.signals.Column(signal_name::kTimeS),
+               y = row.signals.Column(signal_name::kPositionM);
     s.x.assign(t.begin(), t.end());
     for (double v : y) s.y.push_back(v * 1e3);
     family.plots[0].series.push_back(s);

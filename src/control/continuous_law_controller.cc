@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "model/signal_names.h"
+
 namespace hydroservo {
 namespace {
 
@@ -15,12 +17,12 @@ ContinuousLawController::ContinuousLawController(const LawOptions& o, const Plan
     : o_(o),
       paper_plant_(paper_plant),
       integrates_(o.kind == LawKind::kPid && o.ki_v_per_m_s > 0.0),
-      position_(RequireSignal(plant, "position_m", "the controller")),
-      velocity_(RequireSignal(plant, "velocity_m_s", "the controller")),
-      load_pressure_(
-          o.kind == LawKind::kStateFeedback || o.kind == LawKind::kFeedbackLinearization
-              ? RequireSignal(plant, "load_pressure_pa", "controller kind " + ToString(o.kind))
-              : -1) {
+      position_(RequireSignal(plant, signal_name::kPositionM, "the controller")),
+      velocity_(RequireSignal(plant, signal_name::kVelocityMS, "the controller")),
+      load_pressure_(o.kind == LawKind::kStateFeedback || o.kind == LawKind::kFeedbackLinearization
+                         ? RequireSignal(plant, signal_name::kLoadPressurePa,
+                                         "controller kind " + ToString(o.kind))
+                         : -1) {
   if (o.kind == LawKind::kFeedbackLinearization && paper_plant == nullptr)
     throw std::invalid_argument(
         "controller kind feedback_linearization inverts the paper plant's orifice: it needs "

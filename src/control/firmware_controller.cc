@@ -1,5 +1,7 @@
 #include "control/firmware_controller.h"
 
+#include "model/signal_names.h"
+
 namespace hydroservo {
 
 FirmwareController::FirmwareController(const MicrocontrollerLawOptions& o,
@@ -9,7 +11,7 @@ FirmwareController::FirmwareController(const MicrocontrollerLawOptions& o,
       sensor_(sensor, half_stroke_m),
       noise_(sensor.seed),
       firmware_(o, sensor_),
-      position_(RequireSignal(plant, "position_m", "the firmware")) {}
+      position_(RequireSignal(plant, signal_name::kPositionM, "the firmware")) {}
 
 double FirmwareController::Sample(long /*k*/, const ReferenceSample& r, const PlantSignals& y) {
   return firmware_.Sample(r.value, sensor_.MeasureCounts(y(position_), noise_));

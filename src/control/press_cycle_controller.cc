@@ -8,6 +8,7 @@
 #include "control/continuous_pd.h"
 #include "control/microcontroller_pd.h"
 #include "control/option_checks.h"
+#include "model/signal_names.h"
 
 namespace hydroservo {
 namespace {
@@ -79,9 +80,9 @@ PressCycleController::PressCycleController(const PressCycleOptions& o,
       velocity_(o.sample_period_s, o.derivative_filter_time_constant_s),
       delay_(o.delay_samples),
       pwm_step_v_(PwmStepVolts(o.dac_bits, o.output_limit_v)),
-      position_(RequireSignal(plant, "position_m", "controller kind press_cycle")),
-      cap_pressure_(plant.SignalIndex("cap_pressure_pa")),
-      rod_pressure_(plant.SignalIndex("rod_pressure_pa")),
+      position_(RequireSignal(plant, signal_name::kPositionM, "controller kind press_cycle")),
+      cap_pressure_(plant.SignalIndex(signal_name::kCapPressurePa)),
+      rod_pressure_(plant.SignalIndex(signal_name::kRodPressurePa)),
       transfer_fade_(o.ki_v_per_m_s > 0.0 ? 1.0 : std::exp(-o.sample_period_s / kTransferFadeS)) {
   if (cap_pressure_ < 0 || rod_pressure_ < 0)
     throw std::invalid_argument(fmt::format(

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "model/signal_names.h"
+
 namespace hydroservo {
 namespace {
 
@@ -19,11 +21,11 @@ SampledLawController::SampledLawController(const MicrocontrollerLawOptions& o,
       sensor_(sensor, half_stroke_m),
       noise_(sensor.seed),
       law_(o, paper_plant, supply_pressure_pa),
-      position_(RequireSignal(plant, "position_m", "the controller")),
-      load_pressure_(
-          ReadsPressure(o.law.kind)
-              ? RequireSignal(plant, "load_pressure_pa", "controller kind " + ToString(o.law.kind))
-              : -1) {
+      position_(RequireSignal(plant, signal_name::kPositionM, "the controller")),
+      load_pressure_(ReadsPressure(o.law.kind)
+                         ? RequireSignal(plant, signal_name::kLoadPressurePa,
+                                         "controller kind " + ToString(o.law.kind))
+                         : -1) {
   if (o.law.kind == LawKind::kFeedbackLinearization && paper_plant == nullptr)
     throw std::invalid_argument(
         "controller kind feedback_linearization inverts the paper plant's orifice: it needs "

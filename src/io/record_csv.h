@@ -6,6 +6,7 @@
 
 #include "identification/record.h"
 #include "io/csv_table.h"
+#include "model/signal_names.h"
 
 namespace hydroservo {
 
@@ -13,9 +14,9 @@ enum class TimeUnit { kSeconds, kMilliseconds };
 
 /// Which columns hold the record, named as the CSV header writes them (or without their unit).
 struct RecordColumns {
-  std::string time = "t_s";
-  std::string input = "command_v";
-  std::string output = "position_m";
+  std::string time = signal_name::kTimeS;
+  std::string input = signal_name::kCommandV;
+  std::string output = signal_name::kPositionM;
   /// Unset: the unit the time column's header states ("[ms]", "(s)", a "_ms" or "_s" suffix),
   /// seconds when it states none.
   std::optional<TimeUnit> time_unit;

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "model/signal_names.h"
+
 namespace hydroservo {
 namespace {
 
@@ -34,7 +36,7 @@ std::string SignalsToCsv(const SignalLog& signals) {
       // A time on the output grid, k * step, is a decimal one rounding off it: 938 x 0.001 is
       // 0.9380000000000001 in binary. 15 digits print the grid's decimal (0.938) and keep
       // every step down to 1e-9 s over runs shorter than 1e6 s.
-      if (signals.names()[j] == "t_s" && std::isfinite(v)) {
+      if (signals.names()[j] == signal_name::kTimeS && std::isfinite(v)) {
         fmt::format_to(std::back_inserter(out), "{:.15g}{}", v, end);
       } else {
         Put(out, v, end);

@@ -7,6 +7,7 @@
 
 #include "model/autodiff_jacobian.h"
 #include "model/plant_jacobian.h"
+#include "model/signal_names.h"
 
 namespace hydroservo {
 namespace {
@@ -14,13 +15,11 @@ namespace {
 // Tolerances are 1e-6 of the paper plant's scales: half stroke, no-load speed, P_s, x_v,max and
 // w_e x_v,max.
 constexpr StateInfo kStates[] = {
-    {"position_m", "m", 1e-7},
-    {"velocity_m_s", "m/s", 1e-7},
-    {"load_pressure_pa", "Pa", 5.0},
-    {"spool_position_m", "m", 2.4e-10},
-    {"spool_velocity_m_s", "m/s", 2.4e-8},
+    {signal_name::kPositionM, "m", 1e-7},           {signal_name::kVelocityMS, "m/s", 1e-7},
+    {signal_name::kLoadPressurePa, "Pa", 5.0},      {signal_name::kSpoolPositionM, "m", 2.4e-10},
+    {signal_name::kSpoolVelocityMS, "m/s", 2.4e-8},
 };
-constexpr OutputInfo kOutputs[] = {{"load_flow_m3_s", "m^3/s"}};
+constexpr OutputInfo kOutputs[] = {{signal_name::kLoadFlowM3S, "m^3/s"}};
 
 SpoolDynamics Spool(const PlantParameters& p) {
   return {p.max_spool_position_m, p.valve_natural_frequency_rad_s, p.valve_damping_ratio,

@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include "model/plant_jacobian.h"
+#include "model/signal_names.h"
 
 namespace hydroservo {
 namespace {
@@ -113,19 +114,19 @@ bool Near(double a, double b) { return std::abs(a - b) <= kOneSidedShare * std::
 }  // namespace
 
 PlantLinearization LinearizePlant(const Plant& plant, const SteadyMotion& point) {
-  const int position = plant.StateIndex("position_m");
+  const int position = plant.StateIndex(signal_name::kPositionM);
   if (position < 0)
     throw std::invalid_argument(fmt::format("the {} plant has no position_m state", plant.kind()));
   PlantLinearization lin;
   lin.point = point;
   lin.model = ModelAt(plant, point.x, point.command_v, position);
-  if (const int spool = plant.StateIndex("spool_position_m"); spool >= 0) {
+  if (const int spool = plant.StateIndex(signal_name::kSpoolPositionM); spool >= 0) {
     const Sides sides = ProbeSpool(plant, point, position, spool, kKinkProbeStrokeShare);
     const double g_point = std::abs(Response(lin.model, kProbeFrequencyRadS));
     if (!Near(sides.gain_above, sides.gain_below)) {
       const bool uses_above =
           std::abs(g_point - sides.gain_above) < std::abs(g_point - sides.gain_below);
-      const int velocity = plant.StateIndex("velocity_m_s");
+      const int velocity = plant.StateIndex(signal_name::kVelocityMS);
       const double v_m_s = velocity >= 0 ? point.x[static_cast<std::size_t>(velocity)] : 0.0;
       lin.one_sided = fmt::format(
           "the operating point sits on a valve edge (spool at {:.4g} m), where the flow's slope "

@@ -13,6 +13,7 @@
 #include <Eigen/QR>
 
 #include "model/plant_jacobian.h"
+#include "model/signal_names.h"
 
 namespace hydroservo {
 namespace {
@@ -42,8 +43,8 @@ struct Layout {
 Layout MakeLayout(const Plant& plant) {
   Layout l;
   l.n = static_cast<int>(plant.states().size());
-  l.position = plant.StateIndex("position_m");
-  const int velocity = plant.StateIndex("velocity_m_s");
+  l.position = plant.StateIndex(signal_name::kPositionM);
+  const int velocity = plant.StateIndex(signal_name::kVelocityMS);
   if (l.position < 0 || velocity < 0)
     throw std::invalid_argument(fmt::format(
         "the {} plant has no position_m and velocity_m_s states to hold", plant.kind()));
@@ -208,7 +209,7 @@ SteadyMotion FindSteadyMotion(const Plant& plant, const StateVector& guess, doub
         position_m, half_m, half_m, half_m));
   const Layout l = MakeLayout(plant);
   const double ps = plant.ranges().supply_pressure_pa;
-  const int spool = plant.StateIndex("spool_position_m");
+  const int spool = plant.StateIndex(signal_name::kSpoolPositionM);
   // Starts: the guess, then the pressures at half the supply; each with the spool cracked open
   // (a spool at exactly the null of a critical centre closes every edge, where the flows' slope
   // is zero and Newton has no direction) toward the motion, then away from it. A steady state
@@ -226,7 +227,8 @@ SteadyMotion FindSteadyMotion(const Plant& plant, const StateVector& guess, doub
         SteadyMotion start;
         start.x = guess;
         start.x[static_cast<std::size_t>(l.position)] = position_m;
-        start.x[static_cast<std::size_t>(plant.StateIndex("velocity_m_s"))] = velocity_m_s;
+        start.x[static_cast<std::size_t>(plant.StateIndex(signal_name::kVelocityMS))] =
+            velocity_m_s;
         for (int i : l.free) {
           double& xi = start.x[static_cast<std::size_t>(i)];
           if (plant.states()[static_cast<std::size_t>(i)].unit == "Pa" &&

@@ -8,20 +8,21 @@
 #include "model/autodiff_jacobian.h"
 #include "model/plant_jacobian.h"
 #include "model/plausible_values.h"
+#include "model/signal_names.h"
 
 namespace hydroservo {
 namespace {
 
 constexpr std::array<OutputInfo, 9> kOutputs{{
-    {"piston_force_n", "N"},
-    {"external_force_n", "N"},
-    {"load_pressure_pa", "Pa"},
+    {signal_name::kPistonForceN, "N"},
+    {signal_name::kExternalForceN, "N"},
+    {signal_name::kLoadPressurePa, "Pa"},
     {"q_pa_m3_s", "m^3/s"},
     {"q_at_m3_s", "m^3/s"},
     {"q_pb_m3_s", "m^3/s"},
     {"q_bt_m3_s", "m^3/s"},
-    {"friction_force_n", "N"},
-    {"end_stop_force_n", "N"},
+    {signal_name::kFrictionForceN, "N"},
+    {signal_name::kEndStopForceN, "N"},
 }};
 
 // The relative noise level of each state's default absolute tolerance (CVODE's advice, as
@@ -62,12 +63,12 @@ TwoChamberPlant::TwoChamberPlant(const TwoChamberParameters& parameters,
   const double speed_m_s =
       orifice_gain_ * p_.max_spool_position_m * std::sqrt(p_.supply_pressure_pa) / p_.cap_area_m2;
   states_ = {{
-      {"position_m", "m", kToleranceShare * p_.half_stroke_m},
-      {"velocity_m_s", "m/s", kToleranceShare * speed_m_s},
-      {"cap_pressure_pa", "Pa", kToleranceShare * p_.supply_pressure_pa},
-      {"rod_pressure_pa", "Pa", kToleranceShare * p_.supply_pressure_pa},
-      {"spool_position_m", "m", kToleranceShare * p_.max_spool_position_m},
-      {"spool_velocity_m_s", "m/s",
+      {signal_name::kPositionM, "m", kToleranceShare * p_.half_stroke_m},
+      {signal_name::kVelocityMS, "m/s", kToleranceShare * speed_m_s},
+      {signal_name::kCapPressurePa, "Pa", kToleranceShare * p_.supply_pressure_pa},
+      {signal_name::kRodPressurePa, "Pa", kToleranceShare * p_.supply_pressure_pa},
+      {signal_name::kSpoolPositionM, "m", kToleranceShare * p_.max_spool_position_m},
+      {signal_name::kSpoolVelocityMS, "m/s",
        kToleranceShare * p_.valve_natural_frequency_rad_s * p_.max_spool_position_m},
   }};
 }
@@ -158,8 +159,8 @@ void TwoChamberPlant::ValidateInitialState(const StateVector& x) const {
         "initial spool_position_m = {0:g} lies outside the spool's stops [-{1:g}, {1:g}] "
         "m (plant max_spool_position_m)",
         x[kSpoolPosition], p_.max_spool_position_m));
-  const std::pair<int, const char*> chambers[] = {{kCapPressure, "cap_pressure_pa"},
-                                                  {kRodPressure, "rod_pressure_pa"}};
+  const std::pair<int, const char*> chambers[] = {{kCapPressure, signal_name::kCapPressurePa},
+                                                  {kRodPressure, signal_name::kRodPressurePa}};
   // A supply typed in bar makes every sound initial pressure look out of range: say which.
   const std::optional<std::string> slip =
       ImplausibleValue("supply_pressure_pa", p_.supply_pressure_pa, "Pa");
@@ -218,7 +219,7 @@ std::optional<StateProblem> TwoChamberPlant::CheckState(const StateVector& x) co
   const double low_pa = p_.cavitation_pressure_pa - 0.05 * p_.supply_pressure_pa;
   const double high_pa = 2.0 * p_.supply_pressure_pa;
   const std::array<std::pair<int, std::string_view>, 2> chambers{
-      {{kCapPressure, "cap_pressure_pa"}, {kRodPressure, "rod_pressure_pa"}}};
+      {{kCapPressure, signal_name::kCapPressurePa}, {kRodPressure, signal_name::kRodPressurePa}}};
   for (const auto& [slot, name] : chambers) {
     const double pa = x[slot];
     if (pa < low_pa) {

@@ -4,6 +4,8 @@
 #include <charconv>
 #include <cmath>
 
+#include "model/signal_names.h"
+
 namespace hydroservo {
 namespace {
 
@@ -34,14 +36,15 @@ std::vector<double> Scaled(std::vector<double> v, double k) {
 }
 
 Figure TimeResponses(const CsvTable& t, const std::string& name) {
-  const std::vector<double> time = Values(t, "t_s");
+  const std::vector<double> time = Values(t, signal_name::kTimeS);
   const auto plot = [&](const std::string& title, const std::string& y_label,
                         std::vector<PlotSeries> series) {
     return Plot{title, "time (s)", y_label, std::move(series), false};
   };
-  std::vector<PlotSeries> position{{"position", time, Scaled(Values(t, "position_m"), 1e3)}};
-  if (Has(t, "reference_m")) {
-    const std::vector<double> r = Scaled(Values(t, "reference_m"), 1e3);
+  std::vector<PlotSeries> position{
+      {"position", time, Scaled(Values(t, signal_name::kPositionM), 1e3)}};
+  if (Has(t, signal_name::kReferenceM)) {
+    const std::vector<double> r = Scaled(Values(t, signal_name::kReferenceM), 1e3);
     if (std::any_of(r.begin(), r.end(), [](double v) { return std::isfinite(v); }))
       position.insert(position.begin(), {"reference", time, r, false, LineDash::kDashed});
   }
@@ -51,11 +54,11 @@ Figure TimeResponses(const CsvTable& t, const std::string& name) {
     const char* title;
     const char* label;
     double scale;
-  } others[] = {{"velocity_m_s", "velocity", "velocity (m/s)", 1.0},
-                {"load_pressure_pa", "load pressure", "P_{L} (MPa)", 1e-6},
-                {"spool_position_m", "spool position", "x_{v} (mm)", 1e3},
-                {"command_v", "valve command", "u (V)", 1.0},
-                {"load_flow_m3_s", "load flow", "Q_{L} (l/min)", 6e4}};
+  } others[] = {{signal_name::kVelocityMS, "velocity", "velocity (m/s)", 1.0},
+                {signal_name::kLoadPressurePa, "load pressure", "P_{L} (MPa)", 1e-6},
+                {signal_name::kSpoolPositionM, "spool position", "x_{v} (mm)", 1e3},
+                {signal_name::kCommandV, "valve command", "u (V)", 1.0},
+                {signal_name::kLoadFlowM3S, "load flow", "Q_{L} (l/min)", 6e4}};
   for (const auto& o : others)
     if (Has(t, o.column))
       f.plots.push_back(
@@ -66,10 +69,10 @@ Figure TimeResponses(const CsvTable& t, const std::string& name) {
     const char* title;
     const char* label;
     double scale;
-  } pairs[] = {{"piston_force_n", "piston, A_{1} P_{1} - A_{2} P_{2}", "external_force_n",
-                "external", "forces", "F (kN)", 1e-3},
-               {"cap_pressure_pa", "cap chamber", "rod_pressure_pa", "rod chamber",
-                "chamber pressures", "P (MPa)", 1e-6}};
+  } pairs[] = {{signal_name::kPistonForceN, "piston, A_{1} P_{1} - A_{2} P_{2}",
+                signal_name::kExternalForceN, "external", "forces", "F (kN)", 1e-3},
+               {signal_name::kCapPressurePa, "cap chamber", signal_name::kRodPressurePa,
+                "rod chamber", "chamber pressures", "P (MPa)", 1e-6}};
   for (const auto& o : pairs)  // each right below the position: pressures, then forces
     if (Has(t, o.first) && Has(t, o.second))
       f.plots.insert(f.plots.begin() + 1,
@@ -103,7 +106,8 @@ Figure BodeFromTable(const CsvTable& t, const std::string& name) {
 }  // namespace
 
 std::optional<Figure> FigureForTable(const CsvTable& table, const std::string& name) {
-  if (Has(table, "t_s") && Has(table, "position_m")) return TimeResponses(table, name);
+  if (Has(table, signal_name::kTimeS) && Has(table, signal_name::kPositionM))
+    return TimeResponses(table, name);
   if (Has(table, "frequency_rad_s")) return BodeFromTable(table, name);
   return std::nullopt;
 }

@@ -15,6 +15,7 @@
 #include "linear/time_response.h"
 #include "model/derived.h"
 #include "model/linearize.h"
+#include "model/signal_names.h"
 #include "sensors/potentiometer.h"
 #include "simulation/experiment.h"
 #include "simulation/metrics.h"
@@ -55,7 +56,7 @@ PlotSeries Difference(const std::string& label, const PlotSeries& a, const PlotS
 PlotSeries FromLog(const std::string& label, const SignalLog& log, std::string_view signal,
                    double scale = 1.0) {
   PlotSeries s{label, {}, {}};
-  const auto t = log.Column("t_s"), y = log.Column(signal);
+  const auto t = log.Column(signal_name::kTimeS), y = log.Column(signal);
   s.x.assign(t.begin(), t.end());
   for (double v : y) s.y.push_back(v * scale);
   return s;
@@ -212,10 +213,11 @@ void ClosedLoop(Reproduction& out) {
   // The microcontroller's curve lies within a millimetre of the continuous one, and the sampled
   // eq. 11 within a fraction of one of eq. 11: each pair is a solid line under a dashed one, and
   // the plot below draws what separates them.
-  pos.series.push_back(FromLog("reference", mcu_log, "reference_m", 1e3));
+  pos.series.push_back(FromLog("reference", mcu_log, signal_name::kReferenceM, 1e3));
   pos.series.back().dash = LineDash::kDotted;
-  pos.series.push_back(FromLog("nonlinear, microcontroller 1 kHz", mcu_log, "position_m", 1e3));
-  pos.series.push_back(FromLog("nonlinear, continuous PD", cont_log, "position_m", 1e3));
+  pos.series.push_back(
+      FromLog("nonlinear, microcontroller 1 kHz", mcu_log, signal_name::kPositionM, 1e3));
+  pos.series.push_back(FromLog("nonlinear, continuous PD", cont_log, signal_name::kPositionM, 1e3));
   pos.series.back().dash = LineDash::kDashed;
   PlotSeries linear{"linear eq. 11", lin.t_s, {}};
   for (double y : lin.y) linear.y.push_back(39.0 * y);
@@ -225,8 +227,9 @@ void ClosedLoop(Reproduction& out) {
   linear_d.dash = LineDash::kDashed;
   pos.series.push_back(linear_d);
   Plot vel{"velocity (paper Figs. 21-22)", "time (s)", "velocity (m/s)", {}};
-  vel.series.push_back(FromLog("nonlinear, microcontroller 1 kHz", mcu_log, "velocity_m_s"));
-  vel.series.push_back(FromLog("nonlinear, continuous PD", cont_log, "velocity_m_s"));
+  vel.series.push_back(
+      FromLog("nonlinear, microcontroller 1 kHz", mcu_log, signal_name::kVelocityMS));
+  vel.series.push_back(FromLog("nonlinear, continuous PD", cont_log, signal_name::kVelocityMS));
   vel.series.back().dash = LineDash::kDashed;
   PlotSeries linear_v{"linear eq. 11", lin_v.t_s, {}};
   for (double v : lin_v.y) linear_v.y.push_back(0.039 * v);
@@ -251,17 +254,19 @@ void ClosedLoop(Reproduction& out) {
   Plot pl{"load pressure",
           "time (s)",
           "P_{L} (MPa)",
-          {FromLog("microcontroller", mcu_log, "load_pressure_pa", 1e-6)}};
+          {FromLog("microcontroller", mcu_log, signal_name::kLoadPressurePa, 1e-6)}};
   Plot sp{"spool position",
           "time (s)",
           "x_{v} (mm)",
-          {FromLog("microcontroller", mcu_log, "spool_position_m", 1e3)}};
-  Plot cmd{
-      "valve command", "time (s)", "u (V)", {FromLog("microcontroller", mcu_log, "command_v")}};
+          {FromLog("microcontroller", mcu_log, signal_name::kSpoolPositionM, 1e3)}};
+  Plot cmd{"valve command",
+           "time (s)",
+           "u (V)",
+           {FromLog("microcontroller", mcu_log, signal_name::kCommandV)}};
   Plot flow{"load flow",
             "time (s)",
             "Q_{L} (l/min)",
-            {FromLog("microcontroller", mcu_log, "load_flow_m3_s", 6e4)}};
+            {FromLog("microcontroller", mcu_log, signal_name::kLoadFlowM3S, 6e4)}};
   signals.plots = {pl, sp, cmd, flow};
   out.figures.push_back(signals);
   out.figure_section.push_back(static_cast<int>(out.sections.size()) - 1);
@@ -408,8 +413,8 @@ void ParameterEffects(Reproduction& out) {
       std::get<PlantParameters>(s.plant).*st.member = v;
       const SignalLog log = Simulate(s).signals;
       const RunMetrics m = ComputeMetrics(log, s.reference, true);
-      p.series.push_back(
-          FromLog(fmt::format("{} = {:g} {}", st.label, v, st.unit), log, "position_m", 1e3));
+      p.series.push_back(FromLog(fmt::format("{} = {:g} {}", st.label, v, st.unit), log,
+                                 signal_name::kPositionM, 1e3));
       table.rows.push_back({PlainText(st.label), PlainText(fmt::format("{:g} {}", v, st.unit)),
                             m.rise_time_s ? G(*m.rise_time_s) : "-",
                             m.overshoot_percent ? G(*m.overshoot_percent, 3) : "-",

@@ -5,12 +5,14 @@
 
 #include <fmt/format.h>
 
+#include "model/signal_names.h"
+
 namespace hydroservo {
 
 std::vector<EndStopContact> EndStopContacts(const SignalLog& signals, double half_stroke_m) {
-  const auto t = signals.Column("t_s");
-  const auto x = signals.Column("position_m");
-  const auto v = signals.Column("velocity_m_s");
+  const auto t = signals.Column(signal_name::kTimeS);
+  const auto x = signals.Column(signal_name::kPositionM);
+  const auto v = signals.Column(signal_name::kVelocityMS);
   std::vector<EndStopContact> contacts;
   for (std::size_t i = 0; i < t.size(); ++i) {
     const double over_m = std::abs(x[i]) - half_stroke_m;

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "model/signal_names.h"
+
 namespace hydroservo {
 namespace {
 
@@ -14,9 +16,9 @@ namespace {
 constexpr double kCycleLagShare = 0.1;
 
 std::optional<DwellMetrics> Dwell(const SignalLog& signals, const DwellWindow& w) {
-  const auto t = signals.Column("t_s");
-  const auto piston = signals.Column("piston_force_n");
-  const auto external = signals.Column("external_force_n");
+  const auto t = signals.Column(signal_name::kTimeS);
+  const auto piston = signals.Column(signal_name::kPistonForceN);
+  const auto external = signals.Column(signal_name::kExternalForceN);
   std::size_t start = 0;
   while (start < t.size() && !(std::abs(piston[start] - w.force_n) <= w.band_n)) ++start;
   if (start == t.size()) return std::nullopt;
@@ -49,8 +51,8 @@ const char* ToString(PressOutcome o) {
 }
 
 PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
-  const auto t = signals.Column("t_s");
-  const auto f = signals.Column("external_force_n");
+  const auto t = signals.Column(signal_name::kTimeS);
+  const auto f = signals.Column(signal_name::kExternalForceN);
   const auto error_n = [&](std::size_t i) { return f[i] - w.force_n; };
   const auto in_band = [&](std::size_t i) { return std::abs(error_n(i)) <= w.band_n; };
   // A force that jumps across the whole band between two instants has reached the setpoint too.
@@ -92,7 +94,7 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
   // tenth of the dwell late, was held for the dwell the cycle ran (a press with 400 N of seal
   // friction read not_held, 0.492 s in the band of 0.5 s, 21 ms late).
   const std::optional<DwellMetrics> cycle =
-      signals.Has("piston_force_n") ? Dwell(signals, w) : std::nullopt;
+      signals.Has(signal_name::kPistonForceN) ? Dwell(signals, w) : std::nullopt;
   const double cycle_end_s = cycle ? cycle->start_s + w.dwell_s : nan;
   // Stretches in the band: held when one spans dwell_s (to within an output step where the
   // band's edges fall between instants), counted from its own entry, or reaches the cycle's end.
@@ -159,12 +161,12 @@ std::optional<DwellWindow> PressDwell(const Scenario& s) {
 
 std::optional<ForceMetrics> ComputeForceMetrics(const SignalLog& signals,
                                                 const std::optional<DwellWindow>& dwell) {
-  if (!signals.Has("cap_pressure_pa") || !signals.Has("rod_pressure_pa") ||
-      !signals.Has("piston_force_n") || signals.empty())
+  if (!signals.Has(signal_name::kCapPressurePa) || !signals.Has(signal_name::kRodPressurePa) ||
+      !signals.Has(signal_name::kPistonForceN) || signals.empty())
     return std::nullopt;
-  const auto cap = signals.Column("cap_pressure_pa");
-  const auto rod = signals.Column("rod_pressure_pa");
-  const auto piston = signals.Column("piston_force_n");
+  const auto cap = signals.Column(signal_name::kCapPressurePa);
+  const auto rod = signals.Column(signal_name::kRodPressurePa);
+  const auto piston = signals.Column(signal_name::kPistonForceN);
   ForceMetrics m{*std::max_element(cap.begin(), cap.end()),
                  *std::max_element(rod.begin(), rod.end()),
                  std::min(*std::min_element(cap.begin(), cap.end()),
@@ -174,7 +176,7 @@ std::optional<ForceMetrics> ComputeForceMetrics(const SignalLog& signals,
                  std::nullopt};
   for (double f : piston)
     m.max_abs_piston_force_n = std::max(m.max_abs_piston_force_n, std::abs(f));
-  if (dwell && signals.Has("external_force_n")) {
+  if (dwell && signals.Has(signal_name::kExternalForceN)) {
     m.dwell = Dwell(signals, *dwell);
     m.press = JudgePress(signals, *dwell);
   }

@@ -6,6 +6,8 @@
 #include <span>
 #include <vector>
 
+#include "model/signal_names.h"
+
 namespace hydroservo {
 namespace {
 
@@ -141,7 +143,7 @@ void AddStepMetrics(const Trace& s, const Reference& reference, const StepMetric
 
 std::optional<SustainedOscillation> FinalOscillation(const SignalLog& log, double after_s,
                                                      double floor_m) {
-  const Trace s{log.Column("t_s"), log.Column("position_m")};
+  const Trace s{log.Column(signal_name::kTimeS), log.Column(signal_name::kPositionM)};
   const auto first = std::lower_bound(s.t.begin(), s.t.end(), after_s);
   const std::size_t begin = static_cast<std::size_t>(first - s.t.begin());
   return FindOscillation(s, s.size() - (s.size() - begin) / 2, s.size(), floor_m);
@@ -157,11 +159,11 @@ std::string StepVerdict(const RunMetrics& m, bool step) {
 RunMetrics ComputeMetrics(const SignalLog& log, const Reference& reference, bool closed_loop,
                           const StepMetricOptions& options) {
   RunMetrics m;
-  const Trace s{log.Column("t_s"), log.Column("position_m")};
-  const auto velocity = log.Column("velocity_m_s");
-  const auto r = log.Column("reference_m");
+  const Trace s{log.Column(signal_name::kTimeS), log.Column(signal_name::kPositionM)};
+  const auto velocity = log.Column(signal_name::kVelocityMS);
+  const auto r = log.Column(signal_name::kReferenceM);
   // A plant without a load pressure (none yet) has no peak of it.
-  const bool has_pressure = log.Has("load_pressure_pa");
+  const bool has_pressure = log.Has(signal_name::kLoadPressurePa);
   double sum_sq = 0.0, worst = 0.0;
   for (std::size_t i = 0; i < s.size(); ++i) {
     m.peak_speed_m_s = std::max(m.peak_speed_m_s, std::abs(velocity[i]));
@@ -170,7 +172,7 @@ RunMetrics ComputeMetrics(const SignalLog& log, const Reference& reference, bool
     worst = std::max(worst, std::abs(e));
   }
   if (has_pressure)
-    for (double p : log.Column("load_pressure_pa"))
+    for (double p : log.Column(signal_name::kLoadPressurePa))
       m.max_abs_load_pressure_pa = std::max(m.max_abs_load_pressure_pa, std::abs(p));
   m.final_position_m = s.y.back();
   // Peaks and crossings read off a grid coarser than the motion are the grid's, not the run's.

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "model/signal_names.h"
 #include "simulation/command_law.h"
 #include "simulation/components.h"
 #include "simulation/plant_integrator.h"
@@ -62,9 +63,9 @@ class ContinuousAdapter final : public ContinuousCommand {
 };
 
 std::vector<std::string> ColumnNames(const Plant& plant) {
-  std::vector<std::string> names{"t_s", "reference_m"};
+  std::vector<std::string> names{signal_name::kTimeS, signal_name::kReferenceM};
   for (const StateInfo& s : plant.states()) names.emplace_back(s.name);
-  names.emplace_back("command_v");
+  names.emplace_back(signal_name::kCommandV);
   for (const OutputInfo& o : plant.outputs()) names.emplace_back(o.name);
   return names;
 }

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "model/plant_jacobian.h"
+#include "model/signal_names.h"
 #include "model/spool_valve.h"
 
 namespace hydroservo {
@@ -103,7 +104,7 @@ SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const Stat
   // At rest, friction's steep slope at v = 0 damps the hydraulic mode; in motion it may ring.
   // One more probe, for the BDF note alone (auto's indices stay the rest probes'): the piston
   // crossing half its stroke in a second.
-  if (const int velocity = plant.StateIndex("velocity_m_s");
+  if (const int velocity = plant.StateIndex(signal_name::kVelocityMS);
       requested == SolverMethod::kBdf && velocity >= 0) {
     const double probe_speed_m_s = plant.ranges().half_stroke_m / 1.0;
     StateVector moving = x0;

@@ -8,6 +8,7 @@
 
 #include "io/metrics_json.h"
 #include "model/overloaded.h"
+#include "model/signal_names.h"
 #include "simulation/components.h"
 #include "study/loop_models.h"
 
@@ -46,7 +47,7 @@ DirectionalVelocityGains TwoChamberVelocityGains(const Scenario& base) {
     throw std::invalid_argument(
         "the directional velocity gains are the two-chamber plant's; the paper's plant has one "
         "K_v (model/linearize.h)");
-  const double x_m = base.initial_state.Find("position_m").value_or(0.0);
+  const double x_m = base.initial_state.Find(signal_name::kPositionM).value_or(0.0);
   const std::vector<LoopModel> models = PositionLoopModels(base, {x_m});
   return {VelocityGain(models.at(0).plant), VelocityGain(models.at(1).plant)};
 }
@@ -120,7 +121,7 @@ PressStrokeShape PressStrokeFor(const Scenario& base, bool* scaled) {
 }
 
 StepShape ComparisonStep(const Scenario& base) {
-  const double start_m = base.initial_state.Find("position_m").value_or(0.0);
+  const double start_m = base.initial_state.Find(signal_name::kPositionM).value_or(0.0);
   // Toward the farther end: a piston that starts at the outer end steps inward.
   const double direction = start_m > 0.0 ? -1.0 : 1.0;
   const double step_m = std::min(0.039, 0.5 * (HalfStroke(base) + std::abs(start_m)));
@@ -176,10 +177,10 @@ Scenario PressStrokeRun(const Scenario& base) {
   const PressStrokeShape shape = PressStrokeFor(base);
   press.reference = Reference::PressStroke(shape);
   press.initial_state = {};
-  press.initial_state.Set("position_m", shape.start);
+  press.initial_state.Set(signal_name::kPositionM, shape.start);
   // The two-chamber plant starts from the base's chamber pressures (a balanced piston), not
   // from both chambers at tank pressure.
-  for (const char* name : {"cap_pressure_pa", "rod_pressure_pa"})
+  for (const char* name : {signal_name::kCapPressurePa, signal_name::kRodPressurePa})
     if (const auto p = base.initial_state.Find(name)) press.initial_state.Set(name, *p);
   press.duration_s = press.reference.breakpoints_s().back() + 0.5;
   return press;
@@ -208,7 +209,7 @@ std::vector<ComparisonRow> CompareControllers(const Scenario& base,
     row.step_verdict = StepVerdict(row.step, true);
     row.press = ComputeMetrics(row.press_signals, press.reference, true);
     double sum_sq = 0.0;
-    for (double u : row.press_signals.Column("command_v")) sum_sq += u * u;
+    for (double u : row.press_signals.Column(signal_name::kCommandV)) sum_sq += u * u;
     row.control_effort_v = std::sqrt(sum_sq / static_cast<double>(row.press_signals.size()));
     rows.push_back(std::move(row));
   }

@@ -9,6 +9,7 @@
 #include "model/derived.h"
 #include "model/linearize.h"
 #include "model/plant_linearization.h"
+#include "model/signal_names.h"
 #include "model/two_chamber_derived.h"
 #include "simulation/components.h"
 
@@ -98,8 +99,10 @@ std::vector<LoopModel> ForceLoopModels(const Scenario& s) {
   const double x_m = PressPositionM(s);
   const TwoChamberParameters& p = std::get<TwoChamberOptions>(s.plant).parameters;
   const std::unique_ptr<Plant> plant = MakePlant(s);
-  const int v = plant->StateIndex("velocity_m_s"), p1 = plant->StateIndex("cap_pressure_pa"),
-            p2 = plant->StateIndex("rod_pressure_pa"), x = plant->StateIndex("position_m");
+  const int v = plant->StateIndex(signal_name::kVelocityMS),
+            p1 = plant->StateIndex(signal_name::kCapPressurePa),
+            p2 = plant->StateIndex(signal_name::kRodPressurePa),
+            x = plant->StateIndex(signal_name::kPositionM);
   std::vector<LoopModel> models;
   for (const Direction& d : Directions(p, "pressing on", "easing off")) {
     const PlantLinearization lin = LinearizeAt(s, *plant, x_m, d.velocity_m_s);

@@ -13,6 +13,7 @@
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
 #include "model/overloaded.h"
+#include "model/signal_names.h"
 #include "simulation/components.h"
 #include "simulation/controller_descriptors.h"
 #include "simulation/metrics.h"
@@ -30,7 +31,8 @@ constexpr double kLogRange = 3.0;
 constexpr double kForceIntegralPerS = 10.0;
 
 double PositionItae(const SignalLog& log) {
-  const auto t = log.Column("t_s"), r = log.Column("reference_m"), y = log.Column("position_m");
+  const auto t = log.Column(signal_name::kTimeS), r = log.Column(signal_name::kReferenceM),
+             y = log.Column(signal_name::kPositionM);
   double sum = 0.0;
   for (std::size_t i = 1; i < t.size(); ++i)
     sum += t[i] * std::abs(r[i] - y[i]) * (t[i] - t[i - 1]);
@@ -44,7 +46,8 @@ struct ForceWindow {
 };
 
 std::optional<double> ContactTime(const SignalLog& log, const ForceWindow& w) {
-  const auto t = log.Column("t_s"), f = log.Column("piston_force_n"), x = log.Column("position_m");
+  const auto t = log.Column(signal_name::kTimeS), f = log.Column(signal_name::kPistonForceN),
+             x = log.Column(signal_name::kPositionM);
   for (std::size_t i = 0; i < t.size(); ++i)
     if (f[i] >= w.contact_force_n || x[i] >= w.press_position_m) return t[i];
   return std::nullopt;
@@ -54,7 +57,7 @@ std::optional<double> ContactTime(const SignalLog& log, const ForceWindow& w) {
 double ForceItae(const SignalLog& log, const ForceWindow& w) {
   const std::optional<double> contact = ContactTime(log, w);
   if (!contact) return std::numeric_limits<double>::infinity();
-  const auto t = log.Column("t_s"), f = log.Column("piston_force_n");
+  const auto t = log.Column(signal_name::kTimeS), f = log.Column(signal_name::kPistonForceN);
   double sum = 0.0;
   for (std::size_t i = 1; i < t.size(); ++i)
     if (t[i] > *contact && t[i] <= *contact + w.window_s)
@@ -276,7 +279,7 @@ struct Problem {
       s.duration_s += 1.0;
       // From the piston's start: a step at t = 0 has its final value only in the range.
       const ValueRange span = s.reference.Range(s.duration_s);
-      const double start_m = s.initial_state.Find("position_m").value_or(0.0);
+      const double start_m = s.initial_state.Find(signal_name::kPositionM).value_or(0.0);
       const double travel_m = std::max(span.high, start_m) - std::min(span.low, start_m);
       const CheckFinding::Run which =
           run == &step_run ? CheckFinding::Run::kStep : CheckFinding::Run::kPressStroke;
@@ -374,7 +377,7 @@ double FirmwareUpper(const Problem& p, std::size_t index) {
 // the travel both runs span (the press stroke's too): a two-chamber press's oil column is softest
 // at mid-stroke, which a model at the step's ends alone misses.
 std::vector<double> OperatingPositions(const Scenario& step_run, const Scenario& press_run) {
-  const double start_m = step_run.initial_state.Find("position_m").value_or(0.0);
+  const double start_m = step_run.initial_state.Find(signal_name::kPositionM).value_or(0.0);
   std::vector<double> positions{start_m};
   if (const auto* s = std::get_if<StepShape>(&step_run.reference.shape()); s && s->final != start_m)
     positions.push_back(s->final);
@@ -459,7 +462,7 @@ void SetUpForce(Problem& p, const Scenario& base, const TuningOptions& o) {
         "--loop force: the starting press never touches the workpiece within the run's {:g} s "
         "(the piston force stays below contact_force_n = {:g} N)",
         base.duration_s, start.contact_force_n));
-  const auto t = log.Column("t_s"), f = log.Column("piston_force_n");
+  const auto t = log.Column(signal_name::kTimeS), f = log.Column(signal_name::kPistonForceN);
   double end_s = t.back();
   for (std::size_t i = 0; i < t.size(); ++i)
     if (t[i] >= *contact && std::abs(f[i] - start.press_force_n) <= start.dwell_band_n) {
