@@ -29,7 +29,7 @@ std::string_view TerminationStatusName(TerminationStatus status) {
     case TerminationStatus::kOutOfBounds:
       return "out_of_bounds";
     case TerminationStatus::kStepCollapse:
-      return "step_size_collapse";
+      return "step_collapse";
     case TerminationStatus::kTooMuchWork:
       return "too_much_work";
     case TerminationStatus::kSolverFailure:

@@ -3,7 +3,6 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
-#include <utility>
 
 #include "model/plant.h"
 
@@ -39,24 +38,12 @@ class SimulationError : public std::runtime_error {
   void AddNote(std::string_view note) {
     message_.append(message_.ends_with('.') ? " " : ". ").append(note);
   }
-  /// The method that ran ("dopri5", "dopri5+spool", ...) and its work up to the stop, once the
-  /// simulator has named them.
-  const std::string& solver() const { return solver_; }
-  long steps() const { return steps_; }
-  long rhs_evaluations() const { return rhs_evaluations_; }
-  void set_work(std::string solver, long steps, long rhs_evaluations) {
-    solver_ = std::move(solver);
-    steps_ = steps;
-    rhs_evaluations_ = rhs_evaluations;
-  }
 
  private:
   TerminationStatus status_;
   std::string message_;
   double time_s_;
   StateVector state_;
-  std::string solver_;
-  long steps_ = 0, rhs_evaluations_ = 0;
 };
 
 }  // namespace hydroservo

@@ -233,9 +233,6 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
       result.end_time_s = s.duration_s;
     } catch (SimulationError& e) {
       NameTheInputJump(s, *setup.setpoint, period_s, e);
-      // A sweep's table names the method of a failed run too: where it helps most.
-      e.set_work(SolverName(solver.method, solver.spool_in_closed_form),
-                 integrator.counters().steps, integrator.counters().rhs_evaluations);
       if (!options.return_stopped_run) throw;
       stop(e.status(), e.what(), e.time_s(), e.state(), integrator.mode());
     } catch (const PollStopped& e) {

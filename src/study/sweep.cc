@@ -172,6 +172,7 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     row.solver = SolverName(r.counters.method, r.counters.spool_in_closed_form);
     if (!r.completed()) {
       row.error = r.message;
+      if (keep_signals) row.signals = std::move(r.signals);  // the log up to the stop
       return row;
     }
     row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());

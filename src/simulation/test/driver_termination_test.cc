@@ -3,7 +3,6 @@
 
 #include <array>
 #include <cmath>
-#include <optional>
 
 #include <gtest/gtest.h>
 
@@ -13,13 +12,9 @@
 namespace hydroservo {
 namespace {
 
-std::optional<SimulationError> StopOf(const Scenario& s) {
-  try {
-    Simulate(s, {.record_signals = false});
-  } catch (const SimulationError& e) {
-    return e;
-  }
-  return std::nullopt;
+// The run as a sweep sees it: a stop is a result, with the work up to it.
+SimulationResult StopOf(const Scenario& s) {
+  return Simulate(s, {.record_signals = false, .return_stopped_run = true});
 }
 
 TEST(DriverTermination, EveryStepperStopsAtTheFirstStepPastMaxSteps) {
@@ -28,11 +23,10 @@ TEST(DriverTermination, EveryStepperStopsAtTheFirstStepPastMaxSteps) {
     Scenario s = DefaultScenario();
     s.solver.method = method;
     s.solver.max_steps = 100;
-    const std::optional<SimulationError> e = StopOf(s);
-    ASSERT_TRUE(e.has_value()) << ToString(method);
-    EXPECT_EQ(e->status(), TerminationStatus::kTooMuchWork) << ToString(method);
-    EXPECT_EQ(e->solver(), ToString(method));
-    EXPECT_EQ(e->steps(), 101) << ToString(method);
+    const SimulationResult r = StopOf(s);
+    EXPECT_EQ(r.status, TerminationStatus::kTooMuchWork) << ToString(method);
+    EXPECT_EQ(r.counters.method, method);
+    EXPECT_EQ(r.counters.steps, 101) << ToString(method);
   }
 }
 
@@ -42,9 +36,9 @@ TEST(DriverTermination, Rk4StopsWhereItsFixedStepsSayTheStepPastTheLimitStarts) 
   s.solver.method = SolverMethod::kRk4;
   s.solver.fixed_step_s = 1e-5;
   s.solver.max_steps = 100;
-  const std::optional<SimulationError> e = StopOf(s);
-  ASSERT_TRUE(e.has_value());
-  EXPECT_NEAR(e->time_s(), 1e-3, 1e-15);
+  const SimulationResult r = StopOf(s);
+  ASSERT_EQ(r.status, TerminationStatus::kTooMuchWork);
+  EXPECT_NEAR(r.end_time_s, 1e-3, 1e-15);
 }
 
 }  // namespace

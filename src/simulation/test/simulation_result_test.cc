@@ -84,6 +84,8 @@ TEST(SimulationResult, TheWorkLimitAndTheStepCollapseAreTheirOwnStatus) {
   const SimulationResult c = Simulate(collapse, kReturnStop);
   EXPECT_EQ(c.status, TerminationStatus::kStepCollapse);
   EXPECT_NE(c.message.find("the step size collapsed"), std::string::npos);
+  // The spelling README, sweep.csv and Python document.
+  EXPECT_EQ(TerminationStatusName(c.status), "step_collapse");
 }
 
 TEST(SimulationResult, APollThatThrowsStopsTheRunByTheUser) {

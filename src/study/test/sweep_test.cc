@@ -132,9 +132,14 @@ TEST(Sweep, EachRowRecordsWhyItsRunEnded) {
   const toml::table base = ParseToml("[simulation]\nduration_s = 0.05\n", "s.toml");
   SweepOptions o;
   o.grid = {{"solver.max_steps", {20.0, 100000.0}}};
+  o.keep_signals_of_first = 2;
   const std::vector<SweepRow> rows = Rows(base, o);
   ASSERT_EQ(rows.size(), 2u);
   ASSERT_TRUE(rows[0].status && rows[1].status);
+  // The stopped run keeps its log up to the stop; the whole run's reaches the duration.
+  ASSERT_FALSE(rows[0].signals.empty());
+  EXPECT_LT(rows[0].signals.Column("t_s").back(), 0.05 - 1e-9);
+  EXPECT_NEAR(rows[1].signals.Column("t_s").back(), 0.05, 1e-12);
   EXPECT_EQ(*rows[0].status, TerminationStatus::kTooMuchWork);
   EXPECT_EQ(*rows[1].status, TerminationStatus::kCompleted);
   // sweep.csv's stop column, just before the error: the status of a run that stopped only.
