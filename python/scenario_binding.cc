@@ -13,7 +13,7 @@
 #include "io/scenario_file.h"
 #include "io/scenario_override.h"
 #include "py_scenario.h"
-#include "simulation/controller_keys.h"
+#include "simulation/controller_descriptors.h"
 
 namespace hydroservo::python {
 namespace {

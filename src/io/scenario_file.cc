@@ -14,7 +14,7 @@
 #include "mcu/avr_target.h"
 #include "model/overloaded.h"
 #include "simulation/components.h"
-#include "simulation/controller_keys.h"
+#include "simulation/controller_descriptors.h"
 
 namespace hydroservo {
 namespace {
@@ -264,9 +264,75 @@ void ReadFirmwareTarget(TomlTableReader& t, bool firmware, double sample_period_
                        sample_period_s, cycles, info.clock_hz * 1e-6));
 }
 
-ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* paper,
-                                 const PlantRanges& ranges, const PotentiometerOptions& sensor,
-                                 const std::string& file) {
+// What a kind's reader checks its keys against.
+struct ControllerReadContext {
+  const PlantParameters* paper;  ///< null for another plant kind
+  const PlantRanges& ranges;
+  const PotentiometerOptions& sensor;
+  const std::string& file;
+};
+
+// A kind of key tables alone: each read by its rule, the kind's default otherwise. A kind with a
+// name key (anti_windup, target) or a check across keys has its own ReadKind below.
+template <class O>
+O ReadKind(TomlTableReader& t, O o, const ControllerReadContext&) {
+  DescriptorOf<O>::ForEachKey(o, [&t](const auto& keys, auto& part) { ReadKeys(t, keys, part); });
+  return o;
+}
+
+PressCycleOptions ReadKind(TomlTableReader& t, const PressCycleOptions&,
+                           const ControllerReadContext& c) {
+  return ReadPressCycle(t, c.ranges.half_stroke_m);
+}
+
+MicrocontrollerLawOptions ReadKind(TomlTableReader& t, const MicrocontrollerLawOptions& named,
+                                   const ControllerReadContext& c) {
+  MicrocontrollerLawOptions o;
+  o.law = ReadLaw(t, named.law.kind, c.paper);
+  ReadSampleTiming(t, o);
+  ReadKeys(t, MicrocontrollerLawKeys(), o);
+  ReadKeys(t, FirmwareKeys<MicrocontrollerLawOptions>(), o);
+  // What the firmware cannot run is refused at the key to change, or at firmware = true
+  // when the value is the reader's design (the PID's velocity feedforward).
+  if (const auto obstacle = o.firmware ? FindFirmwareObstacle(o) : std::nullopt) {
+    if (t.Has(obstacle->key)) t.Fail(obstacle->key, obstacle->Message(false));
+    t.Fail("firmware", "= true, but " + obstacle->Message(true));
+  }
+  ReadFirmwareTarget(t, o.firmware, o.sample_period_s, c.sensor, c.file, o.firmware_target,
+                     o.firmware_elf);
+  try {
+    o.Validate();
+  } catch (const std::invalid_argument& e) {
+    t.Fail("kind", e.what());
+  }
+  CheckFirmwareGains(t, o, c.sensor, c.ranges.half_stroke_m);
+  return o;
+}
+
+ContinuousLawOptions ReadKind(TomlTableReader& t, const ContinuousLawOptions& named,
+                              const ControllerReadContext& c) {
+  ContinuousLawOptions o{ReadLaw(t, named.law.kind, c.paper)};
+  try {
+    o.Validate();
+  } catch (const std::invalid_argument& e) {
+    t.Fail("kind", e.what());
+  }
+  return o;
+}
+
+MicrocontrollerPdOptions ReadKind(TomlTableReader& t, const MicrocontrollerPdOptions&,
+                                  const ControllerReadContext& c) {
+  MicrocontrollerPdOptions o;
+  ReadKeys(t, PdKeys<MicrocontrollerPdOptions>(), o);
+  ReadSampleTiming(t, o);
+  ReadKeys(t, FirmwareKeys<MicrocontrollerPdOptions>(), o);
+  ReadFirmwareTarget(t, o.firmware, o.sample_period_s, c.sensor, c.file, o.firmware_target,
+                     o.firmware_elf);
+  CheckFirmwareGains(t, AsLaw(o), c.sensor, c.ranges.half_stroke_m);
+  return o;
+}
+
+ControllerOptions ReadController(TomlTableReader& t, const ControllerReadContext& c) {
   const std::string kind = t.String("kind", "pd_microcontroller");
   if ((t.Has("target") || t.Has("firmware_elf")) && kind != "pd_microcontroller" &&
       kind.find("_microcontroller") == std::string::npos)
@@ -275,63 +341,14 @@ ControllerOptions ReadController(TomlTableReader& t, const PlantParameters* pape
                        "firmware; it runs pd_microcontroller, or pid_microcontroller without "
                        "feedforward",
                        kind));
-  if (kind == "press_cycle") return ReadPressCycle(t, ranges.half_stroke_m);
-  for (LawKind law : {LawKind::kPid, LawKind::kStateFeedback, LawKind::kSlidingMode,
-                      LawKind::kFeedbackLinearization}) {
-    if (kind == ToString(law) + "_microcontroller") {
-      MicrocontrollerLawOptions o;
-      o.law = ReadLaw(t, law, paper);
-      ReadSampleTiming(t, o);
-      ReadKeys(t, MicrocontrollerLawKeys(), o);
-      ReadKeys(t, FirmwareKeys<MicrocontrollerLawOptions>(), o);
-      // What the firmware cannot run is refused at the key to change, or at firmware = true
-      // when the value is the reader's design (the PID's velocity feedforward).
-      if (const auto obstacle = o.firmware ? FindFirmwareObstacle(o) : std::nullopt) {
-        if (t.Has(obstacle->key)) t.Fail(obstacle->key, obstacle->Message(false));
-        t.Fail("firmware", "= true, but " + obstacle->Message(true));
-      }
-      ReadFirmwareTarget(t, o.firmware, o.sample_period_s, sensor, file, o.firmware_target,
-                         o.firmware_elf);
-      try {
-        o.Validate();
-      } catch (const std::invalid_argument& e) {
-        t.Fail("kind", e.what());
-      }
-      CheckFirmwareGains(t, o, sensor, ranges.half_stroke_m);
-      return o;
-    }
-    if (kind == ToString(law) + "_continuous") {
-      ContinuousLawOptions o{ReadLaw(t, law, paper)};
-      try {
-        o.Validate();
-      } catch (const std::invalid_argument& e) {
-        t.Fail("kind", e.what());
-      }
-      return o;
-    }
-  }
-  if (kind == "pd_microcontroller") {
-    MicrocontrollerPdOptions o;
-    ReadKeys(t, PdKeys<MicrocontrollerPdOptions>(), o);
-    ReadSampleTiming(t, o);
-    ReadKeys(t, FirmwareKeys<MicrocontrollerPdOptions>(), o);
-    ReadFirmwareTarget(t, o.firmware, o.sample_period_s, sensor, file, o.firmware_target,
-                       o.firmware_elf);
-    CheckFirmwareGains(t, AsLaw(o), sensor, ranges.half_stroke_m);
-    return o;
-  }
-  if (kind == "pd_continuous") {
-    ContinuousPdOptions o;
-    ReadKeys(t, PdKeys<ContinuousPdOptions>(), o);
-    return o;
-  }
-  if (kind == "open_loop") return OpenLoopOptions{};
-  t.Fail(
-      "kind",
-      fmt::format("= \"{}\" is not allowed; allowed: pd_microcontroller, "
-                  "pd_continuous, open_loop, press_cycle, and pid, state_feedback, sliding_mode or "
-                  "feedback_linearization with _microcontroller or _continuous",
-                  kind));
+  const std::optional<ControllerOptions> named = ControllerNamed(kind);
+  if (!named)
+    t.Fail("kind", fmt::format("= \"{}\" is not allowed; allowed: pd_microcontroller, "
+                               "pd_continuous, open_loop, press_cycle, and pid, state_feedback, "
+                               "sliding_mode or feedback_linearization with _microcontroller or "
+                               "_continuous",
+                               kind));
+  return std::visit([&](const auto& o) -> ControllerOptions { return ReadKind(t, o, c); }, *named);
 }
 
 // The first key of table t that a component's message names as "KEY = VALUE ..." ("press_force_n
@@ -447,7 +464,7 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
   }
   std::optional<TomlTableReader> controller = top.Table("controller");
   if (controller) {
-    s.controller = ReadController(*controller, s.paper_plant(), ranges, s.sensor, file);
+    s.controller = ReadController(*controller, {s.paper_plant(), ranges, s.sensor, file});
     controller->RejectUnknownKeys();
   }
   // A sensor or transducer model no controller reads would look modelled and change nothing.

@@ -6,7 +6,7 @@
 #include <fmt/format.h>
 
 #include "model/overloaded.h"
-#include "simulation/controller_keys.h"
+#include "simulation/controller_descriptors.h"
 
 namespace hydroservo {
 namespace {
@@ -97,18 +97,6 @@ void WriteSensors(TomlWriter& w, const Scenario& s) {
   w.Integer("seed", static_cast<long long>(p.seed));
 }
 
-std::string ToString(AntiWindup a) {
-  switch (a) {
-    case AntiWindup::kNone:
-      return "none";
-    case AntiWindup::kClamping:
-      return "clamping";
-    case AntiWindup::kBackCalculation:
-      return "back_calculation";
-  }
-  return "?";
-}
-
 // Each row of a controller key table, as the reader reads it back.
 template <class O>
 void WriteKeys(TomlWriter& w, std::span<const ControllerKey<O>> keys, const O& o) {
@@ -119,51 +107,20 @@ void WriteKeys(TomlWriter& w, std::span<const ControllerKey<O>> keys, const O& o
                k.member);
 }
 
-// The keys ReadLaw reads for the law's kind.
-void WriteLaw(TomlWriter& w, const LawOptions& o) {
-  WriteKeys(w, LawKeys(o.kind), o);
-  if (o.kind == LawKind::kPid) w.String("anti_windup", ToString(o.anti_windup));
-}
-
-void WriteTiming(TomlWriter& w, const SampleTiming& t) { WriteKeys(w, SampleTimingKeys(), t); }
-
-void WriteFirmwareTarget(TomlWriter& w, FirmwareTarget target, const std::string& elf) {
-  w.String("target", ToString(target));
-  if (!elf.empty()) w.String("firmware_elf", elf);
-}
-
+// The kind, then its descriptor's keys in its order; a name key only when set.
 void WriteController(TomlWriter& w, const ControllerOptions& controller) {
   w.Table("controller");
-  std::visit(Overloaded{[&w](const MicrocontrollerPdOptions& m) {
-                          w.String("kind", "pd_microcontroller");
-                          WriteKeys(w, PdKeys<MicrocontrollerPdOptions>(), m);
-                          WriteTiming(w, m);
-                          WriteKeys(w, FirmwareKeys<MicrocontrollerPdOptions>(), m);
-                          WriteFirmwareTarget(w, m.firmware_target, m.firmware_elf);
-                        },
-                        [&w](const ContinuousPdOptions& c) {
-                          w.String("kind", "pd_continuous");
-                          WriteKeys(w, PdKeys<ContinuousPdOptions>(), c);
-                        },
-                        [&w](const OpenLoopOptions&) { w.String("kind", "open_loop"); },
-                        [&w](const MicrocontrollerLawOptions& l) {
-                          w.String("kind", ToString(l.law.kind) + "_microcontroller");
-                          WriteLaw(w, l.law);
-                          WriteTiming(w, l);
-                          WriteKeys(w, MicrocontrollerLawKeys(), l);
-                          WriteKeys(w, FirmwareKeys<MicrocontrollerLawOptions>(), l);
-                          WriteFirmwareTarget(w, l.firmware_target, l.firmware_elf);
-                        },
-                        [&w](const ContinuousLawOptions& cl) {
-                          w.String("kind", ToString(cl.law.kind) + "_continuous");
-                          WriteLaw(w, cl.law);
-                        },
-                        [&w](const PressCycleOptions& p) {
-                          w.String("kind", "press_cycle");
-                          WriteTiming(w, p);
-                          WriteKeys(w, PressCycleKeys(), p);
-                        }},
-             controller);
+  std::visit(
+      [&w](const auto& o) {
+        using D = DescriptorOf<decltype(o)>;
+        w.String("kind", D::Name(o));
+        D::ForEachKey(
+            o, Overloaded{[&w](const auto& keys, const auto& part) { WriteKeys(w, keys, part); },
+                          [&w](const TextKey& k, const std::string& value) {
+                            if (!value.empty()) w.String(k.key, value);
+                          }});
+      },
+      controller);
 }
 
 // `unit`: "m" for the position reference, "v" for the open-loop command.

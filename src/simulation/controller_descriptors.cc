@@ -1,14 +1,8 @@
 #include "simulation/controller_descriptors.h"
 
-#include <fmt/format.h>
+#include "model/overloaded.h"
 
 namespace hydroservo {
-namespace {
-
-void AddPdGains(double kp_v_per_m, double kd_v_s_per_m, NamedValues& g) {
-  g.Set("kp_v_per_m", kp_v_per_m);
-  g.Set("kd_v_s_per_m", kd_v_s_per_m);
-}
 
 void AddLawGains(const LawOptions& o, NamedValues& g) {
   switch (o.kind) {
@@ -36,57 +30,12 @@ void AddLawGains(const LawOptions& o, NamedValues& g) {
   g.Set("acceleration_feedforward_v_s2_per_m", o.acceleration_feedforward_v_s2_per_m);
 }
 
-}  // namespace
-
-std::string ControllerDescriptor<MicrocontrollerPdOptions>::Describe(const O& o,
-                                                                     const Scenario& s) {
-  return fmt::format(
-      "microcontroller PD: Kp {:g} V/m, Kd {:g} V/(m/s), {:g} Hz, delay {} sample(s), {}-bit "
-      "ADC, {}-bit PWM",
-      o.kp_v_per_m, o.kd_v_s_per_m, 1.0 / o.sample_period_s, o.delay_samples, s.sensor.adc_bits,
-      o.dac_bits);
-}
-void ControllerDescriptor<MicrocontrollerPdOptions>::AddGains(const O& o, NamedValues& g) {
-  AddPdGains(o.kp_v_per_m, o.kd_v_s_per_m, g);
-}
-
-std::string ControllerDescriptor<ContinuousPdOptions>::Describe(const O& o, const Scenario&) {
-  return fmt::format("continuous PD: Kp {:g} V/m, Kd {:g} V/(m/s)", o.kp_v_per_m, o.kd_v_s_per_m);
-}
-void ControllerDescriptor<ContinuousPdOptions>::AddGains(const O& o, NamedValues& g) {
-  AddPdGains(o.kp_v_per_m, o.kd_v_s_per_m, g);
-}
-
-std::string ControllerDescriptor<MicrocontrollerLawOptions>::Describe(const O& o,
-                                                                      const Scenario& s) {
-  return fmt::format("microcontroller {}: {:g} Hz, delay {} sample(s), {}-bit ADC, {}-bit PWM",
-                     ToString(o.law.kind), 1.0 / o.sample_period_s, o.delay_samples,
-                     s.sensor.adc_bits, o.dac_bits);
-}
-void ControllerDescriptor<MicrocontrollerLawOptions>::AddGains(const O& o, NamedValues& g) {
-  AddLawGains(o.law, g);
-}
-
-std::string ControllerDescriptor<ContinuousLawOptions>::Describe(const O& o, const Scenario&) {
-  return fmt::format("continuous {}", ToString(o.law.kind));
-}
-void ControllerDescriptor<ContinuousLawOptions>::AddGains(const O& o, NamedValues& g) {
-  AddLawGains(o.law, g);
-}
-
-std::string ControllerDescriptor<PressCycleOptions>::Describe(const O& o, const Scenario& s) {
-  return fmt::format(
-      "microcontroller press cycle: {:g} N for {:g} s, {:g} Hz, delay {} sample(s), {}-bit "
-      "position ADC, {}-bit pressure ADCs, {}-bit PWM",
-      o.press_force_n, o.dwell_s, 1.0 / o.sample_period_s, o.delay_samples, s.sensor.adc_bits,
-      s.pressure_sensors.adc_bits, o.dac_bits);
-}
-void ControllerDescriptor<PressCycleOptions>::AddGains(const O& o, NamedValues& g) {
-  g.Set("kp_v_per_m", o.kp_v_per_m);
-  g.Set("ki_v_per_m_s", o.ki_v_per_m_s);
-  g.Set("kd_v_s_per_m", o.kd_v_s_per_m);
-  g.Set("force_kp_v_per_n", o.force_kp_v_per_n);
-  g.Set("force_ki_v_per_n_s", o.force_ki_v_per_n_s);
+std::optional<ControllerOptions> ControllerNamed(std::string_view kind) {
+  std::optional<ControllerOptions> named;
+  ForEachControllerKind([&](const auto& o) {
+    if (!named && DescriptorOf<decltype(o)>::Name(o) == kind) named = o;
+  });
+  return named;
 }
 
 std::string ControllerKind(const ControllerOptions& c) {
@@ -106,6 +55,27 @@ std::string DescribeController(const Scenario& s) {
 
 const SampleTiming* SampleTimingOf(const ControllerOptions& c) {
   return std::visit([](const auto& o) { return DescriptorOf<decltype(o)>::Timing(o); }, c);
+}
+
+std::vector<ControllerKindInfo> ControllerKinds() {
+  std::vector<ControllerKindInfo> kinds;
+  ForEachControllerKind([&kinds](const auto& o) {
+    using D = DescriptorOf<decltype(o)>;
+    ControllerKindInfo info{D::Name(o), D::Summary(o), {}};
+    D::ForEachKey(
+        o, Overloaded{[&info](const auto& keys, const auto& part) {
+                        for (const auto& k : keys)
+                          info.keys.push_back({std::string(k.key), std::string(k.unit), k.Rule(),
+                                               k.Value(part), std::string(k.description)});
+                      },
+                      [&info](const TextKey& k, const std::string& value) {
+                        info.keys.push_back({std::string(k.key), "", std::string(k.rule),
+                                             value.empty() ? std::string(k.unset) : value,
+                                             std::string(k.description)});
+                      }});
+    kinds.push_back(std::move(info));
+  });
+  return kinds;
 }
 
 }  // namespace hydroservo

@@ -1,83 +1,48 @@
 #pragma once
-// What each `[controller]` kind says of itself: its name, the line `simulate` prints for it, the
-// gains reports list and its microcontroller timing. One ControllerDescriptor specialization per
-// ControllerOptions alternative; the functions below visit them, so a kind added to the variant
-// without its descriptor fails to compile here, not at run time. Its keys are in
-// controller_keys.h.
+// Every `[controller]` kind's descriptor, one header each, and what visits them. A kind is one
+// ControllerOptions alternative (simulation/scenario.h) plus its descriptor header included here;
+// the functions below visit the descriptors, so a kind added to the variant without its
+// descriptor fails to compile here, not at run time.
 
+#include <cstddef>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <type_traits>
+#include <utility>
+#include <variant>
+#include <vector>
 
-#include "simulation/named_values.h"
-#include "simulation/scenario.h"
+#include "simulation/controller_kind.h"
+#include "simulation/law_kinds.h"
+#include "simulation/open_loop_kind.h"
+#include "simulation/pd_kinds.h"
+#include "simulation/press_cycle_kind.h"
 
 namespace hydroservo {
-
-/// Specialized per kind with:
-///   static std::string Name(const O&);            the [controller] kind
-///   static std::string Describe(const O&, const Scenario&);  simulate's "controller" line
-///   static void AddGains(const O&, NamedValues&);  every gain it runs with, by key
-///   static const SampleTiming* Timing(const O&);   null for a continuous or open-loop kind
-template <class O>
-struct ControllerDescriptor;
-
-template <>
-struct ControllerDescriptor<MicrocontrollerPdOptions> {
-  using O = MicrocontrollerPdOptions;
-  static std::string Name(const O&) { return "pd_microcontroller"; }
-  static std::string Describe(const O& o, const Scenario& s);
-  static void AddGains(const O& o, NamedValues& g);
-  static const SampleTiming* Timing(const O& o) { return &o; }
-};
-
-template <>
-struct ControllerDescriptor<ContinuousPdOptions> {
-  using O = ContinuousPdOptions;
-  static std::string Name(const O&) { return "pd_continuous"; }
-  static std::string Describe(const O& o, const Scenario& s);
-  static void AddGains(const O& o, NamedValues& g);
-  static const SampleTiming* Timing(const O&) { return nullptr; }
-};
-
-template <>
-struct ControllerDescriptor<OpenLoopOptions> {
-  using O = OpenLoopOptions;
-  static std::string Name(const O&) { return "open_loop"; }
-  static std::string Describe(const O&, const Scenario&) { return "open loop"; }
-  static void AddGains(const O&, NamedValues&) {}
-  static const SampleTiming* Timing(const O&) { return nullptr; }
-};
-
-template <>
-struct ControllerDescriptor<MicrocontrollerLawOptions> {
-  using O = MicrocontrollerLawOptions;
-  static std::string Name(const O& o) { return ToString(o.law.kind) + "_microcontroller"; }
-  static std::string Describe(const O& o, const Scenario& s);
-  static void AddGains(const O& o, NamedValues& g);
-  static const SampleTiming* Timing(const O& o) { return &o; }
-};
-
-template <>
-struct ControllerDescriptor<ContinuousLawOptions> {
-  using O = ContinuousLawOptions;
-  static std::string Name(const O& o) { return ToString(o.law.kind) + "_continuous"; }
-  static std::string Describe(const O& o, const Scenario& s);
-  static void AddGains(const O& o, NamedValues& g);
-  static const SampleTiming* Timing(const O&) { return nullptr; }
-};
-
-template <>
-struct ControllerDescriptor<PressCycleOptions> {
-  using O = PressCycleOptions;
-  static std::string Name(const O&) { return "press_cycle"; }
-  static std::string Describe(const O& o, const Scenario& s);
-  static void AddGains(const O& o, NamedValues& g);
-  static const SampleTiming* Timing(const O& o) { return &o; }
-};
 
 /// The descriptor of the alternative `o` holds.
 template <class O>
 using DescriptorOf = ControllerDescriptor<std::remove_cvref_t<O>>;
+
+/// f(defaults) for every `[controller]` kind, in the variant's order: each alternative's
+/// Defaults(), one per kind name.
+template <class F>
+void ForEachControllerKind(F&& f) {
+  [&f]<std::size_t... I>(std::index_sequence<I...>) {
+    (
+        [&f] {
+          using O = std::variant_alternative_t<I, ControllerOptions>;
+          for (const O& o : ControllerDescriptor<O>::Defaults()) f(o);
+        }(),
+        ...);
+  }
+  (std::make_index_sequence<std::variant_size_v<ControllerOptions>>{});
+}
+
+/// The defaults of the kind named `kind` (a law's designed for the default plant), nullopt when
+/// no kind has that name.
+std::optional<ControllerOptions> ControllerNamed(std::string_view kind);
 
 /// The [controller] kind of the options ("pd_microcontroller", "pid_continuous", ...).
 std::string ControllerKind(const ControllerOptions& c);
@@ -89,5 +54,20 @@ NamedValues ControllerGains(const ControllerOptions& c);
 
 /// simulate's "controller" line: the kind, its gains or setpoint, its timing and converters.
 std::string DescribeController(const Scenario& s);
+
+/// A key as the docs list it.
+struct ControllerKeyDoc {
+  std::string key, unit, rule, default_value, description;
+};
+
+/// One `[controller] kind`: its name, what it runs, and every key it reads with its default.
+struct ControllerKindInfo {
+  std::string name;
+  std::string description;
+  std::vector<ControllerKeyDoc> keys;
+};
+
+/// Every `[controller] kind` the reader accepts, in the variant's order.
+std::vector<ControllerKindInfo> ControllerKinds();
 
 }  // namespace hydroservo

@@ -155,77 +155,16 @@ std::span<const ControllerKey<PressCycleOptions>> PressCycleKeys() {
   return keys;
 }
 
-namespace {
-
-template <class O, class Part>
-void AddDocs(std::vector<ControllerKeyDoc>& out, std::span<const ControllerKey<Part>> keys,
-             const Part& defaults) {
-  for (const auto& k : keys)
-    out.push_back({std::string(k.key), std::string(k.unit), k.Rule(), k.Value(defaults),
-                   std::string(k.description)});
-}
-
-void AddTarget(std::vector<ControllerKeyDoc>& out) {
-  out.push_back({"target", "", "host or atmega328p", "host",
-                 "where the firmware runs: on the host, or its ELF on simavr"});
-  out.push_back({"firmware_elf", "", "a path", "the build's own",
-                 "the ATmega328P's ELF (target = \"atmega328p\")"});
-}
-
-void AddLaw(std::vector<ControllerKeyDoc>& out, const LawOptions& law) {
-  AddDocs<LawOptions>(out, LawKeys(law.kind), law);
-  if (law.kind == LawKind::kPid)
-    out.push_back({"anti_windup", "", "none, clamping or back_calculation", "clamping",
-                   "the integral's anti-windup"});
-}
-
-}  // namespace
-
-std::vector<ControllerKindInfo> ControllerKinds() {
-  std::vector<ControllerKindInfo> kinds;
-  {
-    ControllerKindInfo k{
-        "pd_microcontroller", "the paper's PD, sampled by the microcontroller", {}};
-    const MicrocontrollerPdOptions o;
-    AddDocs<MicrocontrollerPdOptions>(k.keys, PdKeys<MicrocontrollerPdOptions>(), o);
-    AddDocs<SampleTiming>(k.keys, SampleTimingKeys(), o.timing());
-    AddDocs<MicrocontrollerPdOptions>(k.keys, FirmwareKeys<MicrocontrollerPdOptions>(), o);
-    AddTarget(k.keys);
-    kinds.push_back(std::move(k));
+std::string ToString(AntiWindup a) {
+  switch (a) {
+    case AntiWindup::kNone:
+      return "none";
+    case AntiWindup::kClamping:
+      return "clamping";
+    case AntiWindup::kBackCalculation:
+      return "back_calculation";
   }
-  {
-    ControllerKindInfo k{"pd_continuous", "the PD in continuous time, on the true motion", {}};
-    AddDocs<ContinuousPdOptions>(k.keys, PdKeys<ContinuousPdOptions>(), ContinuousPdOptions{});
-    kinds.push_back(std::move(k));
-  }
-  kinds.push_back({"open_loop", "the valve command follows [command]; no feedback", {}});
-  kinds.push_back(
-      {"press_cycle", "approach, press at a force, dwell and return, in the microcontroller", {}});
-  {
-    const PressCycleOptions o;
-    AddDocs<SampleTiming>(kinds.back().keys, SampleTimingKeys(), o.timing());
-    AddDocs<PressCycleOptions>(kinds.back().keys, PressCycleKeys(), o);
-  }
-  // The laws' defaults are their designs for the default plant, as the reader's.
-  for (LawKind law : {LawKind::kPid, LawKind::kStateFeedback, LawKind::kSlidingMode,
-                      LawKind::kFeedbackLinearization}) {
-    MicrocontrollerLawOptions o;
-    o.law = DesignLaw(law, PlantParameters{});
-    ControllerKindInfo sampled{ToString(law) + "_microcontroller",
-                               "the " + ToString(law) + " law, sampled by the microcontroller",
-                               {}};
-    AddLaw(sampled.keys, o.law);
-    AddDocs<SampleTiming>(sampled.keys, SampleTimingKeys(), o.timing());
-    AddDocs<MicrocontrollerLawOptions>(sampled.keys, MicrocontrollerLawKeys(), o);
-    AddDocs<MicrocontrollerLawOptions>(sampled.keys, FirmwareKeys<MicrocontrollerLawOptions>(), o);
-    AddTarget(sampled.keys);
-    kinds.push_back(std::move(sampled));
-    ControllerKindInfo continuous{
-        ToString(law) + "_continuous", "the " + ToString(law) + " law in continuous time", {}};
-    AddLaw(continuous.keys, o.law);
-    kinds.push_back(std::move(continuous));
-  }
-  return kinds;
+  return "?";
 }
 
 }  // namespace hydroservo

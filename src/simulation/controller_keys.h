@@ -1,7 +1,8 @@
 #pragma once
 // Every `[controller]` key of every kind, one row each: key, unit, rule, description and the
 // member it sets. The scenario reader and writer iterate these rows, ControllerKinds() lists them
-// with their defaults (for Python and the docs), and a new key is one row here.
+// with their defaults (controller_descriptors.h, for Python and the docs), and a new key is
+// one row here.
 
 #include <span>
 #include <string>
@@ -66,19 +67,7 @@ std::span<const ControllerKey<MicrocontrollerLawOptions>> MicrocontrollerLawKeys
 /// press_cycle's keys besides its timing's.
 std::span<const ControllerKey<PressCycleOptions>> PressCycleKeys();
 
-/// A key as the docs list it.
-struct ControllerKeyDoc {
-  std::string key, unit, rule, default_value, description;
-};
-
-/// One `[controller] kind`: its name, what it runs, and every key it reads with its default.
-struct ControllerKindInfo {
-  std::string name;
-  std::string description;
-  std::vector<ControllerKeyDoc> keys;
-};
-
-/// Every `[controller] kind` the reader accepts, in the order its error message lists them.
-std::vector<ControllerKindInfo> ControllerKinds();
+/// "none", "clamping", "back_calculation": a PID's `anti_windup`.
+std::string ToString(AntiWindup a);
 
 }  // namespace hydroservo

@@ -110,5 +110,31 @@ TEST(ControllerKeys, AKeyOutsideTheKindsTableIsRefusedNamingItsKeys) {
   }
 }
 
+// The reader finds each kind by its descriptor's name and starts from the descriptor's defaults: a
+// table naming the kind alone reads back as those defaults, gain for gain (a law's designed for
+// the paper's plant, the default one).
+TEST(ControllerKeys, AKindsNameGivesItsDescriptorsDefaultsAsTheReaderReadsThem) {
+  std::set<std::string> names;
+  for (const ControllerKindInfo& kind : ControllerKinds()) {
+    SCOPED_TRACE(kind.name);
+    EXPECT_TRUE(names.insert(kind.name).second) << "two kinds named " << kind.name;
+    const std::optional<ControllerOptions> named = ControllerNamed(kind.name);
+    ASSERT_TRUE(named.has_value());
+    EXPECT_EQ(ControllerKind(*named), kind.name);
+    const Scenario read = ParseScenario(
+        OtherTables(kind.name) + "[controller]\nkind = \"" + kind.name + "\"\n", "named.toml");
+    const NamedValues want = ControllerGains(read.controller);
+    const NamedValues got = ControllerGains(*named);
+    ASSERT_EQ(got.entries.size(), want.entries.size());
+    for (std::size_t i = 0; i < want.entries.size(); ++i) {
+      EXPECT_EQ(got.entries[i].first, want.entries[i].first);
+      EXPECT_DOUBLE_EQ(got.entries[i].second, want.entries[i].second) << want.entries[i].first;
+    }
+  }
+  EXPECT_EQ(names.size(), 12u);
+  EXPECT_FALSE(ControllerNamed("pd").has_value());
+  EXPECT_FALSE(ControllerNamed("pid_microcontrollers").has_value());
+}
+
 }  // namespace
 }  // namespace hydroservo
