@@ -57,6 +57,18 @@ const SampleTiming* SampleTimingOf(const ControllerOptions& c) {
   return std::visit([](const auto& o) { return DescriptorOf<decltype(o)>::Timing(o); }, c);
 }
 
+std::optional<PositionGains> PositionGainsOf(const ControllerOptions& c) {
+  return std::visit([](const auto& o) { return DescriptorOf<decltype(o)>::PositionLoop(o); }, c);
+}
+
+void SetPositionGains(ControllerOptions& c, double kp, double ki, double kd) {
+  std::visit([=](auto& o) { DescriptorOf<decltype(o)>::SetPositionGains(o, kp, ki, kd); }, c);
+}
+
+std::optional<ComparedController> ComparedOf(const ControllerOptions& c) {
+  return std::visit([](const auto& o) { return DescriptorOf<decltype(o)>::Compared(o); }, c);
+}
+
 std::vector<ControllerKindInfo> ControllerKinds() {
   std::vector<ControllerKindInfo> kinds;
   ForEachControllerKind([&kinds](const auto& o) {

@@ -55,6 +55,17 @@ NamedValues ControllerGains(const ControllerOptions& c);
 /// simulate's "controller" line: the kind, its gains or setpoint, its timing and converters.
 std::string DescribeController(const Scenario& s);
 
+/// The controller's position PD or PID (a press cycle's approach loop), nullopt for a kind with
+/// none (the open loop, a law other than the PID).
+std::optional<PositionGains> PositionGainsOf(const ControllerOptions& c);
+
+/// Sets the position gains of a controller with a PositionLoop (a PD ignores ki).
+/// @throws std::logic_error for the open loop.
+void SetPositionGains(ControllerOptions& c, double kp, double ki, double kd);
+
+/// What compare runs as the file's own row, nullopt for a continuous or open-loop kind.
+std::optional<ComparedController> ComparedOf(const ControllerOptions& c);
+
 /// A key as the docs list it.
 struct ControllerKeyDoc {
   std::string key, unit, rule, default_value, description;

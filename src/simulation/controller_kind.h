@@ -2,6 +2,7 @@
 // What every `[controller]` kind's descriptor (one header per kind, registered in
 // controller_descriptors.h) says of itself, and the parts kinds share.
 
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -24,8 +25,33 @@ namespace hydroservo {
 ///   template <class Self, class Sink> static void ForEachKey(Self& o, Sink&& sink);
 ///       every key, in the written order: sink(keys, part) per key table (keys a
 ///       std::span<const ControllerKey<P>>, part the P in o), sink(TextKey, value) per name key
+///   static std::optional<PositionGains> PositionLoop(const O&);  its PD or PID, for tune
+///   static void SetPositionGains(O&, double kp, double ki, double kd);  tune's trial gains
+///   static std::optional<ComparedController> Compared(const O&);  compare's own row
 template <class O>
 struct ControllerDescriptor;
+
+/// A controller's position PD or PID, as tune scales and reports it.
+struct PositionGains {
+  double kp_v_per_m = 0.0, ki_v_per_m_s = 0.0, kd_v_s_per_m = 0.0;
+  bool integral = false;  ///< the PID family (its Ki tuned too), else the PD
+  double velocity_feedforward_v_s_per_m = 0.0;
+};
+
+/// The sampled position loop compare runs as the file's own row, in floating point on the host,
+/// and the family it stands for: its law, or nullopt for the PD.
+struct ComparedController {
+  std::optional<LawKind> law;
+  ControllerOptions run;
+};
+
+/// The options in floating point on the host: a firmware kind's firmware off.
+template <class O>
+O WithoutFirmware(O o) {
+  o.firmware = false;
+  o.firmware_target = FirmwareTarget::kHost;
+  return o;
+}
 
 /// A `[controller]` key whose value is a name or a path (anti_windup, target, firmware_elf).
 struct TextKey {

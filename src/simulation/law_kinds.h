@@ -8,6 +8,17 @@
 
 namespace hydroservo {
 
+/// A PID law's gains; nullopt for another law, which has no PD or PID gains to tune.
+inline std::optional<PositionGains> PidGains(const LawOptions& law) {
+  if (law.kind != LawKind::kPid) return std::nullopt;
+  return PositionGains{law.kp_v_per_m, law.ki_v_per_m_s, law.kd_v_s_per_m, true,
+                       law.velocity_feedforward_v_s_per_m};
+}
+
+inline void SetPidGains(LawOptions& law, double kp, double ki, double kd) {
+  law.kp_v_per_m = kp, law.ki_v_per_m_s = ki, law.kd_v_s_per_m = kd;
+}
+
 /// Each law's options, designed for the default plant as the reader designs them.
 template <class O>
 std::vector<O> LawDefaults() {
@@ -44,6 +55,13 @@ struct ControllerDescriptor<MicrocontrollerLawOptions> {
     sink(FirmwareKeys<O>(), o);
     ForEachFirmwareTargetKey(o, sink);
   }
+  static std::optional<PositionGains> PositionLoop(const O& o) { return PidGains(o.law); }
+  static void SetPositionGains(O& o, double kp, double ki, double kd) {
+    SetPidGains(o.law, kp, ki, kd);
+  }
+  static std::optional<ComparedController> Compared(const O& o) {
+    return ComparedController{o.law.kind, WithoutFirmware(o)};
+  }
 };
 
 template <>
@@ -63,6 +81,12 @@ struct ControllerDescriptor<ContinuousLawOptions> {
   static void ForEachKey(Self& o, Sink&& sink) {
     ForEachLawKey(o.law, sink);
   }
+  static std::optional<PositionGains> PositionLoop(const O& o) { return PidGains(o.law); }
+  static void SetPositionGains(O& o, double kp, double ki, double kd) {
+    SetPidGains(o.law, kp, ki, kd);
+  }
+  // compare runs microcontrollers: a continuous file has no row of its own.
+  static std::optional<ComparedController> Compared(const O&) { return std::nullopt; }
 };
 
 }  // namespace hydroservo

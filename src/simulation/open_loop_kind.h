@@ -1,6 +1,8 @@
 #pragma once
 // `open_loop`: the valve command follows [command]; no keys of its own.
 
+#include <stdexcept>
+
 #include "simulation/controller_kind.h"
 
 namespace hydroservo {
@@ -18,6 +20,11 @@ struct ControllerDescriptor<OpenLoopOptions> {
   static const SampleTiming* Timing(const O&) { return nullptr; }
   template <class Self, class Sink>
   static void ForEachKey(Self&, Sink&&) {}
+  static std::optional<PositionGains> PositionLoop(const O&) { return std::nullopt; }
+  static void SetPositionGains(O&, double, double, double) {
+    throw std::logic_error("tune: an open loop has no position gains");
+  }
+  static std::optional<ComparedController> Compared(const O&) { return std::nullopt; }
 };
 
 }  // namespace hydroservo

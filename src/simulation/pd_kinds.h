@@ -32,6 +32,15 @@ struct ControllerDescriptor<MicrocontrollerPdOptions> {
     sink(FirmwareKeys<O>(), o);
     ForEachFirmwareTargetKey(o, sink);
   }
+  static std::optional<PositionGains> PositionLoop(const O& o) {
+    return PositionGains{o.kp_v_per_m, 0.0, o.kd_v_s_per_m, false, 0.0};
+  }
+  static void SetPositionGains(O& o, double kp, double, double kd) {
+    o.kp_v_per_m = kp, o.kd_v_s_per_m = kd;
+  }
+  static std::optional<ComparedController> Compared(const O& o) {
+    return ComparedController{std::nullopt, WithoutFirmware(o)};
+  }
 };
 
 template <>
@@ -52,6 +61,14 @@ struct ControllerDescriptor<ContinuousPdOptions> {
   static void ForEachKey(Self& o, Sink&& sink) {
     sink(PdKeys<O>(), o);
   }
+  static std::optional<PositionGains> PositionLoop(const O& o) {
+    return PositionGains{o.kp_v_per_m, 0.0, o.kd_v_s_per_m, false, 0.0};
+  }
+  static void SetPositionGains(O& o, double kp, double, double kd) {
+    o.kp_v_per_m = kp, o.kd_v_s_per_m = kd;
+  }
+  // compare runs microcontrollers: a continuous file has no row of its own.
+  static std::optional<ComparedController> Compared(const O&) { return std::nullopt; }
 };
 
 }  // namespace hydroservo

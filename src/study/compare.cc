@@ -7,9 +7,9 @@
 #include <fmt/format.h>
 
 #include "io/metrics_json.h"
-#include "model/overloaded.h"
 #include "model/signal_names.h"
 #include "simulation/components.h"
+#include "simulation/controller_descriptors.h"
 #include "study/loop_models.h"
 
 namespace hydroservo {
@@ -30,14 +30,6 @@ std::optional<LawKind> LawKindNamed(const std::string& name) {
   if (name == "smc") return LawKind::kSlidingMode;
   if (name == "fl") return LawKind::kFeedbackLinearization;
   return std::nullopt;
-}
-
-// The file's controller as compare runs it: in floating point on the host.
-template <class Options>
-Options Float(Options o) {
-  o.firmware = false;
-  o.firmware_target = FirmwareTarget::kHost;
-  return o;
 }
 
 }  // namespace
@@ -137,39 +129,11 @@ std::string DescribeStep(const StepShape& s, double start_m) {
       s.final * 1e3, start_m * 1e3, s.initial * 1e3);
 }
 
-MicrocontrollerLawOptions ApproachLaw(const PressCycleOptions& c) {
-  MicrocontrollerLawOptions o;
-  o.law.kind = LawKind::kPid;
-  o.law.kp_v_per_m = c.kp_v_per_m;
-  o.law.ki_v_per_m_s = c.ki_v_per_m_s;
-  o.law.kd_v_s_per_m = c.kd_v_s_per_m;
-  o.law.output_limit_v = c.output_limit_v;
-  o.law.anti_windup = AntiWindup::kClamping;
-  o.law.velocity_feedforward_v_s_per_m = 0.0;
-  o.timing() = c.timing();
-  return o;
-}
-
 std::optional<ControllerOptions> FileController(const std::string& name, const Scenario& base) {
-  using Row = std::optional<ControllerOptions>;
-  return std::visit(
-      Overloaded{
-          [&](const MicrocontrollerPdOptions& pd) { return name == "pd" ? Row(Float(pd)) : Row(); },
-          // A press cycle's position loop is its own PID until contact (a new user's press
-          // compared the paper's PD where the file gave Kp 1000, Kd 0.5).
-          [&](const PressCycleOptions& cycle) {
-            return name == (cycle.ki_v_per_m_s == 0.0 ? "pd" : "pid")
-                       ? Row(Float(ApproachLaw(cycle)))
-                       : Row();
-          },
-          [&](const MicrocontrollerLawOptions& law) {
-            return LawKindNamed(name) == law.law.kind ? Row(Float(law)) : Row();
-          },
-          // compare runs microcontrollers: a continuous or open-loop file has no row of its own.
-          [](const ContinuousPdOptions&) { return Row(); },
-          [](const ContinuousLawOptions&) { return Row(); },
-          [](const OpenLoopOptions&) { return Row(); }},
-      base.controller);
+  const std::optional<ComparedController> own = ComparedOf(base.controller);
+  if (!own) return std::nullopt;
+  const bool same = own->law ? LawKindNamed(name) == own->law : name == "pd";
+  return same ? std::optional(own->run) : std::nullopt;
 }
 
 Scenario PressStrokeRun(const Scenario& base) {

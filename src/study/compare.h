@@ -74,10 +74,6 @@ std::string DescribeStep(const StepShape& s, double start_m);
 /// plus 0.5 s; a two-chamber base keeps its initial chamber pressures.
 Scenario PressStrokeRun(const Scenario& base);
 
-/// The law a press cycle's position PID is on its approach and return: the PID of control_law.h
-/// with the clamping anti-windup and no feedforward, in the cycle's microcontroller.
-MicrocontrollerLawOptions ApproachLaw(const PressCycleOptions& c);
-
 /// The base's own controller for `name` when it is that kind (pd: pd_microcontroller; pid,
 /// statefb, smc, fl: that law's _microcontroller; a press cycle's position loop, its ApproachLaw,
 /// for pd when its Ki is 0 and pid otherwise), in floating point; nullopt otherwise.

@@ -12,7 +12,6 @@
 #include "control/firmware_gains.h"
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
-#include "model/overloaded.h"
 #include "model/signal_names.h"
 #include "simulation/components.h"
 #include "simulation/controller_descriptors.h"
@@ -76,24 +75,13 @@ bool IsPid(const ControllerOptions& c) {
 std::string PositionFamily(const Scenario& base, const std::string& given) {
   if (!given.empty()) return given;
   const ControllerOptions& c = base.controller;
-  const auto none = [&c]() -> std::string {
+  const std::optional<PositionGains> loop = PositionGainsOf(c);
+  if (!loop)
     throw std::invalid_argument(fmt::format(
         "tune: [controller] kind = \"{}\" has no PD or PID gains to tune; give --controller pd "
         "or pid to tune one in its place",
         ControllerKind(c)));
-  };
-  const auto law = [&](const LawOptions& o) {
-    return o.kind == LawKind::kPid ? std::string("pid") : none();
-  };
-  return std::visit(Overloaded{[](const MicrocontrollerPdOptions&) { return std::string("pd"); },
-                               [](const ContinuousPdOptions&) { return std::string("pd"); },
-                               [&](const OpenLoopOptions&) { return none(); },
-                               [&](const MicrocontrollerLawOptions& o) { return law(o.law); },
-                               [&](const ContinuousLawOptions& o) { return law(o.law); },
-                               [](const PressCycleOptions& o) {
-                                 return std::string(o.ki_v_per_m_s > 0.0 ? "pid" : "pd");
-                               }},
-                    c);
+  return loop->integral ? "pid" : "pd";
 }
 
 // The base's timing, firmware and limits with the family's gains: the base's own gains where it
@@ -142,21 +130,6 @@ ControllerOptions PositionStart(const Scenario& base, const std::string& family)
     return ContinuousLawOptions{designed.law};
   }
   return designed;
-}
-
-// The position gains of a controller of the start's form: Kp, Ki, Kd (a PD has no Ki).
-void SetPositionGains(ControllerOptions& c, double kp, double ki, double kd) {
-  const auto pd = [=](auto& o) { o.kp_v_per_m = kp, o.kd_v_s_per_m = kd; };
-  const auto pid = [=](auto& o) { o.kp_v_per_m = kp, o.ki_v_per_m_s = ki, o.kd_v_s_per_m = kd; };
-  std::visit(Overloaded{[&](MicrocontrollerPdOptions& o) { pd(o); },
-                        [&](ContinuousPdOptions& o) { pd(o); },
-                        [](OpenLoopOptions&) {
-                          throw std::logic_error("tune: an open loop has no position gains");
-                        },
-                        [&](MicrocontrollerLawOptions& o) { pid(o.law); },
-                        [&](ContinuousLawOptions& o) { pid(o.law); },
-                        [&](PressCycleOptions& o) { pid(o); }},
-             c);
 }
 
 // What the position runs simulate for a controller of the start's form.
@@ -406,15 +379,8 @@ void SetUpPosition(Problem& p, const Scenario& base, const TuningOptions& o) {
   p.press_run = PressStrokeRun(free);
   p.models = PositionLoopModels(free, OperatingPositions(p.step_run, p.press_run));
   p.timing = TimingOf(p.start);
-  double kp = 0, ki = 0, kd = 0;
-  const auto pd = [&](const auto& o) { kp = o.kp_v_per_m, kd = o.kd_v_s_per_m; };
-  const auto pid = [&](const auto& o) { pd(o), ki = o.ki_v_per_m_s; };
-  std::visit(Overloaded{[&](const MicrocontrollerPdOptions& o) { pd(o); },
-                        [&](const ContinuousPdOptions& o) { pd(o); }, [](const OpenLoopOptions&) {},
-                        [&](const MicrocontrollerLawOptions& o) { pid(o.law); },
-                        [&](const ContinuousLawOptions& o) { pid(o.law); },
-                        [&](const PressCycleOptions& o) { pid(o); }},
-             RunController(p.start));
+  const PositionGains start = PositionGainsOf(RunController(p.start)).value_or(PositionGains{});
+  const double kp = start.kp_v_per_m, ki = start.ki_v_per_m_s, kd = start.kd_v_s_per_m;
   if (!(kp > 0.0 && kd > 0.0 && (!p.integral || ki > 0.0)))
     throw std::invalid_argument(fmt::format(
         "tune: the starting gains must be > 0 to be scaled (Kp {:g} V/m, Kd {:g} V s/m{}); set "
@@ -742,17 +708,10 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
     r.initial_kp = p.start_gains[0];
     r.initial_kd = p.start_gains[1];
     r.initial_ki = p.integral ? p.start_gains[2] : 0.0;
-    r.velocity_feedforward_v_s_per_m = 0.0;
-    r.velocity_feedforward_v_s_per_m = std::visit(
-        Overloaded{
-            [](const MicrocontrollerLawOptions& o) { return o.law.velocity_feedforward_v_s_per_m; },
-            [](const ContinuousLawOptions& o) { return o.law.velocity_feedforward_v_s_per_m; },
-            // The PDs and the open loop have none; the press cycle runs as its PID.
-            [](const MicrocontrollerPdOptions&) { return 0.0; },
-            [](const ContinuousPdOptions&) { return 0.0; },
-            [](const OpenLoopOptions&) { return 0.0; },
-            [](const PressCycleOptions&) { return 0.0; }},
-        RunController(r.tuned.controller));
+    // The PDs have none; the press cycle runs as its PID.
+    r.velocity_feedforward_v_s_per_m = PositionGainsOf(RunController(r.tuned.controller))
+                                           .value_or(PositionGains{})
+                                           .velocity_feedforward_v_s_per_m;
     r.gains.push_back({"kp_v_per_m", "V/m", r.initial_kp, r.kp_v_per_m, true});
     if (p.integral)
       r.gains.push_back({"ki_v_per_m_s", "V/(m s)", r.initial_ki, r.ki_v_per_m_s, true});

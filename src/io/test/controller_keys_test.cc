@@ -136,5 +136,30 @@ TEST(ControllerKeys, AKindsNameGivesItsDescriptorsDefaultsAsTheReaderReadsThem) 
   EXPECT_FALSE(ControllerNamed("pid_microcontrollers").has_value());
 }
 
+// tune's hooks against the gains the kind reports by key: the gains SetPositionGains sets are the
+// ones ControllerGains lists and PositionGainsOf reads back; a PD keeps no Ki.
+TEST(ControllerKeys, PositionGainsSetAreTheKindsReportedGains) {
+  int with_loop = 0;
+  for (const ControllerKindInfo& kind : ControllerKinds()) {
+    SCOPED_TRACE(kind.name);
+    ControllerOptions c = *ControllerNamed(kind.name);
+    if (!PositionGainsOf(c)) {
+      EXPECT_FALSE(kind.name.starts_with("p")) << "pd, pid and press_cycle have a position loop";
+      continue;
+    }
+    ++with_loop;
+    SetPositionGains(c, 123.0, 4.5, 6.75);
+    const NamedValues g = ControllerGains(c);
+    EXPECT_EQ(g.Find("kp_v_per_m"), 123.0);
+    EXPECT_EQ(g.Find("kd_v_s_per_m"), 6.75);
+    const PositionGains read = *PositionGainsOf(c);
+    EXPECT_EQ(read.kp_v_per_m, 123.0);
+    EXPECT_EQ(read.kd_v_s_per_m, 6.75);
+    EXPECT_EQ(read.ki_v_per_m_s, g.Find("ki_v_per_m_s").value_or(0.0));
+    EXPECT_EQ(read.integral, g.Find("ki_v_per_m_s").has_value());
+  }
+  EXPECT_EQ(with_loop, 5);  // pd x2, pid x2, press_cycle
+}
+
 }  // namespace
 }  // namespace hydroservo
