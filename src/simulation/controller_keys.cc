@@ -2,12 +2,9 @@
 
 #include <fmt/format.h>
 
-#include "model/overloaded.h"
-
 namespace hydroservo {
 
-template <class O>
-std::string ControllerKey<O>::Rule() const {
+std::string RuleText(KeyRule rule, int min, int max) {
   switch (rule) {
     case KeyRule::kFinite:
       return "finite";
@@ -23,30 +20,9 @@ std::string ControllerKey<O>::Rule() const {
   return "?";
 }
 
-namespace {
-
-std::string Text(double v) { return fmt::format("{:g}", v); }
-std::string Text(int v) { return fmt::format("{}", v); }
-std::string Text(bool v) { return v ? "true" : "false"; }
-
-}  // namespace
-
-// GCC 12 at -O3 takes the visit's int and bool branches, never taken for a struct of doubles, for
-// reads of its padding ("may be used uninitialized").
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-template <class O>
-std::string ControllerKey<O>::Value(const O& o) const {
-  return std::visit([&o](auto m) { return Text(o.*m); }, member);
-}
-#pragma GCC diagnostic pop
-
-template struct ControllerKey<SampleTiming>;
-template struct ControllerKey<MicrocontrollerPdOptions>;
-template struct ControllerKey<ContinuousPdOptions>;
-template struct ControllerKey<LawOptions>;
-template struct ControllerKey<MicrocontrollerLawOptions>;
-template struct ControllerKey<PressCycleOptions>;
+std::string KeyText(double v) { return fmt::format("{:g}", v); }
+std::string KeyText(int v) { return fmt::format("{}", v); }
+std::string KeyText(bool v) { return v ? "true" : "false"; }
 
 std::span<const ControllerKey<SampleTiming>> SampleTimingKeys() {
   using O = SampleTiming;

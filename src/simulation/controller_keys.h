@@ -17,6 +17,13 @@ namespace hydroservo {
 /// How the reader reads a key and what it admits.
 enum class KeyRule { kFinite, kPositive, kNonNegative, kWhole, kBoolean };
 
+/// A rule as ControllerKey::Rule() prints it; min and max bound a whole number.
+std::string RuleText(KeyRule rule, int min, int max);
+/// A key's value as the docs print it: "0.001", "10", "true".
+std::string KeyText(double v);
+std::string KeyText(int v);
+std::string KeyText(bool v);
+
 /// One key of the options struct O (or of a part of it: SampleTiming, LawOptions).
 template <class O>
 struct ControllerKey {
@@ -28,10 +35,20 @@ struct ControllerKey {
   int min = 0, max = 0;  ///< a whole number's range
 
   /// "> 0", ">= 0", "finite", "whole, in [0, 24]", "true or false".
-  std::string Rule() const;
+  std::string Rule() const { return RuleText(rule, min, max); }
   /// The value in `o` as the docs print it.
   std::string Value(const O& o) const;
 };
+
+// GCC 12 at -O3 takes the visit's int and bool branches, never taken for a struct of doubles, for
+// reads of its padding ("may be used uninitialized").
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+template <class O>
+std::string ControllerKey<O>::Value(const O& o) const {
+  return std::visit([&o](auto m) { return KeyText(o.*m); }, member);
+}
+#pragma GCC diagnostic pop
 
 /// The timing every sampled kind shares.
 std::span<const ControllerKey<SampleTiming>> SampleTimingKeys();
