@@ -74,7 +74,11 @@ Reference ReadReference(TomlTableReader& t, const std::string& unit) {
                              unit == "m" ? "step, ramp, sine, press_stroke" : "step, ramp, sine"));
 }
 
-// Each row of a controller key table, by its rule; the value in `o` is the default.
+// Each row of a controller key table, by its rule; the value in `o` is the default. GCC 12 at -O3
+// takes the visit's int and bool branches, never taken for a struct of doubles, for reads of its
+// padding ("may be used uninitialized"), as in ControllerKey::Value.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 template <class O>
 void ReadKeys(TomlTableReader& t, std::span<const ControllerKey<O>> keys, O& o) {
   const auto number = [&t](const ControllerKey<O>& k, double fallback) {
@@ -95,6 +99,7 @@ void ReadKeys(TomlTableReader& t, std::span<const ControllerKey<O>> keys, O& o) 
                           [&](bool O::*m) { o.*m = t.Boolean(k.key, o.*m); }},
                k.member);
 }
+#pragma GCC diagnostic pop
 
 // The law's own keys; the defaults are DesignLaw's for the paper's plant, LawOptions' own for
 // another (whose design would need its own linearization: give the gains).
