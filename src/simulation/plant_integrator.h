@@ -58,7 +58,7 @@ class PlantIntegrator {
   /// is smooth across sample instants, so a step may span several samples: the samples inside
   /// read the step's interpolant (dopri5's 4th-order dense output), and the first sample that
   /// changes the command cuts the step there. Samples whose command is known to change, and
-  /// the sample after a change, end a step exactly. rk4 and rosenbrock end a step at every
+  /// the sample after a change, end a step exactly. rk4, rosenbrock and bdf end a step at every
   /// sample.
   /// @throws SimulationError as AdvanceTo does.
   void RunSampled(double t_end, SampledInput& input);
