@@ -77,8 +77,10 @@ Reference ReadReference(TomlTableReader& t, const std::string& unit) {
 // Each row of a controller key table, by its rule; the value in `o` is the default. GCC 12 at -O3
 // takes the visit's int and bool branches, never taken for a struct of doubles, for reads of its
 // padding ("may be used uninitialized"), as in ControllerKey::Value.
+#if !defined(__clang__)  // clang (the fuzzers' compiler) has no such warning
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <class O>
 void ReadKeys(TomlTableReader& t, std::span<const ControllerKey<O>> keys, O& o) {
   const auto number = [&t](const ControllerKey<O>& k, double fallback) {
@@ -99,7 +101,9 @@ void ReadKeys(TomlTableReader& t, std::span<const ControllerKey<O>> keys, O& o) 
                           [&](bool O::*m) { o.*m = t.Boolean(k.key, o.*m); }},
                k.member);
 }
+#if !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 // The law's own keys; the defaults are DesignLaw's for the paper's plant, LawOptions' own for
 // another (whose design would need its own linearization: give the gains).

@@ -42,13 +42,17 @@ struct ControllerKey {
 
 // GCC 12 at -O3 takes the visit's int and bool branches, never taken for a struct of doubles, for
 // reads of its padding ("may be used uninitialized").
+#if !defined(__clang__)  // clang (the fuzzers' compiler) has no such warning
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <class O>
 std::string ControllerKey<O>::Value(const O& o) const {
   return std::visit([&o](auto m) { return KeyText(o.*m); }, member);
 }
+#if !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 /// The timing every sampled kind shares.
 std::span<const ControllerKey<SampleTiming>> SampleTimingKeys();
