@@ -25,19 +25,25 @@ namespace hydroservo {
 template <class O>
 using DescriptorOf = ControllerDescriptor<std::remove_cvref_t<O>>;
 
+namespace controller_kinds_detail {
+// Plain function templates, not nested lambdas over the index pack: clang 14 (the fuzzers'
+// compiler) crashes on those.
+template <class O, class F>
+void ForEachDefault(F& f) {
+  for (const O& o : ControllerDescriptor<O>::Defaults()) f(o);
+}
+template <class F, std::size_t... I>
+void ForEachKind(F& f, std::index_sequence<I...>) {
+  (ForEachDefault<std::variant_alternative_t<I, ControllerOptions>>(f), ...);
+}
+}  // namespace controller_kinds_detail
+
 /// f(defaults) for every `[controller]` kind, in the variant's order: each alternative's
 /// Defaults(), one per kind name.
 template <class F>
 void ForEachControllerKind(F&& f) {
-  [&f]<std::size_t... I>(std::index_sequence<I...>) {
-    (
-        [&f] {
-          using O = std::variant_alternative_t<I, ControllerOptions>;
-          for (const O& o : ControllerDescriptor<O>::Defaults()) f(o);
-        }(),
-        ...);
-  }
-  (std::make_index_sequence<std::variant_size_v<ControllerOptions>>{});
+  controller_kinds_detail::ForEachKind(
+      f, std::make_index_sequence<std::variant_size_v<ControllerOptions>>{});
 }
 
 /// The defaults of the kind named `kind` (a law's designed for the default plant), nullopt when
