@@ -108,13 +108,23 @@ ControllerOptions PositionStart(const Scenario& base, const std::string& family)
       pd.firmware = l->firmware;
       return pd;
     }
-    if (const auto* l = std::get_if<ContinuousLawOptions>(&c); l && IsPid(c))
-      return ContinuousPdOptions{l->law.kp_v_per_m, l->law.kd_v_s_per_m, l->law.output_limit_v};
+    if (const auto* l = std::get_if<ContinuousLawOptions>(&c)) {
+      // A continuous loop stays continuous: another law (sliding mode) gives way to the
+      // paper's PD gains, as a sampled one gives way to the sampled PD's.
+      ContinuousPdOptions pd;
+      if (IsPid(c)) pd = {l->law.kp_v_per_m, l->law.kd_v_s_per_m, 0.0};
+      pd.output_limit_v = l->law.output_limit_v;
+      return pd;
+    }
     return ControllerFor("pd", base);
   }
   if (IsPid(c)) return c;
   MicrocontrollerLawOptions designed =
       std::get<MicrocontrollerLawOptions>(ControllerFor("pid", base));
+  if (const auto* l = std::get_if<ContinuousLawOptions>(&c)) {  // continuous, not a PID
+    designed.law.output_limit_v = l->law.output_limit_v;
+    return ContinuousLawOptions{designed.law};
+  }
   if (const auto* pd = std::get_if<MicrocontrollerPdOptions>(&c)) {
     designed.law.kp_v_per_m = pd->kp_v_per_m;
     designed.law.kd_v_s_per_m = pd->kd_v_s_per_m;

@@ -174,6 +174,12 @@ check "tune keeps firmware = true and says so" \
 check "tune starts from the file's gains" \
   eval 'grep -q "\"initial_objective\"" "$work/out" && "$bin" tune "$work/fw_tune.toml" --max-evaluations 10 2>/dev/null | grep -q "kp_v_per_m (V/m) *800 "'
 check "tune is silent on stderr when stderr is no terminal" [ ! -s "$work/err" ]
+printf '[controller]\nkind = "sliding_mode_continuous"\noutput_limit_v = 7\n' >"$work/smc_tune.toml"
+for family in pd pid; do
+  run tune "$work/smc_tune.toml" --controller "$family" --max-evaluations 10 --out "$work/smc_$family.toml"
+  check "tune --controller $family on a continuous sliding mode stays continuous, with its limit" \
+    eval '[ "$code" -eq 0 ] && grep -q "kind = \"${family}_continuous\"" "$work/smc_$family.toml" && grep -q "^output_limit_v = 7.0$" "$work/smc_$family.toml"'
+done
 run tune "$examples/press_single_rod.toml" --max-evaluations 40 --json --out "$work/press_pos.toml"
 cp "$work/out" "$work/press_pos.json"
 check "tune runs the press cycle's position loop" \
