@@ -320,11 +320,11 @@ int Run(const IdentifyCliOptions& o) {
     j["records"] = recs;
     j["validation"] =
         validation_report ? RecordJson(o.validate, *validation_report) : Json(nullptr);
+    // The output-error fit's start, from the frequency or the time domain as `method` says.
     j["start"] = {
         {"method", result.time_domain ? "time" : "frequency"},
         {"why_time_domain",
-         result.time_domain_reason.empty() ? Json(nullptr) : Json(result.time_domain_reason)}};
-    j["frequency_domain_fit"] = {
+         result.time_domain_reason.empty() ? Json(nullptr) : Json(result.time_domain_reason)},
         {"numerator", result.output_error_start.Normalized().num().coefficients()},
         {"denominator", result.output_error_start.Normalized().den().coefficients()},
         {"reflected_unstable_poles", result.reflected_start_poles}};

@@ -150,6 +150,7 @@ int Run(const TuneCliOptions& o) {
         {"models", models},
         {"simulation_check", SimulationCheckSummary(r.simulation_check)},
         {"evaluations", r.evaluations},
+        {"search_status", ToString(r.search_status)},
         {"message", SearchSummary(r)},
         {"notes", r.notes},
         {"metrics", run ? RunMetricsJson(r.tuned, *run, m) : nlohmann::ordered_json(nullptr)}});

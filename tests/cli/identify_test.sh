@@ -54,6 +54,9 @@ for k in ("numerator", "denominator", "poles", "fit_percent", "validation_fit_pe
     assert k in j, k
 assert j["denominator"][0] == 1.0 and j["denominator"][-1] == 0.0
 assert j["validation_fit_percent"] > 90, j["validation_fit_percent"]
+start = j["start"]  # the output-error start, whichever domain gave it
+assert start["method"] in ("time", "frequency") and start["denominator"][0] == 1.0, start
+assert len(start["denominator"]) == len(j["denominator"]), start
 ' "$work/out"
 check "identify writes the Bode comparison" grep -q "^frequency_rad_s,measured_magnitude_db" "$work/id_bode.csv"
 printf 't_s,command_v,position_m\n0,1,0\n0.001,nan,0\n' >"$work/bad.csv"
@@ -171,6 +174,8 @@ printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\nkp_v_per_m =
 run tune "$work/fw_tune.toml" --max-evaluations 40 --json --out "$work/fw_tuned.toml"
 check "tune keeps firmware = true and says so" \
   eval '[ "$code" -eq 0 ] && grep -q "^firmware = true$" "$work/fw_tuned.toml" && grep -q "firmware = true: each gain" "$work/out"'
+check "tune --json says how the search ended" \
+  eval 'grep -Eq "\"search_status\": \"(converged_step|evaluation_limit|roundoff_limited)\"" "$work/out"'
 check "tune starts from the file's gains" \
   eval 'grep -q "\"initial_objective\"" "$work/out" && "$bin" tune "$work/fw_tune.toml" --max-evaluations 10 2>/dev/null | grep -q "kp_v_per_m (V/m) *800 "'
 check "tune is silent on stderr when stderr is no terminal" [ ! -s "$work/err" ]
