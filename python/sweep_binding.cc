@@ -45,7 +45,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   std::vector<std::int64_t> index, steps, rhs;
   std::vector<double> rise, settling, overshoot, sse, speed, pressure, final_position, rms,
       max_error, swing_m, swing_hz;
-  std::vector<std::string> solvers, verdicts, press_verdicts, errors;
+  std::vector<std::string> solvers, verdicts, press_verdicts, stops, errors;
   {
     py::gil_scoped_release release;
     RunSweep(s.table, s.file, plan, o, [&](SweepRow& row) {
@@ -74,6 +74,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
       swing_m.push_back(m.oscillation ? m.oscillation->amplitude_m : nan);
       swing_hz.push_back(m.oscillation ? m.oscillation->frequency_hz : nan);
       press_verdicts.push_back(row.press_verdict);
+      stops.push_back(StopName(row));
       errors.push_back(row.error);
     });
   }
@@ -96,6 +97,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   out["oscillation_amplitude_m"] = ToArray(swing_m);
   out["oscillation_frequency_hz"] = ToArray(swing_hz);
   out["press_verdict"] = py::cast(press_verdicts);
+  out["stop"] = py::cast(stops);
   out["error"] = py::cast(errors);
   return out;
 }

@@ -12,15 +12,17 @@ from conftest import run_cli
 
 def test_sweep_equals_the_clis_table(cli, examples, tmp_path):
     scenario = examples / "paper_mcu.toml"
+    # max_steps = 300 stops each run short of its ~500 steps (too_much_work): the stop column too.
     run_cli(cli, "sweep", scenario, "--vary", "plant.mass_kg=5,9.19,20", "--vary",
-            "controller.kp_v_per_m=500,1000", "--out", tmp_path, "--jobs", "2")
+            "solver.max_steps=300,100000", "--out", tmp_path, "--jobs", "2", check=False)
     with open(tmp_path / "sweep.csv", newline="") as f:
         rows = list(csv.DictReader(f))
     got = hs.sweep(hs.Scenario.load(scenario),
-                   vary={"plant.mass_kg": [5, 9.19, 20], "controller.kp_v_per_m": [500, 1000]}, jobs=2)
+                   vary={"plant.mass_kg": [5, 9.19, 20], "solver.max_steps": [300, 100000]}, jobs=2)
     assert len(got["run"]) == len(rows) == 6
+    assert "too_much_work" in got["stop"] and "" in got["stop"], got["stop"]
     for column, values in got.items():
-        if column in ("solver", "verdict", "press_verdict", "error"):
+        if column in ("solver", "verdict", "press_verdict", "stop", "error"):
             assert values == [r[column] for r in rows]
             continue
         want = np.array([float(r[column]) if r[column] != "" else np.nan for r in rows])
