@@ -401,8 +401,11 @@ def sweep(
     str: the method that ran, auto's choice, "dopri5+spool" for dopri5 with the spool in closed
     form; "" for a failed run), verdict (list of str: settled, oscillating, unsettled, failed, ""
     where there is no step to judge), oscillation_amplitude_m and oscillation_frequency_hz,
-    press_verdict (list of str: held, not_reached, not_held, "" for another controller) and
-    error (list of str, "" for a run that succeeded)."""
+    press_verdict (list of str: held, not_reached, not_held, "" for another controller), stop
+    (list of str: why a run stopped before its end, as SimulationError.status names it:
+    non_finite_state, out_of_bounds, step_collapse, too_much_work, solver_failure; "" for a run
+    that completed or was refused before it started) and error (list of str, "" for a run that
+    succeeded)."""
     return _core._sweep(_as_scenario(scenario, "sweep"), dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs,
                         redesign)
 
