@@ -128,12 +128,27 @@ class BdfStepper final : public Stepper {
     const std::unique_ptr<char, decltype(&std::free)> name(CVodeGetReturnFlagName(flag),
                                                            &std::free);
     throw SimulationError(
-        TerminationStatus::kSolverFailure,
+        StatusOf(flag),
         fmt::format("CVODE {} failed: {} ({})", call, name ? name.get() : "?", cvode_message_),
         window_->t0, *f_->plant, window_->x0,
         "a right-hand side CVODE's Newton iteration cannot follow (a discontinuity the model does "
         "not smooth), tolerances tighter than double precision allows, or a stiff end-stop "
         "contact");
+  }
+
+  // CV_ERR_FAILURE and CV_CONV_FAILURE: the error test or the Newton iteration failed
+  // repeatedly or with |h| = hmin, the step collapsing as the other steppers' does;
+  // CV_TOO_MUCH_WORK: mxstep steps short of the output time. The rest fail the solver itself.
+  static TerminationStatus StatusOf(int flag) {
+    switch (flag) {
+      case CV_TOO_MUCH_WORK:
+        return TerminationStatus::kTooMuchWork;
+      case CV_ERR_FAILURE:
+      case CV_CONV_FAILURE:
+        return TerminationStatus::kStepCollapse;
+      default:
+        return TerminationStatus::kSolverFailure;
+    }
   }
 
   void ReadCounters(SolverCounters& c) {

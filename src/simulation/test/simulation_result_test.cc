@@ -86,6 +86,10 @@ TEST(SimulationResult, TheWorkLimitAndTheStepCollapseAreTheirOwnStatus) {
   EXPECT_NE(c.message.find("the step size collapsed"), std::string::npos);
   // The spelling README, sweep.csv and Python document.
   EXPECT_EQ(TerminationStatusName(c.status), "step_collapse");
+  // CVODE's failure at its minimum step is the same collapse, not a failure of the solver.
+  collapse.solver.method = SolverMethod::kBdf;
+  const SimulationResult bdf = Simulate(collapse, kReturnStop);
+  EXPECT_EQ(bdf.status, TerminationStatus::kStepCollapse) << bdf.message;
 }
 
 TEST(SimulationResult, APollThatThrowsStopsTheRunByTheUser) {
