@@ -60,7 +60,13 @@ void PrintJson(const std::string& source, const PlantDescription& d) {
   std::puts(j.dump(2).c_str());
 }
 
-int Run(const ParamsOptions& o, bool set_given, bool kind_given) {
+// True when a section of d is computed at the operating point (its inputs).
+bool TakesOperatingPoint(const PlantDescription& d) {
+  return std::any_of(d.derived.begin(), d.derived.end(),
+                     [](const DerivedSection& s) { return !s.inputs.empty(); });
+}
+
+int Run(const ParamsOptions& o, bool set_given, bool kind_given, bool point_given) {
   // A file names its own plant.
   if (!o.file.empty() && (set_given || kind_given))
     throw std::invalid_argument(
@@ -69,6 +75,12 @@ int Run(const ParamsOptions& o, bool set_given, bool kind_given) {
   const PlantOptions plant = o.file.empty() ? PlantFromSet(o.kind, set_given ? o.set : "", source)
                                             : LoadScenario(o.file).plant;
   const PlantDescription d = DescribePlant(plant, {o.spool_position_m, o.load_pressure_pa});
+  if (point_given && !TakesOperatingPoint(d))
+    throw std::invalid_argument(fmt::format(
+        "--spool-position-m and --load-pressure-pa choose where the load-pressure plant's valve "
+        "coefficients are linearized; the {} plant prints none (`analyze --linearize FILE "
+        "--position-m X --velocity-m-s V` linearizes it at a steady motion)",
+        d.kind));
   if (o.json) {
     PrintJson(source, d);
   } else {
@@ -105,7 +117,8 @@ void AddParamsCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--json", o->json,
                 "print JSON: {\"source\", \"kind\", \"parameters\", \"units\", \"derived\"}");
   cmd->callback([o, cmd, &exit_code] {
-    exit_code = Run(*o, cmd->count("--set") > 0, cmd->count("--kind") > 0);
+    exit_code = Run(*o, cmd->count("--set") > 0, cmd->count("--kind") > 0,
+                    cmd->count("--spool-position-m") + cmd->count("--load-pressure-pa") > 0);
   });
 }
 

@@ -119,6 +119,9 @@ check "its signals carry both chamber pressures, the forces, the edge flows, the
 run params --kind two_chamber
 check "params prints the two-chamber plant's derived quantities" \
   grep -q 'hydraulic_natural_frequency_min_rad_s' "$work/out"
+run params --kind two_chamber --spool-position-m 1e-4
+check "params refuses a valve operating point the two-chamber plant does not use" \
+  fails_with "the two_chamber plant prints none"
 
 run sweep "$work/tc.toml" --monte-carlo 3 --spread plant.cap_dead_volume_m3=0.1 --out "$work/tc_sweep"
 check "a sweep spreads a two-chamber key around its value" \
