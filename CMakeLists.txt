@@ -167,6 +167,7 @@ add_library(hydroservo_core STATIC
   src/simulation/result_warnings.cc
   src/simulation/excitation.cc
   src/simulation/experiment.cc
+  src/io/closest_name.cc
   src/io/toml_reader.cc
   src/io/scenario_file.cc
   src/io/plant_file.cc

@@ -1,10 +1,11 @@
 #include "io/toml_reader.h"
 
+#include <cmath>
 #include <optional>
 
-#include <cmath>
-
 #include <fmt/format.h>
+
+#include "io/closest_name.h"
 
 namespace hydroservo {
 
@@ -139,9 +140,12 @@ void TomlTableReader::RejectUnknownKeys() const {
     if (known_.count(std::string(key.str())) != 0) continue;
     std::string allowed;
     for (const auto& k : known_) allowed += (allowed.empty() ? "" : ", ") + k;
-    throw UnknownKeyError(fmt::format("{}: unknown key \"{}\" in [{}]; allowed here: {}",
+    const std::optional<std::string> near =
+        ClosestName(key.str(), std::vector<std::string>(known_.begin(), known_.end()));
+    throw UnknownKeyError(fmt::format("{}: unknown key \"{}\" in [{}]; allowed here: {}{}",
                                       Location(key.source()), key.str(),
-                                      path_.empty() ? "top level" : path_, allowed));
+                                      path_.empty() ? "top level" : path_, allowed,
+                                      near ? fmt::format(" (did you mean \"{}\"?)", *near) : ""));
   }
 }
 

@@ -98,14 +98,14 @@ TEST(ControllerKeys, AKeyOutsideTheKindsTableIsRefusedNamingItsKeys) {
     for (const std::string& k : allowed) list += (list.empty() ? "" : ", ") + k;
     const std::string file =
         OtherTables(kind.name) +
-        fmt::format("[controller]\nkind = \"{}\"\nkp_v_per_mm = 1.0\n", kind.name);
+        fmt::format("[controller]\nkind = \"{}\"\nbogus_gain_v = 1.0\n", kind.name);
     try {
       ParseScenario(file, "unknown.toml");
       ADD_FAILURE() << "accepted an unknown key";
     } catch (const UnknownKeyError& e) {
       EXPECT_THAT(e.what(),
                   ::testing::EndsWith(fmt::format(
-                      "unknown key \"kp_v_per_mm\" in [controller]; allowed here: {}", list)));
+                      "unknown key \"bogus_gain_v\" in [controller]; allowed here: {}", list)));
     }
   }
 }

@@ -76,6 +76,8 @@ TEST(ScenarioFile, ErrorsNameTheFileTheLineAndTheKey) {
           "s.toml:2:11: [plant] mass_kg: parameter mass_kg = -9.19 kg violates the rule > 0"));
   EXPECT_THAT(ErrorOf("[plant]\nmas_kg = 9\n"),
               HasSubstr("s.toml:2:1: unknown key \"mas_kg\" in [plant]; allowed here:"));
+  EXPECT_THAT(ErrorOf("[plant]\nmas_kg = 1\n"), HasSubstr("(did you mean \"mass_kg\"?)"));
+  EXPECT_THAT(ErrorOf("[solvr]\n"), HasSubstr("(did you mean \"solver\"?)"));
   EXPECT_THAT(ErrorOf("[plant]\nmas_kg = 9\n"), HasSubstr("mass_kg"));
   EXPECT_THAT(ErrorOf("[solvr]\n"), HasSubstr("s.toml:1:2: unknown key \"solvr\" in [top level]"));
   EXPECT_THAT(ErrorOf("[plant]\nmass_kg = \"heavy\"\n"),
