@@ -22,7 +22,14 @@ from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple
 
 import numpy as np
 
-from . import _core
+try:
+    from . import _core
+except ImportError as e:  # the package's Python files without its compiled part
+    _here = os.path.dirname(os.path.abspath(__file__))
+    raise ImportError(
+        f"hydroservo's compiled module _core is not in {_here} or does not load ({e}); build it "
+        "for this interpreter with `cmake --build build/release --target _core` (or the whole "
+        "tree) and put build/release/python on PYTHONPATH") from e
 from ._core import Scenario
 
 __all__ = [
