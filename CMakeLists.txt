@@ -169,6 +169,7 @@ add_library(hydroservo_core STATIC
   src/simulation/experiment.cc
   src/io/closest_name.cc
   src/io/toml_reader.cc
+  src/io/echo.cc
   src/io/scenario_file.cc
   src/io/plant_file.cc
   src/io/atomic_file.cc
@@ -310,6 +311,10 @@ if(HYDROSERVO_BUILD_TESTS)
   endforeach()
   set_tests_properties(cli_studies PROPERTIES FIXTURES_REQUIRED reproduction
                        ENVIRONMENT HYDROSERVO_REPRODUCTION_DIR=${HYDROSERVO_REPRODUCTION_DIR})
+  # Issue 32's loud failures: stdout on /dev/full, hostile input, figures under faults.
+  add_test(NAME cli_loud_failures
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/loud_failures_test.sh
+                   $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)
   # README's layout: no folder includes one above it.
   add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/layering_test.sh
                                  ${CMAKE_CURRENT_SOURCE_DIR}/src)

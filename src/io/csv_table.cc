@@ -3,11 +3,14 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
+
+#include "io/echo.h"
 
 namespace hydroservo {
 namespace {
@@ -79,14 +82,19 @@ std::size_t CsvTable::Index(const std::string& name) const {
   for (std::size_t c = 0; c < names.size(); ++c)
     if (Bare(names[c]) == name) bare.push_back(c);
   if (bare.size() == 1) return bare.front();
+  // A line's worth: a file whose lines end in CR alone reads as one header of thousands of names.
+  constexpr std::size_t kNamesShown = 12;
   std::string have;
-  for (const auto& n : names) have += (have.empty() ? "" : ", ") + n;
+  for (std::size_t c = 0; c < std::min(names.size(), kNamesShown); ++c)
+    have += (have.empty() ? "" : ", ") + CutEcho(names[c]);
+  if (names.size() > kNamesShown) have += fmt::format(" and {} more", names.size() - kNamesShown);
   if (bare.size() > 1)
     throw CsvError(
         fmt::format("{}:1: \"{}\" names more than one column; give the whole header "
                     "text; the columns are: {}",
-                    file, name, have));
-  throw CsvError(fmt::format("{}:1: no column \"{}\"; the columns are: {}", file, name, have));
+                    file, CutEcho(name), have));
+  throw CsvError(
+      fmt::format("{}:1: no column \"{}\"; the columns are: {}", file, CutEcho(name), have));
 }
 
 std::vector<double> CsvTable::Column(const std::string& name) const {
@@ -98,16 +106,12 @@ std::vector<double> CsvTable::Column(const std::string& name) const {
     if (separator != ',' && std::count(text.begin(), text.end(), ',') == 1 &&
         text.find('.') == std::string::npos)
       std::replace(text.begin(), text.end(), ',', '.');
-    std::size_t used = 0;
-    double v = std::nan("");
-    try {
-      v = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != text.size() || text.empty() || !std::isfinite(v))
+    // strtod, not stod: stod throws on ERANGE, which a subnormal (5.6e-309, finite) raises too.
+    char* end = nullptr;
+    const double v = std::strtod(text.c_str(), &end);
+    if (end != text.c_str() + text.size() || text.empty() || !std::isfinite(v))
       throw CsvError(fmt::format("{}:{}: column {}: \"{}\" is not a finite number", file,
-                                 row_lines[row], names[c], fields[c][row]));
+                                 row_lines[row], CutEcho(names[c]), CutEcho(fields[c][row])));
     values.push_back(v);
   }
   return values;
@@ -124,6 +128,9 @@ CsvTable ReadCsv(const std::string& path) {
 }
 
 CsvTable ParseCsv(std::string_view text, const std::string& file) {
+  // Excel's "CSV UTF-8" starts with a byte order mark, which would glue onto the first name.
+  constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
+  if (text.starts_with(kUtf8ByteOrderMark)) text.remove_prefix(kUtf8ByteOrderMark.size());
   std::vector<std::string> lines;
   for (std::size_t at = 0; at < text.size();) {
     const std::size_t end = std::min(text.find('\n', at), text.size());

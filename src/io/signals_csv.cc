@@ -13,6 +13,11 @@ namespace {
 void Put(std::string& out, double v, char end) {
   if (std::isnan(v)) {
     out += "NaN";
+  } else if (std::fpclassify(v) == FP_SUBNORMAL) {
+    // A decaying signal (the spool's velocity at rest) reaches 1e-308 only as round-off, far
+    // below any state's absolute tolerance (the smallest default is 2.4e-10 m): it is 0 to the
+    // tolerance, and readers that flush or refuse subnormals then read what was meant.
+    out += '0';
   } else {
     fmt::format_to(std::back_inserter(out), "{}", v);
   }

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Issue 32's loud failures, one part of the CLI test (tests/cli/lib.sh has the rest): output that
+# cannot be written, hostile input refused with a message instead of a crash, files the tool
+# writes read back.
+#   loud_failures_test.sh HYDROSERVO EXAMPLES_DIR
+# shellcheck source=tests/cli/lib.sh
+source "$(dirname "$0")/lib.sh" "$@"
+
+# A run every part below reads.
+run simulate --out "$work/good"
+check "a good run still exits 0" [ "$code" -eq 0 ]
+
+# Files the tool writes read back: no denormal noise in signals.csv, and a subnormal a rig's logger
+# wrote reads as the finite number it is. A BOM (Excel's "CSV UTF-8") is not part of a name.
+check "signals.csv holds no subnormal" not grep -qE 'e-3(0[89]|[1-2][0-9])' "$work/good/signals.csv"
+python3 -c '
+import csv, sys
+rows = list(csv.reader(open(sys.argv[1])))
+h = rows[0]
+with open(sys.argv[2], "w", encoding="utf-8-sig") as f:
+    f.write(",".join(h) + "\n")
+    for i, r in enumerate(rows[1:]):
+        if i == 5: r[h.index("spool_velocity_m_s")] = "5.58e-309"
+        f.write(",".join(r) + "\n")
+' "$work/good/signals.csv" "$work/excel.csv"
+run identify "$work/excel.csv" --order 3 --integrator --json
+check "a CSV with a BOM and a subnormal is read" [ "$code" -eq 0 ]
+finish loud_failures
