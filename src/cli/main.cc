@@ -1,12 +1,34 @@
 // hydroservo: model, simulate and analyse electro-hydraulic servo systems.
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <exception>
+#include <iostream>
+#include <new>
 
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.h"
 #include "cli/help_examples.h"
+
+namespace {
+
+// A full disk or a closed pipe loses what was printed without a word unless the last flush is
+// checked: the exit code must say the output is incomplete (`--json > file` read by a pipeline).
+int CheckStandardOutput(int exit_code) {
+  // stdio first: std::cout, synced with it, would flush it too and its errno would be lost.
+  errno = 0;
+  const bool flushed = std::fflush(stdout) == 0;
+  const int error = errno;
+  std::cout.flush();
+  if (flushed && !std::ferror(stdout) && std::cout.good()) return exit_code;
+  std::fprintf(stderr, "hydroservo: error: cannot write to standard output: %s\n",
+               flushed || error == 0 ? "an earlier write failed" : std::strerror(error));
+  return exit_code == 0 ? 1 : exit_code;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -31,10 +53,15 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    return CheckStandardOutput(app.exit(e));
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "hydroservo: error: out of memory: the input asks for more than this machine "
+                 "holds (a smaller duration, grid or file)\n");
+    return CheckStandardOutput(1);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "hydroservo: error: %s\n", e.what());
-    return 1;
+    return CheckStandardOutput(1);
   }
-  return exit_code;
+  return CheckStandardOutput(exit_code);
 }

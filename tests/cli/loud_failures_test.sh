@@ -25,4 +25,22 @@ with open(sys.argv[2], "w", encoding="utf-8-sig") as f:
 ' "$work/good/signals.csv" "$work/excel.csv"
 run identify "$work/excel.csv" --order 3 --integrator --json
 check "a CSV with a BOM and a subnormal is read" [ "$code" -eq 0 ]
+
+# Standard output on a full disk: a non-zero exit and the reason, never a silent truncation.
+to_full() {  # to_full ARGS...: runs the tool with stdout on /dev/full
+  "$bin" "$@" >/dev/full 2>"$work/err"
+  code=$?
+}
+to_full simulate --out "$work/full_text"
+check "simulate's table on a full disk fails" fails_with "cannot write to standard output: No space left on device"
+to_full simulate --json --out "$work/full_json"
+check "simulate --json on a full disk fails" fails_with "cannot write to standard output"
+to_full params --json
+check "params --json on a full disk fails" fails_with "cannot write to standard output"
+to_full analyze --pd 10,0.074 --json
+check "analyze --json on a full disk fails" fails_with "cannot write to standard output"
+to_full identify "$work/good/signals.csv" --order 3 --integrator --json
+check "identify --json on a full disk fails" fails_with "cannot write to standard output"
+to_full --help
+check "--help on a full disk fails" [ "$code" -ne 0 ]
 finish loud_failures
