@@ -90,7 +90,11 @@ StateVector AbsoluteTolerances(const Scenario& s, const std::vector<StateInfo>& 
   // Unused entries stay 0 with zero error: any positive tolerance leaves them out of the norm.
   StateVector atol = ByName(s.solver.absolute_tolerance, states, "solver atol_",
                             [](const StateInfo& i) { return i.default_absolute_tolerance; });
-  for (std::size_t i = 0; i < states.size(); ++i) atol[i] *= s.solver.absolute_tolerance_scale;
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    atol[i] *= s.solver.absolute_tolerance_scale;
+    CheckAbsoluteTolerance(states[i].name, states[i].unit, atol[i],
+                           states[i].default_absolute_tolerance);
+  }
   for (std::size_t i = states.size(); i < atol.size(); ++i) atol[i] = 1.0;
   return atol;
 }

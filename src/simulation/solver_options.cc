@@ -51,4 +51,15 @@ void SolverOptions::Validate() const {
     throw std::invalid_argument(fmt::format("solver max_steps = {} must be > 0", max_steps));
 }
 
+void CheckAbsoluteTolerance(std::string_view state, std::string_view unit, double tolerance,
+                            double default_tolerance) {
+  const double bound = kMaxAbsoluteToleranceOverDefault * default_tolerance;
+  if (tolerance <= bound) return;
+  throw std::invalid_argument(fmt::format(
+      "solver atol_{} = {:g} {} (after absolute_tolerance_scale) must be <= {:g} {}: a tenth of "
+      "the state's scale, {:g} times its default {:g} {}",
+      state, tolerance, unit, bound, unit, kMaxAbsoluteToleranceOverDefault, default_tolerance,
+      unit));
+}
+
 }  // namespace hydroservo

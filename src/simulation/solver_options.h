@@ -2,6 +2,7 @@
 // How the plant is integrated between controller samples.
 
 #include <string>
+#include <string_view>
 
 #include "simulation/named_values.h"
 
@@ -43,6 +44,17 @@ struct SolverOptions {
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;
 };
+
+/// Each state's default absolute tolerance is 1e-6 of its scale (model/load_pressure_plant.cc,
+/// two_chamber_plant.cc). A tolerance above a tenth of that scale, like a relative one above 0.1,
+/// lets an accepted step be wrong by a tenth of the state: a run at 1e300 ends anywhere.
+inline constexpr double kMaxAbsoluteToleranceOverDefault = 1e5;
+
+/// Checks the absolute tolerance a state is integrated at (after absolute_tolerance_scale).
+/// @throws std::invalid_argument naming atol_STATE, its value and the bound, when `tolerance`
+///         exceeds kMaxAbsoluteToleranceOverDefault x `default_tolerance`.
+void CheckAbsoluteTolerance(std::string_view state, std::string_view unit, double tolerance,
+                            double default_tolerance);
 
 /// Counters of one run, as CVodeGetNumSteps and friends report them.
 struct SolverCounters {

@@ -43,4 +43,9 @@ to_full identify "$work/good/signals.csv" --order 3 --integrator --json
 check "identify --json on a full disk fails" fails_with "cannot write to standard output"
 to_full --help
 check "--help on a full disk fails" [ "$code" -ne 0 ]
+
+# Hostile input refused with a message, never a crash or a wrong exit 0.
+printf '[solver]\nmethod = "rosenbrock"\natol_position_m = 1e300\n' >"$work/atol.toml"
+run simulate "$work/atol.toml" --out "$work/atol"
+check "an absolute tolerance of 1e300 is refused" fails_with "atol_position_m = 1e+300 m .* must be <= 0.01 m"
 finish loud_failures
