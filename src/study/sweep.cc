@@ -10,9 +10,11 @@
 #include <random>
 #include <sstream>
 #include <stdexcept>
+#include <system_error>
 #include <thread>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "io/scenario_override.h"
 #include "io/scenario_toml.h"
@@ -79,7 +81,23 @@ void SweepOptions::Validate() const {
           "a fraction of at most 1 ({:g} for {:g} %)",
           s.key, s.relative, 100.0 * s.relative, s.relative / 100.0, s.relative));
   }
-  if (jobs < 1) throw std::invalid_argument("--jobs must be >= 1");
+  if (jobs < 1 || jobs > kMaxSweepJobs)
+    throw std::invalid_argument(
+        fmt::format("--jobs must be in [1, {}] (threads), not {}", kMaxSweepJobs, jobs));
+  if (monte_carlo > kMaxSweepRuns)
+    throw std::invalid_argument(
+        fmt::format("--monte-carlo {} draws: a study runs at most {}", monte_carlo, kMaxSweepRuns));
+  // In floating point: the product of the values' counts may not fit any integer.
+  double runs = 1.0;
+  for (const Variation& v : grid) runs *= static_cast<double>(v.values.size());
+  if (runs > static_cast<double>(kMaxSweepRuns)) {
+    std::vector<std::size_t> counts;
+    for (const Variation& v : grid) counts.push_back(v.values.size());
+    throw std::invalid_argument(
+        fmt::format("--vary: the grid holds {} = {:.3g} runs; a study runs at most {}: vary "
+                    "fewer keys or values, or sample the space with --monte-carlo",
+                    fmt::join(counts, " x "), runs, kMaxSweepRuns));
+  }
   std::vector<std::string> keys;
   for (const Variation& v : grid) keys.push_back(v.key);
   for (const Spread& s : spreads) keys.push_back(s.key);
@@ -237,7 +255,18 @@ SweepSummary RunSweep(const toml::table& given, const std::string& file, const S
     }
   };
   std::vector<std::thread> threads;
-  for (int j = 0; j < o.jobs; ++j) threads.emplace_back(worker);
+  // No more threads than runs. The rows do not depend on how many run, so a system that refuses
+  // another thread (its limit on processes, memory) leaves the sweep to the ones it started.
+  const long thread_count = std::min<long>(o.jobs, std::max(count, 1L));
+  for (long j = 0; j < thread_count; ++j) {
+    try {
+      threads.emplace_back(worker);
+    } catch (const std::system_error& e) {
+      if (threads.empty())
+        throw std::runtime_error(fmt::format("cannot start a sweep thread: {}", e.what()));
+      break;
+    }
+  }
   const auto finish = [&]() {
     {
       std::lock_guard lock(mutex);

@@ -27,6 +27,13 @@ struct Spread {
   double relative;  ///< standard deviation relative to the nominal value
 };
 
+/// A study beyond this many runs is refused before it starts: at a few milliseconds a run, a
+/// billion take weeks on a machine's cores, and a larger grid (16 keys of 16 values is 2^64) does
+/// not fit the run index at all.
+inline constexpr long kMaxSweepRuns = 1'000'000'000;
+/// More threads than this cost memory and gain nothing on any machine the tool runs on.
+inline constexpr int kMaxSweepJobs = 4096;
+
 struct SweepOptions {
   std::vector<Variation> grid;  ///< every combination, the first key varying slowest
   int monte_carlo = 0;          ///< > 0: this many draws instead of a grid

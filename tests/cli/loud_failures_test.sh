@@ -48,4 +48,17 @@ check "--help on a full disk fails" [ "$code" -ne 0 ]
 printf '[solver]\nmethod = "rosenbrock"\natol_position_m = 1e300\n' >"$work/atol.toml"
 run simulate "$work/atol.toml" --out "$work/atol"
 check "an absolute tolerance of 1e300 is refused" fails_with "atol_position_m = 1e+300 m .* must be <= 0.01 m"
+vary=()
+for i in $(seq 16); do vary+=(--vary "plant.mass_kg$i=$(seq -s, 16)"); done
+run sweep "${vary[@]}" --out "$work/huge"
+check "a grid of 2^64 runs is refused" fails_with "the grid holds 16 x 16 x 16 .* = 1.84e+19 runs"
+run sweep --vary plant.mass_kg=10,20 --jobs 40000 --plot none --out "$work/jobs"
+check "40000 jobs are refused" fails_with "jobs must be in \[1, 4096\] (threads), not 40000"
+# A system that refuses threads (1.5 GB of address space holds about a hundred) leaves the
+# sweep to the threads it started: every row is there.
+printf '[simulation]\nduration_s = 0.02\noutput_step_s = 0.001\n' >"$work/short.toml"
+(ulimit -v 1500000 && "$bin" sweep "$work/short.toml" --monte-carlo 600 --spread plant.mass_kg=0.1 \
+  --jobs 4096 --plot none --out "$work/threads" >"$work/out" 2>"$work/err")
+code=$?
+check "a sweep short of threads still runs every run" [ "$(wc -l <"$work/threads/sweep.csv")" -eq 601 ]
 finish loud_failures
