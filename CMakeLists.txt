@@ -169,6 +169,7 @@ add_library(hydroservo_core STATIC
   src/simulation/experiment.cc
   src/io/closest_name.cc
   src/io/toml_reader.cc
+  src/io/toml_nesting.cc
   src/io/echo.cc
   src/io/scenario_file.cc
   src/io/plant_file.cc

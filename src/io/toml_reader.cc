@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 
 #include "io/closest_name.h"
+#include "io/echo.h"
+#include "io/toml_nesting.h"
 
 namespace hydroservo {
 
@@ -143,13 +145,14 @@ void TomlTableReader::RejectUnknownKeys() const {
     const std::optional<std::string> near =
         ClosestName(key.str(), std::vector<std::string>(known_.begin(), known_.end()));
     throw UnknownKeyError(fmt::format("{}: unknown key \"{}\" in [{}]; allowed here: {}{}",
-                                      Location(key.source()), key.str(),
+                                      Location(key.source()), CutEcho(key.str()),
                                       path_.empty() ? "top level" : path_, allowed,
                                       near ? fmt::format(" (did you mean \"{}\"?)", *near) : ""));
   }
 }
 
 toml::table ParseToml(std::string_view text, const std::string& file) {
+  CheckTomlNesting(text, file);
   try {
     return toml::parse(text, file);
   } catch (const toml::parse_error& e) {

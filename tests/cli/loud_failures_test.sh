@@ -61,4 +61,8 @@ printf '[simulation]\nduration_s = 0.02\noutput_step_s = 0.001\n' >"$work/short.
   --jobs 4096 --plot none --out "$work/threads" >"$work/out" 2>"$work/err")
 code=$?
 check "a sweep short of threads still runs every run" [ "$(wc -l <"$work/threads/sweep.csv")" -eq 601 ]
+# A TOML key whose parts toml++ would nest (and free) recursively, beyond the stack.
+python3 -c 'print("[plant]\n" + ".".join(["a"] * 100000) + " = 1")' >"$work/deep.toml"
+run simulate "$work/deep.toml" --out "$work/deep"
+check "a dotted key of 100,000 parts is refused" fails_with "deep.toml:2: a dotted key or \[table\] name nests more than 32 deep"
 finish loud_failures

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "io/csv_table.h"
+#include "io/toml_reader.h"
 
 namespace hydroservo {
 namespace {
@@ -58,6 +59,19 @@ TEST(CutEcho, AFileWithCarriageReturnsOnlyListsALineOfColumns) {
     EXPECT_THAT(e.what(), HasSubstr("mac.csv:1: no column \"position_m\"; the columns are: t_s, u, "
                                     "y\\r0, 1, 2\\r1"));
     EXPECT_THAT(e.what(), HasSubstr(" and 199991 more"));
+  }
+}
+
+TEST(CutEcho, AnUnknownTomlKeyOf10MegabytesIsCut) {
+  const std::string key(10'000'000, 'k');
+  const toml::table t = ParseToml("[plant]\n" + key + " = 1\n", "s.toml");
+  TomlTableReader r(*t["plant"].as_table(), "s.toml", "plant");
+  try {
+    r.RejectUnknownKeys();
+    FAIL() << "accepted";
+  } catch (const UnknownKeyError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 300u);
+    EXPECT_THAT(e.what(), HasSubstr("unknown key \"kkkk"));
   }
 }
 
