@@ -10,6 +10,9 @@
 #include <fmt/format.h>
 #include <pybind11/stl.h>
 
+#include "io/echo.h"
+#include "io/toml_nesting.h"
+
 namespace hydroservo::python {
 
 namespace {
@@ -70,11 +73,20 @@ std::string Join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
 }
 
-void AppendValue(toml::array& a, const py::handle& v, const std::string& key);
+void AppendValue(toml::array& a, const py::handle& v, const std::string& key, int depth);
+toml::table DictToTomlAt(const py::dict& d, const std::string& prefix, int depth);
 
-// bool before int: Python's True is an int too.
+// bool before int: Python's True is an int too. `depth` counts the dicts and lists around v: a
+// dict that holds itself, or one nested 20,000 deep, stops at the bound a scenario file has.
 template <typename Insert>
-void InsertValue(const py::handle& v, const std::string& key, Insert insert) {
+void InsertValue(const py::handle& v, const std::string& key, int depth, Insert insert) {
+  const bool container =
+      py::isinstance<py::dict>(v) || py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v);
+  if (container && depth >= kMaxTomlNesting)
+    throw py::value_error(fmt::format(
+        "{}: dicts and lists nest more than {} deep (does one contain itself?); a scenario "
+        "nests a few levels",
+        CutEcho(key), kMaxTomlNesting));
   if (py::isinstance<py::bool_>(v)) {
     insert(v.cast<bool>());
   } else if (py::isinstance<py::int_>(v) || py::hasattr(v, "__index__")) {
@@ -84,22 +96,37 @@ void InsertValue(const py::handle& v, const std::string& key, Insert insert) {
   } else if (py::isinstance<py::str>(v)) {
     insert(v.cast<std::string>());
   } else if (py::isinstance<py::dict>(v)) {
-    insert(DictToToml(v.cast<py::dict>(), key));
+    insert(DictToTomlAt(v.cast<py::dict>(), key, depth + 1));
   } else if (py::isinstance<py::list>(v) || py::isinstance<py::tuple>(v)) {
     toml::array a;
     std::size_t i = 0;
-    for (const py::handle item : v) AppendValue(a, item, fmt::format("{}[{}]", key, i++));
+    for (const py::handle item : v)
+      AppendValue(a, item, fmt::format("{}[{}]", key, i++), depth + 1);
     insert(std::move(a));
   } else {
-    throw py::type_error(
-        fmt::format("{}: a {} is not a scenario value (bool, int, float, str, list or dict)", key,
-                    py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>()));
+    throw py::type_error(fmt::format(
+        "{}: a {} is not a scenario value (bool, int, float, str, list or dict)", CutEcho(key),
+        py::str(py::type::handle_of(v).attr("__name__")).cast<std::string>()));
   }
 }
 
 // Not a template: the array branch of InsertValue recurses through it with one lambda type.
-void AppendValue(toml::array& a, const py::handle& v, const std::string& key) {
-  InsertValue(v, key, [&a](auto&& x) { a.push_back(std::forward<decltype(x)>(x)); });
+void AppendValue(toml::array& a, const py::handle& v, const std::string& key, int depth) {
+  InsertValue(v, key, depth, [&a](auto&& x) { a.push_back(std::forward<decltype(x)>(x)); });
+}
+
+toml::table DictToTomlAt(const py::dict& d, const std::string& prefix, int depth) {
+  toml::table t;
+  for (const auto& [k, v] : d) {
+    if (!py::isinstance<py::str>(k))
+      throw py::type_error(fmt::format("{}: keys must be str, not {}",
+                                       prefix.empty() ? "dict" : CutEcho(prefix),
+                                       CutEcho(py::repr(k).cast<std::string>())));
+    const std::string key = k.cast<std::string>();
+    InsertValue(v, Join(prefix, key), depth,
+                [&t, &key](auto&& x) { t.insert_or_assign(key, std::forward<decltype(x)>(x)); });
+  }
+  return t;
 }
 
 py::object NodeToPython(const toml::node& n) {
@@ -121,17 +148,7 @@ py::object NodeToPython(const toml::node& n) {
 }  // namespace
 
 toml::table DictToToml(const py::dict& d, const std::string& prefix) {
-  toml::table t;
-  for (const auto& [k, v] : d) {
-    if (!py::isinstance<py::str>(k))
-      throw py::type_error(fmt::format("{}: keys must be str, not {}",
-                                       prefix.empty() ? "dict" : prefix,
-                                       py::repr(k).cast<std::string>()));
-    const std::string key = k.cast<std::string>();
-    InsertValue(v, Join(prefix, key),
-                [&t, &key](auto&& x) { t.insert_or_assign(key, std::forward<decltype(x)>(x)); });
-  }
-  return t;
+  return DictToTomlAt(d, prefix, 0);
 }
 
 py::dict TomlToDict(const toml::table& t) {

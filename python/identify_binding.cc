@@ -10,6 +10,7 @@
 #include "identification/identify.h"
 #include "identification/model_checks.h"
 #include "identification/order_selection.h"
+#include "io/echo.h"
 #include "io/record_csv.h"
 
 namespace hydroservo::python {
@@ -137,6 +138,15 @@ IdentifyOptions Options(const OrderRange& orders, int zeros, bool integrator,
   return o;
 }
 
+// A record given as (t_s, u, y): any other object is named, not cast ("Unable to cast").
+py::sequence RecordTriple(const py::handle& record, const std::string& name) {
+  if ((!py::isinstance<py::tuple>(record) && !py::isinstance<py::list>(record)) ||
+      py::len(record) != 3)
+    throw py::type_error(fmt::format("{}: expected a (t_s, u, y) tuple of arrays, got {}", name,
+                                     CutEcho(py::repr(record).cast<std::string>())));
+  return py::reinterpret_borrow<py::sequence>(record);
+}
+
 py::dict IdentifyArrays(const py::list& records, const py::object& validation, int order_low,
                         int order_high, int zeros, bool integrator, std::optional<double> skip_s,
                         const std::string& detrend) {
@@ -145,12 +155,13 @@ py::dict IdentifyArrays(const py::list& records, const py::object& validation, i
   const std::size_t min_samples = 10 * static_cast<std::size_t>(o.structure.parameters());
   std::vector<IoRecord> rs;
   for (std::size_t i = 0; i < records.size(); ++i) {
-    const py::tuple tuy = records[i].cast<py::tuple>();
-    rs.push_back(ArraysToRecord(fmt::format("record {}", i), tuy[0], tuy[1], tuy[2], min_samples));
+    const std::string name = fmt::format("record {}", i);
+    const py::sequence tuy = RecordTriple(records[i], name);
+    rs.push_back(ArraysToRecord(name, tuy[0], tuy[1], tuy[2], min_samples));
   }
   std::optional<IoRecord> v;
   if (!validation.is_none()) {
-    const py::tuple tuy = validation.cast<py::tuple>();
+    const py::sequence tuy = RecordTriple(validation, "validation");
     v = ArraysToRecord("validation", tuy[0], tuy[1], tuy[2], min_samples);
   }
   return Run(rs, v, o, orders);
@@ -162,6 +173,7 @@ py::dict IdentifyFiles(const std::vector<std::filesystem::path>& files,
                        const std::string& detrend, const std::string& time,
                        const std::string& input, const std::string& output,
                        const std::optional<std::string>& time_unit) {
+  if (files.empty()) throw py::value_error("identify_files: no record files; give one or more");
   const OrderRange orders{order_low, order_high};
   const IdentifyOptions o = Options(orders, zeros, integrator, skip_s, detrend);
   RecordColumns columns{time, input, output, std::nullopt};

@@ -8,6 +8,7 @@
 
 #include "bindings.h"
 #include "convert.h"
+#include "io/echo.h"
 #include "py_scenario.h"
 #include "report/tuning_text.h"
 #include "study/compare.h"
@@ -26,14 +27,24 @@ py::array_t<std::int64_t> IntArray(const std::vector<std::int64_t>& v) {
 }
 
 // Columns as SweepHeader names them; NaN where a metric does not apply or the run failed.
+// `stop_requested()` is true once the interpreter exits (hydroservo/__init__.py): the sweep then
+// stops as on Ctrl-C, with SystemExit.
 py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carlo,
-                       const py::dict& spread, std::uint64_t seed, int jobs, bool redesign) {
+                       const py::dict& spread, std::uint64_t seed, int jobs, bool redesign,
+                       const py::function& stop_requested) {
   SweepOptions o;
   for (const auto& [k, v] : vary)
     o.grid.push_back({py::str(k).cast<std::string>(),
                       FiniteVector(v, "vary[" + py::str(k).cast<std::string>() + "]")});
-  for (const auto& [k, v] : spread)
-    o.spreads.push_back({py::str(k).cast<std::string>(), v.cast<double>()});
+  for (const auto& [k, v] : spread) {
+    const std::string key = py::str(k).cast<std::string>();
+    if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__float__"))
+      throw py::type_error(
+          fmt::format("spread[{}] = {}: a relative standard deviation is a "
+                      "number",
+                      CutEcho(key), CutEcho(py::repr(v).cast<std::string>())));
+    o.spreads.push_back({key, py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>()});
+  }
   o.monte_carlo = monte_carlo;
   o.seed = seed;
   o.jobs = jobs;
@@ -52,6 +63,10 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
       {
         py::gil_scoped_acquire acquire;
         if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+        if (stop_requested().cast<bool>()) {
+          PyErr_SetString(PyExc_SystemExit, "the interpreter is exiting: the sweep stopped");
+          throw py::error_already_set();
+        }
       }
       index.push_back(row.index);
       for (std::size_t k = 0; k < keys; ++k) values[k].push_back(row.values[k]);
@@ -205,7 +220,8 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
 
 void BindSweep(py::module_& m) {
   m.def("_sweep", &SweepScenario, py::arg("scenario"), py::arg("vary"), py::arg("monte_carlo"),
-        py::arg("spread"), py::arg("seed"), py::arg("jobs"), py::arg("redesign"));
+        py::arg("spread"), py::arg("seed"), py::arg("jobs"), py::arg("redesign"),
+        py::arg("stop_requested"));
   m.def("_compare", &Compare, py::arg("scenario"), py::arg("controllers"));
   m.def("_tune", &TuneScenario, py::arg("scenario"), py::arg("controller"),
         py::arg("min_gain_margin_db"), py::arg("min_phase_margin_deg"), py::arg("max_evaluations"),

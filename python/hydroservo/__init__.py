@@ -15,7 +15,9 @@ highest power first, as numpy.polyval and scipy.signal take them.
 
 from __future__ import annotations
 
+import atexit
 import os
+import threading
 import warnings
 from dataclasses import dataclass
 from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple, Union
@@ -385,6 +387,40 @@ def identify_files(
         low, high, zeros, integrator, skip_s, detrend, time, input, output, time_unit)
 
 
+class _StudiesAtExit:
+    """The sweeps under way, stopped when the interpreter exits: a daemon thread still in the
+    library when the interpreter finalizes would abort the process and lose its buffered output.
+    At exit each sweep stops after the runs under way (SystemExit in its thread, which threading
+    ignores), and the exit waits for them."""
+
+    def __init__(self) -> None:
+        self.exiting = False
+        self.running = 0
+        self.changed = threading.Condition()
+
+    def __enter__(self) -> "_StudiesAtExit":
+        with self.changed:
+            self.running += 1
+        return self
+
+    def __exit__(self, *_: Any) -> None:
+        with self.changed:
+            self.running -= 1
+            self.changed.notify_all()
+
+    def stop_requested(self) -> bool:
+        return self.exiting
+
+    def stop_all(self, timeout_s: float = 60.0) -> None:
+        with self.changed:
+            self.exiting = True
+            self.changed.wait_for(lambda: self.running == 0, timeout_s)
+
+
+_studies = _StudiesAtExit()
+atexit.register(_studies.stop_all)
+
+
 def sweep(
     scenario: Union[Scenario, Path],
     vary: Optional[Mapping[str, Sequence[float]]] = None,
@@ -413,8 +449,9 @@ def sweep(
     non_finite_state, out_of_bounds, step_collapse, too_much_work, solver_failure; "" for a run
     that completed or was refused before it started) and error (list of str, "" for a run that
     succeeded)."""
-    return _core._sweep(_as_scenario(scenario, "sweep"), dict(vary or {}), monte_carlo, dict(spread or {}), seed, jobs,
-                        redesign)
+    with _studies:
+        return _core._sweep(_as_scenario(scenario, "sweep"), dict(vary or {}), monte_carlo,
+                            dict(spread or {}), seed, jobs, redesign, _studies.stop_requested)
 
 
 def controller_kinds() -> List[dict]:
