@@ -171,6 +171,7 @@ add_library(hydroservo_core STATIC
   src/io/toml_reader.cc
   src/io/toml_nesting.cc
   src/io/echo.cc
+  src/io/writable_folder.cc
   src/io/scenario_file.cc
   src/io/plant_file.cc
   src/io/atomic_file.cc

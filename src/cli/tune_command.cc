@@ -1,5 +1,6 @@
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -13,6 +14,7 @@
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
+#include "io/writable_folder.h"
 #include "report/tuning_text.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
@@ -81,6 +83,8 @@ int Run(const TuneCliOptions& o) {
     std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   // A base the file cannot hold is refused before the search, not after it.
   if (!o.out.empty()) ScenarioToToml(base);
+  // And a folder it cannot be written to.
+  if (!o.out.empty()) CheckWritableFolder(std::filesystem::path(o.out).parent_path());
   TuningOptions options = o.tuning;
   ProgressLine progress("tune", o.quiet);
   options.progress = [&progress](const TuningProgress& p) {

@@ -65,4 +65,10 @@ check "a sweep short of threads still runs every run" [ "$(wc -l <"$work/threads
 python3 -c 'print("[plant]\n" + ".".join(["a"] * 100000) + " = 1")' >"$work/deep.toml"
 run simulate "$work/deep.toml" --out "$work/deep"
 check "a dotted key of 100,000 parts is refused" fails_with "deep.toml:2: a dotted key or \[table\] name nests more than 32 deep"
+
+# A folder that cannot be written (read-only even for root) is found before the work.
+run reproduce --quiet --out /sys
+check "reproduce into a read-only folder fails first" fails_with "/sys: cannot write in the output folder (Permission denied)"
+run tune --max-evaluations 3 --out /sys/tuned.toml
+check "tune into a read-only folder fails first" fails_with "/sys: cannot write in the output folder"
 finish loud_failures
