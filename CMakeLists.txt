@@ -197,6 +197,8 @@ add_library(hydroservo_core STATIC
   src/report/plot.cc
   src/report/html_report.cc
   src/report/render.cc
+  src/report/child_process.cc
+  src/report/figure_files.cc
   src/report/tuning_text.cc
   src/report/reproduction.cc
   src/report/reproduction_json.cc

@@ -1,6 +1,7 @@
 // hydroservo: model, simulate and analyse electro-hydraulic servo systems.
 
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
 #include <exception>
@@ -11,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/help_examples.h"
+#include "report/child_process.h"
 
 namespace {
 
@@ -54,6 +56,13 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return CheckStandardOutput(app.exit(e));
+  } catch (const hydroservo::InterruptedBySignal& e) {
+    // Every destructor on the way here has removed its temporary files: now stop as the signal
+    // would have, so that a shell or a make sees the interrupt.
+    std::fflush(stdout);
+    std::signal(e.signal(), SIG_DFL);
+    std::raise(e.signal());
+    return 128 + e.signal();
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr,
                  "hydroservo: error: out of memory: the input asks for more than this machine "

@@ -1,11 +1,11 @@
 #include "report/render.h"
 
-#include <spawn.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include <sys/wait.h>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -15,7 +15,8 @@
 
 #include <fmt/format.h>
 
-extern char** environ;
+#include "report/child_process.h"
+#include "report/figure_files.h"
 
 namespace hydroservo {
 namespace {
@@ -43,6 +44,13 @@ std::string ReadAll(std::FILE* f) {
   return text;
 }
 
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
 // Gnuplot's messages, each line after a figure mark prefixed with that figure; the figure of the
 // last mark, the one gnuplot was drawing when it stopped.
 std::string Attributed(const std::string& messages, std::string& figure) {
@@ -58,42 +66,51 @@ std::string Attributed(const std::string& messages, std::string& figure) {
   return out;
 }
 
+// A hidden folder beside the figures (the same file system, so a rename moves a file whole),
+// removed with all it holds, the script included, however the rendering ends.
+class StagingFolder {
+ public:
+  explicit StagingFolder(const std::filesystem::path& dir) {
+    std::string name = (dir / ".hydroservo-figures-XXXXXX").string();
+    if (mkdtemp(name.data()) == nullptr)
+      throw std::runtime_error(fmt::format("figures: cannot create a folder in {}: {}",
+                                           dir.string(), std::strerror(errno)));
+    path_ = name;
+  }
+  ~StagingFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path_, ignored);
+  }
+  StagingFolder(const StagingFolder&) = delete;
+  StagingFolder& operator=(const StagingFolder&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_;
+};
+
 // Runs gnuplot on the script, given as a file: gnuplot reads its stdin unbuffered, one system
 // call per byte, but a script file through stdio's buffer. Its stdout and stderr go to a temporary
 // file, so that neither side waits on a full pipe.
-void RunGnuplot(const std::string& script) {
-  char path[] = "/tmp/hydroservo-figures-XXXXXX.gp";
-  const int fd = mkstemps(path, 3);
-  if (fd < 0)
-    throw std::runtime_error(
-        fmt::format("figures: cannot create a temporary file: {}", std::strerror(errno)));
-  const struct Unlink {
-    const char* path;
-    ~Unlink() { std::remove(path); }
-  } unlink_script{path};
-  std::FILE* file = fdopen(fd, "w");
-  if (file == nullptr) ::close(fd);
-  const TempFile input(file);
-  if (!input || std::fwrite(script.data(), 1, script.size(), input.get()) != script.size() ||
-      std::fflush(input.get()) != 0)
-    throw std::runtime_error(fmt::format("figures: cannot write the gnuplot script {}", path));
+void RunGnuplot(const std::string& script, const std::filesystem::path& script_path) {
+  {
+    std::ofstream out(script_path, std::ios::binary);
+    out << script;
+    out.flush();
+    if (!out)
+      throw std::runtime_error(fmt::format("figures: cannot write the gnuplot script {}: {}",
+                                           script_path.string(), std::strerror(errno)));
+  }
   TempFile output = NewTempFile();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_adddup2(&actions, fileno(output.get()), STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, fileno(output.get()), STDERR_FILENO);
-  char name[] = "gnuplot";
-  char* argv[] = {name, path, nullptr};
-  pid_t pid = 0;
-  const int spawned = posix_spawnp(&pid, name, &actions, nullptr, argv, environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (spawned != 0)
-    throw std::runtime_error(
-        fmt::format("figures: cannot run gnuplot ({}); scripts/setup.sh installs gnuplot-nox",
-                    std::strerror(spawned)));
   int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) throw std::runtime_error("figures: lost the gnuplot process");
+  try {
+    status = RunChild({"gnuplot", script_path.string()}, fileno(output.get()));
+  } catch (const InterruptedBySignal&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(
+        fmt::format("figures: {}; scripts/setup.sh installs gnuplot-nox", e.what()));
+  }
   std::string figure = "(before the first)";
   const std::string messages = Attributed(ReadAll(output.get()), figure);
   if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
@@ -110,17 +127,35 @@ void RunGnuplot(const std::string& script) {
 
 std::vector<std::string> RenderFigures(const std::vector<Figure>& figures, const std::string& dir) {
   if (figures.empty()) return {};
-  RunGnuplot(GnuplotScript(figures, dir));
+  const StagingFolder staging(dir);
+  RunGnuplot(GnuplotScript(figures, staging.path().string()), staging.path() / "figures.gp");
+  // Every file checked before any replaces an earlier run's.
   std::vector<std::string> svgs;
   for (const Figure& f : figures) {
-    const std::string svg_path = (std::filesystem::path(dir) / f.name).string() + ".svg";
-    std::ifstream in(svg_path);
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (text.str().empty())
-      throw std::runtime_error(fmt::format("{}: gnuplot wrote nothing", svg_path));
-    svgs.push_back(text.str());
+    const std::filesystem::path stem = staging.path() / f.name;
+    std::string svg = ReadFile(stem.string() + ".svg");
+    if (!IsCompleteSvg(svg))
+      throw std::runtime_error(fmt::format(
+          "{}.svg: gnuplot wrote {} bytes and no end of the figure (a full disk?); the earlier "
+          "figures are kept",
+          (std::filesystem::path(dir) / f.name).string(), svg.size()));
+    const std::string png = ReadFile(stem.string() + ".png");
+    if (!IsCompletePng(png))
+      throw std::runtime_error(fmt::format(
+          "{}.png: gnuplot wrote {} bytes and no end of the image (a full disk?); the earlier "
+          "figures are kept",
+          (std::filesystem::path(dir) / f.name).string(), png.size()));
+    svgs.push_back(std::move(svg));
   }
+  for (const Figure& f : figures)
+    for (const char* extension : {".svg", ".png"}) {
+      const std::filesystem::path to = std::filesystem::path(dir) / (f.name + extension);
+      std::error_code ec;
+      std::filesystem::rename(staging.path() / (f.name + extension), to, ec);
+      if (ec)
+        throw std::runtime_error(
+            fmt::format("{}: cannot replace the file ({})", to.string(), ec.message()));
+    }
   return svgs;
 }
 

@@ -71,4 +71,58 @@ run reproduce --quiet --out /sys
 check "reproduce into a read-only folder fails first" fails_with "/sys: cannot write in the output folder (Permission denied)"
 run tune --max-evaluations 3 --out /sys/tuned.toml
 check "tune into a read-only folder fails first" fails_with "/sys: cannot write in the output folder"
+
+# Figures: drawn aside, checked, then renamed over the earlier ones. A stand-in gnuplot on PATH
+# plays a full disk (a PNG with its header and no end, exit 0) and a hang on an interrupt.
+run plot "$work/good"
+check "plot draws the signals figure" [ -s "$work/good/signals.png" ]
+cp "$work/good/signals.png" "$work/signals_before.png"
+mkdir -p "$work/fakebin"
+cat >"$work/fakebin/gnuplot" <<'SH'
+#!/usr/bin/env bash
+# MODE: truncate (exit 0 after half-written files), hang (ignore interrupts), wait (end on TERM)
+echo $$ >"$FAKE_DIR/pid"
+sed -n 's/^set output "\(.*\)"$/\1/p' "$1" | while read -r f; do
+  case $f in
+    *.svg) printf '<svg>\n</svg>\n' >"$f" ;;
+    *) printf '\x89PNG\r\n\x1a\nIHDR' >"$f" ;;
+  esac
+done
+case $FAKE_MODE in
+  truncate) exit 0 ;;
+  hang) trap '' INT TERM HUP ;;
+  wait) trap 'echo term >"$FAKE_DIR/got"; exit 1' TERM ;;
+esac
+while :; do sleep 0.1; done
+SH
+chmod +x "$work/fakebin/gnuplot"
+fake_plot() {  # fake_plot MODE [SIGNAL AFTER_S]: plot with the stand-in gnuplot
+  rm -f "$work/pid" "$work/got"
+  FAKE_MODE=$1 FAKE_DIR=$work PATH="$work/fakebin:$PATH" "$bin" plot "$work/good" \
+    >"$work/out" 2>"$work/err" &
+  local tool=$!
+  if [ $# -gt 1 ]; then
+    for _ in $(seq 100); do [ -s "$work/pid" ] && break; sleep 0.05; done
+    sleep "$3"
+    kill "-$2" "$tool"
+  fi
+  wait "$tool"
+  code=$?
+}
+no_leftovers() {  # the staging folder and the script are gone, the earlier PNG intact
+  [ -z "$(find "$work/good" -name '.hydroservo-figures-*')" ] &&
+    cmp -s "$work/good/signals.png" "$work/signals_before.png"
+}
+fake_plot truncate
+check "a truncated PNG is refused" fails_with "signals.png: gnuplot wrote 12 bytes and no end of the image"
+check "a truncated PNG leaves the earlier figures" no_leftovers
+fake_plot wait TERM 0.3
+check "SIGTERM stops plot as SIGTERM" [ "$code" -eq 143 ]
+check "SIGTERM is forwarded to gnuplot" grep -q term "$work/got"
+check "an interrupted plot leaves the earlier figures" no_leftovers
+# SIGHUP: a background job of a script ignores SIGINT, and so does the tool then.
+fake_plot hang HUP 0.3
+check "SIGHUP stops plot as SIGHUP" [ "$code" -eq 129 ]
+check "a gnuplot that ignores the interrupt is killed and reaped" not kill -0 "$(cat "$work/pid")"
+check "a killed gnuplot leaves the earlier figures" no_leftovers
 finish loud_failures
