@@ -90,7 +90,17 @@ void InsertValue(const py::handle& v, const std::string& key, int depth, Insert 
   if (py::isinstance<py::bool_>(v)) {
     insert(v.cast<bool>());
   } else if (py::isinstance<py::int_>(v) || py::hasattr(v, "__index__")) {
-    insert(py::int_(py::reinterpret_borrow<py::object>(v)).cast<std::int64_t>());
+    const py::int_ i(py::reinterpret_borrow<py::object>(v));
+    // pybind's own error is "Unable to cast Python instance to C++ type".
+    std::int64_t value = 0;
+    try {
+      value = i.cast<std::int64_t>();
+    } catch (const py::cast_error&) {
+      throw py::value_error(fmt::format(
+          "{} = {}: an integer beyond 64 bits, which a scenario cannot hold (write it as a float)",
+          CutEcho(key), CutEcho(py::repr(i).cast<std::string>())));
+    }
+    insert(value);
   } else if (py::isinstance<py::float_>(v) || py::hasattr(v, "__float__")) {
     insert(py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>());
   } else if (py::isinstance<py::str>(v)) {

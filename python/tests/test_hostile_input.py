@@ -38,6 +38,11 @@ def test_dicts_nested_20000_deep_are_refused():
         hs.Scenario.from_dict(d)
 
 
+def test_an_integer_beyond_64_bits_is_named_not_cast():
+    with pytest.raises(ValueError, match=r"plant.mass_kg = 10{30}: an integer beyond 64 bits"):
+        hs.Scenario.from_dict({"plant": {"mass_kg": 10**30}})
+
+
 def test_a_scenario_nested_to_the_bound_is_read_as_before():
     s = hs.Scenario.from_dict({"plant": {"mass_kg": 20.0}})
     assert s.to_dict() == {"plant": {"mass_kg": 20.0}}
