@@ -63,7 +63,7 @@ Trajectory RunOneStepper(const Scenario& s) {
     atol[i] = plant.states()[i].default_absolute_tolerance;
   using Stepper =
       odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<StateVector>, PerStateErrorChecker>;
-  Stepper stepper(PerStateErrorChecker(atol, s.solver.relative_tolerance));
+  Stepper stepper(PerStateErrorChecker(atol, s.solver.relative_tolerance, plant.states().size()));
 
   Trajectory run;
   const long samples = static_cast<long>(std::ceil(s.duration_s / o.sample_period_s - 1e-9));

@@ -13,10 +13,16 @@ namespace hydroservo {
 
 class SpoolValve;
 
-/// The integrated state: the plant's states first, then the controller's continuous states. A
-/// fixed capacity keeps every step free of heap allocation; unused entries stay 0 with derivative 0
-/// and so add nothing to the error norm.
-inline constexpr std::size_t kMaxStates = 8;
+/// The integrated state: the plant's states first, then the controller's continuous states; a
+/// run integrates the first state_count entries and no solver reads or writes past them (the
+/// steppers carry those from the step's start). An inline capacity, not a run-sized heap buffer:
+/// the state is a value the plant, the controllers, the steppers and the signal log pass, copy and
+/// return on every step, and a fixed array keeps that free of allocation and of an indirection. 16
+/// covers the largest run in view, a two-chamber plant (6) with a supply unit (up to 4) and a
+/// controller's continuous states (2), with margin; a run beyond it is refused by name
+/// (IntegratedStates in simulation/components.cc). The arithmetic never runs over the capacity:
+/// only the copies of a whole state grow with it.
+inline constexpr std::size_t kMaxStates = 16;
 using StateVector = std::array<double, kMaxStates>;
 
 /// A declared state: its name as scenario keys and CSV columns spell it, its unit, and the

@@ -68,12 +68,12 @@ class BdfStepper final : public Stepper {
       ReadCounters(*f.counters);
     }
     w.t1 = std::min(cvode_t_s_, t_limit);
-    w.x1 = w.t1 == cvode_t_s_ ? FromVector(y_) : StateAt(f, w, w.t1);
+    w.x1 = w.t1 == cvode_t_s_ ? FromVector(y_, w.x0) : StateAt(f, w, w.t1);
   }
 
-  StateVector StateAt(const PlantSystem&, const StepWindow&, double s) override {
+  StateVector StateAt(const PlantSystem&, const StepWindow& w, double s) override {
     Check(CVodeGetDky(cvode_, s, 0, dky_), "CVodeGetDky");
-    return FromVector(dky_);
+    return FromVector(dky_, w.x0);
   }
 
   FailureHints hints() const override {
@@ -83,8 +83,9 @@ class BdfStepper final : public Stepper {
   }
 
  private:
-  StateVector FromVector(N_Vector v) const {
-    StateVector s{};
+  // CVODE's n entries over `rest`'s: the entries past n are the step start's, CVODE has none.
+  StateVector FromVector(N_Vector v, const StateVector& rest) const {
+    StateVector s = rest;
     for (std::size_t i = 0; i < n_; ++i) s[i] = NV_Ith_S(v, i);
     return s;
   }
@@ -92,7 +93,7 @@ class BdfStepper final : public Stepper {
   static int RhsFn(sunrealtype t_s, N_Vector yv, N_Vector ydot, void* data) {
     BdfStepper& s = *static_cast<BdfStepper*>(data);
     StateVector d{};
-    (*s.f_)(t_s, s.FromVector(yv), d);
+    (*s.f_)(t_s, s.FromVector(yv, s.window_->x0), d);
     for (std::size_t i = 0; i < s.n_; ++i) {
       if (!std::isfinite(d[i])) return 1;  // recoverable: CVODE retries with a shorter step
       NV_Ith_S(ydot, i) = d[i];
@@ -106,7 +107,8 @@ class BdfStepper final : public Stepper {
     const PlantSystem& f = *s.f_;
     ++f.counters->jacobian_evaluations;
     SmallMatrix& a = s.jacobian_;
-    StateJacobian(f, t_s, s.FromVector(yv), s.FromVector(fy), s.atol_, s.relative_tolerance_, a);
+    StateJacobian(f, t_s, s.FromVector(yv, s.window_->x0), s.FromVector(fy, s.window_->dxdt0),
+                  s.atol_, s.relative_tolerance_, a);
     for (std::size_t j = 0; j < s.n_; ++j) {
       sunrealtype* column = SUNDenseMatrix_Column(jac, static_cast<sunindextype>(j));
       for (std::size_t i = 0; i < s.n_; ++i)

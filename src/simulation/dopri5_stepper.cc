@@ -11,6 +11,7 @@
 #include "simulation/per_state_error_checker.h"
 #include "simulation/pi_step_adjuster.h"
 #include "simulation/prefix_algebra.h"
+#include "simulation/state_count_dispatch.h"
 
 namespace hydroservo {
 namespace {
@@ -30,24 +31,20 @@ struct PrefixErrorChecker {
   }
 };
 
-// odeint's stage buffers: zeroed at construction, so that the entries past N, which the algebra
-// never writes, hold a value when a stage state is handed to the right-hand side as a StateVector.
-struct StageState : StateVector {
-  StageState() : StateVector{} {}
-};
-
 // Dormand-Prince on the first N entries (the integrated states): the entries past them cost no
 // stage arithmetic, error norm or interpolation, and keep their step-start values.
 template <std::size_t N>
 class Dopri5Stepper final : public Stepper {
   using ControlledDopri5 = odeint::controlled_runge_kutta<
-      odeint::runge_kutta_dopri5<StageState, double, StageState, double, PrefixAlgebra<N>>,
+      odeint::runge_kutta_dopri5<ZeroedStageState, double, ZeroedStageState, double,
+                                 PrefixAlgebra<N>>,
       PrefixErrorChecker<N>, PiStepAdjuster>;
 
  public:
   Dopri5Stepper(const SolverOptions& options, const StateVector& atol)
-      : controlled_(PrefixErrorChecker<N>{PerStateErrorChecker(atol, options.relative_tolerance)},
-                    PiStepAdjuster(kDopri5ErrorExponent)),
+      : controlled_(
+            PrefixErrorChecker<N>{PerStateErrorChecker(atol, options.relative_tolerance, N)},
+            PiStepAdjuster(kDopri5ErrorExponent)),
         atol_(atol),
         min_step_s_(options.min_step_s),
         suggested_step_s_(options.initial_step_s) {}
@@ -120,23 +117,11 @@ class Dopri5Stepper final : public Stepper {
   double suggested_step_s_;
 };
 
-// The stepper for the smallest N >= state_count.
-template <std::size_t N>
-std::unique_ptr<Stepper> MakeSized(const SolverOptions& options, const StateVector& atol,
-                                   std::size_t state_count) {
-  if constexpr (N == kMaxStates) {
-    return std::make_unique<Dopri5Stepper<N>>(options, atol);
-  } else {
-    if (state_count <= N) return std::make_unique<Dopri5Stepper<N>>(options, atol);
-    return MakeSized<N + 1>(options, atol, state_count);
-  }
-}
-
 }  // namespace
 
 std::unique_ptr<Stepper> MakeDopri5Stepper(const SolverOptions& options, const StateVector& atol,
                                            std::size_t state_count) {
-  return MakeSized<1>(options, atol, state_count);
+  return MakeForStateCount<Dopri5Stepper>(state_count, options, atol);
 }
 
 }  // namespace hydroservo

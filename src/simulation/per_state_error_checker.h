@@ -9,21 +9,26 @@
 
 namespace hydroservo {
 
-/// The error norm max_i |err_i| / (atol_i + rtol |x_i|); a step is accepted when it is <= 1.
-/// Odeint's own checker has one scalar atol, which cannot serve metres and pascals at once.
+/// The error norm max_i |err_i| / (atol_i + rtol |x_i|) over the integrated states i < count; a
+/// step is accepted when it is <= 1. Odeint's own checker has one scalar atol, which cannot serve
+/// metres and pascals at once.
 class PerStateErrorChecker {
  public:
-  PerStateErrorChecker(const StateVector& atol, double rtol) : atol_(atol), rtol_(rtol) {}
+  /// @pre count <= kMaxStates; atol_i > 0 for i < count.
+  PerStateErrorChecker(const StateVector& atol, double rtol, std::size_t count)
+      : atol_(atol), rtol_(rtol), count_(count) {}
 
   double Norm(const StateVector& x_old, const StateVector& x_err) const {
-    return NormOver<kMaxStates>(x_old, x_err);
+    double worst = 0.0;
+    for (std::size_t i = 0; i < count_; ++i) worst = std::max(worst, Ratio(i, x_old, x_err));
+    return worst;
   }
-  /// The norm over the first Count entries alone (the integrated states).
+  /// Norm with the count known at compile time (a stepper sized to the run).
+  /// @pre Count == the constructor's count.
   template <std::size_t Count>
   double NormOver(const StateVector& x_old, const StateVector& x_err) const {
     double worst = 0.0;
-    for (std::size_t i = 0; i < Count; ++i)
-      worst = std::max(worst, std::abs(x_err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i])));
+    for (std::size_t i = 0; i < Count; ++i) worst = std::max(worst, Ratio(i, x_old, x_err));
     return worst;
   }
 
@@ -35,8 +40,13 @@ class PerStateErrorChecker {
   }
 
  private:
+  double Ratio(std::size_t i, const StateVector& x_old, const StateVector& x_err) const {
+    return std::abs(x_err[i]) / (atol_[i] + rtol_ * std::abs(x_old[i]));
+  }
+
   StateVector atol_;
   double rtol_;
+  std::size_t count_;
 };
 
 }  // namespace hydroservo

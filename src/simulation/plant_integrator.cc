@@ -24,11 +24,11 @@ std::unique_ptr<Stepper> MakeStepper(const SolverOptions& options, const StateVe
     case SolverMethod::kBdf:
       return MakeBdfStepper(options, atol, state_count);
     case SolverMethod::kRk4:
-      return MakeRk4Stepper(options.fixed_step_s);
+      return MakeRk4Stepper(options.fixed_step_s, state_count);
     case SolverMethod::kRosenbrock:
       // The longest step across a kink: a ten-thousandth of the output step (min_step_s if
       // longer).
-      return MakeRosenbrockStepper(options, atol,
+      return MakeRosenbrockStepper(options, atol, state_count,
                                    std::max(1e-4 * output_step_s, options.min_step_s));
     case SolverMethod::kDopri5:
     case SolverMethod::kAuto:  // resolved before a run; a caller that leaves it gets dopri5
@@ -108,8 +108,8 @@ struct PlantIntegrator::Impl {
   }
 
   void CheckHealthy(const StateVector& s, double time_s) const {
-    for (double v : s)
-      if (!std::isfinite(v))
+    for (std::size_t i = 0; i < system.integrated_states; ++i)
+      if (!std::isfinite(s[i]))
         throw SimulationError(TerminationStatus::kNonFiniteState, "the state is not finite", time_s,
                               plant, s, std::string(stepper->hints().non_finite));
     // A solver diverging breaks any of the plant's bounds first: its own remedy follows the

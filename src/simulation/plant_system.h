@@ -37,10 +37,10 @@ struct PlantSystem {
 
   void operator()(double time_s, const StateVector& state, StateVector& deriv) const {
     ++counters->rhs_evaluations;
-    // Every entry past the plant's is 0 unless the controller's: rosenbrock's and bdf's stage
-    // buffers are not zeroed. Zeroing all kMaxStates first (which the plant then overwrites) is a
-    // few stores; zeroing only the tail, of a length known at run time, was a memset call per
-    // evaluation.
+    // Every entry past the plant's is 0 unless the controller's, so that the derivative is a
+    // whole vector whoever reads it (no stepper reads past the integrated states). Zeroing all
+    // kMaxStates first (which the plant then overwrites) is a few stores; zeroing only the tail,
+    // of a length known at run time, was a memset call per evaluation.
     deriv.fill(0.0);
     if (SpoolClosed()) {
       counters->spool_in_closed_form = true;

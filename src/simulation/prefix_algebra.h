@@ -4,6 +4,8 @@
 
 #include <cstddef>
 
+#include "model/plant.h"
+
 namespace hydroservo {
 
 /// The entries past N are neither read nor written: a caller that needs them (the state past
@@ -44,6 +46,13 @@ struct PrefixAlgebra {
   static void for_each8(S1& s1, S2& s2, S3& s3, S4& s4, S5& s5, S6& s6, S7& s7, S8& s8, Op op) {
     for (std::size_t i = 0; i < N; ++i) op(s1[i], s2[i], s3[i], s4[i], s5[i], s6[i], s7[i], s8[i]);
   }
+};
+
+/// An odeint stage buffer for a PrefixAlgebra stepper: zeroed at construction, so that the
+/// entries past N, which the algebra never writes, hold a value when a stage state is handed to
+/// the right-hand side as a StateVector.
+struct ZeroedStageState : StateVector {
+  ZeroedStageState() : StateVector{} {}
 };
 
 }  // namespace hydroservo

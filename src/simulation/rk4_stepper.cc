@@ -5,6 +5,9 @@
 
 #include <boost/numeric/odeint/stepper/runge_kutta4.hpp>
 
+#include "simulation/prefix_algebra.h"
+#include "simulation/state_count_dispatch.h"
+
 namespace hydroservo {
 namespace {
 
@@ -14,6 +17,9 @@ struct OdeintSystem {
   void operator()(const StateVector& s, StateVector& d, double t_s) const { f(t_s, s, d); }
 };
 
+// rk4 on the first N entries (the integrated states); the entries past them keep their
+// step-start values.
+template <std::size_t N>
 class Rk4Stepper final : public Stepper {
  public:
   explicit Rk4Stepper(double fixed_step_s) : fixed_step_s_(fixed_step_s) {}
@@ -27,13 +33,14 @@ class Rk4Stepper final : public Stepper {
     const double span_s = t_limit - w.t0;
     const double n = std::max(1.0, std::ceil(span_s / fixed_step_s_ - 1e-9));
     w.t1 = n == 1.0 ? t_limit : w.t0 + span_s / n;
+    std::copy(w.x0.begin() + N, w.x0.end(), w.x1.begin() + N);
     rk4_.do_step(OdeintSystem{f}, w.x0, w.t0, w.x1, w.t1 - w.t0);
     ++f.counters->steps;
   }
 
   // An rk4 step of its own from the step's start.
   StateVector StateAt(const PlantSystem& f, const StepWindow& w, double s) override {
-    StateVector xs;
+    StateVector xs = w.x0;
     rk4_.do_step(OdeintSystem{f}, w.x0, w.t0, xs, s - w.t0);
     return xs;
   }
@@ -49,14 +56,16 @@ class Rk4Stepper final : public Stepper {
   }
 
  private:
-  boost::numeric::odeint::runge_kutta4<StateVector> rk4_;
+  boost::numeric::odeint::runge_kutta4<ZeroedStageState, double, ZeroedStageState, double,
+                                       PrefixAlgebra<N>>
+      rk4_;
   double fixed_step_s_;
 };
 
 }  // namespace
 
-std::unique_ptr<Stepper> MakeRk4Stepper(double fixed_step_s) {
-  return std::make_unique<Rk4Stepper>(fixed_step_s);
+std::unique_ptr<Stepper> MakeRk4Stepper(double fixed_step_s, std::size_t state_count) {
+  return MakeForStateCount<Rk4Stepper>(state_count, fixed_step_s);
 }
 
 }  // namespace hydroservo

@@ -55,9 +55,9 @@ using HeldStates = std::array<bool, kMaxStates>;
 /// One step of h_s from (t0_s, x0) of x' = f(t, x), given f0 = f(t0_s, x0), the Jacobian
 /// J = df/dx there (n x n, n the integrated states) and df/dt there (0 for an autonomous system,
 /// a held command): x1 and the error estimate x1 - x1_hat of the embedded 3rd-order solution.
-/// `f(t_s, x, dxdt)` evaluates the right-hand side. Held states, and entries past n, keep x0's
-/// value bit for bit (the LU's row exchanges would blur their zero increments by an ulp) and
-/// have error 0.
+/// `f(t_s, x, dxdt)` evaluates the right-hand side. Held states keep x0's value bit for bit (the
+/// LU's row exchanges would blur their zero increments by an ulp) and have error 0; x1's entries
+/// past n are x0's, the error's past n are not written.
 template <class Rhs>
 void Rosenbrock4Step(const Rhs& f, std::size_t n, double t0_s, const StateVector& x0,
                      const StateVector& f0, const StateVector& dfdt, const SmallMatrix& jacobian,
@@ -87,9 +87,8 @@ void Rosenbrock4Step(const Rhs& f, std::size_t n, double t0_s, const StateVector
       lu.solve(f3 + gt4 * vec(dfdt) + (1.0 / h_s) * (kC41 * g1 + kC42 * g2 + kC43 * g3));
   x1 = at(kB1 * g1 + kB2 * g2 + kB3 * g3 + kB4 * g4);
   const SmallVector e = kE1 * g1 + kE2 * g2 + kE3 * g3 + kE4 * g4;
-  error.fill(0.0);
   for (Eigen::Index i = 0; i < m; ++i)
-    if (!held[static_cast<std::size_t>(i)]) error[static_cast<std::size_t>(i)] = e[i];
+    error[static_cast<std::size_t>(i)] = held[static_cast<std::size_t>(i)] ? 0.0 : e[i];
 }
 
 }  // namespace hydroservo

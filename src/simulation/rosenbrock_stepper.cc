@@ -15,8 +15,9 @@ namespace {
 
 class RosenbrockStepper final : public Stepper {
  public:
-  RosenbrockStepper(const SolverOptions& options, const StateVector& atol, double kink_step_s)
-      : checker_(atol, options.relative_tolerance),
+  RosenbrockStepper(const SolverOptions& options, const StateVector& atol, std::size_t n,
+                    double kink_step_s)
+      : checker_(atol, options.relative_tolerance, n),
         atol_(atol),
         relative_tolerance_(options.relative_tolerance),
         min_step_s_(options.min_step_s),
@@ -90,12 +91,12 @@ class RosenbrockStepper final : public Stepper {
   // The cubic Hermite interpolant on both ends' states and derivatives, 3rd order as the step's
   // error estimate; written from x0 so that a state that does not move (a held spool) is not
   // blurred by rounding.
-  StateVector TrajectoryAt(const PlantSystem&, const StepWindow& w, double s) override {
-    StateVector xs;
+  StateVector TrajectoryAt(const PlantSystem& f, const StepWindow& w, double s) override {
+    StateVector xs = w.x0;
     const double h = w.t1 - w.t0, th = (s - w.t0) / h, rest = 1.0 - th;
     const double w_x1 = th * th * (3.0 - 2.0 * th), w_f0 = th * rest * rest * h,
                  w_f1 = -th * th * rest * h;
-    for (std::size_t i = 0; i < xs.size(); ++i)
+    for (std::size_t i = 0; i < f.integrated_states; ++i)
       xs[i] = w.x0[i] + w_x1 * (w.x1[i] - w.x0[i]) + w_f0 * w.dxdt0[i] + w_f1 * w.dxdt1[i];
     return xs;
   }
@@ -149,8 +150,9 @@ class RosenbrockStepper final : public Stepper {
 }  // namespace
 
 std::unique_ptr<Stepper> MakeRosenbrockStepper(const SolverOptions& options,
-                                               const StateVector& atol, double kink_step_s) {
-  return std::make_unique<RosenbrockStepper>(options, atol, kink_step_s);
+                                               const StateVector& atol, std::size_t state_count,
+                                               double kink_step_s) {
+  return std::make_unique<RosenbrockStepper>(options, atol, state_count, kink_step_s);
 }
 
 }  // namespace hydroservo
