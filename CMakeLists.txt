@@ -136,6 +136,7 @@ add_library(hydroservo_core STATIC
   src/control/firmware_gains.cc
   src/control/firmware_report.cc
   src/control/firmware_pd.cc
+  src/control/anti_windup.cc
   src/control/control_law.cc
   src/control/sampled_law.cc
   src/control/controller.cc

@@ -9,6 +9,7 @@
 
 #include <Eigen/Dense>
 
+#include "control/anti_windup.h"
 #include "control/option_checks.h"
 
 #include "linear/polynomial.h"
@@ -59,14 +60,8 @@ void LawOptions::Validate() const {
 
 double PidIntegralRate(const LawOptions& o, const LawInput& in, double integral_v) {
   const double e = in.reference_m - in.position_m;
-  const double u =
-      o.kp_v_per_m * e + integral_v - o.kd_v_s_per_m * in.velocity_m_s + Feedforward(o, in);
-  const double u_sat = std::clamp(u, -o.output_limit_v, o.output_limit_v);
-  double rate = o.ki_v_per_m_s * e;
-  if (o.anti_windup == AntiWindup::kBackCalculation) rate += (u_sat - u) / o.tracking_time_s;
-  const bool pushes_out = (u >= o.output_limit_v && e > 0) || (u <= -o.output_limit_v && e < 0);
-  if (o.anti_windup == AntiWindup::kClamping && pushes_out) rate = 0.0;
-  return rate;
+  return IntegralRateVPerS(
+      o, e, o.kp_v_per_m * e + integral_v - o.kd_v_s_per_m * in.velocity_m_s + Feedforward(o, in));
 }
 
 double LawCommand(const LawOptions& o, const PlantParameters* plant, LawState& s,
@@ -77,14 +72,8 @@ double LawCommand(const LawOptions& o, const PlantParameters* plant, LawState& s
     case LawKind::kPid: {
       const double u =
           o.kp_v_per_m * e + s.integral_v - o.kd_v_s_per_m * in.velocity_m_s + Feedforward(o, in);
-      const double u_sat = std::clamp(u, -limit, limit);
-      if (dt_s > 0.0 && o.ki_v_per_m_s > 0.0) {
-        double rate = o.ki_v_per_m_s * e;
-        if (o.anti_windup == AntiWindup::kBackCalculation) rate += (u_sat - u) / o.tracking_time_s;
-        const bool pushes_out = (u >= limit && e > 0) || (u <= -limit && e < 0);
-        if (o.anti_windup != AntiWindup::kClamping || !pushes_out) s.integral_v += rate * dt_s;
-      }
-      return u_sat;
+      if (dt_s > 0.0 && o.ki_v_per_m_s > 0.0) s.integral_v += IntegralRateVPerS(o, e, u) * dt_s;
+      return std::clamp(u, -limit, limit);
     }
     case LawKind::kStateFeedback:
       return std::clamp(o.kx_v_per_m * e - o.kv_v_s_per_m * in.velocity_m_s -

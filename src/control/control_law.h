@@ -52,8 +52,8 @@ struct LawState {
   double integral_v = 0.0;
 };
 
-/// The rate of the PID's integral term (V/s) in continuous form, with its anti-windup: ki e, plus
-/// (u_sat - u) / Tt for back-calculation, or 0 while clamping holds it.
+/// The rate of the PID's integral term (V/s) in continuous form: IntegralRateVPerS
+/// (control/anti_windup.h) on the command with that integral.
 double PidIntegralRate(const LawOptions& o, const LawInput& in, double integral_v);
 
 /// The command (V, saturated) for one sample of length dt_s (0: continuous, no integral update:
