@@ -41,8 +41,8 @@ LawInput ContinuousLawController::Input(const ReferenceSample& r, const PlantSig
 
 double ContinuousLawController::Command(const ReferenceSample& r, const PlantSignals& y,
                                         std::span<const double> xc) const {
-  LawState state{integrates_ ? xc[0] : 0.0};
-  return LawCommand(o_, paper_plant_, state, Input(r, y), 0.0);
+  const LawState state{integrates_ ? xc[0] : 0.0};
+  return LawCommand(o_, paper_plant_, state, Input(r, y));
 }
 
 void ContinuousLawController::ContinuousDerivatives(const ReferenceSample& r, const PlantSignals& y,

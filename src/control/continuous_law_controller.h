@@ -2,19 +2,18 @@
 // A control law evaluated continuously on the plant's true signals; a PID's integral is the
 // controller's continuous state, integrated with the plant.
 
-#include "control/controller.h"
+#include "control/continuous_controller.h"
 #include "control/sampled_law.h"
 
 namespace hydroservo {
 
-class ContinuousLawController final : public Controller {
+class ContinuousLawController final : public ContinuousController {
  public:
   /// `paper_plant` as for SampledLawController.
   /// @throws std::invalid_argument when the plant lacks a signal the law reads.
   ContinuousLawController(const LawOptions& o, const Plant& plant,
                           const PlantParameters* paper_plant);
 
-  double sample_period_s() const override { return 0.0; }
   std::span<const StateInfo> continuous_states() const override;
   double Command(const ReferenceSample& r, const PlantSignals& y,
                  std::span<const double> xc) const override;

@@ -24,6 +24,12 @@ double Feedforward(const LawOptions& o, const LawInput& in) {
          o.acceleration_feedforward_v_s2_per_m * in.reference_acceleration_m_s2;
 }
 
+// The PID's command before saturation: u = Kp e + I - Kd v + feedforward.
+double PidCommandV(const LawOptions& o, const LawInput& in, double integral_v) {
+  return o.kp_v_per_m * (in.reference_m - in.position_m) + integral_v -
+         o.kd_v_s_per_m * in.velocity_m_s + Feedforward(o, in);
+}
+
 }  // namespace
 
 std::string ToString(LawKind k) {
@@ -59,22 +65,24 @@ void LawOptions::Validate() const {
 }
 
 double PidIntegralRate(const LawOptions& o, const LawInput& in, double integral_v) {
-  const double e = in.reference_m - in.position_m;
-  return IntegralRateVPerS(
-      o, e, o.kp_v_per_m * e + integral_v - o.kd_v_s_per_m * in.velocity_m_s + Feedforward(o, in));
+  return IntegralRateVPerS(o, in.reference_m - in.position_m, PidCommandV(o, in, integral_v));
 }
 
-double LawCommand(const LawOptions& o, const PlantParameters* plant, LawState& s,
-                  const LawInput& in, double dt_s) {
+double SampleLaw(const LawOptions& o, const PlantParameters* p, LawState& s, const LawInput& in,
+                 double sample_period_s) {
+  const double u = LawCommand(o, p, s, in);
+  if (o.kind == LawKind::kPid && o.ki_v_per_m_s > 0.0)
+    s.integral_v += PidIntegralRate(o, in, s.integral_v) * sample_period_s;
+  return u;
+}
+
+double LawCommand(const LawOptions& o, const PlantParameters* plant, const LawState& s,
+                  const LawInput& in) {
   const double e = in.reference_m - in.position_m;
   const double limit = o.output_limit_v;
   switch (o.kind) {
-    case LawKind::kPid: {
-      const double u =
-          o.kp_v_per_m * e + s.integral_v - o.kd_v_s_per_m * in.velocity_m_s + Feedforward(o, in);
-      if (dt_s > 0.0 && o.ki_v_per_m_s > 0.0) s.integral_v += IntegralRateVPerS(o, e, u) * dt_s;
-      return std::clamp(u, -limit, limit);
-    }
+    case LawKind::kPid:
+      return std::clamp(PidCommandV(o, in, s.integral_v), -limit, limit);
     case LawKind::kStateFeedback:
       return std::clamp(o.kx_v_per_m * e - o.kv_v_s_per_m * in.velocity_m_s -
                             o.kpl_v_per_pa * in.load_pressure_pa + Feedforward(o, in),

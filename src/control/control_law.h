@@ -56,11 +56,16 @@ struct LawState {
 /// (control/anti_windup.h) on the command with that integral.
 double PidIntegralRate(const LawOptions& o, const LawInput& in, double integral_v);
 
-/// The command (V, saturated) for one sample of length dt_s (0: continuous, no integral update:
-/// the caller integrates PidIntegralRate). `p`: the paper plant's parameters, which feedback
-/// linearization inverts (null for another plant: that law is then refused at construction).
-double LawCommand(const LawOptions& o, const PlantParameters* p, LawState& s, const LawInput& in,
-                  double dt_s);
+/// The command (V, saturated) with the memory s. `p`: the paper plant's parameters, which
+/// feedback linearization inverts (null for another plant: that law is then refused at
+/// construction). The continuous PID integrates PidIntegralRate with the plant.
+double LawCommand(const LawOptions& o, const PlantParameters* p, const LawState& s,
+                  const LawInput& in);
+
+/// One sample of a sampled law: LawCommand, then the PID's integral advanced by its rate over the
+/// sample period (explicit Euler, as the microcontroller sums it).
+double SampleLaw(const LawOptions& o, const PlantParameters* p, LawState& s, const LawInput& in,
+                 double sample_period_s);
 
 /// Sensible gains for a plant: the state-feedback gains by pole placement on the linearized
 /// position-velocity-pressure model (the valve taken as static) for poles `poles_rad_s`, the

@@ -4,14 +4,14 @@
 
 #include <random>
 
-#include "control/controller.h"
 #include "control/firmware_pd.h"
+#include "control/sampled_controller.h"
 #include "control/sampled_law.h"
 #include "sensors/potentiometer.h"
 
 namespace hydroservo {
 
-class FirmwareController final : public Controller {
+class FirmwareController final : public SampledController {
  public:
   /// @throws std::invalid_argument as FirmwarePd does, or when the plant has no position_m.
   FirmwareController(const MicrocontrollerLawOptions& o, const PotentiometerOptions& sensor,

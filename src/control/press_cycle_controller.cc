@@ -36,7 +36,7 @@ LawOptions Pid(double kp, double ki, double kd, double limit_v) {
   return o;
 }
 
-// The command LawCommand gives for `in` with no integral (the proportional and derivative terms).
+// The command SampleLaw gives for `in` with no integral (the proportional and derivative terms).
 double WithoutIntegral(const LawOptions& o, const LawInput& in) {
   return o.kp_v_per_m * (in.reference_m - in.position_m) - o.kd_v_s_per_m * in.velocity_m_s;
 }
@@ -159,9 +159,9 @@ double PressCycleController::Sample(long k, const ReferenceSample& r, const Plan
   Advance(t_s, x_m, v_m_s, r);
   const bool positioning = mode_ == PressMode::kApproach || mode_ == PressMode::kReturn;
   const double u_v =
-      positioning ? LawCommand(position_law_, nullptr, integral_, PositionInput(t_s, r, x_m, v_m_s),
-                               o_.sample_period_s)
-                  : LawCommand(force_law_, nullptr, integral_, ForceInput(), o_.sample_period_s);
+      positioning ? SampleLaw(position_law_, nullptr, integral_, PositionInput(t_s, r, x_m, v_m_s),
+                              o_.sample_period_s)
+                  : SampleLaw(force_law_, nullptr, integral_, ForceInput(), o_.sample_period_s);
   previous_command_v_ = u_v;
   if (positioning) integral_.integral_v *= transfer_fade_;
   return delay_.Push(QuantizeVolts(o_.output_limit_v, pwm_step_v_, u_v));

@@ -6,10 +6,10 @@
 #include <random>
 
 #include "control/control_law.h"
-#include "control/controller.h"
 #include "control/delay_line.h"
 #include "control/filtered_difference.h"
 #include "control/sample_timing.h"
+#include "control/sampled_controller.h"
 #include "sensors/potentiometer.h"
 #include "sensors/pressure_transducer.h"
 
@@ -77,7 +77,7 @@ struct PistonAreas {
   double rod_side_m2;
 };
 
-class PressCycleController final : public Controller {
+class PressCycleController final : public SampledController {
  public:
   /// @throws std::invalid_argument when the plant lacks position_m, cap_pressure_pa or
   ///         rod_pressure_pa (naming its kind), when a position lies outside the stroke, or as

@@ -58,7 +58,7 @@ double SampledLaw::Sample(const ReferenceSample& r, double measured_position_m,
   const LawInput in{
       r.value, r.rate, r.acceleration, measured_position_m, velocity_.Update(measured_position_m),
       pressure};
-  const double u = LawCommand(o_.law, p_, state_, in, o_.sample_period_s);
+  const double u = SampleLaw(o_.law, p_, state_, in, o_.sample_period_s);
   return delay_.Push(QuantizeVolts(o_.law.output_limit_v, pwm_step_v_, u));
 }
 

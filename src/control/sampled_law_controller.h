@@ -4,13 +4,13 @@
 
 #include <random>
 
-#include "control/controller.h"
+#include "control/sampled_controller.h"
 #include "control/sampled_law.h"
 #include "sensors/potentiometer.h"
 
 namespace hydroservo {
 
-class SampledLawController final : public Controller {
+class SampledLawController final : public SampledController {
  public:
   /// `paper_plant`: the load-pressure plant's parameters, null for another plant (feedback
   /// linearization, which inverts the paper's orifice, is then refused).

@@ -505,7 +505,7 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
   std::vector<StateInfo> states;
   try {
     const std::unique_ptr<Plant> plant = MakePlant(s);
-    states = IntegratedStates(*plant, *MakeController(s, *plant).controller);
+    states = IntegratedStates(*plant, MakeController(s, *plant));
   } catch (const std::invalid_argument& e) {
     // A controller this plant cannot run: at the key the message names, or at its kind.
     if (controller) controller->Fail(KeyNamedIn(*controller, e.what()), e.what());

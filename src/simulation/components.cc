@@ -23,11 +23,12 @@ struct Maker {
 
   ControllerSetup Sampled(const MicrocontrollerLawOptions& o) const {
     if (o.firmware)
-      return {std::make_unique<FirmwareController>(o, s.sensor, ranges.half_stroke_m, plant),
-              &s.reference};
-    return {std::make_unique<SampledLawController>(o, s.sensor, ranges.half_stroke_m,
-                                                   ranges.supply_pressure_pa, plant, paper),
-            &s.reference};
+      return {
+          .sampled = std::make_unique<FirmwareController>(o, s.sensor, ranges.half_stroke_m, plant),
+          .setpoint = &s.reference};
+    return {.sampled = std::make_unique<SampledLawController>(
+                o, s.sensor, ranges.half_stroke_m, ranges.supply_pressure_pa, plant, paper),
+            .setpoint = &s.reference};
   }
   ControllerSetup operator()(const MicrocontrollerPdOptions& o) const { return Sampled(AsLaw(o)); }
   ControllerSetup operator()(const MicrocontrollerLawOptions& o) const { return Sampled(o); }
@@ -37,21 +38,23 @@ struct Maker {
     pid.ki_v_per_m_s = 0.0;
     pid.kd_v_s_per_m = o.kd_v_s_per_m;
     pid.output_limit_v = o.output_limit_v;
-    return {std::make_unique<ContinuousLawController>(pid, plant, paper), &s.reference};
+    return {.continuous = std::make_unique<ContinuousLawController>(pid, plant, paper),
+            .setpoint = &s.reference};
   }
   ControllerSetup operator()(const ContinuousLawOptions& o) const {
-    return {std::make_unique<ContinuousLawController>(o.law, plant, paper), &s.reference};
+    return {.continuous = std::make_unique<ContinuousLawController>(o.law, plant, paper),
+            .setpoint = &s.reference};
   }
   ControllerSetup operator()(const PressCycleOptions& o) const {
     const auto [cap_m2, rod_side_m2] = VisitPlantKind(
         s.plant, [](auto kind, const auto& p) { return decltype(kind)::PistonAreasM2(p); });
     const PistonAreas areas{cap_m2, rod_side_m2};
-    return {std::make_unique<PressCycleController>(o, s.sensor, s.pressure_sensors, ranges, areas,
-                                                   plant),
-            &s.reference};
+    return {.sampled = std::make_unique<PressCycleController>(o, s.sensor, s.pressure_sensors,
+                                                              ranges, areas, plant),
+            .setpoint = &s.reference};
   }
   ControllerSetup operator()(const OpenLoopOptions& o) const {
-    return {std::make_unique<OpenLoopController>(), &o.command_v};
+    return {.continuous = std::make_unique<OpenLoopController>(), .setpoint = &o.command_v};
   }
 };
 
@@ -105,13 +108,16 @@ ControllerSetup MakeController(const Scenario& s, const Plant& plant) {
   return std::visit(Maker{s, plant}, s.controller);
 }
 
-std::vector<StateInfo> IntegratedStates(const Plant& plant, const Controller& controller) {
+std::vector<StateInfo> IntegratedStates(const Plant& plant, const ControllerSetup& controller) {
   std::vector<StateInfo> states(plant.states().begin(), plant.states().end());
-  for (const StateInfo& c : controller.continuous_states()) states.push_back(c);
+  const std::span<const StateInfo> own = controller.continuous
+                                             ? controller.continuous->continuous_states()
+                                             : std::span<const StateInfo>{};
+  states.insert(states.end(), own.begin(), own.end());
   if (states.size() > kMaxStates)
     throw std::invalid_argument(fmt::format(
         "the {} plant's {} states and the controller's {} exceed the integrator's {} (kMaxStates)",
-        plant.kind(), plant.states().size(), controller.continuous_states().size(), kMaxStates));
+        plant.kind(), plant.states().size(), own.size(), kMaxStates));
   return states;
 }
 

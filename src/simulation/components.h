@@ -6,7 +6,8 @@
 #include <memory>
 #include <vector>
 
-#include "control/controller.h"
+#include "control/continuous_controller.h"
+#include "control/sampled_controller.h"
 #include "model/plant.h"
 #include "simulation/scenario.h"
 
@@ -15,16 +16,18 @@ namespace hydroservo {
 /// @throws std::invalid_argument when a parameter violates its rule.
 std::unique_ptr<Plant> MakePlant(const Scenario& s);
 
+/// The controller, sampled or continuous: exactly one of the two is set.
 struct ControllerSetup {
-  std::unique_ptr<Controller> controller;
+  std::unique_ptr<SampledController> sampled = nullptr;
+  std::unique_ptr<ContinuousController> continuous = nullptr;
   const Reference* setpoint;  ///< what it follows: the position reference, or the command (V)
 };
 
 /// @throws std::invalid_argument when the controller cannot run on this plant.
 ControllerSetup MakeController(const Scenario& s, const Plant& plant);
 
-/// The states integrated: the plant's, then the controller's continuous ones.
-std::vector<StateInfo> IntegratedStates(const Plant& plant, const Controller& controller);
+/// The states integrated: the plant's, then a continuous controller's.
+std::vector<StateInfo> IntegratedStates(const Plant& plant, const ControllerSetup& controller);
 
 /// The scenario's initial values on those states, 0 where it names none.
 /// @throws std::invalid_argument for a name no state has (listing the states) or a value that is

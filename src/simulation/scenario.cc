@@ -91,7 +91,7 @@ void Scenario::Validate() const {
   // The components themselves: a controller that reads a signal the plant lacks, a state name the
   // run does not have, an initial state outside the plant's bounds.
   const ControllerSetup c = MakeController(*this, *p);
-  const std::vector<StateInfo> states = IntegratedStates(*p, *c.controller);
+  const std::vector<StateInfo> states = IntegratedStates(*p, c);
   const StateVector x0 = InitialState(*this, states);
   p->ValidateInitialState(x0);
   AbsoluteTolerances(*this, states);

@@ -26,7 +26,8 @@ ReferenceSample SampleOf(const Reference& r, double t_s) {
 // A continuous controller as the integrator's command law: its states follow the plant's.
 class ContinuousAdapter final : public ContinuousCommand {
  public:
-  ContinuousAdapter(const Plant& plant, const Controller& controller, const Reference& setpoint)
+  ContinuousAdapter(const Plant& plant, const ContinuousController& controller,
+                    const Reference& setpoint)
       : plant_(plant),
         controller_(controller),
         setpoint_(setpoint),
@@ -56,7 +57,7 @@ class ContinuousAdapter final : public ContinuousCommand {
   }
 
   const Plant& plant_;
-  const Controller& controller_;
+  const ContinuousController& controller_;
   const Reference& setpoint_;
   std::size_t offset_, count_;
   double end_s_ = kInfinity;
@@ -93,7 +94,7 @@ struct Recorder {
 // `held_v` follows the command in force, for the row a stopped run ends with.
 class SampledAdapter final : public SampledInput {
  public:
-  SampledAdapter(const Plant& plant, Controller& controller, const Reference& setpoint,
+  SampledAdapter(const Plant& plant, SampledController& controller, const Reference& setpoint,
                  double& held_v)
       : plant_(plant),
         controller_(controller),
@@ -111,14 +112,14 @@ class SampledAdapter final : public SampledInput {
 
  private:
   const Plant& plant_;
-  Controller& controller_;
+  SampledController& controller_;
   const Reference& setpoint_;
   double period_s_;
   double& held_v_;
 };
 
 template <class Integrator>
-void RunSampled(const Scenario& s, const Plant& plant, Controller& controller,
+void RunSampled(const Scenario& s, const Plant& plant, SampledController& controller,
                 const Reference& setpoint, Integrator& integrator, double& held_v) {
   SampledAdapter input(plant, controller, setpoint, held_v);
   integrator.RunSampled(s.duration_s, input);
@@ -139,12 +140,13 @@ void RunContinuous(const Scenario& s, ContinuousAdapter& adapter, const Referenc
 }
 
 // A run that stops at an instant where its input jumps or kinks (or within the sample that first
-// reads it) stopped there because of it: say so, naming the table that sets it.
-void NameTheInputJump(const Scenario& s, const Reference& setpoint, double period_s,
+// reads it, `sample_window_s`: a sampled controller's period, none for a continuous one) stopped
+// there because of it: say so, naming the table that sets it.
+void NameTheInputJump(const Scenario& s, const Reference& setpoint, double sample_window_s,
                       SimulationError& e) {
   for (double b_s : setpoint.breakpoints_s()) {
     const double after_s = e.time_s() - b_s;
-    if (after_s < -1e-12 * std::max(1.0, b_s) || after_s > std::max(period_s, 1e-12 * b_s))
+    if (after_s < -1e-12 * std::max(1.0, b_s) || after_s > std::max(sample_window_s, 1e-12 * b_s))
       continue;
     e.AddNote(fmt::format(
         "The {} changes abruptly at t = {:.9g} s (a step, or a ramp's corner, of [{}]), where "
@@ -171,7 +173,7 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
   s.Validate();
   const std::unique_ptr<Plant> plant = MakePlant(s);
   ControllerSetup setup = MakeController(s, *plant);
-  const std::vector<StateInfo> states = IntegratedStates(*plant, *setup.controller);
+  const std::vector<StateInfo> states = IntegratedStates(*plant, setup);
   SimulationResult result;
   std::vector<double> row;
   // NaN where the controller does not follow the reference: open loop, and the press cycle,
@@ -200,18 +202,21 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
   }
   const StateVector atol = AbsoluteTolerances(s, states);
   const StateVector x0 = InitialState(s, states);
-  const double period_s = setup.controller->sample_period_s();
+  // A sampled controller's command is held between its samples; a continuous one's varies.
+  SampledController* const sampled = setup.sampled.get();
+  const double sample_window_s = sampled ? sampled->sample_period_s() : 0.0;
   result.solver =
-      ChooseSolver(s.solver.method, *plant, x0, period_s > 0.0 ? period_s : s.output_step_s,
-                   /*command_held=*/period_s > 0.0);
+      ChooseSolver(s.solver.method, *plant, x0, sampled ? sample_window_s : s.output_step_s,
+                   /*command_held=*/sampled != nullptr);
   SolverOptions solver = s.solver;
   solver.method = result.solver.method;
   // Asked of the library directly (a test's reference), or chosen by auto.
   solver.spool_in_closed_form =
-      (s.solver.spool_in_closed_form && period_s > 0.0 && solver.method == SolverMethod::kDopri5) ||
+      (s.solver.spool_in_closed_form && sampled && solver.method == SolverMethod::kDopri5) ||
       result.solver.spool_in_closed_form;
   result.solver.spool_in_closed_form = solver.spool_in_closed_form;
-  ContinuousAdapter adapter(*plant, *setup.controller, *setup.setpoint);
+  std::optional<ContinuousAdapter> adapter;
+  if (setup.continuous) adapter.emplace(*plant, *setup.continuous, *setup.setpoint);
   double held_v = 0.0;
   // A run that stops keeps its story, and its log ends with a row at the stop.
   const auto stop = [&](TerminationStatus status, const char* message, double t_s,
@@ -220,19 +225,18 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
     result.message = message;
     result.end_time_s = t_s;
     if (options.record_signals && (result.signals.empty() || result.signals.Column(0).back() < t_s))
-      recorder(t_s, x, mode,
-               period_s > 0.0 ? CommandLaw{held_v, nullptr} : CommandLaw{0.0, &adapter});
+      recorder(t_s, x, mode, adapter ? CommandLaw{0.0, &*adapter} : CommandLaw{held_v, nullptr});
   };
   const auto run = [&](auto& integrator) {
     try {
-      if (period_s > 0.0) {
-        RunSampled(s, *plant, *setup.controller, *setup.setpoint, integrator, held_v);
+      if (sampled) {
+        RunSampled(s, *plant, *sampled, *setup.setpoint, integrator, held_v);
       } else {
-        RunContinuous(s, adapter, *setup.setpoint, integrator);
+        RunContinuous(s, *adapter, *setup.setpoint, integrator);
       }
       result.end_time_s = s.duration_s;
     } catch (SimulationError& e) {
-      NameTheInputJump(s, *setup.setpoint, period_s, e);
+      NameTheInputJump(s, *setup.setpoint, sample_window_s, e);
       if (!options.return_stopped_run) throw;
       stop(e.status(), e.what(), e.time_s(), e.state(), integrator.mode());
     } catch (const PollStopped& e) {
@@ -244,7 +248,7 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
   PlantIntegrator integrator(*plant, solver, atol, x0, states.size(), s.output_step_s, sink);
   run(integrator);
   result.counters.method = solver.method;
-  result.processor = setup.controller->processor_load();
+  if (sampled) result.processor = sampled->processor_load();
   return result;
 }
 

@@ -47,10 +47,10 @@ TEST(AntiWindup, TheSampledAndContinuousPidUseTheRule) {
   const LawInput saturated{0.02, 0.0, 0.0, 0.0, 0.0, 0.0};
   const LawInput inside{0.005, 0.0, 0.0, 0.0, 0.0, 0.0};
   LawState s;
-  EXPECT_EQ(LawCommand(o, nullptr, s, saturated, 1e-3), 10.0);
+  EXPECT_EQ(SampleLaw(o, nullptr, s, saturated, 1e-3), 10.0);
   EXPECT_EQ(s.integral_v, 0.0);
   EXPECT_EQ(PidIntegralRate(o, saturated, 0.0), 0.0);
-  EXPECT_EQ(LawCommand(o, nullptr, s, inside, 1e-3), 5.0);
+  EXPECT_EQ(SampleLaw(o, nullptr, s, inside, 1e-3), 5.0);
   EXPECT_DOUBLE_EQ(s.integral_v, 10.0 * 1e-3);
   EXPECT_DOUBLE_EQ(PidIntegralRate(o, inside, 0.0), 10.0);
 }

@@ -211,7 +211,7 @@ double ExpectOilAndEnergyConserved(const SolverChoice& chosen, const random_pres
   }
   const std::unique_ptr<Plant> plant = MakePlant(s);
   const std::vector<StateInfo> states =
-      IntegratedStates(*plant, *MakeController(s, *plant).controller);
+      IntegratedStates(*plant, MakeController(s, *plant));
   const StateVector atol = AbsoluteTolerances(s, states);
   const balances::StateTolerance tol{s.solver.relative_tolerance,
                                      {atol.begin(), atol.begin() + plant->states().size()}};
