@@ -56,7 +56,9 @@ Trajectory RunOneStepper(const Scenario& s) {
   const LoadPressurePlant plant(p);
   const Potentiometer sensor(s.sensor, p.half_stroke_m);
   std::mt19937_64 noise(s.sensor.seed);
-  SampledLaw law(AsLaw(o), &p, p.supply_pressure_pa);
+  DiscreteStateLayout layout;
+  const SampledLaw law(AsLaw(o), &p, p.supply_pressure_pa, layout);
+  DiscreteState law_state = layout.initial();
   StateVector atol;
   atol.fill(1.0);
   for (std::size_t i = 0; i < plant.states().size(); ++i)
@@ -83,9 +85,9 @@ Trajectory RunOneStepper(const Scenario& s) {
     const double t_k = static_cast<double>(k) * o.sample_period_s;
     const double t_next = std::min(s.duration_s, t_k + o.sample_period_s);
     run.positions_m.push_back(x[kPosition]);
-    const double u_new =
-        law.Sample({s.reference.Value(t_k), s.reference.Rate(t_k), s.reference.Acceleration(t_k)},
-                   sensor.Measure(x[kPosition], noise), x[kLoadPressure]);
+    const double u_new = law.Sample(
+        law_state, {s.reference.Value(t_k), s.reference.Rate(t_k), s.reference.Acceleration(t_k)},
+        sensor.Measure(x[kPosition], noise), x[kLoadPressure]);
     if (k == 0 || u_new != u) stepper.reset();  // the stored derivative belongs to the old command
     u = u_new;
     double t = t_k;

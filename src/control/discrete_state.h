@@ -3,7 +3,10 @@
 // generators): declared by the controller, created and held by the run (Drake's Context holding
 // a LeafSystem's discrete state; CMSIS-DSP's caller-owned instance).
 
+#include <algorithm>
+#include <bit>
 #include <cstddef>
+#include <cstdint>
 #include <random>
 #include <string>
 #include <vector>
@@ -22,7 +25,14 @@ struct DiscreteState {
   std::vector<double> values;          ///< one per declared state, in declaration order
   std::vector<std::mt19937_64> noise;  ///< the sensors' noise generators, seeded
 
-  bool operator==(const DiscreteState&) const = default;
+  /// Bit for bit, so that a state holding NaN (no reading yet) equals its copy.
+  friend bool operator==(const DiscreteState& a, const DiscreteState& b) {
+    return a.noise == b.noise &&
+           std::equal(a.values.begin(), a.values.end(), b.values.begin(), b.values.end(),
+                      [](double x, double y) {
+                        return std::bit_cast<std::uint64_t>(x) == std::bit_cast<std::uint64_t>(y);
+                      });
+  }
 };
 
 /// The states a sampled controller declares, part by part: each part (integral, filter, delay

@@ -1,5 +1,7 @@
 #include "control/firmware_controller.h"
 
+#include <random>
+
 #include "model/signal_names.h"
 
 namespace hydroservo {
@@ -9,12 +11,13 @@ FirmwareController::FirmwareController(const MicrocontrollerLawOptions& o,
                                        const Plant& plant)
     : period_s_(o.sample_period_s),
       sensor_(sensor, half_stroke_m),
-      noise_(sensor.seed),
-      firmware_(o, sensor_),
+      noise_(layout().DeclareNoise(std::mt19937_64(sensor.seed))),
+      firmware_(o, sensor_, layout()),
       position_(RequireSignal(plant, signal_name::kPositionM, "the firmware")) {}
 
-double FirmwareController::Sample(long /*k*/, const ReferenceSample& r, const PlantSignals& y) {
-  return firmware_.Sample(r.value, sensor_.MeasureCounts(y(position_), noise_));
+double FirmwareController::Sample(long /*k*/, const ReferenceSample& r, const PlantSignals& y,
+                                  DiscreteState& x) const {
+  return firmware_.Sample(x, r.value, sensor_.MeasureCounts(y(position_), x.noise[noise_]));
 }
 
 }  // namespace hydroservo

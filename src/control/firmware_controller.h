@@ -2,7 +2,7 @@
 // The firmware in the loop on the ADC's counts of the potentiometer: its fixed-point C code on
 // the host (software in the loop) or its ELF on the emulated ATmega328P (processor in the loop).
 
-#include <random>
+#include <cstddef>
 
 #include "control/firmware_pd.h"
 #include "control/sampled_controller.h"
@@ -11,6 +11,7 @@
 
 namespace hydroservo {
 
+/// Its discrete state: the firmware's (control/firmware_pd.h) and the potentiometer's noise.
 class FirmwareController final : public SampledController {
  public:
   /// @throws std::invalid_argument as FirmwarePd does, or when the plant has no position_m.
@@ -18,8 +19,11 @@ class FirmwareController final : public SampledController {
                      double half_stroke_m, const Plant& plant);
 
   double sample_period_s() const override { return period_s_; }
-  double Sample(long k, const ReferenceSample& r, const PlantSignals& y) override;
-  std::optional<double> NextCommand() const override { return firmware_.NextCommand(); }
+  double Sample(long k, const ReferenceSample& r, const PlantSignals& y,
+                DiscreteState& x) const override;
+  std::optional<double> NextCommand(const DiscreteState& x) const override {
+    return firmware_.NextCommand(x);
+  }
   std::optional<ProcessorLoad> processor_load() const override {
     return firmware_.processor_load();
   }
@@ -27,7 +31,7 @@ class FirmwareController final : public SampledController {
  private:
   double period_s_;
   Potentiometer sensor_;  // before firmware_, which refers to it
-  std::mt19937_64 noise_;
+  std::size_t noise_;
   FirmwarePd firmware_;
   int position_;
 };

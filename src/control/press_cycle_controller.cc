@@ -1,6 +1,8 @@
 #include "control/press_cycle_controller.h"
 
 #include <cmath>
+#include <limits>
+#include <random>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -41,6 +43,20 @@ double WithoutIntegral(const LawOptions& o, const LawInput& in) {
   return o.kp_v_per_m * (in.reference_m - in.position_m) - o.kd_v_s_per_m * in.velocity_m_s;
 }
 
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// The Cycle's states, in Load's order.
+std::size_t DeclareCycle(DiscreteStateLayout& layout) {
+  const std::size_t first = layout.Declare("press_mode", "1", 0.0);  // PressMode::kApproach
+  layout.Declare("measured_force_n", "N", 0.0);
+  layout.Declare("previous_command_v", "V", 0.0);
+  layout.Declare("dwell_start_s", "s", kNaN);
+  layout.Declare("return_start_s", "s", 0.0);
+  layout.Declare("return_start_m", "m", 0.0);
+  layout.Declare("pid_integral_v", "V", 0.0);
+  return first;
+}
+
 }  // namespace
 
 void PressCycleOptions::Validate() const {
@@ -72,13 +88,14 @@ PressCycleController::PressCycleController(const PressCycleOptions& o,
       areas_(areas),
       position_sensor_(position_sensor, ranges.half_stroke_m),
       pressure_sensor_(pressure_sensors, ranges.supply_pressure_pa),
-      position_noise_(position_sensor.seed),
-      cap_noise_(TransducerNoise(pressure_sensors.seed, 0)),
-      rod_noise_(TransducerNoise(pressure_sensors.seed, 1)),
+      position_noise_(layout().DeclareNoise(std::mt19937_64(position_sensor.seed))),
+      cap_noise_(layout().DeclareNoise(TransducerNoise(pressure_sensors.seed, 0))),
+      rod_noise_(layout().DeclareNoise(TransducerNoise(pressure_sensors.seed, 1))),
       position_law_(Pid(o.kp_v_per_m, o.ki_v_per_m_s, o.kd_v_s_per_m, o.output_limit_v)),
       force_law_(Pid(o.force_kp_v_per_n, o.force_ki_v_per_n_s, 0.0, o.output_limit_v)),
-      velocity_(o.sample_period_s, o.derivative_filter_time_constant_s),
-      delay_(o.delay_samples),
+      cycle_(DeclareCycle(layout())),
+      velocity_(o.sample_period_s, o.derivative_filter_time_constant_s, layout()),
+      delay_(o.delay_samples, layout()),
       pwm_step_v_(PwmStepVolts(o.dac_bits, o.output_limit_v)),
       position_(RequireSignal(plant, signal_name::kPositionM, "controller kind press_cycle")),
       cap_pressure_(plant.SignalIndex(signal_name::kCapPressurePa)),
@@ -106,15 +123,37 @@ PressCycleController::PressCycleController(const PressCycleOptions& o,
         areas.cap_m2, areas.rod_side_m2));
 }
 
-LawInput PressCycleController::PositionInput(double t_s, const ReferenceSample& r, double x_m,
-                                             double v_m_s) const {
-  if (mode_ != PressMode::kReturn) return {r.value, r.rate, r.acceleration, x_m, v_m_s, 0.0};
+PressCycleController::Cycle PressCycleController::Load(const DiscreteState& x) const {
+  const double* v = x.values.data() + cycle_;
+  return {static_cast<PressMode>(static_cast<int>(v[0])),
+          v[1],
+          v[2],
+          std::isnan(v[3]) ? std::nullopt : std::optional(v[3]),
+          v[4],
+          v[5],
+          {v[6]}};
+}
+
+void PressCycleController::Store(const Cycle& c, DiscreteState& x) const {
+  double* v = x.values.data() + cycle_;
+  v[0] = static_cast<double>(static_cast<int>(c.mode));
+  v[1] = c.force_n;
+  v[2] = c.previous_command_v;
+  v[3] = c.dwell_start_s.value_or(kNaN);
+  v[4] = c.return_start_s;
+  v[5] = c.return_start_m;
+  v[6] = c.integral.integral_v;
+}
+
+LawInput PressCycleController::PositionInput(const Cycle& c, double t_s, const ReferenceSample& r,
+                                             double x_m, double v_m_s) const {
+  if (c.mode != PressMode::kReturn) return {r.value, r.rate, r.acceleration, x_m, v_m_s, 0.0};
   // The return ramp, from where the press ended to return_position_m.
-  const double distance_m = o_.return_position_m - return_start_m_;
-  const double travelled_m = o_.return_speed_m_s * (t_s - return_start_s_);
+  const double distance_m = o_.return_position_m - c.return_start_m;
+  const double travelled_m = o_.return_speed_m_s * (t_s - c.return_start_s);
   if (travelled_m >= std::abs(distance_m)) return {o_.return_position_m, 0.0, 0.0, x_m, v_m_s, 0.0};
   const double direction = distance_m >= 0.0 ? 1.0 : -1.0;
-  return {return_start_m_ + direction * travelled_m,
+  return {c.return_start_m + direction * travelled_m,
           direction * o_.return_speed_m_s,
           0.0,
           x_m,
@@ -122,49 +161,53 @@ LawInput PressCycleController::PositionInput(double t_s, const ReferenceSample& 
           0.0};
 }
 
-LawInput PressCycleController::ForceInput() const {
+LawInput PressCycleController::ForceInput(const Cycle& c) const {
   // The PID law on (setpoint, measured force) in place of (reference, position).
-  return {o_.press_force_n, 0.0, 0.0, force_n_, 0.0, 0.0};
+  return {o_.press_force_n, 0.0, 0.0, c.force_n, 0.0, 0.0};
 }
 
-void PressCycleController::Advance(double t_s, double x_m, double v_m_s, const ReferenceSample& r) {
+void PressCycleController::Advance(Cycle& c, double t_s, double x_m, double v_m_s,
+                                   const ReferenceSample& r) const {
   // Each switch sets the new mode's integral so that its command now equals the last one.
-  if (mode_ == PressMode::kApproach &&
-      (force_n_ >= o_.contact_force_n || x_m >= o_.press_position_m)) {
-    mode_ = PressMode::kPress;
-    integral_.integral_v = previous_command_v_ - WithoutIntegral(force_law_, ForceInput());
+  if (c.mode == PressMode::kApproach &&
+      (c.force_n >= o_.contact_force_n || x_m >= o_.press_position_m)) {
+    c.mode = PressMode::kPress;
+    c.integral.integral_v = c.previous_command_v - WithoutIntegral(force_law_, ForceInput(c));
   }
-  if (mode_ == PressMode::kPress && std::abs(force_n_ - o_.press_force_n) <= o_.dwell_band_n) {
-    mode_ = PressMode::kDwell;  // the same force loop, timed from here
-    dwell_start_s_ = t_s;
+  if (c.mode == PressMode::kPress && std::abs(c.force_n - o_.press_force_n) <= o_.dwell_band_n) {
+    c.mode = PressMode::kDwell;  // the same force loop, timed from here
+    c.dwell_start_s = t_s;
   }
   // Half a sample of margin: t_s is k T, so a dwell of n T ends at exactly n samples.
-  if (mode_ == PressMode::kDwell &&
-      t_s - *dwell_start_s_ >= o_.dwell_s - 0.5 * o_.sample_period_s) {
-    mode_ = PressMode::kReturn;
-    return_start_s_ = t_s;
-    return_start_m_ = x_m;
-    integral_.integral_v =
-        previous_command_v_ - WithoutIntegral(position_law_, PositionInput(t_s, r, x_m, v_m_s));
+  if (c.mode == PressMode::kDwell &&
+      t_s - *c.dwell_start_s >= o_.dwell_s - 0.5 * o_.sample_period_s) {
+    c.mode = PressMode::kReturn;
+    c.return_start_s = t_s;
+    c.return_start_m = x_m;
+    c.integral.integral_v =
+        c.previous_command_v - WithoutIntegral(position_law_, PositionInput(c, t_s, r, x_m, v_m_s));
   }
 }
 
-double PressCycleController::Sample(long k, const ReferenceSample& r, const PlantSignals& y) {
+double PressCycleController::Sample(long k, const ReferenceSample& r, const PlantSignals& y,
+                                    DiscreteState& x) const {
   const double t_s = static_cast<double>(k) * o_.sample_period_s;
-  const double x_m = position_sensor_.Measure(y(position_), position_noise_);
-  const double cap_pa = pressure_sensor_.Measure(y(cap_pressure_), cap_noise_);
-  const double rod_pa = pressure_sensor_.Measure(y(rod_pressure_), rod_noise_);
-  force_n_ = areas_.cap_m2 * cap_pa - areas_.rod_side_m2 * rod_pa;
-  const double v_m_s = velocity_.Update(x_m);
-  Advance(t_s, x_m, v_m_s, r);
-  const bool positioning = mode_ == PressMode::kApproach || mode_ == PressMode::kReturn;
+  Cycle c = Load(x);
+  const double x_m = position_sensor_.Measure(y(position_), x.noise[position_noise_]);
+  const double cap_pa = pressure_sensor_.Measure(y(cap_pressure_), x.noise[cap_noise_]);
+  const double rod_pa = pressure_sensor_.Measure(y(rod_pressure_), x.noise[rod_noise_]);
+  c.force_n = areas_.cap_m2 * cap_pa - areas_.rod_side_m2 * rod_pa;
+  const double v_m_s = velocity_.Update(x, x_m);
+  Advance(c, t_s, x_m, v_m_s, r);
+  const bool positioning = c.mode == PressMode::kApproach || c.mode == PressMode::kReturn;
   const double u_v =
-      positioning ? SampleLaw(position_law_, nullptr, integral_, PositionInput(t_s, r, x_m, v_m_s),
-                              o_.sample_period_s)
-                  : SampleLaw(force_law_, nullptr, integral_, ForceInput(), o_.sample_period_s);
-  previous_command_v_ = u_v;
-  if (positioning) integral_.integral_v *= transfer_fade_;
-  return delay_.Push(QuantizeVolts(o_.output_limit_v, pwm_step_v_, u_v));
+      positioning ? SampleLaw(position_law_, nullptr, c.integral,
+                              PositionInput(c, t_s, r, x_m, v_m_s), o_.sample_period_s)
+                  : SampleLaw(force_law_, nullptr, c.integral, ForceInput(c), o_.sample_period_s);
+  c.previous_command_v = u_v;
+  if (positioning) c.integral.integral_v *= transfer_fade_;
+  Store(c, x);
+  return delay_.Push(x, QuantizeVolts(o_.output_limit_v, pwm_step_v_, u_v));
 }
 
 }  // namespace hydroservo

@@ -2,8 +2,8 @@
 // The press cycle in the microcontroller: approach in position control, press at a force from the
 // chamber pressure transducers, dwell, return in position control, with bumpless transfer.
 
+#include <cstddef>
 #include <optional>
-#include <random>
 
 #include "control/control_law.h"
 #include "control/delay_line.h"
@@ -29,6 +29,10 @@ namespace hydroservo {
 /// Bumpless transfer: at a switch the new mode's integral is set to u_prev - (its proportional and
 /// derivative terms now), so the command at the switch equals the previous sample's command.
 /// The command then goes through the PWM (dac_bits) and the delay line, as pid_microcontroller's.
+/// Its discrete states: press_mode (PressMode's index), measured_force_n, previous_command_v,
+/// dwell_start_s (NaN before the dwell), return_start_s, return_start_m, pid_integral_v (the
+/// running mode's), the velocity filter's, the delay line's; three noise generators (position,
+/// cap and rod pressure).
 ///
 /// Default force loop, for the example press (examples/press_single_rod.toml): at contact the
 /// piston is nearly stopped against the workpiece, so the force integrates the valve's flows,
@@ -87,40 +91,53 @@ class PressCycleController final : public SampledController {
                        const PistonAreas& areas, const Plant& plant);
 
   double sample_period_s() const override { return o_.sample_period_s; }
-  double Sample(long k, const ReferenceSample& r, const PlantSignals& y) override;
-  std::optional<double> NextCommand() const override { return delay_.Next(); }
+  double Sample(long k, const ReferenceSample& r, const PlantSignals& y,
+                DiscreteState& x) const override;
+  std::optional<double> NextCommand(const DiscreteState& x) const override {
+    return delay_.Next(x);
+  }
 
-  PressMode mode() const { return mode_; }
+  /// The mode in the state x.
+  PressMode mode(const DiscreteState& x) const { return Load(x).mode; }
   /// The force the controller estimated at the last sample (N).
-  double measured_force_n() const { return force_n_; }
+  double measured_force_n(const DiscreteState& x) const { return Load(x).force_n; }
   /// The instant the dwell started, nullopt before.
-  std::optional<double> dwell_start_s() const { return dwell_start_s_; }
+  std::optional<double> dwell_start_s(const DiscreteState& x) const {
+    return Load(x).dwell_start_s;
+  }
 
  private:
+  // The cycle's own states as fields, for one sample: loaded from the run's state, stored back.
+  struct Cycle {
+    PressMode mode;
+    double force_n;
+    double previous_command_v;  // saturated, before the PWM
+    std::optional<double> dwell_start_s;
+    double return_start_s, return_start_m;
+    LawState integral;  // the running mode's integral (V)
+  };
+  Cycle Load(const DiscreteState& x) const;
+  void Store(const Cycle& c, DiscreteState& x) const;
   // The mode at sample time t_s on the measurements; sets up the new mode's integral on a switch.
-  void Advance(double t_s, double x_m, double v_m_s, const ReferenceSample& r);
-  LawInput PositionInput(double t_s, const ReferenceSample& r, double x_m, double v_m_s) const;
-  LawInput ForceInput() const;
+  void Advance(Cycle& c, double t_s, double x_m, double v_m_s, const ReferenceSample& r) const;
+  LawInput PositionInput(const Cycle& c, double t_s, const ReferenceSample& r, double x_m,
+                         double v_m_s) const;
+  LawInput ForceInput(const Cycle& c) const;
 
   PressCycleOptions o_;
   PistonAreas areas_;
   Potentiometer position_sensor_;
   PressureTransducer pressure_sensor_;
-  std::mt19937_64 position_noise_, cap_noise_, rod_noise_;
+  std::size_t position_noise_, cap_noise_, rod_noise_;
   LawOptions position_law_, force_law_;
-  LawState integral_;  // the running mode's integral (V)
+  std::size_t cycle_;  // the first of the Cycle's seven states
   FilteredDifference velocity_;
   DelayLine delay_;
   double pwm_step_v_;
   int position_, cap_pressure_, rod_pressure_;
-  PressMode mode_ = PressMode::kApproach;
-  double force_n_ = 0.0;
-  double previous_command_v_ = 0.0;  // saturated, before the PWM
   // Without a position integral (Ki = 0) the transfer term would stay as an offset of u / Kp
   // after the return: it fades with kTransferFadeS instead, the command still continuous.
   double transfer_fade_;
-  std::optional<double> dwell_start_s_;
-  double return_start_s_ = 0.0, return_start_m_ = 0.0;
 };
 
 }  // namespace hydroservo

@@ -38,28 +38,37 @@ MicrocontrollerLawOptions AsLaw(const MicrocontrollerPdOptions& pd) {
 }
 
 SampledLaw::SampledLaw(const MicrocontrollerLawOptions& o, const PlantParameters* p,
-                       double pressure_full_scale_pa)
+                       double pressure_full_scale_pa, DiscreteStateLayout& layout)
     : o_(o),
       p_(p),
-      velocity_(o.sample_period_s, o.derivative_filter_time_constant_s),
-      delay_(o.delay_samples),
+      integral_(o.law.kind == LawKind::kPid
+                    ? std::optional(layout.Declare("pid_integral_v", "V", LawState{}.integral_v))
+                    : std::nullopt),
+      velocity_(o.sample_period_s, o.derivative_filter_time_constant_s, layout),
+      delay_(o.delay_samples, layout),
       pwm_step_v_(PwmStepVolts(o.dac_bits, o.law.output_limit_v)),
       pressure_step_pa_(o.pressure_adc_bits == 0
                             ? 0.0
                             : 2.0 * pressure_full_scale_pa / std::ldexp(1.0, o.pressure_adc_bits)) {
 }
 
-double SampledLaw::Sample(const ReferenceSample& r, double measured_position_m,
-                          double load_pressure_pa) {
+double SampledLaw::Sample(DiscreteState& x, const ReferenceSample& r, double measured_position_m,
+                          double load_pressure_pa) const {
   const double pressure =
       pressure_step_pa_ == 0.0
           ? load_pressure_pa
           : std::round(load_pressure_pa / pressure_step_pa_) * pressure_step_pa_;
-  const LawInput in{
-      r.value, r.rate, r.acceleration, measured_position_m, velocity_.Update(measured_position_m),
-      pressure};
-  const double u = SampleLaw(o_.law, p_, state_, in, o_.sample_period_s);
-  return delay_.Push(QuantizeVolts(o_.law.output_limit_v, pwm_step_v_, u));
+  const LawInput in{r.value,
+                    r.rate,
+                    r.acceleration,
+                    measured_position_m,
+                    velocity_.Update(x, measured_position_m),
+                    pressure};
+  LawState state;
+  if (integral_) state.integral_v = x.values[*integral_];
+  const double u = SampleLaw(o_.law, p_, state, in, o_.sample_period_s);
+  if (integral_) x.values[*integral_] = state.integral_v;
+  return delay_.Push(x, QuantizeVolts(o_.law.output_limit_v, pwm_step_v_, u));
 }
 
 }  // namespace hydroservo

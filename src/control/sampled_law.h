@@ -3,12 +3,14 @@
 // pressure by the pressure transducers' ADC, the velocity by the filtered difference, the output
 // through the PWM and the delay line.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
 #include "control/control_law.h"
 #include "control/controller.h"
 #include "control/delay_line.h"
+#include "control/discrete_state.h"
 #include "control/filtered_difference.h"
 #include "control/microcontroller_pd.h"
 #include "control/sample_timing.h"
@@ -38,21 +40,23 @@ struct ContinuousLawOptions {
   void Validate() const { law.Validate(); }
 };
 
-/// The sampled pipeline on measured signals: filtered difference, law, PWM, delay line.
+/// The sampled pipeline on measured signals: filtered difference, law, PWM, delay line. Its
+/// discrete states: pid_integral_v (a PID's), the filter's, the delay line's.
 class SampledLaw {
  public:
   /// `p`: the paper plant's parameters (null for another plant; pressure_full_scale_pa then sets
-  /// the pressure ADC's range).
+  /// the pressure ADC's range). Declares its states in `layout`.
   SampledLaw(const MicrocontrollerLawOptions& o, const PlantParameters* p,
-             double pressure_full_scale_pa);
-  /// Sample k: returns the command applied from now on.
-  double Sample(const ReferenceSample& r, double measured_position_m, double load_pressure_pa);
-  std::optional<double> NextCommand() const { return delay_.Next(); }
+             double pressure_full_scale_pa, DiscreteStateLayout& layout);
+  /// Sample k on the state x: returns the command applied from now on.
+  double Sample(DiscreteState& x, const ReferenceSample& r, double measured_position_m,
+                double load_pressure_pa) const;
+  std::optional<double> NextCommand(const DiscreteState& x) const { return delay_.Next(x); }
 
  private:
   MicrocontrollerLawOptions o_;
   const PlantParameters* p_;
-  LawState state_;
+  std::optional<std::size_t> integral_;  // a PID's
   FilteredDifference velocity_;
   DelayLine delay_;
   double pwm_step_v_, pressure_step_pa_;

@@ -1,5 +1,6 @@
 #include "control/sampled_law_controller.h"
 
+#include <random>
 #include <stdexcept>
 
 #include "model/signal_names.h"
@@ -19,8 +20,8 @@ SampledLawController::SampledLawController(const MicrocontrollerLawOptions& o,
                                            const PlantParameters* paper_plant)
     : period_s_(o.sample_period_s),
       sensor_(sensor, half_stroke_m),
-      noise_(sensor.seed),
-      law_(o, paper_plant, supply_pressure_pa),
+      noise_(layout().DeclareNoise(std::mt19937_64(sensor.seed))),
+      law_(o, paper_plant, supply_pressure_pa, layout()),
       position_(RequireSignal(plant, signal_name::kPositionM, "the controller")),
       load_pressure_(ReadsPressure(o.law.kind)
                          ? RequireSignal(plant, signal_name::kLoadPressurePa,
@@ -32,8 +33,9 @@ SampledLawController::SampledLawController(const MicrocontrollerLawOptions& o,
         "[plant] kind = \"load_pressure\"");
 }
 
-double SampledLawController::Sample(long /*k*/, const ReferenceSample& r, const PlantSignals& y) {
-  return law_.Sample(r, sensor_.Measure(y(position_), noise_),
+double SampledLawController::Sample(long /*k*/, const ReferenceSample& r, const PlantSignals& y,
+                                    DiscreteState& x) const {
+  return law_.Sample(x, r, sensor_.Measure(y(position_), x.noise[noise_]),
                      load_pressure_ < 0 ? 0.0 : y(load_pressure_));
 }
 

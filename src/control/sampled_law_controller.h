@@ -2,7 +2,7 @@
 // The microcontroller running a control law: the potentiometer and its ADC in front of the
 // sampled law (control/sampled_law.h).
 
-#include <random>
+#include <cstddef>
 
 #include "control/sampled_controller.h"
 #include "control/sampled_law.h"
@@ -10,6 +10,7 @@
 
 namespace hydroservo {
 
+/// Its discrete state: the law's (control/sampled_law.h) and the potentiometer's noise generator.
 class SampledLawController final : public SampledController {
  public:
   /// `paper_plant`: the load-pressure plant's parameters, null for another plant (feedback
@@ -20,13 +21,16 @@ class SampledLawController final : public SampledController {
                        const PlantParameters* paper_plant);
 
   double sample_period_s() const override { return period_s_; }
-  double Sample(long k, const ReferenceSample& r, const PlantSignals& y) override;
-  std::optional<double> NextCommand() const override { return law_.NextCommand(); }
+  double Sample(long k, const ReferenceSample& r, const PlantSignals& y,
+                DiscreteState& x) const override;
+  std::optional<double> NextCommand(const DiscreteState& x) const override {
+    return law_.NextCommand(x);
+  }
 
  private:
   double period_s_;
   Potentiometer sensor_;
-  std::mt19937_64 noise_;
+  std::size_t noise_;
   SampledLaw law_;
   int position_;
   int load_pressure_;  // -1 when the law does not read it

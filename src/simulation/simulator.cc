@@ -94,11 +94,12 @@ struct Recorder {
 // `held_v` follows the command in force, for the row a stopped run ends with.
 class SampledAdapter final : public SampledInput {
  public:
-  SampledAdapter(const Plant& plant, SampledController& controller, const Reference& setpoint,
-                 double& held_v)
+  SampledAdapter(const Plant& plant, const SampledController& controller, const Reference& setpoint,
+                 DiscreteState& state, double& held_v)
       : plant_(plant),
         controller_(controller),
         setpoint_(setpoint),
+        state_(state),
         period_s_(controller.sample_period_s()),
         held_v_(held_v) {}
 
@@ -106,22 +107,25 @@ class SampledAdapter final : public SampledInput {
   double Sample(long k, const StateVector& x, PlantMode mode) override {
     const double t_k = static_cast<double>(k) * period_s_;
     return held_v_ = controller_.Sample(k, SampleOf(setpoint_, t_k),
-                                        PlantSignals{&plant_, t_k, &x, mode});
+                                        PlantSignals{&plant_, t_k, &x, mode}, state_);
   }
-  std::optional<double> NextCommand() const override { return controller_.NextCommand(); }
+  std::optional<double> NextCommand() const override { return controller_.NextCommand(state_); }
 
  private:
   const Plant& plant_;
-  SampledController& controller_;
+  const SampledController& controller_;
   const Reference& setpoint_;
+  DiscreteState& state_;
   double period_s_;
   double& held_v_;
 };
 
 template <class Integrator>
-void RunSampled(const Scenario& s, const Plant& plant, SampledController& controller,
+void RunSampled(const Scenario& s, const Plant& plant, const SampledController& controller,
                 const Reference& setpoint, Integrator& integrator, double& held_v) {
-  SampledAdapter input(plant, controller, setpoint, held_v);
+  // The controller's discrete state is the run's, created here in its initial state.
+  DiscreteState state = controller.InitialState();
+  SampledAdapter input(plant, controller, setpoint, state, held_v);
   integrator.RunSampled(s.duration_s, input);
 }
 
@@ -203,7 +207,7 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
   const StateVector atol = AbsoluteTolerances(s, states);
   const StateVector x0 = InitialState(s, states);
   // A sampled controller's command is held between its samples; a continuous one's varies.
-  SampledController* const sampled = setup.sampled.get();
+  const SampledController* const sampled = setup.sampled.get();
   const double sample_window_s = sampled ? sampled->sample_period_s() : 0.0;
   result.solver =
       ChooseSolver(s.solver.method, *plant, x0, sampled ? sample_window_s : s.output_step_s,

@@ -215,7 +215,9 @@ TEST(Firmware, StaysWithinItsQuantizationOfTheFloatingPointController) {
       ConvertGains(o.kp_v_per_m, 0, o.kd_v_s_per_m, o.derivative_filter_time_constant_s, kPaper);
   const double kd_counts = g.config.kd_q4 / 16.0;
   const double bound_counts = 0.5 + kd_counts / 256.0 + 1e-3;
-  SampledLaw fs(AsLaw(o), nullptr, 5e6);
+  DiscreteStateLayout layout;
+  const SampledLaw fs(AsLaw(o), nullptr, 5e6, layout);
+  DiscreteState fs_state = layout.initial();
   hs_pid_state s;
   hs_pid_init(&s);
   std::mt19937_64 rng(7);
@@ -227,8 +229,8 @@ TEST(Firmware, StaysWithinItsQuantizationOfTheFloatingPointController) {
     y = std::clamp(y + step(rng), 0, 1023);
     const double counts =
         hs_pid_step(&g.config, &s, static_cast<int16_t>(r), static_cast<int16_t>(y));
-    const double wanted_v =
-        fs.Sample({r * kPaper.metres_per_count, 0.0, 0.0}, y * kPaper.metres_per_count, 0.0);
+    const double wanted_v = fs.Sample(fs_state, {r * kPaper.metres_per_count, 0.0, 0.0},
+                                      y * kPaper.metres_per_count, 0.0);
     if (std::abs(wanted_v) < o.output_limit_v - 0.1)
       worst = std::max(worst, std::abs(counts - wanted_v / kPaper.volts_per_count));
   }

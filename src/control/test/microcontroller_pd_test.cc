@@ -14,11 +14,14 @@ namespace {
 
 // The paper's PD as the microcontroller runs it: the sampled PID with Ki = 0.
 struct Pd {
-  explicit Pd(const MicrocontrollerPdOptions& o) : law(AsLaw(o), nullptr, 5e6) {}
+  explicit Pd(const MicrocontrollerPdOptions& o)
+      : law(AsLaw(o), nullptr, 5e6, layout), state(layout.initial()) {}
   double Sample(double reference_m, double measured_m) {
-    return law.Sample({reference_m, 0.0, 0.0}, measured_m, 0.0);
+    return law.Sample(state, {reference_m, 0.0, 0.0}, measured_m, 0.0);
   }
+  DiscreteStateLayout layout;
   SampledLaw law;
+  DiscreteState state;
 };
 
 TEST(MicrocontrollerPd, DelayLineShiftsTheCommandByWholeSamples) {

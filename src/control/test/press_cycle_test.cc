@@ -79,7 +79,8 @@ struct Rig {
   explicit Rig(const PressCycleOptions& o,
                const PressureTransducerOptions& transducers = AnalogTransducers())
       : plant(true),
-        controller(o, AnalogPotentiometer(), transducers, plant.ranges(), kAreas, plant) {
+        controller(o, AnalogPotentiometer(), transducers, plant.ranges(), kAreas, plant),
+        state(controller.InitialState()) {
     x.fill(0.0);
   }
   // One sample with the piston at x_m and a cap pressure giving the piston force force_n (the
@@ -88,12 +89,13 @@ struct Rig {
     x[0] = x_m;
     x[3] = 1e6;
     x[2] = (force_n + kAreas.rod_side_m2 * x[3]) / kAreas.cap_m2;
-    const double u = controller.Sample(k, {reference_m, 0.0, 0.0}, {&plant, k * kT, &x, 0});
+    const double u = controller.Sample(k, {reference_m, 0.0, 0.0}, {&plant, k * kT, &x, 0}, state);
     ++k;
     return u;
   }
   FakePlant plant;
   PressCycleController controller;
+  DiscreteState state;
   StateVector x;
   long k = 0;
 };
@@ -103,9 +105,9 @@ TEST(PressCycle, EstimatesThePistonForceFromBothChambers) {
   rig.x[0] = 0.0;
   rig.x[2] = 4e6;
   rig.x[3] = 2e6;
-  rig.controller.Sample(0, {0.0, 0.0, 0.0}, {&rig.plant, 0.0, &rig.x, 0});
-  EXPECT_NEAR(rig.controller.measured_force_n(), 4e6 * kAreas.cap_m2 - 2e6 * kAreas.rod_side_m2,
-              1e-9);
+  rig.controller.Sample(0, {0.0, 0.0, 0.0}, {&rig.plant, 0.0, &rig.x, 0}, rig.state);
+  EXPECT_NEAR(rig.controller.measured_force_n(rig.state),
+              4e6 * kAreas.cap_m2 - 2e6 * kAreas.rod_side_m2, 1e-9);
 }
 
 TEST(PressCycle, PressesOnceTheForcePassesTheContactThreshold) {
@@ -113,24 +115,24 @@ TEST(PressCycle, PressesOnceTheForcePassesTheContactThreshold) {
   Rig rig(o);
   rig.Step(0.02, 0.0);
   rig.Step(0.03, o.contact_force_n - 1.0);  // just below: still approaching
-  EXPECT_EQ(rig.controller.mode(), PressMode::kApproach);
+  EXPECT_EQ(rig.controller.mode(rig.state), PressMode::kApproach);
   rig.Step(0.03, o.contact_force_n + 1.0);
-  EXPECT_EQ(rig.controller.mode(), PressMode::kPress);
+  EXPECT_EQ(rig.controller.mode(rig.state), PressMode::kPress);
   // The force loop now runs: a position far past the press position changes nothing but the
   // force error does.
   const double u1 = rig.Step(0.05, 3000.0);
   const double u2 = rig.Step(0.05, 3100.0);
   EXPECT_NEAR(u1 - u2, o.force_kp_v_per_n * 100.0 - o.force_ki_v_per_n_s * 2000.0 * kT, 1e-12);
-  EXPECT_EQ(rig.controller.mode(), PressMode::kPress);
+  EXPECT_EQ(rig.controller.mode(rig.state), PressMode::kPress);
 }
 
 TEST(PressCycle, PressesOnceThePositionReachesThePressPosition) {
   const PressCycleOptions o = Exact();
   Rig rig(o);
   rig.Step(o.press_position_m - 1e-4, 0.0);
-  EXPECT_EQ(rig.controller.mode(), PressMode::kApproach);
+  EXPECT_EQ(rig.controller.mode(rig.state), PressMode::kApproach);
   rig.Step(o.press_position_m, 0.0);  // no force at all: a soft or missing workpiece
-  EXPECT_EQ(rig.controller.mode(), PressMode::kPress);
+  EXPECT_EQ(rig.controller.mode(rig.state), PressMode::kPress);
 }
 
 TEST(PressCycle, DwellStartsInTheBandAndLastsDwellS) {
@@ -139,22 +141,22 @@ TEST(PressCycle, DwellStartsInTheBandAndLastsDwellS) {
   Rig rig(o);
   rig.Step(0.05, 2000.0);  // press
   rig.Step(0.05, o.press_force_n - o.dwell_band_n - 1.0);
-  EXPECT_EQ(rig.controller.mode(), PressMode::kPress);
-  EXPECT_FALSE(rig.controller.dwell_start_s());
+  EXPECT_EQ(rig.controller.mode(rig.state), PressMode::kPress);
+  EXPECT_FALSE(rig.controller.dwell_start_s(rig.state));
   const long start = rig.k;
   rig.Step(0.05, o.press_force_n - o.dwell_band_n);  // on the band's edge: in
-  EXPECT_EQ(rig.controller.mode(), PressMode::kDwell);
-  ASSERT_TRUE(rig.controller.dwell_start_s());
-  EXPECT_NEAR(*rig.controller.dwell_start_s(), start * kT, 1e-15);
+  EXPECT_EQ(rig.controller.mode(rig.state), PressMode::kDwell);
+  ASSERT_TRUE(rig.controller.dwell_start_s(rig.state));
+  EXPECT_NEAR(*rig.controller.dwell_start_s(rig.state), start * kT, 1e-15);
   // Leaving the band (an overshoot) neither ends nor restarts the dwell.
   rig.Step(0.05, o.press_force_n + 3.0 * o.dwell_band_n);
   while (rig.k < start + 20) {
     rig.Step(0.05, o.press_force_n);
-    ASSERT_EQ(rig.controller.mode(), PressMode::kDwell) << rig.k;
+    ASSERT_EQ(rig.controller.mode(rig.state), PressMode::kDwell) << rig.k;
   }
-  EXPECT_NEAR(*rig.controller.dwell_start_s(), start * kT, 1e-15);
+  EXPECT_NEAR(*rig.controller.dwell_start_s(rig.state), start * kT, 1e-15);
   rig.Step(0.05, o.press_force_n);  // sample start + 20: 20 ms after the start
-  EXPECT_EQ(rig.controller.mode(), PressMode::kReturn);
+  EXPECT_EQ(rig.controller.mode(rig.state), PressMode::kReturn);
 }
 
 TEST(PressCycle, ReturnsAlongARampToTheReturnPosition) {
@@ -167,7 +169,7 @@ TEST(PressCycle, ReturnsAlongARampToTheReturnPosition) {
   Rig rig(o);
   rig.Step(0.05, 2000.0);
   const double u_switch = rig.Step(0.05, o.press_force_n);  // in the band, dwell 0: return
-  ASSERT_EQ(rig.controller.mode(), PressMode::kReturn);
+  ASSERT_EQ(rig.controller.mode(rig.state), PressMode::kReturn);
   // With the piston held at 0.05 m the reference falls 0.1 mm per sample: u = u_switch - Kp r'(t).
   for (int n = 1; n <= 100; ++n) {
     const double u = rig.Step(0.05, 0.0);
@@ -177,7 +179,7 @@ TEST(PressCycle, ReturnsAlongARampToTheReturnPosition) {
   }
   // At the return position with the ramp done the command is the one held at the switch.
   EXPECT_NEAR(rig.Step(o.return_position_m, 0.0), u_switch, 1e-9);
-  EXPECT_EQ(rig.controller.mode(), PressMode::kReturn);
+  EXPECT_EQ(rig.controller.mode(rig.state), PressMode::kReturn);
 }
 
 TEST(PressCycle, BumplessTransferAtEachSwitch) {
@@ -193,7 +195,7 @@ TEST(PressCycle, BumplessTransferAtEachSwitch) {
   }
   // With one sample of delay the command applied at sample k + 1 is the one computed at k.
   const double before_contact = rig.Step(x_m, 1600.0, x_m + 0.003);  // contact detected here
-  ASSERT_EQ(rig.controller.mode(), PressMode::kPress);
+  ASSERT_EQ(rig.controller.mode(rig.state), PressMode::kPress);
   const double at_contact = rig.Step(x_m, 1700.0);
   EXPECT_LE(std::abs(at_contact - before_contact), pwm_step_v);
   // The force PI's terms alone would have jumped to Kp_F (5000 - 1600) = 1.7 V: >100 PWM steps.
@@ -201,7 +203,7 @@ TEST(PressCycle, BumplessTransferAtEachSwitch) {
             100 * pwm_step_v);
   // The force rises into the band, the dwell runs out, the return starts with the piston at rest.
   double before_return = 0.0;
-  for (double f = 1800.0; rig.controller.mode() != PressMode::kReturn;
+  for (double f = 1800.0; rig.controller.mode(rig.state) != PressMode::kReturn;
        f = std::min(f + 200.0, o.press_force_n))
     before_return = rig.Step(x_m, f);
   const double at_return = rig.Step(x_m, o.press_force_n);
