@@ -14,8 +14,8 @@
 #include "io/record_from_signals.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
+#include "model/plant_kinds.h"
 #include "model/signal_names.h"
-#include "simulation/components.h"
 #include "simulation/experiment.h"
 #include "simulation/result_warnings.h"
 
@@ -61,7 +61,7 @@ int Run(ExperimentCliOptions o) {
   // A record that ran into an end stop, or drifted far in open loop, is no small-signal test of
   // the plant: identify would fit it as one (a new user's single-rod chirp hit the stop, and the
   // fit came out with a negative gain at 92 %).
-  const double half_stroke_m = MakePlant(base)->ranges().half_stroke_m;
+  const double half_stroke_m = RangesOf(base.plant).half_stroke_m;
   for (std::size_t i = 0; i < runs.size(); ++i) {
     for (const std::string& w : ResultWarnings(runs[i].scenario, results[i]))
       std::fprintf(stderr, "hydroservo: warning: experiment %s: %s\n", runs[i].name.c_str(),

@@ -15,7 +15,7 @@
 #include "io/metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/toml_reader.h"
-#include "simulation/components.h"
+#include "model/plant_kinds.h"
 #include "simulation/scenario_firmware.h"
 
 namespace hydroservo::cli {
@@ -125,7 +125,7 @@ int Run(const FirmwareOptions& o) {
   };
   if (const std::optional<FirmwareObstacle> obstacle = FindFirmwareObstacle(*law))
     Refuse(o.scenario, table, obstacle->key, obstacle->Message(!in_file(obstacle->key)));
-  const double half_stroke_m = MakePlant(s)->ranges().half_stroke_m;
+  const double half_stroke_m = RangesOf(s.plant).half_stroke_m;
   FirmwareGains g;
   try {
     law->Validate();

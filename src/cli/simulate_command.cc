@@ -15,7 +15,7 @@
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
-#include "simulation/components.h"
+#include "model/plant_kinds.h"
 #include "simulation/end_stop_contacts.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
@@ -127,7 +127,7 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
     fmt::print("  {:<26} {:.4f} m/s\n", "peak speed", m.peak_speed_m_s);
     fmt::print("  {:<26} {:.4f} MPa (P_s = {:g} MPa)\n",
                force ? "peak |P1 - P2|" : "peak |load pressure|", m.max_abs_load_pressure_pa * 1e-6,
-               MakePlant(s)->ranges().supply_pressure_pa * 1e-6);
+               RangesOf(s.plant).supply_pressure_pa * 1e-6);
   }
   if (force) PrintForceMetrics(*force);
   fmt::print("  {:<26} {}\n", "end stops",
@@ -173,7 +173,7 @@ int Run(const SimulateCommandOptions& o) {
   for (const std::string& w : ResultWarnings(s, r))
     std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   const std::vector<EndStopContact> contacts =
-      EndStopContacts(r.signals, MakePlant(s)->ranges().half_stroke_m);
+      EndStopContacts(r.signals, RangesOf(s.plant).half_stroke_m);
   const std::string metrics = RunMetricsJson(s, r, m).dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
   const std::filesystem::path dir(o.out);

@@ -2,7 +2,7 @@
 
 #include "control/firmware_report.h"
 #include "io/metrics_json.h"
-#include "simulation/components.h"
+#include "model/plant_kinds.h"
 #include "simulation/end_stop_contacts.h"
 #include "simulation/force_metrics.h"
 #include "simulation/scenario_firmware.h"
@@ -32,7 +32,7 @@ nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult&
     if (force->press) j["press"] = PressVerdictToJson(*force->press);
   }
   nlohmann::ordered_json stops = nlohmann::ordered_json::array();
-  for (const EndStopContact& c : EndStopContacts(r.signals, MakePlant(s)->ranges().half_stroke_m))
+  for (const EndStopContact& c : EndStopContacts(r.signals, RangesOf(s.plant).half_stroke_m))
     stops.push_back({{"start_s", c.start_s},
                      {"end_s", c.end_s},
                      {"side", c.side > 0 ? "outer" : "inner"},

@@ -39,4 +39,12 @@ std::unique_ptr<Plant> MakePlant(const PlantOptions& plant) {
   return VisitPlantKind(plant, [](auto kind, const auto& o) { return decltype(kind)::Make(o); });
 }
 
+PlantRanges RangesOf(const PlantOptions& plant) {
+  return VisitPlantKind(plant, [](auto kind, const auto& o) {
+    const auto& p = decltype(kind)::ParametersOf(o);
+    return PlantRanges{p.half_stroke_m, p.supply_pressure_pa, p.max_command_v,
+                       p.max_spool_position_m};
+  });
+}
+
 }  // namespace hydroservo

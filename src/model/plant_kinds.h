@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "model/load_pressure_kind.h"
+#include "model/plant.h"
 #include "model/plant_kind.h"
 #include "model/two_chamber_kind.h"
 
@@ -73,5 +74,10 @@ std::vector<std::string> PlantKindNames();
 /// The plant of the options' kind.
 /// @throws std::invalid_argument when a parameter violates its rule.
 std::unique_ptr<Plant> MakePlant(const PlantOptions& plant);
+
+/// The ranges the plant MakePlant(plant) has (Plant::ranges()), read off the options without
+/// building it: for the sensors, controllers and reports that need only the stroke, supply and
+/// valve limits. Checks nothing: the options are a read or validated scenario's.
+PlantRanges RangesOf(const PlantOptions& plant);
 
 }  // namespace hydroservo

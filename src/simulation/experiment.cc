@@ -7,7 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "simulation/components.h"
+#include "model/plant_kinds.h"
 #include "simulation/excitation.h"
 
 namespace hydroservo {
@@ -20,8 +20,7 @@ Scenario Driven(const Scenario& base, const Reference& excitation, const Experim
   s.duration_s = duration_s;
   if (o.hold_kp_v_per_m > 0.0) {
     // r = excitation / Kp makes the PD's Kp (r - x) the excitation less the hold.
-    s.controller =
-        ContinuousPdOptions{o.hold_kp_v_per_m, 0.0, MakePlant(base)->ranges().max_command_v};
+    s.controller = ContinuousPdOptions{o.hold_kp_v_per_m, 0.0, RangesOf(base.plant).max_command_v};
     s.reference = excitation.Scaled(1.0 / o.hold_kp_v_per_m);
   } else {
     s.controller = OpenLoopOptions{excitation};
@@ -72,7 +71,7 @@ std::vector<ExperimentRun> PlanExperiment(const Scenario& base, const Experiment
   o.Validate();
   // A command above the valve's maximum is clipped by the plant: the record would no longer be
   // the response to the excitation it names, and the fit would be of the saturation.
-  const double max_v = MakePlant(base)->ranges().max_command_v;
+  const double max_v = RangesOf(base.plant).max_command_v;
   if (o.amplitude_v > max_v)
     throw std::invalid_argument(fmt::format(
         "--amplitude {:g} V: above the valve's maximum command {:g} V (plant.max_command_v); "

@@ -2,7 +2,7 @@
 
 #include <fmt/format.h>
 
-#include "simulation/components.h"
+#include "model/plant_kinds.h"
 #include "simulation/end_stop_contacts.h"
 #include "simulation/force_metrics.h"
 
@@ -22,7 +22,7 @@ std::vector<std::string> ResultWarnings(const Scenario& s, const SimulationResul
           v.peak_force_n, v.peak_at_s));
   }
   const std::vector<EndStopContact> contacts =
-      EndStopContacts(r.signals, MakePlant(s)->ranges().half_stroke_m);
+      EndStopContacts(r.signals, RangesOf(s.plant).half_stroke_m);
   if (!contacts.empty())
     out.push_back(fmt::format(
         "the piston hit its end stops: {} (the result depends on end_stop_stiffness_n_per_m and "

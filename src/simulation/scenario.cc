@@ -133,7 +133,7 @@ std::vector<std::string> RunWarnings(const Scenario& s) {
   const auto* open = std::get_if<OpenLoopOptions>(&s.controller);
   if (open == nullptr) return out;
   const ValueRange r = open->command_v.Range(s.duration_s);
-  const double max_v = MakePlant(s)->ranges().max_command_v;
+  const double max_v = RangesOf(s.plant).max_command_v;
   if (r.low >= -max_v && r.high <= max_v) return out;
   out.push_back(fmt::format(
       "[command] spans [{:g}, {:g}] V over the run, beyond the valve's full opening at +-{:g} V "

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <variant>
 
-#include "simulation/components.h"
+#include "model/plant_kinds.h"
 
 namespace hydroservo {
 
@@ -23,7 +23,7 @@ std::optional<FirmwareGains> RunFirmwareGains(const Scenario& s) {
   const std::optional<MicrocontrollerLawOptions> law = FirmwareLaw(s.controller);
   if (!law || !law->firmware) return std::nullopt;
   return OnlyKindKeys(s.controller,
-                      FirmwareGainsFor(*law, s.sensor, MakePlant(s)->ranges().half_stroke_m));
+                      FirmwareGainsFor(*law, s.sensor, RangesOf(s.plant).half_stroke_m));
 }
 
 }  // namespace hydroservo

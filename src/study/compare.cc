@@ -7,8 +7,8 @@
 #include <fmt/format.h>
 
 #include "io/metrics_json.h"
+#include "model/plant_kinds.h"
 #include "model/signal_names.h"
-#include "simulation/components.h"
 #include "simulation/controller_descriptors.h"
 #include "study/loop_models.h"
 
@@ -21,7 +21,7 @@ SampleTiming Timing(const Scenario& base) {
   return t ? *t : SampleTiming{};
 }
 
-double HalfStroke(const Scenario& base) { return MakePlant(base)->ranges().half_stroke_m; }
+double HalfStroke(const Scenario& base) { return RangesOf(base.plant).half_stroke_m; }
 
 // The law a compare name stands for: pid, statefb, smc, fl; nullopt for another (pd is no law).
 std::optional<LawKind> LawKindNamed(const std::string& name) {

@@ -19,7 +19,7 @@
 #include "io/scenario_override.h"
 #include "io/scenario_toml.h"
 #include "io/toml_reader.h"
-#include "simulation/components.h"
+#include "model/plant_kinds.h"
 #include "simulation/force_metrics.h"
 #include "simulation/result_warnings.h"
 #include "simulation/simulator.h"
@@ -216,7 +216,7 @@ toml::table FreezeDesign(const toml::table& base, const std::string& file) {
   // The transducers' full scale defaults to the plant's supply: spelled, it stays the nominal's.
   if (toml::table* sensors = written["pressure_sensors"].as_table();
       sensors && !sensors->contains("max_pressure_pa"))
-    sensors->insert("max_pressure_pa", MakePlant(nominal)->ranges().supply_pressure_pa);
+    sensors->insert("max_pressure_pa", RangesOf(nominal.plant).supply_pressure_pa);
   toml::table frozen = base;
   for (const char* name : {"controller", "pressure_sensors"})
     if (const toml::table* t = written[name].as_table()) frozen.insert_or_assign(name, *t);

@@ -12,8 +12,8 @@
 #include "control/firmware_gains.h"
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
+#include "model/plant_kinds.h"
 #include "model/signal_names.h"
-#include "simulation/components.h"
 #include "simulation/controller_descriptors.h"
 #include "simulation/metrics.h"
 #include "simulation/scenario_firmware.h"
@@ -640,7 +640,7 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   }
   p.firmware = FirmwareLawOf(p.start);
   p.sensor = base.sensor;
-  p.half_stroke_m = MakePlant(base)->ranges().half_stroke_m;
+  p.half_stroke_m = RangesOf(base.plant).half_stroke_m;
   if (const auto* l = std::get_if<MicrocontrollerLawOptions>(&p.start);
       l && l->firmware && !std::holds_alternative<MicrocontrollerLawOptions>(base.controller))
     r.notes.push_back(

@@ -18,8 +18,8 @@ extern "C" {
 }
 
 #include "io/scenario_file.h"
+#include "model/plant_kinds.h"
 #include "sensors/potentiometer.h"
-#include "simulation/components.h"
 #include "simulation/scenario_firmware.h"
 #include "simulation/simulator.h"
 
@@ -40,7 +40,7 @@ int Replay(const char* scenario, const char* header, const char* outputs) {
     return 2;
   }
   const SimulationResult run = Simulate(s);
-  const Potentiometer pot(s.sensor, MakePlant(s)->ranges().half_stroke_m);
+  const Potentiometer pot(s.sensor, RangesOf(s.plant).half_stroke_m);
   const double volts_per_count = LoopScaling(*law, pot).volts_per_count;
   const auto reference = run.signals.Column("reference_m");
   const auto position = run.signals.Column("position_m");

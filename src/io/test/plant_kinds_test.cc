@@ -117,6 +117,28 @@ TEST(PlantKinds, EveryKindsDerivedRowsAreFinite) {
   });
 }
 
+// RangesOf reads the options as the built plant's ranges() does: each of the four values moved
+// off its default (and off the others') must come back from the plant the options make.
+TEST(PlantKinds, RangesOfEveryKindAreItsBuiltPlantsRanges) {
+  ForEachPlantKind([](auto kind) {
+    using K = decltype(kind);
+    typename K::Options o = DefaultsOf<K>();
+    auto& p = K::ParametersOf(o);
+    p.half_stroke_m *= 1.25;
+    p.supply_pressure_pa *= 1.5;
+    p.max_command_v *= 0.75;
+    p.max_spool_position_m *= 1.125;
+    const PlantOptions plant = o;
+    const PlantRanges built = MakePlant(plant)->ranges();
+    const PlantRanges read = RangesOf(plant);
+    EXPECT_EQ(read.half_stroke_m, built.half_stroke_m) << K::kName;
+    EXPECT_EQ(read.supply_pressure_pa, built.supply_pressure_pa) << K::kName;
+    EXPECT_EQ(read.max_command_v, built.max_command_v) << K::kName;
+    EXPECT_EQ(read.max_spool_position_m, built.max_spool_position_m) << K::kName;
+    EXPECT_EQ(read.half_stroke_m, p.half_stroke_m) << K::kName;
+  });
+}
+
 TEST(PlantKinds, LoadPressureRowsAreSection52sFigures) {
   const PlantParameters p = ParameterSet("paper-table1");
   auto rows = Rows(p, {1e-4, 1e6});
