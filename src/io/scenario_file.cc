@@ -379,12 +379,11 @@ std::string KeyNamedIn(const TomlTableReader& t, const std::string& message) {
 
 // An initial state the plant cannot start from (beyond the stroke or the spool's stops), refused
 // at the key it names rather than when the run starts.
-void RequireValidInitialState(const Scenario& s, const TomlTableReader& initial,
+void RequireValidInitialState(const Scenario& s, const Plant& plant, const TomlTableReader& initial,
                               const std::string& file) {
-  const std::unique_ptr<Plant> plant = MakePlant(s);
-  const std::vector<StateInfo> states(plant->states().begin(), plant->states().end());
+  const std::vector<StateInfo> states(plant.states().begin(), plant.states().end());
   try {
-    plant->ValidateInitialState(InitialState(s, states));
+    plant.ValidateInitialState(InitialState(s, states));
   } catch (const std::invalid_argument& e) {
     const std::string message = e.what();
     for (const StateInfo& state : states)
@@ -460,12 +459,14 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
     sensor->RejectUnknownKeys();
   }
   // The plant's stroke and supply bound the sensors' and the controller's positions and pressures.
-  PlantRanges ranges{};
+  // Built once: for its parameters' check here, the states and the checks at the end.
+  std::unique_ptr<Plant> plant;
   try {
-    ranges = MakePlant(s)->ranges();
+    plant = MakePlant(s);
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(fmt::format("{}: {}", file, e.what()));
   }
+  const PlantRanges ranges = plant->ranges();
   std::optional<TomlTableReader> pressure = top.Table("pressure_sensors");
   if (pressure) {
     s.pressure_sensors = ReadPressureSensors(*pressure, ranges.supply_pressure_pa);
@@ -504,7 +505,6 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
   // The states are the components': the plant's, then the controller's.
   std::vector<StateInfo> states;
   try {
-    const std::unique_ptr<Plant> plant = MakePlant(s);
     states = IntegratedStates(*plant, MakeController(s, *plant));
   } catch (const std::invalid_argument& e) {
     // A controller this plant cannot run: at the key the message names, or at its kind.
@@ -520,7 +520,7 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
       }
     }
     initial->RejectUnknownKeys();
-    RequireValidInitialState(s, *initial, file);
+    RequireValidInitialState(s, *plant, *initial, file);
   }
   if (auto sim = top.Table("simulation")) {
     s.duration_s = sim->Positive("duration_s", s.duration_s);
@@ -532,8 +532,10 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
     solver->RejectUnknownKeys();
   }
   top.RejectUnknownKeys();
+  // Scenario::Validate's checks on the plant and the states above, not on new ones.
   try {
-    s.Validate();
+    s.ValidateOptions(*plant);
+    CheckRunStart(s, *plant, states);
   } catch (const std::invalid_argument& e) {
     throw ScenarioError(fmt::format("{}: {}", file, e.what()));
   }

@@ -102,7 +102,27 @@ StateVector AbsoluteTolerances(const Scenario& s, const std::vector<StateInfo>& 
   return atol;
 }
 
+RunStart CheckRunStart(const Scenario& s, const Plant& plant,
+                       const std::vector<StateInfo>& states) {
+  RunStart start{InitialState(s, states), {}};
+  plant.ValidateInitialState(start.initial_state);
+  start.absolute_tolerance = AbsoluteTolerances(s, states);
+  return start;
+}
+
 std::unique_ptr<Plant> MakePlant(const Scenario& s) { return MakePlant(s.plant); }
+
+Components MakeComponents(const Scenario& s) {
+  Components c;
+  c.plant = MakePlant(s);  // validates the parameters
+  s.ValidateOptions(*c.plant);
+  // A controller that reads a signal the plant lacks, a state name the run does not have, an
+  // initial state outside the plant's bounds.
+  c.control = MakeController(s, *c.plant);
+  c.states = IntegratedStates(*c.plant, c.control);
+  c.start = CheckRunStart(s, *c.plant, c.states);
+  return c;
+}
 
 ControllerSetup MakeController(const Scenario& s, const Plant& plant) {
   return std::visit(Maker{s, plant}, s.controller);

@@ -38,4 +38,30 @@ StateVector InitialState(const Scenario& s, const std::vector<StateInfo>& states
 /// @throws std::invalid_argument for a name no state has.
 StateVector AbsoluteTolerances(const Scenario& s, const std::vector<StateInfo>& states);
 
+/// Where a run starts and how closely it integrates each state.
+struct RunStart {
+  StateVector initial_state;       ///< InitialState
+  StateVector absolute_tolerance;  ///< AbsoluteTolerances
+};
+
+/// The checks of the components with the rest of the scenario: the initial state by name, finite
+/// and within the plant's bounds, the tolerances by name.
+/// @throws std::invalid_argument naming the key, its value and the rule.
+RunStart CheckRunStart(const Scenario& s, const Plant& plant, const std::vector<StateInfo>& states);
+
+/// A run's plant and controller, built once and checked with the scenario: Scenario::Validate
+/// builds them to check them, Simulate to run them.
+struct Components {
+  std::unique_ptr<Plant> plant;
+  ControllerSetup control;
+  std::vector<StateInfo> states;  ///< IntegratedStates(*plant, control)
+  RunStart start;
+};
+
+/// The components of s after every check Scenario::Validate makes, in its order: the plant's
+/// parameters, the options (Scenario::ValidateOptions), the controller on this plant, the states
+/// (IntegratedStates), the start (CheckRunStart).
+/// @throws std::invalid_argument naming the field, its value and the rule.
+Components MakeComponents(const Scenario& s);
+
 }  // namespace hydroservo

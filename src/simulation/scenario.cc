@@ -26,8 +26,9 @@ PlantParameters& Scenario::RequirePaperPlant(std::string_view job) {
   return const_cast<PlantParameters&>(std::as_const(*this).RequirePaperPlant(job));
 }
 
-void Scenario::Validate() const {
-  const std::unique_ptr<Plant> p = MakePlant(*this);  // validates the parameters
+void Scenario::Validate() const { MakeComponents(*this); }
+
+void Scenario::ValidateOptions(const Plant& plant) const {
   solver.Validate();
   // rk4 beyond its stability limit on the spool gives numbers, not a divergence the checks
   // catch: the stop clamps what grows (w_e = 1e3 rad/s at zeta = 1e6 gave 29.6 mm after 2.9
@@ -35,16 +36,16 @@ void Scenario::Validate() const {
   // plant's stiffness varies along a run (a light mass at rest is far stiffer than in motion),
   // and a divergence there leaves the pressure bounds, which the integrator reports. rk4's step
   // is fixed_step_s cut to the outputs (and the samples, not counted here).
-  if (solver.method == SolverMethod::kRk4 && p->spool()) {
+  if (solver.method == SolverMethod::kRk4 && plant.spool()) {
     const double step_s = std::min(solver.fixed_step_s, output_step_s);
-    const double limit_s = kRk4StabilityBound * p->spool()->response_time_s();
+    const double limit_s = kRk4StabilityBound * plant.spool()->response_time_s();
     if (step_s > limit_s)
       throw std::invalid_argument(fmt::format(
           "[solver] fixed_step_s: rk4 steps of {:g} s exceed its stability limit on the spool, "
           "{:g} times its response time of {:.3g} s (plant valve_natural_frequency_rad_s and "
           "valve_damping_ratio): shorten fixed_step_s to at most {:.3g} s, or use method = "
           "\"auto\"",
-          step_s, kRk4StabilityBound, p->spool()->response_time_s(), limit_s));
+          step_s, kRk4StabilityBound, plant.spool()->response_time_s(), limit_s));
   }
   if (!(duration_s > 0.0) || !std::isfinite(duration_s))
     throw std::invalid_argument(
@@ -65,7 +66,7 @@ void Scenario::Validate() const {
     // A position the piston cannot reach would leave it on its end stop, and the metrics of such
     // a run would measure the stop, not the loop.
     const ValueRange r = reference.Range(duration_s);
-    const double half_m = p->ranges().half_stroke_m;
+    const double half_m = plant.ranges().half_stroke_m;
     if (r.low < -half_m || r.high > half_m) {
       const bool low = r.low < -half_m;
       // A file without [reference] runs the default's 39 mm step: say so, or the user looks for a
@@ -88,13 +89,6 @@ void Scenario::Validate() const {
         if constexpr (!std::is_same_v<std::decay_t<decltype(c)>, OpenLoopOptions>) c.Validate();
       },
       controller);
-  // The components themselves: a controller that reads a signal the plant lacks, a state name the
-  // run does not have, an initial state outside the plant's bounds.
-  const ControllerSetup c = MakeController(*this, *p);
-  const std::vector<StateInfo> states = IntegratedStates(*p, c);
-  const StateVector x0 = InitialState(*this, states);
-  p->ValidateInitialState(x0);
-  AbsoluteTolerances(*this, states);
 }
 
 namespace {

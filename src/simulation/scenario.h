@@ -56,8 +56,15 @@ struct Scenario {
   const PlantParameters& RequirePaperPlant(std::string_view job) const;
   PlantParameters& RequirePaperPlant(std::string_view job);
 
+  /// Every check a run makes before it starts: builds the plant and the controller to check
+  /// them together (components.h's MakeComponents, which a run calls instead).
   /// @throws std::invalid_argument naming the field, its value and the rule.
   void Validate() const;
+  /// The checks of the options, given the plant they make (its spool and ranges): solver, output
+  /// grid, a reference within the stroke, the controller's own options. Not the components'
+  /// checks together (components.h's CheckRunStart).
+  /// @throws std::invalid_argument naming the field, its value and the rule.
+  void ValidateOptions(const Plant& plant) const;
   bool closed_loop() const { return !std::holds_alternative<OpenLoopOptions>(controller); }
   /// The controller samples the position through `sensor` (a microcontroller's ADC); a
   /// continuous or open-loop one reads it exactly or not at all.

@@ -174,10 +174,11 @@ class PollStopped : public std::runtime_error {
 }  // namespace
 
 SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
-  s.Validate();
-  const std::unique_ptr<Plant> plant = MakePlant(s);
-  ControllerSetup setup = MakeController(s, *plant);
-  const std::vector<StateInfo> states = IntegratedStates(*plant, setup);
+  // One plant and one controller: the ones the checks built.
+  Components components = MakeComponents(s);
+  const std::unique_ptr<Plant>& plant = components.plant;
+  ControllerSetup& setup = components.control;
+  const std::vector<StateInfo>& states = components.states;
   SimulationResult result;
   std::vector<double> row;
   // NaN where the controller does not follow the reference: open loop, and the press cycle,
@@ -204,8 +205,8 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
         }
       };
   }
-  const StateVector atol = AbsoluteTolerances(s, states);
-  const StateVector x0 = InitialState(s, states);
+  const StateVector& atol = components.start.absolute_tolerance;
+  const StateVector& x0 = components.start.initial_state;
   // A sampled controller's command is held between its samples; a continuous one's varies.
   const SampledController* const sampled = setup.sampled.get();
   const double sample_window_s = sampled ? sampled->sample_period_s() : 0.0;
