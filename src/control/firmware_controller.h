@@ -14,9 +14,10 @@ namespace hydroservo {
 /// Its discrete state: the firmware's (control/firmware_pd.h) and the potentiometer's noise.
 class FirmwareController final : public SampledController {
  public:
+  /// `targets` as FirmwarePd takes them.
   /// @throws std::invalid_argument as FirmwarePd does, or when the plant has no position_m.
   FirmwareController(const MicrocontrollerLawOptions& o, const PotentiometerOptions& sensor,
-                     double half_stroke_m, const Plant& plant);
+                     double half_stroke_m, const Plant& plant, AvrTargets* targets = nullptr);
 
   double sample_period_s() const override { return period_s_; }
   double Sample(long k, const ReferenceSample& r, const PlantSignals& y,

@@ -39,7 +39,7 @@ void Pack(const hs_pid_state& s, double* v) {
 }  // namespace
 
 FirmwarePd::FirmwarePd(const MicrocontrollerLawOptions& o, const Potentiometer& sensor,
-                       DiscreteStateLayout& layout)
+                       DiscreteStateLayout& layout, AvrTargets* targets)
     : sensor_(sensor),
       pid_state_(o.firmware_target == FirmwareTarget::kHost ? DeclarePidState(layout) : 0),
       delay_(o.delay_samples, layout) {
@@ -49,7 +49,9 @@ FirmwarePd::FirmwarePd(const MicrocontrollerLawOptions& o, const Potentiometer& 
                         o.derivative_filter_time_constant_s, scaling);
   if (o.firmware_target == FirmwareTarget::kAtmega328p) {
     const std::string elf = o.firmware_elf.empty() ? DefaultAvrFirmwarePath() : o.firmware_elf;
-    avr_ = std::make_unique<AvrTarget>(elf, gains_.config, o.sample_period_s);
+    if (targets == nullptr)
+      throw std::logic_error("FirmwarePd: the ATmega328P target needs the AvrTargets to boot on");
+    avr_ = &targets->Boot(elf, gains_.config, o.sample_period_s);
     load_.mcu = "atmega328p";
     load_.clock_hz = avr_->clock_hz();
     load_.period_cycles = avr_->period_cycles();

@@ -82,6 +82,12 @@ std::uint32_t MillivoltsFor(std::int16_t counts) {
   return (c * HS_AVR_AVCC_MV + 1022u) / 1023u;
 }
 
+void RequireAtmega328p(const AvrFirmwareInfo& info, const std::string& path) {
+  if (info.mcu != "atmega328p")
+    throw std::invalid_argument(
+        fmt::format("the ELF {} is built for the {}, not for the atmega328p", path, info.mcu));
+}
+
 }  // namespace
 
 std::optional<AvrSampleTimer> AvrSampleTimerFor(std::int64_t cycles) {
@@ -92,6 +98,23 @@ std::optional<AvrSampleTimer> AvrSampleTimerFor(std::int64_t cycles) {
   }
   return std::nullopt;
 }
+
+namespace {
+
+// The timer setting of the period at this clock.
+AvrSampleTimer SampleTimerFor(double sample_period_s, std::uint32_t clock_hz) {
+  const double cycles = sample_period_s * clock_hz;
+  const std::int64_t whole = std::llround(cycles);
+  const std::optional<AvrSampleTimer> timer = AvrSampleTimerFor(whole);
+  if (std::abs(cycles - static_cast<double>(whole)) > 1e-6 * cycles || !timer)
+    throw std::invalid_argument(fmt::format(
+        "sample period {:g} s is {:g} cycles at {:g} MHz: the ATmega328P's timer 2 makes "
+        "prescaler (1, 8, 32, 64, 128, 256, 1024) x 1..256 cycles exactly, {:g} s to {:g} ms",
+        sample_period_s, cycles, clock_hz * 1e-6, 1.0 / clock_hz, 262144e3 / clock_hz));
+  return *timer;
+}
+
+}  // namespace
 
 std::string DefaultAvrFirmwarePath() { return HYDROSERVO_AVR_FIRMWARE; }
 
@@ -111,26 +134,22 @@ AvrFirmwareInfo ReadAvrFirmwareInfo(const std::string& path) {
   return info;
 }
 
-AvrTarget::AvrTarget(const std::string& elf_path, const hs_pid_config& config,
-                     double sample_period_s) {
+AvrFirmwareInfo CheckAvrFirmware(const std::string& elf_path, double sample_period_s) {
+  const AvrFirmwareInfo info = ReadAvrFirmwareInfo(elf_path);
+  RequireAtmega328p(info, elf_path);
+  SampleTimerFor(sample_period_s, info.clock_hz);
+  return info;
+}
+
+AvrTarget::AvrTarget(const std::string& elf_path) : elf_path_(elf_path) {
   const std::lock_guard<std::mutex> lock(LoadMutex());
   avr_global_logger_set(QuietLogger);
   elf_firmware_t f{};
   ReadFirmware(elf_path, f);
   try {
     const AvrFirmwareInfo info = InfoOf(f, elf_path);
-    if (info.mcu != "atmega328p")
-      throw std::invalid_argument(fmt::format(
-          "the ELF {} is built for the {}, not for the atmega328p", elf_path, info.mcu));
+    RequireAtmega328p(info, elf_path);
     clock_hz_ = info.clock_hz;
-    const double cycles = sample_period_s * clock_hz_;
-    period_cycles_ = std::llround(cycles);
-    const std::optional<AvrSampleTimer> timer = AvrSampleTimerFor(period_cycles_);
-    if (std::abs(cycles - static_cast<double>(period_cycles_)) > 1e-6 * cycles || !timer)
-      throw std::invalid_argument(fmt::format(
-          "sample period {:g} s is {:g} cycles at {:g} MHz: the ATmega328P's timer 2 makes "
-          "prescaler (1, 8, 32, 64, 128, 256, 1024) x 1..256 cycles exactly, {:g} s to {:g} ms",
-          sample_period_s, cycles, clock_hz_ * 1e-6, 1.0 / clock_hz_, 262144e3 / clock_hz_));
     avr_ = avr_make_mcu_by_name("atmega328p");
     if (avr_ == nullptr) throw std::invalid_argument("simavr has no atmega328p core");
     avr_init(avr_);
@@ -139,22 +158,6 @@ AvrTarget::AvrTarget(const std::string& elf_path, const hs_pid_config& config,
     avr_->avcc = HS_AVR_AVCC_MV;
     avr_->custom.data = this;
     avr_->sleep = [](avr_t* avr, avr_cycle_count_t cycles) { CountSleep(avr, cycles); };
-    std::array<std::uint8_t, HS_AVR_EEPROM_SIZE> ee{};
-    const auto put16 = [&](unsigned offset, std::int16_t v) {
-      ee[offset] = static_cast<std::uint8_t>(static_cast<std::uint16_t>(v) & 0xffu);
-      ee[offset + 1] = static_cast<std::uint8_t>(static_cast<std::uint16_t>(v) >> 8);
-    };
-    put16(0, static_cast<std::int16_t>(HS_AVR_EEPROM_MAGIC));
-    ee[2] = HS_AVR_EEPROM_VERSION;
-    ee[HS_AVR_EEPROM_CLOCK_SELECT] = static_cast<std::uint8_t>(timer->clock_select);
-    ee[HS_AVR_EEPROM_COMPARE] = static_cast<std::uint8_t>(timer->compare);
-    put16(HS_AVR_EEPROM_CONFIG + 0, config.kp_q8);
-    put16(HS_AVR_EEPROM_CONFIG + 2, config.ki_q18);
-    put16(HS_AVR_EEPROM_CONFIG + 4, config.kd_q4);
-    put16(HS_AVR_EEPROM_CONFIG + 6, config.a_q12);
-    put16(HS_AVR_EEPROM_CONFIG + 8, config.out_max);
-    avr_eeprom_desc_t desc{ee.data(), 0, static_cast<std::uint32_t>(ee.size())};
-    avr_ioctl(avr_, AVR_IOCTL_EEPROM_SET, &desc);
   } catch (...) {
     FreeFirmware(f);
     if (avr_ != nullptr) {
@@ -164,13 +167,45 @@ AvrTarget::AvrTarget(const std::string& elf_path, const hs_pid_config& config,
     throw;
   }
   FreeFirmware(f);
+}
+
+AvrTarget::AvrTarget(const std::string& elf_path, const hs_pid_config& config,
+                     double sample_period_s)
+    : AvrTarget(elf_path) {
+  Boot(config, sample_period_s);
+}
+
+void AvrTarget::Boot(const hs_pid_config& config, double sample_period_s) {
+  const AvrSampleTimer timer = SampleTimerFor(sample_period_s, clock_hz_);
+  period_cycles_ = std::llround(sample_period_s * clock_hz_);
+  std::array<std::uint8_t, HS_AVR_EEPROM_SIZE> ee{};
+  const auto put16 = [&](unsigned offset, std::int16_t v) {
+    ee[offset] = static_cast<std::uint8_t>(static_cast<std::uint16_t>(v) & 0xffu);
+    ee[offset + 1] = static_cast<std::uint8_t>(static_cast<std::uint16_t>(v) >> 8);
+  };
+  put16(0, static_cast<std::int16_t>(HS_AVR_EEPROM_MAGIC));
+  ee[2] = HS_AVR_EEPROM_VERSION;
+  ee[HS_AVR_EEPROM_CLOCK_SELECT] = static_cast<std::uint8_t>(timer.clock_select);
+  ee[HS_AVR_EEPROM_COMPARE] = static_cast<std::uint8_t>(timer.compare);
+  put16(HS_AVR_EEPROM_CONFIG + 0, config.kp_q8);
+  put16(HS_AVR_EEPROM_CONFIG + 2, config.ki_q18);
+  put16(HS_AVR_EEPROM_CONFIG + 4, config.kd_q4);
+  put16(HS_AVR_EEPROM_CONFIG + 6, config.a_q12);
+  put16(HS_AVR_EEPROM_CONFIG + 8, config.out_max);
+  avr_eeprom_desc_t desc{ee.data(), 0, static_cast<std::uint32_t>(ee.size())};
+  avr_ioctl(avr_, AVR_IOCTL_EEPROM_SET, &desc);
+  // The reset clears the I/O registers (GPIOR0's sample count too), the timers and the clock.
+  avr_reset(avr_);
+  slept_cycles_ = 0;
+  samples_done_ = 0;
+  last_wake_cycle_ = -1;
+  asleep_cycle_ = -1;
+  samples_ = 0;
   try {
     // Boot: the firmware reads its EEPROM, starts its timers and sleeps.
     RunUntilAsleep(0, 10 * period_cycles_ + 100000, "at boot");
   } catch (const std::runtime_error& e) {
-    avr_terminate(avr_);
-    std::free(avr_);
-    throw std::invalid_argument(fmt::format("the firmware {}: {}", elf_path, e.what()));
+    throw std::invalid_argument(fmt::format("the firmware {}: {}", elf_path_, e.what()));
   }
 }
 

@@ -48,17 +48,28 @@ struct AvrSample {
                                 ///< again (the ADC conversion included)
 };
 
+/// What loading the ELF for a run at `sample_period_s` checks, without loading it into simavr: an
+/// ELF for the atmega328p whose clock the timer divides into that period.
+/// @throws std::invalid_argument as AvrTarget's constructor and Boot do, before the boot.
+AvrFirmwareInfo CheckAvrFirmware(const std::string& elf_path, double sample_period_s);
+
 class AvrTarget {
  public:
-  /// Loads the ELF into a new ATmega328P, writes `config` and the timer setting for
-  /// `sample_period_s` into its EEPROM and runs it to its first sleep (boot done).
-  /// @throws std::invalid_argument when the ELF is missing or not for the ATmega328P, when the
-  ///         sample period is no whole timer period at its clock, or when the firmware stops at
-  ///         boot.
+  /// Loads the ELF into a new ATmega328P, not booted yet (Boot).
+  /// @throws std::invalid_argument when the ELF is missing or not for the ATmega328P.
+  explicit AvrTarget(const std::string& elf_path);
+  /// Loads the ELF, then Boot(config, sample_period_s).
   AvrTarget(const std::string& elf_path, const hs_pid_config& config, double sample_period_s);
   ~AvrTarget();
   AvrTarget(const AvrTarget&) = delete;
   AvrTarget& operator=(const AvrTarget&) = delete;
+
+  /// Writes `config` and the timer setting for `sample_period_s` into the EEPROM, resets the MCU
+  /// and runs it to its first sleep (boot done): what ran before leaves nothing but SRAM the
+  /// firmware's start-up code clears, as a programmer's flashing and a power-on would.
+  /// @throws std::invalid_argument when the sample period is no whole timer period at its clock,
+  ///         or when the firmware stops at boot.
+  void Boot(const hs_pid_config& config, double sample_period_s);
 
   /// Puts the ADC reading on ADC0 and the reference in the mailbox, runs the MCU through its
   /// next timer interrupt until the step has written the outputs and the CPU sleeps again.
@@ -74,6 +85,7 @@ class AvrTarget {
   void RunUntilAsleep(std::uint8_t samples_done, std::int64_t limit_cycles, const char* what);
 
   avr_t* avr_ = nullptr;
+  std::string elf_path_;
   std::uint32_t clock_hz_ = 0;
   std::int64_t period_cycles_ = 0;
   std::uint64_t slept_cycles_ = 0;

@@ -18,14 +18,22 @@ namespace {
 struct Maker {
   const Scenario& s;
   const Plant& plant;
+  AvrTargets* targets;
   const PlantParameters* paper = s.paper_plant();
   PlantRanges ranges = plant.ranges();
 
   ControllerSetup Sampled(const MicrocontrollerLawOptions& o) const {
+    if (o.firmware && o.firmware_target == FirmwareTarget::kAtmega328p && targets == nullptr) {
+      CheckAvrFirmware(o.firmware_elf.empty() ? DefaultAvrFirmwarePath() : o.firmware_elf,
+                       o.sample_period_s);
+      MicrocontrollerLawOptions host = o;
+      host.firmware_target = FirmwareTarget::kHost;
+      return Sampled(host);
+    }
     if (o.firmware)
-      return {
-          .sampled = std::make_unique<FirmwareController>(o, s.sensor, ranges.half_stroke_m, plant),
-          .setpoint = &s.reference};
+      return {.sampled = std::make_unique<FirmwareController>(o, s.sensor, ranges.half_stroke_m,
+                                                              plant, targets),
+              .setpoint = &s.reference};
     return {.sampled = std::make_unique<SampledLawController>(
                 o, s.sensor, ranges.half_stroke_m, ranges.supply_pressure_pa, plant, paper),
             .setpoint = &s.reference};
@@ -112,20 +120,20 @@ RunStart CheckRunStart(const Scenario& s, const Plant& plant,
 
 std::unique_ptr<Plant> MakePlant(const Scenario& s) { return MakePlant(s.plant); }
 
-Components MakeComponents(const Scenario& s) {
+Components MakeComponents(const Scenario& s, AvrTargets* targets) {
   Components c;
   c.plant = MakePlant(s);  // validates the parameters
   s.ValidateOptions(*c.plant);
   // A controller that reads a signal the plant lacks, a state name the run does not have, an
   // initial state outside the plant's bounds.
-  c.control = MakeController(s, *c.plant);
+  c.control = MakeController(s, *c.plant, targets);
   c.states = IntegratedStates(*c.plant, c.control);
   c.start = CheckRunStart(s, *c.plant, c.states);
   return c;
 }
 
-ControllerSetup MakeController(const Scenario& s, const Plant& plant) {
-  return std::visit(Maker{s, plant}, s.controller);
+ControllerSetup MakeController(const Scenario& s, const Plant& plant, AvrTargets* targets) {
+  return std::visit(Maker{s, plant, targets}, s.controller);
 }
 
 std::vector<StateInfo> IntegratedStates(const Plant& plant, const ControllerSetup& controller) {

@@ -8,6 +8,7 @@
 
 #include "control/continuous_controller.h"
 #include "control/sampled_controller.h"
+#include "mcu/avr_targets.h"
 #include "model/plant.h"
 #include "simulation/scenario.h"
 
@@ -23,8 +24,12 @@ struct ControllerSetup {
   const Reference* setpoint;  ///< what it follows: the position reference, or the command (V)
 };
 
+/// A firmware on the ATmega328P boots on `targets`; without them (a build to check s, not to run
+/// it) the firmware runs on the host in its place, the ELF checked as its load would check it
+/// (CheckAvrFirmware) but not loaded: same options, same states, no boot.
 /// @throws std::invalid_argument when the controller cannot run on this plant.
-ControllerSetup MakeController(const Scenario& s, const Plant& plant);
+ControllerSetup MakeController(const Scenario& s, const Plant& plant,
+                               AvrTargets* targets = nullptr);
 
 /// The states integrated: the plant's, then a continuous controller's.
 std::vector<StateInfo> IntegratedStates(const Plant& plant, const ControllerSetup& controller);
@@ -60,8 +65,9 @@ struct Components {
 
 /// The components of s after every check Scenario::Validate makes, in its order: the plant's
 /// parameters, the options (Scenario::ValidateOptions), the controller on this plant, the states
-/// (IntegratedStates), the start (CheckRunStart).
+/// (IntegratedStates), the start (CheckRunStart). `targets` as MakeController takes them: a run
+/// passes them, a check not.
 /// @throws std::invalid_argument naming the field, its value and the rule.
-Components MakeComponents(const Scenario& s);
+Components MakeComponents(const Scenario& s, AvrTargets* targets = nullptr);
 
 }  // namespace hydroservo

@@ -174,8 +174,10 @@ class PollStopped : public std::runtime_error {
 }  // namespace
 
 SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
-  // One plant and one controller: the ones the checks built.
-  Components components = MakeComponents(s);
+  // One plant and one controller: the ones the checks built; the MCU before them, which they use.
+  AvrTargets own_targets;
+  Components components =
+      MakeComponents(s, options.avr_targets ? options.avr_targets : &own_targets);
   const std::unique_ptr<Plant>& plant = components.plant;
   ControllerSetup& setup = components.control;
   const std::vector<StateInfo>& states = components.states;

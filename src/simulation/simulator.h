@@ -6,6 +6,7 @@
 #include <string>
 
 #include "control/processor_load.h"
+#include "mcu/avr_targets.h"
 
 #include "simulation/scenario.h"
 #include "simulation/signal_log.h"
@@ -48,6 +49,9 @@ struct SimulateOptions {
   /// far, its status, message and end time saying why and where it stopped (a poll that threw:
   /// kStoppedByUser, its message): sweeps record it per run.
   bool return_stopped_run = false;
+  /// Where a firmware on the ATmega328P boots: given, the caller's MCUs, each ELF loaded once and
+  /// rebooted per run (a sweep's worker, a test counting the loads); null, the run's own.
+  AvrTargets* avr_targets = nullptr;
 };
 
 /// Runs the scenario. The hybrid step order, for a controller sampled every T:

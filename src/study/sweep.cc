@@ -174,7 +174,7 @@ SweepRun SweepPlan::Run(long index) const {
 namespace {
 
 SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun& run,
-                bool keep_signals) {
+                bool keep_signals, AvrTargets& targets) {
   SweepRow row;
   row.index = run.index;
   for (const auto& kv : run.values) row.values.push_back(kv.second);
@@ -182,7 +182,7 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     std::string where = fmt::format("{} (run {}:", file, row.index);
     for (const auto& [key, value] : run.values) where += fmt::format(" {} = {:g}", key, value);
     const Scenario s = OverrideScenario(base, where + ")", run.values);
-    SimulationResult r = Simulate(s, {.return_stopped_run = true});
+    SimulationResult r = Simulate(s, {.return_stopped_run = true, .avr_targets = &targets});
     row.status = r.status;
     row.steps = r.counters.steps;
     row.rhs_evaluations = r.counters.rhs_evaluations;
@@ -237,6 +237,7 @@ SweepSummary RunSweep(const toml::table& given, const std::string& file, const S
   long next = 0, flushed = 0;
   bool stop = false;
   const auto worker = [&]() {
+    AvrTargets targets;  // a PIL scenario's ELF loaded once per worker, rebooted per run
     for (;;) {
       long k;
       {
@@ -246,7 +247,7 @@ SweepSummary RunSweep(const toml::table& given, const std::string& file, const S
         k = next++;
       }
       const long index = first + k * stride;
-      SweepRow row = RunOne(base, file, plan.Run(index), index < o.keep_signals_of_first);
+      SweepRow row = RunOne(base, file, plan.Run(index), index < o.keep_signals_of_first, targets);
       {
         std::lock_guard lock(mutex);
         done.emplace(k, std::move(row));

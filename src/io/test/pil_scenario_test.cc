@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
 #include "mcu/avr_target.h"
+#include "mcu/avr_targets.h"
 #include "simulation/metrics.h"
 #include "simulation/simulator.h"
 
@@ -84,6 +86,62 @@ firmware = true
   const SimulationResult pil = Simulate(ParseScenario(pid + "target = \"atmega328p\"\n", "b.toml"));
   EXPECT_TRUE(SignalsToCsv(pil.signals) == SignalsToCsv(sil.signals));
   ASSERT_TRUE(pil.processor);
+}
+
+// Issue 26: the reader, Validate and the run each booted the ELF (four loads per simulate). Now
+// the run loads and boots it once, on the caller's MCUs when given.
+TEST(ProcessorInTheLoop, ARunLoadsAndBootsTheElfOnce) {
+  const Scenario s = OnTarget("", "atmega328p");  // the reader checks the ELF, boots nothing
+  AvrTargets targets;
+  const SimulationResult r = Simulate(s, {.avr_targets = &targets});
+  ASSERT_TRUE(r.processor);
+  EXPECT_EQ(targets.loads(), 1);
+  EXPECT_EQ(targets.boots(), 1);
+}
+
+// A sweep's worker keeps one MCU and reboots it per run: each run, gains and timer changed in
+// turn, gives the host firmware's run of its own scenario bit for bit, as a fresh MCU did, so no
+// state of the run before leaks into it.
+TEST(ProcessorInTheLoop, OneMcuRebootedPerRunGivesEachRunsHostFirmwareBitForBit) {
+  AvrTargets targets;
+  const std::vector<std::string> runs = {
+      "[controller]\nkind = \"pd_microcontroller\"\nkp_v_per_m = 1200\n",
+      "[controller]\nkind = \"pd_microcontroller\"\nkp_v_per_m = 700\nsample_period_s = 2e-3\n",
+      "",
+  };
+  for (const std::string& text : runs) {
+    const SimulationResult sil = Simulate(OnTarget(text, "host"));
+    const SimulationResult pil = Simulate(OnTarget(text, "atmega328p"), {.avr_targets = &targets});
+    ASSERT_GT(sil.signals.size(), 1000u);
+    EXPECT_TRUE(SignalsToCsv(pil.signals) == SignalsToCsv(sil.signals)) << text;
+    ASSERT_TRUE(pil.processor);
+    EXPECT_EQ(pil.processor->samples, pil.counters.controller_samples) << text;
+  }
+  EXPECT_EQ(targets.loads(), 1);
+  EXPECT_EQ(targets.boots(), 3);
+}
+
+// Validate builds no MCU, yet refuses what the load would: a period the timer cannot make, a
+// missing ELF.
+TEST(ProcessorInTheLoop, ValidateChecksTheElfWithoutLoadingIt) {
+  Scenario s = OnTarget("", "atmega328p");
+  auto& o = std::get<MicrocontrollerPdOptions>(s.controller);
+  o.sample_period_s = 1.23e-3;  // 19,680 cycles: no prescaler divides it into 1..256
+  try {
+    s.Validate();
+    ADD_FAILURE() << "a period timer 2 cannot make was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("timer 2"));
+  }
+  o.sample_period_s = 1e-3;
+  s.Validate();
+  o.firmware_elf = "/nonexistent/firmware.elf";
+  try {
+    s.Validate();
+    ADD_FAILURE() << "a missing ELF was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_THAT(e.what(), HasSubstr("/nonexistent/firmware.elf is missing"));
+  }
 }
 
 TEST(ProcessorInTheLoop, MetricsJsonCarriesTheCycles) {
