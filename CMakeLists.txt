@@ -306,10 +306,10 @@ if(HYDROSERVO_BUILD_TESTS)
   add_test(NAME reproduce COMMAND $<TARGET_FILE:hydroservo> reproduce --quiet
                                   --out ${HYDROSERVO_REPRODUCTION_DIR})
   set_tests_properties(reproduce PROPERTIES FIXTURES_SETUP reproduction)
-  # The command line as a user runs it (exit codes, messages, output files), in four parts that
+  # The command line as a user runs it (exit codes, messages, output files), in five parts that
   # ctest -j runs side by side. The longest tests: started first when ctest has no times of an
   # earlier run to order by.
-  foreach(part cli/simulate cli/identify cli/studies cli)
+  foreach(part cli/simulate cli/identify cli/studies cli/outputs cli)
     string(REPLACE "/" "_" name ${part})
     add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/${part}_test.sh
                                   $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)

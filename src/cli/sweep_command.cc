@@ -211,15 +211,8 @@ int Run(SweepCliOptions o) {
   const std::filesystem::path dir(o.out);
   CreateOutputFolder(dir);
   const std::filesystem::path path = dir / "sweep.csv";
-  std::filesystem::path partial = path;
-  partial += ".partial";
-  std::ofstream table(partial, std::ios::binary | std::ios::trunc);
-  const auto put = [&](const std::string& text) {
-    table << text;
-    if (!table)
-      throw std::runtime_error(fmt::format("{}: cannot write the file", partial.string()));
-  };
-  put(SweepHeader(plan.keys()));
+  AtomicFile table(path);
+  table.Write(SweepHeader(plan.keys()));
   SummaryFigure summary;
   std::vector<SweepRow> responses;
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
@@ -234,11 +227,11 @@ int Run(SweepCliOptions o) {
   auto flushed = start;
   const SweepSummary done = RunSweep(base, file, plan, o.sweep, [&](SweepRow& row) {
     progress.Count(++finished, shard_runs, "runs");
-    put(SweepRowCsv(row));
+    table.Write(SweepRowCsv(row));
     // A study stopped half-way leaves the rows it finished, all but the last quarter second's:
     // a flush per row would cost a system call per run.
     if (const auto now = std::chrono::steady_clock::now(); now - flushed > kFlushEvery) {
-      table.flush();
+      table.Flush();
       flushed = now;
     }
     if (o.json) json.push_back(RowJson(plan.keys(), row));
@@ -252,15 +245,7 @@ int Run(SweepCliOptions o) {
   });
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  table.close();
-  // A row lost to a full disk must not pass for a finished table.
-  if (!table)
-    throw std::runtime_error(
-        fmt::format("{}: writing the table failed (disk full?); the rows so far are in {}",
-                    path.string(), partial.string()));
-  std::error_code ec;
-  std::filesystem::rename(partial, path, ec);
-  if (ec) throw std::runtime_error(fmt::format("{}: cannot replace the file", path.string()));
+  table.Commit();
 
   SweepManifest manifest;
   manifest.identity = {

@@ -1,32 +1,140 @@
 #include "io/atomic_file.h"
 
-#include <fstream>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <random>
 #include <stdexcept>
 #include <system_error>
 
 #include <fmt/format.h>
 
 namespace hydroservo {
+namespace {
+
+// Links followed before giving up, as the kernel's own limit for a path's lookups.
+constexpr int kMaxLinkHops = 40;
+// The buffer written out at once: large enough that a system call per row costs nothing.
+constexpr std::size_t kBufferBytes = std::size_t{1} << 20;
+
+std::runtime_error Failure(const std::filesystem::path& path, std::string_view what) {
+  return std::runtime_error(
+      fmt::format("{}: cannot {} ({})", path.string(), what, std::strerror(errno)));
+}
+
+struct Target {
+  std::filesystem::path path;
+  bool in_place = false;
+  bool exists = false;
+  mode_t mode = 0;
+};
+
+// What writing `path` replaces: a regular file (or a new one) at the end of its links, or a
+// device or FIFO written in place.
+Target Resolve(const std::filesystem::path& path) {
+  std::filesystem::path p = path;
+  for (int hop = 0; hop < kMaxLinkHops; ++hop) {
+    struct stat st {};
+    if (::lstat(p.c_str(), &st) != 0) {
+      if (errno == ENOENT) return {p, false, false, 0};
+      throw Failure(path, "look up the file");
+    }
+    if (S_ISLNK(st.st_mode)) {
+      // /dev/stdout's /proc/self/fd/1 names an open file (a pipe, a terminal, the shell's
+      // redirection): write into it, never rename over the file behind it.
+      if (p.string().rfind("/proc/", 0) == 0) return {p, true, true, 0};
+      std::error_code ec;
+      const std::filesystem::path link = std::filesystem::read_symlink(p, ec);
+      if (ec)
+        throw std::runtime_error(
+            fmt::format("{}: cannot read the link ({})", path.string(), ec.message()));
+      p = link.is_absolute() ? link : p.parent_path() / link;
+      continue;
+    }
+    if (S_ISREG(st.st_mode)) return {p, false, true, st.st_mode & 07777};
+    if (S_ISCHR(st.st_mode) || S_ISFIFO(st.st_mode)) return {p, true, true, 0};
+    throw std::runtime_error(fmt::format(
+        "{}: is {}: give a file, a link to one, a character device or a FIFO", path.string(),
+        S_ISDIR(st.st_mode)   ? "a folder"
+        : S_ISBLK(st.st_mode) ? "a block device"
+                              : "a socket"));
+  }
+  throw std::runtime_error(
+      fmt::format("{}: more than {} links in a row (a loop?)", path.string(), kMaxLinkHops));
+}
+
+// Created exclusively, so that two processes (or two files of one) never share a temporary.
+int CreateTemporary(const std::filesystem::path& target, std::filesystem::path& temporary) {
+  std::random_device entropy;
+  for (;;) {
+    temporary = target;
+    temporary += fmt::format(".{}-{:08x}.partial", ::getpid(), entropy());
+    const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0 || errno != EEXIST) return fd;
+  }
+}
+
+}  // namespace
+
+AtomicFile::AtomicFile(const std::filesystem::path& path) : path_(path) {
+  const Target t = Resolve(path);
+  target_ = t.path;
+  in_place_ = t.in_place;
+  if (in_place_) {
+    temporary_ = target_;
+    fd_ = ::open(target_.c_str(), O_WRONLY | O_APPEND | O_NOCTTY | O_CLOEXEC);
+    if (fd_ < 0) throw Failure(path_, "open the file");
+    return;
+  }
+  fd_ = CreateTemporary(target_, temporary_);
+  if (fd_ < 0) throw Failure(path_, "create a temporary file beside it");
+  // The old file's mode, not the umask's: a private file stays private.
+  if (t.exists && ::fchmod(fd_, t.mode) != 0) {
+    const std::runtime_error e = Failure(path_, "keep the file's mode");
+    ::close(fd_);
+    ::unlink(temporary_.c_str());
+    throw e;
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (fd_ >= 0) ::close(fd_);
+  if (!in_place_ && !temporary_.empty()) ::unlink(temporary_.c_str());
+}
+
+void AtomicFile::Write(std::string_view text) {
+  buffer_.append(text);
+  if (buffer_.size() >= kBufferBytes) Flush();
+}
+
+void AtomicFile::Flush() {
+  std::size_t done = 0;
+  while (done < buffer_.size()) {
+    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) throw Failure(path_, "write the file");
+    done += static_cast<std::size_t>(n);
+  }
+  buffer_.clear();
+}
+
+void AtomicFile::Commit() {
+  Flush();
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) throw Failure(path_, "write the file");
+  if (in_place_) return;
+  if (::rename(temporary_.c_str(), target_.c_str()) != 0) throw Failure(path_, "replace the file");
+  temporary_.clear();
+}
 
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents) {
-  std::filesystem::path partial = path;
-  partial += ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out << contents;
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      std::filesystem::remove(partial, ignored);
-      throw std::runtime_error(fmt::format("{}: cannot write the file", path.string()));
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, path, ec);
-  if (ec) {
-    std::filesystem::remove(partial, ec);
-    throw std::runtime_error(fmt::format("{}: cannot replace the file", path.string()));
-  }
+  AtomicFile file(path);
+  file.Write(contents);
+  file.Commit();
 }
 
 void CreateOutputFolder(const std::filesystem::path& dir) {

@@ -2,12 +2,49 @@
 
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace hydroservo {
 
-/// Writes `contents` to `path` through a temporary file beside it and a rename, so a reader (or a
-/// previous good result) never sees a half-written file.
-/// @throws std::runtime_error naming the path when it cannot be written.
+/// A file written whole or not at all. A regular file (or a new one) is written under a unique
+/// temporary name beside it, `NAME.PID-XXXXXXXX.partial`, created exclusively with the old file's
+/// mode, and renamed over it by Commit(), so a reader (or a previous good result) never sees it
+/// half-written and two processes never share a temporary. A symbolic link is followed: its target
+/// is replaced and the link stays. A character device (/dev/null, a terminal) or a FIFO is written
+/// in place, as is a /proc/self/fd link (/dev/stdout), appending, since it cannot be renamed over.
+/// Until Commit(), the destructor removes the temporary.
+class AtomicFile {
+ public:
+  /// @throws std::runtime_error naming the path and the system's reason when it is a folder, a
+  /// block device or a socket, or the temporary cannot be created.
+  explicit AtomicFile(const std::filesystem::path& path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  /// Buffers `text`, writing it out once the buffer is large.
+  /// @throws std::runtime_error naming the path and the reason (no space left, ...).
+  void Write(std::string_view text);
+  /// Writes the buffer out, so that a run stopped later leaves these bytes in the temporary.
+  void Flush();
+  /// Writes the rest, closes, and renames the temporary over the path.
+  /// @throws std::runtime_error naming the path and the reason.
+  void Commit();
+
+  /// Where the bytes go until Commit(): the temporary, or the path itself when written in place.
+  const std::filesystem::path& temporary() const { return temporary_; }
+
+ private:
+  std::filesystem::path path_;       // as the caller named it, for messages
+  std::filesystem::path target_;     // the file replaced: the path, or its link's target
+  std::filesystem::path temporary_;  // target_ itself when written in place
+  bool in_place_ = false;
+  int fd_ = -1;
+  std::string buffer_;
+};
+
+/// Writes `contents` to `path` whole or not at all (AtomicFile).
+/// @throws std::runtime_error naming the path and the reason when it cannot be written.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents);
 
 /// Creates the folder `dir` (and its parents) unless it exists.

@@ -1,0 +1,63 @@
+#!/usr/bin/env bash
+# The command line's outputs under faults (issue 32), a part of the CLI test (tests/cli/lib.sh
+# has the rest): writes through links, devices and FIFOs, keeping the file's mode.
+#   outputs_test.sh HYDROSERVO EXAMPLES_DIR
+# shellcheck source=tests/cli/lib.sh
+source "$(dirname "$0")/lib.sh" "$@"
+
+# A short run: these checks are of the files, not the physics.
+cat >"$work/short.toml" <<'TOML'
+[simulation]
+duration_s = 0.05
+TOML
+
+# Item 1: a symlinked output keeps its link, its target gets the new content.
+run simulate "$work/short.toml" --out "$work/linked"
+mkdir -p "$work/elsewhere"
+mv "$work/linked/signals.csv" "$work/elsewhere/signals.csv"
+ln -s ../elsewhere/signals.csv "$work/linked/signals.csv"
+echo stale >"$work/elsewhere/signals.csv"
+run simulate "$work/short.toml" --out "$work/linked"
+check "a linked signals.csv stays a link" [ -L "$work/linked/signals.csv" ]
+check "its target holds the new signals" grep -q "^t_s," "$work/elsewhere/signals.csv"
+
+# Item 1: a private file stays private.
+chmod 600 "$work/linked/metrics.json"
+run simulate "$work/short.toml" --out "$work/linked"
+check "a mode-600 metrics.json stays 600" [ "$(stat -c %a "$work/linked/metrics.json")" = 600 ]
+
+# Item 1: a FIFO is written into, not replaced.
+mkfifo "$work/bode.fifo"
+timeout 20 cat "$work/bode.fifo" >"$work/bode.read" &  # bounded: a build that replaces the FIFO leaves it waiting
+reader=$!
+run analyze --pd 10,0.074 --bode 1:100:5 --bode-file "$work/bode.fifo"
+wait "$reader"
+check "analyze --bode-file writes into a FIFO" eval '[ "$code" -eq 0 ] && [ -p "$work/bode.fifo" ] && [ "$(wc -l <"$work/bode.read")" -eq 6 ]'
+
+# Item 1: device nodes, made on a private tmpfs in a private mount namespace (needs root: a real
+# /dev/null would be at stake on a build that renames over it). Skipped with a message otherwise.
+devices() {
+  local dev=$1
+  mount -t tmpfs hydroservo-test "$dev" && mknod "$dev/null" c 1 3 && mknod "$dev/full" c 1 7 || return 2
+  "$bin" analyze --pd 10,0.074 --bode 1:100:5 --bode-file "$dev/null" >/dev/null || return 3
+  [ -c "$dev/null" ] || return 4
+  "$bin" analyze --pd 10,0.074 --bode 1:100:5 --bode-file "$dev/full" >/dev/null 2>"$dev/../full.err" && return 5
+  [ -c "$dev/full" ] || return 6
+  grep -q "No space left on device" "$dev/../full.err" || return 7
+}
+mkdir -p "$work/devns/dev"
+if [ "$(id -u)" -eq 0 ] && unshare -m true 2>/dev/null; then
+  export -f devices
+  export bin
+  unshare -m bash -c 'devices "$1"' _ "$work/devns/dev"
+  rc=$?
+  if [ $rc -eq 2 ]; then
+    echo "outputs: skipped the device nodes: no tmpfs or mknod in a private mount namespace"
+  else
+    check "/dev/null stays a device and /dev/full fails naming no space (step $rc)" [ $rc -eq 0 ]
+  fi
+else
+  echo "outputs: skipped the device nodes: needs root for unshare -m and mknod (README, Reliability)"
+fi
+
+finish outputs
