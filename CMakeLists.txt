@@ -177,6 +177,7 @@ add_library(hydroservo_core STATIC
   src/io/scenario_file.cc
   src/io/plant_file.cc
   src/io/atomic_file.cc
+  src/io/output_folder.cc
   src/io/signals_csv.cc
   src/io/metrics_json.cc
   src/io/run_metrics_json.cc

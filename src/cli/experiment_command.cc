@@ -11,6 +11,7 @@
 #include "cli/commands.h"
 #include "identification/frf_estimate.h"
 #include "io/atomic_file.h"
+#include "io/output_folder.h"
 #include "io/record_from_signals.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
@@ -55,7 +56,9 @@ int Run(ExperimentCliOptions o) {
         fmt::format("--signal {}: unknown; allowed: sine, multisine, chirp", o.signal));
   }
   const std::vector<ExperimentRun> runs = PlanExperiment(base, o.experiment);
-  // Every run first, then the files: a run that fails leaves the folder as it was.
+  // Every run first, then the files: a run that fails leaves the folder as it was. The folder is
+  // held from before the runs: a second experiment into it is refused at once.
+  const OutputFolder folder(o.out, "experiment");
   std::vector<SimulationResult> results;
   for (const ExperimentRun& run : runs) results.push_back(Simulate(run.scenario));
   // A record that ran into an end stop, or drifted far in open loop, is no small-signal test of
@@ -75,7 +78,6 @@ int Run(ExperimentCliOptions o) {
                    "--hold-kp holds the position with a weak P loop\n",
                    runs[i].name.c_str(), 1e3 * drift_m, 100.0 * std::abs(drift_m) / half_stroke_m);
   }
-  CreateOutputFolder(o.out);
   fmt::print("hydroservo experiment: {} on {} ({} V, {}), files in {}\n", o.signal,
              o.scenario.empty() ? "the built-in default plant" : o.scenario,
              o.experiment.amplitude_v,

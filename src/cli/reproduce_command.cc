@@ -7,7 +7,7 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "io/atomic_file.h"
-#include "io/writable_folder.h"
+#include "io/output_folder.h"
 #include "report/html_report.h"
 #include "report/render.h"
 #include "report/reproduction.h"
@@ -17,8 +17,7 @@ namespace hydroservo::cli {
 namespace {
 
 int Run(const std::string& out, bool quiet) {
-  CreateOutputFolder(out);  // before the minutes of work, not after
-  CheckWritableFolder(out);
+  const OutputFolder folder(out, "reproduce");  // before the minutes of work, not after
   ProgressLine progress("reproduce", quiet);
   progress.Stage("running the paper's experiments on the model");
   Reproduction r = Reproduce();

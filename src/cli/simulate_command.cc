@@ -12,6 +12,7 @@
 #include "control/firmware_report.h"
 #include "io/atomic_file.h"
 #include "io/metrics_json.h"
+#include "io/output_folder.h"
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
@@ -166,6 +167,8 @@ int Run(const SimulateCommandOptions& o) {
   // than 1 % (another loop runs), a command the valve clips.
   for (const std::string& w : RunWarnings(s))
     std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
+  // Held from before the run: a second run into the folder is refused at once, not after its work.
+  const OutputFolder folder(o.out, "simulate");
   const SimulationResult r = SimulateWithProgress(s, o.quiet);
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
   const std::optional<FirmwareGains> firmware = RunFirmwareGains(s);
@@ -176,8 +179,7 @@ int Run(const SimulateCommandOptions& o) {
       EndStopContacts(r.signals, RangesOf(s.plant).half_stroke_m);
   const std::string metrics = RunMetricsJson(s, r, m).dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
-  const std::filesystem::path dir(o.out);
-  CreateOutputFolder(dir);
+  const std::filesystem::path& dir = folder.dir();
   WriteFileAtomically(dir / "signals.csv", SignalsToCsv(r.signals));
   WriteFileAtomically(dir / "metrics.json", metrics);
   if (o.json) {

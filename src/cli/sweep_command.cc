@@ -18,6 +18,7 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "io/atomic_file.h"
+#include "io/output_folder.h"
 #include "io/scenario_file.h"
 #include "io/sweep_manifest.h"
 #include "io/toml_reader.h"
@@ -86,7 +87,7 @@ int Merge(const SweepCliOptions& o) {
           o.merge[i], rows, manifests[i].runs));
   }
   const std::string table = MergeSweepTables(tables, merged.runs_total);
-  CreateOutputFolder(o.out);
+  const OutputFolder folder(o.out, "sweep --merge");
   const std::filesystem::path path = std::filesystem::path(o.out) / "sweep.csv";
   WriteFileAtomically(path, table);
   WriteFileAtomically(std::filesystem::path(o.out) / "sweep.json", ToJson(merged).dump(2) + "\n");
@@ -208,8 +209,8 @@ int Run(SweepCliOptions o) {
   o.sweep.keep_signals_of_first = plot && o.plot == "all" ? kPlottedResponses : 0;
   const SweepPlan plan(base, file, o.sweep);  // every key checked before anything is written
 
-  const std::filesystem::path dir(o.out);
-  CreateOutputFolder(dir);
+  const OutputFolder folder(o.out, "sweep");
+  const std::filesystem::path& dir = folder.dir();
   const std::filesystem::path path = dir / "sweep.csv";
   AtomicFile table(path);
   table.Write(SweepHeader(plan.keys()));

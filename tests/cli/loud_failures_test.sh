@@ -68,7 +68,8 @@ check "a dotted key of 100,000 parts is refused" fails_with "deep.toml:2: a dott
 
 # A folder that cannot be written (read-only even for root) is found before the work.
 run reproduce --quiet --out /sys
-check "reproduce into a read-only folder fails first" fails_with "/sys: cannot write in the output folder (Permission denied)"
+# reproduce takes the folder's lock first (io/output_folder.h), which finds it as soon.
+check "reproduce into a read-only folder fails first" fails_with "/sys: cannot lock the output folder (Permission denied)"
 run tune --max-evaluations 3 --out /sys/tuned.toml
 check "tune into a read-only folder fails first" fails_with "/sys: cannot write in the output folder"
 

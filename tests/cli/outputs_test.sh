@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The command line's outputs under faults (issue 32), a part of the CLI test (tests/cli/lib.sh
-# has the rest): writes through links, devices and FIFOs, keeping the file's mode.
+# has the rest): writes through links, devices and FIFOs, keeping the file's mode; one writer per
+# output folder; no leftovers.
 #   outputs_test.sh HYDROSERVO EXAMPLES_DIR
 # shellcheck source=tests/cli/lib.sh
 source "$(dirname "$0")/lib.sh" "$@"
@@ -59,5 +60,47 @@ if [ "$(id -u)" -eq 0 ] && unshare -m true 2>/dev/null; then
 else
   echo "outputs: skipped the device nodes: needs root for unshare -m and mknod (README, Reliability)"
 fi
+
+# Item 2: two sweeps racing into one --out: one runs, the other is refused at once, naming it.
+sweep=(sweep --monte-carlo 3000 --spread plant.mass_kg=0.1 --jobs 1 --plot none --quiet)
+"$bin" "${sweep[@]}" --out "$work/race" >"$work/race1.out" 2>"$work/race1.err" &
+first=$!
+"$bin" "${sweep[@]}" --out "$work/race" >"$work/race2.out" 2>"$work/race2.err" &
+second=$!
+wait $first
+code1=$?
+wait $second
+code2=$?
+check "of two sweeps into one folder one succeeds, one is refused" \
+  eval '[ $((code1 + code2)) -ne 0 ] && [ $code1 -eq 0 -o $code2 -eq 0 ] && grep -q "the output folder is in use by hydroservo sweep (process [0-9]*)" "$work"/race?.err'
+check "the table is one sweep's, whole" [ "$(wc -l <"$work/race/sweep.csv")" -eq 3001 ]
+
+# Item 2: a sweep running holds its folder; a simulate into it is refused naming the sweep.
+"$bin" sweep --monte-carlo 1000000 --spread plant.mass_kg=0.1 --jobs 1 --plot none --quiet \
+  --out "$work/held" >/dev/null 2>&1 &
+holder=$!
+for _ in $(seq 100); do
+  grep -q "process $holder" "$work/held/.hydroservo-lock" 2>/dev/null && break
+  sleep 0.1
+done
+run simulate "$work/short.toml" --out "$work/held"
+check "simulate into a sweep's folder is refused, naming the sweep's process" \
+  fails_with "in use by hydroservo sweep (process $holder)"
+check "and writes nothing there" [ ! -e "$work/held/signals.csv" ]
+
+# Item 14: a killed sweep leaves its temporary table; the next run into the folder removes it.
+sleep 0.5
+kill -9 $holder
+wait $holder 2>/dev/null
+check "a killed sweep leaves a temporary table" eval 'ls "$work/held/sweep.csv".*.partial >/dev/null'
+touch "$work/held/signals.csv.partial"  # an older build's name
+run simulate "$work/short.toml" --out "$work/held"
+check "the next run into the folder succeeds" [ "$code" -eq 0 ]
+check "and removes the killed run's temporaries" not eval 'ls "$work/held/"*.partial >/dev/null 2>&1'
+
+# A failed run into a new folder leaves no folder.
+printf '[controller]\nkind = "pd_continuous"\n[solver]\nmethod = "rk4"\nfixed_step_s = 5e-3\n[simulation]\noutput_step_s = 0.01\n' >"$work/diverges.toml"
+run simulate "$work/diverges.toml" --out "$work/never"
+check "a diverging run leaves no folder behind" eval '[ "$code" -ne 0 ] && [ ! -e "$work/never" ]'
 
 finish outputs

@@ -1,0 +1,101 @@
+#include "io/output_folder.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <charconv>
+#include <cstring>
+#include <stdexcept>
+#include <system_error>
+
+#include <fmt/format.h>
+
+#include "io/atomic_file.h"
+
+namespace hydroservo {
+namespace {
+
+constexpr std::string_view kPartial = ".partial";
+
+// The process that writes a temporary NAME.PID-XXXXXXXX.partial (AtomicFile), or 0 for another
+// name (an older build's NAME.partial).
+pid_t WriterOf(std::string_view name) {
+  name.remove_suffix(kPartial.size());
+  const auto dot = name.rfind('.'), dash = name.rfind('-');
+  if (dot == std::string_view::npos || dash == std::string_view::npos || dash < dot) return 0;
+  pid_t pid = 0;
+  const auto [end, ec] = std::from_chars(name.data() + dot + 1, name.data() + dash, pid);
+  return ec == std::errc() && end == name.data() + dash ? pid : 0;
+}
+
+bool Alive(pid_t pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
+
+// A killed run's temporaries: truncated tables of tens of megabytes that nothing will finish.
+void RemoveLeftovers(const std::filesystem::path& dir) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.size() <= kPartial.size() || !name.ends_with(kPartial) || !e.is_regular_file(ec))
+      continue;
+    const pid_t writer = WriterOf(name);
+    if (writer != ::getpid() && Alive(writer)) continue;  // another command's file, being written
+    std::filesystem::remove(e.path(), ec);
+  }
+}
+
+std::string Holder(int fd) {
+  char text[256] = {};
+  const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
+  std::string holder(text, n > 0 ? static_cast<std::size_t>(n) : 0);
+  while (!holder.empty() && holder.back() == '\n') holder.pop_back();
+  return holder.empty() ? "another hydroservo" : holder;
+}
+
+}  // namespace
+
+OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view command) : dir_(dir) {
+  std::error_code ec;
+  created_ = !std::filesystem::exists(dir, ec);
+  CreateOutputFolder(dir);
+  const std::filesystem::path lock = dir / kOutputFolderLock;
+  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (lock_fd_ < 0)
+    throw std::runtime_error(
+        fmt::format("{}: cannot lock the output folder ({})", dir.string(), std::strerror(errno)));
+  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
+    const int error = errno;
+    const std::string holder = Holder(lock_fd_);
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+    if (error == EWOULDBLOCK)
+      throw std::runtime_error(fmt::format(
+          "{}: the output folder is in use by {}: wait for it to end, or give another --out",
+          dir.string(), holder));
+    throw std::runtime_error(
+        fmt::format("{}: cannot lock the output folder ({})", dir.string(), std::strerror(error)));
+  }
+  const std::string holder = fmt::format("hydroservo {} (process {})\n", command, ::getpid());
+  if (::ftruncate(lock_fd_, 0) != 0 ||
+      ::pwrite(lock_fd_, holder.data(), holder.size(), 0) != static_cast<ssize_t>(holder.size())) {
+    const std::string reason = std::strerror(errno);
+    ::close(lock_fd_);
+    throw std::runtime_error(
+        fmt::format("{}: cannot lock the output folder ({})", dir.string(), reason));
+  }
+  RemoveLeftovers(dir);
+}
+
+OutputFolder::~OutputFolder() {
+  std::error_code ec;
+  bool empty = created_;
+  for (const auto& e : std::filesystem::directory_iterator(dir_, ec))
+    if (e.path().filename() != kOutputFolderLock) empty = false;
+  if (empty && !ec) std::filesystem::remove(dir_ / kOutputFolderLock, ec);
+  ::close(lock_fd_);
+  if (empty && !ec) std::filesystem::remove(dir_, ec);
+}
+
+}  // namespace hydroservo

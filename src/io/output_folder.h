@@ -1,0 +1,37 @@
+#pragma once
+// The folder a run writes its files into, held by the run: two processes never write into one.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace hydroservo {
+
+/// An output folder held for a run: created unless it exists, locked against a second hydroservo
+/// writing into it at the same time (an flock(2) on DIR/.hydroservo-lock, which records the
+/// holder's process id and command, released when the process ends however it ends), and swept of
+/// the temporaries (*.partial) a killed run left, except a live process's.
+class OutputFolder {
+ public:
+  /// @param command what a refused second run is told holds the folder ("sweep", ...).
+  /// @throws std::runtime_error naming the folder and the process that holds it, or the reason it
+  /// cannot be made or locked.
+  OutputFolder(const std::filesystem::path& dir, std::string_view command);
+  /// Unlocks; a folder this run created and wrote nothing into is removed again, so that a run
+  /// that fails writes nothing.
+  ~OutputFolder();
+  OutputFolder(const OutputFolder&) = delete;
+  OutputFolder& operator=(const OutputFolder&) = delete;
+
+  const std::filesystem::path& dir() const { return dir_; }
+
+ private:
+  std::filesystem::path dir_;
+  bool created_ = false;
+  int lock_fd_ = -1;
+};
+
+/// The lock's file name inside an output folder.
+inline constexpr std::string_view kOutputFolderLock = ".hydroservo-lock";
+
+}  // namespace hydroservo

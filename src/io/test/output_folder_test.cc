@@ -1,0 +1,81 @@
+#include "io/output_folder.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+#include <fmt/format.h>
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+namespace hydroservo {
+namespace {
+
+namespace fs = std::filesystem;
+
+class OutputFolderTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() /
+            fmt::format("hydroservo-folder-{}-{}", ::getpid(),
+                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  fs::path root_;
+};
+
+TEST_F(OutputFolderTest, ASecondHolderIsRefusedNamingTheFirst) {
+  const OutputFolder first(root_ / "out", "sweep");
+  EXPECT_THAT([&] { OutputFolder second(root_ / "out", "simulate"); },
+              ::testing::ThrowsMessage<std::runtime_error>(::testing::HasSubstr(fmt::format(
+                  "the output folder is in use by hydroservo sweep (process {})", ::getpid()))));
+}
+
+TEST_F(OutputFolderTest, TheFolderIsFreeAgainOnceReleased) {
+  { const OutputFolder first(root_ / "out", "sweep"); }
+  EXPECT_NO_THROW(OutputFolder(root_ / "out", "simulate"));
+}
+
+TEST_F(OutputFolderTest, RemovesADeadRunsTemporariesAndKeepsALiveOnes) {
+  const fs::path dir = root_ / "out";
+  fs::create_directories(dir);
+  // No process has an id above the kernel's limit of 2^22.
+  const fs::path dead = dir / "signals.csv.999999999-0badf00d.partial";
+  const fs::path old = dir / "sweep.csv.partial";  // an older build's name
+  const fs::path live = dir / fmt::format("bode.csv.{}-00c0ffee.partial", ::getppid());
+  const fs::path data = dir / "signals.csv";
+  for (const fs::path& p : {dead, old, live, data}) std::ofstream(p) << "x\n";
+  const OutputFolder folder(dir, "simulate");
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_FALSE(fs::exists(old));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(data));
+}
+
+TEST_F(OutputFolderTest, AFolderItMadeAndLeftEmptyIsRemoved) {
+  { const OutputFolder unused(root_ / "new", "simulate"); }
+  EXPECT_FALSE(fs::exists(root_ / "new"));
+  {
+    const OutputFolder used(root_ / "used", "simulate");
+    std::ofstream(root_ / "used" / "signals.csv") << "x\n";
+  }
+  EXPECT_TRUE(fs::exists(root_ / "used" / "signals.csv"));
+  fs::create_directories(root_ / "mine");
+  { const OutputFolder existing(root_ / "mine", "simulate"); }
+  EXPECT_TRUE(fs::is_directory(root_ / "mine"));  // the user's folder, kept
+}
+
+TEST_F(OutputFolderTest, AFileInTheWayIsNamed) {
+  std::ofstream(root_ / "file") << "x\n";
+  EXPECT_THAT([&] { OutputFolder f(root_ / "file", "simulate"); },
+              ::testing::ThrowsMessage<std::runtime_error>(
+                  ::testing::HasSubstr("file: cannot create the output folder")));
+}
+
+}  // namespace
+}  // namespace hydroservo
