@@ -71,22 +71,23 @@ int ReportFailures(long failed, long runs, const std::filesystem::path& table) {
 }
 
 int Merge(const SweepCliOptions& o) {
-  std::vector<std::string> tables;
+  std::vector<std::string> tables, names;
   std::vector<SweepManifest> manifests;
   for (const std::string& dir : o.merge) {
     manifests.push_back(ReadSweepManifest((std::filesystem::path(dir) / "sweep.json").string()));
-    tables.push_back(ReadFile((std::filesystem::path(dir) / "sweep.csv").string()));
-  }
-  const SweepManifest merged = MergeSweepManifests(manifests, o.merge);
-  for (std::size_t i = 0; i < tables.size(); ++i) {
-    const long rows = static_cast<long>(std::count(tables[i].begin(), tables[i].end(), '\n')) - 1;
-    if (rows != manifests[i].runs)
+    names.push_back((std::filesystem::path(dir) / "sweep.csv").string());
+    tables.push_back(ReadFile(names.back()));
+    // Each shard's counts bounded by the rows its table holds, before they are added up.
+    const long rows =
+        static_cast<long>(std::count(tables.back().begin(), tables.back().end(), '\n')) - 1;
+    if (rows != manifests.back().runs)
       throw std::invalid_argument(fmt::format(
           "{}/sweep.csv holds {} run(s) but its sweep.json says {}: the shard is damaged or "
           "unfinished; run it again",
-          o.merge[i], rows, manifests[i].runs));
+          dir, rows, manifests.back().runs));
   }
-  const std::string table = MergeSweepTables(tables, merged.runs_total);
+  const SweepManifest merged = MergeSweepManifests(manifests, o.merge);
+  const std::string table = MergeSweepTables(tables, merged.runs_total, names);
   const OutputFolder folder(o.out, "sweep --merge");
   const std::filesystem::path path = std::filesystem::path(o.out) / "sweep.csv";
   WriteFileAtomically(path, table);

@@ -1,6 +1,8 @@
 #include "io/sweep_manifest.h"
 
 #include <fstream>
+#include <limits>
+#include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -15,6 +17,20 @@ nlohmann::ordered_json ToJson(const SweepManifest& m) {
           {"failed", m.failed}};
 }
 
+namespace {
+
+// A whole number in [0, limit]: an edited count must not pass for a smaller one, nor a fraction for
+// a whole number.
+long Count(const nlohmann::ordered_json& j, const char* key, long limit, const std::string& path) {
+  if (!j.at(key).is_number_integer() || j.at(key).get<long long>() < 0 ||
+      j.at(key).get<long long>() > limit)
+    throw std::invalid_argument(fmt::format("{}: \"{}\" = {} is not a whole number in 0..{}", path,
+                                            key, j.at(key).dump(), limit));
+  return static_cast<long>(j.at(key).get<long long>());
+}
+
+}  // namespace
+
 SweepManifest ReadSweepManifest(const std::string& path) {
   std::ifstream in(path);
   if (!in)
@@ -25,11 +41,13 @@ SweepManifest ReadSweepManifest(const std::string& path) {
     const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
     SweepManifest m;
     m.identity = j.at("identity");
-    m.shard_index = j.at("shard").at("index").get<int>();
-    m.shard_count = j.at("shard").at("count").get<int>();
-    m.runs_total = j.at("runs_total").get<long>();
-    m.runs = j.at("runs").get<long>();
-    m.failed = j.at("failed").get<long>();
+    constexpr long kInt = std::numeric_limits<int>::max();
+    constexpr long kLong = std::numeric_limits<long>::max();
+    m.shard_index = static_cast<int>(Count(j.at("shard"), "index", kInt, path));
+    m.shard_count = static_cast<int>(Count(j.at("shard"), "count", kInt, path));
+    m.runs_total = Count(j, "runs_total", kLong, path);
+    m.runs = Count(j, "runs", kLong, path);
+    m.failed = Count(j, "failed", kLong, path);
     if (!(1 <= m.shard_index && m.shard_index <= m.shard_count && 0 <= m.failed &&
           m.failed <= m.runs && 0 <= m.runs && m.runs <= m.runs_total))
       throw std::invalid_argument(fmt::format(
@@ -48,7 +66,8 @@ SweepManifest MergeSweepManifests(const std::vector<SweepManifest>& shards,
   SweepManifest merged = shards.front();
   merged.shard_index = merged.shard_count = 1;
   merged.runs = merged.failed = 0;
-  std::vector<std::string> seen(static_cast<std::size_t>(shards.front().shard_count));
+  // The shards given, by index: a count read from a file sizes nothing.
+  std::map<int, std::string> seen;
   for (std::size_t i = 0; i < shards.size(); ++i) {
     const SweepManifest& s = shards[i];
     if (s.identity != shards.front().identity || s.shard_count != shards.front().shard_count ||
@@ -57,21 +76,33 @@ SweepManifest MergeSweepManifests(const std::vector<SweepManifest>& shards,
           "{} and {} are shards of different sweeps (scenario, varied keys or shard count "
           "differ): merge only the shards of one sweep",
           dirs.front(), dirs[i]));
-    std::string& slot = seen[static_cast<std::size_t>(s.shard_index - 1)];
-    if (!slot.empty())
-      throw std::invalid_argument(fmt::format("{} and {} both hold shard {}/{}", slot, dirs[i],
-                                              s.shard_index, s.shard_count));
-    slot = dirs[i];
+    if (const auto [slot, fresh] = seen.emplace(s.shard_index, dirs[i]); !fresh)
+      throw std::invalid_argument(fmt::format("{} and {} both hold shard {}/{}", slot->second,
+                                              dirs[i], s.shard_index, s.shard_count));
     merged.runs += s.runs;
     merged.failed += s.failed;
   }
-  std::string missing;
-  for (std::size_t k = 0; k < seen.size(); ++k)
-    if (seen[k].empty())
-      missing += fmt::format("{}{}/{}", missing.empty() ? "" : ", ", k + 1, seen.size());
-  if (!missing.empty())
+  const int count = shards.front().shard_count;
+  if (static_cast<long>(seen.size()) < count) {
+    // Each missing shard by name when they are few; their number when the count is large.
+    constexpr int kNamed = 20;
+    std::string missing;
+    if (count - static_cast<long>(seen.size()) <= kNamed) {
+      for (int k = 1; k <= count; ++k)
+        if (!seen.count(k))
+          missing += fmt::format("{}{}/{}", missing.empty() ? "" : ", ", k, count);
+    } else {
+      missing = fmt::format("{} of {}", count - static_cast<long>(seen.size()), count);
+    }
     throw std::invalid_argument(
         fmt::format("the merge is incomplete: shard(s) {} are missing", missing));
+  }
+  // Every run of the study in one shard or another: the shards' counts add up to the total.
+  if (merged.runs != merged.runs_total)
+    throw std::invalid_argument(fmt::format(
+        "the shards' sweep.json count {} run(s) but the study's runs_total is {}: a sweep.json is "
+        "damaged or edited",
+        merged.runs, merged.runs_total));
   return merged;
 }
 

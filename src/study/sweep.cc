@@ -23,6 +23,7 @@
 #include "simulation/force_metrics.h"
 #include "simulation/result_warnings.h"
 #include "simulation/simulator.h"
+#include "study/sweep_row_check.h"
 
 namespace hydroservo {
 namespace {
@@ -352,23 +353,36 @@ std::string SweepRowCsv(const SweepRow& row) {
   return out + "\n";
 }
 
-std::string MergeSweepTables(const std::vector<std::string>& tables, long total_runs) {
+std::string MergeSweepTables(const std::vector<std::string>& tables, long total_runs,
+                             const std::vector<std::string>& names) {
   std::string header;
+  std::vector<std::string> columns;
   std::map<long, std::string> rows;
-  for (const std::string& t : tables) {
-    std::istringstream in(t);
+  for (std::size_t t = 0; t < tables.size(); ++t) {
+    const std::string name = t < names.size() ? names[t] : fmt::format("shard table {}", t + 1);
+    std::istringstream in(tables[t]);
     std::string line;
-    if (!std::getline(in, line)) throw std::invalid_argument("an empty sweep table");
-    if (header.empty()) header = line;
-    if (line != header) throw std::invalid_argument("the sweep tables have different columns");
-    while (std::getline(in, line)) {
-      if (line.empty()) continue;
+    if (!std::getline(in, line)) throw std::invalid_argument(name + ": an empty sweep table");
+    if (header.empty()) {
+      header = line;
+      columns = SweepFields(header);
+    }
+    if (line != header)
+      throw std::invalid_argument(name + ": the sweep tables have different columns");
+    if (tables[t].back() != '\n')
+      throw std::invalid_argument(fmt::format(
+          "{}: the last row is cut (no end of line): the shard is damaged or unfinished; run it "
+          "again",
+          name));
+    for (long number = 2; std::getline(in, line); ++number) {
       long index = -1;
-      const std::string first = line.substr(0, line.find(','));
-      const auto [end, ec] = std::from_chars(first.data(), first.data() + first.size(), index);
-      if (ec != std::errc() || end != first.data() + first.size())
-        throw std::invalid_argument(
-            fmt::format("a sweep table row does not start with its run number: \"{}\"", line));
+      try {
+        index = CheckSweepRow(columns, line);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(fmt::format(
+            "{} line {}: {}: the row is cut, glued to another or edited; run the shard again", name,
+            number, e.what()));
+      }
       if (!rows.emplace(index, line).second)
         throw std::invalid_argument(fmt::format("run {} appears in two shards", index));
     }

@@ -135,8 +135,11 @@ std::string SweepHeader(const std::vector<std::string>& keys);
 std::string SweepRowCsv(const SweepRow& row);
 
 /// Joins the CSV tables of shards into the one a single machine writes, byte for byte.
-/// @throws std::invalid_argument when the headers differ, a run appears twice, or the runs are
-/// not exactly 0 .. total_runs - 1.
-std::string MergeSweepTables(const std::vector<std::string>& tables, long total_runs);
+/// @param names the tables' files, for the messages (default: "shard table K").
+/// @throws std::invalid_argument naming the table and line when the headers differ, a table's
+/// last row is cut, a row breaks CheckSweepRow (study/sweep_row_check.h), a run appears twice, or
+/// the runs are not exactly 0 .. total_runs - 1.
+std::string MergeSweepTables(const std::vector<std::string>& tables, long total_runs,
+                             const std::vector<std::string>& names = {});
 
 }  // namespace hydroservo

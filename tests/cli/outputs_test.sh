@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The command line's outputs under faults (issue 32), a part of the CLI test (tests/cli/lib.sh
 # has the rest): writes through links, devices and FIFOs, keeping the file's mode; one writer per
-# output folder; no leftovers.
+# output folder; no leftovers; a merge that trusts no row or count.
 #   outputs_test.sh HYDROSERVO EXAMPLES_DIR
 # shellcheck source=tests/cli/lib.sh
 source "$(dirname "$0")/lib.sh" "$@"
@@ -102,5 +102,29 @@ check "and removes the killed run's temporaries" not eval 'ls "$work/held/"*.par
 printf '[controller]\nkind = "pd_continuous"\n[solver]\nmethod = "rk4"\nfixed_step_s = 5e-3\n[simulation]\noutput_step_s = 0.01\n' >"$work/diverges.toml"
 run simulate "$work/diverges.toml" --out "$work/never"
 check "a diverging run leaves no folder behind" eval '[ "$code" -ne 0 ] && [ ! -e "$work/never" ]'
+
+# Item 6: --merge checks every row and bounds every count by what the files hold.
+for k in 1 2; do
+  run sweep "$work/short.toml" --vary plant.mass_kg=5:20:4 --shard $k/2 --jobs 1 --out "$work/mshard$k"
+done
+cp -r "$work/mshard1" "$work/cut1"
+awk -F, 'NR == 3 { print $1 "," $2; next } { print }' "$work/mshard1/sweep.csv" >"$work/cut1/sweep.csv"
+run sweep --merge "$work/cut1" "$work/mshard2" --out "$work/merged_cut"
+check "a shard row cut to 2 fields is refused, naming the file and line" \
+  fails_with "cut1/sweep.csv line 3: 2 of the header's 20 fields"
+check "and nothing is merged" [ ! -e "$work/merged_cut/sweep.csv" ]
+for count in 150000000 4e12; do
+  for k in 1 2; do
+    cp -r "$work/mshard$k" "$work/count_${count}_$k"
+    sed -i "s/\"count\": 2/\"count\": $count/" "$work/count_${count}_$k/sweep.json"
+  done
+  run sweep --merge "$work/count_${count}_1" "$work/count_${count}_2" --out "$work/merged_count"
+  check "an edited shard count $count is refused at once" \
+    eval 'fails_with "shard(s) 149999998 of 150000000 are missing\|\"count\" = 4000000000000.0 is not a whole number" && not grep -q bad_alloc "$work/err"'
+done
+sed -i 's/"runs_total": 4/"runs_total": 6/' "$work/mshard1/sweep.json" "$work/mshard2/sweep.json"
+run sweep --merge "$work/mshard1" "$work/mshard2" --out "$work/merged_total"
+check "shards whose runs do not add up to the total are refused" \
+  fails_with "count 4 run(s) but the study's runs_total is 6"
 
 finish outputs
