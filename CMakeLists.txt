@@ -69,6 +69,8 @@ find_package(tomlplusplus REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+# SHA-256 of a run's files (io/sha256.cc), from OpenSSL's libcrypto (Debian: libssl-dev).
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_package(NLopt REQUIRED)
 # CVODE's BDF for stiff parameter sets (src/simulation/bdf_stepper.cc), Debian's libsundials-dev.
 find_package(SUNDIALS 6 REQUIRED CONFIG)
@@ -178,6 +180,8 @@ add_library(hydroservo_core STATIC
   src/io/plant_file.cc
   src/io/atomic_file.cc
   src/io/output_folder.cc
+  src/io/run_manifest.cc
+  src/io/sha256.cc
   src/io/signals_csv.cc
   src/io/metrics_json.cc
   src/io/run_metrics_json.cc
@@ -226,7 +230,7 @@ target_link_libraries(hydroservo_core PUBLIC SUNDIALS::cvode_shared SUNDIALS::nv
                                              SUNDIALS::sunmatrixdense_shared
                                              SUNDIALS::sunlinsoldense_shared)
 target_include_directories(hydroservo_core SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
-target_link_libraries(hydroservo_core PRIVATE ${SIMAVR_LIBRARY})
+target_link_libraries(hydroservo_core PRIVATE ${SIMAVR_LIBRARY} OpenSSL::Crypto)
 set_source_files_properties(src/mcu/avr_target.cc PROPERTIES
   COMPILE_DEFINITIONS HYDROSERVO_AVR_FIRMWARE="${HYDROSERVO_AVR_FIRMWARE}")
 add_dependencies(hydroservo_core hydroservo_avr_firmware)

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libboost-dev libsundials-dev libtomlplusplus-dev nlohmann-json3-dev
   libcli11-dev libfmt-dev libgtest-dev libgmock-dev libbenchmark-dev libnlopt-cxx-dev
   gnuplot-nox chromium gcc-avr avr-libc simavr clang libclang-rt-14-dev
-  libsimavr-dev
+  libsimavr-dev libssl-dev
   pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest python3-matplotlib
   gputils gpsim bison flex texinfo dpkg-dev xz-utils
   slurmctld slurmd slurm-client munge parallel

@@ -10,9 +10,9 @@
 #include "cli/coefficients.h"
 #include "cli/commands.h"
 #include "identification/frf_estimate.h"
-#include "io/atomic_file.h"
 #include "io/output_folder.h"
 #include "io/record_from_signals.h"
+#include "io/run_manifest.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
 #include "model/plant_kinds.h"
@@ -88,9 +88,14 @@ int Run(ExperimentCliOptions o) {
   if (o.experiment.kind == ExcitationKind::kSine)
     fmt::print("  {:>8} {:>14} {:>12} {:>14}  {}\n", "f (Hz)", "|G| (m/V, dB)", "phase (deg)",
                "distortion %", "file");
+  RunFiles files(folder.dir());
+  for (std::size_t i = 0; i < runs.size(); ++i)
+    files.Add(runs[i].name + ".csv").Write(SignalsToCsv(results[i].signals));
+  files.Commit({{"command", "experiment"},
+                {"scenario", o.scenario.empty() ? "the built-in default plant" : o.scenario},
+                {"signal", o.signal}});
   for (std::size_t i = 0; i < runs.size(); ++i) {
     const std::string file = (std::filesystem::path(o.out) / (runs[i].name + ".csv")).string();
-    WriteFileAtomically(file, SignalsToCsv(results[i].signals));
     if (o.experiment.kind != ExcitationKind::kSine) {
       fmt::print("  wrote {} ({} rows)\n", file, results[i].signals.size());
       continue;

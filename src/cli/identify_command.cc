@@ -23,6 +23,7 @@
 #include "identification/order_selection.h"
 #include "io/atomic_file.h"
 #include "io/record_csv.h"
+#include "io/run_manifest.h"
 #include "linear/frequency_response.h"
 
 namespace hydroservo::cli {
@@ -257,6 +258,7 @@ int Run(const IdentifyCliOptions& o) {
   std::vector<IoRecord> records;
   std::vector<std::string> notes;
   for (const std::string& f : o.files) {
+    CheckRunFile(f);  // a record of a run that did not finish committing, or edited since
     RecordFile read = ReadRecord(f, columns, min_samples);
     if (!read.notes.empty()) notes.push_back(f + ": " + read.notes);
     records.push_back(std::move(read.record));
@@ -267,6 +269,7 @@ int Run(const IdentifyCliOptions& o) {
   }
   std::optional<IoRecord> validation;
   if (!o.validate.empty()) {
+    CheckRunFile(o.validate);
     RecordFile read = ReadRecord(o.validate, columns, min_samples);
     if (!read.notes.empty()) notes.push_back(o.validate + ": " + read.notes);
     validation = std::move(read.record);

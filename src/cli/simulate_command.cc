@@ -10,9 +10,9 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "control/firmware_report.h"
-#include "io/atomic_file.h"
 #include "io/metrics_json.h"
 #include "io/output_folder.h"
+#include "io/run_manifest.h"
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/signals_csv.h"
@@ -180,8 +180,10 @@ int Run(const SimulateCommandOptions& o) {
   const std::string metrics = RunMetricsJson(s, r, m).dump(2) + "\n";
   // Nothing is written before the run has succeeded; each file is replaced atomically.
   const std::filesystem::path& dir = folder.dir();
-  WriteFileAtomically(dir / "signals.csv", SignalsToCsv(r.signals));
-  WriteFileAtomically(dir / "metrics.json", metrics);
+  RunFiles files(dir);
+  files.Add("signals.csv").Write(SignalsToCsv(r.signals));
+  files.Add("metrics.json").Write(metrics);
+  files.Commit({{"command", "simulate"}, {"scenario", name}, {"rows", r.signals.size()}});
   if (o.json) {
     std::fputs(metrics.c_str(), stdout);
   } else {

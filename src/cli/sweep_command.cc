@@ -19,6 +19,7 @@
 #include "cli/progress.h"
 #include "io/atomic_file.h"
 #include "io/output_folder.h"
+#include "io/run_manifest.h"
 #include "io/scenario_file.h"
 #include "io/sweep_manifest.h"
 #include "io/toml_reader.h"
@@ -88,10 +89,17 @@ int Merge(const SweepCliOptions& o) {
   }
   const SweepManifest merged = MergeSweepManifests(manifests, o.merge);
   const std::string table = MergeSweepTables(tables, merged.runs_total, names);
+  // What each shard's run wrote, by its manifest: last, so that the checks above say what is
+  // wrong with a table, not only that it changed.
+  for (const std::string& dir : o.merge)
+    for (const char* name : {"sweep.csv", "sweep.json"})
+      CheckRunFile(std::filesystem::path(dir) / name);
   const OutputFolder folder(o.out, "sweep --merge");
   const std::filesystem::path path = std::filesystem::path(o.out) / "sweep.csv";
-  WriteFileAtomically(path, table);
-  WriteFileAtomically(std::filesystem::path(o.out) / "sweep.json", ToJson(merged).dump(2) + "\n");
+  RunFiles files(folder.dir());
+  files.Add("sweep.csv").Write(table);
+  files.Add("sweep.json").Write(ToJson(merged).dump(2) + "\n");
+  files.Commit({{"command", "sweep --merge"}, {"sweep", merged.identity}});
   fmt::print("hydroservo sweep --merge: {} shard table(s), {} run(s) into {}\n", tables.size(),
              merged.runs, path.string());
   return ReportFailures(merged.failed, merged.runs, path);
@@ -213,7 +221,8 @@ int Run(SweepCliOptions o) {
   const OutputFolder folder(o.out, "sweep");
   const std::filesystem::path& dir = folder.dir();
   const std::filesystem::path path = dir / "sweep.csv";
-  AtomicFile table(path);
+  RunFiles files(dir);
+  AtomicFile& table = files.Add("sweep.csv");
   table.Write(SweepHeader(plan.keys()));
   SummaryFigure summary;
   std::vector<SweepRow> responses;
@@ -247,8 +256,6 @@ int Run(SweepCliOptions o) {
   });
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  table.Commit();
-
   SweepManifest manifest;
   manifest.identity = {
       {"scenario", text},     {"vary", o.vary},     {"monte_carlo", o.sweep.monte_carlo},
@@ -258,7 +265,10 @@ int Run(SweepCliOptions o) {
   manifest.runs_total = plan.size();
   manifest.runs = done.runs;
   manifest.failed = done.failed;
-  WriteFileAtomically(dir / "sweep.json", ToJson(manifest).dump(2) + "\n");
+  files.Add("sweep.json").Write(ToJson(manifest).dump(2) + "\n");
+  files.Commit({{"command", "sweep"},
+                {"sweep", manifest.identity},
+                {"shard", {{"index", manifest.shard_index}, {"count", manifest.shard_count}}}});
   for (const char* stem : {"sweep_summary", "sweep_responses"})
     for (const char* ext : {".svg", ".png"})
       std::filesystem::remove(dir / (stem + std::string(ext)));

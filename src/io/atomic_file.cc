@@ -111,6 +111,8 @@ void AtomicFile::Write(std::string_view text) {
 }
 
 void AtomicFile::Flush() {
+  digest_.Update(buffer_);
+  bytes_ += static_cast<long long>(buffer_.size());
   std::size_t done = 0;
   while (done < buffer_.size()) {
     const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
@@ -122,10 +124,19 @@ void AtomicFile::Flush() {
 }
 
 void AtomicFile::Commit() {
+  Finish();
+  Replace();
+}
+
+void AtomicFile::Finish() {
   Flush();
+  sha256_ = digest_.Hex();
   const int fd = fd_;
   fd_ = -1;
   if (::close(fd) != 0) throw Failure(path_, "write the file");
+}
+
+void AtomicFile::Replace() {
   if (in_place_) return;
   if (::rename(temporary_.c_str(), target_.c_str()) != 0) throw Failure(path_, "replace the file");
   temporary_.clear();

@@ -4,6 +4,8 @@
 #include <string>
 #include <string_view>
 
+#include "io/sha256.h"
+
 namespace hydroservo {
 
 /// A file written whole or not at all. A regular file (or a new one) is written under a unique
@@ -27,9 +29,20 @@ class AtomicFile {
   void Write(std::string_view text);
   /// Writes the buffer out, so that a run stopped later leaves these bytes in the temporary.
   void Flush();
-  /// Writes the rest, closes, and renames the temporary over the path.
+  /// Writes the rest, closes, and renames the temporary over the path: Finish() and Replace().
   /// @throws std::runtime_error naming the path and the reason.
   void Commit();
+  /// Writes the rest and closes: every byte is on the file system, the path not yet replaced (a
+  /// run's files are all finished before any is replaced: io/run_manifest.h).
+  /// @throws std::runtime_error naming the path and the reason (no space left, ...).
+  void Finish();
+  /// Renames the finished temporary over the path.
+  /// @throws std::runtime_error naming the path and the reason.
+  void Replace();
+
+  /// After Finish(): the bytes written and their SHA-256 (64 hex digits).
+  long long bytes() const { return bytes_; }
+  const std::string& sha256() const { return sha256_; }
 
   /// Where the bytes go until Commit(): the temporary, or the path itself when written in place.
   const std::filesystem::path& temporary() const { return temporary_; }
@@ -41,6 +54,9 @@ class AtomicFile {
   bool in_place_ = false;
   int fd_ = -1;
   std::string buffer_;
+  Sha256 digest_;
+  long long bytes_ = 0;
+  std::string sha256_;
 };
 
 /// Writes `contents` to `path` whole or not at all (AtomicFile).

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The command line's outputs under faults (issue 32), a part of the CLI test (tests/cli/lib.sh
 # has the rest): writes through links, devices and FIFOs, keeping the file's mode; one writer per
-# output folder; no leftovers; a merge that trusts no row or count.
+# output folder; a run's folder committed as a whole; no leftovers; a merge that trusts no row or
+# count.
 #   outputs_test.sh HYDROSERVO EXAMPLES_DIR
 # shellcheck source=tests/cli/lib.sh
 source "$(dirname "$0")/lib.sh" "$@"
@@ -126,5 +127,44 @@ sed -i 's/"runs_total": 4/"runs_total": 6/' "$work/mshard1/sweep.json" "$work/ms
 run sweep --merge "$work/mshard1" "$work/mshard2" --out "$work/merged_total"
 check "shards whose runs do not add up to the total are refused" \
   fails_with "count 4 run(s) but the study's runs_total is 6"
+
+# Item 3: a run's files are committed as a whole; identify, plot and --merge check the manifest.
+run simulate "$work/short.toml" --out "$work/whole"
+check "simulate writes a manifest naming its files' sizes and SHA-256" \
+  eval 'grep -q "\"complete\": true" "$work/whole/.hydroservo-manifest.json" && [ "$(grep -c "\"sha256\": \"[0-9a-f]\{64\}\"" "$work/whole/.hydroservo-manifest.json")" -eq 2 ]'
+run identify "$work/whole/signals.csv" --order 3
+check "identify reads a committed run's record" [ "$code" -eq 0 ]
+cp "$work/whole/metrics.json" "$work/whole.metrics"
+cp "$work/whole/signals.csv" "$work/whole.signals"
+ln -sf /dev/full "$work/whole/metrics.json"
+run simulate --out "$work/whole"
+check "a full disk while writing fails, saying why" fails_with "No space left on device"
+check "and replaces nothing: the previous signals stay" cmp -s "$work/whole/signals.csv" "$work/whole.signals"
+rm "$work/whole/metrics.json" && cp "$work/whole.metrics" "$work/whole/metrics.json"
+if command -v strace >/dev/null && strace -o /dev/null true 2>/dev/null; then
+  # Killed between its renames: the new signals beside the old metrics.
+  bash -c 'strace -f -o /dev/null -e trace=rename,renameat,renameat2 \
+    -e inject=rename,renameat,renameat2:signal=SIGKILL:when=3 "$1" simulate --out "$2"; true' \
+    _ "$bin" "$work/whole" >/dev/null 2>&1
+  check "a run killed between its renames leaves the old metrics.json" cmp -s "$work/whole/metrics.json" "$work/whole.metrics"
+  run identify "$work/whole/signals.csv" --order 3
+  check "identify refuses the mismatched pair" fails_with "its run stopped while committing its files"
+  run plot "$work/whole"
+  check "plot refuses it too" fails_with "its run stopped while committing its files"
+  run simulate "$work/short.toml" --out "$work/whole"
+  check "the next run commits a whole folder again" \
+    eval '[ "$code" -eq 0 ] && grep -q "\"complete\": true" "$work/whole/.hydroservo-manifest.json"'
+else
+  echo "outputs: skipped the kill between renames: strace is not installed or may not trace"
+fi
+echo 1 >>"$work/whole/signals.csv"
+run identify "$work/whole/signals.csv" --order 3
+check "identify refuses an edited record, naming its run's size" fails_with "signals.csv: .* bytes and SHA-256 .*, not the .* bytes"
+for k in 1 2; do
+  run sweep "$work/short.toml" --vary plant.mass_kg=5:20:4 --shard $k/2 --jobs 1 --out "$work/edited$k"
+done
+sed -i 's/"failed": 0/"failed": 1/' "$work/edited1/sweep.json"
+run sweep --merge "$work/edited1" "$work/edited2" --out "$work/merged_edited"
+check "--merge refuses a shard's sweep.json edited since its run" fails_with "edited1/sweep.json: .* not the"
 
 finish outputs

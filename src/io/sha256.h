@@ -1,0 +1,29 @@
+#pragma once
+// SHA-256 (FIPS 180-4) by OpenSSL's libcrypto: the checksum a run's manifest gives each file.
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace hydroservo {
+
+/// A SHA-256 digest fed piece by piece.
+class Sha256 {
+ public:
+  Sha256();
+  ~Sha256();
+  Sha256(const Sha256&) = delete;
+  Sha256& operator=(const Sha256&) = delete;
+  void Update(std::string_view bytes);
+  /// The digest of everything fed, as 64 lowercase hex digits; the digest starts over.
+  std::string Hex();
+
+ private:
+  void* context_;  // EVP_MD_CTX, kept out of the header
+};
+
+/// The SHA-256 of a file's bytes, and their number.
+/// @throws std::runtime_error naming the file when it cannot be read.
+std::string Sha256OfFile(const std::filesystem::path& path, long long& bytes);
+
+}  // namespace hydroservo
