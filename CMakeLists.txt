@@ -216,6 +216,7 @@ add_library(hydroservo_core STATIC
   src/io/sweep_manifest.cc
   src/study/sweep.cc
   src/study/sweep_row_check.cc
+  src/study/sweep_resume.cc
   src/study/compare.cc
   src/study/tuning.cc
   src/study/loop_models.cc

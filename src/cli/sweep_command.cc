@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,6 +27,7 @@
 #include "model/signal_names.h"
 #include "report/render.h"
 #include "study/sweep.h"
+#include "study/sweep_resume.h"
 
 namespace hydroservo::cli {
 namespace {
@@ -39,7 +41,13 @@ struct SweepCliOptions {
   SweepOptions sweep;
   bool json = false;
   bool quiet = false;
+  bool resume = false;
 };
+
+// The table being written and the study it belongs to, beside sweep.csv: fixed names, which the
+// folder's lock makes safe, so that --resume finds them after an interrupt.
+constexpr const char* kTablePartial = "sweep.csv.partial";
+constexpr const char* kStudyPartial = "sweep.json.partial";
 
 constexpr std::chrono::milliseconds kFlushEvery{250};
 
@@ -105,6 +113,13 @@ int Merge(const SweepCliOptions& o) {
   return ReportFailures(merged.failed, merged.runs, path);
 }
 
+// A row's cell by its column's name, in a table read back (sweep --resume).
+const std::string& Cell(const std::vector<std::string>& header,
+                        const std::vector<std::string>& fields, const char* column) {
+  return fields[static_cast<std::size_t>(std::find(header.begin(), header.end(), column) -
+                                         header.begin())];
+}
+
 // Rise time, overshoot and settling time of every run against the first varied key: a few
 // numbers per run, so it costs little whatever the size of the study.
 struct SummaryFigure {
@@ -116,11 +131,25 @@ struct SummaryFigure {
   void Add(const SweepRow& row) {
     // Settled runs only: an oscillating run's rise and overshoot would pass for a step's.
     if (!row.metrics || row.values.empty() || (row.step && RunVerdict(row) != "settled")) return;
-    const std::optional<double> y[] = {row.metrics->rise_time_s, row.metrics->overshoot_percent,
-                                       row.metrics->settling_time_s};
+    Add(row.values[0],
+        {row.metrics->rise_time_s, row.metrics->overshoot_percent, row.metrics->settling_time_s});
+  }
+  // A row read back from the table (sweep --resume): its verdict column, its metric cells. The
+  // header's second column is the first varied key's, unless the study varies none.
+  void Add(const std::vector<std::string>& header, const std::vector<std::string>& fields) {
+    const auto number = [&](const char* column) {
+      const std::string& text = Cell(header, fields, column);
+      return text.empty() ? std::nullopt : std::optional<double>(std::stod(text));
+    };
+    const std::string& verdict = Cell(header, fields, "verdict");
+    if (header[1] == "rise_time_s" || (!verdict.empty() && verdict != "settled")) return;
+    Add(std::stod(fields[1]),
+        {number("rise_time_s"), number("overshoot_percent"), number("settling_time_s")});
+  }
+  void Add(double x, const std::array<std::optional<double>, 3>& y) {
     for (std::size_t i = 0; i < 3; ++i) {
       if (!y[i]) continue;
-      figure.plots[i].series[0].x.push_back(row.values[0]);
+      figure.plots[i].series[0].x.push_back(x);
       figure.plots[i].series[0].y.push_back(*y[i]);
     }
   }
@@ -195,6 +224,30 @@ nlohmann::ordered_json RowJson(const std::vector<std::string>& keys, const Sweep
   return row;
 }
 
+// The complete rows of the sweep interrupted in `dir`, which must be this study's shard.
+ResumedTable Interrupted(const std::filesystem::path& dir, const SweepManifest& study,
+                         const std::vector<std::string>& keys) {
+  if (!std::filesystem::exists(dir / kTablePartial) ||
+      !std::filesystem::exists(dir / kStudyPartial))
+    throw std::invalid_argument(
+        fmt::format("--resume: {} holds no interrupted sweep (no {} and {}): run without --resume",
+                    dir.string(), kTablePartial, kStudyPartial));
+  const SweepManifest was = ReadSweepManifest((dir / kStudyPartial).string());
+  if (was.identity != study.identity || was.shard_index != study.shard_index ||
+      was.shard_count != study.shard_count || was.runs_total != study.runs_total)
+    throw std::invalid_argument(fmt::format(
+        "--resume: the sweep interrupted in {} is another study (scenario, varied keys, draws or "
+        "shard differ): give the same arguments, or run without --resume to start afresh",
+        dir.string()));
+  try {
+    return ResumeSweepTable(ReadFile((dir / kTablePartial).string()), keys, study.shard_index - 1,
+                            study.shard_count);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(
+        fmt::format("--resume: {}: {}", (dir / kTablePartial).string(), e.what()));
+  }
+}
+
 int Run(SweepCliOptions o) {
   if (!o.merge.empty()) return Merge(o);
   const std::string text = o.scenario.empty() ? std::string() : ReadScenarioText(o.scenario);
@@ -214,16 +267,34 @@ int Run(SweepCliOptions o) {
     std::tie(o.sweep.shard_index, o.sweep.shard_count) = ParseShard("--shard", o.shard);
   if (o.plot != "none" && o.plot != "summary" && o.plot != "all")
     throw std::invalid_argument(fmt::format("--plot {}: allowed: none, summary, all", o.plot));
+  if (o.resume && o.plot == "all")
+    throw std::invalid_argument(
+        "--resume with --plot all: the responses of runs already in the table are not kept; "
+        "give --plot summary or none");
   const bool plot = o.sweep.shard_count == 1 && o.plot != "none";
   o.sweep.keep_signals_of_first = plot && o.plot == "all" ? kPlottedResponses : 0;
   const SweepPlan plan(base, file, o.sweep);  // every key checked before anything is written
 
-  const OutputFolder folder(o.out, "sweep");
+  SweepManifest manifest;
+  manifest.identity = {
+      {"scenario", text},     {"vary", o.vary},     {"monte_carlo", o.sweep.monte_carlo},
+      {"seed", o.sweep.seed}, {"spread", o.spread}, {"redesign", o.sweep.redesign}};
+  manifest.shard_index = o.sweep.shard_index;
+  manifest.shard_count = o.sweep.shard_count;
+  manifest.runs_total = plan.size();
+
+  const OutputFolder folder(o.out, "sweep",
+                            o.resume ? std::vector<std::string>{kTablePartial, kStudyPartial}
+                                     : std::vector<std::string>{});
   const std::filesystem::path& dir = folder.dir();
   const std::filesystem::path path = dir / "sweep.csv";
+  const ResumedTable resumed = o.resume ? Interrupted(dir, manifest, plan.keys()) : ResumedTable{};
+  if (!o.resume) WriteFileAtomically(dir / kStudyPartial, ToJson(manifest).dump(2) + "\n");
   RunFiles files(dir);
-  AtomicFile& table = files.Add("sweep.csv");
-  table.Write(SweepHeader(plan.keys()));
+  AtomicFile& table = files.Add(
+      "sweep.csv", std::make_unique<AtomicFile>(path, dir / kTablePartial, resumed.bytes));
+  if (resumed.bytes == 0) table.Write(SweepHeader(plan.keys()));
+  o.sweep.resume_after = static_cast<long>(resumed.rows.size());
   SummaryFigure summary;
   std::vector<SweepRow> responses;
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
@@ -235,8 +306,18 @@ int Run(SweepCliOptions o) {
   std::map<std::string, long> verdicts;        // RunVerdict's kinds, counted for the summary
   std::map<std::string, long> press_verdicts;  // a press cycle's, likewise
   std::string first_warning;
+  long resumed_failed = 0;
+  for (const std::vector<std::string>& fields : resumed.rows) {
+    const std::string& verdict = Cell(resumed.header, fields, "verdict");
+    const std::string& press = Cell(resumed.header, fields, "press_verdict");
+    ++verdicts[verdict];
+    if (!press.empty()) ++press_verdicts[press];
+    resumed_failed += verdict == "failed";
+    summary.Add(resumed.header, fields);
+  }
+  finished = o.sweep.resume_after;
   auto flushed = start;
-  const SweepSummary done = RunSweep(base, file, plan, o.sweep, [&](SweepRow& row) {
+  SweepSummary done = RunSweep(base, file, plan, o.sweep, [&](SweepRow& row) {
     progress.Count(++finished, shard_runs, "runs");
     table.Write(SweepRowCsv(row));
     // A study stopped half-way leaves the rows it finished, all but the last quarter second's:
@@ -256,19 +337,15 @@ int Run(SweepCliOptions o) {
   });
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  SweepManifest manifest;
-  manifest.identity = {
-      {"scenario", text},     {"vary", o.vary},     {"monte_carlo", o.sweep.monte_carlo},
-      {"seed", o.sweep.seed}, {"spread", o.spread}, {"redesign", o.sweep.redesign}};
-  manifest.shard_index = o.sweep.shard_index;
-  manifest.shard_count = o.sweep.shard_count;
-  manifest.runs_total = plan.size();
+  done.runs += o.sweep.resume_after;
+  done.failed += resumed_failed;
   manifest.runs = done.runs;
   manifest.failed = done.failed;
   files.Add("sweep.json").Write(ToJson(manifest).dump(2) + "\n");
   files.Commit({{"command", "sweep"},
                 {"sweep", manifest.identity},
                 {"shard", {{"index", manifest.shard_index}, {"count", manifest.shard_count}}}});
+  std::filesystem::remove(dir / kStudyPartial);
   for (const char* stem : {"sweep_summary", "sweep_responses"})
     for (const char* ext : {".svg", ".png"})
       std::filesystem::remove(dir / (stem + std::string(ext)));
@@ -300,7 +377,8 @@ int Run(SweepCliOptions o) {
   } else {
     fmt::print(
         "hydroservo sweep: {} run(s), {} failed, {:.3f} s wall on {} job(s) ({:.1f} runs/s)\n",
-        done.runs, done.failed, wall_s, o.sweep.jobs, static_cast<double>(done.runs) / wall_s);
+        done.runs, done.failed, wall_s, o.sweep.jobs,
+        static_cast<double>(done.runs - o.sweep.resume_after) / wall_s);
     std::string kinds;
     for (const char* kind : {"settled", "oscillating", "unsettled", "failed"})
       if (verdicts.count(kind)) kinds += fmt::format(", {} {}", verdicts.at(kind), kind);
@@ -346,6 +424,11 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
                   "key; all: also the responses of the first 20 runs")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print the rows as JSON")->excludes("--merge");
+  cmd->add_flag("--resume", o->resume,
+                "continue the sweep interrupted in --out from its complete rows (the same "
+                "arguments): the table comes out as an uninterrupted run's")
+      ->excludes("--merge")
+      ->excludes("--json");
   AddQuietFlag(*cmd, o->quiet);
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }

@@ -100,6 +100,26 @@ AtomicFile::AtomicFile(const std::filesystem::path& path) : path_(path) {
   }
 }
 
+AtomicFile::AtomicFile(const std::filesystem::path& path, const std::filesystem::path& temporary,
+                       long long keep_bytes)
+    : path_(path), temporary_(temporary) {
+  const Target t = Resolve(path);
+  target_ = t.path;
+  if (t.in_place)
+    throw std::runtime_error(fmt::format(
+        "{}: a device or FIFO cannot hold a table to continue: give a file", path.string()));
+  fd_ = ::open(temporary_.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+  if (fd_ < 0) throw Failure(temporary_, "open the temporary file");
+  // The kept bytes count in the file's size and checksum as if written now.
+  std::string kept(static_cast<std::size_t>(keep_bytes), '\0');
+  if (::pread(fd_, kept.data(), kept.size(), 0) != static_cast<ssize_t>(kept.size()) ||
+      ::ftruncate(fd_, keep_bytes) != 0 || ::lseek(fd_, 0, SEEK_END) != keep_bytes ||
+      (t.exists && ::fchmod(fd_, t.mode) != 0))
+    throw Failure(temporary_, "continue the temporary file");
+  digest_.Update(kept);
+  bytes_ = keep_bytes;
+}
+
 AtomicFile::~AtomicFile() {
   if (fd_ >= 0) ::close(fd_);
   if (!in_place_ && !temporary_.empty()) ::unlink(temporary_.c_str());

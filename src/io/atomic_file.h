@@ -20,6 +20,12 @@ class AtomicFile {
   /// @throws std::runtime_error naming the path and the system's reason when it is a folder, a
   /// block device or a socket, or the temporary cannot be created.
   explicit AtomicFile(const std::filesystem::path& path);
+  /// Continues the temporary `temporary` (a fixed name, which the caller's hold on the folder
+  /// makes safe: io/output_folder.h) from its first `keep_bytes` bytes, cutting what follows:
+  /// an interrupted table's complete rows (sweep --resume). A new temporary for keep_bytes = 0.
+  /// @throws std::runtime_error as above, or when the path is written in place.
+  AtomicFile(const std::filesystem::path& path, const std::filesystem::path& temporary,
+             long long keep_bytes);
   ~AtomicFile();
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;

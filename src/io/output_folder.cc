@@ -5,6 +5,7 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstring>
@@ -34,11 +35,12 @@ pid_t WriterOf(std::string_view name) {
 bool Alive(pid_t pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
 
 // A killed run's temporaries: truncated tables of tens of megabytes that nothing will finish.
-void RemoveLeftovers(const std::filesystem::path& dir) {
+void RemoveLeftovers(const std::filesystem::path& dir, const std::vector<std::string>& keep) {
   std::error_code ec;
   for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     const std::string name = e.path().filename().string();
-    if (name.size() <= kPartial.size() || !name.ends_with(kPartial) || !e.is_regular_file(ec))
+    if (name.size() <= kPartial.size() || !name.ends_with(kPartial) || !e.is_regular_file(ec) ||
+        std::find(keep.begin(), keep.end(), name) != keep.end())
       continue;
     const pid_t writer = WriterOf(name);
     if (writer != ::getpid() && Alive(writer)) continue;  // another command's file, being written
@@ -56,7 +58,9 @@ std::string Holder(int fd) {
 
 }  // namespace
 
-OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view command) : dir_(dir) {
+OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view command,
+                           const std::vector<std::string>& keep)
+    : dir_(dir) {
   std::error_code ec;
   created_ = !std::filesystem::exists(dir, ec);
   CreateOutputFolder(dir);
@@ -85,7 +89,7 @@ OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view co
     throw std::runtime_error(
         fmt::format("{}: cannot lock the output folder ({})", dir.string(), reason));
   }
-  RemoveLeftovers(dir);
+  RemoveLeftovers(dir, keep);
 }
 
 OutputFolder::~OutputFolder() {

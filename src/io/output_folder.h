@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace hydroservo {
 
@@ -16,7 +17,9 @@ class OutputFolder {
   /// @param command what a refused second run is told holds the folder ("sweep", ...).
   /// @throws std::runtime_error naming the folder and the process that holds it, or the reason it
   /// cannot be made or locked.
-  OutputFolder(const std::filesystem::path& dir, std::string_view command);
+  /// @param keep temporaries the run continues (sweep --resume's table), not swept.
+  OutputFolder(const std::filesystem::path& dir, std::string_view command,
+               const std::vector<std::string>& keep = {});
   /// Unlocks; a folder this run created and wrote nothing into is removed again, so that a run
   /// that fails writes nothing.
   ~OutputFolder();

@@ -10,7 +10,11 @@
 namespace hydroservo {
 
 AtomicFile& RunFiles::Add(const std::string& name) {
-  files_.emplace_back(name, std::make_unique<AtomicFile>(dir_ / name));
+  return Add(name, std::make_unique<AtomicFile>(dir_ / name));
+}
+
+AtomicFile& RunFiles::Add(const std::string& name, std::unique_ptr<AtomicFile> file) {
+  files_.emplace_back(name, std::move(file));
   return *files_.back().second;
 }
 

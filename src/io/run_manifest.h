@@ -25,6 +25,8 @@ class RunFiles {
   /// A file of the run, written under a temporary name until Commit().
   /// @throws std::runtime_error as AtomicFile's constructor.
   AtomicFile& Add(const std::string& name);
+  /// A file of the run already open (a continued temporary: AtomicFile's second constructor).
+  AtomicFile& Add(const std::string& name, std::unique_ptr<AtomicFile> file);
   /// Finishes every file (a full disk is found here, before anything is replaced), marks the
   /// manifest incomplete, renames each file into place, then writes the manifest: each file's
   /// name, bytes and SHA-256, and `identity` (what made the run: command, scenario, options).

@@ -235,7 +235,7 @@ SweepSummary RunSweep(const toml::table& given, const std::string& file, const S
   std::mutex mutex;
   std::condition_variable changed;
   std::map<long, SweepRow> done;
-  long next = 0, flushed = 0;
+  long next = o.resume_after, flushed = o.resume_after;
   bool stop = false;
   const auto worker = [&]() {
     AvrTargets targets;  // a PIL scenario's ELF loaded once per worker, rebooted per run

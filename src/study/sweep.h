@@ -49,6 +49,8 @@ struct SweepOptions {
   int jobs = 1;
   int shard_index = 1, shard_count = 1;  ///< run only the runs i with i % count == index - 1
   long keep_signals_of_first = 0;        ///< rows of runs below this index carry their signals
+  /// This shard's first runs, already in the table (sweep --resume): RunSweep starts after them.
+  long resume_after = 0;
   /// @throws std::invalid_argument naming the option and the rule.
   void Validate() const;
 };

@@ -2,7 +2,7 @@
 # The command line's outputs under faults (issue 32), a part of the CLI test (tests/cli/lib.sh
 # has the rest): writes through links, devices and FIFOs, keeping the file's mode; one writer per
 # output folder; a run's folder committed as a whole; no leftovers; a merge that trusts no row or
-# count.
+# count; sweep --resume.
 #   outputs_test.sh HYDROSERVO EXAMPLES_DIR
 # shellcheck source=tests/cli/lib.sh
 source "$(dirname "$0")/lib.sh" "$@"
@@ -93,7 +93,7 @@ check "and writes nothing there" [ ! -e "$work/held/signals.csv" ]
 sleep 0.5
 kill -9 $holder
 wait $holder 2>/dev/null
-check "a killed sweep leaves a temporary table" eval 'ls "$work/held/sweep.csv".*.partial >/dev/null'
+check "a killed sweep leaves its temporary table" [ -s "$work/held/sweep.csv.partial" ]
 touch "$work/held/signals.csv.partial"  # an older build's name
 run simulate "$work/short.toml" --out "$work/held"
 check "the next run into the folder succeeds" [ "$code" -eq 0 ]
@@ -166,5 +166,33 @@ done
 sed -i 's/"failed": 0/"failed": 1/' "$work/edited1/sweep.json"
 run sweep --merge "$work/edited1" "$work/edited2" --out "$work/merged_edited"
 check "--merge refuses a shard's sweep.json edited since its run" fails_with "edited1/sweep.json: .* not the"
+
+# Item 14: sweep --resume continues an interrupted sweep and gives the same bytes.
+study=(sweep --monte-carlo 4000 --spread plant.mass_kg=0.1 --jobs 2 --plot none --quiet)
+run "${study[@]}" --out "$work/whole_sweep"
+"$bin" "${study[@]}" --out "$work/resumed" >/dev/null 2>&1 &
+victim=$!
+for _ in $(seq 100); do
+  [ "$({ wc -l <"$work/resumed/sweep.csv.partial"; } 2>/dev/null || echo 0)" -gt 500 ] && break
+  sleep 0.05
+done
+kill -9 $victim
+wait $victim 2>/dev/null
+rows=$(wc -l <"$work/resumed/sweep.csv.partial")
+check "the interrupted sweep left part of its table ($rows lines)" [ "$rows" -gt 1 ] && [ "$rows" -lt 4001 ]
+run "${study[@]}" --out "$work/resumed" --resume
+check "sweep --resume finishes it" [ "$code" -eq 0 ]
+check "with the same sweep.csv as an uninterrupted run, byte for byte" cmp -s "$work/resumed/sweep.csv" "$work/whole_sweep/sweep.csv"
+check "and the same sweep.json" cmp -s "$work/resumed/sweep.json" "$work/whole_sweep/sweep.json"
+check "and no temporaries left" not eval 'ls "$work/resumed/"*.partial >/dev/null 2>&1'
+run "${study[@]}" --out "$work/resumed" --resume
+check "--resume with nothing interrupted is refused" fails_with "holds no interrupted sweep"
+"$bin" "${study[@]}" --out "$work/other" >/dev/null 2>&1 &
+victim=$!
+sleep 0.5
+kill -9 $victim
+wait $victim 2>/dev/null
+run sweep --monte-carlo 4000 --spread plant.mass_kg=0.2 --jobs 2 --plot none --out "$work/other" --resume
+check "--resume of another study is refused" fails_with "is another study"
 
 finish outputs
