@@ -165,6 +165,7 @@ add_library(hydroservo_core STATIC
   src/simulation/components.cc
   src/simulation/scenario_firmware.cc
   src/simulation/signal_log.cc
+  src/simulation/work_estimate.cc
   src/simulation/metrics.cc
   src/simulation/force_metrics.cc
   src/simulation/end_stop_contacts.cc

@@ -525,6 +525,8 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
   if (auto sim = top.Table("simulation")) {
     s.duration_s = sim->Positive("duration_s", s.duration_s);
     s.output_step_s = sim->Positive("output_step_s", s.output_step_s);
+    s.max_output_bytes = sim->Positive("max_output_bytes", s.max_output_bytes);
+    s.max_samples = sim->Positive("max_samples", s.max_samples);
     sim->RejectUnknownKeys();
   }
   if (auto solver = top.Table("solver")) {

@@ -175,6 +175,10 @@ void WriteRun(TomlWriter& w, const Scenario& s) {
   w.Table("simulation");
   w.Number("duration_s", s.duration_s);
   w.Number("output_step_s", s.output_step_s);
+  // Only when raised or lowered: the files written before the key keep their text.
+  if (s.max_output_bytes != kDefaultMaxOutputBytes)
+    w.Number("max_output_bytes", s.max_output_bytes);
+  if (s.max_samples != kDefaultMaxSamples) w.Number("max_samples", s.max_samples);
   const SolverOptions& o = s.solver;
   if (o.absolute_tolerance_scale != 1.0)
     throw std::invalid_argument(fmt::format(

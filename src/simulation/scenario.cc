@@ -62,6 +62,13 @@ void Scenario::ValidateOptions(const Plant& plant) const {
     throw std::invalid_argument(fmt::format(
         "simulation writes {:g} rows (duration_s / output_step_s); at most 1e8 are allowed",
         duration_s / output_step_s));
+  if (!(max_output_bytes > 0.0))
+    throw std::invalid_argument(
+        fmt::format("simulation max_output_bytes = {:g} must be > 0", max_output_bytes));
+  if (!(max_samples > 0.0))
+    throw std::invalid_argument(
+        fmt::format("simulation max_samples = {:g} must be > 0", max_samples));
+  RequireBoundedWork(*this, *p);
   if (closed_loop()) {
     // A position the piston cannot reach would leave it on its end stop, and the metrics of such
     // a run would measure the stop, not the loop.

@@ -16,6 +16,7 @@
 #include "simulation/named_values.h"
 #include "simulation/reference.h"
 #include "simulation/solver_options.h"
+#include "simulation/work_estimate.h"
 
 namespace hydroservo {
 
@@ -46,6 +47,12 @@ struct Scenario {
   NamedValues initial_state;
   double duration_s = 1.0;
   double output_step_s = 1e-3;
+  /// The largest signals.csv a run may write, estimated before it starts
+  /// (simulation/work_estimate.h): a longer run is refused unless this is raised.
+  double max_output_bytes = kDefaultMaxOutputBytes;
+  /// The most controller samples, and rk4 steps, a run may take, estimated before it starts: a
+  /// run past [solver] max_steps stops with its result so far; one past this does not start.
+  double max_samples = kDefaultMaxSamples;
   SolverOptions solver;
 
   /// The load-pressure plant's parameters, null for another plant kind.
