@@ -150,7 +150,8 @@ double RefinePeriod(const IoRecord& r, const std::vector<double>& excited_hz, do
 
 }  // namespace
 
-std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double threshold) {
+std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double threshold,
+                                       std::size_t refine_at_most) {
   // The input on a uniform grid of the mean step, from skip_s on.
   const auto start = std::lower_bound(r.t_s.begin(), r.t_s.end(), skip_s);
   const std::size_t first = static_cast<std::size_t>(start - r.t_s.begin());
@@ -184,6 +185,7 @@ std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double 
     const double offset = denom != 0.0 ? 0.5 * (a - c) / denom : 0.0;
     lines.push_back((static_cast<double>(k) + offset) / (static_cast<double>(n) * dt));
   }
+  if (lines.size() > refine_at_most) return lines;
   // A bin is 1 / (n dt) wide. The peak of the Hann-tapered spectrum, smooth in f, pins the line
   // far closer: a golden-section search within a bin of the parabolic guess.
   const double bin_hz = 1.0 / (static_cast<double>(n) * dt);
@@ -232,8 +234,7 @@ double NyquistHz(const IoRecord& r) {
   return longest > 0.0 ? 0.5 / longest : 0.0;
 }
 
-void CheckEstimable(const IoRecord& r, double f_hz, double skip_s) {
-  const double nyquist = NyquistHz(r);
+void CheckEstimable(const IoRecord& r, double f_hz, double skip_s, double nyquist) {
   if (!(f_hz < nyquist))
     throw std::invalid_argument(fmt::format(
         "{}: {:g} Hz is not below the record's Nyquist frequency {:g} Hz (half its sample rate)",
@@ -242,7 +243,7 @@ void CheckEstimable(const IoRecord& r, double f_hz, double skip_s) {
 }
 
 FrfPoint EstimateAt(const IoRecord& r, double f_hz, double skip_s) {
-  CheckEstimable(r, f_hz, skip_s);
+  CheckEstimable(r, f_hz, skip_s, NyquistHz(r));
   const double period = 1.0 / f_hz;
   const Window win = WholePeriods(r, period, skip_s);
   const double w = 2.0 * std::numbers::pi * f_hz;

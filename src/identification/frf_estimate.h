@@ -4,6 +4,7 @@
 // whole number of periods after the transient; and how far the output is from a linear response.
 
 #include <complex>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,8 +21,12 @@ struct FrfPoint {
 };
 
 /// The frequencies (Hz) of the input's spectral lines after skip_s: local peaks of the DFT with at
-/// least `threshold` of the strongest line's amplitude, refined between bins.
-std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double threshold = 0.1);
+/// least `threshold` of the strongest line's amplitude, placed between bins by a parabola and then,
+/// when there are at most `refine_at_most` of them, refined (each refinement correlates the
+/// whole record some 40 times: a broadband record's thousands of peaks made that quadratic in its
+/// length).
+std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double threshold = 0.1,
+                                       std::size_t refine_at_most = SIZE_MAX);
 
 /// The highest frequency a record resolves: half its sample rate, by its longest step.
 double NyquistHz(const IoRecord& r);
@@ -35,9 +40,10 @@ double NyquistHz(const IoRecord& r);
 FrfPoint EstimateAt(const IoRecord& r, double f_hz, double skip_s);
 
 /// EstimateAt's checks alone (cheap: no correlation), for a caller that needs only to know
-/// whether it would refuse, and with which message.
+/// whether it would refuse, and with which message; `nyquist_hz` is NyquistHz(r), found once for
+/// all of a record's lines.
 /// @throws as EstimateAt.
-void CheckEstimable(const IoRecord& r, double f_hz, double skip_s);
+void CheckEstimable(const IoRecord& r, double f_hz, double skip_s, double nyquist_hz);
 
 /// How far a record's output is from the response of a linear system, as the best-linear-
 /// approximation method measures it (Pintelon & Schoukens, System Identification, ch. 3): over

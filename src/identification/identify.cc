@@ -115,6 +115,19 @@ Linearity NotPeriodic() {
   return l;
 }
 
+// More spectral lines than a periodic excitation has (a multisine's tones are given one by one:
+// the paper's 1-6 Hz in 0.5 Hz steps are 11): a broadband record (a chirp, 245 lines over 200 s; a
+// random log), whose peaks grow with its length. In auto such a record is not periodic without
+// refining its lines (ExcitedFrequencies), which would correlate the whole record some 40 times
+// per line: 1e6 rows of a random log took minutes.
+constexpr std::size_t kMostPeriodicLines = 64;
+
+Linearity Broadband() {
+  Linearity l;
+  l.why_undefined = "the input is not periodic over the record (a step, a log or a chirp)";
+  return l;
+}
+
 // The frequency path's start: each record's lines, Levy + SK, a second start when that is
 // unstable. @throws std::invalid_argument when a record is not periodic or too few lines.
 void StartFromFrequencyResponse(const std::vector<IoRecord>& detrended, const IdentifyOptions& o,
@@ -122,10 +135,14 @@ void StartFromFrequencyResponse(const std::vector<IoRecord>& detrended, const Id
   std::vector<std::vector<double>> lines;
   std::vector<Linearity> analyzed;
   bool periodic = true;
+  const std::size_t refine_at_most =
+      o.method == IdentifyMethod::kAuto ? kMostPeriodicLines : SIZE_MAX;
   for (const IoRecord& r : detrended) {
     const double skip = SkipFor(r, o.skip_s);
-    lines.push_back(ExcitedFrequencies(r, skip));
-    analyzed.push_back(AnalyzeLinearity(r, lines.back(), skip));
+    lines.push_back(ExcitedFrequencies(r, skip, 0.1, refine_at_most));
+    analyzed.push_back(lines.back().size() > refine_at_most
+                           ? Broadband()
+                           : AnalyzeLinearity(r, lines.back(), skip));
     periodic = periodic && analyzed.back().defined;
   }
   // In auto, a record that is not periodic takes the time-domain start whatever the lines give:
@@ -136,11 +153,12 @@ void StartFromFrequencyResponse(const std::vector<IoRecord>& detrended, const Id
   for (std::size_t i = 0; i < detrended.size(); ++i) {
     const IoRecord& r = detrended[i];
     const double skip = SkipFor(r, o.skip_s);
+    const double nyquist_hz = NyquistHz(r);
     linearity.push_back(analyzed[i]);
     for (double f : lines[i]) {
       ++points;
       if (!estimate) {
-        CheckEstimable(r, f, skip);
+        CheckEstimable(r, f, skip, nyquist_hz);
         continue;
       }
       FrfPoint p = EstimateAt(r, f, skip);
@@ -267,7 +285,8 @@ RecordReport ValidateOn(const TransferFunction& model, IoRecord r, const Identif
   const double skip = SkipFor(r, o.skip_s);
   Linearity linearity = NotPeriodic();
   try {
-    linearity = AnalyzeLinearity(r, ExcitedFrequencies(r, skip), skip);
+    const std::vector<double> lines = ExcitedFrequencies(r, skip, 0.1, kMostPeriodicLines);
+    linearity = lines.size() > kMostPeriodicLines ? Broadband() : AnalyzeLinearity(r, lines, skip);
   } catch (const std::invalid_argument&) {
     // A validation record need not be periodic: its fit is measured all the same.
   }
