@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,6 +20,16 @@ std::string Trim(const std::string& s) {
   const auto first = s.find_first_not_of(" \t\r");
   const auto last = s.find_last_not_of(" \t\r");
   return first == std::string::npos ? "" : s.substr(first, last - first + 1);
+}
+
+std::string_view TrimView(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t\r");
+  const auto last = s.find_last_not_of(" \t\r");
+  return first == std::string_view::npos ? std::string_view() : s.substr(first, last - first + 1);
+}
+
+bool Blank(std::string_view line) {
+  return line.find_first_not_of(" \t\r") == std::string_view::npos;
 }
 
 std::vector<std::string> Split(const std::string& line, char separator) {
@@ -75,7 +86,8 @@ std::string UnitOf(const std::string& header_name) {
   return header_name.substr(at + 1, header_name.size() - at - 2);
 }
 
-std::size_t CsvTable::Index(const std::string& name) const {
+std::size_t ColumnIndex(const std::string& file, const std::vector<std::string>& names,
+                        const std::string& name) {
   for (std::size_t c = 0; c < names.size(); ++c)
     if (names[c] == name) return c;
   std::vector<std::size_t> bare;
@@ -97,24 +109,136 @@ std::size_t CsvTable::Index(const std::string& name) const {
       fmt::format("{}:1: no column \"{}\"; the columns are: {}", file, CutEcho(name), have));
 }
 
+std::size_t CsvTable::Index(const std::string& name) const {
+  return ColumnIndex(file, names, name);
+}
+
+// strtod without an exception per bad field, and not std::stod, which throws on the ERANGE a
+// subnormal (5.6e-309, finite) raises too: refused when it converts nothing, leaves a rest or
+// gives no finite number (an overflow is infinite).
+bool ParseCsvNumber(std::string_view field, char separator, std::string& scratch, double& value) {
+  scratch.assign(field);
+  if (separator != ',' && std::count(scratch.begin(), scratch.end(), ',') == 1 &&
+      scratch.find('.') == std::string::npos)
+    std::replace(scratch.begin(), scratch.end(), ',', '.');
+  if (scratch.empty()) return false;
+  char* end = nullptr;
+  const double v = std::strtod(scratch.c_str(), &end);
+  if (end == scratch.c_str()) return false;
+  if (static_cast<std::size_t>(end - scratch.c_str()) != scratch.size() || !std::isfinite(v))
+    return false;
+  value = v;
+  return true;
+}
+
+std::string NotANumberMessage(const std::string& file, int line, const std::string& column,
+                              std::string_view field) {
+  return fmt::format("{}:{}: column {}: \"{}\" is not a finite number", file, line, CutEcho(column),
+                     CutEcho(field));
+}
+
 std::vector<double> CsvTable::Column(const std::string& name) const {
   const std::size_t c = Index(name);
   std::vector<double> values;
   values.reserve(fields[c].size());
+  std::string scratch;
   for (std::size_t row = 0; row < fields[c].size(); ++row) {
-    std::string text = fields[c][row];
-    if (separator != ',' && std::count(text.begin(), text.end(), ',') == 1 &&
-        text.find('.') == std::string::npos)
-      std::replace(text.begin(), text.end(), ',', '.');
-    // strtod, not stod: stod throws on ERANGE, which a subnormal (5.6e-309, finite) raises too.
-    char* end = nullptr;
-    const double v = std::strtod(text.c_str(), &end);
-    if (end != text.c_str() + text.size() || text.empty() || !std::isfinite(v))
-      throw CsvError(fmt::format("{}:{}: column {}: \"{}\" is not a finite number", file,
-                                 row_lines[row], CutEcho(names[c]), CutEcho(fields[c][row])));
+    double v = 0.0;
+    if (!ParseCsvNumber(fields[c][row], separator, scratch, v))
+      throw CsvError(NotANumberMessage(file, row_lines[row], names[c], fields[c][row]));
     values.push_back(v);
   }
   return values;
+}
+
+namespace {
+constexpr std::size_t kBlockBytes = 1 << 20;
+}  // namespace
+
+CsvRowReader::CsvRowReader(const std::string& path) : file_(path) {
+  if (std::filesystem::is_directory(path))
+    throw CsvError(fmt::format("{}: a folder, not a data file", path));
+  in_ = std::fopen(path.c_str(), "rb");
+  if (!in_) throw CsvError(fmt::format("{}: cannot open the data file (does it exist?)", path));
+  block_.resize(kBlockBytes);
+  // A regular file's newlines bound its rows: the caller reserves its columns once, rather than
+  // growing them to up to twice their size. A pipe is read once, as it comes.
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(path, ec)) {
+    std::size_t newlines = 0;
+    for (std::size_t n; (n = std::fread(block_.data(), 1, block_.size(), in_)) > 0;)
+      newlines += static_cast<std::size_t>(std::count(block_.data(), block_.data() + n, '\n'));
+    rows_at_most_ = newlines;
+    std::rewind(in_);
+  }
+  if (!ReadLine() || Trim(line_).empty())
+    throw CsvError(fmt::format("{}:1: empty file; expected a header row of column names", path));
+  const std::string header = line_;
+  while (ReadLine())
+    if (!Blank(line_)) {
+      pending_row_ = true;
+      break;
+    }
+  // Blank lines before the first row are skipped as Next skips them; its number is line_number_.
+  separator_ = DetectSeparator(header, pending_row_ ? line_ : "", separator_note_);
+  names_ = Split(header, separator_);
+}
+
+CsvRowReader::~CsvRowReader() {
+  if (in_) std::fclose(in_);
+}
+
+bool CsvRowReader::ReadLine() {
+  line_.clear();
+  bool any = false;
+  for (;;) {
+    if (block_at_ == block_end_) {
+      block_at_ = 0;
+      block_end_ = std::fread(block_.data(), 1, block_.size(), in_);
+      if (block_end_ == 0) {
+        if (std::ferror(in_))
+          throw CsvError(fmt::format("{}:{}: cannot read the data file", file_, line_number_ + 1));
+        if (!any) return false;
+        ++line_number_;
+        return true;  // the last line, without a newline
+      }
+    }
+    const char* begin = block_.data() + block_at_;
+    const char* end = block_.data() + block_end_;
+    const char* newline = static_cast<const char*>(std::memchr(begin, '\n', end - begin));
+    line_.append(begin, newline ? newline : end);
+    any = true;
+    block_at_ = static_cast<std::size_t>((newline ? newline + 1 : end) - block_.data());
+    if (newline) {
+      ++line_number_;
+      return true;
+    }
+  }
+}
+
+bool CsvRowReader::Next(std::vector<std::string_view>& fields, int& line) {
+  for (;;) {
+    if (pending_row_) {
+      pending_row_ = false;
+    } else if (!ReadLine()) {
+      return false;
+    }
+    if (Blank(line_)) continue;
+    fields.clear();
+    const std::string_view text(line_);
+    for (std::size_t at = 0;;) {
+      const std::size_t end = text.find(separator_, at);
+      fields.push_back(
+          TrimView(text.substr(at, end == std::string_view::npos ? text.npos : end - at)));
+      if (end == std::string_view::npos) break;
+      at = end + 1;
+    }
+    if (fields.size() != names_.size())
+      throw CsvError(fmt::format("{}:{}: {} fields, the header has {}", file_, line_number_,
+                                 fields.size(), names_.size()));
+    line = line_number_;
+    return true;
+  }
 }
 
 CsvTable ReadCsv(const std::string& path) {
