@@ -153,6 +153,8 @@ std::vector<double> CsvTable::Column(const std::string& name) const {
 
 namespace {
 constexpr std::size_t kBlockBytes = 1 << 20;
+// Excel's "CSV UTF-8" starts with a byte order mark, which would glue onto the first name.
+constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 }  // namespace
 
 CsvRowReader::CsvRowReader(const std::string& path) : file_(path) {
@@ -171,7 +173,9 @@ CsvRowReader::CsvRowReader(const std::string& path) : file_(path) {
     rows_at_most_ = newlines;
     std::rewind(in_);
   }
-  if (!ReadLine() || Trim(line_).empty())
+  const bool read = ReadLine();
+  if (read && line_.starts_with(kUtf8ByteOrderMark)) line_.erase(0, kUtf8ByteOrderMark.size());
+  if (!read || Trim(line_).empty())
     throw CsvError(fmt::format("{}:1: empty file; expected a header row of column names", path));
   const std::string header = line_;
   while (ReadLine())
@@ -252,8 +256,6 @@ CsvTable ReadCsv(const std::string& path) {
 }
 
 CsvTable ParseCsv(std::string_view text, const std::string& file) {
-  // Excel's "CSV UTF-8" starts with a byte order mark, which would glue onto the first name.
-  constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
   if (text.starts_with(kUtf8ByteOrderMark)) text.remove_prefix(kUtf8ByteOrderMark.size());
   std::vector<std::string> lines;
   for (std::size_t at = 0; at < text.size();) {

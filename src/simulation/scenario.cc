@@ -68,7 +68,7 @@ void Scenario::ValidateOptions(const Plant& plant) const {
   if (!(max_samples > 0.0))
     throw std::invalid_argument(
         fmt::format("simulation max_samples = {:g} must be > 0", max_samples));
-  RequireBoundedWork(*this, *p);
+  RequireBoundedWork(*this, plant);
   if (closed_loop()) {
     // A position the piston cannot reach would leave it on its end stop, and the metrics of such
     // a run would measure the stop, not the loop.
