@@ -301,6 +301,9 @@ void PlantIntegrator::AdvanceTo(double t_end, const CommandLaw& law, bool law_ju
 void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
   Impl& s = *impl_;
   const double period_s = input.period_s();
+  // "Now" must stay far finer than the samples too: an output step a million periods long would
+  // otherwise take a sample for the present one (a step collapsing backwards).
+  s.time_epsilon_s = std::min(s.time_epsilon_s, 1e-9 * period_s);
   long k = 0;
   CommandLaw law;
   s.system.law = &law;

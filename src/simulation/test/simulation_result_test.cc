@@ -92,6 +92,27 @@ TEST(SimulationResult, TheWorkLimitAndTheStepCollapseAreTheirOwnStatus) {
   EXPECT_EQ(bdf.status, TerminationStatus::kStepCollapse) << bdf.message;
 }
 
+// dopri5 does not land on the outputs, so the output step changes nothing of its stepping: a run
+// with one output row per 1e7 s stops at its max_steps on the state a finely logged one does
+// (it collapsed backwards at t = 0.53 s when "now" was 1e-9 of the output step, 10 samples).
+TEST(SimulationResult, AnOutputStepOfMillionsOfSamplesStepsAsAFineOne) {
+  Scenario coarse = DefaultScenario();
+  coarse.solver.method = SolverMethod::kDopri5;
+  coarse.solver.max_steps = 2000;
+  coarse.duration_s = coarse.output_step_s = 1e7;
+  coarse.max_samples = 1e11;  // estimated, never run: max_steps stops it after about 4 s
+  Scenario fine = coarse;
+  fine.duration_s = 10.0;
+  fine.output_step_s = 1e-3;
+  const SimulationResult a = Simulate(coarse, kReturnStop), b = Simulate(fine, kReturnStop);
+  ASSERT_EQ(a.status, TerminationStatus::kTooMuchWork) << a.message;
+  ASSERT_EQ(b.status, TerminationStatus::kTooMuchWork) << b.message;
+  EXPECT_GT(a.end_time_s, 1.0);
+  EXPECT_EQ(a.end_time_s, b.end_time_s);
+  for (const std::string& name : a.signals.names())
+    EXPECT_EQ(a.signals.Column(name).back(), b.signals.Column(name).back()) << name;
+}
+
 TEST(SimulationResult, APollThatThrowsStopsTheRunByTheUser) {
   Scenario s = DefaultScenario();
   s.output_step_s = 1e-3;
