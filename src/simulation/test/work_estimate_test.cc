@@ -13,20 +13,12 @@
 
 #include "simulation/components.h"
 #include "simulation/simulator.h"
+#include "simulation/test/validation_error_of.h"
 
 namespace hydroservo {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string ErrorOf(const Scenario& s) {
-  try {
-    s.Validate();
-  } catch (const std::invalid_argument& e) {
-    return e.what();
-  }
-  return "no error";
-}
 
 double& PeriodOf(Scenario& s) {
   return std::get<MicrocontrollerPdOptions>(s.controller).sample_period_s;
@@ -58,41 +50,44 @@ TEST(WorkEstimate, Rk4TakesAtLeastDurationOverItsStep) {
 TEST(WorkEstimate, ASamplePeriodOfAPicosecondIsRefusedWithTheCountAndTheKey) {
   Scenario s = DefaultScenario();
   PeriodOf(s) = 1e-12;  // 1e12 samples: about 14 hours
-  EXPECT_THAT(ErrorOf(s), HasSubstr("the run would take 1e+12 controller samples (duration_s = "
-                                    "1 s at controller sample_period_s = 1e-12 s)"));
-  EXPECT_THAT(ErrorOf(s), HasSubstr("more than [simulation] max_samples = 1e+09"));
+  EXPECT_THAT(ValidationErrorOf(s),
+              HasSubstr("the run would take 1e+12 controller samples (duration_s = "
+                        "1 s at controller sample_period_s = 1e-12 s)"));
+  EXPECT_THAT(ValidationErrorOf(s), HasSubstr("more than [simulation] max_samples = 1e+09"));
   // The smallest double: an infinite count, refused as well.
   PeriodOf(s) = std::numeric_limits<double>::denorm_min();
-  EXPECT_THAT(ErrorOf(s), HasSubstr("the run would take inf controller samples"));
+  EXPECT_THAT(ValidationErrorOf(s), HasSubstr("the run would take inf controller samples"));
   // The cap counts the samples: 1000 in the default second.
   PeriodOf(s) = 1e-3;
   s.max_samples = 999;
-  EXPECT_THAT(ErrorOf(s), HasSubstr("1e+03 controller samples"));
+  EXPECT_THAT(ValidationErrorOf(s), HasSubstr("1e+03 controller samples"));
   s.max_samples = 1000;
-  EXPECT_EQ(ErrorOf(s), "no error");
+  EXPECT_EQ(ValidationErrorOf(s), "no error");
   s.max_samples = 0.0;
-  EXPECT_THAT(ErrorOf(s), HasSubstr("max_samples = 0 must be > 0"));
+  EXPECT_THAT(ValidationErrorOf(s), HasSubstr("max_samples = 0 must be > 0"));
 }
 
 TEST(WorkEstimate, Rk4AtAPicosecondStepIsRefused) {
   Scenario s = DefaultScenario();
   s.solver.method = SolverMethod::kRk4;
   s.solver.fixed_step_s = 1e-12;
-  EXPECT_THAT(ErrorOf(s), HasSubstr("rk4 would take at least 1e+12 steps (duration_s = 1 s at "
-                                    "[solver] fixed_step_s = 1e-12 s)"));
+  EXPECT_THAT(ValidationErrorOf(s),
+              HasSubstr("rk4 would take at least 1e+12 steps (duration_s = 1 s at "
+                        "[solver] fixed_step_s = 1e-12 s)"));
 }
 
 TEST(WorkEstimate, ARunThatWouldWriteGigabytesIsRefusedUnlessTheCapIsRaised) {
   Scenario s = DefaultScenario();
   s.duration_s = 1e4;  // 1e7 rows of 9 signals: 1.8 GB of CSV, more in memory
-  EXPECT_THAT(ErrorOf(s), HasSubstr("the run would write 1e+07 rows of 9 signals (duration_s = "
-                                    "10000 s at output_step_s = 0.001 s), about 1.8 GB of "
-                                    "signals.csv, more than [simulation] max_output_bytes = "
-                                    "1e+09 (1 GB)"));
+  EXPECT_THAT(ValidationErrorOf(s),
+              HasSubstr("the run would write 1e+07 rows of 9 signals (duration_s = "
+                        "10000 s at output_step_s = 0.001 s), about 1.8 GB of "
+                        "signals.csv, more than [simulation] max_output_bytes = "
+                        "1e+09 (1 GB)"));
   s.max_output_bytes = 2e9;
-  EXPECT_EQ(ErrorOf(s), "no error");
+  EXPECT_EQ(ValidationErrorOf(s), "no error");
   s.max_output_bytes = 0.0;
-  EXPECT_THAT(ErrorOf(s), HasSubstr("max_output_bytes = 0 must be > 0"));
+  EXPECT_THAT(ValidationErrorOf(s), HasSubstr("max_output_bytes = 0 must be > 0"));
 }
 
 }  // namespace
