@@ -95,8 +95,7 @@ TEST_F(RunManifestTest, AFullDiskReplacesNothing) {
   EXPECT_EQ(Read(dir_ / kRunManifest), manifest);
   EXPECT_NO_THROW(CheckRunFile(dir_ / "signals.csv"));
   int others = 0;
-  for (const auto& e : fs::directory_iterator(dir_))
-    others += e.path().extension() == ".partial";
+  for (const auto& e : fs::directory_iterator(dir_)) others += e.path().extension() == ".partial";
   EXPECT_EQ(others, 0);
 }
 

@@ -210,8 +210,7 @@ double ExpectOilAndEnergyConserved(const SolverChoice& chosen, const random_pres
     return 0.0;
   }
   const std::unique_ptr<Plant> plant = MakePlant(s);
-  const std::vector<StateInfo> states =
-      IntegratedStates(*plant, MakeController(s, *plant));
+  const std::vector<StateInfo> states = IntegratedStates(*plant, MakeController(s, *plant));
   const StateVector atol = AbsoluteTolerances(s, states);
   const balances::StateTolerance tol{s.solver.relative_tolerance,
                                      {atol.begin(), atol.begin() + plant->states().size()}};
