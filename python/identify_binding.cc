@@ -135,6 +135,11 @@ IdentifyOptions Options(const OrderRange& orders, int zeros, bool integrator,
   IdentifyOptions o{ModelStructure{orders.high, zeros, integrator}, skip_s,
                     ParseDetrendMode(detrend)};
   o.Validate();
+  // Ctrl-C stops a fit between two of its evaluations (the fit runs without the GIL).
+  o.poll = [] {
+    py::gil_scoped_acquire acquire;
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  };
   return o;
 }
 

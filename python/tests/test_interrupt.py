@@ -63,3 +63,36 @@ def test_ctrl_c_interrupts_a_long_simulation(examples):
     assert p.returncode == 3, out
     assert "interrupted" in out
     assert time.monotonic() - sent < 5.0
+
+
+IDENTIFY_SCRIPT = r"""
+import sys, time
+import numpy as np
+import scipy.signal
+import hydroservo as hs
+# A broadband record of a million samples through a third-order plant: some 10 s of fitting.
+rng = np.random.default_rng(4)
+t = np.arange(1_000_000) * 1e-3
+u = rng.standard_normal(t.size)
+_, y, _ = scipy.signal.lsim(([1e4], [1.0, 60.0, 1e4, 0.0]), u, t)
+print("start", flush=True)
+t0 = time.monotonic()
+try:
+    hs.identify(t, u, y, order=3, integrator=True)
+except KeyboardInterrupt:
+    print("interrupted after %.2f s" % (time.monotonic() - t0), flush=True)
+    sys.exit(3)
+sys.exit(0)
+"""
+
+
+def test_ctrl_c_interrupts_an_identification():
+    p = subprocess.Popen([sys.executable, "-c", IDENTIFY_SCRIPT], stdout=subprocess.PIPE,
+                         text=True, env=os.environ)
+    assert p.stdout.readline().strip() == "start"
+    time.sleep(1.0)
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=120)
+    assert p.returncode == 3, out
+    assert time.monotonic() - sent < 5.0  # within one of the fit's evaluations, not at its end

@@ -219,13 +219,13 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
             fmt::format("{}: {}", detrended[i].name, linearity[i].why_undefined);
   result.time_domain = o.method == IdentifyMethod::kTime || !result.time_domain_reason.empty();
   if (result.time_domain) {
-    result.output_error_start = FitTimeDomain(detrended, o.structure);
+    result.output_error_start = FitTimeDomain(detrended, o.structure, o.poll);
     result.frf.clear();
     result.reflected_start_poles = 0;
     if (linearity.size() != detrended.size()) linearity.assign(detrended.size(), NotPeriodic());
   }
   OutputErrorResult oe = FitOutputError(detrended, result.output_error_start, o.structure,
-                                        o.evaluations_per_parameter);
+                                        o.evaluations_per_parameter, o.poll);
   if (!result.time_domain) {
     // Unstable poles in the frequency-domain fit are the mark of more parameters than the lines
     // pin down, and the reflected start is often far from the optimum. A second start: the best
@@ -234,7 +234,7 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
     if (result.reflected_start_poles > 0) {
       if (const auto start = BestLowerStart(detrended, result.frf, o.structure)) {
         const OutputErrorResult second =
-            FitOutputError(detrended, *start, o.structure, o.evaluations_per_parameter);
+            FitOutputError(detrended, *start, o.structure, o.evaluations_per_parameter, o.poll);
         if (second.cost < oe.cost) oe = second;
       }
     }

@@ -3,6 +3,7 @@
 // lines, a frequency-domain fit to start from (unstable poles reflected), and the output-error fit
 // on the time data from each record's estimated start.
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -36,6 +37,10 @@ struct IdentifyOptions {
   double max_delay_s = 0.05;
   /// The output-error fit's evaluation limit per parameter (FitOutputError), >= 1.
   int evaluations_per_parameter = kEvaluationsPerParameter;
+  /// When given, runs before each start of the time-domain fit (FitTimeDomain) and each of the
+  /// output-error fit's evaluations (FitOutputError), and may throw to stop the identification:
+  /// Python checks for Ctrl-C there.
+  std::function<void()> poll = {};
   /// @throws std::invalid_argument naming --skip-s when it is negative, --delay-s or
   ///         --max-delay-s when negative or not finite, evaluations_per_parameter below 1, and
   ///         the structure's rules.

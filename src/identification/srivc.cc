@@ -250,7 +250,8 @@ std::optional<TimeDomainFit> FitTimeDomainFrom(const std::vector<IoRecord>& reco
   return TimeDomainFit{*g, corner_rad_s, cost};
 }
 
-TimeDomainFit BestTimeDomainFit(const std::vector<IoRecord>& records, const ModelStructure& m) {
+TimeDomainFit BestTimeDomainFit(const std::vector<IoRecord>& records, const ModelStructure& m,
+                                const std::function<void()>& poll) {
   // The start and the input's offset are estimated, so an input that never changes is all
   // offset: any model then fits the free response, and its gain would be a number from nothing.
   const auto constant = [](const IoRecord& r) {
@@ -266,6 +267,7 @@ TimeDomainFit BestTimeDomainFit(const std::vector<IoRecord>& records, const Mode
   const Band band = RecordsBand(records, m);
   std::optional<TimeDomainFit> best;
   for (int i = 0; i < kStarts; ++i) {
+    if (poll) poll();
     const double wc =
         band.low_rad_s * std::pow(band.high_rad_s / band.low_rad_s, (i + 0.5) / kStarts);
     const std::optional<TimeDomainFit> f = FitTimeDomainFrom(records, m, wc);
@@ -279,8 +281,9 @@ TimeDomainFit BestTimeDomainFit(const std::vector<IoRecord>& records, const Mode
   return *best;
 }
 
-TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m) {
-  return BestTimeDomainFit(records, m).model;
+TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m,
+                               const std::function<void()>& poll) {
+  return BestTimeDomainFit(records, m, poll).model;
 }
 
 }  // namespace hydroservo

@@ -4,6 +4,7 @@
 // SRIVC (Young and Jakeman 1980; Garnier, Wang and Young 2008, the core of MATLAB's tfest on time
 // data and of the CONTSID toolbox).
 
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -21,9 +22,11 @@ namespace hydroservo {
 /// uses a stable pole in its place). Started from the filter (s + w_c)^n for w_c across the
 /// records' band; the estimate that simulates the records best (each from its estimated start) is
 /// kept.
+/// `poll`, when given, runs before each start and may throw to stop the fit.
 /// @throws std::invalid_argument when the records are not uniformly sampled with one step, are
-///         shorter than the parameters need, or no start gives a model.
-TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m);
+///         shorter than the parameters need, or no start gives a model; what `poll` throws.
+TransferFunction FitTimeDomain(const std::vector<IoRecord>& records, const ModelStructure& m,
+                               const std::function<void()>& poll = {});
 
 /// The SRIVC estimate from one filter corner w_c (rad/s), and its SimulationCost (each record
 /// from its estimated start); nullopt when it gives no model.
@@ -37,6 +40,7 @@ std::optional<TimeDomainFit> FitTimeDomainFrom(const std::vector<IoRecord>& reco
 
 /// The best corner's fit, as FitTimeDomain chooses it.
 /// @throws as FitTimeDomain.
-TimeDomainFit BestTimeDomainFit(const std::vector<IoRecord>& records, const ModelStructure& m);
+TimeDomainFit BestTimeDomainFit(const std::vector<IoRecord>& records, const ModelStructure& m,
+                                const std::function<void()>& poll = {});
 
 }  // namespace hydroservo

@@ -355,11 +355,13 @@ struct OutputErrorFunctor {
   // Each record's buffers, reused by every trial model (the solver's calls are const).
   mutable std::vector<StartWork> work;
   mutable EstimatedStart start;
+  const std::function<void()>* poll;
 
   int inputs() const { return static_cast<int>(c0.size()); }
   int values() const { return values_count; }
 
   int operator()(const Eigen::VectorXd& theta, Eigen::VectorXd& f) const {
+    if (*poll) (*poll)();
     // Stability enforced, as MATLAB's tfest does: a trial model's unstable poles are reflected
     // (continuous across the imaginary axis, so the numerical Jacobian stays sound), and the fit
     // searches the stable models only.
@@ -385,7 +387,7 @@ struct OutputErrorFunctor {
 
 OutputErrorResult FitOutputError(const std::vector<IoRecord>& records,
                                  const TransferFunction& initial, const ModelStructure& m,
-                                 int evaluations_per_parameter) {
+                                 int evaluations_per_parameter, const std::function<void()>& poll) {
   m.Validate();
   if (evaluations_per_parameter < 1)
     throw std::invalid_argument(
@@ -394,6 +396,7 @@ OutputErrorResult FitOutputError(const std::vector<IoRecord>& records,
   OutputErrorFunctor functor;
   functor.records = &records;
   functor.m = &m;
+  functor.poll = &poll;
   functor.c0 = Disassemble(initial, m);
   for (Eigen::Index i = 0; i < functor.c0.size(); ++i)
     if (functor.c0(i) == 0.0) functor.c0(i) = 1e-6;  // a relative step needs a scale

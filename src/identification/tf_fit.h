@@ -3,6 +3,7 @@
 // squares refined by Sanathanan-Koerner iterations) and to time records (output error,
 // Levenberg-Marquardt), with MATLAB compare's fit %.
 
+#include <functional>
 #include <utility>
 #include <vector>
 
@@ -100,10 +101,12 @@ struct OutputErrorResult {
 /// its estimated start (SimulateFromEstimatedStart: the linear parameters projected out), over
 /// stable models only: a trial model's unstable poles are reflected into the left half-plane.
 /// At most evaluations_per_parameter (parameters + 1) evaluations; the last iterate is returned
-/// whatever the status.
-/// @throws std::invalid_argument when evaluations_per_parameter < 1.
+/// whatever the status. `poll`, when given, runs before each evaluation (one simulation of the
+/// records) and may throw to stop the fit (Python checks for Ctrl-C there).
+/// @throws std::invalid_argument when evaluations_per_parameter < 1; what `poll` throws.
 OutputErrorResult FitOutputError(const std::vector<IoRecord>& records,
                                  const TransferFunction& initial, const ModelStructure& m,
-                                 int evaluations_per_parameter = kEvaluationsPerParameter);
+                                 int evaluations_per_parameter = kEvaluationsPerParameter,
+                                 const std::function<void()>& poll = {});
 
 }  // namespace hydroservo
