@@ -288,6 +288,11 @@ int Run(SweepCliOptions o) {
                                      : std::vector<std::string>{});
   const std::filesystem::path& dir = folder.dir();
   const std::filesystem::path path = dir / "sweep.csv";
+  if (!o.resume && std::filesystem::exists(dir / kTablePartial))
+    throw std::invalid_argument(fmt::format(
+        "{}: the folder holds an interrupted sweep ({}): continue it with --resume, or remove {} "
+        "and {} to start another there",
+        dir.string(), kTablePartial, kTablePartial, kStudyPartial));
   const ResumedTable resumed = o.resume ? Interrupted(dir, manifest, plan.keys()) : ResumedTable{};
   if (!o.resume) WriteFileAtomically(dir / kStudyPartial, ToJson(manifest).dump(2) + "\n");
   RunFiles files(dir);

@@ -32,6 +32,14 @@ struct Target {
   mode_t mode = 0;
 };
 
+// A link in /proc (/proc/self/fd/1, or /dev/fd/5 and /dev/stdout, whose folders lead there)
+// names an open file: a pipe, a terminal, the shell's redirection.
+bool NamesAnOpenFile(const std::filesystem::path& link) {
+  std::error_code ec;
+  const std::string folder = std::filesystem::canonical(link.parent_path(), ec).string();
+  return link.string().starts_with("/proc/") || (!ec && folder.starts_with("/proc/"));
+}
+
 // What writing `path` replaces: a regular file (or a new one) at the end of its links, or a
 // device or FIFO written in place.
 Target Resolve(const std::filesystem::path& path) {
@@ -43,9 +51,8 @@ Target Resolve(const std::filesystem::path& path) {
       throw Failure(path, "look up the file");
     }
     if (S_ISLNK(st.st_mode)) {
-      // /dev/stdout's /proc/self/fd/1 names an open file (a pipe, a terminal, the shell's
-      // redirection): write into it, never rename over the file behind it.
-      if (p.string().rfind("/proc/", 0) == 0) return {p, true, true, 0};
+      // Write into an open file, never rename over the file behind it.
+      if (NamesAnOpenFile(p)) return {p, true, true, 0};
       std::error_code ec;
       const std::filesystem::path link = std::filesystem::read_symlink(p, ec);
       if (ec)

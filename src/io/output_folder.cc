@@ -21,12 +21,16 @@ namespace {
 
 constexpr std::string_view kPartial = ".partial";
 
-// The process that writes a temporary NAME.PID-XXXXXXXX.partial (AtomicFile), or 0 for another
-// name (an older build's NAME.partial).
+// The process that writes a temporary NAME.PID-XXXXXXXX.partial (AtomicFile: eight hex digits),
+// or 0 for another name, which is not hydroservo's to remove (another tool's download, a sweep's
+// sweep.csv.partial that --resume continues).
 pid_t WriterOf(std::string_view name) {
   name.remove_suffix(kPartial.size());
   const auto dot = name.rfind('.'), dash = name.rfind('-');
-  if (dot == std::string_view::npos || dash == std::string_view::npos || dash < dot) return 0;
+  if (dot == std::string_view::npos || dash == std::string_view::npos || dash < dot ||
+      name.size() - dash - 1 != 8 ||
+      name.find_first_not_of("0123456789abcdef", dash + 1) != std::string_view::npos)
+    return 0;
   pid_t pid = 0;
   const auto [end, ec] = std::from_chars(name.data() + dot + 1, name.data() + dash, pid);
   return ec == std::errc() && end == name.data() + dash ? pid : 0;
@@ -43,6 +47,7 @@ void RemoveLeftovers(const std::filesystem::path& dir, const std::vector<std::st
         std::find(keep.begin(), keep.end(), name) != keep.end())
       continue;
     const pid_t writer = WriterOf(name);
+    if (writer == 0) continue;                            // not a temporary of ours
     if (writer != ::getpid() && Alive(writer)) continue;  // another command's file, being written
     std::filesystem::remove(e.path(), ec);
   }

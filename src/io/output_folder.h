@@ -11,7 +11,8 @@ namespace hydroservo {
 /// An output folder held for a run: created unless it exists, locked against a second hydroservo
 /// writing into it at the same time (an flock(2) on DIR/.hydroservo-lock, which records the
 /// holder's process id and command, released when the process ends however it ends), and swept of
-/// the temporaries (*.partial) a killed run left, except a live process's.
+/// the temporaries a killed run left (AtomicFile's NAME.PID-XXXXXXXX.partial only, not a live
+/// process's, never another program's *.partial).
 class OutputFolder {
  public:
   /// @param command what a refused second run is told holds the folder ("sweep", ...).

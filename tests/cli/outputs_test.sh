@@ -89,15 +89,17 @@ check "simulate into a sweep's folder is refused, naming the sweep's process" \
   fails_with "in use by hydroservo sweep (process $holder)"
 check "and writes nothing there" [ ! -e "$work/held/signals.csv" ]
 
-# Item 14: a killed sweep leaves its temporary table; the next run into the folder removes it.
+# Item 14: a killed run's temporaries are removed by the next run into the folder; a killed
+# sweep's table stays for --resume.
 sleep 0.5
 kill -9 $holder
 wait $holder 2>/dev/null
 check "a killed sweep leaves its temporary table" [ -s "$work/held/sweep.csv.partial" ]
-touch "$work/held/signals.csv.partial"  # an older build's name
+touch "$work/held/signals.csv.999999999-0badf00d.partial"  # no process has that id
 run simulate "$work/short.toml" --out "$work/held"
 check "the next run into the folder succeeds" [ "$code" -eq 0 ]
-check "and removes the killed run's temporaries" not eval 'ls "$work/held/"*.partial >/dev/null 2>&1'
+check "and removes the killed run's temporaries" [ ! -e "$work/held/signals.csv.999999999-0badf00d.partial" ]
+check "but keeps the sweep's table for --resume" [ -s "$work/held/sweep.csv.partial" ]
 
 # A failed run into a new folder leaves no folder.
 printf '[controller]\nkind = "pd_continuous"\n[solver]\nmethod = "rk4"\nfixed_step_s = 5e-3\n[simulation]\noutput_step_s = 0.01\n' >"$work/diverges.toml"
@@ -179,7 +181,7 @@ done
 kill -9 $victim
 wait $victim 2>/dev/null
 rows=$(wc -l <"$work/resumed/sweep.csv.partial")
-check "the interrupted sweep left part of its table ($rows lines)" [ "$rows" -gt 1 ] && [ "$rows" -lt 4001 ]
+check "the interrupted sweep left part of its table ($rows lines)" eval '[ "$rows" -gt 1 ] && [ "$rows" -lt 4001 ]'
 run "${study[@]}" --out "$work/resumed" --resume
 check "sweep --resume finishes it" [ "$code" -eq 0 ]
 check "with the same sweep.csv as an uninterrupted run, byte for byte" cmp -s "$work/resumed/sweep.csv" "$work/whole_sweep/sweep.csv"
@@ -194,5 +196,24 @@ kill -9 $victim
 wait $victim 2>/dev/null
 run sweep --monte-carlo 4000 --spread plant.mass_kg=0.2 --jobs 2 --plot none --out "$work/other" --resume
 check "--resume of another study is refused" fails_with "is another study"
+run sweep --monte-carlo 4000 --spread plant.mass_kg=0.2 --jobs 2 --plot none --out "$work/other"
+check "a sweep without --resume into an interrupted one's folder is refused" \
+  fails_with "holds an interrupted sweep (sweep.csv.partial): continue it with --resume"
+check "and the interrupted rows are kept" [ -s "$work/other/sweep.csv.partial" ]
+
+# Only hydroservo's own temporaries are swept: another program's *.partial is not its to remove.
+mkdir -p "$work/shared_out"
+echo "a download" >"$work/shared_out/video.mp4.partial"
+run simulate --out "$work/shared_out"
+check "a run keeps another program's .partial file in its folder" \
+  eval '[ "$code" -eq 0 ] && grep -q "a download" "$work/shared_out/video.mp4.partial"'
+
+# /dev/fd/N names an open file: written into, as /dev/stdout is, never renamed over.
+echo "before" >"$work/fd_target.csv"
+(exec 5>>"$work/fd_target.csv"; "$bin" analyze --pd 1000,7.4 --bode 1:10:3 --bode-file /dev/fd/5 >/dev/null)
+check "--bode-file /dev/fd/5 appends to the file descriptor 5 holds" \
+  eval 'head -1 "$work/fd_target.csv" | grep -q "^before$" && grep -q "^frequency_rad_s," "$work/fd_target.csv"'
+check "--bode-file /dev/fd/1 writes into a pipe" \
+  eval '[ "$("$bin" analyze --pd 1000,7.4 --bode 1:10:3 --bode-file /dev/fd/1 | grep -c "^[0-9]")" -eq 3 ]'
 
 finish outputs

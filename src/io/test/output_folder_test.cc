@@ -46,15 +46,19 @@ TEST_F(OutputFolderTest, RemovesADeadRunsTemporariesAndKeepsALiveOnes) {
   fs::create_directories(dir);
   // No process has an id above the kernel's limit of 2^22.
   const fs::path dead = dir / "signals.csv.999999999-0badf00d.partial";
-  const fs::path old = dir / "sweep.csv.partial";  // an older build's name
   const fs::path live = dir / fmt::format("bode.csv.{}-00c0ffee.partial", ::getppid());
   const fs::path data = dir / "signals.csv";
-  for (const fs::path& p : {dead, old, live, data}) std::ofstream(p) << "x\n";
+  // Not ours to remove: an interrupted sweep's table (--resume continues it), another tool's.
+  const fs::path sweep = dir / "sweep.csv.partial", other = dir / "video.mp4.partial",
+                 not_hex = dir / "a.csv.999999999-notahex.partial";
+  for (const fs::path& p : {dead, live, data, sweep, other, not_hex}) std::ofstream(p) << "x\n";
   const OutputFolder folder(dir, "simulate");
   EXPECT_FALSE(fs::exists(dead));
-  EXPECT_FALSE(fs::exists(old));
   EXPECT_TRUE(fs::exists(live));
   EXPECT_TRUE(fs::exists(data));
+  EXPECT_TRUE(fs::exists(sweep));
+  EXPECT_TRUE(fs::exists(other));
+  EXPECT_TRUE(fs::exists(not_hex));
 }
 
 TEST_F(OutputFolderTest, AFolderItMadeAndLeftEmptyIsRemoved) {
