@@ -102,6 +102,14 @@ int Merge(const SweepCliOptions& o) {
   for (const std::string& dir : o.merge)
     for (const char* name : {"sweep.csv", "sweep.json"})
       CheckRunFile(std::filesystem::path(dir) / name);
+  // The merged table into a shard's folder would replace that shard's, which a second merge needs.
+  std::error_code ec;
+  for (const std::string& dir : o.merge)
+    if (std::filesystem::equivalent(dir, o.out, ec))
+      throw std::invalid_argument(fmt::format(
+          "--out {} is the shard folder {}: the merged table would replace that shard's; give "
+          "--out a folder of its own",
+          o.out, dir));
   const OutputFolder folder(o.out, "sweep --merge");
   const std::filesystem::path path = std::filesystem::path(o.out) / "sweep.csv";
   RunFiles files(folder.dir());

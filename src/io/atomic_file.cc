@@ -121,8 +121,11 @@ AtomicFile::AtomicFile(const std::filesystem::path& path, const std::filesystem:
   std::string kept(static_cast<std::size_t>(keep_bytes), '\0');
   if (::pread(fd_, kept.data(), kept.size(), 0) != static_cast<ssize_t>(kept.size()) ||
       ::ftruncate(fd_, keep_bytes) != 0 || ::lseek(fd_, 0, SEEK_END) != keep_bytes ||
-      (t.exists && ::fchmod(fd_, t.mode) != 0))
-    throw Failure(temporary_, "continue the temporary file");
+      (t.exists && ::fchmod(fd_, t.mode) != 0)) {
+    const std::runtime_error e = Failure(temporary_, "continue the temporary file");
+    ::close(fd_);  // no destructor runs for a constructor that throws
+    throw e;
+  }
   digest_.Update(kept);
   bytes_ = keep_bytes;
 }

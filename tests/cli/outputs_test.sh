@@ -116,6 +116,10 @@ run sweep --merge "$work/cut1" "$work/mshard2" --out "$work/merged_cut"
 check "a shard row cut to 2 fields is refused, naming the file and line" \
   fails_with "cut1/sweep.csv line 3: 2 of the header's 20 fields"
 check "and nothing is merged" [ ! -e "$work/merged_cut/sweep.csv" ]
+cp "$work/mshard1/sweep.csv" "$work/mshard1_before.csv"
+run sweep --merge "$work/mshard1" "$work/mshard2" --out "$work/mshard1/"
+check "--merge into a shard's own folder is refused" fails_with "is the shard folder"
+check "and leaves that shard's table as it was" cmp -s "$work/mshard1/sweep.csv" "$work/mshard1_before.csv"
 for count in 150000000 4e12; do
   for k in 1 2; do
     cp -r "$work/mshard$k" "$work/count_${count}_$k"
