@@ -36,6 +36,13 @@ pid_t WriterOf(std::string_view name) {
   return ec == std::errc() && end == name.data() + dash ? pid : 0;
 }
 
+// The folder as an absolute path without "." or "..", nor a trailing separator.
+std::filesystem::path Absolute(const std::filesystem::path& dir) {
+  std::error_code ec;
+  std::filesystem::path p = std::filesystem::absolute(dir, ec).lexically_normal();
+  return p.has_filename() ? p : p.parent_path();
+}
+
 bool Alive(pid_t pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
 
 // A killed run's temporaries: truncated tables of tens of megabytes that nothing will finish.
@@ -67,7 +74,9 @@ OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view co
                            const std::vector<std::string>& keep)
     : dir_(dir) {
   std::error_code ec;
-  created_ = !std::filesystem::exists(dir, ec);
+  for (std::filesystem::path p = Absolute(dir);
+       p != p.parent_path() && !std::filesystem::exists(p, ec); p = p.parent_path())
+    created_ = p;
   CreateOutputFolder(dir);
   const std::filesystem::path lock = dir / kOutputFolderLock;
   lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
@@ -99,12 +108,15 @@ OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view co
 
 OutputFolder::~OutputFolder() {
   std::error_code ec;
-  bool empty = created_;
+  bool empty = !created_.empty();
   for (const auto& e : std::filesystem::directory_iterator(dir_, ec))
     if (e.path().filename() != kOutputFolderLock) empty = false;
   if (empty && !ec) std::filesystem::remove(dir_ / kOutputFolderLock, ec);
   ::close(lock_fd_);
-  if (empty && !ec) std::filesystem::remove(dir_, ec);
+  if (!empty || ec) return;
+  // The folder, then each parent made for it, up to the outermost: none holds anything else.
+  std::filesystem::path p = Absolute(dir_);
+  while (std::filesystem::remove(p, ec) && p != created_) p = p.parent_path();
 }
 
 }  // namespace hydroservo

@@ -31,7 +31,9 @@ class OutputFolder {
 
  private:
   std::filesystem::path dir_;
-  bool created_ = false;
+  /// The outermost folder this run created for dir_ (dir_ itself, or a parent it made with it);
+  /// empty when dir_ existed.
+  std::filesystem::path created_;
   int lock_fd_ = -1;
 };
 

@@ -72,6 +72,10 @@ TEST_F(OutputFolderTest, AFolderItMadeAndLeftEmptyIsRemoved) {
   fs::create_directories(root_ / "mine");
   { const OutputFolder existing(root_ / "mine", "simulate"); }
   EXPECT_TRUE(fs::is_directory(root_ / "mine"));  // the user's folder, kept
+  // The parents it made for the folder go too, up to the user's own.
+  { const OutputFolder deep(root_ / "mine" / "a" / "b/", "simulate"); }
+  EXPECT_FALSE(fs::exists(root_ / "mine" / "a"));
+  EXPECT_TRUE(fs::is_directory(root_ / "mine"));
 }
 
 TEST_F(OutputFolderTest, AFileInTheWayIsNamed) {
