@@ -205,6 +205,15 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   if (o.method != IdentifyMethod::kTime) {
     try {
       StartFromFrequencyResponse(detrended, o, result, linearity);
+    } catch (const TooFewFrequencies& e) {
+      // Periodic records excite their lines alone, in the time domain too: a sine fits any model
+      // with its gain and phase there, a 99 % fit of nothing.
+      const bool periodic = std::all_of(linearity.begin(), linearity.end(),
+                                        [](const Linearity& l) { return l.defined; });
+      if (o.method == IdentifyMethod::kFrequency || periodic)
+        throw TooFewFrequencies(fmt::format(
+            "{}; the records are periodic, so a time-domain fit has no more to go on", e.what()));
+      result.time_domain_reason = e.what();
     } catch (const std::invalid_argument& e) {
       if (o.method == IdentifyMethod::kFrequency) throw;
       result.time_domain_reason = e.what();

@@ -69,7 +69,7 @@ void CheckFrequencyPointCount(std::size_t points, const ModelStructure& m) {
   m.Validate();
   const int unknowns = m.parameters();
   if (2 * static_cast<int>(points) < unknowns)
-    throw std::invalid_argument(
+    throw TooFewFrequencies(
         fmt::format("{} frequency points cannot fix {} coefficients: give at least {} frequencies",
                     points, unknowns, (unknowns + 1) / 2));
 }

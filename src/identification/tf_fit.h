@@ -4,6 +4,7 @@
 // Levenberg-Marquardt), with MATLAB compare's fit %.
 
 #include <functional>
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
@@ -34,8 +35,15 @@ struct ModelStructure {
 TransferFunction FitFrequencyResponse(const std::vector<FrfPoint>& points, const ModelStructure& m,
                                       int iterations = 30);
 
+/// Fewer frequencies than a structure's coefficients need: no data fix them, in either domain.
+class TooFewFrequencies : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
 /// FitFrequencyResponse's check of the structure and of the points' count alone.
-/// @throws std::invalid_argument as FitFrequencyResponse does for them.
+/// @throws std::invalid_argument as FitFrequencyResponse does for the structure,
+///         TooFewFrequencies for the count.
 void CheckFrequencyPointCount(std::size_t points, const ModelStructure& m);
 
 /// `g` with the roots of its denominator in the right half-plane reflected into the left

@@ -59,6 +59,10 @@ assert start["method"] in ("time", "frequency") and start["denominator"][0] == 1
 assert len(start["denominator"]) == len(j["denominator"]), start
 ' "$work/out"
 check "identify writes the Bode comparison" grep -q "^frequency_rad_s,measured_magnitude_db" "$work/id_bode.csv"
+one_sine=$(ls "$work"/exp/*.csv | head -1)
+run identify "$one_sine" --order 3 --integrator
+check "one sine cannot fix a third-order model, in either domain: refused" \
+  fails_with "cannot fix 3 coefficients: give at least 2 frequencies; the records are periodic"
 printf 't_s,command_v,position_m\n0,1,0\n0.001,nan,0\n' >"$work/bad.csv"
 run identify "$work/bad.csv" --order 1
 check "a NaN in the data is refused with its line and column" fails_with "bad.csv:3: column command_v"
