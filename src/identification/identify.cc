@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "identification/delay.h"
+#include "identification/model_checks.h"
 #include "identification/srivc.h"
 
 namespace hydroservo {
@@ -259,6 +260,9 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   if (result.time_domain)
     if (auto w = StartDisagreement(detrended, result.output_error_start, result.model))
       result.warnings.push_back(*w);
+  if (!result.frf.empty())  // the lines, sorted by frequency
+    for (std::string& w : PolesBeyondExcitation(result.model, result.frf.back().frequency_rad_s))
+      result.warnings.push_back(std::move(w));
   for (std::size_t i = 0; i < detrended.size(); ++i)
     result.records.push_back(Report(result.model, detrended[i], removed[i], linearity[i]));
   return result;

@@ -63,4 +63,24 @@ std::vector<std::string> CheckModel(const TransferFunction& model, const ModelSt
   return warnings;
 }
 
+std::vector<std::string> PolesBeyondExcitation(const TransferFunction& model,
+                                               double highest_excited_rad_s) {
+  std::vector<std::string> warnings;
+  for (const auto& p : model.Poles()) {
+    const double w = std::abs(p);
+    if (p.imag() < 0.0 || w == 0.0) continue;
+    const double damping = -p.real() / w;
+    const bool fast = w > 10.0 * highest_excited_rad_s;
+    const bool undamped_resonance =
+        p.imag() > 0.0 && damping < 0.05 && w > 3.0 * highest_excited_rad_s;
+    if (fast || undamped_resonance)
+      warnings.push_back(fmt::format(
+          "pole {} ({:.4g} rad/s{}) lies {:.3g} times above the highest excited frequency {:.4g} "
+          "rad/s: the records do not determine it (lower --order, or excite up to it)",
+          Show(p), w, p.imag() > 0.0 ? fmt::format(", damping {:.2g}", damping) : "",
+          w / highest_excited_rad_s, highest_excited_rad_s));
+  }
+  return warnings;
+}
+
 }  // namespace hydroservo

@@ -32,4 +32,10 @@ std::vector<std::string> CheckModel(const TransferFunction& model, const ModelSt
                                     std::optional<double> validation_fit_percent,
                                     const ModelCheckLimits& limits = {});
 
+/// Warnings for poles the excitation cannot determine: faster than 10 times the highest excited
+/// frequency, or a pair damped less than 0.05 beyond 3 times it (a resonance the records never
+/// approach, whose frequency and damping are the fit's guess).
+std::vector<std::string> PolesBeyondExcitation(const TransferFunction& model,
+                                               double highest_excited_rad_s);
+
 }  // namespace hydroservo

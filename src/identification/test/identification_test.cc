@@ -323,6 +323,25 @@ TEST(ModelChecks, UnstablePolesCancellationsAndAValidationDropAreWarned) {
               ::testing::ElementsAre(::testing::HasSubstr("more than 10 points below")));
 }
 
+// The README's identified loop (0, -67.1 +- 69.9j from 1-6 Hz), a fast real pole (seed 27310's
+// order-4 choice had one at -5.2e5 rad/s from 38 rad/s of excitation), and a resonance of
+// damping 0.005 at 391 rad/s from lines up to 120 rad/s (random press seed 25695).
+TEST(ModelChecks, PolesTheExcitationCannotDetermineAreWarned) {
+  const auto pair = [](double w, double zeta) { return Polynomial({1.0, 2.0 * zeta * w, w * w}); };
+  const TransferFunction readme(Polynomial({102.4}), Polynomial({1.0, 134.3, 9394.0, 0.0}));
+  EXPECT_THAT(PolesBeyondExcitation(readme, 2 * M_PI * 6.0), ::testing::IsEmpty());
+  const TransferFunction fast(Polynomial({1.0}), Polynomial::FromRoots({0.0, -522501.0}));
+  EXPECT_THAT(PolesBeyondExcitation(fast, 38.0),
+              ::testing::ElementsAre(::testing::HasSubstr("pole -5.225e+05 (5.225e+05 rad/s)")));
+  const TransferFunction ringing(Polynomial({1.0}), pair(391.0, 0.005));
+  EXPECT_THAT(PolesBeyondExcitation(ringing, 120.0),
+              ::testing::ElementsAre(::testing::HasSubstr("damping 0.005) lies 3.26 times")));
+  // The same pair, well damped, or within three times the band: the lines around it pin it.
+  EXPECT_THAT(PolesBeyondExcitation(TransferFunction(Polynomial({1.0}), pair(391.0, 0.5)), 120.0),
+              ::testing::IsEmpty());
+  EXPECT_THAT(PolesBeyondExcitation(ringing, 140.0), ::testing::IsEmpty());
+}
+
 TEST(ModelChecks, AnOverParameterizedFitOnStableDataStaysStableAndFitsAsTheTruePlant) {
   // Seven poles for a third-order plant: the Levy fit has unstable poles; the output-error fit
   // from their reflection, or from the padded lower structure, must come back stable and fit
