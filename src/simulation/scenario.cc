@@ -58,10 +58,6 @@ void Scenario::ValidateOptions(const Plant& plant) const {
         "simulation output_step_s = {:g} must not exceed duration_s = {:g}: the grid would hold "
         "the start alone",
         output_step_s, duration_s));
-  if (duration_s / output_step_s > 1e8)
-    throw std::invalid_argument(fmt::format(
-        "simulation writes {:g} rows (duration_s / output_step_s); at most 1e8 are allowed",
-        duration_s / output_step_s));
   if (!(max_output_bytes > 0.0))
     throw std::invalid_argument(
         fmt::format("simulation max_output_bytes = {:g} must be > 0", max_output_bytes));
