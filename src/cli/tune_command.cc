@@ -83,8 +83,12 @@ int Run(const TuneCliOptions& o) {
     std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   // A base the file cannot hold is refused before the search, not after it.
   if (!o.out.empty()) ScenarioToToml(base);
-  // And a folder it cannot be written to.
-  if (!o.out.empty()) CheckWritableFolder(std::filesystem::path(o.out).parent_path());
+  // And a folder it cannot be written to; a device or FIFO (/dev/stdout) is written in place.
+  std::error_code ec;
+  const bool in_place = std::filesystem::exists(o.out, ec) &&
+                        !std::filesystem::is_regular_file(o.out, ec) &&
+                        !std::filesystem::is_directory(o.out, ec);
+  if (!o.out.empty() && !in_place) CheckWritableFolder(std::filesystem::path(o.out).parent_path());
   TuningOptions options = o.tuning;
   ProgressLine progress("tune", o.quiet);
   options.progress = [&progress](const TuningProgress& p) {

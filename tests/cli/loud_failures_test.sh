@@ -72,6 +72,8 @@ run reproduce --quiet --out /sys
 check "reproduce into a read-only folder fails first" fails_with "/sys: cannot lock the output folder (Permission denied)"
 run tune --max-evaluations 3 --out /sys/tuned.toml
 check "tune into a read-only folder fails first" fails_with "/sys: cannot write in the output folder"
+check "tune --out /dev/stdout writes the scenario there, probing no folder" \
+  eval '"$bin" tune --max-evaluations 10 --quiet --out /dev/stdout 2>/dev/null | grep -q "^\[controller\]$"'
 
 # Figures: drawn aside, checked, then renamed over the earlier ones. A stand-in gnuplot on PATH
 # plays a full disk (a PNG with its header and no end, exit 0) and a hang on an interrupt.
