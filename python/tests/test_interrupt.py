@@ -7,6 +7,21 @@ import subprocess
 import sys
 import time
 
+def interrupted_after_s(script, *args, timeout_s=60):
+    """Runs the script, sends SIGINT a second after it prints "start"; the seconds it took to
+    stop on it, asserting it stopped by KeyboardInterrupt (exit 3, "interrupted")."""
+    p = subprocess.Popen([sys.executable, "-c", script, *map(str, args)], stdout=subprocess.PIPE,
+                         text=True, env=os.environ)
+    assert p.stdout.readline().strip() == "start"
+    time.sleep(1.0)
+    sent = time.monotonic()
+    p.send_signal(signal.SIGINT)
+    out, _ = p.communicate(timeout=timeout_s)
+    assert p.returncode == 3, out
+    assert "interrupted" in out
+    return time.monotonic() - sent
+
+
 SCRIPT = r"""
 import sys, time
 import hydroservo as hs
@@ -22,16 +37,7 @@ sys.exit(0)
 
 
 def test_ctrl_c_interrupts_a_sweep():
-    p = subprocess.Popen([sys.executable, "-c", SCRIPT], stdout=subprocess.PIPE, text=True,
-                         env=os.environ)
-    assert p.stdout.readline().strip() == "start"
-    time.sleep(1.0)
-    sent = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
-    assert p.returncode == 3, out
-    assert "interrupted" in out
-    assert time.monotonic() - sent < 10.0  # the runs under way finish, no new one starts
+    assert interrupted_after_s(SCRIPT) < 10.0  # the runs under way finish, no new one starts
 
 
 SIMULATE_SCRIPT = r"""
@@ -52,17 +58,7 @@ sys.exit(0)
 
 
 def test_ctrl_c_interrupts_a_long_simulation(examples):
-    p = subprocess.Popen([sys.executable, "-c", SIMULATE_SCRIPT,
-                          str(examples / "paper_open_loop_sine.toml")],
-                         stdout=subprocess.PIPE, text=True, env=os.environ)
-    assert p.stdout.readline().strip() == "start"
-    time.sleep(1.0)
-    sent = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=60)
-    assert p.returncode == 3, out
-    assert "interrupted" in out
-    assert time.monotonic() - sent < 5.0
+    assert interrupted_after_s(SIMULATE_SCRIPT, examples / "paper_open_loop_sine.toml") < 5.0
 
 
 IDENTIFY_SCRIPT = r"""
@@ -87,12 +83,5 @@ sys.exit(0)
 
 
 def test_ctrl_c_interrupts_an_identification():
-    p = subprocess.Popen([sys.executable, "-c", IDENTIFY_SCRIPT], stdout=subprocess.PIPE,
-                         text=True, env=os.environ)
-    assert p.stdout.readline().strip() == "start"
-    time.sleep(1.0)
-    sent = time.monotonic()
-    p.send_signal(signal.SIGINT)
-    out, _ = p.communicate(timeout=120)
-    assert p.returncode == 3, out
-    assert time.monotonic() - sent < 5.0  # within one of the fit's evaluations, not at its end
+    # Within one of the fit's starts or evaluations, not at its end.
+    assert interrupted_after_s(IDENTIFY_SCRIPT, timeout_s=120) < 5.0
