@@ -57,10 +57,15 @@ check "40000 jobs are refused" fails_with "jobs must be in \[1, 4096\] (threads)
 # A system that refuses threads (1.5 GB of address space holds about a hundred) leaves the
 # sweep to the threads it started: every row is there.
 printf '[simulation]\nduration_s = 0.02\noutput_step_s = 0.001\n' >"$work/short.toml"
-(ulimit -v 1500000 && "$bin" sweep "$work/short.toml" --monte-carlo 600 --spread plant.mass_kg=0.1 \
-  --jobs 4096 --plot none --out "$work/threads" >"$work/out" 2>"$work/err")
-code=$?
-check "a sweep short of threads still runs every run" [ "$(wc -l <"$work/threads/sweep.csv")" -eq 601 ]
+# AddressSanitizer reserves terabytes of address space for its shadow: no ulimit -v under it.
+if ldd "$bin" | grep -q libasan; then
+  echo "skipped under AddressSanitizer: a sweep short of threads (ulimit -v)"
+else
+  (ulimit -v 1500000 && "$bin" sweep "$work/short.toml" --monte-carlo 600 --spread plant.mass_kg=0.1 \
+    --jobs 4096 --plot none --out "$work/threads" >"$work/out" 2>"$work/err")
+  code=$?
+  check "a sweep short of threads still runs every run" [ "$(wc -l <"$work/threads/sweep.csv")" -eq 601 ]
+fi
 # A TOML key whose parts toml++ would nest (and free) recursively, beyond the stack.
 python3 -c 'print("[plant]\n" + ".".join(["a"] * 100000) + " = 1")' >"$work/deep.toml"
 run simulate "$work/deep.toml" --out "$work/deep"
