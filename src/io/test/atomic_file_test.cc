@@ -14,42 +14,28 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "io/test/scratch_folder.h"
+
 namespace hydroservo {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class AtomicFileTest : public ::testing::Test {
+class AtomicFileTest : public ScratchFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("hydroservo-atomic-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   // Files in the folder other than `keep`: a leftover temporary would be one.
   int Others(const std::set<std::string>& keep) const {
     int n = 0;
     for (const auto& e : fs::directory_iterator(dir_)) n += keep.count(e.path().filename()) == 0;
     return n;
   }
-  fs::path dir_;
 };
 
 TEST_F(AtomicFileTest, ReplacesAFileWholeAndLeavesNoTemporary) {
   const fs::path p = dir_ / "a.csv";
   WriteFileAtomically(p, "old\n");
   WriteFileAtomically(p, "new\n");
-  EXPECT_EQ(Read(p), "new\n");
+  EXPECT_EQ(ReadBytes(p), "new\n");
   EXPECT_EQ(Others({"a.csv"}), 0);
 }
 
@@ -61,7 +47,7 @@ TEST_F(AtomicFileTest, KeepsTheModeOfAPrivateFile) {
   struct stat st {};
   ASSERT_EQ(::stat(p.c_str(), &st), 0);
   EXPECT_EQ(st.st_mode & 07777, 0600u);
-  EXPECT_EQ(Read(p), "new\n");
+  EXPECT_EQ(ReadBytes(p), "new\n");
 }
 
 TEST_F(AtomicFileTest, WritesThroughAChainOfLinksAndKeepsThem) {
@@ -72,14 +58,14 @@ TEST_F(AtomicFileTest, WritesThroughAChainOfLinksAndKeepsThem) {
   WriteFileAtomically(dir_ / "out.csv", "new\n");
   EXPECT_TRUE(fs::is_symlink(dir_ / "out.csv"));
   EXPECT_TRUE(fs::is_symlink(dir_ / "hop.csv"));
-  EXPECT_EQ(Read(dir_ / "data" / "real.csv"), "new\n");
+  EXPECT_EQ(ReadBytes(dir_ / "data" / "real.csv"), "new\n");
 }
 
 TEST_F(AtomicFileTest, ADanglingLinkCreatesItsTarget) {
   fs::create_symlink("target.csv", dir_ / "link.csv");
   WriteFileAtomically(dir_ / "link.csv", "x\n");
   EXPECT_TRUE(fs::is_symlink(dir_ / "link.csv"));
-  EXPECT_EQ(Read(dir_ / "target.csv"), "x\n");
+  EXPECT_EQ(ReadBytes(dir_ / "target.csv"), "x\n");
 }
 
 TEST_F(AtomicFileTest, WritesIntoAFifoAndKeepsIt) {
@@ -115,7 +101,7 @@ TEST_F(AtomicFileTest, TwoWritersOfOnePathUseTwoTemporaries) {
   b.Write("b\n");
   a.Commit();
   b.Commit();
-  EXPECT_EQ(Read(p), "b\n");  // one writer's whole file, never a splice
+  EXPECT_EQ(ReadBytes(p), "b\n");  // one writer's whole file, never a splice
   EXPECT_EQ(Others({"sweep.csv"}), 0);
 }
 
@@ -126,9 +112,9 @@ TEST_F(AtomicFileTest, AnUncommittedFileLeavesTheOldOneAndNoTemporary) {
     AtomicFile f(p);
     f.Write("half a ro");
     f.Flush();
-    EXPECT_EQ(Read(f.temporary()), "half a ro");
+    EXPECT_EQ(ReadBytes(f.temporary()), "half a ro");
   }
-  EXPECT_EQ(Read(p), "good\n");
+  EXPECT_EQ(ReadBytes(p), "good\n");
   EXPECT_EQ(Others({"signals.csv"}), 0);
 }
 

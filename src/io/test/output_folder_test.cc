@@ -11,22 +11,16 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "io/test/scratch_folder.h"
+
 namespace hydroservo {
 namespace {
 
 namespace fs = std::filesystem;
 
-class OutputFolderTest : public ::testing::Test {
+class OutputFolderTest : public ScratchFolderTest {
  protected:
-  void SetUp() override {
-    root_ = fs::temp_directory_path() /
-            fmt::format("hydroservo-folder-{}-{}", ::getpid(),
-                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root_);
-    fs::create_directories(root_);
-  }
-  void TearDown() override { fs::remove_all(root_); }
-  fs::path root_;
+  const fs::path& root_ = dir_;
 };
 
 TEST_F(OutputFolderTest, ASecondHolderIsRefusedNamingTheFirst) {

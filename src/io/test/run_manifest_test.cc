@@ -13,6 +13,8 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "io/test/scratch_folder.h"
+
 namespace hydroservo {
 namespace {
 
@@ -20,31 +22,15 @@ namespace fs = std::filesystem;
 using ::testing::HasSubstr;
 using ::testing::ThrowsMessage;
 
-std::string Read(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-class RunManifestTest : public ::testing::Test {
+class RunManifestTest : public ScratchFolderTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           fmt::format("hydroservo-manifest-{}-{}", ::getpid(),
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
   void CommitPair(const std::string& a, const std::string& b) {
     RunFiles files(dir_);
     files.Add("signals.csv").Write(a);
     files.Add("metrics.json").Write(b);
     files.Commit({{"command", "test"}});
   }
-  nlohmann::json Manifest() const { return nlohmann::json::parse(Read(dir_ / kRunManifest)); }
-  fs::path dir_;
+  nlohmann::json Manifest() const { return nlohmann::json::parse(ReadBytes(dir_ / kRunManifest)); }
 };
 
 TEST_F(RunManifestTest, NamesEachFileWithItsSizeAndSha256) {
@@ -58,7 +44,7 @@ TEST_F(RunManifestTest, NamesEachFileWithItsSizeAndSha256) {
   // FIPS 180-4's example: SHA-256("abc").
   EXPECT_EQ(m.at("files")[0].at("sha256"),
             "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
-  EXPECT_EQ(Read(dir_ / "metrics.json"), "{}\n");
+  EXPECT_EQ(ReadBytes(dir_ / "metrics.json"), "{}\n");
   EXPECT_NO_THROW(CheckRunFile(dir_ / "signals.csv"));
   EXPECT_NO_THROW(CheckRunFile(dir_ / "metrics.json"));
 }
@@ -86,13 +72,13 @@ TEST_F(RunManifestTest, AFileWithoutAManifestOrNotInItIsReadAsItIs) {
 
 TEST_F(RunManifestTest, AFullDiskReplacesNothing) {
   CommitPair("old signals\n", "old metrics\n");
-  const std::string manifest = Read(dir_ / kRunManifest);
+  const std::string manifest = ReadBytes(dir_ / kRunManifest);
   fs::remove(dir_ / "metrics.json");
   fs::create_symlink("/dev/full", dir_ / "metrics.json");  // written in place: no space left
   EXPECT_THAT([&] { CommitPair("new signals\n", "new metrics\n"); },
               ThrowsMessage<std::runtime_error>(HasSubstr("No space left on device")));
-  EXPECT_EQ(Read(dir_ / "signals.csv"), "old signals\n");
-  EXPECT_EQ(Read(dir_ / kRunManifest), manifest);
+  EXPECT_EQ(ReadBytes(dir_ / "signals.csv"), "old signals\n");
+  EXPECT_EQ(ReadBytes(dir_ / kRunManifest), manifest);
   EXPECT_NO_THROW(CheckRunFile(dir_ / "signals.csv"));
   int others = 0;
   for (const auto& e : fs::directory_iterator(dir_)) others += e.path().extension() == ".partial";
