@@ -27,6 +27,11 @@ std::optional<std::string> ClosestName(std::string_view given,
   // A name far longer than any key is no slip, and its table would be large.
   constexpr std::size_t kLongestCompared = 200;
   if (given.size() > kLongestCompared) return std::nullopt;
+  // A name without its unit suffix ("final" for "final_m"): the unit is the slip, not a letter.
+  for (const std::string& name : allowed)
+    if (name.size() > given.size() + 1 && name.starts_with(given) && name[given.size()] == '_' &&
+        name.find('_', given.size() + 1) == std::string::npos)
+      return name;
   std::optional<std::string> best;
   std::size_t best_distance = 3;  // at most 2 edits
   for (const std::string& name : allowed) {

@@ -16,9 +16,15 @@ TEST(ClosestName, OneSlipFindsTheKey) {
   EXPECT_EQ(ClosestName("kd_v_s_per_mm", kKeys), "kd_v_s_per_m");
 }
 
+TEST(ClosestName, ANameWithoutItsUnitFindsTheKey) {
+  EXPECT_EQ(ClosestName("final", {"final_m", "initial_m", "kind", "time_s"}), "final_m");
+  EXPECT_EQ(ClosestName("mass", kKeys), "mass_kg");
+  // Only a unit's part: "supply" is not "supply_pressure_pa" less a unit.
+  EXPECT_EQ(ClosestName("supply", kKeys), std::nullopt);
+}
+
 TEST(ClosestName, ANameFarFromEveryKeyHasNone) {
   EXPECT_EQ(ClosestName("bogus_key_m", kKeys), std::nullopt);
-  EXPECT_EQ(ClosestName("mass", kKeys), std::nullopt);  // 3 edits
   EXPECT_EQ(ClosestName("kg", kKeys), std::nullopt);
   // Two edits in a short name are a third of it: another word, not a slip.
   EXPECT_EQ(ClosestName("ab", {"cd"}), std::nullopt);
