@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -6,6 +7,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "cli/coefficients.h"
 #include "cli/commands.h"
@@ -17,6 +19,7 @@
 #include "io/signals_csv.h"
 #include "model/plant_kinds.h"
 #include "model/signal_names.h"
+#include "simulation/end_stop_contacts.h"
 #include "simulation/experiment.h"
 #include "simulation/result_warnings.h"
 
@@ -65,7 +68,10 @@ int Run(ExperimentCliOptions o) {
   // the plant: identify would fit it as one (a new user's single-rod chirp hit the stop, and the
   // fit came out with a negative gain at 92 %).
   const double half_stroke_m = RangesOf(base.plant).half_stroke_m;
+  std::vector<std::string> at_end_stop;
   for (std::size_t i = 0; i < runs.size(); ++i) {
+    if (!EndStopContacts(results[i].signals, half_stroke_m).empty())
+      at_end_stop.push_back(runs[i].name);
     for (const std::string& w : ResultWarnings(runs[i].scenario, results[i]))
       std::fprintf(stderr, "hydroservo: warning: experiment %s: %s\n", runs[i].name.c_str(),
                    w.c_str());
@@ -100,6 +106,12 @@ int Run(ExperimentCliOptions o) {
       fmt::print("  wrote {} ({} rows)\n", file, results[i].signals.size());
       continue;
     }
+    // A gain read from a record clipped by an end stop is the stop's, not the plant's: refused.
+    if (std::find(at_end_stop.begin(), at_end_stop.end(), runs[i].name) != at_end_stop.end()) {
+      fmt::print("  {:>8.4g} {:>14} {:>12} {:>14}  {}\n", runs[i].frequency_hz, "end stop", "-",
+                 "-", file);
+      continue;
+    }
     const IoRecord r = RecordFromSignals(file, results[i].signals);
     const FrfPoint p = EstimateAt(r, runs[i].frequency_hz, o.experiment.settle_s);
     const Linearity lin = AnalyzeLinearity(r, {runs[i].frequency_hz}, o.experiment.settle_s);
@@ -107,7 +119,12 @@ int Run(ExperimentCliOptions o) {
                20 * std::log10(std::abs(p.response)), std::arg(p.response) * 180 / M_PI,
                lin.defined ? lin.distortion_percent : std::nan(""), file);
   }
-  return 0;
+  if (at_end_stop.empty()) return 0;
+  fmt::print(stderr,
+             "hydroservo: experiment: no response given for {} run(s) that hit an end stop ({}): "
+             "lower --amplitude, raise the frequency or use --hold-kp; the records are written\n",
+             at_end_stop.size(), fmt::join(at_end_stop, ", "));
+  return 2;
 }
 
 }  // namespace

@@ -162,6 +162,11 @@ check "a write that fails still shows the model" eval '[ "$code" -ne 0 ] && grep
 run experiment --amplitude 12 --out "$work/amp"
 check "an amplitude above the valve's 10 V is refused" fails_with "allowed: (0, 10\] V"
 check "and nothing is written" not [ -e "$work/amp" ]
+run experiment --freqs-hz 0.1,3 --amplitude 10 --periods 1 --settle-s 0.5 --out "$work/stop"
+check "a sine run that hits an end stop gets no gain, and the command exits 2" \
+  eval '[ "$code" -eq 2 ] && grep -q "0.1 *end stop" "$work/out" && grep -q "no response given for 1 run(s) that hit an end stop (sine_0.1hz)" "$work/err"'
+check "the run that stayed in the stroke keeps its gain" grep -q "^ *3 *-6[0-9.]* " "$work/out"
+check "both records are written" eval '[ -s "$work/stop/sine_0.1hz.csv" ] && [ -s "$work/stop/sine_3hz.csv" ]'
 run experiment --freqs-hz 1,600 --out "$work/nyq"
 check "a frequency above the output's Nyquist is refused" fails_with "600 Hz is not below the Nyquist frequency 500 Hz"
 run identify "$work/ms/multisine.csv" --order 3 --integrator --skip-s -1
