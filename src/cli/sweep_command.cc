@@ -422,7 +422,16 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
                   "KEY=LO:HI:N (N values from LO to HI, both included) or KEY=V1,V2,..., in the "
                   "key's unit (plant.mass_kg: kg); repeat for a grid of several keys");
   cmd->add_option("--monte-carlo", o->sweep.monte_carlo, "number of random draws");
-  cmd->add_option("--seed", o->sweep.seed, "seed of the draws")->capture_default_str();
+  // CLI11 wraps "-1" into 2^64 - 1 for an unsigned option: refuse a sign instead.
+  cmd->add_option("--seed", o->sweep.seed, "seed of the draws (0 to 2^64 - 1)")
+      ->check(CLI::Validator(
+          [](const std::string& text) {
+            return text.find('-') == std::string::npos
+                       ? std::string()
+                       : "must be a whole number from 0 to 2^64 - 1, not " + text;
+          },
+          "", "no sign"))
+      ->capture_default_str();
   cmd->add_option("--spread", o->spread,
                   "KEY=REL: relative standard deviation of KEY about its value (0.1 = 10 %)");
   cmd->add_option("--jobs", o->sweep.jobs, "threads (default: all cores)");

@@ -52,6 +52,9 @@ vary=()
 for i in $(seq 16); do vary+=(--vary "plant.mass_kg$i=$(seq -s, 16)"); done
 run sweep "${vary[@]}" --out "$work/huge"
 check "a grid of 2^64 runs is refused" fails_with "the grid holds 16 x 16 x 16 .* = 1.84e+19 runs"
+run sweep --monte-carlo 2 --spread plant.mass_kg=0.1 --seed -1 --plot none --out "$work/seed"
+check "a negative seed is refused, not wrapped to 2^64 - 1" \
+  eval 'fails_with "seed: must be a whole number from 0 to 2^64 - 1, not -1" && not [ -e "$work/seed" ]'
 run sweep --vary plant.mass_kg=10,20 --jobs 40000 --plot none --out "$work/jobs"
 check "40000 jobs are refused" fails_with "jobs must be in \[1, 4096\] (threads), not 40000"
 # A system that refuses threads (1.5 GB of address space holds about a hundred) leaves the
