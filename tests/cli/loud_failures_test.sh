@@ -134,6 +134,6 @@ check "an interrupted plot leaves the earlier figures" no_leftovers
 # SIGHUP: a background job of a script ignores SIGINT, and so does the tool then.
 fake_plot hang HUP 0.3
 check "SIGHUP stops plot as SIGHUP" [ "$code" -eq 129 ]
-check "a gnuplot that ignores the interrupt is killed and reaped" not kill -0 "$(cat "$work/pid")"
+check "a gnuplot that ignores the interrupt is killed and reaped" eval 'not kill -0 "$(cat "$work/pid")" 2>/dev/null'
 check "a killed gnuplot leaves the earlier figures" no_leftovers
 finish loud_failures
