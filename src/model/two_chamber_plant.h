@@ -33,10 +33,10 @@ namespace hydroservo {
 /// The cavitation floor P_c (cavitation_pressure_pa): c = 1 while a chamber fills (q >= 0); while
 /// it drains, c fades the bulk modulus as the oil turns to vapour, c = s^2 (3 - 2 s) with s = (P -
 /// P_c) / kCavitationBandPa clamped to [0, 1]. So the drain slows smoothly to a stop at P_c and the
-/// model never crosses the floor (an integrator's step may, by its error: up to 1.3e-5 P_s at the
-/// default tolerances on random presses), with no event, no chattering (c's slope is 0 at both
-/// ends of the band)
-/// and a stiffness no larger than 1.5 beta_e |q| / (V kCavitationBandPa); filling is never slowed,
+/// model never crosses the floor, with no event, no chattering (c's slope is 0 at both ends of the
+/// band). An integrator's step may cross it, by its error; below the floor c is odd, c(-s) =
+/// -c(s) (-1 from s = -1 down), so a crossing is pulled back to P_c and its error is seen. The
+/// stiffness is no larger than 1.5 beta_e |q| / (V kCavitationBandPa); filling is never slowed,
 /// so a chamber leaves the floor the moment its net inflow turns positive.
 class TwoChamberPlant : public Plant {
  public:
@@ -130,11 +130,18 @@ class TwoChamberPlant : public Plant {
   template <class T>
   void FadeForCavitation(const T& pressure_pa, const T& net_inflow_m3_s, T& rate_pa_s) const {
     if (net_inflow_m3_s >= 0.0 || pressure_pa >= fade_top_pa_) return;
-    if (pressure_pa <= p_.cavitation_pressure_pa) {
-      rate_pa_s = T(0.0);
+    const T s = (pressure_pa - p_.cavitation_pressure_pa) * (1.0 / kCavitationBandPa);
+    if (s <= -1.0) {
+      rate_pa_s = -rate_pa_s;
       return;
     }
-    const T s = (pressure_pa - p_.cavitation_pressure_pa) * (1.0 / kCavitationBandPa);
+    // Below the floor c is odd, c(-s) = -c(s): a step that overshot is pulled back, so an
+    // explicit step's error estimate sees the overshoot (with c = 0 there it was absorbed, and
+    // dopri5 left a chamber 10 kPa under the floor at an estimate of 30 Pa).
+    if (s < 0.0) {
+      rate_pa_s *= -s * s * (3.0 + 2.0 * s);
+      return;
+    }
     rate_pa_s *= s * s * (3.0 - 2.0 * s);
   }
 

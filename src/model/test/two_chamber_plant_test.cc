@@ -552,6 +552,33 @@ TEST(TwoChamberPlant, CavitationFloorHoldsInAFastRetraction) {
   RecordProperty("lowest_rod_pressure_pa", std::to_string(lowest_rod_pa));
 }
 
+// An integrator's step that crossed the floor is pulled back: below P_c the fade is odd, so a
+// draining chamber's pressure rate there is the mirror of the rate as far above the floor. With
+// the rate zeroed below the floor, dopri5 left random press 25431's cap chamber 10 kPa under it
+// (an error its estimate saw as 30 Pa). The rate is continuous through the floor.
+TEST(TwoChamberPlant, ACrossingOfTheCavitationFloorIsPulledBack) {
+  const TwoChamberParameters p;
+  const TwoChamberPlant plant(p);
+  const auto rod_rate_pa_s = [&](double s) {  // s: (P2 - P_c) / kCavitationBandPa
+    StateVector x{}, dxdt{};
+    x[TC::kPosition] = 0.05;
+    x[TC::kVelocity] = -0.5;  // retracting: the rod chamber grows and drains
+    x[TC::kCapPressure] = 0.5 * p.supply_pressure_pa;
+    x[TC::kRodPressure] = p.cavitation_pressure_pa + s * TwoChamberPlant::kCavitationBandPa;
+    plant.Derivatives(0.0, x, 0.0, kSpoolFree, dxdt);
+    return dxdt[TC::kRodPressure];
+  };
+  const double unfaded_pa_s = rod_rate_pa_s(1.0);
+  ASSERT_LT(unfaded_pa_s, 0.0);
+  for (double s : {0.25, 0.5, 0.75, 1.0, 2.0}) {
+    EXPECT_LT(rod_rate_pa_s(s), 0.0) << s;
+    // c(-s) = -c(s) times the same net drain (the flow barely depends on 50 kPa at P_s/2).
+    EXPECT_NEAR(rod_rate_pa_s(-s), -rod_rate_pa_s(std::min(s, 1.0)), 1e-3 * -unfaded_pa_s) << s;
+  }
+  EXPECT_NEAR(rod_rate_pa_s(1e-4), 0.0, 1e-6 * -unfaded_pa_s);
+  EXPECT_NEAR(rod_rate_pa_s(-1e-4), 0.0, 1e-6 * -unfaded_pa_s);
+}
+
 TEST(TwoChamberPlant, DeclaresItsStatesOutputsAndKind) {
   const TwoChamberParameters p;
   const TwoChamberPlant plant(p);

@@ -3,6 +3,7 @@
 // how many presses to draw and the replay a failure prints.
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 
@@ -22,6 +23,17 @@ inline int PressCount() {
   const char* n = std::getenv("HYDROSERVO_RANDOM_PRESSES");
   return n ? std::max(1, std::atoi(n)) : kPressesInCi;
 }
+
+/// The k-th press's seed: from 25000, or from HYDROSERVO_RANDOM_PRESS_SEED to replay one
+/// (HYDROSERVO_RANDOM_PRESS_SEED=27310 HYDROSERVO_RANDOM_PRESSES=1 runs that seed alone).
+inline std::uint64_t SeedOf(int k) {
+  const char* first = std::getenv("HYDROSERVO_RANDOM_PRESS_SEED");
+  return (first ? std::strtoull(first, nullptr, 10) : 25000) + static_cast<std::uint64_t>(k);
+}
+
+/// Whether the draw is large enough for the suite's counts (some firmware runs, some models
+/// identified) to mean anything: not when one seed is replayed.
+inline bool CountsHold(int presses) { return presses >= 20; }
 
 /// The seed, the press and the scenario as TOML, for `hydroservo simulate replay.toml`.
 inline std::string Replay(const PressDraw& d) {

@@ -202,8 +202,7 @@ TEST(RandomPressIdentify, AClosedLoopRecordIdentifiesTheLinearLoop) {
   const int every = n >= 400 ? kIdentifyEvery : 1;
   Found found;
   for (int k = 0; k < n && !HasFailure(); k += every) {
-    const random_press::PressDraw d =
-        random_press::RandomLoop(25000 + static_cast<std::uint64_t>(k));
+    const random_press::PressDraw d = random_press::RandomLoop(random_press::SeedOf(k));
     const std::string kind = KindOf(d.scenario);
     if (kind != "pd_microcontroller" && kind != "pid_microcontroller") continue;
     IdentifyLoop(d, found);
@@ -218,7 +217,9 @@ TEST(RandomPressIdentify, AClosedLoopRecordIdentifiesTheLinearLoop) {
       found.first_refusal.empty() ? "" : "; first refusal: ", found.first_refusal.c_str());
   RecordProperty("identified", found.identified);
   RecordProperty("refused", found.refused);
-  EXPECT_GT(found.identified, 0);
+  if (random_press::CountsHold(n)) {
+    EXPECT_GT(found.identified, 0);
+  }
 }
 
 }  // namespace

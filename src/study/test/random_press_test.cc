@@ -3,6 +3,7 @@
 //   hydroservo simulate replay.toml
 // CI runs kPressesInCi of them; the nightly size is one command:
 //   HYDROSERVO_RANDOM_PRESSES=5000 build/release/hydroservo_tests --gtest_filter='RandomPress*'
+// and one seed alone: HYDROSERVO_RANDOM_PRESS_SEED=27310 HYDROSERVO_RANDOM_PRESSES=1 ...
 
 #include <algorithm>
 #include <cmath>
@@ -280,7 +281,7 @@ TEST(RandomPress, EveryPressRunsPhysicallyAndItsMetricsAndSolversAgree) {
   // Each seed's press twice: with the loop RandomPress drew (its replays unchanged), and with one
   // of every kind drawn again (random_loop.h).
   for (int k = 0; k < n; ++k) {
-    const std::uint64_t seed = 25000 + static_cast<std::uint64_t>(k);
+    const std::uint64_t seed = random_press::SeedOf(k);
     if (!CheckPress(random_press::RandomPress(seed), tally, worst)) break;
     if (!CheckPress(random_press::RandomLoop(seed), tally, worst)) break;
   }
@@ -304,7 +305,9 @@ TEST(RandomPress, EveryPressRunsPhysicallyAndItsMetricsAndSolversAgree) {
   RecordProperty("stopped", tally.stopped);
   RecordProperty("compared", tally.compared);
   RecordProperty("firmware", tally.firmware);
-  EXPECT_GT(tally.firmware, 0);
+  if (random_press::CountsHold(n)) {
+    EXPECT_GT(tally.firmware, 0);
+  }
 }
 
 }  // namespace

@@ -75,8 +75,7 @@ TEST(RandomPressTune, TunesClaimsHoldOnItsTunedLoop) {
   double least_slack = std::numeric_limits<double>::infinity();
   std::string first_refusal;
   for (int k = 0; k < n && !HasFailure(); k += kTuneEvery) {
-    const random_press::PressDraw d =
-        random_press::RandomLoop(25000 + static_cast<std::uint64_t>(k));
+    const random_press::PressDraw d = random_press::RandomLoop(random_press::SeedOf(k));
     if (!IsPdOrPid(KindOf(d.scenario))) continue;
     const std::string replay = Replay(d);
     TuningResult r;
