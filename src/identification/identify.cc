@@ -263,6 +263,9 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   if (!result.frf.empty())  // the lines, sorted by frequency
     for (std::string& w : PolesBeyondExcitation(result.model, result.frf.back().frequency_rad_s))
       result.warnings.push_back(std::move(w));
+  std::vector<std::string> names;
+  for (const IoRecord& r : detrended) names.push_back(r.name);
+  for (std::string& w : NonlinearRecords(linearity, names)) result.warnings.push_back(std::move(w));
   for (std::size_t i = 0; i < detrended.size(); ++i)
     result.records.push_back(Report(result.model, detrended[i], removed[i], linearity[i]));
   return result;

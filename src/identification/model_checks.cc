@@ -83,4 +83,17 @@ std::vector<std::string> PolesBeyondExcitation(const TransferFunction& model,
   return warnings;
 }
 
+std::vector<std::string> NonlinearRecords(const std::vector<Linearity>& linearity,
+                                          const std::vector<std::string>& names) {
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < linearity.size(); ++i)
+    if (linearity[i].defined && linearity[i].distortion_percent > kMostDistortionPercent)
+      out.push_back(fmt::format(
+          "{} is visibly nonlinear: {:.3g} % of its output is at lines the input does not excite "
+          "(above {:g} %: a saturating valve, a rate limit, friction, or noise as large); a linear model describes "
+          "it only in part, however well it fits; a smaller amplitude keeps the loop linear",
+          names[i], linearity[i].distortion_percent, kMostDistortionPercent));
+  return out;
+}
+
 }  // namespace hydroservo

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "identification/frf_estimate.h"
 #include "identification/tf_fit.h"
 #include "linear/transfer_function.h"
 
@@ -37,5 +38,15 @@ std::vector<std::string> CheckModel(const TransferFunction& model, const ModelSt
 /// approach, whose frequency and damping are the fit's guess).
 std::vector<std::string> PolesBeyondExcitation(const TransferFunction& model,
                                                double highest_excited_rad_s);
+
+/// Above this distortion (the non-excited lines' share, in %) a record is not a linear system's
+/// response: a saturating valve or a rate-limited loop distorts by tens of percent, a linear
+/// loop under a logger's noise by a few.
+inline constexpr double kMostDistortionPercent = 5.0;
+
+/// A warning for each record whose distortion exceeds kMostDistortionPercent: a linear model
+/// fits such a record only in part, however its fit reads. `names` are the records' names.
+std::vector<std::string> NonlinearRecords(const std::vector<Linearity>& linearity,
+                                          const std::vector<std::string>& names);
 
 }  // namespace hydroservo
