@@ -215,6 +215,7 @@ add_library(hydroservo_core STATIC
   src/report/decimate.cc
   src/io/scenario_override.cc
   src/io/sweep_manifest.cc
+  src/study/spread.cc
   src/study/sweep.cc
   src/study/sweep_row_check.cc
   src/study/sweep_resume.cc

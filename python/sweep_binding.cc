@@ -30,20 +30,30 @@ py::array_t<std::int64_t> IntArray(const std::vector<std::int64_t>& v) {
 // `stop_requested()` is true once the interpreter exits (hydroservo/__init__.py): the sweep then
 // stops as on Ctrl-C, with SystemExit.
 py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carlo,
-                       const py::dict& spread, std::uint64_t seed, int jobs, bool redesign,
-                       const py::function& stop_requested) {
+                       const py::dict& spread, bool corners, std::uint64_t seed, int jobs,
+                       bool redesign, const py::function& stop_requested) {
   SweepOptions o;
+  o.corners = corners;
   for (const auto& [k, v] : vary)
     o.grid.push_back({py::str(k).cast<std::string>(),
                       FiniteVector(v, "vary[" + py::str(k).cast<std::string>() + "]")});
   for (const auto& [k, v] : spread) {
     const std::string key = py::str(k).cast<std::string>();
-    if (py::isinstance<py::bool_>(v) || !py::hasattr(v, "__float__"))
+    // REL, or (REL, SHAPE) as the command line's REL:SHAPE.
+    py::object rel = py::reinterpret_borrow<py::object>(v);
+    SpreadShape shape = SpreadShape::kNormal;
+    if (py::isinstance<py::tuple>(v) && py::len(v) == 2 &&
+        py::isinstance<py::str>(rel[py::int_(1)])) {
+      shape =
+          ParseSpreadShape("spread[" + CutEcho(key) + "]", rel[py::int_(1)].cast<std::string>());
+      rel = rel[py::int_(0)];
+    }
+    if (py::isinstance<py::bool_>(rel) || !py::hasattr(rel, "__float__"))
       throw py::type_error(
-          fmt::format("spread[{}] = {}: a relative standard deviation is a "
-                      "number",
+          fmt::format("spread[{}] = {}: a relative standard deviation is a number, or (number, "
+                      "shape) with shape normal, truncated_normal, uniform or lognormal",
                       CutEcho(key), CutEcho(py::repr(v).cast<std::string>())));
-    o.spreads.push_back({key, py::float_(py::reinterpret_borrow<py::object>(v)).cast<double>()});
+    o.spreads.push_back({key, py::float_(rel).cast<double>(), shape});
   }
   o.monte_carlo = monte_carlo;
   o.seed = seed;
@@ -220,8 +230,8 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
 
 void BindSweep(py::module_& m) {
   m.def("_sweep", &SweepScenario, py::arg("scenario"), py::arg("vary"), py::arg("monte_carlo"),
-        py::arg("spread"), py::arg("seed"), py::arg("jobs"), py::arg("redesign"),
-        py::arg("stop_requested"));
+        py::arg("spread"), py::arg("corners"), py::arg("seed"), py::arg("jobs"),
+        py::arg("redesign"), py::arg("stop_requested"));
   m.def("_compare", &Compare, py::arg("scenario"), py::arg("controllers"));
   m.def("_tune", &TuneScenario, py::arg("scenario"), py::arg("controller"),
         py::arg("min_gain_margin_db"), py::arg("min_phase_margin_deg"), py::arg("max_evaluations"),

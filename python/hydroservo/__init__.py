@@ -425,14 +425,19 @@ def sweep(
     scenario: Union[Scenario, Path],
     vary: Optional[Mapping[str, Sequence[float]]] = None,
     monte_carlo: int = 0,
-    spread: Optional[Mapping[str, float]] = None,
+    spread: Optional[Mapping[str, Union[float, Tuple[float, str]]]] = None,
     seed: int = 1,
     jobs: int = 1,
     redesign: bool = False,
+    corners: bool = False,
 ) -> Dict[str, np.ndarray]:
     """A parameter study, as `hydroservo sweep`: every combination of vary's values (dotted keys,
     "plant.mass_kg": [10, 20, 40], the first key varying slowest), or monte_carlo draws of
-    nominal (1 + relative N(0, 1)) for each spread key (relative standard deviation) from seed;
+    nominal (1 + relative N(0, 1)) for each spread key (relative standard deviation) from seed
+    (a value (relative, shape) draws by shape: "normal", "truncated_normal" within 3 sigma,
+    "uniform" with relative the half width, "lognormal" with the same mean and deviation but
+    never a change of sign), or with corners=True the 2^k runs of each spread key at nominal
+    (1 +- relative);
     on jobs threads, the GIL released, Ctrl-C stops it cleanly (KeyboardInterrupt). The
     controller's designed values are designed once, on the nominal scenario (redesign=True:
     for each run's own plant).
@@ -451,7 +456,8 @@ def sweep(
     succeeded)."""
     with _studies:
         return _core._sweep(_as_scenario(scenario, "sweep"), dict(vary or {}), monte_carlo,
-                            dict(spread or {}), seed, jobs, redesign, _studies.stop_requested)
+                            dict(spread or {}), corners, seed, jobs, redesign,
+                            _studies.stop_requested)
 
 
 def controller_kinds() -> List[dict]:

@@ -37,6 +37,23 @@ def test_monte_carlo_is_deterministic_in_the_seed_not_the_jobs():
     np.testing.assert_array_equal(a["final_position_m"], b["final_position_m"])
 
 
+def test_spread_shapes_and_corners_draw_as_the_cli_does(cli, tmp_path):
+    spreads = {"plant.bulk_modulus_pa": (0.3, "lognormal"), "plant.mass_kg": (0.1, "uniform")}
+    flags = ["--spread", "plant.bulk_modulus_pa=0.3:lognormal", "--spread",
+             "plant.mass_kg=0.1:uniform"]
+    for extra, kwargs in ((["--monte-carlo", "20", "--seed", "5"], {"monte_carlo": 20, "seed": 5}),
+                          (["--corners"], {"corners": True})):
+        out = tmp_path / ("corners" if "corners" in kwargs else "draws")
+        run_cli(cli, "sweep", *flags, *extra, "--plot", "none", "--out", out)
+        with open(out / "sweep.csv", newline="") as f:
+            rows = list(csv.DictReader(f))
+        got = hs.sweep(hs.Scenario(), spread=spreads, **kwargs)
+        for key in spreads:
+            np.testing.assert_array_equal(got[key], [float(r[key]) for r in rows], err_msg=key)
+    assert len(got["run"]) == 4
+    assert sorted(set(got["plant.mass_kg"])) == pytest.approx([9.19 * 0.9, 9.19 * 1.1])
+
+
 def test_sweep_refuses_bad_keys_before_running():
     with pytest.raises(ValueError, match="mass_kg"):
         hs.sweep(hs.Scenario(), vary={"plant.mass_kg": [-1.0]})

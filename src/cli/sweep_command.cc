@@ -267,9 +267,15 @@ int Run(SweepCliOptions o) {
   }
   for (const std::string& s : o.spread) {
     const auto [key, value] = KeyValue("--spread", s);
-    const std::vector<double> rel = ParseNumbers("--spread " + key, value);
-    if (rel.size() != 1) throw std::invalid_argument(fmt::format("--spread {}: one number", s));
-    o.sweep.spreads.push_back({key, rel[0]});
+    // REL, or REL:SHAPE (0.3:lognormal).
+    const std::size_t colon = value.find(':');
+    const std::vector<double> rel = ParseNumbers("--spread " + key, value.substr(0, colon));
+    if (rel.size() != 1)
+      throw std::invalid_argument(fmt::format("--spread {}: one number, REL or REL:SHAPE", s));
+    o.sweep.spreads.push_back({key, rel[0],
+                               colon == std::string::npos
+                                   ? SpreadShape::kNormal
+                                   : ParseSpreadShape("--spread " + key, value.substr(colon + 1))});
   }
   if (!o.shard.empty())
     std::tie(o.sweep.shard_index, o.sweep.shard_count) = ParseShard("--shard", o.shard);
@@ -285,8 +291,9 @@ int Run(SweepCliOptions o) {
 
   SweepManifest manifest;
   manifest.identity = {
-      {"scenario", text},     {"vary", o.vary},     {"monte_carlo", o.sweep.monte_carlo},
-      {"seed", o.sweep.seed}, {"spread", o.spread}, {"redesign", o.sweep.redesign}};
+      {"scenario", text},          {"vary", o.vary},     {"monte_carlo", o.sweep.monte_carlo},
+      {"seed", o.sweep.seed},      {"spread", o.spread}, {"redesign", o.sweep.redesign},
+      {"corners", o.sweep.corners}};
   manifest.shard_index = o.sweep.shard_index;
   manifest.shard_count = o.sweep.shard_count;
   manifest.runs_total = plan.size();
@@ -433,7 +440,12 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
           "", "no sign"))
       ->capture_default_str();
   cmd->add_option("--spread", o->spread,
-                  "KEY=REL: relative standard deviation of KEY about its value (0.1 = 10 %)");
+                  "KEY=REL[:SHAPE]: relative standard deviation of KEY about its value (0.1 = "
+                  "10 %); SHAPE normal (default), truncated_normal (within 3 sigma), uniform "
+                  "(REL: the half width) or lognormal (never changes sign)");
+  cmd->add_flag("--corners", o->sweep.corners,
+                "instead of random draws, the 2^k worst-case corners: each --spread key at its "
+                "value times (1 +- REL)");
   cmd->add_option("--jobs", o->sweep.jobs, "threads (default: all cores)");
   cmd->add_flag("--redesign", o->sweep.redesign,
                 "design the controller for each run's perturbed plant (default: once, on the "

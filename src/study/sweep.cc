@@ -53,11 +53,22 @@ void SweepOptions::Validate() const {
   if (monte_carlo < 0) throw std::invalid_argument("--monte-carlo must be >= 0");
   if (monte_carlo > 0 && spreads.empty())
     throw std::invalid_argument("--monte-carlo needs at least one --spread KEY=REL");
-  if (monte_carlo == 0 && !spreads.empty())
+  if (corners && (monte_carlo > 0 || spreads.empty() || !grid.empty()))
     throw std::invalid_argument(
-        "--spread needs --monte-carlo N with N >= 1 draws: a grid (--vary) draws nothing");
-  if (monte_carlo == 0 && grid.empty())
-    throw std::invalid_argument("give --vary KEY=V1,V2,... or --monte-carlo N with --spread");
+        "--corners runs each --spread key at nominal (1 +- REL): give --spread, and neither "
+        "--monte-carlo nor --vary");
+  if (corners && spreads.size() > kMostCornerKeys)
+    throw std::invalid_argument(fmt::format(
+        "--corners with {} keys is 2^{} runs; at most {} keys (2^{} runs): sample more keys with "
+        "--monte-carlo",
+        spreads.size(), spreads.size(), kMostCornerKeys, kMostCornerKeys));
+  if (monte_carlo == 0 && !corners && !spreads.empty())
+    throw std::invalid_argument(
+        "--spread needs --monte-carlo N with N >= 1 draws, or --corners: a grid (--vary) draws "
+        "nothing");
+  if (monte_carlo == 0 && !corners && grid.empty())
+    throw std::invalid_argument(
+        "give --vary KEY=V1,V2,..., --monte-carlo N with --spread, or --corners with --spread");
   if (monte_carlo > 0 && !grid.empty())
     throw std::invalid_argument("--vary and --monte-carlo do not go together");
   // A value given twice runs the same scenario twice and weighs it double in the table's
@@ -115,7 +126,7 @@ SweepPlan::SweepPlan(const toml::table& base, const std::string& file, const Swe
     : o_(o) {
   o_.Validate();
   OverrideScenario(base, file, {});  // the scenario itself, before any key is varied
-  if (o_.monte_carlo > 0) {
+  if (o_.monte_carlo > 0 || o_.corners) {
     for (const Spread& s : o_.spreads) {
       nominal_.push_back(NominalValue(base, file, s.key));
       // A relative spread around 0 draws 0 every time: a study that varies nothing, refused.
@@ -138,7 +149,7 @@ SweepPlan::SweepPlan(const toml::table& base, const std::string& file, const Swe
       }
       keys_.push_back(s.key);
     }
-    size_ = o_.monte_carlo;
+    size_ = o_.corners ? 1L << o_.spreads.size() : o_.monte_carlo;
     return;
   }
   // Each value on its own: this costs one scenario check per value, not per combination, and
@@ -158,8 +169,16 @@ SweepRun SweepPlan::Run(long index) const {
     std::mt19937_64 rng(seq);
     std::normal_distribution<double> normal(0.0, 1.0);
     for (std::size_t k = 0; k < o_.spreads.size(); ++k)
+      run.values.emplace_back(o_.spreads[k].key, Draw(o_.spreads[k], nominal_[k], rng, normal));
+    return run;
+  }
+  if (o_.corners) {
+    const std::size_t n = o_.spreads.size();
+    for (std::size_t k = 0; k < n; ++k) {
+      const bool high = (index >> (n - 1 - k)) & 1;
       run.values.emplace_back(o_.spreads[k].key,
-                              nominal_[k] * (1.0 + o_.spreads[k].relative * normal(rng)));
+                              nominal_[k] * (1.0 + (high ? 1.0 : -1.0) * o_.spreads[k].relative));
+    }
     return run;
   }
   long rest = index;

@@ -14,6 +14,7 @@
 #include "simulation/metrics.h"
 #include "simulation/signal_log.h"
 #include "simulation/simulation_error.h"
+#include "study/spread.h"
 
 namespace hydroservo {
 
@@ -22,15 +23,12 @@ struct Variation {
   std::vector<double> values;
 };
 
-struct Spread {
-  std::string key;
-  double relative;  ///< standard deviation relative to the nominal value
-};
-
 /// A study beyond this many runs is refused before it starts: at a few milliseconds a run, a
 /// billion take weeks on a machine's cores, and a larger grid (16 keys of 16 values is 2^64) does
 /// not fit the run index at all.
 inline constexpr long kMaxSweepRuns = 1'000'000'000;
+/// --corners runs 2^k corners: 20 keys are a million runs.
+inline constexpr std::size_t kMostCornerKeys = 20;
 /// More threads than this cost memory and gain nothing on any machine the tool runs on.
 inline constexpr int kMaxSweepJobs = 4096;
 
@@ -38,7 +36,10 @@ struct SweepOptions {
   std::vector<Variation> grid;  ///< every combination, the first key varying slowest
   int monte_carlo = 0;          ///< > 0: this many draws instead of a grid
   std::uint64_t seed = 1;
-  std::vector<Spread> spreads;  ///< Monte Carlo: value = nominal (1 + relative N(0, 1))
+  std::vector<Spread> spreads;  ///< Monte Carlo: each key drawn by its shape (study/spread.h)
+  /// With spreads and no monte_carlo: the 2^k corners, each key at nominal (1 +- relative), the
+  /// first key's sign varying slowest (run 0: every key low).
+  bool corners = false;
   /// false (the default): what the reader designs for the plant (a PID's feedforward, the state
   /// feedback's gains, the pressure transducers' full scale) is designed once, on the nominal
   /// scenario, and every run perturbs the plant under that controller, as a robustness study

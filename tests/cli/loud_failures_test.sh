@@ -55,6 +55,11 @@ check "a grid of 2^64 runs is refused" fails_with "the grid holds 16 x 16 x 16 .
 run sweep --monte-carlo 2 --spread plant.mass_kg=0.1 --seed -1 --plot none --out "$work/seed"
 check "a negative seed is refused, not wrapped to 2^64 - 1" \
   eval 'fails_with "seed: must be a whole number from 0 to 2^64 - 1, not -1" && not [ -e "$work/seed" ]'
+run sweep --monte-carlo 2 --spread plant.mass_kg=0.1:gauss --plot none --out "$work/shape"
+check "an unknown spread shape is refused with the allowed ones" \
+  fails_with 'spread plant.mass_kg: unknown spread shape "gauss"; allowed: normal, truncated_normal, uniform, lognormal'
+run sweep --corners --monte-carlo 2 --spread plant.mass_kg=0.1 --plot none --out "$work/corners"
+check "corners and draws together are refused" fails_with "neither --monte-carlo nor --vary"
 run sweep --vary plant.mass_kg=10,20 --jobs 40000 --plot none --out "$work/jobs"
 check "40000 jobs are refused" fails_with "jobs must be in \[1, 4096\] (threads), not 40000"
 # A system that refuses threads (1.5 GB of address space holds about a hundred) leaves the

@@ -206,6 +206,47 @@ TEST(Sweep, MonteCarloDrawsHaveTheStatedSpread) {
   EXPECT_NEAR(sd / 0.919, 1.0, 0.05);
 }
 
+// The worst-case corners: every combination of each key at nominal (1 - r) and (1 + r), the
+// first key's sign varying slowest, as a two-level full factorial design lists them.
+TEST(Sweep, CornersRunEachKeyAtItsTwoLimits) {
+  const toml::table base = ParseToml("[plant]\nmass_kg = 20.0\n", "s.toml");
+  SweepOptions o;
+  o.corners = true;
+  o.spreads = {{"plant.mass_kg", 0.1}, {"plant.bulk_modulus_pa", 0.25, SpreadShape::kLognormal}};
+  const SweepPlan plan(base, "s.toml", o);
+  ASSERT_EQ(plan.size(), 4);
+  const double beta_pa = NominalValue(base, "s.toml", "plant.bulk_modulus_pa");
+  const double mass[] = {18.0, 18.0, 22.0, 22.0};
+  const double beta[] = {0.75 * beta_pa, 1.25 * beta_pa, 0.75 * beta_pa, 1.25 * beta_pa};
+  for (long i = 0; i < 4; ++i) {
+    const SweepRun run = plan.Run(i);
+    EXPECT_DOUBLE_EQ(run.values[0].second, mass[i]) << i;
+    EXPECT_DOUBLE_EQ(run.values[1].second, beta[i]) << i;
+  }
+  // Corners are a design of their own: not with draws, and not more than 2^20 runs.
+  o.monte_carlo = 3;
+  EXPECT_THROW(SweepPlan(base, "s.toml", o), std::invalid_argument);
+  o.monte_carlo = 0;
+  o.spreads.assign(kMostCornerKeys + 1, {"plant.mass_kg", 0.1});
+  EXPECT_THROW(SweepPlan(base, "s.toml", o), std::invalid_argument);
+}
+
+// Each key's shape draws as its definition says, inside a study.
+TEST(Sweep, ALognormalSpreadNeverDrawsANegativeValue) {
+  const toml::table base = ParseToml("", "s.toml");
+  SweepOptions o;
+  o.monte_carlo = 20000;
+  o.spreads = {{"plant.mass_kg", 0.5}, {"plant.bulk_modulus_pa", 0.5, SpreadShape::kLognormal}};
+  const SweepPlan plan(base, "s.toml", o);
+  int negative_masses = 0;
+  for (long i = 0; i < plan.size(); ++i) {
+    const SweepRun run = plan.Run(i);
+    negative_masses += run.values[0].second < 0.0;
+    ASSERT_GT(run.values[1].second, 0.0) << i;
+  }
+  EXPECT_GT(negative_masses, 100);  // a normal 50 % spread goes below 0 in 2.3 % of draws
+}
+
 TEST(Sweep, AStudyThatCannotMeanWhatItSaysIsRefused) {
   const auto message = [](const std::string& text, const SweepOptions& o) {
     const toml::table base = ParseToml(text, "s.toml");
