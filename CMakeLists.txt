@@ -248,6 +248,7 @@ add_executable(hydroservo
   src/cli/coefficients.cc
   src/cli/progress.cc
   src/cli/help_examples.cc
+  src/cli/suggestion.cc
   src/cli/format.cc
   src/cli/experiment_command.cc
   src/cli/identify_command.cc

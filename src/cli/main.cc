@@ -12,6 +12,7 @@
 
 #include "cli/commands.h"
 #include "cli/help_examples.h"
+#include "cli/suggestion.h"
 #include "report/child_process.h"
 
 namespace {
@@ -55,6 +56,12 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // CLI11 says "A subcommand is required" for a misspelt command: name the nearest one.
+    if (const auto hint = hydroservo::cli::Suggestion(app, argc, argv)) {
+      std::fprintf(stderr, "hydroservo: error: %s\nRun with --help for more information.\n",
+                   hint->c_str());
+      return CheckStandardOutput(e.get_exit_code());
+    }
     return CheckStandardOutput(app.exit(e));
   } catch (const hydroservo::InterruptedBySignal& e) {
     // Every destructor on the way here has removed its temporary files: now stop as the signal

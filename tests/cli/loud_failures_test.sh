@@ -60,6 +60,14 @@ check "an unknown spread shape is refused with the allowed ones" \
   fails_with 'spread plant.mass_kg: unknown spread shape "gauss"; allowed: normal, truncated_normal, uniform, lognormal'
 run sweep --corners --monte-carlo 2 --spread plant.mass_kg=0.1 --plot none --out "$work/corners"
 check "corners and draws together are refused" fails_with "neither --monte-carlo nor --vary"
+run simulat
+check "a misspelt command names the nearest one" \
+  fails_with 'unknown command "simulat" (did you mean "simulate"?); commands: params, simulate'
+run simulate --ou "$work/ou"
+check "a misspelt option names the nearest one of its command" \
+  eval 'fails_with "simulate: unknown option \"--ou\" (did you mean \"--out\"?)" && not [ -e "$work/ou" ]'
+run simulate --zzzzzzzz
+check "an option near nothing gets CLI11's own message" fails_with "not expected: --zzzzzzzz"
 run sweep --vary plant.mass_kg=10,20 --jobs 40000 --plot none --out "$work/jobs"
 check "40000 jobs are refused" fails_with "jobs must be in \[1, 4096\] (threads), not 40000"
 # A system that refuses threads (1.5 GB of address space holds about a hundred) leaves the
