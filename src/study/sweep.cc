@@ -128,7 +128,11 @@ SweepPlan::SweepPlan(const toml::table& base, const std::string& file, const Swe
   OverrideScenario(base, file, {});  // the scenario itself, before any key is varied
   if (o_.monte_carlo > 0 || o_.corners) {
     for (const Spread& s : o_.spreads) {
-      nominal_.push_back(NominalValue(base, file, s.key));
+      try {
+        nominal_.push_back(NominalValue(base, file, s.key));
+      } catch (const ScenarioError& e) {
+        throw ScenarioError(fmt::format("--spread {}={:g}: {}", s.key, s.relative, e.what()));
+      }
       // A relative spread around 0 draws 0 every time: a study that varies nothing, refused.
       if (nominal_.back() == 0.0 && s.relative > 0.0)
         throw std::invalid_argument(fmt::format(

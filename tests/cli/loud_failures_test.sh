@@ -58,6 +58,9 @@ check "a negative seed is refused, not wrapped to 2^64 - 1" \
 run sweep --monte-carlo 2 --spread plant.mass_kg=0.1:gauss --plot none --out "$work/shape"
 check "an unknown spread shape is refused with the allowed ones" \
   fails_with 'spread plant.mass_kg: unknown spread shape "gauss"; allowed: normal, truncated_normal, uniform, lognormal'
+run sweep --monte-carlo 2 --spread plant.mas_kg=0.1 --plot none --out "$work/spread_key"
+check "a misspelt spread key is blamed on the option, with the near key" \
+  fails_with '^hydroservo: error: --spread plant.mas_kg=0.1: default scenario: unknown key "mas_kg" in \[plant\].*(did you mean "mass_kg"?)'
 run sweep --corners --monte-carlo 2 --spread plant.mass_kg=0.1 --plot none --out "$work/corners"
 check "corners and draws together are refused" fails_with "neither --monte-carlo nor --vary"
 run simulat
