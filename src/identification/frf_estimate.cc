@@ -148,6 +148,30 @@ double RefinePeriod(const IoRecord& r, const std::vector<double>& excited_hz, do
   return period;
 }
 
+// Eigen's FFT (kissfft) runs a generic butterfly of p operations a sample for each prime factor p
+// of the length above 5: a broadband record of 1e7 - 2000 samples (a factor 4999) took 250 s of
+// CPU where 1e6 - 2000 (499) took 0.8 s. A length with a factor above kCheapPrime is cut to the
+// longest one below it made of 2, 3, 5 and 7 (at most some 0.4 % shorter near 1e7 samples): the
+// spectrum's peaks are the lines' first guesses, refined on the whole record.
+constexpr std::size_t kCheapPrime = 500;
+
+std::size_t LargestPrimeFactor(std::size_t n) {
+  std::size_t largest = 1;
+  for (std::size_t p = 2; p * p <= n; ++p)
+    while (n % p == 0) n /= p, largest = p;
+  return std::max(largest, n);
+}
+
+std::size_t FftLength(std::size_t n) {
+  if (LargestPrimeFactor(n) <= kCheapPrime) return n;
+  std::size_t best = 1;
+  for (std::size_t a = 1; a <= n; a *= 2)
+    for (std::size_t b = a; b <= n; b *= 3)
+      for (std::size_t c = b; c <= n; c *= 5)
+        for (std::size_t d = c; d <= n; d *= 7) best = std::max(best, d);
+  return best;
+}
+
 }  // namespace
 
 std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double threshold,
@@ -169,10 +193,11 @@ std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double 
   }
   mean /= static_cast<double>(n);
   for (double& v : u) v -= mean;
+  const std::size_t n_fft = FftLength(n);
   Eigen::FFT<double> fft;
-  std::vector<Complex> spectrum;
-  fft.fwd(spectrum, u);
-  const std::size_t bins = n / 2;
+  std::vector<Complex> spectrum(n_fft);
+  fft.fwd(spectrum.data(), u.data(), static_cast<Eigen::Index>(n_fft));
+  const std::size_t bins = n_fft / 2;
   std::vector<double> mag(bins + 1);
   for (std::size_t k = 0; k <= bins; ++k) mag[k] = std::abs(spectrum[k]);
   const double strongest = *std::max_element(mag.begin() + 1, mag.end());
@@ -183,12 +208,12 @@ std::vector<double> ExcitedFrequencies(const IoRecord& r, double skip_s, double 
     const double a = mag[k - 1], b = mag[k], c = mag[k + 1];
     const double denom = a - 2 * b + c;
     const double offset = denom != 0.0 ? 0.5 * (a - c) / denom : 0.0;
-    lines.push_back((static_cast<double>(k) + offset) / (static_cast<double>(n) * dt));
+    lines.push_back((static_cast<double>(k) + offset) / (static_cast<double>(n_fft) * dt));
   }
   if (lines.size() > refine_at_most) return lines;
   // A bin is 1 / (n dt) wide. The peak of the Hann-tapered spectrum, smooth in f, pins the line
   // far closer: a golden-section search within a bin of the parabolic guess.
-  const double bin_hz = 1.0 / (static_cast<double>(n) * dt);
+  const double bin_hz = 1.0 / (static_cast<double>(n_fft) * dt);
   std::vector<double> tapered(n);
   for (std::size_t k = 0; k < n; ++k)
     tapered[k] = (0.5 - 0.5 * std::cos(2.0 * std::numbers::pi * k / (n - 1))) * u[k];

@@ -109,6 +109,24 @@ TEST(Identification, SineTestGivesTheExactResponseAtItsFrequency) {
   EXPECT_LT(linearity.distortion_percent, 0.1);
 }
 
+// Issue 32 item 10: a length with a large prime factor (100,003 is prime) made Eigen's FFT
+// quadratic, some 1e10 operations here; its spectrum is taken over the longest cheap length below,
+// and the lines, refined on the whole record, are the tones'.
+TEST(Identification, LinesOfARecordWhoseLengthIsPrimeAreTheTones) {
+  IoRecord r;
+  r.name = "prime_length";
+  for (int k = 0; k < 100003; ++k) {
+    const double t = k * 1e-3;
+    r.t_s.push_back(t);
+    r.u.push_back(std::sin(2 * M_PI * 3.1 * t) + 0.5 * std::sin(2 * M_PI * 7.3 * t + 1.0));
+  }
+  r.y = r.u;
+  const std::vector<double> lines = ExcitedFrequencies(r, 0.0);
+  ASSERT_EQ(lines.size(), 2u);
+  EXPECT_NEAR(lines[0], 3.1, 1e-5);
+  EXPECT_NEAR(lines[1], 7.3, 1e-5);
+}
+
 TEST(IdentificationData, CsvErrorsNameTheFileTheLineAndTheColumn) {
   const std::string dir = ::testing::TempDir();
   const auto write = [&](const std::string& name, const std::string& text) {
