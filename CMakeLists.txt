@@ -191,6 +191,7 @@ add_library(hydroservo_core STATIC
   src/io/record_csv.cc
   src/io/record_from_signals.cc
   src/identification/record.cc
+  src/identification/decimate_record.cc
   src/identification/detrend.cc
   src/identification/frf_estimate.cc
   src/identification/tf_fit.cc

@@ -287,6 +287,7 @@ int Run(const IdentifyCliOptions& o) {
       });
   progress.Clear();
   const IdentifyResult& result = selection.result;
+  if (!result.decimation_note.empty()) notes.push_back(result.decimation_note);
   options = selection.options;
   const std::vector<OrderCandidate>& choices = selection.candidates;
   const TransferFunction model = result.model.Normalized();
@@ -334,6 +335,7 @@ int Run(const IdentifyCliOptions& o) {
     j["output_error_iterations"] = result.output_error_iterations;
     j["delay_s"] = result.delay_s;
     j["delay_samples"] = result.delay_samples;
+    j["decimation"] = result.decimation;
     if (choices.size() > 1) {
       Json table = Json::array();
       for (std::size_t i = 0; i < choices.size(); ++i) {

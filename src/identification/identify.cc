@@ -74,6 +74,9 @@ void IdentifyOptions::Validate() const {
         fmt::format("--delay-s {:g}: must be a time >= 0 s, or auto", delay_s));
   if (!(max_delay_s >= 0.0 && std::isfinite(max_delay_s)))
     throw std::invalid_argument(fmt::format("--max-delay-s {:g}: must be >= 0 s", max_delay_s));
+  if (fit_samples_at_most < 100)
+    throw std::invalid_argument(fmt::format(
+        "fit_samples_at_most {}: the fits need at least 100 samples", fit_samples_at_most));
   if (evaluations_per_parameter < 1)
     throw std::invalid_argument(
         fmt::format("evaluations_per_parameter {}: the output-error fit needs at least 1",
@@ -178,6 +181,65 @@ void StartFromFrequencyResponse(const std::vector<IoRecord>& detrended, const Id
       ReflectUnstablePoles(FitFrequencyResponse(result.frf, o.structure), o.structure);
 }
 
+// The output-error fit from the start the frequency path left in `result` or, on the time-domain
+// path, from SRIVC's, its warnings and the records' reports, into `result`.
+void FitRecords(const std::vector<IoRecord>& records, const IdentifyOptions& o,
+                const std::vector<Removed>& removed, const std::vector<Linearity>& linearity,
+                IdentifyResult& result) {
+  if (result.time_domain) {
+    result.output_error_start = FitTimeDomain(records, o.structure, o.poll);
+    result.frf.clear();
+    result.reflected_start_poles = 0;
+  }
+  OutputErrorResult oe = FitOutputError(records, result.output_error_start, o.structure,
+                                        o.evaluations_per_parameter, o.poll);
+  if (!result.time_domain) {
+    // Unstable poles in the frequency-domain fit are the mark of more parameters than the lines
+    // pin down, and the reflected start is often far from the optimum. A second start: the best
+    // lower structure whose frequency-domain fit is stable, padded with fast poles and zeros;
+    // the output-error fit with the lower cost is kept.
+    if (result.reflected_start_poles > 0) {
+      if (const auto start = BestLowerStart(records, result.frf, o.structure)) {
+        const OutputErrorResult second =
+            FitOutputError(records, *start, o.structure, o.evaluations_per_parameter, o.poll);
+        if (second.cost < oe.cost) oe = second;
+      }
+    }
+  }
+  result.model = oe.model;
+  result.output_error_iterations = oe.iterations;
+  result.output_error_status = oe.status;
+  if (!Converged(oe.status))
+    result.warnings.push_back(fmt::format(
+        "the output-error fit {} ({} iteration(s)): the model is its last iterate, not a "
+        "converged minimum",
+        Describe(oe.status), oe.iterations));
+  if (result.time_domain)
+    if (auto w = StartDisagreement(records, result.output_error_start, result.model))
+      result.warnings.push_back(*w);
+  if (!result.frf.empty())  // the lines, sorted by frequency
+    for (std::string& w : PolesBeyondExcitation(result.model, result.frf.back().frequency_rad_s))
+      result.warnings.push_back(std::move(w));
+  std::vector<std::string> names;
+  for (const IoRecord& r : records) names.push_back(r.name);
+  for (std::string& w : NonlinearRecords(linearity, names)) result.warnings.push_back(std::move(w));
+  for (std::size_t i = 0; i < records.size(); ++i)
+    result.records.push_back(Report(result.model, records[i], removed[i], linearity[i]));
+}
+
+std::size_t Samples(const std::vector<IoRecord>& records) {
+  std::size_t n = 0;
+  for (const IoRecord& r : records) n += r.t_s.size();
+  return n;
+}
+
+double FastestRootRadS(const TransferFunction& g) {
+  double fastest = 0.0;
+  for (const Complex& p : g.Poles()) fastest = std::max(fastest, std::abs(p));
+  for (const Complex& z : g.Zeros()) fastest = std::max(fastest, std::abs(z));
+  return fastest;
+}
+
 }  // namespace
 
 IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOptions& o) {
@@ -228,46 +290,34 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
         result.time_domain_reason =
             fmt::format("{}: {}", detrended[i].name, linearity[i].why_undefined);
   result.time_domain = o.method == IdentifyMethod::kTime || !result.time_domain_reason.empty();
-  if (result.time_domain) {
-    result.output_error_start = FitTimeDomain(detrended, o.structure, o.poll);
-    result.frf.clear();
-    result.reflected_start_poles = 0;
-    if (linearity.size() != detrended.size()) linearity.assign(detrended.size(), NotPeriodic());
-  }
-  OutputErrorResult oe = FitOutputError(detrended, result.output_error_start, o.structure,
-                                        o.evaluations_per_parameter, o.poll);
-  if (!result.time_domain) {
-    // Unstable poles in the frequency-domain fit are the mark of more parameters than the lines
-    // pin down, and the reflected start is often far from the optimum. A second start: the best
-    // lower structure whose frequency-domain fit is stable, padded with fast poles and zeros;
-    // the output-error fit with the lower cost is kept.
-    if (result.reflected_start_poles > 0) {
-      if (const auto start = BestLowerStart(detrended, result.frf, o.structure)) {
-        const OutputErrorResult second =
-            FitOutputError(detrended, *start, o.structure, o.evaluations_per_parameter, o.poll);
-        if (second.cost < oe.cost) oe = second;
-      }
+  if (result.time_domain && linearity.size() != detrended.size())
+    linearity.assign(detrended.size(), NotPeriodic());
+  const std::size_t factor = FitDecimation(detrended, o.fit_samples_at_most);
+  if (factor > 1) {
+    std::vector<IoRecord> decimated;
+    for (const IoRecord& r : detrended) decimated.push_back(DecimateRecord(r, factor));
+    IdentifyResult fast = result;
+    FitRecords(decimated, o, removed, linearity, fast);
+    const double top_rad_s = DecimatedBandTopRadS(decimated.front());
+    const double fastest_rad_s = FastestRootRadS(fast.model);
+    const double rate_hz = 1.0 / (decimated.front().t_s[1] - decimated.front().t_s[0]);
+    if (fastest_rad_s <= top_rad_s) {
+      fast.decimation = factor;
+      fast.decimation_note = fmt::format(
+          "fitted on every {}th sample ({:g} Hz, {} sample(s) of {}; the input averaged over each "
+          "new sample, the output over a centred window: an anti-alias filter): the model's "
+          "fastest pole or zero, {:.4g} rad/s, lies below a tenth of that rate ({:.4g} rad/s); the "
+          "fit "
+          "% is on those samples",
+          factor, rate_hz, Samples(decimated), Samples(detrended), fastest_rad_s, top_rad_s);
+      return fast;
     }
+    result.decimation_note = fmt::format(
+        "fitted on all {} samples: on every {}th ({:g} Hz) the model's fastest pole or zero, "
+        "{:.4g} rad/s, lay above a tenth of that rate ({:.4g} rad/s)",
+        Samples(detrended), factor, rate_hz, fastest_rad_s, top_rad_s);
   }
-  result.model = oe.model;
-  result.output_error_iterations = oe.iterations;
-  result.output_error_status = oe.status;
-  if (!Converged(oe.status))
-    result.warnings.push_back(fmt::format(
-        "the output-error fit {} ({} iteration(s)): the model is its last iterate, not a "
-        "converged minimum",
-        Describe(oe.status), oe.iterations));
-  if (result.time_domain)
-    if (auto w = StartDisagreement(detrended, result.output_error_start, result.model))
-      result.warnings.push_back(*w);
-  if (!result.frf.empty())  // the lines, sorted by frequency
-    for (std::string& w : PolesBeyondExcitation(result.model, result.frf.back().frequency_rad_s))
-      result.warnings.push_back(std::move(w));
-  std::vector<std::string> names;
-  for (const IoRecord& r : detrended) names.push_back(r.name);
-  for (std::string& w : NonlinearRecords(linearity, names)) result.warnings.push_back(std::move(w));
-  for (std::size_t i = 0; i < detrended.size(); ++i)
-    result.records.push_back(Report(result.model, detrended[i], removed[i], linearity[i]));
+  FitRecords(detrended, o, removed, linearity, result);
   return result;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "identification/decimate_record.h"
 #include "identification/detrend.h"
 #include "identification/frf_estimate.h"
 #include "identification/record.h"
@@ -37,13 +38,17 @@ struct IdentifyOptions {
   double max_delay_s = 0.05;
   /// The output-error fit's evaluation limit per parameter (FitOutputError), >= 1.
   int evaluations_per_parameter = kEvaluationsPerParameter;
+  /// Records with more samples than this in all are fitted decimated (DecimateRecord, by the
+  /// factor that brings them below it) when the model found on them lies within the decimated
+  /// band, and on every sample otherwise; >= 100.
+  std::size_t fit_samples_at_most = kFitSamplesAtMost;
   /// When given, runs before each start of the time-domain fit (FitTimeDomain) and each of the
   /// output-error fit's evaluations (FitOutputError), and may throw to stop the identification:
   /// Python checks for Ctrl-C there.
   std::function<void()> poll = {};
   /// @throws std::invalid_argument naming --skip-s when it is negative, --delay-s or
-  ///         --max-delay-s when negative or not finite, evaluations_per_parameter below 1, and
-  ///         the structure's rules.
+  ///         --max-delay-s when negative or not finite, evaluations_per_parameter below 1,
+  ///         fit_samples_at_most below 100, and the structure's rules.
   void Validate() const;
 };
 
@@ -79,6 +84,10 @@ struct IdentifyResult {
   /// response to a record the output-error fit moved far from (an estimate the records did not
   /// pin down, refined into whatever minimum was nearest).
   std::vector<std::string> warnings;
+  /// The records were fitted on every decimation-th sample (1: on all), and why, or why not
+  /// when they were long enough to be (empty when they were not).
+  std::size_t decimation = 1;
+  std::string decimation_note;
   int delay_samples = 0;  ///< the input's dead time the model is fitted with
   double delay_s = 0.0;   ///< the same in seconds: the model is model(s) e^{-s delay_s}
   double mean_fit_percent() const;
