@@ -8,7 +8,6 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "io/atomic_file.h"
-#include "io/csv_table.h"
 #include "io/run_manifest.h"
 #include "report/csv_figures.h"
 #include "report/html_report.h"
@@ -29,7 +28,7 @@ int Run(const std::string& dir, bool quiet) {
   for (std::size_t i = 0; i < files.size(); ++i) {
     progress.Count(static_cast<long>(i), static_cast<long>(files.size()), "CSV files read");
     CheckRunFile(files[i]);  // a run's signals as its run wrote them, or refused
-    if (auto f = FigureForTable(ReadCsv(files[i].string()), files[i].stem().string()))
+    if (auto f = FigureForCsvFile(files[i].string(), files[i].stem().string()))
       figures.push_back(*f);
   }
   if (figures.empty())

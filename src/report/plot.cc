@@ -82,6 +82,27 @@ PlotPixels PixelsOf(const Plot& p) {
   return px;
 }
 
+}  // namespace
+
+void ThinToPixels(Plot& p) {
+  const PlotPixels columns = PixelsOf(p);
+  for (PlotSeries& series : p.series) {
+    if (series.points) continue;
+    const std::size_t n = std::min(series.x.size(), series.y.size());
+    const std::vector<std::size_t> kept =
+        DecimatedIndices(std::span<const double>(series.x.data(), n),
+                         std::span<const double>(series.y.data(), n), columns.lines);
+    std::vector<double> x, y;
+    x.reserve(kept.size());
+    y.reserve(kept.size());
+    for (std::size_t i : kept) x.push_back(series.x[i]), y.push_back(series.y[i]);
+    series.x = std::move(x);
+    series.y = std::move(y);
+  }
+}
+
+namespace {
+
 void AppendData(std::string& s, const PlotSeries& series, const PlotPixels& columns) {
   const std::size_t n = std::min(series.x.size(), series.y.size());
   const std::span<const double> x(series.x.data(), n), y(series.y.data(), n);

@@ -40,6 +40,11 @@ struct Figure {
 inline constexpr int kFigureWidthPx = 900;
 inline constexpr int kPlotHeightPx = 330;
 
+/// The plot with each line's points thinned to those GnuplotScript draws of it (report/decimate.h,
+/// over the plot's own pixel columns), so that a reader of a long record need not keep the rest:
+/// the script drawn from it is the one drawn from the whole series. Markers are kept as they are.
+void ThinToPixels(Plot& p);
+
 /// The gnuplot text of a label: the marks above kept, every other special character of gnuplot's
 /// enhanced text escaped, in double quotes.
 std::string GnuplotText(const std::string& text);

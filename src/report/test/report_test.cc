@@ -62,6 +62,26 @@ TEST(Plot, StackedPlotsShareTheirMarginsAndLongSeriesAreThinned) {
   EXPECT_EQ(count, 2u);  // once per image, before its multiplot
 }
 
+// A plot thinned while a long record is read draws the script the whole series draws: the points
+// each pixel column shows are kept, and the range and extremes with them.
+TEST(Plot, AThinnedPlotDrawsTheScriptOfTheWholeSeries) {
+  PlotSeries reference{"reference", {}, {}, false, LineDash::kDashed}, position{"position", {}, {}};
+  for (int i = 0; i < 200000; ++i) {
+    const double t = 1e-4 * i;
+    reference.x.push_back(t);
+    reference.y.push_back(i % 50000 < 1000 ? std::nan("") : std::floor(t));
+    position.x.push_back(t);
+    position.y.push_back(std::sin(7.0 * t) + 0.01 * std::sin(1e3 * t));
+  }
+  Plot whole{"position", "time (s)", "position (mm)", {reference, position}, false};
+  Plot thinned = whole;
+  ThinToPixels(thinned);
+  EXPECT_LT(thinned.series[0].x.size() + thinned.series[1].x.size(), 8u * 2 * kFigureWidthPx + 40);
+  EXPECT_EQ(thinned.series[1].x.size(), thinned.series[1].y.size());
+  EXPECT_EQ(GnuplotScript({Figure{"f", {thinned}}}, "/tmp"),
+            GnuplotScript({Figure{"f", {whole}}}, "/tmp"));
+}
+
 TEST(HtmlReport, IsSelfContainedAndEscapesText) {
   const std::string svg =
       "<?xml version=\"1.0\"?>\n<!DOCTYPE svg>\n<svg width=\"10\"><path d=\"M0 0\"/></svg>";
