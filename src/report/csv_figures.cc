@@ -89,13 +89,14 @@ constexpr TwoColumnPlot kTwoColumnPlots[] = {
     {signal_name::kCapPressurePa, "cap chamber", signal_name::kRodPressurePa, "rod chamber",
      "chamber pressures", "P (MPa)", 1e-6}};
 
-Figure TimeResponses(CsvRowReader& rows, const std::string& name) {
+std::optional<Figure> TimeResponses(CsvRowReader& rows, const std::string& name) {
   std::vector<std::string> wanted{signal_name::kTimeS, signal_name::kPositionM,
                                   signal_name::kReferenceM};
   for (const auto& o : kOneColumnPlots) wanted.push_back(o.column);
   for (const auto& o : kTwoColumnPlots) wanted.push_back(o.first), wanted.push_back(o.second);
   Columns t(rows, wanted);
   const std::vector<double>& time = t.Get(signal_name::kTimeS);
+  if (time.empty()) return std::nullopt;  // a header alone: nothing to draw
   // Each plot thinned as it is made: at most a few thousand points of each column stay.
   const auto plot = [&](const std::string& title, const std::string& y_label,
                         std::vector<PlotSeries> series) {
@@ -125,7 +126,7 @@ Figure TimeResponses(CsvRowReader& rows, const std::string& name) {
   return f;
 }
 
-Figure BodeFromTable(CsvRowReader& rows, const std::string& name) {
+std::optional<Figure> BodeFromTable(CsvRowReader& rows, const std::string& name) {
   const struct {
     const char* mag;
     const char* phase;
@@ -139,6 +140,8 @@ Figure BodeFromTable(CsvRowReader& rows, const std::string& name) {
   for (const auto& p : pairs) wanted.push_back(p.mag), wanted.push_back(p.phase);
   Columns t(rows, wanted);
   const std::vector<double>& w = t.Get("frequency_rad_s");
+  // A header alone: identify's Bode file of a time-domain fit, which has no measured lines.
+  if (w.empty()) return std::nullopt;
   Plot mag{"magnitude", "frequency (rad/s)", "magnitude (dB)", {}, true};
   Plot phase{"phase", "frequency (rad/s)", "phase (deg)", {}, true};
   for (const auto& p : pairs) {

@@ -76,6 +76,12 @@ check "plot draws the signals and the Bode data" [ -s "$work/default/signals.svg
 check "plot writes a report" grep -q '<figure class="plot"' "$work/default/report.html"
 run plot "$work/nowhere"
 check "plot refuses a missing folder" fails_with "not a folder"
+# A time-domain fit's Bode file has no measured lines, only its header: no figure, not a failure.
+mkdir -p "$work/td" && cp "$work/id_bode.csv" "$work/td/"
+run identify "$work/default/signals.csv" --order 2 --method time --bode-file "$work/td/td_bode.csv"
+run plot "$work/td"
+check "plot skips a Bode file without rows and draws the rest" \
+  [ "$code" -eq 0 ] && [ -s "$work/td/id_bode.svg" ] && [ ! -e "$work/td/td_bode.svg" ]
 
 # identify on a rig's records (issue 10)
 # An offset on the position and on the command: the same model as without (the fit estimates each

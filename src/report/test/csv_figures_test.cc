@@ -59,6 +59,11 @@ TEST_F(CsvFigures, ABodeTableGivesMagnitudeAndPhaseAndAnotherTableNone) {
   EXPECT_EQ(bode->plots[1].series[0].y, (std::vector<double>{-45, -90}));
   EXPECT_EQ(bode->plots[1].series[0].x, (std::vector<double>{1, 10}));
   EXPECT_FALSE(FigureForCsvFile(Write("other.csv", "a,b\n1,2\n"), "other"));
+  // identify's Bode file of a time-domain fit: no lines measured, nothing for gnuplot to draw.
+  EXPECT_FALSE(FigureForCsvFile(Write("identify_bode.csv",
+                                      "frequency_rad_s,measured_magnitude_db,measured_phase_deg,"
+                                      "model_magnitude_db,model_phase_deg,distortion_percent\n"),
+                                "identify_bode"));
   EXPECT_THROW(FigureForCsvFile(Write("cut.csv", "t_s,position_m\n0,1\n0.5\n"), "cut"), CsvError);
 }
 
