@@ -4,6 +4,12 @@
 # /usr/bin/time -v. Linear means the time per row stays about the same from row to row count.
 #
 #   bench/identify_scaling.sh BUILD/hydroservo [ROWS ...]     (default 1e5 1e6 1e7)
+#
+# On a machine shared with five builds (CPU s, peak RSS; wall time meaningless there):
+#   rows   before this round                   now
+#   1e5    0.76 s, 33 MB                        0.88 s, 33 MB
+#   1e6    9.1 s, 258 MB                        11.5 s, 252 MB   (the same fit: at most 1e6 samples)
+#   1e7    stopped after 66 s (FFT alone 256 s)   15.3 s, 849 MB   (fitted on every 10th sample)
 set -euo pipefail
 hydroservo=$(realpath "$1")
 shift

@@ -112,6 +112,7 @@ py::dict Run(const std::vector<IoRecord>& records, const std::optional<IoRecord>
   d["reflected_start_poles"] = result.reflected_start_poles;
   d["output_error_iterations"] = result.output_error_iterations;
   d["output_error_status"] = ToString(result.output_error_status);
+  d["decimation"] = result.decimation;  // fitted on every decimation-th sample (long records)
   for (std::string& w : warnings) w = KeywordSpelling(w);
   d["warnings"] = warnings;
   return d;

@@ -356,7 +356,9 @@ def identify(
     "frequency_fit_den" (the output-error fit's start: the frequency-domain fit, or SRIVC's on
     the time-domain path), "output_error_iterations", "output_error_status" ("converged_cost",
     "converged_step", "converged_cost_and_step", "converged_gradient", "converged_to_rounding",
-    "evaluation_limit" or "failed": a warning when not converged), "warnings"}."""
+    "evaluation_limit" or "failed": a warning when not converged), "decimation" (records of more
+    than a million samples in all are fitted on every decimation-th sample, 1 otherwise),
+    "warnings"}."""
     records = [(t_s, u, y), *more_records]
     low, high = _order_range(order)
     return _core._identify_arrays(records, validation, low, high, zeros, integrator, skip_s, detrend)
