@@ -296,26 +296,33 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
   if (factor > 1) {
     std::vector<IoRecord> decimated;
     for (const IoRecord& r : detrended) decimated.push_back(DecimateRecord(r, factor));
-    IdentifyResult fast = result;
-    FitRecords(decimated, o, removed, linearity, fast);
     const double top_rad_s = DecimatedBandTopRadS(decimated.front());
-    const double fastest_rad_s = FastestRootRadS(fast.model);
     const double rate_hz = 1.0 / (decimated.front().t_s[1] - decimated.front().t_s[0]);
-    if (fastest_rad_s <= top_rad_s) {
-      fast.decimation = factor;
-      fast.decimation_note = fmt::format(
-          "fitted on every {}th sample ({:g} Hz, {} sample(s) of {}; the input averaged over each "
-          "new sample, the output over a centred window: an anti-alias filter): the model's "
-          "fastest pole or zero, {:.4g} rad/s, lies below a tenth of that rate ({:.4g} rad/s); the "
-          "fit "
-          "% is on those samples",
-          factor, rate_hz, Samples(decimated), Samples(detrended), fastest_rad_s, top_rad_s);
-      return fast;
+    IdentifyResult fast = result;
+    try {
+      FitRecords(decimated, o, removed, linearity, fast);
+      const double fastest_rad_s = FastestRootRadS(fast.model);
+      if (fastest_rad_s <= top_rad_s) {
+        fast.decimation = factor;
+        fast.decimation_note = fmt::format(
+            "fitted on one sample in {} ({:g} Hz, {} of {} samples; the input averaged over each "
+            "new sample, the output over a centred window: an anti-alias filter): the model's "
+            "fastest pole or zero, {:.4g} rad/s, lies below a tenth of that rate ({:.4g} rad/s); "
+            "the fit % is on those samples",
+            factor, rate_hz, Samples(decimated), Samples(detrended), fastest_rad_s, top_rad_s);
+        return fast;
+      }
+      result.decimation_note = fmt::format(
+          "fitted on all {} samples: on one sample in {} ({:g} Hz) the model's fastest pole or "
+          "zero, {:.4g} rad/s, lay above a tenth of that rate ({:.4g} rad/s)",
+          Samples(detrended), factor, rate_hz, fastest_rad_s, top_rad_s);
+    } catch (const std::invalid_argument& e) {
+      // What the decimated records refuse (too little excitation left for SRIVC) every sample
+      // may still give.
+      result.decimation_note =
+          fmt::format("fitted on all {} samples: on one sample in {} ({:g} Hz): {}",
+                      Samples(detrended), factor, rate_hz, e.what());
     }
-    result.decimation_note = fmt::format(
-        "fitted on all {} samples: on every {}th ({:g} Hz) the model's fastest pole or zero, "
-        "{:.4g} rad/s, lay above a tenth of that rate ({:.4g} rad/s)",
-        Samples(detrended), factor, rate_hz, fastest_rad_s, top_rad_s);
   }
   FitRecords(detrended, o, removed, linearity, result);
   return result;

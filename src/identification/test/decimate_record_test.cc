@@ -81,7 +81,8 @@ TEST(DecimatedIdentify, PolesAgreeWithTheFitOnEverySample) {
   EXPECT_EQ(full.decimation, 1u);
   EXPECT_TRUE(full.decimation_note.empty());
   EXPECT_EQ(fast.decimation, 6u);
-  EXPECT_THAT(fast.decimation_note, HasSubstr("fitted on every 6th sample"));
+  EXPECT_THAT(fast.decimation_note,
+              HasSubstr("fitted on one sample in 6 (166.667 Hz, 50000 of 300000 samples"));
   EXPECT_EQ(fast.records.front().samples, 50'000u);
   const auto sorted = [](std::vector<Complex> p) {
     std::sort(p.begin(), p.end(), [](Complex a, Complex b) { return a.real() > b.real(); });
