@@ -176,12 +176,13 @@ add_library(hydroservo_core STATIC
   src/io/toml_reader.cc
   src/io/toml_nesting.cc
   src/io/echo.cc
-  src/io/writable_folder.cc
   src/io/scenario_file.cc
   src/io/plant_file.cc
   src/io/atomic_file.cc
   src/io/output_folder.cc
   src/io/run_manifest.cc
+  src/io/whole_file.cc
+  src/io/output_file.cc
   src/io/sha256.cc
   src/io/signals_csv.cc
   src/io/metrics_json.cc
@@ -317,10 +318,10 @@ if(HYDROSERVO_BUILD_TESTS)
   add_test(NAME reproduce COMMAND $<TARGET_FILE:hydroservo> reproduce --quiet
                                   --out ${HYDROSERVO_REPRODUCTION_DIR})
   set_tests_properties(reproduce PROPERTIES FIXTURES_SETUP reproduction)
-  # The command line as a user runs it (exit codes, messages, output files), in five parts that
+  # The command line as a user runs it (exit codes, messages, output files), in six parts that
   # ctest -j runs side by side. The longest tests: started first when ctest has no times of an
   # earlier run to order by.
-  foreach(part cli/simulate cli/identify cli/studies cli/outputs cli)
+  foreach(part cli/simulate cli/identify cli/studies cli/outputs cli/commit cli)
     string(REPLACE "/" "_" name ${part})
     add_test(NAME ${name} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/${part}_test.sh
                                   $<TARGET_FILE:hydroservo> ${CMAKE_CURRENT_SOURCE_DIR}/examples)

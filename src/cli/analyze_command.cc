@@ -10,7 +10,7 @@
 #include "cli/coefficients.h"
 #include "cli/commands.h"
 #include "cli/format.h"
-#include "io/atomic_file.h"
+#include "io/output_file.h"
 #include "io/scenario_file.h"
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
@@ -221,7 +221,7 @@ void PrintSystem(const char* title, const Json& j) {
 }
 
 void WriteBode(const AnalyzeOptions& o, const TransferFunction& loop,
-               const TransferFunction& closed) {
+               const TransferFunction& closed, OutputFile& out) {
   const std::vector<double> w = ParseGrid("--bode", o.bode, Spacing::kLogarithmic);
   const std::vector<BodePoint> l = Bode(loop, w), t = Bode(closed, w);
   std::string csv =
@@ -229,10 +229,12 @@ void WriteBode(const AnalyzeOptions& o, const TransferFunction& loop,
   for (std::size_t i = 0; i < w.size(); ++i)
     csv += fmt::format("{},{},{},{},{}\n", w[i], l[i].magnitude_db, l[i].phase_deg,
                        t[i].magnitude_db, t[i].phase_deg);
-  WriteFileAtomically(o.bode_file, csv);
+  out.Commit(csv, {{"command", "analyze"}, {"bode", o.bode}});
 }
 
 int Run(const AnalyzeOptions& o) {
+  std::optional<OutputFile> bode_file;
+  if (!o.bode.empty()) bode_file.emplace(o.bode_file, "analyze");
   std::optional<Linearization> lin;
   std::optional<PlantLinearization> general;
   const System plant = ReadPlant(o, lin, general);
@@ -299,7 +301,7 @@ int Run(const AnalyzeOptions& o) {
     j["warnings"] = general->one_sided ? Json::array({*general->one_sided}) : Json::array();
     if (general->one_sided) fmt::print(stderr, "hydroservo: warning: {}\n", *general->one_sided);
   }
-  if (!o.bode.empty()) WriteBode(o, loop, closed);
+  if (bode_file) WriteBode(o, loop, closed, *bode_file);
   if (o.json) {
     std::puts(j.dump(2).c_str());
     return 0;

@@ -2,13 +2,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
-#include "io/atomic_file.h"
+#include "io/output_folder.h"
+#include "io/run_manifest.h"
 #include "io/scenario_file.h"
 #include "model/signal_names.h"
 #include "report/render.h"
@@ -46,6 +48,9 @@ std::string Cell(const std::optional<double>& v, double scale, int digits) {
 
 int Run(const CompareOptions& o) {
   const Scenario base = o.scenario.empty() ? DefaultScenario() : LoadScenario(o.scenario);
+  // Held from before the runs: a second command into the folder is refused at once.
+  std::optional<OutputFolder> folder;
+  if (!o.out.empty()) folder.emplace(o.out, "compare");
   const std::vector<std::string> names =
       o.controllers.empty() ? DefaultComparedControllers(base) : o.controllers;
   bool removed = false;
@@ -64,8 +69,7 @@ int Run(const CompareOptions& o) {
                    base.initial_state.Find(signal_name::kPositionM).value_or(0.0));
   bool press_scaled = false;
   PressStrokeFor(base, &press_scaled);
-  if (!o.out.empty()) {
-    CreateOutputFolder(o.out);
+  if (folder) {
     Figure step{"compare_step", {{step_label, "time (s)", "position (mm)", {}}}};
     Figure press{"compare_press", {{"press stroke: tracking error", "time (s)", "error (mm)", {}}}};
     for (const ComparisonRow& r : rows) {
@@ -82,7 +86,9 @@ int Run(const CompareOptions& o) {
       step.plots[0].series.push_back(a);
       press.plots[0].series.push_back(b);
     }
-    RenderFigures({step, press}, o.out);
+    RunFiles files(folder->dir());
+    RenderFigures({step, press}, files);
+    files.Commit({{"command", "compare"}, {"scenario", o.scenario}, {"controllers", names}});
   }
   if (o.json) {
     nlohmann::ordered_json j = nlohmann::ordered_json::array();

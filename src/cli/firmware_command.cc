@@ -11,8 +11,9 @@
 
 #include "cli/commands.h"
 #include "control/firmware_report.h"
-#include "io/atomic_file.h"
 #include "io/metrics_json.h"
+#include "io/output_folder.h"
+#include "io/run_manifest.h"
 #include "io/scenario_file.h"
 #include "io/toml_reader.h"
 #include "model/plant_kinds.h"
@@ -137,9 +138,11 @@ int Run(const FirmwareOptions& o) {
     throw std::invalid_argument(fmt::format("firmware: {}: [controller] {}", where, e.what()));
   }
   const std::string header = Header(o.scenario, *law, s, half_stroke_m, g);
-  const std::filesystem::path dir(o.out);
-  CreateOutputFolder(dir);
-  WriteFileAtomically(dir / "hs_pid_config.h", header);
+  const OutputFolder folder(o.out, "firmware");
+  const std::filesystem::path& dir = folder.dir();
+  RunFiles files(dir);
+  files.Add("hs_pid_config.h").Write(header);
+  files.Commit({{"command", "firmware"}, {"scenario", o.scenario}});
   for (const std::string& w : FirmwareWarnings(g))
     std::fprintf(stderr, "hydroservo: warning: firmware: %s\n", w.c_str());
   fmt::print("hydroservo firmware: {}\n{}\n  wrote {}\n",

@@ -21,9 +21,8 @@
 #include "identification/identify.h"
 #include "identification/model_checks.h"
 #include "identification/order_selection.h"
-#include "io/atomic_file.h"
+#include "io/output_file.h"
 #include "io/record_csv.h"
-#include "io/run_manifest.h"
 #include "linear/frequency_response.h"
 
 namespace hydroservo::cli {
@@ -57,17 +56,6 @@ double NearestBranchDeg(double measured_deg, double model_deg) {
 }
 
 // Refuses an output file that cannot be written before minutes of fitting, not after.
-void CheckWritable(const std::string& flag, const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  const std::string folder = parent.empty() ? "." : parent.string();
-  if (!std::filesystem::is_directory(folder))
-    throw std::invalid_argument(
-        fmt::format("{} {}: the folder {} does not exist", flag, path, folder));
-  if (::access(folder.c_str(), W_OK) != 0)
-    throw std::invalid_argument(
-        fmt::format("{} {}: the folder {} is not writable", flag, path, folder));
-}
-
 std::string BodeCsv(const IdentifyResult& result, const TransferFunction& model) {
   // The model's response with its dead time e^{-jwT}.
   const auto response = [&](double w) {
@@ -253,12 +241,13 @@ int Run(const IdentifyCliOptions& o) {
   options.Validate();
   RecordColumns columns = o.columns;
   if (!o.time_unit.empty()) columns.time_unit = ParseTimeUnit(o.time_unit);
-  CheckWritable("--bode-file", o.bode_file);
+  // Held from before the fit: a folder that cannot take the file is refused first.
+  OutputFile bode_file(o.bode_file, "identify");
   const std::size_t min_samples = 10 * static_cast<std::size_t>(options.structure.parameters());
   std::vector<IoRecord> records;
   std::vector<std::string> notes;
   for (const std::string& f : o.files) {
-    CheckRunFile(f);  // a record of a run that did not finish committing, or edited since
+    // A record of a run that did not finish committing, or edited since, is refused as read.
     RecordFile read = ReadRecord(f, columns, min_samples);
     if (!read.notes.empty()) notes.push_back(f + ": " + read.notes);
     records.push_back(std::move(read.record));
@@ -269,7 +258,6 @@ int Run(const IdentifyCliOptions& o) {
   }
   std::optional<IoRecord> validation;
   if (!o.validate.empty()) {
-    CheckRunFile(o.validate);
     RecordFile read = ReadRecord(o.validate, columns, min_samples);
     if (!read.notes.empty()) notes.push_back(o.validate + ": " + read.notes);
     validation = std::move(read.record);
@@ -395,7 +383,7 @@ int Run(const IdentifyCliOptions& o) {
   for (const std::string& w : warnings)
     std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
 
-  WriteFileAtomically(o.bode_file, BodeCsv(result, model));
+  bode_file.Commit(BodeCsv(result, model), {{"command", "identify"}, {"records", o.files}});
   if (!o.json) fmt::print("  wrote {} (measured points and model)\n", o.bode_file);
   if (o.strict && !warnings.empty()) {
     std::fprintf(stderr, "hydroservo: error: --strict: %zu warning(s)\n", warnings.size());

@@ -7,7 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
-#include "io/atomic_file.h"
+#include "io/output_folder.h"
 #include "io/run_manifest.h"
 #include "report/csv_figures.h"
 #include "report/html_report.h"
@@ -19,6 +19,8 @@ namespace {
 int Run(const std::string& dir, bool quiet) {
   if (!std::filesystem::is_directory(dir))
     throw std::invalid_argument(fmt::format("{}: not a folder of hydroservo output", dir));
+  // Held while its tables are read and its figures written: no run replaces them meanwhile.
+  const OutputFolder folder(dir, "plot");
   std::vector<std::filesystem::path> files;
   for (const auto& e : std::filesystem::directory_iterator(dir))
     if (e.path().extension() == ".csv") files.push_back(e.path());
@@ -27,7 +29,7 @@ int Run(const std::string& dir, bool quiet) {
   std::vector<Figure> figures;
   for (std::size_t i = 0; i < files.size(); ++i) {
     progress.Count(static_cast<long>(i), static_cast<long>(files.size()), "CSV files read");
-    CheckRunFile(files[i]);  // a run's signals as its run wrote them, or refused
+    // A run's signals as its run wrote them, or refused (CsvRowReader checks the manifest).
     if (auto f = FigureForCsvFile(files[i].string(), files[i].stem().string()))
       figures.push_back(*f);
   }
@@ -37,13 +39,18 @@ int Run(const std::string& dir, bool quiet) {
         "identify)",
         dir));
   progress.Stage(fmt::format("drawing {} figure(s)", figures.size()));
-  const std::vector<std::string> svgs = RenderFigures(figures, dir);
+  RunFiles out(folder.dir());
+  const std::vector<std::string> svgs = RenderFigures(figures, out);
   progress.Clear();
   std::vector<ReportSection> sections;
-  for (std::size_t i = 0; i < figures.size(); ++i)
+  nlohmann::ordered_json tables = nlohmann::ordered_json::array();
+  for (std::size_t i = 0; i < figures.size(); ++i) {
     sections.push_back({figures[i].name, "", {}, {svgs[i]}});
+    tables.push_back(figures[i].name);
+  }
   const std::string report = (std::filesystem::path(dir) / "report.html").string();
-  WriteFileAtomically(report, HtmlReport("hydroservo: " + dir, sections));
+  out.Add("report.html").Write(HtmlReport("hydroservo: " + dir, sections));
+  out.Commit({{"command", "plot"}, {"figures", tables}});
   fmt::print("hydroservo plot: {} figure(s) as SVG and PNG in {}, all in {}\n", figures.size(), dir,
              report);
   return 0;

@@ -6,8 +6,8 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
-#include "io/atomic_file.h"
 #include "io/output_folder.h"
+#include "io/run_manifest.h"
 #include "report/html_report.h"
 #include "report/render.h"
 #include "report/reproduction.h"
@@ -22,14 +22,15 @@ int Run(const std::string& out, bool quiet) {
   progress.Stage("running the paper's experiments on the model");
   Reproduction r = Reproduce();
   progress.Stage(fmt::format("drawing {} figures", r.figures.size()));
-  const std::vector<std::string> svgs = RenderFigures(r.figures, out);
+  RunFiles files(folder.dir());
+  const std::vector<std::string> svgs = RenderFigures(r.figures, files);
   progress.Clear();
   for (std::size_t i = 0; i < svgs.size(); ++i)
     r.sections[static_cast<std::size_t>(r.figure_section[i])].svg.push_back(svgs[i]);
   const std::string report = (std::filesystem::path(out) / "report.html").string();
-  WriteFileAtomically(report, HtmlReport("hydroservo: the paper reproduced", r.sections));
-  WriteFileAtomically((std::filesystem::path(out) / "reproduction.json").string(),
-                      ReproductionJson(r.table).dump(2) + "\n");
+  files.Add("report.html").Write(HtmlReport("hydroservo: the paper reproduced", r.sections));
+  files.Add("reproduction.json").Write(ReproductionJson(r.table).dump(2) + "\n");
+  files.Commit({{"command", "reproduce"}});
   fmt::print("hydroservo reproduce: the paper's results on the model\n\n");
   for (const ReproductionRow& row : r.table) {
     fmt::print("  {}\n    paper:      {}\n    hydroservo: {}\n    [{}]{}{}\n", row.quantity,

@@ -4,10 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
-#include <sstream>
 #include <string>
 #include <thread>
 #include <tuple>
@@ -24,6 +22,7 @@
 #include "io/scenario_file.h"
 #include "io/sweep_manifest.h"
 #include "io/toml_reader.h"
+#include "io/whole_file.h"
 #include "model/signal_names.h"
 #include "report/render.h"
 #include "study/sweep.h"
@@ -61,14 +60,6 @@ std::pair<std::string, std::string> KeyValue(const std::string& option, const st
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
-std::string ReadFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(fmt::format("{}: cannot open", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // A study with failed runs is not a success, though its table is whole.
 int ReportFailures(long failed, long runs, const std::filesystem::path& table) {
   if (failed == 0) return 0;
@@ -80,12 +71,19 @@ int ReportFailures(long failed, long runs, const std::filesystem::path& table) {
 }
 
 int Merge(const SweepCliOptions& o) {
-  std::vector<std::string> tables, names;
+  std::vector<std::string> tables, names, jsons;
   std::vector<SweepManifest> manifests;
   for (const std::string& dir : o.merge) {
-    manifests.push_back(ReadSweepManifest((std::filesystem::path(dir) / "sweep.json").string()));
+    const std::string json = (std::filesystem::path(dir) / "sweep.json").string();
+    try {
+      jsons.push_back(ReadWholeFile(json));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format(
+          "{}: each folder to merge needs the sweep.json that sweep --shard writes", e.what()));
+    }
+    manifests.push_back(ParseSweepManifest(jsons.back(), json));
     names.push_back((std::filesystem::path(dir) / "sweep.csv").string());
-    tables.push_back(ReadFile(names.back()));
+    tables.push_back(ReadWholeFile(names.back()));
     // Each shard's counts bounded by the rows its table holds, before they are added up.
     const long rows =
         static_cast<long>(std::count(tables.back().begin(), tables.back().end(), '\n')) - 1;
@@ -97,11 +95,12 @@ int Merge(const SweepCliOptions& o) {
   }
   const SweepManifest merged = MergeSweepManifests(manifests, o.merge);
   const std::string table = MergeSweepTables(tables, merged.runs_total, names);
-  // What each shard's run wrote, by its manifest: last, so that the checks above say what is
-  // wrong with a table, not only that it changed.
-  for (const std::string& dir : o.merge)
-    for (const char* name : {"sweep.csv", "sweep.json"})
-      CheckRunFile(std::filesystem::path(dir) / name);
+  // The bytes merged are what each shard's run wrote, by its manifest: checked last, so that the
+  // checks above say what is wrong with a table, not only that it changed.
+  for (std::size_t i = 0; i < o.merge.size(); ++i) {
+    CheckRunBytes(names[i], tables[i]);
+    CheckRunBytes(std::filesystem::path(o.merge[i]) / "sweep.json", jsons[i]);
+  }
   // The merged table into a shard's folder would replace that shard's, which a second merge needs.
   std::error_code ec;
   for (const std::string& dir : o.merge)
@@ -248,7 +247,7 @@ ResumedTable Interrupted(const std::filesystem::path& dir, const SweepManifest& 
         "shard differ): give the same arguments, or run without --resume to start afresh",
         dir.string()));
   try {
-    return ResumeSweepTable(ReadFile((dir / kTablePartial).string()), keys, study.shard_index - 1,
+    return ResumeSweepTable(ReadWholeFile(dir / kTablePartial), keys, study.shard_index - 1,
                             study.shard_count);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(
@@ -362,21 +361,29 @@ int Run(SweepCliOptions o) {
   manifest.runs = done.runs;
   manifest.failed = done.failed;
   files.Add("sweep.json").Write(ToJson(manifest).dump(2) + "\n");
-  files.Commit({{"command", "sweep"},
-                {"sweep", manifest.identity},
-                {"shard", {{"index", manifest.shard_index}, {"count", manifest.shard_count}}}});
-  std::filesystem::remove(dir / kStudyPartial);
+  // The earlier sweep's figures go with its table: they would pass for this one's.
   for (const char* stem : {"sweep_summary", "sweep_responses"})
-    for (const char* ext : {".svg", ".png"})
-      std::filesystem::remove(dir / (stem + std::string(ext)));
+    for (const char* ext : {".svg", ".png"}) files.Remove(stem + std::string(ext));
+  const nlohmann::ordered_json identity{
+      {"command", "sweep"},
+      {"sweep", manifest.identity},
+      {"shard", {{"index", manifest.shard_index}, {"count", manifest.shard_count}}}};
+  files.Commit(identity);
+  std::filesystem::remove(dir / kStudyPartial);
   std::vector<Figure> figures;
   if (plot && !summary.empty()) {
     for (Plot& p : summary.figure.plots) p.x_label = plan.keys().front();
     figures.push_back(summary.figure);
   }
   if (!responses.empty()) figures.push_back(ResponsesFigure(plan.keys(), responses));
-  if (!figures.empty()) progress.Stage("drawing the figures");
-  if (!figures.empty()) RenderFigures(figures, o.out);
+  // Committed after the table, as files of the same run: a figure that fails (no gnuplot, an
+  // interrupt) costs the figures, never the study's table.
+  if (!figures.empty()) {
+    progress.Stage("drawing the figures");
+    RunFiles drawn(dir);
+    RenderFigures(figures, drawn);
+    drawn.Commit(identity);
+  }
   progress.Clear();
   // What simulate warns of, once for the study: rows that hold values the run did not use (a
   // gain the firmware dropped, a command the valve clipped).

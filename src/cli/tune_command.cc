@@ -10,11 +10,10 @@
 
 #include "cli/commands.h"
 #include "cli/progress.h"
-#include "io/atomic_file.h"
+#include "io/output_file.h"
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
-#include "io/writable_folder.h"
 #include "report/tuning_text.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
@@ -83,12 +82,9 @@ int Run(const TuneCliOptions& o) {
     std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   // A base the file cannot hold is refused before the search, not after it.
   if (!o.out.empty()) ScenarioToToml(base);
-  // And a folder it cannot be written to; a device or FIFO (/dev/stdout) is written in place.
-  std::error_code ec;
-  const bool in_place = std::filesystem::exists(o.out, ec) &&
-                        !std::filesystem::is_regular_file(o.out, ec) &&
-                        !std::filesystem::is_directory(o.out, ec);
-  if (!o.out.empty() && !in_place) CheckWritableFolder(std::filesystem::path(o.out).parent_path());
+  // And a folder it cannot be written to, or one in use: held from before the search.
+  std::optional<OutputFile> out;
+  if (!o.out.empty()) out.emplace(o.out, "tune");
   TuningOptions options = o.tuning;
   ProgressLine progress("tune", o.quiet);
   options.progress = [&progress](const TuningProgress& p) {
@@ -222,8 +218,8 @@ int Run(const TuneCliOptions& o) {
                  TuningInfeasibility(r).c_str(), o.out.empty() ? "" : "; --out not written");
     return 1;
   }
-  if (!o.out.empty()) {
-    WriteFileAtomically(o.out, ScenarioToToml(r.tuned));
+  if (out) {
+    out->Commit(ScenarioToToml(r.tuned), {{"command", "tune"}, {"scenario", o.scenario}});
     if (!o.json) fmt::print("\n  wrote {}: the scenario with the tuned controller\n", o.out);
   }
   return 0;

@@ -73,12 +73,24 @@ Target Resolve(const std::filesystem::path& path) {
       fmt::format("{}: more than {} links in a row (a loop?)", path.string(), kMaxLinkHops));
 }
 
+std::filesystem::path FolderOf(const std::filesystem::path& file) {
+  return file.has_parent_path() ? file.parent_path() : std::filesystem::path(".");
+}
+
+// TARGET.PID-XXXXXXXX.partial: the writer's process, so that the next run into the folder knows a
+// dead one's leftover (io/output_folder.h).
+std::filesystem::path TemporaryName(const std::filesystem::path& target,
+                                    std::random_device& entropy) {
+  std::filesystem::path temporary = target;
+  temporary += fmt::format(".{}-{:08x}.partial", ::getpid(), entropy());
+  return temporary;
+}
+
 // Created exclusively, so that two processes (or two files of one) never share a temporary.
 int CreateTemporary(const std::filesystem::path& target, std::filesystem::path& temporary) {
   std::random_device entropy;
   for (;;) {
-    temporary = target;
-    temporary += fmt::format(".{}-{:08x}.partial", ::getpid(), entropy());
+    temporary = TemporaryName(target, entropy);
     const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0 || errno != EEXIST) return fd;
   }
@@ -163,6 +175,14 @@ void AtomicFile::Finish() {
   sha256_ = digest_.Hex();
   const int fd = fd_;
   fd_ = -1;
+  // On the disk before the rename makes it the file: else a power cut after the rename can leave
+  // the new name on an empty or partial file (ext4's delayed allocation, XFS).
+  const bool synced = in_place_ || ::fsync(fd) == 0;
+  if (!synced) {
+    const std::runtime_error e = Failure(path_, "write the file to the disk");
+    ::close(fd);
+    throw e;
+  }
   if (::close(fd) != 0) throw Failure(path_, "write the file");
 }
 
@@ -172,10 +192,39 @@ void AtomicFile::Replace() {
   temporary_.clear();
 }
 
+std::filesystem::path AtomicFile::folder() const {
+  return in_place_ ? std::filesystem::path() : FolderOf(target_);
+}
+
+void SyncFolder(const std::filesystem::path& dir) {
+  if (dir.empty()) return;
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) throw Failure(dir, "open the folder to write its entries to the disk");
+  // EINVAL: a file system that keeps no folder to sync (a pseudo file system).
+  if (::fsync(fd) != 0 && errno != EINVAL) {
+    const std::runtime_error e = Failure(dir, "write the folder's entries to the disk");
+    ::close(fd);
+    throw e;
+  }
+  ::close(fd);
+}
+
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents) {
   AtomicFile file(path);
   file.Write(contents);
   file.Commit();
+  SyncFolder(file.folder());
+}
+
+bool WrittenInPlace(const std::filesystem::path& path) { return Resolve(path).in_place; }
+
+std::filesystem::path CreateTemporaryFolder(const std::filesystem::path& beside) {
+  std::random_device entropy;
+  for (;;) {
+    std::filesystem::path folder = TemporaryName(beside, entropy);
+    if (::mkdir(folder.c_str(), 0777) == 0) return folder;
+    if (errno != EEXIST) throw Failure(folder, "create a temporary folder");
+  }
 }
 
 void CreateOutputFolder(const std::filesystem::path& dir) {

@@ -38,13 +38,16 @@ class AtomicFile {
   /// Writes the rest, closes, and renames the temporary over the path: Finish() and Replace().
   /// @throws std::runtime_error naming the path and the reason.
   void Commit();
-  /// Writes the rest and closes: every byte is on the file system, the path not yet replaced (a
-  /// run's files are all finished before any is replaced: io/run_manifest.h).
+  /// Writes the rest, syncs it to the disk (fsync) and closes: every byte is stored, the path not
+  /// yet replaced (a run's files are all finished before any is replaced: io/run_manifest.h).
   /// @throws std::runtime_error naming the path and the reason (no space left, ...).
   void Finish();
-  /// Renames the finished temporary over the path.
+  /// Renames the finished temporary over the path. The rename is durable once the folder is
+  /// synced (SyncFolder(folder())).
   /// @throws std::runtime_error naming the path and the reason.
   void Replace();
+  /// The folder whose entry Replace() changes; empty when the path is written in place.
+  std::filesystem::path folder() const;
 
   /// After Finish(): the bytes written and their SHA-256 (64 hex digits).
   long long bytes() const { return bytes_; }
@@ -65,9 +68,25 @@ class AtomicFile {
   std::string sha256_;
 };
 
-/// Writes `contents` to `path` whole or not at all (AtomicFile).
+/// Whether AtomicFile writes `path` in place (a character device, a FIFO, an open descriptor such
+/// as /dev/stdout) rather than under a temporary renamed over it.
+/// @throws std::runtime_error as AtomicFile's constructor for a folder, a block device or a socket.
+bool WrittenInPlace(const std::filesystem::path& path);
+
+/// Syncs the folder `dir` to the disk (fsync), so that the renames in it survive a power cut;
+/// nothing for an empty path.
+/// @throws std::runtime_error naming the folder and the reason.
+void SyncFolder(const std::filesystem::path& dir);
+
+/// Writes `contents` to `path` whole or not at all (AtomicFile), durably: the file, then its folder
+/// synced to the disk.
 /// @throws std::runtime_error naming the path and the reason when it cannot be written.
 void WriteFileAtomically(const std::filesystem::path& path, const std::string& contents);
+
+/// Creates a folder named as AtomicFile's temporaries, `BESIDE.PID-XXXXXXXX.partial`, exclusively,
+/// so that the next run into its folder removes it if this process dies (io/output_folder.h).
+/// @throws std::runtime_error naming the folder and the reason.
+std::filesystem::path CreateTemporaryFolder(const std::filesystem::path& beside);
 
 /// Creates the folder `dir` (and its parents) unless it exists.
 /// @throws std::runtime_error naming the folder and the reason when it cannot be made or is a file.

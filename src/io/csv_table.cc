@@ -6,12 +6,12 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "io/echo.h"
+#include "io/whole_file.h"
 
 namespace hydroservo {
 namespace {
@@ -157,7 +157,7 @@ constexpr std::size_t kBlockBytes = 1 << 20;
 constexpr std::string_view kUtf8ByteOrderMark = "\xEF\xBB\xBF";
 }  // namespace
 
-CsvRowReader::CsvRowReader(const std::string& path) : file_(path) {
+CsvRowReader::CsvRowReader(const std::string& path) : file_(path), check_(path) {
   if (std::filesystem::is_directory(path))
     throw CsvError(fmt::format("{}: a folder, not a data file", path));
   in_ = std::fopen(path.c_str(), "rb");
@@ -199,9 +199,11 @@ bool CsvRowReader::ReadLine() {
     if (block_at_ == block_end_) {
       block_at_ = 0;
       block_end_ = std::fread(block_.data(), 1, block_.size(), in_);
+      check_.Update({block_.data(), block_end_});
       if (block_end_ == 0) {
         if (std::ferror(in_))
           throw CsvError(fmt::format("{}:{}: cannot read the data file", file_, line_number_ + 1));
+        check_.Finish();
         if (!any) return false;
         ++line_number_;
         return true;  // the last line, without a newline
@@ -218,6 +220,12 @@ bool CsvRowReader::ReadLine() {
       return true;
     }
   }
+}
+
+void CsvRowReader::CheckRest() {
+  for (std::size_t n; (n = std::fread(block_.data(), 1, block_.size(), in_)) > 0;)
+    check_.Update({block_.data(), n});
+  if (!std::ferror(in_)) check_.Finish();
 }
 
 bool CsvRowReader::Next(std::vector<std::string_view>& fields, int& line) {
@@ -248,11 +256,14 @@ bool CsvRowReader::Next(std::vector<std::string_view>& fields, int& line) {
 CsvTable ReadCsv(const std::string& path) {
   if (std::filesystem::is_directory(path))
     throw CsvError(fmt::format("{}: a folder, not a data file", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw CsvError(fmt::format("{}: cannot open the data file (does it exist?)", path));
-  std::ostringstream text;
-  text << in.rdbuf();
-  return ParseCsv(text.str(), path);
+  std::string text;
+  try {
+    text = ReadWholeFile(path);
+  } catch (const std::invalid_argument&) {
+    throw CsvError(fmt::format("{}: cannot open the data file (does it exist?)", path));
+  }
+  CheckRunBytes(path, text);
+  return ParseCsv(text, path);
 }
 
 CsvTable ParseCsv(std::string_view text, const std::string& file) {

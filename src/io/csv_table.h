@@ -9,6 +9,8 @@
 #include <string_view>
 #include <vector>
 
+#include "io/run_manifest.h"
+
 namespace hydroservo {
 
 class CsvError : public std::runtime_error {
@@ -55,6 +57,7 @@ std::string NotANumberMessage(const std::string& file, int line, const std::stri
 /// A CSV file read a line at a time, in blocks: only the line being read is held, never the file,
 /// so that a caller keeps the numbers alone (a record's columns, a figure's). The header and the
 /// separator as ParseCsv finds them; each data row's fields, trimmed, checked for their count.
+/// The blocks parsed are checked against the folder's run manifest at the end (io/run_manifest.h).
 class CsvRowReader {
  public:
   /// Opens the file and reads its header.
@@ -73,14 +76,20 @@ class CsvRowReader {
 
   /// The next data row's fields (views into the reader, valid until the next call) and its
   /// line; false at the end of the file. Blank lines are skipped, as ParseCsv skips them.
-  /// @throws CsvError as ParseCsv for a row with the wrong number of fields.
+  /// @throws CsvError as ParseCsv for a row with the wrong number of fields;
+  /// std::invalid_argument at the end when the file's bytes are not the ones its run wrote.
   bool Next(std::vector<std::string_view>& fields, int& line);
+  /// After an error in the file: reads the rest, so that a file edited since its run is refused
+  /// as that, not by its first bad line alone.
+  /// @throws std::invalid_argument when the file's bytes are not the ones its run wrote.
+  void CheckRest();
 
  private:
   bool ReadLine();  // the next line into line_, without its '\n'; false at the end
 
   std::string file_;
   std::FILE* in_ = nullptr;
+  RunFileCheck check_;
   std::vector<char> block_;
   std::size_t block_at_ = 0, block_end_ = 0;
   std::string line_;
@@ -95,7 +104,8 @@ class CsvRowReader {
 /// A header name's unit: the text inside a trailing "[...]" or "(...)", else empty.
 std::string UnitOf(const std::string& header_name);
 
-/// @throws CsvError for a missing file, an empty file or a row with the wrong number of fields.
+/// @throws CsvError for a missing file, an empty file or a row with the wrong number of fields;
+/// std::invalid_argument when the bytes are not the ones its run wrote (io/run_manifest.h).
 CsvTable ReadCsv(const std::string& path);
 
 /// The table in `text`, its errors naming `file`.

@@ -3,6 +3,7 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -45,27 +46,68 @@ std::filesystem::path Absolute(const std::filesystem::path& dir) {
 
 bool Alive(pid_t pid) { return pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM); }
 
-// A killed run's temporaries: truncated tables of tens of megabytes that nothing will finish.
-void RemoveLeftovers(const std::filesystem::path& dir, const std::vector<std::string>& keep) {
-  std::error_code ec;
-  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
-    const std::string name = e.path().filename().string();
-    if (name.size() <= kPartial.size() || !name.ends_with(kPartial) || !e.is_regular_file(ec) ||
-        std::find(keep.begin(), keep.end(), name) != keep.end())
-      continue;
-    const pid_t writer = WriterOf(name);
-    if (writer == 0) continue;                            // not a temporary of ours
-    if (writer != ::getpid() && Alive(writer)) continue;  // another command's file, being written
-    std::filesystem::remove(e.path(), ec);
-  }
-}
-
 std::string Holder(int fd) {
   char text[256] = {};
   const ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
   std::string holder(text, n > 0 ? static_cast<std::size_t>(n) : 0);
   while (!holder.empty() && holder.back() == '\n') holder.pop_back();
   return holder.empty() ? "another hydroservo" : holder;
+}
+
+// A killed run's temporaries: truncated tables of tens of megabytes that nothing will finish, and
+// the figures' staging folders (report/render.h), named alike.
+void RemoveLeftovers(const std::filesystem::path& dir, const std::vector<std::string>& keep) {
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = e.path().filename().string();
+    const bool folder = e.is_directory(ec) && !e.is_symlink(ec);
+    if (name.size() <= kPartial.size() || !name.ends_with(kPartial) ||
+        !(folder || e.is_regular_file(ec)) ||
+        std::find(keep.begin(), keep.end(), name) != keep.end())
+      continue;
+    const pid_t writer = WriterOf(name);
+    if (writer == 0) continue;                            // not a temporary of ours
+    if (writer != ::getpid() && Alive(writer)) continue;  // another command's file, being written
+    std::filesystem::remove_all(e.path(), ec);
+  }
+}
+
+// The lock file as TakeLock leaves it: held; in use by another run, `holder` saying which; or not
+// lockable, `error` the reason, its descriptor kept so that a folder made for the run goes with it.
+struct LockFile {
+  int fd = -1;
+  bool held = false, in_use = false;
+  int error = 0;
+  std::string holder;
+};
+
+// A lock taken on a file another holder unlinked as it let go (~OutputFolder) guards nothing: the
+// next run would create a new one and hold it too; so the path must still name the file locked.
+LockFile TakeLock(const std::filesystem::path& lock) {
+  for (;;) {
+    LockFile l;
+    l.fd = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
+    if (l.fd < 0) {
+      l.error = errno;
+      return l;
+    }
+    if (::flock(l.fd, LOCK_EX | LOCK_NB) != 0) {
+      l.error = errno;
+      if (l.error == EWOULDBLOCK) {
+        l.in_use = true;
+        l.holder = Holder(l.fd);
+        ::close(l.fd);
+        l.fd = -1;
+      }
+      return l;
+    }
+    struct stat held {
+    }, named{};
+    l.held = ::fstat(l.fd, &held) == 0 && ::stat(lock.c_str(), &named) == 0 &&
+             held.st_dev == named.st_dev && held.st_ino == named.st_ino;
+    if (l.held) return l;
+    ::close(l.fd);  // unlinked under us: take the file that is there now
+  }
 }
 
 }  // namespace
@@ -78,42 +120,46 @@ OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view co
        p != p.parent_path() && !std::filesystem::exists(p, ec); p = p.parent_path())
     created_ = p;
   CreateOutputFolder(dir);
-  const std::filesystem::path lock = dir / kOutputFolderLock;
-  lock_fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0666);
-  if (lock_fd_ < 0)
-    throw std::runtime_error(
-        fmt::format("{}: cannot lock the output folder ({})", dir.string(), std::strerror(errno)));
-  if (::flock(lock_fd_, LOCK_EX | LOCK_NB) != 0) {
-    const int error = errno;
-    const std::string holder = Holder(lock_fd_);
-    ::close(lock_fd_);
-    lock_fd_ = -1;
-    if (error == EWOULDBLOCK)
-      throw std::runtime_error(fmt::format(
-          "{}: the output folder is in use by {}: wait for it to end, or give another --out",
-          dir.string(), holder));
-    throw std::runtime_error(
-        fmt::format("{}: cannot lock the output folder ({})", dir.string(), std::strerror(error)));
+  try {
+    Lock(command);
+    RemoveLeftovers(dir, keep);
+  } catch (...) {
+    Release();  // a folder made for a run that could not start is not left behind
+    throw;
   }
-  const std::string holder = fmt::format("hydroservo {} (process {})\n", command, ::getpid());
-  if (::ftruncate(lock_fd_, 0) != 0 ||
-      ::pwrite(lock_fd_, holder.data(), holder.size(), 0) != static_cast<ssize_t>(holder.size())) {
-    const std::string reason = std::strerror(errno);
-    ::close(lock_fd_);
-    throw std::runtime_error(
-        fmt::format("{}: cannot lock the output folder ({})", dir.string(), reason));
-  }
-  RemoveLeftovers(dir, keep);
 }
 
-OutputFolder::~OutputFolder() {
+void OutputFolder::Lock(std::string_view command) {
+  const LockFile l = TakeLock(dir_ / kOutputFolderLock);
+  if (l.in_use)
+    throw std::runtime_error(fmt::format(
+        "{}: the output folder is in use by {}: wait for it to end, or give another --out",
+        dir_.string(), l.holder));
+  lock_fd_ = l.fd;  // not another run's: removed with a folder made for this one
+  if (!l.held)
+    throw std::runtime_error(fmt::format("{}: cannot lock the output folder ({})", dir_.string(),
+                                         std::strerror(l.error)));
+  const std::string text = fmt::format("hydroservo {} (process {})\n", command, ::getpid());
+  if (::ftruncate(lock_fd_, 0) != 0 ||
+      ::pwrite(lock_fd_, text.data(), text.size(), 0) != static_cast<ssize_t>(text.size()))
+    throw std::runtime_error(
+        fmt::format("{}: cannot lock the output folder ({})", dir_.string(), std::strerror(errno)));
+}
+
+OutputFolder::~OutputFolder() { Release(); }
+
+void OutputFolder::Release() noexcept {
   std::error_code ec;
-  bool empty = !created_.empty();
-  for (const auto& e : std::filesystem::directory_iterator(dir_, ec))
-    if (e.path().filename() != kOutputFolderLock) empty = false;
-  if (empty && !ec) std::filesystem::remove(dir_ / kOutputFolderLock, ec);
-  ::close(lock_fd_);
-  if (!empty || ec) return;
+  // Unlinked while still held, then closed: a run that opened it meanwhile finds it unlinked once
+  // it holds it (TakeLock) and takes a new one, so there is never a second holder, and no lock is
+  // left among the user's files. (Or a file that could not be locked at all, which no other run
+  // holds either.)
+  if (lock_fd_ >= 0) {
+    std::filesystem::remove(dir_ / kOutputFolderLock, ec);
+    ::close(lock_fd_);
+    lock_fd_ = -1;
+  }
+  if (created_.empty() || !std::filesystem::is_empty(dir_, ec) || ec) return;
   // The folder, then each parent made for it, up to the outermost: none holds anything else.
   std::filesystem::path p = Absolute(dir_);
   while (std::filesystem::remove(p, ec) && p != created_) p = p.parent_path();

@@ -10,9 +10,10 @@ namespace hydroservo {
 
 /// An output folder held for a run: created unless it exists, locked against a second hydroservo
 /// writing into it at the same time (an flock(2) on DIR/.hydroservo-lock, which records the
-/// holder's process id and command, released when the process ends however it ends), and swept of
-/// the temporaries a killed run left (AtomicFile's NAME.PID-XXXXXXXX.partial only, not a live
-/// process's, never another program's *.partial).
+/// holder's process id and command, released when the process ends however it ends, and removed
+/// by the run as it lets go, so that no lock stays among the user's files), and swept of
+/// the temporaries a killed run left (AtomicFile's NAME.PID-XXXXXXXX.partial only, files or the
+/// figures' staging folders, not a live process's, never another program's *.partial).
 class OutputFolder {
  public:
   /// @param command what a refused second run is told holds the folder ("sweep", ...).
@@ -22,7 +23,7 @@ class OutputFolder {
   OutputFolder(const std::filesystem::path& dir, std::string_view command,
                const std::vector<std::string>& keep = {});
   /// Unlocks; a folder this run created and wrote nothing into is removed again, so that a run
-  /// that fails writes nothing.
+  /// that fails writes nothing. (A constructor that fails does the same.)
   ~OutputFolder();
   OutputFolder(const OutputFolder&) = delete;
   OutputFolder& operator=(const OutputFolder&) = delete;
@@ -30,6 +31,9 @@ class OutputFolder {
   const std::filesystem::path& dir() const { return dir_; }
 
  private:
+  void Lock(std::string_view command);
+  void Release() noexcept;
+
   std::filesystem::path dir_;
   /// The outermost folder this run created for dir_ (dir_ itself, or a parent it made with it);
   /// empty when dir_ existed.

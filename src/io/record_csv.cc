@@ -123,7 +123,12 @@ RecordFile ReadRows(Rows& rows, const RecordColumns& columns, std::size_t min_sa
 RecordFile ReadRecord(const std::string& path, const RecordColumns& columns,
                       std::size_t min_samples) {
   CsvRowReader rows(path);
-  return ReadRows(rows, columns, min_samples);
+  try {
+    return ReadRows(rows, columns, min_samples);
+  } catch (const CsvError&) {
+    rows.CheckRest();  // an edited record is refused as edited
+    throw;
+  }
 }
 
 RecordFile RecordFromTable(const CsvTable& table, const RecordColumns& columns,

@@ -2,11 +2,7 @@
 
 #include <openssl/evp.h>
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <stdexcept>
-#include <vector>
 
 #include <fmt/format.h>
 
@@ -43,23 +39,6 @@ std::string Sha256::Hex() {
   for (unsigned int i = 0; i < size; ++i) hex += fmt::format("{:02x}", digest[i]);
   Start(context_);
   return hex;
-}
-
-std::string Sha256OfFile(const std::filesystem::path& path, long long& bytes) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
-    throw std::runtime_error(
-        fmt::format("{}: cannot open ({})", path.string(), std::strerror(errno)));
-  Sha256 sha;
-  std::vector<char> block(std::size_t{1} << 16);
-  bytes = 0;
-  while (in) {
-    in.read(block.data(), static_cast<std::streamsize>(block.size()));
-    sha.Update({block.data(), static_cast<std::size_t>(in.gcount())});
-    bytes += in.gcount();
-  }
-  if (in.bad()) throw std::runtime_error(fmt::format("{}: cannot read the file", path.string()));
-  return sha.Hex();
 }
 
 }  // namespace hydroservo

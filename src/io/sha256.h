@@ -1,7 +1,6 @@
 #pragma once
 // SHA-256 (FIPS 180-4) by OpenSSL's libcrypto: the checksum a run's manifest gives each file.
 
-#include <filesystem>
 #include <string>
 #include <string_view>
 
@@ -21,9 +20,5 @@ class Sha256 {
  private:
   void* context_;  // EVP_MD_CTX, kept out of the header
 };
-
-/// The SHA-256 of a file's bytes, and their number.
-/// @throws std::runtime_error naming the file when it cannot be read.
-std::string Sha256OfFile(const std::filesystem::path& path, long long& bytes);
 
 }  // namespace hydroservo

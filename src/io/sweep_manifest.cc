@@ -1,11 +1,12 @@
 #include "io/sweep_manifest.h"
 
-#include <fstream>
 #include <limits>
 #include <map>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "io/whole_file.h"
 
 namespace hydroservo {
 
@@ -32,13 +33,19 @@ long Count(const nlohmann::ordered_json& j, const char* key, long limit, const s
 }  // namespace
 
 SweepManifest ReadSweepManifest(const std::string& path) {
-  std::ifstream in(path);
-  if (!in)
-    throw std::invalid_argument(fmt::format(
-        "{}: cannot open: each folder to merge needs the sweep.json that sweep --shard writes",
-        path));
+  std::string text;
   try {
-    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(in);
+    text = ReadWholeFile(path);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(fmt::format(
+        "{}: each folder to merge needs the sweep.json that sweep --shard writes", e.what()));
+  }
+  return ParseSweepManifest(text, path);
+}
+
+SweepManifest ParseSweepManifest(std::string_view text, const std::string& path) {
+  try {
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
     SweepManifest m;
     m.identity = j.at("identity");
     constexpr long kInt = std::numeric_limits<int>::max();

@@ -3,6 +3,7 @@
 // merged: which study they belong to and which slice of it they ran.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,9 @@ nlohmann::ordered_json ToJson(const SweepManifest& m);
 
 /// @throws std::invalid_argument naming the file when it is missing or not a sweep manifest.
 SweepManifest ReadSweepManifest(const std::string& path);
+/// The sweep manifest in `text`, read from `path` (named in the messages).
+/// @throws std::invalid_argument naming the file when it is not a sweep manifest.
+SweepManifest ParseSweepManifest(std::string_view text, const std::string& path);
 
 /// The manifest of the merged study.
 /// @throws std::invalid_argument when the shards belong to different studies, a shard appears

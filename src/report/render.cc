@@ -15,6 +15,8 @@
 
 #include <fmt/format.h>
 
+#include "io/atomic_file.h"
+#include "io/whole_file.h"
 #include "report/child_process.h"
 #include "report/figure_files.h"
 
@@ -44,13 +46,6 @@ std::string ReadAll(std::FILE* f) {
   return text;
 }
 
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 // Gnuplot's messages, each line after a figure mark prefixed with that figure; the figure of the
 // last mark, the one gnuplot was drawing when it stopped.
 std::string Attributed(const std::string& messages, std::string& figure) {
@@ -66,17 +61,13 @@ std::string Attributed(const std::string& messages, std::string& figure) {
   return out;
 }
 
-// A hidden folder beside the figures (the same file system, so a rename moves a file whole),
-// removed with all it holds, the script included, however the rendering ends.
+// A hidden folder in the figures' folder, removed with all it holds, the script included,
+// however the rendering ends; named as a temporary, so that the next run into the folder removes
+// it if this process is killed (io/output_folder.h).
 class StagingFolder {
  public:
-  explicit StagingFolder(const std::filesystem::path& dir) {
-    std::string name = (dir / ".hydroservo-figures-XXXXXX").string();
-    if (mkdtemp(name.data()) == nullptr)
-      throw std::runtime_error(fmt::format("figures: cannot create a folder in {}: {}",
-                                           dir.string(), std::strerror(errno)));
-    path_ = name;
-  }
+  explicit StagingFolder(const std::filesystem::path& dir)
+      : path_(CreateTemporaryFolder(dir / ".hydroservo-figures")) {}
   ~StagingFolder() {
     std::error_code ignored;
     std::filesystem::remove_all(path_, ignored);
@@ -88,6 +79,12 @@ class StagingFolder {
  private:
   std::filesystem::path path_;
 };
+
+// What gnuplot left of a figure's file: none when it stopped before it.
+std::string FigureBytes(const std::filesystem::path& path) {
+  std::error_code ec;
+  return std::filesystem::exists(path, ec) ? ReadWholeFile(path) : std::string();
+}
 
 // Runs gnuplot on the script, given as a file: gnuplot reads its stdin unbuffered, one system
 // call per byte, but a script file through stdio's buffer. Its stdout and stderr go to a temporary
@@ -125,37 +122,34 @@ void RunGnuplot(const std::string& script, const std::filesystem::path& script_p
 
 }  // namespace
 
-std::vector<std::string> RenderFigures(const std::vector<Figure>& figures, const std::string& dir) {
+std::vector<std::string> RenderFigures(const std::vector<Figure>& figures, RunFiles& files) {
   if (figures.empty()) return {};
+  const std::filesystem::path& dir = files.dir();
   const StagingFolder staging(dir);
   RunGnuplot(GnuplotScript(figures, staging.path().string()), staging.path() / "figures.gp");
-  // Every file checked before any replaces an earlier run's.
-  std::vector<std::string> svgs;
+  // Every file checked before any joins the run's files.
+  std::vector<std::string> svgs, pngs;
   for (const Figure& f : figures) {
     const std::filesystem::path stem = staging.path() / f.name;
-    std::string svg = ReadFile(stem.string() + ".svg");
+    std::string svg = FigureBytes(stem.string() + ".svg");
     if (!IsCompleteSvg(svg))
       throw std::runtime_error(fmt::format(
           "{}.svg: gnuplot wrote {} bytes and no end of the figure (a full disk?); the earlier "
           "figures are kept",
-          (std::filesystem::path(dir) / f.name).string(), svg.size()));
-    const std::string png = ReadFile(stem.string() + ".png");
+          (dir / f.name).string(), svg.size()));
+    std::string png = FigureBytes(stem.string() + ".png");
     if (!IsCompletePng(png))
       throw std::runtime_error(fmt::format(
           "{}.png: gnuplot wrote {} bytes and no end of the image (a full disk?); the earlier "
           "figures are kept",
-          (std::filesystem::path(dir) / f.name).string(), png.size()));
+          (dir / f.name).string(), png.size()));
     svgs.push_back(std::move(svg));
+    pngs.push_back(std::move(png));
   }
-  for (const Figure& f : figures)
-    for (const char* extension : {".svg", ".png"}) {
-      const std::filesystem::path to = std::filesystem::path(dir) / (f.name + extension);
-      std::error_code ec;
-      std::filesystem::rename(staging.path() / (f.name + extension), to, ec);
-      if (ec)
-        throw std::runtime_error(
-            fmt::format("{}: cannot replace the file ({})", to.string(), ec.message()));
-    }
+  for (std::size_t i = 0; i < figures.size(); ++i) {
+    files.Add(figures[i].name + ".svg").Write(svgs[i]);
+    files.Add(figures[i].name + ".png").Write(pngs[i]);
+  }
   return svgs;
 }
 

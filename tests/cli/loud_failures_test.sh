@@ -95,7 +95,7 @@ run reproduce --quiet --out /sys
 # reproduce takes the folder's lock first (io/output_folder.h), which finds it as soon.
 check "reproduce into a read-only folder fails first" fails_with "/sys: cannot lock the output folder (Permission denied)"
 run tune --max-evaluations 3 --out /sys/tuned.toml
-check "tune into a read-only folder fails first" fails_with "/sys: cannot write in the output folder"
+check "tune into a read-only folder fails first" fails_with "/sys: cannot lock the output folder (Permission denied)"
 check "tune --out /dev/stdout writes the scenario there, probing no folder" \
   eval '"$bin" tune --max-evaluations 10 --quiet --out /dev/stdout 2>/dev/null | grep -q "^\[controller\]$"'
 
@@ -137,7 +137,7 @@ fake_plot() {  # fake_plot MODE [SIGNAL AFTER_S]: plot with the stand-in gnuplot
   code=$?
 }
 no_leftovers() {  # the staging folder and the script are gone, the earlier PNG intact
-  [ -z "$(find "$work/good" -name '.hydroservo-figures-*')" ] &&
+  [ -z "$(find "$work/good" -name '.hydroservo-figures*')" ] &&
     cmp -s "$work/good/signals.png" "$work/signals_before.png"
 }
 fake_plot truncate

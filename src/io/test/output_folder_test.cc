@@ -55,6 +55,20 @@ TEST_F(OutputFolderTest, RemovesADeadRunsTemporariesAndKeepsALiveOnes) {
   EXPECT_TRUE(fs::exists(not_hex));
 }
 
+// A killed plot's staging folder (report/render.h) goes as a killed run's temporary does.
+TEST_F(OutputFolderTest, RemovesADeadRunsFigureStagingFolder) {
+  const fs::path dir = root_ / "out";
+  const fs::path dead = dir / ".hydroservo-figures.999999999-0badf00d.partial";
+  const fs::path live = dir / fmt::format(".hydroservo-figures.{}-00c0ffee.partial", ::getppid());
+  for (const fs::path& p : {dead, live}) {
+    fs::create_directories(p);
+    std::ofstream(p / "figures.gp") << "plot x\n";
+  }
+  const OutputFolder folder(dir, "plot");
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(live / "figures.gp"));
+}
+
 TEST_F(OutputFolderTest, AFolderItMadeAndLeftEmptyIsRemoved) {
   { const OutputFolder unused(root_ / "new", "simulate"); }
   EXPECT_FALSE(fs::exists(root_ / "new"));

@@ -45,29 +45,29 @@ TEST_F(RunManifestTest, NamesEachFileWithItsSizeAndSha256) {
   EXPECT_EQ(m.at("files")[0].at("sha256"),
             "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
   EXPECT_EQ(ReadBytes(dir_ / "metrics.json"), "{}\n");
-  EXPECT_NO_THROW(CheckRunFile(dir_ / "signals.csv"));
-  EXPECT_NO_THROW(CheckRunFile(dir_ / "metrics.json"));
+  EXPECT_NO_THROW(ReadRunFile(dir_ / "signals.csv"));
+  EXPECT_NO_THROW(ReadRunFile(dir_ / "metrics.json"));
 }
 
 TEST_F(RunManifestTest, AnEditedFileIsRefused) {
   CommitPair("t_s\n0\n", "{}\n");
   std::ofstream(dir_ / "signals.csv", std::ios::app) << "1\n";
-  EXPECT_THAT([&] { CheckRunFile(dir_ / "signals.csv"); },
+  EXPECT_THAT([&] { ReadRunFile(dir_ / "signals.csv"); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("not the 6 bytes")));
 }
 
 TEST_F(RunManifestTest, AFolderWhoseRunStoppedCommittingIsRefused) {
   CommitPair("a\n", "{}\n");
   std::ofstream(dir_ / kRunManifest) << R"({"complete": false, "files": ["signals.csv"]})";
-  EXPECT_THAT([&] { CheckRunFile(dir_ / "metrics.json"); },
+  EXPECT_THAT([&] { ReadRunFile(dir_ / "metrics.json"); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("stopped while committing")));
 }
 
 TEST_F(RunManifestTest, AFileWithoutAManifestOrNotInItIsReadAsItIs) {
   std::ofstream(dir_ / "mine.csv") << "t_s\n";
-  EXPECT_NO_THROW(CheckRunFile(dir_ / "mine.csv"));
+  EXPECT_NO_THROW(ReadRunFile(dir_ / "mine.csv"));
   CommitPair("a\n", "{}\n");
-  EXPECT_NO_THROW(CheckRunFile(dir_ / "mine.csv"));
+  EXPECT_NO_THROW(ReadRunFile(dir_ / "mine.csv"));
 }
 
 TEST_F(RunManifestTest, AFullDiskReplacesNothing) {
@@ -79,10 +79,76 @@ TEST_F(RunManifestTest, AFullDiskReplacesNothing) {
               ThrowsMessage<std::runtime_error>(HasSubstr("No space left on device")));
   EXPECT_EQ(ReadBytes(dir_ / "signals.csv"), "old signals\n");
   EXPECT_EQ(ReadBytes(dir_ / kRunManifest), manifest);
-  EXPECT_NO_THROW(CheckRunFile(dir_ / "signals.csv"));
+  EXPECT_NO_THROW(ReadRunFile(dir_ / "signals.csv"));
   int others = 0;
   for (const auto& e : fs::directory_iterator(dir_)) others += e.path().extension() == ".partial";
   EXPECT_EQ(others, 0);
+}
+
+// A simulate into a sweep's folder: the manifest keeps the sweep's entries, so its table stays
+// protected, each file under the run that wrote it.
+TEST_F(RunManifestTest, ASecondRunKeepsTheFirstsFilesListedAndProtected) {
+  {
+    RunFiles sweep(dir_);
+    sweep.Add("sweep.csv").Write("run\n0\n");
+    sweep.Commit({{"command", "sweep"}});
+  }
+  CommitPair("abc", "{}\n");
+  const nlohmann::json m = Manifest();
+  ASSERT_EQ(m.at("files").size(), 3u);
+  EXPECT_EQ(m.at("files")[0].at("name"), "sweep.csv");
+  EXPECT_EQ(m.at("runs")[m.at("files")[0].at("run").get<int>()].at("command"), "sweep");
+  EXPECT_EQ(m.at("runs")[m.at("files")[1].at("run").get<int>()].at("command"), "test");
+  EXPECT_EQ(m.at("identity").at("command"), "test");
+  std::ofstream(dir_ / "sweep.csv", std::ios::app) << "1\n";
+  EXPECT_THAT([&] { ReadRunFile(dir_ / "sweep.csv"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("not the 6 bytes")));
+}
+
+TEST_F(RunManifestTest, TheSameRunAgainReplacesItsEntriesAndARemovedFileGoes) {
+  CommitPair("a\n", "{}\n");
+  {
+    RunFiles again(dir_);
+    again.Add("signals.csv").Write("b\n");
+    again.Remove("metrics.json");
+    again.Commit({{"command", "test"}});
+  }
+  const nlohmann::json m = Manifest();
+  ASSERT_EQ(m.at("runs").size(), 1u);
+  ASSERT_EQ(m.at("files").size(), 1u);
+  EXPECT_EQ(m.at("files")[0].at("name"), "signals.csv");
+  EXPECT_FALSE(fs::exists(dir_ / "metrics.json"));
+  EXPECT_EQ(ReadRunFile(dir_ / "signals.csv"), "b\n");
+}
+
+// A commit stopped between its renames: the files it was replacing are refused, the others read.
+TEST_F(RunManifestTest, AStoppedCommitRefusesOnlyTheFilesItWasReplacing) {
+  {
+    RunFiles sweep(dir_);
+    sweep.Add("sweep.csv").Write("run\n");
+    sweep.Commit({{"command", "sweep"}});
+  }
+  nlohmann::json m = Manifest();
+  m["complete"] = false;
+  m["committing"] = {"signals.csv"};
+  std::ofstream(dir_ / kRunManifest) << m.dump();
+  std::ofstream(dir_ / "signals.csv") << "half\n";
+  EXPECT_THAT([&] { ReadRunFile(dir_ / "signals.csv"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("stopped while committing")));
+  EXPECT_EQ(ReadRunFile(dir_ / "sweep.csv"), "run\n");
+}
+
+// The bytes checked are the bytes given, not the file read again: what a reader parsed.
+TEST_F(RunManifestTest, ChecksTheBytesParsedNotTheFileAgain) {
+  CommitPair("abc", "{}\n");
+  EXPECT_NO_THROW(CheckRunBytes(dir_ / "signals.csv", "abc"));
+  EXPECT_THAT([&] { CheckRunBytes(dir_ / "signals.csv", "abd"); },
+              ThrowsMessage<std::invalid_argument>(HasSubstr("3 bytes and SHA-256")));
+  RunFileCheck pieces(dir_ / "signals.csv");
+  pieces.Update("a");
+  pieces.Update("bc");
+  EXPECT_NO_THROW(pieces.Finish());
+  EXPECT_NO_THROW(pieces.Finish());  // a reader that looks past the end twice
 }
 
 }  // namespace
