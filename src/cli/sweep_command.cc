@@ -20,6 +20,7 @@
 #include "io/output_folder.h"
 #include "io/run_manifest.h"
 #include "io/scenario_file.h"
+#include "io/sha256.h"
 #include "io/sweep_manifest.h"
 #include "io/toml_reader.h"
 #include "io/whole_file.h"
@@ -231,7 +232,17 @@ nlohmann::ordered_json RowJson(const std::vector<std::string>& keys, const Sweep
   return row;
 }
 
-// The complete rows of the sweep interrupted in `dir`, which must be this study's shard.
+// The study beside its interrupted table, and how much of the table was written out when last
+// flushed: its bytes and their SHA-256, so that --resume trusts those bytes only as they were.
+void WriteStudyPartial(const std::filesystem::path& dir, const SweepManifest& study,
+                       const AtomicFile& table) {
+  nlohmann::ordered_json j = ToJson(study);
+  j["table"] = {{"bytes", table.bytes()}, {"sha256", table.sha256_so_far()}};
+  WriteFileAtomically(dir / kStudyPartial, j.dump(2) + "\n");
+}
+
+// The complete rows of the sweep interrupted in `dir`, which must be this study's shard, as far as
+// its last flush: an edited row, however well formed, is refused, not joined to the study.
 ResumedTable Interrupted(const std::filesystem::path& dir, const SweepManifest& study,
                          const std::vector<std::string>& keys) {
   if (!std::filesystem::exists(dir / kTablePartial) ||
@@ -239,16 +250,43 @@ ResumedTable Interrupted(const std::filesystem::path& dir, const SweepManifest& 
     throw std::invalid_argument(
         fmt::format("--resume: {} holds no interrupted sweep (no {} and {}): run without --resume",
                     dir.string(), kTablePartial, kStudyPartial));
-  const SweepManifest was = ReadSweepManifest((dir / kStudyPartial).string());
+  const std::string partial = (dir / kStudyPartial).string();
+  const std::string study_text = ReadWholeFile(partial);
+  const SweepManifest was = ParseSweepManifest(study_text, partial);
   if (was.identity != study.identity || was.shard_index != study.shard_index ||
       was.shard_count != study.shard_count || was.runs_total != study.runs_total)
     throw std::invalid_argument(fmt::format(
         "--resume: the sweep interrupted in {} is another study (scenario, varied keys, draws or "
         "shard differ): give the same arguments, or run without --resume to start afresh",
         dir.string()));
+  const std::string table = ReadWholeFile(dir / kTablePartial);
+  // Before its first flush the table holds nothing to keep.
+  long long flushed = 0;
+  std::string flushed_sha256;
   try {
-    return ResumeSweepTable(ReadWholeFile(dir / kTablePartial), keys, study.shard_index - 1,
-                            study.shard_count);
+    const nlohmann::ordered_json j = nlohmann::ordered_json::parse(study_text);
+    if (j.contains("table")) {
+      flushed = j.at("table").at("bytes").get<long long>();
+      flushed_sha256 = j.at("table").at("sha256").get<std::string>();
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw std::invalid_argument(fmt::format("--resume: {}: {}", partial, e.what()));
+  }
+  bool sound = flushed >= 0 && flushed <= static_cast<long long>(table.size());
+  const std::string_view kept =
+      sound ? std::string_view(table).substr(0, static_cast<std::size_t>(flushed)) : "";
+  if (sound && flushed > 0) {
+    Sha256 digest;
+    digest.Update(kept);
+    sound = digest.Hex() == flushed_sha256;
+  }
+  if (!sound)
+    throw std::invalid_argument(fmt::format(
+        "--resume: {}: its first {} bytes are not the ones the sweep wrote ({}): edited or "
+        "damaged; remove {} and {} to start afresh",
+        (dir / kTablePartial).string(), flushed, partial, kTablePartial, kStudyPartial));
+  try {
+    return ResumeSweepTable(kept, keys, study.shard_index - 1, study.shard_count);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(
         fmt::format("--resume: {}: {}", (dir / kTablePartial).string(), e.what()));
@@ -280,6 +318,12 @@ int Run(SweepCliOptions o) {
     std::tie(o.sweep.shard_index, o.sweep.shard_count) = ParseShard("--shard", o.shard);
   if (o.plot != "none" && o.plot != "summary" && o.plot != "all")
     throw std::invalid_argument(fmt::format("--plot {}: allowed: none, summary, all", o.plot));
+  // Said by the sweep, with what to do, not as CLI11's exit 108.
+  if (o.resume && o.json)
+    throw std::invalid_argument(
+        "--resume with --json: the rows already in the table are kept as sweep.csv's text, not as "
+        "results to print again; resume without --json and read sweep.csv (every row, the same "
+        "bytes as an uninterrupted run's)");
   if (o.resume && o.plot == "all")
     throw std::invalid_argument(
         "--resume with --plot all: the responses of runs already in the table are not kept; "
@@ -308,10 +352,10 @@ int Run(SweepCliOptions o) {
         "and {} to start another there",
         dir.string(), kTablePartial, kTablePartial, kStudyPartial));
   const ResumedTable resumed = o.resume ? Interrupted(dir, manifest, plan.keys()) : ResumedTable{};
-  if (!o.resume) WriteFileAtomically(dir / kStudyPartial, ToJson(manifest).dump(2) + "\n");
   RunFiles files(dir);
   AtomicFile& table = files.Add(
       "sweep.csv", std::make_unique<AtomicFile>(path, dir / kTablePartial, resumed.bytes));
+  WriteStudyPartial(dir, manifest, table);
   if (resumed.bytes == 0) table.Write(SweepHeader(plan.keys()));
   o.sweep.resume_after = static_cast<long>(resumed.rows.size());
   SummaryFigure summary;
@@ -343,6 +387,7 @@ int Run(SweepCliOptions o) {
     // a flush per row would cost a system call per run.
     if (const auto now = std::chrono::steady_clock::now(); now - flushed > kFlushEvery) {
       table.Flush();
+      WriteStudyPartial(dir, manifest, table);
       flushed = now;
     }
     if (o.json) json.push_back(RowJson(plan.keys(), row));
@@ -387,11 +432,14 @@ int Run(SweepCliOptions o) {
   progress.Clear();
   // What simulate warns of, once for the study: rows that hold values the run did not use (a
   // gain the firmware dropped, a command the valve clipped).
+  // Of the runs this invocation ran: a resumed table's earlier rows keep no warnings.
+  const long ran_ok = (done.runs - o.sweep.resume_after) - (done.failed - resumed_failed);
   if (warned > 0)
     std::fprintf(stderr,
-                 "hydroservo: warning: %ld of the %ld run(s) that finished have a warning "
-                 "`simulate` gives (the table holds the values as asked); %s\n",
-                 warned, done.runs - done.failed, first_warning.c_str());
+                 "hydroservo: warning: %ld of the %ld run(s) that %s have a warning `simulate` "
+                 "gives (the table holds the values as asked); %s\n",
+                 warned, ran_ok, o.resume ? "this resume ran and finished" : "finished",
+                 first_warning.c_str());
 
   // A limit cycle is no success, though the run finished: said on stderr, --json or not.
   if (verdicts.count("oscillating"))
@@ -468,8 +516,7 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
   cmd->add_flag("--resume", o->resume,
                 "continue the sweep interrupted in --out from its complete rows (the same "
                 "arguments): the table comes out as an uninterrupted run's")
-      ->excludes("--merge")
-      ->excludes("--json");
+      ->excludes("--merge");
   AddQuietFlag(*cmd, o->quiet);
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }

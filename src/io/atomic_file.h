@@ -49,9 +49,11 @@ class AtomicFile {
   /// The folder whose entry Replace() changes; empty when the path is written in place.
   std::filesystem::path folder() const;
 
-  /// After Finish(): the bytes written and their SHA-256 (64 hex digits).
+  /// After Finish() (after Flush(): so far): the bytes written and their SHA-256 (64 hex digits).
   long long bytes() const { return bytes_; }
   const std::string& sha256() const { return sha256_; }
+  /// After Flush(): the SHA-256 of the bytes written out so far (bytes() of them).
+  std::string sha256_so_far() const { return digest_.HexSoFar(); }
 
   /// Where the bytes go until Commit(): the temporary, or the path itself when written in place.
   const std::filesystem::path& temporary() const { return temporary_; }

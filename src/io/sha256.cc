@@ -41,4 +41,11 @@ std::string Sha256::Hex() {
   return hex;
 }
 
+std::string Sha256::HexSoFar() const {
+  Sha256 copy;
+  if (EVP_MD_CTX_copy_ex(Context(copy.context_), Context(context_)) != 1)
+    throw std::runtime_error("SHA-256: OpenSSL cannot copy a digest");
+  return copy.Hex();
+}
+
 }  // namespace hydroservo

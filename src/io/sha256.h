@@ -16,6 +16,8 @@ class Sha256 {
   void Update(std::string_view bytes);
   /// The digest of everything fed, as 64 lowercase hex digits; the digest starts over.
   std::string Hex();
+  /// The digest of everything fed so far, which goes on.
+  std::string HexSoFar() const;
 
  private:
   void* context_;  // EVP_MD_CTX, kept out of the header

@@ -118,4 +118,33 @@ else
   echo "commit: skipped the order of fsync and rename: strace is not installed or may not trace"
 fi
 
+# Item 7: sweep --resume trusts the interrupted table only as the sweep wrote it.
+printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\nkd_v_s_per_m = 0.001\n[simulation]\nduration_s = 0.05\n' >"$work/warns.toml"
+study=(sweep "$work/warns.toml" --monte-carlo 20000 --spread plant.mass_kg=0.1 --jobs 2 --plot none)
+interrupt() {  # interrupt DIR: starts the study into DIR and kills it once 500 rows are flushed
+  "$bin" "${study[@]}" --quiet --out "$1" >/dev/null 2>&1 &
+  local victim=$!
+  for _ in $(seq 200); do
+    [ "$({ wc -l <"$1/sweep.csv.partial"; } 2>/dev/null || echo 0)" -gt 500 ] && break
+    sleep 0.05
+  done
+  sleep 0.3  # past a flush of the table and of its checkpoint
+  kill -9 $victim
+  wait $victim 2>/dev/null
+}
+interrupt "$work/edited_resume"
+sed -i '3s/^\([0-9]*\),\([0-9]\)/\1,\2\2/' "$work/edited_resume/sweep.csv.partial"  # a mass 10x
+run "${study[@]}" --out "$work/edited_resume" --resume
+check "--resume refuses a well-formed row edited in the interrupted table" \
+  fails_with "sweep.csv.partial: its first [0-9]* bytes are not the ones the sweep wrote"
+interrupt "$work/warned_resume"
+kept=$(($(wc -l <"$work/warned_resume/sweep.csv.partial") - 1))
+run "${study[@]}" --out "$work/warned_resume" --resume
+ran=$(sed -n 's/.*warning: [0-9]* of the \([0-9]*\) run(s) that this resume ran and finished.*/\1/p' "$work/err")
+check "a resumed sweep's warnings count the runs it ran, not the table's ($ran of 20000, $kept kept)" \
+  eval '[ "$code" -eq 0 ] && [ -n "$ran" ] && [ "$ran" -lt 20000 ] && [ "$ran" -ge $((20000 - kept)) ]'
+run "${study[@]}" --out "$work/warned_resume" --resume --json
+check "--resume --json is refused by the sweep, saying why, not by CLI11's exit 108" \
+  eval '[ "$code" -eq 1 ] && grep -q "resume without --json and read sweep.csv" "$work/err"'
+
 finish commit

@@ -151,5 +151,20 @@ TEST_F(RunManifestTest, ChecksTheBytesParsedNotTheFileAgain) {
   EXPECT_NO_THROW(pieces.Finish());  // a reader that looks past the end twice
 }
 
+// sweep --resume's checkpoint: the digest of what is written so far, which goes on to the whole.
+TEST_F(RunManifestTest, ADigestSoFarIsTheDigestOfThePrefixAndTheWholeGoesOn) {
+  AtomicFile f(dir_ / "t.csv");
+  f.Write("ab");
+  f.Flush();
+  EXPECT_EQ(f.bytes(), 2);
+  Sha256 prefix;
+  prefix.Update("ab");
+  EXPECT_EQ(f.sha256_so_far(), prefix.Hex());
+  f.Write("c");
+  f.Commit();
+  // FIPS 180-4's example: SHA-256("abc").
+  EXPECT_EQ(f.sha256(), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
 }  // namespace
 }  // namespace hydroservo
