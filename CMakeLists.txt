@@ -182,6 +182,7 @@ add_library(hydroservo_core STATIC
   src/io/output_folder.cc
   src/io/run_manifest.cc
   src/io/whole_file.cc
+  src/io/number_text.cc
   src/io/output_file.cc
   src/io/sha256.cc
   src/io/signals_csv.cc
@@ -268,7 +269,7 @@ if(HYDROSERVO_FUZZ)
   # Each harness: random input to one reader; the committed corpus in fuzz/corpus seeds it.
   add_executable(fuzz_scenario fuzz/scenario_fuzz.cc)
   target_link_libraries(fuzz_scenario PRIVATE hydroservo_core)
-  add_executable(fuzz_ranges fuzz/ranges_fuzz.cc src/cli/coefficients.cc)
+  add_executable(fuzz_ranges fuzz/ranges_fuzz.cc src/cli/coefficients.cc src/io/number_text.cc)
   target_include_directories(fuzz_ranges PRIVATE src)
   target_link_libraries(fuzz_ranges PRIVATE fmt::fmt)
   add_executable(fuzz_csv fuzz/csv_fuzz.cc)

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "io/number_text.h"
+
 namespace hydroservo::cli {
 
 std::vector<double> ParseNumbers(const std::string& option, const std::string& text) {
@@ -13,14 +15,8 @@ std::vector<double> ParseNumbers(const std::string& option, const std::string& t
   std::string token;
   const auto flush = [&]() {
     if (token.empty()) return;
-    std::size_t used = 0;
     double v = 0.0;
-    try {
-      v = std::stod(token, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != token.size() || !std::isfinite(v)) {
+    if (!ParseFiniteNumber(token, v)) {
       // Only a polynomial's coefficients have an order to state.
       const bool polynomial = option == "--num" || option == "--den";
       throw std::invalid_argument(

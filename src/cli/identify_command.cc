@@ -21,6 +21,7 @@
 #include "identification/identify.h"
 #include "identification/model_checks.h"
 #include "identification/order_selection.h"
+#include "io/number_text.h"
 #include "io/output_file.h"
 #include "io/record_csv.h"
 #include "linear/frequency_response.h"
@@ -140,14 +141,8 @@ std::pair<int, int> ParseOrders(const std::string& text) {
 
 // --delay-s T: a time in seconds (auto is taken before).
 double ParseDelay(const std::string& text) {
-  std::size_t used = 0;
   double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !(v >= 0.0) || !std::isfinite(v))
+  if (!ParseFiniteNumber(text, v) || !(v >= 0.0))
     throw std::invalid_argument(
         fmt::format("--delay-s {}: give a dead time >= 0 in seconds, or auto", text));
   return v;

@@ -17,6 +17,7 @@
 #include "cli/commands.h"
 #include "cli/progress.h"
 #include "io/atomic_file.h"
+#include "io/number_text.h"
 #include "io/output_folder.h"
 #include "io/run_manifest.h"
 #include "io/scenario_file.h"
@@ -145,14 +146,17 @@ struct SummaryFigure {
   // A row read back from the table (sweep --resume): its verdict column, its metric cells. The
   // header's second column is the first varied key's, unless the study varies none.
   void Add(const std::vector<std::string>& header, const std::vector<std::string>& fields) {
-    const auto number = [&](const char* column) {
-      const std::string& text = Cell(header, fields, column);
-      return text.empty() ? std::nullopt : std::optional<double>(std::stod(text));
+    // Each cell checked finite by ResumeSweepTable: a subnormal reads, an empty cell is none.
+    const auto number = [](const std::string& text) {
+      double v = 0.0;
+      return ParseFiniteNumber(text, v) ? std::optional<double>(v) : std::nullopt;
     };
     const std::string& verdict = Cell(header, fields, "verdict");
-    if (header[1] == "rise_time_s" || (!verdict.empty() && verdict != "settled")) return;
-    Add(std::stod(fields[1]),
-        {number("rise_time_s"), number("overshoot_percent"), number("settling_time_s")});
+    const std::optional<double> x = number(fields[1]);
+    if (header[1] == "rise_time_s" || !x || (!verdict.empty() && verdict != "settled")) return;
+    Add(*x, {number(Cell(header, fields, "rise_time_s")),
+             number(Cell(header, fields, "overshoot_percent")),
+             number(Cell(header, fields, "settling_time_s"))});
   }
   void Add(double x, const std::array<std::optional<double>, 3>& y) {
     for (std::size_t i = 0; i < 3; ++i) {

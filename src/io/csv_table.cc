@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 
 #include "io/echo.h"
+#include "io/number_text.h"
 #include "io/whole_file.h"
 
 namespace hydroservo {
@@ -113,22 +114,15 @@ std::size_t CsvTable::Index(const std::string& name) const {
   return ColumnIndex(file, names, name);
 }
 
-// strtod without an exception per bad field, and not std::stod, which throws on the ERANGE a
-// subnormal (5.6e-309, finite) raises too: refused when it converts nothing, leaves a rest or
-// gives no finite number (an overflow is infinite).
+// A decimal comma ("1,5") where the separator is not a comma; then as every number is read.
 bool ParseCsvNumber(std::string_view field, char separator, std::string& scratch, double& value) {
-  scratch.assign(field);
-  if (separator != ',' && std::count(scratch.begin(), scratch.end(), ',') == 1 &&
-      scratch.find('.') == std::string::npos)
-    std::replace(scratch.begin(), scratch.end(), ',', '.');
-  if (scratch.empty()) return false;
-  char* end = nullptr;
-  const double v = std::strtod(scratch.c_str(), &end);
-  if (end == scratch.c_str()) return false;
-  if (static_cast<std::size_t>(end - scratch.c_str()) != scratch.size() || !std::isfinite(v))
-    return false;
-  value = v;
-  return true;
+  if (separator != ',' && std::count(field.begin(), field.end(), ',') == 1 &&
+      field.find('.') == std::string_view::npos) {
+    std::string decimal(field);
+    std::replace(decimal.begin(), decimal.end(), ',', '.');
+    return ParseFiniteNumber(decimal, scratch, value);
+  }
+  return ParseFiniteNumber(field, scratch, value);
 }
 
 std::string NotANumberMessage(const std::string& file, int line, const std::string& column,

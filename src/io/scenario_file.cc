@@ -3,14 +3,13 @@
 #include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "control/firmware_gains.h"
 #include "io/plant_file.h"
+#include "io/whole_file.h"
 #include "mcu/avr_target.h"
 #include "model/overloaded.h"
 #include "simulation/components.h"
@@ -547,17 +546,18 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
 std::string ReadScenarioText(const std::string& path) {
   if (std::filesystem::is_directory(path))
     throw ScenarioError(fmt::format("{}: is a folder, not a scenario file", path));
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  std::string text;
+  try {
+    text = ReadWholeFile(path);
+  } catch (const std::invalid_argument&) {
     throw ScenarioError(fmt::format("{}: cannot open the scenario file (does it exist?)", path));
-  std::ostringstream text;
-  text << in.rdbuf();
+  }
   // An empty file is more likely a mistake than a wish for the defaults, which need no file.
-  if (ParseToml(text.str(), path).empty())
+  if (ParseToml(text, path).empty())
     throw ScenarioError(fmt::format(
         "{}: the file holds no table or key; run without a scenario for the built-in default",
         path));
-  return text.str();
+  return text;
 }
 
 Scenario LoadScenario(const std::string& path) {

@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
-#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "io/number_text.h"
 
 namespace hydroservo {
 namespace {
@@ -18,12 +19,6 @@ constexpr std::array<std::string_view, 5> kTextColumns{"solver", "verdict", "pre
 bool WholeNumber(std::string_view s, long& value) {
   const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), value);
   return !s.empty() && ec == std::errc() && end == s.data() + s.size() && value >= 0;
-}
-
-bool FiniteNumber(std::string_view s) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  return ec == std::errc() && end == s.data() + s.size() && std::isfinite(v);
 }
 
 // A field as the message shows it: a damaged row can hold anything, of any length.
@@ -63,6 +58,7 @@ long CheckSweepRow(const std::vector<std::string>& header, std::string_view line
   if (!WholeNumber(fields[0], run))
     throw std::invalid_argument(
         fmt::format("run \"{}\" is not a whole number >= 0", Shown(fields[0])));
+  double number = 0.0;
   for (std::size_t k = 1; k < fields.size(); ++k) {
     const std::string& column = header[k];
     if (std::find(kTextColumns.begin(), kTextColumns.end(), column) != kTextColumns.end()) continue;
@@ -71,7 +67,7 @@ long CheckSweepRow(const std::vector<std::string>& header, std::string_view line
       if (!WholeNumber(fields[k], count))
         throw std::invalid_argument(
             fmt::format("{} \"{}\" is not a whole number >= 0", column, Shown(fields[k])));
-    } else if (!fields[k].empty() && !FiniteNumber(fields[k])) {
+    } else if (!fields[k].empty() && !ParseFiniteNumber(fields[k], number)) {
       throw std::invalid_argument(
           fmt::format("{} \"{}\" is neither empty nor a finite number", column, Shown(fields[k])));
     }
