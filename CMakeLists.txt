@@ -165,6 +165,7 @@ add_library(hydroservo_core STATIC
   src/simulation/components.cc
   src/simulation/scenario_firmware.cc
   src/simulation/signal_log.cc
+  src/simulation/kept_signals.cc
   src/simulation/work_estimate.cc
   src/simulation/metrics.cc
   src/simulation/force_metrics.cc
@@ -186,6 +187,7 @@ add_library(hydroservo_core STATIC
   src/io/output_file.cc
   src/io/sha256.cc
   src/io/signals_csv.cc
+  src/io/streamed_run.cc
   src/io/metrics_json.cc
   src/io/run_metrics_json.cc
   src/io/scenario_toml.cc

@@ -15,7 +15,7 @@
 #include "io/run_manifest.h"
 #include "io/run_metrics_json.h"
 #include "io/scenario_file.h"
-#include "io/signals_csv.h"
+#include "io/streamed_run.h"
 #include "model/plant_kinds.h"
 #include "simulation/end_stop_contacts.h"
 #include "simulation/force_metrics.h"
@@ -143,14 +143,15 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
              (dir / "metrics.json").string());
 }
 
-// A long run shows how far it has come: the simulator polls at every output instant.
-SimulationResult SimulateWithProgress(const Scenario& s, bool quiet) {
+// A long run shows how far it has come: the simulator polls at every output instant. Its rows
+// go to signals.csv's temporary as they are made.
+SimulationResult SimulateWithProgress(const Scenario& s, bool quiet, AtomicFile& signals_csv) {
   ProgressLine progress("simulate", quiet);
-  if (!progress.enabled()) return Simulate(s);
+  if (!progress.enabled()) return SimulateStreamed(s, signals_csv);
   const double instants = std::floor(s.duration_s / s.output_step_s + 1e-9) + 1.0;
   double polled = 0.0;
-  return Simulate(
-      s, {.poll = [&] {
+  return SimulateStreamed(
+      s, signals_csv, {.poll = [&] {
         ++polled;
         if (progress.DrawDue())
           progress.Fraction(
@@ -169,7 +170,12 @@ int Run(const SimulateCommandOptions& o) {
     std::fprintf(stderr, "hydroservo: warning: %s\n", w.c_str());
   // Held from before the run: a second run into the folder is refused at once, not after its work.
   const OutputFolder folder(o.out, "simulate");
-  const SimulationResult r = SimulateWithProgress(s, o.quiet);
+  // Nothing is written before the run has succeeded: the rows stream to a temporary, which a
+  // failed run removes; each file is replaced atomically.
+  const std::filesystem::path& dir = folder.dir();
+  RunFiles files(dir);
+  // The signals the metrics read, the rest on disk only.
+  const SimulationResult r = SimulateWithProgress(s, o.quiet, files.Add("signals.csv"));
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
   const std::optional<FirmwareGains> firmware = RunFirmwareGains(s);
   const std::optional<ForceMetrics> force = ComputeForceMetrics(r.signals, PressDwell(s));
@@ -178,10 +184,6 @@ int Run(const SimulateCommandOptions& o) {
   const std::vector<EndStopContact> contacts =
       EndStopContacts(r.signals, RangesOf(s.plant).half_stroke_m);
   const std::string metrics = RunMetricsJson(s, r, m).dump(2) + "\n";
-  // Nothing is written before the run has succeeded; each file is replaced atomically.
-  const std::filesystem::path& dir = folder.dir();
-  RunFiles files(dir);
-  files.Add("signals.csv").Write(SignalsToCsv(r.signals));
   files.Add("metrics.json").Write(metrics);
   files.Commit({{"command", "simulate"}, {"scenario", name}, {"rows", r.signals.size()}});
   if (o.json) {

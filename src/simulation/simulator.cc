@@ -71,11 +71,26 @@ std::vector<std::string> ColumnNames(const Plant& plant) {
   return names;
 }
 
+// The result's own log as a sink: the library's in-memory run.
+class LogSink final : public SignalSink {
+ public:
+  explicit LogSink(SignalLog& log) : log_(log) {}
+  void Begin(const std::vector<std::string>& names, std::size_t expected_rows) override {
+    log_ = SignalLog(names);
+    log_.reserve(expected_rows);
+  }
+  void Append(std::span<const double> row) override { log_.Append(row); }
+
+ private:
+  SignalLog& log_;
+};
+
 struct Recorder {
   const Plant& plant;
   const Reference* reference;  // null when the controller does not follow one
-  SignalLog* log;
+  SignalSink* sink;
   std::vector<double>* row;
+  double* last_t_s;  // the time of the last row recorded, -inf before the first
 
   void operator()(double t, const StateVector& x, PlantMode mode, const CommandLaw& law) const {
     std::vector<double>& r = *row;
@@ -86,7 +101,8 @@ struct Recorder {
     r[2 + n] = law.Command(t, x, mode);
     for (std::size_t j = 0; j < plant.outputs().size(); ++j)
       r[3 + n + j] = plant.Output(static_cast<int>(j), t, x, mode);
-    log->Append(r);
+    sink->Append(r);
+    *last_t_s = t;
   }
 };
 
@@ -183,15 +199,18 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
   const std::vector<StateInfo>& states = components.states;
   SimulationResult result;
   std::vector<double> row;
+  double last_t_s = -kInfinity;
+  LogSink own_log(result.signals);
+  SignalSink* const rows = options.signal_sink ? options.signal_sink : &own_log;
   // NaN where the controller does not follow the reference: open loop, and the press cycle,
   // which leaves it at contact for its own force and return setpoints.
-  const Recorder recorder{*plant, s.tracks_reference() ? &s.reference : nullptr, &result.signals,
-                          &row};
+  const Recorder recorder{*plant, s.tracks_reference() ? &s.reference : nullptr, rows, &row,
+                          &last_t_s};
   PlantIntegrator::OutputSink sink;
   if (options.record_signals) {
-    result.signals = SignalLog(ColumnNames(*plant));
-    result.signals.reserve(static_cast<std::size_t>(s.duration_s / s.output_step_s) + 2);
-    row.resize(result.signals.names().size());
+    const std::vector<std::string> names = ColumnNames(*plant);
+    rows->Begin(names, static_cast<std::size_t>(s.duration_s / s.output_step_s) + 2);
+    row.resize(names.size());
     sink = recorder;
     // Only where the run records: a sink changes nothing of the stepping then. The row first: a
     // poll that stops the run leaves the log ending at its instant.
@@ -231,7 +250,7 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
     result.status = status;
     result.message = message;
     result.end_time_s = t_s;
-    if (options.record_signals && (result.signals.empty() || result.signals.Column(0).back() < t_s))
+    if (options.record_signals && last_t_s < t_s)
       recorder(t_s, x, mode, adapter ? CommandLaw{0.0, &*adapter} : CommandLaw{held_v, nullptr});
   };
   const auto run = [&](auto& integrator) {

@@ -10,6 +10,7 @@
 
 #include "simulation/scenario.h"
 #include "simulation/signal_log.h"
+#include "simulation/signal_sink.h"
 #include "simulation/simulation_error.h"
 #include "simulation/solver_choice.h"
 #include "simulation/solver_options.h"
@@ -18,8 +19,10 @@ namespace hydroservo {
 
 /// A run and its story (Ceres' Solver::Summary): what it computed, and why and where it ended.
 struct SimulationResult {
-  /// On the output grid; empty when not recorded. A run that stopped holds the rows up to the
-  /// stop and a last one at the stop's time (the state there, not finite for kNonFiniteState).
+  /// On the output grid; empty when not recorded, or recorded into SimulateOptions::signal_sink
+  /// (the rows went there, and the same rule holds for them). A run that stopped holds the rows up
+  /// to the stop and a last one at the stop's time (the state there, not finite for
+  /// kNonFiniteState).
   SignalLog signals;
   SolverCounters counters;  ///< up to the stop for a run that stopped
   SolverChoice
@@ -40,6 +43,9 @@ struct SimulateOptions {
   /// false: the result's signals stay empty, for callers that need the counters alone (bench,
   /// searches); the stepping is the same either way.
   bool record_signals = true;
+  /// When given (and record_signals), the rows go to it as the run makes them and the result's
+  /// signals stay empty: the CLI streams signals.csv to disk this way (io/streamed_run.h).
+  SignalSink* signal_sink = nullptr;
   /// When given, runs at every recorded output instant and may throw to stop the run (the
   /// Python module checks for Ctrl-C there, the CLI draws its progress line); it changes nothing
   /// else. Not called when signals are not recorded.

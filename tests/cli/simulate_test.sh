@@ -241,6 +241,18 @@ check "tune --json has the gains and margins" grep -q '"phase_margin_deg"' "$wor
 check "signals.csv times are the grid's decimals" \
   eval '[ "$(cut -d, -f1 "$work/default/signals.csv" | sed 1d | awk "{ if (\$1 != sprintf(\"%.3f\", (NR - 1) / 1000) + 0 || length(\$1) > 5) n++ } END { print n + 0 }")" = 0 ]'
 
+# Issue 32.9: signals.csv streams to disk as the run makes its rows, only the metrics' columns held:
+# 1e6 rows of the paper's plant (92 MB of CSV) peaked at 260 MB when the log and its text were held
+# whole, 51 MB streamed. ASan's shadow and quarantine would measure themselves.
+if ! ldd "$bin" | grep -q libasan; then
+  printf '[simulation]\nduration_s = 100.0\noutput_step_s = 1e-4\n' >"$work/million_rows.toml"
+  /usr/bin/time -f '%M' -o "$work/peak_kib" "$bin" simulate "$work/million_rows.toml" \
+    --out "$work/million_rows" >/dev/null 2>&1
+  check "a run of 1e6 rows writes them all" [ "$(wc -l <"$work/million_rows/signals.csv")" -eq 1000002 ]
+  check "and peaks below 120 MiB of resident memory" [ "$(cat "$work/peak_kib")" -lt $((120 * 1024)) ]
+  rm -rf "$work/million_rows"
+fi
+
 # Every subcommand's --help ends with an example, and the short examples run as written.
 "$bin" --help | sed -n '/^Subcommands:/,$p' | awk 'NR > 1 && NF { print $1 }' >"$work/commands.txt"
 check "the subcommands are listed" [ "$(wc -l <"$work/commands.txt")" -ge 13 ]
