@@ -45,15 +45,44 @@ void AddQuietFlag(CLI::App& command, bool& quiet) {
                    "no progress line on the terminal (it never shows when stderr is not one)");
 }
 
+std::string PerSecond(double count, double seconds, std::string_view unit) {
+  const double rate = count / std::max(seconds, 1e-3);
+  return rate >= 100.0 ? fmt::format("{:.0f} {}/s", rate, unit)
+                       : fmt::format("{:.3g} {}/s", rate, unit);
+}
+
+void AddProgressOption(CLI::App& command, int& every_s) {
+  CLI::Option* progress =
+      command
+          .add_flag(fmt::format("--progress{{{}}}", kDefaultProgressEveryS), every_s,
+                    fmt::format("print a progress line (time or runs done, rate, time left) every "
+                                "SECONDS of wall time ({} when given alone) on stderr, also when "
+                                "it is a file or a pipe: --progress=60",
+                                kDefaultProgressEveryS))
+          ->check(CLI::Range(1, 3600));
+  if (CLI::Option* quiet = command.get_option_no_throw("--quiet")) progress->excludes(quiet);
+}
+
 ProgressLine::ProgressLine(std::string label, std::FILE* out, ProgressTiming timing)
+    : ProgressLine(std::move(label), out, timing, false) {}
+
+ProgressLine::ProgressLine(std::string label, std::FILE* out, ProgressTiming timing, bool lines)
     : label_(std::move(label)),
       out_(out),
       timing_(timing),
-      width_(Columns(out)),
+      lines_(lines),
+      width_(lines ? 0 : Columns(out)),
       start_(Clock::now()) {}
 
 ProgressLine::ProgressLine(std::string label, bool quiet)
     : ProgressLine(std::move(label), ProgressWanted(quiet) ? stderr : nullptr) {}
+
+ProgressLine::ProgressLine(std::string label, bool quiet, int every_s)
+    : ProgressLine(
+          std::move(label), every_s > 0 || ProgressWanted(quiet) ? stderr : nullptr,
+          every_s > 0 ? ProgressTiming{std::chrono::seconds(every_s), std::chrono::seconds(every_s)}
+                      : ProgressTiming{},
+          every_s > 0) {}
 
 ProgressLine::~ProgressLine() { Clear(); }
 
@@ -61,6 +90,10 @@ bool ProgressLine::DrawDue() {
   if (out_ == nullptr) return false;
   std::lock_guard lock(mutex_);
   return DueLocked(Clock::now());
+}
+
+double ProgressLine::elapsed_s() const {
+  return std::chrono::duration<double>(Clock::now() - start_).count();
 }
 
 bool ProgressLine::DueLocked(Clock::time_point now) const {
@@ -72,7 +105,7 @@ void ProgressLine::Draw(const std::string& text) {
   std::string line = label_ + ": " + text;
   // A line longer than the terminal wraps, and "\r" would then rewrite only its last row.
   if (width_ > 1 && line.size() >= width_) line.resize(width_ - 1);
-  std::fputs(("\r" + line + "\x1b[K").c_str(), out_);
+  std::fputs((lines_ ? line + "\n" : "\r" + line + "\x1b[K").c_str(), out_);
   std::fflush(out_);
   drawn_ = true;
   last_draw_ = Clock::now();
@@ -81,7 +114,10 @@ void ProgressLine::Draw(const std::string& text) {
 void ProgressLine::Count(long done, long total, std::string_view unit) {
   if (!DrawDue()) return;
   const double share = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
-  Fraction(share, fmt::format("{}/{} {}", done, total, unit));
+  std::string detail = fmt::format("{}/{} {}", done, total, unit);
+  if (const double elapsed = elapsed_s(); elapsed >= 1.0)
+    detail += ", " + PerSecond(static_cast<double>(done), elapsed, unit);
+  Fraction(share, detail);
 }
 
 void ProgressLine::Fraction(double done, std::string_view detail) {
@@ -114,8 +150,10 @@ void ProgressLine::Stage(std::string_view text) {
       if (now - start_ >= timing_.first_draw)
         Draw(fmt::format("{}, {}", stage_,
                          Duration(std::chrono::duration<double>(now - start_).count())));
-      const auto wait = std::max<Clock::duration>(std::chrono::seconds(1),
-                                                  start_ + timing_.first_draw - Clock::now());
+      // Lines no more often than asked; the line in place once a second, its time counting.
+      const auto wait = std::max<Clock::duration>(
+          {std::chrono::seconds(1), lines_ ? timing_.min_interval : Clock::duration{},
+           start_ + timing_.first_draw - Clock::now()});
       ticker_wake_.wait_for(lock, stop, wait, [] { return false; });
     }
   });
@@ -132,6 +170,7 @@ void ProgressLine::StopTicker() {
 void ProgressLine::Clear() {
   if (out_ == nullptr) return;
   StopTicker();
+  if (lines_) return;
   std::lock_guard lock(mutex_);
   if (!drawn_) return;
   std::fputs("\r\x1b[K", out_);

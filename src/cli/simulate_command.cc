@@ -32,6 +32,7 @@ struct SimulateCommandOptions {
   std::string out = "hydroservo-out";
   bool json = false;
   bool quiet = false;
+  int progress_every_s = 0;  // --progress: a line every so many seconds, 0 none
 };
 
 std::string Seconds(const std::optional<double>& v) {
@@ -145,8 +146,9 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
 
 // A long run shows how far it has come: the simulator polls at every output instant. Its rows
 // go to signals.csv's temporary as they are made.
-SimulationResult SimulateWithProgress(const Scenario& s, bool quiet, AtomicFile& signals_csv) {
-  ProgressLine progress("simulate", quiet);
+SimulationResult SimulateWithProgress(const Scenario& s, bool quiet, int progress_every_s,
+                                      AtomicFile& signals_csv) {
+  ProgressLine progress("simulate", quiet, progress_every_s);
   if (!progress.enabled()) return SimulateStreamed(s, signals_csv);
   const double instants = std::floor(s.duration_s / s.output_step_s + 1e-9) + 1.0;
   double polled = 0.0;
@@ -156,7 +158,8 @@ SimulationResult SimulateWithProgress(const Scenario& s, bool quiet, AtomicFile&
         if (progress.DrawDue())
           progress.Fraction(
               polled / instants,
-              fmt::format("t = {:.4g} of {:g} s", (polled - 1.0) * s.output_step_s, s.duration_s));
+              fmt::format("t = {:.4g} of {:g} s, {:.0f} rows, {}", (polled - 1.0) * s.output_step_s,
+                          s.duration_s, polled, PerSecond(polled, progress.elapsed_s(), "rows")));
       }});
 }
 
@@ -175,7 +178,8 @@ int Run(const SimulateCommandOptions& o) {
   const std::filesystem::path& dir = folder.dir();
   RunFiles files(dir);
   // The signals the metrics read, the rest on disk only.
-  const SimulationResult r = SimulateWithProgress(s, o.quiet, files.Add("signals.csv"));
+  const SimulationResult r =
+      SimulateWithProgress(s, o.quiet, o.progress_every_s, files.Add("signals.csv"));
   const RunMetrics m = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
   const std::optional<FirmwareGains> firmware = RunFirmwareGains(s);
   const std::optional<ForceMetrics> force = ComputeForceMetrics(r.signals, PressDwell(s));
@@ -206,6 +210,7 @@ void AddSimulateCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print metrics.json to standard output");
   AddQuietFlag(*cmd, o->quiet);
+  AddProgressOption(*cmd, o->progress_every_s);
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }
 

@@ -42,6 +42,7 @@ struct SweepCliOptions {
   SweepOptions sweep;
   bool json = false;
   bool quiet = false;
+  int progress_every_s = 0;  // --progress: a line every so many seconds, 0 none
   bool resume = false;
 };
 
@@ -366,7 +367,7 @@ int Run(SweepCliOptions o) {
   std::vector<SweepRow> responses;
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
   const auto start = std::chrono::steady_clock::now();
-  ProgressLine progress("sweep", o.quiet);
+  ProgressLine progress("sweep", o.quiet, o.progress_every_s);
   const long shard_runs = (plan.size() - o.sweep.shard_index + o.sweep.shard_count) /
                           o.sweep.shard_count;  // the runs i with i % N == K - 1
   long finished = 0, warned = 0;
@@ -522,6 +523,7 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
                 "arguments): the table comes out as an uninterrupted run's")
       ->excludes("--merge");
   AddQuietFlag(*cmd, o->quiet);
+  AddProgressOption(*cmd, o->progress_every_s);
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }
 

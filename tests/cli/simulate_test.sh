@@ -243,15 +243,26 @@ check "signals.csv times are the grid's decimals" \
 
 # Issue 32.9: signals.csv streams to disk as the run makes its rows, only the metrics' columns held:
 # 1e6 rows of the paper's plant (92 MB of CSV) peaked at 260 MB when the log and its text were held
-# whole, 51 MB streamed. ASan's shadow and quarantine would measure themselves.
+# whole, 51 MB streamed. ASan's shadow and quarantine would measure themselves. --progress=1 prints
+# a line a second on stderr, a file here; none without it.
+printf '[simulation]\nduration_s = 100.0\noutput_step_s = 1e-4\n' >"$work/million_rows.toml"
+/usr/bin/time -f '%M' -o "$work/peak_kib" "$bin" simulate "$work/million_rows.toml" --progress=1 \
+  --out "$work/million_rows" >/dev/null 2>"$work/progress_err"
+check "a run of 1e6 rows writes them all" [ "$(wc -l <"$work/million_rows/signals.csv")" -eq 1000002 ]
 if ! ldd "$bin" | grep -q libasan; then
-  printf '[simulation]\nduration_s = 100.0\noutput_step_s = 1e-4\n' >"$work/million_rows.toml"
-  /usr/bin/time -f '%M' -o "$work/peak_kib" "$bin" simulate "$work/million_rows.toml" \
-    --out "$work/million_rows" >/dev/null 2>&1
-  check "a run of 1e6 rows writes them all" [ "$(wc -l <"$work/million_rows/signals.csv")" -eq 1000002 ]
   check "and peaks below 120 MiB of resident memory" [ "$(cat "$work/peak_kib")" -lt $((120 * 1024)) ]
-  rm -rf "$work/million_rows"
 fi
+check "--progress=1 prints lines of time, rows, rate and time left to a redirected stderr" \
+  grep -Eq '^simulate: t = [0-9.e+]+ of 100 s, [0-9]+ rows, [0-9.e+]+ rows/s \([0-9]+ %\), [0-9]+ s, about .* left$' \
+  "$work/progress_err"
+check "as whole lines, not a terminal's line rewritten in place" not grep -q $'\r' "$work/progress_err"
+rm -rf "$work/million_rows"
+printf '[simulation]\nduration_s = 30.0\noutput_step_s = 1e-4\n' >"$work/long_run.toml"
+run simulate "$work/long_run.toml" --out "$work/long_run"
+check "without --progress a redirected stderr gets no progress" not grep -q "simulate:" "$work/err"
+run simulate --progress --quiet --out "$work/long_run"
+check "--progress and --quiet are refused together" fails_with "excludes"
+rm -rf "$work/long_run"
 
 # Every subcommand's --help ends with an example, and the short examples run as written.
 "$bin" --help | sed -n '/^Subcommands:/,$p' | awk 'NR > 1 && NF { print $1 }' >"$work/commands.txt"

@@ -162,6 +162,17 @@ check "an open-loop command past the valve's full opening is warned, the run kep
 run sweep "$examples/paper_open_loop_sine.toml" --vary command.amplitude_v=2,12 --plot none --out "$work/open_sweep"
 check "a sweep warns of the command its valve clips, as simulate does" \
   grep -q "warning: 1 of the 2 run(s) that finished have a warning .* run 1: \[command\] spans \[-12, 12\] V" "$work/err"
+# Issue 32.9: --progress=1 prints a line of runs done, rate and time left each second to a
+# redirected stderr; none without it.
+printf '[simulation]\nduration_s = 2\n' >"$work/two_s.toml"
+run sweep "$work/two_s.toml" --vary controller.kp_v_per_m=100:1000:1500 --plot none --progress=1 \
+  --out "$work/progress_sweep"
+check "sweep --progress=1 prints runs done, rate and time left to a redirected stderr" \
+  grep -Eq '^sweep: [0-9]+/1500 runs, [0-9.e+]+ runs/s \([0-9]+ %\), [0-9]+ s, about .* left$' "$work/err"
+run sweep "$work/two_s.toml" --vary controller.kp_v_per_m=100:1000:1500 --plot none \
+  --out "$work/quiet_sweep"
+check "and without it prints none" not grep -q "^sweep:" "$work/err"
+rm -rf "$work/progress_sweep" "$work/quiet_sweep"
 run simulate "$examples/paper_open_loop_sine.toml" --out "$work/open_sine"
 check "a command within the valve's opening is not warned" not grep -q "warning" "$work/err"
 run params --kind two_chamber --set paper-table1

@@ -88,6 +88,45 @@ TEST(ProgressLine, StageShowsItsTextWithoutACount) {
   EXPECT_THAT(out.text(), ::testing::EndsWith("\r\x1b[K"));
 }
 
+TEST(ProgressLine, LinesModePrintsWholeLinesAndErasesNothing) {
+  Captured out;
+  {
+    ProgressLine p("simulate", out.file(), {0ms, 0ms}, /*lines=*/true);
+    p.Fraction(0.5, "t = 1 of 2 s");
+    p.Clear();  // a log's line stays
+    p.Fraction(0.75, "t = 1.5 of 2 s");
+  }
+  EXPECT_EQ(out.text(),
+            "simulate: t = 1 of 2 s (50 %), 0 s\nsimulate: t = 1.5 of 2 s (75 %), 0 s\n");
+}
+
+TEST(ProgressLine, LinesModeKeepsItsInterval) {
+  Captured out;
+  ProgressLine p("sweep", out.file(), {0ms, std::chrono::hours(1)}, /*lines=*/true);
+  for (int i = 0; i <= 100; ++i) p.Count(i, 100, "runs");
+  EXPECT_EQ(out.text(), "sweep: 0/100 runs (0 %), 0 s\n");
+}
+
+TEST(ProgressLine, CountGivesItsRateAfterASecond) {
+  Captured out;
+  ProgressLine p("sweep", out.file(), {0ms, 0ms}, /*lines=*/true);
+  std::this_thread::sleep_for(1100ms);
+  p.Count(30, 100, "runs");
+  EXPECT_THAT(out.text(),
+              ::testing::MatchesRegex("sweep: 30/100 runs, [0-9.]+ runs/s \\(30 %\\), [0-9]+ s, "
+                                      "about [0-9]+ s left\n"));
+  // 30 runs in 1.1 s or more (a loaded machine sleeps longer): at most 27.3 runs/s, rounded.
+  double rate = 0.0;
+  ASSERT_EQ(std::sscanf(out.text().c_str(), "sweep: 30/100 runs, %lf", &rate), 1);
+  EXPECT_GT(rate, 0.0);
+  EXPECT_LE(rate, 27.3);
+}
+
+TEST(ProgressLine, ProgressOptionWritesLinesToStderrWhateverItIs) {
+  ProgressLine p("sweep", /*quiet=*/false, /*every_s=*/5);
+  EXPECT_TRUE(p.enabled());  // stderr under ctest is a file, no terminal
+}
+
 TEST(ProgressLine, SilentWithoutAStream) {
   ProgressLine p("sweep", nullptr);
   EXPECT_FALSE(p.enabled());
