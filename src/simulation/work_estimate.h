@@ -1,7 +1,7 @@
 #pragma once
 // The work a run will take, known before it starts: a run that would never end (a sample period
 // of 1e-12 s is about 14 hours) or fill the disk (1e5 s at output_step_s = 1e-3 s is a 10 GB
-// signals.csv built in memory) is refused at once, with the estimate and the key that raises the
+// signals.csv) is refused at once, with the estimate and the key that raises the
 // cap (odeint's max_step_checker refuses too much work as it happens; this refuses it up front).
 
 #include <cstddef>
@@ -16,7 +16,9 @@ struct Scenario;
 inline constexpr double kEstimatedCsvBytesPerField = 20.0;
 
 /// The default of Scenario::max_output_bytes: 1 GB of signals.csv, about 5 million rows of the
-/// load-pressure plant (some 1.4 GB of memory while the run holds its signals and their text).
+/// load-pressure plant. The CLI streams them to disk (io/streamed_run.h), holding the metrics'
+/// columns only, a fifth of these bytes (230 MB at the cap); the library's Simulate holds the whole
+/// log, about two fifths of them.
 inline constexpr double kDefaultMaxOutputBytes = 1e9;
 
 /// The default of Scenario::max_samples: 1e9 controller samples or rk4 steps, some minutes of a
