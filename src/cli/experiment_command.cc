@@ -13,10 +13,11 @@
 #include "cli/commands.h"
 #include "identification/frf_estimate.h"
 #include "io/output_folder.h"
+#include "io/record_csv.h"
 #include "io/record_from_signals.h"
 #include "io/run_manifest.h"
 #include "io/scenario_file.h"
-#include "io/signals_csv.h"
+#include "io/streamed_run.h"
 #include "model/plant_kinds.h"
 #include "model/signal_names.h"
 #include "simulation/end_stop_contacts.h"
@@ -59,11 +60,16 @@ int Run(ExperimentCliOptions o) {
         fmt::format("--signal {}: unknown; allowed: sine, multisine, chirp", o.signal));
   }
   const std::vector<ExperimentRun> runs = PlanExperiment(base, o.experiment);
-  // Every run first, then the files: a run that fails leaves the folder as it was. The folder is
-  // held from before the runs: a second experiment into it is refused at once.
+  // Every run first, then the files' commit: a run that fails leaves the folder as it was. The
+  // folder is held from before the runs: a second experiment into it is refused at once. Each
+  // record streams to its file's temporary as its run makes the rows (removed when a run fails);
+  // memory keeps the columns the warnings and the sine fits read.
   const OutputFolder folder(o.out, "experiment");
+  RunFiles files(folder.dir());
   std::vector<SimulationResult> results;
-  for (const ExperimentRun& run : runs) results.push_back(Simulate(run.scenario));
+  for (const ExperimentRun& run : runs)
+    results.push_back(
+        SimulateStreamed(run.scenario, files.Add(run.name + ".csv"), {}, {RecordColumns{}.input}));
   // A record that ran into an end stop, or drifted far in open loop, is no small-signal test of
   // the plant: identify would fit it as one (a new user's single-rod chirp hit the stop, and the
   // fit came out with a negative gain at 92 %).
@@ -94,9 +100,6 @@ int Run(ExperimentCliOptions o) {
   if (o.experiment.kind == ExcitationKind::kSine)
     fmt::print("  {:>8} {:>14} {:>12} {:>14}  {}\n", "f (Hz)", "|G| (m/V, dB)", "phase (deg)",
                "distortion %", "file");
-  RunFiles files(folder.dir());
-  for (std::size_t i = 0; i < runs.size(); ++i)
-    files.Add(runs[i].name + ".csv").Write(SignalsToCsv(results[i].signals));
   files.Commit({{"command", "experiment"},
                 {"scenario", o.scenario.empty() ? "the built-in default plant" : o.scenario},
                 {"signal", o.signal}});

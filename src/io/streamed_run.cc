@@ -12,7 +12,8 @@ namespace {
 // The rows as CSV into the file, and the metrics' columns into memory.
 class StreamedSignals final : public SignalSink {
  public:
-  explicit StreamedSignals(AtomicFile& file) : file_(file) {}
+  StreamedSignals(AtomicFile& file, std::vector<std::string> also_keep)
+      : file_(file), kept_(std::move(also_keep)) {}
 
   void Begin(const std::vector<std::string>& names, std::size_t expected_rows) override {
     file_.Write(SignalsCsvHeader(names));
@@ -38,8 +39,8 @@ class StreamedSignals final : public SignalSink {
 }  // namespace
 
 SimulationResult SimulateStreamed(const Scenario& s, AtomicFile& signals_csv,
-                                  SimulateOptions options) {
-  StreamedSignals sink(signals_csv);
+                                  SimulateOptions options, std::vector<std::string> also_keep) {
+  StreamedSignals sink(signals_csv, std::move(also_keep));
   options.record_signals = true;
   options.signal_sink = &sink;
   SimulationResult r = Simulate(s, options);

@@ -20,7 +20,8 @@ void KeptSignals::Begin(const std::vector<std::string>& names, std::size_t expec
   std::vector<std::string> kept_names;
   kept_.clear();
   for (std::size_t i = 0; i < names.size(); ++i)
-    if (std::find(wanted.begin(), wanted.end(), names[i]) != wanted.end()) {
+    if (std::find(wanted.begin(), wanted.end(), names[i]) != wanted.end() ||
+        std::find(also_keep_.begin(), also_keep_.end(), names[i]) != also_keep_.end()) {
       kept_.push_back(i);
       kept_names.push_back(names[i]);
     }

@@ -103,6 +103,16 @@ TEST(KeptSignals, KeepsTheMetricsColumnsOfThePapersPlant) {
   EXPECT_NEAR(m.final_position_m, 38.9238e-3, 5e-8);
 }
 
+TEST(KeptSignals, KeepsTheColumnsAskedBesidesInTheRunsOrder) {
+  KeptSignals kept({"command_v", "no_such_signal"});
+  SimulateOptions options;
+  options.signal_sink = &kept;
+  Simulate(DefaultScenario(), options);
+  const std::vector<std::string> expected{"t_s",          "reference_m",      "position_m",
+                                          "velocity_m_s", "load_pressure_pa", "command_v"};
+  EXPECT_EQ(kept.log().names(), expected);
+}
+
 TEST_F(StreamedRunTest, ARunThatFailsLeavesNoFile) {
   const Scenario s = DefaultScenario();
   int polls = 0;
