@@ -114,13 +114,12 @@ void ProgressLine::Draw(const std::string& text) {
 void ProgressLine::Count(long done, long total, std::string_view unit) {
   if (!DrawDue()) return;
   const double share = total > 0 ? static_cast<double>(done) / static_cast<double>(total) : 0.0;
-  std::string detail = fmt::format("{}/{} {}", done, total, unit);
-  if (const double elapsed = elapsed_s(); elapsed >= 1.0)
-    detail += ", " + PerSecond(static_cast<double>(done), elapsed, unit);
-  Fraction(share, detail);
+  const double elapsed = elapsed_s();
+  Fraction(share, fmt::format("{}/{} {}", done, total, unit),
+           elapsed >= 1.0 ? PerSecond(static_cast<double>(done), elapsed, unit) : "");
 }
 
-void ProgressLine::Fraction(double done, std::string_view detail) {
+void ProgressLine::Fraction(double done, std::string_view detail, std::string_view rate) {
   if (out_ == nullptr) return;
   StopTicker();
   const Clock::time_point now = Clock::now();
@@ -128,7 +127,8 @@ void ProgressLine::Fraction(double done, std::string_view detail) {
   if (!DueLocked(now)) return;
   const double elapsed_s = std::chrono::duration<double>(now - start_).count();
   const double share = std::clamp(done, 0.0, 1.0);
-  std::string text = fmt::format("{} ({:.0f} %), {}", detail, 100.0 * share, Duration(elapsed_s));
+  std::string text = fmt::format("{} ({:.0f} %), {}{}{}", detail, 100.0 * share, rate,
+                                 rate.empty() ? "" : ", ", Duration(elapsed_s));
   // The rate so far predicts the rest once there is something to go on.
   if (share > 0.0 && share < 1.0 && elapsed_s >= 1.0)
     text += ", about " + Duration(elapsed_s * (1.0 - share) / share) + " left";

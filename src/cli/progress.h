@@ -65,11 +65,12 @@ class ProgressLine {
   /// Wall time since the line was made: a caller's rate ("rows/s") in its detail text.
   double elapsed_s() const;
 
-  /// DONE of TOTAL UNIT ("312/1000 runs"), after a second with the rate ("26 runs/s"), the share
-  /// done and an estimate of the time left.
+  /// DONE of TOTAL UNIT ("312/1000 runs"), with the share done, after a second the rate ("26
+  /// runs/s"), and an estimate of the time left.
   void Count(long done, long total, std::string_view unit);
-  /// A share in [0, 1] with its own text ("t = 1.2 of 5 s").
-  void Fraction(double done, std::string_view detail);
+  /// A share in [0, 1] with its own text ("t = 1.2 of 5 s") and, when not empty, a rate after
+  /// the share ("(24 %), 4000 rows/s, ...").
+  void Fraction(double done, std::string_view detail, std::string_view rate = {});
   /// Work that reports no count (one long call): the text with the time spent, refreshed every
   /// second until the next call.
   void Stage(std::string_view text);

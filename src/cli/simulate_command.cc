@@ -156,10 +156,10 @@ SimulationResult SimulateWithProgress(const Scenario& s, bool quiet, int progres
       s, signals_csv, {.poll = [&] {
         ++polled;
         if (progress.DrawDue())
-          progress.Fraction(
-              polled / instants,
-              fmt::format("t = {:.4g} of {:g} s, {:.0f} rows, {}", (polled - 1.0) * s.output_step_s,
-                          s.duration_s, polled, PerSecond(polled, progress.elapsed_s(), "rows")));
+          progress.Fraction(polled / instants,
+                            fmt::format("t = {:.4g} of {:g} s, {:.0f} rows",
+                                        (polled - 1.0) * s.output_step_s, s.duration_s, polled),
+                            PerSecond(polled, progress.elapsed_s(), "rows"));
       }});
 }
 

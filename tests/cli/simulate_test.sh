@@ -253,7 +253,7 @@ if ! ldd "$bin" | grep -q libasan; then
   check "and peaks below 120 MiB of resident memory" [ "$(cat "$work/peak_kib")" -lt $((120 * 1024)) ]
 fi
 check "--progress=1 prints lines of time, rows, rate and time left to a redirected stderr" \
-  grep -Eq '^simulate: t = [0-9.e+]+ of 100 s, [0-9]+ rows, [0-9.e+]+ rows/s \([0-9]+ %\), [0-9]+ s, about .* left$' \
+  grep -Eq '^simulate: t = [0-9.e+]+ of 100 s, [0-9]+ rows \([0-9]+ %\), [0-9.]+ rows/s, [0-9]+ s, about .* left$' \
   "$work/progress_err"
 check "as whole lines, not a terminal's line rewritten in place" not grep -q $'\r' "$work/progress_err"
 rm -rf "$work/million_rows"

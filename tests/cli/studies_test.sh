@@ -168,7 +168,7 @@ printf '[simulation]\nduration_s = 2\n' >"$work/two_s.toml"
 run sweep "$work/two_s.toml" --vary controller.kp_v_per_m=100:1000:1500 --plot none --progress=1 \
   --out "$work/progress_sweep"
 check "sweep --progress=1 prints runs done, rate and time left to a redirected stderr" \
-  grep -Eq '^sweep: [0-9]+/1500 runs, [0-9.e+]+ runs/s \([0-9]+ %\), [0-9]+ s, about .* left$' "$work/err"
+  grep -Eq '^sweep: [0-9]+/1500 runs \([0-9]+ %\), [0-9.]+ runs/s, [0-9]+ s, about .* left$' "$work/err"
 run sweep "$work/two_s.toml" --vary controller.kp_v_per_m=100:1000:1500 --plot none \
   --out "$work/quiet_sweep"
 check "and without it prints none" not grep -q "^sweep:" "$work/err"

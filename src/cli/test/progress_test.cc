@@ -100,6 +100,17 @@ TEST(ProgressLine, LinesModePrintsWholeLinesAndErasesNothing) {
             "simulate: t = 1 of 2 s (50 %), 0 s\nsimulate: t = 1.5 of 2 s (75 %), 0 s\n");
 }
 
+TEST(ProgressLine, LinesModeStageGivesItsTextAsALine) {
+  Captured out;
+  {
+    ProgressLine p("identify", out.file(), {0ms, std::chrono::hours(1)}, /*lines=*/true);
+    p.Stage("fitting order 3");
+    for (int i = 0; i < 200 && out.text().empty(); ++i) std::this_thread::sleep_for(5ms);
+  }
+  // Drawn once when started (the first-draw delay past), then not before the hour.
+  EXPECT_EQ(out.text(), "identify: fitting order 3, 0 s\n");
+}
+
 TEST(ProgressLine, LinesModeKeepsItsInterval) {
   Captured out;
   ProgressLine p("sweep", out.file(), {0ms, std::chrono::hours(1)}, /*lines=*/true);
@@ -113,11 +124,11 @@ TEST(ProgressLine, CountGivesItsRateAfterASecond) {
   std::this_thread::sleep_for(1100ms);
   p.Count(30, 100, "runs");
   EXPECT_THAT(out.text(),
-              ::testing::MatchesRegex("sweep: 30/100 runs, [0-9.]+ runs/s \\(30 %\\), [0-9]+ s, "
+              ::testing::MatchesRegex("sweep: 30/100 runs \\(30 %\\), [0-9.]+ runs/s, [0-9]+ s, "
                                       "about [0-9]+ s left\n"));
   // 30 runs in 1.1 s or more (a loaded machine sleeps longer): at most 27.3 runs/s, rounded.
   double rate = 0.0;
-  ASSERT_EQ(std::sscanf(out.text().c_str(), "sweep: 30/100 runs, %lf", &rate), 1);
+  ASSERT_EQ(std::sscanf(out.text().c_str(), "sweep: 30/100 runs (30 %%), %lf", &rate), 1);
   EXPECT_GT(rate, 0.0);
   EXPECT_LE(rate, 27.3);
 }
