@@ -46,6 +46,7 @@ struct IdentifyCliOptions {
   std::string bode_file = "identify_bode.csv";
   std::string order;         // N, or LOW:HIGH for a choice by AIC
   bool quiet = false;        // no progress line on a terminal
+  int progress_every_s = 0;  // --progress: a line every so many seconds, 0 none
   ModelStructure structure;  // its den_order set from `order`
   bool json = false;
   bool strict = false;
@@ -170,7 +171,7 @@ int RunDiscrete(const IdentifyCliOptions& o, const std::vector<IoRecord>& record
   const DetrendMode detrend = ParseDetrendMode(o.detrend);
   std::vector<IoRecord> detrended = records;
   for (IoRecord& r : detrended) Detrend(r, detrend);
-  ProgressLine progress("identify", o.quiet);
+  ProgressLine progress("identify", o.quiet, o.progress_every_s);
   progress.Stage(fmt::format("fitting the discrete {} model", o.discrete));
   const DiscreteFit fit = FitDiscrete(detrended, kind, o.discrete_orders);
   progress.Clear();
@@ -261,7 +262,7 @@ int Run(const IdentifyCliOptions& o) {
   // One fit per order of the range, each with the zeros asked for (at most order - 1); the
   // lowest AIC is recommended and reported in full.
   const auto [low_order, high_order] = ParseOrders(o.order);
-  ProgressLine progress("identify", o.quiet);
+  ProgressLine progress("identify", o.quiet, o.progress_every_s);
   const OrderSelection selection = SelectOrderByAic(
       records, validation, options, low_order, high_order, [&](int n, int index, int count) {
         progress.Stage(count == 1
@@ -440,6 +441,7 @@ void AddIdentifyCommand(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print JSON");
   AddQuietFlag(*cmd, o->quiet);
+  AddProgressOption(*cmd, o->progress_every_s);
   cmd->add_flag("--strict", o->strict, "exit with code 2 when the model draws a warning");
   cmd->callback([o, &exit_code] { exit_code = Run(*o); });
 }

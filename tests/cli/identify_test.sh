@@ -264,6 +264,12 @@ if command -v script >/dev/null; then
   check "identify on a terminal shows which order it is fitting, then erases the line" \
     eval 'grep -aq "identify: fitting order [1-4] ([1-4] of 4)" "$work/tty.txt" && grep -aq "$(printf "\r\033\\[K")" "$work/tty.txt"'
 fi
+run identify "$work"/exp/sine_1hz.csv --progress --quiet --bode-file "$work/refused_bode.csv"
+check "identify --progress and --quiet are refused together" fails_with "excludes"
+run identify "$work"/exp/sine_1hz.csv "$work"/exp/sine_2hz.csv --order 1:2 --progress=1 \
+  --bode-file "$work/progress_bode.csv"
+check "identify --progress=1 runs, its lines (if the fit outlasts a second) whole ones" \
+  eval '[ "$code" -eq 0 ] && not grep -q "$(printf "\r")" "$work/err"'
 run sweep --vary plant.mass_kg=5:20:3000 --jobs 1 --plot none --out "$work/pipe_sweep"
 check "no progress when stderr is not a terminal (CI, a pipe)" eval '[ "$code" -eq 0 ] && [ ! -s "$work/err" ]'
 
