@@ -122,6 +122,9 @@ add_library(hydroservo_core STATIC
   src/model/two_chamber_kind.cc
   src/model/plant_kinds.cc
   src/model/plant_description.cc
+  src/model/supply_options.cc
+  src/model/supply_unit.cc
+  src/model/supplied_plant.cc
   src/linear/balance.cc
   src/linear/polynomial.cc
   src/linear/transfer_function.cc
@@ -179,6 +182,7 @@ add_library(hydroservo_core STATIC
   src/io/echo.cc
   src/io/scenario_file.cc
   src/io/plant_file.cc
+  src/io/supply_file.cc
   src/io/atomic_file.cc
   src/io/output_folder.cc
   src/io/run_manifest.cc

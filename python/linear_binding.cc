@@ -81,7 +81,7 @@ py::dict LinearizeGeneral(const Scenario& s, std::optional<double> spool_positio
   PlantLinearization lin;
   {
     py::gil_scoped_release release;
-    lin = LinearizePlant(*plant, FindSteadyMotion(*plant, InitialState(s, states),
+    lin = LinearizePlant(*plant, FindSteadyMotion(*plant, InitialState(s, *plant, states),
                                                   position_m.value_or(0.0), velocity_m_s));
   }
   py::dict point;

@@ -82,8 +82,8 @@ System LinearizeScenario(const AnalyzeOptions& o, std::optional<Linearization>& 
         plant->kind(), o.linearize));
   const std::vector<StateInfo> states(plant->states().begin(), plant->states().end());
   const double position_m = o.position_m.value_or(0.0);
-  general = LinearizePlant(
-      *plant, FindSteadyMotion(*plant, InitialState(s, states), position_m, o.velocity_m_s));
+  general = LinearizePlant(*plant, FindSteadyMotion(*plant, InitialState(s, *plant, states),
+                                                    position_m, o.velocity_m_s));
   Json point;
   for (std::size_t i = 0; i < states.size(); ++i)
     point[std::string(states[i].name)] = general->point.x[i];

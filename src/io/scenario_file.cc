@@ -9,9 +9,11 @@
 
 #include "control/firmware_gains.h"
 #include "io/plant_file.h"
+#include "io/supply_file.h"
 #include "io/whole_file.h"
 #include "mcu/avr_target.h"
 #include "model/overloaded.h"
+#include "model/supplied_plant.h"
 #include "simulation/components.h"
 #include "simulation/controller_descriptors.h"
 
@@ -382,7 +384,7 @@ void RequireValidInitialState(const Scenario& s, const Plant& plant, const TomlT
                               const std::string& file) {
   const std::vector<StateInfo> states(plant.states().begin(), plant.states().end());
   try {
-    plant.ValidateInitialState(InitialState(s, states));
+    plant.ValidateInitialState(InitialState(s, plant, states));
   } catch (const std::invalid_argument& e) {
     const std::string message = e.what();
     for (const StateInfo& state : states)
@@ -448,6 +450,7 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
                              KindsTakingExternalForce(), K::kName));
     });
   }
+  if (auto supply = top.Table("supply")) s.supply = ReadSupply(*supply, SupplyContextOf(s.plant));
   std::optional<TomlTableReader> sensor = top.Table("sensor");
   if (sensor) {
     s.sensor.supply_voltage_v = sensor->Positive("supply_voltage_v", s.sensor.supply_voltage_v);

@@ -78,6 +78,16 @@ void WritePlant(TomlWriter& w, const Scenario& s) {
   });
 }
 
+// Only a pump: a constant supply's files keep their text. Only the keys set: a default that
+// follows the plant (the cracking pressure its P_s) still follows it when read back.
+void WriteSupply(TomlWriter& w, const SupplyOptions& supply) {
+  if (supply.kind == SupplyKind::kConstant) return;
+  w.Table("supply");
+  w.String("kind", ToString(supply.kind));
+  for (const SupplyParameterInfo& info : SupplyParameterTable())
+    if (const double v = supply.pump.*info.member; !std::isnan(v)) w.Number(info.key, v);
+}
+
 void WriteSensors(TomlWriter& w, const Scenario& s) {
   // The reader refuses a sensor table the controller does not read.
   if (!s.reads_position_sensor()) return;
@@ -200,6 +210,7 @@ void WriteRun(TomlWriter& w, const Scenario& s) {
 std::string ScenarioToToml(const Scenario& s) {
   TomlWriter w;
   WritePlant(w, s);
+  WriteSupply(w, s.supply);
   WriteSensors(w, s);
   WriteController(w, s.controller);
   // An open loop's run still logs the position reference next to its command.

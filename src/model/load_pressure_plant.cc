@@ -47,9 +47,14 @@ void LoadPressurePlant::Derivatives(double /*t_s*/, const StateVector& x, double
   Rhs(x.data(), command_v, mode, dxdt.data());
 }
 
-double LoadPressurePlant::Output(int /*output*/, double /*t_s*/, const StateVector& x,
+double LoadPressurePlant::Output(int output, double t_s, const StateVector& x,
                                  PlantMode mode) const {
-  return LoadFlow(spool_.Opening(x[kSpool], mode), x[kLoadPressure]);
+  return OutputAtSupply(output, t_s, x, mode, p_.supply_pressure_pa);
+}
+
+double LoadPressurePlant::OutputAtSupply(int /*output*/, double /*t_s*/, const StateVector& x,
+                                         PlantMode mode, double supply_pa) const {
+  return LoadFlow(spool_.Opening(x[kSpool], mode), x[kLoadPressure], supply_pa);
 }
 
 void LoadPressurePlant::ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,

@@ -36,9 +36,13 @@ class LoadPressurePlant final : public Plant {
   /// modelled here, bounds it).
   template <class T>
   T LoadFlow(const T& spool_position_m, const T& load_pressure_pa) const {
+    return LoadFlow(spool_position_m, load_pressure_pa, T(p_.supply_pressure_pa));
+  }
+  /// The same at supply pressure supply_pa (a supply unit's p_s).
+  template <class T>
+  T LoadFlow(const T& spool_position_m, const T& load_pressure_pa, const T& supply_pa) const {
     using std::sqrt;
-    const T drop_pa =
-        p_.supply_pressure_pa - (spool_position_m >= 0.0 ? load_pressure_pa : -load_pressure_pa);
+    const T drop_pa = supply_pa - (spool_position_m >= 0.0 ? load_pressure_pa : -load_pressure_pa);
     // sqrt(sqrt(dp^2 + p_cr^2)) = (dp^2 + p_cr^2)^(1/4), two square roots are cheaper than pow.
     const T root = sqrt(sqrt(drop_pa * drop_pa + p_cr2_));
     return c0_ * spool_position_m * drop_pa / root;
@@ -50,21 +54,36 @@ class LoadPressurePlant final : public Plant {
     return hydroservo::EndStopForce(stops_, position_m, velocity_m_s);
   }
 
+  static constexpr int kStateCount = 5;
+
   /// The right-hand side on any scalar (double, or AutoDiff for the linearization).
   template <class T>
   void Rhs(const T* x, const T& command_v, PlantMode mode, T* dxdt) const {
+    RhsAtSupply(0.0, x, command_v, mode, T(p_.supply_pressure_pa), dxdt);
+  }
+  /// The right-hand side fed at supply pressure supply_pa; returns the flow the valve draws from
+  /// its P port: the supply edge's, C_0 |x_v| r(p_s - sgn(x_v) P_L), which is sgn(x_v) Q_L (the
+  /// paper's symmetric valve passes Q_L through each edge).
+  template <class T>
+  T RhsAtSupply(double /*t_s*/, const T* x, const T& command_v, PlantMode mode, const T& supply_pa,
+                T* dxdt) const {
     const T spool_m = spool_.Opening(x[kSpool], mode);
     const T force_n = p_.piston_area_m2 * x[kLoadPressure] -
                       p_.spring_stiffness_n_per_m * x[kPosition] -
                       hydroservo::FrictionForce(friction_, x[kVelocity]) +
                       hydroservo::EndStopForce(stops_, x[kPosition], x[kVelocity]);
+    const T load_flow_m3_s = LoadFlow(spool_m, x[kLoadPressure], supply_pa);
     dxdt[kPosition] = x[kVelocity];
     dxdt[kVelocity] = force_n * inv_mass_;
-    dxdt[kLoadPressure] = pressure_gain_ * (-p_.piston_area_m2 * x[kVelocity] -
-                                            p_.leakage_m3_per_s_pa * x[kLoadPressure] +
-                                            LoadFlow(spool_m, x[kLoadPressure]));
+    dxdt[kLoadPressure] =
+        pressure_gain_ * (-p_.piston_area_m2 * x[kVelocity] -
+                          p_.leakage_m3_per_s_pa * x[kLoadPressure] + load_flow_m3_s);
     spool_.Derivatives(x, command_v, mode, dxdt);
+    return spool_m >= 0.0 ? load_flow_m3_s : T(-load_flow_m3_s);
   }
+  /// Output `output` at supply pressure supply_pa.
+  double OutputAtSupply(int output, double t_s, const StateVector& x, PlantMode mode,
+                        double supply_pa) const;
 
   std::string_view kind() const override { return "load_pressure"; }
   std::span<const StateInfo> states() const override;

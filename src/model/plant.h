@@ -12,6 +12,7 @@
 namespace hydroservo {
 
 class SpoolValve;
+class SupplyUnit;
 
 /// The integrated state: the plant's states first, then the controller's continuous states; a
 /// run integrates the first state_count entries and no solver reads or writes past them (the
@@ -112,6 +113,14 @@ class Plant {
   /// (a spool far faster than the hydraulics then costs nothing). Its witnesses come first in
   /// witnesses(mode), and free is mode 0. nullptr when the plant has none.
   virtual const SpoolValve* spool() const { return nullptr; }
+
+  /// The supply unit feeding the valve (model/supplied_plant.h), whose states follow the
+  /// plant's; nullptr for an ideal constant supply.
+  virtual const SupplyUnit* supply() const { return nullptr; }
+
+  /// Sets the states a scenario leaves unnamed (named[i] false) that start where the rest of the
+  /// state puts them rather than at 0: a supply pressure at its static balance.
+  virtual void SettleUnnamedStates(StateVector& /*x*/, std::span<const bool> /*named*/) const {}
 
   /// Where the right-hand side has a kink, its Jacobian jumping: a contact (an end stop, a
   /// workpiece) starting or ending. KinkValue changes sign there and is continuous across it. A

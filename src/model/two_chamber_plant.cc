@@ -89,14 +89,14 @@ T TwoChamberPlant::Friction(const T& velocity_m_s, const T& cap_pa, const T& rod
 }
 
 template <class T>
-void TwoChamberPlant::Rhs(double t_s, const T* x, const T& command_v, PlantMode mode,
-                          T* dxdt) const {
+T TwoChamberPlant::RhsAtSupply(double t_s, const T* x, const T& command_v, PlantMode mode,
+                               const T& supply_pa, T* dxdt) const {
   const T& position_m = x[kPosition];
   const T& velocity_m_s = x[kVelocity];
   const T& cap_pa = x[kCapPressure];
   const T& rod_pa = x[kRodPressure];
 
-  const EdgeFlows<T> q = Flows(spool_.Opening(x[kSpoolPosition], mode), cap_pa, rod_pa);
+  const EdgeFlows<T> q = Flows(spool_.Opening(x[kSpoolPosition], mode), cap_pa, rod_pa, supply_pa);
   const T internal_m3_s = p_.internal_leakage_m3_per_s_pa * (cap_pa - rod_pa);
   const T cap_in_m3_s = q.pa - q.at - p_.cap_area_m2 * velocity_m_s - internal_m3_s -
                         p_.external_leakage_m3_per_s_pa * cap_pa;
@@ -120,14 +120,29 @@ void TwoChamberPlant::Rhs(double t_s, const T* x, const T& command_v, PlantMode 
   dxdt[kRodPressure] = stiffness_pa_per_m6 * cap_volume_m3 * rod_in_m3_s;
   FadeForCavitation(rod_pa, rod_in_m3_s, dxdt[kRodPressure]);
   spool_.Derivatives(x, command_v, mode, dxdt);
+  return q.pa + q.pb;
 }
+
+template double TwoChamberPlant::RhsAtSupply<double>(double, const double*, const double&,
+                                                     PlantMode, const double&, double*) const;
+template AutoDiff<TwoChamberPlant::kStateCount + 1> TwoChamberPlant::RhsAtSupply(
+    double, const AutoDiff<kStateCount + 1>*, const AutoDiff<kStateCount + 1>&, PlantMode,
+    const AutoDiff<kStateCount + 1>&, AutoDiff<kStateCount + 1>*) const;
+template AutoDiff<TwoChamberPlant::kStateCount + 2> TwoChamberPlant::RhsAtSupply(
+    double, const AutoDiff<kStateCount + 2>*, const AutoDiff<kStateCount + 2>&, PlantMode,
+    const AutoDiff<kStateCount + 2>&, AutoDiff<kStateCount + 2>*) const;
 
 void TwoChamberPlant::Derivatives(double t_s, const StateVector& x, double command_v,
                                   PlantMode mode, StateVector& dxdt) const {
-  Rhs<double>(t_s, x.data(), command_v, mode, dxdt.data());
+  RhsAtSupply<double>(t_s, x.data(), command_v, mode, p_.supply_pressure_pa, dxdt.data());
 }
 
 double TwoChamberPlant::Output(int output, double t_s, const StateVector& x, PlantMode mode) const {
+  return OutputAtSupply(output, t_s, x, mode, p_.supply_pressure_pa);
+}
+
+double TwoChamberPlant::OutputAtSupply(int output, double t_s, const StateVector& x, PlantMode mode,
+                                       double supply_pa) const {
   const double cap_pa = x[kCapPressure];
   const double rod_pa = x[kRodPressure];
   switch (output) {
@@ -144,7 +159,8 @@ double TwoChamberPlant::Output(int output, double t_s, const StateVector& x, Pla
     default:
       break;
   }
-  const EdgeFlows<double> q = Flows(spool_.Opening(x[kSpoolPosition], mode), cap_pa, rod_pa);
+  const EdgeFlows<double> q =
+      Flows(spool_.Opening(x[kSpoolPosition], mode), cap_pa, rod_pa, supply_pa);
   const double flows[] = {q.pa, q.at, q.pb, q.bt};
   return flows[output - kFlowPA];
 }
@@ -209,10 +225,10 @@ void TwoChamberPlant::RemoveFrictionSmoothing(PlantJacobian& j, const StateVecto
 
 PlantJacobian TwoChamberPlant::Linearize(double t_s, const StateVector& x, double command_v) const {
   using Scalar = AutoDiff<kStateCount>;
-  return JacobianByAutoDiff<kStateCount>(x, command_v,
-                                         [&](const Scalar* xa, const Scalar& u, Scalar* dxdt) {
-                                           Rhs<Scalar>(t_s, xa, u, kSpoolFree, dxdt);
-                                         });
+  return JacobianByAutoDiff<kStateCount>(
+      x, command_v, [&](const Scalar* xa, const Scalar& u, Scalar* dxdt) {
+        RhsAtSupply<Scalar>(t_s, xa, u, kSpoolFree, Scalar(p_.supply_pressure_pa), dxdt);
+      });
 }
 
 std::optional<StateProblem> TwoChamberPlant::CheckState(const StateVector& x) const {

@@ -112,11 +112,26 @@ class TwoChamberPlant : public Plant {
   /// The edge flows at spool opening spool_m (the opening the flow sees, SpoolValve::Opening).
   template <class T>
   EdgeFlows<T> Flows(const T& spool_m, const T& cap_pa, const T& rod_pa) const {
-    return {EdgeFlow<T>(spool_m + p_.lap_pa_m, p_.supply_pressure_pa - cap_pa),
+    return Flows(spool_m, cap_pa, rod_pa, T(p_.supply_pressure_pa));
+  }
+  /// The same with the P port at supply_pa (a supply unit's p_s).
+  template <class T>
+  EdgeFlows<T> Flows(const T& spool_m, const T& cap_pa, const T& rod_pa, const T& supply_pa) const {
+    return {EdgeFlow<T>(spool_m + p_.lap_pa_m, supply_pa - cap_pa),
             EdgeFlow<T>(-spool_m + p_.lap_at_m, cap_pa - p_.tank_pressure_pa),
-            EdgeFlow<T>(-spool_m + p_.lap_pb_m, p_.supply_pressure_pa - rod_pa),
+            EdgeFlow<T>(-spool_m + p_.lap_pb_m, supply_pa - rod_pa),
             EdgeFlow<T>(spool_m + p_.lap_bt_m, rod_pa - p_.tank_pressure_pa)};
   }
+
+  /// The right-hand side of the class comment fed at supply pressure supply_pa, for double and
+  /// AutoDiff; returns the flow the valve draws from its P port, Q_PA + Q_PB: the same edge
+  /// flows the chambers receive, so a supply unit's oil is conserved to round-off.
+  template <class T>
+  T RhsAtSupply(double t_s, const T* x, const T& command_v, PlantMode mode, const T& supply_pa,
+                T* dxdt) const;
+  /// Output `output` at supply pressure supply_pa.
+  double OutputAtSupply(int output, double t_s, const StateVector& x, PlantMode mode,
+                        double supply_pa) const;
 
  private:
   /// One edge: C_d w sqrt(2/rho) max(0, opening) r(dp); a closed edge costs no root.
@@ -148,10 +163,6 @@ class TwoChamberPlant : public Plant {
   /// F_f(v, P1, P2) of the class comment: friction.h's law, the seals' level loaded by pressure.
   template <class T>
   T Friction(const T& velocity_m_s, const T& cap_pa, const T& rod_pa) const;
-
-  /// The right-hand side of the class comment, for double and AutoDiff.
-  template <class T>
-  void Rhs(double t_s, const T* x, const T& command_v, PlantMode mode, T* dxdt) const;
 
   TwoChamberParameters p_;
   ExternalForce force_;

@@ -11,6 +11,7 @@
 #include "control/open_loop_controller.h"
 #include "control/press_cycle_controller.h"
 #include "control/sampled_law_controller.h"
+#include "model/supplied_plant.h"
 
 namespace hydroservo {
 namespace {
@@ -110,15 +111,25 @@ StateVector AbsoluteTolerances(const Scenario& s, const std::vector<StateInfo>& 
   return atol;
 }
 
+StateVector InitialState(const Scenario& s, const Plant& plant,
+                         const std::vector<StateInfo>& states) {
+  StateVector x = InitialState(s, states);
+  std::array<bool, kMaxStates> named{};
+  for (std::size_t i = 0; i < states.size(); ++i)
+    named[i] = s.initial_state.Find(states[i].name).has_value();
+  plant.SettleUnnamedStates(x, named);
+  return x;
+}
+
 RunStart CheckRunStart(const Scenario& s, const Plant& plant,
                        const std::vector<StateInfo>& states) {
-  RunStart start{InitialState(s, states), {}};
+  RunStart start{InitialState(s, plant, states), {}};
   plant.ValidateInitialState(start.initial_state);
   start.absolute_tolerance = AbsoluteTolerances(s, states);
   return start;
 }
 
-std::unique_ptr<Plant> MakePlant(const Scenario& s) { return MakePlant(s.plant); }
+std::unique_ptr<Plant> MakePlant(const Scenario& s) { return MakeSuppliedPlant(s.plant, s.supply); }
 
 Components MakeComponents(const Scenario& s, AvrTargets* targets) {
   Components c;

@@ -14,6 +14,7 @@
 
 namespace hydroservo {
 
+/// The plant of `[plant]` fed by `[supply]` (model/supplied_plant.h).
 /// @throws std::invalid_argument when a parameter violates its rule.
 std::unique_ptr<Plant> MakePlant(const Scenario& s);
 
@@ -38,6 +39,11 @@ std::vector<StateInfo> IntegratedStates(const Plant& plant, const ControllerSetu
 /// @throws std::invalid_argument for a name no state has (listing the states) or a value that is
 ///         not finite.
 StateVector InitialState(const Scenario& s, const std::vector<StateInfo>& states);
+/// The same with the states the scenario leaves unnamed settled by the plant
+/// (Plant::SettleUnnamedStates: a supply pressure at its static balance).
+/// @throws std::invalid_argument as InitialState, or when the plant cannot settle them.
+StateVector InitialState(const Scenario& s, const Plant& plant,
+                         const std::vector<StateInfo>& states);
 /// One absolute tolerance per state: the scenario's by name, else the state's default; times the
 /// solver's absolute_tolerance_scale. Entries past the states are 1 (they stay 0 with no error).
 /// @throws std::invalid_argument for a name no state has.

@@ -11,6 +11,7 @@
 #include "control/press_cycle_controller.h"
 #include "control/sampled_law.h"
 #include "model/plant_kinds.h"
+#include "model/supply_options.h"
 #include "sensors/potentiometer.h"
 #include "sensors/pressure_transducer.h"
 #include "simulation/named_values.h"
@@ -37,6 +38,9 @@ const SampleTiming* SampleTimingOf(const ControllerOptions& c);
 
 struct Scenario {
   PlantOptions plant;  ///< the paper's load-pressure plant unless the scenario says otherwise
+  /// `[supply]`: what feeds the valve's P port, the plant's constant supply_pressure_pa unless
+  /// the scenario gives a pump.
+  SupplyOptions supply;
   PotentiometerOptions sensor;  ///< used by the microcontroller controllers
   /// `[pressure_sensors]`: the cap and rod chambers' transducers, read by press_cycle.
   PressureTransducerOptions pressure_sensors;

@@ -35,8 +35,8 @@ std::vector<Direction> Directions(const TwoChamberParameters& p, const char* ext
 PlantLinearization LinearizeAt(const Scenario& s, const Plant& plant, double position_m,
                                double velocity_m_s) {
   const std::vector<StateInfo> states(plant.states().begin(), plant.states().end());
-  return LinearizePlant(plant,
-                        FindSteadyMotion(plant, InitialState(s, states), position_m, velocity_m_s));
+  return LinearizePlant(
+      plant, FindSteadyMotion(plant, InitialState(s, plant, states), position_m, velocity_m_s));
 }
 
 const TwoChamberOptions& RequireTwoChamber(const Scenario& s, const char* job) {

@@ -1,0 +1,214 @@
+// `[supply]`: the reader and writer, and runs with a pump against DESIGN.md 2c's closed forms.
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "io/scenario_file.h"
+#include "io/scenario_toml.h"
+#include "model/supply_unit.h"
+#include "simulation/components.h"
+#include "simulation/simulator.h"
+
+namespace hydroservo {
+namespace {
+
+// The two-chamber plant with its valve shut (critical centre, spool centred): the pump feeds the
+// supply volume and the relief alone.
+std::string ShutValve(const std::string& supply, const std::string& initial = "") {
+  return R"(
+[plant]
+kind = "two_chamber"
+[controller]
+kind = "open_loop"
+[command]
+kind = "step"
+initial_v = 0.0
+final_v = 0.0
+[simulation]
+duration_s = 0.02
+output_step_s = 1e-4
+[supply]
+kind = "pump"
+)" + supply +
+         (initial.empty() ? "" : "\n[initial]\n" + initial + "\n");
+}
+
+std::string ErrorOf(const std::string& text) {
+  try {
+    ParseScenario(text, "test.toml");
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(SupplyScenario, DeadHeadBuildUpFollowsTheClosedForm) {
+  // Relief out of reach: p_s(t) = (Q_th / C_lp) (1 - exp(-t beta C_lp / V_s)).
+  const Scenario s = ParseScenario(ShutValve(R"(relief_cracking_pressure_pa = 1e9
+pump_leakage_m3_per_s_pa = 1e-11
+supply_volume_m3 = 1e-4
+supply_bulk_modulus_pa = 1.4e9
+)",
+                                             "supply_pressure_pa = 0.0"),
+                                   "test.toml");
+  const SimulationResult r = Simulate(s);
+  const auto t = r.signals.Column("t_s");
+  const auto p = r.signals.Column("supply_pressure_pa");
+  const double q_th = 1.2e-5 * 157.08 / (2.0 * M_PI);
+  double worst = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double closed = (q_th / 1e-11) * (1.0 - std::exp(-t[i] * 1.4e9 * 1e-11 / 1e-4));
+    worst = std::max(worst, std::abs(p[i] - closed) / closed);
+  }
+  EXPECT_LT(worst, 1e-5);
+  EXPECT_GT(p.back(), 2e7);  // well into the exponential, not its linear start alone
+  // The valve is shut: it draws nothing, the chambers stay at tank.
+  for (double q : r.signals.Column("valve_supply_flow_m3_s")) EXPECT_EQ(q, 0.0);
+}
+
+// The root of Q_pump(p) = Q_rv(p), by a bisection of the test's own.
+double ReliefRoot(const SupplyUnit& u) {
+  double low = 0.0, high = 1e9;
+  for (int i = 0; i < 200; ++i) {
+    const double mid = 0.5 * (low + high);
+    (u.PumpFlow(mid) > u.ReliefFlow(mid, mid) ? low : high) = mid;
+  }
+  return 0.5 * (low + high);
+}
+
+TEST(SupplyScenario, SettlesAtTheSteadyReliefPressureAndStartsThereByDefault) {
+  const Scenario from_zero = ParseScenario(ShutValve("", "supply_pressure_pa = 0.0"), "t.toml");
+  const std::unique_ptr<Plant> plant = MakePlant(from_zero);
+  ASSERT_NE(plant->supply(), nullptr);
+  const double root_pa = ReliefRoot(*plant->supply());
+  const auto settled = Simulate(from_zero).signals.Column("supply_pressure_pa");
+  EXPECT_NEAR(settled.back(), root_pa, 1e-6 * root_pa);
+
+  const Scenario balanced = ParseScenario(ShutValve(""), "t.toml");
+  const auto start = Simulate(balanced).signals.Column("supply_pressure_pa");
+  EXPECT_NEAR(start.front(), root_pa, 1e-9 * root_pa);
+  EXPECT_NEAR(start.back(), root_pa, 1e-6 * root_pa);
+}
+
+TEST(SupplyScenario, ConstantKindIsTodaysRunBitForBit) {
+  const std::string path = std::string(HYDROSERVO_EXAMPLES_DIR) + "/press_single_rod.toml";
+  const Scenario plain = LoadScenario(path);
+  const Scenario constant =
+      ParseScenario(ReadScenarioText(path) + "\n[supply]\nkind = \"constant\"\n", path);
+  const SignalLog a = Simulate(plain).signals, b = Simulate(constant).signals;
+  ASSERT_EQ(a.names(), b.names());
+  for (std::size_t c = 0; c < a.names().size(); ++c) {
+    const auto x = a.Column(static_cast<int>(c)), y = b.Column(static_cast<int>(c));
+    ASSERT_EQ(x.size(), y.size());
+    for (std::size_t i = 0; i < x.size(); ++i)  // bits: the press cycle's reference is NaN
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(x[i]), std::bit_cast<std::uint64_t>(y[i]))
+          << a.names()[c];
+  }
+  EXPECT_EQ(ScenarioToToml(plain), ScenarioToToml(constant));  // the writer adds no [supply]
+}
+
+TEST(SupplyScenario, AVastSupplyVolumeReproducesTheConstantSupply) {
+  const std::string path = std::string(HYDROSERVO_EXAMPLES_DIR) + "/press_single_rod.toml";
+  const std::string text = ReadScenarioText(path);
+  const Scenario constant = LoadScenario(path);
+  // 1e3 m^3 of oil: the pump's 0.3 L/s moves p_s by beta Q t / V_s = 1.3 kPa over the cycle.
+  std::string pumped = text;
+  pumped.insert(pumped.find('\n', pumped.find("[initial]")) + 1, "supply_pressure_pa = 10e6\n");
+  pumped += "\n[supply]\nkind = \"pump\"\nsupply_volume_m3 = 1e3\n";
+  const Scenario pump = ParseScenario(pumped, path);
+  const SignalLog a = Simulate(constant).signals, b = Simulate(pump).signals;
+  const auto xa = a.Column("position_m"), xb = b.Column("position_m");
+  const auto fa = a.Column("piston_force_n"), fb = b.Column("piston_force_n");
+  ASSERT_EQ(xa.size(), xb.size());
+  double dx = 0.0, df = 0.0;
+  for (std::size_t i = 0; i < xa.size(); ++i) {
+    dx = std::max(dx, std::abs(xa[i] - xb[i]));
+    df = std::max(df, std::abs(fa[i] - fb[i]));
+  }
+  EXPECT_LT(dx, 1e-5);  // m, of a 95 mm approach
+  // N, of a 5 kN press: ten of the transducers' 2.47 N steps, which a 1e-4 shift of the flows
+  // moves a sample across now and then, changing that sample's command.
+  EXPECT_LT(df, 25.0);
+  for (double p : b.Column("supply_pressure_pa")) EXPECT_NEAR(p, 10e6, 2e3);
+}
+
+TEST(SupplyScenario, TheValveDrawsExactlyTheEdgeFlowsTheChambersReceive) {
+  const std::string path = std::string(HYDROSERVO_EXAMPLES_DIR) + "/press_single_rod.toml";
+  const Scenario s = ParseScenario(ReadScenarioText(path) + R"(
+[supply]
+kind = "pump"
+accumulator_volume_m3 = 0.32e-3
+accumulator_precharge_pa = 7e6
+)",
+                                   path);
+  const SignalLog log = Simulate(s).signals;
+  const auto draw = log.Column("valve_supply_flow_m3_s");
+  const auto pa = log.Column("q_pa_m3_s"), pb = log.Column("q_pb_m3_s");
+  for (std::size_t i = 0; i < draw.size(); ++i) ASSERT_EQ(draw[i], pa[i] + pb[i]);
+  // The oil the node received equals what it stores: int (Q_pump - Q_rv - Q_P) dt (trapezoid on
+  // the output grid) against V_s / beta (p_end - p_0) + V_L(p_end) - V_L(p_0).
+  const auto t = log.Column("t_s"), q_pump = log.Column("pump_flow_m3_s");
+  const auto q_rv = log.Column("relief_flow_m3_s"), p = log.Column("supply_pressure_pa");
+  const auto oil = log.Column("accumulator_oil_volume_m3");
+  double received = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) {
+    const double a = q_pump[i - 1] - q_rv[i - 1] - draw[i - 1];
+    const double b = q_pump[i] - q_rv[i] - draw[i];
+    received += 0.5 * (a + b) * (t[i] - t[i - 1]);
+  }
+  const double stored = 1e-4 / 1.4e9 * (p.back() - p.front()) + oil.back() - oil.front();
+  const double pumped = 1.2e-5 * 157.08 / (2.0 * M_PI) * t.back();
+  EXPECT_NEAR(received, stored, 1e-4 * pumped);
+}
+
+TEST(SupplyScenario, WritesAndReadsBackTheKeysItWasGiven) {
+  const std::string text = ShutValve(R"(pump_speed_rad_s = 100.0
+relief_time_constant_s = 0.002
+accumulator_volume_m3 = 1e-3
+accumulator_precharge_pa = 6e6
+)");
+  const Scenario s = ParseScenario(text, "t.toml");
+  const std::string written = ScenarioToToml(s);
+  EXPECT_NE(written.find("[supply]\nkind = \"pump\"\npump_displacement_m3_per_rev = 1.2e-05\n"
+                         "pump_speed_rad_s = 100.0\n"),
+            std::string::npos);
+  EXPECT_NE(written.find("relief_time_constant_s = 0.002\n"), std::string::npos);
+  // A default that follows the plant is not frozen into the file.
+  EXPECT_EQ(written.find("relief_cracking_pressure_pa"), std::string::npos);
+  EXPECT_EQ(ScenarioToToml(ParseScenario(written, "again.toml")), written);
+  // The lag's state follows p_s and names itself.
+  const std::unique_ptr<Plant> plant = MakePlant(s);
+  EXPECT_EQ(plant->StateIndex("relief_control_pressure_pa"),
+            plant->StateIndex("supply_pressure_pa") + 1);
+  EXPECT_GE(plant->SignalIndex("accumulator_oil_volume_m3"), 0);
+}
+
+TEST(SupplyScenario, RefusesBadKeysNamingThem) {
+  EXPECT_NE(ErrorOf(ShutValve("relief_cracking_pressure_pa = -1e5\n"))
+                .find("relief_cracking_pressure_pa"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(ShutValve("accumulator_volume_m3 = 1e-3\naccumulator_precharge_pa = 2e7\n"))
+                .find("accumulator_precharge_pa = 2e+07 must lie below"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(ShutValve("accumulator_volume_m3 = 1e-3\naccumulator_dead_volume_m3 = 2e-3\n"))
+                .find("accumulator_dead_volume_m3"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(ShutValve("supply_volume_m3 = -1.0\n")).find("supply_volume_m3 = -1"),
+            std::string::npos);
+  EXPECT_NE(ErrorOf(ShutValve("pump_speed_rpm = 1500.0\n")).find("pump_speed_rpm"),
+            std::string::npos);
+  const std::string constant = R"(
+[supply]
+kind = "constant"
+supply_volume_m3 = 1e-4
+)";
+  EXPECT_NE(ErrorOf(constant).find("set kind = \"pump\""), std::string::npos);
+  EXPECT_NE(ErrorOf("[supply]\nkind = \"tank\"\n").find("allowed: constant"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace hydroservo

@@ -1,0 +1,107 @@
+#include "model/supply_options.h"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace hydroservo {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using P = PumpSupplyParameters;
+
+constexpr SupplyParameterInfo kTable[] = {
+    {"pump_displacement_m3_per_rev", "m^3/rev", "D, the pump's displacement per revolution",
+     &P::pump_displacement_m3_per_rev, 0.0, true, kInf},
+    {"pump_speed_rad_s", "rad/s", "n, the pump's shaft speed", &P::pump_speed_rad_s, 0.0, true,
+     kInf},
+    {"pump_leakage_m3_per_s_pa", "m^3/(s Pa)", "C_lp, the pump's leakage per Pa of p_s - P_t",
+     &P::pump_leakage_m3_per_s_pa, 0.0, false, kInf},
+    {"relief_cracking_pressure_pa", "Pa", "p_crack, where the relief valve starts to open (gauge)",
+     &P::relief_cracking_pressure_pa, -kInf, false, kInf},
+    {"relief_override_pa", "Pa", "dp_ov, the rise from cracking to full opening",
+     &P::relief_override_pa, 0.0, true, kInf},
+    {"relief_full_flow_m3_per_s", "m^3/s", "Q_rv,full, the relief's flow fully open",
+     &P::relief_full_flow_m3_per_s, 0.0, true, kInf},
+    {"relief_time_constant_s", "s", "tau_rv, the relief's opening lag (0: none)",
+     &P::relief_time_constant_s, 0.0, false, kInf},
+    {"supply_volume_m3", "m^3", "V_s, the oil between pump and valve (outlet, hose, block)",
+     &P::supply_volume_m3, 0.0, true, kInf},
+    {"supply_bulk_modulus_pa", "Pa", "beta_s, the supply oil's effective bulk modulus",
+     &P::supply_bulk_modulus_pa, 0.0, true, kInf},
+    {"supply_leakage_m3_per_s_pa", "m^3/(s Pa)", "C_es, the supply line's leakage to tank",
+     &P::supply_leakage_m3_per_s_pa, 0.0, false, kInf},
+    {"accumulator_volume_m3", "m^3", "V_T, the gas-charged accumulator's volume (0: none)",
+     &P::accumulator_volume_m3, 0.0, false, kInf},
+    {"accumulator_precharge_pa", "Pa", "p_0, the accumulator's gas precharge (gauge)",
+     &P::accumulator_precharge_pa, 0.0, true, kInf},
+    {"accumulator_dead_volume_m3", "m^3", "V_dead, the gas volume the bladder never gives up",
+     &P::accumulator_dead_volume_m3, 0.0, false, kInf},
+    {"accumulator_polytropic_exponent", "", "n of p V^n = const: 1.4 adiabatic, 1.0 isothermal",
+     &P::accumulator_polytropic_exponent, 1.0, false, 2.0},
+};
+
+[[noreturn]] void Refuse(std::string_view key, double value, const std::string& rule) {
+  throw std::invalid_argument(fmt::format("[supply] {} = {:g} {}", key, value, rule));
+}
+
+}  // namespace
+
+std::string_view ToString(SupplyKind kind) {
+  switch (kind) {
+    case SupplyKind::kConstant:
+      return "constant";
+    case SupplyKind::kPump:
+      return "pump";
+  }
+  return "?";
+}
+
+std::string SupplyKindList() {
+  return "constant (the plant's supply_pressure_pa, ideal), pump (a fixed-displacement pump, "
+         "relief valve, supply volume and optional accumulator)";
+}
+
+std::span<const SupplyParameterInfo> SupplyParameterTable() { return kTable; }
+
+PumpSupplyParameters Resolved(const PumpSupplyParameters& p, const SupplyPlantContext& plant) {
+  PumpSupplyParameters r = p;
+  const auto fill = [](double& v, double fallback) {
+    if (std::isnan(v)) v = fallback;
+  };
+  fill(r.relief_cracking_pressure_pa, plant.supply_pressure_pa);
+  fill(r.relief_override_pa, 0.1 * (r.relief_cracking_pressure_pa - plant.tank_pressure_pa));
+  fill(r.relief_full_flow_m3_per_s, 2.0 * r.theoretical_flow_m3_s());
+  fill(r.supply_bulk_modulus_pa, plant.bulk_modulus_pa);
+  fill(r.accumulator_precharge_pa, 0.7 * r.relief_cracking_pressure_pa);
+  fill(r.accumulator_dead_volume_m3, 0.005 * r.accumulator_volume_m3);
+  return r;
+}
+
+void Validate(const PumpSupplyParameters& p, const SupplyPlantContext& plant) {
+  for (const SupplyParameterInfo& info : kTable) {
+    const double v = p.*info.member;
+    if (std::isnan(v)) continue;  // a default, checked resolved below
+    if (!info.Admits(v))
+      ThrowParameterViolation("[supply] ", info.key, v, info.unit, info.Rule(), info.description);
+  }
+  const PumpSupplyParameters r = Resolved(p, plant);
+  if (!(r.relief_cracking_pressure_pa > plant.tank_pressure_pa))
+    Refuse("relief_cracking_pressure_pa", r.relief_cracking_pressure_pa,
+           fmt::format("must lie above the tank pressure P_t = {:g} Pa (the relief would stand "
+                       "open)",
+                       plant.tank_pressure_pa));
+  if (!(r.relief_override_pa > 0.0))
+    Refuse("relief_override_pa", r.relief_override_pa, "must be > 0");
+  if (!r.has_accumulator()) return;
+  if (!(r.accumulator_precharge_pa < r.relief_cracking_pressure_pa))
+    Refuse("accumulator_precharge_pa", r.accumulator_precharge_pa,
+           fmt::format("must lie below the relief's cracking pressure relief_cracking_pressure_pa "
+                       "= {:g} Pa (the gas would never take oil)",
+                       r.relief_cracking_pressure_pa));
+  if (!(r.accumulator_dead_volume_m3 < r.accumulator_volume_m3))
+    Refuse("accumulator_dead_volume_m3", r.accumulator_dead_volume_m3,
+           fmt::format("must lie below accumulator_volume_m3 = {:g} m^3", r.accumulator_volume_m3));
+}
+
+}  // namespace hydroservo
