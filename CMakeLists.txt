@@ -296,6 +296,8 @@ if(HYDROSERVO_BUILD_BENCH)
   target_link_libraries(hydroservo_bench_pil PRIVATE hydroservo_core)
   add_executable(hydroservo_bench_sweep bench/sweep_throughput.cc)
   target_link_libraries(hydroservo_bench_sweep PRIVATE hydroservo_core)
+  add_executable(hydroservo_bench_supply bench/supply_cost.cc)
+  target_link_libraries(hydroservo_bench_supply PRIVATE hydroservo_core)
 endif()
 
 if(HYDROSERVO_BUILD_TESTS)

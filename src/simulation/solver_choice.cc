@@ -11,6 +11,7 @@
 #include "model/plant_jacobian.h"
 #include "model/signal_names.h"
 #include "model/spool_valve.h"
+#include "model/supply_unit.h"
 
 namespace hydroservo {
 namespace {
@@ -90,6 +91,16 @@ SolverChoice ChooseSolver(SolverMethod requested, const Plant& plant, const Stat
           side * plant.ranges().max_spool_position_m;
       probes.push_back(x);
     }
+  // A relief valve shut at the start may open later (a dwell against the running pump), and open
+  // it is the supply node's stiffest state: probed half open, in the override's middle.
+  if (const SupplyUnit* supply = plant.supply()) {
+    const PumpSupplyParameters& p = supply->parameters();
+    StateVector x = x0;
+    for (const char* name : {signal_name::kSupplyPressurePa, signal_name::kReliefControlPressurePa})
+      if (const int i = plant.StateIndex(name); i >= 0)
+        x[static_cast<std::size_t>(i)] = p.relief_cracking_pressure_pa + 0.5 * p.relief_override_pa;
+    probes.push_back(x);
+  }
   double radius_without_spool_per_s = 0.0;
   for (const StateVector& x : probes) {
     const Eigen::MatrixXd a = plant.Linearize(0.0, x, 0.0).a;
