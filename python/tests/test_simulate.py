@@ -19,7 +19,9 @@ def read_signals_csv(path):
     return names, dict(zip(names, columns))
 
 
-@pytest.mark.parametrize("example", [None, "press_single_rod.toml", "paper_open_loop_sine.toml"])
+@pytest.mark.parametrize(
+    "example", [None, "press_single_rod.toml", "paper_open_loop_sine.toml", "press_with_pump.toml"]
+)
 def test_simulate_equals_the_cli_bit_for_bit(cli, examples, tmp_path, example):
     args = ["simulate", "--out", tmp_path] + ([] if example is None else [examples / example])
     run_cli(cli, *args)

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "io/csv_table.h"
@@ -89,11 +90,19 @@ constexpr TwoColumnPlot kTwoColumnPlots[] = {
     {signal_name::kCapPressurePa, "cap chamber", signal_name::kRodPressurePa, "rod chamber",
      "chamber pressures", "P (MPa)", 1e-6}};
 
+// A supply unit's flows into and out of its node, drawn in one plot: (column, label).
+constexpr std::pair<const char*, const char*> kSupplyFlows[] = {
+    {signal_name::kPumpFlowM3S, "pump"},
+    {signal_name::kReliefFlowM3S, "relief valve"},
+    {signal_name::kValveSupplyFlowM3S, "servo valve"}};
+
 std::optional<Figure> TimeResponses(CsvRowReader& rows, const std::string& name) {
   std::vector<std::string> wanted{signal_name::kTimeS, signal_name::kPositionM,
                                   signal_name::kReferenceM};
   for (const auto& o : kOneColumnPlots) wanted.push_back(o.column);
   for (const auto& o : kTwoColumnPlots) wanted.push_back(o.first), wanted.push_back(o.second);
+  wanted.push_back(signal_name::kSupplyPressurePa);
+  for (const auto& flow : kSupplyFlows) wanted.push_back(flow.first);
   Columns t(rows, wanted);
   const std::vector<double>& time = t.Get(signal_name::kTimeS);
   if (time.empty()) return std::nullopt;  // a header alone: nothing to draw
@@ -123,6 +132,16 @@ std::optional<Figure> TimeResponses(CsvRowReader& rows, const std::string& name)
                      plot(o.title, o.label,
                           {{o.first_label, time, Scaled(t.Take(o.first), o.scale)},
                            {o.second_label, time, Scaled(t.Take(o.second), o.scale)}}));
+  // A supply unit's: its pressure, and the flows into and out of its node.
+  if (t.Has(signal_name::kSupplyPressurePa)) {
+    f.plots.push_back(
+        plot("supply pressure", "p_{s} (MPa)",
+             {{"supply", time, Scaled(t.Take(signal_name::kSupplyPressurePa), 1e-6)}}));
+    std::vector<PlotSeries> flows;
+    for (const auto& [column, label] : kSupplyFlows)
+      if (t.Has(column)) flows.push_back({label, time, Scaled(t.Take(column), 6e4)});
+    f.plots.push_back(plot("supply flows", "Q (l/min)", std::move(flows)));
+  }
   return f;
 }
 
