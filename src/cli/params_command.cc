@@ -11,6 +11,8 @@
 #include "cli/commands.h"
 #include "io/scenario_file.h"
 #include "model/plant_description.h"
+#include "model/supplied_plant.h"
+#include "model/supply_unit.h"
 
 namespace hydroservo::cli {
 namespace {
@@ -72,9 +74,16 @@ int Run(const ParamsOptions& o, bool set_given, bool kind_given, bool point_give
     throw std::invalid_argument(
         "--file takes the plant of the scenario file: give no --set or --kind");
   std::string source = o.file;
-  const PlantOptions plant = o.file.empty() ? PlantFromSet(o.kind, set_given ? o.set : "", source)
-                                            : LoadScenario(o.file).plant;
-  const PlantDescription d = DescribePlant(plant, {o.spool_position_m, o.load_pressure_pa});
+  Scenario scenario;
+  if (o.file.empty()) {
+    scenario.plant = PlantFromSet(o.kind, set_given ? o.set : "", source);
+  } else {
+    scenario = LoadScenario(o.file);
+  }
+  const PlantOptions& plant = scenario.plant;
+  PlantDescription d = DescribePlant(plant, {o.spool_position_m, o.load_pressure_pa});
+  if (scenario.supply.kind != SupplyKind::kConstant)
+    d.derived.push_back(DescribeSupply(scenario.supply, SupplyContextOf(plant)));
   if (point_given && !TakesOperatingPoint(d))
     throw std::invalid_argument(fmt::format(
         "--spool-position-m and --load-pressure-pa choose where the load-pressure plant's valve "

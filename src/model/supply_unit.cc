@@ -65,4 +65,21 @@ double SupplyUnit::StoredEnergyChange(double p_from, double p_to) const {
   return sum;
 }
 
+DerivedSection DescribeSupply(const SupplyOptions& supply, const SupplyPlantContext& plant) {
+  Validate(supply.pump, plant);
+  const PumpSupplyParameters r = Resolved(supply.pump, plant);
+  DerivedSection s{"supply unit ([supply] kind = \"pump\")", {}, {}};
+  for (const SupplyParameterInfo& info : SupplyParameterTable())
+    s.rows.push_back({std::string(info.key), r.*info.member, std::string(info.unit),
+                      std::string(info.description) +
+                          (std::isnan(supply.pump.*info.member) ? " (default)" : "")});
+  const SupplyUnit unit(r, plant);
+  s.rows.push_back(
+      {"pump_theoretical_flow_m3_s", r.theoretical_flow_m3_s(), "m^3/s", "D n / (2 pi)"});
+  s.rows.push_back({"supply_pressure_valve_shut_pa",
+                    unit.StaticPressure([](double) { return 0.0; }), "Pa",
+                    "where the relief passes the pump's flow with the valve shut"});
+  return s;
+}
+
 }  // namespace hydroservo

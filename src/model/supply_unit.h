@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "model/orifice.h"
+#include "model/plant_kind.h"
 #include "model/supply_options.h"
 
 namespace hydroservo {
@@ -162,5 +163,9 @@ class SupplyUnit {
   double precharge_absolute_pa_;
   double inv_exponent_;
 };
+
+/// `params`' rows of a pump supply: its keys as resolved (a default's source in its note), then
+/// the theoretical flow and the pressure it stands at with the valve shut.
+DerivedSection DescribeSupply(const SupplyOptions& supply, const SupplyPlantContext& plant);
 
 }  // namespace hydroservo

@@ -124,6 +124,26 @@ TEST(SupplyUnit, StoredEnergyIsTheIntegralOfPressureTimesCapacitance) {
   EXPECT_NEAR(u.StoredEnergyChange(2e6, 9e6), 1e-4 * (81e12 - 4e12) / (2.0 * 1.4e9), 1e-9);
 }
 
+TEST(SupplyUnit, DescribesItsResolvedKeysAndWhereItStandsWithTheValveShut) {
+  SupplyOptions o;
+  o.kind = SupplyKind::kPump;
+  o.pump.pump_speed_rad_s = 100.0;
+  const DerivedSection s = DescribeSupply(o, kPlant);
+  const auto row = [&](std::string_view key) {
+    for (const DerivedRow& r : s.rows)
+      if (r.key == key) return r;
+    ADD_FAILURE() << key;
+    return DerivedRow{};
+  };
+  EXPECT_EQ(row("pump_speed_rad_s").value, 100.0);
+  EXPECT_EQ(row("pump_speed_rad_s").note.find("(default)"), std::string::npos);
+  EXPECT_EQ(row("relief_cracking_pressure_pa").value, 10e6);  // the plant's P_s
+  EXPECT_NE(row("relief_cracking_pressure_pa").note.find("(default)"), std::string::npos);
+  const double p = row("supply_pressure_valve_shut_pa").value;
+  const SupplyUnit u(Resolved(o.pump, kPlant), kPlant);
+  EXPECT_NEAR(u.PumpFlow(p), u.ReliefFlow(p, p), 1e-15);
+}
+
 TEST(SupplyUnit, RefusesInconsistentKeysByName) {
   const auto message = [](PumpSupplyParameters p) {
     try {
