@@ -106,6 +106,7 @@ add_library(hydroservo_core STATIC
   src/mcu/avr_target.cc
   src/mcu/avr_targets.cc
   src/model/parameters.cc
+  src/model/catalog_inputs.cc
   src/model/derived.cc
   src/model/plant.cc
   src/model/spool_valve.cc

@@ -14,11 +14,40 @@
 namespace hydroservo {
 namespace {
 
-// Reads every key of the kind's table present in the reader onto o, each checked against its own
-// rule at once so that the message points at its line; then the rules between keys on the whole
-// table, placed at the first key of the file the message names.
+// The catalog keys present onto c, each refused next to the model key it stands for or without
+// the catalog key it qualifies; then the members they give, each checked against its rule at the
+// catalog key.
 template <PlantKindDescriptor K>
-void ReadKeys(TomlTableReader& t, typename K::Options& o) {
+void ReadCatalogKeys(TomlTableReader& t, typename K::Parameters& p, CatalogInputs& c) {
+  const std::vector<CatalogKey> keys = K::CatalogKeys();
+  for (const CatalogKey& k : keys) {
+    if (!t.Has(k.key)) {
+      t.Accept(k.key);
+      continue;
+    }
+    if (!k.needs.empty() && !t.Has(k.needs))
+      t.Fail(k.key, fmt::format("qualifies {}: give it too (or remove {})", k.needs, k.key));
+    if (t.Has(k.replaces))
+      t.Fail(k.key, fmt::format("is {} in a catalog's form: give {} or {}, not both", k.replaces,
+                                k.key, k.replaces));
+    c.*k.member = t.Positive(k.key, 0.0);
+  }
+  K::ApplyCatalog(c, p);
+  for (const CatalogKey& k : keys) {
+    if (!(c.*k.member)) continue;
+    for (const auto& info : K::Table())
+      if (info.key == k.replaces && !info.Admits(p.*info.member))
+        t.Fail(k.key, fmt::format("gives {} = {:g} {}, which violates the rule {} ({})", info.key,
+                                  p.*info.member, info.unit, info.Rule(), info.description));
+  }
+}
+
+// Reads every key of the kind's table present in the reader onto o, each checked against its own
+// rule at once so that the message points at its line; then the catalog keys; then the rules
+// between keys on the whole table, placed at the first key of the file the message names (a
+// catalog key for the model key it gave).
+template <PlantKindDescriptor K>
+void ReadKeys(TomlTableReader& t, typename K::Options& o, CatalogInputs& catalog) {
   const auto table = K::Table();
   auto& p = K::ParametersOf(o);
   for (const auto& info : table) {
@@ -33,6 +62,7 @@ void ReadKeys(TomlTableReader& t, typename K::Options& o) {
       t.Fail(info.key, e.what());
     }
   }
+  ReadCatalogKeys<K>(t, p, catalog);
   try {
     K::Validate(o);
   } catch (const std::invalid_argument& e) {
@@ -41,9 +71,12 @@ void ReadKeys(TomlTableReader& t, typename K::Options& o) {
     const std::string message = e.what();
     std::size_t first = std::string::npos;
     std::string_view key;
-    for (const auto& info : table)
-      if (const std::size_t at = message.find(info.key); t.Has(info.key) && at < first)
-        first = at, key = info.key;
+    const auto consider = [&](std::string_view named, std::string_view in_file) {
+      if (const std::size_t at = message.find(named); t.Has(in_file) && at < first)
+        first = at, key = in_file;
+    };
+    for (const auto& info : table) consider(info.key, info.key);
+    for (const CatalogKey& k : K::CatalogKeys()) consider(k.replaces, k.key);
     t.Fail(key.empty() ? std::string_view("kind") : key, message);
   }
 }
@@ -68,7 +101,7 @@ void RejectOtherKindsKeys(const TomlTableReader& t) {
 
 // The kind's options: its parameter set (or defaults) with the table's keys over it.
 template <PlantKindDescriptor K>
-typename K::Options ReadKind(TomlTableReader& t) {
+typename K::Options ReadKind(TomlTableReader& t, CatalogInputs& catalog) {
   typename K::Options o;
   const std::vector<std::string> sets = K::SetNames();
   if (sets.empty()) {
@@ -86,18 +119,18 @@ typename K::Options ReadKind(TomlTableReader& t) {
     }
   }
   RejectOtherKindsKeys<K>(t);
-  ReadKeys<K>(t, o);
+  ReadKeys<K>(t, o, catalog);
   return o;
 }
 
 }  // namespace
 
-PlantOptions ReadPlant(TomlTableReader& t) {
+PlantOptions ReadPlant(TomlTableReader& t, CatalogInputs& catalog) {
   const std::string kind =
       t.String("kind", std::string(std::tuple_element_t<0, PlantKinds>::kName));
   std::optional<PlantOptions> plant;
   ForEachPlantKind([&](auto k) {
-    if (decltype(k)::kName == kind) plant = ReadKind<decltype(k)>(t);
+    if (decltype(k)::kName == kind) plant = ReadKind<decltype(k)>(t, catalog);
   });
   if (!plant)
     t.Fail("kind", fmt::format("= \"{}\" is not allowed; allowed: {}", kind, PlantKindList()));

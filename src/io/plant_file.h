@@ -7,10 +7,12 @@
 namespace hydroservo {
 
 /// `kind =` one of PlantKinds (model/plant_kinds.h), the first by default: the kind's parameter
-/// set or defaults, with its table's keys over them. A key of another kind is refused with a
+/// set or defaults, with its table's keys over them, then its catalog keys (K::CatalogKeys), which
+/// `catalog` receives for the writer; a catalog key next to the model key it stands for is
+/// refused. A key of another kind is refused with a
 /// message saying which kind it belongs to; any other unknown key with the keys allowed.
 /// @throws ScenarioError naming the file, line, key and rule.
-PlantOptions ReadPlant(TomlTableReader& plant);
+PlantOptions ReadPlant(TomlTableReader& plant, CatalogInputs& catalog);
 
 /// `kind = "none" | "constant" | "table" | "workpiece"` with that kind's keys.
 /// @throws ScenarioError naming the file, line, key and rule.

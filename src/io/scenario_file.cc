@@ -437,7 +437,7 @@ Scenario ParseScenario(std::string_view text, const std::string& file) {
 Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
   TomlTableReader top(doc, file, "");
   Scenario s = DefaultScenario();
-  if (auto plant = top.Table("plant")) s.plant = ReadPlant(*plant);
+  if (auto plant = top.Table("plant")) s.plant = ReadPlant(*plant, s.plant_catalog);
   if (auto force = top.Table("external_force")) {
     VisitPlantKind(s.plant, [&](auto kind, auto& o) {
       using K = decltype(kind);

@@ -1,5 +1,6 @@
 #include "io/scenario_toml.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -68,12 +69,48 @@ void WriteExternalForce(TomlWriter& w, const ExternalForce& f) {
   }
 }
 
+// The catalog keys of c that still give p's values (a sweep or an override may have changed
+// them since), as K::CatalogKeys lists them: those that, applied as the reader does over the
+// model keys written for the others, give p's members back. Dropping one changes what the
+// others apply over (a changed cap area with a rod diameter given), hence the loop.
+template <class K>
+std::vector<CatalogKey> CatalogKeysHeld(CatalogInputs c, const typename K::Parameters& p) {
+  const std::vector<CatalogKey> keys = K::CatalogKeys();
+  for (bool dropped = true; dropped;) {
+    dropped = false;
+    typename K::Parameters applied = p;
+    K::ApplyCatalog(c, applied);
+    for (const CatalogKey& k : keys)
+      for (const auto& info : K::Table())
+        if (c.*k.member && info.key == k.replaces && applied.*info.member != p.*info.member)
+          c.*k.member = std::nullopt, dropped = true;
+  }
+  std::vector<CatalogKey> held;
+  for (const CatalogKey& k : keys)
+    if (c.*k.member) held.push_back(k);
+  return held;
+}
+
+// Each model key, or the catalog keys the file gave for it when they still give its value.
 void WritePlant(TomlWriter& w, const Scenario& s) {
   w.Table("plant");
-  VisitPlantKind(s.plant, [&w](auto kind, const auto& o) {
+  VisitPlantKind(s.plant, [&](auto kind, const auto& o) {
     using K = decltype(kind);
     w.String("kind", K::kName);
-    for (const auto& info : K::Table()) w.Number(info.key, K::ParametersOf(o).*info.member);
+    const auto& p = K::ParametersOf(o);
+    const std::vector<CatalogKey> held = CatalogKeysHeld<K>(s.plant_catalog, p);
+    const auto given = [&held](std::string_view key) {
+      return std::any_of(held.begin(), held.end(),
+                         [&](const CatalogKey& k) { return k.key == key; });
+    };
+    for (const auto& info : K::Table()) {
+      bool replaced = false;
+      for (const CatalogKey& k : held) replaced = replaced || k.replaces == info.key;
+      if (!replaced) w.Number(info.key, p.*info.member);
+    }
+    // A qualifier only with the key it qualifies.
+    for (const CatalogKey& k : held)
+      if (k.needs.empty() || given(k.needs)) w.Number(k.key, *(s.plant_catalog.*k.member));
     if constexpr (TakesExternalForce<typename K::Options>) WriteExternalForce(w, o.external_force);
   });
 }

@@ -1,9 +1,12 @@
 #include "model/load_pressure_kind.h"
 
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "model/derived.h"
 #include "model/load_pressure_plant.h"
+#include "model/orifice.h"
 
 namespace hydroservo {
 namespace {
@@ -21,6 +24,32 @@ bool IsParameterSet(const PlantParameters& p) {
 }
 
 }  // namespace
+
+std::vector<CatalogKey> LoadPressureKind::CatalogKeys() {
+  using C = CatalogInputs;
+  std::vector<CatalogKey> keys(ValveCatalogKeys().begin(), ValveCatalogKeys().end());
+  keys.insert(keys.end(), {{"bore_m", "m", "piston diameter D", &C::bore_m, "piston_area_m2", ""},
+                           {"rod_diameter_m", "m", "diameter d of each rod", &C::rod_diameter_m,
+                            "piston_area_m2", "bore_m"},
+                           {"stroke_m", "m", "stroke L", &C::stroke_m, "half_stroke_m", ""}});
+  return keys;
+}
+
+void LoadPressureKind::ApplyCatalog(const CatalogInputs& c, PlantParameters& p) {
+  if (c.rated_flow_m3_per_s) {
+    // Q = C_d w x_v r(dp) / sqrt(rho) = C_d w x_v sqrt(2/rho) (r(dp) / sqrt(2)).
+    const double drop_pa = c.rated_pressure_drop_pa.value_or(kDefaultRatedPressureDropPa);
+    p.area_gradient_m = AreaGradientForRatedFlow(
+        *c.rated_flow_m3_per_s, p.discharge_coefficient, p.density_kg_m3, p.max_spool_position_m,
+        RegularizedRoot(drop_pa, p.transition_pressure_pa * p.transition_pressure_pa) /
+            std::sqrt(2.0));
+  }
+  if (c.valve_bandwidth_hz)
+    p.valve_natural_frequency_rad_s = NaturalFrequencyForBandwidth(*c.valve_bandwidth_hz);
+  if (c.bore_m)
+    p.piston_area_m2 = CircleAreaM2(*c.bore_m) - CircleAreaM2(c.rod_diameter_m.value_or(0.0));
+  if (c.stroke_m) p.half_stroke_m = *c.stroke_m / 2;
+}
 
 std::unique_ptr<Plant> LoadPressureKind::Make(const PlantParameters& o) {
   return std::make_unique<LoadPressurePlant>(o);

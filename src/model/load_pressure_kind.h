@@ -22,6 +22,11 @@ struct LoadPressureKind {
   static std::span<const ParameterInfo> Table() { return ParameterTable(); }
   static const PlantParameters& ParametersOf(const PlantParameters& o) { return o; }
   static PlantParameters& ParametersOf(PlantParameters& o) { return o; }
+  /// Valve keys, and bore_m with an optional rod_diameter_m for piston_area_m2 (the double-rod
+  /// annulus pi (D^2 - d^2) / 4, both sides alike), stroke_m for half_stroke_m.
+  static std::vector<CatalogKey> CatalogKeys();
+  /// The rated flow through its orifice law, Q = C_d w x_v r(dp_N) / sqrt(rho) at P_L = 0.
+  static void ApplyCatalog(const CatalogInputs& c, PlantParameters& p);
   static std::vector<std::string> SetNames() { return ParameterSetNames(); }
   static PlantParameters FromSet(std::string_view name) { return ParameterSet(name); }
   static void Validate(const PlantParameters& o) { hydroservo::Validate(o); }

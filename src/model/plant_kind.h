@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "model/catalog_inputs.h"
 #include "model/external_force.h"
 #include "model/parameters.h"
 
@@ -46,7 +47,8 @@ struct ValveOperatingPoint {
 /// PlantOptions, `Parameters` the struct its table's member pointers address.
 template <class K>
 concept PlantKindDescriptor = requires(const typename K::Options& o, typename K::Options& m,
-                                       std::string_view name, const ValveOperatingPoint& at) {
+                                       std::string_view name, const ValveOperatingPoint& at,
+                                       const CatalogInputs& c, typename K::Parameters& p) {
   { K::kName } -> std::convertible_to<std::string_view>;     // `[plant] kind`
   { K::kSummary } -> std::convertible_to<std::string_view>;  // for the list of kinds
   { K::Table() } -> std::same_as<std::span<const BasicParameterInfo<typename K::Parameters>>>;
@@ -54,6 +56,11 @@ concept PlantKindDescriptor = requires(const typename K::Options& o, typename K:
   { K::ParametersOf(m) } -> std::same_as<typename K::Parameters&>;
   // Built-in parameter sets, the first the default; empty when the kind has none.
   { K::SetNames() } -> std::same_as<std::vector<std::string>>;
+  // The datasheet keys the kind takes instead of its table's (model/catalog_inputs.h).
+  { K::CatalogKeys() } -> std::same_as<std::vector<CatalogKey>>;
+  // Sets the table's members that the given catalog values stand for, from them and the other
+  // members (the discharge coefficient, density, spool stop and p_cr of the rated flow).
+  {K::ApplyCatalog(c, p)};
   // The options of a set, or the defaults for a kind without sets (`name` then unused).
   // @throws std::invalid_argument naming the allowed sets for an unknown one.
   { K::FromSet(name) } -> std::same_as<typename K::Options>;

@@ -1,9 +1,34 @@
 #include "model/two_chamber_kind.h"
 
+#include "model/orifice.h"
 #include "model/two_chamber_derived.h"
 #include "model/two_chamber_plant.h"
 
 namespace hydroservo {
+
+std::vector<CatalogKey> TwoChamberKind::CatalogKeys() {
+  using C = CatalogInputs;
+  std::vector<CatalogKey> keys(ValveCatalogKeys().begin(), ValveCatalogKeys().end());
+  keys.insert(keys.end(), {{"bore_m", "m", "piston diameter D", &C::bore_m, "cap_area_m2", ""},
+                           {"rod_diameter_m", "m", "rod diameter d", &C::rod_diameter_m,
+                            "rod_side_area_m2", ""},
+                           {"stroke_m", "m", "stroke L", &C::stroke_m, "half_stroke_m", ""}});
+  return keys;
+}
+
+void TwoChamberKind::ApplyCatalog(const CatalogInputs& c, TwoChamberParameters& p) {
+  if (c.rated_flow_m3_per_s) {
+    const double drop_pa = c.rated_pressure_drop_pa.value_or(kDefaultRatedPressureDropPa);
+    p.area_gradient_m = AreaGradientForRatedFlow(
+        *c.rated_flow_m3_per_s, p.discharge_coefficient, p.density_kg_m3, p.max_spool_position_m,
+        RegularizedRoot(drop_pa / 2, p.transition_pressure_pa * p.transition_pressure_pa));
+  }
+  if (c.valve_bandwidth_hz)
+    p.valve_natural_frequency_rad_s = NaturalFrequencyForBandwidth(*c.valve_bandwidth_hz);
+  if (c.bore_m) p.cap_area_m2 = CircleAreaM2(*c.bore_m);
+  if (c.rod_diameter_m) p.rod_side_area_m2 = p.cap_area_m2 - CircleAreaM2(*c.rod_diameter_m);
+  if (c.stroke_m) p.half_stroke_m = *c.stroke_m / 2;
+}
 
 std::unique_ptr<Plant> TwoChamberKind::Make(const TwoChamberOptions& o) {
   return std::make_unique<TwoChamberPlant>(o.parameters, o.external_force);

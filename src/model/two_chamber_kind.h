@@ -31,6 +31,11 @@ struct TwoChamberKind {
     return o.parameters;
   }
   static TwoChamberParameters& ParametersOf(TwoChamberOptions& o) { return o.parameters; }
+  /// Valve keys, and bore_m for cap_area_m2 (pi D^2 / 4), rod_diameter_m for rod_side_area_m2
+  /// (A1 - pi d^2 / 4), stroke_m for half_stroke_m.
+  static std::vector<CatalogKey> CatalogKeys();
+  /// The rated flow through one edge's law, dp_N / 2 per edge (laps not counted).
+  static void ApplyCatalog(const CatalogInputs& c, TwoChamberParameters& p);
   static std::vector<std::string> SetNames() { return {}; }
   static TwoChamberOptions FromSet(std::string_view) { return {}; }
   static void Validate(const TwoChamberOptions& o) { hydroservo::Validate(o.parameters); }

@@ -41,6 +41,9 @@ struct Scenario {
   /// `[supply]`: what feeds the valve's P port, the plant's constant supply_pressure_pa unless
   /// the scenario gives a pump.
   SupplyOptions supply;
+  /// The datasheet values `[plant]` gave for some of `plant`'s parameters, already applied: the
+  /// writer gives them back while they still yield those parameters.
+  CatalogInputs plant_catalog;
   PotentiometerOptions sensor;  ///< used by the microcontroller controllers
   /// `[pressure_sensors]`: the cap and rod chambers' transducers, read by press_cycle.
   PressureTransducerOptions pressure_sensors;
