@@ -438,12 +438,16 @@ Scenario ScenarioFromTable(const toml::table& doc, const std::string& file) {
   TomlTableReader top(doc, file, "");
   Scenario s = DefaultScenario();
   if (auto plant = top.Table("plant")) s.plant = ReadPlant(*plant, s.plant_catalog);
-  if (auto force = top.Table("external_force")) {
+  // One `[external_force]` table, or several `[[external_force]]`, summed.
+  if (auto forces = top.Tables("external_force")) {
     VisitPlantKind(s.plant, [&](auto kind, auto& o) {
       using K = decltype(kind);
-      if constexpr (TakesExternalForce<typename K::Options>)
-        o.external_force = ReadExternalForce(*force, K::ParametersOf(o).half_stroke_m);
-      else
+      if constexpr (TakesExternalForce<typename K::Options>) {
+        o.external_force.terms.clear();
+        for (TomlTableReader& force : *forces)
+          o.external_force.terms.push_back(
+              ReadExternalForce(force, K::ParametersOf(o).half_stroke_m));
+      } else
         top.Fail("external_force",
                  fmt::format("acts on the piston of a plant of kind {}; this [plant] is kind = "
                              "\"{}\" (its load is [plant] spring_stiffness_n_per_m)",

@@ -26,6 +26,10 @@ class TomlWriter {
   void Table(std::string_view name) {
     text_ += fmt::format("{}[{}]\n", text_.empty() ? "" : "\n", name);
   }
+  /// One table of an array of tables, `[[name]]`.
+  void ArrayTable(std::string_view name) {
+    text_ += fmt::format("{}[[{}]]\n", text_.empty() ? "" : "\n", name);
+  }
   void Number(std::string_view key, double v) { text_ += fmt::format("{} = {}\n", key, Float(v)); }
   void Integer(std::string_view key, long long v) { text_ += fmt::format("{} = {}\n", key, v); }
   void String(std::string_view key, std::string_view v) {
@@ -45,8 +49,13 @@ class TomlWriter {
   std::string text_;
 };
 
-void WriteExternalForce(TomlWriter& w, const ExternalForce& f) {
-  w.Table("external_force");
+// One term: the `[external_force]` table alone, or one `[[external_force]]` of several.
+void WriteExternalForce(TomlWriter& w, const ExternalForce& f, bool one_of_several) {
+  if (one_of_several) {
+    w.ArrayTable("external_force");
+  } else {
+    w.Table("external_force");
+  }
   switch (f.kind) {
     case ExternalForceKind::kNone:
       w.String("kind", "none");
@@ -111,7 +120,9 @@ void WritePlant(TomlWriter& w, const Scenario& s) {
     // A qualifier only with the key it qualifies.
     for (const CatalogKey& k : held)
       if (k.needs.empty() || given(k.needs)) w.Number(k.key, *(s.plant_catalog.*k.member));
-    if constexpr (TakesExternalForce<typename K::Options>) WriteExternalForce(w, o.external_force);
+    if constexpr (TakesExternalForce<typename K::Options>)
+      for (const ExternalForce& f : o.external_force.terms)
+        WriteExternalForce(w, f, o.external_force.terms.size() > 1);
   });
 }
 

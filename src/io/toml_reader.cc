@@ -137,6 +137,26 @@ std::optional<TomlTableReader> TomlTableReader::Table(std::string_view key) {
                          path_.empty() ? std::string(key) : path_ + "." + std::string(key));
 }
 
+std::optional<std::vector<TomlTableReader>> TomlTableReader::Tables(std::string_view key) {
+  const toml::node* node = Node(key);
+  if (node == nullptr) return std::nullopt;
+  if (node->is_table()) return std::vector<TomlTableReader>{*Table(key)};
+  const auto* array = node->as_array();
+  if (array == nullptr) Fail(key, "must be a table or an array of tables ([[...]])");
+  if (array->empty()) Fail(key, "is an empty array: give at least one table, or remove the key");
+  const std::string base = path_.empty() ? std::string(key) : path_ + "." + std::string(key);
+  std::vector<TomlTableReader> tables;
+  for (std::size_t i = 0; i < array->size(); ++i) {
+    const auto* t = (*array)[i].as_table();
+    if (t == nullptr) Fail(key, fmt::format("[{}] must be a table", i + 1));
+    if (t->empty())
+      throw ScenarioError(fmt::format("{}: [[{}]] number {} holds no key: give its kind and keys",
+                                      Location(t->source()), base, i + 1));
+    tables.emplace_back(*t, file_, fmt::format("{}[{}]", base, i + 1));
+  }
+  return tables;
+}
+
 void TomlTableReader::RejectUnknownKeys() const {
   for (auto&& [key, node] : table_) {
     if (known_.count(std::string(key.str())) != 0) continue;

@@ -52,6 +52,10 @@ class TomlTableReader {
   bool Boolean(std::string_view key, bool fallback);
   /// A sub-table, or nullopt when absent.
   std::optional<TomlTableReader> Table(std::string_view key);
+  /// A sub-table as one reader, or an array of tables (`[[key]]`) as one reader each, paths
+  /// "key[1]", "key[2]", ...; nullopt when absent.
+  /// @throws ScenarioError for an empty array, an element that is no table or holds no key.
+  std::optional<std::vector<TomlTableReader>> Tables(std::string_view key);
 
   /// Marks a key as known without reading it (read elsewhere).
   void Accept(std::string_view key) { known_.insert(std::string(key)); }

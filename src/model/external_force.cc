@@ -17,6 +17,25 @@ double ExternalForce::TableForce(double t_s) const {
   return forces_n[i - 1] + share * (forces_n[i] - forces_n[i - 1]);
 }
 
+bool ExternalForces::time_varying() const {
+  return std::any_of(terms.begin(), terms.end(),
+                     [](const ExternalForce& f) { return f.kind == ExternalForceKind::kTable; });
+}
+
+const ExternalForce* ExternalForces::workpiece() const {
+  for (const ExternalForce& f : terms)
+    if (f.kind == ExternalForceKind::kWorkpiece) return &f;
+  return nullptr;
+}
+
+void Validate(const ExternalForces& f, double half_stroke_m, const std::string& where) {
+  if (f.terms.empty())
+    throw std::invalid_argument((where.empty() ? "" : where + ": ") +
+                                "external_force holds no force (give one term, kind = \"none\" "
+                                "for none)");
+  for (const ExternalForce& term : f.terms) Validate(term, half_stroke_m, where);
+}
+
 void Validate(const ExternalForce& f, double half_stroke_m, const std::string& where) {
   const std::string prefix = where.empty() ? "" : where + ": ";
   const auto fail = [&](const std::string& what) { throw std::invalid_argument(prefix + what); };

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace hydroservo {
@@ -61,6 +62,30 @@ struct ExternalForce {
   double TableForce(double t_s) const;
 };
 
+/// Several forces on the piston, summed (`[[external_force]]`): the tool's weight and a workpiece,
+/// a constant process force and a table. One term is the single `[external_force]` table.
+struct ExternalForces {
+  std::vector<ExternalForce> terms{ExternalForce{}};  ///< at least one
+
+  ExternalForces() = default;
+  /// One term: the single table's force, wherever one force is given.
+  ExternalForces(ExternalForce one)
+      : terms{std::move(one)} {}  // NOLINT(google-explicit-constructor)
+
+  /// The sum of the terms' forces (N), in their order.
+  template <class T>
+  T Force(double t_s, const T& position_m, const T& velocity_m_s) const {
+    T sum = terms.front().Force(t_s, position_m, velocity_m_s);
+    for (std::size_t i = 1; i < terms.size(); ++i)
+      sum = sum + terms[i].Force(t_s, position_m, velocity_m_s);
+    return sum;
+  }
+  /// Whether a term is a table of time.
+  bool time_varying() const;
+  /// The first workpiece term, nullptr when there is none.
+  const ExternalForce* workpiece() const;
+};
+
 /// Key names as a scenario spells them, for the messages.
 inline constexpr const char* kExternalForceKey = "force_n";
 inline constexpr const char* kExternalTimesKey = "times_s";
@@ -74,5 +99,9 @@ inline constexpr const char* kWorkpieceDampingKey = "workpiece_damping_n_s_per_m
 /// the stroke (-half_stroke_m, half_stroke_m) with stiffness > 0 and damping >= 0.
 /// @throws std::invalid_argument naming the key, the value and the rule; `where` is prefixed.
 void Validate(const ExternalForce& f, double half_stroke_m, const std::string& where = "");
+
+/// Checks that there is a term, then each as Validate(ExternalForce) does.
+/// @throws std::invalid_argument naming the key, the value and the rule; `where` is prefixed.
+void Validate(const ExternalForces& f, double half_stroke_m, const std::string& where = "");
 
 }  // namespace hydroservo

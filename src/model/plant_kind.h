@@ -79,7 +79,7 @@ concept PlantKindDescriptor = requires(const typename K::Options& o, typename K:
 /// reader refuses the table for a kind without it.
 template <class O>
 concept TakesExternalForce = requires(O& o) {
-  { o.external_force } -> std::same_as<ExternalForce&>;
+  { o.external_force } -> std::same_as<ExternalForces&>;
 };
 
 }  // namespace hydroservo

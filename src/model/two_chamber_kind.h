@@ -14,10 +14,11 @@
 
 namespace hydroservo {
 
-/// `[plant] kind = "two_chamber"` with the force on its piston, `[external_force]`.
+/// `[plant] kind = "two_chamber"` with the forces on its piston, `[external_force]` or
+/// `[[external_force]]`.
 struct TwoChamberOptions {
   TwoChamberParameters parameters;
-  ExternalForce external_force;
+  ExternalForces external_force;
 };
 
 struct TwoChamberKind {

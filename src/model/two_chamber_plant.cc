@@ -34,7 +34,7 @@ SpoolDynamics SpoolOf(const TwoChamberParameters& p) {
           p.max_command_v};
 }
 
-const TwoChamberParameters& Validated(const TwoChamberParameters& p, const ExternalForce& f) {
+const TwoChamberParameters& Validated(const TwoChamberParameters& p, const ExternalForces& f) {
   Validate(p);
   Validate(f, p.half_stroke_m);
   return p;
@@ -43,7 +43,7 @@ const TwoChamberParameters& Validated(const TwoChamberParameters& p, const Exter
 }  // namespace
 
 TwoChamberPlant::TwoChamberPlant(const TwoChamberParameters& parameters,
-                                 ExternalForce external_force)
+                                 ExternalForces external_force)
     : p_(Validated(parameters, external_force)),
       force_(std::move(external_force)),
       spool_(SpoolOf(p_), kSpoolPosition),

@@ -65,7 +65,7 @@ class TwoChamberPlant : public Plant {
 
   /// @throws std::invalid_argument when a parameter or the external force violates its rule.
   explicit TwoChamberPlant(const TwoChamberParameters& parameters,
-                           ExternalForce external_force = {});
+                           ExternalForces external_force = {});
 
   const TwoChamberParameters& parameters() const { return p_; }
 
@@ -89,12 +89,14 @@ class TwoChamberPlant : public Plant {
   PlantMode Reset(int witness, StateVector& x, PlantMode mode) const override;
   PlantMode InitialMode(StateVector& x) const override;
   const SpoolValve* spool() const override { return &spool_; }
-  int kink_count() const override { return 2; }
+  /// The end stops, then each external force term's contact.
+  int kink_count() const override { return 1 + static_cast<int>(force_.terms.size()); }
   double KinkValue(int kink, const StateVector& x) const override {
     return kink == 0 ? EndStopContact(end_stop_, x[kPosition], x[kVelocity])
-                     : force_.Contact(x[kPosition], x[kVelocity]);
+                     : force_.terms[static_cast<std::size_t>(kink - 1)].Contact(x[kPosition],
+                                                                                x[kVelocity]);
   }
-  bool time_varying() const override { return force_.kind == ExternalForceKind::kTable; }
+  bool time_varying() const override { return force_.time_varying(); }
 
   PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override;
   void RemoveFrictionSmoothing(PlantJacobian& j, const StateVector& x) const override;
@@ -165,7 +167,7 @@ class TwoChamberPlant : public Plant {
   T Friction(const T& velocity_m_s, const T& cap_pa, const T& rod_pa) const;
 
   TwoChamberParameters p_;
-  ExternalForce force_;
+  ExternalForces force_;
   SpoolValve spool_;
   FrictionLaw friction_;
   FrictionLaw seal_direction_;  // a unit Coulomb level alone: tanh(v / v_s), the seals' direction

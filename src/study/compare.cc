@@ -89,8 +89,10 @@ Scenario PositionLoopBase(const Scenario& base, bool* removed) {
   bool cut = false;
   if (auto* two = std::get_if<TwoChamberOptions>(&s.plant);
       two && std::holds_alternative<PressCycleOptions>(s.controller) &&
-      two->external_force.kind == ExternalForceKind::kWorkpiece) {
-    two->external_force = ExternalForce{};
+      two->external_force.workpiece() != nullptr) {
+    std::erase_if(two->external_force.terms,
+                  [](const ExternalForce& f) { return f.kind == ExternalForceKind::kWorkpiece; });
+    if (two->external_force.terms.empty()) two->external_force = ExternalForces{};
     cut = true;
   }
   if (removed) *removed = cut;

@@ -81,11 +81,12 @@ double PressPositionM(const Scenario& s) {
   if (!cycle)
     throw std::invalid_argument(
         "the force loop is the press cycle's: [controller] kind = \"press_cycle\"");
-  const ExternalForce& f = two.external_force;
-  if (f.kind != ExternalForceKind::kWorkpiece)
+  const ExternalForce* workpiece = two.external_force.workpiece();
+  if (workpiece == nullptr)
     throw std::invalid_argument(
         "the force loop's model presses a workpiece: [external_force] kind = \"workpiece\" "
         "(its stiffness sets the loop's gain)");
+  const ExternalForce& f = *workpiece;
   const double x_m = f.workpiece_position_m + cycle->press_force_n / f.workpiece_stiffness_n_per_m;
   if (!(x_m < two.parameters.half_stroke_m))
     throw std::invalid_argument(fmt::format(

@@ -65,9 +65,10 @@ inline void PressCycle(PressDraw& d, double kd_v_s_per_m, double filter_s, std::
   const double workpiece_n_per_m =
       std::max(oil_n_per_m * std::exp(uniform(std::log(0.1), std::log(10.0))),
                4.0 * force_n / (hs - workpiece_m));
-  plant.external_force.kind = ExternalForceKind::kWorkpiece;
-  plant.external_force.workpiece_position_m = workpiece_m;
-  plant.external_force.workpiece_stiffness_n_per_m = workpiece_n_per_m;
+  ExternalForce& workpiece = plant.external_force.terms.front();
+  workpiece.kind = ExternalForceKind::kWorkpiece;
+  workpiece.workpiece_position_m = workpiece_m;
+  workpiece.workpiece_stiffness_n_per_m = workpiece_n_per_m;
   const double force_rate_n_s_per_v = g.bulk_modulus_pa * (a1 / v1_m3 + a2 / v2_m3) *
                                       g.flow_per_volt_m3_s /
                                       (1.0 + oil_n_per_m / workpiece_n_per_m);
