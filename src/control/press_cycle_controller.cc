@@ -1,5 +1,6 @@
 #include "control/press_cycle_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -77,6 +78,13 @@ void PressCycleOptions::Validate() const {
   RequireFinite("press_position_m", press_position_m);
   RequireFinite("return_position_m", return_position_m);
   RequirePositive("return_speed_m_s", return_speed_m_s);
+  RequireNonNegative("decompression_s", decompression_s);
+  RequireNonNegative("decompression_rate_n_per_s", decompression_rate_n_per_s);
+  if (decompression_s > 0.0 && decompression_rate_n_per_s > 0.0)
+    throw std::invalid_argument(fmt::format(
+        "controller decompression_s = {:g} and decompression_rate_n_per_s = {:g} are two forms "
+        "of one ramp: give one (the other 0)",
+        decompression_s, decompression_rate_n_per_s));
 }
 
 PressCycleController::PressCycleController(const PressCycleOptions& o,
@@ -161,9 +169,20 @@ LawInput PressCycleController::PositionInput(const Cycle& c, double t_s, const R
           0.0};
 }
 
-LawInput PressCycleController::ForceInput(const Cycle& c) const {
+LawInput PressCycleController::ForceInput(const Cycle& c, double t_s) const {
   // The PID law on (setpoint, measured force) in place of (reference, position).
-  return {o_.press_force_n, 0.0, 0.0, c.force_n, 0.0, 0.0};
+  if (c.mode != PressMode::kDecompress) return {o_.press_force_n, 0.0, 0.0, c.force_n, 0.0, 0.0};
+  const double left = std::max(0.0, 1.0 - (t_s - c.return_start_s) / o_.DecompressionS());
+  return {o_.press_force_n * left, 0.0, 0.0, c.force_n, 0.0, 0.0};
+}
+
+void PressCycleController::StartReturn(Cycle& c, double t_s, double x_m, double v_m_s,
+                                       const ReferenceSample& r) const {
+  c.mode = PressMode::kReturn;
+  c.return_start_s = t_s;
+  c.return_start_m = x_m;
+  c.integral.integral_v =
+      c.previous_command_v - WithoutIntegral(position_law_, PositionInput(c, t_s, r, x_m, v_m_s));
 }
 
 void PressCycleController::Advance(Cycle& c, double t_s, double x_m, double v_m_s,
@@ -172,7 +191,7 @@ void PressCycleController::Advance(Cycle& c, double t_s, double x_m, double v_m_
   if (c.mode == PressMode::kApproach &&
       (c.force_n >= o_.contact_force_n || x_m >= o_.press_position_m)) {
     c.mode = PressMode::kPress;
-    c.integral.integral_v = c.previous_command_v - WithoutIntegral(force_law_, ForceInput(c));
+    c.integral.integral_v = c.previous_command_v - WithoutIntegral(force_law_, ForceInput(c, t_s));
   }
   if (c.mode == PressMode::kPress && std::abs(c.force_n - o_.press_force_n) <= o_.dwell_band_n) {
     c.mode = PressMode::kDwell;  // the same force loop, timed from here
@@ -181,12 +200,17 @@ void PressCycleController::Advance(Cycle& c, double t_s, double x_m, double v_m_
   // Half a sample of margin: t_s is k T, so a dwell of n T ends at exactly n samples.
   if (c.mode == PressMode::kDwell &&
       t_s - *c.dwell_start_s >= o_.dwell_s - 0.5 * o_.sample_period_s) {
-    c.mode = PressMode::kReturn;
-    c.return_start_s = t_s;
-    c.return_start_m = x_m;
-    c.integral.integral_v =
-        c.previous_command_v - WithoutIntegral(position_law_, PositionInput(c, t_s, r, x_m, v_m_s));
+    if (o_.DecompressionS() > 0.0) {
+      // The same force loop on a falling setpoint: no transfer at the switch.
+      c.mode = PressMode::kDecompress;
+      c.return_start_s = t_s;
+    } else {
+      StartReturn(c, t_s, x_m, v_m_s, r);
+    }
   }
+  if (c.mode == PressMode::kDecompress &&
+      t_s - c.return_start_s >= o_.DecompressionS() - 0.5 * o_.sample_period_s)
+    StartReturn(c, t_s, x_m, v_m_s, r);
 }
 
 double PressCycleController::Sample(long k, const ReferenceSample& r, const PlantSignals& y,
@@ -201,9 +225,10 @@ double PressCycleController::Sample(long k, const ReferenceSample& r, const Plan
   Advance(c, t_s, x_m, v_m_s, r);
   const bool positioning = c.mode == PressMode::kApproach || c.mode == PressMode::kReturn;
   const double u_v =
-      positioning ? SampleLaw(position_law_, nullptr, c.integral,
-                              PositionInput(c, t_s, r, x_m, v_m_s), o_.sample_period_s)
-                  : SampleLaw(force_law_, nullptr, c.integral, ForceInput(c), o_.sample_period_s);
+      positioning
+          ? SampleLaw(position_law_, nullptr, c.integral, PositionInput(c, t_s, r, x_m, v_m_s),
+                      o_.sample_period_s)
+          : SampleLaw(force_law_, nullptr, c.integral, ForceInput(c, t_s), o_.sample_period_s);
   c.previous_command_v = u_v;
   if (positioning) c.integral.integral_v *= transfer_fade_;
   Store(c, x);

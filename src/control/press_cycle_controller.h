@@ -24,6 +24,12 @@ namespace hydroservo {
 ///             or x >= press_position_m; the same law on (setpoint, F) with Kd = 0;
 ///   dwell     the press continued; the dwell starts at the first sample where |F - press_force_n|
 ///             <= dwell_band_n (and is not restarted if F leaves the band), and lasts dwell_s;
+///   decompress  the force loop on a setpoint ramped from press_force_n down to 0 over
+///             DecompressionS() (decompression_s, or press_force_n / decompression_rate_n_per_s),
+///             entered at the dwell's end when that is > 0: the oil's compression is released
+///             through the valve's metering, not at once by the return's command, so the piston
+///             force does not swing past zero and the piston does not spring back faster than
+///             the return (its start is held in return_start_s until the return);
 ///   return    position PID on a ramp from the position at the switch to return_position_m at
 ///             return_speed_m_s, held there.
 /// Bumpless transfer: at a switch the new mode's integral is set to u_prev - (its proportional and
@@ -64,16 +70,27 @@ struct PressCycleOptions : SampleTiming {
   double dwell_band_n = 50.0;  ///< |F - press_force_n| <= this starts the dwell
   double return_position_m = 0.0;
   double return_speed_m_s = 0.1;
+  /// The force's ramp down to 0 after the dwell, before the return; 0 with a zero rate: none.
+  double decompression_s = 0.0;
+  double decompression_rate_n_per_s = 0.0;  ///< the same as a rate; 0 with a zero time: none
+
+  /// The decompression's length (s): decompression_s, or press_force_n over the rate; 0: none.
+  double DecompressionS() const {
+    return decompression_rate_n_per_s > 0.0 ? press_force_n / decompression_rate_n_per_s
+                                            : decompression_s;
+  }
 
   /// @throws std::invalid_argument naming the key, its value and the rule: period > 0, delay in
   ///         [0, 1000], dac_bits in [0, 24], gains >= 0, output limit > 0, force_kp > 0,
   ///         0 < contact_force_n < press_force_n, dwell_s >= 0, dwell_band_n > 0,
-  ///         return_speed_m_s > 0, press_position_m and return_position_m finite.
+  ///         return_speed_m_s > 0, press_position_m and return_position_m finite,
+  ///         decompression_s and decompression_rate_n_per_s >= 0 and not both > 0.
   void Validate() const;
 };
 
-/// The cycle's modes, in the order they run.
-enum class PressMode { kApproach, kPress, kDwell, kReturn };
+/// The cycle's modes; they run approach, press, dwell, decompress, return. The index is the
+/// press_mode state's value, so the later decompression is last.
+enum class PressMode { kApproach, kPress, kDwell, kReturn, kDecompress };
 
 /// A1 and A2, which turn the chamber pressures into the piston force.
 struct PistonAreas {
@@ -122,7 +139,9 @@ class PressCycleController final : public SampledController {
   void Advance(Cycle& c, double t_s, double x_m, double v_m_s, const ReferenceSample& r) const;
   LawInput PositionInput(const Cycle& c, double t_s, const ReferenceSample& r, double x_m,
                          double v_m_s) const;
-  LawInput ForceInput(const Cycle& c) const;
+  LawInput ForceInput(const Cycle& c, double t_s) const;
+  // The mode after the dwell's end: the return, with its bumpless transfer.
+  void StartReturn(Cycle& c, double t_s, double x_m, double v_m_s, const ReferenceSample& r) const;
 
   PressCycleOptions o_;
   PistonAreas areas_;

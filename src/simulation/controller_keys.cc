@@ -127,6 +127,10 @@ std::span<const ControllerKey<PressCycleOptions>> PressCycleKeys() {
       {"return_position_m", "m", KeyRule::kFinite, &O::return_position_m,
        "return target; inside the stroke"},
       {"return_speed_m_s", "m/s", KeyRule::kPositive, &O::return_speed_m_s, "return ramp speed"},
+      {"decompression_s", "s", KeyRule::kNonNegative, &O::decompression_s,
+       "force ramp to 0 before the return; 0: none"},
+      {"decompression_rate_n_per_s", "N/s", KeyRule::kNonNegative, &O::decompression_rate_n_per_s,
+       "the ramp as a rate instead; 0: none"},
   };
   return keys;
 }

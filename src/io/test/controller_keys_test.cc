@@ -42,7 +42,9 @@ std::optional<std::string> OtherValue(const ControllerKeyDoc& k) {
 std::string ControllerTable(const ControllerKindInfo& kind) {
   std::string text = fmt::format("[controller]\nkind = \"{}\"\n", kind.name);
   for (const ControllerKeyDoc& k : kind.keys)
-    if (const auto v = OtherValue(k)) text += fmt::format("{} = {}\n", k.key, *v);
+    // The press cycle's decompression is a time or a rate, never both: the time is given.
+    if (const auto v = OtherValue(k); v && k.key != "decompression_rate_n_per_s")
+      text += fmt::format("{} = {}\n", k.key, *v);
   return text;
 }
 
@@ -74,7 +76,7 @@ TEST(ControllerKeys, EveryKindsKeysReadAndWriteBackTheirValues) {
       if (k.key == "firmware_elf") continue;  // written only when set, with target = "atmega328p"
       const std::string value = WrittenValue(written, k.key);
       ASSERT_FALSE(value.empty()) << k.key << " is not written";
-      if (const auto given = OtherValue(k)) {
+      if (const auto given = OtherValue(k); given && k.key != "decompression_rate_n_per_s") {
         EXPECT_DOUBLE_EQ(std::stod(value), std::stod(*given)) << k.key;
         EXPECT_NE(value, WrittenValue(ScenarioToToml(ParseScenario(OtherTables(kind.name) +
                                                                        "[controller]\nkind = \"" +
