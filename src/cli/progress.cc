@@ -15,7 +15,6 @@ namespace hydroservo::cli {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
 bool IsTerminal(std::FILE* f) { return f != nullptr && isatty(fileno(f)) == 1; }
 
 std::size_t Columns(std::FILE* f) {
@@ -124,7 +123,18 @@ void ProgressLine::Fraction(double done, std::string_view detail, std::string_vi
   StopTicker();
   const Clock::time_point now = Clock::now();
   std::lock_guard lock(mutex_);
-  if (!DueLocked(now)) return;
+  if (DueLocked(now)) DrawFraction(now, done, detail, rate);
+}
+
+void ProgressLine::Finish(double done, std::string_view detail, std::string_view rate) {
+  if (out_ == nullptr || !lines_) return;
+  StopTicker();
+  std::lock_guard lock(mutex_);
+  DrawFraction(Clock::now(), done, detail, rate);
+}
+
+void ProgressLine::DrawFraction(Clock::time_point now, double done, std::string_view detail,
+                                std::string_view rate) {
   const double elapsed_s = std::chrono::duration<double>(now - start_).count();
   const double share = std::clamp(done, 0.0, 1.0);
   std::string text = fmt::format("{} ({:.0f} %), {}{}{}", detail, 100.0 * share, rate,

@@ -44,6 +44,8 @@ struct ProgressTiming {
 /// "LABEL: DETAIL (P %), E s, about R s left", or "LABEL: STAGE, E s". Count and Fraction may
 /// come from several threads; Stage and Clear from the one that owns the line.
 class ProgressLine {
+  using Clock = std::chrono::steady_clock;
+
  public:
   /// `out` null: silent, each call returns at once.
   ProgressLine(std::string label, std::FILE* out, ProgressTiming timing = {});
@@ -71,6 +73,10 @@ class ProgressLine {
   /// A share in [0, 1] with its own text ("t = 1.2 of 5 s") and, when not empty, a rate after
   /// the share ("(24 %), 4000 rows/s, ...").
   void Fraction(double done, std::string_view detail, std::string_view rate = {});
+  /// --progress's last line, drawn whatever the interval (a log shows the work finished, its
+  /// rate and its time, however short the work was); nothing on a terminal's line, which the
+  /// work's end erases.
+  void Finish(double done, std::string_view detail, std::string_view rate = {});
   /// Work that reports no count (one long call): the text with the time spent, refreshed every
   /// second until the next call.
   void Stage(std::string_view text);
@@ -80,6 +86,9 @@ class ProgressLine {
  private:
   bool DueLocked(std::chrono::steady_clock::time_point now) const;
   void Draw(const std::string& text);  // with mutex_ held
+  // The share's line, with mutex_ held: "DETAIL (P %), RATE, E s, about R s left".
+  void DrawFraction(Clock::time_point now, double done, std::string_view detail,
+                    std::string_view rate);
   void StopTicker();
 
   std::string label_;

@@ -152,15 +152,19 @@ SimulationResult SimulateWithProgress(const Scenario& s, bool quiet, int progres
   if (!progress.enabled()) return SimulateStreamed(s, signals_csv);
   const double instants = std::floor(s.duration_s / s.output_step_s + 1e-9) + 1.0;
   double polled = 0.0;
-  return SimulateStreamed(
-      s, signals_csv, {.poll = [&] {
-        ++polled;
-        if (progress.DrawDue())
-          progress.Fraction(polled / instants,
-                            fmt::format("t = {:.4g} of {:g} s, {:.0f} rows",
-                                        (polled - 1.0) * s.output_step_s, s.duration_s, polled),
-                            PerSecond(polled, progress.elapsed_s(), "rows"));
-      }});
+  const auto detail = [&] {
+    return fmt::format("t = {:.4g} of {:g} s, {:.0f} rows", (polled - 1.0) * s.output_step_s,
+                       s.duration_s, polled);
+  };
+  SimulationResult r =
+      SimulateStreamed(s, signals_csv, {.poll = [&] {
+                         ++polled;
+                         if (progress.DrawDue())
+                           progress.Fraction(polled / instants, detail(),
+                                             PerSecond(polled, progress.elapsed_s(), "rows"));
+                       }});
+  progress.Finish(polled / instants, detail(), PerSecond(polled, progress.elapsed_s(), "rows"));
+  return r;
 }
 
 int Run(const SimulateCommandOptions& o) {

@@ -406,6 +406,9 @@ int Run(SweepCliOptions o) {
   });
   const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  progress.Finish(shard_runs > 0 ? static_cast<double>(finished) / shard_runs : 1.0,
+                  fmt::format("{}/{} runs", finished, shard_runs),
+                  PerSecond(static_cast<double>(finished), progress.elapsed_s(), "runs"));
   done.runs += o.sweep.resume_after;
   done.failed += resumed_failed;
   manifest.runs = done.runs;

@@ -244,7 +244,7 @@ check "signals.csv times are the grid's decimals" \
 # Issue 32.9: signals.csv streams to disk as the run makes its rows, only the metrics' columns held:
 # 1e6 rows of the paper's plant (92 MB of CSV) peaked at 260 MB when the log and its text were held
 # whole, 51 MB streamed. ASan's shadow and quarantine would measure themselves. --progress=1 prints
-# a line a second on stderr, a file here; none without it.
+# a line a second on stderr, a file here, and a last one at the end; none without it.
 printf '[simulation]\nduration_s = 100.0\noutput_step_s = 1e-4\n' >"$work/million_rows.toml"
 /usr/bin/time -f '%M' -o "$work/peak_kib" "$bin" simulate "$work/million_rows.toml" --progress=1 \
   --out "$work/million_rows" >/dev/null 2>"$work/progress_err"
@@ -252,9 +252,11 @@ check "a run of 1e6 rows writes them all" [ "$(wc -l <"$work/million_rows/signal
 if ! ldd "$bin" | grep -q libasan; then
   check "and peaks below 120 MiB of resident memory" [ "$(cat "$work/peak_kib")" -lt $((120 * 1024)) ]
 fi
-check "--progress=1 prints lines of time, rows, rate and time left to a redirected stderr" \
-  grep -Eq '^simulate: t = [0-9.e+]+ of 100 s, [0-9]+ rows \([0-9]+ %\), [0-9.]+ rows/s, [0-9]+ s, about .* left$' \
-  "$work/progress_err"
+# The lines a second come only from a run longer than a second (this one takes 0.8 s to 5 s): the
+# last line comes always.
+check "--progress=1 prints lines of time, rows and rate to a redirected stderr, and the last" \
+  eval 'grep -Eq "^simulate: t = 100 of 100 s, 1000001 rows \(100 %\), [0-9.]+ rows/s, [0-9]+ s\$" "$work/progress_err" &&
+    ! grep -Ev "^simulate: t = [0-9.e+]+ of 100 s, [0-9]+ rows \([0-9]+ %\), [0-9.]+ rows/s, [0-9]+ s(, about .* left)?\$" "$work/progress_err"' 
 check "as whole lines, not a terminal's line rewritten in place" not grep -q $'\r' "$work/progress_err"
 rm -rf "$work/million_rows"
 printf '[simulation]\nduration_s = 30.0\noutput_step_s = 1e-4\n' >"$work/long_run.toml"

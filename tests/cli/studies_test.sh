@@ -167,8 +167,9 @@ check "a sweep warns of the command its valve clips, as simulate does" \
 printf '[simulation]\nduration_s = 2\n' >"$work/two_s.toml"
 run sweep "$work/two_s.toml" --vary controller.kp_v_per_m=100:1000:1500 --plot none --progress=1 \
   --out "$work/progress_sweep"
-check "sweep --progress=1 prints runs done, rate and time left to a redirected stderr" \
-  grep -Eq '^sweep: [0-9]+/1500 runs \([0-9]+ %\), [0-9.]+ runs/s, [0-9]+ s, about .* left$' "$work/err"
+check "sweep --progress=1 prints runs done, rate and time left to a redirected stderr, and the last" \
+  eval 'grep -Eq "^sweep: 1500/1500 runs \(100 %\), [0-9.]+ runs/s, [0-9]+ s\$" "$work/err" &&
+    ! grep "^sweep:" "$work/err" | grep -Evq "^sweep: [0-9]+/1500 runs \([0-9]+ %\), [0-9.]+ runs/s, [0-9]+ s(, about .* left)?\$"' 
 run sweep "$work/two_s.toml" --vary controller.kp_v_per_m=100:1000:1500 --plot none \
   --out "$work/quiet_sweep"
 check "and without it prints none" not grep -q "^sweep:" "$work/err"
