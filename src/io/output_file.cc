@@ -9,7 +9,8 @@
 
 namespace hydroservo {
 
-OutputFile::OutputFile(const std::filesystem::path& path, std::string_view command) : path_(path) {
+OutputFile::OutputFile(const std::filesystem::path& path, std::string_view command)
+    : path_(path), command_(command) {
   std::error_code ec;
   // A folder where the file should be is refused by Commit(), naming it, after the work it ends.
   if (!std::filesystem::is_directory(path, ec) && WrittenInPlace(path)) return;
@@ -19,17 +20,19 @@ OutputFile::OutputFile(const std::filesystem::path& path, std::string_view comma
   if (!std::filesystem::is_directory(dir, ec))
     throw std::runtime_error(
         fmt::format("{}: the folder {} does not exist", path.string(), dir.string()));
-  folder_.emplace(dir, command);
+  const OutputFolder probe(dir, command, {}, kFileCommitWait);  // writable, before the work
+  dir_ = dir;
 }
 
 void OutputFile::Commit(std::string_view contents, const nlohmann::ordered_json& identity) {
-  if (!folder_) {
+  if (dir_.empty()) {
     AtomicFile file(path_);
     file.Write(contents);
     file.Commit();
     return;
   }
-  RunFiles files(folder_->dir());
+  const OutputFolder folder(dir_, command_, {}, kFileCommitWait);
+  RunFiles files(folder.dir());
   files.Add(path_.filename().string()).Write(contents);
   files.Commit(identity);
 }

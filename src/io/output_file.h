@@ -1,9 +1,10 @@
 #pragma once
 // An output named by its file (tune --out, --bode-file) written as a run's folder is: the folder
-// held from before the work, the file committed with the folder's manifest.
+// checked before the work, the file committed with the folder's manifest.
 
+#include <chrono>
 #include <filesystem>
-#include <optional>
+#include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -12,10 +13,16 @@
 
 namespace hydroservo {
 
-/// One output file of a command. Its folder is held (OutputFolder) from construction, so that a
-/// folder that cannot be written, or one in use, is refused before the work; Commit() writes the
-/// file whole (AtomicFile) and lists it in the folder's manifest (RunFiles). A character device, a
-/// FIFO or an open descriptor (/dev/stdout) is written in place, with no lock and no manifest.
+inline constexpr std::chrono::milliseconds kFileCommitWait{10000};
+
+/// One output file of a command. Its folder is locked (OutputFolder) at construction, so that a
+/// folder that cannot be written is refused before the work, and again for Commit(), which writes
+/// the file whole (AtomicFile) and lists it in the folder's manifest (RunFiles). Neither holds it
+/// through the work, and each waits up to kFileCommitWait for a folder in use: one file's commit
+/// holds it for milliseconds, and two commands writing files into one folder (two `identify`
+/// runs in the working folder, each with its identify_bode.csv) must both succeed. A character
+/// device, a FIFO or an open descriptor (/dev/stdout) is written in place, with no lock and no
+/// manifest.
 class OutputFile {
  public:
   /// @param command what a refused second run is told holds the folder ("tune", ...).
@@ -28,8 +35,8 @@ class OutputFile {
   void Commit(std::string_view contents, const nlohmann::ordered_json& identity);
 
  private:
-  std::filesystem::path path_;
-  std::optional<OutputFolder> folder_;
+  std::filesystem::path path_, dir_;  ///< dir_ empty: written in place
+  std::string command_;
 };
 
 }  // namespace hydroservo

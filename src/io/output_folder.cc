@@ -12,6 +12,7 @@
 #include <cstring>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -113,7 +114,7 @@ LockFile TakeLock(const std::filesystem::path& lock) {
 }  // namespace
 
 OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view command,
-                           const std::vector<std::string>& keep)
+                           const std::vector<std::string>& keep, std::chrono::milliseconds wait)
     : dir_(dir) {
   std::error_code ec;
   for (std::filesystem::path p = Absolute(dir);
@@ -121,7 +122,7 @@ OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view co
     created_ = p;
   CreateOutputFolder(dir);
   try {
-    Lock(command);
+    Lock(command, wait);
     RemoveLeftovers(dir, keep);
   } catch (...) {
     Release();  // a folder made for a run that could not start is not left behind
@@ -129,8 +130,13 @@ OutputFolder::OutputFolder(const std::filesystem::path& dir, std::string_view co
   }
 }
 
-void OutputFolder::Lock(std::string_view command) {
-  const LockFile l = TakeLock(dir_ / kOutputFolderLock);
+void OutputFolder::Lock(std::string_view command, std::chrono::milliseconds wait) {
+  const auto deadline = std::chrono::steady_clock::now() + wait;
+  LockFile l = TakeLock(dir_ / kOutputFolderLock);
+  while (l.in_use && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    l = TakeLock(dir_ / kOutputFolderLock);
+  }
   if (l.in_use)
     throw std::runtime_error(fmt::format(
         "{}: the output folder is in use by {}: wait for it to end, or give another --out",

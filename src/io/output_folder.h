@@ -1,6 +1,7 @@
 #pragma once
 // The folder a run writes its files into, held by the run: two processes never write into one.
 
+#include <chrono>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -20,8 +21,12 @@ class OutputFolder {
   /// @throws std::runtime_error naming the folder and the process that holds it, or the reason it
   /// cannot be made or locked.
   /// @param keep temporaries the run continues (sweep --resume's table), not swept.
+  /// @param wait how long a folder in use is waited for before it is refused: 0 for a run's
+  /// folder (a second run into it is refused at once), a few seconds for one file's commit into
+  /// a shared folder (io/output_file.h), which holds it for milliseconds.
   OutputFolder(const std::filesystem::path& dir, std::string_view command,
-               const std::vector<std::string>& keep = {});
+               const std::vector<std::string>& keep = {},
+               std::chrono::milliseconds wait = std::chrono::milliseconds(0));
   /// Unlocks; a folder this run created and wrote nothing into is removed again, so that a run
   /// that fails writes nothing. (A constructor that fails does the same.)
   ~OutputFolder();
@@ -31,7 +36,7 @@ class OutputFolder {
   const std::filesystem::path& dir() const { return dir_; }
 
  private:
-  void Lock(std::string_view command);
+  void Lock(std::string_view command, std::chrono::milliseconds wait);
   void Release() noexcept;
 
   std::filesystem::path dir_;

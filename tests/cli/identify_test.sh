@@ -45,6 +45,17 @@ check "experiment writes one CSV per frequency" [ "$(ls "$work/exp" | wc -l)" -e
 check "experiment prints the measured response" grep -q "distortion" "$work/out"
 run experiment --signal multisine --freqs-hz 1:6:6 --periods 3 --settle-s 0.5 --out "$work/ms"
 check "a multisine record" [ -s "$work/ms/multisine.csv" ]
+# Two identify runs in one working folder, each writing its identify_bode.csv there: both
+# succeed (a file's commit waits its turn for the folder's lock, held for milliseconds).
+mkdir -p "$work/shared_cwd"
+(cd "$work/shared_cwd" && "$bin" identify "$work/ms/multisine.csv" --order 3 --integrator \
+  >/dev/null 2>"$work/cwd_err1") &
+(cd "$work/shared_cwd" && "$bin" identify "$work/ms/multisine.csv" --order 3 --integrator \
+  >/dev/null 2>"$work/cwd_err2") &
+cwd_ok=0
+for job in $(jobs -p); do wait "$job" && cwd_ok=$((cwd_ok + 1)); done
+check "two identify runs in one working folder both succeed" \
+  eval '[ "$cwd_ok" -eq 2 ] && [ -s "$work/shared_cwd/identify_bode.csv" ] && ! grep -q "in use" "$work/cwd_err1" "$work/cwd_err2"'
 run identify "$work"/exp/*.csv --order 3 --integrator --validate "$work/ms/multisine.csv" \
   --bode-file "$work/id_bode.csv" --json
 check "identify --json has its keys" python3 -c '
