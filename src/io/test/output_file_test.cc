@@ -2,8 +2,10 @@
 
 #include <sys/stat.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <thread>
@@ -42,10 +44,30 @@ TEST_F(OutputFileTest, IsListedInItsFoldersManifestBesideARunsFiles) {
   EXPECT_EQ(ReadRunFile(dir_ / "signals.csv"), "t_s\n0\n");
 }
 
-TEST_F(OutputFileTest, HoldsItsFolderFromTheStart) {
-  const OutputFile first(dir_ / "a.toml", "tune");
-  EXPECT_THAT([&] { OutputFile second(dir_ / "b.csv", "analyze"); },
-              ThrowsMessage<std::runtime_error>(HasSubstr("in use by hydroservo tune")));
+// Two commands writing files into one folder (two identify runs in the working folder) both
+// commit: neither holds the folder through its work.
+TEST_F(OutputFileTest, TwoFilesOfTwoCommandsShareAFolder) {
+  OutputFile first(dir_ / "a.toml", "tune");
+  OutputFile second(dir_ / "b.csv", "analyze");
+  second.Commit("frequency_rad_s\n1\n", {{"command", "analyze"}});
+  first.Commit("[controller]\n", {{"command", "tune"}});
+  const nlohmann::json m = nlohmann::json::parse(ReadBytes(dir_ / kRunManifest));
+  EXPECT_EQ(m.at("files").size(), 2u);
+  EXPECT_EQ(ReadRunFile(dir_ / "a.toml"), "[controller]\n");
+  EXPECT_EQ(ReadRunFile(dir_ / "b.csv"), "frequency_rad_s\n1\n");
+}
+
+// A folder a run holds is waited for, not refused at once: the commit lands once it is free.
+TEST_F(OutputFileTest, ACommitWaitsForAFolderInUse) {
+  OutputFile file(dir_ / "bode.csv", "identify");
+  auto held = std::make_unique<OutputFolder>(dir_, "simulate");
+  std::thread release([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    held.reset();
+  });
+  file.Commit("frequency_rad_s\n1\n", {{"command", "identify"}});
+  release.join();
+  EXPECT_EQ(ReadRunFile(dir_ / "bode.csv"), "frequency_rad_s\n1\n");
 }
 
 TEST_F(OutputFileTest, AMissingFolderIsRefusedNotMade) {
