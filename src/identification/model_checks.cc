@@ -90,7 +90,8 @@ std::vector<std::string> NonlinearRecords(const std::vector<Linearity>& linearit
     if (linearity[i].defined && linearity[i].distortion_percent > kMostDistortionPercent)
       out.push_back(fmt::format(
           "{} is visibly nonlinear: {:.3g} % of its output is at lines the input does not excite "
-          "(above {:g} %: a saturating valve, a rate limit, friction, or noise as large); a linear model describes "
+          "(above {:g} %: a saturating valve, a rate limit, friction, or noise as large); a linear "
+          "model describes "
           "it only in part, however well it fits; a smaller amplitude keeps the loop linear",
           names[i], linearity[i].distortion_percent, kMostDistortionPercent));
   return out;
