@@ -47,13 +47,7 @@ check "an edited figure no longer matches its entry" \
   not eval 'grep -A2 "\"name\": \"signals.svg\"" "$work/run/.hydroservo-manifest.json" | grep -q "\"bytes\": $(stat -c %s "$work/run/signals.svg"),"'
 
 # Item 2: every command that writes into a folder takes its lock.
-"$bin" sweep --monte-carlo 1000000 --spread plant.mass_kg=0.1 --jobs 1 --plot none --quiet \
-  --out "$work/held" >/dev/null 2>&1 &
-holder=$!
-for _ in $(seq 100); do
-  grep -q "process $holder" "$work/held/.hydroservo-lock" 2>/dev/null && break
-  sleep 0.1
-done
+hold_folder "$work/held"
 refused() {  # refused NAME ARGS...: the command is refused, naming the sweep that holds the folder
   local name=$1
   shift

@@ -43,3 +43,15 @@ finish() {  # finish NAME: prints the counts; fails when a check failed
   echo "$1: $passed passed, $failed failed"
   [ "$failed" -eq 0 ]
 }
+
+# hold_folder DIR: a long sweep into DIR in the background, once it holds the folder's lock; its
+# process is $holder (kill -9 it when done).
+hold_folder() {
+  "$bin" sweep --monte-carlo 1000000 --spread plant.mass_kg=0.1 --jobs 1 --plot none --quiet \
+    --out "$1" >/dev/null 2>&1 &
+  holder=$!
+  for _ in $(seq 100); do
+    grep -q "process $holder" "$1/.hydroservo-lock" 2>/dev/null && break
+    sleep 0.1
+  done
+}

@@ -77,13 +77,7 @@ check "of two sweeps into one folder one succeeds, one is refused" \
 check "the table is one sweep's, whole" [ "$(wc -l <"$work/race/sweep.csv")" -eq 3001 ]
 
 # Item 2: a sweep running holds its folder; a simulate into it is refused naming the sweep.
-"$bin" sweep --monte-carlo 1000000 --spread plant.mass_kg=0.1 --jobs 1 --plot none --quiet \
-  --out "$work/held" >/dev/null 2>&1 &
-holder=$!
-for _ in $(seq 100); do
-  grep -q "process $holder" "$work/held/.hydroservo-lock" 2>/dev/null && break
-  sleep 0.1
-done
+hold_folder "$work/held"
 run simulate "$work/short.toml" --out "$work/held"
 check "simulate into a sweep's folder is refused, naming the sweep's process" \
   fails_with "in use by hydroservo sweep (process $holder)"
