@@ -8,11 +8,17 @@ namespace hydroservo {
 std::size_t FitDecimation(const std::vector<IoRecord>& records, std::size_t samples_at_most) {
   std::size_t samples = 0;
   for (const IoRecord& r : records) {
-    if (!IsUniform(r)) return 1;
+    if (r.t_s.size() < 2 || !IsUniform(r)) return 1;
     samples += r.t_s.size();
   }
   if (samples <= samples_at_most) return 1;
-  return (samples + samples_at_most - 1) / samples_at_most;
+  const std::size_t factor = (samples + samples_at_most - 1) / samples_at_most;
+  const double step_s = records.front().t_s[1] - records.front().t_s[0];
+  for (const IoRecord& r : records)
+    if (std::abs((r.t_s[1] - r.t_s[0]) - step_s) > 1e-6 * step_s ||
+        r.t_s.size() / factor < kLeastDecimatedSamples)
+      return 1;
+  return factor;
 }
 
 IoRecord DecimateRecord(const IoRecord& r, std::size_t factor) {

@@ -13,8 +13,13 @@ namespace hydroservo {
 /// How many records' samples the fits take at most before they are decimated (FitDecimation).
 inline constexpr std::size_t kFitSamplesAtMost = 1'000'000;
 
+/// A decimated record keeps at least this many samples, or none is decimated.
+inline constexpr std::size_t kLeastDecimatedSamples = 100;
+
 /// The factor that brings the records' samples to at most `samples_at_most` in all: 1 when they
-/// have no more, or when a record is not uniformly sampled (a hold's mean needs a step).
+/// have no more, when a record is not uniformly sampled (a hold's mean needs a step), when the
+/// records' steps differ (the band check reads one rate), or when a record would keep fewer than
+/// kLeastDecimatedSamples (a short record beside a long one).
 std::size_t FitDecimation(const std::vector<IoRecord>& records, std::size_t samples_at_most);
 
 /// Every factor-th sample of r, anti-alias filtered as the fits read a record: the input, held

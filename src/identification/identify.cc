@@ -306,7 +306,8 @@ IdentifyResult Identify(const std::vector<IoRecord>& records, const IdentifyOpti
         fast.decimation = factor;
         fast.decimation_note = fmt::format(
             "fitted on one sample in {} ({:g} Hz, {} of {} samples; the input averaged over each "
-            "new sample, the output over a centred window: an anti-alias filter): the model's "
+            "new sample, the output over a centred window: a boxcar pre-filter against aliasing): "
+            "the model's "
             "fastest pole or zero, {:.4g} rad/s, lies below a tenth of that rate ({:.4g} rad/s); "
             "the fit % is on those samples",
             factor, rate_hz, Samples(decimated), Samples(detrended), fastest_rad_s, top_rad_s);

@@ -15,10 +15,24 @@ namespace {
 // its dwell by, as a share of the dwell, and still have been held for the dwell the cycle ran.
 constexpr double kCycleLagShare = 0.1;
 
+// The force on the part at each row: the workpiece terms' own on the position and velocity, or
+// the external force's column when it is the part's alone.
+std::vector<double> PartForceN(const SignalLog& signals, const DwellWindow& w) {
+  const auto external = signals.Column(signal_name::kExternalForceN);
+  if (w.workpieces.empty()) return {external.begin(), external.end()};
+  const auto t = signals.Column(signal_name::kTimeS);
+  const auto x = signals.Column(signal_name::kPositionM);
+  const auto v = signals.Column(signal_name::kVelocityMS);
+  std::vector<double> part(t.size(), 0.0);
+  for (std::size_t i = 0; i < t.size(); ++i)
+    for (const ExternalForce& f : w.workpieces) part[i] += f.Force(t[i], x[i], v[i]);
+  return part;
+}
+
 std::optional<DwellMetrics> Dwell(const SignalLog& signals, const DwellWindow& w) {
   const auto t = signals.Column(signal_name::kTimeS);
   const auto piston = signals.Column(signal_name::kPistonForceN);
-  const auto external = signals.Column(signal_name::kExternalForceN);
+  const std::vector<double> external = PartForceN(signals, w);
   std::size_t start = 0;
   while (start < t.size() && !(std::abs(piston[start] - w.force_n) <= w.band_n)) ++start;
   if (start == t.size()) return std::nullopt;
@@ -52,7 +66,7 @@ const char* ToString(PressOutcome o) {
 
 PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
   const auto t = signals.Column(signal_name::kTimeS);
-  const auto f = signals.Column(signal_name::kExternalForceN);
+  const std::vector<double> f = PartForceN(signals, w);
   const auto error_n = [&](std::size_t i) { return f[i] - w.force_n; };
   const auto in_band = [&](std::size_t i) { return std::abs(error_n(i)) <= w.band_n; };
   // A force that jumps across the whole band between two instants has reached the setpoint too.
@@ -156,7 +170,12 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
 std::optional<DwellWindow> PressDwell(const Scenario& s) {
   const auto* press = std::get_if<PressCycleOptions>(&s.controller);
   if (!press) return std::nullopt;
-  return DwellWindow{press->press_force_n, press->dwell_band_n, press->dwell_s};
+  DwellWindow w{press->press_force_n, press->dwell_band_n, press->dwell_s};
+  if (const auto* plant = std::get_if<TwoChamberOptions>(&s.plant);
+      plant && plant->external_force.terms.size() > 1)
+    for (const ExternalForce& f : plant->external_force.terms)
+      if (f.kind == ExternalForceKind::kWorkpiece) w.workpieces.push_back(f);
+  return w;
 }
 
 std::optional<ForceMetrics> ComputeForceMetrics(const SignalLog& signals,

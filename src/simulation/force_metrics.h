@@ -5,7 +5,9 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "model/external_force.h"
 #include "simulation/scenario.h"
 #include "simulation/signal_log.h"
 
@@ -18,6 +20,10 @@ struct DwellWindow {
   double force_n;
   double band_n;
   double dwell_s;
+  /// The workpiece terms when the plant's external force sums them with others (a tool's
+  /// weight): the part's force is theirs alone, evaluated on the position and velocity, not the
+  /// external_force_n column's sum. Empty: that column is the part's force.
+  std::vector<ExternalForce> workpieces = {};
 };
 
 struct DwellMetrics {

@@ -87,7 +87,29 @@ double PressPositionM(const Scenario& s) {
         "the force loop's model presses a workpiece: [external_force] kind = \"workpiece\" "
         "(its stiffness sets the loop's gain)");
   const ExternalForce& f = *workpiece;
-  const double x_m = f.workpiece_position_m + cycle->press_force_n / f.workpiece_stiffness_n_per_m;
+  double x_m = f.workpiece_position_m + cycle->press_force_n / f.workpiece_stiffness_n_per_m;
+  // Other terms beside the workpiece (a tool's weight, a second part): the piston holds their sum
+  // at rest, so the point is the root of sum F_i(x, 0) = F, by bisection from the contact, where
+  // the sum rises with x (time tables at t = 0).
+  if (two.external_force.terms.size() > 1) {
+    const auto excess_n = [&](double x) {
+      return two.external_force.Force(0.0, x, 0.0) - cycle->press_force_n;
+    };
+    double lo = f.workpiece_position_m, hi = two.parameters.half_stroke_m;
+    if (excess_n(lo) >= 0.0)
+      throw std::invalid_argument(fmt::format(
+          "the external forces reach press_force_n = {:g} N before the workpiece is touched: the "
+          "force loop has no press point",
+          cycle->press_force_n));
+    x_m = hi;  // beyond the stroke unless a root lies within it
+    if (excess_n(hi) >= 0.0) {
+      for (int i = 0; i < 200 && hi - lo > 1e-12 * (1.0 + std::abs(hi)); ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (excess_n(mid) < 0.0 ? lo : hi) = mid;
+      }
+      x_m = 0.5 * (lo + hi);
+    }
+  }
   if (!(x_m < two.parameters.half_stroke_m))
     throw std::invalid_argument(fmt::format(
         "the press point x_w + F / k_w = {:.4g} m lies beyond the stroke ({:g} m): the piston "

@@ -34,7 +34,8 @@ std::vector<LoopModel> PositionLoopModels(const Scenario& s,
                                           const std::vector<double>& positions_m);
 
 /// The press point: the piston where a workpiece ([external_force] kind = "workpiece") pushes
-/// back press_force_n at rest, x_w + F / k_w.
+/// back press_force_n at rest, x_w + F / k_w; with other terms beside it (a tool's weight), the
+/// point where their sum at rest is press_force_n.
 /// @throws std::invalid_argument unless the plant is two-chamber with a workpiece and the
 ///         controller a press_cycle.
 double PressPositionM(const Scenario& s);

@@ -44,8 +44,22 @@ TEST(DecimateRecord, FactorBringsTheSamplesBelowTheCapAndSkipsAnUnevenRecord) {
   EXPECT_EQ(FitDecimation({r}, 1000), 1u);
   EXPECT_EQ(FitDecimation({r}, 999), 2u);
   EXPECT_EQ(FitDecimation({r, r}, 300), 7u);  // 2000 samples: 286 of each record at 7
+  // A short record beside a long one would keep a sample or two (the band check read past it),
+  // and records at two rates have no one band: neither is decimated.
+  IoRecord short_record;
+  for (int k = 0; k < 50; ++k)
+    short_record.t_s.push_back(k * 1e-3), short_record.u.push_back(0), short_record.y.push_back(0);
+  IoRecord long_record;
+  for (int k = 0; k < 10000; ++k)
+    long_record.t_s.push_back(k * 1e-3), long_record.u.push_back(0), long_record.y.push_back(0);
+  EXPECT_EQ(FitDecimation({long_record}, 100), 100u);
+  EXPECT_EQ(FitDecimation({short_record, long_record}, 100), 1u);
+  IoRecord slower = long_record;
+  for (double& t : slower.t_s) t *= 2.0;
+  EXPECT_EQ(FitDecimation({long_record, slower}, 1000), 1u);
+  EXPECT_EQ(FitDecimation({long_record, long_record}, 1000), 20u);
   r.t_s.back() += 0.5e-3;
-  EXPECT_EQ(FitDecimation({r}, 10), 1u);
+  EXPECT_EQ(FitDecimation({r}, 999), 1u);
 }
 
 // A broadband log as a rig records it: a random binary command held 1 to 20 samples at 1 kHz
