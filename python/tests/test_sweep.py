@@ -38,11 +38,15 @@ def test_monte_carlo_is_deterministic_in_the_seed_not_the_jobs():
 
 
 def test_spread_shapes_and_corners_draw_as_the_cli_does(cli, tmp_path):
-    spreads = {"plant.bulk_modulus_pa": (0.3, "lognormal"), "plant.mass_kg": (0.1, "uniform")}
-    flags = ["--spread", "plant.bulk_modulus_pa=0.3:lognormal", "--spread",
-             "plant.mass_kg=0.1:uniform"]
-    for extra, kwargs in ((["--monte-carlo", "20", "--seed", "5"], {"monte_carlo": 20, "seed": 5}),
-                          (["--corners"], {"corners": True})):
+    shaped = {"plant.bulk_modulus_pa": (0.3, "lognormal"), "plant.mass_kg": (0.1, "uniform")}
+    shaped_flags = ["--spread", "plant.bulk_modulus_pa=0.3:lognormal", "--spread",
+                    "plant.mass_kg=0.1:uniform"]
+    plain = {"plant.bulk_modulus_pa": 0.3, "plant.mass_kg": 0.1}  # corners take no shape
+    plain_flags = ["--spread", "plant.bulk_modulus_pa=0.3", "--spread", "plant.mass_kg=0.1"]
+    for spreads, flags, extra, kwargs in (
+            (shaped, shaped_flags, ["--monte-carlo", "20", "--seed", "5"],
+             {"monte_carlo": 20, "seed": 5}),
+            (plain, plain_flags, ["--corners"], {"corners": True})):
         out = tmp_path / ("corners" if "corners" in kwargs else "draws")
         run_cli(cli, "sweep", *flags, *extra, "--plot", "none", "--out", out)
         with open(out / "sweep.csv", newline="") as f:

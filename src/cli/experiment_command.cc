@@ -33,6 +33,7 @@ struct ExperimentCliOptions {
   std::string freqs_start_step_stop;  ///< the old --freqs START:STEP:STOP
   std::string signal = "sine";
   std::string out = "hydroservo-experiment";
+  bool duration_given = false;  ///< --duration-s on the command line
   ExperimentOptions experiment;
 };
 
@@ -59,6 +60,11 @@ int Run(ExperimentCliOptions o) {
     throw std::invalid_argument(
         fmt::format("--signal {}: unknown; allowed: sine, multisine, chirp", o.signal));
   }
+  if (o.duration_given && o.experiment.kind != ExcitationKind::kChirp)
+    throw std::invalid_argument(fmt::format(
+        "--duration-s sets a chirp's length; a {} run lasts --settle-s plus --periods periods of "
+        "its lowest frequency",
+        o.signal));
   const std::vector<ExperimentRun> runs = PlanExperiment(base, o.experiment);
   // Every run first, then the files' commit: a run that fails leaves the folder as it was. The
   // folder is held from before the runs: a second experiment into it is refused at once. Each
@@ -160,7 +166,10 @@ void AddExperimentCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--hold-kp", o->experiment.hold_kp_v_per_m,
                   "close a low-gain position loop u = excitation - Kp x (V/m); 0: open loop");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->callback([o, &exit_code] { exit_code = Run(*o); });
+  cmd->callback([o, cmd, &exit_code] {
+    o->duration_given = cmd->count("--duration-s") > 0;
+    exit_code = Run(*o);
+  });
 }
 
 }  // namespace hydroservo::cli

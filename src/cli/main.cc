@@ -57,7 +57,10 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     // CLI11 says "A subcommand is required" for a misspelt command: name the nearest one.
-    if (const auto hint = hydroservo::cli::Suggestion(app, argc, argv)) {
+    const bool unknown_name = dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr ||
+                              dynamic_cast<const CLI::RequiredError*>(&e) != nullptr;
+    if (const auto hint =
+            unknown_name ? hydroservo::cli::Suggestion(app, argc, argv) : std::nullopt) {
       std::fprintf(stderr, "hydroservo: error: %s\nRun with --help for more information.\n",
                    hint->c_str());
       return CheckStandardOutput(e.get_exit_code());

@@ -200,9 +200,4 @@ std::unique_ptr<Plant> MakeSuppliedPlant(const PlantOptions& plant, const Supply
   return std::visit([&](const auto& o) { return Supplied(o, unit); }, plant);
 }
 
-SupplyView SupplyOf(const Plant& plant) {
-  return {plant.supply(), plant.StateIndex(signal_name::kSupplyPressurePa),
-          plant.SignalIndex(signal_name::kPumpFlowM3S) - static_cast<int>(plant.states().size())};
-}
-
 }  // namespace hydroservo

@@ -30,13 +30,4 @@ enum SupplyOutput {
   kAccumulatorOilVolumeOutput = 3,  ///< only with an accumulator
 };
 
-/// The supply states and outputs of a supplied plant, for code that reads them by index (the
-/// energy balance, the tests); null for a plant without a supply unit.
-struct SupplyView {
-  const SupplyUnit* unit;
-  int first_state;   ///< p_s's index
-  int first_output;  ///< kPumpFlowOutput's index among the plant's outputs
-};
-SupplyView SupplyOf(const Plant& plant);
-
 }  // namespace hydroservo

@@ -93,6 +93,13 @@ void Validate(const PumpSupplyParameters& p, const SupplyPlantContext& plant) {
                        plant.tank_pressure_pa));
   if (!(r.relief_override_pa > 0.0))
     Refuse("relief_override_pa", r.relief_override_pa, "must be > 0");
+  // A relief that cannot pass the pump's flow fully open lets p_s rise past cracking + override.
+  if (!(r.relief_full_flow_m3_per_s >= r.theoretical_flow_m3_s()))
+    Refuse("relief_full_flow_m3_per_s", r.relief_full_flow_m3_per_s,
+           fmt::format("must be at least the pump's displacement flow D n / (2 pi) = {:.4g} m^3/s: "
+                       "a relief that cannot pass it fully open lets the supply rise past "
+                       "relief_cracking_pressure_pa + relief_override_pa",
+                       r.theoretical_flow_m3_s()));
   if (!r.has_accumulator()) return;
   if (!(r.accumulator_precharge_pa < r.relief_cracking_pressure_pa))
     Refuse("accumulator_precharge_pa", r.accumulator_precharge_pa,
@@ -102,6 +109,21 @@ void Validate(const PumpSupplyParameters& p, const SupplyPlantContext& plant) {
   if (!(r.accumulator_dead_volume_m3 < r.accumulator_volume_m3))
     Refuse("accumulator_dead_volume_m3", r.accumulator_dead_volume_m3,
            fmt::format("must lie below accumulator_volume_m3 = {:g} m^3", r.accumulator_volume_m3));
+}
+
+std::optional<std::string> LeakageLimitsSupply(const PumpSupplyParameters& p,
+                                               const SupplyPlantContext& plant) {
+  const PumpSupplyParameters r = Resolved(p, plant);
+  const double leak_at_crack_m3_s =
+      r.pump_leakage_m3_per_s_pa * (r.relief_cracking_pressure_pa - plant.tank_pressure_pa);
+  if (leak_at_crack_m3_s < r.theoretical_flow_m3_s()) return std::nullopt;
+  return fmt::format(
+      "[supply] the pump leaks {:.4g} m^3/s at the relief's cracking pressure, not less than its "
+      "displacement flow D n / (2 pi) = {:.4g} m^3/s: its leakage, not the relief, sets the "
+      "supply, at most P_t + Q / C_lp = {:.4g} Pa with the valve shut (pump_leakage_m3_per_s_pa, "
+      "pump_displacement_m3_per_rev, pump_speed_rad_s)",
+      leak_at_crack_m3_s, r.theoretical_flow_m3_s(),
+      plant.tank_pressure_pa + r.theoretical_flow_m3_s() / r.pump_leakage_m3_per_s_pa);
 }
 
 }  // namespace hydroservo

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -74,9 +75,15 @@ struct SupplyPlantContext {
 PumpSupplyParameters Resolved(const PumpSupplyParameters& p, const SupplyPlantContext& plant);
 
 /// Checks each set key's rule, then, on the resolved values, the rules between keys: a cracking
-/// pressure above tank, a precharge below the cracking pressure plus override, a dead volume
-/// below the accumulator's volume, a full flow the relief can pass.
+/// pressure above tank, a precharge below the cracking pressure, a dead volume below the
+/// accumulator's volume, a full flow at least the pump's displacement flow.
 /// @throws std::invalid_argument naming the key, its value and the rule.
 void Validate(const PumpSupplyParameters& p, const SupplyPlantContext& plant);
+
+/// A warning when the pump's leakage at the cracking pressure takes its whole displacement flow:
+/// the supply then stands at its leakage balance, below the relief (a small pump beside the
+/// default leakage), which a run should say. nullopt otherwise.
+std::optional<std::string> LeakageLimitsSupply(const PumpSupplyParameters& p,
+                                               const SupplyPlantContext& plant);
 
 }  // namespace hydroservo

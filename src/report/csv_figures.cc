@@ -140,7 +140,7 @@ std::optional<Figure> TimeResponses(CsvRowReader& rows, const std::string& name)
     std::vector<PlotSeries> flows;
     for (const auto& [column, label] : kSupplyFlows)
       if (t.Has(column)) flows.push_back({label, time, Scaled(t.Take(column), 6e4)});
-    f.plots.push_back(plot("supply flows", "Q (l/min)", std::move(flows)));
+    if (!flows.empty()) f.plots.push_back(plot("supply flows", "Q (l/min)", std::move(flows)));
   }
   return f;
 }

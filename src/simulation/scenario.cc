@@ -9,6 +9,7 @@
 #include "control/firmware_report.h"
 #include "model/plausible_values.h"
 #include "model/spool_valve.h"
+#include "model/supplied_plant.h"
 #include "simulation/components.h"
 #include "simulation/scenario_firmware.h"
 #include "simulation/solver_choice.h"
@@ -125,6 +126,9 @@ std::vector<std::string> RunWarnings(const Scenario& s) {
     return ImplausibleValues(decltype(kind)::Table(), decltype(kind)::ParametersOf(o));
   });
   if (const std::optional<std::string> fast = TooFastReference(s)) out.push_back(*fast);
+  if (s.supply.kind == SupplyKind::kPump)
+    if (auto leak = LeakageLimitsSupply(s.supply.pump, SupplyContextOf(s.plant)))
+      out.push_back(*leak);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
     for (const std::string& w : FirmwareWarnings(*firmware)) out.push_back("firmware: " + w);
   const auto* open = std::get_if<OpenLoopOptions>(&s.controller);

@@ -57,6 +57,19 @@ void SweepOptions::Validate() const {
     throw std::invalid_argument(
         "--corners runs each --spread key at nominal (1 +- REL): give --spread, and neither "
         "--monte-carlo nor --vary");
+  if (corners)
+    for (const Spread& s : spreads) {
+      if (s.shape != SpreadShape::kNormal)
+        throw std::invalid_argument(fmt::format(
+            "--spread {}={:g}:{} with --corners: a corner is nominal (1 +- REL), with no shape; "
+            "give --spread {}={:g}",
+            s.key, s.relative, ToString(s.shape), s.key, s.relative));
+      if (!(s.relative < 1.0))
+        throw std::invalid_argument(fmt::format(
+            "--spread {}={:g} with --corners: the low corner, nominal (1 - REL), is 0 or of the "
+            "other sign: REL must be below 1",
+            s.key, s.relative));
+    }
   if (corners && spreads.size() > kMostCornerKeys)
     throw std::invalid_argument(fmt::format(
         "--corners with {} keys is 2^{} runs; at most {} keys (2^{} runs): sample more keys with "

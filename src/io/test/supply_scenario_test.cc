@@ -187,6 +187,23 @@ accumulator_precharge_pa = 6e6
   EXPECT_GE(plant->SignalIndex("accumulator_oil_volume_m3"), 0);
 }
 
+// A 0.18 L/min pump beside the default leakage (a new user tried one): its leakage, not the relief,
+// sets the supply (3 MPa with the valve shut, the relief at 10 MPa). Warned of; a pump that reaches
+// its relief is not.
+TEST(SupplyScenario, APumpWhoseLeakageTakesItsFlowIsWarnedOf) {
+  const auto leaks = [](const std::vector<std::string>& warnings) {
+    for (const std::string& w : warnings)
+      if (w.find(
+              "its leakage, not the relief, sets the supply, at most P_t + Q / C_lp = 3e+06 Pa") !=
+          std::string::npos)
+        return true;
+    return false;
+  };
+  EXPECT_TRUE(
+      leaks(RunWarnings(ParseScenario(ShutValve("pump_speed_rad_s = 1.5708\n"), "test.toml"))));
+  EXPECT_FALSE(leaks(RunWarnings(ParseScenario(ShutValve(""), "test.toml"))));
+}
+
 TEST(SupplyScenario, RefusesBadKeysNamingThem) {
   EXPECT_NE(ErrorOf(ShutValve("relief_cracking_pressure_pa = -1e5\n"))
                 .find("relief_cracking_pressure_pa"),
@@ -198,6 +215,11 @@ TEST(SupplyScenario, RefusesBadKeysNamingThem) {
                 .find("accumulator_dead_volume_m3"),
             std::string::npos);
   EXPECT_NE(ErrorOf(ShutValve("supply_volume_m3 = -1.0\n")).find("supply_volume_m3 = -1"),
+            std::string::npos);
+  // A relief too small for the pump lets the supply rise past cracking plus override.
+  EXPECT_NE(ErrorOf(ShutValve("relief_full_flow_m3_per_s = 2e-5\n"))
+                .find("relief_full_flow_m3_per_s = 2e-05 must be at least the pump's "
+                      "displacement flow"),
             std::string::npos);
   EXPECT_NE(ErrorOf(ShutValve("pump_speed_rpm = 1500.0\n")).find("pump_speed_rpm"),
             std::string::npos);

@@ -212,7 +212,7 @@ TEST(Sweep, CornersRunEachKeyAtItsTwoLimits) {
   const toml::table base = ParseToml("[plant]\nmass_kg = 20.0\n", "s.toml");
   SweepOptions o;
   o.corners = true;
-  o.spreads = {{"plant.mass_kg", 0.1}, {"plant.bulk_modulus_pa", 0.25, SpreadShape::kLognormal}};
+  o.spreads = {{"plant.mass_kg", 0.1}, {"plant.bulk_modulus_pa", 0.25}};
   const SweepPlan plan(base, "s.toml", o);
   ASSERT_EQ(plan.size(), 4);
   const double beta_pa = NominalValue(base, "s.toml", "plant.bulk_modulus_pa");
@@ -223,7 +223,13 @@ TEST(Sweep, CornersRunEachKeyAtItsTwoLimits) {
     EXPECT_DOUBLE_EQ(run.values[0].second, mass[i]) << i;
     EXPECT_DOUBLE_EQ(run.values[1].second, beta[i]) << i;
   }
-  // Corners are a design of their own: not with draws, and not more than 2^20 runs.
+  // Corners are a design of their own: no shape, a low corner of the value's sign, not with
+  // draws, and not more than 2^20 runs.
+  o.spreads[1].shape = SpreadShape::kLognormal;
+  EXPECT_THROW(SweepPlan(base, "s.toml", o), std::invalid_argument);
+  o.spreads[1] = {"plant.bulk_modulus_pa", 1.0};
+  EXPECT_THROW(SweepPlan(base, "s.toml", o), std::invalid_argument);
+  o.spreads[1].relative = 0.25;
   o.monte_carlo = 3;
   EXPECT_THROW(SweepPlan(base, "s.toml", o), std::invalid_argument);
   o.monte_carlo = 0;
