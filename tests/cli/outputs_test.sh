@@ -62,7 +62,8 @@ else
   echo "outputs: skipped the device nodes: needs root for unshare -m and mknod (README, Reliability)"
 fi
 
-# Item 2: two sweeps racing into one --out: one runs, the other is refused at once, naming it.
+# Item 2: two sweeps racing into one --out: one runs, the other is refused at once, naming it
+# (or "another hydroservo" when it comes between the other's lock and the name written into it).
 sweep=(sweep --monte-carlo 3000 --spread plant.mass_kg=0.1 --jobs 1 --plot none --quiet)
 "$bin" "${sweep[@]}" --out "$work/race" >"$work/race1.out" 2>"$work/race1.err" &
 first=$!
@@ -73,7 +74,7 @@ code1=$?
 wait $second
 code2=$?
 check "of two sweeps into one folder one succeeds, one is refused" \
-  eval '[ $((code1 + code2)) -ne 0 ] && [ $code1 -eq 0 -o $code2 -eq 0 ] && grep -q "the output folder is in use by hydroservo sweep (process [0-9]*)" "$work"/race?.err'
+  eval '[ $((code1 + code2)) -ne 0 ] && [ $code1 -eq 0 -o $code2 -eq 0 ] && grep -Eq "the output folder is in use by (hydroservo sweep \(process [0-9]+\)|another hydroservo)" "$work"/race?.err'
 check "the table is one sweep's, whole" [ "$(wc -l <"$work/race/sweep.csv")" -eq 3001 ]
 
 # Item 2: a sweep running holds its folder; a simulate into it is refused naming the sweep.
@@ -189,7 +190,11 @@ run "${study[@]}" --out "$work/resumed" --resume
 check "--resume with nothing interrupted is refused" fails_with "holds no interrupted sweep"
 "$bin" "${study[@]}" --out "$work/other" >/dev/null 2>&1 &
 victim=$!
-sleep 0.5
+# Killed once it has flushed rows: a fixed wait was too short under AddressSanitizer.
+for _ in $(seq 200); do
+  [ "$({ wc -l <"$work/other/sweep.csv.partial"; } 2>/dev/null || echo 0)" -gt 1 ] && break
+  sleep 0.05
+done
 kill -9 $victim
 wait $victim 2>/dev/null
 run sweep --monte-carlo 4000 --spread plant.mass_kg=0.2 --jobs 2 --plot none --out "$work/other" --resume

@@ -85,11 +85,13 @@ TEST(SupplyScenario, SettlesAtTheSteadyReliefPressureAndStartsThereByDefault) {
   const std::unique_ptr<Plant> plant = MakePlant(from_zero);
   ASSERT_NE(plant->supply(), nullptr);
   const double root_pa = ReliefRoot(*plant->supply());
-  const auto settled = Simulate(from_zero).signals.Column("supply_pressure_pa");
+  const SimulationResult settled_run = Simulate(from_zero);  // Column is a view into it
+  const auto settled = settled_run.signals.Column("supply_pressure_pa");
   EXPECT_NEAR(settled.back(), root_pa, 1e-6 * root_pa);
 
   const Scenario balanced = ParseScenario(ShutValve(""), "t.toml");
-  const auto start = Simulate(balanced).signals.Column("supply_pressure_pa");
+  const SimulationResult balanced_run = Simulate(balanced);
+  const auto start = balanced_run.signals.Column("supply_pressure_pa");
   EXPECT_NEAR(start.front(), root_pa, 1e-9 * root_pa);
   EXPECT_NEAR(start.back(), root_pa, 1e-6 * root_pa);
 }
