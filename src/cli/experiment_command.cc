@@ -1,4 +1,3 @@
-#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -81,9 +80,10 @@ int Run(ExperimentCliOptions o) {
   // fit came out with a negative gain at 92 %).
   const double half_stroke_m = RangesOf(base.plant).half_stroke_m;
   std::vector<std::string> at_end_stop;
+  std::vector<bool> hit_stop(runs.size(), false);
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    if (!EndStopContacts(results[i].signals, half_stroke_m).empty())
-      at_end_stop.push_back(runs[i].name);
+    hit_stop[i] = !EndStopContacts(results[i].signals, half_stroke_m).empty();
+    if (hit_stop[i]) at_end_stop.push_back(runs[i].name);
     for (const std::string& w : ResultWarnings(runs[i].scenario, results[i]))
       std::fprintf(stderr, "hydroservo: warning: experiment %s: %s\n", runs[i].name.c_str(),
                    w.c_str());
@@ -116,7 +116,7 @@ int Run(ExperimentCliOptions o) {
       continue;
     }
     // A gain read from a record clipped by an end stop is the stop's, not the plant's: refused.
-    if (std::find(at_end_stop.begin(), at_end_stop.end(), runs[i].name) != at_end_stop.end()) {
+    if (hit_stop[i]) {
       fmt::print("  {:>8.4g} {:>14} {:>12} {:>14}  {}\n", runs[i].frequency_hz, "end stop", "-",
                  "-", file);
       continue;

@@ -47,11 +47,8 @@ std::optional<std::string> Suggestion(const CLI::App& app, int argc, const char*
     if (arg == "--") break;  // what follows is positional
     if (arg.size() < 3 || arg.substr(0, 2) != "--") continue;
     const std::string name(arg.substr(0, arg.find('=')));
-    const std::vector<std::string> options = LongOptions(*sub);
-    bool known = false;
-    for (const std::string& o : options) known = known || o == name;
-    if (known) continue;
-    if (const auto near = ClosestName(name, options))
+    if (sub->get_option_no_throw(name) != nullptr) continue;
+    if (const auto near = ClosestName(name, LongOptions(*sub)))
       return fmt::format("{}: unknown option \"{}\" (did you mean \"{}\"?)", command, name, *near);
   }
   return std::nullopt;
