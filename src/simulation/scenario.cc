@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <tuple>
 
 #include <fmt/format.h>
 
@@ -122,9 +123,24 @@ std::optional<std::string> TooFastReference(const Scenario& s) {
 }  // namespace
 
 std::vector<std::string> RunWarnings(const Scenario& s) {
-  std::vector<std::string> out = VisitPlantKind(s.plant, [](auto kind, const auto& o) {
-    return ImplausibleValues(decltype(kind)::Table(), decltype(kind)::ParametersOf(o));
-  });
+  // A datasheet value in the wrong unit is named as the user wrote it, first, before the model
+  // keys it became (a bore of 63 "m" warned only of a 3117 m^2 area).
+  std::vector<std::string> out;
+  const CatalogInputs& c = s.plant_catalog;
+  for (const auto& [key, value, most, unit, slip, scale] :
+       {std::tuple{"bore_m", c.bore_m, 1.0, "m", "mm", 1e-3},
+        std::tuple{"rod_diameter_m", c.rod_diameter_m, 1.0, "m", "mm", 1e-3},
+        std::tuple{"stroke_m", c.stroke_m, 10.0, "m", "mm", 1e-3},
+        std::tuple{"rated_flow_m3_per_s", c.rated_flow_m3_per_s, 0.1, "m^3/s", "L/min", 1.0 / 6e4}})
+    if (value && *value > most)
+      out.push_back(fmt::format(
+          "[plant] {} = {:g} {} is above {:g} {}, beyond any real servo press: {} typed as {}? "
+          "({:g} {} = {:g} {})",
+          key, *value, unit, most, unit, slip, unit, *value, slip, *value * scale, unit));
+  for (std::string& w : VisitPlantKind(s.plant, [](auto kind, const auto&o) {
+         return ImplausibleValues(decltype(kind)::Table(), decltype(kind)::ParametersOf(o));
+       }))
+    out.push_back(std::move(w));
   if (const std::optional<std::string> fast = TooFastReference(s)) out.push_back(*fast);
   if (s.supply.kind == SupplyKind::kPump)
     if (auto leak = LeakageLimitsSupply(s.supply.pump, SupplyContextOf(s.plant)))

@@ -107,6 +107,24 @@ TEST(CatalogKeys, WriterKeepsTheFormTheFileUsed) {
     EXPECT_EQ(TwoChamber(changed_back).*info.member, TwoChamber(changed).*info.member) << info.key;
 }
 
+// A datasheet value in the wrong unit is warned of by the key the user wrote: a bore typed in mm
+// warned only of the 3117 m^2 area it became; a rated flow in L/min likewise.
+TEST(CatalogKeys, AUnitSlipIsWarnedOfByTheCatalogKey) {
+  const auto warnings = [](const std::string& plant) {
+    std::string all;
+    for (const std::string& w :
+         RunWarnings(ParseScenario("[plant]\nkind = \"two_chamber\"\n" + plant, "s.toml")))
+      all += w + "\n";
+    return all;
+  };
+  EXPECT_THAT(warnings("bore_m = 63.0\n"),
+              ::testing::HasSubstr("bore_m = 63 m is above 1 m, beyond any real servo press: mm "
+                                   "typed as m? (63 mm = 0.063 m)"));
+  EXPECT_THAT(warnings("rated_flow_m3_per_s = 25.0\n"),
+              ::testing::HasSubstr("L/min typed as m^3/s? (25 L/min = 0.000416667 m^3/s)"));
+  EXPECT_EQ(warnings("bore_m = 0.063\nrated_flow_m3_per_s = 4.1667e-4\n"), "");
+}
+
 TEST(CatalogKeys, BothFormsAndBadValuesAreRefusedNamingTheKeys) {
   EXPECT_THAT(
       ErrorOf("[plant]\nkind = \"two_chamber\"\ncap_area_m2 = 2e-3\nbore_m = 0.05\n"),
