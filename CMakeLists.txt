@@ -268,6 +268,7 @@ add_executable(hydroservo
   src/cli/compare_command.cc
   src/cli/tune_command.cc
   src/cli/firmware_command.cc
+  src/cli/keys_command.cc
 )
 target_link_libraries(hydroservo PRIVATE hydroservo_core CLI11::CLI11)
 target_compile_definitions(hydroservo PRIVATE HYDROSERVO_VERSION="${PROJECT_VERSION}")

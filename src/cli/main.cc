@@ -52,6 +52,7 @@ int main(int argc, char** argv) {
   hydroservo::cli::AddCompareCommand(app, exit_code);
   hydroservo::cli::AddTuneCommand(app, exit_code);
   hydroservo::cli::AddFirmwareCommand(app, exit_code);
+  hydroservo::cli::AddKeysCommand(app, exit_code);
   hydroservo::cli::AddHelpExamples(app);
   try {
     app.parse(argc, argv);
