@@ -244,6 +244,9 @@ target_link_libraries(hydroservo_core PUBLIC SUNDIALS::cvode_shared SUNDIALS::nv
                                              SUNDIALS::sunlinsoldense_shared)
 target_include_directories(hydroservo_core SYSTEM PRIVATE ${SIMAVR_INCLUDE_DIR})
 target_link_libraries(hydroservo_core PRIVATE ${SIMAVR_LIBRARY} OpenSSL::Crypto)
+# The version only where it is written, so that a new version recompiles one file.
+set_source_files_properties(src/io/run_metrics_json.cc PROPERTIES
+  COMPILE_DEFINITIONS HYDROSERVO_VERSION="${PROJECT_VERSION}")
 set_source_files_properties(src/mcu/avr_target.cc PROPERTIES
   COMPILE_DEFINITIONS HYDROSERVO_AVR_FIRMWARE="${HYDROSERVO_AVR_FIRMWARE}")
 add_dependencies(hydroservo_core hydroservo_avr_firmware)
@@ -393,3 +396,6 @@ endif()
 if(HYDROSERVO_PYTHON)
   add_subdirectory(python)
 endif()
+
+# Install rules and the Debian package: last, after every target they install.
+include(cmake/package.cmake)

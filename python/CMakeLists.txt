@@ -10,6 +10,7 @@ pybind11_add_module(_core MODULE NO_EXTRAS
   sweep_binding.cc
 )
 target_link_libraries(_core PRIVATE hydroservo_core)
+target_compile_definitions(_core PRIVATE HYDROSERVO_VERSION="${PROJECT_VERSION}")
 set_target_properties(_core PROPERTIES CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
 # The build tree holds an importable package: PYTHONPATH=<build>/python.
@@ -22,9 +23,11 @@ endforeach()
 
 # cmake --install: where that interpreter installs packages itself (Debian: the site-packages of
 # /usr/local, /usr/local/lib/python3.X/dist-packages; Python3_SITEARCH would be apt's own folder).
+# A STRING, not a PATH: the .deb passes lib/python3/dist-packages, relative to its prefix /usr,
+# which a PATH would turn into a folder of the current directory.
 execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
                 OUTPUT_VARIABLE python_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
-set(HYDROSERVO_PYTHON_INSTALL_DIR ${python_platlib} CACHE PATH
+set(HYDROSERVO_PYTHON_INSTALL_DIR ${python_platlib} CACHE STRING
     "Where cmake --install puts the hydroservo package")
 install(TARGETS _core LIBRARY DESTINATION ${HYDROSERVO_PYTHON_INSTALL_DIR}/hydroservo)
 install(FILES ${HYDROSERVO_PYTHON_FILES} DESTINATION ${HYDROSERVO_PYTHON_INSTALL_DIR}/hydroservo)

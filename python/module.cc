@@ -14,6 +14,7 @@ namespace py = pybind11;
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "hydroservo's C++ library (see the package hydroservo for the documented API)";
+  m.attr("__version__") = HYDROSERVO_VERSION;  // the CMake project's, as `hydroservo --version`
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);

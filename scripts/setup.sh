@@ -12,7 +12,7 @@ packages=(
   pybind11-dev python3-pybind11 python3-numpy python3-scipy python3-pytest python3-matplotlib
   gputils gpsim bison flex texinfo dpkg-dev xz-utils
   slurmctld slurmd slurm-client munge parallel
-  mkdocs mkdocs-material python3-pymdownx libjs-mathjax
+  mkdocs mkdocs-material python3-pymdownx libjs-mathjax help2man
 )
 
 missing=()

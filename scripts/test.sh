@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs what the tests need, then builds and runs every test twice: a Release build with
 # warnings as errors, and a Debug build under AddressSanitizer and UndefinedBehaviorSanitizer.
-# Also checks the formatting against .clang-format, and fuzzes the readers (scripts/fuzz.sh).
+# Also checks the formatting against .clang-format, builds and tries the Debian package, and
+# fuzzes the readers (scripts/fuzz.sh).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 export CCACHE_BASEDIR="$PWD"  # cache hits across clones in other folders
@@ -36,6 +37,9 @@ echo "== release tests"
 restore_costs build/release
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 save_costs build/release
+
+echo "== package (scripts/package.sh: the .deb, unpacked and run by tests/package_test.sh)"
+bash tests/package_test.sh "$(./scripts/package.sh)"
 
 echo "== sanitizer build (ASan + UBSan)"
 cmake -S . -B build/sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DHYDROSERVO_SANITIZE=ON \

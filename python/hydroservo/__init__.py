@@ -32,7 +32,7 @@ except ImportError as e:  # the package's Python files without its compiled part
         f"hydroservo's compiled module _core is not in {_here} or does not load ({e}); build it "
         "for this interpreter with `cmake --build build/release --target _core` (or the whole "
         "tree) and put build/release/python on PYTHONPATH") from e
-from ._core import Scenario
+from ._core import Scenario, __version__
 
 __all__ = [
     "Scenario",

@@ -6,6 +6,8 @@ from typing import Any, Dict, Iterator, List, Mapping, Optional, Sequence, Tuple
 import numpy as np
 import numpy.typing as npt
 
+__version__: str  # the CMake project's version, as `hydroservo --version` prints it
+
 _Path = Union[str, os.PathLike[str]]
 _Floats = Union[Sequence[float], npt.NDArray[np.float64]]
 _Array = npt.NDArray[np.float64]

@@ -18,3 +18,10 @@ def test_a_package_without_its_compiled_module_names_it_and_the_build(tmp_path):
     last = r.stderr.strip().splitlines()[-1]
     assert last.startswith("ImportError: hydroservo's compiled module _core is not in"), last
     assert str(package) in last and "--target _core" in last, last
+
+
+def test_the_module_and_the_cli_carry_one_version(cli):
+    # Both from the CMake project's version: a release that bumps one bumps the other.
+    out = subprocess.run([cli, "--version"], capture_output=True, text=True, check=True).stdout
+    assert out.strip() == f"hydroservo {hydroservo.__version__}"
+    assert all(part.isdigit() for part in hydroservo.__version__.split(".")), hydroservo.__version__

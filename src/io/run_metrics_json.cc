@@ -39,6 +39,7 @@ nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult&
                      {"impact_speed_m_s", c.impact_speed_m_s},
                      {"max_penetration_m", c.max_penetration_m}});
   j["end_stop_contacts"] = stops;
+  j["hydroservo_version"] = HYDROSERVO_VERSION;  // which tool wrote the numbers
   return j;
 }
 

@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <stdexcept>
@@ -116,7 +117,17 @@ AvrSampleTimer SampleTimerFor(double sample_period_s, std::uint32_t clock_hz) {
 
 }  // namespace
 
-std::string DefaultAvrFirmwarePath() { return HYDROSERVO_AVR_FIRMWARE; }
+std::string DefaultAvrFirmwarePath() {
+  // A build tree's tool uses the ELF it built; an installed one (the .deb, cmake --install, a
+  // package unpacked anywhere) the one installed beside it, PREFIX/share/hydroservo/firmware.
+  const std::filesystem::path built(HYDROSERVO_AVR_FIRMWARE);
+  std::error_code error;
+  if (std::filesystem::is_regular_file(built, error)) return built.string();
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  if (error) return built.string();
+  return (exe.parent_path().parent_path() / "share" / "hydroservo" / "firmware" / built.filename())
+      .string();
+}
 
 AvrFirmwareInfo ReadAvrFirmwareInfo(const std::string& path) {
   const std::lock_guard<std::mutex> lock(LoadMutex());

@@ -32,7 +32,8 @@ struct AvrFirmwareInfo {
   std::uint32_t clock_hz;  ///< F_CPU
 };
 
-/// The firmware build CMake makes beside the simulator (its path compiled in).
+/// The firmware build CMake makes beside the simulator (its path compiled in) while it exists,
+/// else the installed one: PREFIX/share/hydroservo/firmware beside PREFIX/bin of this process.
 std::string DefaultAvrFirmwarePath();
 
 /// Reads the MCU and clock an ELF declares.
