@@ -397,5 +397,20 @@ if(HYDROSERVO_PYTHON)
   add_subdirectory(python)
 endif()
 
+# The manual (docs/, mkdocs.yml): its generated pages equal what their generators print now, and
+# the site builds strict with every link and anchor holding and nothing loaded from outside. Not
+# in the sanitizer tree: the pages are the same, and its Python module needs ASan preloaded.
+if(HYDROSERVO_BUILD_TESTS AND NOT HYDROSERVO_SANITIZE)
+  if(HYDROSERVO_PYTHON)
+    add_test(NAME docs_reference
+             COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs_reference_test.sh
+                     ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+  endif()
+  add_test(NAME docs_site
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/docs_site_test.sh
+                   ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/site)
+  set_tests_properties(docs_site PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
 # Install rules and the Debian package: last, after every target they install.
 include(cmake/package.cmake)

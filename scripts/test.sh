@@ -37,6 +37,8 @@ echo "== release tests"
 restore_costs build/release
 ctest --test-dir build/release --output-on-failure -j "$jobs"
 save_costs build/release
+echo "== manual (mkdocs build --strict, MathJax local, links checked)"
+./scripts/docs.sh build/release/site
 
 echo "== package (scripts/package.sh: the .deb, unpacked and run by tests/package_test.sh)"
 bash tests/package_test.sh "$(./scripts/package.sh)"
