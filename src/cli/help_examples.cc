@@ -63,6 +63,10 @@ constexpr Example kExamples[] = {
      "  hydroservo firmware examples/paper_mcu.toml --out fw\n"
      "      fw/hs_pid_config.h: the gains in the firmware's fixed point, to build with "
      "firmware/hs_pid.c"},
+    {"keys",
+     "  hydroservo keys > keys.md\n"
+     "      every [plant], [supply] and [controller] key as Markdown (the manual's "
+     "docs/reference/keys.md)"},
 };
 
 }  // namespace
