@@ -63,6 +63,15 @@ py::dict Params(const PyScenario& s, double spool_position_m, double load_pressu
   return out;
 }
 
+// An output's transfer function as `analyze --output` prints it: num, den and its unit per V.
+py::dict OutputDict(const LinearOutput& output, const TransferFunction& g) {
+  py::dict d;
+  d["num"] = Coefficients(g.num());
+  d["den"] = Coefficients(g.den());
+  d["unit"] = fmt::format("{}/V", output.unit);
+  return d;
+}
+
 // The two-chamber plant (any plant but the paper's) as `analyze --linearize` takes it: the steady
 // motion through position_m at velocity_m_s (FindSteadyMotion), linearized there (LinearizePlant).
 py::dict LinearizeGeneral(const Scenario& s, std::optional<double> spool_position_m,
@@ -91,6 +100,12 @@ py::dict LinearizeGeneral(const Scenario& s, std::optional<double> spool_positio
   point["newton_iterations"] = lin.point.newton_iterations;
   py::list warnings;
   if (lin.one_sided) warnings.append(*lin.one_sided);
+  py::dict outputs;
+  for (const LinearOutput& output : LinearOutputs())
+    if (plant->SignalIndex(output.signal) >= 0)
+      outputs[py::str(std::string(output.name))] = OutputDict(
+          output,
+          output.name == "position" ? lin.full : OutputTransfer(*plant, lin, output.signal));
   py::list names;
   for (const StateInfo& state : states) names.append(std::string(state.name));
   py::dict out;
@@ -104,6 +119,7 @@ py::dict LinearizeGeneral(const Scenario& s, std::optional<double> spool_positio
   out["states"] = names;
   out["operating_point"] = point;
   out["warnings"] = warnings;
+  out["outputs"] = outputs;
   return out;
 }
 
@@ -138,6 +154,14 @@ py::dict LinearizeScenario(const PyScenario& s, std::optional<double> spool_posi
   out["hydraulic_damping_ratio"] = lin.hydraulic_damping_ratio;
   out["separation"] = lin.separation;
   out["third_order_fair"] = lin.third_order_fair;
+  py::dict outputs;
+  for (const LinearOutput& output : LinearOutputs()) {
+    if (output.name == "position") outputs["position"] = OutputDict(output, lin.full);
+    if (output.name == "force") outputs["force"] = OutputDict(output, lin.force);
+    if (output.name == "load_pressure")
+      outputs["load_pressure"] = OutputDict(output, lin.load_pressure);
+  }
+  out["outputs"] = outputs;
   out["kind"] = "load_pressure";
   return out;
 }

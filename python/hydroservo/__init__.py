@@ -206,7 +206,9 @@ class Linearization:
     """The 5-state model linearized at an operating point: x' = A x + B u, y = C x + D u with
     the valve command u (V) and the position y (m), states as deviations of the plant's; the
     transfer function num/den (m/V, scipy.signal's order) and the paper's third-order reduction
-    K w^2 / (s (s^2 + 2 zeta w s + w^2)) (third_order_num/den)."""
+    K w^2 / (s (s^2 + 2 zeta w s + w^2)) (third_order_num/den). outputs: the transfer functions
+    `analyze --output` takes, {"position", "force" (A P_L), "load_pressure"}, each {num, den,
+    unit (per V)}."""
 
     A: np.ndarray
     B: np.ndarray
@@ -224,6 +226,7 @@ class Linearization:
     hydraulic_damping_ratio: float
     separation: float
     third_order_fair: bool
+    outputs: dict
 
 
 def linearize(
@@ -258,7 +261,9 @@ class PlantLinearization:
     with the command u (V) and the position y (m), states (named in `states`) as deviations from
     the operating point; num/den the transfer function (m/V, highest power first). kind is the
     plant kind, operating_point the states and command_v at the point, warnings what holds the
-    model to one direction of motion."""
+    model to one direction of motion. outputs: the transfer functions `analyze --output` takes,
+    position, force (A1 P1 - A2 P2), cap_pressure, rod_pressure, load_pressure, each {num, den,
+    unit (per V)}."""
 
     kind: str
     A: np.ndarray
@@ -270,6 +275,7 @@ class PlantLinearization:
     states: List[str]
     operating_point: dict
     warnings: List[str]
+    outputs: dict
 
 
 def analyze(

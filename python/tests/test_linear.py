@@ -159,3 +159,31 @@ def test_linearize_the_two_chamber_plant_as_the_cli_does(cli, examples):
         hs.linearize(hs.Scenario.load(path), spool_position_m=1e-5)
     with pytest.raises(ValueError, match="position_m sets the two-chamber"):
         hs.linearize(hs.Scenario(), position_m=0.01)
+
+
+def test_linearize_outputs_are_the_state_space_with_the_force_and_pressure_rows(examples):
+    """Each output's transfer function against scipy's response of A, B with the output row
+    written from the equations: F = A1 P1 - A2 P2, P1, P2 on the two-chamber plant; P_L = x3 and
+    A P_L on the paper's."""
+    lin = hs.linearize(hs.Scenario.load(examples / "press_single_rod.toml"), velocity_m_s=0.05)
+    cap, rod = lin.states.index("cap_pressure_pa"), lin.states.index("rod_pressure_pa")
+    a1, a2 = 1.2566370614359172e-3, 7.65763209312512e-4
+    rows = {"force": {cap: a1, rod: -a2}, "cap_pressure": {cap: 1.0}, "rod_pressure": {rod: 1.0},
+            "load_pressure": {cap: 1.0, rod: -1.0}}
+    assert list(lin.outputs) == ["position", "force", "cap_pressure", "rod_pressure", "load_pressure"]
+    assert lin.outputs["force"]["unit"] == "N/V"
+    w = np.logspace(-1, 3.5, 9)
+    for name, row in rows.items():
+        c = np.zeros((1, lin.A.shape[0]))
+        for i, v in row.items():
+            c[0, i] = v
+        _, want = signal.freqresp(signal.StateSpace(lin.A, lin.B, c, [[0.0]]), w)
+        _, got = signal.freqresp((lin.outputs[name]["num"], lin.outputs[name]["den"]), w)
+        np.testing.assert_allclose(got, want, rtol=1e-6, err_msg=name)
+    paper = hs.linearize(hs.Scenario())
+    c = np.zeros((1, 5))
+    c[0, 2] = 1.0
+    _, want = signal.freqresp(signal.StateSpace(paper.A, paper.B, c, [[0.0]]), w)
+    for name, scale in (("load_pressure", 1.0), ("force", 2.4e-4)):
+        _, got = signal.freqresp((paper.outputs[name]["num"], paper.outputs[name]["den"]), w)
+        np.testing.assert_allclose(got, scale * want, rtol=1e-6, err_msg=name)

@@ -3,6 +3,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -36,15 +38,53 @@ struct AnalyzeOptions {
   std::string pd, pid, place;
   std::string bode;
   std::string bode_file = "bode.csv";
+  std::string output = "position";  ///< of the linearization: a LinearOutput's name or "all"
   StepInfoOptions step;
   bool json = false;
+};
+
+// A transfer function of the linearization to one output.
+struct OutputTransferFunction {
+  LinearOutput output;
+  TransferFunction g;
 };
 
 struct System {
   std::string name;
   TransferFunction g;
   Json operating_point = nullptr;  ///< of a general linearization: its states and command
+  /// --output all: every output the plant has, position first; the loop is the position's.
+  std::vector<OutputTransferFunction> outputs = {};
 };
+
+// The outputs of --output NAME (one) or all, among those the plant has (`has`).
+template <typename Has>
+std::vector<LinearOutput> ChosenOutputs(const AnalyzeOptions& o, std::string_view kind, Has has) {
+  std::vector<LinearOutput> available;
+  std::string allowed;
+  for (const LinearOutput& out : LinearOutputs())
+    if (has(out)) {
+      available.push_back(out);
+      allowed += std::string(out.name) + ", ";
+    }
+  if (o.output == "all") return available;
+  for (const LinearOutput& out : available)
+    if (out.name == o.output) return {out};
+  throw std::invalid_argument(
+      fmt::format("--output {}: the {} plant of {} has no such output; "
+                  "allowed: {}all",
+                  o.output, kind, o.linearize, allowed));
+}
+
+// The system of the outputs chosen: the loop on the only one, or on the position with all.
+System WithOutputs(std::string name, Json operating_point,
+                   std::vector<OutputTransferFunction> outputs) {
+  const LinearOutput& first = outputs.front().output;
+  System system{fmt::format("{} (command V to {} {})", name, first.what, first.unit),
+                outputs.front().g, std::move(operating_point)};
+  if (outputs.size() > 1) system.outputs = std::move(outputs);
+  return system;
+}
 
 // The paper's plant linearizes analytically at the operating point given (eq. 10's form too);
 // any other plant at the steady motion through --position-m at --velocity-m-s, from its
@@ -70,8 +110,15 @@ System LinearizeScenario(const AnalyzeOptions& o, std::optional<Linearization>& 
           o.velocity_m_s, speed_m_s));
     lin = Linearize(*paper, {o.spool_position_m.value_or(0.0), o.load_pressure_pa.value_or(0.0),
                              o.velocity_m_s});
-    return {"the linearized 5-state model of " + o.linearize + " (command V to position m)",
-            lin->full};
+    std::vector<OutputTransferFunction> outputs;
+    for (const LinearOutput& out : ChosenOutputs(o, "load_pressure", [](const LinearOutput& out) {
+           return out.name == "position" || out.name == "force" || out.name == "load_pressure";
+         }))
+      outputs.push_back({out, out.name == "position" ? lin->full
+                              : out.name == "force"  ? lin->force
+                                                     : lin->load_pressure});
+    return WithOutputs("the linearized 5-state model of " + o.linearize, nullptr,
+                       std::move(outputs));
   }
   const std::unique_ptr<Plant> plant = MakePlant(s);
   if (o.spool_position_m || o.load_pressure_pa)
@@ -80,6 +127,9 @@ System LinearizeScenario(const AnalyzeOptions& o, std::optional<Linearization>& 
         "{} plant of {} is linearized at the steady motion --position-m, --velocity-m-s, whose "
         "spool position and pressures follow",
         plant->kind(), o.linearize));
+  const std::vector<LinearOutput> chosen =
+      ChosenOutputs(o, plant->kind(),
+                    [&](const LinearOutput& out) { return plant->SignalIndex(out.signal) >= 0; });
   const std::vector<StateInfo> states(plant->states().begin(), plant->states().end());
   const double position_m = o.position_m.value_or(0.0);
   general = LinearizePlant(*plant, FindSteadyMotion(*plant, InitialState(s, *plant, states),
@@ -89,10 +139,14 @@ System LinearizeScenario(const AnalyzeOptions& o, std::optional<Linearization>& 
     point[std::string(states[i].name)] = general->point.x[i];
   point["command_v"] = general->point.command_v;
   point["newton_iterations"] = general->point.newton_iterations;
-  return {fmt::format("the linearized {} model of {} at position {:g} m, velocity {:g} m/s "
-                      "(command V to position m)",
-                      plant->kind(), o.linearize, position_m, o.velocity_m_s),
-          general->full, point};
+  std::vector<OutputTransferFunction> outputs;
+  for (const LinearOutput& out : chosen)
+    outputs.push_back({out, out.name == "position" ? general->full
+                                                   : OutputTransfer(*plant, *general, out.signal)});
+  return WithOutputs(fmt::format("the linearized {} model of {} at position {:g} m, velocity "
+                                 "{:g} m/s",
+                                 plant->kind(), o.linearize, position_m, o.velocity_m_s),
+                     point, std::move(outputs));
 }
 
 // The plant from exactly one of --plant, --num/--den, --linearize (paper-eq11 when none).
@@ -100,6 +154,11 @@ System ReadPlant(const AnalyzeOptions& o, std::optional<Linearization>& lin,
                  std::optional<PlantLinearization>& general) {
   const int given = !o.plant.empty() + !(o.num.empty() && o.den.empty()) + !o.linearize.empty();
   if (given > 1) throw std::invalid_argument("give one plant: --plant, --num/--den or --linearize");
+  if (o.output != "position" && o.linearize.empty())
+    throw std::invalid_argument(fmt::format(
+        "--output {} needs --linearize: --plant and --num/--den give one transfer function, "
+        "whatever its output",
+        o.output));
   if (!o.linearize.empty()) return LinearizeScenario(o, lin, general);
   if (!o.num.empty() || !o.den.empty()) {
     if (o.num.empty() || o.den.empty()) throw std::invalid_argument("--num needs --den and back");
@@ -220,15 +279,27 @@ void PrintSystem(const char* title, const Json& j) {
   }
 }
 
+// With --output all, each output's plant response follows the loop's columns.
 void WriteBode(const AnalyzeOptions& o, const TransferFunction& loop,
-               const TransferFunction& closed, OutputFile& out) {
+               const TransferFunction& closed, const std::vector<OutputTransferFunction>& outputs,
+               OutputFile& out) {
   const std::vector<double> w = ParseGrid("--bode", o.bode, Spacing::kLogarithmic);
   const std::vector<BodePoint> l = Bode(loop, w), t = Bode(closed, w);
+  std::vector<std::vector<BodePoint>> plants;
   std::string csv =
-      "frequency_rad_s,magnitude_db,phase_deg,closed_loop_magnitude_db,closed_loop_phase_deg\n";
-  for (std::size_t i = 0; i < w.size(); ++i)
-    csv += fmt::format("{},{},{},{},{}\n", w[i], l[i].magnitude_db, l[i].phase_deg,
-                       t[i].magnitude_db, t[i].phase_deg);
+      "frequency_rad_s,magnitude_db,phase_deg,closed_loop_magnitude_db,closed_loop_phase_deg";
+  for (const OutputTransferFunction& out : outputs) {
+    plants.push_back(Bode(out.g, w));
+    csv += fmt::format(",{0}_magnitude_db,{0}_phase_deg", out.output.name);
+  }
+  csv += "\n";
+  for (std::size_t i = 0; i < w.size(); ++i) {
+    csv += fmt::format("{},{},{},{},{}", w[i], l[i].magnitude_db, l[i].phase_deg, t[i].magnitude_db,
+                       t[i].phase_deg);
+    for (const std::vector<BodePoint>& p : plants)
+      csv += fmt::format(",{},{}", p[i].magnitude_db, p[i].phase_deg);
+    csv += "\n";
+  }
   out.Commit(csv, {{"command", "analyze"}, {"bode", o.bode}});
 }
 
@@ -301,7 +372,12 @@ int Run(const AnalyzeOptions& o) {
     j["warnings"] = general->one_sided ? Json::array({*general->one_sided}) : Json::array();
     if (general->one_sided) fmt::print(stderr, "hydroservo: warning: {}\n", *general->one_sided);
   }
-  if (bode_file) WriteBode(o, loop, closed, *bode_file);
+  if (o.output != "position") j["output"] = o.output;
+  for (const OutputTransferFunction& out : plant.outputs) {
+    j["outputs"][std::string(out.output.name)] = Describe(out.g, o.step, false);
+    j["outputs"][std::string(out.output.name)]["unit"] = fmt::format("{}/V", out.output.unit);
+  }
+  if (bode_file) WriteBode(o, loop, closed, plant.outputs, *bode_file);
   if (o.json) {
     std::puts(j.dump(2).c_str());
     return 0;
@@ -362,6 +438,12 @@ int Run(const AnalyzeOptions& o) {
         t["neglected_hydraulic_damping_ratio"].get<double>(),
         t["fair"].get<bool>() ? "a fair cut: it lies well above the valve" : "NOT a fair cut here");
   }
+  if (!plant.outputs.empty()) {
+    fmt::print("\nthe linearization to each output (the loop above is the position's):\n");
+    for (const OutputTransferFunction& out : plant.outputs)
+      PrintSystem(fmt::format("{} ({}/V)", out.output.what, out.output.unit).c_str(),
+                  j["outputs"][std::string(out.output.name)]);
+  }
   if (!o.bode.empty()) fmt::print("\nwrote {}\n", o.bode_file);
   return 0;
 }
@@ -378,7 +460,14 @@ void AddAnalyzeCommand(CLI::App& app, int& exit_code) {
                   "output units per V)");
   cmd->add_option("--den", o->den, "plant denominator coefficients, highest power first");
   cmd->add_option("--linearize", o->linearize,
-                  "linearize the plant of this scenario (command V to position m)");
+                  "linearize the plant of this scenario (command V to position m, or --output)");
+  cmd->add_option("--output", o->output,
+                  "the output of --linearize the plant, the loop and --bode are taken to: "
+                  "position (m), force (the piston force N: A1 P1 - A2 P2, A P_L on the paper's "
+                  "plant), cap_pressure, rod_pressure (Pa; the two-chamber plant), load_pressure "
+                  "(Pa), or all (the loop on the position, and each output's transfer function "
+                  "and Bode columns)")
+      ->capture_default_str();
   cmd->add_option("--spool-position-m", o->spool_position_m,
                   "operating point for --linearize of the paper's plant (m, default 0)");
   cmd->add_option("--load-pressure-pa", o->load_pressure_pa,

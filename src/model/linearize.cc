@@ -75,6 +75,15 @@ Linearization Linearize(const PlantParameters& p, const OperatingPoint& op) {
   const TransferFunction hydraulic(Polynomial({stiffness * lin.flow_gain_m2_s * area / m}),
                                    Polynomial({1.0, a2, a1, a0}));
   lin.full = Series(valve, hydraulic);
+  // P_L from eq. 1 and 5: (s + c K_c) P_L = c (K_q x_v - A s X), X = A P_L / (m s^2 + f s + k).
+  // With no spring the free integrator of X is no state P_L sees: s cancels exactly here.
+  const double c_kq = stiffness * lin.flow_gain_m2_s;
+  const TransferFunction pressure =
+      k == 0.0 ? TransferFunction(Polynomial({c_kq, c_kq * f / m}), Polynomial({1.0, a2, a1}))
+               : TransferFunction(Polynomial({c_kq, c_kq * f / m, c_kq * k / m}),
+                                  Polynomial({1.0, a2, a1, a0}));
+  lin.load_pressure = Series(valve, pressure);
+  lin.force = Series(TransferFunction(Polynomial({area}), Polynomial({1.0})), lin.load_pressure);
   const double kv = lin.velocity_gain_m_s_per_v;
   lin.third_order =
       TransferFunction(Polynomial({kv * we * we}),

@@ -19,6 +19,10 @@ struct Linearization {
   /// (m). The analytic Jacobian of LoadPressurePlant::Derivatives, regularized orifice included.
   StateSpace model;
   TransferFunction full{Polynomial({0.0}), Polynomial({1.0})};  ///< position / command, m/V
+  /// P_L / command, Pa/V: the valve times c K_q (s^2 + (f/m) s + k/m) over the hydraulic
+  /// denominator of `full` (with no spring the common factor s taken out of both).
+  TransferFunction load_pressure{Polynomial({0.0}), Polynomial({1.0})};
+  TransferFunction force{Polynomial({0.0}), Polynomial({1.0})};  ///< A P_L / command, N/V
   /// k_u K_v w_e^2 / (s (s^2 + 2 zeta w_e s + w_e^2)): the valve kept, the hydraulic-mechanical
   /// part replaced by its low-frequency gain K_v (velocity per spool metre).
   TransferFunction third_order{Polynomial({0.0}), Polynomial({1.0})};

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -46,12 +47,17 @@ Complex Response(const StateSpace& s, double w_rad_s) {
   return (s.c.cast<Complex>() * v)(0) + s.d(0, 0);
 }
 
-// The states scaled by their tolerances (x = T z), so that the characteristic polynomials are
-// taken of a matrix whose entries are comparable.
-TransferFunction ToTransferFunctionScaled(const Plant& plant, const StateSpace& s) {
-  Eigen::VectorXd t(s.a.rows());
-  for (Eigen::Index i = 0; i < t.size(); ++i)
+// The states' tolerances: the scale each state's deviations are compared on.
+Eigen::VectorXd StateScales(const Plant& plant, Eigen::Index n) {
+  Eigen::VectorXd t(n);
+  for (Eigen::Index i = 0; i < n; ++i)
     t(i) = plant.states()[static_cast<std::size_t>(i)].default_absolute_tolerance;
+  return t;
+}
+
+// The states scaled by their tolerances t (x = T z), so that the characteristic polynomials are
+// taken of a matrix whose entries are comparable.
+TransferFunction ToTransferFunctionScaled(const Eigen::VectorXd& t, const StateSpace& s) {
   StateSpace z = s;
   z.a = t.cwiseInverse().asDiagonal() * s.a * t.asDiagonal();
   z.b = t.cwiseInverse().asDiagonal() * s.b;
@@ -77,7 +83,7 @@ void CheckConversion(const StateSpace& s, const TransferFunction& g) {
     if (!(std::abs(tf - exact) <= kConversionShare * std::abs(exact)))
       throw std::runtime_error(fmt::format(
           "the linearization's transfer function disagrees with its state space at {:g} rad/s "
-          "({:g} against {:g} m/V): digits were lost to the states' spread of scales, so it is "
+          "({:g} against {:g} per V): digits were lost to the states' spread of scales, so it is "
           "not printed",
           w, std::abs(tf), std::abs(exact)));
   }
@@ -151,9 +157,67 @@ PlantLinearization LinearizePlant(const Plant& plant, const SteadyMotion& point)
       lin.model.b = 0.5 * (slopes.above.b + slopes.below.b);
     }
   }
-  lin.full = ToTransferFunctionScaled(plant, lin.model);
+  lin.full = ToTransferFunctionScaled(StateScales(plant, lin.model.a.rows()), lin.model);
   CheckConversion(lin.model, lin.full);
   return lin;
+}
+
+std::span<const LinearOutput> LinearOutputs() {
+  static constexpr LinearOutput kOutputs[] = {
+      {"position", signal_name::kPositionM, "m", "position"},
+      {"force", signal_name::kPistonForceN, "N", "piston force"},
+      {"cap_pressure", signal_name::kCapPressurePa, "Pa", "cap-side pressure"},
+      {"rod_pressure", signal_name::kRodPressurePa, "Pa", "rod-side pressure"},
+      {"load_pressure", signal_name::kLoadPressurePa, "Pa", "load pressure"}};
+  return kOutputs;
+}
+
+TransferFunction OutputTransfer(const Plant& plant, const PlantLinearization& lin,
+                                std::string_view signal) {
+  const int index = plant.SignalIndex(signal);
+  if (index < 0)
+    throw std::invalid_argument(fmt::format("the {} plant has no signal {}", plant.kind(), signal));
+  const Eigen::Index n = lin.model.a.rows();
+  const Eigen::VectorXd scales = StateScales(plant, n);
+  StateSpace s = lin.model;
+  s.c = Eigen::MatrixXd::Zero(1, n);
+  if (index < n) {
+    s.c(0, index) = 1.0;
+  } else {
+    // Steps of a thousand tolerances: far above the signal's rounding, and exact for a signal
+    // linear in the states whatever their size.
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double h = 1e3 * scales(i);
+      StateVector up = lin.point.x, down = lin.point.x;
+      up[static_cast<std::size_t>(i)] += h;
+      down[static_cast<std::size_t>(i)] -= h;
+      s.c(0, i) = (plant.Signal(index, 0.0, up, 0) - plant.Signal(index, 0.0, down, 0)) / (2 * h);
+    }
+  }
+  // The states kept: those the signal reads, or whose column of A, scaled, is more than rounding.
+  const Eigen::MatrixXd scaled_a = scales.cwiseInverse().asDiagonal() * s.a * scales.asDiagonal();
+  const double largest = scaled_a.cwiseAbs().maxCoeff();
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index i = 0; i < n; ++i)
+    if (s.c(0, i) != 0.0 || scaled_a.col(i).cwiseAbs().maxCoeff() > kIntegratorShare * largest)
+      kept.push_back(i);
+  const auto count = static_cast<Eigen::Index>(kept.size());
+  StateSpace reduced;
+  reduced.a = Eigen::MatrixXd(count, count);
+  reduced.b = Eigen::MatrixXd(count, 1);
+  reduced.c = Eigen::MatrixXd(1, count);
+  reduced.d = s.d;
+  Eigen::VectorXd reduced_scales(count);
+  for (Eigen::Index r = 0; r < count; ++r) {
+    for (Eigen::Index c = 0; c < count; ++c) reduced.a(r, c) = s.a(kept[r], kept[c]);
+    reduced.b(r, 0) = s.b(kept[r], 0);
+    reduced.c(0, r) = s.c(0, kept[r]);
+    reduced_scales(r) = scales(kept[r]);
+  }
+  const TransferFunction g = ToTransferFunctionScaled(reduced_scales, reduced);
+  // Checked against the whole model: the dropped states must not have changed the response.
+  CheckConversion(s, g);
+  return g;
 }
 
 }  // namespace hydroservo

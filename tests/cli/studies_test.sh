@@ -198,6 +198,30 @@ check "the paper plant's operating point options are refused on the two-chamber 
 run analyze --linearize "$examples/press_single_rod.toml" --velocity-m-s 1.5
 check "a steady motion faster than the valve is refused" fails_with "beyond the valve's 10 V"
 
+# The linearization to the piston force and the chamber pressures (--output) at 5 cm/s: the
+# force has no integrator (a finite DC gain); all gives each output's transfer function and Bode
+# columns, whose low-frequency magnitude is the DC gain; the default is the position, unchanged.
+run analyze --linearize "$examples/press_single_rod.toml" --velocity-m-s 0.05 --output force --json
+check "--output force takes the plant and the loop to the piston force" \
+  eval '[ "$code" -eq 0 ] && /usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); \
+sys.exit(not (j[\"output\"] == \"force\" and \"to piston force N\" in j[\"plant\"] and j[\"open_loop\"][\"dc_gain\"] > 0))" "$work/out"'
+run analyze --linearize "$examples/press_single_rod.toml" --velocity-m-s 0.05 --output all --json \
+  --bode 1e-3,1,100 --bode-file "$work/outputs_bode.csv"
+check "--output all: each output's DC gain is its Bode magnitude at 1e-3 rad/s" \
+  eval '[ "$code" -eq 0 ] && /usr/bin/python3 -c "import csv,json,math,sys; o=json.load(open(sys.argv[1]))[\"outputs\"]; \
+r=next(csv.DictReader(open(sys.argv[2]))); names=[\"force\",\"cap_pressure\",\"rod_pressure\",\"load_pressure\"]; \
+sys.exit(not (list(o) == [\"position\"] + names and o[\"position\"][\"dc_gain\"] is None and \
+all(abs(20*math.log10(abs(o[n][\"dc_gain\"])) - float(r[n + \"_magnitude_db\"])) < 1e-3 for n in names)))" "$work/out" "$work/outputs_bode.csv"'
+run analyze --linearize "$examples/press_single_rod.toml" --velocity-m-s 0.05 --pd 400,0
+cp "$work/out" "$work/position_default.txt"
+run analyze --linearize "$examples/press_single_rod.toml" --velocity-m-s 0.05 --pd 400,0 --output position
+check "--output position is the default, byte for byte" cmp -s "$work/out" "$work/position_default.txt"
+run analyze --linearize "$examples/paper_mcu.toml" --output cap_pressure
+check "an output the paper's plant has not is refused with the allowed ones" \
+  fails_with "--output cap_pressure: the load_pressure plant of .* has no such output; allowed: position, force, load_pressure, all"
+run analyze --output force
+check "--output other than the position needs --linearize" fails_with "--output force needs --linearize"
+
 # The press's summary and metrics.json carry the chamber pressures, the piston force and the dwell.
 run simulate "$examples/press_single_rod.toml" --out "$work/press_metrics"
 check "the press summary prints the dwell's workpiece force" grep -q "press dwell .*workpiece force 499[0-9].[0-9] N mean" "$work/out"
