@@ -65,7 +65,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   std::vector<std::vector<double>> values(keys);
   std::vector<std::int64_t> index, steps, rhs;
   std::vector<double> rise, settling, overshoot, sse, speed, pressure, final_position, rms,
-      max_error, swing_m, swing_hz;
+      max_error, swing_m, swing_hz, cap_peak, rod_peak, force_peak, press_error, press_peak;
   std::vector<std::string> solvers, verdicts, press_verdicts, stops, errors;
   {
     py::gil_scoped_release release;
@@ -98,6 +98,14 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
       verdicts.push_back(RunVerdict(row));
       swing_m.push_back(m.oscillation ? m.oscillation->amplitude_m : nan);
       swing_hz.push_back(m.oscillation ? m.oscillation->frequency_hz : nan);
+      // sweep.csv's chamber and press columns, NaN where it leaves them empty.
+      const std::optional<ForceMetrics>& f = row.force;
+      const bool press = f && f->press;
+      cap_peak.push_back(f ? f->max_cap_pressure_pa : nan);
+      rod_peak.push_back(f ? f->max_rod_pressure_pa : nan);
+      force_peak.push_back(f ? f->max_abs_piston_force_n : nan);
+      press_error.push_back(press ? f->press->worst_error_n : nan);
+      press_peak.push_back(press ? f->press->peak_force_n : nan);
       press_verdicts.push_back(row.press_verdict);
       stops.push_back(StopName(row));
       errors.push_back(row.error);
@@ -121,6 +129,11 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   out["verdict"] = py::cast(verdicts);
   out["oscillation_amplitude_m"] = ToArray(swing_m);
   out["oscillation_frequency_hz"] = ToArray(swing_hz);
+  out["max_cap_pressure_pa"] = ToArray(cap_peak);
+  out["max_rod_pressure_pa"] = ToArray(rod_peak);
+  out["max_abs_piston_force_n"] = ToArray(force_peak);
+  out["press_worst_error_n"] = ToArray(press_error);
+  out["press_peak_force_n"] = ToArray(press_peak);
   out["press_verdict"] = py::cast(press_verdicts);
   out["stop"] = py::cast(stops);
   out["error"] = py::cast(errors);

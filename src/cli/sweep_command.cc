@@ -215,6 +215,16 @@ nlohmann::ordered_json RowJson(const std::vector<std::string>& keys, const Sweep
       r.metrics && r.metrics->oscillation
           ? nlohmann::ordered_json(r.metrics->oscillation->frequency_hz)
           : nlohmann::ordered_json(nullptr);
+  // The chambers' and a press cycle's columns, null where sweep.csv leaves them empty.
+  const std::optional<ForceMetrics>& f = r.force;
+  const bool press = f && f->press;
+  row["max_cap_pressure_pa"] = or_null(f ? std::optional(f->max_cap_pressure_pa) : std::nullopt);
+  row["max_rod_pressure_pa"] = or_null(f ? std::optional(f->max_rod_pressure_pa) : std::nullopt);
+  row["max_abs_piston_force_n"] =
+      or_null(f ? std::optional(f->max_abs_piston_force_n) : std::nullopt);
+  row["press_worst_error_n"] =
+      or_null(press ? std::optional(f->press->worst_error_n) : std::nullopt);
+  row["press_peak_force_n"] = or_null(press ? std::optional(f->press->peak_force_n) : std::nullopt);
   row["press_verdict"] = r.press_verdict.empty() ? nlohmann::ordered_json(nullptr)
                                                  : nlohmann::ordered_json(r.press_verdict);
   const std::string stop = StopName(r);

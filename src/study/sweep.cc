@@ -233,8 +233,8 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
     row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
     row.step = s.reference.is_step() && s.tracks_reference();
     row.warnings = RunWarnings(s);
-    if (const auto force = ComputeForceMetrics(r.signals, PressDwell(s)); force && force->press)
-      row.press_verdict = ToString(force->press->outcome);
+    row.force = ComputeForceMetrics(r.signals, PressDwell(s));
+    if (row.force && row.force->press) row.press_verdict = ToString(row.force->press->outcome);
     for (std::string& w : ResultWarnings(s, r)) row.warnings.push_back(std::move(w));
     if (keep_signals) row.signals = std::move(r.signals);
   } catch (const std::exception& e) {
@@ -353,8 +353,10 @@ std::string SweepHeader(const std::vector<std::string>& keys) {
   for (const auto& k : keys) h += "," + k;
   h += ",rise_time_s,settling_time_s,overshoot_percent,steady_state_error_m,peak_speed_m_s,"
        "max_abs_load_pressure_pa,final_position_m,rms_tracking_error_m,max_tracking_error_m,"
-       "steps,rhs_evaluations,solver,verdict,oscillation_amplitude_m,oscillation_frequency_hz,"
-       "press_verdict,stop,error\n";
+       "steps,rhs_evaluations,solver,verdict,oscillation_amplitude_m,oscillation_frequency_hz,";
+  h += "max_cap_pressure_pa,max_rod_pressure_pa,max_abs_piston_force_n,press_worst_error_n,"
+       "press_peak_force_n,";
+  h += "press_verdict,stop,error\n";
   return h;
 }
 
@@ -377,6 +379,14 @@ std::string SweepRowCsv(const SweepRow& row) {
   const std::optional<SustainedOscillation>& swing = m.oscillation;
   Put(out, swing ? std::optional<double>(swing->amplitude_m) : std::nullopt);
   Put(out, swing ? std::optional<double>(swing->frequency_hz) : std::nullopt);
+  // A plant with chambers: their peaks; a press cycle: its worst force error and peak force.
+  const std::optional<ForceMetrics>& f = row.force;
+  const std::optional<PressVerdict> press = f ? f->press : std::nullopt;
+  Put(out, f ? std::optional<double>(f->max_cap_pressure_pa) : std::nullopt);
+  Put(out, f ? std::optional<double>(f->max_rod_pressure_pa) : std::nullopt);
+  Put(out, f ? std::optional<double>(f->max_abs_piston_force_n) : std::nullopt);
+  Put(out, press ? std::optional<double>(press->worst_error_n) : std::nullopt);
+  Put(out, press ? std::optional<double>(press->peak_force_n) : std::nullopt);
   fmt::format_to(std::back_inserter(out), ",{},{},", row.press_verdict, StopName(row));
   // The error in quotes, with quotes doubled (RFC 4180), on one line.
   std::string error = row.error;

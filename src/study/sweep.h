@@ -11,6 +11,7 @@
 
 #include <toml++/toml.h>
 
+#include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
 #include "simulation/signal_log.h"
 #include "simulation/simulation_error.h"
@@ -93,6 +94,9 @@ struct SweepRow {
   /// A press cycle's verdict (held, not_reached, not_held: simulation/force_metrics.h); empty
   /// for another controller or a failed run.
   std::string press_verdict;
+  /// The chambers' peaks and a press cycle's verdict (metrics.json's chambers and press); empty
+  /// for a plant without chambers (the paper's) or a failed run.
+  std::optional<ForceMetrics> force;
   bool step = false;  ///< the run tracks a step reference: RunVerdict judges it
   /// Why the run ended (completed, or its stop's kind); none for a run refused before it started.
   std::optional<TerminationStatus> status;
@@ -132,8 +136,8 @@ SweepSummary RunSweep(const toml::table& base, const std::string& file, const Sw
 /// @throws ScenarioError as the reader does for the base.
 toml::table FreezeDesign(const toml::table& base, const std::string& file);
 
-/// The table as CSV: run, the varied keys, the metrics, the counters, the press verdict and the
-/// error.
+/// The table as CSV: run, the varied keys, the metrics, the counters, the chambers' peaks, a press
+/// cycle's force error and peak, the press verdict and the error.
 std::string SweepHeader(const std::vector<std::string>& keys);
 std::string SweepRowCsv(const SweepRow& row);
 

@@ -231,6 +231,22 @@ sys.exit(not (abs(c[\"dwell\"][\"mean_external_force_n\"]-5000)<20 and c[\"max_c
 run simulate --json
 check "the paper plant's metrics have no chambers" not grep -q chambers "$work/out"
 
+# A press-cycle sweep: run 0 is the example as it is, so its chamber and press columns equal the
+# single run's metrics.json (a differential test); the heavier tool of run 1 changes them.
+run sweep "$examples/press_single_rod.toml" --vary plant.mass_kg=20,60 --jobs 2 --out "$work/press_sweep"
+check "sweep.csv's press columns equal the single run's metrics.json" \
+  eval '[ "$code" -eq 0 ] && /usr/bin/python3 -c "import csv,json,sys; \
+rows=list(csv.DictReader(open(sys.argv[1]))); m=json.load(open(sys.argv[2])); c, p = m[\"chambers\"], m[\"press\"]; \
+want={\"max_cap_pressure_pa\": c[\"max_cap_pressure_pa\"], \"max_rod_pressure_pa\": c[\"max_rod_pressure_pa\"], \
+\"max_abs_piston_force_n\": c[\"max_abs_piston_force_n\"], \"press_worst_error_n\": p[\"worst_error_n\"], \
+\"press_peak_force_n\": p[\"peak_force_n\"]}; \
+sys.exit(not (all(float(rows[0][k]) == v for k, v in want.items()) and rows[0][\"press_verdict\"] == p[\"verdict\"] \
+and rows[1][\"max_cap_pressure_pa\"] != rows[0][\"max_cap_pressure_pa\"]))" "$work/press_sweep/sweep.csv" "$work/press_metrics/metrics.json"'
+check "the paper plant's sweep leaves the chamber and press cells empty" \
+  eval 'run sweep --vary plant.mass_kg=5,9 --plot none --out "$work/paper_cells" && \
+/usr/bin/python3 -c "import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); \
+sys.exit(not all(x[k] == \"\" for x in r for k in (\"max_cap_pressure_pa\", \"press_worst_error_n\", \"press_peak_force_n\")))" "$work/paper_cells/sweep.csv"'
+
 # An initial state beyond the stroke or the spool's stops is refused at its key, before any run.
 printf '[initial]\nposition_m = 0.5\n' >"$work/initial_out.toml"
 run simulate "$work/initial_out.toml" --out "$work/initial_out"
