@@ -268,6 +268,7 @@ add_executable(hydroservo
   src/cli/reproduce_command.cc
   src/cli/plot_command.cc
   src/cli/sweep_command.cc
+  src/cli/sweep_press_figure.cc
   src/cli/compare_command.cc
   src/cli/tune_command.cc
   src/cli/firmware_command.cc

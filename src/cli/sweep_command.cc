@@ -16,11 +16,13 @@
 #include "cli/coefficients.h"
 #include "cli/commands.h"
 #include "cli/progress.h"
+#include "cli/sweep_press_figure.h"
 #include "io/atomic_file.h"
 #include "io/number_text.h"
 #include "io/output_folder.h"
 #include "io/run_manifest.h"
 #include "io/scenario_file.h"
+#include "io/scenario_override.h"
 #include "io/sha256.h"
 #include "io/sweep_manifest.h"
 #include "io/toml_reader.h"
@@ -172,6 +174,25 @@ struct SummaryFigure {
     return true;
   }
 };
+
+// A press cycle's numbers of a row, run here or read back from the table (sweep --resume).
+PressPoint PressPointOf(const SweepRow& row) {
+  if (!row.force || !row.force->press) return {};
+  const ForceMetrics& f = *row.force;
+  return {f.press->peak_force_n, f.press->worst_error_n, f.max_cap_pressure_pa,
+          f.max_rod_pressure_pa, row.press_verdict};
+}
+PressPoint PressPointOf(const std::vector<std::string>& header,
+                        const std::vector<std::string>& fields) {
+  const auto number = [&](const char* column) {
+    double v = 0.0;
+    return ParseFiniteNumber(Cell(header, fields, column), v) ? std::optional<double>(v)
+                                                              : std::nullopt;
+  };
+  return {number("press_peak_force_n"), number("press_worst_error_n"),
+          number("max_cap_pressure_pa"), number("max_rod_pressure_pa"),
+          Cell(header, fields, "press_verdict")};
+}
 
 Figure ResponsesFigure(const std::vector<std::string>& keys, const std::vector<SweepRow>& rows) {
   Figure family{"sweep_responses",
@@ -374,6 +395,8 @@ int Run(SweepCliOptions o) {
   if (resumed.bytes == 0) table.Write(SweepHeader(plan.keys()));
   o.sweep.resume_after = static_cast<long>(resumed.rows.size());
   SummaryFigure summary;
+  PressSummaryFigure press_summary(plot ? PressDwell(OverrideScenario(base, file, {}))
+                                        : std::nullopt);
   std::vector<SweepRow> responses;
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
   const auto start = std::chrono::steady_clock::now();
@@ -392,6 +415,8 @@ int Run(SweepCliOptions o) {
     if (!press.empty()) ++press_verdicts[press];
     resumed_failed += verdict == "failed";
     summary.Add(resumed.header, fields);
+    if (double x = 0.0; resumed.header[1] != "rise_time_s" && ParseFiniteNumber(fields[1], x))
+      press_summary.Add(x, PressPointOf(resumed.header, fields));
   }
   finished = o.sweep.resume_after;
   auto flushed = start;
@@ -411,6 +436,7 @@ int Run(SweepCliOptions o) {
     ++verdicts[RunVerdict(row)];
     if (!row.press_verdict.empty()) ++press_verdicts[row.press_verdict];
     summary.Add(row);
+    if (!row.values.empty()) press_summary.Add(row.values[0], PressPointOf(row));
     if (row.index < o.sweep.keep_signals_of_first && row.metrics)
       responses.push_back(std::move(row));
   });
@@ -434,9 +460,14 @@ int Run(SweepCliOptions o) {
   files.Commit(identity);
   std::filesystem::remove(dir / kStudyPartial);
   std::vector<Figure> figures;
-  if (plot && !summary.empty()) {
-    for (Plot& p : summary.figure.plots) p.x_label = plan.keys().front();
-    figures.push_back(summary.figure);
+  // Press cycles have no step to summarize: their panels instead, or after a step's.
+  if (plot && (!summary.empty() || !press_summary.empty())) {
+    Figure f = summary.figure;
+    if (summary.empty()) f.plots.clear();
+    if (!press_summary.empty())
+      for (const Plot& p : press_summary.Plots(plan.keys().front())) f.plots.push_back(p);
+    for (Plot& p : f.plots) p.x_label = plan.keys().front();
+    figures.push_back(f);
   }
   if (!responses.empty()) figures.push_back(ResponsesFigure(plan.keys(), responses));
   // Committed after the table, as files of the same run: a figure that fails (no gnuplot, an
@@ -528,7 +559,8 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
   cmd->add_option("--plot", o->plot,
                   "none; summary: rise, overshoot and settling of every run against the first "
-                  "key; all: also the responses of the first 20 runs")
+                  "key (press cycles: peak force and force error with the setpoint band, "
+                  "chamber peaks, verdict counts); all: also the responses of the first 20 runs")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print the rows as JSON")->excludes("--merge");
   cmd->add_flag("--resume", o->resume,

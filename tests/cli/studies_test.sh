@@ -232,7 +232,8 @@ run simulate --json
 check "the paper plant's metrics have no chambers" not grep -q chambers "$work/out"
 
 # A press-cycle sweep: run 0 is the example as it is, so its chamber and press columns equal the
-# single run's metrics.json (a differential test); the heavier tool of run 1 changes them.
+# single run's metrics.json (a differential test); the heavier tool of run 1 changes them; its
+# summary figure is drawn (press cycles have no step for the rise and settling panels).
 run sweep "$examples/press_single_rod.toml" --vary plant.mass_kg=20,60 --jobs 2 --out "$work/press_sweep"
 check "sweep.csv's press columns equal the single run's metrics.json" \
   eval '[ "$code" -eq 0 ] && /usr/bin/python3 -c "import csv,json,sys; \
@@ -242,6 +243,8 @@ want={\"max_cap_pressure_pa\": c[\"max_cap_pressure_pa\"], \"max_rod_pressure_pa
 \"press_peak_force_n\": p[\"peak_force_n\"]}; \
 sys.exit(not (all(float(rows[0][k]) == v for k, v in want.items()) and rows[0][\"press_verdict\"] == p[\"verdict\"] \
 and rows[1][\"max_cap_pressure_pa\"] != rows[0][\"max_cap_pressure_pa\"]))" "$work/press_sweep/sweep.csv" "$work/press_metrics/metrics.json"'
+check "a press-cycle sweep draws its summary figure, with the verdicts and the band" \
+  eval 'grep -q "press cycles: 2 held" "$work/press_sweep/sweep_summary.svg" && grep -q "band +-50 N" "$work/press_sweep/sweep_summary.svg"'
 check "the paper plant's sweep leaves the chamber and press cells empty" \
   eval 'run sweep --vary plant.mass_kg=5,9 --plot none --out "$work/paper_cells" && \
 /usr/bin/python3 -c "import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); \
