@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -194,7 +195,42 @@ PressPoint PressPointOf(const std::vector<std::string>& header,
           Cell(header, fields, "press_verdict")};
 }
 
-Figure ResponsesFigure(const std::vector<std::string>& keys, const std::vector<SweepRow>& rows) {
+// Press cycles: each run's external force (the workpiece's, and any other load's) over time,
+// with the nominal setpoint's band.
+Plot ForceResponses(const std::vector<std::string>& keys, const std::vector<SweepRow>& rows,
+                    const std::optional<DwellWindow>& nominal) {
+  Plot p{"external force of the press cycles", "time (s)", "force (kN)", {}, false};
+  double t_end_s = 0.0;
+  for (const SweepRow& row : rows) {
+    if (!row.force || !row.force->press) continue;
+    PlotSeries s{fmt::format("run {}", row.index), {}, {}};
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      s.label += fmt::format(" {}={:.4g}", keys[k], row.values[k]);
+    const auto t = row.signals.Column(signal_name::kTimeS),
+               f = row.signals.Column(signal_name::kExternalForceN);
+    s.x.assign(t.begin(), t.end());
+    for (double v : f) s.y.push_back(v * 1e-3);
+    if (!t.empty()) t_end_s = std::max(t_end_s, t.back());
+    p.series.push_back(s);
+  }
+  if (nominal && !p.series.empty()) {
+    const double high = (nominal->force_n + nominal->band_n) * 1e-3,
+                 low = (nominal->force_n - nominal->band_n) * 1e-3;
+    // Both edges as one line with a gap (a NaN) between them: one colour, one key.
+    const double gap = std::numeric_limits<double>::quiet_NaN();
+    p.series.push_back(
+        {fmt::format("band {:g} +- {:g} N (nominal)", nominal->force_n, nominal->band_n),
+         {0.0, t_end_s, gap, 0.0, t_end_s},
+         {high, high, gap, low, low},
+         false,
+         LineDash::kDashed});
+  }
+  p.legend = p.series.size() <= 9;
+  return p;
+}
+
+Figure ResponsesFigure(const std::vector<std::string>& keys, const std::vector<SweepRow>& rows,
+                       const std::optional<DwellWindow>& nominal) {
   Figure family{"sweep_responses",
                 {{fmt::format("responses of the sweep (first {} runs)", kPlottedResponses),
                   "time (s)",
@@ -212,6 +248,8 @@ Figure ResponsesFigure(const std::vector<std::string>& keys, const std::vector<S
     family.plots[0].series.push_back(s);
   }
   family.plots[0].legend = family.plots[0].series.size() <= 8;
+  if (Plot force = ForceResponses(keys, rows, nominal); !force.series.empty())
+    family.plots.push_back(force);
   return family;
 }
 
@@ -395,8 +433,9 @@ int Run(SweepCliOptions o) {
   if (resumed.bytes == 0) table.Write(SweepHeader(plan.keys()));
   o.sweep.resume_after = static_cast<long>(resumed.rows.size());
   SummaryFigure summary;
-  PressSummaryFigure press_summary(plot ? PressDwell(OverrideScenario(base, file, {}))
-                                        : std::nullopt);
+  const std::optional<DwellWindow> nominal_dwell =
+      plot ? PressDwell(OverrideScenario(base, file, {})) : std::nullopt;
+  PressSummaryFigure press_summary(nominal_dwell);
   std::vector<SweepRow> responses;
   nlohmann::ordered_json json = nlohmann::ordered_json::array();
   const auto start = std::chrono::steady_clock::now();
@@ -469,7 +508,7 @@ int Run(SweepCliOptions o) {
     for (Plot& p : f.plots) p.x_label = plan.keys().front();
     figures.push_back(f);
   }
-  if (!responses.empty()) figures.push_back(ResponsesFigure(plan.keys(), responses));
+  if (!responses.empty()) figures.push_back(ResponsesFigure(plan.keys(), responses, nominal_dwell));
   // Committed after the table, as files of the same run: a figure that fails (no gnuplot, an
   // interrupt) costs the figures, never the study's table.
   if (!figures.empty()) {
@@ -557,10 +596,12 @@ void AddSweepCommand(CLI::App& app, int& exit_code) {
   cmd->add_option("--shard", o->shard, "K/N: run only the K-th of N disjoint slices");
   cmd->add_option("--merge", o->merge, "join the sweep.csv of these shard folders");
   cmd->add_option("--out", o->out, "output folder")->capture_default_str();
-  cmd->add_option("--plot", o->plot,
-                  "none; summary: rise, overshoot and settling of every run against the first "
-                  "key (press cycles: peak force and force error with the setpoint band, "
-                  "chamber peaks, verdict counts); all: also the responses of the first 20 runs")
+  cmd->add_option(
+         "--plot", o->plot,
+         "none; summary: rise, overshoot and settling of every run against the first "
+         "key (press cycles: peak force and force error with the setpoint band, "
+         "chamber peaks, verdict counts); all: also the responses of the first 20 runs (press "
+         "cycles: their external force with the setpoint band too)")
       ->capture_default_str();
   cmd->add_flag("--json", o->json, "print the rows as JSON")->excludes("--merge");
   cmd->add_flag("--resume", o->resume,

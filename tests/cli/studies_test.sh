@@ -245,6 +245,10 @@ sys.exit(not (all(float(rows[0][k]) == v for k, v in want.items()) and rows[0][\
 and rows[1][\"max_cap_pressure_pa\"] != rows[0][\"max_cap_pressure_pa\"]))" "$work/press_sweep/sweep.csv" "$work/press_metrics/metrics.json"'
 check "a press-cycle sweep draws its summary figure, with the verdicts and the band" \
   eval 'grep -q "press cycles: 2 held" "$work/press_sweep/sweep_summary.svg" && grep -q "band +-50 N" "$work/press_sweep/sweep_summary.svg"'
+run sweep "$examples/press_single_rod.toml" --vary plant.mass_kg=20,60 --jobs 2 --plot all --out "$work/press_family"
+check "--plot all draws a press sweep's force over time with the band" \
+  eval '[ "$code" -eq 0 ] && grep -q "external force of the press cycles" "$work/press_family/sweep_responses.svg" && \
+grep -q "band 5000 +- 50 N (nominal)" "$work/press_family/sweep_responses.svg"'
 check "the paper plant's sweep leaves the chamber and press cells empty" \
   eval 'run sweep --vary plant.mass_kg=5,9 --plot none --out "$work/paper_cells" && \
 /usr/bin/python3 -c "import csv,sys; r=list(csv.DictReader(open(sys.argv[1]))); \
