@@ -33,6 +33,8 @@ for page in hydroservo hydroservo-simulate hydroservo-sweep hydroservo-keys; do
 done
 man -l "$root/usr/share/man/man1/hydroservo-simulate.1" 2>/dev/null | grep -q -- "--out" \
   || fail "hydroservo-simulate.1 does not document --out"
+[ -f "$root/usr/share/doc/hydroservo/manual/index.html" ] || fail "no manual (scripts/docs.sh)"
+[ -f "$root/usr/share/doc/hydroservo/manual/mathjax/MathJax.js" ] || fail "the manual without its MathJax"
 [ -f "$root/usr/share/hydroservo/examples/press_with_pump.toml" ] || fail "no examples"
 [ -f "$root/usr/share/hydroservo/firmware/hs_pid.c" ] || fail "no firmware sources"
 [ -f "$root/usr/share/hydroservo/firmware/hs_pid_atmega328p.elf" ] || fail "no ATmega328P build"
