@@ -57,18 +57,19 @@ using HeldStates = std::array<bool, kMaxStates>;
 /// a held command): x1 and the error estimate x1 - x1_hat of the embedded 3rd-order solution.
 /// `f(t_s, x, dxdt)` evaluates the right-hand side. Held states keep x0's value bit for bit (the
 /// LU's row exchanges would blur their zero increments by an ulp) and have error 0; x1's entries
-/// past n are x0's, the error's past n are not written.
-template <class Rhs>
+/// past n are x0's, the error's past n are not written. `Matrix` is SmallMatrix or, sized to the
+/// run (n x n at compile time), a fixed-size Eigen matrix: its LU and solves are then unrolled,
+/// where the dynamic ones' loops took 40 % of a 7-state run.
+template <class Rhs, class Matrix>
 void Rosenbrock4Step(const Rhs& f, std::size_t n, double t0_s, const StateVector& x0,
-                     const StateVector& f0, const StateVector& dfdt, const SmallMatrix& jacobian,
+                     const StateVector& f0, const StateVector& dfdt, const Matrix& jacobian,
                      const HeldStates& held, double h_s, StateVector& x1, StateVector& error) {
   using namespace rosenbrock4;
+  using Vector =
+      Eigen::Matrix<double, Matrix::RowsAtCompileTime, 1, 0, Matrix::MaxRowsAtCompileTime, 1>;
   const auto m = static_cast<Eigen::Index>(n);
-  const auto vec = [m](const StateVector& v) {
-    return Eigen::Map<const Eigen::VectorXd>(v.data(), m);
-  };
-  const Eigen::PartialPivLU<SmallMatrix> lu(SmallMatrix::Identity(m, m) * (1.0 / (kGamma * h_s)) -
-                                            jacobian);
+  const auto vec = [m](const StateVector& v) { return Eigen::Map<const Vector>(v.data(), m); };
+  const Eigen::PartialPivLU<Matrix> lu(Matrix::Identity(m, m) * (1.0 / (kGamma * h_s)) - jacobian);
   const double gt1 = kT1 * h_s, gt2 = kT2 * h_s, gt3 = kT3 * h_s, gt4 = kT4 * h_s;
   const auto at = [&](const auto& dx) {
     StateVector y = x0;
@@ -77,16 +78,16 @@ void Rosenbrock4Step(const Rhs& f, std::size_t n, double t0_s, const StateVector
     return y;
   };
   StateVector fs;
-  const SmallVector g1 = lu.solve(vec(f0) + gt1 * vec(dfdt));
+  const Vector g1 = lu.solve(vec(f0) + gt1 * vec(dfdt));
   f(t0_s + kA21 * gt1, at(kA21 * g1), fs);
-  const SmallVector g2 = lu.solve(vec(fs) + gt2 * vec(dfdt) + (kC21 / h_s) * g1);
+  const Vector g2 = lu.solve(vec(fs) + gt2 * vec(dfdt) + (kC21 / h_s) * g1);
   f(t0_s + kA31 * gt1 + kA32 * gt2, at(kA31 * g1 + kA32 * g2), fs);
-  const SmallVector f3 = vec(fs);
-  const SmallVector g3 = lu.solve(f3 + gt3 * vec(dfdt) + (1.0 / h_s) * (kC31 * g1 + kC32 * g2));
-  const SmallVector g4 =
+  const Vector f3 = vec(fs);
+  const Vector g3 = lu.solve(f3 + gt3 * vec(dfdt) + (1.0 / h_s) * (kC31 * g1 + kC32 * g2));
+  const Vector g4 =
       lu.solve(f3 + gt4 * vec(dfdt) + (1.0 / h_s) * (kC41 * g1 + kC42 * g2 + kC43 * g3));
   x1 = at(kB1 * g1 + kB2 * g2 + kB3 * g3 + kB4 * g4);
-  const SmallVector e = kE1 * g1 + kE2 * g2 + kE3 * g3 + kE4 * g4;
+  const Vector e = kE1 * g1 + kE2 * g2 + kE3 * g3 + kE4 * g4;
   for (Eigen::Index i = 0; i < m; ++i)
     error[static_cast<std::size_t>(i)] = held[static_cast<std::size_t>(i)] ? 0.0 : e[i];
 }

@@ -8,16 +8,20 @@
 #include "simulation/per_state_error_checker.h"
 #include "simulation/pi_step_adjuster.h"
 #include "simulation/rosenbrock4.h"
+#include "simulation/state_count_dispatch.h"
 #include "simulation/state_jacobian.h"
 
 namespace hydroservo {
 namespace {
 
+// On the first N entries (the integrated states), its matrices N x N at compile time.
+template <std::size_t N>
 class RosenbrockStepper final : public Stepper {
+  using Matrix = Eigen::Matrix<double, static_cast<int>(N), static_cast<int>(N)>;
+
  public:
-  RosenbrockStepper(const SolverOptions& options, const StateVector& atol, std::size_t n,
-                    double kink_step_s)
-      : checker_(atol, options.relative_tolerance, n),
+  RosenbrockStepper(const SolverOptions& options, const StateVector& atol, double kink_step_s)
+      : checker_(atol, options.relative_tolerance, N),
         atol_(atol),
         relative_tolerance_(options.relative_tolerance),
         min_step_s_(options.min_step_s),
@@ -34,7 +38,8 @@ class RosenbrockStepper final : public Stepper {
     const Plant& plant = *f.plant;
     const double t0 = w.t0;
     ++f.counters->jacobian_evaluations;
-    StateJacobian(f, t0, w.x0, w.dxdt0, atol_, relative_tolerance_, jacobian_);
+    StateJacobian(f, t0, w.x0, w.dxdt0, atol_, relative_tolerance_, evaluated_);
+    jacobian_ = evaluated_;
     held_ = ModeHeldStates(f);
     dfdt_.fill(0.0);
     if (f.law->varies() || plant.time_varying()) {
@@ -46,7 +51,7 @@ class RosenbrockStepper final : public Stepper {
                    0.5 * (t_limit - t0));
       StateVector f_later;
       f(t0 + delta_s, w.x0, f_later);
-      for (std::size_t i = 0; i < f.integrated_states; ++i)
+      for (std::size_t i = 0; i < N; ++i)
         dfdt_[i] = (f_later[i] - w.dxdt0[i]) / ((t0 + delta_s) - t0);
     }
     StateVector error;
@@ -54,9 +59,8 @@ class RosenbrockStepper final : public Stepper {
       const double remaining_s = t_limit - t0;
       const bool last = suggested_step_s_ >= remaining_s * (1.0 - 1e-12);
       const double dt = last ? remaining_s : suggested_step_s_;
-      Rosenbrock4Step(f, f.integrated_states, t0, w.x0, w.dxdt0, dfdt_, jacobian_, held_, dt, w.x1,
-                      error);
-      const double norm = checker_.Norm(w.x0, error);
+      Rosenbrock4Step(f, N, t0, w.x0, w.dxdt0, dfdt_, jacobian_, held_, dt, w.x1, error);
+      const double norm = checker_.template NormOver<N>(w.x0, error);
       // The Jacobian at x0 holds on x0's side of a kink (a contact starting or ending): a step
       // across one is shortened to a sliver, where its error is negligible. The error estimate
       // shares the Jacobian and misses it (a piston leaving its end stop read its velocity 90 %
@@ -83,20 +87,19 @@ class RosenbrockStepper final : public Stepper {
   StateVector StateAt(const PlantSystem& f, const StepWindow& w, double s) override {
     if (s <= w.t0) return w.x0;  // a step of 0 divides by it
     StateVector xs, error;
-    Rosenbrock4Step(f, f.integrated_states, w.t0, w.x0, w.dxdt0, dfdt_, jacobian_, held_, s - w.t0,
-                    xs, error);
+    Rosenbrock4Step(f, N, w.t0, w.x0, w.dxdt0, dfdt_, jacobian_, held_, s - w.t0, xs, error);
     return xs;
   }
 
   // The cubic Hermite interpolant on both ends' states and derivatives, 3rd order as the step's
   // error estimate; written from x0 so that a state that does not move (a held spool) is not
   // blurred by rounding.
-  StateVector TrajectoryAt(const PlantSystem& f, const StepWindow& w, double s) override {
+  StateVector TrajectoryAt(const PlantSystem&, const StepWindow& w, double s) override {
     StateVector xs = w.x0;
     const double h = w.t1 - w.t0, th = (s - w.t0) / h, rest = 1.0 - th;
     const double w_x1 = th * th * (3.0 - 2.0 * th), w_f0 = th * rest * rest * h,
                  w_f1 = -th * th * rest * h;
-    for (std::size_t i = 0; i < f.integrated_states; ++i)
+    for (std::size_t i = 0; i < N; ++i)
       xs[i] = w.x0[i] + w_x1 * (w.x1[i] - w.x0[i]) + w_f0 * w.dxdt0[i] + w_f1 * w.dxdt1[i];
     return xs;
   }
@@ -141,8 +144,10 @@ class RosenbrockStepper final : public Stepper {
   double kink_step_s_;
   double suggested_step_s_;
   PiStepAdjuster adjuster_{1.0 / rosenbrock4::kErrorOrder};
-  // Of the current step, at (t0, x0): d(dx/dt)/dx, and d(dx/dt)/dt (0 under a held command).
-  SmallMatrix jacobian_;
+  // Of the current step, at (t0, x0): d(dx/dt)/dx (as StateJacobian gives it, and sized), and
+  // d(dx/dt)/dt (0 under a held command).
+  SmallMatrix evaluated_;
+  Matrix jacobian_;
   StateVector dfdt_{};
   HeldStates held_{};
 };
@@ -152,7 +157,7 @@ class RosenbrockStepper final : public Stepper {
 std::unique_ptr<Stepper> MakeRosenbrockStepper(const SolverOptions& options,
                                                const StateVector& atol, std::size_t state_count,
                                                double kink_step_s) {
-  return std::make_unique<RosenbrockStepper>(options, atol, state_count, kink_step_s);
+  return MakeForStateCount<RosenbrockStepper>(state_count, options, atol, kink_step_s);
 }
 
 }  // namespace hydroservo
