@@ -73,8 +73,10 @@ class RosenbrockStepper final : public Stepper {
         ++f.counters->steps;
         w.t1 = last ? t_limit : t0 + dt;
         f(w.t1, w.x1, w.dxdt1);
-        const double next_s = adjuster_.increase_step(dt, norm, 0);
-        if (!last || next_s > suggested_step_s_) suggested_step_s_ = next_s;
+        // A step cut short to land on t_limit says nothing of the step its error allows, and
+        // its small error, in the PI controller's memory, shrank the next step: the press fed by
+        // a pump took 2 steps per sample (7290 over 4000 samples) where it takes 6627 so.
+        if (!last) suggested_step_s_ = adjuster_.increase_step(dt, norm, 0);
         return;
       }
       Reject(adjuster_.decrease_step(dt, norm, 0), f, w);
