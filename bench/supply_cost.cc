@@ -3,7 +3,8 @@
 // default 18 L/min pump without one, its relief open through the dwell, V_s = 0.1 L and 20 cm^3:
 // DESIGN.md 2c's stiff supply node). Thread CPU time, repeats interleaved so that the machine's
 // noise hits every case alike; prints the median ratio to the constant supply. Every case runs
-// with method = "auto", as a user's would.
+// with method = "auto", as a user's would, but the last three: the pump without an accumulator
+// under dopri5 and bdf, what auto's choice is measured against.
 //
 //   hydroservo_bench_supply EXAMPLES_DIR [--repeat N]
 
@@ -64,6 +65,14 @@ int Main(int argc, char** argv) {
                    pumped("supply_volume_m3 = 2e-5\n"),
                    {},
                    {}});
+  cases.push_back(
+      {"same, V_s = 0.1 L, dopri5 forced", pumped("[solver]\nmethod = \"dopri5\"\n"), {}, {}});
+  cases.push_back({"same, V_s = 20 cm^3, dopri5 forced",
+                   pumped("supply_volume_m3 = 2e-5\n[solver]\nmethod = \"dopri5\"\n"),
+                   {},
+                   {}});
+  cases.push_back(
+      {"same, V_s = 0.1 L, bdf forced", pumped("[solver]\nmethod = \"bdf\"\n"), {}, {}});
   for (int r = 0; r < repeat; ++r)
     for (Case& c : cases) {
       const double start = CpuSeconds();
@@ -71,7 +80,7 @@ int Main(int argc, char** argv) {
       c.seconds.push_back(CpuSeconds() - start);
     }
   const double base_s = Median(cases.front().seconds);
-  fmt::print("| case | solver (auto) | steps | CPU ms | x constant |\n|---|---|---|---|---|\n");
+  fmt::print("| case | solver | steps | CPU ms | x constant |\n|---|---|---|---|---|\n");
   for (const Case& c : cases)
     fmt::print("| {} | {} | {} | {:.1f} | {:.2f} |\n", c.name, ToString(c.last.solver.method),
                c.last.counters.steps, 1e3 * Median(c.seconds), Median(c.seconds) / base_s);
