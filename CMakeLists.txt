@@ -135,6 +135,7 @@ add_library(hydroservo_core STATIC
   src/linear/routh.cc
   src/linear/discretize.cc
   src/linear/pole_placement.cc
+  src/linear/sampled_loop.cc
   src/sensors/potentiometer.cc
   src/sensors/pressure_transducer.cc
   src/control/continuous_pd.cc
