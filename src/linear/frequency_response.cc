@@ -214,17 +214,27 @@ Crossings FindCrossings(const Polynomial& num, const Polynomial& den) {
 }
 
 // sum_k c_k z^k with z = (1 + s) / (1 - s), times (1 - s)^n: on s = jv it is the discrete
-// polynomial on the unit circle at z = e^{jwT}, v = tan(wT / 2).
+// polynomial on the unit circle at z = e^{jwT}, v = tan(wT / 2). Each root at z = 1 is divided
+// out first and mapped exactly, z - 1 = 2 s / (1 - s), not near s = 0 as rounding left it.
 Polynomial Bilinear(const Polynomial& p, int n) {
+  Polynomial rest = p, ones({1.0});
+  while (rest.degree() > 0 && rest.VanishesAtOne()) {
+    std::vector<double> quotient(static_cast<std::size_t>(rest.degree()));
+    double carry = 0.0;  // synthetic division by (z - 1), the remainder (rounding) dropped
+    for (std::size_t i = 0; i < quotient.size(); ++i) quotient[i] = carry += rest.coefficients()[i];
+    rest = Polynomial(quotient);
+    ones = ones * Polynomial({2.0, 0.0});
+    --n;
+  }
   const Polynomial plus({1.0, 1.0}), minus({-1.0, 1.0});
   Polynomial sum;
-  for (int k = 0; k <= p.degree(); ++k) {
-    Polynomial term({p.coefficient(k)});
+  for (int k = 0; k <= rest.degree(); ++k) {
+    Polynomial term({rest.coefficient(k)});
     for (int i = 0; i < k; ++i) term = term * plus;
     for (int i = k; i < n; ++i) term = term * minus;
     sum = sum + term;
   }
-  return sum;
+  return ones * sum;
 }
 
 }  // namespace

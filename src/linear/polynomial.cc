@@ -32,6 +32,12 @@ Polynomial Polynomial::FromRoots(const std::vector<Complex>& roots, double leadi
   return Polynomial(real);
 }
 
+bool Polynomial::VanishesAtOne() const {
+  double value = 0.0, size = 0.0;
+  for (double c : c_) value += c, size += std::abs(c);
+  return std::abs(value) <= 1e-12 * size;
+}
+
 double Polynomial::coefficient(int power) const {
   if (power < 0 || power > degree()) return 0.0;
   return c_[static_cast<std::size_t>(degree() - power)];

@@ -26,6 +26,11 @@ class Polynomial {
   /// The coefficient of s^power (0 beyond the degree).
   double coefficient(int power) const;
 
+  /// p(1) within rounding of its coefficients (1e-12 of the sum of their magnitudes): a root at 1,
+  /// as an integrator's pole sampled (z = e^{0 T}) is, which expansion into coefficients leaves
+  /// there only to rounding.
+  bool VanishesAtOne() const;
+
   Complex operator()(Complex s) const;
   double operator()(double s) const;
 

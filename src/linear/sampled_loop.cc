@@ -23,21 +23,28 @@ void RequirePeriod(double sample_period_s) {
 // rounding of (l + f) T / T, not a fraction of a sample to model.
 constexpr double kWholeSampleShare = 1e-9;
 
-// C (zI - A)^-1 B + D of a discrete realization. ToTransferFunction takes the numerator as
-// det(zI - A + B C) - det(zI - A) and drops what is left at 1e-10 of the terms it came from; a
-// plant sampled fast has |G| of 1e-8 against its denominator, so the difference is formed for
-// the input scaled to make |G| = 1 at z = j (a quarter of the sample rate) and scaled back.
-TransferFunction DiscreteTransfer(StateSpace s) {
+// C (zI - A)^-1 B + D of a discrete realization whose poles are known: e^{pT} of the plant's
+// poles (an integrator's exactly at z = 1) and the extra states'. The numerator is
+// det(zI - A + B C) - det(zI - A) (ToTransferFunction's identity); a plant sampled fast has |G|
+// of 1e-8 against its denominator, so the difference is formed for the input scaled to make
+// |G| = 1 at z = j (a quarter of the sample rate) and scaled back.
+TransferFunction DiscreteTransfer(StateSpace s, const std::vector<Complex>& poles) {
   const Eigen::Index n = s.order();
   const Complex z0(0.0, 1.0);
   const Eigen::MatrixXcd shifted = z0 * Eigen::MatrixXcd::Identity(n, n) - s.a.cast<Complex>();
   const Complex g0 =
       (s.c.cast<Complex>() * shifted.partialPivLu().solve(s.b.cast<Complex>()))(0, 0) + s.d(0, 0);
   const double k = std::isfinite(std::abs(g0)) && std::abs(g0) > 0.0 ? 1.0 / std::abs(g0) : 1.0;
-  s.b *= k;
-  s.d *= k;
-  const TransferFunction scaled = ToTransferFunction(s);
-  return TransferFunction(scaled.num() * (1.0 / k), scaled.den(), s.sample_time_s);
+  const Polynomial open = Polynomial::FromRoots(poles);
+  const Polynomial closed = CharacteristicPolynomial(s.a - k * s.b * s.c);
+  // What is left of a coefficient at rounding level of the two it came from is a zero.
+  std::vector<double> num(static_cast<std::size_t>(n) + 1);
+  for (int p = 0; p <= n; ++p) {
+    const double o = open.coefficient(p), c = closed.coefficient(p), diff = c - o;
+    num[static_cast<std::size_t>(n - p)] =
+        std::abs(diff) <= 1e-10 * std::max(std::abs(o), std::abs(c)) ? 0.0 : diff / k;
+  }
+  return TransferFunction(Polynomial(num) + open * s.d(0, 0), open, s.sample_time_s);
 }
 
 }  // namespace
@@ -85,7 +92,10 @@ TransferFunction HeldAndDelayed(const TransferFunction& plant, double sample_per
     d.c(0, n) = s.d(0, 0);  // y_k sees the held value that is still the older one at kT
     d.d = Eigen::MatrixXd::Zero(1, 1);
   }
-  const TransferFunction g = DiscreteTransfer(d);
+  std::vector<Complex> poles;
+  for (const Complex& p : plant.Poles()) poles.push_back(std::exp(p * t));
+  if (f > 0.0) poles.emplace_back(0.0, 0.0);  // the older command's state
+  const TransferFunction g = DiscreteTransfer(d, poles);
   std::vector<double> shift(static_cast<std::size_t>(whole) + 1, 0.0);
   shift.front() = 1.0;  // z^l
   return TransferFunction(g.num(), g.den() * Polynomial(shift), t);

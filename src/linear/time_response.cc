@@ -139,7 +139,9 @@ StepInfo ComputeStepInfo(const TransferFunction& g, const StepInfoOptions& o) {
   }
   info.bounded = true;
   const StateSpace s = Balanced(ToStateSpace(g));
-  const double t_final = DefaultFinalTime(g);
+  // A discrete system's response has a sample per period: at most two million, as below.
+  const double t_final = g.is_discrete() ? std::min(DefaultFinalTime(g), 2e6 * g.sample_time_s())
+                                         : DefaultFinalTime(g);
   double fastest = 0.0;
   for (const Complex& p : g.Poles()) fastest = std::max(fastest, std::abs(p));
   // Twenty samples per radian of the fastest pole, at most two million: crossings are bracketed,

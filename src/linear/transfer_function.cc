@@ -34,6 +34,7 @@ bool TransferFunction::IsStable() const {
   // A pole within rounding of the boundary (a pair at +-j computed as -5e-16 +- j) is on it: the
   // response does not decay, so the system is not (asymptotically) stable.
   constexpr double kBoundaryTolerance = 1e-9;
+  if (is_discrete() && den_.VanishesAtOne()) return false;  // a sampled integrator
   for (const Complex& p : Poles()) {
     const double scale = std::max(1.0, std::abs(p));
     if (is_discrete() ? std::abs(p) >= 1.0 - kBoundaryTolerance
@@ -45,7 +46,8 @@ bool TransferFunction::IsStable() const {
 
 double TransferFunction::DcGain() const {
   const double at = is_discrete() ? 1.0 : 0.0;
-  const double d = den_(at), n = num_(at);
+  const double n = num_(at);
+  const double d = is_discrete() && den_.VanishesAtOne() ? 0.0 : den_(at);
   if (d == 0.0) {
     if (n == 0.0) return std::numeric_limits<double>::quiet_NaN();
     return std::copysign(std::numeric_limits<double>::infinity(), n * den_.leading());

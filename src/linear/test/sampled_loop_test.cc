@@ -6,6 +6,7 @@
 
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
+#include "linear/time_response.h"
 #include "model/linearize.h"
 
 namespace hydroservo {
@@ -134,6 +135,21 @@ TEST(SampledLoop, ApproachesTheContinuousLoopAsTheSampleRateRises) {
   EXPECT_GT(sampled.phase_margin_deg(), continuous.phase_margin_deg() - wc * t * 180.0 / M_PI);
   EXPECT_LT(sampled.gain_margin_db(), continuous.gain_margin_db());
   EXPECT_GT(sampled.gain_margin_db(), continuous.gain_margin_db() - 0.3);
+}
+
+TEST(SampledLoop, ASampledIntegratorsPoleIsAtOneExactly) {
+  // The plant's integrator and the PID's are at z = 1 only to rounding once expanded into
+  // coefficients: they once gave a phase crossover at 0 rad/s (-inf dB) or at 0.004 rad/s
+  // (-97 dB), a "stable" open loop and a step response of 7e8 samples (20 GB).
+  const TransferFunction l = SampledLoopTransfer({500.0, 100.0, 3.0, 0.0}, PaperPlant(), 5e-4, 0.0);
+  for (const Crossing& c : ComputeMargins(l).gain_margins_db)
+    EXPECT_GT(c.frequency_rad_s, 10.0) << c.margin << " dB";
+  EXPECT_FALSE(l.IsStable());
+  EXPECT_TRUE(std::isinf(l.DcGain()));
+  EXPECT_FALSE(ComputeStepInfo(l, {}).bounded);
+  EXPECT_TRUE(Feedback(l).IsStable());
+  // Type 2: exactly 1, to what the expanded polynomials keep at z = 1 (1.00001).
+  EXPECT_NEAR(Feedback(l).DcGain(), 1.0, 1e-4);
 }
 
 TEST(SampledLoop, RefusesBadInput) {
