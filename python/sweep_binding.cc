@@ -213,6 +213,8 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
   d["phase_crossover_rad_s"] = r.phase_crossover_rad_s;
   d["phase_margin_deg"] = r.phase_margin_deg;
   d["gain_crossover_rad_s"] = r.gain_crossover_rad_s;
+  d["delay_margin_s"] = r.delay_margin_s;
+  d["sample_period_s"] = r.sample_period_s;  // 0: continuous, margins of C(s) G(s)
   py::list models;
   for (const ModelMargins& m : r.models) {
     py::dict md;
@@ -221,6 +223,7 @@ py::dict TuneScenario(const PyScenario& s, const std::string& controller, double
     md["phase_crossover_rad_s"] = m.phase_crossover_rad_s;
     md["phase_margin_deg"] = m.phase_margin_deg;
     md["gain_crossover_rad_s"] = m.gain_crossover_rad_s;
+    md["delay_margin_s"] = m.delay_margin_s;
     md["closed_loop_stable"] = m.closed_loop_stable;
     md["least_damping_ratio"] = m.least_damping_ratio;
     md["least_damped_rad_s"] = m.least_damped_rad_s;

@@ -42,6 +42,13 @@ std::string Margin(double margin, double at_rad_s, const char* unit, const char*
   return fmt::format("{:.2f} {} at {:.4g} rad/s", margin, unit, at_rad_s);
 }
 
+// ", delay 0.0213 s = 21.3 samples" for a sampled loop's margins; empty for a continuous one's.
+std::string DelayMargin(double delay_s, double sample_period_s) {
+  if (!(sample_period_s > 0.0)) return "";
+  if (!std::isfinite(delay_s)) return ", delay infinite";
+  return fmt::format(", delay {:.4g} s = {:.4g} samples", delay_s, delay_s / sample_period_s);
+}
+
 std::string Seconds(const std::optional<double>& v) {
   return v ? fmt::format("{:.4f} s", *v) : std::string("-");
 }
@@ -140,6 +147,10 @@ int Run(const TuneCliOptions& o) {
                         {"least_damping_ratio", mm.least_damping_ratio},
                         {"least_damped_rad_s", NumberOrNull(mm.least_damped_rad_s)},
                         {"least_damped_loop_peak_db", NumberOrNull(mm.least_damped_loop_peak_db)}});
+    const bool sampled = r.sample_period_s > 0.0;
+    if (sampled)
+      for (std::size_t i = 0; i < r.models.size(); ++i)
+        models[i]["delay_margin_s"] = NumberOrNull(r.models[i].delay_margin_s);
     j.update(nlohmann::ordered_json{
         {"objective", r.objective},
         {"initial_objective", r.initial_objective},
@@ -158,12 +169,21 @@ int Run(const TuneCliOptions& o) {
         {"message", SearchSummary(r)},
         {"notes", r.notes},
         {"metrics", run ? RunMetricsJson(r.tuned, *run, m) : nlohmann::ordered_json(nullptr)}});
+    if (sampled)  // the keys a continuous loop's margins have not, after the common ones
+      j.update(nlohmann::ordered_json{
+          {"margins_of", "sampled loop (exact, z-domain)"},
+          {"sample_period_s", r.sample_period_s},
+          {"delay_margin_s", NumberOrNull(r.delay_margin_s)},
+          {"delay_margin_samples", NumberOrNull(r.delay_margin_s / r.sample_period_s)}});
     std::puts(j.dump(2).c_str());
   } else {
+    const bool sampled = r.sample_period_s > 0.0;
     fmt::print(
         "hydroservo tune: [controller] kind = \"{}\": {},\n  subject to gain margin >= {:g} dB "
-        "and phase margin >= {:g} deg of the linearized loop on each model\n\n",
-        r.kind, Description(r), o.tuning.min_gain_margin_db, o.tuning.min_phase_margin_deg);
+        "and phase margin >= {:g} deg of the {} on each model\n\n",
+        r.kind, Description(r), o.tuning.min_gain_margin_db, o.tuning.min_phase_margin_deg,
+        sampled ? fmt::format("sampled loop (exact, z-domain, T = {:g} s)", r.sample_period_s)
+                : std::string("linearized loop"));
     for (const std::string& note : r.notes) fmt::print("  note: {}\n", note);
     if (!r.notes.empty()) fmt::print("\n");
     fmt::print("  {:<34} {:>12} {:>12}\n", "", "start", r.feasible ? "tuned" : "last (fails)");
@@ -172,16 +192,19 @@ int Run(const TuneCliOptions& o) {
                  g.tuned, g.searched ? "" : "  (kept)");
     fmt::print("  {:<34} {:>12.4f} {:>12.4f}\n", "objective", r.initial_objective, r.objective);
     fmt::print(
-        "\n  margins of the {} loop (the smallest over {} model{}): gain {}, phase {}{}\n",
-        r.feasible ? "tuned" : "last", r.models.size(), r.models.size() == 1 ? "" : "s",
+        "\n  margins of the {} {}the smallest over {} model{}): gain {}, phase {}{}{}\n",
+        r.feasible ? "tuned" : "last", sampled ? "sampled loop (exact, z-domain; " : "loop (",
+        r.models.size(), r.models.size() == 1 ? "" : "s",
         Margin(r.gain_margin_db, r.phase_crossover_rad_s, "dB", "infinite (no phase crossover)"),
         Margin(r.phase_margin_deg, r.gain_crossover_rad_s, "deg", "none (no gain crossover)"),
+        DelayMargin(r.delay_margin_s, r.sample_period_s),
         r.closed_loop_stable ? "" : "; the closed loop is UNSTABLE");
     if (r.models.size() > 1)
       for (const ModelMargins& mm : r.models)
-        fmt::print("    {:<44} gain {}, phase {}{}\n", mm.label,
+        fmt::print("    {:<44} gain {}, phase {}{}{}\n", mm.label,
                    Margin(mm.gain_margin_db, mm.phase_crossover_rad_s, "dB", "infinite"),
                    Margin(mm.phase_margin_deg, mm.gain_crossover_rad_s, "deg", "none"),
+                   DelayMargin(mm.delay_margin_s, r.sample_period_s),
                    mm.closed_loop_stable ? "" : ", UNSTABLE");
     if (const ModelMargins* w = LeastDampedModel(r))
       fmt::print("  least damped closed-loop pole: damping ratio {:.3f} at {:.4g} rad/s ({}){}\n",

@@ -12,6 +12,7 @@
 #include "control/firmware_gains.h"
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
+#include "linear/sampled_loop.h"
 #include "model/plant_kinds.h"
 #include "model/signal_names.h"
 #include "simulation/controller_descriptors.h"
@@ -155,23 +156,27 @@ std::optional<MicrocontrollerLawOptions> FirmwareLawOf(const ControllerOptions& 
   return law;
 }
 
+// A sampled controller's clock as its loop sees it; period 0: continuous, the true velocity, no
+// delay.
 struct Timing {
-  double delay_s = 0.0;  // (d + 1/2) T: the delay line and the hold
+  double period_s = 0.0;
+  int delay_samples = 0;
   double filter_s = 0.0;
 };
 
 Timing TimingOf(const ControllerOptions& c) {
   const SampleTiming* t = SampleTimingOf(c);
-  if (!t) return {};  // continuous: the true velocity, no delay
-  return {(t->delay_samples + 0.5) * t->sample_period_s, t->derivative_filter_time_constant_s};
+  if (!t) return {};
+  return {t->sample_period_s, t->delay_samples, t->derivative_filter_time_constant_s};
 }
 
-LoopCheck CheckOn(const TransferFunction& plant, const PidTransfer& c, double delay_s) {
+// The continuous C(s) G(s), or the sampled loop exactly in z (its difference equation, the hold
+// and the delay line's z^-d on the plant's zero-order-hold discretization).
+LoopCheck CheckOn(const TransferFunction& plant, const PidTransfer& c, const Timing& t) {
   LoopCheck check;
-  check.loop = LoopTransfer(c, plant);
-  if (delay_s > 0.0)
-    check.loop = Series(check.loop, TransferFunction(Polynomial({-delay_s / 2, 1.0}),
-                                                     Polynomial({delay_s / 2, 1.0})));
+  check.loop = t.period_s > 0.0 ? SampledLoopTransfer({c.kp, c.ki, c.kd, c.tf_s}, plant, t.period_s,
+                                                      t.delay_samples * t.period_s)
+                                : LoopTransfer(c, plant);
   check.margins = ComputeMargins(check.loop);
   check.closed_loop_stable = Feedback(check.loop).IsStable();
   return check;
@@ -233,7 +238,7 @@ struct Problem {
   std::vector<LoopCheck> Checks(const std::vector<double>& g) const {
     const PidTransfer c = Transfer(g);
     std::vector<LoopCheck> out;
-    for (const LoopModel& m : models) out.push_back(CheckOn(m.plant, c, timing.delay_s));
+    for (const LoopModel& m : models) out.push_back(CheckOn(m.plant, c, timing));
     return out;
   }
 
@@ -422,7 +427,7 @@ void SetUpForce(Problem& p, const Scenario& base, const TuningOptions& o) {
     start.force_ki_v_per_n_s = kForceIntegralPerS * start.force_kp_v_per_n;
   p.start = start;
   p.start_gains = {start.force_kp_v_per_n, start.force_ki_v_per_n_s};
-  p.timing = {(start.delay_samples + 0.5) * start.sample_period_s, 0.0};
+  p.timing = {start.sample_period_s, start.delay_samples, 0.0};
   p.window = {start.press_force_n, start.contact_force_n, start.press_position_m, 0.0};
   // The window from the start's run: contact to the end of its dwell (its first sample in the
   // band plus dwell_s), or to the run's end when it never reaches the band.
@@ -507,8 +512,9 @@ std::string ToString(SearchStatus status) {
 
 LeastDampedPole LeastDampedPoleOf(const TransferFunction& loop) {
   LeastDampedPole worst;
-  for (const Complex& pole : Feedback(loop).Poles()) {
+  for (Complex pole : Feedback(loop).Poles()) {
     if (pole.imag() == 0.0 || std::abs(pole) == 0.0) continue;
+    if (loop.is_discrete()) pole = std::log(pole) / loop.sample_time_s();  // z = e^{sT}
     const double z = -pole.real() / std::abs(pole);
     if (z < worst.damping_ratio) worst.damping_ratio = z, worst.natural_rad_s = std::abs(pole);
   }
@@ -619,7 +625,7 @@ void TuningOptions::Validate() const {
 LoopCheck CheckLoop(const Scenario& base, double kp, double ki, double kd) {
   base.RequirePaperPlant("CheckLoop");
   const Timing t = TimingOf(base.controller);
-  return CheckOn(PositionLoopModels(base, {}).at(0).plant, {kp, ki, kd, t.filter_s}, t.delay_s);
+  return CheckOn(PositionLoopModels(base, {}).at(0).plant, {kp, ki, kd, t.filter_s}, t);
 }
 
 TuningResult Tune(const Scenario& base, const TuningOptions& o) {
@@ -735,13 +741,15 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
   }
   const std::vector<LoopCheck> checks = p.Checks(g);
   r.closed_loop_stable = true;
-  r.gain_margin_db = r.phase_margin_deg = std::numeric_limits<double>::infinity();
+  r.gain_margin_db = r.phase_margin_deg = r.delay_margin_s =
+      std::numeric_limits<double>::infinity();
   r.phase_crossover_rad_s = r.gain_crossover_rad_s = nan;
+  r.sample_period_s = p.timing.period_s;
   for (std::size_t i = 0; i < checks.size(); ++i) {
     const Margins& m = checks[i].margins;
     const LeastDampedPole pole = LeastDampedPoleOf(checks[i].loop);
     r.models.push_back({p.models[i].label, m.gain_margin_db(), m.phase_crossover_rad_s(),
-                        m.phase_margin_deg(), m.gain_crossover_rad_s(),
+                        m.phase_margin_deg(), m.gain_crossover_rad_s(), m.delay_margin_s(),
                         checks[i].closed_loop_stable, pole.damping_ratio, pole.natural_rad_s,
                         pole.loop_peak_db});
     r.closed_loop_stable = r.closed_loop_stable && checks[i].closed_loop_stable;
@@ -749,6 +757,7 @@ TuningResult Tune(const Scenario& base, const TuningOptions& o) {
       r.gain_margin_db = m.gain_margin_db();
       r.phase_crossover_rad_s = m.phase_crossover_rad_s();
     }
+    r.delay_margin_s = std::min(r.delay_margin_s, m.delay_margin_s());
     if (!(m.phase_margin_deg() >= r.phase_margin_deg)) {
       r.phase_margin_deg = m.phase_margin_deg();
       r.gain_crossover_rad_s = m.gain_crossover_rad_s();

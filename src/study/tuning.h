@@ -67,6 +67,7 @@ struct TunedGain {
 struct ModelMargins {
   std::string label;
   double gain_margin_db, phase_crossover_rad_s, phase_margin_deg, gain_crossover_rad_s;
+  double delay_margin_s;  ///< the smallest added delay that destabilizes; infinite: none
   bool closed_loop_stable;
   double least_damping_ratio;  ///< of the closed loop's poles; 1 when all are real
   double least_damped_rad_s;   ///< that pole's natural frequency; NaN when all are real
@@ -158,6 +159,10 @@ struct TuningResult {
   /// The smallest margins over the models and where they are read; a margin is infinite (its
   /// frequency NaN) when the loop has no crossover of that kind.
   double gain_margin_db, phase_crossover_rad_s, phase_margin_deg, gain_crossover_rad_s;
+  double delay_margin_s;  ///< the smallest over the models, s
+  /// The controller's sample period: the margins are the sampled loop's, exactly in z; 0 for a
+  /// continuous controller, whose margins are C(s) G(s)'s.
+  double sample_period_s;
   bool closed_loop_stable;           ///< on every model
   std::vector<ModelMargins> models;  ///< the tuned (or last) gains on each model
   /// What the simulation check ran and found; a failed check makes the result infeasible.
@@ -179,17 +184,18 @@ struct TuningResult {
   std::vector<std::string> notes;  ///< what the tuning chose beyond the search, each said once
 };
 
-/// Tunes the scenario's loop; see the file comment. The margins are those of C(s) G(s)
-/// e^{-s (d + 1/2) T} on each LoopModel G, with the delay of d samples and the hold as a
-/// first-order Pade approximation and the velocity through the controller's derivative filter;
-/// with firmware = true the gains are searched within the firmware's formats and the margins
-/// read with the gains as it stores them.
+/// Tunes the scenario's loop; see the file comment. For a sampled controller the margins are the
+/// sampled loop's, exactly in z (SampledLoopTransfer): its difference equation with the
+/// derivative filter, the delay line's z^-d and each LoopModel G behind the hold, discretized at
+/// the sample period; for a continuous one those of C(s) G(s). With firmware = true the gains
+/// are searched within the firmware's formats and the margins read with the gains as it stores
+/// them.
 /// @throws std::invalid_argument for options outside their rules, a controller the loop cannot
 ///         tune (naming its kind), or a starting design whose run fails.
 TuningResult Tune(const Scenario& base, const TuningOptions& o);
 
 struct LoopCheck {
-  TransferFunction loop{Polynomial({0.0}), Polynomial({1.0})};  ///< C G and the Pade delay
+  TransferFunction loop{Polynomial({0.0}), Polynomial({1.0})};  ///< C G, in z when sampled
   Margins margins;
   bool closed_loop_stable = false;
 };

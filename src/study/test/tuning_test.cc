@@ -86,7 +86,8 @@ TEST(Tuning, AFloorNoGainsCanMeetIsReportedAsInfeasible) {
   ASSERT_TRUE(std::isfinite(rest.phase_margin_deg));
   const TransferFunction l = CheckLoop(base, r.kp_v_per_m, r.ki_v_per_m_s, r.kd_v_s_per_m).loop;
   const Complex at = l.FrequencyResponse(rest.gain_crossover_rad_s);
-  EXPECT_NEAR(std::abs(at), 1.0, 1e-12);
+  // The sampled loop in z: its coefficients carry the discretization's rounding.
+  EXPECT_NEAR(std::abs(at), 1.0, 1e-10);
   EXPECT_NEAR(rest.phase_margin_deg, 180.0 + std::arg(at) * 180 / M_PI, 1e-9);
   EXPECT_LE(r.phase_margin_deg, rest.phase_margin_deg);  // the result's is the worst model's
 }
@@ -282,8 +283,13 @@ TEST(Tuning, ReportsTheLeastDampedClosedLoopPoleOfEachModel) {
   const LoopCheck at_rest = CheckLoop(DefaultScenario(), r.kp_v_per_m, 0.0, r.kd_v_s_per_m);
   Complex least{-1.0, 0.0};  // by its angle from the negative real axis
   const auto angle = [](const Complex& p) { return std::atan2(p.imag(), -p.real()); };
-  for (const Complex& pole : Feedback(at_rest.loop).Poles())
+  // The sampled loop's poles in z, each the s = ln(z) / T of the continuous-time pole it samples.
+  ASSERT_TRUE(at_rest.loop.is_discrete());
+  for (const Complex& z : Feedback(at_rest.loop).Poles()) {
+    if (std::abs(z) == 0.0) continue;  // the delay line's
+    const Complex pole = std::log(z) / at_rest.loop.sample_time_s();
     if (pole.imag() > 0.0 && angle(pole) > angle(least)) least = pole;
+  }
   const double wn = std::abs(least), zeta = -least.real() / wn;
   ASSERT_EQ(r.models.front().label, "at rest");
   const ModelMargins& m = r.models.front();
