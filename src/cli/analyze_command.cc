@@ -17,6 +17,7 @@
 #include "linear/frequency_response.h"
 #include "linear/pole_placement.h"
 #include "linear/routh.h"
+#include "linear/sampled_loop.h"
 #include "linear/time_response.h"
 #include "model/derived.h"
 #include "model/linearize.h"
@@ -36,6 +37,8 @@ struct AnalyzeOptions {
   std::optional<double> position_m;
   double velocity_m_s = 0.0;
   std::string pd, pid, place;
+  std::optional<double> sample_period_s;  ///< the controller sampled: the loop in z
+  double delay_samples = 0.0;
   std::string bode;
   std::string bode_file = "bode.csv";
   std::string output = "position";  ///< of the linearization: a LinearOutput's name or "all"
@@ -200,8 +203,10 @@ Json Roots(const std::vector<Complex>& roots) {
 // Margins only for the open loop: they are what MATLAB's margin means, and those of the closed
 // loop T answer no question about the feedback.
 Json Describe(const TransferFunction& g, const StepInfoOptions& step_options, bool margins) {
+  const bool sampled = g.is_discrete();
   Json j;
   j["transfer_function"] = g.ToString();
+  if (sampled) j["sample_time_s"] = g.sample_time_s();
   j["numerator"] = g.num().coefficients();
   j["denominator"] = g.den().coefficients();
   j["poles"] = Roots(g.Poles());
@@ -229,6 +234,10 @@ Json Describe(const TransferFunction& g, const StepInfoOptions& step_options, bo
                   {"delay_margin_s", NumberOrNull(m.delay_margin_s())},
                   {"all_gain_margins", all_gm},
                   {"all_phase_margins", all_pm}};
+  if (sampled) {
+    j["margins"]["delay_margin_samples"] = NumberOrNull(m.delay_margin_s() / g.sample_time_s());
+    j["margins"]["of"] = "sampled loop (exact, z-domain)";
+  }
   return j;
 }
 
@@ -248,8 +257,10 @@ void PrintSystem(const char* title, const Json& j) {
   fmt::print("  poles      {}\n", RootList(j["poles"]));
   fmt::print("  zeros      {}\n", RootList(j["zeros"]));
   fmt::print("  stable     {}\n", j["stable"].get<bool>() ? "yes" : "no");
-  fmt::print("  dc gain    {}\n",
-             j["dc_gain"].is_null() ? "infinite (a pole at s = 0)" : Value(j["dc_gain"], "{:.6g}"));
+  fmt::print("  dc gain    {}\n", j["dc_gain"].is_null()
+                                      ? (j.contains("sample_time_s") ? "infinite (a pole at z = 1)"
+                                                                     : "infinite (a pole at s = 0)")
+                                      : Value(j["dc_gain"], "{:.6g}"));
   const Json& s = j["step"];
   if (s["bounded"].get<bool>()) {
     fmt::print("  step       rise {} (10-90 %), settling {} (2 %), overshoot {}, peak {} {}\n",
@@ -264,11 +275,14 @@ void PrintSystem(const char* title, const Json& j) {
   }
   if (!j.contains("margins")) return;
   const Json& m = j["margins"];
+  const bool sampled = m.contains("of");
+  if (sampled) fmt::print("  margins of the {}:\n", m["of"].get<std::string>());
   fmt::print(
-      "  margins    gain {} at {}, phase {} at {}, delay {}\n",
+      "  margins    gain {} at {}, phase {} at {}, delay {}{}\n",
       Value(m["gain_margin_db"], "{:.6g} dB"), Value(m["phase_crossover_rad_s"], "{:.6g} rad/s"),
       Value(m["phase_margin_deg"], "{:.6g} deg"), Value(m["gain_crossover_rad_s"], "{:.6g} rad/s"),
-      Value(m["delay_margin_s"], "{:.6g} s"));
+      Value(m["delay_margin_s"], "{:.6g} s"),
+      sampled ? Value(m["delay_margin_samples"], " = {:.6g} samples") : "");
   if (m["all_gain_margins"].size() + m["all_phase_margins"].size() > 2) {
     for (const auto& c : m["all_gain_margins"])
       fmt::print("             gain margin {:.6g} dB at {:.6g} rad/s\n", c[1].get<double>(),
@@ -310,7 +324,25 @@ int Run(const AnalyzeOptions& o) {
   std::optional<PlantLinearization> general;
   const System plant = ReadPlant(o, lin, general);
   const std::optional<PidTransfer> controller = ReadController(o);
-  const TransferFunction loop = controller ? LoopTransfer(*controller, plant.g) : plant.g;
+  const bool sampled = o.sample_period_s.has_value();
+  if (sampled && !controller)
+    throw std::invalid_argument(
+        "--sample-period-s samples the controller: give it with --pd KP,KD or --pid KP,KI,KD,TF");
+  if (!sampled && o.delay_samples != 0.0)
+    throw std::invalid_argument(
+        "--delay-samples delays the sampled controller's command: give --sample-period-s too");
+  if (!(o.delay_samples >= 0.0) || !std::isfinite(o.delay_samples))
+    throw std::invalid_argument(fmt::format(
+        "--delay-samples {:g}: must be >= 0 (a fraction of a sample allowed)", o.delay_samples));
+  if (sampled && (!(*o.sample_period_s > 0.0) || !std::isfinite(*o.sample_period_s)))
+    throw std::invalid_argument(
+        fmt::format("--sample-period-s {:g}: must be > 0 s", *o.sample_period_s));
+  const TransferFunction loop =
+      sampled
+          ? SampledLoopTransfer({controller->kp, controller->ki, controller->kd, controller->tf_s},
+                                plant.g, *o.sample_period_s, o.delay_samples * *o.sample_period_s)
+      : controller ? LoopTransfer(*controller, plant.g)
+                   : plant.g;
   const TransferFunction closed = Feedback(loop);
   Json j;
   j["plant"] = plant.name;
@@ -319,19 +351,26 @@ int Run(const AnalyzeOptions& o) {
                        {"ki", controller->ki},
                        {"kd", controller->kd},
                        {"tf_s", controller->tf_s}};
+  if (sampled) {
+    j["controller"]["sample_period_s"] = *o.sample_period_s;
+    j["controller"]["delay_samples"] = o.delay_samples;
+  }
   if (!(o.step.rise_low >= 0.0 && o.step.rise_low < o.step.rise_high && o.step.rise_high <= 1.0))
     throw std::invalid_argument("--rise-limits takes LOW,HIGH with 0 <= LOW < HIGH <= 1");
   if (!(o.step.settling_threshold > 0.0 && o.step.settling_threshold < 1.0))
     throw std::invalid_argument("--settling-threshold must lie in (0, 1)");
   j["open_loop"] = Describe(loop, o.step, true);
   j["closed_loop"] = Describe(closed, o.step, false);
-  const RouthTable routh = Routh(closed.den());
-  j["routh"] = {{"stable", routh.stable},
-                {"rhp_roots", routh.rhp_roots},
-                {"special_case", routh.special_case},
-                {"rows", routh.rows}};
+  // Routh's test is the s-plane's; the sampled loop's stability is its poles' moduli.
+  const std::optional<RouthTable> routh =
+      sampled ? std::nullopt : std::optional<RouthTable>(Routh(closed.den()));
+  if (routh)
+    j["routh"] = {{"stable", routh->stable},
+                  {"rhp_roots", routh->rhp_roots},
+                  {"special_case", routh->special_case},
+                  {"rows", routh->rows}};
   const bool third_order = plant.g.den().degree() == 3 && plant.g.num().degree() == 0;
-  if (controller && controller->ki == 0.0 && controller->tf_s == 0.0 && third_order) {
+  if (routh && controller && controller->ki == 0.0 && controller->tf_s == 0.0 && third_order) {
     const auto range = PdStableKpRange(plant.g, controller->kd);
     j["routh"]["kp_stable_range"] = range ? Json{range->min, range->max} : Json(nullptr);
   }
@@ -390,17 +429,29 @@ int Run(const AnalyzeOptions& o) {
       if (name != "newton_iterations") fmt::print(" {} {:.6g}", name, value.get<double>());
     fmt::print("\n");
   }
-  if (controller)
+  if (sampled)
+    fmt::print(
+        "controller sampled every T = {:g} s as the microcontroller runs it: u_k = Kp e_k + I_k - "
+        "Kd v_k, I_(k+1) = I_k + Ki T e_k, v_k = a v_(k-1) + (1 - a) (y_k - y_(k-1)) / T with "
+        "a = exp(-T / Tf); Kp {:g}, Ki {:g}, Kd {:g}, Tf {:g} s; its command held and delayed "
+        "{:g} samples; unity negative feedback\n",
+        *o.sample_period_s, controller->kp, controller->ki, controller->kd, controller->tf_s,
+        o.delay_samples);
+  else if (controller)
     fmt::print(
         "controller C(s) = Kp + Ki/s + Kd s/(Tf s + 1): Kp {:g}, Ki {:g}, Kd {:g}, Tf {:g} s; "
         "unity negative feedback (eq. 13)\n",
         controller->kp, controller->ki, controller->kd, controller->tf_s);
-  PrintSystem(controller ? "open loop L = C G" : "open loop (plant)", j["open_loop"]);
+  PrintSystem(sampled      ? "open loop L(z) = C(z) z^-d ZOH[G](z), sampled exactly"
+              : controller ? "open loop L = C G"
+                           : "open loop (plant)",
+              j["open_loop"]);
   PrintSystem("closed loop T = L / (1 + L)", j["closed_loop"]);
-  fmt::print("\nRouth table of {}: {}, {} right-half-plane root(s){}\n",
-             PolynomialToString(closed.den(), 's'), routh.stable ? "stable" : "not stable",
-             routh.rhp_roots,
-             routh.special_case.empty() ? "" : " (" + routh.special_case + " case)");
+  if (routh)
+    fmt::print("\nRouth table of {}: {}, {} right-half-plane root(s){}\n",
+               PolynomialToString(closed.den(), 's'), routh->stable ? "stable" : "not stable",
+               routh->rhp_roots,
+               routh->special_case.empty() ? "" : " (" + routh->special_case + " case)");
   if (j["routh"].contains("kp_stable_range")) {
     const Json& r = j["routh"]["kp_stable_range"];
     if (r.is_null()) {
@@ -487,6 +538,15 @@ void AddAnalyzeCommand(CLI::App& app, int& exit_code) {
                   "KP,KI,KD,TF: C(s) = Kp + Ki/s + Kd s/(Tf s + 1): Kp in V per output unit "
                   "(V/cm on paper-eq11, V/m with --linearize), Ki in V/(unit s), Kd in V s/unit, "
                   "Tf in s");
+  cmd->add_option("--sample-period-s", o->sample_period_s,
+                  "T: run --pd/--pid sampled every T s as the microcontroller does (its "
+                  "difference equation, Tf the velocity filter's time constant, the command held): "
+                  "the loop and its margins exactly in z, with the plant's zero-order-hold "
+                  "discretization");
+  cmd->add_option("--delay-samples", o->delay_samples,
+                  "the sampled command's delay in samples (the delay line's N; a fraction of a "
+                  "sample is modelled exactly, by the modified z-transform)")
+      ->capture_default_str();
   cmd->add_option("--place", o->place,
                   "ZETA,WN: the PD gains for a dominant pair of damping ZETA and natural "
                   "frequency WN (rad/s), on a third-order plant");
