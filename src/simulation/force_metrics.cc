@@ -15,34 +15,43 @@ namespace {
 // its dwell by, as a share of the dwell, and still have been held for the dwell the cycle ran.
 constexpr double kCycleLagShare = 0.1;
 
-// The force on the part at each row: the workpiece terms' own on the position and velocity, or
-// the external force's column when it is the part's alone.
-std::vector<double> PartForceN(const SignalLog& signals, const DwellWindow& w) {
+// The force on the part at each row, and the force the part sees when the piston holds the press
+// cycle's setpoint: press_force_n itself when the external force is the part's alone; else the
+// setpoint less the other terms (a tool's weight, a process force) on the same position and
+// velocity, as the piston holds press_force_n against their sum. The part's own force against
+// press_force_n could never be "held" beside a constant force larger than the band.
+struct PartForces {
+  std::vector<double> force_n, target_n;
+};
+PartForces PartForceN(const SignalLog& signals, const DwellWindow& w) {
   const auto external = signals.Column(signal_name::kExternalForceN);
-  if (w.workpieces.empty()) return {external.begin(), external.end()};
+  PartForces p{{external.begin(), external.end()}, std::vector<double>(external.size(), w.force_n)};
+  if (w.workpieces.empty()) return p;
   const auto t = signals.Column(signal_name::kTimeS);
   const auto x = signals.Column(signal_name::kPositionM);
   const auto v = signals.Column(signal_name::kVelocityMS);
-  std::vector<double> part(t.size(), 0.0);
-  for (std::size_t i = 0; i < t.size(); ++i)
-    for (const ExternalForce& f : w.workpieces) part[i] += f.Force(t[i], x[i], v[i]);
-  return part;
+  for (std::size_t i = 0; i < t.size(); ++i) {
+    p.force_n[i] = 0.0;
+    for (const ExternalForce& f : w.workpieces) p.force_n[i] += f.Force(t[i], x[i], v[i]);
+    p.target_n[i] = w.force_n - (external[i] - p.force_n[i]);
+  }
+  return p;
 }
 
 std::optional<DwellMetrics> Dwell(const SignalLog& signals, const DwellWindow& w) {
   const auto t = signals.Column(signal_name::kTimeS);
   const auto piston = signals.Column(signal_name::kPistonForceN);
-  const std::vector<double> external = PartForceN(signals, w);
+  const PartForces part = PartForceN(signals, w);
   std::size_t start = 0;
   while (start < t.size() && !(std::abs(piston[start] - w.force_n) <= w.band_n)) ++start;
   if (start == t.size()) return std::nullopt;
   DwellMetrics d{t[start], 0.0, 0.0, 0.0, 0.0};
   std::size_t n = 0;
   for (std::size_t i = start; i < t.size() && t[i] <= t[start] + w.dwell_s; ++i, ++n) {
-    d.mean_external_force_n += external[i];
+    d.mean_external_force_n += part.force_n[i];
     d.mean_piston_force_n += piston[i];
     d.max_external_force_error_n =
-        std::max(d.max_external_force_error_n, std::abs(external[i] - w.force_n));
+        std::max(d.max_external_force_error_n, std::abs(part.force_n[i] - part.target_n[i]));
     d.covered_s = t[i] - t[start];
   }
   d.mean_external_force_n /= static_cast<double>(n);
@@ -66,8 +75,9 @@ const char* ToString(PressOutcome o) {
 
 PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
   const auto t = signals.Column(signal_name::kTimeS);
-  const std::vector<double> f = PartForceN(signals, w);
-  const auto error_n = [&](std::size_t i) { return f[i] - w.force_n; };
+  const PartForces part = PartForceN(signals, w);
+  const std::vector<double>& f = part.force_n;
+  const auto error_n = [&](std::size_t i) { return f[i] - part.target_n[i]; };
   const auto in_band = [&](std::size_t i) { return std::abs(error_n(i)) <= w.band_n; };
   // A force that jumps across the whole band between two instants has reached the setpoint too.
   const auto crosses = [&](std::size_t i) {
@@ -77,7 +87,16 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
   PressVerdict v{PressOutcome::kNotReached, nan, 0.0, nan, 0.0, nan, nan, false, ""};
   for (std::size_t i = 0; i < t.size(); ++i)
     if (i == 0 || f[i] > v.peak_force_n) v.peak_force_n = f[i], v.peak_at_s = t[i];
-  v.overshot = v.peak_force_n > w.force_n + w.band_n;
+  for (std::size_t i = 0; i < t.size(); ++i) v.overshot = v.overshot || error_n(i) > w.band_n;
+  // The setpoint as the messages name it, at instant i.
+  const auto target_text = [&](std::size_t i) {
+    if (w.workpieces.empty()) return fmt::format("{:g} N", w.force_n);
+    return fmt::format("{:.1f} N (press_force_n {:g} N less the other external forces)",
+                       part.target_n[i], w.force_n);
+  };
+  const auto index_at = [&](double time_s) {
+    return static_cast<std::size_t>(std::lower_bound(t.begin(), t.end(), time_s) - t.begin());
+  };
   std::size_t first = 0;
   while (first < t.size() && !in_band(first) && !crosses(first)) ++first;
   if (first == t.size()) {
@@ -87,9 +106,8 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
         v.worst_error_at_s = t[i];
       }
     v.reason = fmt::format(
-        "the workpiece force never came within {:g} N of {:g} N (closest {:.1f} N off, at {:.3f} "
-        "s)",
-        w.band_n, w.force_n, v.worst_error_n, v.worst_error_at_s);
+        "the workpiece force never came within {:g} N of {} (closest {:.1f} N off, at {:.3f} s)",
+        w.band_n, target_text(index_at(v.worst_error_at_s)), v.worst_error_n, v.worst_error_at_s);
     return v;
   }
   const double step_s = t.size() > 1 ? t[1] - t[0] : 0.0;
@@ -129,9 +147,9 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
       v.longest_in_band_s = length_s;
       worst_until(i, t[i] + w.dwell_s);
       v.reason = fmt::format(
-          "the workpiece force stayed within {:g} N of {:g} N for {:g} s from {:.3f} s (at most "
+          "the workpiece force stayed within {:g} N of {} for {:g} s from {:.3f} s (at most "
           "{:.1f} N off)",
-          w.band_n, w.force_n, w.dwell_s, t[i], v.worst_error_n);
+          w.band_n, target_text(i), w.dwell_s, t[i], v.worst_error_n);
       return v;
     }
     if (to_cycle_end) {
@@ -140,11 +158,11 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
       v.longest_in_band_s = length_s;
       worst_until(i, cycle_end_s);
       v.reason = fmt::format(
-          "the workpiece force stayed within {:g} N of {:g} N from {:.3f} s to the end of the "
+          "the workpiece force stayed within {:g} N of {} from {:.3f} s to the end of the "
           "cycle's {:g} s dwell at {:.3f} s (at most {:.1f} N off); the cycle counts its dwell "
           "from its piston force, in the band {:.3f} s earlier (friction and inertia between the "
           "two)",
-          w.band_n, w.force_n, t[i], w.dwell_s, cycle_end_s, v.worst_error_n, late_s);
+          w.band_n, target_text(i), t[i], w.dwell_s, cycle_end_s, v.worst_error_n, late_s);
       return v;
     }
     v.longest_in_band_s = std::max(v.longest_in_band_s, length_s);
@@ -156,14 +174,14 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
   if (v.worst_error_n <= w.band_n)
     v.reason = fmt::format(
         "the run ended {:.3f} s into the dwell of {:g} s, the workpiece force within {:g} N of "
-        "{:g} N until then: lengthen duration_s",
-        t.back() - t[first], w.dwell_s, w.band_n, w.force_n);
+        "{} until then: lengthen duration_s",
+        t.back() - t[first], w.dwell_s, w.band_n, target_text(first));
   else
     v.reason = fmt::format(
-        "the workpiece force left the {:g} N band about {:g} N during the dwell: {:.1f} N off at "
+        "the workpiece force left the {:g} N band about {} during the dwell: {:.1f} N off at "
         "{:.3f} s (first in the band at {:.3f} s; longest stretch in it {:.3f} s of {:g} s)",
-        w.band_n, w.force_n, v.worst_error_n, v.worst_error_at_s, t[first], v.longest_in_band_s,
-        w.dwell_s);
+        w.band_n, target_text(index_at(v.worst_error_at_s)), v.worst_error_n, v.worst_error_at_s,
+        t[first], v.longest_in_band_s, w.dwell_s);
   return v;
 }
 

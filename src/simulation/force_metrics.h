@@ -30,7 +30,7 @@ struct DwellMetrics {
   double start_s;
   double covered_s;  ///< of the dwell, inside the run (less than dwell_s when the run ends first)
   double mean_external_force_n;       ///< on the workpiece
-  double max_external_force_error_n;  ///< max |F_ext - force_n| over the window
+  double max_external_force_error_n;  ///< max |F_part - its target| over the window
   double mean_piston_force_n;
 };
 
@@ -52,7 +52,7 @@ struct PressVerdict {
   /// held: the entry into the band the dwell counts from; otherwise the first entry (NaN for
   /// not_reached).
   double from_s;
-  /// The largest |F_ext - force_n| over dwell_s from from_s (or to the run's end), and when;
+  /// The largest |F_part - its target| (force_n less the other terms) over dwell_s from from_s (or to the run's end), and when;
   /// not_reached: the closest the force came.
   double worst_error_n;
   double worst_error_at_s;
@@ -62,7 +62,7 @@ struct PressVerdict {
   /// (a part crushed at 2.5 times the setpoint) leaves the verdict held.
   double peak_force_n;
   double peak_at_s;
-  bool overshot;       ///< the peak passed the band's top, force_n + band_n
+  bool overshot;       ///< the part's force passed the band's top, its target + band_n
   std::string reason;  ///< one sentence with the numbers, for the summary and the warning
 };
 

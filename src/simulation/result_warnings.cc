@@ -17,8 +17,9 @@ std::vector<std::string> ResultWarnings(const Scenario& s, const SimulationResul
       out.push_back(fmt::format("press cycle {}: {}", ToString(v.outcome), v.reason));
     if (v.overshot)
       out.push_back(fmt::format(
-          "press cycle: the workpiece force peaked at {:.1f} N at {:.3f} s, above press_force_n + "
-          "dwell_band_n (the part saw more than the setpoint)",
+          "press cycle: the workpiece force peaked at {:.1f} N at {:.3f} s and passed its target "
+          "(press_force_n less any other external force) by more than dwell_band_n (the part saw "
+          "more than the setpoint)",
           v.peak_force_n, v.peak_at_s));
   }
   const std::vector<EndStopContact> contacts =

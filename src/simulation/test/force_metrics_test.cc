@@ -178,5 +178,44 @@ TEST(PressVerdict, ForceMetricsCarryTheVerdictOfTheRampPastTheBand) {
   EXPECT_NEAR(m->press->worst_error_n, 80.0, 1e-9);
 }
 
+// A tool's weight of 1177 N pressing with the piston (a constant term of -1177 N) beside a
+// workpiece: the piston holds press_force_n against their sum, so the part sees press_force_n
+// plus the weight. Its target is press_force_n less the other terms: held. Judged against
+// press_force_n itself no setpoint could hold it (a new user's 20 kN press read not_held, 1183 N
+// off). The same record with a setpoint the part never reaches is not_reached, naming the target.
+TEST(PressVerdict, ThePartsTargetIsTheSetpointLessTheOtherForces) {
+  ExternalForce weight;
+  weight.kind = ExternalForceKind::kConstant;
+  weight.force_n = -1177.0;
+  ExternalForce part;
+  part.kind = ExternalForceKind::kWorkpiece;
+  part.workpiece_position_m = 0.05;
+  part.workpiece_stiffness_n_per_m = 2e7;
+  // The piston presses to a depth where the sum of the terms is 18823 N: the part at 20000 N.
+  const double depth_m = 20000.0 / part.workpiece_stiffness_n_per_m;
+  SignalLog log({"t_s", "position_m", "velocity_m_s", "external_force_n"});
+  for (int k = 0; k <= 1000; ++k) {
+    const double t = 1e-3 * k;
+    const double x = part.workpiece_position_m + depth_m * std::min(t / 0.2, 1.0);
+    const double sum = weight.Force(t, x, 0.0) + part.Force(t, x, 0.0);
+    log.Append(std::array<double, 4>{t, x, 0.0, sum});
+  }
+  DwellWindow w{18823.0, 200.0, 0.5, {part}};
+  const PressVerdict v = JudgePress(log, w);
+  EXPECT_EQ(v.outcome, PressOutcome::kHeld) << v.reason;
+  EXPECT_NEAR(v.peak_force_n, 20000.0, 1e-6);  // the part's own force, not the sum
+  EXPECT_FALSE(v.overshot);
+  // The ramp rises 100 N a row: its first row in the 200 N band is 100 N short, then none is off.
+  EXPECT_NEAR(v.worst_error_n, 100.0, 1e-6);
+  EXPECT_NE(v.reason.find("of 20000.0 N (press_force_n 18823 N less the other external forces)"),
+            std::string::npos)
+      << v.reason;
+  w.force_n = 25000.0;
+  const PressVerdict n = JudgePress(log, w);
+  EXPECT_EQ(n.outcome, PressOutcome::kNotReached);
+  EXPECT_NEAR(n.worst_error_n, 25000.0 - 18823.0, 1e-6);  // the sum against the setpoint
+  EXPECT_NE(n.reason.find("of 26177.0 N (press_force_n 25000 N"), std::string::npos) << n.reason;
+}
+
 }  // namespace
 }  // namespace hydroservo
