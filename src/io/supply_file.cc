@@ -6,6 +6,11 @@
 #include <fmt/format.h>
 
 namespace hydroservo {
+namespace {
+
+constexpr std::string_view kTablePrefix = "[supply] ";
+
+}  // namespace
 
 SupplyOptions ReadSupply(TomlTableReader& t, const SupplyPlantContext& plant) {
   SupplyOptions o;
@@ -35,12 +40,13 @@ SupplyOptions ReadSupply(TomlTableReader& t, const SupplyPlantContext& plant) {
   if (o.kind == SupplyKind::kConstant) return o;
   try {
     Validate(o.pump, plant);
-  } catch (const std::invalid_argument& e) {
-    // At the key the message is about, when the file has it.
-    const std::string message = e.what();
-    for (const SupplyParameterInfo& info : table)
-      if (t.Has(info.key) && message.find(std::string(info.key) + " =") != std::string::npos)
-        t.Fail(info.key, message);
+  } catch (const SupplyKeyError& e) {
+    // At the key the message is about, else at the first key its default follows from; the
+    // location names the table, so the message's own "[supply] " goes.
+    std::string message = e.what();
+    if (message.starts_with(kTablePrefix)) message.erase(0, kTablePrefix.size());
+    for (std::string_view key : e.keys())
+      if (t.Has(key)) t.Fail(key, message);
     t.Fail("kind", message);
   }
   return o;

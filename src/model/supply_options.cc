@@ -41,8 +41,11 @@ constexpr SupplyParameterInfo kTable[] = {
      &P::accumulator_polytropic_exponent, 1.0, false, 2.0},
 };
 
-[[noreturn]] void Refuse(std::string_view key, double value, const std::string& rule) {
-  throw std::invalid_argument(fmt::format("[supply] {} = {:g} {}", key, value, rule));
+/// `related`: the keys `key`'s value follows from when it is a default.
+[[noreturn]] void Refuse(std::string_view key, double value, const std::string& rule,
+                         std::vector<std::string_view> related = {}) {
+  related.insert(related.begin(), key);
+  throw SupplyKeyError(std::move(related), fmt::format("[supply] {} = {:g} {}", key, value, rule));
 }
 
 }  // namespace
@@ -92,23 +95,27 @@ void Validate(const PumpSupplyParameters& p, const SupplyPlantContext& plant) {
                        "open)",
                        plant.tank_pressure_pa));
   if (!(r.relief_override_pa > 0.0))
-    Refuse("relief_override_pa", r.relief_override_pa, "must be > 0");
+    Refuse("relief_override_pa", r.relief_override_pa, "must be > 0",
+           {"relief_cracking_pressure_pa"});
   // A relief that cannot pass the pump's flow fully open lets p_s rise past cracking + override.
   if (!(r.relief_full_flow_m3_per_s >= r.theoretical_flow_m3_s()))
     Refuse("relief_full_flow_m3_per_s", r.relief_full_flow_m3_per_s,
            fmt::format("must be at least the pump's displacement flow D n / (2 pi) = {:.4g} m^3/s: "
                        "a relief that cannot pass it fully open lets the supply rise past "
                        "relief_cracking_pressure_pa + relief_override_pa",
-                       r.theoretical_flow_m3_s()));
+                       r.theoretical_flow_m3_s()),
+           {"pump_displacement_m3_per_rev", "pump_speed_rad_s"});
   if (!r.has_accumulator()) return;
   if (!(r.accumulator_precharge_pa < r.relief_cracking_pressure_pa))
     Refuse("accumulator_precharge_pa", r.accumulator_precharge_pa,
            fmt::format("must lie below the relief's cracking pressure relief_cracking_pressure_pa "
                        "= {:g} Pa (the gas would never take oil)",
-                       r.relief_cracking_pressure_pa));
+                       r.relief_cracking_pressure_pa),
+           {"relief_cracking_pressure_pa", "accumulator_volume_m3"});
   if (!(r.accumulator_dead_volume_m3 < r.accumulator_volume_m3))
     Refuse("accumulator_dead_volume_m3", r.accumulator_dead_volume_m3,
-           fmt::format("must lie below accumulator_volume_m3 = {:g} m^3", r.accumulator_volume_m3));
+           fmt::format("must lie below accumulator_volume_m3 = {:g} m^3", r.accumulator_volume_m3),
+           {"accumulator_volume_m3"});
 }
 
 std::optional<std::string> LeakageLimitsSupply(const PumpSupplyParameters& p,

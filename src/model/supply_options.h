@@ -7,8 +7,10 @@
 #include <limits>
 #include <optional>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "model/parameters.h"
 
@@ -74,10 +76,23 @@ struct SupplyPlantContext {
 /// p with every kFromPlant default filled in from the plant and the other keys.
 PumpSupplyParameters Resolved(const PumpSupplyParameters& p, const SupplyPlantContext& plant);
 
+/// A rule between `[supply]` keys broken: keys() the key the message is about first, then the keys
+/// its value follows from, so that a reader points at the first of them the file has.
+class SupplyKeyError : public std::invalid_argument {
+ public:
+  SupplyKeyError(std::vector<std::string_view> keys, const std::string& message)
+      : std::invalid_argument(message), keys_(std::move(keys)) {}
+  std::span<const std::string_view> keys() const { return keys_; }
+
+ private:
+  std::vector<std::string_view> keys_;
+};
+
 /// Checks each set key's rule, then, on the resolved values, the rules between keys: a cracking
 /// pressure above tank, a precharge below the cracking pressure, a dead volume below the
 /// accumulator's volume, a full flow at least the pump's displacement flow.
-/// @throws std::invalid_argument naming the key, its value and the rule.
+/// @throws std::invalid_argument naming the key, its value and the rule (a SupplyKeyError for a
+///         rule between keys).
 void Validate(const PumpSupplyParameters& p, const SupplyPlantContext& plant);
 
 /// A warning when the pump's leakage at the cracking pressure takes its whole displacement flow:

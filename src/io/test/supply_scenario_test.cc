@@ -1,10 +1,12 @@
 // `[supply]`: the reader and writer, and runs with a pump against DESIGN.md 2c's closed forms.
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <string>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include "io/scenario_file.h"
@@ -204,6 +206,60 @@ TEST(SupplyScenario, APumpWhoseLeakageTakesItsFlowIsWarnedOf) {
   EXPECT_TRUE(
       leaks(RunWarnings(ParseScenario(ShutValve("pump_speed_rad_s = 1.5708\n"), "test.toml"))));
   EXPECT_FALSE(leaks(RunWarnings(ParseScenario(ShutValve(""), "test.toml"))));
+}
+
+// The line of `key` in `text`, 1-based.
+int LineOf(const std::string& text, const std::string& key) {
+  const std::size_t at = text.find("\n" + key + " =");
+  return 2 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+}
+
+TEST(SupplyScenario, ACrossKeyErrorNamesTheLineOfItsKey) {
+  // The precharge's message names the cracking pressure too, which comes first in the file.
+  const std::string text = ShutValve(R"(relief_cracking_pressure_pa = 8e6
+accumulator_volume_m3 = 1e-3
+accumulator_precharge_pa = 9e6
+)");
+  const std::string error = ErrorOf(text);
+  EXPECT_EQ(error.rfind(fmt::format("test.toml:{}:", LineOf(text, "accumulator_precharge_pa")), 0),
+            0u)
+      << error;
+  EXPECT_NE(error.find("[supply] accumulator_precharge_pa = 9e+06 must lie below the relief's "
+                       "cracking pressure relief_cracking_pressure_pa = 8e+06 Pa"),
+            std::string::npos)
+      << error;
+}
+
+// With P_t != 0 the relief opens from its gauge cracking pressure, K((p_s - p_crack) / dp_ov),
+// not from p_s - P_t - p_crack: the settled p_s is the root of the code's law, found here by a
+// bisection of the test's own, and lies dp_ov P_t / (p_crack - P_t)-ish away from the other law's.
+TEST(SupplyScenario, WithATankPressureTheReliefOpensFromItsGaugeCrackingPressure) {
+  const double tank_pa = 1e6, crack_pa = 10e6, full_m3_s = 2.0 * 1.2e-5 * 157.08 / (2.0 * M_PI);
+  const double override_pa = 0.1 * (crack_pa - tank_pa);  // the default: 10 % of the rise
+  std::string text = ShutValve("", "supply_pressure_pa = 1e6");
+  const std::string plant_kind = "kind = \"two_chamber\"\n";
+  text.insert(text.find(plant_kind) + plant_kind.size(),
+              "tank_pressure_pa = 1e6\nsupply_pressure_pa = 10e6\n");
+  const SimulationResult run = Simulate(ParseScenario(text, "test.toml"));
+  const double settled_pa = run.signals.Column("supply_pressure_pa").back();
+  const auto root = [&](double opening_offset_pa) {
+    const double q_th = 1.2e-5 * 157.08 / (2.0 * M_PI), d = 1e-3 * q_th;
+    const double gain = full_m3_s / std::sqrt(crack_pa + override_pa - tank_pa);
+    const auto net = [&](double p) {
+      const double q = q_th - 1e-12 * (p - tank_pa);
+      const double pump = 0.5 * (q + std::sqrt(q * q + d * d));
+      const double z = (p - opening_offset_pa - crack_pa) / override_pa;
+      const double drop = p - tank_pa;
+      return pump - std::clamp(z, 0.0, 1.0) * gain * drop / std::pow(drop * drop + 1e10, 0.25);
+    };
+    double low = crack_pa, high = crack_pa + tank_pa + override_pa;
+    for (int i = 0; i < 200; ++i) (net(0.5 * (low + high)) > 0.0 ? low : high) = 0.5 * (low + high);
+    const double z = (low - opening_offset_pa - crack_pa) / override_pa;
+    EXPECT_TRUE(z > 2.0 * kClampBlend && z < 1.0 - 2.0 * kClampBlend) << z;  // K exact there
+    return low;
+  };
+  EXPECT_NEAR(settled_pa, root(0.0), 1e-6 * settled_pa);
+  EXPECT_GT(std::abs(settled_pa - root(tank_pa)), 0.5 * tank_pa);  // the other law's root
 }
 
 TEST(SupplyScenario, RefusesBadKeysNamingThem) {
