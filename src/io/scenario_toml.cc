@@ -134,6 +134,9 @@ void WriteSupply(TomlWriter& w, const SupplyOptions& supply) {
   w.String("kind", ToString(supply.kind));
   for (const SupplyParameterInfo& info : SupplyParameterTable())
     if (const double v = supply.pump.*info.member; !std::isnan(v)) w.Number(info.key, v);
+  if (const auto& c = supply.pump.compensator)
+    for (const CompensatorParameterInfo& info : CompensatorParameterTable())
+      if (const double v = (*c).*info.member; !std::isnan(v)) w.Number(info.key, v);
 }
 
 void WriteSensors(TomlWriter& w, const Scenario& s) {

@@ -6,8 +6,9 @@
 
 namespace hydroservo {
 
-/// `kind = "constant"` (no other key) or `"pump"` with model/supply_options.h's keys, each checked
-/// against its rule, then the rules between them on the plant's defaults.
+/// `kind = "constant"` (no other key), `"pump"` with model/supply_options.h's pump keys, or
+/// `"pressure_compensated"` with those and the compensator's, each checked against its rule, then
+/// the rules between them on the plant's defaults; a key of another kind is refused by name.
 /// @throws ScenarioError naming the file, line, key and rule.
 SupplyOptions ReadSupply(TomlTableReader& supply, const SupplyPlantContext& plant);
 

@@ -19,6 +19,7 @@ inline constexpr char kSpoolPositionM[] = "spool_position_m";
 inline constexpr char kSpoolVelocityMS[] = "spool_velocity_m_s";
 inline constexpr char kSupplyPressurePa[] = "supply_pressure_pa";
 inline constexpr char kReliefControlPressurePa[] = "relief_control_pressure_pa";
+inline constexpr char kPumpDisplacementFraction[] = "pump_displacement_fraction";
 
 // The plants' outputs.
 inline constexpr char kLoadFlowM3S[] = "load_flow_m3_s";

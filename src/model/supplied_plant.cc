@@ -30,6 +30,8 @@ class SuppliedPlant final : public Plant {
     states_.push_back({signal_name::kSupplyPressurePa, "Pa", kToleranceShare * scale_pa});
     if (supply_.parameters().has_relief_lag())
       states_.push_back({signal_name::kReliefControlPressurePa, "Pa", kToleranceShare * scale_pa});
+    if (supply_.displacement_state() >= 0)
+      states_.push_back({signal_name::kPumpDisplacementFraction, "1", kToleranceShare});
     outputs_.assign(inner_.outputs().begin(), inner_.outputs().end());
     outputs_.push_back({signal_name::kPumpFlowM3S, "m^3/s"});
     outputs_.push_back({signal_name::kReliefFlowM3S, "m^3/s"});
@@ -55,10 +57,9 @@ class SuppliedPlant final : public Plant {
     const double supply_pa = x[kN];
     switch (output - own) {
       case kPumpFlowOutput:
-        return supply_.PumpFlow(supply_pa);
+        return supply_.PumpFlowOfStates(x.data() + kN);
       case kReliefFlowOutput:
-        return supply_.ReliefFlow(supply_pa,
-                                  supply_.parameters().has_relief_lag() ? x[kN + 1] : supply_pa);
+        return supply_.ReliefFlowOfStates(x.data() + kN);
       case kValveSupplyFlowOutput:
         return Draw(t_s, x, mode);
       default:
@@ -93,8 +94,14 @@ class SuppliedPlant final : public Plant {
   bool time_varying() const override { return inner_.time_varying(); }
 
   PlantJacobian Linearize(double t_s, const StateVector& x, double command_v) const override {
-    return supply_.parameters().has_relief_lag() ? LinearizeWith<2>(t_s, x, command_v)
-                                                 : LinearizeWith<1>(t_s, x, command_v);
+    switch (supply_.state_count()) {
+      case 1:
+        return LinearizeWith<1>(t_s, x, command_v);
+      case 2:
+        return LinearizeWith<2>(t_s, x, command_v);
+      default:
+        return LinearizeWith<3>(t_s, x, command_v);
+    }
   }
   void RemoveFrictionSmoothing(PlantJacobian& j, const StateVector& x) const override {
     inner_.RemoveFrictionSmoothing(j, x);  // its rows and columns come first
@@ -109,6 +116,13 @@ class SuppliedPlant final : public Plant {
           "initial supply_pressure_pa = {:g} lies outside [tank, 2 (relief_cracking_pressure_pa "
           "+ relief_override_pa)] = [{:g}, {:g}] Pa",
           x[kN], low_pa, high_pa));
+    if (const int i = supply_.displacement_state(); i >= 0) {
+      const double fraction = x[static_cast<std::size_t>(kN + i)];
+      if (!(fraction >= 0.0 && fraction <= 1.0))
+        throw std::invalid_argument(fmt::format(
+            "initial {} = {:g} lies outside [0, 1] (a fraction of pump_displacement_m3_per_rev)",
+            signal_name::kPumpDisplacementFraction, fraction));
+    }
   }
   std::optional<StateProblem> CheckState(const StateVector& x) const override {
     if (auto problem = inner_.CheckState(x)) return problem;
@@ -142,6 +156,8 @@ class SuppliedPlant final : public Plant {
       x[kN] = supply_.StaticPressure(draw_at);
     }
     if (supply_.parameters().has_relief_lag() && !named[kN + 1]) x[kN + 1] = x[kN];
+    if (const int i = supply_.displacement_state(); i >= 0 && !named[kN + i])
+      x[static_cast<std::size_t>(kN + i)] = supply_.SteadyDisplacementFraction(x[kN]);
   }
 
  private:

@@ -1,7 +1,8 @@
 #pragma once
 // The scenario's `[supply]` (DESIGN.md section 2c): an ideal constant pressure (the default, the
-// plant's supply_pressure_pa) or a fixed-displacement pump with a relief valve, a supply volume
-// and an optional gas-charged accumulator, whose pressure at the valve's P port is then a state.
+// plant's supply_pressure_pa) or a pump (fixed-displacement or pressure-compensated) with a relief
+// valve, a supply volume and an optional gas-charged accumulator, whose pressure at the valve's P
+// port is then a state.
 
 #include <cmath>
 #include <limits>
@@ -18,18 +19,37 @@ namespace hydroservo {
 
 enum class SupplyKind {
   kConstant,  ///< p_s = the plant's supply_pressure_pa, no state
-  kPump,      ///< pump, relief valve, supply volume, optional accumulator
+  kPump,      ///< fixed-displacement pump, relief valve, supply volume, optional accumulator
+  /// the same with the displacement cut by a pressure compensator (Simscape Fluids'
+  /// Pressure-Compensated Pump): "compensated" alone would leave load sensing open
+  kPressureCompensated,
 };
 
-/// "constant" | "pump".
+/// "constant" | "pump" | "pressure_compensated".
 std::string_view ToString(SupplyKind kind);
-/// "constant, pump": the kinds allowed.
+/// The kinds allowed, each with what it models.
 std::string SupplyKindList();
 
 /// A key left unset: its default follows from the plant or from another key (see each).
 inline constexpr double kFromPlant = std::numeric_limits<double>::quiet_NaN();
 
-/// The pump kind's parameters, SI. NaN (kFromPlant) marks a default that depends on the plant or
+/// The pressure compensator of kind = "pressure_compensated", SI: the displacement fraction
+/// eps*(p_s) = 1 - K((p_s - p_set) / dp_c), full at p_set, zero at p_set + dp_c, followed with a
+/// first-order lag tau_c (0: at once). NaN (kFromPlant) as below.
+struct CompensatorParameters {
+  double compensator_pressure_pa = kFromPlant;  ///< p_set (gauge): the plant's P_s
+  double compensator_range_pa = kFromPlant;     ///< dp_c: 5 % of p_set - P_t
+  double compensator_time_constant_s = 0.0;     ///< tau_c, 0: the displacement follows p_s at once
+
+  bool has_lag() const { return compensator_time_constant_s > 0.0; }
+};
+
+using CompensatorParameterInfo = BasicParameterInfo<CompensatorParameters>;
+
+/// The `[supply]` keys of kind = "pressure_compensated" beyond the pump's, in the writer's order.
+std::span<const CompensatorParameterInfo> CompensatorParameterTable();
+
+/// The pump kinds' parameters, SI. NaN (kFromPlant) marks a default that depends on the plant or
 /// on another key, resolved by Resolved(); the writer writes only what is set.
 struct PumpSupplyParameters {
   double pump_displacement_m3_per_rev = 1.2e-5;     ///< D
@@ -46,6 +66,8 @@ struct PumpSupplyParameters {
   double accumulator_precharge_pa = kFromPlant;     ///< p_0 (gauge): 70 % of p_crack
   double accumulator_dead_volume_m3 = kFromPlant;   ///< V_dead: 0.5 % of V_T
   double accumulator_polytropic_exponent = 1.4;     ///< n: 1.4 adiabatic, 1.0 isothermal
+  /// Set for kind = "pressure_compensated" only; D is then the full displacement.
+  std::optional<CompensatorParameters> compensator;
 
   /// Theoretical pump flow D n / (2 pi), m^3/s.
   double theoretical_flow_m3_s() const {
@@ -53,21 +75,23 @@ struct PumpSupplyParameters {
   }
   bool has_accumulator() const { return accumulator_volume_m3 > 0.0; }
   bool has_relief_lag() const { return relief_time_constant_s > 0.0; }
+  bool has_compensator_lag() const { return compensator && compensator->has_lag(); }
 };
 
 using SupplyParameterInfo = BasicParameterInfo<PumpSupplyParameters>;
 
-/// Every `[supply]` key of the pump kind but `kind`, in the order the writer writes them.
+/// Every `[supply]` key the pump kinds share, but `kind`, in the order the writer writes them.
 std::span<const SupplyParameterInfo> SupplyParameterTable();
 
 struct SupplyOptions {
   SupplyKind kind = SupplyKind::kConstant;
-  PumpSupplyParameters pump;  ///< read and used by kind = "pump" only
+  PumpSupplyParameters pump;  ///< read and used by the pump kinds only, its compensator set
+                              ///< exactly for kind = "pressure_compensated"
 };
 
 /// What the supply's defaults and laws take from the plant.
 struct SupplyPlantContext {
-  double supply_pressure_pa;      ///< the plant's P_s: the relief's default cracking pressure
+  double supply_pressure_pa;      ///< the plant's P_s: the relief's or compensator's default
   double bulk_modulus_pa;         ///< the default supply_bulk_modulus_pa
   double tank_pressure_pa;        ///< P_t
   double transition_pressure_pa;  ///< p_cr of the relief's regularized root
@@ -90,12 +114,15 @@ class SupplyKeyError : public std::invalid_argument {
 
 /// Checks each set key's rule, then, on the resolved values, the rules between keys: a cracking
 /// pressure above tank, a precharge below the cracking pressure, a dead volume below the
-/// accumulator's volume, a full flow at least the pump's displacement flow.
+/// accumulator's volume, a full flow at least the pump's displacement flow; with a compensator, a
+/// set pressure above tank whose range ends at or below the relief's cracking pressure (beyond it
+/// the relief would spill what the compensator should cut, and be no safety).
 /// @throws std::invalid_argument naming the key, its value and the rule (a SupplyKeyError for a
 ///         rule between keys).
 void Validate(const PumpSupplyParameters& p, const SupplyPlantContext& plant);
 
-/// A warning when the pump's leakage at the cracking pressure takes its whole displacement flow:
+/// A warning when the pump's leakage where it starts to regulate (the relief's cracking pressure,
+/// or the compensator's set pressure) takes its whole displacement flow:
 /// the supply then stands at its leakage balance, below the relief (a small pump beside the
 /// default leakage), which a run should say. nullopt otherwise.
 std::optional<std::string> LeakageLimitsSupply(const PumpSupplyParameters& p,

@@ -19,7 +19,14 @@ SupplyUnit::SupplyUnit(const PumpSupplyParameters& resolved, const SupplyPlantCo
       line_capacitance_(resolved.supply_volume_m3 / resolved.supply_bulk_modulus_pa),
       usable_m3_(resolved.accumulator_volume_m3 - resolved.accumulator_dead_volume_m3),
       precharge_absolute_pa_(resolved.accumulator_precharge_pa + kAtmosphericPa),
-      inv_exponent_(1.0 / resolved.accumulator_polytropic_exponent) {}
+      inv_exponent_(1.0 / resolved.accumulator_polytropic_exponent),
+      compensator_lag_(resolved.has_compensator_lag()),
+      compensator_set_pa_(resolved.compensator ? resolved.compensator->compensator_pressure_pa
+                                               : 0.0),
+      inv_compensator_range_(resolved.compensator ? 1.0 / resolved.compensator->compensator_range_pa
+                                                  : 0.0),
+      inv_compensator_tau_(
+          compensator_lag_ ? 1.0 / resolved.compensator->compensator_time_constant_s : 0.0) {}
 
 double SupplyUnit::StaticPressure(const std::function<double(double)>& draw_at) const {
   const auto inflow = [&](double p) { return NetInflow(p, p, draw_at(p)); };
@@ -68,17 +75,26 @@ double SupplyUnit::StoredEnergyChange(double p_from, double p_to) const {
 DerivedSection DescribeSupply(const SupplyOptions& supply, const SupplyPlantContext& plant) {
   Validate(supply.pump, plant);
   const PumpSupplyParameters r = Resolved(supply.pump, plant);
-  DerivedSection s{"supply unit ([supply] kind = \"pump\")", {}, {}};
+  DerivedSection s{
+      fmt::format("supply unit ([supply] kind = \"{}\")", ToString(supply.kind)), {}, {}};
   for (const SupplyParameterInfo& info : SupplyParameterTable())
     s.rows.push_back({std::string(info.key), r.*info.member, std::string(info.unit),
                       std::string(info.description) +
                           (std::isnan(supply.pump.*info.member) ? " (default)" : "")});
+  if (r.compensator)
+    for (const CompensatorParameterInfo& info : CompensatorParameterTable())
+      s.rows.push_back(
+          {std::string(info.key), (*r.compensator).*info.member, std::string(info.unit),
+           std::string(info.description) +
+               (std::isnan((*supply.pump.compensator).*info.member) ? " (default)" : "")});
   const SupplyUnit unit(r, plant);
   s.rows.push_back(
       {"pump_theoretical_flow_m3_s", r.theoretical_flow_m3_s(), "m^3/s", "D n / (2 pi)"});
   s.rows.push_back({"supply_pressure_valve_shut_pa",
                     unit.StaticPressure([](double) { return 0.0; }), "Pa",
-                    "where the relief passes the pump's flow with the valve shut"});
+                    r.compensator ? "where the compensated pump's flow meets the leakage and the "
+                                    "relief with the valve shut"
+                                  : "where the relief passes the pump's flow with the valve shut"});
   return s;
 }
 

@@ -131,6 +131,9 @@ template AutoDiff<TwoChamberPlant::kStateCount + 1> TwoChamberPlant::RhsAtSupply
 template AutoDiff<TwoChamberPlant::kStateCount + 2> TwoChamberPlant::RhsAtSupply(
     double, const AutoDiff<kStateCount + 2>*, const AutoDiff<kStateCount + 2>&, PlantMode,
     const AutoDiff<kStateCount + 2>&, AutoDiff<kStateCount + 2>*) const;
+template AutoDiff<TwoChamberPlant::kStateCount + 3> TwoChamberPlant::RhsAtSupply(
+    double, const AutoDiff<kStateCount + 3>*, const AutoDiff<kStateCount + 3>&, PlantMode,
+    const AutoDiff<kStateCount + 3>&, AutoDiff<kStateCount + 3>*) const;
 
 void TwoChamberPlant::Derivatives(double t_s, const StateVector& x, double command_v,
                                   PlantMode mode, StateVector& dxdt) const {

@@ -142,7 +142,7 @@ std::vector<std::string> RunWarnings(const Scenario& s) {
        }))
     out.push_back(std::move(w));
   if (const std::optional<std::string> fast = TooFastReference(s)) out.push_back(*fast);
-  if (s.supply.kind == SupplyKind::kPump)
+  if (s.supply.kind != SupplyKind::kConstant)
     if (auto leak = LeakageLimitsSupply(s.supply.pump, SupplyContextOf(s.plant)))
       out.push_back(*leak);
   if (const std::optional<FirmwareGains> firmware = RunFirmwareGains(s))
