@@ -176,6 +176,7 @@ add_library(hydroservo_core STATIC
   src/simulation/force_metrics.cc
   src/simulation/end_stop_contacts.cc
   src/simulation/result_warnings.cc
+  src/simulation/supply_extremes.cc
   src/simulation/excitation.cc
   src/simulation/experiment.cc
   src/io/closest_name.cc

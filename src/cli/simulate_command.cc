@@ -23,6 +23,7 @@
 #include "simulation/result_warnings.h"
 #include "simulation/scenario_firmware.h"
 #include "simulation/simulator.h"
+#include "simulation/supply_extremes.h"
 
 namespace hydroservo::cli {
 namespace {
@@ -61,7 +62,8 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
                   const std::optional<ForceMetrics>& force, const SolverCounters& c,
                   const SolverChoice& choice, const std::optional<FirmwareGains>& firmware,
                   const std::optional<ProcessorLoad>& processor,
-                  const std::vector<EndStopContact>& contacts, const std::filesystem::path& dir,
+                  const std::vector<EndStopContact>& contacts,
+                  const std::optional<SupplyExtremes>& supply, const std::filesystem::path& dir,
                   std::size_t rows) {
   fmt::print("hydroservo simulate: {}\n", name);
   fmt::print("  {}, {:g} s\n", DescribeController(s), s.duration_s);
@@ -127,10 +129,16 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
   fmt::print("  {:<26} {:.4f} mm\n", "final position", m.final_position_m * 1e3);
   if (!m.coarse_grid) {
     fmt::print("  {:<26} {:.4f} m/s\n", "peak speed", m.peak_speed_m_s);
-    fmt::print("  {:<26} {:.4f} MPa (P_s = {:g} MPa)\n",
-               force ? "peak |P1 - P2|" : "peak |load pressure|", m.max_abs_load_pressure_pa * 1e-6,
-               RangesOf(s.plant).supply_pressure_pa * 1e-6);
+    // Against what fed the valve: a pump's peak p_s, not the plant's nominal P_s.
+    fmt::print("  {:<26} {:.4f} MPa ({})\n", force ? "peak |P1 - P2|" : "peak |load pressure|",
+               m.max_abs_load_pressure_pa * 1e-6,
+               supply ? fmt::format("peak p_s = {:.4f} MPa", supply->peak_pa * 1e-6)
+                      : fmt::format("P_s = {:g} MPa", RangesOf(s.plant).supply_pressure_pa * 1e-6));
   }
+  if (supply)
+    fmt::print("  {:<26} min {:.4f} MPa at {:.3f} s, peak {:.4f} MPa at {:.3f} s\n",
+               "supply pressure (pump)", supply->min_pa * 1e-6, supply->min_at_s,
+               supply->peak_pa * 1e-6, supply->peak_at_s);
   if (force) PrintForceMetrics(*force);
   fmt::print("  {:<26} {}\n", "end stops",
              contacts.empty() ? std::string("not touched") : DescribeEndStopContacts(contacts));
@@ -197,8 +205,8 @@ int Run(const SimulateCommandOptions& o) {
   if (o.json) {
     std::fputs(metrics.c_str(), stdout);
   } else {
-    PrintSummary(name, s, m, force, r.counters, r.solver, firmware, r.processor, contacts, dir,
-                 r.signals.size());
+    PrintSummary(name, s, m, force, r.counters, r.solver, firmware, r.processor, contacts,
+                 ComputeSupplyExtremes(s, r.signals), dir, r.signals.size());
   }
   return 0;
 }

@@ -8,10 +8,12 @@
 namespace hydroservo {
 
 std::span<const std::string_view> MetricSignalNames() {
-  static constexpr std::array<std::string_view, 9> kNames{
-      signal_name::kTimeS,         signal_name::kReferenceM,     signal_name::kPositionM,
-      signal_name::kVelocityMS,    signal_name::kLoadPressurePa, signal_name::kCapPressurePa,
-      signal_name::kRodPressurePa, signal_name::kPistonForceN,   signal_name::kExternalForceN};
+  static constexpr std::array<std::string_view, 11> kNames{
+      signal_name::kTimeS, signal_name::kReferenceM, signal_name::kPositionM,
+      signal_name::kVelocityMS, signal_name::kLoadPressurePa, signal_name::kCapPressurePa,
+      signal_name::kRodPressurePa, signal_name::kPistonForceN, signal_name::kExternalForceN,
+      // ComputeSupplyExtremes'
+      signal_name::kSupplyPressurePa, signal_name::kAccumulatorOilVolumeM3};
   return kNames;
 }
 

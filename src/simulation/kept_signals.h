@@ -14,7 +14,8 @@
 namespace hydroservo {
 
 /// The signals ComputeMetrics, ComputeForceMetrics (the press verdict and dwell included),
-/// EndStopContacts and ResultWarnings read: a metric that reads another must add it here.
+/// EndStopContacts, ComputeSupplyExtremes and ResultWarnings read: a metric that reads another must
+/// add it here.
 std::span<const std::string_view> MetricSignalNames();
 
 /// A sink that keeps the columns named in MetricSignalNames (and also_keep) that the run has, in
