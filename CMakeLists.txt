@@ -173,6 +173,7 @@ add_library(hydroservo_core STATIC
   src/simulation/kept_signals.cc
   src/simulation/work_estimate.cc
   src/simulation/metrics.cc
+  src/simulation/energy_balance.cc
   src/simulation/force_metrics.cc
   src/simulation/end_stop_contacts.cc
   src/simulation/result_warnings.cc

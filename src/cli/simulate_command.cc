@@ -58,13 +58,25 @@ void PrintForceMetrics(const ForceMetrics& f) {
       f.dwell->max_external_force_error_n, f.dwell->mean_piston_force_n);
 }
 
+// Two lines: where the pump's work went, then the efficiency and what the balance leaves.
+void PrintEnergyBalance(const EnergyBalance& e) {
+  fmt::print(
+      "  {:<26} pump {:.4g} J: relief {:.4g}, valve {:.4g}, leakage {:.4g}, stored {:.4g}, "
+      "load {:.4g} J\n",
+      "energy", e.pump_work_j, e.relief_loss_j, e.valve_throttling_loss_j, e.leakage_loss_j,
+      e.stored_energy_change_j, e.load_work_j);
+  fmt::print("  {:<26} efficiency {} (load / pump), balance residual {:.2g} J\n", "",
+             e.efficiency ? fmt::format("{:.2f} %", 100.0 * *e.efficiency) : std::string("none"),
+             e.balance_residual_j);
+}
+
 void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& m,
                   const std::optional<ForceMetrics>& force, const SolverCounters& c,
                   const SolverChoice& choice, const std::optional<FirmwareGains>& firmware,
                   const std::optional<ProcessorLoad>& processor,
                   const std::vector<EndStopContact>& contacts,
-                  const std::optional<SupplyExtremes>& supply, const std::filesystem::path& dir,
-                  std::size_t rows) {
+                  const std::optional<SupplyExtremes>& supply, const EnergyBalance& energy,
+                  const std::filesystem::path& dir, std::size_t rows) {
   fmt::print("hydroservo simulate: {}\n", name);
   fmt::print("  {}, {:g} s\n", DescribeController(s), s.duration_s);
   // Each gain in full digits, designed ones included: the [controller] lines that rerun it.
@@ -142,6 +154,7 @@ void PrintSummary(const std::string& name, const Scenario& s, const RunMetrics& 
   if (force) PrintForceMetrics(*force);
   fmt::print("  {:<26} {}\n", "end stops",
              contacts.empty() ? std::string("not touched") : DescribeEndStopContacts(contacts));
+  PrintEnergyBalance(energy);
   fmt::print(
       "  {:<26} {}: {} steps ({} rejected), {} rhs evaluations, {} samples, {} spool-stop "
       "events\n",
@@ -206,7 +219,7 @@ int Run(const SimulateCommandOptions& o) {
     std::fputs(metrics.c_str(), stdout);
   } else {
     PrintSummary(name, s, m, force, r.counters, r.solver, firmware, r.processor, contacts,
-                 ComputeSupplyExtremes(s, r.signals), dir, r.signals.size());
+                 ComputeSupplyExtremes(s, r.signals), r.energy, dir, r.signals.size());
   }
   return 0;
 }

@@ -11,6 +11,22 @@ nlohmann::ordered_json OrNull(const std::optional<double>& v) {
 
 }  // namespace
 
+nlohmann::ordered_json EnergyBalanceToJson(const EnergyBalance& e) {
+  return {{"pump_work_j", e.pump_work_j},
+          {"relief_loss_j", e.relief_loss_j},
+          {"valve_throttling_loss_j", e.valve_throttling_loss_j},
+          {"leakage_loss_j", e.leakage_loss_j},
+          {"stored_energy_change_j", e.stored_energy_change_j},
+          {"load_work_j", e.load_work_j},
+          {"friction_loss_j", e.friction_loss_j},
+          {"external_work_j", e.external_work_j},
+          {"end_stop_work_j", e.end_stop_work_j},
+          {"kinetic_energy_change_j", e.kinetic_energy_change_j},
+          {"spring_energy_change_j", e.spring_energy_change_j},
+          {"balance_residual_j", e.balance_residual_j},
+          {"efficiency", OrNull(e.efficiency)}};
+}
+
 nlohmann::ordered_json MetricsToJson(const RunMetrics& m, const SolverCounters& c,
                                      SolverMethod method) {
   nlohmann::ordered_json j;

@@ -5,6 +5,7 @@
 #include "control/firmware_gains.h"
 #include "control/processor_load.h"
 #include "simulation/controller_descriptors.h"
+#include "simulation/energy_balance.h"
 #include "simulation/force_metrics.h"
 #include "simulation/metrics.h"
 #include "simulation/named_values.h"
@@ -24,6 +25,9 @@ nlohmann::ordered_json ForceMetricsToJson(const ForceMetrics& m);
 /// metrics.json's "press": the verdict ("held", "not_reached", "not_held"), the entry it counts
 /// from, the worst excursion and when (null where there is none), and the reason.
 nlohmann::ordered_json PressVerdictToJson(const PressVerdict& v);
+/// metrics.json's "energy": the run's energy balance (EnergyBalance), joules, in its order; the
+/// efficiency null when the pump did no work.
+nlohmann::ordered_json EnergyBalanceToJson(const EnergyBalance& e);
 /// {"kind": the [controller] kind, then each of ControllerGains}: what ran, reusable as a file's
 /// [controller] table.
 nlohmann::ordered_json ControllerToJson(const ControllerOptions& c);

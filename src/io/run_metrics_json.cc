@@ -31,6 +31,7 @@ nlohmann::ordered_json RunMetricsJson(const Scenario& s, const SimulationResult&
     j["chambers"] = ForceMetricsToJson(*force);
     if (force->press) j["press"] = PressVerdictToJson(*force->press);
   }
+  j["energy"] = EnergyBalanceToJson(r.energy);
   nlohmann::ordered_json stops = nlohmann::ordered_json::array();
   for (const EndStopContact& c : EndStopContacts(r.signals, RangesOf(s.plant).half_stroke_m))
     stops.push_back({{"start_s", c.start_s},

@@ -57,6 +57,28 @@ double LoadPressurePlant::OutputAtSupply(int /*output*/, double /*t_s*/, const S
   return LoadFlow(spool_.Opening(x[kSpool], mode), x[kLoadPressure], supply_pa);
 }
 
+PowerTerms LoadPressurePlant::PowersAtSupply(double /*t_s*/, const StateVector& x, PlantMode mode,
+                                             double supply_pa) const {
+  const double spool_m = spool_.Opening(x[kSpool], mode);
+  const double load_pa = x[kLoadPressure], velocity_m_s = x[kVelocity];
+  const double load_flow_m3_s = LoadFlow(spool_m, load_pa, supply_pa);
+  const double drawn_m3_s = spool_m >= 0.0 ? load_flow_m3_s : -load_flow_m3_s;  // RhsAtSupply's
+  PowerTerms w{};
+  w[kSupplyPower] = supply_pa * drawn_m3_s;
+  w[kThrottlingPower] = supply_pa * drawn_m3_s - load_pa * load_flow_m3_s;
+  w[kLeakagePower] = p_.leakage_m3_per_s_pa * load_pa * load_pa;
+  w[kPistonPower] = p_.piston_area_m2 * load_pa * velocity_m_s;
+  w[kFrictionPower] = FrictionForce(velocity_m_s) * velocity_m_s;
+  w[kEndStopPower] = -EndStopForce(x[kPosition], velocity_m_s) * velocity_m_s;
+  return w;
+}
+
+StoredEnergies LoadPressurePlant::Stored(const StateVector& x) const {
+  const double v = x[kVelocity], position_m = x[kPosition], load_pa = x[kLoadPressure];
+  return {0.5 * p_.mass_kg * v * v, 0.5 * p_.spring_stiffness_n_per_m * position_m * position_m,
+          0.5 * load_pa * load_pa / pressure_gain_};
+}
+
 void LoadPressurePlant::ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,
                                                   PlantMode mode) const {
   spool_.ShiftDerivativeForCommand(dxdt, old_v, new_v, mode);

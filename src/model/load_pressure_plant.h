@@ -81,6 +81,15 @@ class LoadPressurePlant final : public Plant {
     spool_.Derivatives(x, command_v, mode, dxdt);
     return spool_m >= 0.0 ? load_flow_m3_s : T(-load_flow_m3_s);
   }
+  PowerTerms Powers(double t_s, const StateVector& x, PlantMode mode) const override {
+    return PowersAtSupply(t_s, x, mode, p_.supply_pressure_pa);
+  }
+  /// The power terms with the P port at supply_pa (tank at 0): the valve draws p_s Q_P from P,
+  /// delivers P_L Q_L to the load and throttles the rest.
+  PowerTerms PowersAtSupply(double t_s, const StateVector& x, PlantMode mode,
+                            double supply_pa) const;
+  /// The oil's compression V_t P_L^2 / (8 beta_e) with the mass and the spring.
+  StoredEnergies Stored(const StateVector& x) const override;
   /// Output `output` at supply pressure supply_pa.
   double OutputAtSupply(int output, double t_s, const StateVector& x, PlantMode mode,
                         double supply_pa) const;

@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "model/power_terms.h"
+
 namespace hydroservo {
 
 class SpoolValve;
@@ -114,6 +116,12 @@ class Plant {
   /// witnesses(mode), and free is mode 0. nullptr when the plant has none.
   virtual const SpoolValve* spool() const { return nullptr; }
 
+  /// The energy balance's power terms at a state (model/power_terms.h), W; none by default.
+  virtual PowerTerms Powers(double /*t_s*/, const StateVector& /*x*/, PlantMode /*mode*/) const {
+    return {};
+  }
+  /// The energies the plant stores at a state (J); none by default.
+  virtual StoredEnergies Stored(const StateVector& /*x*/) const { return {}; }
   /// The supply unit feeding the valve (model/supplied_plant.h), whose states follow the
   /// plant's; nullptr for an ideal constant supply.
   virtual const SupplyUnit* supply() const { return nullptr; }

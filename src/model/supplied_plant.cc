@@ -67,6 +67,25 @@ class SuppliedPlant final : public Plant {
     }
   }
 
+  // The inner plant's terms at p_s, its draw's power replaced by the pump's: the supply node's
+  // balance (p_s - P_t) (Q_pump - Q_rv - Q_P - C_es (p_s - P_t)) = (p_s - P_t) C(p_s) p_s'.
+  PowerTerms Powers(double t_s, const StateVector& x, PlantMode mode) const override {
+    const double supply_pa = x[kN];
+    const double above_tank_pa = supply_pa - supply_.tank_pressure_pa();
+    PowerTerms w = inner_.PowersAtSupply(t_s, x, mode, supply_pa);
+    // The pump's net flow, a compensated pump's displacement state included (which stores no
+    // energy: it is a swash plate's angle, not oil).
+    w[kSupplyPower] = above_tank_pa * supply_.PumpFlowOfStates(x.data() + kN);
+    w[kReliefPower] = above_tank_pa * supply_.ReliefFlowOfStates(x.data() + kN);
+    w[kLeakagePower] += above_tank_pa * supply_.LeakageFlow(supply_pa);
+    return w;
+  }
+  StoredEnergies Stored(const StateVector& x) const override {
+    StoredEnergies e = inner_.Stored(x);
+    e.hydraulic_j += supply_.StoredEnergyChange(supply_.tank_pressure_pa(), x[kN]);
+    return e;
+  }
+
   void ShiftDerivativeForCommand(StateVector& dxdt, double old_v, double new_v,
                                  PlantMode mode) const override {
     inner_.ShiftDerivativeForCommand(dxdt, old_v, new_v, mode);
@@ -165,6 +184,10 @@ class SuppliedPlant final : public Plant {
   double Draw(double t_s, const StateVector& x, PlantMode mode) const {
     StateVector dxdt{};
     return inner_.RhsAtSupply(t_s, x.data(), 0.0, mode, x[kN], dxdt.data());
+  }
+  // The pressure the relief's opening reads: p_c with a lag, else p_s.
+  double ReliefControl(const StateVector& x) const {
+    return supply_.parameters().has_relief_lag() ? x[kN + 1] : x[kN];
   }
   double HighPressure() const {
     const PumpSupplyParameters& p = supply_.parameters();

@@ -1,6 +1,9 @@
 #include "model/supply_unit.h"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -60,16 +63,37 @@ double SupplyUnit::StoredEnergyChange(double p_from, double p_to) const {
   constexpr double kWeight[] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
                                 0.3478548451374538};
   constexpr int kPanels = 64;
-  const double width = (p_to - p_from) / kPanels;
-  double sum = 0.0;
-  for (int k = 0; k < kPanels; ++k) {
-    const double mid = p_from + (k + 0.5) * width;
-    for (int i = 0; i < 4; ++i) {
-      const double p = mid + 0.5 * width * kNode[i];
-      sum += kWeight[i] * 0.5 * width * (p - tank_pa_) * Capacitance(p);
+  const auto integral = [&](double from, double to) {
+    const double width = (to - from) / kPanels;
+    double sum = 0.0;
+    for (int k = 0; k < kPanels; ++k) {
+      const double mid = from + (k + 0.5) * width;
+      for (int i = 0; i < 4; ++i) {
+        const double p = mid + 0.5 * width * kNode[i];
+        sum += kWeight[i] * 0.5 * width * (p - tank_pa_) * Capacitance(p);
+      }
+    }
+    return sum;
+  };
+  // C's slope jumps where the accumulator's clamp K has its corners, z = V_L*/V_C = -e, e,
+  // 1 - e, 1 + e: the panels end there, so that each integrates a smooth C to round-off.
+  std::vector<double> ends{std::min(p_from, p_to)};
+  if (p_.has_accumulator()) {
+    constexpr double e = kClampBlend;
+    for (double z : {-e, e, 1.0 - e, 1.0 + e}) {
+      // z = (V_T / V_C) (1 - (p_0a / p_a)^(1/n)), so p_a = p_0a / (1 - z V_C / V_T)^n.
+      const double base = 1.0 - z * usable_m3_ / p_.accumulator_volume_m3;
+      if (base <= 0.0) continue;
+      const double corner_pa =
+          precharge_absolute_pa_ / std::pow(base, p_.accumulator_polytropic_exponent) -
+          kAtmosphericPa;
+      if (corner_pa > ends.front() && corner_pa < std::max(p_from, p_to)) ends.push_back(corner_pa);
     }
   }
-  return sum;
+  ends.push_back(std::max(p_from, p_to));
+  double sum = 0.0;
+  for (std::size_t k = 1; k < ends.size(); ++k) sum += integral(ends[k - 1], ends[k]);
+  return p_to >= p_from ? sum : -sum;
 }
 
 DerivedSection DescribeSupply(const SupplyOptions& supply, const SupplyPlantContext& plant) {

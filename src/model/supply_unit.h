@@ -195,8 +195,9 @@ class SupplyUnit {
   double StaticPressure(const std::function<double(double)>& draw_at) const;
 
   /// The energy the node holds at p_to beyond what it holds at p_from: int (p - P_t) C(p) dp
-  /// (J), the oil's compression and the accumulator gas's, by
-  /// Gauss-Legendre quadrature on 64 panels (C is smooth between the clamp's kinks).
+  /// (J), the oil's compression and the accumulator gas's, by Gauss-Legendre quadrature on 64
+  /// panels between each pair of the clamp's corners, where C's slope jumps (C is smooth between
+  /// them).
   double StoredEnergyChange(double p_from, double p_to) const;
 
  private:

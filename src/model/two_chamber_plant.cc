@@ -168,6 +168,41 @@ double TwoChamberPlant::OutputAtSupply(int output, double t_s, const StateVector
   return flows[output - kFlowPA];
 }
 
+PowerTerms TwoChamberPlant::PowersAtSupply(double t_s, const StateVector& x, PlantMode mode,
+                                           double supply_pa) const {
+  const double position_m = x[kPosition], velocity_m_s = x[kVelocity];
+  const double cap_pa = x[kCapPressure], rod_pa = x[kRodPressure], tank_pa = p_.tank_pressure_pa;
+  const EdgeFlows<double> q =
+      Flows(spool_.Opening(x[kSpoolPosition], mode), cap_pa, rod_pa, supply_pa);
+  // The chambers' balances of RhsAtSupply, term by term.
+  const double internal_m3_s = p_.internal_leakage_m3_per_s_pa * (cap_pa - rod_pa);
+  const double ce = p_.external_leakage_m3_per_s_pa;
+  const double cap_in_m3_s =
+      q.pa - q.at - p_.cap_area_m2 * velocity_m_s - internal_m3_s - ce * cap_pa;
+  const double rod_in_m3_s =
+      q.pb - q.bt + p_.rod_side_area_m2 * velocity_m_s + internal_m3_s - ce * rod_pa;
+  PowerTerms w{};
+  w[kSupplyPower] = (supply_pa - tank_pa) * (q.pa + q.pb);
+  w[kThrottlingPower] = q.pa * (supply_pa - cap_pa) + q.at * (cap_pa - tank_pa) +
+                        q.pb * (supply_pa - rod_pa) + q.bt * (rod_pa - tank_pa);
+  w[kLeakagePower] = internal_m3_s * (cap_pa - rod_pa) +
+                     ce * (cap_pa * (cap_pa - tank_pa) + rod_pa * (rod_pa - tank_pa));
+  w[kCompressionPower] = (cap_pa - tank_pa) * cap_in_m3_s + (rod_pa - tank_pa) * rod_in_m3_s;
+  w[kPistonPower] = (p_.cap_area_m2 * cap_pa - p_.rod_side_area_m2 * rod_pa) * velocity_m_s;
+  w[kFrictionPower] = Friction(velocity_m_s, cap_pa, rod_pa) * velocity_m_s;
+  w[kExternalPower] = force_.Force(t_s, position_m, velocity_m_s) * velocity_m_s;
+  w[kEndStopPower] = -EndStopForce(end_stop_, position_m, velocity_m_s) * velocity_m_s;
+  return w;
+}
+
+StoredEnergies TwoChamberPlant::Stored(const StateVector& x) const {
+  const double v = x[kVelocity], position_m = x[kPosition];
+  // Taken above tank, the chambers' pressures push the piston with (A1 - A2) P_t less than the
+  // piston force: that share's work is this state function's change.
+  return {0.5 * p_.mass_kg * v * v, 0.5 * p_.spring_stiffness_n_per_m * position_m * position_m,
+          -p_.tank_pressure_pa * (p_.cap_area_m2 - p_.rod_side_area_m2) * position_m};
+}
+
 void TwoChamberPlant::ValidateInitialState(const StateVector& x) const {
   if (std::abs(x[kPosition]) > p_.half_stroke_m)
     throw std::invalid_argument(

@@ -131,6 +131,14 @@ class TwoChamberPlant : public Plant {
   template <class T>
   T RhsAtSupply(double t_s, const T* x, const T& command_v, PlantMode mode, const T& supply_pa,
                 T* dxdt) const;
+  PowerTerms Powers(double t_s, const StateVector& x, PlantMode mode) const override {
+    return PowersAtSupply(t_s, x, mode, p_.supply_pressure_pa);
+  }
+  /// The power terms with the P port at supply_pa; kSupplyPower is what the valve draws from P,
+  /// (p_s - P_t) (Q_PA + Q_PB).
+  PowerTerms PowersAtSupply(double t_s, const StateVector& x, PlantMode mode,
+                            double supply_pa) const;
+  StoredEnergies Stored(const StateVector& x) const override;
   /// Output `output` at supply pressure supply_pa.
   double OutputAtSupply(int output, double t_s, const StateVector& x, PlantMode mode,
                         double supply_pa) const;

@@ -83,6 +83,9 @@ struct PlantIntegrator::Impl {
   double time_epsilon_s;
   long next_output = 0;
   SolverCounters counters;
+  PowerTerms work_j{};
+  PowerTerms power_w{};      // the power terms at t, when power_valid
+  bool power_valid = false;  // false after the state jumped (a reset)
   OutputSink sink;
 
   PlantMode mode() const { return system.mode; }
@@ -128,6 +131,7 @@ struct PlantIntegrator::Impl {
 
   // The right-hand side changes at t (a new law, a reset): no derivative or step carries over.
   void Restart() {
+    power_valid = false;
     dxdt_valid = false;
     continues = false;
     command_jumped = true;
@@ -252,9 +256,12 @@ struct PlantIntegrator::Impl {
   void MoveTo(const CommandLaw& law, double until, int witness, bool cut) {
     const bool event = witness >= 0;
     EmitUpTo(until, law);
-    x = StateAlongStep(until);
+    const StateVector x_until = StateAlongStep(until);
+    AccumulateWork(until, x_until);
+    x = x_until;
     t = until;
     if (event) {
+      power_valid = false;
       system.mode = plant.Reset(witness, x, mode());
       ++counters.spool_stop_events;
       // An inelastic impact stops the spool; it stays only if the command holds it there. A
@@ -265,6 +272,20 @@ struct PlantIntegrator::Impl {
     dxdt_valid = continues && stepper->has_end_derivatives();
     if (dxdt_valid) dxdt = w.dxdt1;
     CheckHealthy(x, t);
+  }
+
+  // Adds Simpson's rule for the power terms over [t, until] along the trial step.
+  void AccumulateWork(double until, const StateVector& x_until) {
+    if (!(until > t)) return;
+    if (!power_valid) power_w = plant.Powers(t, x, mode());
+    const double mid_s = 0.5 * (t + until);
+    const PowerTerms mid_w = plant.Powers(mid_s, StateAlongStep(mid_s), mode());
+    const PowerTerms end_w = plant.Powers(until, x_until, mode());
+    const double sixth_s = (until - t) / 6.0;
+    for (std::size_t i = 0; i < work_j.size(); ++i)
+      work_j[i] += sixth_s * (power_w[i] + 4.0 * mid_w[i] + end_w[i]);
+    power_w = end_w;
+    power_valid = true;
   }
 
   // Moves to the end of the trial step, or to the first witness event inside it.
@@ -360,6 +381,7 @@ void PlantIntegrator::RunSampled(double t_end, SampledInput& input) {
 
 void PlantIntegrator::EmitPending(const CommandLaw& law) { impl_->EmitNow(law); }
 
+const PowerTerms& PlantIntegrator::work_j() const { return impl_->work_j; }
 double PlantIntegrator::time_s() const { return impl_->t; }
 const StateVector& PlantIntegrator::state() const { return impl_->x; }
 PlantMode PlantIntegrator::mode() const { return impl_->mode(); }

@@ -66,6 +66,11 @@ class PlantIntegrator {
   /// Emits the output at time() if one falls there (the last grid point of a run).
   void EmitPending(const CommandLaw& law);
 
+  /// The power terms (model/power_terms.h) integrated over the run so far (J): Simpson's rule on
+  /// every stretch of an accepted step the run moved along, its midpoint read from the step's
+  /// interpolant. The integrand is smooth inside a stretch: a stretch ends at every event and
+  /// every jump of the input.
+  const PowerTerms& work_j() const;
   double time_s() const;
   const StateVector& state() const;
   PlantMode mode() const;

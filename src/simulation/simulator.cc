@@ -272,7 +272,11 @@ SimulationResult Simulate(const Scenario& s, const SimulateOptions& options) {
     result.counters = integrator.counters();
   };
   PlantIntegrator integrator(*plant, solver, atol, x0, states.size(), s.output_step_s, sink);
+  // The state the run starts from: InitialMode may have set a spool onto its stop.
+  const StoredEnergies stored_at_start = plant->Stored(integrator.state());
   run(integrator);
+  result.energy =
+      MakeEnergyBalance(integrator.work_j(), stored_at_start, plant->Stored(integrator.state()));
   result.counters.method = solver.method;
   if (sampled) result.processor = sampled->processor_load();
   return result;

@@ -8,6 +8,7 @@
 #include "control/processor_load.h"
 #include "mcu/avr_targets.h"
 
+#include "simulation/energy_balance.h"
 #include "simulation/scenario.h"
 #include "simulation/signal_log.h"
 #include "simulation/signal_sink.h"
@@ -25,6 +26,7 @@ struct SimulationResult {
   /// kNonFiniteState).
   SignalLog signals;
   SolverCounters counters;  ///< up to the stop for a run that stopped
+  EnergyBalance energy;     ///< over the run, up to the stop for a run that stopped
   SolverChoice
       solver;  ///< the method that ran (auto's choice) and the stiffness estimate behind it
   /// The emulated processor's cycles per sample when the firmware ran on it (target =

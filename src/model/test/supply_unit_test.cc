@@ -124,6 +124,33 @@ TEST(SupplyUnit, StoredEnergyIsTheIntegralOfPressureTimesCapacitance) {
   EXPECT_NEAR(u.StoredEnergyChange(2e6, 9e6), 1e-4 * (81e12 - 4e12) / (2.0 * 1.4e9), 1e-9);
 }
 
+TEST(SupplyUnit, StoredEnergyWithAnAccumulatorIsTheGasWorkAndAStateFunction) {
+  // p_0 = 7 MPa, V_T = 0.32 L, n = 1.4: on [8, 10] MPa the clamp is exact (V_L = V_L*), so the
+  // gas takes int (p_a - p_atm) dV_L* = (V_T / n) p_0a^(1/n) [p_a^(1 - 1/n) / (1 - 1/n)
+  // + n p_atm p_a^(-1/n)], beside the line's V_s (p_2^2 - p_1^2) / (2 beta).
+  PumpSupplyParameters p;
+  p.accumulator_volume_m3 = 0.32e-3;
+  p.accumulator_precharge_pa = 7e6;
+  p.accumulator_polytropic_exponent = 1.4;
+  const SupplyUnit u = UnitOf(p);
+  const double n = 1.4, atm = SupplyUnit::kAtmosphericPa, p0a = 7e6 + atm;
+  const auto gas = [&](double pa) {
+    return (0.32e-3 / n) * std::pow(p0a, 1.0 / n) *
+           (std::pow(pa, 1.0 - 1.0 / n) / (1.0 - 1.0 / n) + n * atm * std::pow(pa, -1.0 / n));
+  };
+  const double closed_j =
+      gas(10e6 + atm) - gas(8e6 + atm) + 1e-4 * (100e12 - 64e12) / (2.0 * 1.4e9);
+  EXPECT_NEAR(u.StoredEnergyChange(8e6, 10e6), closed_j, 1e-12 * closed_j);
+  // Across the precharge, where the clamp has its corners, the change is still a state
+  // function's: the two legs add up to the whole.
+  const double whole_j = u.StoredEnergyChange(0.0, 10e6);
+  EXPECT_NEAR(u.StoredEnergyChange(0.0, 8e6) + u.StoredEnergyChange(8e6, 10e6), whole_j,
+              1e-12 * whole_j);
+  EXPECT_NEAR(u.StoredEnergyChange(5e6, 7.05e6) + u.StoredEnergyChange(7.05e6, 10e6),
+              u.StoredEnergyChange(5e6, 10e6), 1e-12 * whole_j);
+  EXPECT_DOUBLE_EQ(u.StoredEnergyChange(10e6, 0.0), -whole_j);
+}
+
 TEST(SupplyUnit, DescribesItsResolvedKeysAndWhereItStandsWithTheValveShut) {
   SupplyOptions o;
   o.kind = SupplyKind::kPump;

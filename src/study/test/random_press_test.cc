@@ -242,6 +242,8 @@ double ExpectOilAndEnergyConserved(const SolverChoice& chosen, const random_pres
 
 struct Tally {
   int runs = 0, stopped = 0, compared = 0, firmware = 0, cavitated = 0;
+  int energy_above_1e6 = 0;  // runs whose energy balance leaves more than 1e-6 of the work
+  double energy_worst = 0.0;
   std::map<std::string, std::pair<int, int>> by_kind;  // runs, stopped
 };
 
@@ -264,6 +266,17 @@ bool CheckPress(const random_press::PressDraw& d, Tally& tally,
     return false;
   }
   ExpectPhysical(r.signals, d.scenario, replay);
+  // The run's own energy balance (simulation/energy_balance.h). Its residual is what the
+  // solver's accepted local errors move the stored energies by, the sum over the steps of
+  // grad E . delta_n, at the scenario's tolerances (rtol 1e-6): within 1e-6 of the supply's work
+  // on 764 of the 787 runs, 2.94e-5 at worst (1e-6 is out of reach there without tighter
+  // tolerances; the examples meet it, energy_balance_test.cc).
+  const double energy_share = std::abs(r.energy.balance_residual_j) / r.energy.pump_work_j;
+  EXPECT_LE(energy_share, 5e-5) << "energy balance residual " << r.energy.balance_residual_j
+                                << " J of " << r.energy.pump_work_j << " J\n"
+                                << replay;
+  tally.energy_worst = std::max(tally.energy_worst, energy_share);
+  tally.energy_above_1e6 += energy_share > 1e-6;
   // A press cycle follows its reference on the approach alone: it has no step metrics to check.
   const RunMetrics m =
       ComputeMetrics(r.signals, d.scenario.reference, d.scenario.tracks_reference());
@@ -295,6 +308,9 @@ TEST(RandomPress, EveryPressRunsPhysicallyAndItsMetricsAndSolversAgree) {
   std::printf("  by kind, runs (stopped):");
   for (const auto& [kind, counts] : tally.by_kind)
     std::printf(" %s %d (%d)", kind.c_str(), counts.first, counts.second);
+  std::printf(
+      "\n  energy balance: worst |residual| %.3g of the supply's work, %d run(s) above 1e-6",
+      tally.energy_worst, tally.energy_above_1e6);
   std::printf("\n  balances, worst |residual| / moved and / tolerance (%d cavitated in part):\n",
               tally.cavitated);
   for (const auto& [name, w] : worst)
