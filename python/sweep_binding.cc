@@ -65,7 +65,8 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   std::vector<std::vector<double>> values(keys);
   std::vector<std::int64_t> index, steps, rhs;
   std::vector<double> rise, settling, overshoot, sse, speed, pressure, final_position, rms,
-      max_error, swing_m, swing_hz, cap_peak, rod_peak, force_peak, press_error, press_peak;
+      max_error, pump_work, swing_m, swing_hz, cap_peak, rod_peak, force_peak, press_error,
+      press_peak;
   std::vector<std::string> solvers, verdicts, press_verdicts, stops, errors;
   {
     py::gil_scoped_release release;
@@ -98,6 +99,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
       verdicts.push_back(RunVerdict(row));
       swing_m.push_back(m.oscillation ? m.oscillation->amplitude_m : nan);
       swing_hz.push_back(m.oscillation ? m.oscillation->frequency_hz : nan);
+      pump_work.push_back(Or(row.pump_work_j));
       // sweep.csv's chamber and press columns, NaN where it leaves them empty.
       const std::optional<ForceMetrics>& f = row.force;
       const bool press = f && f->press;
@@ -129,6 +131,7 @@ py::dict SweepScenario(const PyScenario& s, const py::dict& vary, int monte_carl
   out["verdict"] = py::cast(verdicts);
   out["oscillation_amplitude_m"] = ToArray(swing_m);
   out["oscillation_frequency_hz"] = ToArray(swing_hz);
+  out["pump_work_j"] = ToArray(pump_work);
   out["max_cap_pressure_pa"] = ToArray(cap_peak);
   out["max_rod_pressure_pa"] = ToArray(rod_peak);
   out["max_abs_piston_force_n"] = ToArray(force_peak);

@@ -457,9 +457,10 @@ def sweep(
     str: the method that ran, auto's choice, "dopri5+spool" for dopri5 with the spool in closed
     form; "" for a failed run), verdict (list of str: settled, oscillating, unsettled, failed, ""
     where there is no step to judge), oscillation_amplitude_m and oscillation_frequency_hz,
-    max_cap_pressure_pa, max_rod_pressure_pa, max_abs_piston_force_n (a plant with chambers),
-    press_worst_error_n, press_peak_force_n (a press cycle; NaN otherwise, as metrics.json's
-    chambers and press), press_verdict (list of str: held, not_reached, not_held, "" for another controller), stop
+    pump_work_j (the pump's or constant supply's work, J: metrics.json's energy; NaN for a
+    failed run), max_cap_pressure_pa, max_rod_pressure_pa, max_abs_piston_force_n (a plant with
+    chambers), press_worst_error_n, press_peak_force_n (a press cycle; NaN otherwise, as
+    metrics.json's chambers and press), press_verdict (list of str: held, not_reached, not_held, "" for another controller), stop
     (list of str: why a run stopped before its end, as SimulationError.status names it:
     non_finite_state, out_of_bounds, step_collapse, too_much_work, solver_failure; "" for a run
     that completed or was refused before it started) and error (list of str, "" for a run that

@@ -274,6 +274,7 @@ nlohmann::ordered_json RowJson(const std::vector<std::string>& keys, const Sweep
       r.metrics && r.metrics->oscillation
           ? nlohmann::ordered_json(r.metrics->oscillation->frequency_hz)
           : nlohmann::ordered_json(nullptr);
+  row["pump_work_j"] = or_null(r.pump_work_j);
   // The chambers' and a press cycle's columns, null where sweep.csv leaves them empty.
   const std::optional<ForceMetrics>& f = r.force;
   const bool press = f && f->press;

@@ -231,6 +231,7 @@ SweepRow RunOne(const toml::table& base, const std::string& file, const SweepRun
       return row;
     }
     row.metrics = ComputeMetrics(r.signals, s.reference, s.tracks_reference());
+    row.pump_work_j = r.energy.pump_work_j;
     row.step = s.reference.is_step() && s.tracks_reference();
     row.warnings = RunWarnings(s);
     row.force = ComputeForceMetrics(r.signals, PressDwell(s));
@@ -353,7 +354,8 @@ std::string SweepHeader(const std::vector<std::string>& keys) {
   for (const auto& k : keys) h += "," + k;
   h += ",rise_time_s,settling_time_s,overshoot_percent,steady_state_error_m,peak_speed_m_s,"
        "max_abs_load_pressure_pa,final_position_m,rms_tracking_error_m,max_tracking_error_m,"
-       "steps,rhs_evaluations,solver,verdict,oscillation_amplitude_m,oscillation_frequency_hz,";
+       "steps,rhs_evaluations,solver,verdict,oscillation_amplitude_m,oscillation_frequency_hz,"
+       "pump_work_j,";
   h += "max_cap_pressure_pa,max_rod_pressure_pa,max_abs_piston_force_n,press_worst_error_n,"
        "press_peak_force_n,";
   h += "press_verdict,stop,error\n";
@@ -379,6 +381,7 @@ std::string SweepRowCsv(const SweepRow& row) {
   const std::optional<SustainedOscillation>& swing = m.oscillation;
   Put(out, swing ? std::optional<double>(swing->amplitude_m) : std::nullopt);
   Put(out, swing ? std::optional<double>(swing->frequency_hz) : std::nullopt);
+  Put(out, row.pump_work_j);
   // A plant with chambers: their peaks; a press cycle: its worst force error and peak force.
   const std::optional<ForceMetrics>& f = row.force;
   const std::optional<PressVerdict> press = f ? f->press : std::nullopt;

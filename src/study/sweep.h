@@ -88,6 +88,8 @@ struct SweepRow {
   std::vector<double> values;
   std::optional<RunMetrics> metrics;    ///< empty when the run failed
   long steps = 0, rhs_evaluations = 0;  ///< up to the stop for a run that stopped
+  /// The pump's (or constant supply's) hydraulic work over a completed run, J (EnergyBalance).
+  std::optional<double> pump_work_j;
   /// The method that ran (auto's choice): dopri5, dopri5+spool (the spool in closed form),
   /// rosenbrock, bdf or rk4; empty for a run refused before it started.
   std::string solver;

@@ -109,7 +109,7 @@ cp -r "$work/mshard1" "$work/cut1"
 awk -F, 'NR == 3 { print $1 "," $2; next } { print }' "$work/mshard1/sweep.csv" >"$work/cut1/sweep.csv"
 run sweep --merge "$work/cut1" "$work/mshard2" --out "$work/merged_cut"
 check "a shard row cut to 2 fields is refused, naming the file and line" \
-  fails_with "cut1/sweep.csv line 3: 2 of the header's 25 fields"
+  fails_with "cut1/sweep.csv line 3: 2 of the header's 26 fields"
 check "and nothing is merged" [ ! -e "$work/merged_cut/sweep.csv" ]
 cp "$work/mshard1/sweep.csv" "$work/mshard1_before.csv"
 run sweep --merge "$work/mshard1" "$work/mshard2" --out "$work/mshard1/"

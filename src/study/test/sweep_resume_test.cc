@@ -17,7 +17,7 @@ const std::vector<std::string> kKeys{"plant.mass_kg"};
 // A row of run `index` of a one-key sweep, as SweepRowCsv writes a settled one.
 std::string Row(long index) {
   return std::to_string(index) +
-         ",20,0.3,0.48,0.1,1e-05,0.1,2e6,0.0389,,,120,900,dopri5,settled,,,,,,,,,,\n";
+         ",20,0.3,0.48,0.1,1e-05,0.1,2e6,0.0389,,,120,900,dopri5,settled,,,12.5,,,,,,,,\n";
 }
 
 TEST(SweepResume, KeepsTheCompleteRowsAndCutsTheRowTheInterruptCut) {

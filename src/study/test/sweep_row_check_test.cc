@@ -23,11 +23,13 @@ std::vector<std::string> Header() {
 }
 
 // A row of a finished run and one of a failed run, as SweepRowCsv writes them.
-const std::string kGood = "3,20,0.3,0.48,0.1,1e-05,0.1,2e6,0.0389,,,120,900,dopri5,settled,,,,,,,,,,";
-const std::string kFailed = "4,1e3,,,,,,,,,,0,0,,failed,,,,,,,,,step_collapse,\"stopped, \"\"here\"\"\"";
+const std::string kGood =
+    "3,20,0.3,0.48,0.1,1e-05,0.1,2e6,0.0389,,,120,900,dopri5,settled,,,12.5,,,,,,,,";
+const std::string kFailed =
+    "4,1e3,,,,,,,,,,0,0,,failed,,,,,,,,,,step_collapse,\"stopped, \"\"here\"\"\"";
 
-TEST(SweepRowCheck, TheHeaderHasTheTwentyFiveColumnsOfAOneKeySweep) {
-  EXPECT_EQ(Header().size(), 25u);
+TEST(SweepRowCheck, TheHeaderHasTheTwentySixColumnsOfAOneKeySweep) {
+  EXPECT_EQ(Header().size(), 26u);
   EXPECT_EQ(Header().back(), "error");
 }
 
@@ -39,12 +41,12 @@ TEST(SweepRowCheck, AcceptsWhatTheSweepWrites) {
 
 TEST(SweepRowCheck, ARowCutShortIsRefusedWithItsFieldCount) {
   EXPECT_THAT([] { CheckSweepRow(Header(), "3,20"); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("2 of the header's 25 fields")));
+              ThrowsMessage<std::invalid_argument>(HasSubstr("2 of the header's 26 fields")));
 }
 
 TEST(SweepRowCheck, TwoRowsGluedTogetherAreRefused) {
   EXPECT_THAT([] { CheckSweepRow(Header(), kGood.substr(0, 30) + kGood); },
-              ThrowsMessage<std::invalid_argument>(HasSubstr("of the header's 25 fields")));
+              ThrowsMessage<std::invalid_argument>(HasSubstr("of the header's 26 fields")));
 }
 
 TEST(SweepRowCheck, EditedCellsAreRefusedNamingTheColumn) {
@@ -69,7 +71,7 @@ TEST(SweepRowCheck, AMergeNamesTheTableAndLineOfABadRow) {
   const std::string table = head + kGood + "\n3,20\n";
   EXPECT_THAT([&] { MergeSweepTables({table}, 2, {"s/sweep.csv"}); },
               ThrowsMessage<std::invalid_argument>(
-                  HasSubstr("s/sweep.csv line 3: 2 of the header's 25 fields")));
+                  HasSubstr("s/sweep.csv line 3: 2 of the header's 26 fields")));
   EXPECT_THAT([&] { MergeSweepTables({head + kGood}, 1, {"s/sweep.csv"}); },
               ThrowsMessage<std::invalid_argument>(HasSubstr("s/sweep.csv: the last row is cut")));
 }
