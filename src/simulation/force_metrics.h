@@ -52,8 +52,8 @@ struct PressVerdict {
   /// held: the entry into the band the dwell counts from; otherwise the first entry (NaN for
   /// not_reached).
   double from_s;
-  /// The largest |F_part - its target| (force_n less the other terms) over dwell_s from from_s (or to the run's end), and when;
-  /// not_reached: the closest the force came.
+  /// The largest |F_part - its target| (force_n less the other terms) over dwell_s from from_s (or
+  /// to the run's end), and when; not_reached: the closest the force came.
   double worst_error_n;
   double worst_error_at_s;
   /// The longest stretch in the band (of dwell_s asked); held: the stretch that held.
