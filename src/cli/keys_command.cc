@@ -82,8 +82,11 @@ std::string SupplySection() {
   return fmt::format(
       "\n## `[supply] kind = \"pump\"`\n\n`kind` is one of {}; \"constant\" (the default) takes "
       "no other key and holds the plant's `supply_pressure_pa`. A default of \"derived\" follows "
-      "from the plant or another key, as its description says.\n\n{}",
-      SupplyKindList(), KeyRows(SupplyParameterTable(), PumpSupplyParameters{}, "derived"));
+      "from the plant or another key, as its description says.\n\n{}"
+      "\n## `[supply] kind = \"pressure_compensated\"`\n\nEvery key of `kind = \"pump\"`, and "
+      "the compensator's:\n\n{}",
+      SupplyKindList(), KeyRows(SupplyParameterTable(), PumpSupplyParameters{}, "derived"),
+      KeyRows(CompensatorParameterTable(), CompensatorParameters{}, "derived"));
 }
 
 std::string ControllerSections() {

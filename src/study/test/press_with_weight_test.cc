@@ -1,8 +1,9 @@
 // A press whose tool weighs on the part beside the workpiece's spring ([[external_force]]: a
 // constant -2 kN and the workpiece): the part carries what the piston holds plus the weight.
-// The verdict and the dwell metrics judge the part's force, k_w (x - x_w), not the external
-// forces' sum (which once read "held, 5000 N" while the part carried 7000 N), and the force
-// loop's press point is where the sum is the setpoint.
+// The verdict and the dwell metrics report the part's force, k_w (x - x_w), not the external
+// forces' sum (which once read "held, 5000 N" while the part carried 7000 N), and judge it
+// against its target, the setpoint less the weight (against the setpoint itself no setpoint could
+// be held); the force loop's press point is where the sum is the setpoint.
 
 #include <string>
 
@@ -45,7 +46,9 @@ TEST(PressWithWeight, TheVerdictJudgesThePartsForceNotTheSum) {
   EXPECT_NEAR(part.workpiece_stiffness_n_per_m * (x[in_dwell] - part.workpiece_position_m),
               c.press_force_n - kWeightN, c.dwell_band_n);
   EXPECT_NEAR(m->dwell->mean_external_force_n, c.press_force_n - kWeightN, c.dwell_band_n);
-  EXPECT_TRUE(m->press->overshot);
+  EXPECT_EQ(m->press->outcome, PressOutcome::kHeld) << m->press->reason;
+  EXPECT_NE(m->press->reason.find("less the other external forces"), std::string::npos)
+      << m->press->reason;
   EXPECT_GT(m->press->peak_force_n, c.press_force_n - kWeightN - c.dwell_band_n);
   // The sum the external_force_n column logs is the setpoint: what the old verdict read.
   const auto sum = r.signals.Column("external_force_n");
