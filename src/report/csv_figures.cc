@@ -122,10 +122,15 @@ std::optional<Figure> TimeResponses(CsvRowReader& rows, const std::string& name)
                       {"reference", time, std::move(r), false, LineDash::kDashed});
   }
   Figure f{name, {plot("position", "position (mm)", std::move(position))}};
-  for (const auto& o : kOneColumnPlots)
-    if (t.Has(o.column))
-      f.plots.push_back(
-          plot(o.title, o.label, {{o.title, time, Scaled(t.Take(o.column), o.scale)}}));
+  // The two-chamber plant's load pressure is P1 - P2 (its areas differ: not the paper's P_L).
+  const bool chambers = t.Has(signal_name::kCapPressurePa);
+  for (const auto& o : kOneColumnPlots) {
+    if (!t.Has(o.column)) continue;
+    const bool difference = chambers && o.column == std::string_view(signal_name::kLoadPressurePa);
+    const std::string title = difference ? "load pressure, P_{1} - P_{2}" : o.title;
+    f.plots.push_back(plot(title, difference ? "P_{1} - P_{2} (MPa)" : o.label,
+                           {{title, time, Scaled(t.Take(o.column), o.scale)}}));
+  }
   for (const auto& o : kTwoColumnPlots)  // each right below the position: pressures, then forces
     if (t.Has(o.first) && t.Has(o.second))
       f.plots.insert(f.plots.begin() + 1,

@@ -47,6 +47,29 @@ TEST_F(CsvFigures, SignalsGiveTheirColumnsScaledWithGapsWhereAFieldIsNoNumber) {
   EXPECT_EQ(f->plots[1].series[0].y, (std::vector<double>{1.5, -2, 0.25}));
 }
 
+// The two-chamber plant's load_pressure_pa is P1 - P2, which its panel says; the paper plant's
+// is P_L. Both from the same column, in MPa.
+TEST_F(CsvFigures, TheLoadPressurePanelSaysP1MinusP2WhereThereAreChambers) {
+  const auto load_panel = [&](const std::string& header, const std::string& row) {
+    const std::optional<Figure> f =
+        FigureForCsvFile(Write("signals.csv", header + "\n" + row + "\n"), "signals");
+    for (const Plot& p : f->plots)
+      if (p.y_label.find("(MPa)") != std::string::npos && p.series.size() == 1 &&
+          p.title.rfind("load pressure", 0) == 0)
+        return p;
+    ADD_FAILURE() << "no load pressure panel";
+    return Plot{};
+  };
+  const Plot paper = load_panel("t_s,position_m,load_pressure_pa", "0,0.01,2e6");
+  EXPECT_EQ(paper.title, "load pressure");
+  EXPECT_EQ(paper.y_label, "P_{L} (MPa)");
+  const Plot press = load_panel("t_s,position_m,cap_pressure_pa,rod_pressure_pa,load_pressure_pa",
+                                "0,0.01,5e6,3e6,2e6");
+  EXPECT_EQ(press.title, "load pressure, P_{1} - P_{2}");
+  EXPECT_EQ(press.y_label, "P_{1} - P_{2} (MPa)");
+  EXPECT_DOUBLE_EQ(press.series[0].y[0], 2.0);
+}
+
 TEST_F(CsvFigures, ABodeTableGivesMagnitudeAndPhaseAndAnotherTableNone) {
   const std::optional<Figure> bode =
       FigureForCsvFile(Write("bode.csv",
