@@ -45,6 +45,7 @@ nav:
       - The two-chamber plant: model/two-chamber.md
       - Valve, orifice, friction, stops, workpiece: model/elements.md
       - The supply unit: model/supply.md
+      - The energy balance: model/energy.md
       - The paper's inconsistencies: model/paper.md
   - Simulation:
       - Solvers: simulation/solvers.md
