@@ -49,13 +49,22 @@ nav:
       - The paper's inconsistencies: model/paper.md
   - Simulation:
       - Solvers: simulation/solvers.md
+      - The simulator in depth: simulation/simulator.md
       - The microcontroller: simulation/microcontroller.md
+      - Controllers and the firmware in depth: simulation/controllers.md
       - Firmware fixed-point formats: simulation/fixed-point.md
   - Reference:
       - The scenario file: reference/scenario.md
       - Plant, supply and controller keys: reference/keys.md
       - Commands: reference/cli.md
+      - Commands in depth: reference/commands-in-depth.md
       - Python API: reference/python.md
       - Outputs (signals.csv, metrics.json): reference/outputs.md
       - Exit codes and errors: reference/exit-codes.md
+      - Reliability: reference/reliability.md
   - Validation: validation.md
+  - Development:
+      - Layout of the source: development/layout.md
+      - Random presses: development/random-presses.md
+      - Fuzzing: development/fuzzing.md
+      - Speed and benchmarks: development/benchmarks.md
