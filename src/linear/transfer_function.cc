@@ -34,8 +34,14 @@ bool TransferFunction::IsStable() const {
   // A pole within rounding of the boundary (a pair at +-j computed as -5e-16 +- j) is on it: the
   // response does not decay, so the system is not (asymptotically) stable.
   constexpr double kBoundaryTolerance = 1e-9;
-  if (is_discrete() && den_.VanishesAtOne()) return false;  // a sampled integrator
-  for (const Complex& p : Poles()) {
+  const std::vector<Complex> poles = Poles();
+  // A sampled integrator, expanded, leaves den(1) near zero and a pole only near 1. den(1) near
+  // zero alone is no sign of it: roots crowding z = 1 inside the circle (a slow plant pole sampled
+  // at 2 kHz, 0.99938) make it as small, and a new user's stable closed loop read "stable no".
+  if (is_discrete() && den_.VanishesAtOne())
+    for (const Complex& p : poles)
+      if (std::abs(p - 1.0) <= 1e-5) return false;
+  for (const Complex& p : poles) {
     const double scale = std::max(1.0, std::abs(p));
     if (is_discrete() ? std::abs(p) >= 1.0 - kBoundaryTolerance
                       : p.real() >= -kBoundaryTolerance * scale)
@@ -47,7 +53,8 @@ bool TransferFunction::IsStable() const {
 double TransferFunction::DcGain() const {
   const double at = is_discrete() ? 1.0 : 0.0;
   const double n = num_(at);
-  const double d = is_discrete() && den_.VanishesAtOne() ? 0.0 : den_(at);
+  // A stable system has no pole at z = 1, however near to zero den(1) comes.
+  const double d = is_discrete() && den_.VanishesAtOne() && !IsStable() ? 0.0 : den_(at);
   if (d == 0.0) {
     if (n == 0.0) return std::numeric_limits<double>::quiet_NaN();
     return std::copysign(std::numeric_limits<double>::infinity(), n * den_.leading());

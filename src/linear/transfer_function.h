@@ -25,10 +25,11 @@ class TransferFunction {
   std::vector<Complex> Zeros() const { return num_.Roots(); }
   /// All poles in the open left half-plane (inside the unit circle when discrete), by a margin of
   /// 1e-9 of their size: a pair on the imaginary axis that rounding moved left does not count,
-  /// nor a discrete pole at z = 1 (den VanishesAtOne: a sampled integrator).
+  /// nor a discrete pole at z = 1 (den VanishesAtOne and a pole within 1e-5 of 1: a sampled
+  /// integrator).
   bool IsStable() const;
   /// G(0) (continuous) or G(1) (discrete); infinity with the numerator's sign for a pole there
-  /// (discrete: den VanishesAtOne).
+  /// (discrete: den VanishesAtOne in a system not stable).
   double DcGain() const;
 
   Complex Evaluate(Complex s) const { return num_(s) / den_(s); }
