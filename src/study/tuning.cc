@@ -513,8 +513,10 @@ std::string ToString(SearchStatus status) {
 LeastDampedPole LeastDampedPoleOf(const TransferFunction& loop) {
   LeastDampedPole worst;
   for (Complex pole : Feedback(loop).Poles()) {
-    if (pole.imag() == 0.0 || std::abs(pole) == 0.0) continue;
-    if (loop.is_discrete()) pole = std::log(pole) / loop.sample_time_s();  // z = e^{sT}
+    if (std::abs(pole) == 0.0) continue;
+    // z = e^{sT}: a real negative z rings at the Nyquist frequency (s = (ln|z| + j pi) / T).
+    if (loop.is_discrete()) pole = std::log(pole) / loop.sample_time_s();
+    if (pole.imag() == 0.0) continue;
     const double z = -pole.real() / std::abs(pole);
     if (z < worst.damping_ratio) worst.damping_ratio = z, worst.natural_rad_s = std::abs(pole);
   }

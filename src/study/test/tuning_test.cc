@@ -1,6 +1,7 @@
 #include "study/tuning.h"
 
 #include <cmath>
+#include <complex>
 #include <string>
 
 #include <fmt/format.h>
@@ -315,6 +316,20 @@ TEST(Tuning, ReadsALightlyDampedResonancesPeak) {
   EXPECT_LT(pole.damping_ratio, kLightDampingRatio);
   EXPECT_NEAR(peak_db, 20.0 * std::log10(k / (2 * z * w)), 0.1);
   EXPECT_NEAR(pole.loop_peak_db, peak_db, 0.05);
+}
+
+// A sampled loop ringing sample to sample: L(z) = 1.4 / (z - 0.5) closes with its pole at
+// z = 0.5 - 1.4 = -0.9, real but negative: s = (ln 0.9 + j pi) / T, damping
+// -ln 0.9 / |ln 0.9 + j pi| = 0.0335 at |s| = |ln 0.9 + j pi| / T. A real-pole test before the
+// mapping to s once skipped it and read "damping ratio 1".
+TEST(Tuning, ASampledPoleOnTheNegativeAxisRingsAtNyquist) {
+  const double t_s = 1e-3;
+  const TransferFunction loop(Polynomial({1.4}), Polynomial({1.0, -0.5}), t_s);
+  const LeastDampedPole pole = LeastDampedPoleOf(loop);
+  const std::complex<double> s = std::log(std::complex<double>(-0.9, 0.0)) / t_s;
+  EXPECT_NEAR(pole.damping_ratio, -s.real() / std::abs(s), 1e-9);
+  EXPECT_NEAR(pole.damping_ratio, 0.0335, 1e-4);
+  EXPECT_NEAR(pole.natural_rad_s, std::abs(s), 1e-6 * std::abs(s));
 }
 
 // A check run that cannot go on fails the check, said so: on the random press of seed 26180 (a
