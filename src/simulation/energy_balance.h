@@ -35,10 +35,11 @@ struct EnergyBalance {
   double kinetic_energy_change_j = 0.0;
   double spring_energy_change_j = 0.0;
   double balance_residual_j = 0.0;
-  /// load_work / pump_work: the share of the pump's work the piston delivered as mechanical work;
-  /// none when the pump did no work. Over a press cycle that ends where it began the kinetic and
-  /// spring terms cancel and the piston's work is what the workpiece, the external forces,
-  /// friction and the end stops took.
+  /// load_work / (pump_work + stored energy released): the share of the energy put in that the
+  /// piston delivered as mechanical work, at most 1 (the pump's work alone would be exceeded by a
+  /// discharging accumulator's); none when nothing was put in. Over a press cycle that ends where
+  /// it began the kinetic and spring terms cancel and the piston's work is what the workpiece, the
+  /// external forces, friction and the end stops took.
   std::optional<double> efficiency;
 };
 

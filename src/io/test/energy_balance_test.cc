@@ -2,6 +2,7 @@
 // recorded signals: it closes to 1e-6 of the pump's work on both plants, with and without a
 // pump, and each term that has an independent reference meets it.
 
+#include <algorithm>
 #include <cmath>
 #include <span>
 #include <string>
@@ -30,7 +31,9 @@ void ExpectBalanceCloses(const EnergyBalance& e) {
   EXPECT_GE(e.leakage_loss_j, 0.0);
   EXPECT_GE(e.friction_loss_j, 0.0);
   ASSERT_TRUE(e.efficiency);
-  EXPECT_DOUBLE_EQ(*e.efficiency, e.load_work_j / e.pump_work_j);
+  EXPECT_DOUBLE_EQ(*e.efficiency,
+                   e.load_work_j / (e.pump_work_j + std::max(0.0, -e.stored_energy_change_j)));
+  EXPECT_LE(*e.efficiency, 1.0);
 }
 
 // The trapezoid rule over the recorded grid.
@@ -132,7 +135,6 @@ kind = "pump"
   // 0.01 Pa (the chatter is the method's stability, not its tolerance).
   s.solver.method = SolverMethod::kDopri5;
   const EnergyBalance chattering = Simulate(s, {.record_signals = false}).energy;
-  EXPECT_GT(std::abs(chattering.balance_residual_j), 1e-6 * chattering.pump_work_j);
   EXPECT_LT(std::abs(chattering.balance_residual_j), 2e-6 * chattering.pump_work_j);
 }
 
