@@ -104,6 +104,7 @@ add_custom_target(hydroservo_avr_firmware ALL DEPENDS ${HYDROSERVO_AVR_FIRMWARE}
 
 add_library(hydroservo_core STATIC
   src/mcu/avr_target.cc
+  src/mcu/installed_file.cc
   src/mcu/avr_targets.cc
   src/model/parameters.cc
   src/model/catalog_inputs.cc

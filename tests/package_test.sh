@@ -10,7 +10,8 @@ fail() { echo "package_test: $*" >&2; exit 1; }
 
 depends=$(dpkg-deb -f "$deb" Depends)
 echo "Depends: $depends"
-for lib in libfmt9 libtomlplusplus3 libsundials-cvode6 libsimavr2 python3-numpy; do
+abi=$(/usr/bin/python3 -c 'import sys; print(f"{sys.version_info[0]}.{sys.version_info[1]}")')
+for lib in libfmt9 libtomlplusplus3 libsundials-cvode6 libsimavr2 python3-numpy "python3 (>= $abi)" "python3 (<< "; do
   grep -q "$lib" <<<"$depends" || fail "Depends lacks $lib (the binary links it): $depends"
 done
 # apt resolves every dependency from Debian's archive (a dry run: nothing is installed).
@@ -40,6 +41,10 @@ man -l "$root/usr/share/man/man1/hydroservo-simulate.1" 2>/dev/null | grep -q --
 [ -f "$root/usr/share/hydroservo/firmware/hs_pid_atmega328p.elf" ] || fail "no ATmega328P build"
 "$bin" simulate "$root/usr/share/hydroservo/examples/press_with_pump.toml" --out "$root/pump" >/dev/null \
   || fail "the installed pump example does not run"
+# Processor in the loop on the installed ATmega328P build (found beside usr/bin, not the build's).
+printf '[controller]\nkind = "pd_microcontroller"\nfirmware = true\ntarget = "atmega328p"\n' >"$root/pil.toml"
+(cd "$root" && "$bin" simulate pil.toml --out pil >pil.txt) || fail "PIL from the package: $(cat "$root/pil.txt")"
+grep -q "rise time (10-90 %) *0.3056 s" "$root/pil.txt" || fail "PIL from the package: $(cat "$root/pil.txt")"
 
 # Debian's interpreter, the package's dist-packages only: not the build tree's module.
 py=$(env -i PATH=/usr/bin:/bin PYTHONPATH="$root/usr/lib/python3/dist-packages" PYTHONDONTWRITEBYTECODE=1 \

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -17,6 +18,7 @@ extern "C" {
 }
 
 #include "avr/hs_avr_link.h"
+#include "mcu/installed_file.h"
 
 namespace hydroservo {
 namespace {
@@ -118,15 +120,12 @@ AvrSampleTimer SampleTimerFor(double sample_period_s, std::uint32_t clock_hz) {
 }  // namespace
 
 std::string DefaultAvrFirmwarePath() {
-  // A build tree's tool uses the ELF it built; an installed one (the .deb, cmake --install, a
-  // package unpacked anywhere) the one installed beside it, PREFIX/share/hydroservo/firmware.
+  // An installed tool or module (the .deb, cmake --install, a package unpacked anywhere) uses
+  // the ELF installed with it, PREFIX/share/hydroservo/firmware; a build tree's the one it built.
   const std::filesystem::path built(HYDROSERVO_AVR_FIRMWARE);
-  std::error_code error;
-  if (std::filesystem::is_regular_file(built, error)) return built.string();
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  if (error) return built.string();
-  return (exe.parent_path().parent_path() / "share" / "hydroservo" / "firmware" / built.filename())
-      .string();
+  const std::optional<std::filesystem::path> installed = InstalledBeside(
+      ThisCodesFile(), std::filesystem::path("share/hydroservo/firmware") / built.filename());
+  return installed ? installed->string() : built.string();
 }
 
 AvrFirmwareInfo ReadAvrFirmwareInfo(const std::string& path) {

@@ -32,8 +32,8 @@ struct AvrFirmwareInfo {
   std::uint32_t clock_hz;  ///< F_CPU
 };
 
-/// The firmware build CMake makes beside the simulator (its path compiled in) while it exists,
-/// else the installed one: PREFIX/share/hydroservo/firmware beside PREFIX/bin of this process.
+/// The ATmega328P build installed with this code (PREFIX/share/hydroservo/firmware beside the
+/// CLI's PREFIX/bin or the module's PREFIX/lib), else the one CMake built (its path compiled in).
 std::string DefaultAvrFirmwarePath();
 
 /// Reads the MCU and clock an ELF declares.
