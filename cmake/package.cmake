@@ -42,6 +42,10 @@ set(CPACK_DEBIAN_PACKAGE_DESCRIPTION
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)  # hydroservo_VERSION_ARCH.deb
 set(CPACK_DEBIAN_PACKAGE_SECTION science)
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)  # the runtime libraries it links, by dpkg-shlibdeps
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= 3.11), python3-numpy")
+# The module is built for this interpreter's ABI (cpython-3XY): that minor version exactly.
+math(EXPR python_next_minor "${Python3_VERSION_MINOR} + 1")
+set(python_abi "${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}")
+set(CPACK_DEBIAN_PACKAGE_DEPENDS
+    "python3 (>= ${python_abi}), python3 (<< ${Python3_VERSION_MAJOR}.${python_next_minor}), python3-numpy")
 set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "gnuplot-nox")  # figures (plot, simulate --plot)
 include(CPack)
