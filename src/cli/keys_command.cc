@@ -82,9 +82,16 @@ std::string SupplySection() {
   return fmt::format(
       "\n## `[supply] kind = \"pump\"`\n\n`kind` is one of {}; \"constant\" (the default) takes "
       "no other key and holds the plant's `supply_pressure_pa`. A default of \"derived\" follows "
-      "from the plant or another key, as its description says.\n\n{}"
+      "from the plant or another key: `relief_cracking_pressure_pa` the plant's "
+      "`supply_pressure_pa`, `relief_override_pa` 10 % of the cracking pressure above tank, "
+      "`relief_full_flow_m3_per_s` twice the pump's flow, `supply_bulk_modulus_pa` the plant's "
+      "bulk modulus, `accumulator_precharge_pa` 70 % of the cracking pressure, "
+      "`accumulator_dead_volume_m3` 0.5 % of the accumulator's volume.\n\n{}"
       "\n## `[supply] kind = \"pressure_compensated\"`\n\nEvery key of `kind = \"pump\"`, and "
-      "the compensator's:\n\n{}",
+      "the compensator's. Its derived defaults: `compensator_pressure_pa` the plant's "
+      "`supply_pressure_pa`, `compensator_range_pa` 5 % of it above tank; the relief becomes a "
+      "safety valve cracking at p_set + dp_c + 10 % of p_set above tank, and "
+      "`accumulator_precharge_pa` is 70 % of p_set.\n\n{}",
       SupplyKindList(), KeyRows(SupplyParameterTable(), PumpSupplyParameters{}, "derived"),
       KeyRows(CompensatorParameterTable(), CompensatorParameters{}, "derived"));
 }

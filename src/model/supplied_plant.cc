@@ -185,10 +185,6 @@ class SuppliedPlant final : public Plant {
     StateVector dxdt{};
     return inner_.RhsAtSupply(t_s, x.data(), 0.0, mode, x[kN], dxdt.data());
   }
-  // The pressure the relief's opening reads: p_c with a lag, else p_s.
-  double ReliefControl(const StateVector& x) const {
-    return supply_.parameters().has_relief_lag() ? x[kN + 1] : x[kN];
-  }
   double HighPressure() const {
     const PumpSupplyParameters& p = supply_.parameters();
     return 2.0 * (p.relief_cracking_pressure_pa + p.relief_override_pa);
