@@ -10,6 +10,7 @@
 
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
+#include "io/test/shut_valve_scenario.h"
 #include "model/plant_jacobian.h"
 #include "model/supply_unit.h"
 #include "simulation/components.h"
@@ -20,24 +21,10 @@ namespace {
 
 constexpr double kFullFlowM3S = 1.2e-5 * 157.08 / (2.0 * M_PI);  // the default D n / (2 pi)
 
-// The two-chamber plant (P_s 10 MPa, P_t 0) with its valve shut, fed by a compensated pump.
+// The shut-valve scenario fed by a compensated pump.
 std::string ShutValve(const std::string& supply, const std::string& initial = "",
                       const std::string& kind = "pressure_compensated") {
-  return R"(
-[plant]
-kind = "two_chamber"
-[controller]
-kind = "open_loop"
-[command]
-kind = "step"
-initial_v = 0.0
-final_v = 0.0
-[simulation]
-duration_s = 0.02
-output_step_s = 1e-4
-[supply]
-kind = ")" +
-         kind + "\"\n" + supply + (initial.empty() ? "" : "\n[initial]\n" + initial + "\n");
+  return ShutValveScenario(supply, initial, kind);
 }
 
 std::string ErrorOf(const std::string& text) {

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "io/scenario_file.h"
+#include "io/test/shut_valve_scenario.h"
 #include "model/supplied_plant.h"
 #include "simulation/simulator.h"
 
@@ -99,22 +100,7 @@ TEST(EnergyBalance, DeadHeadingSpillsThePumpsWorkOverTheRelief) {
   // The valve shut (critical centre, spool centred, no leakage) and p_s at its static balance
   // from the start: the pump's work and the relief's loss are (p* - P_t) Q_pump(p*) T, nothing
   // is stored, throttled or delivered. bdf holds the stiff node (8.6e3 1/s) at its balance.
-  Scenario s = ParseScenario(R"(
-[plant]
-kind = "two_chamber"
-[controller]
-kind = "open_loop"
-[command]
-kind = "step"
-initial_v = 0.0
-final_v = 0.0
-[simulation]
-duration_s = 0.05
-output_step_s = 1e-4
-[supply]
-kind = "pump"
-)",
-                             "test.toml");
+  Scenario s = ParseScenario(ShutValveScenario("", "", "pump", "0.05"), "test.toml");
   s.solver.method = SolverMethod::kBdf;
   const SimulationResult r = Simulate(s);
   const EnergyBalance& e = r.energy;

@@ -11,6 +11,7 @@
 
 #include "io/scenario_file.h"
 #include "io/scenario_toml.h"
+#include "io/test/shut_valve_scenario.h"
 #include "model/supply_unit.h"
 #include "simulation/components.h"
 #include "simulation/simulator.h"
@@ -18,25 +19,8 @@
 namespace hydroservo {
 namespace {
 
-// The two-chamber plant with its valve shut (critical centre, spool centred): the pump feeds the
-// supply volume and the relief alone.
 std::string ShutValve(const std::string& supply, const std::string& initial = "") {
-  return R"(
-[plant]
-kind = "two_chamber"
-[controller]
-kind = "open_loop"
-[command]
-kind = "step"
-initial_v = 0.0
-final_v = 0.0
-[simulation]
-duration_s = 0.02
-output_step_s = 1e-4
-[supply]
-kind = "pump"
-)" + supply +
-         (initial.empty() ? "" : "\n[initial]\n" + initial + "\n");
+  return ShutValveScenario(supply, initial);
 }
 
 std::string ErrorOf(const std::string& text) {
