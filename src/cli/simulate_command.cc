@@ -65,7 +65,7 @@ void PrintEnergyBalance(const EnergyBalance& e) {
       "load {:.4g} J\n",
       "energy", e.pump_work_j, e.relief_loss_j, e.valve_throttling_loss_j, e.leakage_loss_j,
       e.stored_energy_change_j, e.load_work_j);
-  fmt::print("  {:<26} efficiency {} (load / pump), balance residual {:.2g} J\n", "",
+  fmt::print("  {:<26} efficiency {} (load / energy put in), balance residual {:.2g} J\n", "",
              e.efficiency ? fmt::format("{:.2f} %", 100.0 * *e.efficiency) : std::string("none"),
              e.balance_residual_j);
 }

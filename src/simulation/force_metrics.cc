@@ -145,7 +145,9 @@ PressVerdict JudgePress(const SignalLog& signals, const DwellWindow& w) {
       v.outcome = PressOutcome::kHeld;
       v.from_s = t[i];
       v.longest_in_band_s = length_s;
-      worst_until(i, t[i] + w.dwell_s);
+      // Over the stretch that held: one output step short of dwell_s counts, and the row after
+      // it lies outside the band.
+      worst_until(i, std::min(t[i] + w.dwell_s, t[end]));
       v.reason = fmt::format(
           "the workpiece force stayed within {:g} N of {} for {:g} s from {:.3f} s (at most "
           "{:.1f} N off)",

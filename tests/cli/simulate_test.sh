@@ -17,7 +17,7 @@ for key in rise_time_s settling_time_s overshoot_percent steady_state_error_m pe
   max_abs_load_pressure_pa rhs_evaluations; do
   check "metrics.json has $key" grep -q "\"$key\"" "$work/default/metrics.json"
 done
-check "the summary has the energy balance's two lines" eval 'grep -q "^  energy  *pump [0-9.]* J: relief 0, valve" "$work/out" && grep -q "efficiency [0-9.]* % (load / pump), balance residual" "$work/out"'
+check "the summary has the energy balance's two lines" eval 'grep -q "^  energy  *pump [0-9.]* J: relief 0, valve" "$work/out" && grep -q "efficiency [0-9.]* % (load / energy put in), balance residual" "$work/out"'
 check "metrics.json's energy closes to 1e-6 of the pump's work" python3 -c "import json,sys; e = json.load(open(sys.argv[1]))['energy']; sys.exit(not (e['pump_work_j'] > 0 and abs(e['balance_residual_j']) <= 1e-6 * e['pump_work_j']))" "$work/default/metrics.json"
 
 run simulate "$examples/paper_mcu.toml" --out "$work/mcu" --json

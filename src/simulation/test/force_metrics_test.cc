@@ -178,6 +178,20 @@ TEST(PressVerdict, ForceMetricsCarryTheVerdictOfTheRampPastTheBand) {
   EXPECT_NEAR(m->press->worst_error_n, 80.0, 1e-9);
 }
 
+// Held one output step short of the dwell (the band's edges fall between instants): its worst
+// error is the stretch's, not the row after it, outside the band (a made-up press read "held ...
+// within 400 N ... at most 747.8 N off").
+TEST(PressVerdict, HeldOneStepShortReadsItsWorstErrorInsideTheStretch) {
+  const DwellWindow w{5000.0, 50.0, 0.5};
+  const SignalLog log = WorkpieceRecord(1.2, [](double t) {
+    return t < 0.0995 ? 0.0 : t < 0.5995 ? 5000.0 + 20.0 * std::sin(40.0 * t) : 6000.0;
+  });
+  const PressVerdict v = JudgePress(log, w);
+  ASSERT_EQ(v.outcome, PressOutcome::kHeld) << v.reason;
+  EXPECT_LE(v.worst_error_n, 20.0);  // the sine's amplitude, not the 1000 N after the stretch
+  EXPECT_GT(v.worst_error_n, 19.0);
+}
+
 // A tool's weight of 1177 N pressing with the piston (a constant term of -1177 N) beside a
 // workpiece: the piston holds press_force_n against their sum, so the part sees press_force_n
 // plus the weight. Its target is press_force_n less the other terms: held. Judged against
